@@ -1,0 +1,89 @@
+// Reading and writing hex meshes: the shared vocabulary of every format, and dispatch by file extension.
+//
+// Formats: MEDIT .mesh (ASCII), legacy VTK .vtk (ASCII and BINARY), VTU .vtu (write), Gmsh .msh 4.1
+// (ASCII) and OpenVolumeMesh .ovm (ASCII). .ovm stores faces and cells explicitly and so holds every state
+// of the topology kernel; the others store hexes as vertex lists and are rebuilt by build_hex_mesh, so a
+// writer refuses a state they cannot hold (see representable_as_vertex_lists) rather than write it wrong.
+//
+// Readers take the whole text in memory, never trust a count the data does not back, and throw ParseError
+// naming the source and line. They report what they skipped (other cell types, other sections).
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hexdual/mesh/finding.h"
+#include "hexdual/mesh/hex_mesh.h"
+
+namespace hexdual {
+
+/// A file that cannot be read as what it claims to be. what() is "SOURCE:LINE: message" (":LINE" is left
+/// out when the line is unknown, e.g. in binary data).
+class ParseError : public std::runtime_error {
+ public:
+  ParseError(std::string source, std::size_t line, const std::string& message);
+  [[nodiscard]] const std::string& source() const { return source_; }
+  [[nodiscard]] std::size_t line() const { return line_; }  ///< 1-based, 0 when unknown
+  [[nodiscard]] const std::string& message() const { return message_; }
+
+ private:
+  std::string source_;
+  std::size_t line_;
+  std::string message_;
+};
+
+/// A mesh state that the chosen format cannot hold; what() names the entities and suggests .ovm.
+class UnrepresentableError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Called now and then with the fraction of the work done, in [0, 1]; never prints anything itself.
+using ProgressCallback = std::function<void(double fraction)>;
+
+struct ReadOptions {
+  ProgressCallback progress;
+};
+
+struct ReadReport {
+  std::string format;                                ///< "medit", "vtk", "gmsh", "ovm"
+  std::map<std::string, std::size_t> skipped;        ///< what was not read, e.g. {"vtk cell type 9 (quad)": 24}
+  std::vector<Finding> findings;                     ///< from the reader and from build_hex_mesh
+};
+
+struct ReadResult {
+  HexMesh mesh;
+  ReadReport report;
+};
+
+struct WriteOptions {
+  ProgressCallback progress;
+  bool binary = false;  ///< legacy VTK: write BINARY instead of ASCII
+};
+
+enum class MeshFormat { medit, vtk, vtu, gmsh, ovm };
+
+/// The format for a path's extension (.mesh, .vtk, .vtu, .msh, .ovm); throws std::invalid_argument otherwise.
+[[nodiscard]] MeshFormat format_for_path(const std::filesystem::path& path);
+/// Whether the format can be read (VTU is write-only).
+[[nodiscard]] bool can_read(MeshFormat format);
+
+/// Reads a file in the format its extension names. Throws ParseError, or std::runtime_error when the file
+/// cannot be opened.
+[[nodiscard]] ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& options = {});
+/// Writes a file in the format its extension names. Throws UnrepresentableError (nothing is written) or
+/// std::runtime_error when the file cannot be written.
+void write_mesh(const std::filesystem::path& path, const HexMesh& mesh, const WriteOptions& options = {});
+
+/// Why a state cannot be stored as vertex lists: each problem names the entities (empty when it can).
+/// A vertex-list format holds exactly the states build_hex_mesh rebuilds: every quad on a hex, every edge on
+/// a quad, no two quads on the same vertex cycle, no two edges on the same two vertices.
+[[nodiscard]] std::vector<std::string> representable_as_vertex_lists(const HexMesh& mesh);
+
+}  // namespace hexdual

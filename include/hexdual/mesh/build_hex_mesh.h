@@ -1,0 +1,36 @@
+// build_hex_mesh: the explicit topology of a mesh given as points and hexes by corner lists.
+//
+// This is the one place that identifies entities by their vertices, as vertex-list file formats require:
+// hex faces with the same 4 vertices in the same cycle become one quad, hex edges with the same 2 vertices
+// one edge. It runs in time linear in the mesh (entities are bucketed by their smallest vertex).
+// Input it cannot turn into the kernel's states is reported, not guessed at: a hex with a repeated corner is
+// left out, and a face already on two hexes gets a quad of its own for each further hex.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "hexdual/mesh/finding.h"
+#include "hexdual/mesh/hex_mesh.h"
+
+namespace hexdual {
+
+/// A mesh as vertex-list formats hold it: corner indices are 0-based positions in `points`, in VTK order.
+struct HexMeshSource {
+  std::vector<Vec3> points;
+  std::vector<std::array<std::uint32_t, 8>> hexes;
+  std::vector<int> point_labels;  ///< empty, or one per point
+  std::vector<int> hex_labels;    ///< empty, or one per hex
+};
+
+struct BuildResult {
+  HexMesh mesh;
+  std::vector<Finding> findings;  ///< hexes left out, faces on more than two hexes
+};
+
+/// Builds vertices (one per point, same order), edges, quads and hexes (same order, less those left out).
+/// Throws std::invalid_argument when a corner index is out of range or a label array has the wrong size.
+[[nodiscard]] BuildResult build_hex_mesh(const HexMeshSource& source);
+
+}  // namespace hexdual

@@ -1,0 +1,185 @@
+#include "hexdual/mesh/build_hex_mesh.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "hexdual/topology/hex_reference_element.h"
+
+namespace hexdual {
+
+namespace {
+
+// A table of keys bucketed by their smallest vertex (compressed-row layout), each key unique in its
+// bucket and carrying a slot for the handle it gets. Lookups scan one bucket, which holds a handful of keys.
+template <std::size_t N, class Payload>
+class VertexBucketedTable {
+ public:
+  using Rest = std::array<std::uint32_t, N>;  // the key's other vertices, sorted
+
+  VertexBucketedTable(std::size_t num_vertices, const std::vector<std::pair<std::uint32_t, Rest>>& keys)
+      : offsets_(num_vertices + 1, 0) {
+    for (const auto& [first, rest] : keys) ++offsets_[first + 1];
+    for (std::size_t i = 0; i < num_vertices; ++i) offsets_[i + 1] += offsets_[i];
+    rests_.resize(keys.size());
+    std::vector<std::uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
+    for (const auto& [first, rest] : keys) rests_[fill[first]++] = rest;
+    // Sort and deduplicate each bucket in place, then close the gaps.
+    std::uint32_t out = 0;
+    for (std::size_t v = 0; v < num_vertices; ++v) {
+      const auto begin = rests_.begin() + offsets_[v];
+      const auto end = rests_.begin() + offsets_[v + 1];
+      std::sort(begin, end);
+      const auto last = std::unique(begin, end);
+      offsets_[v] = out;
+      out = static_cast<std::uint32_t>(std::copy(begin, last, rests_.begin() + out) - rests_.begin());
+    }
+    offsets_[num_vertices] = out;
+    rests_.resize(out);
+    payloads_.assign(out, Payload{});
+  }
+
+  Payload& at(std::uint32_t first, const Rest& rest) {
+    for (std::uint32_t i = offsets_[first]; i < offsets_[first + 1]; ++i)
+      if (rests_[i] == rest) return payloads_[i];
+    throw std::logic_error("build_hex_mesh: key missing from its bucket");
+  }
+
+  [[nodiscard]] std::size_t size() const { return rests_.size(); }
+
+ private:
+  std::vector<std::uint32_t> offsets_;
+  std::vector<Rest> rests_;
+  std::vector<Payload> payloads_;
+};
+
+template <std::size_t M>
+std::pair<std::uint32_t, std::array<std::uint32_t, M - 1>> split_key(std::array<std::uint32_t, M> key) {
+  std::sort(key.begin(), key.end());
+  std::array<std::uint32_t, M - 1> rest;
+  std::copy(key.begin() + 1, key.end(), rest.begin());
+  return {key[0], rest};
+}
+
+std::array<std::uint32_t, 2> edge_key(const std::array<std::uint32_t, 8>& hex, int edge) {
+  return {hex[reference_hex::edge_corners[edge][0]], hex[reference_hex::edge_corners[edge][1]]};
+}
+
+std::array<std::uint32_t, 4> face_key(const std::array<std::uint32_t, 8>& hex, int face) {
+  std::array<std::uint32_t, 4> key;
+  for (int i = 0; i < 4; ++i) key[i] = hex[reference_hex::face_corners[face][i]];
+  return key;
+}
+
+bool has_repeated_corner(const std::array<std::uint32_t, 8>& hex) {
+  std::array<std::uint32_t, 8> sorted = hex;
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+}
+
+void check_source(const HexMeshSource& source) {
+  const std::size_t n = source.points.size();
+  for (std::size_t h = 0; h < source.hexes.size(); ++h)
+    for (std::uint32_t c : source.hexes[h])
+      if (c >= n)
+        throw std::invalid_argument("hex " + std::to_string(h) + " has corner index " + std::to_string(c) +
+                                    ", but there are only " + std::to_string(n) + " points");
+  if (!source.point_labels.empty() && source.point_labels.size() != n)
+    throw std::invalid_argument("point labels: " + std::to_string(source.point_labels.size()) + " for " +
+                                std::to_string(n) + " points");
+  if (!source.hex_labels.empty() && source.hex_labels.size() != source.hexes.size())
+    throw std::invalid_argument("hex labels: " + std::to_string(source.hex_labels.size()) + " for " +
+                                std::to_string(source.hexes.size()) + " hexes");
+}
+
+}  // namespace
+
+BuildResult build_hex_mesh(const HexMeshSource& source) {
+  check_source(source);
+  BuildResult result;
+  HexMesh& mesh = result.mesh;
+  const std::size_t num_points = source.points.size();
+
+  std::vector<std::size_t> kept;  // file positions of the hexes that are built
+  kept.reserve(source.hexes.size());
+  for (std::size_t h = 0; h < source.hexes.size(); ++h) {
+    if (!has_repeated_corner(source.hexes[h])) {
+      kept.push_back(h);
+      continue;
+    }
+    Finding finding;
+    finding.severity = Severity::error;
+    finding.code = "hex-repeated-vertex";
+    finding.message = "hex " + std::to_string(h) + " of the input repeats a corner vertex; it was left out";
+    finding.file_elements = {h};
+    result.findings.push_back(std::move(finding));
+  }
+
+  std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 1>>> edge_keys;
+  std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> face_keys;
+  edge_keys.reserve(12 * kept.size());
+  face_keys.reserve(6 * kept.size());
+  for (std::size_t h : kept) {
+    for (int e = 0; e < 12; ++e) edge_keys.push_back(split_key(edge_key(source.hexes[h], e)));
+    for (int f = 0; f < 6; ++f) face_keys.push_back(split_key(face_key(source.hexes[h], f)));
+  }
+  VertexBucketedTable<1, EdgeHandle> edges(num_points, edge_keys);
+  VertexBucketedTable<3, std::array<QuadHandle, 2>> faces(num_points, face_keys);
+  edge_keys = {};
+  face_keys = {};
+
+  mesh.reserve(num_points, edges.size(), faces.size(), kept.size());
+  for (std::size_t i = 0; i < num_points; ++i)
+    mesh.add_vertex(source.points[i], source.point_labels.empty() ? 0 : source.point_labels[i]);
+
+  auto vertex = [](std::uint32_t i) { return VertexHandle(i); };
+  auto edge_between = [&](std::uint32_t a, std::uint32_t b) {
+    const auto [first, rest] = split_key(std::array<std::uint32_t, 2>{a, b});
+    EdgeHandle& e = edges.at(first, rest);
+    if (!e.is_valid()) e = mesh.add_edge(vertex(a), vertex(b));
+    return e;
+  };
+
+  for (std::size_t h : kept) {
+    const auto& corners = source.hexes[h];
+    std::array<QuadHandle, 6> quads;
+    for (int f = 0; f < 6; ++f) {
+      const auto key = face_key(corners, f);
+      const auto [first, rest] = split_key(key);
+      std::array<QuadHandle, 2>& made = faces.at(first, rest);
+      std::array<VertexHandle, 4> cycle;
+      for (int i = 0; i < 4; ++i) cycle[i] = vertex(key[i]);
+      // Reuse the quad made for this vertex set if it has the same cycle and room for one more hex.
+      QuadHandle quad;
+      for (QuadHandle candidate : made)
+        if (candidate.is_valid() && mesh.topology().num_quad_hexes(candidate) < 2 &&
+            same_cycle(mesh.topology().quad_vertices(candidate), cycle))
+          quad = candidate;
+      if (!quad.is_valid()) {
+        std::array<EdgeHandle, 4> sides;
+        for (int i = 0; i < 4; ++i) sides[i] = edge_between(key[i], key[(i + 1) % 4]);
+        quad = mesh.add_quad(cycle, sides);
+        if (made[0].is_valid()) {
+          Finding finding;
+          finding.code = mesh.topology().num_quad_hexes(made[0]) == 2 ? "face-on-more-than-two-hexes"
+                                                                       : "face-vertex-order-mismatch";
+          finding.message = "face " + std::to_string(f) + " of input hex " + std::to_string(h) +
+                            (finding.code == "face-on-more-than-two-hexes"
+                                 ? " is already shared by two hexes; it got a quad of its own"
+                                 : " has the vertices of another hex's face in a different cyclic order");
+          finding.file_elements = {h};
+          finding.quads = {made[0], quad};
+          result.findings.push_back(std::move(finding));
+        }
+        (made[0].is_valid() ? made[1] : made[0]) = quad;
+      }
+      quads[f] = quad;
+    }
+    std::array<VertexHandle, 8> hv;
+    for (int i = 0; i < 8; ++i) hv[i] = vertex(corners[i]);
+    mesh.add_hex(hv, quads, source.hex_labels.empty() ? 0 : source.hex_labels[h]);
+  }
+  return result;
+}
+
+}  // namespace hexdual

@@ -1,0 +1,384 @@
+#include "hexdual/topology/hex_topology.h"
+
+#include <algorithm>
+#include <string>
+
+#include "hexdual/topology/hex_reference_element.h"
+
+namespace hexdual {
+
+namespace {
+
+std::string name(VertexHandle v) { return "vertex " + std::to_string(v.index()); }
+std::string name(EdgeHandle e) { return "edge " + std::to_string(e.index()); }
+std::string name(QuadHandle q) { return "quad " + std::to_string(q.index()); }
+std::string name(HexHandle h) { return "hex " + std::to_string(h.index()); }
+
+template <class H>
+void require_alive(const HexTopology& t, H h, const char* what) {
+  if (!t.is_alive(h)) throw TopologyError(std::string(what) + ": " + name(h) + " does not exist");
+}
+
+}  // namespace
+
+bool same_cycle(std::span<const VertexHandle, 4> quad, const std::array<VertexHandle, 4>& cycle) {
+  for (int shift = 0; shift < 4; ++shift) {
+    bool forward = true;
+    bool backward = true;
+    for (int i = 0; i < 4; ++i) {
+      forward = forward && quad[(shift + i) % 4] == cycle[i];
+      backward = backward && quad[(shift + 4 - i) % 4] == cycle[i];
+    }
+    if (forward || backward) return true;
+  }
+  return false;
+}
+
+std::array<VertexHandle, 4> hex_face_vertices(const HexTopology& topology, HexHandle h, int face) {
+  const auto corners = topology.hex_vertices(h);
+  std::array<VertexHandle, 4> result;
+  for (int i = 0; i < 4; ++i) result[i] = corners[reference_hex::face_corners[face][i]];
+  return result;
+}
+
+void HexTopology::reserve(std::size_t vertices, std::size_t edges, std::size_t quads, std::size_t hexes) {
+  vertex_alive_.reserve(vertices);
+  vertex_first_edge_slot_.reserve(vertices);
+  edge_vertices_.reserve(2 * edges);
+  edge_next_slot_.reserve(2 * edges);
+  edge_first_quad_slot_.reserve(edges);
+  quad_vertices_.reserve(4 * quads);
+  quad_edges_.reserve(4 * quads);
+  quad_next_slot_.reserve(4 * quads);
+  quad_hexes_.reserve(2 * quads);
+  hex_vertices_.reserve(8 * hexes);
+  hex_quads_.reserve(6 * hexes);
+}
+
+// ---- intrusive lists ----------------------------------------------------------------------------------
+
+void HexTopology::link_edge_to_vertex(EdgeHandle e, int end) {
+  const std::uint32_t slot = 2 * e.index() + end;
+  const VertexHandle v = edge_vertices_[slot];
+  edge_next_slot_[slot] = vertex_first_edge_slot_[v.index()];
+  vertex_first_edge_slot_[v.index()] = slot;
+}
+
+void HexTopology::unlink_edge_from_vertex(EdgeHandle e, int end) {
+  const std::uint32_t slot = 2 * e.index() + end;
+  std::uint32_t* link = &vertex_first_edge_slot_[edge_vertices_[slot].index()];
+  while (*link != slot) link = &edge_next_slot_[*link];
+  *link = edge_next_slot_[slot];
+}
+
+void HexTopology::link_quad_to_edge(QuadHandle q, int side) {
+  const std::uint32_t slot = 4 * q.index() + side;
+  const EdgeHandle e = quad_edges_[slot];
+  quad_next_slot_[slot] = edge_first_quad_slot_[e.index()];
+  edge_first_quad_slot_[e.index()] = slot;
+}
+
+void HexTopology::unlink_quad_from_edge(QuadHandle q, int side) {
+  const std::uint32_t slot = 4 * q.index() + side;
+  std::uint32_t* link = &edge_first_quad_slot_[quad_edges_[slot].index()];
+  while (*link != slot) link = &quad_next_slot_[*link];
+  *link = quad_next_slot_[slot];
+}
+
+// ---- creation -----------------------------------------------------------------------------------------
+
+VertexHandle HexTopology::add_vertex() {
+  vertex_alive_.push_back(1);
+  vertex_first_edge_slot_.push_back(no_slot);
+  ++live_vertices_;
+  return VertexHandle(vertex_capacity() - 1);
+}
+
+EdgeHandle HexTopology::add_edge(VertexHandle a, VertexHandle b) {
+  require_alive(*this, a, "add_edge");
+  require_alive(*this, b, "add_edge");
+  if (a == b) throw TopologyError("add_edge: both ends are " + name(a));
+  const EdgeHandle e(edge_capacity());
+  edge_vertices_.push_back(a);
+  edge_vertices_.push_back(b);
+  edge_next_slot_.push_back(no_slot);
+  edge_next_slot_.push_back(no_slot);
+  edge_first_quad_slot_.push_back(no_slot);
+  link_edge_to_vertex(e, 0);
+  link_edge_to_vertex(e, 1);
+  ++live_edges_;
+  return e;
+}
+
+QuadHandle HexTopology::add_quad(const std::array<VertexHandle, 4>& vertices, const std::array<EdgeHandle, 4>& edges) {
+  for (int i = 0; i < 4; ++i) {
+    require_alive(*this, vertices[i], "add_quad");
+    require_alive(*this, edges[i], "add_quad");
+    for (int j = 0; j < i; ++j)
+      if (vertices[i] == vertices[j]) throw TopologyError("add_quad: " + name(vertices[i]) + " is repeated");
+    const auto ends = edge_vertices(edges[i]);
+    const VertexHandle a = vertices[i];
+    const VertexHandle b = vertices[(i + 1) % 4];
+    if (!((ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)))
+      throw TopologyError("add_quad: " + name(edges[i]) + " does not join " + name(a) + " and " + name(b));
+  }
+  const QuadHandle q(quad_capacity());
+  for (int i = 0; i < 4; ++i) {
+    quad_vertices_.push_back(vertices[i]);
+    quad_edges_.push_back(edges[i]);
+    quad_next_slot_.push_back(no_slot);
+  }
+  quad_hexes_.push_back(HexHandle());
+  quad_hexes_.push_back(HexHandle());
+  for (int i = 0; i < 4; ++i) link_quad_to_edge(q, i);
+  ++live_quads_;
+  return q;
+}
+
+HexHandle HexTopology::add_hex(const std::array<VertexHandle, 8>& vertices, const std::array<QuadHandle, 6>& quads) {
+  for (int i = 0; i < 8; ++i) {
+    require_alive(*this, vertices[i], "add_hex");
+    for (int j = 0; j < i; ++j)
+      if (vertices[i] == vertices[j]) throw TopologyError("add_hex: " + name(vertices[i]) + " is repeated");
+  }
+  for (int f = 0; f < 6; ++f) {
+    require_alive(*this, quads[f], "add_hex");
+    for (int g = 0; g < f; ++g)
+      if (quads[f] == quads[g]) throw TopologyError("add_hex: " + name(quads[f]) + " is on two faces");
+    if (num_quad_hexes(quads[f]) == 2) throw TopologyError("add_hex: " + name(quads[f]) + " already has 2 hexes");
+    std::array<VertexHandle, 4> face;
+    for (int i = 0; i < 4; ++i) face[i] = vertices[reference_hex::face_corners[f][i]];
+    if (!same_cycle(quad_vertices(quads[f]), face))
+      throw TopologyError("add_hex: " + name(quads[f]) + " does not match local face " + std::to_string(f));
+  }
+  const HexHandle h(hex_capacity());
+  hex_vertices_.insert(hex_vertices_.end(), vertices.begin(), vertices.end());
+  hex_quads_.insert(hex_quads_.end(), quads.begin(), quads.end());
+  for (QuadHandle q : quads) {
+    HexHandle* slots = &quad_hexes_[2 * std::size_t{q.index()}];
+    (slots[0].is_valid() ? slots[1] : slots[0]) = h;
+  }
+  ++live_hexes_;
+  return h;
+}
+
+// ---- deletion -----------------------------------------------------------------------------------------
+
+void HexTopology::delete_hex(HexHandle h) {
+  require_alive(*this, h, "delete_hex");
+  for (QuadHandle q : hex_quads(h)) {
+    HexHandle* slots = &quad_hexes_[2 * std::size_t{q.index()}];
+    if (slots[0] == h) slots[0] = slots[1];
+    slots[1] = HexHandle();
+  }
+  std::fill_n(hex_vertices_.begin() + 8 * std::ptrdiff_t{h.index()}, 8, VertexHandle());
+  std::fill_n(hex_quads_.begin() + 6 * std::ptrdiff_t{h.index()}, 6, QuadHandle());
+  --live_hexes_;
+}
+
+void HexTopology::delete_quad(QuadHandle q) {
+  require_alive(*this, q, "delete_quad");
+  if (num_quad_hexes(q) > 0)
+    throw TopologyError("delete_quad: " + name(q) + " is still a face of " + name(quad_hexes(q)[0]));
+  for (int i = 0; i < 4; ++i) unlink_quad_from_edge(q, i);
+  std::fill_n(quad_vertices_.begin() + 4 * std::ptrdiff_t{q.index()}, 4, VertexHandle());
+  std::fill_n(quad_edges_.begin() + 4 * std::ptrdiff_t{q.index()}, 4, EdgeHandle());
+  --live_quads_;
+}
+
+void HexTopology::delete_edge(EdgeHandle e) {
+  require_alive(*this, e, "delete_edge");
+  if (edge_first_quad_slot_[e.index()] != no_slot)
+    throw TopologyError("delete_edge: " + name(e) + " is still a side of " +
+                        name(QuadHandle(edge_first_quad_slot_[e.index()] / 4)));
+  unlink_edge_from_vertex(e, 0);
+  unlink_edge_from_vertex(e, 1);
+  edge_vertices_[2 * std::size_t{e.index()}] = VertexHandle();
+  edge_vertices_[2 * std::size_t{e.index()} + 1] = VertexHandle();
+  --live_edges_;
+}
+
+void HexTopology::delete_vertex(VertexHandle v) {
+  require_alive(*this, v, "delete_vertex");
+  if (vertex_first_edge_slot_[v.index()] != no_slot)
+    throw TopologyError("delete_vertex: " + name(v) + " is still an end of " +
+                        name(EdgeHandle(vertex_first_edge_slot_[v.index()] / 2)));
+  vertex_alive_[v.index()] = 0;
+  --live_vertices_;
+}
+
+// ---- compaction ---------------------------------------------------------------------------------------
+
+namespace {
+
+template <class H, class Range>
+std::vector<H> dense_numbering(const Range& live, std::uint32_t capacity) {
+  std::vector<H> map(capacity);
+  std::uint32_t next = 0;
+  for (H h : live) map[h.index()] = H(next++);
+  return map;
+}
+
+}  // namespace
+
+CompactionMap HexTopology::compact() {
+  CompactionMap map;
+  map.vertices = dense_numbering<VertexHandle>(vertices(), vertex_capacity());
+  map.edges = dense_numbering<EdgeHandle>(edges(), edge_capacity());
+  map.quads = dense_numbering<QuadHandle>(quads(), quad_capacity());
+  map.hexes = dense_numbering<HexHandle>(hexes(), hex_capacity());
+
+  HexTopology dense;
+  dense.reserve(num_vertices(), num_edges(), num_quads(), num_hexes());
+  for ([[maybe_unused]] VertexHandle v : vertices()) dense.add_vertex();
+  for (EdgeHandle e : edges()) {
+    const auto ends = edge_vertices(e);
+    dense.add_edge(map.vertices[ends[0].index()], map.vertices[ends[1].index()]);
+  }
+  for (QuadHandle q : quads()) {
+    std::array<VertexHandle, 4> qv;
+    std::array<EdgeHandle, 4> qe;
+    for (int i = 0; i < 4; ++i) {
+      qv[i] = map.vertices[quad_vertices(q)[i].index()];
+      qe[i] = map.edges[quad_edges(q)[i].index()];
+    }
+    dense.add_quad(qv, qe);
+  }
+  for (HexHandle h : hexes()) {
+    std::array<VertexHandle, 8> hv;
+    std::array<QuadHandle, 6> hq;
+    for (int i = 0; i < 8; ++i) hv[i] = map.vertices[hex_vertices(h)[i].index()];
+    for (int f = 0; f < 6; ++f) hq[f] = map.quads[hex_quads(h)[f].index()];
+    dense.add_hex(hv, hq);
+  }
+  *this = std::move(dense);
+  return map;
+}
+
+// ---- incidences ---------------------------------------------------------------------------------------
+
+std::array<VertexHandle, 2> HexTopology::edge_vertices(EdgeHandle e) const {
+  return {edge_vertices_[2 * std::size_t{e.index()}], edge_vertices_[2 * std::size_t{e.index()} + 1]};
+}
+
+std::vector<EdgeHandle> HexTopology::edges_at_vertex(VertexHandle v) const {
+  std::vector<EdgeHandle> result;
+  for (std::uint32_t slot = vertex_first_edge_slot_[v.index()]; slot != no_slot; slot = edge_next_slot_[slot])
+    result.emplace_back(slot / 2);
+  return result;
+}
+
+std::vector<QuadHandle> HexTopology::quads_at_edge(EdgeHandle e) const {
+  std::vector<QuadHandle> result;
+  for (std::uint32_t slot = edge_first_quad_slot_[e.index()]; slot != no_slot; slot = quad_next_slot_[slot])
+    result.emplace_back(slot / 4);
+  return result;
+}
+
+std::size_t HexTopology::edge_valence(EdgeHandle e) const {
+  std::size_t count = 0;
+  for (std::uint32_t slot = edge_first_quad_slot_[e.index()]; slot != no_slot; slot = quad_next_slot_[slot]) ++count;
+  return count;
+}
+
+std::vector<HexHandle> HexTopology::hexes_at_vertex(VertexHandle v) const {
+  std::vector<HexHandle> result;
+  for (EdgeHandle e : edges_at_vertex(v))
+    for (std::uint32_t slot = edge_first_quad_slot_[e.index()]; slot != no_slot; slot = quad_next_slot_[slot])
+      for (HexHandle h : quad_hexes(QuadHandle(slot / 4)))
+        if (h.is_valid()) result.push_back(h);
+  std::sort(result.begin(), result.end());
+  result.erase(std::unique(result.begin(), result.end()), result.end());
+  return result;
+}
+
+int HexTopology::num_quad_hexes(QuadHandle q) const {
+  const auto hexes = quad_hexes(q);
+  return int{hexes[0].is_valid()} + int{hexes[1].is_valid()};
+}
+
+HexHandle HexTopology::other_hex(QuadHandle q, HexHandle h) const {
+  const auto hexes = quad_hexes(q);
+  if (hexes[0] == h) return hexes[1];
+  if (hexes[1] == h) return hexes[0];
+  return HexHandle();
+}
+
+int HexTopology::local_face(HexHandle h, QuadHandle q) const {
+  const auto faces = hex_quads(h);
+  for (int f = 0; f < 6; ++f)
+    if (faces[f] == q) return f;
+  return -1;
+}
+
+int HexTopology::local_edge(QuadHandle q, EdgeHandle e) const {
+  const auto sides = quad_edges(q);
+  for (int i = 0; i < 4; ++i)
+    if (sides[i] == e) return i;
+  return -1;
+}
+
+EdgeHandle HexTopology::opposite_edge(QuadHandle q, EdgeHandle e) const {
+  const int i = local_edge(q, e);
+  return i < 0 ? EdgeHandle() : quad_edges(q)[(i + 2) % 4];
+}
+
+QuadHandle HexTopology::opposite_quad(HexHandle h, QuadHandle q) const {
+  const int f = local_face(h, q);
+  return f < 0 ? QuadHandle() : hex_quads(h)[reference_hex::opposite_face(f)];
+}
+
+QuadHandle HexTopology::other_quad_at_edge(HexHandle h, QuadHandle q, EdgeHandle e) const {
+  for (QuadHandle face : hex_quads(h))
+    if (face != q && local_edge(face, e) >= 0) return face;
+  return QuadHandle();
+}
+
+EdgeStar HexTopology::edge_star(EdgeHandle e) const {
+  EdgeStar star;
+  const std::vector<QuadHandle> all = quads_at_edge(e);
+  if (all.empty()) return star;
+  // Start a fan at one of its ends, so that a boundary edge is walked from boundary quad to boundary quad.
+  QuadHandle start = all.front();
+  for (QuadHandle q : all)
+    if (num_quad_hexes(q) < 2) {
+      start = q;
+      break;
+    }
+  QuadHandle current = start;
+  HexHandle came_through;
+  while (true) {
+    star.quads.push_back(current);
+    const auto hexes = quad_hexes(current);
+    const HexHandle next_hex = hexes[0] != came_through ? hexes[0] : hexes[1];
+    if (!next_hex.is_valid()) break;
+    const QuadHandle next = other_quad_at_edge(next_hex, current, e);
+    if (!next.is_valid()) break;
+    star.hexes.push_back(next_hex);
+    if (next == start) {
+      star.closed = true;
+      break;
+    }
+    if (std::find(star.quads.begin(), star.quads.end(), next) != star.quads.end()) break;
+    came_through = next_hex;
+    current = next;
+  }
+  star.complete = star.quads.size() == all.size();
+  return star;
+}
+
+std::vector<QuadHandle> HexTopology::boundary_quads() const {
+  std::vector<QuadHandle> result;
+  for (QuadHandle q : quads())
+    if (is_boundary(q)) result.push_back(q);
+  return result;
+}
+
+std::size_t HexTopology::memory_bytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
+  return bytes(vertex_alive_) + bytes(vertex_first_edge_slot_) + bytes(edge_vertices_) + bytes(edge_next_slot_) +
+         bytes(edge_first_quad_slot_) + bytes(quad_vertices_) + bytes(quad_edges_) + bytes(quad_next_slot_) +
+         bytes(quad_hexes_) + bytes(hex_vertices_) + bytes(hex_quads_);
+}
+
+}  // namespace hexdual

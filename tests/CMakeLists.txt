@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# C++ tests mirror the source tree: tests/<layer>/<name>_test.cpp.
+file(GLOB_RECURSE HEXDUAL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(hexdual_tests ${HEXDUAL_TEST_SOURCES} test_support.cpp)
+target_include_directories(hexdual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hexdual_tests PRIVATE hexdual_lib GTest::gtest_main)
+target_compile_definitions(hexdual_tests PRIVATE
+  HEXDUAL_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+  HEXDUAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(hexdual_tests DISCOVERY_TIMEOUT 60)
+
+# CLI tests: pytest with Debian's python3, against the built binary; meshio is the independent oracle.
+add_test(NAME cli_pytest
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set_tests_properties(cli_pytest PROPERTIES
+  ENVIRONMENT "HEXDUAL_BIN=$<TARGET_FILE:hexdual>;HEXDUAL_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/data"
+  TIMEOUT 900)

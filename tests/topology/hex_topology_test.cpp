@@ -1,0 +1,171 @@
+// Tests of the topology kernel: incidences, the states the dual operations leave, deletion and compaction.
+#include "hexdual/topology/hex_topology.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "hexdual/mesh/build_hex_mesh.h"
+#include "hexdual/topology/hex_reference_element.h"
+#include "test_support.h"
+
+namespace hexdual {
+namespace {
+
+// Builds, by hand and without vertex lookups, the atomic-pillow state on the top face of a unit cube:
+// the cube H, and pillow hexes P1 and P2 on the same 8 vertices sharing 5 quads; Q1 (on H and P1) and Q2
+// (on P2 only, the boundary) lie on the same 4 vertices and edges.
+struct PillowState {
+  HexTopology t;
+  HexHandle cube, p1, p2;
+  QuadHandle q1, q2;
+};
+
+PillowState make_pillow_state() {
+  PillowState s;
+  HexTopology& t = s.t;
+  std::array<VertexHandle, 12> v;
+  for (auto& x : v) x = t.add_vertex();
+  auto edge = [&](int a, int b) { return t.add_edge(v[a], v[b]); };
+  // Cube corners 0..7; pillow vertices 8..11 above 4..7.
+  std::array<EdgeHandle, 12> ce;
+  for (int i = 0; i < 12; ++i) ce[i] = edge(reference_hex::edge_corners[i][0], reference_hex::edge_corners[i][1]);
+  auto quad_of = [&](std::array<int, 4> c, std::array<EdgeHandle, 4> e) {
+    return t.add_quad({v[c[0]], v[c[1]], v[c[2]], v[c[3]]}, e);
+  };
+  // Faces of the cube; its top face 5 is (4,5,6,7) with edges 4,5,6,7.
+  std::array<QuadHandle, 6> cq;
+  cq[0] = quad_of({0, 4, 7, 3}, {ce[8], ce[7], ce[11], ce[3]});
+  cq[1] = quad_of({1, 2, 6, 5}, {ce[1], ce[10], ce[5], ce[9]});
+  cq[2] = quad_of({0, 1, 5, 4}, {ce[0], ce[9], ce[4], ce[8]});
+  cq[3] = quad_of({3, 7, 6, 2}, {ce[11], ce[6], ce[10], ce[2]});
+  cq[4] = quad_of({0, 3, 2, 1}, {ce[3], ce[2], ce[1], ce[0]});
+  cq[5] = quad_of({4, 5, 6, 7}, {ce[4], ce[5], ce[6], ce[7]});
+  s.q1 = cq[5];
+  s.cube = t.add_hex({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]}, cq);
+  s.q2 = quad_of({4, 5, 6, 7}, {ce[4], ce[5], ce[6], ce[7]});
+  // Pillow: vertical edges 4-8, 5-9, 6-10, 7-11 and the inner quad (8,9,10,11).
+  std::array<EdgeHandle, 4> up{edge(4, 8), edge(5, 9), edge(6, 10), edge(7, 11)};
+  std::array<EdgeHandle, 4> inner{edge(8, 9), edge(9, 10), edge(10, 11), edge(11, 8)};
+  const QuadHandle top = quad_of({8, 9, 10, 11}, inner);
+  const QuadHandle x0 = quad_of({4, 8, 11, 7}, {up[0], inner[3], up[3], ce[7]});
+  const QuadHandle x1 = quad_of({5, 6, 10, 9}, {ce[5], up[2], inner[1], up[1]});
+  const QuadHandle y0 = quad_of({4, 5, 9, 8}, {ce[4], up[1], inner[0], up[0]});
+  const QuadHandle y1 = quad_of({7, 11, 10, 6}, {up[3], inner[2], up[2], ce[6]});
+  // P1 sits on Q1 with corners (4,5,6,7, 8,9,10,11); P2 the same on Q2.
+  s.p1 = t.add_hex({v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]}, {x0, x1, y0, y1, s.q1, top});
+  s.p2 = t.add_hex({v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]}, {x0, x1, y0, y1, s.q2, top});
+  return s;
+}
+
+TEST(HexTopology, PillowStateIsHeldExactly) {
+  PillowState s = make_pillow_state();
+  const HexTopology& t = s.t;
+  // Counts by hand: 8+4 vertices, 12+8 edges, 6+6 quads, 3 hexes (operations.md: AP adds 4, 8, 6, 2).
+  EXPECT_EQ(t.num_vertices(), 12u);
+  EXPECT_EQ(t.num_edges(), 20u);
+  EXPECT_EQ(t.num_quads(), 12u);
+  EXPECT_EQ(t.num_hexes(), 3u);
+  // Q1 and Q2: distinct quads on the same vertices and the same edges.
+  EXPECT_NE(s.q1, s.q2);
+  EXPECT_TRUE(std::equal(t.quad_edges(s.q1).begin(), t.quad_edges(s.q1).end(), t.quad_edges(s.q2).begin()));
+  EXPECT_EQ(t.quad_hexes(s.q1)[0], s.cube);
+  EXPECT_EQ(t.quad_hexes(s.q1)[1], s.p1);
+  EXPECT_TRUE(t.is_boundary(s.q2));
+  // P1 and P2 share 5 quads.
+  int shared = 0;
+  for (QuadHandle q : t.hex_quads(s.p1)) shared += t.local_face(s.p2, q) >= 0;
+  EXPECT_EQ(shared, 5);
+  // Opposite quads in the pillow hexes: Q1 -> top <- Q2.
+  EXPECT_EQ(t.opposite_quad(s.p1, s.q1), t.opposite_quad(s.p2, s.q2));
+  // Boundary: the cube's 5 other faces and Q2.
+  EXPECT_EQ(t.boundary_quads().size(), 6u);
+}
+
+TEST(HexTopology, EdgeStarWalksCyclesAndFans) {
+  PillowState s = make_pillow_state();
+  const HexTopology& t = s.t;
+  // The cube's top edge 4-5 carries: the cube's y- face, Q1, Q2, and the pillow side (4,5,9,8).
+  const EdgeHandle e45 = t.quad_edges(s.q1)[0];
+  const EdgeStar star = t.edge_star(e45);
+  EXPECT_FALSE(star.closed);
+  EXPECT_TRUE(star.complete);
+  ASSERT_EQ(star.quads.size(), 4u);
+  EXPECT_EQ(star.hexes.size(), 3u);
+  // The fan runs boundary quad -> cube -> Q1 -> P1 -> side -> P2 -> Q2 (or reversed).
+  EXPECT_TRUE(t.is_boundary(star.quads.front()));
+  EXPECT_TRUE(t.is_boundary(star.quads.back()));
+  // An inner pillow edge 8-9 is interior: P1 and P2 around it, a cycle of two quads.
+  const QuadHandle top = t.opposite_quad(s.p1, s.q1);
+  const EdgeStar inner = t.edge_star(t.quad_edges(top)[0]);
+  EXPECT_TRUE(inner.closed);
+  EXPECT_EQ(inner.quads.size(), 2u);
+  EXPECT_EQ(inner.hexes.size(), 2u);
+}
+
+TEST(HexTopology, QueriesOnAGrid) {
+  HexMeshSource source;
+  // 2 x 1 x 1 hexes: points (i, j, k) for i in 0..2, j, k in 0..1.
+  auto id = [](int i, int j, int k) { return static_cast<std::uint32_t>(i + 3 * (j + 2 * k)); };
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 3; ++i) source.points.emplace_back(i, j, k);
+  for (int i = 0; i < 2; ++i)
+    source.hexes.push_back({id(i, 0, 0), id(i + 1, 0, 0), id(i + 1, 1, 0), id(i, 1, 0), id(i, 0, 1),
+                            id(i + 1, 0, 1), id(i + 1, 1, 1), id(i, 1, 1)});
+  const BuildResult built = build_hex_mesh(source);
+  const HexTopology& t = built.mesh.topology();
+  EXPECT_TRUE(built.findings.empty());
+  EXPECT_EQ(t.num_vertices(), 12u);
+  EXPECT_EQ(t.num_edges(), 20u);
+  EXPECT_EQ(t.num_quads(), 11u);
+  EXPECT_EQ(t.num_hexes(), 2u);
+  EXPECT_EQ(t.boundary_quads().size(), 10u);
+  // The shared face is hex 0's x+ face and hex 1's x- face; chords pass straight through it.
+  const QuadHandle shared = t.hex_quads(HexHandle(0))[1];
+  EXPECT_EQ(t.hex_quads(HexHandle(1))[0], shared);
+  EXPECT_EQ(t.other_hex(shared, HexHandle(0)), HexHandle(1));
+  EXPECT_EQ(t.opposite_quad(HexHandle(1), shared), t.hex_quads(HexHandle(1))[1]);
+  // The middle vertex (1,0,0) is on both hexes and on 4 edges (x-, x+, y, z).
+  EXPECT_EQ(t.hexes_at_vertex(VertexHandle(id(1, 0, 0))).size(), 2u);
+  EXPECT_EQ(t.edges_at_vertex(VertexHandle(id(1, 0, 0))).size(), 4u);
+  // A sheet step: in the shared face, the edge opposite its bottom edge is its top edge.
+  const auto sides = t.quad_edges(shared);
+  EXPECT_EQ(t.opposite_edge(shared, sides[0]), sides[2]);
+}
+
+TEST(HexTopology, DeleteAndCompactKeepHandlesUntilCompaction) {
+  HexMesh mesh = test::unit_cube();
+  const HexHandle h(0);
+  const QuadHandle top = mesh.topology().hex_quads(h)[5];
+  EXPECT_THROW(mesh.delete_quad(top), TopologyError);  // still on the hex: refused, nothing changed
+  EXPECT_EQ(mesh.topology().num_quads(), 6u);
+  mesh.delete_hex(h);
+  mesh.delete_quad(top);
+  EXPECT_FALSE(mesh.topology().is_alive(top));
+  EXPECT_EQ(mesh.topology().num_hexes(), 0u);
+  EXPECT_EQ(mesh.topology().num_quads(), 5u);
+  const Vec3 last = mesh.position(VertexHandle(7));
+  const CompactionMap map = mesh.compact();
+  EXPECT_EQ(mesh.topology().quad_capacity(), 5u);
+  EXPECT_FALSE(map.quads[top.index()].is_valid());
+  EXPECT_EQ(mesh.position(map.vertices[7]), last);
+}
+
+TEST(HexTopology, RefusesBrokenEdits) {
+  HexTopology t;
+  const VertexHandle a = t.add_vertex();
+  const VertexHandle b = t.add_vertex();
+  EXPECT_THROW(t.add_edge(a, a), TopologyError);
+  EXPECT_THROW(t.add_edge(a, VertexHandle(7)), TopologyError);
+  const EdgeHandle ab = t.add_edge(a, b);
+  EXPECT_THROW(t.delete_vertex(a), TopologyError);
+  EXPECT_EQ(t.num_vertices(), 2u);
+  EXPECT_EQ(t.num_edges(), 1u);
+  t.delete_edge(ab);
+  t.delete_vertex(a);
+  EXPECT_EQ(t.num_vertices(), 1u);
+}
+
+}  // namespace
+}  // namespace hexdual
