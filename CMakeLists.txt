@@ -39,8 +39,8 @@ target_compile_options(hexdual_lib PRIVATE -Wall -Wextra -Wpedantic)
 
 add_subdirectory(cli)
 
+enable_testing()
 if(HEXDUAL_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(HEXDUAL_BUILD_BENCHMARKS)

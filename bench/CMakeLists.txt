@@ -1,1 +1,7 @@
-
+find_package(benchmark REQUIRED)
+file(GLOB HEXDUAL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source IN LISTS HEXDUAL_BENCH_SOURCES)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE hexdual_lib benchmark::benchmark_main)
+endforeach()

@@ -12,19 +12,22 @@ namespace {
 
 // A table of keys bucketed by their smallest vertex (compressed-row layout), each key unique in its
 // bucket and carrying a slot for the handle it gets. Lookups scan one bucket, which holds a handful of keys.
+// The keys come from `for_each_key(visit)`, called twice (count, then fill), so no list of all keys is kept.
 template <std::size_t N, class Payload>
 class VertexBucketedTable {
  public:
   using Rest = std::array<std::uint32_t, N>;  // the key's other vertices, sorted
 
-  VertexBucketedTable(std::size_t num_vertices, const std::vector<std::pair<std::uint32_t, Rest>>& keys)
-      : offsets_(num_vertices + 1, 0) {
-    for (const auto& [first, rest] : keys) ++offsets_[first + 1];
+  template <class ForEachKey>
+  VertexBucketedTable(std::size_t num_vertices, const ForEachKey& for_each_key) : offsets_(num_vertices + 1, 0) {
+    for_each_key([&](std::uint32_t first, const Rest&) { ++offsets_[first + 1]; });
     for (std::size_t i = 0; i < num_vertices; ++i) offsets_[i + 1] += offsets_[i];
-    rests_.resize(keys.size());
-    std::vector<std::uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
-    for (const auto& [first, rest] : keys) rests_[fill[first]++] = rest;
-    // Sort and deduplicate each bucket in place, then close the gaps.
+    rests_.resize(offsets_[num_vertices]);
+    {
+      std::vector<std::uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
+      for_each_key([&](std::uint32_t first, const Rest& rest) { rests_[fill[first]++] = rest; });
+    }
+    // Sort and deduplicate each bucket, closing the gaps as we go.
     std::uint32_t out = 0;
     for (std::size_t v = 0; v < num_vertices; ++v) {
       const auto begin = rests_.begin() + offsets_[v];
@@ -36,18 +39,25 @@ class VertexBucketedTable {
     }
     offsets_[num_vertices] = out;
     rests_.resize(out);
+    rests_.shrink_to_fit();
     payloads_.assign(out, Payload{});
   }
 
   Payload& at(std::uint32_t first, const Rest& rest) {
     for (std::uint32_t i = offsets_[first]; i < offsets_[first + 1]; ++i)
-      if (rests_[i] == rest) return payloads_[i];
+      if (equal(rests_[i], rest)) return payloads_[i];
     throw std::logic_error("build_hex_mesh: key missing from its bucket");
   }
 
   [[nodiscard]] std::size_t size() const { return rests_.size(); }
 
  private:
+  static bool equal(const Rest& a, const Rest& b) {
+    for (std::size_t i = 0; i < N; ++i)
+      if (a[i] != b[i]) return false;
+    return true;
+  }
+
   std::vector<std::uint32_t> offsets_;
   std::vector<Rest> rests_;
   std::vector<Payload> payloads_;
@@ -115,18 +125,22 @@ BuildResult build_hex_mesh(const HexMeshSource& source) {
     result.findings.push_back(std::move(finding));
   }
 
-  std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 1>>> edge_keys;
-  std::vector<std::pair<std::uint32_t, std::array<std::uint32_t, 3>>> face_keys;
-  edge_keys.reserve(12 * kept.size());
-  face_keys.reserve(6 * kept.size());
-  for (std::size_t h : kept) {
-    for (int e = 0; e < 12; ++e) edge_keys.push_back(split_key(edge_key(source.hexes[h], e)));
-    for (int f = 0; f < 6; ++f) face_keys.push_back(split_key(face_key(source.hexes[h], f)));
-  }
-  VertexBucketedTable<1, EdgeHandle> edges(num_points, edge_keys);
-  VertexBucketedTable<3, std::array<QuadHandle, 2>> faces(num_points, face_keys);
-  edge_keys = {};
-  face_keys = {};
+  const auto for_each_edge_key = [&](const auto& visit) {
+    for (std::size_t h : kept)
+      for (int e = 0; e < 12; ++e) {
+        const auto [first, rest] = split_key(edge_key(source.hexes[h], e));
+        visit(first, rest);
+      }
+  };
+  const auto for_each_face_key = [&](const auto& visit) {
+    for (std::size_t h : kept)
+      for (int f = 0; f < 6; ++f) {
+        const auto [first, rest] = split_key(face_key(source.hexes[h], f));
+        visit(first, rest);
+      }
+  };
+  VertexBucketedTable<1, EdgeHandle> edges(num_points, for_each_edge_key);
+  VertexBucketedTable<3, std::array<QuadHandle, 2>> faces(num_points, for_each_face_key);
 
   mesh.reserve(num_points, edges.size(), faces.size(), kept.size());
   for (std::size_t i = 0; i < num_points; ++i)

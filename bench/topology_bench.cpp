@@ -1,0 +1,54 @@
+// Building the full topology of an n^3 grid from vertex lists, and the memory it holds per hex.
+//
+// Counters: ns_per_hex (time / hexes) and bytes_per_hex (kernel + positions + labels, by capacity).
+// The baseline in the same run is BM_CopyHexLists: copying the input corner lists, the least any builder does.
+#include <benchmark/benchmark.h>
+
+#include "hexdual/mesh/build_hex_mesh.h"
+
+namespace {
+
+hexdual::HexMeshSource grid_source(int n) {
+  hexdual::HexMeshSource source;
+  const auto id = [n](int i, int j, int k) { return static_cast<std::uint32_t>(i + (n + 1) * (j + (n + 1) * k)); };
+  source.points.reserve(static_cast<std::size_t>(n + 1) * (n + 1) * (n + 1));
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) source.points.emplace_back(i, j, k);
+  source.hexes.reserve(static_cast<std::size_t>(n) * n * n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        source.hexes.push_back({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
+                                id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)});
+  return source;
+}
+
+void BM_CopyHexLists(benchmark::State& state) {
+  const hexdual::HexMeshSource source = grid_source(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    auto copy = source.hexes;
+    benchmark::DoNotOptimize(copy.data());
+  }
+  state.counters["ns_per_hex"] = benchmark::Counter(
+      static_cast<double>(source.hexes.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_BuildGridTopology(benchmark::State& state) {
+  const hexdual::HexMeshSource source = grid_source(static_cast<int>(state.range(0)));
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    hexdual::BuildResult built = hexdual::build_hex_mesh(source);
+    bytes = built.mesh.memory_bytes();
+    benchmark::DoNotOptimize(bytes);
+  }
+  const double hexes = static_cast<double>(source.hexes.size());
+  state.counters["ns_per_hex"] =
+      benchmark::Counter(hexes, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["bytes_per_hex"] = static_cast<double>(bytes) / hexes;
+}
+
+}  // namespace
+
+BENCHMARK(BM_CopyHexLists)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BuildGridTopology)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
