@@ -1,9 +1,49 @@
-// hexdual: command-line front end (subcommands are added per layer).
+// hexdual: the command-line front end. Each subcommand lives in its own file and registers itself here.
+#include <fmt/core.h>
+
 #include <CLI/CLI.hpp>
 
+#include "cli_support.h"
+
+namespace {
+
+constexpr const char* exit_codes_help =
+    "Exit codes:\n"
+    "  0  success (validate: the mesh is a valid cell complex with positive corner Jacobians)\n"
+    "  1  the mesh is not valid, an operation's precondition failed, or a write was refused\n"
+    "  2  a file cannot be read, or the command line is wrong\n"
+    "  3  an internal error (please report it)\n"
+    "Errors are printed on stderr as 'hexdual: FILE:LINE: what is wrong'.";
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"hexdual: local topological modification of all-hex meshes through their dual"};
+  using namespace hexdual::cli;
+  CLI::App app{"hexdual: local topological modification of all-hexahedral meshes through their dual"};
+  app.footer(exit_codes_help);
   app.require_subcommand(1);
-  CLI11_PARSE(app, argc, argv);
-  return 0;
+  GlobalOptions options;
+  app.add_flag("-q,--quiet", options.quiet, "print nothing but errors, and no progress");
+  int exit_code = exit_ok;
+  add_info_command(app, options, exit_code);
+  add_validate_command(app, options, exit_code);
+  add_convert_command(app, options, exit_code);
+  add_generate_command(app, options, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForAllHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::ParseError& error) {
+    app.exit(error);
+    return exit_bad_input;
+  } catch (const CliError& error) {
+    fmt::print(stderr, "hexdual: {}\n", error.what());
+    return error.code();
+  } catch (const std::exception& error) {
+    fmt::print(stderr, "hexdual: internal error: {}\n", error.what());
+    return exit_internal;
+  }
+  return exit_code;
 }

@@ -1,0 +1,68 @@
+// What every hexdual subcommand shares: exit codes, errors, progress on a terminal, loading a mesh.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "hexdual/io/mesh_io.h"
+
+namespace hexdual::cli {
+
+/// Exit codes, documented in `hexdual --help`.
+enum ExitCode : int {
+  exit_ok = 0,
+  exit_failed = 1,      ///< the mesh is not valid, an operation's precondition failed, a write was refused
+  exit_bad_input = 2,   ///< a file cannot be read, or the command line is wrong
+  exit_internal = 3,    ///< a bug in hexdual
+};
+
+/// An error the CLI reports as "hexdual: MESSAGE" and exits with `code`.
+class CliError : public std::runtime_error {
+ public:
+  CliError(ExitCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  [[nodiscard]] ExitCode code() const { return code_; }
+
+ private:
+  ExitCode code_;
+};
+
+/// Options every subcommand has.
+struct GlobalOptions {
+  bool quiet = false;
+};
+
+/// Shows "LABEL: NN%" on stderr while long work runs, only when stderr is a terminal and not --quiet.
+class TerminalProgress {
+ public:
+  TerminalProgress(const GlobalOptions& options, std::string label);
+  ~TerminalProgress();
+  TerminalProgress(const TerminalProgress&) = delete;
+  TerminalProgress& operator=(const TerminalProgress&) = delete;
+  /// A callback for the library (see ProgressCallback), or an empty one when nothing is shown.
+  [[nodiscard]] ProgressCallback callback();
+
+ private:
+  void show(double fraction);
+  bool enabled_;
+  std::string label_;
+  int last_percent_ = -1;
+};
+
+/// Reads a mesh, turning every reading error into CliError(exit_bad_input, "FILE:LINE: ...").
+[[nodiscard]] ReadResult load_mesh(const std::filesystem::path& path, const GlobalOptions& options);
+/// Writes a mesh; a refused state is CliError(exit_failed), an I/O error CliError(exit_bad_input).
+void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const GlobalOptions& options,
+               const WriteOptions& write_options = {});
+
+/// Prints to stdout unless --quiet.
+void say(const GlobalOptions& options, const std::string& text);
+
+/// Each subcommand registers itself on the app; `exit_code` receives the code its callback ends with.
+void add_info_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
+void add_validate_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
+void add_convert_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
+void add_generate_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
+
+}  // namespace hexdual::cli

@@ -1,0 +1,29 @@
+// hexdual convert IN OUT: reads a mesh and writes it in the format OUT's extension names.
+#include <fmt/core.h>
+
+#include "cli_support.h"
+
+namespace hexdual::cli {
+
+void add_convert_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
+  auto* command = app.add_subcommand("convert", "convert a mesh between formats (chosen by extension)");
+  auto input = std::make_shared<std::string>();
+  auto output = std::make_shared<std::string>();
+  auto binary = std::make_shared<bool>(false);
+  command->add_option("IN", *input, "input mesh (.mesh .vtk .msh .ovm)")->required();
+  command->add_option("OUT", *output, "output mesh (.mesh .vtk .vtu .msh .ovm)")->required();
+  command->add_flag("--binary", *binary, "legacy VTK: write BINARY instead of ASCII");
+  command->callback([&options, &exit_code, input, output, binary] {
+    const ReadResult read = load_mesh(*input, options);
+    WriteOptions write_options;
+    write_options.binary = *binary;
+    save_mesh(*output, read.mesh, options, write_options);
+    for (const auto& [what, count] : read.report.skipped)
+      say(options, fmt::format("skipped {} x {}\n", count, what));
+    say(options, fmt::format("wrote {} ({} vertices, {} hexes)\n", *output, read.mesh.topology().num_vertices(),
+                             read.mesh.topology().num_hexes()));
+    exit_code = exit_ok;
+  });
+}
+
+}  // namespace hexdual::cli

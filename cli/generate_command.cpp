@@ -1,0 +1,66 @@
+// hexdual generate grid NX NY NZ -o OUT | hexdual generate flip NAME -o OUT
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include "cli_support.h"
+#include "hexdual/generate/bern_flip.h"
+#include "hexdual/generate/grid.h"
+
+namespace hexdual::cli {
+
+namespace {
+
+void add_grid(CLI::App& generate, const GlobalOptions& options, int& exit_code) {
+  auto* command = generate.add_subcommand("grid", "a structured NX x NY x NZ block of unit hexes");
+  auto grid = std::make_shared<GridOptions>();
+  auto output = std::make_shared<std::string>();
+  command->add_option("NX", grid->nx, "hexes along x")->required();
+  command->add_option("NY", grid->ny, "hexes along y")->required();
+  command->add_option("NZ", grid->nz, "hexes along z")->required();
+  command->add_option("--jitter", grid->jitter, "move interior vertices by up to this fraction of an edge");
+  command->add_option("--seed", grid->seed, "seed of the jitter");
+  command->add_option("-o,--output", *output, "output mesh")->required();
+  command->callback([&options, &exit_code, grid, output] {
+    HexMesh mesh;
+    try {
+      mesh = make_grid(*grid);
+    } catch (const std::invalid_argument& error) {
+      throw CliError(exit_bad_input, error.what());
+    }
+    save_mesh(*output, mesh, options);
+    say(options, fmt::format("wrote {} ({} hexes)\n", *output, mesh.topology().num_hexes()));
+    exit_code = exit_ok;
+  });
+}
+
+void add_flip(CLI::App& generate, const GlobalOptions& options, int& exit_code) {
+  const std::vector<std::string> names = bern_flip_side_names();
+  auto* command = generate.add_subcommand(
+      "flip", fmt::format("one side of one of Bern et al.'s six flips, from the 4-cube: {}", fmt::join(names, ", ")));
+  auto name = std::make_shared<std::string>();
+  auto output = std::make_shared<std::string>();
+  command->add_option("NAME", *name, "the side: 30 is one hex, 03 the 7-hex pillow, ...")->required();
+  command->add_option("-o,--output", *output, "output mesh")->required();
+  command->callback([&options, &exit_code, name, output] {
+    HexMesh mesh;
+    try {
+      mesh = make_bern_flip_side(*name);
+    } catch (const std::invalid_argument& error) {
+      throw CliError(exit_bad_input, error.what());
+    }
+    save_mesh(*output, mesh, options);
+    say(options, fmt::format("wrote {} (side {}: {} hexes)\n", *output, *name, mesh.topology().num_hexes()));
+    exit_code = exit_ok;
+  });
+}
+
+}  // namespace
+
+void add_generate_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
+  auto* generate = app.add_subcommand("generate", "make a mesh: a structured grid, or one side of a Bern flip");
+  generate->require_subcommand(1);
+  add_grid(*generate, options, exit_code);
+  add_flip(*generate, options, exit_code);
+}
+
+}  // namespace hexdual::cli

@@ -1,0 +1,62 @@
+"""hexdual generate and info, checked against closed forms and the 4-cube table."""
+import pytest
+
+from reference import FLIP_SIDES, grid_counts, grid_hexes_as_coordinates, hexes_as_coordinates, read_medit_by_hand
+
+
+@pytest.mark.parametrize("size", [(1, 1, 1), (3, 2, 1), (4, 4, 4)])
+def test_grid_info_matches_closed_forms(hexdual, tmp_path, size):
+    out = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", *size, "-o", out)
+    info = hexdual.json("info", out, "--json")
+    for key, value in grid_counts(*size).items():
+        assert info[key] == value, key
+    assert info["components"] == 1
+    assert info["euler_characteristic"] == 1  # a ball
+    assert info["parity"] == ("even" if (size[0] * size[1] * size[2]) % 2 == 0 else "odd")
+    assert info["valid"] is True
+    assert info["findings"] == []
+    assert info["scaled_jacobian"]["min"] == pytest.approx(1.0)
+    assert info["scaled_jacobian"]["mean"] == pytest.approx(1.0)
+
+
+def test_grid_file_has_the_grid_hexes(hexdual, tmp_path):
+    out = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 3, 2, 2, "-o", out)
+    points, hexes = read_medit_by_hand(out)
+    assert hexes_as_coordinates(points, hexes) == grid_hexes_as_coordinates(3, 2, 2)
+
+
+@pytest.mark.parametrize("side", sorted(FLIP_SIDES))
+def test_flip_sides_match_the_4cube_table(hexdual, tmp_path, side):
+    hexes, boundary_quads, interior_vertices, quads, edges, vertices = FLIP_SIDES[side]
+    out = tmp_path / f"side_{side}.mesh"
+    hexdual("generate", "flip", side, "-o", out)
+    info = hexdual.json("info", out, "--json")
+    assert (info["hexes"], info["boundary_quads"], info["interior_vertices"]) == (hexes, boundary_quads, interior_vertices)
+    assert (info["quads"], info["edges"], info["vertices"]) == (quads, edges, vertices)
+    assert info["valid"] is True
+    assert info["components"] == 1
+    assert info["parity"] == ("even" if hexes % 2 == 0 else "odd")
+
+
+def test_unknown_flip_name_is_a_usage_error(hexdual, tmp_path):
+    result = hexdual("generate", "flip", "42", "-o", tmp_path / "x.mesh", check=False)
+    assert result.returncode == 2
+    assert result.stderr.startswith("hexdual: ")
+    assert "30" in result.stderr  # the valid names are listed
+    assert not (tmp_path / "x.mesh").exists()
+
+
+def test_bad_grid_size_is_a_usage_error(hexdual, tmp_path):
+    result = hexdual("generate", "grid", 0, 2, 2, "-o", tmp_path / "x.mesh", check=False)
+    assert result.returncode == 2
+    assert not (tmp_path / "x.mesh").exists()
+
+
+def test_info_text_output_names_the_counts(hexdual, tmp_path):
+    out = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 2, 2, 2, "-o", out)
+    text = hexdual("info", out).stdout
+    assert "hexes" in text and "8" in text
+    assert "valid" in text

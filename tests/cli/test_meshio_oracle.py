@@ -1,0 +1,71 @@
+"""Files hexdual writes are read by meshio (an independent implementation) with the same points and hexes,
+and files meshio writes are read by hexdual."""
+import meshio
+import numpy as np
+import pytest
+
+from reference import grid_hexes_as_coordinates, hexes_as_coordinates, read_medit_by_hand
+
+GRID = (3, 2, 2)
+
+
+def meshio_hexes(mesh):
+    blocks = [block.data for block in mesh.cells if block.type == "hexahedron"]
+    return np.concatenate(blocks) if blocks else np.zeros((0, 8), dtype=int)
+
+
+@pytest.mark.parametrize("extension,extra", [(".mesh", []), (".vtk", []), (".vtk", ["--binary"]), (".vtu", []),
+                                             (".msh", [])])
+def test_meshio_reads_what_hexdual_writes(hexdual, tmp_path, extension, extra):
+    source = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", *GRID, "-o", source)
+    out = tmp_path / f"grid{extension}"
+    hexdual("convert", source, out, *extra)
+    mesh = meshio.read(out)
+    hexes = meshio_hexes(mesh)
+    assert len(mesh.points) == (GRID[0] + 1) * (GRID[1] + 1) * (GRID[2] + 1)
+    assert len(hexes) == GRID[0] * GRID[1] * GRID[2]
+    assert hexes_as_coordinates(mesh.points, hexes) == grid_hexes_as_coordinates(*GRID)
+    # Same corner order too: hexdual's own .mesh and the converted file list the same hexes in the same order.
+    points, reference = read_medit_by_hand(source)
+    np.testing.assert_allclose(mesh.points[hexes], points[reference])
+
+
+def jittered_meshio_mesh():
+    """A 2 x 2 x 1 block with moved interior-free vertices, made with numpy alone."""
+    rng = np.random.default_rng(7)
+    index = lambda i, j, k: i + 3 * (j + 3 * k)
+    points = np.array([[i, j, k] for k in range(2) for j in range(3) for i in range(3)], dtype=float)
+    points += rng.uniform(-0.1, 0.1, points.shape)
+    hexes = [[index(i, j, 0), index(i + 1, j, 0), index(i + 1, j + 1, 0), index(i, j + 1, 0),
+              index(i, j, 1), index(i + 1, j, 1), index(i + 1, j + 1, 1), index(i, j + 1, 1)]
+             for j in range(2) for i in range(2)]
+    return meshio.Mesh(points, [("hexahedron", np.array(hexes))])
+
+
+@pytest.mark.parametrize("extension,file_format", [(".mesh", "medit"), (".vtk", "vtk"), (".msh", "gmsh")])
+def test_hexdual_reads_what_meshio_writes(hexdual, tmp_path, extension, file_format):
+    mesh = jittered_meshio_mesh()
+    written = tmp_path / f"meshio{extension}"
+    if file_format == "gmsh":
+        meshio.write(written, mesh, file_format="gmsh", binary=False)
+    elif file_format == "vtk":
+        meshio.write(written, mesh, file_format="vtk", binary=False)
+    else:
+        meshio.write(written, mesh, file_format=file_format)
+    back = tmp_path / "back.mesh"
+    hexdual("convert", written, back)
+    points, hexes = read_medit_by_hand(back)
+    np.testing.assert_allclose(points, mesh.points, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(hexes, meshio_hexes(mesh))
+
+
+def test_hexdual_reads_binary_vtk_from_meshio(hexdual, tmp_path):
+    mesh = jittered_meshio_mesh()
+    written = tmp_path / "meshio_binary.vtk"
+    meshio.write(written, mesh, file_format="vtk", binary=True)
+    back = tmp_path / "back.mesh"
+    hexdual("convert", written, back)
+    points, hexes = read_medit_by_hand(back)
+    np.testing.assert_allclose(points, mesh.points, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(hexes, meshio_hexes(mesh))

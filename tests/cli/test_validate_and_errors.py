@@ -1,0 +1,142 @@
+"""hexdual validate's exit codes and findings, and the shape of errors on bad input."""
+import re
+
+import pytest
+
+CUBE_POINTS = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)]
+
+
+def medit(points, hexes):
+    lines = ["MeshVersionFormatted 2", "Dimension 3", "Vertices", str(len(points))]
+    lines += [f"{x} {y} {z} 0" for x, y, z in points]
+    lines += ["Hexahedra", str(len(hexes))]
+    lines += [" ".join(str(i + 1) for i in h) + " 0" for h in hexes]
+    return "\n".join(lines + ["End", ""])
+
+
+def two_cubes_sharing_an_edge():
+    """Cube A at the origin and cube B shifted by (1, 1, 0): they share only the edge (1,1,0)-(1,1,1)."""
+    b_points = [(x + 1, y + 1, z) for x, y, z in CUBE_POINTS]
+    points = CUBE_POINTS + [p for p in b_points if p not in CUBE_POINTS]
+    index = {p: i for i, p in enumerate(points)}
+    return points, [list(range(8)), [index[p] for p in b_points]]
+
+
+def test_valid_mesh_exits_0(hexdual, tmp_path):
+    out = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 2, 2, 2, "-o", out)
+    result = hexdual("validate", out, check=False)
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_non_manifold_edge_exits_1_and_names_it(hexdual, tmp_path):
+    points, hexes = two_cubes_sharing_an_edge()
+    path = tmp_path / "edge.mesh"
+    path.write_text(medit(points, hexes))
+    result = hexdual("validate", path, check=False)
+    assert result.returncode == 1
+    assert "edge" in result.stdout.lower()
+    info = hexdual.json("info", path, "--json")
+    assert info["valid"] is False
+    assert any("manifold" in f["code"] for f in info["findings"])
+
+
+def test_inverted_hex_exits_1(hexdual, tmp_path):
+    path = tmp_path / "inverted.mesh"
+    path.write_text(medit(CUBE_POINTS, [[4, 5, 6, 7, 0, 1, 2, 3]]))
+    result = hexdual("validate", path, check=False)
+    assert result.returncode == 1
+    assert "invert" in result.stdout.lower()
+
+
+@pytest.mark.parametrize("text,line", [
+    ("MeshVersionFormatted 2\nDimension 3\nVertices\n2\n0 0 0 0\n1 1\n", 6),
+    ("MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 nan 0 0\nEnd\n", 5),
+])
+def test_unreadable_file_exits_2_with_file_and_line(hexdual, tmp_path, text, line):
+    path = tmp_path / "broken.mesh"
+    path.write_text(text)
+    result = hexdual("validate", path, check=False)
+    assert result.returncode == 2
+    assert re.match(rf"hexdual: .*broken\.mesh:{line}: \S", result.stderr), result.stderr
+
+
+def test_missing_file_exits_2(hexdual, tmp_path):
+    result = hexdual("info", tmp_path / "nothing.mesh", check=False)
+    assert result.returncode == 2
+    assert result.stderr.startswith("hexdual: ")
+
+
+def test_unknown_extension_exits_2(hexdual, tmp_path):
+    out = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 1, 1, 1, "-o", out)
+    result = hexdual("convert", out, tmp_path / "grid.stl", check=False)
+    assert result.returncode == 2
+    assert ".stl" in result.stderr
+
+
+PILLOW_OVM = """OVM ASCII
+Vertices
+12
+0 0 0
+1 0 0
+1 1 0
+0 1 0
+0 0 1
+1 0 1
+1 1 1
+0 1 1
+0.25 0.25 1.5
+0.75 0.25 1.5
+0.75 0.75 1.5
+0.25 0.75 1.5
+"""
+
+
+def pillow_ovm():
+    """The atomic-pillow state on the top face of a unit cube, written by hand in OVM's format."""
+    edges = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4), (0, 4), (1, 5), (2, 6), (3, 7),
+             (4, 8), (5, 9), (6, 10), (7, 11), (8, 9), (9, 10), (10, 11), (11, 8)]
+
+    def face(cycle):
+        halfedges = []
+        for a, b in zip(cycle, cycle[1:] + cycle[:1]):
+            if (a, b) in edges:
+                halfedges.append(2 * edges.index((a, b)))
+            else:
+                halfedges.append(2 * edges.index((b, a)) + 1)
+        return "4 " + " ".join(map(str, halfedges))
+
+    # Faces of the cube, with outward normals; then the second copy of its top, then the pillow's 5 faces.
+    faces = [face([0, 3, 2, 1]), face([4, 5, 6, 7]), face([0, 1, 5, 4]), face([1, 2, 6, 5]), face([2, 3, 7, 6]),
+             face([3, 0, 4, 7]), face([4, 5, 6, 7]), face([8, 9, 10, 11]), face([4, 5, 9, 8]), face([5, 6, 10, 9]),
+             face([6, 7, 11, 10]), face([7, 4, 8, 11])]
+    # Halfface 2f is face f as listed, 2f+1 reversed. Cube: all as listed. P1 on face 1 (seen from above,
+    # so reversed), P2 on face 6 likewise; both use the pillow faces 7..11 with the same orientation.
+    cube = "6 0 2 4 6 8 10"
+    p1 = "6 3 14 16 18 20 22"
+    p2 = "6 13 15 17 19 21 23"
+    text = PILLOW_OVM + f"Edges\n{len(edges)}\n" + "".join(f"{a} {b}\n" for a, b in edges)
+    text += f"Faces\n{len(faces)}\n" + "".join(f + "\n" for f in faces)
+    text += "Polyhedra\n3\n" + "\n".join([cube, p1, p2]) + "\n"
+    return text
+
+
+def test_state_a_vertex_list_format_cannot_hold_is_refused(hexdual, tmp_path):
+    source = tmp_path / "pillow.ovm"
+    source.write_text(pillow_ovm())
+    info = hexdual.json("info", source, "--json")
+    assert (info["vertices"], info["edges"], info["quads"], info["hexes"]) == (12, 20, 12, 3)
+    assert info["valid"] is False  # two hexes on the same 8 vertices: not a cell complex
+    for extension in (".mesh", ".vtk", ".vtu", ".msh"):
+        out = tmp_path / f"pillow{extension}"
+        result = hexdual("convert", source, out, check=False)
+        assert result.returncode == 1, extension
+        assert ".ovm" in result.stderr
+        assert "quad" in result.stderr
+        assert not out.exists()
+    # The lossless format keeps it.
+    again = tmp_path / "again.ovm"
+    hexdual("convert", source, again)
+    info_again = hexdual.json("info", again, "--json")
+    assert (info_again["vertices"], info_again["edges"], info_again["quads"], info_again["hexes"]) == (12, 20, 12, 3)
