@@ -1,0 +1,107 @@
+#include "mesh_report.h"
+
+#include <fmt/core.h>
+
+namespace hexdual::cli {
+
+namespace {
+
+template <class H>
+nlohmann::json indices(const std::vector<H>& handles) {
+  nlohmann::json list = nlohmann::json::array();
+  for (H h : handles) list.push_back(h.index());
+  return list;
+}
+
+std::vector<Finding> all_findings(const MeshReport& report) {
+  std::vector<Finding> findings = report.read.findings;
+  findings.insert(findings.end(), report.validation.findings.begin(), report.validation.findings.end());
+  return findings;
+}
+
+}  // namespace
+
+MeshReport make_mesh_report(const ReadResult& read) {
+  MeshReport report;
+  report.validation = validate(read.mesh);
+  report.read = read.report;
+  report.valid = report.validation.valid && !has_errors(read.report.findings);
+  return report;
+}
+
+nlohmann::json findings_json(const std::vector<Finding>& findings) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Finding& f : findings) {
+    list.push_back({{"severity", to_string(f.severity)},
+                    {"code", f.code},
+                    {"message", f.message},
+                    {"vertices", indices(f.vertices)},
+                    {"edges", indices(f.edges)},
+                    {"quads", indices(f.quads)},
+                    {"hexes", indices(f.hexes)},
+                    {"file_elements", f.file_elements}});
+  }
+  return list;
+}
+
+nlohmann::json mesh_report_json(const MeshReport& report) {
+  const MeshStatistics& s = report.validation.statistics;
+  nlohmann::json boundary = nlohmann::json::array();
+  for (const BoundaryComponentStatistics& b : s.boundary_components)
+    boundary.push_back({{"vertices", b.num_vertices},
+                        {"edges", b.num_edges},
+                        {"quads", b.num_quads},
+                        {"euler_characteristic", b.euler_characteristic}});
+  nlohmann::json counts = nlohmann::json::object();
+  for (const CodeCount& c : report.validation.counts) counts[c.code] = c.count;
+  for (const Finding& f : report.read.findings) counts[f.code] = counts.value(f.code, 0) + 1;
+  return {{"format", report.read.format},
+          {"vertices", s.num_vertices},
+          {"edges", s.num_edges},
+          {"quads", s.num_quads},
+          {"hexes", s.num_hexes},
+          {"boundary_quads", s.num_boundary_quads},
+          {"interior_vertices", s.num_interior_vertices},
+          {"components", s.num_components},
+          {"euler_characteristic", s.euler_characteristic},
+          {"boundary_components", boundary},
+          {"parity", s.hex_parity},
+          {"valid", report.valid},
+          {"scaled_jacobian",
+           {{"min", s.quality.min_scaled_jacobian},
+            {"mean", s.quality.mean_scaled_jacobian},
+            {"inverted", s.quality.num_inverted},
+            {"degenerate", s.quality.num_degenerate}}},
+          {"skipped", report.read.skipped},
+          {"finding_counts", counts},
+          {"findings", findings_json(all_findings(report))}};
+}
+
+std::string findings_text(const std::vector<Finding>& findings) {
+  std::string text;
+  for (const Finding& f : findings) text += fmt::format("{} {}: {}\n", to_string(f.severity), f.code, f.message);
+  return text;
+}
+
+std::string mesh_report_text(const MeshReport& report) {
+  const MeshStatistics& s = report.validation.statistics;
+  std::string text;
+  text += fmt::format("vertices {}  edges {}  quads {}  hexes {}\n", s.num_vertices, s.num_edges, s.num_quads,
+                      s.num_hexes);
+  text += fmt::format("boundary quads {}  interior vertices {}\n", s.num_boundary_quads, s.num_interior_vertices);
+  text += fmt::format("components {}  euler characteristic {}  parity {}\n", s.num_components,
+                      s.euler_characteristic, s.hex_parity);
+  for (std::size_t i = 0; i < s.boundary_components.size(); ++i)
+    text += fmt::format("boundary component {}: {} quads, euler characteristic {}\n", i,
+                        s.boundary_components[i].num_quads, s.boundary_components[i].euler_characteristic);
+  text += fmt::format("scaled jacobian min {:.4f}  mean {:.4f}  inverted {}  degenerate {}\n",
+                      s.quality.min_scaled_jacobian, s.quality.mean_scaled_jacobian, s.quality.num_inverted,
+                      s.quality.num_degenerate);
+  for (const auto& [what, count] : report.read.skipped) text += fmt::format("skipped {} x {}\n", count, what);
+  text += fmt::format("valid {}\n", report.valid ? "yes" : "no");
+  for (const CodeCount& c : report.validation.counts)
+    text += fmt::format("  {} {}: {}\n", to_string(c.severity), c.code, c.count);
+  return text;
+}
+
+}  // namespace hexdual::cli
