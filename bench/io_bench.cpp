@@ -1,0 +1,72 @@
+// Reading and writing a MEDIT .mesh of an n^3 grid, in memory (no disk): ns per hex and MB/s.
+//
+// BM_ReadMedit parses the text and builds every adjacency; BM_WriteMedit formats it. The baseline in the same
+// run is BM_ScanText, one pass over the same bytes counting newlines: the least any reader does.
+// bench/compare_meshio.sh runs these with the time meshio takes to read the same file.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "hexdual/generate/grid.h"
+#include "hexdual/io/medit.h"
+
+namespace {
+
+const std::string& grid_text(int n) {
+  static std::string text;  // built once per process: the benchmarks share it
+  static int built_for = -1;
+  if (built_for != n) {
+    hexdual::GridOptions options;
+    options.nx = options.ny = options.nz = n;
+    std::ostringstream out;
+    hexdual::write_medit(out, hexdual::make_grid(options));
+    text = out.str();
+    built_for = n;
+  }
+  return text;
+}
+
+void set_counters(benchmark::State& state, double hexes, double bytes) {
+  state.counters["ns_per_hex"] =
+      benchmark::Counter(hexes, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["MB_per_s"] = benchmark::Counter(bytes / 1e6, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_ScanText(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const std::string& text = grid_text(n);
+  for (auto _ : state) benchmark::DoNotOptimize(std::count(text.begin(), text.end(), '\n'));
+  set_counters(state, double(n) * n * n, static_cast<double>(text.size()));
+}
+
+void BM_ReadMedit(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const std::string& text = grid_text(n);
+  for (auto _ : state) {
+    hexdual::ReadResult result = hexdual::read_medit(text, "grid.mesh");
+    benchmark::DoNotOptimize(result.mesh.topology().num_hexes());
+  }
+  set_counters(state, double(n) * n * n, static_cast<double>(text.size()));
+}
+
+void BM_WriteMedit(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  hexdual::GridOptions options;
+  options.nx = options.ny = options.nz = n;
+  const hexdual::HexMesh mesh = hexdual::make_grid(options);
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    std::ostringstream out;
+    hexdual::write_medit(out, mesh);
+    bytes = out.str().size();
+    benchmark::DoNotOptimize(bytes);
+  }
+  set_counters(state, double(n) * n * n, static_cast<double>(bytes));
+}
+
+}  // namespace
+
+BENCHMARK(BM_ScanText)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadMedit)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_WriteMedit)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
