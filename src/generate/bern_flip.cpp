@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <Eigen/LU>
 #include <stdexcept>
 
 #include "hexdual/mesh/build_hex_mesh.h"
