@@ -1,6 +1,7 @@
 // Building the full topology of an n^3 grid from vertex lists, and the memory it holds per hex.
 //
-// Counters: ns_per_hex (time / hexes) and bytes_per_hex (kernel + positions + labels, by capacity).
+// Counters: ns_per_hex (time / hexes), topology_bytes_per_hex (the kernel with every adjacency) and
+// mesh_bytes_per_hex (kernel + positions + labels), both by capacity.
 // The baseline in the same run is BM_CopyHexLists: copying the input corner lists, the least any builder does.
 #include <benchmark/benchmark.h>
 
@@ -36,16 +37,19 @@ void BM_CopyHexLists(benchmark::State& state) {
 
 void BM_BuildGridTopology(benchmark::State& state) {
   const hexdual::HexMeshSource source = grid_source(static_cast<int>(state.range(0)));
-  std::size_t bytes = 0;
+  std::size_t mesh_bytes = 0;
+  std::size_t topology_bytes = 0;
   for (auto _ : state) {
     hexdual::BuildResult built = hexdual::build_hex_mesh(source);
-    bytes = built.mesh.memory_bytes();
-    benchmark::DoNotOptimize(bytes);
+    mesh_bytes = built.mesh.memory_bytes();
+    topology_bytes = built.mesh.topology().memory_bytes();
+    benchmark::DoNotOptimize(mesh_bytes);
   }
   const double hexes = static_cast<double>(source.hexes.size());
   state.counters["ns_per_hex"] =
       benchmark::Counter(hexes, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["bytes_per_hex"] = static_cast<double>(bytes) / hexes;
+  state.counters["topology_bytes_per_hex"] = static_cast<double>(topology_bytes) / hexes;
+  state.counters["mesh_bytes_per_hex"] = static_cast<double>(mesh_bytes) / hexes;
 }
 
 }  // namespace

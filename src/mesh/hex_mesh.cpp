@@ -26,24 +26,43 @@ Vec3 HexMesh::centroid(HexHandle h) const {
   return sum / 8.0;
 }
 
+namespace {
+
+// Sets labels[index] = label, allocating the (all-zero) label array on the first label that is not 0.
+void store_label(std::vector<int>& labels, std::size_t index, std::size_t capacity, int label) {
+  if (labels.empty() && label == 0) return;
+  if (labels.size() < capacity) labels.resize(capacity, 0);
+  labels[index] = label;
+}
+
+}  // namespace
+
+void HexMesh::set_vertex_label(VertexHandle v, int label) {
+  store_label(vertex_labels_, v.index(), topology_.vertex_capacity(), label);
+}
+
+void HexMesh::set_hex_label(HexHandle h, int label) {
+  store_label(hex_labels_, h.index(), topology_.hex_capacity(), label);
+}
+
 VertexHandle HexMesh::add_vertex(const Vec3& position, int label) {
   const VertexHandle v = topology_.add_vertex();
   positions_.push_back(position);
-  vertex_labels_.push_back(label);
+  if (!vertex_labels_.empty()) vertex_labels_.push_back(0);
+  set_vertex_label(v, label);
   return v;
 }
 
 HexHandle HexMesh::add_hex(const std::array<VertexHandle, 8>& v, const std::array<QuadHandle, 6>& q, int label) {
   const HexHandle h = topology_.add_hex(v, q);
-  hex_labels_.push_back(label);
+  if (!hex_labels_.empty()) hex_labels_.push_back(0);
+  set_hex_label(h, label);
   return h;
 }
 
 void HexMesh::reserve(std::size_t vertices, std::size_t edges, std::size_t quads, std::size_t hexes) {
   topology_.reserve(vertices, edges, quads, hexes);
   positions_.reserve(vertices);
-  vertex_labels_.reserve(vertices);
-  hex_labels_.reserve(hexes);
 }
 
 CompactionMap HexMesh::compact() {
@@ -52,15 +71,15 @@ CompactionMap HexMesh::compact() {
   const std::vector<int> old_hex_labels = std::move(hex_labels_);
   CompactionMap map = topology_.compact();
   positions_.assign(topology_.num_vertices(), Vec3::Zero());
-  vertex_labels_.assign(topology_.num_vertices(), 0);
-  hex_labels_.assign(topology_.num_hexes(), 0);
-  for (std::size_t i = 0; i < map.vertices.size(); ++i)
-    if (map.vertices[i].is_valid()) {
-      positions_[map.vertices[i].index()] = old_positions[i];
-      vertex_labels_[map.vertices[i].index()] = old_vertex_labels[i];
-    }
+  if (!old_vertex_labels.empty()) vertex_labels_.assign(topology_.num_vertices(), 0);
+  if (!old_hex_labels.empty()) hex_labels_.assign(topology_.num_hexes(), 0);
+  for (std::size_t i = 0; i < map.vertices.size(); ++i) {
+    if (!map.vertices[i].is_valid()) continue;
+    positions_[map.vertices[i].index()] = old_positions[i];
+    if (!old_vertex_labels.empty()) vertex_labels_[map.vertices[i].index()] = old_vertex_labels[i];
+  }
   for (std::size_t i = 0; i < map.hexes.size(); ++i)
-    if (map.hexes[i].is_valid()) hex_labels_[map.hexes[i].index()] = old_hex_labels[i];
+    if (map.hexes[i].is_valid() && !old_hex_labels.empty()) hex_labels_[map.hexes[i].index()] = old_hex_labels[i];
   return map;
 }
 

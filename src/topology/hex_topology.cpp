@@ -47,7 +47,7 @@ void HexTopology::reserve(std::size_t vertices, std::size_t edges, std::size_t q
   edge_vertices_.reserve(2 * edges);
   edge_next_slot_.reserve(2 * edges);
   edge_first_quad_slot_.reserve(edges);
-  quad_vertices_.reserve(4 * quads);
+  quad_reversed_.reserve(quads);
   quad_edges_.reserve(4 * quads);
   quad_next_slot_.reserve(4 * quads);
   quad_hexes_.reserve(2 * quads);
@@ -123,11 +123,13 @@ QuadHandle HexTopology::add_quad(const std::array<VertexHandle, 4>& vertices, co
       throw TopologyError("add_quad: " + name(edges[i]) + " does not join " + name(a) + " and " + name(b));
   }
   const QuadHandle q(quad_capacity());
+  std::uint8_t reversed = 0;
   for (int i = 0; i < 4; ++i) {
-    quad_vertices_.push_back(vertices[i]);
     quad_edges_.push_back(edges[i]);
     quad_next_slot_.push_back(no_slot);
+    if (edge_vertices(edges[i])[0] != vertices[i]) reversed |= static_cast<std::uint8_t>(1U << i);
   }
+  quad_reversed_.push_back(reversed);
   quad_hexes_.push_back(HexHandle());
   quad_hexes_.push_back(HexHandle());
   for (int i = 0; i < 4; ++i) link_quad_to_edge(q, i);
@@ -181,7 +183,7 @@ void HexTopology::delete_quad(QuadHandle q) {
   if (num_quad_hexes(q) > 0)
     throw TopologyError("delete_quad: " + name(q) + " is still a face of " + name(quad_hexes(q)[0]));
   for (int i = 0; i < 4; ++i) unlink_quad_from_edge(q, i);
-  std::fill_n(quad_vertices_.begin() + 4 * std::ptrdiff_t{q.index()}, 4, VertexHandle());
+  quad_reversed_[q.index()] = 0;
   std::fill_n(quad_edges_.begin() + 4 * std::ptrdiff_t{q.index()}, 4, EdgeHandle());
   --live_quads_;
 }
@@ -259,6 +261,10 @@ CompactionMap HexTopology::compact() {
 
 std::array<VertexHandle, 2> HexTopology::edge_vertices(EdgeHandle e) const {
   return {edge_vertices_[2 * std::size_t{e.index()}], edge_vertices_[2 * std::size_t{e.index()} + 1]};
+}
+
+std::array<VertexHandle, 4> HexTopology::quad_vertices(QuadHandle q) const {
+  return {quad_vertex(q, 0), quad_vertex(q, 1), quad_vertex(q, 2), quad_vertex(q, 3)};
 }
 
 std::vector<EdgeHandle> HexTopology::edges_at_vertex(VertexHandle v) const {
@@ -377,7 +383,7 @@ std::vector<QuadHandle> HexTopology::boundary_quads() const {
 std::size_t HexTopology::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
   return bytes(vertex_alive_) + bytes(vertex_first_edge_slot_) + bytes(edge_vertices_) + bytes(edge_next_slot_) +
-         bytes(edge_first_quad_slot_) + bytes(quad_vertices_) + bytes(quad_edges_) + bytes(quad_next_slot_) +
+         bytes(edge_first_quad_slot_) + bytes(quad_reversed_) + bytes(quad_edges_) + bytes(quad_next_slot_) +
          bytes(quad_hexes_) + bytes(hex_vertices_) + bytes(hex_quads_);
 }
 

@@ -1,7 +1,7 @@
 // HexMesh: a hex mesh with geometry, the topology kernel plus a position per vertex and integer labels.
 //
 // Every vertex has a position (created with it) and a label (MEDIT's "ref", a Gmsh physical tag), every
-// hex a label; both default to 0 and survive compaction. Edits go through HexMesh so that the per-vertex
+// hex a label; labels default to 0, cost nothing until one is not 0, and survive compaction. Edits go through HexMesh so that the per-vertex
 // and per-hex data always line up with the kernel's handles; read-only topology is topology().
 #pragma once
 
@@ -22,10 +22,13 @@ class HexMesh {
   // ---- geometry and labels ----------------------------------------------------------------------------
   [[nodiscard]] const Vec3& position(VertexHandle v) const { return positions_[v.index()]; }
   void set_position(VertexHandle v, const Vec3& p) { positions_[v.index()] = p; }
-  [[nodiscard]] int vertex_label(VertexHandle v) const { return vertex_labels_[v.index()]; }
-  void set_vertex_label(VertexHandle v, int label) { vertex_labels_[v.index()] = label; }
-  [[nodiscard]] int hex_label(HexHandle h) const { return hex_labels_[h.index()]; }
-  void set_hex_label(HexHandle h, int label) { hex_labels_[h.index()] = label; }
+  [[nodiscard]] int vertex_label(VertexHandle v) const { return vertex_labels_.empty() ? 0 : vertex_labels_[v.index()]; }
+  void set_vertex_label(VertexHandle v, int label);
+  [[nodiscard]] int hex_label(HexHandle h) const { return hex_labels_.empty() ? 0 : hex_labels_[h.index()]; }
+  void set_hex_label(HexHandle h, int label);
+  /// Whether some vertex (hex) has a label other than 0.
+  [[nodiscard]] bool has_vertex_labels() const { return !vertex_labels_.empty(); }
+  [[nodiscard]] bool has_hex_labels() const { return !hex_labels_.empty(); }
 
   /// The 8 corner positions of h in VTK order.
   [[nodiscard]] std::array<Vec3, 8> hex_corners(HexHandle h) const;
@@ -54,6 +57,7 @@ class HexMesh {
  private:
   HexTopology topology_;
   std::vector<Vec3> positions_;
+  // Labels are stored only once some label is not 0 (most meshes have none): empty means all 0.
   std::vector<int> vertex_labels_;
   std::vector<int> hex_labels_;
 };

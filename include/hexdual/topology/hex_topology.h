@@ -5,8 +5,9 @@
 // dual operations leave them: two quads on the same 4 vertices and 4 edges, two hexes on the same 8
 // vertices sharing 5 quads (an atomic pillow), two edges on the same 2 vertices (an open-collapse).
 //
-// Downward incidences are stored: an edge its 2 vertices, a quad its 4 vertices in cyclic order and its
-// 4 edges (edge i joins vertex i and vertex i+1), a hex its 8 vertices in VTK order and its 6 quads by
+// Downward incidences are stored: an edge its 2 vertices, a quad its 4 edges in cyclic order and the
+// direction each is traversed in, which gives its 4 vertices in cyclic order (edge i joins vertex i and
+// vertex i+1; storing the vertices again would cost a fifth of the kernel's memory), a hex its 8 vertices in VTK order and its 6 quads by
 // local face number (see hex_reference_element.h). Upward incidences are stored as intrusive lists
 // threaded through the downward slots (vertex -> edges, edge -> quads) and as the 1 or 2 hexes of a quad;
 // the cyclic order of quads around an edge is recovered by walking through the hexes.
@@ -115,7 +116,7 @@ class HexTopology {
   // ---- liveness and iteration -------------------------------------------------------------------------
   [[nodiscard]] bool is_alive(VertexHandle v) const { return v.index() < vertex_capacity() && vertex_alive_[v.index()]; }
   [[nodiscard]] bool is_alive(EdgeHandle e) const { return e.index() < edge_capacity() && edge_vertices_[2 * std::size_t{e.index()}].is_valid(); }
-  [[nodiscard]] bool is_alive(QuadHandle q) const { return q.index() < quad_capacity() && quad_vertices_[4 * std::size_t{q.index()}].is_valid(); }
+  [[nodiscard]] bool is_alive(QuadHandle q) const { return q.index() < quad_capacity() && quad_edges_[4 * std::size_t{q.index()}].is_valid(); }
   [[nodiscard]] bool is_alive(HexHandle h) const { return h.index() < hex_capacity() && hex_vertices_[8 * std::size_t{h.index()}].is_valid(); }
 
   [[nodiscard]] HandleRange<VertexHandle, HexTopology> vertices() const { return {this, vertex_capacity()}; }
@@ -144,8 +145,12 @@ class HexTopology {
 
   // ---- downward incidences ----------------------------------------------------------------------------
   [[nodiscard]] std::array<VertexHandle, 2> edge_vertices(EdgeHandle e) const;
-  [[nodiscard]] std::span<const VertexHandle, 4> quad_vertices(QuadHandle q) const {
-    return std::span<const VertexHandle, 4>(&quad_vertices_[4 * std::size_t{q.index()}], 4);
+  /// The quad's 4 vertices in cyclic order (held as its edges and the direction each is traversed in).
+  [[nodiscard]] std::array<VertexHandle, 4> quad_vertices(QuadHandle q) const;
+  /// Vertex i of quad q: the end of edge i that the cycle leaves from.
+  [[nodiscard]] VertexHandle quad_vertex(QuadHandle q, int i) const {
+    const std::size_t slot = 4 * std::size_t{q.index()} + static_cast<std::size_t>(i);
+    return edge_vertices_[2 * std::size_t{quad_edges_[slot].index()} + ((quad_reversed_[q.index()] >> i) & 1U)];
   }
   [[nodiscard]] std::span<const EdgeHandle, 4> quad_edges(QuadHandle q) const {
     return std::span<const EdgeHandle, 4>(&quad_edges_[4 * std::size_t{q.index()}], 4);
@@ -208,8 +213,8 @@ class HexTopology {
   std::vector<VertexHandle> edge_vertices_;            // 2 per edge; invalid first entry = deleted
   std::vector<std::uint32_t> edge_next_slot_;          // 2 per edge: next edge slot at the same vertex
   std::vector<std::uint32_t> edge_first_quad_slot_;    // head of edge -> quads list
-  std::vector<VertexHandle> quad_vertices_;            // 4 per quad; invalid first entry = deleted
-  std::vector<EdgeHandle> quad_edges_;                 // 4 per quad
+  std::vector<EdgeHandle> quad_edges_;                 // 4 per quad; invalid first entry = deleted
+  std::vector<std::uint8_t> quad_reversed_;            // bit i: edge i runs from vertex i+1 to vertex i
   std::vector<std::uint32_t> quad_next_slot_;          // 4 per quad: next quad slot at the same edge
   std::vector<HexHandle> quad_hexes_;                  // 2 per quad, filled from the front
   std::vector<VertexHandle> hex_vertices_;             // 8 per hex; invalid first entry = deleted
