@@ -102,7 +102,8 @@ int file_rank(const CubeVertex& x) { return 8 * x[0] + 4 * x[1] + 2 * x[2] + (1 
 
 CubeVertex vertex_of_rank(int rank) { return {(rank >> 3) & 1, (rank >> 2) & 1, (rank >> 1) & 1, 1 - (rank & 1)}; }
 
-// The 8 corners of a facet in VTK order along its free axes (u, v, w), lowest axis first.
+// The 8 corners of a facet in VTK order along its free axes (u, v, w), lowest axis first; along axis 4 the
+// corners go from the outer cube (x_4 = 1) to the inner one, as in the files.
 std::array<CubeVertex, 8> facet_corners(const Facet& facet, bool swap_uv) {
   std::array<int, 3> free{};
   for (int axis = 0, n = 0; axis < 4; ++axis)
@@ -113,7 +114,7 @@ std::array<CubeVertex, 8> facet_corners(const Facet& facet, bool swap_uv) {
   std::array<CubeVertex, 8> corners{};
   for (int c = 0; c < 8; ++c) {
     corners[c][facet.axis] = facet.value;
-    for (int i = 0; i < 3; ++i) corners[c][free[i]] = unit_corners[c][i];
+    for (int i = 0; i < 3; ++i) corners[c][free[i]] = free[i] == 3 ? 1 - unit_corners[c][i] : unit_corners[c][i];
   }
   return corners;
 }

@@ -27,9 +27,10 @@
 // Numbering, as in those files: a side creates only the 4-cube vertices its hexes use (16, 15, 14, 12 or
 // 8), in the order of 8 x_1 + 4 x_2 + 2 x_3 + (1 - x_4); for 00a and 00b, each side lacks the other's
 // interior vertex, so the two have 15 each and share 14. Hexes come in the order of their facets by axis
-// (x_i = 0 before x_i = 1; the outer facet counts as axis 4's first). Facet x_i = c has corners in VTK order
-// along its free axes, lowest first, the first two swapped when that orientation would be negative, so every
-// corner Jacobian is positive.
+// (x_i = 0 before x_i = 1). Facet x_i = c has corners in VTK order along its free axes (u, v, w), lowest axis
+// first and axis 4 running from the outer cube inward, u and v swapped when that orientation would be
+// negative, so every corner Jacobian is positive. Vertex for vertex and corner for corner this reproduces
+// the files, so the vN and Hk of the compositions in docs/bern-flips.md are handles N-1 and k here.
 #pragma once
 
 #include <string>

@@ -9,7 +9,7 @@
 // draw: each edge vector then differs from its lattice edge by less than 2 * jitter * spacing per axis, so
 // the corner's 3x3 matrix (scaled by 1/spacing per axis) has diagonal > 1 - 2j and off-diagonal column sums
 // < 4j, strictly diagonally dominant when j < 1/6. The bound is tight: at j = 1/6 some draws reach det 0
-// (the worst case is 1 - 6j), and at j = 0.2 or more some draws invert a corner, so "< 0.5" would not do.
+// (the worst case is 1 - 6j), and above it some draws invert a corner, so a bound of 0.5 would not do.
 #pragma once
 
 #include <cstdint>
