@@ -1,0 +1,354 @@
+#include "hexdual/io/gmsh.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <ostream>
+#include <unordered_map>
+#include <utility>
+
+#include "text_cursor.h"
+#include "vertex_lists.h"
+
+namespace hexdual {
+
+namespace {
+
+using detail::TextCursor;
+
+constexpr int gmsh_hexahedron = 5;
+
+struct ElementType {
+  int type;
+  int nodes;
+  const char* name;
+};
+
+constexpr std::array<ElementType, 34> element_types{{
+    {1, 2, "line"},        {2, 3, "triangle"},    {3, 4, "quad"},        {4, 4, "tetra"},
+    {5, 8, "hexahedron"},  {6, 6, "prism"},       {7, 5, "pyramid"},     {8, 3, "line3"},
+    {9, 6, "triangle6"},   {10, 9, "quad9"},      {11, 10, "tetra10"},   {12, 27, "hexahedron27"},
+    {13, 18, "prism18"},   {14, 14, "pyramid14"}, {15, 1, "point"},      {16, 8, "quad8"},
+    {17, 20, "hexahedron20"}, {18, 15, "prism15"}, {19, 13, "pyramid13"}, {20, 9, "triangle9"},
+    {21, 10, "triangle10"}, {22, 12, "triangle12"}, {23, 15, "triangle15"}, {24, 15, "triangle15i"},
+    {25, 21, "triangle21"}, {26, 4, "line4"},      {27, 5, "line5"},      {28, 6, "line6"},
+    {29, 20, "tetra20"},   {30, 35, "tetra35"},   {31, 56, "tetra56"},   {36, 16, "quad16"},
+    {92, 64, "hexahedron64"}, {93, 125, "hexahedron125"},
+}};
+
+const ElementType* find_element_type(int type) {
+  for (const ElementType& known : element_types)
+    if (known.type == type) return &known;
+  return nullptr;
+}
+
+// Node tags are arbitrary positive integers: a dense table when they are nearly contiguous, else a hash map.
+class NodeTagMap {
+ public:
+  void build(const std::vector<std::uint64_t>& tags) {
+    const std::uint64_t largest = tags.empty() ? 0 : *std::max_element(tags.begin(), tags.end());
+    dense_ = largest <= 4 * tags.size() + 1024;
+    if (dense_) table_.assign(largest + 1, none);
+    for (std::size_t i = 0; i < tags.size(); ++i) {
+      const auto index = static_cast<std::uint32_t>(i);
+      const bool fresh = dense_ ? std::exchange(table_[tags[i]], index) == none : sparse_.emplace(tags[i], index).second;
+      if (!fresh) duplicate_ = tags[i];
+    }
+  }
+  [[nodiscard]] std::uint64_t duplicate() const { return duplicate_; }
+  [[nodiscard]] std::uint32_t find(std::uint64_t tag) const {
+    if (dense_) return tag < table_.size() ? table_[tag] : none;
+    const auto found = sparse_.find(tag);
+    return found == sparse_.end() ? none : found->second;
+  }
+  static constexpr std::uint32_t none = 0xffffffffu;
+
+ private:
+  bool dense_ = true;
+  std::vector<std::uint32_t> table_;
+  std::unordered_map<std::uint64_t, std::uint32_t> sparse_;
+  std::uint64_t duplicate_ = 0;
+};
+
+class GmshReader {
+ public:
+  GmshReader(std::string_view text, const std::string& source, const ReadOptions& options)
+      : cursor_(text, source, options) {}
+
+  ReadResult read() {
+    while (true) {
+      const std::string_view section = cursor_.next_token();
+      if (section.empty()) break;
+      if (section.front() != '$')
+        cursor_.fail("expected a $Section, found '" + TextCursor::printable(section) + "'");
+      read_section(section.substr(1));
+    }
+    if (!format_seen_) cursor_.fail("no $MeshFormat section: not a Gmsh .msh file");
+    if (!nodes_seen_) cursor_.fail("no $Nodes section");
+    cursor_.finish_progress();
+    return finish();
+  }
+
+ private:
+  void read_section(std::string_view name) {
+    if (!format_seen_ && name != "MeshFormat")
+      cursor_.fail("the file must start with $MeshFormat, found $" + TextCursor::printable(name));
+    if (name == "MeshFormat") read_format();
+    else if (name == "Entities") read_entities();
+    else if (name == "Nodes") read_nodes();
+    else if (name == "Elements") read_elements();
+    else return skip_section(name);
+    expect_end(name);
+  }
+
+  void expect_end(std::string_view name) {
+    const std::string end = "$End" + std::string(name);
+    const std::string_view token = cursor_.expect_token(end);
+    if (token != end) cursor_.fail("expected " + end + ", found '" + TextCursor::printable(token) + "'");
+  }
+
+  void skip_section(std::string_view name) {
+    const std::string end = "$End" + std::string(name);
+    const std::size_t start_line = cursor_.line();
+    while (true) {
+      const std::string_view token = cursor_.next_token();
+      if (token.empty()) cursor_.fail_at(start_line, "$" + TextCursor::printable(name) + " has no " + end);
+      if (token == end) break;
+    }
+    report_.skipped["gmsh section $" + std::string(name)] += 1;
+  }
+
+  void read_format() {
+    if (format_seen_) cursor_.fail("a second $MeshFormat");
+    format_seen_ = true;
+    const std::string_view version = cursor_.expect_token("the format version");
+    const int binary = cursor_.read_integer<int>("the file type (0 ASCII, 1 binary)");
+    cursor_.read_integer<int>("the data size");
+    if (!version.starts_with("4.1"))
+      cursor_.fail("Gmsh format version " + TextCursor::printable(version) +
+                   " is not supported: only 4.1 ASCII is (save with gmsh -format msh41)");
+    if (binary != 0) cursor_.fail("binary Gmsh files are not supported: save as ASCII .msh 4.1 (gmsh -format msh41, Mesh.Binary = 0)");
+  }
+
+  // ---- $Entities: physical tags of volumes label their hexes ---------------------------------------------
+  void read_entities() {
+    std::array<std::size_t, 4> counts;
+    for (auto& count : counts) count = cursor_.read_count("an entity count", 8);
+    for (int dim = 0; dim < 4; ++dim)
+      for (std::size_t i = 0; i < counts[dim]; ++i) read_entity(dim);
+  }
+
+  void read_entity(int dim) {
+    const auto tag = cursor_.read_integer<std::int64_t>("an entity tag");
+    for (int k = 0; k < (dim == 0 ? 3 : 6); ++k) cursor_.read_double("an entity bounding box coordinate");
+    const std::size_t physicals = cursor_.read_count("the number of physical tags", 2);
+    int first_physical = 0;
+    for (std::size_t k = 0; k < physicals; ++k) {
+      const int physical = cursor_.read_integer<int>("a physical tag");
+      if (k == 0) first_physical = physical;
+    }
+    if (dim > 0) {
+      const std::size_t bounding = cursor_.read_count("the number of bounding entities", 2);
+      for (std::size_t k = 0; k < bounding; ++k) cursor_.read_integer<std::int64_t>("a bounding entity tag");
+    }
+    if (dim == 3) volume_physical_[tag] = first_physical;
+  }
+
+  // ---- $Nodes -------------------------------------------------------------------------------------------
+  void read_nodes() {
+    if (nodes_seen_) cursor_.fail("a second $Nodes section");
+    nodes_seen_ = true;
+    const std::size_t blocks = cursor_.read_count("the number of node blocks", 8);
+    const std::size_t total = cursor_.read_count("the number of nodes", 8);
+    cursor_.read_integer<std::uint64_t>("the smallest node tag");
+    cursor_.read_integer<std::uint64_t>("the largest node tag");
+    points_.reserve(total);
+    tags_.reserve(total);
+    for (std::size_t b = 0; b < blocks; ++b) read_node_block();
+    if (points_.size() != total)
+      cursor_.fail(fmt::format("$Nodes declares {} nodes but its blocks hold {}", total, points_.size()));
+    tag_map_.build(tags_);
+    if (tag_map_.duplicate() != 0) cursor_.fail(fmt::format("node tag {} is used twice", tag_map_.duplicate()));
+  }
+
+  void read_node_block() {
+    const int dim = cursor_.read_integer<int>("the entity dimension");
+    cursor_.read_integer<std::int64_t>("the entity tag");
+    const int parametric = cursor_.read_integer<int>("the parametric flag");
+    const std::size_t count = cursor_.read_count("the number of nodes in the block", 8);
+    if (dim < 0 || dim > 3) cursor_.fail(fmt::format("entity dimension {} is not 0..3", dim));
+    if (parametric != 0 && parametric != 1) cursor_.fail("the parametric flag must be 0 or 1");
+    for (std::size_t i = 0; i < count; ++i) {
+      const auto tag = cursor_.read_integer<std::uint64_t>("a node tag");
+      if (tag == 0) cursor_.fail("node tag 0: Gmsh tags start at 1");
+      tags_.push_back(tag);
+    }
+    const int parameters = parametric ? dim : 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      const double x = cursor_.read_double("a node x coordinate");
+      const double y = cursor_.read_double("a node y coordinate");
+      const double z = cursor_.read_double("a node z coordinate");
+      for (int k = 0; k < parameters; ++k) cursor_.read_double("a node parametric coordinate");
+      points_.emplace_back(x, y, z);
+    }
+  }
+
+  // ---- $Elements ----------------------------------------------------------------------------------------
+  void read_elements() {
+    if (!nodes_seen_) cursor_.fail("$Elements before $Nodes");
+    if (elements_seen_) cursor_.fail("a second $Elements section");
+    elements_seen_ = true;
+    const std::size_t blocks = cursor_.read_count("the number of element blocks", 8);
+    cursor_.read_count("the number of elements", 0);
+    cursor_.read_integer<std::uint64_t>("the smallest element tag");
+    cursor_.read_integer<std::uint64_t>("the largest element tag");
+    for (std::size_t b = 0; b < blocks; ++b) read_element_block();
+  }
+
+  void read_element_block() {
+    const int dim = cursor_.read_integer<int>("the entity dimension");
+    const auto entity = cursor_.read_integer<std::int64_t>("the entity tag");
+    const int type = cursor_.read_integer<int>("the element type");
+    const ElementType* known = find_element_type(type);
+    const std::size_t min_bytes = 2 * (known ? known->nodes + 1 : 1);
+    const std::size_t count = cursor_.read_count("the number of elements in the block", min_bytes);
+    if (type != gmsh_hexahedron) return skip_elements(type, known, count);
+    if (dim != 3) cursor_.fail(fmt::format("hexahedra in an entity of dimension {}", dim));
+    const auto physical = volume_physical_.find(entity);
+    const int label = physical == volume_physical_.end() ? 0 : physical->second;
+    hexes_.reserve(hexes_.size() + count);
+    for (std::size_t i = 0; i < count; ++i) {
+      cursor_.read_integer<std::uint64_t>("an element tag");
+      std::array<std::uint32_t, 8> corners;
+      for (auto& corner : corners) corner = read_node_reference();
+      hexes_.push_back(corners);
+      hex_labels_.push_back(label);
+    }
+  }
+
+  std::uint32_t read_node_reference() {
+    const auto tag = cursor_.read_integer<std::uint64_t>("a node tag");
+    const std::uint32_t index = tag_map_.find(tag);
+    if (index == NodeTagMap::none) cursor_.fail(fmt::format("node tag {} is not in $Nodes", tag));
+    return index;
+  }
+
+  void skip_elements(int type, const ElementType* known, std::size_t count) {
+    if (known) {
+      for (std::size_t i = 0; i < count * (known->nodes + 1); ++i) cursor_.read_integer<std::uint64_t>("an element tag or node tag");
+    } else {
+      // An element type this reader does not know: Gmsh writes one element per line.
+      cursor_.rest_of_line();
+      for (std::size_t i = 0; i < count; ++i) {
+        if (cursor_.remaining_bytes() == 0) cursor_.fail("unexpected end of file in $Elements");
+        cursor_.rest_of_line();
+      }
+    }
+    report_.skipped[fmt::format("gmsh element type {} ({})", type, known ? known->name : "unknown")] += count;
+  }
+
+  ReadResult finish() {
+    HexMeshSource source;
+    source.points = std::move(points_);
+    source.hexes = std::move(hexes_);
+    source.hex_labels = std::move(hex_labels_);
+    report_.format = "gmsh";
+    return detail::build_read_result(source, std::move(report_));
+  }
+
+  TextCursor cursor_;
+  ReadReport report_;
+  bool format_seen_ = false;
+  bool nodes_seen_ = false;
+  bool elements_seen_ = false;
+  std::map<std::int64_t, int> volume_physical_;
+  std::vector<Vec3> points_;
+  std::vector<std::uint64_t> tags_;
+  NodeTagMap tag_map_;
+  std::vector<std::array<std::uint32_t, 8>> hexes_;
+  std::vector<int> hex_labels_;
+};
+
+}  // namespace
+
+ReadResult read_gmsh(std::string_view text, const std::string& source, const ReadOptions& options) {
+  return GmshReader(text, source, options).read();
+}
+
+void write_gmsh(std::ostream& out, const HexMesh& mesh, const WriteOptions& options) {
+  detail::write_gmsh_lists(out, detail::export_vertex_lists(mesh, "Gmsh .msh"), options);
+}
+
+namespace detail {
+
+// One volume entity per hex label (label 0: no physical group); all nodes on the first volume.
+void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options) {
+  const WriteProgress progress(options, lists.points.size() + lists.hexes.size());
+  std::map<int, std::vector<std::size_t>> hexes_by_label;
+  for (std::size_t i = 0; i < lists.hexes.size(); ++i) hexes_by_label[lists.hex_labels[i]].push_back(i);
+  if (hexes_by_label.empty()) hexes_by_label[0];
+
+  Vec3 low = Vec3::Zero(), high = Vec3::Zero();
+  if (!lists.points.empty()) {
+    low = high = lists.points.front();
+    for (const Vec3& p : lists.points) {
+      low = low.cwiseMin(p);
+      high = high.cwiseMax(p);
+    }
+  }
+
+  fmt::memory_buffer buffer;
+  auto to = std::back_inserter(buffer);
+  fmt::format_to(to, "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
+  fmt::format_to(to, "$Entities\n0 0 0 {}\n", hexes_by_label.size());
+  int volume = 1;
+  for (const auto& [label, hexes] : hexes_by_label) {
+    fmt::format_to(to, "{} {} {} {} {} {} {} ", volume++, low.x(), low.y(), low.z(), high.x(), high.y(), high.z());
+    if (label == 0) fmt::format_to(to, "0 0\n");
+    else fmt::format_to(to, "1 {} 0\n", label);
+  }
+  fmt::format_to(to, "$EndEntities\n");
+
+  const std::size_t n = lists.points.size();
+  fmt::format_to(to, "$Nodes\n{} {} {} {}\n", n ? 1 : 0, n, n ? 1 : 0, n);
+  if (n > 0) fmt::format_to(to, "3 1 0 {}\n", n);
+  for (std::size_t i = 0; i < n; ++i) {
+    fmt::format_to(to, "{}\n", i + 1);
+    flush_buffer(out, buffer, flush_threshold);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& p = lists.points[i];
+    fmt::format_to(to, "{} {} {}\n", p.x(), p.y(), p.z());
+    flush_buffer(out, buffer, flush_threshold);
+    progress.item(i);
+  }
+  fmt::format_to(to, "$EndNodes\n");
+
+  const std::size_t m = lists.hexes.size();
+  std::size_t blocks = 0;
+  for (const auto& [label, hexes] : hexes_by_label) blocks += !hexes.empty();
+  fmt::format_to(to, "$Elements\n{} {} {} {}\n", blocks, m, m ? 1 : 0, m);
+  std::size_t tag = 1;
+  volume = 1;
+  for (const auto& [label, hexes] : hexes_by_label) {
+    const int entity = volume++;
+    if (hexes.empty()) continue;
+    fmt::format_to(to, "3 {} {} {}\n", entity, gmsh_hexahedron, hexes.size());
+    for (std::size_t i : hexes) {
+      const auto& h = lists.hexes[i];
+      fmt::format_to(to, "{} {} {} {} {} {} {} {} {}\n", tag++, h[0] + 1, h[1] + 1, h[2] + 1, h[3] + 1, h[4] + 1,
+                     h[5] + 1, h[6] + 1, h[7] + 1);
+      flush_buffer(out, buffer, flush_threshold);
+      progress.item(n + tag);
+    }
+  }
+  fmt::format_to(to, "$EndElements\n");
+  flush_buffer(out, buffer);
+  progress.finish();
+}
+
+}  // namespace detail
+
+}  // namespace hexdual

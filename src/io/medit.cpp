@@ -1,0 +1,225 @@
+#include "hexdual/io/medit.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <optional>
+#include <ostream>
+
+#include "text_cursor.h"
+#include "vertex_lists.h"
+
+namespace hexdual {
+
+namespace {
+
+using detail::TextCursor;
+
+// Sections read past: their keyword and the number of tokens in each entry (Dimension 3).
+struct SkippedSection {
+  std::string_view keyword;
+  std::size_t tokens_per_entry;
+};
+
+constexpr std::array<SkippedSection, 24> skipped_sections{{
+    {"Edges", 3},
+    {"Triangles", 4},
+    {"Quadrilaterals", 5},
+    {"Tetrahedra", 5},
+    {"Prisms", 7},
+    {"Pyramids", 6},
+    {"Corners", 1},
+    {"Ridges", 1},
+    {"RequiredVertices", 1},
+    {"RequiredEdges", 1},
+    {"RequiredTriangles", 1},
+    {"RequiredQuadrilaterals", 1},
+    {"Normals", 3},
+    {"Tangents", 3},
+    {"NormalAtVertices", 2},
+    {"TangentAtVertices", 2},
+    {"NormalAtTriangleVertices", 3},
+    {"NormalAtQuadrilateralVertices", 3},
+    {"TangentAtEdgeVertices", 3},
+    {"EdgesP2", 4},
+    {"TrianglesP2", 7},
+    {"QuadrilateralsQ2", 10},
+    {"TetrahedraP2", 11},
+    {"HexahedraQ2", 28},
+}};
+
+std::optional<SkippedSection> find_skipped_section(std::string_view keyword) {
+  for (const SkippedSection& section : skipped_sections)
+    if (detail::iequals(section.keyword, keyword)) return section;
+  return std::nullopt;
+}
+
+// The fewest bytes an entry of `tokens` single-character tokens can take.
+constexpr std::size_t min_entry_bytes(std::size_t tokens) { return 2 * tokens - 1; }
+
+bool looks_numeric(std::string_view token) {
+  const char c = token.front();
+  return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.';
+}
+
+class MeditReader {
+ public:
+  MeditReader(std::string_view text, const std::string& source, const ReadOptions& options)
+      : cursor_(text, source, options, '#') {}
+
+  ReadResult read() {
+    read_header();
+    while (true) {
+      const std::string_view keyword = cursor_.next_token();
+      if (keyword.empty() || detail::iequals(keyword, "End")) break;
+      read_section(keyword);
+    }
+    check_deferred_indices();
+    cursor_.finish_progress();
+    report_.format = "medit";
+    return detail::build_read_result(source_, std::move(report_));
+  }
+
+ private:
+  void read_header() {
+    const std::string_view first = cursor_.next_token();
+    if (first.empty()) cursor_.fail("empty file: not a MEDIT mesh");
+    if (!detail::iequals(first, "MeshVersionFormatted"))
+      cursor_.fail("not a MEDIT .mesh file: expected 'MeshVersionFormatted', found '" + TextCursor::printable(first) + "'");
+    const auto version = cursor_.read_integer<int>("the MeshVersionFormatted number");
+    if (version < 1 || version > 4) cursor_.fail("unknown MeshVersionFormatted " + std::to_string(version));
+  }
+
+  void read_section(std::string_view keyword) {
+    if (detail::iequals(keyword, "Dimension")) return read_dimension();
+    if (detail::iequals(keyword, "Vertices")) return read_vertices();
+    if (detail::iequals(keyword, "Hexahedra")) return read_hexahedra();
+    if (const auto section = find_skipped_section(keyword)) return skip_section(*section);
+    if (!looks_numeric(keyword))
+      cursor_.fail("unknown MEDIT keyword '" + TextCursor::printable(keyword) + "' (its entry size is unknown)");
+    cursor_.fail("expected a MEDIT keyword, found '" + TextCursor::printable(keyword) +
+                 "' (more entries than the section's count?)");
+  }
+
+  void read_dimension() {
+    const auto dimension = cursor_.read_integer<int>("the dimension");
+    if (dimension != 3) cursor_.fail("only Dimension 3 is supported, found Dimension " + std::to_string(dimension));
+    dimension_seen_ = true;
+  }
+
+  void require_dimension(std::string_view keyword) {
+    if (!dimension_seen_) cursor_.fail(std::string(keyword) + " before Dimension");
+  }
+
+  void read_vertices() {
+    require_dimension("Vertices");
+    if (vertices_seen_) cursor_.fail("a second Vertices section");
+    vertices_seen_ = true;
+    const std::size_t count = cursor_.read_count("the number of vertices", min_entry_bytes(4));
+    source_.points.reserve(count);
+    source_.point_labels.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      const double x = cursor_.read_double("a vertex x coordinate");
+      const double y = cursor_.read_double("a vertex y coordinate");
+      const double z = cursor_.read_double("a vertex z coordinate");
+      source_.points.emplace_back(x, y, z);
+      source_.point_labels.push_back(cursor_.read_integer<int>("a vertex ref"));
+    }
+  }
+
+  void read_hexahedra() {
+    require_dimension("Hexahedra");
+    if (hexahedra_seen_) cursor_.fail("a second Hexahedra section");
+    hexahedra_seen_ = true;
+    hexahedra_line_ = cursor_.line();
+    const std::size_t count = cursor_.read_count("the number of hexahedra", min_entry_bytes(9));
+    source_.hexes.reserve(count);
+    source_.hex_labels.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      std::array<std::uint32_t, 8> corners;
+      for (auto& corner : corners) corner = read_vertex_index(i);
+      source_.hexes.push_back(corners);
+      source_.hex_labels.push_back(cursor_.read_integer<int>("a hexahedron ref"));
+    }
+  }
+
+  std::uint32_t read_vertex_index(std::size_t hex) {
+    const auto index = cursor_.read_integer<std::int64_t>("a vertex index");
+    if (index == 0) cursor_.fail(fmt::format("vertex index 0 in hexahedron {}: MEDIT indices are 1-based", hex + 1));
+    if (index < 0) cursor_.fail(fmt::format("negative vertex index {} in hexahedron {}", index, hex + 1));
+    const std::size_t limit = vertices_seen_ ? source_.points.size() : std::size_t{0xffffffffu};
+    if (static_cast<std::uint64_t>(index) > limit)
+      cursor_.fail(fmt::format("vertex index {} in hexahedron {} is out of range: the file has {} vertices", index,
+                               hex + 1, source_.points.size()));
+    return static_cast<std::uint32_t>(index - 1);
+  }
+
+  // Hexahedra may come before Vertices: their indices are then checked at the end.
+  void check_deferred_indices() {
+    for (std::size_t i = 0; i < source_.hexes.size(); ++i)
+      for (std::uint32_t corner : source_.hexes[i])
+        if (corner >= source_.points.size())
+          cursor_.fail_at(hexahedra_line_, fmt::format("vertex index {} in hexahedron {} is out of range: the file has {} vertices",
+                                                       std::uint64_t{corner} + 1, i + 1, source_.points.size()));
+  }
+
+  void skip_section(const SkippedSection& section) {
+    const std::string what = "the number of " + std::string(section.keyword);
+    const std::size_t count = cursor_.read_count(what, min_entry_bytes(section.tokens_per_entry));
+    for (std::size_t i = 0; i < count * section.tokens_per_entry; ++i) {
+      const std::string_view token = cursor_.expect_token("an entry of " + std::string(section.keyword));
+      if (!looks_numeric(token))
+        cursor_.fail(fmt::format("expected a number in {} (entry {} of {}), found '{}'", section.keyword,
+                                 i / section.tokens_per_entry + 1, count, TextCursor::printable(token)));
+    }
+    report_.skipped["medit " + std::string(section.keyword)] += count;
+  }
+
+  TextCursor cursor_;
+  HexMeshSource source_;
+  ReadReport report_;
+  bool dimension_seen_ = false;
+  bool vertices_seen_ = false;
+  bool hexahedra_seen_ = false;
+  std::size_t hexahedra_line_ = 0;
+};
+
+}  // namespace
+
+ReadResult read_medit(std::string_view text, const std::string& source, const ReadOptions& options) {
+  return MeditReader(text, source, options).read();
+}
+
+void write_medit(std::ostream& out, const HexMesh& mesh, const WriteOptions& options) {
+  detail::write_medit_lists(out, detail::export_vertex_lists(mesh, "MEDIT .mesh"), options);
+}
+
+namespace detail {
+
+void write_medit_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options) {
+  const WriteProgress progress(options, lists.points.size() + lists.hexes.size());
+  fmt::memory_buffer buffer;
+  auto to = std::back_inserter(buffer);
+  fmt::format_to(to, "MeshVersionFormatted 2\n\nDimension 3\n\nVertices\n{}\n", lists.points.size());
+  for (std::size_t i = 0; i < lists.points.size(); ++i) {
+    const Vec3& p = lists.points[i];
+    fmt::format_to(to, "{} {} {} {}\n", p.x(), p.y(), p.z(), lists.point_labels[i]);
+    flush_buffer(out, buffer, flush_threshold);
+    progress.item(i);
+  }
+  fmt::format_to(to, "\nHexahedra\n{}\n", lists.hexes.size());
+  for (std::size_t i = 0; i < lists.hexes.size(); ++i) {
+    const auto& h = lists.hexes[i];
+    fmt::format_to(to, "{} {} {} {} {} {} {} {} {}\n", h[0] + 1, h[1] + 1, h[2] + 1, h[3] + 1, h[4] + 1, h[5] + 1,
+                   h[6] + 1, h[7] + 1, lists.hex_labels[i]);
+    flush_buffer(out, buffer, flush_threshold);
+    progress.item(lists.points.size() + i);
+  }
+  fmt::format_to(to, "\nEnd\n");
+  flush_buffer(out, buffer);
+  progress.finish();
+}
+
+}  // namespace detail
+
+}  // namespace hexdual

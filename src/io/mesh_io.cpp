@@ -1,0 +1,252 @@
+#include "hexdual/io/mesh_io.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cctype>
+#include <span>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <system_error>
+#include <unistd.h>
+
+#include "hexdual/io/gmsh.h"
+#include "hexdual/io/medit.h"
+#include "hexdual/io/ovm.h"
+#include "hexdual/io/vtk.h"
+#include "hexdual/io/vtu.h"
+#include "vertex_lists.h"
+
+namespace hexdual {
+
+namespace {
+
+std::string located_message(const std::string& source, std::size_t line, const std::string& message) {
+  if (line == 0) return fmt::format("{}: {}", source, message);
+  return fmt::format("{}:{}: {}", source, line, message);
+}
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+const char* format_name(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::medit: return "MEDIT .mesh";
+    case MeshFormat::vtk: return "legacy VTK .vtk";
+    case MeshFormat::vtu: return "VTU .vtu";
+    case MeshFormat::gmsh: return "Gmsh .msh";
+    case MeshFormat::ovm: return "OpenVolumeMesh .ovm";
+  }
+  return "?";
+}
+
+std::string read_whole_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("cannot open '{}' for reading", path.string()));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw std::runtime_error(fmt::format("cannot read '{}'", path.string()));
+  return text;
+}
+
+// A name beside `path` that no other writer in this process or another one is using.
+std::filesystem::path temporary_beside(const std::filesystem::path& path) {
+  static std::atomic<unsigned> counter{0};
+  std::filesystem::path temp = path;
+  temp.replace_filename(fmt::format(".{}.tmp-{}-{}", path.filename().string(), ::getpid(), counter++));
+  return temp;
+}
+
+// Runs `write(stream)` into a temporary file and renames it to `path`; nothing is left behind on failure.
+template <class Write>
+void write_atomically(const std::filesystem::path& path, Write write) {
+  const std::filesystem::path temp = temporary_beside(path);
+  try {
+    {
+      std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+      if (!out) throw std::runtime_error(fmt::format("cannot open '{}' for writing", path.string()));
+      write(out);
+      out.flush();
+      if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
+    }
+    std::filesystem::rename(temp, path);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw;
+  }
+}
+
+// Sorted vertex indices: the identity of an entity in a vertex-list format.
+template <std::size_t N>
+std::array<std::uint32_t, N> sorted_indices(const std::array<VertexHandle, N>& vertices) {
+  std::array<std::uint32_t, N> key;
+  for (std::size_t i = 0; i < N; ++i) key[i] = vertices[i].index();
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+template <std::size_t N>
+std::string joined(const std::array<VertexHandle, N>& vertices) {
+  std::string out;
+  for (std::size_t i = 0; i < N; ++i) out += fmt::format("{}{}", i ? " " : "", vertices[i].index());
+  return out;
+}
+
+void find_orphans(const HexTopology& t, std::vector<std::string>& problems) {
+  for (QuadHandle q : t.quads())
+    if (t.num_quad_hexes(q) == 0)
+      problems.push_back(fmt::format(
+          "quad {} (vertices {}) is on no hex: a vertex-list format stores only hexes; write .ovm to keep it",
+          q.index(), joined(t.quad_vertices(q))));
+  for (EdgeHandle e : t.edges())
+    if (t.edge_valence(e) == 0) {
+      const auto v = t.edge_vertices(e);
+      problems.push_back(fmt::format(
+          "edge {} (vertices {} {}) is on no quad: a vertex-list format stores only hexes; write .ovm to keep it",
+          e.index(), v[0].index(), v[1].index()));
+    }
+}
+
+void find_duplicate_quads(const HexTopology& t, std::vector<std::string>& problems) {
+  std::vector<std::pair<std::array<std::uint32_t, 4>, QuadHandle>> keys;
+  keys.reserve(t.num_quads());
+  for (QuadHandle q : t.quads()) keys.emplace_back(sorted_indices(t.quad_vertices(q)), q);
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t i = 1; i < keys.size(); ++i)
+    if (keys[i].first == keys[i - 1].first)
+      problems.push_back(fmt::format(
+          "quads {} and {} lie on the same vertices ({}): a vertex-list format cannot tell them apart; write "
+          ".ovm to keep them",
+          keys[i - 1].second.index(), keys[i].second.index(), joined(t.quad_vertices(keys[i - 1].second))));
+}
+
+void find_duplicate_edges(const HexTopology& t, std::vector<std::string>& problems) {
+  std::vector<std::pair<std::array<std::uint32_t, 2>, EdgeHandle>> keys;
+  keys.reserve(t.num_edges());
+  for (EdgeHandle e : t.edges()) {
+    const auto v = t.edge_vertices(e);
+    keys.push_back({{std::min(v[0].index(), v[1].index()), std::max(v[0].index(), v[1].index())}, e});
+  }
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t i = 1; i < keys.size(); ++i)
+    if (keys[i].first == keys[i - 1].first)
+      problems.push_back(fmt::format(
+          "edges {} and {} join the same vertices ({} {}): a vertex-list format cannot tell them apart; write "
+          ".ovm to keep them",
+          keys[i - 1].second.index(), keys[i].second.index(), keys[i].first[0], keys[i].first[1]));
+}
+
+}  // namespace
+
+ParseError::ParseError(std::string source, std::size_t line, const std::string& message)
+    : std::runtime_error(located_message(source, line, message)),
+      source_(std::move(source)),
+      line_(line),
+      message_(message) {}
+
+MeshFormat format_for_path(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".mesh") return MeshFormat::medit;
+  if (ext == ".vtk") return MeshFormat::vtk;
+  if (ext == ".vtu") return MeshFormat::vtu;
+  if (ext == ".msh") return MeshFormat::gmsh;
+  if (ext == ".ovm") return MeshFormat::ovm;
+  throw std::invalid_argument(fmt::format(
+      "'{}': unknown mesh file extension '{}' (expected .mesh, .vtk, .vtu, .msh or .ovm)", path.string(), ext));
+}
+
+bool can_read(MeshFormat format) { return format != MeshFormat::vtu; }
+
+ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& options) {
+  const MeshFormat format = format_for_path(path);
+  if (!can_read(format))
+    throw std::invalid_argument(fmt::format("'{}': {} files can be written but not read", path.string(), format_name(format)));
+  const std::string text = read_whole_file(path);
+  const std::string source = path.string();
+  switch (format) {
+    case MeshFormat::medit: return read_medit(text, source, options);
+    case MeshFormat::vtk: return read_vtk(text, source, options);
+    case MeshFormat::gmsh: return read_gmsh(text, source, options);
+    case MeshFormat::ovm: return read_ovm(text, source, options);
+    case MeshFormat::vtu: break;
+  }
+  throw std::logic_error("read_mesh: unhandled format");
+}
+
+void write_mesh(const std::filesystem::path& path, const HexMesh& mesh, const WriteOptions& options) {
+  const MeshFormat format = format_for_path(path);
+  if (format == MeshFormat::ovm) {
+    write_atomically(path, [&](std::ostream& out) { write_ovm(out, mesh, options); });
+    return;
+  }
+  // Refuse before the file is touched.
+  const HexMeshSource lists = detail::export_vertex_lists(mesh, format_name(format));
+  write_atomically(path, [&](std::ostream& out) {
+    switch (format) {
+      case MeshFormat::medit: detail::write_medit_lists(out, lists, options); break;
+      case MeshFormat::vtk: detail::write_vtk_lists(out, lists, options); break;
+      case MeshFormat::vtu: detail::write_vtu_lists(out, lists, options); break;
+      case MeshFormat::gmsh: detail::write_gmsh_lists(out, lists, options); break;
+      case MeshFormat::ovm: break;
+    }
+  });
+}
+
+std::vector<std::string> representable_as_vertex_lists(const HexMesh& mesh) {
+  std::vector<std::string> problems;
+  const HexTopology& t = mesh.topology();
+  find_orphans(t, problems);
+  find_duplicate_quads(t, problems);
+  find_duplicate_edges(t, problems);
+  return problems;
+}
+
+namespace detail {
+
+HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_name) {
+  const std::vector<std::string> problems = representable_as_vertex_lists(mesh);
+  if (!problems.empty()) {
+    constexpr std::size_t shown = 10;
+    std::string message = fmt::format("cannot write this mesh as {}: ", format_name);
+    for (std::size_t i = 0; i < std::min(shown, problems.size()); ++i) message += (i ? "; " : "") + problems[i];
+    if (problems.size() > shown) message += fmt::format("; and {} more", problems.size() - shown);
+    throw UnrepresentableError(message);
+  }
+  const HexTopology& t = mesh.topology();
+  HexMeshSource lists;
+  std::vector<std::uint32_t> dense(t.vertex_capacity(), 0);
+  lists.points.reserve(t.num_vertices());
+  lists.point_labels.reserve(t.num_vertices());
+  for (VertexHandle v : t.vertices()) {
+    dense[v.index()] = static_cast<std::uint32_t>(lists.points.size());
+    lists.points.push_back(mesh.position(v));
+    lists.point_labels.push_back(mesh.vertex_label(v));
+  }
+  lists.hexes.reserve(t.num_hexes());
+  lists.hex_labels.reserve(t.num_hexes());
+  for (HexHandle h : t.hexes()) {
+    std::array<std::uint32_t, 8> corners;
+    const auto vertices = t.hex_vertices(h);
+    for (int i = 0; i < 8; ++i) corners[i] = dense[vertices[i].index()];
+    lists.hexes.push_back(corners);
+    lists.hex_labels.push_back(mesh.hex_label(h));
+  }
+  return lists;
+}
+
+ReadResult build_read_result(const HexMeshSource& source, ReadReport report) {
+  BuildResult built = build_hex_mesh(source);
+  report.findings.insert(report.findings.end(), std::make_move_iterator(built.findings.begin()),
+                         std::make_move_iterator(built.findings.end()));
+  return ReadResult{std::move(built.mesh), std::move(report)};
+}
+
+}  // namespace detail
+
+}  // namespace hexdual

@@ -1,0 +1,56 @@
+// The meeting point of the vertex-list formats (MEDIT, VTK, VTU, Gmsh) and HexMesh, internal to src/io.
+//
+// Readers fill a HexMeshSource and finish through build_read_result; writers take a HexMeshSource made by
+// export_vertex_lists, which renumbers the live vertices densely and refuses states vertex lists cannot hold.
+#pragma once
+
+#include <fmt/format.h>
+
+#include <ostream>
+#include <string>
+#include <string_view>
+
+#include "hexdual/io/mesh_io.h"
+#include "hexdual/mesh/build_hex_mesh.h"
+
+namespace hexdual::detail {
+
+/// The live vertices and hexes of `mesh` as dense lists; throws UnrepresentableError naming the problems
+/// and `format_name` when representable_as_vertex_lists finds any.
+[[nodiscard]] HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_name);
+
+/// Builds the mesh from what a reader parsed; corner indices must already be checked.
+[[nodiscard]] ReadResult build_read_result(const HexMeshSource& source, ReadReport report);
+
+void write_medit_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
+void write_vtk_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
+void write_vtu_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
+void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
+
+/// Writes and clears the buffer once it has grown past `threshold` bytes (0: always).
+inline void flush_buffer(std::ostream& out, fmt::memory_buffer& buffer, std::size_t threshold = 0) {
+  if (buffer.size() < threshold) return;
+  out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+  buffer.clear();
+}
+
+/// Reports progress over `done` of `total` items every 1%.
+class WriteProgress {
+ public:
+  WriteProgress(const WriteOptions& options, std::size_t total) : options_(options), step_(std::max<std::size_t>(total / 100, 1)), total_(total) {}
+  void item(std::size_t done) const {
+    if (options_.progress && done % step_ == 0) options_.progress(static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(total_, 1)));
+  }
+  void finish() const {
+    if (options_.progress) options_.progress(1.0);
+  }
+
+ private:
+  const WriteOptions& options_;
+  std::size_t step_;
+  std::size_t total_;
+};
+
+inline constexpr std::size_t flush_threshold = 1 << 16;
+
+}  // namespace hexdual::detail

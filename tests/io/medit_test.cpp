@@ -1,0 +1,156 @@
+// Tests of the MEDIT .mesh reader and writer: round trips, the real cinolib files, skipped sections, and
+// bad input giving a ParseError at the right line.
+#include "hexdual/io/medit.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "io_test_helpers.h"
+#include "test_support.h"
+
+namespace hexdual {
+namespace {
+
+using test::expect_parse_error;
+
+const std::string cube_mesh =
+    "MeshVersionFormatted 1\n"   // 1
+    "Dimension 3\n"              // 2
+    "Vertices\n"                 // 3
+    "8\n"                        // 4
+    "0 0 0 1\n"                  // 5
+    "1 0 0 1\n"                  // 6
+    "1 1 0 1\n"                  // 7
+    "0 1 0 1\n"                  // 8
+    "0 0 1 2\n"                  // 9
+    "1 0 1 2\n"                  // 10
+    "1 1 1 2\n"                  // 11
+    "0 1 1 2\n"                  // 12
+    "Hexahedra\n"                // 13
+    "1\n"                        // 14
+    "1 2 3 4 5 6 7 8 7\n"        // 15
+    "End\n";                     // 16
+
+std::string replace_line(const std::string& text, std::size_t number, const std::string& replacement) {
+  std::istringstream in(text);
+  std::string line, out;
+  for (std::size_t i = 1; std::getline(in, line); ++i) out += (i == number ? replacement : line) + "\n";
+  return out;
+}
+
+TEST(Medit, ReadsACube) {
+  const ReadResult result = read_medit(cube_mesh, "cube.mesh");
+  EXPECT_EQ(result.report.format, "medit");
+  EXPECT_EQ(result.mesh.topology().num_vertices(), 8u);
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 1u);
+  EXPECT_EQ(result.mesh.topology().num_quads(), 6u);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 7);
+  EXPECT_EQ(result.mesh.vertex_label(VertexHandle(4)), 2);
+  EXPECT_EQ(result.mesh.position(VertexHandle(2)), Vec3(1, 1, 0));
+  EXPECT_TRUE(result.report.skipped.empty());
+}
+
+TEST(Medit, KeywordsAnyCaseCountsOnTheirOwnLinesCommentsAndSkippedSections) {
+  const std::string text =
+      "# a comment\nmeshversionformatted\n2\nDIMENSION\n3\n"
+      "Vertices 8 # eight\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\n"
+      "Edges\n2\n1 2 0\n2 3 0\n"
+      "Quadrilaterals 2\n1 2 3 4 5\n5 6 7 8 5\n"
+      "Corners 1\n1\nRidges\n1 2\n"
+      "hexahedra\n1\n1 2 3 4 5 6 7 8 0\n"
+      "Triangles 1\n1 2 3 0\nEND\n";
+  const ReadResult result = read_medit(text, "t.mesh");
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 1u);
+  EXPECT_EQ(result.report.skipped.at("medit Quadrilaterals"), 2u);
+  EXPECT_EQ(result.report.skipped.at("medit Edges"), 2u);
+  EXPECT_EQ(result.report.skipped.at("medit Corners"), 1u);
+  EXPECT_EQ(result.report.skipped.at("medit Ridges"), 1u);
+  EXPECT_EQ(result.report.skipped.at("medit Triangles"), 1u);
+}
+
+TEST(Medit, RoundTripKeepsPointsHexesAndLabelsExactly) {
+  const HexMesh mesh = test::labelled_grid();
+  std::ostringstream out;
+  write_medit(out, mesh);
+  EXPECT_TRUE(out.str().starts_with("MeshVersionFormatted 2\n"));
+  const ReadResult back = read_medit(out.str(), "round.mesh");
+  test::expect_same_mesh(mesh, back.mesh);
+}
+
+TEST(Medit, WriterRenumbersLiveVerticesDensely) {
+  // A cube whose points start with an unused one; deleting it leaves a hole at handle 0.
+  HexMeshSource source;
+  source.points = {{-1, -1, -1}, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  source.hexes = {{1, 2, 3, 4, 5, 6, 7, 8}};
+  HexMesh mesh = build_hex_mesh(source).mesh;
+  mesh.delete_vertex(VertexHandle(0));
+  std::ostringstream out;
+  write_medit(out, mesh);
+  EXPECT_NE(out.str().find("\n1 2 3 4 5 6 7 8 0\n"), std::string::npos) << out.str();
+  const ReadResult back = read_medit(out.str(), "holed.mesh");
+  ASSERT_EQ(back.mesh.topology().num_vertices(), 8u);
+  EXPECT_EQ(back.mesh.position(VertexHandle(0)), Vec3(0, 0, 0));
+  EXPECT_EQ(back.mesh.position(VertexHandle(7)), Vec3(0, 1, 1));
+}
+
+TEST(Medit, ReadsRockerarm) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  const std::string text = test::file_text(test::shared_data() / "real/rockerarm.mesh");
+  const ReadResult result = read_medit(text, "rockerarm.mesh");
+  EXPECT_EQ(result.mesh.topology().num_vertices(), 12751u);
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 10600u);
+  // The Quadrilaterals section's count is on the line after its keyword (line 12757).
+  EXPECT_EQ(result.report.skipped.size(), 1u);
+  EXPECT_GT(result.report.skipped.at("medit Quadrilaterals"), 0u);
+  EXPECT_FALSE(has_errors(result.report.findings));
+}
+
+TEST(Medit, ReadsEllipsoidAndReportsProgress) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  const std::string text = test::file_text(test::shared_data() / "real/ellipsoid.mesh");
+  std::vector<double> fractions;
+  ReadOptions options;
+  options.progress = [&](double f) { fractions.push_back(f); };
+  const ReadResult result = read_medit(text, "ellipsoid.mesh", options);
+  EXPECT_EQ(result.mesh.topology().num_vertices(), 7293u);
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 6816u);
+  ASSERT_GE(fractions.size(), 50u);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_EQ(fractions.back(), 1.0);
+}
+
+TEST(Medit, BadInputNamesTheLine) {
+  expect_parse_error(read_medit, replace_line(cube_mesh, 15, "0 2 3 4 5 6 7 8 7"), 15, "MEDIT indices are 1-based");
+  expect_parse_error(read_medit, replace_line(cube_mesh, 15, "1 2 3 4 5 6 7 9 7"), 15, "out of range");
+  expect_parse_error(read_medit, replace_line(cube_mesh, 15, "1 2 3 4 5 6 -7 8 7"), 15, "negative");
+  expect_parse_error(read_medit, replace_line(cube_mesh, 7, "1 nan 0 1"), 7, "not finite");
+  expect_parse_error(read_medit, replace_line(cube_mesh, 7, "1 inf 0 1"), 7, "not finite");
+  expect_parse_error(read_medit, replace_line(cube_mesh, 7, "1 1e999 0 1"), 7, "out of range");
+  expect_parse_error(read_medit, replace_line(cube_mesh, 7, "1 x 0 1"), 7, "a vertex y coordinate");
+  expect_parse_error(read_medit, replace_line(cube_mesh, 4, "9"), 13, "Hexahedra");  // 9th vertex is "Hexahedra"
+  expect_parse_error(read_medit, replace_line(cube_mesh, 4, "99999999999999"), 4, "more than the rest of the file");
+  expect_parse_error(read_medit, replace_line(cube_mesh, 14, "123456789"), 14, "more than the rest of the file");
+  expect_parse_error(read_medit, replace_line(cube_mesh, 14, "-1"), 14, "negative");
+  expect_parse_error(read_medit, replace_line(cube_mesh, 2, "Dimension 2"), 2, "only Dimension 3");
+  expect_parse_error(read_medit, replace_line(cube_mesh, 13, "Bogus"), 13, "unknown MEDIT keyword 'Bogus'");
+  expect_parse_error(read_medit, replace_line(cube_mesh, 1, "Hello"), 1, "not a MEDIT");
+  expect_parse_error(read_medit, std::string(""), 1, "empty file");
+  expect_parse_error(read_medit, cube_mesh.substr(0, cube_mesh.find("5 6 7 8 7")), 14, "more than the rest of the file");
+  expect_parse_error(read_medit, std::string("MeshVersionFormatted 1\nDimension 3\nVertices\n2\n0 0 0 0\n1 0 0"), 6,
+                     "unexpected end of file");
+  expect_parse_error(read_medit, std::string("MeshVersionFormatted 1\nVertices\n1\n0 0 0 0\n"), 2, "before Dimension");
+  expect_parse_error(read_medit, std::string("MeshVersionFormatted 1\nDimension 3\nQuadrilaterals 2\n1 2 3 4 0\nHexahedra 0\nEnd\n"), 5,
+                     "expected a number in Quadrilaterals");
+  expect_parse_error(read_medit, std::string("\x01\x02\xff garbage\0\0", 14), 1, "not a MEDIT");
+}
+
+TEST(Medit, HexahedraBeforeVerticesAreCheckedAtTheEnd) {
+  const std::string text =
+      "MeshVersionFormatted 1\nDimension 3\nHexahedra\n1\n1 2 3 4 5 6 7 9 0\n"
+      "Vertices\n8\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\nEnd\n";
+  expect_parse_error(read_medit, text, 3, "vertex index 9 in hexahedron 1 is out of range");
+}
+
+}  // namespace
+}  // namespace hexdual

@@ -1,0 +1,165 @@
+// Tests of the format dispatch, atomic writing, and the refusal of states vertex lists cannot hold.
+#include "hexdual/io/mesh_io.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "hexdual/topology/hex_reference_element.h"
+#include "io_test_helpers.h"
+#include "test_support.h"
+
+namespace hexdual {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh, empty folder for one test's files.
+fs::path scratch_folder(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() / ("hexdual_mesh_io_" + name + "_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+// The atomic-pillow state of hex_topology_test: a cube, and two hexes on the same 8 vertices stacked on its
+// top face, one on the cube's top quad Q1 and one on a second quad Q2 with the same vertices and edges.
+HexMesh make_pillow_mesh(QuadHandle& q1, QuadHandle& q2) {
+  HexMesh mesh;
+  std::array<VertexHandle, 12> v;
+  for (int i = 0; i < 12; ++i) v[i] = mesh.add_vertex(Vec3(i & 1, (i >> 1) & 1, i / 4));
+  auto edge = [&](int a, int b) { return mesh.add_edge(v[a], v[b]); };
+  std::array<EdgeHandle, 12> ce;
+  for (int i = 0; i < 12; ++i) ce[i] = edge(reference_hex::edge_corners[i][0], reference_hex::edge_corners[i][1]);
+  auto quad_of = [&](std::array<int, 4> c, std::array<EdgeHandle, 4> e) {
+    return mesh.add_quad({v[c[0]], v[c[1]], v[c[2]], v[c[3]]}, e);
+  };
+  std::array<QuadHandle, 6> cq;
+  cq[0] = quad_of({0, 4, 7, 3}, {ce[8], ce[7], ce[11], ce[3]});
+  cq[1] = quad_of({1, 2, 6, 5}, {ce[1], ce[10], ce[5], ce[9]});
+  cq[2] = quad_of({0, 1, 5, 4}, {ce[0], ce[9], ce[4], ce[8]});
+  cq[3] = quad_of({3, 7, 6, 2}, {ce[11], ce[6], ce[10], ce[2]});
+  cq[4] = quad_of({0, 3, 2, 1}, {ce[3], ce[2], ce[1], ce[0]});
+  cq[5] = quad_of({4, 5, 6, 7}, {ce[4], ce[5], ce[6], ce[7]});
+  q1 = cq[5];
+  mesh.add_hex({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]}, cq);
+  q2 = quad_of({4, 5, 6, 7}, {ce[4], ce[5], ce[6], ce[7]});
+  std::array<EdgeHandle, 4> up{edge(4, 8), edge(5, 9), edge(6, 10), edge(7, 11)};
+  std::array<EdgeHandle, 4> inner{edge(8, 9), edge(9, 10), edge(10, 11), edge(11, 8)};
+  const QuadHandle top = quad_of({8, 9, 10, 11}, inner);
+  const QuadHandle x0 = quad_of({4, 8, 11, 7}, {up[0], inner[3], up[3], ce[7]});
+  const QuadHandle x1 = quad_of({5, 6, 10, 9}, {ce[5], up[2], inner[1], up[1]});
+  const QuadHandle y0 = quad_of({4, 5, 9, 8}, {ce[4], up[1], inner[0], up[0]});
+  const QuadHandle y1 = quad_of({7, 11, 10, 6}, {up[3], inner[2], up[2], ce[6]});
+  mesh.add_hex({v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]}, {x0, x1, y0, y1, q1, top});
+  mesh.add_hex({v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]}, {x0, x1, y0, y1, q2, top});
+  return mesh;
+}
+
+TEST(MeshIo, FormatForPath) {
+  EXPECT_EQ(format_for_path("a/b.mesh"), MeshFormat::medit);
+  EXPECT_EQ(format_for_path("b.VTK"), MeshFormat::vtk);
+  EXPECT_EQ(format_for_path("b.vtu"), MeshFormat::vtu);
+  EXPECT_EQ(format_for_path("b.msh"), MeshFormat::gmsh);
+  EXPECT_EQ(format_for_path("b.ovm"), MeshFormat::ovm);
+  EXPECT_THROW((void)format_for_path("b.stl"), std::invalid_argument);
+  EXPECT_THROW((void)format_for_path("noextension"), std::invalid_argument);
+  EXPECT_TRUE(can_read(MeshFormat::medit));
+  EXPECT_TRUE(can_read(MeshFormat::ovm));
+  EXPECT_FALSE(can_read(MeshFormat::vtu));
+}
+
+TEST(MeshIo, ParseErrorMessage) {
+  const ParseError with_line("a.mesh", 12, "bad thing");
+  EXPECT_STREQ(with_line.what(), "a.mesh:12: bad thing");
+  EXPECT_EQ(with_line.line(), 12u);
+  EXPECT_EQ(with_line.source(), "a.mesh");
+  EXPECT_EQ(with_line.message(), "bad thing");
+  EXPECT_STREQ(ParseError("a.vtk", 0, "binary junk").what(), "a.vtk: binary junk");
+}
+
+TEST(MeshIo, WritesAndReadsEveryVertexListFormatByExtension) {
+  const fs::path folder = scratch_folder("roundtrip");
+  const HexMesh mesh = test::labelled_grid();
+  for (const char* name : {"m.mesh", "m.vtk", "m.msh"}) {
+    write_mesh(folder / name, mesh);
+    const ReadResult back = read_mesh(folder / name);
+    test::expect_same_mesh(mesh, back.mesh, /*vertex_labels=*/std::string(name) != "m.msh");
+  }
+  write_mesh(folder / "m.vtu", mesh);
+  EXPECT_TRUE(fs::exists(folder / "m.vtu"));
+  EXPECT_THROW((void)read_mesh(folder / "m.vtu"), std::invalid_argument);
+  // Only the four files: no temporary left behind.
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 4);
+  fs::remove_all(folder);
+}
+
+TEST(MeshIo, ReadMeshReportsAMissingFileAndNamesTheSourceInErrors) {
+  const fs::path folder = scratch_folder("errors");
+  EXPECT_THROW((void)read_mesh(folder / "absent.mesh"), std::runtime_error);
+  { std::ofstream(folder / "bad.mesh") << "MeshVersionFormatted 1\nDimension 3\nVertices\n1\n0 0 nan 0\n"; }
+  try {
+    (void)read_mesh(folder / "bad.mesh");
+    ADD_FAILURE() << "no ParseError";
+  } catch (const ParseError& error) {
+    EXPECT_EQ(error.line(), 5u);
+    EXPECT_EQ(error.source(), (folder / "bad.mesh").string());
+  }
+  fs::remove_all(folder);
+}
+
+TEST(MeshIo, AGridIsRepresentable) { EXPECT_TRUE(representable_as_vertex_lists(test::labelled_grid()).empty()); }
+
+TEST(MeshIo, AnAtomicPillowIsNotRepresentableAndNothingIsWritten) {
+  QuadHandle q1, q2;
+  const HexMesh mesh = make_pillow_mesh(q1, q2);
+  const std::vector<std::string> problems = representable_as_vertex_lists(mesh);
+  ASSERT_EQ(problems.size(), 1u);
+  const std::string expected = "quads " + std::to_string(q1.index()) + " and " + std::to_string(q2.index()) +
+                               " lie on the same vertices (4 5 6 7)";
+  EXPECT_NE(problems[0].find(expected), std::string::npos) << problems[0];
+  EXPECT_NE(problems[0].find(".ovm"), std::string::npos);
+
+  const fs::path folder = scratch_folder("pillow");
+  for (const char* name : {"p.mesh", "p.vtk", "p.vtu", "p.msh"}) {
+    try {
+      write_mesh(folder / name, mesh);
+      ADD_FAILURE() << "no UnrepresentableError for " << name;
+    } catch (const UnrepresentableError& error) {
+      EXPECT_NE(std::string(error.what()).find(expected), std::string::npos) << error.what();
+    }
+  }
+  EXPECT_TRUE(fs::is_empty(folder));
+  fs::remove_all(folder);
+}
+
+TEST(MeshIo, OrphanQuadsEdgesAndDuplicateEdgesAreNamed) {
+  HexMesh mesh = test::unit_cube();
+  const VertexHandle a = mesh.add_vertex(Vec3(5, 0, 0));
+  const VertexHandle b = mesh.add_vertex(Vec3(6, 0, 0));
+  const EdgeHandle lonely = mesh.add_edge(a, b);
+  const EdgeHandle twin = mesh.add_edge(a, b);
+  const std::vector<std::string> problems = representable_as_vertex_lists(mesh);
+  ASSERT_EQ(problems.size(), 3u);
+  EXPECT_NE(problems[0].find("edge " + std::to_string(lonely.index()) + " (vertices 8 9) is on no quad"), std::string::npos) << problems[0];
+  EXPECT_NE(problems[1].find("edge " + std::to_string(twin.index())), std::string::npos) << problems[1];
+  EXPECT_NE(problems[2].find("edges " + std::to_string(lonely.index()) + " and " + std::to_string(twin.index()) +
+                             " join the same vertices (8 9)"), std::string::npos) << problems[2];
+
+  HexMesh cube = test::unit_cube();
+  cube.delete_hex(HexHandle(0));
+  const std::vector<std::string> orphans = representable_as_vertex_lists(cube);
+  ASSERT_EQ(orphans.size(), 6u);
+  EXPECT_NE(orphans[0].find("quad 0 (vertices"), std::string::npos) << orphans[0];
+  EXPECT_NE(orphans[0].find("is on no hex"), std::string::npos);
+}
+
+TEST(MeshIo, AFailingWriteLeavesNoFile) {
+  const fs::path folder = scratch_folder("failing");
+  EXPECT_THROW(write_mesh(folder / "no_such_dir" / "m.mesh", test::unit_cube()), std::runtime_error);
+  EXPECT_TRUE(fs::is_empty(folder));
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace hexdual
