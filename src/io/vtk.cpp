@@ -114,6 +114,7 @@ class VtkReader {
   ReadResult read() {
     read_header();
     while (true) {
+      cursor_.skip_space();
       const std::size_t keyword_line = cursor_.line();
       const std::string_view keyword = cursor_.next_token();
       if (keyword.empty()) break;

@@ -1,0 +1,121 @@
+// Tests of the Gmsh .msh 4.1 reader and writer: round trips, physical tags as labels, sparse node tags,
+// a file made by gmsh itself, and bad input.
+#include "hexdual/io/gmsh.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "io_test_helpers.h"
+#include "test_support.h"
+
+namespace hexdual {
+namespace {
+
+using test::expect_parse_error;
+
+// One cube in volume 3 (physical 42), sparse node tags, a quad on surface 1, an unknown $Section.
+const std::string cube_msh =
+    "$MeshFormat\n"                         // 1
+    "4.1 0 8\n"                             // 2
+    "$EndMeshFormat\n"                      // 3
+    "$PhysicalNames\n1\n3 42 \"steel\"\n$EndPhysicalNames\n"  // 4-7
+    "$Entities\n"                           // 8
+    "0 0 1 1\n"                             // 9
+    "1 0 0 0 1 1 0 0 0\n"                   // 10
+    "3 0 0 0 1 1 1 1 42 1 1\n"              // 11
+    "$EndEntities\n"                        // 12
+    "$Nodes\n"                              // 13
+    "2 8 10 1000\n"                         // 14
+    "2 1 0 4\n"                             // 15
+    "10\n20\n30\n40\n"                      // 16-19
+    "0 0 0\n1 0 0\n1 1 0\n0 1 0\n"          // 20-23
+    "3 3 1 4\n"                             // 24
+    "500\n600\n700\n1000\n"                 // 25-28
+    "0 0 1 0.1 0.2 0.3\n1 0 1 0 0 0\n1 1 1 0 0 0\n0 1 1 0 0 0\n"  // 29-32
+    "$EndNodes\n"                           // 33
+    "$Elements\n"                           // 34
+    "2 2 1 2\n"                             // 35
+    "2 1 3 1\n"                             // 36
+    "1 10 20 30 40\n"                       // 37
+    "3 3 5 1\n"                             // 38
+    "2 10 20 30 40 500 600 700 1000\n"      // 39
+    "$EndElements\n"                        // 40
+    "$Comments\nanything $Here\n$EndComments\n";  // 41-43
+
+std::string replace_line(const std::string& text, std::size_t number, const std::string& replacement) {
+  std::istringstream in(text);
+  std::string line, out;
+  for (std::size_t i = 1; std::getline(in, line); ++i) out += (i == number ? replacement : line) + "\n";
+  return out;
+}
+
+TEST(Gmsh, ReadsSparseTagsPhysicalLabelsAndSkipsOtherElements) {
+  const ReadResult result = read_gmsh(cube_msh, "cube.msh");
+  EXPECT_EQ(result.report.format, "gmsh");
+  ASSERT_EQ(result.mesh.topology().num_vertices(), 8u);
+  ASSERT_EQ(result.mesh.topology().num_hexes(), 1u);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 42);
+  EXPECT_EQ(result.mesh.position(VertexHandle(4)), Vec3(0, 0, 1));
+  const auto corners = result.mesh.topology().hex_vertices(HexHandle(0));
+  for (std::uint32_t i = 0; i < 8; ++i) EXPECT_EQ(corners[i].index(), i);
+  EXPECT_EQ(result.report.skipped.at("gmsh element type 3 (quad)"), 1u);
+  EXPECT_EQ(result.report.skipped.at("gmsh section $PhysicalNames"), 1u);
+  EXPECT_EQ(result.report.skipped.at("gmsh section $Comments"), 1u);
+}
+
+TEST(Gmsh, RoundTripKeepsPointsHexesAndLabels) {
+  const HexMesh mesh = test::labelled_grid();
+  std::ostringstream out;
+  write_gmsh(out, mesh);
+  EXPECT_TRUE(out.str().starts_with("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"));
+  const ReadResult back = read_gmsh(out.str(), "round.msh");
+  test::expect_same_mesh(mesh, back.mesh, /*vertex_labels=*/false);
+  EXPECT_TRUE(back.report.skipped.empty());
+}
+
+TEST(Gmsh, WritesAnEmptyMesh) {
+  const ReadResult back = read_gmsh([] {
+    std::ostringstream out;
+    write_gmsh(out, HexMesh());
+    return out.str();
+  }(), "empty.msh");
+  EXPECT_EQ(back.mesh.topology().num_vertices(), 0u);
+}
+
+TEST(Gmsh, ReadsAGmshMadeFile) {
+  const std::string text = test::file_text(std::filesystem::path(HEXDUAL_SOURCE_DIR) / "tests/io/data/box.msh");
+  ASSERT_FALSE(text.empty());
+  const ReadResult result = read_gmsh(text, "box.msh");
+  // Counted in the file: $Nodes "27 539 1 539"; element blocks of 8 points, 56 lines, 6 x 42 quads, 368 hexes.
+  EXPECT_EQ(result.mesh.topology().num_vertices(), 539u);
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 368u);
+  EXPECT_EQ(result.report.skipped.at("gmsh element type 15 (point)"), 8u);
+  EXPECT_EQ(result.report.skipped.at("gmsh element type 1 (line)"), 56u);
+  EXPECT_EQ(result.report.skipped.at("gmsh element type 3 (quad)"), 252u);
+  EXPECT_EQ(result.report.skipped.size(), 3u);
+  EXPECT_FALSE(has_errors(result.report.findings));
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 7);  // Physical Volume(7) in box.geo
+  // The box's surface is the 252 quads gmsh wrote.
+  EXPECT_EQ(result.mesh.topology().boundary_quads().size(), 252u);
+}
+
+TEST(Gmsh, BadInputNamesTheLine) {
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 2, "2.2 0 8"), 2, "version 2.2 is not supported");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 2, "4.1 1 8"), 2, "binary Gmsh files are not supported");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 1, "$Nodes"), 1, "must start with $MeshFormat");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 21, "1 nan 0"), 21, "not finite");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 39, "2 10 20 30 40 500 600 700 999"), 39, "node tag 999 is not in $Nodes");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 28, "500"), 32, "node tag 500 is used twice");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 14, "2 9 10 1000"), 32, "declares 9 nodes but its blocks hold 8");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 24, "3 3 1 99999999999"), 24, "more than the rest");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 33, "$EndNode"), 33, "expected $EndNodes");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 43, "$EndComment"), 41, "$Comments has no $EndComments");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 38, "2 3 5 1"), 38, "hexahedra in an entity of dimension 2");
+  expect_parse_error(read_gmsh, std::string("garbage\n"), 1, "expected a $Section");
+  expect_parse_error(read_gmsh, std::string(""), 1, "no $MeshFormat");
+  expect_parse_error(read_gmsh, cube_msh.substr(0, cube_msh.find("$Nodes")), 13, "no $Nodes");
+}
+
+}  // namespace
+}  // namespace hexdual

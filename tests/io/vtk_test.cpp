@@ -1,0 +1,212 @@
+// Tests of the legacy VTK reader and writer: ASCII and BINARY round trips, the VTK 5.1 cell layout, data
+// sections read past or taken as labels, the real MFEM and MOAB files, a Gmsh-made file, and bad input.
+#include "hexdual/io/vtk.h"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <sstream>
+
+#include "io_test_helpers.h"
+#include "test_support.h"
+
+namespace hexdual {
+namespace {
+
+using test::expect_parse_error;
+
+const std::string cube_vtk =
+    "# vtk DataFile Version 3.0\n"          // 1
+    "cube\n"                                // 2
+    "ASCII\n"                               // 3
+    "DATASET UNSTRUCTURED_GRID\n"           // 4
+    "POINTS 9 float\n"                      // 5
+    "0 0 0\n1 0 0\n1 1 0\n0 1 0\n"          // 6-9
+    "0 0 1\n1 0 1\n1 1 1\n0 1 1\n"          // 10-13
+    "5 5 5\n"                               // 14
+    "CELLS 3 16\n"                          // 15
+    "8 0 1 2 3 4 5 6 7\n"                   // 16
+    "4 0 1 2 3\n"                           // 17
+    "1 8\n"                                 // 18
+    "CELL_TYPES 3\n"                        // 19
+    "12\n9\n1\n"                            // 20-22
+    "POINT_DATA 9\n"                        // 23
+    "VECTORS velocity float\n"              // 24
+    "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n"  // 25
+    "CELL_DATA 3\n"                         // 26
+    "SCALARS pressure double 2\n"           // 27
+    "LOOKUP_TABLE default\n"                // 28
+    "1 2 3 4 5 6\n"                         // 29
+    "FIELD FieldData 2\n"                   // 30
+    "weight 1 3 float\n0.5 0.5 0.5\n"       // 31-32
+    "gmsh:physical 1 3 int\n4 5 6\n";       // 33-34
+
+std::string replace_line(const std::string& text, std::size_t number, const std::string& replacement) {
+  std::istringstream in(text);
+  std::string line, out;
+  for (std::size_t i = 1; std::getline(in, line); ++i) out += (i == number ? replacement : line) + "\n";
+  return out;
+}
+
+// How many points the file declares, read independently of the reader.
+std::size_t declared_points(const std::string& text) {
+  const std::size_t at = text.find("POINTS ");
+  return std::stoul(text.substr(at + 7));
+}
+
+TEST(Vtk, ReadsHexesSkipsOtherCellsAndTakesLabelsFromAField) {
+  const ReadResult result = read_vtk(cube_vtk, "cube.vtk");
+  EXPECT_EQ(result.report.format, "vtk");
+  EXPECT_EQ(result.mesh.topology().num_vertices(), 9u);
+  ASSERT_EQ(result.mesh.topology().num_hexes(), 1u);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 4);
+  EXPECT_EQ(result.report.skipped.at("vtk cell type 9 (quad)"), 1u);
+  EXPECT_EQ(result.report.skipped.at("vtk cell type 1 (vertex)"), 1u);
+  EXPECT_EQ(result.report.skipped.size(), 2u);
+}
+
+TEST(Vtk, ReadsTheVtk51OffsetsLayout) {
+  const std::string text =
+      "# vtk DataFile Version 5.1\nv51\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+      "POINTS 8 double\n0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1\n"
+      "METADATA\nINFORMATION 0\n\n"
+      "CELLS 3 12\nOFFSETS vtktypeint64\n0 8 12\nCONNECTIVITY vtktypeint64\n0 1 2 3 4 5 6 7 4 5 6 7\n"
+      "CELL_TYPES 2\n12\n9\nCELL_DATA 2\nSCALARS material int 1\nLOOKUP_TABLE default\n3 4\n";
+  const ReadResult result = read_vtk(text, "v51.vtk");
+  ASSERT_EQ(result.mesh.topology().num_hexes(), 1u);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 3);
+  EXPECT_EQ(result.report.skipped.at("vtk cell type 9 (quad)"), 1u);
+}
+
+TEST(Vtk, AsciiAndBinaryRoundTrips) {
+  const HexMesh mesh = test::labelled_grid();
+  for (const bool binary : {false, true}) {
+    std::ostringstream out;
+    WriteOptions options;
+    options.binary = binary;
+    write_vtk(out, mesh, options);
+    EXPECT_NE(out.str().find(binary ? "\nBINARY\n" : "\nASCII\n"), std::string::npos);
+    const ReadResult back = read_vtk(out.str(), binary ? "binary.vtk" : "ascii.vtk");
+    test::expect_same_mesh(mesh, back.mesh);
+    EXPECT_TRUE(back.report.skipped.empty());
+  }
+}
+
+// A BINARY file written here, not by write_vtk: float points, VTK 5.1 cells with 64-bit offsets, data after.
+TEST(Vtk, ReadsBinaryFloatPointsAnd64BitOffsets) {
+  std::string text = "# vtk DataFile Version 5.1\nb\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 float\n";
+  auto put = [&text](std::uint64_t bits, int bytes) {
+    for (int i = bytes - 1; i >= 0; --i) text.push_back(static_cast<char>((bits >> (8 * i)) & 0xff));
+  };
+  const float corners[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  for (const auto& c : corners)
+    for (float x : c) put(std::bit_cast<std::uint32_t>(x * 0.5f), 4);
+  text += "\nCELLS 2 8\nOFFSETS vtktypeint64\n";
+  put(0, 8);
+  put(8, 8);
+  text += "\nCONNECTIVITY vtktypeint64\n";
+  for (int i = 0; i < 8; ++i) put(i, 8);
+  text += "\nCELL_TYPES 1\n";
+  put(12, 4);
+  text += "\nCELL_DATA 1\nSCALARS CellEntityIds int 1\nLOOKUP_TABLE default\n";
+  put(static_cast<std::uint32_t>(-3), 4);
+  text += "\n";
+  const ReadResult result = read_vtk(text, "b.vtk");
+  ASSERT_EQ(result.mesh.topology().num_hexes(), 1u);
+  EXPECT_EQ(result.mesh.position(VertexHandle(6)), Vec3(0.5, 0.5, 0.5));
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), -3);
+}
+
+TEST(Vtk, ReadsBeamHexWithMaterials) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  const ReadResult result = read_vtk(test::file_text(test::shared_data() / "real/beam-hex.vtk"), "beam-hex.vtk");
+  EXPECT_EQ(result.mesh.topology().num_vertices(), 36u);
+  ASSERT_EQ(result.mesh.topology().num_hexes(), 8u);
+  for (std::uint32_t h = 0; h < 8; ++h) EXPECT_EQ(result.mesh.hex_label(HexHandle(h)), h < 4 ? 1 : 2);
+  // A row of 8 cubes: 8*6 - 7 shared quads.
+  EXPECT_EQ(result.mesh.topology().num_quads(), 41u);
+}
+
+TEST(Vtk, ReadsFichera) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  const ReadResult result = read_vtk(test::file_text(test::shared_data() / "real/fichera.vtk"), "fichera.vtk");
+  EXPECT_EQ(result.mesh.topology().num_vertices(), 26u);
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 7u);
+}
+
+TEST(Vtk, ReadsTheTwelveMoabFlipFiles) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  // Hex counts from the pair names (../shared/docs/bern-flips.md): hexPQ before, hexQP after.
+  const std::vector<std::pair<std::string, std::size_t>> files = {
+      {"hex30", 1}, {"hex03", 7}, {"hex20", 2}, {"hex02", 6}, {"hex10", 3},  {"hex01", 5},
+      {"hex21", 3}, {"hex12", 5}, {"hex111", 4}, {"hex112", 4}, {"hex001", 4}, {"hex002", 4}};
+  for (const auto& [name, hexes] : files) {
+    const std::string text = test::file_text(test::shared_data() / "bern-flips-moab" / (name + ".vtk"));
+    const ReadResult result = read_vtk(text, name + ".vtk");
+    EXPECT_EQ(result.mesh.topology().num_hexes(), hexes) << name;
+    EXPECT_EQ(result.mesh.topology().num_vertices(), declared_points(text)) << name;
+    EXPECT_FALSE(has_errors(result.report.findings)) << name;
+  }
+}
+
+TEST(Vtk, ReadsAGmshMadeFile) {
+  const std::string text = test::file_text(std::filesystem::path(HEXDUAL_SOURCE_DIR) / "tests/io/data/box.vtk");
+  ASSERT_FALSE(text.empty());
+  const ReadResult result = read_vtk(text, "box.vtk");
+  // Counted in the file: CELL_TYPES holds 368 x 12, 252 x 9, 56 x 3 and 8 x 1.
+  EXPECT_EQ(result.mesh.topology().num_vertices(), 539u);
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 368u);
+  EXPECT_EQ(result.report.skipped.at("vtk cell type 9 (quad)"), 252u);
+  EXPECT_EQ(result.report.skipped.at("vtk cell type 3 (line)"), 56u);
+  EXPECT_EQ(result.report.skipped.at("vtk cell type 1 (vertex)"), 8u);
+  EXPECT_FALSE(has_errors(result.report.findings));
+  // CellEntityIds: gmsh writes the physical tag, Physical Volume(7) in box.geo.
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 7);
+}
+
+TEST(Vtk, UnknownDataAfterTheCellsIsIgnored) {
+  const std::string text = cube_vtk.substr(0, cube_vtk.find("POINT_DATA")) + "FROBNICATE 3\n\x01\x02 whatever\n";
+  const ReadResult result = read_vtk(text, "t.vtk");
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 1u);
+  EXPECT_EQ(result.report.skipped.at("vtk data after unknown keyword 'FROBNICATE'"), 1u);
+}
+
+TEST(Vtk, BadInputNamesTheLine) {
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 1, "# not vtk"), 1, "not a legacy VTK file");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 3, "TEXT"), 3, "ASCII or BINARY");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 4, "DATASET POLYDATA"), 4, "UNSTRUCTURED_GRID");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 8, "1 nan 0"), 8, "not finite");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 8, "1 -inf 0"), 8, "not finite");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 5, "POINTS 9 complex"), 5, "unknown VTK data type");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 5, "POINTS 99999999999 float"), 5, "more than the rest");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "8 0 1 2 3 4 5 6 9"), 15, "refers to point 9");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "8 0 1 2 3 4 5 6 -1"), 15, "refers to point -1");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "9 0 1 2 3 4 5 6 7"), 15, "cell list");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "7 0 1 2 3 4 5 6 7"), 15, "cell list");
+  expect_parse_error(read_vtk, replace_line(replace_line(cube_vtk, 16, "7 0 1 2 3 4 5 6"), 15, "CELLS 3 15"), 15,
+                     "hexahedron (type 12) with 7 points");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 19, "CELL_TYPES 2"), 19, "CELL_TYPES has 2 entries but CELLS has 3");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 21, "x"), 21, "cell types");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 26, "CELL_DATA 4"), 26, "does not match");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 14, "STUFF"), 14, "point coordinates");
+  expect_parse_error(read_vtk, cube_vtk.substr(0, cube_vtk.find("1 2 3 4 5 6\n")) + "1 2 3              ", 29,
+                     "unexpected end of file");
+  expect_parse_error(read_vtk, std::string("# vtk DataFile Version 3.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nBOGUS 3\n"), 5,
+                     "unknown VTK keyword 'BOGUS'");
+  expect_parse_error(read_vtk, std::string("# vtk DataFile Version 3.0\nx\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 2 double\n\x01\x02\x03"),
+                     6, "more than the rest");
+}
+
+TEST(Vtk, BinaryNanIsRefused) {
+  std::string text = "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 1 double\n";
+  for (int i = 0; i < 3; ++i) text += std::string("\x7f\xf8\0\0\0\0\0\0", 8);
+  try {
+    (void)read_vtk(text, "nan.vtk");
+    ADD_FAILURE() << "no ParseError";
+  } catch (const ParseError& error) {
+    EXPECT_NE(std::string(error.what()).find("not finite"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace hexdual
