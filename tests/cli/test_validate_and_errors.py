@@ -50,7 +50,7 @@ def test_inverted_hex_exits_1(hexdual, tmp_path):
 
 
 @pytest.mark.parametrize("text,line", [
-    ("MeshVersionFormatted 2\nDimension 3\nVertices\n2\n0 0 0 0\n1 1\n", 6),
+    ("MeshVersionFormatted 2\nDimension 3\nVertices\n2\n0 0 0 0\n1 1 1 0\nHexahedra\n1\n1 2 3 4 5 6 7 8 0\nEnd\n", 9),
     ("MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 nan 0 0\nEnd\n", 5),
 ])
 def test_unreadable_file_exits_2_with_file_and_line(hexdual, tmp_path, text, line):
@@ -112,10 +112,11 @@ def pillow_ovm():
              face([3, 0, 4, 7]), face([4, 5, 6, 7]), face([8, 9, 10, 11]), face([4, 5, 9, 8]), face([5, 6, 10, 9]),
              face([6, 7, 11, 10]), face([7, 4, 8, 11])]
     # Halfface 2f is face f as listed, 2f+1 reversed. Cube: all as listed. P1 on face 1 (seen from above,
-    # so reversed), P2 on face 6 likewise; both use the pillow faces 7..11 with the same orientation.
+    # so reversed); P2 lies across the 5 shared faces from P1, so it takes their opposite halffaces and
+    # face 6 as listed (P2 is then inverted: no placement makes both pillow hexes positive).
     cube = "6 0 2 4 6 8 10"
     p1 = "6 3 14 16 18 20 22"
-    p2 = "6 13 15 17 19 21 23"
+    p2 = "6 12 15 17 19 21 23"
     text = PILLOW_OVM + f"Edges\n{len(edges)}\n" + "".join(f"{a} {b}\n" for a, b in edges)
     text += f"Faces\n{len(faces)}\n" + "".join(f + "\n" for f in faces)
     text += "Polyhedra\n3\n" + "\n".join([cube, p1, p2]) + "\n"
