@@ -58,7 +58,11 @@ TEST_P(GridCounts, EveryHexFaceIsItsQuadAndEveryEdgeHasTheRightValence) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, GridCounts,
-                         ::testing::Values(Size{1, 1, 1}, Size{3, 1, 2}, Size{2, 3, 4}, Size{1, 5, 1}, Size{4, 4, 4}));
+                         ::testing::Values(Size{1, 1, 1}, Size{3, 1, 2}, Size{2, 3, 4}, Size{1, 5, 1}, Size{4, 4, 4}),
+                         [](const auto& info) {
+                           return std::to_string(info.param.nx) + "x" + std::to_string(info.param.ny) + "x" +
+                                  std::to_string(info.param.nz);
+                         });
 
 TEST(Grid, SpacingAndOriginPlaceTheVertices) {
   const HexMesh mesh = make_grid({.nx = 2, .ny = 3, .nz = 4, .spacing = {0.5, 2.0, 1.5}, .origin = {1, -1, 3}});
