@@ -164,6 +164,25 @@ HexHandle HexTopology::add_hex(const std::array<VertexHandle, 8>& vertices, cons
   return h;
 }
 
+void HexTopology::replace_hex_quad(HexHandle h, int face, QuadHandle q) {
+  require_alive(*this, h, "replace_hex_quad");
+  require_alive(*this, q, "replace_hex_quad");
+  if (face < 0 || face >= 6) throw TopologyError("replace_hex_quad: local face " + std::to_string(face) + " does not exist");
+  const QuadHandle old = hex_quads(h)[face];
+  if (old == q) return;
+  if (local_face(h, q) >= 0) throw TopologyError("replace_hex_quad: " + name(q) + " is already a face of " + name(h));
+  if (num_quad_hexes(q) == 2) throw TopologyError("replace_hex_quad: " + name(q) + " already has 2 hexes");
+  if (!same_cycle(quad_vertices(q), hex_face_vertices(*this, h, face)))
+    throw TopologyError("replace_hex_quad: " + name(q) + " does not match local face " + std::to_string(face) +
+                        " of " + name(h));
+  HexHandle* old_slots = &quad_hexes_[2 * std::size_t{old.index()}];
+  if (old_slots[0] == h) old_slots[0] = old_slots[1];
+  old_slots[1] = HexHandle();
+  HexHandle* new_slots = &quad_hexes_[2 * std::size_t{q.index()}];
+  (new_slots[0].is_valid() ? new_slots[1] : new_slots[0]) = h;
+  hex_quads_[6 * std::size_t{h.index()} + static_cast<std::size_t>(face)] = q;
+}
+
 // ---- deletion -----------------------------------------------------------------------------------------
 
 void HexTopology::delete_hex(HexHandle h) {

@@ -169,3 +169,51 @@ TEST(HexTopology, RefusesBrokenEdits) {
 
 }  // namespace
 }  // namespace hexdual
+
+namespace hexdual {
+namespace {
+
+// For every face, the re-listed corners put that face at the bottom and keep the hex positively oriented:
+// checked on the unit cube by the sign of the triple product at corner 0, computed here by hand.
+TEST(HexReference, FrameOnFaceIsAProperRotation) {
+  const std::array<std::array<double, 3>, 8> cube{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                                   {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
+  for (int face = 0; face < 6; ++face) {
+    const auto frame = reference_hex::frame_on_face(face);
+    std::array<int, 8> sorted = frame;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(sorted, (std::array<int, 8>{0, 1, 2, 3, 4, 5, 6, 7})) << "face " << face;
+    // The bottom four are exactly the face's corners.
+    for (int i = 0; i < 4; ++i)
+      EXPECT_NE(std::find(reference_hex::face_corners[face].begin(), reference_hex::face_corners[face].end(), frame[i]),
+                reference_hex::face_corners[face].end());
+    auto vec = [&](int from, int to) {
+      return std::array<double, 3>{cube[frame[to]][0] - cube[frame[from]][0], cube[frame[to]][1] - cube[frame[from]][1],
+                                   cube[frame[to]][2] - cube[frame[from]][2]};
+    };
+    const auto a = vec(0, 1), b = vec(0, 3), c = vec(0, 4);
+    const double det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                       a[2] * (b[0] * c[1] - b[1] * c[0]);
+    EXPECT_DOUBLE_EQ(det, 1.0) << "face " << face;
+  }
+}
+
+TEST(HexTopology, ReplaceHexQuadMovesTheHexToTheNewQuad) {
+  HexMesh mesh = test::unit_cube();
+  const HexHandle h(0);
+  const QuadHandle top = mesh.topology().hex_quads(h)[5];
+  const auto v = mesh.topology().quad_vertices(top);
+  const auto e = mesh.topology().quad_edges(top);
+  const QuadHandle copy = mesh.add_quad(v, {e[0], e[1], e[2], e[3]});
+  const QuadHandle bottom = mesh.topology().hex_quads(h)[4];
+  EXPECT_THROW(mesh.replace_hex_quad(h, 4, copy), TopologyError);  // wrong face: nothing changes
+  EXPECT_EQ(mesh.topology().hex_quads(h)[4], bottom);
+  EXPECT_EQ(mesh.topology().num_quad_hexes(copy), 0);
+  mesh.replace_hex_quad(h, 5, copy);
+  EXPECT_EQ(mesh.topology().hex_quads(h)[5], copy);
+  EXPECT_EQ(mesh.topology().num_quad_hexes(top), 0);
+  EXPECT_EQ(mesh.topology().quad_hexes(copy)[0], h);
+}
+
+}  // namespace
+}  // namespace hexdual

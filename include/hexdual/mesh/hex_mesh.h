@@ -44,6 +44,7 @@ class HexMesh {
     return topology_.add_quad(v, e);
   }
   HexHandle add_hex(const std::array<VertexHandle, 8>& v, const std::array<QuadHandle, 6>& q, int label = 0);
+  void replace_hex_quad(HexHandle h, int face, QuadHandle q) { topology_.replace_hex_quad(h, face, q); }
   void delete_vertex(VertexHandle v) { topology_.delete_vertex(v); }
   void delete_edge(EdgeHandle e) { topology_.delete_edge(e); }
   void delete_quad(QuadHandle q) { topology_.delete_quad(q); }

@@ -30,4 +30,26 @@ inline constexpr std::array<std::array<int, 3>, 8> corner_neighbours{{
 
 [[nodiscard]] constexpr int opposite_face(int face) { return face ^ 1; }
 
+/// Whether two corners are joined by one of the hex's edges.
+[[nodiscard]] constexpr bool corners_adjacent(int a, int b) {
+  for (const auto& edge : edge_corners)
+    if ((edge[0] == a && edge[1] == b) || (edge[0] == b && edge[1] == a)) return true;
+  return false;
+}
+
+/// The corners of the hex re-listed so that local face `face` becomes the bottom (z-) face, with the same
+/// orientation: corner i of the re-listed hex is corner frame_on_face(face)[i] of the original. Operations
+/// use it to work on "the face at the bottom" whatever its local number.
+[[nodiscard]] constexpr std::array<int, 8> frame_on_face(int face) {
+  const auto& outward = face_corners[face];
+  // The bottom cycle, seen from inside the hex, is the outward cycle reversed.
+  std::array<int, 8> frame{outward[0], outward[3], outward[2], outward[1], -1, -1, -1, -1};
+  for (int i = 0; i < 4; ++i)
+    for (int c = 0; c < 8; ++c) {
+      const bool on_face = c == outward[0] || c == outward[1] || c == outward[2] || c == outward[3];
+      if (!on_face && corners_adjacent(frame[i], c)) frame[4 + i] = c;
+    }
+  return frame;
+}
+
 }  // namespace hexdual::reference_hex

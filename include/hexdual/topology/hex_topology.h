@@ -134,6 +134,10 @@ class HexTopology {
   /// face f's corners up to rotation and reversal, and each quad must have fewer than 2 hexes.
   HexHandle add_hex(const std::array<VertexHandle, 8>& vertices, const std::array<QuadHandle, 6>& quads);
 
+  /// Puts quad q on local face f of hex h in place of the quad there (which keeps its other hex, if any).
+  /// q must have face f's vertex cycle and fewer than 2 hexes. O(1); h keeps its handle.
+  void replace_hex_quad(HexHandle h, int face, QuadHandle q);
+
   // ---- deletion (O(valence)); an entity can only be deleted once nothing above it uses it -------------
   void delete_hex(HexHandle h);
   void delete_quad(QuadHandle q);  ///< requires that no hex uses q
