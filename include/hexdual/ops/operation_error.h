@@ -1,0 +1,27 @@
+// OperationError: a dual operation's precondition failed. The mesh is unchanged when it is thrown.
+//
+// what() reads "OPERATION: PRECONDITION: message naming the entities", e.g.
+// "face-shrink: quad-not-interior: quad 12 is on the boundary (one hex)".
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace hexdual {
+
+class OperationError : public std::runtime_error {
+ public:
+  OperationError(std::string operation, std::string precondition, const std::string& message)
+      : std::runtime_error(operation + ": " + precondition + ": " + message),
+        operation_(std::move(operation)),
+        precondition_(std::move(precondition)) {}
+  [[nodiscard]] const std::string& operation() const { return operation_; }
+  /// A stable kebab-case name of the precondition that failed.
+  [[nodiscard]] const std::string& precondition() const { return precondition_; }
+
+ private:
+  std::string operation_;
+  std::string precondition_;
+};
+
+}  // namespace hexdual
