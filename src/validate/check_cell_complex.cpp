@@ -1,6 +1,6 @@
 // Cell-complex checks by vertex set: in a cell complex no two edges, quads or hexes have the same vertices,
-// and no face's vertex set bounds more than two hexes. Entities are sorted by their sorted vertex sets,
-// so each check is one sort and one scan.
+// and no face's vertex set bounds more than two hexes. Entities are sorted by their sorted vertex sets
+// (bucketed by smallest vertex, so in linear time), then scanned once.
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -20,7 +20,7 @@ struct Keyed {
 };
 
 template <std::size_t N, class H, class Range, class VerticesOf>
-std::vector<Keyed<N>> sorted_keys(Range range, std::size_t count, VerticesOf vertices_of) {
+std::vector<Keyed<N>> vertex_set_keys(Range range, std::size_t count, VerticesOf vertices_of) {
   std::vector<Keyed<N>> keys;
   keys.reserve(count);
   for (H h : range) {
@@ -30,8 +30,22 @@ std::vector<Keyed<N>> sorted_keys(Range range, std::size_t count, VerticesOf ver
     std::ranges::sort(key.vertices);
     keys.push_back(key);
   }
-  std::ranges::sort(keys);
   return keys;
+}
+
+/// Sorts the keys by vertex set: a counting sort on the smallest vertex, then a sort within each bucket,
+/// which holds only the handful of entities whose smallest vertex that is.
+template <std::size_t N>
+void sort_by_vertex_set(std::vector<Keyed<N>>& keys, std::uint32_t vertex_capacity) {
+  std::vector<std::uint32_t> offsets(std::size_t{vertex_capacity} + 1, 0);
+  for (const Keyed<N>& key : keys) ++offsets[key.vertices[0] + 1];
+  for (std::size_t v = 1; v < offsets.size(); ++v) offsets[v] += offsets[v - 1];
+  std::vector<Keyed<N>> sorted(keys.size());
+  std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+  for (const Keyed<N>& key : keys) sorted[fill[key.vertices[0]]++] = key;
+  for (std::size_t v = 0; v + 1 < offsets.size(); ++v)
+    if (offsets[v + 1] - offsets[v] > 1) std::sort(sorted.begin() + offsets[v], sorted.begin() + offsets[v + 1]);
+  keys = std::move(sorted);
 }
 
 /// Calls on_group(first, last) for each run of two or more keys with the same vertex set.
@@ -60,7 +74,8 @@ std::string names(const std::vector<H>& handles) {
 }
 
 void check_edges(const HexTopology& t, FindingSink& sink) {
-  const auto keys = sorted_keys<2, EdgeHandle>(t.edges(), t.num_edges(), [&](EdgeHandle e) { return t.edge_vertices(e); });
+  auto keys = vertex_set_keys<2, EdgeHandle>(t.edges(), t.num_edges(), [&](EdgeHandle e) { return t.edge_vertices(e); });
+  sort_by_vertex_set(keys, t.vertex_capacity());
   for_each_shared_set(keys, [&](std::size_t begin, std::size_t end) {
     sink.report("edges-share-identical-vertices", Severity::error, [&](Finding& f) {
       f.edges = handles_in<EdgeHandle>(keys, begin, end);
@@ -71,7 +86,8 @@ void check_edges(const HexTopology& t, FindingSink& sink) {
 }
 
 void check_quads(const HexTopology& t, FindingSink& sink) {
-  const auto keys = sorted_keys<4, QuadHandle>(t.quads(), t.num_quads(), [&](QuadHandle q) { return t.quad_vertices(q); });
+  auto keys = vertex_set_keys<4, QuadHandle>(t.quads(), t.num_quads(), [&](QuadHandle q) { return t.quad_vertices(q); });
+  sort_by_vertex_set(keys, t.vertex_capacity());
   for_each_shared_set(keys, [&](std::size_t begin, std::size_t end) {
     const std::vector<QuadHandle> quads = handles_in<QuadHandle>(keys, begin, end);
     sink.report("quads-share-identical-vertices", Severity::error, [&](Finding& f) {
@@ -93,7 +109,8 @@ void check_quads(const HexTopology& t, FindingSink& sink) {
 }
 
 void check_hexes(const HexTopology& t, FindingSink& sink) {
-  const auto keys = sorted_keys<8, HexHandle>(t.hexes(), t.num_hexes(), [&](HexHandle h) { return t.hex_vertices(h); });
+  auto keys = vertex_set_keys<8, HexHandle>(t.hexes(), t.num_hexes(), [&](HexHandle h) { return t.hex_vertices(h); });
+  sort_by_vertex_set(keys, t.vertex_capacity());
   for_each_shared_set(keys, [&](std::size_t begin, std::size_t end) {
     sink.report("hexes-share-identical-vertices", Severity::error, [&](Finding& f) {
       f.hexes = handles_in<HexHandle>(keys, begin, end);

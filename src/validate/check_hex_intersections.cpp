@@ -1,11 +1,11 @@
 // Two hexes of a cell complex meet in nothing, one vertex, one shared edge or one shared quad. For each
 // hex, the hexes after it that share a corner are gathered from the vertex -> hex index; their shared
-// corners must be exactly one vertex, the two ends of an edge entity both use, or the four corners of a
-// quad entity both have as a face.
+// corners, as a mask of local corners in each hex, must be one corner, the two ends of a reference edge of
+// both that one edge entity of both joins, or the four corners of a face of both that is the same quad.
 #include <algorithm>
 #include <array>
-#include <iterator>
-#include <utility>
+#include <bit>
+#include <cstdint>
 #include <vector>
 
 #include "hexdual/topology/hex_reference_element.h"
@@ -15,63 +15,77 @@ namespace hexdual::validation {
 
 namespace {
 
-int local_corner(const HexTopology& t, HexHandle h, VertexHandle v) {
+using CornerMask = std::uint32_t;  // bit c: local corner c
+
+constexpr std::array<CornerMask, 6> face_masks() {
+  std::array<CornerMask, 6> masks{};
+  for (int f = 0; f < 6; ++f)
+    for (int c : reference_hex::face_corners[f]) masks[f] |= CornerMask{1} << c;
+  return masks;
+}
+
+constexpr std::array<CornerMask, 12> edge_masks() {
+  std::array<CornerMask, 12> masks{};
+  for (int e = 0; e < 12; ++e)
+    masks[e] = (CornerMask{1} << reference_hex::edge_corners[e][0]) | (CornerMask{1} << reference_hex::edge_corners[e][1]);
+  return masks;
+}
+
+template <std::size_t N>
+int index_of(const std::array<CornerMask, N>& masks, CornerMask mask) {
+  for (std::size_t i = 0; i < N; ++i)
+    if (masks[i] == mask) return static_cast<int>(i);
+  return -1;
+}
+
+CornerMask mask_in(const HexTopology& t, HexHandle h, const std::vector<VertexHandle>& vertices) {
   const auto corners = t.hex_vertices(h);
-  for (int c = 0; c < 8; ++c)
-    if (corners[c] == v) return c;
-  return -1;
+  CornerMask mask = 0;
+  for (VertexHandle v : vertices)
+    for (int c = 0; c < 8; ++c)
+      if (corners[c] == v) mask |= CornerMask{1} << c;
+  return mask;
 }
 
-/// The local face whose corners are exactly `vertices` (4 of them), or -1.
-int local_face_on(const HexTopology& t, HexHandle h, std::vector<VertexHandle> vertices) {
-  std::ranges::sort(vertices);
-  for (int f = 0; f < 6; ++f) {
-    std::array<VertexHandle, 4> face = hex_face_vertices(t, h, f);
-    std::ranges::sort(face);
-    if (std::ranges::equal(face, vertices)) return f;
-  }
-  return -1;
-}
-
-/// The edge entities among h's quad sides that join a and b.
-std::vector<EdgeHandle> edges_joining(const HexTopology& t, HexHandle h, VertexHandle a, VertexHandle b) {
+/// The edge entities joining the ends of reference edge r, as the sides of h's two faces at r.
+std::vector<EdgeHandle> edge_entities(const HexTopology& t, HexHandle h, int r) {
+  static constexpr auto faces = face_masks();
+  static constexpr auto edges = edge_masks();
+  const auto corners = t.hex_vertices(h);
+  const VertexHandle a = corners[reference_hex::edge_corners[r][0]];
+  const VertexHandle b = corners[reference_hex::edge_corners[r][1]];
   std::vector<EdgeHandle> result;
-  for (QuadHandle q : t.hex_quads(h))
-    for (EdgeHandle e : t.quad_edges(q)) {
+  for (int f = 0; f < 6; ++f) {
+    if ((faces[f] & edges[r]) != edges[r]) continue;
+    for (EdgeHandle e : t.quad_edges(t.hex_quads(h)[f])) {
       const auto ends = t.edge_vertices(e);
       if ((ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)) result.push_back(e);
     }
-  std::ranges::sort(result);
+  }
   return result;
 }
 
-bool is_reference_edge(int a, int b) {
-  for (const auto& edge : reference_hex::edge_corners)
-    if ((edge[0] == a && edge[1] == b) || (edge[0] == b && edge[1] == a)) return true;
-  return false;
+bool share_edge_entity(const HexTopology& t, HexHandle h1, int r1, HexHandle h2, int r2) {
+  const std::vector<EdgeHandle> first = edge_entities(t, h1, r1);
+  const std::vector<EdgeHandle> second = edge_entities(t, h2, r2);
+  return std::ranges::any_of(first, [&](EdgeHandle e) { return std::ranges::find(second, e) != second.end(); });
 }
 
-bool meet_in_shared_edge(const HexTopology& t, HexHandle h1, HexHandle h2, VertexHandle a, VertexHandle b) {
-  if (!is_reference_edge(local_corner(t, h1, a), local_corner(t, h1, b))) return false;
-  if (!is_reference_edge(local_corner(t, h2, a), local_corner(t, h2, b))) return false;
-  const std::vector<EdgeHandle> in_first = edges_joining(t, h1, a, b);
-  const std::vector<EdgeHandle> in_second = edges_joining(t, h2, a, b);
-  std::vector<EdgeHandle> common;
-  std::ranges::set_intersection(in_first, in_second, std::back_inserter(common));
-  return !common.empty();
-}
-
-bool meet_in_shared_quad(const HexTopology& t, HexHandle h1, HexHandle h2, const std::vector<VertexHandle>& shared) {
-  const int f1 = local_face_on(t, h1, shared);
-  const int f2 = local_face_on(t, h2, shared);
-  return f1 >= 0 && f2 >= 0 && t.hex_quads(h1)[f1] == t.hex_quads(h2)[f2];
-}
-
-bool meet_properly(const HexTopology& t, HexHandle h1, HexHandle h2, const std::vector<VertexHandle>& shared) {
-  switch (shared.size()) {
+bool meet_properly(const HexTopology& t, HexHandle h1, CornerMask mask1, HexHandle h2, CornerMask mask2) {
+  static constexpr auto faces = face_masks();
+  static constexpr auto edges = edge_masks();
+  switch (std::popcount(mask1)) {
     case 1: return true;
-    case 2: return meet_in_shared_edge(t, h1, h2, shared[0], shared[1]);
-    case 4: return meet_in_shared_quad(t, h1, h2, shared);
+    case 2: {
+      const int r1 = index_of(edges, mask1);
+      const int r2 = index_of(edges, mask2);
+      return r1 >= 0 && r2 >= 0 && share_edge_entity(t, h1, r1, h2, r2);
+    }
+    case 4: {
+      const int f1 = index_of(faces, mask1);
+      const int f2 = index_of(faces, mask2);
+      return f1 >= 0 && f2 >= 0 && t.hex_quads(h1)[f1] == t.hex_quads(h2)[f2];
+    }
     default: return false;
   }
 }
@@ -85,25 +99,37 @@ void report_improper_meeting(FindingSink& sink, HexHandle h1, HexHandle h2, cons
   });
 }
 
+/// (neighbour << 3) | local corner in h, for each later hex sharing corner c of h; sorted.
+void gather_later_neighbours(const HexTopology& t, const VertexHexIndex& index, HexHandle h,
+                             std::vector<std::uint64_t>& entries) {
+  entries.clear();
+  const auto corners = t.hex_vertices(h);
+  for (int c = 0; c < 8; ++c)
+    for (HexHandle other : index.hexes_at(corners[c]))
+      if (other > h) entries.push_back((std::uint64_t{other.index()} << 3) | static_cast<std::uint64_t>(c));
+  std::ranges::sort(entries);
+}
+
 }  // namespace
 
 void check_hex_intersections(const HexTopology& topology, const VertexHexIndex& index, FindingSink& sink) {
-  std::vector<std::pair<HexHandle, VertexHandle>> later_neighbours;  // (neighbour, shared corner)
+  std::vector<std::uint64_t> entries;
   std::vector<VertexHandle> shared;
   for (HexHandle h1 : topology.hexes()) {
-    later_neighbours.clear();
-    for (VertexHandle v : topology.hex_vertices(h1))
-      for (HexHandle h2 : index.hexes_at(v))
-        if (h2 > h1) later_neighbours.emplace_back(h2, v);
-    std::ranges::sort(later_neighbours);
-    for (std::size_t begin = 0; begin < later_neighbours.size();) {
-      const HexHandle h2 = later_neighbours[begin].first;
+    gather_later_neighbours(topology, index, h1, entries);
+    const auto corners = topology.hex_vertices(h1);
+    for (std::size_t begin = 0; begin < entries.size();) {
+      const HexHandle h2(static_cast<std::uint32_t>(entries[begin] >> 3));
+      CornerMask mask1 = 0;
       shared.clear();
       std::size_t end = begin;
-      for (; end < later_neighbours.size() && later_neighbours[end].first == h2; ++end)
-        shared.push_back(later_neighbours[end].second);
-      shared.erase(std::unique(shared.begin(), shared.end()), shared.end());
-      if (!meet_properly(topology, h1, h2, shared)) report_improper_meeting(sink, h1, h2, shared);
+      for (; end < entries.size() && (entries[end] >> 3) == h2.index(); ++end) {
+        const int c = static_cast<int>(entries[end] & 7u);
+        mask1 |= CornerMask{1} << c;
+        shared.push_back(corners[c]);
+      }
+      if (!meet_properly(topology, h1, mask1, h2, mask_in(topology, h2, shared)))
+        report_improper_meeting(sink, h1, h2, shared);
       begin = end;
     }
   }

@@ -1,10 +1,8 @@
 // Incidence checks: downward handles alive, entity-internal consistency, and upward lists that agree with
-// the downward ones (compared in bulk as sorted lists of pairs).
+// the downward ones (one counter per downward slot, no sorting).
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <iterator>
-#include <type_traits>
 
 #include "validate_checks.h"
 
@@ -149,57 +147,84 @@ void check_hex_faces(const HexTopology& t, HexHandle h, FindingSink& sink) {
   }
 }
 
-using Pair = std::uint64_t;  // (lower entity index << 32) | upper entity index
-Pair pair_of(std::uint32_t lower, std::uint32_t upper) { return (Pair{lower} << 32) | upper; }
+// Upward lists against downward incidences without sorting: every listed (lower, upper) pair must be a
+// downward incidence, listed at most once (a counter per downward slot), and every downward slot must be
+// listed, which with the first two makes the upward multiset equal to the downward one.
 
-template <class Lower, class Upper>
-void report_pair_differences(std::vector<Pair>& downward, std::vector<Pair>& upward, FindingSink& sink) {
-  std::ranges::sort(downward);
-  std::ranges::sort(upward);
-  std::vector<Pair> missing_up;
-  std::vector<Pair> extra_up;
-  std::ranges::set_difference(downward, upward, std::back_inserter(missing_up));
-  std::ranges::set_difference(upward, downward, std::back_inserter(extra_up));
-  auto report = [&](Pair p, const char* how) {
-    const Lower lower(static_cast<std::uint32_t>(p >> 32));
-    const Upper upper(static_cast<std::uint32_t>(p & 0xffffffffu));
-    sink.report("upward-incidence-mismatch", Severity::error, [&](Finding& f) {
-      f.message = name(lower) + " and " + name(upper) + ": " + how;
-      if constexpr (std::is_same_v<Lower, VertexHandle>) {
-        f.vertices = {lower};
-        f.edges = {upper};
-      } else {
-        f.edges = {lower};
-        f.quads = {upper};
-      }
-    });
-  };
-  for (Pair p : missing_up) report(p, "the upward list misses an incidence the downward one has");
-  for (Pair p : extra_up) report(p, "the upward list has an incidence the downward one lacks");
+void upward_mismatch(FindingSink& sink, const std::string& message, auto attach) {
+  sink.report("upward-incidence-mismatch", Severity::error, [&](Finding& f) {
+    f.message = message;
+    attach(f);
+  });
+}
+
+/// The end of e at v not yet counted (0 or 1), or -1 when v is not an end of e or both are counted.
+int uncounted_end(const HexTopology& t, EdgeHandle e, VertexHandle v, const std::vector<std::uint8_t>& listed) {
+  const auto ends = t.edge_vertices(e);
+  for (int end = 0; end < 2; ++end)
+    if (ends[end] == v && !listed[2 * std::size_t{e.index()} + end]) return end;
+  return -1;
 }
 
 void check_vertex_edge_lists(const HexTopology& t, FindingSink& sink) {
-  std::vector<Pair> downward;
-  std::vector<Pair> upward;
-  downward.reserve(2 * t.num_edges());
-  upward.reserve(2 * t.num_edges());
-  for (EdgeHandle e : t.edges())
-    for (VertexHandle v : t.edge_vertices(e)) downward.push_back(pair_of(v.index(), e.index()));
+  std::vector<std::uint8_t> listed(2 * std::size_t{t.edge_capacity()}, 0);  // per edge end
   for (VertexHandle v : t.vertices())
-    for (EdgeHandle e : t.edges_at_vertex(v)) upward.push_back(pair_of(v.index(), e.index()));
-  report_pair_differences<VertexHandle, EdgeHandle>(downward, upward, sink);
+    for (EdgeHandle e : t.edges_at_vertex(v)) {
+      const int end = alive(t, e) ? uncounted_end(t, e, v, listed) : -1;
+      if (end >= 0) {
+        listed[2 * std::size_t{e.index()} + end] = 1;
+        continue;
+      }
+      upward_mismatch(sink, name(v) + " lists " + name(e) + ", which does not exist, does not end there, or is listed twice",
+                      [&](Finding& f) {
+                        f.vertices = {v};
+                        f.edges = {e};
+                      });
+    }
+  for (EdgeHandle e : t.edges())
+    for (int end = 0; end < 2; ++end)
+      if (!listed[2 * std::size_t{e.index()} + end]) {
+        const VertexHandle v = t.edge_vertices(e)[end];
+        upward_mismatch(sink, name(e) + " ends at " + name(v) + ", but " + name(v) + " does not list it",
+                        [&](Finding& f) {
+                          f.vertices = {v};
+                          f.edges = {e};
+                        });
+      }
+}
+
+/// The side of q on e not yet counted, or -1.
+int uncounted_side(const HexTopology& t, QuadHandle q, EdgeHandle e, const std::vector<std::uint8_t>& listed) {
+  for (int side = 0; side < 4; ++side)
+    if (t.quad_edges(q)[side] == e && !listed[4 * std::size_t{q.index()} + side]) return side;
+  return -1;
 }
 
 void check_edge_quad_lists(const HexTopology& t, FindingSink& sink) {
-  std::vector<Pair> downward;
-  std::vector<Pair> upward;
-  downward.reserve(4 * t.num_quads());
-  upward.reserve(4 * t.num_quads());
-  for (QuadHandle q : t.quads())
-    for (EdgeHandle e : t.quad_edges(q)) downward.push_back(pair_of(e.index(), q.index()));
+  std::vector<std::uint8_t> listed(4 * std::size_t{t.quad_capacity()}, 0);  // per quad side
   for (EdgeHandle e : t.edges())
-    for (QuadHandle q : t.quads_at_edge(e)) upward.push_back(pair_of(e.index(), q.index()));
-  report_pair_differences<EdgeHandle, QuadHandle>(downward, upward, sink);
+    for (QuadHandle q : t.quads_at_edge(e)) {
+      const int side = alive(t, q) ? uncounted_side(t, q, e, listed) : -1;
+      if (side >= 0) {
+        listed[4 * std::size_t{q.index()} + side] = 1;
+        continue;
+      }
+      upward_mismatch(sink, name(e) + " lists " + name(q) + ", which does not exist, does not have it as a side, or is listed twice",
+                      [&](Finding& f) {
+                        f.edges = {e};
+                        f.quads = {q};
+                      });
+    }
+  for (QuadHandle q : t.quads())
+    for (int side = 0; side < 4; ++side)
+      if (!listed[4 * std::size_t{q.index()} + side]) {
+        const EdgeHandle e = t.quad_edges(q)[side];
+        upward_mismatch(sink, name(q) + " has side " + name(e) + ", but " + name(e) + " does not list it",
+                        [&](Finding& f) {
+                          f.edges = {e};
+                          f.quads = {q};
+                        });
+      }
 }
 
 }  // namespace

@@ -2,10 +2,12 @@
 // whose two end quads are boundary quads. At a vertex, the hexes form one ball: joined through the interior
 // quads at that vertex they are one connected set (otherwise the vertex's dual cell is not simply connected).
 #include <algorithm>
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "hexdual/topology/hex_reference_element.h"
 #include "union_find.h"
 #include "validate_checks.h"
 
@@ -21,36 +23,43 @@ std::string star_problem(const HexTopology& t, const EdgeStar& star) {
   return {};
 }
 
-/// (vertex, hex, hex) for each corner of each interior quad: the hexes it joins around that vertex.
-struct Link {
-  VertexHandle vertex;
-  HexHandle first;
-  HexHandle second;
-  auto operator<=>(const Link&) const = default;
-};
+/// The three local faces of the reference hex at each corner.
+constexpr std::array<std::array<int, 3>, 8> faces_at_corner() {
+  std::array<std::array<int, 3>, 8> result{};
+  std::array<int, 8> found{};
+  for (int f = 0; f < 6; ++f)
+    for (int c : reference_hex::face_corners[f]) result[c][found[c]++] = f;
+  return result;
+}
 
-std::vector<Link> interior_quad_links(const HexTopology& t) {
-  std::vector<Link> links;
-  for (QuadHandle q : t.quads()) {
-    const auto hexes = t.quad_hexes(q);
-    if (!hexes[0].is_valid() || !hexes[1].is_valid()) continue;
-    for (VertexHandle v : t.quad_vertices(q)) links.push_back({v, hexes[0], hexes[1]});
+int local_corner(const HexTopology& t, HexHandle h, VertexHandle v) {
+  const auto corners = t.hex_vertices(h);
+  for (int c = 0; c < 8; ++c)
+    if (corners[c] == v) return c;
+  return -1;
+}
+
+/// Position of h in the sorted hexes, or hexes.size() when it is not there.
+std::size_t position_in(std::span<const HexHandle> sorted, HexHandle h) {
+  const auto it = std::ranges::lower_bound(sorted, h);
+  return it != sorted.end() && *it == h ? static_cast<std::size_t>(it - sorted.begin()) : sorted.size();
+}
+
+/// The hexes at v joined through the quads at v that two of them share; returns the number of groups.
+std::size_t count_hex_groups(const HexTopology& t, VertexHandle v, std::span<const HexHandle> hexes, UnionFind& sets) {
+  static constexpr auto corner_faces = faces_at_corner();
+  sets.reset(hexes.size());
+  for (std::size_t i = 0; i < hexes.size(); ++i) {
+    const int corner = local_corner(t, hexes[i], v);
+    if (corner < 0) continue;
+    for (int face : corner_faces[corner]) {
+      const HexHandle across = t.other_hex(t.hex_quads(hexes[i])[face], hexes[i]);
+      if (!across.is_valid()) continue;
+      const std::size_t j = position_in(hexes, across);
+      if (j < hexes.size()) sets.unite(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+    }
   }
-  std::ranges::sort(links);
-  return links;
-}
-
-std::uint32_t position_in(std::span<const HexHandle> sorted, HexHandle h) {
-  return static_cast<std::uint32_t>(std::ranges::lower_bound(sorted, h) - sorted.begin());
-}
-
-/// Joins the two hexes of a link in the sets over `hexes` (skipping a hex that is not there, which only a
-/// face mismatch, reported by the incidence checks, can cause).
-void join(UnionFind& sets, std::span<const HexHandle> hexes, const Link& link) {
-  const std::uint32_t first = position_in(hexes, link.first);
-  const std::uint32_t second = position_in(hexes, link.second);
-  if (first < hexes.size() && second < hexes.size() && hexes[first] == link.first && hexes[second] == link.second)
-    sets.unite(first, second);
+  return sets.num_sets();
 }
 
 }  // namespace
@@ -70,20 +79,16 @@ void check_edge_manifold(const HexTopology& topology, FindingSink& sink) {
 }
 
 void check_vertex_manifold(const HexTopology& topology, const VertexHexIndex& index, FindingSink& sink) {
-  const std::vector<Link> links = interior_quad_links(topology);
   UnionFind sets;
-  std::size_t next_link = 0;
   for (VertexHandle v : topology.vertices()) {
     const std::span<const HexHandle> hexes = index.hexes_at(v);
-    while (next_link < links.size() && links[next_link].vertex < v) ++next_link;
-    sets.reset(hexes.size());
-    for (; next_link < links.size() && links[next_link].vertex == v; ++next_link)
-      join(sets, hexes, links[next_link]);
-    if (hexes.size() < 2 || sets.num_sets() == 1) continue;
+    if (hexes.size() < 2) continue;
+    const std::size_t groups = count_hex_groups(topology, v, hexes, sets);
+    if (groups == 1) continue;
     sink.report("non-manifold-vertex", Severity::error, [&](Finding& f) {
       f.vertices = {v};
       f.hexes.assign(hexes.begin(), hexes.end());
-      f.message = "the hexes at " + name(v) + " form " + std::to_string(sets.num_sets()) +
+      f.message = "the hexes at " + name(v) + " form " + std::to_string(groups) +
                   " groups not joined through quads at that vertex";
     });
   }
