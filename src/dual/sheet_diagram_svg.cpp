@@ -1,0 +1,287 @@
+// SVG and DOT drawings of a sheet diagram.
+#include "hexdual/dual/sheet_diagram_svg.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <utility>
+
+namespace hexdual {
+
+std::string sheet_colour(SheetId sheet) {
+  static constexpr std::array<const char*, 12> palette{"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728",
+                                                       "#9467bd", "#8c564b", "#e377c2", "#17becf",
+                                                       "#bcbd22", "#7f7f7f", "#393b79", "#ad494a"};
+  if (!sheet.is_valid()) return "#000000";
+  return palette[sheet.index() % palette.size()];
+}
+
+std::string sheet_diagram_title(const SheetDiagram& diagram) {
+  const std::size_t loops = diagram.boundary_loops.size();
+  std::string title = fmt::format("sheet {}: {} (euler {}, {} boundary loop{}, {}{})", diagram.sheet.index(),
+                                  diagram.topology_name(), diagram.euler_characteristic(), loops,
+                                  loops == 1 ? "" : "s", diagram.orientable ? "orientable" : "non-orientable",
+                                  diagram.self_intersecting ? ", self-intersecting" : "");
+  if (diagram.layout_may_overlap) title += "; layout may overlap: sheet is not a disk";
+  return title;
+}
+
+namespace {
+
+std::string vertex_label(const DiagramVertex& v) {
+  return v.kind == DiagramVertexKind::hex ? fmt::format("h{}", v.hex.index()) : fmt::format("q{}", v.quad.index());
+}
+
+std::string counts_line(const SheetDiagram& d) {
+  return fmt::format("{} hex vertices, {} boundary vertices, {} edges, {} boundary segments, {} faces",
+                     d.num_hex_vertices(), d.num_boundary_vertices(), d.edges.size(), d.boundary.size(),
+                     d.faces.size());
+}
+
+// Maps layout coordinates (y up) into the diagram area of the picture (y down), keeping the aspect ratio.
+class Viewport {
+ public:
+  Viewport(const std::vector<Vec2>& positions, double left, double top, double right, double bottom) {
+    Vec2 low(-1, -1);
+    Vec2 high(1, 1);
+    if (!positions.empty()) {
+      low = high = positions.front();
+      for (const Vec2& p : positions) {
+        low = low.cwiseMin(p);
+        high = high.cwiseMax(p);
+      }
+    }
+    const Vec2 extent = (high - low).cwiseMax(1e-9);
+    scale_ = std::min((right - left) / extent.x(), (bottom - top) / extent.y());
+    if (high.x() - low.x() < 1e-9 && high.y() - low.y() < 1e-9) scale_ = 1;
+    centre_ = (low + high) / 2;
+    target_ = Vec2((left + right) / 2, (top + bottom) / 2);
+  }
+  [[nodiscard]] Vec2 operator()(const Vec2& p) const {
+    const Vec2 d = (p - centre_) * scale_;
+    return {target_.x() + d.x(), target_.y() - d.y()};
+  }
+  [[nodiscard]] const Vec2& centre_on_page() const { return target_; }
+
+ private:
+  double scale_ = 1;
+  Vec2 centre_ = Vec2::Zero();
+  Vec2 target_ = Vec2::Zero();
+};
+
+class SvgWriter {
+ public:
+  SvgWriter(const SheetDiagram& diagram, const SvgOptions& options)
+      : d_(diagram),
+        o_(options),
+        view_(diagram.positions, margin, top_margin, options.width - margin, options.height - margin) {
+    for (const Vec2& p : diagram.positions) page_.push_back(view_(p));
+  }
+
+  std::string write() {
+    header();
+    boundary_segments();
+    diagram_edges();
+    vertices();
+    if (o_.labels) labels();
+    legend();
+    out("</svg>\n");
+    return std::move(text_);
+  }
+
+ private:
+  static constexpr double margin = 40;
+  static constexpr double top_margin = 70;
+  static constexpr double hex_radius = 9;
+  static constexpr double boundary_radius = 5;
+  static constexpr double row_height = 20;
+
+  template <class... Args>
+  void out(fmt::format_string<Args...> format, Args&&... args) {
+    fmt::format_to(std::back_inserter(text_), format, std::forward<Args>(args)...);
+  }
+
+  const Vec2& at(int v) const { return page_[static_cast<std::size_t>(v)]; }
+
+  void header() {
+    const int total_width = o_.width + o_.legend_width;
+    const std::string title = sheet_diagram_title(d_);
+    out("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    out("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
+        "font-family=\"sans-serif\">\n",
+        total_width, o_.height);
+    out("<title>{}</title>\n", title);
+    out("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>\n", total_width, o_.height);
+    out("<text class=\"title\" x=\"12\" y=\"24\" font-size=\"15\" font-weight=\"bold\">{}</text>\n", title);
+    out("<text class=\"subtitle\" x=\"12\" y=\"44\" font-size=\"12\" fill=\"#444444\">{}</text>\n", counts_line(d_));
+  }
+
+  void boundary_segments() {
+    out("<g class=\"boundaries\">\n");
+    for (const BoundarySegment& s : d_.boundary) {
+      out("<line class=\"boundary\" x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"black\" "
+          "stroke-width=\"4\" stroke-linecap=\"round\"><title>boundary edge e{}</title></line>\n",
+          at(s.a).x(), at(s.a).y(), at(s.b).x(), at(s.b).y(), s.edge.index());
+    }
+    out("</g>\n");
+  }
+
+  // Edges between the same two vertices bow apart symmetrically; a loop is drawn as a small teardrop.
+  void diagram_edges() {
+    std::map<std::pair<int, int>, std::vector<int>> by_ends;
+    for (std::size_t i = 0; i < d_.edges.size(); ++i) {
+      const DiagramEdge& e = d_.edges[i];
+      by_ends[{std::min(e.a, e.b), std::max(e.a, e.b)}].push_back(static_cast<int>(i));
+    }
+    out("<g class=\"edges\">\n");
+    for (const auto& [ends, group] : by_ends) {
+      for (std::size_t k = 0; k < group.size(); ++k) {
+        const double offset = (static_cast<double>(k) - static_cast<double>(group.size() - 1) / 2) * 22;
+        edge(d_.edges[static_cast<std::size_t>(group[k])], offset, static_cast<int>(k));
+      }
+    }
+    out("</g>\n");
+  }
+
+  void edge(const DiagramEdge& e, double offset, int index_in_group) {
+    const std::string style = fmt::format("stroke=\"{}\" stroke-width=\"2.5\" fill=\"none\"", sheet_colour(e.crossing_sheet));
+    const std::string tip = fmt::format("<title>q{}: crosses sheet {}, chord {}</title>", e.quad.index(),
+                                        e.crossing_sheet.index(), e.chord.index());
+    const Vec2& a = at(e.a);
+    const Vec2& b = at(e.b);
+    if (e.a == e.b) {
+      const double size = 18 + 8 * index_in_group;
+      out("<path class=\"edge\" d=\"M {:.2f} {:.2f} C {:.2f} {:.2f} {:.2f} {:.2f} {:.2f} {:.2f}\" {}>{}</path>\n", a.x(),
+          a.y(), a.x() - size, a.y() - 2 * size, a.x() + size, a.y() - 2 * size, a.x(), a.y(), style, tip);
+    } else if (offset == 0) {
+      out("<line class=\"edge\" x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" {}>{}</line>\n", a.x(), a.y(),
+          b.x(), b.y(), style, tip);
+    } else {
+      const Vec2 along = (b - a).normalized();
+      const Vec2 control = (a + b) / 2 + 2 * offset * Vec2(-along.y(), along.x());
+      out("<path class=\"edge\" d=\"M {:.2f} {:.2f} Q {:.2f} {:.2f} {:.2f} {:.2f}\" {}>{}</path>\n", a.x(), a.y(),
+          control.x(), control.y(), b.x(), b.y(), style, tip);
+    }
+  }
+
+  void vertices() {
+    out("<g class=\"vertices\">\n");
+    for (std::size_t i = 0; i < d_.vertices.size(); ++i) {
+      const DiagramVertex& v = d_.vertices[i];
+      const Vec2& p = page_[i];
+      if (v.kind == DiagramVertexKind::hex) {
+        out("<circle class=\"vertex\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{}\" fill=\"white\" stroke=\"black\" "
+            "stroke-width=\"1.5\"><title>hex {}, direction {}</title></circle>\n",
+            p.x(), p.y(), hex_radius, v.hex.index(), "xyz"[v.direction]);
+      } else {
+        out("<circle class=\"boundary-vertex\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{}\" fill=\"black\"><title>boundary "
+            "quad {}</title></circle>\n",
+            p.x(), p.y(), boundary_radius, v.quad.index());
+      }
+    }
+    out("</g>\n");
+  }
+
+  // Hex labels up and to the right; boundary labels pushed outward from the picture's centre.
+  void labels() {
+    out("<g class=\"labels\" font-size=\"11\">\n");
+    for (std::size_t i = 0; i < d_.vertices.size(); ++i) {
+      const DiagramVertex& v = d_.vertices[i];
+      Vec2 p = page_[i] + Vec2(hex_radius + 1, -hex_radius - 1);
+      std::string anchor = "start";
+      if (v.kind == DiagramVertexKind::boundary_quad) {
+        Vec2 outward = page_[i] - view_.centre_on_page();
+        outward = outward.norm() > 1e-9 ? outward.normalized() : Vec2(0, -1);
+        p = page_[i] + 16 * outward + Vec2(0, 4);
+        anchor = outward.x() < -0.3 ? "end" : outward.x() > 0.3 ? "start" : "middle";
+      }
+      out("<text class=\"label\" x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"{}\">{}</text>\n", p.x(), p.y(), anchor,
+          vertex_label(v));
+    }
+    out("</g>\n");
+  }
+
+  void legend_row(double y, const std::string& sample, const std::string& text) {
+    out("{}\n<text x=\"{}\" y=\"{:.1f}\" font-size=\"12\">{}</text>\n", sample, o_.width + 40, y + 4, text);
+  }
+
+  void legend() {
+    std::map<std::uint32_t, int> crossing_counts;
+    for (const DiagramEdge& e : d_.edges) ++crossing_counts[e.crossing_sheet.index()];
+    const double x = o_.width;
+    double y = top_margin;
+    out("<g class=\"legend\">\n<text x=\"{}\" y=\"{:.1f}\" font-size=\"13\" font-weight=\"bold\">crossing sheets</text>\n",
+        x, y - 16);
+    const int room = static_cast<int>((o_.height - top_margin - 4 * row_height) / row_height);
+    int shown = 0;
+    for (const auto& [sheet, count] : crossing_counts) {
+      if (shown == room - 1 && static_cast<int>(crossing_counts.size()) > room) {
+        legend_row(y, "", fmt::format("... and {} more", crossing_counts.size() - static_cast<std::size_t>(shown)));
+        y += row_height;
+        break;
+      }
+      const std::string sample = fmt::format("<line class=\"legend-sheet\" x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" "
+                                             "stroke=\"{}\" stroke-width=\"4\"/>",
+                                             x + 4, y, x + 32, y, sheet_colour(SheetId(sheet)));
+      legend_row(y, sample, fmt::format("sheet {} ({} edge{})", sheet, count, count == 1 ? "" : "s"));
+      y += row_height;
+      ++shown;
+    }
+    y += row_height / 2;
+    legend_row(y, fmt::format("<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"black\" stroke-width=\"4\"/>",
+                              x + 4, y, x + 32, y),
+               "boundary edge");
+    y += row_height;
+    legend_row(y, fmt::format("<circle cx=\"{}\" cy=\"{:.1f}\" r=\"7\" fill=\"white\" stroke=\"black\"/>", x + 18, y),
+               "hex (h id)");
+    y += row_height;
+    legend_row(y, fmt::format("<circle cx=\"{}\" cy=\"{:.1f}\" r=\"5\" fill=\"black\"/>", x + 18, y),
+               "boundary quad (q id)");
+    out("</g>\n");
+  }
+
+  const SheetDiagram& d_;
+  const SvgOptions& o_;
+  Viewport view_;
+  std::vector<Vec2> page_;
+  std::string text_;
+};
+
+}  // namespace
+
+std::string sheet_diagram_svg(const SheetDiagram& diagram, const SvgOptions& options) {
+  return SvgWriter(diagram, options).write();
+}
+
+std::string sheet_diagram_dot(const SheetDiagram& diagram) {
+  std::string text;
+  auto to = std::back_inserter(text);
+  fmt::format_to(to, "graph \"sheet_{}\" {{\n  label=\"{}\";\n  labelloc=t;\n  layout=neato;\n",
+                 diagram.sheet.index(), sheet_diagram_title(diagram));
+  fmt::format_to(to, "  node [fontsize=10, width=0.3, fixedsize=true];\n");
+  for (std::size_t i = 0; i < diagram.vertices.size(); ++i) {
+    const DiagramVertex& v = diagram.vertices[i];
+    const Vec2 p = diagram.positions[i] * 4;  // inches
+    const char* shape = v.kind == DiagramVertexKind::hex ? "shape=circle" : "shape=point, xlabel=\"" ;
+    if (v.kind == DiagramVertexKind::hex) {
+      fmt::format_to(to, "  v{} [{}, label=\"{}\", pos=\"{:.4f},{:.4f}!\"];\n", i, shape, vertex_label(v), p.x(), p.y());
+    } else {
+      fmt::format_to(to, "  v{} [{}{}\", width=0.12, pos=\"{:.4f},{:.4f}!\"];\n", i, shape, vertex_label(v), p.x(), p.y());
+    }
+  }
+  for (const DiagramEdge& e : diagram.edges) {
+    fmt::format_to(to, "  v{} -- v{} [color=\"{}\", penwidth=2, tooltip=\"q{} crosses sheet {}\"];\n", e.a, e.b,
+                   sheet_colour(e.crossing_sheet), e.quad.index(), e.crossing_sheet.index());
+  }
+  for (const BoundarySegment& s : diagram.boundary) {
+    fmt::format_to(to, "  v{} -- v{} [color=\"black\", penwidth=4, tooltip=\"boundary edge e{}\"];\n", s.a, s.b,
+                   s.edge.index());
+  }
+  text += "}\n";
+  return text;
+}
+
+}  // namespace hexdual
