@@ -33,6 +33,11 @@ class FindingSink {
     findings_.push_back(std::move(finding));
   }
 
+  /// Counts a finding made elsewhere, keeping it when its code has room.
+  void add(const Finding& finding) {
+    report(finding.code, finding.severity, [&](Finding& f) { f = finding; });
+  }
+
   [[nodiscard]] bool has_errors() const;
 
   /// Moves the findings (plus one summary per code that was cut short) and the counts into the report.

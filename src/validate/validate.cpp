@@ -39,9 +39,13 @@ void report_skipped(FindingSink& sink) {
 
 }  // namespace
 
-ValidationReport validate(const HexMesh& mesh, const ValidateOptions& options) {
+ValidationReport validate(const HexMesh& mesh, const ValidateOptions& options) { return validate(mesh, options, {}); }
+
+ValidationReport validate(const HexMesh& mesh, const ValidateOptions& options,
+                          const std::vector<Finding>& earlier_findings) {
   ValidationReport report;
   FindingSink sink(options.max_findings_per_code);
+  for (const Finding& finding : earlier_findings) sink.add(finding);
   const bool safe_to_walk = check_incidences(mesh.topology(), sink);
   if (safe_to_walk) {
     run_structural_checks(mesh, options, sink);

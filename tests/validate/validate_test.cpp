@@ -368,6 +368,70 @@ TEST(Validate, FindingsAreCappedPerCodeWithExactCounts) {
   EXPECT_NE(summary->message.find("7 more"), std::string::npos) << summary->message;
 }
 
+TEST(Validate, HexesSharingTwoQuadsMeetInMoreThanOneCell) {
+  // A = the unit cube; B = (2, 3, n2, 1, 6, 7, n6, 5) takes A's x+ face (1,2,6,5) as its x- face and A's
+  // y+ face (3,7,6,2) as its y- face: the two share 6 vertices and 2 quads.
+  HexMeshSource source;
+  add_box(source, Vec3(0, 0, 0));
+  source.points.emplace_back(2, 2, 0);  // n2 = 8
+  source.points.emplace_back(2, 2, 1);  // n6 = 9
+  source.hexes.push_back({2, 3, 8, 1, 6, 7, 9, 5});
+  const ValidationReport report = validate(build(source));
+  EXPECT_FALSE(report.valid);
+  ASSERT_EQ(report.count("hexes-meet-in-more-than-one-cell"), 1u) << codes(report);
+  const Finding* meeting = first_with(report, "hexes-meet-in-more-than-one-cell");
+  EXPECT_EQ(meeting->vertices.size(), 6u);
+  EXPECT_TRUE(names(*meeting, HexHandle(0)) && names(*meeting, HexHandle(1)));
+}
+
+TEST(Validate, DanglingQuadMakesItsEdgeNonManifold) {
+  HexMesh mesh = test::unit_cube();
+  const VertexHandle a = mesh.add_vertex(Vec3(1, 0, 2));
+  const VertexHandle b = mesh.add_vertex(Vec3(0, 0, 2));
+  quad_on(mesh, {VertexHandle(4), VertexHandle(5), a, b});
+  const EdgeHandle top = edge_between(mesh, VertexHandle(4), VertexHandle(5));
+  const ValidationReport report = validate(mesh);
+  // Edge 4-5 carries the cube's two faces and the fin: no single fan between two boundary quads. The fin's
+  // three free edges are each a fan of one quad that is on no hex.
+  EXPECT_EQ(report.count("non-manifold-edge"), 4u) << codes(report);
+  bool top_reported = false;
+  for (const Finding& f : report.findings)
+    if (f.code == "non-manifold-edge" && names(f, top)) top_reported = true;
+  EXPECT_TRUE(top_reported);
+}
+
+TEST(Validate, EarlierFindingsAreCountedAndMakeTheMeshInvalid) {
+  HexMeshSource source = grid(1, 1, 1);
+  source.hexes.push_back({0, 0, 1, 2, 3, 4, 5, 6});  // a repeated corner: the builder leaves it out
+  BuildResult built = build_hex_mesh(source);
+  ASSERT_EQ(built.findings.size(), 1u);
+  EXPECT_TRUE(validate(built.mesh).valid);
+  const ValidationReport report = validate(built.mesh, {}, built.findings);
+  EXPECT_FALSE(report.valid);
+  EXPECT_EQ(report.count("hex-repeated-vertex"), 1u);
+  ASSERT_FALSE(report.findings.empty());
+  EXPECT_EQ(report.findings.front().code, "hex-repeated-vertex");
+}
+
+TEST(Validate, GeometryChecksCanBeTurnedOff) {
+  HexMeshSource source = grid(1, 1, 1);
+  auto& h = source.hexes[0];
+  h = {h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3]};
+  const HexMesh mesh = build(source);
+  EXPECT_FALSE(validate(mesh).valid);
+  const ValidationReport report = validate(mesh, {.check_geometry = false});
+  EXPECT_TRUE(report.valid) << codes(report);
+  EXPECT_EQ(report.statistics.quality.num_hexes, 0u);  // not computed
+}
+
+TEST(Validate, EmptyMeshIsValid) {
+  const ValidationReport report = validate(HexMesh());
+  EXPECT_TRUE(report.valid);
+  EXPECT_EQ(report.statistics.num_components, 0u);
+  EXPECT_TRUE(report.statistics.boundary_components.empty());
+  EXPECT_EQ(report.statistics.hex_parity, "even");
+}
+
 TEST(Validate, LargerGridIsValid) {
   // 10 x 10 x 10 hexes: V = 11^3, E = 3 x 11^2 x 10, F = 3 x 11 x 10^2, H = 10^3; interior points 9^3.
   const ValidationReport report = validate(build(grid(10, 10, 10)));

@@ -54,4 +54,10 @@ struct ValidationReport {
 
 [[nodiscard]] ValidationReport validate(const HexMesh& mesh, const ValidateOptions& options = {});
 
+/// The same, with findings made earlier (by build_hex_mesh or a reader: hex-repeated-vertex for a hex it
+/// left out, face-on-more-than-two-hexes) counted, capped and listed first as the validator's own are;
+/// an error among them makes the report invalid.
+[[nodiscard]] ValidationReport validate(const HexMesh& mesh, const ValidateOptions& options,
+                                        const std::vector<Finding>& earlier_findings);
+
 }  // namespace hexdual
