@@ -193,21 +193,19 @@ class VtkReader {
 
   // The classic layout: each cell is its point count followed by its points.
   void read_counted_cells(std::size_t count, std::size_t size) {
-    const DataType int_type{"int", 4, false, true};
-    const std::vector<std::int64_t> list = read_array<std::int64_t>(size, int_type, "the cell list");
-    offsets_.reserve(count + 1);
+    IntegerSource list(*this, size, int32_type, "the cell list");
+    offsets_.reserve(std::min(count + 1, size + 1));
     offsets_.push_back(0);
-    std::size_t at = 0;
     for (std::size_t cell = 0; cell < count; ++cell) {
-      if (at >= list.size()) cursor_.fail_at(cells_line_, fmt::format("the cell list ends in cell {} of {}", cell, count));
-      const std::int64_t points = list[at++];
-      if (points < 0 || static_cast<std::uint64_t>(points) > list.size() - at)
-        cursor_.fail_at(cells_line_, fmt::format("cell {} claims {} points, more than the cell list holds", cell, points));
-      for (std::int64_t k = 0; k < points; ++k) connectivity_.push_back(point_index(list[at++], cell));
+      if (list.done()) fail_in_cells(fmt::format("the cell list ends in cell {} of {}", cell, count));
+      const std::int64_t points = list.next();
+      if (points < 0 || static_cast<std::uint64_t>(points) > list.left())
+        fail_in_cells(fmt::format("cell {} claims {} points, more than the cell list holds", cell, points));
+      for (std::int64_t k = 0; k < points; ++k) connectivity_.push_back(point_index(list.next(), cell));
       offsets_.push_back(connectivity_.size());
     }
-    if (at != list.size())
-      cursor_.fail_at(cells_line_, fmt::format("the cell list has {} numbers, but its {} cells use {}", size, count, at));
+    if (!list.done())
+      fail_in_cells(fmt::format("the cell list has {} numbers, but its {} cells use {}", size, count, size - list.left()));
   }
 
   // The VTK 5.1 layout: OFFSETS then CONNECTIVITY arrays.
@@ -216,25 +214,60 @@ class VtkReader {
     expect_keyword("OFFSETS");
     const DataType& offset_type = read_data_type();
     const std::vector<std::int64_t> offsets = read_array<std::int64_t>(offset_count, offset_type, "cell offsets");
+    if (offsets.front() != 0) fail_in_cells("the first cell offset must be 0");
+    for (std::size_t i = 1; i < offsets.size(); ++i)
+      if (offsets[i] < offsets[i - 1] || static_cast<std::uint64_t>(offsets[i]) > size)
+        fail_in_cells(fmt::format("cell offset {} ({}) is out of order or past the connectivity", i, offsets[i]));
+    if (static_cast<std::uint64_t>(offsets.back()) != size) fail_in_cells("the last cell offset must equal the connectivity size");
     expect_keyword("CONNECTIVITY");
     const DataType& connectivity_type = read_data_type();
-    const std::vector<std::int64_t> list = read_array<std::int64_t>(size, connectivity_type, "cell connectivity");
-    if (offsets.front() != 0) cursor_.fail_at(cells_line_, "the first cell offset must be 0");
-    for (std::size_t i = 1; i < offsets.size(); ++i)
-      if (offsets[i] < offsets[i - 1] || static_cast<std::uint64_t>(offsets[i]) > list.size())
-        cursor_.fail_at(cells_line_, fmt::format("cell offset {} ({}) is out of order or past the connectivity", i, offsets[i]));
-    if (static_cast<std::uint64_t>(offsets.back()) != list.size())
-      cursor_.fail_at(cells_line_, "the last cell offset must equal the connectivity size");
+    IntegerSource list(*this, size, connectivity_type, "cell connectivity");
     offsets_.assign(offsets.begin(), offsets.end());
-    connectivity_.reserve(list.size());
+    connectivity_.reserve(size);
     for (std::size_t cell = 0; cell + 1 < offsets.size(); ++cell)
-      for (auto k = offsets[cell]; k < offsets[cell + 1]; ++k) connectivity_.push_back(point_index(list[k], cell));
+      for (auto k = offsets[cell]; k < offsets[cell + 1]; ++k) connectivity_.push_back(point_index(list.next(), cell));
+  }
+
+  // The integers of one array, from ASCII tokens (so that errors name their line) or from a binary block.
+  class IntegerSource {
+   public:
+    IntegerSource(VtkReader& reader, std::size_t count, const DataType& type, const std::string& what)
+        : reader_(reader), type_(type), what_(what), left_(count) {
+      if (type.is_real) reader.cursor_.fail(what + " must have an integer type, not " + std::string(type.name));
+      reader.cursor_.check_count_fits(count, reader.binary_ ? type.bytes : 2, what);
+      if (reader.binary_) bytes_ = reader.cursor_.take_bytes(count * type.bytes, what);
+    }
+    [[nodiscard]] bool done() const { return left_ == 0; }
+    [[nodiscard]] std::size_t left() const { return left_; }
+    std::int64_t next() {
+      --left_;
+      if (!reader_.binary_) return reader_.cursor_.read_integer<std::int64_t>(what_);
+      const auto value = decode_binary<std::int64_t>(bytes_.data() + at_, type_);
+      at_ += type_.bytes;
+      return value;
+    }
+
+   private:
+    VtkReader& reader_;
+    const DataType& type_;
+    std::string what_;
+    std::size_t left_;
+    std::string_view bytes_;
+    std::size_t at_ = 0;
+  };
+
+  static constexpr DataType int32_type{"int", 4, false, true};
+
+  // In ASCII the cursor is on the offending number; in BINARY only the CELLS line is known.
+  [[noreturn]] void fail_in_cells(const std::string& message) const {
+    if (binary_) cursor_.fail_at(cells_line_, message);
+    cursor_.fail(message);
   }
 
   std::uint32_t point_index(std::int64_t index, std::size_t cell) {
     if (index < 0 || index >= std::int64_t{0xffffffff} || (points_seen_ && static_cast<std::uint64_t>(index) >= points_.size()))
-      cursor_.fail_at(cells_line_, fmt::format("cell {} refers to point {}, but there are {} points (VTK indices are 0-based)",
-                                               cell, index, points_.size()));
+      fail_in_cells(fmt::format("cell {} refers to point {}, but there are {} points (VTK indices are 0-based)", cell,
+                                index, points_.size()));
     return static_cast<std::uint32_t>(index);
   }
 
@@ -247,8 +280,7 @@ class VtkReader {
     const std::size_t count = cursor_.read_count("the number of cell types", 1);
     if (count != num_cells()) cursor_.fail(fmt::format("CELL_TYPES has {} entries but CELLS has {} cells", count, num_cells()));
     if (binary_) cursor_.rest_of_line();
-    const DataType int_type{"int", 4, false, true};
-    cell_types_ = read_array<std::int64_t>(count, int_type, "cell types");
+    cell_types_ = read_array<std::int64_t>(count, int32_type, "cell types");
   }
 
   // ---- point and cell data ----------------------------------------------------------------------------

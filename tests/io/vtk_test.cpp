@@ -179,10 +179,10 @@ TEST(Vtk, BadInputNamesTheLine) {
   expect_parse_error(read_vtk, replace_line(cube_vtk, 8, "1 -inf 0"), 8, "not finite");
   expect_parse_error(read_vtk, replace_line(cube_vtk, 5, "POINTS 9 complex"), 5, "unknown VTK data type");
   expect_parse_error(read_vtk, replace_line(cube_vtk, 5, "POINTS 99999999999 float"), 5, "more than the rest");
-  expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "8 0 1 2 3 4 5 6 9"), 15, "refers to point 9");
-  expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "8 0 1 2 3 4 5 6 -1"), 15, "refers to point -1");
-  expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "9 0 1 2 3 4 5 6 7"), 15, "cell list");
-  expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "7 0 1 2 3 4 5 6 7"), 15, "cell list");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "8 0 1 2 3 4 5 6 9"), 16, "refers to point 9");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "8 0 1 2 3 4 5 6 -1"), 16, "refers to point -1");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "9 0 1 2 3 4 5 6 7"), 17, "cell list");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "7 0 1 2 3 4 5 6 7"), 18, "cell list");
   expect_parse_error(read_vtk, replace_line(replace_line(cube_vtk, 16, "7 0 1 2 3 4 5 6"), 15, "CELLS 3 15"), 15,
                      "hexahedron (type 12) with 7 points");
   expect_parse_error(read_vtk, replace_line(cube_vtk, 19, "CELL_TYPES 2"), 19, "CELL_TYPES has 2 entries but CELLS has 3");
