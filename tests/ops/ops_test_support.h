@@ -1,0 +1,90 @@
+// Helpers for the operation tests: a full fingerprint of a mesh, incidence checks, counts.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "hexdual/mesh/hex_mesh.h"
+#include "hexdual/validate/validate.h"
+
+namespace hexdual::test {
+
+/// Every live entity with its handle and incidences, every position and label: equal strings mean the
+/// mesh did not change at all.
+inline std::string fingerprint(const HexMesh& mesh) {
+  const HexTopology& t = mesh.topology();
+  std::ostringstream out;
+  out.precision(17);
+  for (VertexHandle v : t.vertices())
+    out << "v" << v.index() << " " << mesh.position(v).transpose() << " " << mesh.vertex_label(v) << "\n";
+  for (EdgeHandle e : t.edges()) out << "e" << e.index() << " " << t.edge_vertices(e)[0].index() << " " << t.edge_vertices(e)[1].index() << "\n";
+  for (QuadHandle q : t.quads()) {
+    out << "q" << q.index();
+    for (EdgeHandle e : t.quad_edges(q)) out << " e" << e.index();
+    for (VertexHandle v : t.quad_vertices(q)) out << " v" << v.index();
+    for (HexHandle h : t.quad_hexes(q)) out << " h" << (h.is_valid() ? static_cast<long long>(h.index()) : -1LL);
+    out << "\n";
+  }
+  for (HexHandle h : t.hexes()) {
+    out << "h" << h.index();
+    for (VertexHandle v : t.hex_vertices(h)) out << " v" << v.index();
+    for (QuadHandle q : t.hex_quads(h)) out << " q" << q.index();
+    out << " " << mesh.hex_label(h) << "\n";
+  }
+  return out.str();
+}
+
+/// (vertices, edges, quads, hexes)
+inline std::array<long long, 4> counts(const HexMesh& mesh) {
+  const HexTopology& t = mesh.topology();
+  return {static_cast<long long>(t.num_vertices()), static_cast<long long>(t.num_edges()),
+          static_cast<long long>(t.num_quads()), static_cast<long long>(t.num_hexes())};
+}
+
+/// The validator's findings that mean the incidences themselves are broken (as opposed to a state that is
+/// merely not a cell complex, or badly shaped).
+inline std::vector<std::string> broken_incidences(const HexMesh& mesh) {
+  static const std::set<std::string> codes{"dead-handle", "edge-repeated-vertex", "quad-repeated-vertex",
+                                           "hex-repeated-vertex", "quad-edge-mismatch", "hex-face-mismatch",
+                                           "quad-hex-mismatch", "upward-incidence-mismatch"};
+  std::vector<std::string> found;
+  ValidateOptions options;
+  options.check_geometry = false;
+  for (const Finding& f : validate(mesh, options).findings)
+    if (codes.count(f.code)) found.push_back(f.code + ": " + f.message);
+  return found;
+}
+
+/// The validator's error codes, geometry left out: empty for a conformal, manifold cell complex.
+inline std::vector<std::string> topology_errors(const HexMesh& mesh) {
+  ValidateOptions options;
+  options.check_geometry = false;
+  std::vector<std::string> found;
+  for (const Finding& f : validate(mesh, options).findings)
+    if (f.severity == Severity::error) found.push_back(f.code + ": " + f.message);
+  return found;
+}
+
+/// Each hex as the sorted list of its corner positions: equal sets mean the same hexes in space.
+inline std::multiset<std::vector<std::tuple<double, double, double>>> hexes_by_position(const HexMesh& mesh) {
+  std::multiset<std::vector<std::tuple<double, double, double>>> result;
+  for (HexHandle h : mesh.topology().hexes()) {
+    std::vector<std::tuple<double, double, double>> corners;
+    for (VertexHandle v : mesh.topology().hex_vertices(h)) {
+      const Vec3& p = mesh.position(v);
+      corners.emplace_back(p.x(), p.y(), p.z());
+    }
+    std::sort(corners.begin(), corners.end());
+    result.insert(corners);
+  }
+  return result;
+}
+
+}  // namespace hexdual::test
