@@ -8,7 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-pytest python3-numpy python3-meshio
   clang libclang-rt-14-dev
-  gmsh
+  gmsh librsvg2-bin
 )
 
 missing=()

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cstdint>
+#include <deque>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -27,7 +28,7 @@ struct VtuPiece {
   std::vector<std::int64_t> connectivity;
   std::vector<std::int64_t> offsets;
   std::vector<int> types;
-  std::vector<std::pair<std::string, std::vector<int>>> cell_data;
+  std::deque<std::pair<std::string, std::vector<int>>> cell_data;  // a deque: data() references stay valid
 
   void add_cell(int type, std::initializer_list<std::int64_t> corners) {
     connectivity.insert(connectivity.end(), corners);

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <string_view>
 #include <utility>
 
 namespace hexdual {
@@ -35,10 +36,16 @@ std::string vertex_label(const DiagramVertex& v) {
   return v.kind == DiagramVertexKind::hex ? fmt::format("h{}", v.hex.index()) : fmt::format("q{}", v.quad.index());
 }
 
+std::string counted(std::size_t n, std::string_view one, std::string_view many) {
+  return fmt::format("{} {}", n, n == 1 ? one : many);
+}
+
 std::string counts_line(const SheetDiagram& d) {
-  return fmt::format("{} hex vertices, {} boundary vertices, {} edges, {} boundary segments, {} faces",
-                     d.num_hex_vertices(), d.num_boundary_vertices(), d.edges.size(), d.boundary.size(),
-                     d.faces.size());
+  return fmt::format("{}, {}, {}, {}, {}", counted(d.num_hex_vertices(), "hex vertex", "hex vertices"),
+                     counted(d.num_boundary_vertices(), "boundary vertex", "boundary vertices"),
+                     counted(d.edges.size(), "edge", "edges"),
+                     counted(d.boundary.size(), "boundary segment", "boundary segments"),
+                     counted(d.faces.size(), "face", "faces"));
 }
 
 // Maps layout coordinates (y up) into the diagram area of the picture (y down), keeping the aspect ratio.
