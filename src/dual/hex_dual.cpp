@@ -1,0 +1,347 @@
+// HexDual::build: sheets by a union-find over edges (with the parity of each edge's direction, for
+// orientability), chords by walking quads through opposite quads; every per-sheet count in one pass over
+// each kind of entity, into flat arrays.
+#include "hexdual/dual/hex_dual.h"
+
+#include <algorithm>
+#include <tuple>
+
+#include "dual_extract.h"
+
+namespace hexdual {
+
+using dual_detail::invalid_index;
+
+namespace {
+
+/// Union-find over edges; parity_[x] is the parity of x's direction relative to its parent's.
+class ParityUnionFind {
+ public:
+  explicit ParityUnionFind(std::uint32_t size) : parent_(size), parity_(size, 0), rank_(size, 0), conflict_(size, 0) {
+    for (std::uint32_t i = 0; i < size; ++i) parent_[i] = i;
+  }
+
+  /// The root of x; compresses the path and leaves parity_[x] relative to the root.
+  std::uint32_t find(std::uint32_t x) {
+    std::uint32_t root = x;
+    std::uint8_t total = 0;
+    while (parent_[root] != root) {
+      total ^= parity_[root];
+      root = parent_[root];
+    }
+    while (parent_[x] != root && x != root) {
+      const std::uint32_t next = parent_[x];
+      const std::uint8_t step = parity_[x];
+      parent_[x] = root;
+      parity_[x] = total;
+      total ^= step;
+      x = next;
+    }
+    return root;
+  }
+
+  /// Records that the directions of a and b differ by `parity`.
+  void unite(std::uint32_t a, std::uint32_t b, std::uint8_t parity) {
+    std::uint32_t ra = find(a);
+    std::uint32_t rb = find(b);
+    const std::uint8_t relative = parity ^ parity_of(a) ^ parity_of(b);
+    if (ra == rb) {
+      conflict_[ra] |= relative;
+      return;
+    }
+    if (rank_[ra] < rank_[rb]) std::swap(ra, rb);
+    parent_[rb] = ra;
+    parity_[rb] = relative;
+    conflict_[ra] |= conflict_[rb];
+    if (rank_[ra] == rank_[rb]) ++rank_[ra];
+  }
+
+  [[nodiscard]] bool singleton(std::uint32_t x) const { return parent_[x] == x && rank_[x] == 0; }
+  [[nodiscard]] bool conflict(std::uint32_t root) const { return conflict_[root] != 0; }
+  /// Frees the arrays but `parent_`, which the caller may reuse.
+  std::vector<std::uint32_t> release_parent() { return std::move(parent_); }
+
+ private:
+  // Parity of x relative to its root, valid right after find(x) (x is then a root or a root's child).
+  [[nodiscard]] std::uint8_t parity_of(std::uint32_t x) const { return parent_[x] == x ? 0 : parity_[x]; }
+
+  std::vector<std::uint32_t> parent_;
+  std::vector<std::uint8_t> parity_;
+  std::vector<std::uint8_t> rank_;
+  std::vector<std::uint8_t> conflict_;
+};
+
+struct SheetCounts {
+  long long vertices = 0;
+  long long edges = 0;
+  long long boundary_edges = 0;
+};
+
+class Builder {
+ public:
+  explicit Builder(const HexTopology& topology) : t_(topology) {}
+
+  void build(std::vector<Sheet>& sheets, std::vector<Chord>& chords, std::vector<std::uint32_t>& edge_min_edge,
+             std::vector<std::uint32_t>& sheet_by_min_edge, std::vector<std::uint32_t>& quad_min_quad,
+             std::vector<std::uint32_t>& chord_by_min_quad) {
+    std::vector<std::uint32_t> scratch = find_sheets(sheets, edge_min_edge, sheet_by_min_edge);
+    count_quads(sheets);
+    count_boundary(sheets, std::move(scratch));
+    count_hexes(sheets);
+    find_self_touching(sheets);
+    for (std::size_t s = 0; s < sheets.size(); ++s) {
+      const SheetCounts& c = counts_[s];
+      sheets[s].meets_boundary = c.boundary_edges > 0;
+      sheets[s].euler_characteristic =
+          c.vertices - c.edges - c.boundary_edges + static_cast<long long>(sheets[s].edges.size());
+    }
+    find_chords(chords, quad_min_quad, chord_by_min_quad);
+  }
+
+ private:
+  [[nodiscard]] std::uint32_t sheet_index(EdgeHandle e) const { return edge_sheet_[e.index()]; }
+
+  // Sheets by union-find; ids by smallest edge. Returns an edge-sized scratch array for reuse.
+  std::vector<std::uint32_t> find_sheets(std::vector<Sheet>& sheets, std::vector<std::uint32_t>& edge_min_edge,
+                                         std::vector<std::uint32_t>& sheet_by_min_edge) {
+    const std::uint32_t num_edges = t_.edge_capacity();
+    ParityUnionFind links(num_edges);
+    for (QuadHandle q : t_.quads()) {
+      const auto sides = t_.quad_edges(q);
+      const std::array<VertexHandle, 4> v{t_.quad_vertex(q, 0), t_.quad_vertex(q, 1), t_.quad_vertex(q, 2),
+                                          t_.quad_vertex(q, 3)};
+      links.unite(sides[0].index(), sides[2].index(), dual_detail::pair_parity(v, 0));
+      links.unite(sides[1].index(), sides[3].index(), dual_detail::pair_parity(v, 1));
+    }
+    edge_sheet_.assign(num_edges, invalid_index);
+    edge_min_edge.assign(num_edges, invalid_index);
+    sheet_by_min_edge.assign(num_edges, invalid_index);
+    std::vector<std::uint32_t> root_sheet(num_edges, invalid_index);
+    std::vector<std::uint32_t> sizes;
+    for (EdgeHandle e : t_.edges()) {
+      if (links.singleton(e.index())) continue;
+      const std::uint32_t root = links.find(e.index());
+      if (root_sheet[root] == invalid_index) {
+        root_sheet[root] = static_cast<std::uint32_t>(sheets.size());
+        sheet_by_min_edge[e.index()] = root_sheet[root];
+        Sheet& sheet = sheets.emplace_back();
+        sheet.id = SheetId(root_sheet[root]);
+        sheet.orientable = !links.conflict(root);
+        sizes.push_back(0);
+      }
+      const std::uint32_t s = root_sheet[root];
+      edge_sheet_[e.index()] = s;
+      ++sizes[s];
+    }
+    counts_.assign(sheets.size(), {});
+    for (std::size_t s = 0; s < sheets.size(); ++s) sheets[s].edges.reserve(sizes[s]);
+    for (EdgeHandle e : t_.edges()) {
+      const std::uint32_t s = edge_sheet_[e.index()];
+      if (s == invalid_index) continue;
+      sheets[s].edges.push_back(e);
+      edge_min_edge[e.index()] = sheets[s].edges.front().index();
+    }
+    return links.release_parent();
+  }
+
+  // Quad crossings (sheet edges), and the sheets' quad lists.
+  void count_quads(std::vector<Sheet>& sheets) {
+    for (QuadHandle q : t_.quads()) {
+      const auto sides = t_.quad_edges(q);
+      const std::uint32_t a = sheet_index(sides[0]);
+      const std::uint32_t b = sheet_index(sides[1]);
+      counts_[a].edges += 1;
+      counts_[b].edges += 1;
+      sheets[a].quads.push_back(q);
+      if (b != a) sheets[b].quads.push_back(q);
+    }
+  }
+
+  // Boundary quads (sheet vertices), boundary edges (sheet edges) and the boundary loops: components of
+  // the (boundary quad, pair) nodes linked through boundary edges. `first_node` is edge-sized scratch.
+  void count_boundary(std::vector<Sheet>& sheets, std::vector<std::uint32_t> first_node) {
+    std::fill(first_node.begin(), first_node.end(), invalid_index);
+    std::vector<std::uint32_t> parent;
+    std::vector<std::uint32_t> node_sheet;
+    const auto find = [&](std::uint32_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (QuadHandle q : t_.quads()) {
+      if (!t_.is_boundary(q)) continue;
+      const auto sides = t_.quad_edges(q);
+      const auto base = static_cast<std::uint32_t>(parent.size());
+      for (int p = 0; p < 2; ++p) {
+        parent.push_back(base + static_cast<std::uint32_t>(p));
+        node_sheet.push_back(sheet_index(sides[p]));
+        counts_[node_sheet.back()].vertices += 1;
+      }
+      for (int i = 0; i < 4; ++i) {
+        const std::uint32_t node = base + static_cast<std::uint32_t>(i % 2);
+        std::uint32_t& first = first_node[sides[i].index()];
+        if (first == invalid_index) {
+          first = node;
+          counts_[sheet_index(sides[i])].boundary_edges += 1;
+          continue;
+        }
+        const std::uint32_t ra = find(first);
+        const std::uint32_t rb = find(node);
+        if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+      }
+    }
+    for (std::uint32_t x = 0; x < parent.size(); ++x)
+      if (parent[x] == x) ++sheets[node_sheet[x]].boundary_loops;
+  }
+
+  // Hex crossings (sheet vertices), self-intersection and the sheets' hex lists.
+  void count_hexes(std::vector<Sheet>& sheets) {
+    for (HexHandle h : t_.hexes()) {
+      const auto directions = dual_detail::hex_direction_edges(t_, h);
+      std::array<std::uint32_t, 3> s{};
+      for (int d = 0; d < 3; ++d) {
+        s[d] = sheet_index(directions[d]);
+        counts_[s[d]].vertices += 1;
+      }
+      const bool ab = s[0] == s[1];
+      const bool ac = s[0] == s[2];
+      const bool bc = s[1] == s[2];
+      sheets[s[0]].hexes.push_back(h);
+      if (!ab) sheets[s[1]].hexes.push_back(h);
+      if (!ac && !bc) sheets[s[2]].hexes.push_back(h);
+      if (ab) sheets[s[0]].self_intersecting = true;
+      if (ac) sheets[s[0]].self_intersecting = true;
+      if (bc) sheets[s[1]].self_intersecting = true;
+    }
+  }
+
+  // Two edges of one sheet at one vertex: bucket (vertex, sheet) pairs by vertex and look for repeats.
+  void find_self_touching(std::vector<Sheet>& sheets) {
+    std::vector<std::uint32_t> start(std::size_t{t_.vertex_capacity()} + 1, 0);
+    for (EdgeHandle e : t_.edges()) {
+      if (edge_sheet_[e.index()] == invalid_index) continue;
+      for (VertexHandle v : t_.edge_vertices(e)) ++start[v.index() + 1];
+    }
+    for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    std::vector<std::uint32_t> at_vertex(start.back());
+    for (EdgeHandle e : t_.edges()) {
+      const std::uint32_t s = edge_sheet_[e.index()];
+      if (s == invalid_index) continue;
+      for (VertexHandle v : t_.edge_vertices(e)) at_vertex[fill[v.index()]++] = s;
+    }
+    for (std::size_t v = 0; v + 1 < start.size(); ++v)
+      for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
+        for (std::uint32_t j = start[v]; j < i; ++j)
+          if (at_vertex[i] == at_vertex[j]) sheets[at_vertex[i]].self_touching = true;
+  }
+
+  // Chords: open ones from their smaller boundary quad, then closed ones from their smallest quad; ids by
+  // smallest quad.
+  void find_chords(std::vector<Chord>& chords, std::vector<std::uint32_t>& quad_min_quad,
+                   std::vector<std::uint32_t>& chord_by_min_quad) {
+    const std::uint32_t num_quads = t_.quad_capacity();
+    std::vector<std::uint32_t> quad_found(num_quads, invalid_index);
+    std::vector<std::uint32_t> hex_stamp(t_.hex_capacity(), invalid_index);
+    std::vector<Chord> found;
+    std::vector<std::uint32_t> min_quad;
+    const auto walk = [&](QuadHandle q) {
+      const auto index = static_cast<std::uint32_t>(found.size());
+      Chord& chord = found.emplace_back();
+      dual_detail::walk_chord(t_, q, t_.quad_hexes(q)[0], chord, num_quads);
+      std::uint32_t smallest = q.index();
+      for (QuadHandle x : chord.quads) {
+        quad_found[x.index()] = index;
+        smallest = std::min(smallest, x.index());
+      }
+      for (HexHandle h : chord.hexes) {
+        if (hex_stamp[h.index()] == index) chord.self_intersecting = true;
+        hex_stamp[h.index()] = index;
+      }
+      const auto sides = t_.quad_edges(q);
+      chord.sheets = {SheetId(edge_sheet_[sides[0].index()]), SheetId(edge_sheet_[sides[1].index()])};
+      if (chord.sheets[1] < chord.sheets[0]) std::swap(chord.sheets[0], chord.sheets[1]);
+      min_quad.push_back(smallest);
+    };
+    for (QuadHandle q : t_.quads())
+      if (t_.num_quad_hexes(q) == 1 && quad_found[q.index()] == invalid_index) walk(q);
+    for (QuadHandle q : t_.quads())
+      if (t_.num_quad_hexes(q) == 2 && quad_found[q.index()] == invalid_index) walk(q);
+
+    quad_min_quad.assign(num_quads, invalid_index);
+    chord_by_min_quad.assign(num_quads, invalid_index);
+    chords.reserve(found.size());
+    for (QuadHandle q : t_.quads()) {
+      const std::uint32_t f = quad_found[q.index()];
+      if (f == invalid_index) continue;
+      quad_min_quad[q.index()] = min_quad[f];
+      if (min_quad[f] != q.index()) continue;
+      chord_by_min_quad[q.index()] = static_cast<std::uint32_t>(chords.size());
+      Chord& chord = chords.emplace_back(std::move(found[f]));
+      chord.id = ChordId(static_cast<std::uint32_t>(chords.size() - 1));
+    }
+  }
+
+  const HexTopology& t_;
+  std::vector<std::uint32_t> edge_sheet_;  // dense sheet index by edge, during the build
+  std::vector<SheetCounts> counts_;
+};
+
+template <class H>
+H lookup(const std::vector<std::uint32_t>& min_of, const std::vector<std::uint32_t>& id_by_min, std::uint32_t i) {
+  if (i >= min_of.size() || min_of[i] == invalid_index) return H();
+  return H(id_by_min[min_of[i]]);
+}
+
+template <class V>
+std::size_t bytes(const std::vector<V>& v) {
+  return v.capacity() * sizeof(V);
+}
+
+}  // namespace
+
+HexDual HexDual::build(const HexTopology& topology) {
+  HexDual dual;
+  Builder(topology).build(dual.sheets_, dual.chords_, dual.edge_min_edge_, dual.sheet_by_min_edge_,
+                          dual.quad_min_quad_, dual.chord_by_min_quad_);
+  return dual;
+}
+
+SheetId HexDual::sheet_of(EdgeHandle e) const { return lookup<SheetId>(edge_min_edge_, sheet_by_min_edge_, e.index()); }
+
+ChordId HexDual::chord_of(QuadHandle q) const { return lookup<ChordId>(quad_min_quad_, chord_by_min_quad_, q.index()); }
+
+std::vector<SheetCrossing> HexDual::crossings() const {
+  std::vector<std::tuple<SheetId, SheetId, ChordId>> pairs;
+  pairs.reserve(chords_.size());
+  for (const Chord& c : chords_) pairs.emplace_back(c.sheets[0], c.sheets[1], c.id);
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<SheetCrossing> result;
+  for (const auto& [a, b, c] : pairs) {
+    if (result.empty() || result.back().first != a || result.back().second != b) result.push_back({a, b, {}});
+    result.back().chords.push_back(c);
+  }
+  return result;
+}
+
+std::size_t HexDual::memory_bytes() const {
+  std::size_t total = bytes(sheets_) + bytes(chords_) + bytes(edge_min_edge_) + bytes(sheet_by_min_edge_) +
+                      bytes(quad_min_quad_) + bytes(chord_by_min_quad_);
+  for (const Sheet& s : sheets_) total += bytes(s.edges) + bytes(s.hexes) + bytes(s.quads);
+  for (const Chord& c : chords_) total += bytes(c.quads) + bytes(c.hexes);
+  return total;
+}
+
+bool operator==(const HexDual& a, const HexDual& b) {
+  if (a.sheets_ != b.sheets_ || a.chords_ != b.chords_) return false;
+  const std::size_t edges = std::max(a.edge_min_edge_.size(), b.edge_min_edge_.size());
+  for (std::size_t e = 0; e < edges; ++e)
+    if (a.sheet_of(EdgeHandle(static_cast<std::uint32_t>(e))) != b.sheet_of(EdgeHandle(static_cast<std::uint32_t>(e))))
+      return false;
+  const std::size_t quads = std::max(a.quad_min_quad_.size(), b.quad_min_quad_.size());
+  for (std::size_t q = 0; q < quads; ++q)
+    if (a.chord_of(QuadHandle(static_cast<std::uint32_t>(q))) != b.chord_of(QuadHandle(static_cast<std::uint32_t>(q))))
+      return false;
+  return true;
+}
+
+}  // namespace hexdual
