@@ -1,0 +1,187 @@
+// update_dual after raw topology edits: the updated dual must equal a full rebuild, ids and all.
+#include "hexdual/dual/dual_update.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <set>
+
+#include "dual/dual_test_meshes.h"
+#include "hexdual/generate/bern_flip.h"
+
+namespace hexdual {
+namespace {
+
+/// Deletes h and every quad, edge and vertex only it used, recording the change.
+void delete_hex_and_orphans(HexMesh& mesh, HexHandle h, TopologyChange& change) {
+  const HexTopology& t = mesh.topology();
+  const auto faces = t.hex_quads(h);
+  const std::vector<QuadHandle> quads(faces.begin(), faces.end());
+  mesh.delete_hex(h);
+  change.deleted_hexes.push_back(h);
+  std::set<EdgeHandle> edges;
+  for (QuadHandle q : quads) {
+    if (t.num_quad_hexes(q) > 0) {
+      change.modified_quads.push_back(q);
+      continue;
+    }
+    for (EdgeHandle e : t.quad_edges(q)) edges.insert(e);
+    mesh.delete_quad(q);
+    change.deleted_quads.push_back(q);
+  }
+  std::set<VertexHandle> vertices;
+  for (EdgeHandle e : edges) {
+    if (t.edge_valence(e) > 0) {
+      change.modified_edges.push_back(e);
+      continue;
+    }
+    for (VertexHandle v : t.edge_vertices(e)) vertices.insert(v);
+    mesh.delete_edge(e);
+    change.deleted_edges.push_back(e);
+  }
+  for (VertexHandle v : vertices)
+    if (t.edges_at_vertex(v).empty()) {
+      mesh.delete_vertex(v);
+      change.deleted_vertices.push_back(v);
+    }
+}
+
+/// Puts a unit hex on boundary quad q of an axis-aligned grid, outside the hex there, recording the change.
+HexHandle add_hex_on(HexMesh& mesh, QuadHandle q, TopologyChange& change) {
+  const HexTopology& t = mesh.topology();
+  const HexHandle inside = t.quad_hexes(q)[0];
+  const Vec3 out = mesh.centroid(q) - mesh.centroid(inside);
+  const Vec3 step = 2.0 * out;
+  // Bottom = q's cycle, oriented so that the new hex is positive: reverse it if its normal points out.
+  std::array<VertexHandle, 4> bottom = t.quad_vertices(q);
+  const Vec3 normal = (mesh.position(bottom[1]) - mesh.position(bottom[0]))
+                          .cross(mesh.position(bottom[2]) - mesh.position(bottom[1]));
+  if (normal.dot(out) < 0) std::reverse(bottom.begin(), bottom.end());
+  std::array<VertexHandle, 4> top;
+  for (int i = 0; i < 4; ++i) {
+    top[i] = mesh.add_vertex(mesh.position(bottom[i]) + step);
+    change.created_vertices.push_back(top[i]);
+  }
+  const auto edge_between = [&](VertexHandle a, VertexHandle b) {
+    for (EdgeHandle e : t.edges_at_vertex(a)) {
+      const auto ends = t.edge_vertices(e);
+      if ((ends[0] == b || ends[1] == b)) return e;
+    }
+    const EdgeHandle e = mesh.add_edge(a, b);
+    change.created_edges.push_back(e);
+    return e;
+  };
+  const auto quad_on = [&](std::array<VertexHandle, 4> v) {
+    const std::array<EdgeHandle, 4> e{edge_between(v[0], v[1]), edge_between(v[1], v[2]), edge_between(v[2], v[3]),
+                                      edge_between(v[3], v[0])};
+    const QuadHandle quad = mesh.add_quad(v, e);
+    change.created_quads.push_back(quad);
+    return quad;
+  };
+  const std::array<VertexHandle, 8> c{bottom[0], bottom[1], bottom[2], bottom[3], top[0], top[1], top[2], top[3]};
+  std::array<QuadHandle, 6> faces;
+  for (int f = 0; f < 6; ++f) {
+    std::array<VertexHandle, 4> v;
+    for (int k = 0; k < 4; ++k) v[k] = c[reference_hex::face_corners[f][k]];
+    faces[f] = f == 4 ? q : quad_on(v);
+  }
+  for (EdgeHandle e : t.quad_edges(q)) change.modified_edges.push_back(e);
+  change.modified_quads.push_back(q);
+  const HexHandle h = mesh.add_hex(c, faces);
+  change.created_hexes.push_back(h);
+  return h;
+}
+
+void expect_update_matches_rebuild(const HexTopology& after, HexDual& dual, const TopologyChange& change) {
+  update_dual(dual, after, change);
+  const HexDual rebuilt = HexDual::build(after);
+  EXPECT_EQ(dual.sheets().size(), rebuilt.sheets().size());
+  EXPECT_EQ(dual.chords().size(), rebuilt.chords().size());
+  EXPECT_TRUE(dual == rebuilt);
+}
+
+TEST(DualUpdate, ReextractingEverythingLocallyGivesTheRebuild) {
+  // Listing every quad as modified touches every sheet and chord: the local walks must give exactly what
+  // the whole-mesh build gives, on every kind of sheet the tests know.
+  std::vector<HexMesh> meshes;
+  meshes.push_back(test::grid(3, 2, 4));
+  meshes.push_back(test::pillow_mesh().mesh);
+  meshes.push_back(test::twisted_ring(6, 2, 1, 2));
+  meshes.push_back(test::twisted_ring(5, 1, 1, 1));
+  for (const std::string& name : bern_flip_side_names()) meshes.push_back(make_bern_flip_side(name));
+  for (const HexMesh& mesh : meshes) {
+    const HexTopology& t = mesh.topology();
+    HexDual dual = HexDual::build(t);
+    TopologyChange change;
+    for (QuadHandle q : t.quads()) change.modified_quads.push_back(q);
+    expect_update_matches_rebuild(t, dual, change);
+  }
+}
+
+TEST(DualUpdate, NothingChangedKeepsTheDual) {
+  const HexMesh mesh = test::grid(2, 2, 2);
+  HexDual dual = HexDual::build(mesh.topology());
+  expect_update_matches_rebuild(mesh.topology(), dual, {});
+}
+
+TEST(DualUpdate, DeletingACornerHex) {
+  HexMesh mesh = test::grid(3, 3, 3);
+  HexDual dual = HexDual::build(mesh.topology());
+  TopologyChange change;
+  delete_hex_and_orphans(mesh, HexHandle(0), change);
+  EXPECT_EQ(change.deleted_quads.size(), 3u);
+  EXPECT_EQ(change.deleted_vertices.size(), 1u);
+  expect_update_matches_rebuild(mesh.topology(), dual, change);
+}
+
+TEST(DualUpdate, DeletingAnInnerHexLeavesACavity) {
+  HexMesh mesh = test::grid(3, 3, 3);
+  HexDual dual = HexDual::build(mesh.topology());
+  TopologyChange change;
+  delete_hex_and_orphans(mesh, HexHandle(13), change);  // hex (1, 1, 1)
+  EXPECT_EQ(change.modified_quads.size(), 6u);
+  expect_update_matches_rebuild(mesh.topology(), dual, change);
+  // The chords through the middle are cut in two: 27 + 3.
+  EXPECT_EQ(dual.chords().size(), 27u + 3u);
+}
+
+TEST(DualUpdate, DeletingAMiddleSliceHexSplitsAndRenumbers) {
+  HexMesh mesh = test::grid(3, 1, 1);
+  HexDual dual = HexDual::build(mesh.topology());
+  TopologyChange change;
+  delete_hex_and_orphans(mesh, HexHandle(1), change);
+  expect_update_matches_rebuild(mesh.topology(), dual, change);
+  // Two separate cubes: 6 sheets, 6 chords.
+  EXPECT_EQ(dual.sheets().size(), 6u);
+  EXPECT_EQ(dual.chords().size(), 6u);
+}
+
+TEST(DualUpdate, AddingHexesOnBoundaryQuads) {
+  HexMesh mesh = test::grid(2, 2, 2);
+  HexDual dual = HexDual::build(mesh.topology());
+  for (int round = 0; round < 3; ++round) {
+    const auto boundary = mesh.topology().boundary_quads();
+    TopologyChange change;
+    add_hex_on(mesh, boundary[(5 * round + 1) % boundary.size()], change);
+    expect_update_matches_rebuild(mesh.topology(), dual, change);
+  }
+}
+
+TEST(DualUpdate, EditsInSequence) {
+  HexMesh mesh = test::grid(4, 3, 2);
+  HexDual dual = HexDual::build(mesh.topology());
+  for (std::uint32_t h : {5U, 0U, 17U, 11U}) {
+    TopologyChange change;
+    delete_hex_and_orphans(mesh, HexHandle(h), change);
+    expect_update_matches_rebuild(mesh.topology(), dual, change);
+    const auto boundary = mesh.topology().boundary_quads();
+    TopologyChange grow;
+    add_hex_on(mesh, boundary[h % boundary.size()], grow);
+    expect_update_matches_rebuild(mesh.topology(), dual, grow);
+  }
+}
+
+}  // namespace
+}  // namespace hexdual
