@@ -20,13 +20,24 @@ std::string sheet_colour(SheetId sheet) {
   return palette[sheet.index() % palette.size()];
 }
 
-std::string sheet_diagram_title(const SheetDiagram& diagram) {
+namespace {
+
+constexpr std::string_view overlap_note = "layout may overlap: sheet is not a disk";
+
+std::string topology_heading(const SheetDiagram& diagram) {
   const std::size_t loops = diagram.boundary_loops.size();
   std::string title = fmt::format("sheet {}: {} (euler {}, {} boundary loop{}, {}{})", diagram.sheet.index(),
                                   diagram.topology_name(), diagram.euler_characteristic(), loops,
                                   loops == 1 ? "" : "s", diagram.orientable ? "orientable" : "non-orientable",
                                   diagram.self_intersecting ? ", self-intersecting" : "");
-  if (diagram.layout_may_overlap) title += "; layout may overlap: sheet is not a disk";
+  return title;
+}
+
+}  // namespace
+
+std::string sheet_diagram_title(const SheetDiagram& diagram) {
+  std::string title = topology_heading(diagram);
+  if (diagram.layout_may_overlap) title += fmt::format("; {}", overlap_note);
   return title;
 }
 
@@ -101,7 +112,7 @@ class SvgWriter {
 
  private:
   static constexpr double margin = 40;
-  static constexpr double top_margin = 70;
+  static constexpr double top_margin = 80;
   static constexpr double hex_radius = 9;
   static constexpr double boundary_radius = 5;
   static constexpr double row_height = 20;
@@ -122,8 +133,12 @@ class SvgWriter {
         total_width, o_.height);
     out("<title>{}</title>\n", title);
     out("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"white\"/>\n", total_width, o_.height);
-    out("<text class=\"title\" x=\"12\" y=\"24\" font-size=\"15\" font-weight=\"bold\">{}</text>\n", title);
+    out("<text class=\"title\" x=\"12\" y=\"24\" font-size=\"15\" font-weight=\"bold\">{}</text>\n",
+        topology_heading(d_));
     out("<text class=\"subtitle\" x=\"12\" y=\"44\" font-size=\"12\" fill=\"#444444\">{}</text>\n", counts_line(d_));
+    if (d_.layout_may_overlap) {
+      out("<text class=\"warning\" x=\"12\" y=\"62\" font-size=\"12\" fill=\"#b00000\">{}</text>\n", overlap_note);
+    }
   }
 
   void boundary_segments() {

@@ -1,0 +1,130 @@
+#include "hexdual/dual/dual_export.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "hexdual/generate/bern_flip.h"
+#include "hexdual/generate/grid.h"
+
+namespace hexdual {
+namespace {
+
+std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t count = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++count;
+  return count;
+}
+
+// The whitespace-separated values of the DataArray named `name`.
+std::vector<long long> data_array(const std::string& vtu, const std::string& name) {
+  const std::size_t tag = vtu.find("Name=\"" + name + "\"");
+  if (tag == std::string::npos) return {};
+  const std::size_t begin = vtu.find('>', tag) + 1;
+  const std::size_t end = vtu.find("</DataArray>", begin);
+  std::istringstream in(vtu.substr(begin, end - begin));
+  std::vector<long long> values;
+  for (long long v = 0; in >> v;) values.push_back(v);
+  return values;
+}
+
+template <class Write>
+std::string written(Write write, const HexMesh& mesh, const HexDual& dual) {
+  std::ostringstream out;
+  write(out, mesh, dual);
+  return out.str();
+}
+
+HexMesh unit_cube() { return make_grid(GridOptions{}); }
+
+TEST(DualExport, SingleHexHasThreeSheetsAndThreeChords) {
+  const HexMesh mesh = unit_cube();
+  const HexDual dual = HexDual::build(mesh.topology());
+  const std::string hexes = written(write_dual_mesh_vtu, mesh, dual);
+  EXPECT_NE(hexes.find("NumberOfPoints=\"8\" NumberOfCells=\"1\""), std::string::npos);
+  const std::set<long long> sheets{data_array(hexes, "sheet_0")[0], data_array(hexes, "sheet_1")[0],
+                                   data_array(hexes, "sheet_2")[0]};
+  EXPECT_EQ(sheets, (std::set<long long>{0, 1, 2}));
+
+  const std::string surfaces = written(write_sheet_surfaces_vtu, mesh, dual);
+  EXPECT_NE(surfaces.find("NumberOfPoints=\"12\" NumberOfCells=\"3\""), std::string::npos);  // 12 edge midpoints
+  EXPECT_EQ(data_array(surfaces, "types"), (std::vector<long long>{9, 9, 9}));
+  const auto sheet_ids = data_array(surfaces, "sheet");
+  EXPECT_EQ(std::set<long long>(sheet_ids.begin(), sheet_ids.end()), (std::set<long long>{0, 1, 2}));
+
+  const std::string curves = written(write_chord_curves_vtu, mesh, dual);
+  EXPECT_NE(curves.find("NumberOfPoints=\"9\" NumberOfCells=\"6\""), std::string::npos);  // quad, hex, quad each
+  EXPECT_EQ(data_array(curves, "chord"), (std::vector<long long>{0, 0, 1, 1, 2, 2}));
+  EXPECT_EQ(data_array(curves, "types"), (std::vector<long long>(6, 3)));
+}
+
+TEST(DualExport, SheetQuadsAreTheMidSurfaceOfEachHex) {
+  const HexMesh mesh = unit_cube();
+  const HexDual dual = HexDual::build(mesh.topology());
+  const std::string surfaces = written(write_sheet_surfaces_vtu, mesh, dual);
+  // Direction x: the quad through the midpoints of the 4 x-edges lies in the plane x = 0.5.
+  const auto directions = data_array(surfaces, "direction");
+  const auto connectivity = data_array(surfaces, "connectivity");
+  EXPECT_EQ(directions, (std::vector<long long>{0, 1, 2}));
+  EXPECT_EQ(connectivity.size(), 12U);
+}
+
+TEST(DualExport, PillowCountsAndClosedChords) {
+  const HexMesh mesh = make_bern_flip_side("03");
+  const HexDual dual = HexDual::build(mesh.topology());
+  EXPECT_EQ(occurrences(written(write_dual_mesh_vtu, mesh, dual), "<DataArray"), 8U);  // 4 cell data, points, 3 cells
+  const std::string surfaces = written(write_sheet_surfaces_vtu, mesh, dual);
+  EXPECT_EQ(data_array(surfaces, "sheet").size(), 21U);  // 7 hexes x 3 directions
+  std::size_t segments = 0;
+  for (const Chord& chord : dual.chords()) segments += chord.quads.size() + chord.hexes.size() - 1 + (chord.closed ? 1 : 0);
+  EXPECT_EQ(data_array(written(write_chord_curves_vtu, mesh, dual), "chord").size(), segments);
+}
+
+TEST(DualExport, PathsFromAPrefix) {
+  const DualExportPaths paths = dual_export_paths("out/cube.vtu");
+  EXPECT_EQ(paths.mesh, std::filesystem::path("out/cube.vtu"));
+  EXPECT_EQ(paths.sheets, std::filesystem::path("out/cube_sheets.vtu"));
+  EXPECT_EQ(paths.chords, std::filesystem::path("out/cube_chords.vtu"));
+  EXPECT_EQ(dual_export_paths("cube").sheets, std::filesystem::path("cube_sheets.vtu"));
+}
+
+TEST(DualExport, UnwritablePathThrows) {
+  const HexMesh mesh = unit_cube();
+  const HexDual dual = HexDual::build(mesh.topology());
+  EXPECT_THROW(write_dual_vtu("/nonexistent-dir/x", mesh, dual), std::runtime_error);
+}
+
+TEST(DualExport, MeshioReadsTheThreeFiles) {
+  if (std::system("/usr/bin/python3 -c 'import meshio' >/dev/null 2>&1") != 0) GTEST_SKIP() << "meshio is absent";
+  GridOptions options;
+  options.nx = 3;
+  options.ny = 2;
+  options.nz = 2;
+  const HexMesh mesh = make_grid(options);
+  const HexDual dual = HexDual::build(mesh.topology());
+  const auto dir = std::filesystem::temp_directory_path() / "hexdual_dual_export";
+  std::filesystem::create_directories(dir);
+  const DualExportPaths paths = write_dual_vtu(dir / "grid", mesh, dual);
+  // Each file: the cell counts by type and the cell data names meshio sees.
+  const std::string script =
+      "import meshio, sys\n"
+      "m = meshio.read(sys.argv[1]); assert [(c.type, len(c.data)) for c in m.cells] == [('hexahedron', 12)], m.cells\n"
+      "assert sorted(m.cell_data) == ['label', 'sheet_0', 'sheet_1', 'sheet_2'], m.cell_data.keys()\n"
+      "s = meshio.read(sys.argv[2]); assert [(c.type, len(c.data)) for c in s.cells] == [('quad', 36)], s.cells\n"
+      "assert sorted(s.cell_data) == ['direction', 'hex', 'sheet']\n"
+      "c = meshio.read(sys.argv[3]); assert [c0.type for c0 in c.cells] == ['line'], c.cells\n"
+      "assert sorted(c.cell_data) == ['chord', 'closed', 'step']\n";
+  const auto script_path = dir / "check.py";
+  std::ofstream(script_path) << script;
+  const std::string command = "/usr/bin/python3 '" + script_path.string() + "' '" + paths.mesh.string() + "' '" +
+                              paths.sheets.string() + "' '" + paths.chords.string() + "'";
+  EXPECT_EQ(std::system(command.c_str()), 0);
+}
+
+}  // namespace
+}  // namespace hexdual
