@@ -1,0 +1,453 @@
+// Tests of the Open-Collapse: deltas for k = 1, 2, 3, OC3 undoing OC1, OC2 undoing itself, the boundary
+// form, all-or-nothing refusals, Figure 14's four-quad patch against OC1 + OC2, incidences after each step.
+#include "hexdual/ops/open_collapse.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "hexdual/generate/grid.h"
+#include "hexdual/mesh/build_hex_mesh.h"
+#include "hexdual/ops/operation_error.h"
+#include "hexdual/validate/validate.h"
+
+namespace hexdual {
+namespace {
+
+// ---- finding entities (tests only: by position and by vertex sets) -------------------------------------
+
+VertexHandle vertex_at(const HexMesh& mesh, const Vec3& p) {
+  for (VertexHandle v : mesh.topology().vertices())
+    if ((mesh.position(v) - p).norm() < 1e-12) return v;
+  return VertexHandle();
+}
+
+std::vector<QuadHandle> quads_on(const HexMesh& mesh, std::set<VertexHandle> vertices) {
+  std::vector<QuadHandle> found;
+  for (QuadHandle q : mesh.topology().quads()) {
+    const auto cycle = mesh.topology().quad_vertices(q);
+    if (std::set<VertexHandle>(cycle.begin(), cycle.end()) == vertices) found.push_back(q);
+  }
+  return found;
+}
+
+QuadHandle quad_at(const HexMesh& mesh, const std::array<Vec3, 4>& corners) {
+  std::set<VertexHandle> vertices;
+  for (const Vec3& p : corners) vertices.insert(vertex_at(mesh, p));
+  const auto found = quads_on(mesh, vertices);
+  return found.size() == 1 ? found.front() : QuadHandle();
+}
+
+struct Counts {
+  long v, e, q, h;
+  bool operator==(const Counts&) const = default;
+};
+Counts counts(const HexMesh& mesh) {
+  const HexTopology& t = mesh.topology();
+  return {static_cast<long>(t.num_vertices()), static_cast<long>(t.num_edges()), static_cast<long>(t.num_quads()),
+          static_cast<long>(t.num_hexes())};
+}
+Counts delta(const Counts& before, const Counts& after) {
+  return {after.v - before.v, after.e - before.e, after.q - before.q, after.h - before.h};
+}
+std::ostream& operator<<(std::ostream& os, const Counts& c) {
+  return os << "(" << c.v << ", " << c.e << ", " << c.q << ", " << c.h << ")";
+}
+
+// ---- comparing meshes -------------------------------------------------------------------------------------
+
+// Every live entity's handle and incidences, and every position: equal strings mean an unchanged mesh.
+std::string fingerprint(const HexMesh& mesh) {
+  const HexTopology& t = mesh.topology();
+  std::ostringstream out;
+  out.precision(17);
+  for (VertexHandle v : t.vertices()) out << "v" << v.index() << ":" << mesh.position(v).transpose() << "\n";
+  for (EdgeHandle e : t.edges()) out << "e" << e.index() << ":" << t.edge_vertices(e)[0].index() << "," << t.edge_vertices(e)[1].index() << "\n";
+  for (QuadHandle q : t.quads()) {
+    out << "q" << q.index() << ":";
+    for (EdgeHandle e : t.quad_edges(q)) out << e.index() << ",";
+    for (VertexHandle v : t.quad_vertices(q)) out << v.index() << ",";
+    for (HexHandle h : t.quad_hexes(q)) out << (h.is_valid() ? static_cast<long>(h.index()) : -1L) << ",";
+    out << "\n";
+  }
+  for (HexHandle h : t.hexes()) {
+    out << "h" << h.index() << ":";
+    for (VertexHandle v : t.hex_vertices(h)) out << v.index() << ",";
+    for (QuadHandle q : t.hex_quads(h)) out << q.index() << ",";
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+bool on_boundary(const HexTopology& t, VertexHandle v) {
+  for (EdgeHandle e : t.edges_at_vertex(v))
+    for (QuadHandle q : t.quads_at_edge(e))
+      if (t.is_boundary(q)) return true;
+  return false;
+}
+
+// Colour refinement (Weisfeiler-Leman) on the incidence graph, boundary vertices seeded with their
+// positions: equal sorted colours are what isomorphism with the boundary fixed predicts (a strong check
+// until an isomorphism test lands).
+std::vector<std::uint64_t> refined_colours(const HexMesh& mesh) {
+  const HexTopology& t = mesh.topology();
+  std::vector<std::vector<std::size_t>> neighbours;
+  std::vector<std::uint64_t> colour;
+  std::unordered_map<std::uint32_t, std::size_t> vn, en, qn, hn;
+  auto add_node = [&](std::uint64_t seed) {
+    neighbours.emplace_back();
+    colour.push_back(mix(seed));
+    return colour.size() - 1;
+  };
+  auto link = [&](std::size_t a, std::size_t b) {
+    neighbours[a].push_back(b);
+    neighbours[b].push_back(a);
+  };
+  for (VertexHandle v : t.vertices()) {
+    std::uint64_t seed = 1;
+    if (on_boundary(t, v)) {
+      const Vec3& p = mesh.position(v);
+      for (int i = 0; i < 3; ++i) seed = mix(seed ^ static_cast<std::uint64_t>(std::llround(p[i] * 1e6)));
+    }
+    vn[v.index()] = add_node(seed);
+  }
+  for (EdgeHandle e : t.edges()) {
+    en[e.index()] = add_node(2);
+    for (VertexHandle v : t.edge_vertices(e)) link(en[e.index()], vn.at(v.index()));
+  }
+  for (QuadHandle q : t.quads()) {
+    qn[q.index()] = add_node(t.is_boundary(q) ? 3 : 4);
+    for (EdgeHandle e : t.quad_edges(q)) link(qn[q.index()], en.at(e.index()));
+  }
+  for (HexHandle h : t.hexes()) {
+    hn[h.index()] = add_node(5);
+    for (QuadHandle q : t.hex_quads(h)) link(hn[h.index()], qn.at(q.index()));
+  }
+  for (int round = 0; round < 16; ++round) {
+    std::vector<std::uint64_t> next(colour.size());
+    for (std::size_t n = 0; n < colour.size(); ++n) {
+      std::vector<std::uint64_t> around;
+      for (std::size_t m : neighbours[n]) around.push_back(colour[m]);
+      std::sort(around.begin(), around.end());
+      std::uint64_t c = mix(colour[n]);
+      for (std::uint64_t a : around) c = mix(c ^ a);
+      next[n] = c;
+    }
+    colour = std::move(next);
+  }
+  std::sort(colour.begin(), colour.end());
+  return colour;
+}
+
+// The boundary's quads as sorted lists of corner positions.
+std::multiset<std::vector<std::array<double, 3>>> boundary_shape(const HexMesh& mesh) {
+  std::multiset<std::vector<std::array<double, 3>>> shape;
+  for (QuadHandle q : mesh.topology().boundary_quads()) {
+    std::vector<std::array<double, 3>> corners;
+    for (VertexHandle v : mesh.topology().quad_vertices(q)) {
+      const Vec3& p = mesh.position(v);
+      corners.push_back({p.x(), p.y(), p.z()});
+    }
+    std::sort(corners.begin(), corners.end());
+    shape.insert(corners);
+  }
+  return shape;
+}
+
+void expect_consistent_incidences(const HexMesh& mesh) {
+  ValidateOptions options;
+  options.check_geometry = false;
+  const ValidationReport report = validate(mesh, options);
+  for (const char* code : {"dead-handle", "quad-edge-mismatch", "hex-face-mismatch", "quad-hex-mismatch",
+                           "upward-incidence-mismatch", "edge-repeated-vertex", "quad-repeated-vertex",
+                           "hex-repeated-vertex", "dangling-vertex", "dangling-edge", "dangling-quad"})
+    EXPECT_EQ(report.count(code), 0u) << code;
+}
+
+void expect_change_matches(const TopologyChange& change, const Counts& d) {
+  EXPECT_EQ(static_cast<long>(change.created_vertices.size()) - static_cast<long>(change.deleted_vertices.size()), d.v);
+  EXPECT_EQ(static_cast<long>(change.created_edges.size()) - static_cast<long>(change.deleted_edges.size()), d.e);
+  EXPECT_EQ(static_cast<long>(change.created_quads.size()) - static_cast<long>(change.deleted_quads.size()), d.q);
+  EXPECT_EQ(change.created_hexes.size(), change.deleted_hexes.size());
+}
+
+// ---- configurations ---------------------------------------------------------------------------------------
+
+HexMesh grid4() {
+  GridOptions options;
+  options.nx = options.ny = options.nz = 4;
+  return make_grid(options);
+}
+
+// Around the interior edge ab = (2,1,2)-(2,2,2) of the 4^3 grid, the quads below and above it in x = 2.
+struct FlatPair {
+  QuadHandle below, above;
+};
+FlatPair flat_pair(const HexMesh& mesh) {
+  return {quad_at(mesh, {Vec3(2, 1, 2), Vec3(2, 2, 2), Vec3(2, 2, 1), Vec3(2, 1, 1)}),
+          quad_at(mesh, {Vec3(2, 1, 2), Vec3(2, 2, 2), Vec3(2, 2, 3), Vec3(2, 1, 3)})};
+}
+
+// The other quad on the vertices of q: after an OC1, the kept quad and its copy share 3 edges.
+QuadHandle twin_of(const HexMesh& mesh, QuadHandle q) {
+  const auto cycle = mesh.topology().quad_vertices(q);
+  for (QuadHandle other : quads_on(mesh, {cycle.begin(), cycle.end()}))
+    if (other != q) return other;
+  return QuadHandle();
+}
+
+// The one quad other than q that shares exactly `shared` edges with q (invalid when none or several).
+QuadHandle sharing_edges(const HexMesh& mesh, QuadHandle q, int shared) {
+  const HexTopology& t = mesh.topology();
+  std::set<QuadHandle> found;
+  for (EdgeHandle e : t.quad_edges(q))
+    for (QuadHandle other : t.quads_at_edge(e)) {
+      int n = 0;
+      for (EdgeHandle f : t.quad_edges(other)) n += t.local_edge(q, f) >= 0;
+      if (other != q && n == shared) found.insert(other);
+    }
+  return found.size() == 1 ? *found.begin() : QuadHandle();
+}
+
+// An L-shaped block: the 4 x 4 x 3 grid without the hexes with i >= 2 and j >= 2. Its edge (2,2,z) is a
+// re-entrant boundary edge with 4 quads, so a boundary quad and an interior quad lie opposite around it.
+HexMesh l_block() {
+  HexMeshSource source;
+  std::map<std::array<int, 3>, std::uint32_t> ids;
+  auto id = [&](int i, int j, int k) {
+    const auto [it, fresh] = ids.emplace(std::array<int, 3>{i, j, k}, static_cast<std::uint32_t>(source.points.size()));
+    if (fresh) source.points.emplace_back(i, j, k);
+    return it->second;
+  };
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i) {
+        if (i >= 2 && j >= 2) continue;
+        source.hexes.push_back({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+                                id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)});
+      }
+  return build_hex_mesh(source).mesh;
+}
+
+// ---- deltas ----------------------------------------------------------------------------------------------
+
+TEST(OpenCollapse, FlatCaseK1HasDeltaMinus2Minus2) {
+  HexMesh mesh = grid4();
+  const FlatPair pair = flat_pair(mesh);
+  ASSERT_TRUE(pair.below.is_valid() && pair.above.is_valid());
+  const Counts before = counts(mesh);
+  const TopologyChange change = open_collapse(mesh, pair.below, pair.above);
+  const Counts d = delta(before, counts(mesh));
+  EXPECT_EQ(d, (Counts{-2, -2, 0, 0}));
+  expect_change_matches(change, d);
+  expect_consistent_incidences(mesh);
+  // The result holds two quads sharing 3 edges (the kept quad and its copy), with a doubled edge a-b.
+  EXPECT_TRUE(mesh.topology().is_alive(pair.below));
+  const QuadHandle twin = twin_of(mesh, pair.below);
+  ASSERT_TRUE(twin.is_valid());
+  int shared = 0;
+  for (EdgeHandle e : mesh.topology().quad_edges(pair.below)) shared += mesh.topology().local_edge(twin, e) >= 0;
+  EXPECT_EQ(shared, 3);
+  for (VertexHandle v : mesh.topology().vertices()) EXPECT_TRUE(mesh.position(v).allFinite());
+}
+
+TEST(OpenCollapse, K3UndoesK1) {
+  HexMesh mesh = grid4();
+  const auto original = refined_colours(mesh);
+  const Counts start = counts(mesh);
+  const FlatPair pair = flat_pair(mesh);
+  open_collapse(mesh, pair.below, pair.above);
+  const QuadHandle twin = twin_of(mesh, pair.below);
+  ASSERT_TRUE(twin.is_valid());
+  const Counts before = counts(mesh);
+  const TopologyChange change = open_collapse(mesh, pair.below, twin);
+  const Counts d = delta(before, counts(mesh));
+  EXPECT_EQ(d, (Counts{2, 2, 0, 0}));
+  expect_change_matches(change, d);
+  expect_consistent_incidences(mesh);
+  EXPECT_EQ(counts(mesh), start);
+  EXPECT_EQ(refined_colours(mesh), original);
+}
+
+// After OC1 on the lower pair of Figure 14's patch, the quads (j,k,f,g) and (k,j,e,f) share 2 edges.
+struct Figure14 {
+  HexMesh mesh = grid4();
+  VertexHandle b, k, f, i, j, g, c, d, e;
+  QuadHandle bkji, jkfg, bcdk, kdef;
+  Figure14() {
+    auto at = [&](double y, double z) { return vertex_at(mesh, Vec3(2, y, z)); };
+    b = at(2, 1), k = at(2, 2), f = at(2, 3);
+    i = at(1, 1), j = at(1, 2), g = at(1, 3);
+    c = at(3, 1), d = at(3, 2), e = at(3, 3);
+    bkji = quads_on(mesh, {b, k, j, i}).front();
+    jkfg = quads_on(mesh, {j, k, f, g}).front();
+    bcdk = quads_on(mesh, {b, c, d, k}).front();
+    kdef = quads_on(mesh, {k, d, e, f}).front();
+  }
+};
+
+TEST(OpenCollapse, K2HasDeltaZeroAndUndoesItself) {
+  Figure14 s;
+  open_collapse(s.mesh, s.bkji, s.bcdk);  // merges c into i, d into j
+  const auto q1 = quads_on(s.mesh, {s.j, s.k, s.f, s.g});
+  const auto q2 = quads_on(s.mesh, {s.j, s.k, s.e, s.f});
+  ASSERT_EQ(q1.size(), 1u);
+  ASSERT_EQ(q2.size(), 1u);
+  const auto before_colours = refined_colours(s.mesh);
+  const Counts before = counts(s.mesh);
+  const TopologyChange change = open_collapse(s.mesh, q1[0], q2[0]);
+  const Counts d = delta(before, counts(s.mesh));
+  EXPECT_EQ(d, (Counts{0, 0, 0, 0}));
+  expect_change_matches(change, d);
+  expect_consistent_incidences(s.mesh);
+  // The result holds the kept quad and its copy sharing the 2 rim edges f-g and g-j: OC2 on them undoes it.
+  const QuadHandle twin = sharing_edges(s.mesh, q1[0], 2);
+  ASSERT_TRUE(twin.is_valid());
+  open_collapse(s.mesh, q1[0], twin);
+  expect_consistent_incidences(s.mesh);
+  EXPECT_EQ(counts(s.mesh), before);
+  EXPECT_EQ(refined_colours(s.mesh), before_colours);
+}
+
+// ---- the boundary form -------------------------------------------------------------------------------------
+
+TEST(OpenCollapse, BoundaryFormKeepsTheBoundary) {
+  HexMesh mesh = l_block();
+  ASSERT_EQ(mesh.topology().num_hexes(), 36u);
+  const auto shape = boundary_shape(mesh);
+  const auto original = refined_colours(mesh);
+  const QuadHandle outer = quad_at(mesh, {Vec3(2, 2, 1), Vec3(2, 3, 1), Vec3(2, 3, 2), Vec3(2, 2, 2)});
+  const QuadHandle inner = quad_at(mesh, {Vec3(2, 2, 1), Vec3(2, 1, 1), Vec3(2, 1, 2), Vec3(2, 2, 2)});
+  ASSERT_TRUE(outer.is_valid() && inner.is_valid());
+  ASSERT_TRUE(mesh.topology().is_boundary(outer));
+  const Counts before = counts(mesh);
+  open_collapse(mesh, outer, inner);
+  EXPECT_EQ(delta(before, counts(mesh)), (Counts{-2, -2, 0, 0}));
+  expect_consistent_incidences(mesh);
+  EXPECT_EQ(boundary_shape(mesh), shape);
+  // OC3 on the boundary quad and its interior copy undoes it, boundary still fixed.
+  ASSERT_TRUE(mesh.topology().is_boundary(outer));
+  const QuadHandle twin = twin_of(mesh, outer);
+  ASSERT_TRUE(twin.is_valid());
+  open_collapse(mesh, outer, twin);
+  expect_consistent_incidences(mesh);
+  EXPECT_EQ(counts(mesh), before);
+  EXPECT_EQ(boundary_shape(mesh), shape);
+  EXPECT_EQ(refined_colours(mesh), original);
+}
+
+// ---- all or nothing ----------------------------------------------------------------------------------------
+
+std::string refusal(HexMesh& mesh, QuadHandle q1, QuadHandle q2) {
+  const std::string before = fingerprint(mesh);
+  std::string code = "none";
+  try {
+    open_collapse(mesh, q1, q2);
+  } catch (const OperationError& error) {
+    EXPECT_EQ(error.operation(), "open-collapse");
+    code = error.precondition();
+  }
+  EXPECT_EQ(fingerprint(mesh), before) << code;
+  return code;
+}
+
+std::string patch_refusal(HexMesh& mesh, const OpenCollapsePatch& patch) {
+  const std::string before = fingerprint(mesh);
+  std::string code = "none";
+  try {
+    open_collapse_patch(mesh, patch);
+  } catch (const OperationError& error) {
+    code = error.precondition();
+  }
+  EXPECT_EQ(fingerprint(mesh), before) << code;
+  return code;
+}
+
+TEST(OpenCollapse, RefusalsLeaveTheMeshUnchanged) {
+  HexMesh mesh = grid4();
+  const FlatPair pair = flat_pair(mesh);
+  const QuadHandle far = quad_at(mesh, {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)});
+  const QuadHandle next_to_far = quad_at(mesh, {Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(2, 1, 0), Vec3(1, 1, 0)});
+  // A face of the hex below `pair.below` in x: (2,1,1)-(2,2,1) is shared with the bottom face.
+  const QuadHandle same_hex = quad_at(mesh, {Vec3(1, 1, 1), Vec3(2, 1, 1), Vec3(2, 2, 1), Vec3(1, 2, 1)});
+  EXPECT_EQ(refusal(mesh, pair.below, far), "no-shared-edge");
+  EXPECT_EQ(refusal(mesh, far, next_to_far), "both-on-boundary");
+  EXPECT_EQ(refusal(mesh, pair.below, same_hex), "quads-share-a-hex");
+  EXPECT_EQ(refusal(mesh, pair.below, QuadHandle(999999)), "dead-handle");
+  EXPECT_EQ(refusal(mesh, pair.below, pair.below), "same-quad");
+  // check_* refuses the same way and never edits.
+  EXPECT_THROW(check_open_collapse(mesh, pair.below, far), OperationError);
+  EXPECT_NO_THROW(check_open_collapse(mesh, pair.below, pair.above));
+  // Patches: a path that is not the shared edges; groups that are not equivalent; a patch that is no disc.
+  const QuadHandle beside = quad_at(mesh, {Vec3(2, 2, 2), Vec3(2, 3, 2), Vec3(2, 3, 1), Vec3(2, 2, 1)});
+  EXPECT_EQ(patch_refusal(mesh, {{pair.below}, {pair.above}, {mesh.topology().quad_edges(far)[0]}}), "path-mismatch");
+  EXPECT_EQ(patch_refusal(mesh, {{pair.below, beside}, {pair.above}, {}}), "groups-not-equivalent");
+  EXPECT_EQ(patch_refusal(mesh, {{pair.below}, {far}, {}}), "patch-not-a-disc");
+  EXPECT_EQ(patch_refusal(mesh, {{}, {far}, {}}), "empty-group");
+  EXPECT_EQ(patch_refusal(mesh, {{pair.below}, {pair.below}, {}}), "quad-repeated");
+}
+
+TEST(OpenCollapse, MergingTwoBoundaryVerticesIsRefused) {
+  // In a 2 x 1 x 2 grid, the quads below and above the middle edge merge boundary vertices.
+  GridOptions options;
+  options.nx = 2, options.ny = 1, options.nz = 2;
+  HexMesh mesh = make_grid(options);
+  const QuadHandle below = quad_at(mesh, {Vec3(1, 0, 1), Vec3(1, 1, 1), Vec3(1, 1, 0), Vec3(1, 0, 0)});
+  const QuadHandle above = quad_at(mesh, {Vec3(1, 0, 1), Vec3(1, 1, 1), Vec3(1, 1, 2), Vec3(1, 0, 2)});
+  EXPECT_EQ(refusal(mesh, below, above), "boundary-merge");
+}
+
+// ---- Figure 14: one OC on a four-quad patch is an OC1 followed by an OC2 -----------------------------------
+
+TEST(OpenCollapse, Figure14PatchEqualsOc1ThenOc2) {
+  Figure14 one_step;
+  const Counts start = counts(one_step.mesh);
+  const OpenCollapsePatch patch{{one_step.bkji, one_step.jkfg}, {one_step.bcdk, one_step.kdef}, {}};
+  EXPECT_NO_THROW(check_open_collapse_patch(one_step.mesh, patch));
+  const TopologyChange change = open_collapse_patch(one_step.mesh, patch);
+  const Counts d = delta(start, counts(one_step.mesh));
+  EXPECT_EQ(d, (Counts{-2, -2, 0, 0}));
+  expect_change_matches(change, d);
+  expect_consistent_incidences(one_step.mesh);
+
+  Figure14 two_steps;
+  open_collapse(two_steps.mesh, two_steps.bkji, two_steps.bcdk);
+  const auto q1 = quads_on(two_steps.mesh, {two_steps.j, two_steps.k, two_steps.f, two_steps.g});
+  const auto q2 = quads_on(two_steps.mesh, {two_steps.j, two_steps.k, two_steps.e, two_steps.f});
+  ASSERT_EQ(q1.size(), 1u);
+  ASSERT_EQ(q2.size(), 1u);
+  open_collapse(two_steps.mesh, q1[0], q2[0]);
+  expect_consistent_incidences(two_steps.mesh);
+  EXPECT_EQ(counts(two_steps.mesh), counts(one_step.mesh));
+  EXPECT_EQ(refined_colours(two_steps.mesh), refined_colours(one_step.mesh));
+}
+
+TEST(OpenCollapse, PatchWithGivenPathEqualsDerivedPath) {
+  Figure14 s;
+  const HexTopology& t = s.mesh.topology();
+  std::vector<EdgeHandle> path;
+  for (EdgeHandle e : t.quad_edges(s.bkji))
+    if (t.local_edge(s.bcdk, e) >= 0) path.push_back(e);
+  for (EdgeHandle e : t.quad_edges(s.jkfg))
+    if (t.local_edge(s.kdef, e) >= 0) path.push_back(e);
+  ASSERT_EQ(path.size(), 2u);
+  EXPECT_NO_THROW(check_open_collapse_patch(s.mesh, {{s.bkji, s.jkfg}, {s.bcdk, s.kdef}, path}));
+}
+
+}  // namespace
+}  // namespace hexdual
