@@ -141,11 +141,52 @@ bool is_planar_kind(const SheetDiagram& diagram) {
   return diagram.boundary_loops.empty() ? chi == 2 : diagram.boundary_loops.size() == 1 && chi == 1;
 }
 
+// Whether Tutte put two vertices (nearly) on one point: a non-planar sheet can pull many to the centre.
+bool has_coincident_points(const std::vector<Vec2>& positions) {
+  std::vector<std::pair<long long, long long>> cells;
+  cells.reserve(positions.size());
+  for (const Vec2& p : positions) cells.emplace_back(std::llround(p.x() * 1e4), std::llround(p.y() * 1e4));
+  std::sort(cells.begin(), cells.end());
+  return std::adjacent_find(cells.begin(), cells.end()) != cells.end();
+}
+
+// The free vertices in depth-first order along the edges between free vertices, from the smallest.
+std::vector<int> free_vertices_in_walk_order(int n, std::span<const GraphEdge> edges, const std::vector<bool>& fixed) {
+  std::vector<std::vector<int>> neighbours(static_cast<std::size_t>(n));
+  for (const GraphEdge& e : edges) {
+    if (fixed[e.a] || fixed[e.b] || e.a == e.b) continue;
+    neighbours[e.a].push_back(e.b);
+    neighbours[e.b].push_back(e.a);
+  }
+  std::vector<int> order;
+  std::vector<bool> seen(fixed);
+  for (int start = 0; start < n; ++start) {
+    std::vector<int> stack{start};
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      if (seen[v]) continue;
+      seen[v] = true;
+      order.push_back(v);
+      for (auto it = neighbours[v].rbegin(); it != neighbours[v].rend(); ++it) stack.push_back(*it);
+    }
+  }
+  return order;
+}
+
+// Fallback for a collapsed layout: the free vertices evenly on the circle of radius 1/2, in walk order.
+void spread_free_vertices(std::vector<Vec2>& positions, std::span<const GraphEdge> edges, const std::vector<bool>& fixed) {
+  const auto order = free_vertices_in_walk_order(static_cast<int>(positions.size()), edges, fixed);
+  const auto ring = points_on_unit_circle(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) positions[order[i]] = 0.5 * ring[i];
+}
+
 }  // namespace
 
 void lay_out_sheet_diagram(SheetDiagram& diagram) {
   const int n = static_cast<int>(diagram.vertices.size());
   diagram.layout = layout_kind(diagram);
+  diagram.spread_inner_ring = false;
   diagram.outer_cycle = choose_outer_cycle(diagram);
   if (diagram.outer_cycle.empty()) {  // no cells at all: a ring of the vertices
     diagram.outer_cycle.resize(static_cast<std::size_t>(n));
@@ -160,6 +201,12 @@ void lay_out_sheet_diagram(SheetDiagram& diagram) {
   for (const BoundarySegment& s : diagram.boundary) graph.push_back({s.a, s.b});
   diagram.positions = tutte_embedding(n, graph, fixed);
   diagram.layout_may_overlap = !is_planar_kind(diagram) || diagram.outer_cycle.size() < 3;
+  if (diagram.layout_may_overlap && has_coincident_points(diagram.positions)) {
+    std::vector<bool> on_circle(static_cast<std::size_t>(n), false);
+    for (int v : diagram.outer_cycle) on_circle[static_cast<std::size_t>(v)] = true;
+    spread_free_vertices(diagram.positions, graph, on_circle);
+    diagram.spread_inner_ring = true;
+  }
 }
 
 }  // namespace hexdual

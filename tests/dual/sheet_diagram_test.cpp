@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -82,9 +83,21 @@ std::vector<GraphEdge> graph_of(const SheetDiagram& d) {
   return edges;
 }
 
+// The fallback for a collapsed Tutte layout: the free vertices on the circle of radius 1/2, all distinct.
+void expect_inner_ring(const SheetDiagram& d, const std::vector<bool>& on_circle) {
+  std::set<std::pair<long long, long long>> points;
+  for (std::size_t v = 0; v < d.vertices.size(); ++v) {
+    if (on_circle[v]) continue;
+    EXPECT_NEAR(d.positions[v].norm(), 0.5, 1e-12);
+    points.emplace(std::llround(d.positions[v].x() * 1e6), std::llround(d.positions[v].y() * 1e6));
+  }
+  EXPECT_EQ(points.size(), d.vertices.size() - d.outer_cycle.size());
+}
+
 void expect_tutte(const SheetDiagram& d) {
   std::vector<bool> on_circle(d.vertices.size(), false);
   for (int v : d.outer_cycle) on_circle[v] = true;
+  if (d.spread_inner_ring) return expect_inner_ring(d, on_circle);
   EXPECT_LT(tutte_residual(static_cast<int>(d.vertices.size()), graph_of(d), d.positions, on_circle), 1e-12);
   for (std::size_t v = 0; v < d.vertices.size(); ++v) {
     if (on_circle[v]) {
@@ -265,6 +278,8 @@ TEST(SheetDiagram, SelfIntersectingSheetHasTwoVerticesPerHex) {
   EXPECT_EQ(counts(*twisted), (Counts{2 * n, 4 * n, 6 * n, 4 * n, 4 * n}));
   EXPECT_EQ(twisted->topology_name(), "Moebius band");
   EXPECT_TRUE(twisted->layout_may_overlap);
+  EXPECT_TRUE(twisted->spread_inner_ring);  // Tutte pulls every hex vertex to the centre: each sits between
+                                            // two boundary quads opposite on the circle
   std::map<HexHandle, int> per_hex;
   for (const DiagramVertex& v : twisted->vertices) {
     if (v.kind == DiagramVertexKind::hex) ++per_hex[v.hex];

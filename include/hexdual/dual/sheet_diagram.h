@@ -14,7 +14,9 @@
 //       for the rest; planar for a sphere whose diagram is 3-connected (the pillow sheet's octahedron).
 //   several boundary loops: the longest loop (the first such) on the circle, Tutte for the rest.
 // Anything but a disk or a sphere cannot be drawn in the plane without crossings; such layouts are marked
-// layout_may_overlap. Vertices Tutte cannot reach from the circle (never in a connected sheet) go to the
+// layout_may_overlap. If Tutte then puts two vertices on one point (the crossing vertices of a quarter-twisted
+// ring's Moebius sheet all land at the centre), the vertices off the circle go evenly on the circle of radius
+// 1/2 instead, in depth-first order along the edges between them (spread_inner_ring). Vertices Tutte cannot reach from the circle (never in a connected sheet) go to the
 // centre. tutte_embedding is public for other graphs.
 #pragma once
 
@@ -83,6 +85,7 @@ struct SheetDiagram {
   DiagramLayoutKind layout = DiagramLayoutKind::disk;
   std::vector<int> outer_cycle;    ///< the vertices placed on the circle, in order
   bool layout_may_overlap = false;
+  bool spread_inner_ring = false;  ///< Tutte collapsed vertices; the free ones were put on a ring of radius 1/2
 
   [[nodiscard]] long long euler_characteristic() const {
     return static_cast<long long>(vertices.size()) - static_cast<long long>(edges.size() + boundary.size()) +
