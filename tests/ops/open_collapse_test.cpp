@@ -14,7 +14,11 @@
 #include <unordered_map>
 #include <vector>
 
+#include "hexdual/generate/bern_flip.h"
 #include "hexdual/generate/grid.h"
+#include "hexdual/mesh/mesh_isomorphism.h"
+#include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/face_shrink.h"
 #include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/validate/validate.h"
@@ -447,6 +451,87 @@ TEST(OpenCollapse, PatchWithGivenPathEqualsDerivedPath) {
     if (t.local_edge(s.kdef, e) >= 0) path.push_back(e);
   ASSERT_EQ(path.size(), 2u);
   EXPECT_NO_THROW(check_open_collapse_patch(s.mesh, {{s.bkji, s.jkfg}, {s.bcdk, s.kdef}, path}));
+}
+
+// ---- Bern's (1,0)-(0,1) flip: FS, OC1, OC3, OC3, AP^-1 (docs/bern-flips.md) ------------------------------
+
+VertexHandle v(int n) { return VertexHandle(static_cast<std::uint32_t>(n - 1)); }
+
+HexHandle created_hex_with(const HexMesh& mesh, const TopologyChange& change, std::initializer_list<VertexHandle> corners) {
+  for (HexHandle h : change.created_hexes) {
+    const auto hv = mesh.topology().hex_vertices(h);
+    if (std::all_of(corners.begin(), corners.end(), [&](VertexHandle c) { return std::find(hv.begin(), hv.end(), c) != hv.end(); }))
+      return h;
+  }
+  return HexHandle();
+}
+
+QuadHandle common_quad(const HexTopology& t, HexHandle a, HexHandle b) {
+  for (QuadHandle q : t.hex_quads(a))
+    if (t.local_face(b, q) >= 0) return q;
+  return QuadHandle();
+}
+
+// The boundary quad and the interior quad on the same 4 vertices, in that order.
+std::pair<QuadHandle, QuadHandle> boundary_and_twin(const HexMesh& mesh, std::set<VertexHandle> vertices) {
+  const auto found = quads_on(mesh, vertices);
+  if (found.size() != 2) return {};
+  const bool first_outer = mesh.topology().is_boundary(found[0]);
+  return first_outer ? std::pair{found[0], found[1]} : std::pair{found[1], found[0]};
+}
+
+HexHandle hex_of_a_pillow(const HexTopology& t) {
+  for (HexHandle h : t.hexes())
+    for (HexHandle other : t.hexes()) {
+      if (other == h) continue;
+      int shared = 0;
+      for (QuadHandle q : t.hex_quads(h)) shared += t.local_face(other, q) >= 0;
+      if (shared == 5) return h;
+    }
+  return HexHandle();
+}
+
+TEST(OpenCollapse, BernFlip10To01) {
+  HexMesh mesh = make_bern_flip_side("10");
+  const HexTopology& t = mesh.topology();
+  // 1. FS on the quad between H0 and H2; N3 is the ring hex on edge v6-v13, H0' the shrunk H0 (it keeps v5).
+  const auto f = quads_on(mesh, {v(4), v(11), v(13), v(6)});
+  ASSERT_EQ(f.size(), 1u);
+  const TopologyChange shrink = face_shrink(mesh, f[0]);
+  const HexHandle n3 = created_hex_with(mesh, shrink, {v(6), v(13)});
+  const HexHandle h0 = created_hex_with(mesh, shrink, {v(5), v(7), v(14), v(12)});
+  ASSERT_TRUE(n3.is_valid() && h0.is_valid());
+  // 2. OC1 on H1's boundary quad (v3 v10 v14 v7) and the quad between H0' and N3.
+  const auto outer = quads_on(mesh, {v(3), v(10), v(14), v(7)});
+  ASSERT_EQ(outer.size(), 1u);
+  const QuadHandle between = common_quad(t, h0, n3);
+  ASSERT_TRUE(between.is_valid());
+  open_collapse(mesh, outer[0], between);
+  expect_consistent_incidences(mesh);
+  // 3, 4. OC3 on H1's boundary quads (v6 v2 v3 v7) and (v2 v9 v10 v3) with the quads on the same vertices.
+  for (const std::set<VertexHandle>& vertices : {std::set{v(6), v(2), v(3), v(7)}, std::set{v(2), v(9), v(10), v(3)}}) {
+    const auto [boundary, twin] = boundary_and_twin(mesh, vertices);
+    ASSERT_TRUE(boundary.is_valid() && twin.is_valid());
+    open_collapse(mesh, boundary, twin);
+    expect_consistent_incidences(mesh);
+  }
+  // 5. AP^-1 on H1 and N3, which now share 5 quads.
+  const HexHandle pillow = hex_of_a_pillow(t);
+  ASSERT_TRUE(pillow.is_valid());
+  atomic_pillow_inverse(mesh, pillow);
+  expect_consistent_incidences(mesh);
+  EXPECT_EQ(counts(mesh), (Counts{16, 31, 21, 5}));
+  const HexMesh side01 = make_bern_flip_side("01");
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, side01, 1e-9).has_value());
+}
+
+TEST(OpenCollapse, ExactIsomorphismAfterOc1ThenOc3) {
+  HexMesh original = grid4();
+  HexMesh mesh = grid4();
+  const FlatPair pair = flat_pair(mesh);
+  open_collapse(mesh, pair.below, pair.above);
+  open_collapse(mesh, pair.below, twin_of(mesh, pair.below));
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, original, 1e-9).has_value());
 }
 
 }  // namespace
