@@ -313,6 +313,7 @@ TEST(OpenCollapse, K2HasDeltaZeroAndUndoesItself) {
   ASSERT_EQ(q1.size(), 1u);
   ASSERT_EQ(q2.size(), 1u);
   const auto before_colours = refined_colours(s.mesh);
+  const HexMesh before_mesh = s.mesh;
   const Counts before = counts(s.mesh);
   const TopologyChange change = open_collapse(s.mesh, q1[0], q2[0]);
   const Counts d = delta(before, counts(s.mesh));
@@ -326,6 +327,7 @@ TEST(OpenCollapse, K2HasDeltaZeroAndUndoesItself) {
   expect_consistent_incidences(s.mesh);
   EXPECT_EQ(counts(s.mesh), before);
   EXPECT_EQ(refined_colours(s.mesh), before_colours);
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(s.mesh, before_mesh, 1e-9).has_value());
 }
 
 // ---- the boundary form -------------------------------------------------------------------------------------
@@ -353,6 +355,7 @@ TEST(OpenCollapse, BoundaryFormKeepsTheBoundary) {
   EXPECT_EQ(counts(mesh), before);
   EXPECT_EQ(boundary_shape(mesh), shape);
   EXPECT_EQ(refined_colours(mesh), original);
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, l_block(), 1e-9).has_value());
 }
 
 // ---- all or nothing ----------------------------------------------------------------------------------------
@@ -439,6 +442,33 @@ TEST(OpenCollapse, Figure14PatchEqualsOc1ThenOc2) {
   expect_consistent_incidences(two_steps.mesh);
   EXPECT_EQ(counts(two_steps.mesh), counts(one_step.mesh));
   EXPECT_EQ(refined_colours(two_steps.mesh), refined_colours(one_step.mesh));
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(two_steps.mesh, one_step.mesh, 1e-9).has_value());
+}
+
+// The inverse of a patch OC: kept = the surviving kept quads, merged = their copies across the patch.
+TEST(OpenCollapse, Figure14PatchIsUndoneByThePatchOcOnItsCopies) {
+  Figure14 s;
+  const HexMesh original = grid4();
+  open_collapse_patch(s.mesh, {{s.bkji, s.jkfg}, {s.bcdk, s.kdef}, {}});
+  ASSERT_TRUE(s.mesh.topology().is_alive(s.bkji) && s.mesh.topology().is_alive(s.jkfg));
+  auto copy_of = [&](QuadHandle q, std::set<VertexHandle> rim) {
+    for (QuadHandle other : s.mesh.topology().quads()) {
+      const auto cycle = s.mesh.topology().quad_vertices(other);
+      const bool holds_rim = std::all_of(rim.begin(), rim.end(), [&](VertexHandle x) {
+        return std::find(cycle.begin(), cycle.end(), x) != cycle.end();
+      });
+      if (other != q && holds_rim) return other;
+    }
+    return QuadHandle();
+  };
+  const QuadHandle bkji_copy = copy_of(s.bkji, {s.b, s.i, s.j});
+  const QuadHandle jkfg_copy = copy_of(s.jkfg, {s.j, s.g, s.f});
+  ASSERT_TRUE(bkji_copy.is_valid() && jkfg_copy.is_valid());
+  const Counts before = counts(s.mesh);
+  open_collapse_patch(s.mesh, {{s.bkji, s.jkfg}, {bkji_copy, jkfg_copy}, {}});
+  EXPECT_EQ(delta(before, counts(s.mesh)), (Counts{2, 2, 0, 0}));
+  expect_consistent_incidences(s.mesh);
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(s.mesh, original, 1e-9).has_value());
 }
 
 TEST(OpenCollapse, PatchWithGivenPathEqualsDerivedPath) {
