@@ -87,6 +87,95 @@ void HexTopology::unlink_quad_from_edge(QuadHandle q, int side) {
 
 // ---- creation -----------------------------------------------------------------------------------------
 
+// Each creation is: check the arguments, make room for the entity at the end (add) or find its tombstone
+// (revive), then fill the slot and link it into the upward lists.
+
+void HexTopology::check_new_edge(VertexHandle a, VertexHandle b, const char* what) const {
+  require_alive(*this, a, what);
+  require_alive(*this, b, what);
+  if (a == b) throw TopologyError(std::string(what) + ": both ends are " + name(a));
+}
+
+void HexTopology::check_new_quad(const std::array<VertexHandle, 4>& vertices, const std::array<EdgeHandle, 4>& edges,
+                                 const char* what) const {
+  for (int i = 0; i < 4; ++i) {
+    require_alive(*this, vertices[i], what);
+    require_alive(*this, edges[i], what);
+    for (int j = 0; j < i; ++j)
+      if (vertices[i] == vertices[j]) throw TopologyError(std::string(what) + ": " + name(vertices[i]) + " is repeated");
+    const auto ends = edge_vertices(edges[i]);
+    const VertexHandle a = vertices[i];
+    const VertexHandle b = vertices[(i + 1) % 4];
+    if (!((ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)))
+      throw TopologyError(std::string(what) + ": " + name(edges[i]) + " does not join " + name(a) + " and " + name(b));
+  }
+}
+
+void HexTopology::check_new_hex(const std::array<VertexHandle, 8>& vertices, const std::array<QuadHandle, 6>& quads,
+                                const char* what) const {
+  for (int i = 0; i < 8; ++i) {
+    require_alive(*this, vertices[i], what);
+    for (int j = 0; j < i; ++j)
+      if (vertices[i] == vertices[j]) throw TopologyError(std::string(what) + ": " + name(vertices[i]) + " is repeated");
+  }
+  for (int f = 0; f < 6; ++f) {
+    require_alive(*this, quads[f], what);
+    for (int g = 0; g < f; ++g)
+      if (quads[f] == quads[g]) throw TopologyError(std::string(what) + ": " + name(quads[f]) + " is on two faces");
+    if (num_quad_hexes(quads[f]) == 2)
+      throw TopologyError(std::string(what) + ": " + name(quads[f]) + " already has 2 hexes");
+    std::array<VertexHandle, 4> face;
+    for (int i = 0; i < 4; ++i) face[i] = vertices[reference_hex::face_corners[f][i]];
+    if (!same_cycle(quad_vertices(quads[f]), face))
+      throw TopologyError(std::string(what) + ": " + name(quads[f]) + " does not match local face " + std::to_string(f));
+  }
+}
+
+template <class H>
+void HexTopology::check_revivable(H h, const char* what) const {
+  if (!h.is_valid() || is_alive(h) || h.index() >= capacity_of(h))
+    throw TopologyError(std::string(what) + ": " + name(h) + " is not a deleted entity");
+}
+
+std::uint32_t HexTopology::capacity_of(VertexHandle) const { return vertex_capacity(); }
+std::uint32_t HexTopology::capacity_of(EdgeHandle) const { return edge_capacity(); }
+std::uint32_t HexTopology::capacity_of(QuadHandle) const { return quad_capacity(); }
+std::uint32_t HexTopology::capacity_of(HexHandle) const { return hex_capacity(); }
+
+void HexTopology::fill_edge(EdgeHandle e, VertexHandle a, VertexHandle b) {
+  edge_vertices_[2 * std::size_t{e.index()}] = a;
+  edge_vertices_[2 * std::size_t{e.index()} + 1] = b;
+  edge_first_quad_slot_[e.index()] = no_slot;
+  link_edge_to_vertex(e, 0);
+  link_edge_to_vertex(e, 1);
+  ++live_edges_;
+}
+
+void HexTopology::fill_quad(QuadHandle q, const std::array<VertexHandle, 4>& vertices,
+                            const std::array<EdgeHandle, 4>& edges) {
+  std::uint8_t reversed = 0;
+  for (int i = 0; i < 4; ++i) {
+    quad_edges_[4 * std::size_t{q.index()} + static_cast<std::size_t>(i)] = edges[i];
+    if (edge_vertices(edges[i])[0] != vertices[i]) reversed |= static_cast<std::uint8_t>(1U << i);
+  }
+  quad_reversed_[q.index()] = reversed;
+  quad_hexes_[2 * std::size_t{q.index()}] = HexHandle();
+  quad_hexes_[2 * std::size_t{q.index()} + 1] = HexHandle();
+  for (int i = 0; i < 4; ++i) link_quad_to_edge(q, i);
+  ++live_quads_;
+}
+
+void HexTopology::fill_hex(HexHandle h, const std::array<VertexHandle, 8>& vertices,
+                           const std::array<QuadHandle, 6>& quads) {
+  std::copy(vertices.begin(), vertices.end(), hex_vertices_.begin() + 8 * std::ptrdiff_t{h.index()});
+  std::copy(quads.begin(), quads.end(), hex_quads_.begin() + 6 * std::ptrdiff_t{h.index()});
+  for (QuadHandle q : quads) {
+    HexHandle* slots = &quad_hexes_[2 * std::size_t{q.index()}];
+    (slots[0].is_valid() ? slots[1] : slots[0]) = h;
+  }
+  ++live_hexes_;
+}
+
 VertexHandle HexTopology::add_vertex() {
   vertex_alive_.push_back(1);
   vertex_first_edge_slot_.push_back(no_slot);
@@ -95,73 +184,60 @@ VertexHandle HexTopology::add_vertex() {
 }
 
 EdgeHandle HexTopology::add_edge(VertexHandle a, VertexHandle b) {
-  require_alive(*this, a, "add_edge");
-  require_alive(*this, b, "add_edge");
-  if (a == b) throw TopologyError("add_edge: both ends are " + name(a));
+  check_new_edge(a, b, "add_edge");
   const EdgeHandle e(edge_capacity());
-  edge_vertices_.push_back(a);
-  edge_vertices_.push_back(b);
-  edge_next_slot_.push_back(no_slot);
-  edge_next_slot_.push_back(no_slot);
+  edge_vertices_.resize(edge_vertices_.size() + 2);
+  edge_next_slot_.resize(edge_next_slot_.size() + 2, no_slot);
   edge_first_quad_slot_.push_back(no_slot);
-  link_edge_to_vertex(e, 0);
-  link_edge_to_vertex(e, 1);
-  ++live_edges_;
+  fill_edge(e, a, b);
   return e;
 }
 
 QuadHandle HexTopology::add_quad(const std::array<VertexHandle, 4>& vertices, const std::array<EdgeHandle, 4>& edges) {
-  for (int i = 0; i < 4; ++i) {
-    require_alive(*this, vertices[i], "add_quad");
-    require_alive(*this, edges[i], "add_quad");
-    for (int j = 0; j < i; ++j)
-      if (vertices[i] == vertices[j]) throw TopologyError("add_quad: " + name(vertices[i]) + " is repeated");
-    const auto ends = edge_vertices(edges[i]);
-    const VertexHandle a = vertices[i];
-    const VertexHandle b = vertices[(i + 1) % 4];
-    if (!((ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)))
-      throw TopologyError("add_quad: " + name(edges[i]) + " does not join " + name(a) + " and " + name(b));
-  }
+  check_new_quad(vertices, edges, "add_quad");
   const QuadHandle q(quad_capacity());
-  std::uint8_t reversed = 0;
-  for (int i = 0; i < 4; ++i) {
-    quad_edges_.push_back(edges[i]);
-    quad_next_slot_.push_back(no_slot);
-    if (edge_vertices(edges[i])[0] != vertices[i]) reversed |= static_cast<std::uint8_t>(1U << i);
-  }
-  quad_reversed_.push_back(reversed);
-  quad_hexes_.push_back(HexHandle());
-  quad_hexes_.push_back(HexHandle());
-  for (int i = 0; i < 4; ++i) link_quad_to_edge(q, i);
-  ++live_quads_;
+  quad_edges_.resize(quad_edges_.size() + 4);
+  quad_next_slot_.resize(quad_next_slot_.size() + 4, no_slot);
+  quad_reversed_.push_back(0);
+  quad_hexes_.resize(quad_hexes_.size() + 2);
+  fill_quad(q, vertices, edges);
   return q;
 }
 
 HexHandle HexTopology::add_hex(const std::array<VertexHandle, 8>& vertices, const std::array<QuadHandle, 6>& quads) {
-  for (int i = 0; i < 8; ++i) {
-    require_alive(*this, vertices[i], "add_hex");
-    for (int j = 0; j < i; ++j)
-      if (vertices[i] == vertices[j]) throw TopologyError("add_hex: " + name(vertices[i]) + " is repeated");
-  }
-  for (int f = 0; f < 6; ++f) {
-    require_alive(*this, quads[f], "add_hex");
-    for (int g = 0; g < f; ++g)
-      if (quads[f] == quads[g]) throw TopologyError("add_hex: " + name(quads[f]) + " is on two faces");
-    if (num_quad_hexes(quads[f]) == 2) throw TopologyError("add_hex: " + name(quads[f]) + " already has 2 hexes");
-    std::array<VertexHandle, 4> face;
-    for (int i = 0; i < 4; ++i) face[i] = vertices[reference_hex::face_corners[f][i]];
-    if (!same_cycle(quad_vertices(quads[f]), face))
-      throw TopologyError("add_hex: " + name(quads[f]) + " does not match local face " + std::to_string(f));
-  }
+  check_new_hex(vertices, quads, "add_hex");
   const HexHandle h(hex_capacity());
-  hex_vertices_.insert(hex_vertices_.end(), vertices.begin(), vertices.end());
-  hex_quads_.insert(hex_quads_.end(), quads.begin(), quads.end());
-  for (QuadHandle q : quads) {
-    HexHandle* slots = &quad_hexes_[2 * std::size_t{q.index()}];
-    (slots[0].is_valid() ? slots[1] : slots[0]) = h;
-  }
-  ++live_hexes_;
+  hex_vertices_.resize(hex_vertices_.size() + 8);
+  hex_quads_.resize(hex_quads_.size() + 6);
+  fill_hex(h, vertices, quads);
   return h;
+}
+
+void HexTopology::revive_vertex(VertexHandle v) {
+  check_revivable(v, "revive_vertex");
+  vertex_alive_[v.index()] = 1;
+  vertex_first_edge_slot_[v.index()] = no_slot;
+  ++live_vertices_;
+}
+
+void HexTopology::revive_edge(EdgeHandle e, VertexHandle a, VertexHandle b) {
+  check_revivable(e, "revive_edge");
+  check_new_edge(a, b, "revive_edge");
+  fill_edge(e, a, b);
+}
+
+void HexTopology::revive_quad(QuadHandle q, const std::array<VertexHandle, 4>& vertices,
+                              const std::array<EdgeHandle, 4>& edges) {
+  check_revivable(q, "revive_quad");
+  check_new_quad(vertices, edges, "revive_quad");
+  fill_quad(q, vertices, edges);
+}
+
+void HexTopology::revive_hex(HexHandle h, const std::array<VertexHandle, 8>& vertices,
+                             const std::array<QuadHandle, 6>& quads) {
+  check_revivable(h, "revive_hex");
+  check_new_hex(vertices, quads, "revive_hex");
+  fill_hex(h, vertices, quads);
 }
 
 void HexTopology::replace_hex_quad(HexHandle h, int face, QuadHandle q) {

@@ -134,6 +134,13 @@ class HexTopology {
   /// face f's corners up to rotation and reversal, and each quad must have fewer than 2 hexes.
   HexHandle add_hex(const std::array<VertexHandle, 8>& vertices, const std::array<QuadHandle, 6>& quads);
 
+  /// Bring a deleted entity back under its old handle, with the same preconditions as add_*; the handle
+  /// must be a tombstone (deleted and not compacted away). Undo uses these to restore exact handles.
+  void revive_vertex(VertexHandle v);
+  void revive_edge(EdgeHandle e, VertexHandle a, VertexHandle b);
+  void revive_quad(QuadHandle q, const std::array<VertexHandle, 4>& vertices, const std::array<EdgeHandle, 4>& edges);
+  void revive_hex(HexHandle h, const std::array<VertexHandle, 8>& vertices, const std::array<QuadHandle, 6>& quads);
+
   /// Puts quad q on local face f of hex h in place of the quad there (which keeps its other hex, if any).
   /// q must have face f's vertex cycle and fewer than 2 hexes. O(1); h keeps its handle.
   void replace_hex_quad(HexHandle h, int face, QuadHandle q);
@@ -207,6 +214,20 @@ class HexTopology {
   // A slot names one downward incidence: (edge, end k) as 2e+k, (quad, side i) as 4q+i.
   static constexpr std::uint32_t no_slot = Handle<VertexTag>::invalid_index;
 
+  void check_new_edge(VertexHandle a, VertexHandle b, const char* what) const;
+  void check_new_quad(const std::array<VertexHandle, 4>& vertices, const std::array<EdgeHandle, 4>& edges,
+                      const char* what) const;
+  void check_new_hex(const std::array<VertexHandle, 8>& vertices, const std::array<QuadHandle, 6>& quads,
+                     const char* what) const;
+  template <class H>
+  void check_revivable(H h, const char* what) const;
+  std::uint32_t capacity_of(VertexHandle) const;
+  std::uint32_t capacity_of(EdgeHandle) const;
+  std::uint32_t capacity_of(QuadHandle) const;
+  std::uint32_t capacity_of(HexHandle) const;
+  void fill_edge(EdgeHandle e, VertexHandle a, VertexHandle b);
+  void fill_quad(QuadHandle q, const std::array<VertexHandle, 4>& vertices, const std::array<EdgeHandle, 4>& edges);
+  void fill_hex(HexHandle h, const std::array<VertexHandle, 8>& vertices, const std::array<QuadHandle, 6>& quads);
   void link_edge_to_vertex(EdgeHandle e, int end);
   void unlink_edge_from_vertex(EdgeHandle e, int end);
   void link_quad_to_edge(QuadHandle q, int side);
