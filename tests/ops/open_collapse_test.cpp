@@ -555,6 +555,64 @@ TEST(OpenCollapse, BernFlip10To01) {
   EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, side01, 1e-9).has_value());
 }
 
+// The one interior quad holding `vertices` (and, when `both_created`, lying between two hexes FS made).
+QuadHandle interior_quad_holding(const HexMesh& mesh, std::set<VertexHandle> vertices, const std::set<HexHandle>& made) {
+  const HexTopology& t = mesh.topology();
+  std::vector<QuadHandle> found;
+  for (QuadHandle q : t.quads()) {
+    const auto cycle = t.quad_vertices(q);
+    const bool holds = std::all_of(vertices.begin(), vertices.end(), [&](VertexHandle x) {
+      return std::find(cycle.begin(), cycle.end(), x) != cycle.end();
+    });
+    const auto hexes = t.quad_hexes(q);
+    const bool between_made = made.empty() || (made.contains(hexes[0]) && made.contains(hexes[1]));
+    if (holds && !t.is_boundary(q) && between_made) found.push_back(q);
+  }
+  return found.size() == 1 ? found.front() : QuadHandle();
+}
+
+QuadHandle boundary_quad_on(const HexMesh& mesh, std::set<VertexHandle> vertices) {
+  for (QuadHandle q : quads_on(mesh, vertices))
+    if (mesh.topology().is_boundary(q)) return q;
+  return QuadHandle();
+}
+
+TEST(OpenCollapse, BernFlip21To12) {
+  HexMesh mesh = make_bern_flip_side("21");
+  const auto f = quads_on(mesh, {v(3), v(7), v(15), v(11)});
+  ASSERT_EQ(f.size(), 1u);
+  const TopologyChange shrink = face_shrink(mesh, f[0]);
+  const std::set<HexHandle> made(shrink.created_hexes.begin(), shrink.created_hexes.end());
+  // 2. OC1 on H0's boundary quad (v9 v1 v2 v10) and the quad between H2' and N4 along v1-v9.
+  const QuadHandle step2 = interior_quad_holding(mesh, {v(1), v(9)}, made);
+  ASSERT_TRUE(step2.is_valid());
+  open_collapse(mesh, boundary_quad_on(mesh, {v(9), v(1), v(2), v(10)}), step2);
+  expect_consistent_incidences(mesh);
+  // 3, 4. OC2 on H0's boundary quads and the quads that now hold three of their vertices.
+  const std::array<std::pair<std::set<VertexHandle>, std::set<VertexHandle>>, 2> oc2{{
+      {{v(13), v(9), v(10), v(14)}, {v(10), v(9), v(13)}},
+      {{v(5), v(13), v(14), v(6)}, {v(14), v(13), v(5)}}}};
+  for (const auto& [outer, inner] : oc2) {
+    const QuadHandle q1 = boundary_quad_on(mesh, outer);
+    const QuadHandle q2 = interior_quad_holding(mesh, inner, {});
+    ASSERT_TRUE(q1.is_valid() && q2.is_valid());
+    open_collapse(mesh, q1, q2);
+    expect_consistent_incidences(mesh);
+  }
+  // 5. OC3 on H0's boundary quad (v2 v6 v14 v10) and the quad on the same 4 vertices.
+  const auto [boundary, twin] = boundary_and_twin(mesh, {v(2), v(6), v(14), v(10)});
+  ASSERT_TRUE(boundary.is_valid() && twin.is_valid());
+  open_collapse(mesh, boundary, twin);
+  expect_consistent_incidences(mesh);
+  // 6. AP^-1 on H0 and H2.
+  const HexHandle pillow = hex_of_a_pillow(mesh.topology());
+  ASSERT_TRUE(pillow.is_valid());
+  atomic_pillow_inverse(mesh, pillow);
+  expect_consistent_incidences(mesh);
+  EXPECT_EQ(counts(mesh), (Counts{16, 32, 22, 5}));
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, make_bern_flip_side("12"), 1e-9).has_value());
+}
+
 TEST(OpenCollapse, ExactIsomorphismAfterOc1ThenOc3) {
   HexMesh original = grid4();
   HexMesh mesh = grid4();
