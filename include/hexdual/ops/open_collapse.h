@@ -54,8 +54,9 @@ struct OpenCollapsePatch {
 /// Throws OperationError when open_collapse_patch(mesh, patch) would refuse; otherwise does nothing.
 void check_open_collapse_patch(const HexMesh& mesh, const OpenCollapsePatch& patch);
 
-/// The general OC of section 4.3 on `patch`. Deltas: (V, E) change by (rim vertices of the merged group
-/// not on the path, ...) as listed in docs/open-collapse.md; quads and hexes never change in number.
+/// The general OC of section 4.3 on `patch`. Vertices change by |inner path vertices| - |rim vertices of
+/// the merged group off the path|, edges by |path| - |rim edges of the merged group|; quads and hexes
+/// never change in number (docs/open-collapse.md).
 TopologyChange open_collapse_patch(HexMesh& mesh, const OpenCollapsePatch& patch);
 
 /// Throws OperationError when open_collapse(mesh, q1, q2) would refuse; otherwise does nothing.
