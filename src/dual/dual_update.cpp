@@ -25,7 +25,8 @@ struct Touched {
   std::vector<QuadHandle> seed_quads;
 };
 
-Touched find_touched(const HexDual& dual, const HexTopology& after, const TopologyChange& change) {
+Touched find_touched(const HexDual& dual, const HexTopology& after, const TopologyChange& change,
+                     const DualUpdateHints& hints) {
   Touched touched;
   const auto touch_edge = [&](EdgeHandle e) {
     if (const SheetId s = dual.sheet_of(e); s.is_valid()) touched.sheets.push_back(s.index());
@@ -46,15 +47,16 @@ Touched find_touched(const HexDual& dual, const HexTopology& after, const Topolo
     }
   };
   for (EdgeHandle e : change.deleted_edges) touch_edge(e);
-  for (EdgeHandle e : change.modified_edges) touch_edge(e);
+  for (EdgeHandle e : hints.modified_edges) touch_edge(e);
   for (QuadHandle q : change.deleted_quads) touch_quad(q);
-  for (QuadHandle q : change.modified_quads) touch_live_quad(q);
+  for (QuadHandle q : hints.modified_quads) touch_live_quad(q);
   for (QuadHandle q : change.created_quads) touch_live_quad(q);
-  for (HexHandle h : change.created_hexes)
-    if (after.is_alive(h))
-      for (QuadHandle q : after.hex_quads(h)) touch_live_quad(q);
+  for (const auto* hexes : {&change.created_hexes, &change.modified_hexes})
+    for (HexHandle h : *hexes)
+      if (after.is_alive(h))
+        for (QuadHandle q : after.hex_quads(h)) touch_live_quad(q);
   touched.seed_edges.insert(touched.seed_edges.end(), change.created_edges.begin(), change.created_edges.end());
-  touched.seed_edges.insert(touched.seed_edges.end(), change.modified_edges.begin(), change.modified_edges.end());
+  touched.seed_edges.insert(touched.seed_edges.end(), hints.modified_edges.begin(), hints.modified_edges.end());
   sort_unique(touched.sheets);
   sort_unique(touched.chords);
   return touched;
@@ -81,8 +83,8 @@ void merge_by(std::vector<T>& kept, std::vector<T>& fresh, std::vector<T>& out, 
 
 }  // namespace
 
-void update_dual(HexDual& dual, const HexTopology& after, const TopologyChange& change) {
-  Touched touched = find_touched(dual, after, change);
+void update_dual(HexDual& dual, const HexTopology& after, const TopologyChange& change, const DualUpdateHints& hints) {
+  Touched touched = find_touched(dual, after, change, hints);
   grow(dual.edge_min_edge_, after.edge_capacity());
   grow(dual.sheet_by_min_edge_, after.edge_capacity());
   grow(dual.quad_min_quad_, after.quad_capacity());

@@ -146,6 +146,19 @@ class Builder {
 
   // Quad crossings (sheet edges), and the sheets' quad lists.
   void count_quads(std::vector<Sheet>& sheets) {
+    std::vector<std::uint32_t> quads_per_sheet(sheets.size(), 0);
+    for (QuadHandle q : t_.quads()) {
+      const auto sides = t_.quad_edges(q);
+      const std::uint32_t a = sheet_index(sides[0]);
+      const std::uint32_t b = sheet_index(sides[1]);
+      ++quads_per_sheet[a];
+      if (b != a) ++quads_per_sheet[b];
+    }
+    // A sheet crosses about half as many hexes as quads (exactly so in a grid's interior).
+    for (std::size_t s = 0; s < sheets.size(); ++s) {
+      sheets[s].quads.reserve(quads_per_sheet[s]);
+      sheets[s].hexes.reserve(quads_per_sheet[s] / 2 + 1);
+    }
     for (QuadHandle q : t_.quads()) {
       const auto sides = t_.quad_edges(q);
       const std::uint32_t a = sheet_index(sides[0]);
@@ -214,25 +227,15 @@ class Builder {
     }
   }
 
-  // Two edges of one sheet at one vertex: bucket (vertex, sheet) pairs by vertex and look for repeats.
+  // Two edges of one sheet at one vertex: walk each sheet's edges, stamping their ends with the sheet.
   void find_self_touching(std::vector<Sheet>& sheets) {
-    std::vector<std::uint32_t> start(std::size_t{t_.vertex_capacity()} + 1, 0);
-    for (EdgeHandle e : t_.edges()) {
-      if (edge_sheet_[e.index()] == invalid_index) continue;
-      for (VertexHandle v : t_.edge_vertices(e)) ++start[v.index() + 1];
-    }
-    for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    std::vector<std::uint32_t> at_vertex(start.back());
-    for (EdgeHandle e : t_.edges()) {
-      const std::uint32_t s = edge_sheet_[e.index()];
-      if (s == invalid_index) continue;
-      for (VertexHandle v : t_.edge_vertices(e)) at_vertex[fill[v.index()]++] = s;
-    }
-    for (std::size_t v = 0; v + 1 < start.size(); ++v)
-      for (std::uint32_t i = start[v]; i < start[v + 1]; ++i)
-        for (std::uint32_t j = start[v]; j < i; ++j)
-          if (at_vertex[i] == at_vertex[j]) sheets[at_vertex[i]].self_touching = true;
+    std::vector<std::uint32_t> stamp(t_.vertex_capacity(), invalid_index);
+    for (std::uint32_t s = 0; s < sheets.size(); ++s)
+      for (EdgeHandle e : sheets[s].edges)
+        for (VertexHandle v : t_.edge_vertices(e)) {
+          if (stamp[v.index()] == s) sheets[s].self_touching = true;
+          stamp[v.index()] = s;
+        }
   }
 
   // Chords: open ones from their smaller boundary quad, then closed ones from their smallest quad; ids by

@@ -15,7 +15,7 @@ namespace hexdual {
 namespace {
 
 /// Deletes h and every quad, edge and vertex only it used, recording the change.
-void delete_hex_and_orphans(HexMesh& mesh, HexHandle h, TopologyChange& change) {
+void delete_hex_and_orphans(HexMesh& mesh, HexHandle h, TopologyChange& change, DualUpdateHints& hints) {
   const HexTopology& t = mesh.topology();
   const auto faces = t.hex_quads(h);
   const std::vector<QuadHandle> quads(faces.begin(), faces.end());
@@ -24,7 +24,7 @@ void delete_hex_and_orphans(HexMesh& mesh, HexHandle h, TopologyChange& change) 
   std::set<EdgeHandle> edges;
   for (QuadHandle q : quads) {
     if (t.num_quad_hexes(q) > 0) {
-      change.modified_quads.push_back(q);
+      hints.modified_quads.push_back(q);
       continue;
     }
     for (EdgeHandle e : t.quad_edges(q)) edges.insert(e);
@@ -34,7 +34,7 @@ void delete_hex_and_orphans(HexMesh& mesh, HexHandle h, TopologyChange& change) 
   std::set<VertexHandle> vertices;
   for (EdgeHandle e : edges) {
     if (t.edge_valence(e) > 0) {
-      change.modified_edges.push_back(e);
+      hints.modified_edges.push_back(e);
       continue;
     }
     for (VertexHandle v : t.edge_vertices(e)) vertices.insert(v);
@@ -49,7 +49,7 @@ void delete_hex_and_orphans(HexMesh& mesh, HexHandle h, TopologyChange& change) 
 }
 
 /// Puts a unit hex on boundary quad q of an axis-aligned grid, outside the hex there, recording the change.
-HexHandle add_hex_on(HexMesh& mesh, QuadHandle q, TopologyChange& change) {
+HexHandle add_hex_on(HexMesh& mesh, QuadHandle q, TopologyChange& change, DualUpdateHints& hints) {
   const HexTopology& t = mesh.topology();
   const HexHandle inside = t.quad_hexes(q)[0];
   const Vec3 out = mesh.centroid(q) - mesh.centroid(inside);
@@ -87,15 +87,16 @@ HexHandle add_hex_on(HexMesh& mesh, QuadHandle q, TopologyChange& change) {
     for (int k = 0; k < 4; ++k) v[k] = c[reference_hex::face_corners[f][k]];
     faces[f] = f == 4 ? q : quad_on(v);
   }
-  for (EdgeHandle e : t.quad_edges(q)) change.modified_edges.push_back(e);
-  change.modified_quads.push_back(q);
+  for (EdgeHandle e : t.quad_edges(q)) hints.modified_edges.push_back(e);
+  hints.modified_quads.push_back(q);
   const HexHandle h = mesh.add_hex(c, faces);
   change.created_hexes.push_back(h);
   return h;
 }
 
-void expect_update_matches_rebuild(const HexTopology& after, HexDual& dual, const TopologyChange& change) {
-  update_dual(dual, after, change);
+void expect_update_matches_rebuild(const HexTopology& after, HexDual& dual, const TopologyChange& change,
+                                   const DualUpdateHints& hints = {}) {
+  update_dual(dual, after, change, hints);
   const HexDual rebuilt = HexDual::build(after);
   EXPECT_EQ(dual.sheets().size(), rebuilt.sheets().size());
   EXPECT_EQ(dual.chords().size(), rebuilt.chords().size());
@@ -115,8 +116,9 @@ TEST(DualUpdate, ReextractingEverythingLocallyGivesTheRebuild) {
     const HexTopology& t = mesh.topology();
     HexDual dual = HexDual::build(t);
     TopologyChange change;
-    for (QuadHandle q : t.quads()) change.modified_quads.push_back(q);
-    expect_update_matches_rebuild(t, dual, change);
+    DualUpdateHints hints;
+    for (QuadHandle q : t.quads()) hints.modified_quads.push_back(q);
+    expect_update_matches_rebuild(t, dual, change, hints);
   }
 }
 
@@ -130,19 +132,21 @@ TEST(DualUpdate, DeletingACornerHex) {
   HexMesh mesh = test::grid(3, 3, 3);
   HexDual dual = HexDual::build(mesh.topology());
   TopologyChange change;
-  delete_hex_and_orphans(mesh, HexHandle(0), change);
+  DualUpdateHints hints;
+  delete_hex_and_orphans(mesh, HexHandle(0), change, hints);
   EXPECT_EQ(change.deleted_quads.size(), 3u);
   EXPECT_EQ(change.deleted_vertices.size(), 1u);
-  expect_update_matches_rebuild(mesh.topology(), dual, change);
+  expect_update_matches_rebuild(mesh.topology(), dual, change, hints);
 }
 
 TEST(DualUpdate, DeletingAnInnerHexLeavesACavity) {
   HexMesh mesh = test::grid(3, 3, 3);
   HexDual dual = HexDual::build(mesh.topology());
   TopologyChange change;
-  delete_hex_and_orphans(mesh, HexHandle(13), change);  // hex (1, 1, 1)
-  EXPECT_EQ(change.modified_quads.size(), 6u);
-  expect_update_matches_rebuild(mesh.topology(), dual, change);
+  DualUpdateHints hints;
+  delete_hex_and_orphans(mesh, HexHandle(13), change, hints);  // hex (1, 1, 1)
+  EXPECT_EQ(hints.modified_quads.size(), 6u);
+  expect_update_matches_rebuild(mesh.topology(), dual, change, hints);
   // The chords through the middle are cut in two: 27 + 3.
   EXPECT_EQ(dual.chords().size(), 27u + 3u);
 }
@@ -151,8 +155,9 @@ TEST(DualUpdate, DeletingAMiddleSliceHexSplitsAndRenumbers) {
   HexMesh mesh = test::grid(3, 1, 1);
   HexDual dual = HexDual::build(mesh.topology());
   TopologyChange change;
-  delete_hex_and_orphans(mesh, HexHandle(1), change);
-  expect_update_matches_rebuild(mesh.topology(), dual, change);
+  DualUpdateHints hints;
+  delete_hex_and_orphans(mesh, HexHandle(1), change, hints);
+  expect_update_matches_rebuild(mesh.topology(), dual, change, hints);
   // Two separate cubes: 6 sheets, 6 chords.
   EXPECT_EQ(dual.sheets().size(), 6u);
   EXPECT_EQ(dual.chords().size(), 6u);
@@ -164,8 +169,9 @@ TEST(DualUpdate, AddingHexesOnBoundaryQuads) {
   for (int round = 0; round < 3; ++round) {
     const auto boundary = mesh.topology().boundary_quads();
     TopologyChange change;
-    add_hex_on(mesh, boundary[(5 * round + 1) % boundary.size()], change);
-    expect_update_matches_rebuild(mesh.topology(), dual, change);
+    DualUpdateHints hints;
+    add_hex_on(mesh, boundary[(5 * round + 1) % boundary.size()], change, hints);
+    expect_update_matches_rebuild(mesh.topology(), dual, change, hints);
   }
 }
 
@@ -174,12 +180,14 @@ TEST(DualUpdate, EditsInSequence) {
   HexDual dual = HexDual::build(mesh.topology());
   for (std::uint32_t h : {5U, 0U, 17U, 11U}) {
     TopologyChange change;
-    delete_hex_and_orphans(mesh, HexHandle(h), change);
-    expect_update_matches_rebuild(mesh.topology(), dual, change);
+    DualUpdateHints hints;
+    delete_hex_and_orphans(mesh, HexHandle(h), change, hints);
+    expect_update_matches_rebuild(mesh.topology(), dual, change, hints);
     const auto boundary = mesh.topology().boundary_quads();
     TopologyChange grow;
-    add_hex_on(mesh, boundary[h % boundary.size()], grow);
-    expect_update_matches_rebuild(mesh.topology(), dual, grow);
+    DualUpdateHints grow_hints;
+    add_hex_on(mesh, boundary[h % boundary.size()], grow, grow_hints);
+    expect_update_matches_rebuild(mesh.topology(), dual, grow, grow_hints);
   }
 }
 

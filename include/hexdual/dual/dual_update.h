@@ -1,8 +1,8 @@
 // update_dual: keeping a HexDual up to date after a topology edit, in time proportional to the sheets and
 // chords the edit touched, instead of rebuilding the dual of the whole mesh.
 //
-// An operation reports what it created and deleted, and which surviving entities it changed, in a
-// TopologyChange; update_dual(dual, after, change) then makes `dual` equal to HexDual::build(after): the
+// An operation reports what it created and deleted in a TopologyChange, and the surviving entities it
+// changed that the change does not name in DualUpdateHints; update_dual(dual, after, change, hints) then makes `dual` equal to HexDual::build(after): the
 // same ids, the same contents (operator==), not merely the same up to renumbering.
 //
 // Method. A sheet's edges, and all it records, can only change if an edge or a quad on it changed, so the
@@ -26,22 +26,22 @@
 
 #include "hexdual/dual/hex_dual.h"
 #include "hexdual/topology/hex_topology.h"
+#include "hexdual/topology/topology_change.h"
 
 namespace hexdual {
 
-/// What an edit did to the topology. Handles are those of the topology after the edit (no compaction in
-/// between); deleted handles are the tombstones the edit left. "Modified" means alive before and after,
-/// with a changed set of incident entities one dimension up: an edge whose quads changed, a quad whose
-/// hexes changed (it gained or lost a hex). An operation must list every such edge and quad that is not
-/// itself created or deleted; listing more is harmless (only slower).
-struct TopologyChange {
-  std::vector<VertexHandle> created_vertices, deleted_vertices;
-  std::vector<EdgeHandle> created_edges, deleted_edges, modified_edges;
-  std::vector<QuadHandle> created_quads, deleted_quads, modified_quads;
-  std::vector<HexHandle> created_hexes, deleted_hexes;
+/// What update_dual cannot read from `after` or from a TopologyChange (topology/topology_change.h):
+/// surviving entities whose incidences one dimension up changed. Quads of created and modified hexes are
+/// found from the change itself, and quads that lost a hex because it was deleted must be listed here
+/// (a deleted hex's quads can no longer be read); so must the edges of a deleted quad that was on no hex.
+/// Listing more is harmless (only slower).
+struct DualUpdateHints {
+  std::vector<EdgeHandle> modified_edges;  ///< alive before and after, with a changed set of quads
+  std::vector<QuadHandle> modified_quads;  ///< alive before and after, with a changed set of hexes
 };
 
 /// Brings `dual` (the dual of the topology before the edit) up to date with `after`; see above.
-void update_dual(HexDual& dual, const HexTopology& after, const TopologyChange& change);
+void update_dual(HexDual& dual, const HexTopology& after, const TopologyChange& change,
+                 const DualUpdateHints& hints = {});
 
 }  // namespace hexdual

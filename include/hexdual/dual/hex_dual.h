@@ -29,7 +29,8 @@ struct ChordTag {};
 using SheetId = Handle<SheetTag>;
 using ChordId = Handle<ChordTag>;
 
-struct TopologyChange;  // dual/dual_update.h
+struct TopologyChange;   // topology/topology_change.h
+struct DualUpdateHints;  // dual/dual_update.h
 
 struct Chord {
   ChordId id;
@@ -106,7 +107,7 @@ class HexDual {
   friend bool operator==(const HexDual& a, const HexDual& b);
 
  private:
-  friend void update_dual(HexDual&, const HexTopology&, const TopologyChange&);
+  friend void update_dual(HexDual&, const HexTopology&, const TopologyChange&, const DualUpdateHints&);
 
   std::vector<Sheet> sheets_;
   std::vector<Chord> chords_;

@@ -1,0 +1,75 @@
+// Extracting every sheet and chord of an n^3 grid (HexDual::build), and updating the dual after a
+// one-hex edit (update_dual) against rebuilding it.
+//
+// Counters: ns_per_hex (time / hexes), dual_bytes_per_hex and dual_MB (HexDual::memory_bytes, by capacity).
+// The baseline in the same run is BM_QuadEdgePass: one pass over all quads' edges (4 loads and a sum per
+// quad), the least any sheet extraction does.
+#include <benchmark/benchmark.h>
+
+#include <map>
+
+#include "hexdual/dual/dual_update.h"
+#include "hexdual/dual/hex_dual.h"
+#include "hexdual/generate/grid.h"
+
+namespace {
+
+const hexdual::HexMesh& grid(int n) {
+  static std::map<int, hexdual::HexMesh> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) {
+    hexdual::GridOptions options;
+    options.nx = options.ny = options.nz = n;
+    it = cache.emplace(n, hexdual::make_grid(options)).first;
+  }
+  return it->second;
+}
+
+void set_per_hex(benchmark::State& state, std::size_t hexes) {
+  state.counters["ns_per_hex"] = benchmark::Counter(static_cast<double>(hexes),
+                                                    benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_QuadEdgePass(benchmark::State& state) {
+  const hexdual::HexTopology& t = grid(static_cast<int>(state.range(0))).topology();
+  for (auto _ : state) {
+    std::uint64_t sum = 0;
+    for (hexdual::QuadHandle q : t.quads())
+      for (hexdual::EdgeHandle e : t.quad_edges(q)) sum += e.index();
+    benchmark::DoNotOptimize(sum);
+  }
+  set_per_hex(state, t.num_hexes());
+}
+
+void BM_HexDualBuild(benchmark::State& state) {
+  const hexdual::HexTopology& t = grid(static_cast<int>(state.range(0))).topology();
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const hexdual::HexDual dual = hexdual::HexDual::build(t);
+    bytes = dual.memory_bytes();
+    benchmark::DoNotOptimize(dual.sheets().data());
+  }
+  set_per_hex(state, t.num_hexes());
+  state.counters["dual_bytes_per_hex"] = static_cast<double>(bytes) / static_cast<double>(t.num_hexes());
+  state.counters["dual_MB"] = static_cast<double>(bytes) / 1e6;
+}
+
+// Deleting one boundary quad's hex would change the mesh between iterations; instead, the update is told
+// that one corner quad changed (its sheets and chord are re-extracted and everything is renumbered).
+void BM_UpdateDualOneQuad(benchmark::State& state) {
+  const hexdual::HexTopology& t = grid(static_cast<int>(state.range(0))).topology();
+  hexdual::HexDual dual = hexdual::HexDual::build(t);
+  const hexdual::TopologyChange change;
+  hexdual::DualUpdateHints hints;
+  hints.modified_quads.push_back(hexdual::QuadHandle(0));
+  for (auto _ : state) {
+    hexdual::update_dual(dual, t, change, hints);
+    benchmark::DoNotOptimize(dual.sheets().data());
+  }
+}
+
+BENCHMARK(BM_QuadEdgePass)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HexDualBuild)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UpdateDualOneQuad)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
+
+}  // namespace
