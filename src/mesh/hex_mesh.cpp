@@ -1,5 +1,7 @@
 #include "hexdual/mesh/hex_mesh.h"
 
+#include "hexdual/mesh/edit_log.h"
+
 namespace hexdual {
 
 std::array<Vec3, 8> HexMesh::hex_corners(HexHandle h) const {
@@ -35,13 +37,90 @@ void store_label(std::vector<int>& labels, std::size_t index, std::size_t capaci
   labels[index] = label;
 }
 
+template <class H, std::size_t N>
+std::array<H, N> handles_of(const std::array<std::uint32_t, 8>& indices) {
+  std::array<H, N> result;
+  for (std::size_t i = 0; i < N; ++i) result[i] = H(indices[i]);
+  return result;
+}
+
+template <class H, std::size_t N>
+std::array<H, N> handles_of(const std::array<std::uint32_t, 6>& indices) {
+  std::array<H, N> result;
+  for (std::size_t i = 0; i < N; ++i) result[i] = H(indices[i]);
+  return result;
+}
+
+Edit edit_of(Edit::Kind kind, std::uint32_t index) {
+  Edit edit;
+  edit.kind = kind;
+  edit.index = index;
+  return edit;
+}
+
 }  // namespace
 
+// ---- the entity's full description, as an edit log keeps it -----------------------------------------------
+
+namespace {
+
+Edit describe_edge(const HexTopology& t, EdgeHandle e, Edit::Kind kind) {
+  Edit edit = edit_of(kind, e.index());
+  edit.vertices[0] = t.edge_vertices(e)[0].index();
+  edit.vertices[1] = t.edge_vertices(e)[1].index();
+  return edit;
+}
+
+Edit describe_quad(const HexTopology& t, QuadHandle q, Edit::Kind kind) {
+  Edit edit = edit_of(kind, q.index());
+  const auto v = t.quad_vertices(q);
+  const auto e = t.quad_edges(q);
+  for (int i = 0; i < 4; ++i) {
+    edit.vertices[i] = v[i].index();
+    edit.below[i] = e[i].index();
+  }
+  return edit;
+}
+
+Edit describe_hex(const HexMesh& mesh, HexHandle h, Edit::Kind kind) {
+  Edit edit = edit_of(kind, h.index());
+  const auto v = mesh.topology().hex_vertices(h);
+  const auto q = mesh.topology().hex_quads(h);
+  for (int i = 0; i < 8; ++i) edit.vertices[i] = v[i].index();
+  for (int f = 0; f < 6; ++f) edit.below[f] = q[f].index();
+  edit.new_label = mesh.hex_label(h);
+  return edit;
+}
+
+}  // namespace
+
+void HexMesh::set_position(VertexHandle v, const Vec3& p) {
+  if (log_) {
+    Edit edit = edit_of(Edit::Kind::set_position, v.index());
+    edit.old_position = positions_[v.index()];
+    edit.new_position = p;
+    log_.log->record(edit);
+  }
+  positions_[v.index()] = p;
+}
+
 void HexMesh::set_vertex_label(VertexHandle v, int label) {
+  if (log_) {
+    Edit edit = edit_of(Edit::Kind::set_vertex_label, v.index());
+    edit.old_label = vertex_label(v);
+    edit.new_label = label;
+    log_.log->record(edit);
+  }
   store_label(vertex_labels_, v.index(), topology_.vertex_capacity(), label);
 }
 
 void HexMesh::set_hex_label(HexHandle h, int label) {
+  if (log_) {
+    Edit edit = edit_of(Edit::Kind::set_hex_label, h.index());
+    edit.old_label = hex_label(h);
+    edit.new_label = label;
+    log_.log->record(edit);
+  }
   store_label(hex_labels_, h.index(), topology_.hex_capacity(), label);
 }
 
@@ -49,15 +128,175 @@ VertexHandle HexMesh::add_vertex(const Vec3& position, int label) {
   const VertexHandle v = topology_.add_vertex();
   positions_.push_back(position);
   if (!vertex_labels_.empty()) vertex_labels_.push_back(0);
-  set_vertex_label(v, label);
+  store_label(vertex_labels_, v.index(), topology_.vertex_capacity(), label);
+  if (log_) {
+    Edit edit = edit_of(Edit::Kind::add_vertex, v.index());
+    edit.new_position = position;
+    edit.new_label = label;
+    log_.log->record(edit);
+  }
   return v;
+}
+
+EdgeHandle HexMesh::add_edge(VertexHandle a, VertexHandle b) {
+  const EdgeHandle e = topology_.add_edge(a, b);
+  if (log_) log_.log->record(describe_edge(topology_, e, Edit::Kind::add_edge));
+  return e;
+}
+
+QuadHandle HexMesh::add_quad(const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e) {
+  const QuadHandle q = topology_.add_quad(v, e);
+  if (log_) log_.log->record(describe_quad(topology_, q, Edit::Kind::add_quad));
+  return q;
 }
 
 HexHandle HexMesh::add_hex(const std::array<VertexHandle, 8>& v, const std::array<QuadHandle, 6>& q, int label) {
   const HexHandle h = topology_.add_hex(v, q);
   if (!hex_labels_.empty()) hex_labels_.push_back(0);
-  set_hex_label(h, label);
+  store_label(hex_labels_, h.index(), topology_.hex_capacity(), label);
+  if (log_) log_.log->record(describe_hex(*this, h, Edit::Kind::add_hex));
   return h;
+}
+
+void HexMesh::replace_hex_quad(HexHandle h, int face, QuadHandle q) {
+  const QuadHandle old = topology_.is_alive(h) && face >= 0 && face < 6 ? topology_.hex_quads(h)[face] : QuadHandle();
+  topology_.replace_hex_quad(h, face, q);
+  if (log_) {
+    Edit edit = edit_of(Edit::Kind::replace_hex_quad, h.index());
+    edit.face = face;
+    edit.old_quad = old.index();
+    edit.new_quad = q.index();
+    log_.log->record(edit);
+  }
+}
+
+void HexMesh::delete_vertex(VertexHandle v) {
+  Edit edit = edit_of(Edit::Kind::delete_vertex, v.index());
+  if (log_) {
+    edit.old_position = position(v);
+    edit.old_label = vertex_label(v);
+  }
+  topology_.delete_vertex(v);
+  if (log_) log_.log->record(edit);
+}
+
+void HexMesh::delete_edge(EdgeHandle e) {
+  const Edit edit = log_ && topology_.is_alive(e) ? describe_edge(topology_, e, Edit::Kind::delete_edge) : Edit{};
+  topology_.delete_edge(e);
+  if (log_) log_.log->record(edit);
+}
+
+void HexMesh::delete_quad(QuadHandle q) {
+  const Edit edit = log_ && topology_.is_alive(q) ? describe_quad(topology_, q, Edit::Kind::delete_quad) : Edit{};
+  topology_.delete_quad(q);
+  if (log_) log_.log->record(edit);
+}
+
+void HexMesh::delete_hex(HexHandle h) {
+  const Edit edit = log_ && topology_.is_alive(h) ? describe_hex(*this, h, Edit::Kind::delete_hex) : Edit{};
+  topology_.delete_hex(h);
+  if (log_) log_.log->record(edit);
+}
+
+void HexMesh::revive_vertex(VertexHandle v, const Vec3& position, int label) {
+  topology_.revive_vertex(v);
+  positions_[v.index()] = position;
+  store_label(vertex_labels_, v.index(), topology_.vertex_capacity(), label);
+}
+
+void HexMesh::revive_edge(EdgeHandle e, VertexHandle a, VertexHandle b) { topology_.revive_edge(e, a, b); }
+
+void HexMesh::revive_quad(QuadHandle q, const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e) {
+  topology_.revive_quad(q, v, e);
+}
+
+void HexMesh::revive_hex(HexHandle h, const std::array<VertexHandle, 8>& v, const std::array<QuadHandle, 6>& q,
+                         int label) {
+  topology_.revive_hex(h, v, q);
+  store_label(hex_labels_, h.index(), topology_.hex_capacity(), label);
+}
+
+// ---- undo and redo ----------------------------------------------------------------------------------------
+
+namespace {
+
+// Performs the edit's inverse (forward = false) or the edit again (forward = true) on a mesh with no log.
+void replay(HexMesh& mesh, const Edit& edit, bool forward) {
+  using Kind = Edit::Kind;
+  const bool creates = (edit.kind == Kind::add_vertex || edit.kind == Kind::add_edge || edit.kind == Kind::add_quad ||
+                        edit.kind == Kind::add_hex) == forward;
+  switch (edit.kind) {
+    case Kind::add_vertex:
+    case Kind::delete_vertex: {
+      const VertexHandle v(edit.index);
+      if (creates)
+        mesh.revive_vertex(v, edit.kind == Kind::add_vertex ? edit.new_position : edit.old_position,
+                           edit.kind == Kind::add_vertex ? edit.new_label : edit.old_label);
+      else
+        mesh.delete_vertex(v);
+      return;
+    }
+    case Kind::add_edge:
+    case Kind::delete_edge:
+      if (creates)
+        mesh.revive_edge(EdgeHandle(edit.index), VertexHandle(edit.vertices[0]), VertexHandle(edit.vertices[1]));
+      else
+        mesh.delete_edge(EdgeHandle(edit.index));
+      return;
+    case Kind::add_quad:
+    case Kind::delete_quad:
+      if (creates)
+        mesh.revive_quad(QuadHandle(edit.index), handles_of<VertexHandle, 4>(edit.vertices),
+                         handles_of<EdgeHandle, 4>(edit.below));
+      else
+        mesh.delete_quad(QuadHandle(edit.index));
+      return;
+    case Kind::add_hex:
+    case Kind::delete_hex:
+      if (creates)
+        mesh.revive_hex(HexHandle(edit.index), handles_of<VertexHandle, 8>(edit.vertices),
+                        handles_of<QuadHandle, 6>(edit.below), edit.new_label);
+      else
+        mesh.delete_hex(HexHandle(edit.index));
+      return;
+    case Kind::replace_hex_quad:
+      mesh.replace_hex_quad(HexHandle(edit.index), edit.face, QuadHandle(forward ? edit.new_quad : edit.old_quad));
+      return;
+    case Kind::set_position:
+      mesh.set_position(VertexHandle(edit.index), forward ? edit.new_position : edit.old_position);
+      return;
+    case Kind::set_vertex_label:
+      mesh.set_vertex_label(VertexHandle(edit.index), forward ? edit.new_label : edit.old_label);
+      return;
+    case Kind::set_hex_label:
+      mesh.set_hex_label(HexHandle(edit.index), forward ? edit.new_label : edit.old_label);
+      return;
+  }
+}
+
+// Detaches the mesh's log for the scope, so that replaying does not record.
+class DetachedLog {
+ public:
+  explicit DetachedLog(HexMesh& mesh) : mesh_(mesh), log_(mesh.edit_log()) { mesh.set_edit_log(nullptr); }
+  ~DetachedLog() { mesh_.set_edit_log(log_); }
+  DetachedLog(const DetachedLog&) = delete;
+  DetachedLog& operator=(const DetachedLog&) = delete;
+
+ private:
+  HexMesh& mesh_;
+  EditLog* log_;
+};
+
+}  // namespace
+
+void undo_edits(HexMesh& mesh, const EditLog& log) {
+  const DetachedLog detached(mesh);
+  for (auto it = log.edits().rbegin(); it != log.edits().rend(); ++it) replay(mesh, *it, false);
+}
+
+void redo_edits(HexMesh& mesh, const EditLog& log) {
+  const DetachedLog detached(mesh);
+  for (const Edit& edit : log.edits()) replay(mesh, edit, true);
 }
 
 void HexMesh::reserve(std::size_t vertices, std::size_t edges, std::size_t quads, std::size_t hexes) {

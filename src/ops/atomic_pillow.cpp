@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/local_build.h"
 #include "hexdual/ops/operation_error.h"
 
@@ -44,7 +45,7 @@ void check_atomic_pillow(const HexMesh& mesh, QuadHandle q) {
     throw OperationError(ap, "quad-on-a-hex", quad_name(q) + " is a face of no hex");
 }
 
-TopologyChange atomic_pillow(HexMesh& mesh, QuadHandle q) {
+static TopologyChange atomic_pillow_edits(HexMesh& mesh, QuadHandle q) {
   check_atomic_pillow(mesh, q);
   const HexTopology& t = mesh.topology();
   TopologyChange change;
@@ -181,7 +182,7 @@ Pillow find_pillow(const HexMesh& mesh, HexHandle h) {
 
 void check_atomic_pillow_inverse(const HexMesh& mesh, HexHandle pillow_hex) { (void)find_pillow(mesh, pillow_hex); }
 
-TopologyChange atomic_pillow_inverse(HexMesh& mesh, HexHandle pillow_hex) {
+static TopologyChange atomic_pillow_inverse_edits(HexMesh& mesh, HexHandle pillow_hex) {
   const Pillow p = find_pillow(mesh, pillow_hex);
   const HexTopology& t = mesh.topology();
   TopologyChange change;
@@ -213,6 +214,14 @@ TopologyChange atomic_pillow_inverse(HexMesh& mesh, HexHandle pillow_hex) {
   mesh.delete_quad(drop);
   change.deleted_quads.push_back(drop);
   return change;
+}
+
+TopologyChange atomic_pillow(HexMesh& mesh, QuadHandle q) {
+  return all_or_nothing(mesh, [&] { return atomic_pillow_edits(mesh, q); });
+}
+
+TopologyChange atomic_pillow_inverse(HexMesh& mesh, HexHandle pillow_hex) {
+  return all_or_nothing(mesh, [&] { return atomic_pillow_inverse_edits(mesh, pillow_hex); });
 }
 
 }  // namespace hexdual

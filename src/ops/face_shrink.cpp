@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/local_build.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/topology/hex_reference_element.h"
@@ -87,7 +88,7 @@ ShrinkSite shrink_site(const HexMesh& mesh, QuadHandle f) {
 
 void check_face_shrink(const HexMesh& mesh, QuadHandle f) { (void)shrink_site(mesh, f); }
 
-TopologyChange face_shrink(HexMesh& mesh, QuadHandle f) {
+static TopologyChange face_shrink_edits(HexMesh& mesh, QuadHandle f) {
   const ShrinkSite site = shrink_site(mesh, f);
   const HexTopology& t = mesh.topology();
   TopologyChange change;
@@ -303,7 +304,7 @@ ShrunkSite shrunk_site(const HexMesh& mesh, QuadHandle inner) {
 
 void check_face_shrink_inverse(const HexMesh& mesh, QuadHandle inner) { (void)shrunk_site(mesh, inner); }
 
-TopologyChange face_shrink_inverse(HexMesh& mesh, QuadHandle inner) {
+static TopologyChange face_shrink_inverse_edits(HexMesh& mesh, QuadHandle inner) {
   const ShrunkSite site = shrunk_site(mesh, inner);
   const HexTopology& t = mesh.topology();
   TopologyChange change;
@@ -332,6 +333,14 @@ TopologyChange face_shrink_inverse(HexMesh& mesh, QuadHandle inner) {
   change.created_hexes.push_back(
       mesh.add_hex(site.k_corners, ops_detail::quads_of_hex(t, k_quads, site.k_corners), k_label));
   return change;
+}
+
+TopologyChange face_shrink(HexMesh& mesh, QuadHandle f) {
+  return all_or_nothing(mesh, [&] { return face_shrink_edits(mesh, f); });
+}
+
+TopologyChange face_shrink_inverse(HexMesh& mesh, QuadHandle inner) {
+  return all_or_nothing(mesh, [&] { return face_shrink_inverse_edits(mesh, inner); });
 }
 
 }  // namespace hexdual

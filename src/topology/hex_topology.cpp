@@ -55,6 +55,14 @@ void HexTopology::reserve(std::size_t vertices, std::size_t edges, std::size_t q
   hex_quads_.reserve(6 * hexes);
 }
 
+// A quad's hexes are kept sorted by handle, so that its state depends only on which hexes it has (an undo
+// that brings hexes back in another order restores it exactly).
+void HexTopology::attach_hex_to_quad(QuadHandle q, HexHandle h) {
+  HexHandle* slots = &quad_hexes_[2 * std::size_t{q.index()}];
+  (slots[0].is_valid() ? slots[1] : slots[0]) = h;
+  if (slots[1].is_valid() && slots[1] < slots[0]) std::swap(slots[0], slots[1]);
+}
+
 // ---- intrusive lists ----------------------------------------------------------------------------------
 
 void HexTopology::link_edge_to_vertex(EdgeHandle e, int end) {
@@ -169,10 +177,7 @@ void HexTopology::fill_hex(HexHandle h, const std::array<VertexHandle, 8>& verti
                            const std::array<QuadHandle, 6>& quads) {
   std::copy(vertices.begin(), vertices.end(), hex_vertices_.begin() + 8 * std::ptrdiff_t{h.index()});
   std::copy(quads.begin(), quads.end(), hex_quads_.begin() + 6 * std::ptrdiff_t{h.index()});
-  for (QuadHandle q : quads) {
-    HexHandle* slots = &quad_hexes_[2 * std::size_t{q.index()}];
-    (slots[0].is_valid() ? slots[1] : slots[0]) = h;
-  }
+  for (QuadHandle q : quads) attach_hex_to_quad(q, h);
   ++live_hexes_;
 }
 
@@ -254,8 +259,7 @@ void HexTopology::replace_hex_quad(HexHandle h, int face, QuadHandle q) {
   HexHandle* old_slots = &quad_hexes_[2 * std::size_t{old.index()}];
   if (old_slots[0] == h) old_slots[0] = old_slots[1];
   old_slots[1] = HexHandle();
-  HexHandle* new_slots = &quad_hexes_[2 * std::size_t{q.index()}];
-  (new_slots[0].is_valid() ? new_slots[1] : new_slots[0]) = h;
+  attach_hex_to_quad(q, h);
   hex_quads_[6 * std::size_t{h.index()} + static_cast<std::size_t>(face)] = q;
 }
 

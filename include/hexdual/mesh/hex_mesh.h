@@ -15,13 +15,15 @@ namespace hexdual {
 
 using Vec3 = Eigen::Vector3d;
 
+class EditLog;
+
 class HexMesh {
  public:
   [[nodiscard]] const HexTopology& topology() const { return topology_; }
 
   // ---- geometry and labels ----------------------------------------------------------------------------
   [[nodiscard]] const Vec3& position(VertexHandle v) const { return positions_[v.index()]; }
-  void set_position(VertexHandle v, const Vec3& p) { positions_[v.index()] = p; }
+  void set_position(VertexHandle v, const Vec3& p);
   [[nodiscard]] int vertex_label(VertexHandle v) const { return vertex_labels_.empty() ? 0 : vertex_labels_[v.index()]; }
   void set_vertex_label(VertexHandle v, int label);
   [[nodiscard]] int hex_label(HexHandle h) const { return hex_labels_.empty() ? 0 : hex_labels_[h.index()]; }
@@ -39,18 +41,27 @@ class HexMesh {
 
   // ---- edits (see HexTopology for preconditions) ------------------------------------------------------
   VertexHandle add_vertex(const Vec3& position, int label = 0);
-  EdgeHandle add_edge(VertexHandle a, VertexHandle b) { return topology_.add_edge(a, b); }
-  QuadHandle add_quad(const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e) {
-    return topology_.add_quad(v, e);
-  }
+  EdgeHandle add_edge(VertexHandle a, VertexHandle b);
+  QuadHandle add_quad(const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e);
   HexHandle add_hex(const std::array<VertexHandle, 8>& v, const std::array<QuadHandle, 6>& q, int label = 0);
-  void replace_hex_quad(HexHandle h, int face, QuadHandle q) { topology_.replace_hex_quad(h, face, q); }
-  void delete_vertex(VertexHandle v) { topology_.delete_vertex(v); }
-  void delete_edge(EdgeHandle e) { topology_.delete_edge(e); }
-  void delete_quad(QuadHandle q) { topology_.delete_quad(q); }
-  void delete_hex(HexHandle h) { topology_.delete_hex(h); }
+  void replace_hex_quad(HexHandle h, int face, QuadHandle q);
+  void delete_vertex(VertexHandle v);
+  void delete_edge(EdgeHandle e);
+  void delete_quad(QuadHandle q);
+  void delete_hex(HexHandle h);
   void reserve(std::size_t vertices, std::size_t edges, std::size_t quads, std::size_t hexes);
+  /// Renumbers densely (see HexTopology::compact). Not recorded in an edit log: compact with no log attached.
   CompactionMap compact();
+
+  /// Bring back deleted entities under their old handles (see HexTopology::revive_*): for undo.
+  void revive_vertex(VertexHandle v, const Vec3& position, int label);
+  void revive_edge(EdgeHandle e, VertexHandle a, VertexHandle b);
+  void revive_quad(QuadHandle q, const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e);
+  void revive_hex(HexHandle h, const std::array<VertexHandle, 8>& v, const std::array<QuadHandle, 6>& q, int label);
+
+  /// Attaches a log that records every edit from now on (nullptr detaches). The mesh does not own it.
+  void set_edit_log(EditLog* log) { log_.log = log; }
+  [[nodiscard]] EditLog* edit_log() const { return log_; }
 
   /// Bytes held by the kernel, the positions and the labels (capacity): for memory benchmarks.
   [[nodiscard]] std::size_t memory_bytes() const;
@@ -61,6 +72,18 @@ class HexMesh {
   // Labels are stored only once some label is not 0 (most meshes have none): empty means all 0.
   std::vector<int> vertex_labels_;
   std::vector<int> hex_labels_;
+  // A copy of a mesh does not record into the original's log.
+  struct LogPointer {
+    EditLog* log = nullptr;
+    LogPointer() = default;
+    LogPointer(EditLog* l) : log(l) {}  // NOLINT(google-explicit-constructor)
+    LogPointer(const LogPointer&) {}
+    LogPointer& operator=(const LogPointer&) { return *this; }
+    LogPointer(LogPointer&&) noexcept = default;
+    LogPointer& operator=(LogPointer&&) noexcept = default;
+    operator EditLog*() const { return log; }  // NOLINT(google-explicit-constructor)
+  };
+  LogPointer log_;
 };
 
 }  // namespace hexdual

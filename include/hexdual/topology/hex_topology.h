@@ -180,7 +180,7 @@ class HexTopology {
   [[nodiscard]] std::vector<QuadHandle> quads_at_edge(EdgeHandle e) const;
   /// Every hex that has v as a corner, each once, sorted by handle.
   [[nodiscard]] std::vector<HexHandle> hexes_at_vertex(VertexHandle v) const;
-  /// The 0, 1 or 2 hexes on quad q; the second is invalid when q has fewer than 2.
+  /// The 0, 1 or 2 hexes on quad q, sorted by handle; the second is invalid when q has fewer than 2.
   [[nodiscard]] std::array<HexHandle, 2> quad_hexes(QuadHandle q) const {
     return {quad_hexes_[2 * std::size_t{q.index()}], quad_hexes_[2 * std::size_t{q.index()} + 1]};
   }
@@ -228,6 +228,7 @@ class HexTopology {
   void fill_edge(EdgeHandle e, VertexHandle a, VertexHandle b);
   void fill_quad(QuadHandle q, const std::array<VertexHandle, 4>& vertices, const std::array<EdgeHandle, 4>& edges);
   void fill_hex(HexHandle h, const std::array<VertexHandle, 8>& vertices, const std::array<QuadHandle, 6>& quads);
+  void attach_hex_to_quad(QuadHandle q, HexHandle h);
   void link_edge_to_vertex(EdgeHandle e, int end);
   void unlink_edge_from_vertex(EdgeHandle e, int end);
   void link_quad_to_edge(QuadHandle q, int side);

@@ -1,0 +1,50 @@
+// EditLog: the primitive edits made to a HexMesh, in order, each with what it takes to undo it.
+//
+// A HexMesh with an attached log records every add, delete, quad replacement, move and relabel. undo_edits
+// replays the inverses in reverse order, reviving deleted entities under their old handles, so the mesh
+// comes back exactly (handles included); redo_edits replays the log forward again. Operations use it to be
+// all-or-nothing even if something fails half-way, and the journal uses it for undo and redo.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "hexdual/mesh/hex_mesh.h"
+
+namespace hexdual {
+
+struct Edit {
+  enum class Kind : std::uint8_t {
+    add_vertex, add_edge, add_quad, add_hex,
+    delete_vertex, delete_edge, delete_quad, delete_hex,
+    replace_hex_quad, set_position, set_vertex_label, set_hex_label
+  };
+  Kind kind{};
+  std::uint32_t index = 0;                 ///< the entity's handle index
+  std::array<std::uint32_t, 8> vertices{};  ///< edge: 2, quad: 4, hex: 8 vertex indices
+  std::array<std::uint32_t, 6> below{};     ///< quad: its 4 edges; hex: its 6 quads
+  int face = 0;                             ///< replace_hex_quad: the local face
+  std::uint32_t old_quad = 0, new_quad = 0;  ///< replace_hex_quad
+  Vec3 old_position = Vec3::Zero(), new_position = Vec3::Zero();
+  int old_label = 0, new_label = 0;
+};
+
+class EditLog {
+ public:
+  void record(const Edit& edit) { edits_.push_back(edit); }
+  void append(const EditLog& other) { edits_.insert(edits_.end(), other.edits_.begin(), other.edits_.end()); }
+  void clear() { edits_.clear(); }
+  [[nodiscard]] bool empty() const { return edits_.empty(); }
+  [[nodiscard]] const std::vector<Edit>& edits() const { return edits_; }
+
+ private:
+  std::vector<Edit> edits_;
+};
+
+/// Undoes the log's edits, newest first. The mesh must be in the state the log left it in.
+void undo_edits(HexMesh& mesh, const EditLog& log);
+/// Replays the log's edits, oldest first, on the state undo_edits left.
+void redo_edits(HexMesh& mesh, const EditLog& log);
+
+}  // namespace hexdual

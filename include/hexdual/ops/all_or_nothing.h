@@ -1,0 +1,34 @@
+// all_or_nothing: runs an edit of a HexMesh so that it either completes or leaves the mesh exactly as it was.
+//
+// Operations check every precondition before their first edit, so a refused call never starts editing.
+// This is the second line of defence: the edit runs with an EditLog attached, and if anything throws
+// half-way (a bug, an allocation failure) the log is undone, handles included, and the exception goes on.
+// An outer log attached to the mesh (a journal's) receives the edits of a successful run.
+#pragma once
+
+#include <utility>
+
+#include "hexdual/mesh/edit_log.h"
+#include "hexdual/mesh/hex_mesh.h"
+
+namespace hexdual {
+
+template <class Edit>
+auto all_or_nothing(HexMesh& mesh, Edit&& edit) -> decltype(edit()) {
+  EditLog* outer = mesh.edit_log();
+  EditLog local;
+  mesh.set_edit_log(&local);
+  try {
+    auto result = std::forward<Edit>(edit)();
+    mesh.set_edit_log(outer);
+    if (outer != nullptr) outer->append(local);
+    return result;
+  } catch (...) {
+    mesh.set_edit_log(nullptr);
+    undo_edits(mesh, local);
+    mesh.set_edit_log(outer);
+    throw;
+  }
+}
+
+}  // namespace hexdual

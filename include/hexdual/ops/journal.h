@@ -1,0 +1,58 @@
+// Journal: a history of edits of one mesh that can be undone and redone, step by step.
+//
+// Each step is any all-or-nothing edit (an operation, a flip, a smoothing pass) with a description; the
+// journal keeps the primitive edits it made (see EditLog), so undo restores the mesh exactly, handles
+// included, and redo replays it exactly. Applying a new step after an undo drops the steps that were undone.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "hexdual/mesh/edit_log.h"
+#include "hexdual/ops/all_or_nothing.h"
+
+namespace hexdual {
+
+class Journal {
+ public:
+  /// Runs `edit` on `mesh` all-or-nothing and records it as one step. Returns what `edit` returns.
+  template <class Edit>
+  auto apply(HexMesh& mesh, std::string description, Edit&& edit) -> decltype(edit()) {
+    EditLog step;
+    EditLog* outer = mesh.edit_log();
+    mesh.set_edit_log(&step);
+    struct Restore {
+      HexMesh& mesh;
+      EditLog* outer;
+      ~Restore() { mesh.set_edit_log(outer); }
+    } restore{mesh, outer};
+    auto result = all_or_nothing(mesh, std::forward<Edit>(edit));
+    steps_.resize(done_);
+    steps_.push_back({std::move(description), std::move(step)});
+    ++done_;
+    if (outer != nullptr) outer->append(steps_.back().log);
+    return result;
+  }
+
+  [[nodiscard]] bool can_undo() const { return done_ > 0; }
+  [[nodiscard]] bool can_redo() const { return done_ < steps_.size(); }
+  /// Undoes the newest applied step; throws std::logic_error when there is none.
+  void undo(HexMesh& mesh);
+  /// Redoes the oldest undone step; throws std::logic_error when there is none.
+  void redo(HexMesh& mesh);
+
+  [[nodiscard]] std::size_t num_applied() const { return done_; }
+  [[nodiscard]] std::size_t num_steps() const { return steps_.size(); }
+  [[nodiscard]] const std::string& description(std::size_t step) const { return steps_.at(step).description; }
+
+ private:
+  struct Step {
+    std::string description;
+    EditLog log;
+  };
+  std::vector<Step> steps_;
+  std::size_t done_ = 0;
+};
+
+}  // namespace hexdual
