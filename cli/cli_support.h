@@ -64,5 +64,8 @@ void add_info_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
 void add_validate_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 void add_convert_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 void add_generate_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
+void add_dual_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
+void add_sheet_diagram_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
+void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 
 }  // namespace hexdual::cli

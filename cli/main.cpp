@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   add_validate_command(app, options, exit_code);
   add_convert_command(app, options, exit_code);
   add_generate_command(app, options, exit_code);
+  add_dual_command(app, options, exit_code);
+  add_sheet_diagram_command(app, options, exit_code);
+  add_apply_command(app, options, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

@@ -7,6 +7,8 @@
 // handle when its copy-0 token is in the new configuration with the same incidences.
 #include "hexdual/ops/open_collapse.h"
 
+#include "hexdual/ops/all_or_nothing.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <map>
@@ -746,7 +748,7 @@ void check_open_collapse_patch(const HexMesh& mesh, const OpenCollapsePatch& pat
 
 TopologyChange open_collapse_patch(HexMesh& mesh, const OpenCollapsePatch& patch) {
   const OpenCollapsePlan plan(mesh, patch);
-  return plan.apply(mesh);
+  return all_or_nothing(mesh, [&] { return plan.apply(mesh); });
 }
 
 void check_open_collapse(const HexMesh& mesh, QuadHandle q1, QuadHandle q2) {

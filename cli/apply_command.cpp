@@ -1,0 +1,70 @@
+// hexdual apply IN -o OUT --op "fs quad@0.5,0.5,1" ... | --script FILE: dual operations in order.
+#include <fmt/core.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "cli_support.h"
+#include "hexdual/ops/operation_call.h"
+#include "hexdual/ops/operation_error.h"
+
+namespace hexdual::cli {
+
+namespace {
+
+std::vector<OperationCall> gather_calls(const std::vector<std::string>& ops, const std::string& script) {
+  std::vector<OperationCall> calls;
+  try {
+    for (const std::string& op : ops) calls.push_back(parse_operation(op));
+    if (!script.empty()) {
+      std::ifstream in(script, std::ios::binary);
+      if (!in) throw CliError(exit_bad_input, script + ": cannot be opened");
+      std::ostringstream text;
+      text << in.rdbuf();
+      for (OperationCall& call : parse_script(text.str())) calls.push_back(std::move(call));
+    }
+  } catch (const std::invalid_argument& error) {
+    throw CliError(exit_bad_input, (script.empty() ? std::string("--op") : script) + ": " + error.what());
+  }
+  if (calls.empty()) throw CliError(exit_bad_input, "apply: give at least one --op or a --script");
+  return calls;
+}
+
+std::string where(const OperationCall& call, const std::string& script) {
+  return call.line > 0 ? fmt::format("{}:{}", script, call.line) : fmt::format("--op '{}'", call.text);
+}
+
+}  // namespace
+
+void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
+  auto* command = app.add_subcommand(
+      "apply", "apply dual operations in order: ap, ap-inverse, fs, fs-inverse, oc, oc-inverse, oc-patch");
+  auto input = std::make_shared<std::string>();
+  auto output = std::make_shared<std::string>();
+  auto ops = std::make_shared<std::vector<std::string>>();
+  auto script = std::make_shared<std::string>();
+  command->add_option("IN", *input, "input mesh")->required();
+  command->add_option("-o,--output", *output, "output mesh (.ovm keeps every state)")->required();
+  command->add_option("--op", *ops, "an operation, e.g. \"fs quad@0.5,0.5,1\" or \"ap quad:12\" (repeatable)");
+  command->add_option("--script", *script, "a file with one operation a line ('#' starts a comment)");
+  command->callback([&options, &exit_code, input, output, ops, script] {
+    const std::vector<OperationCall> calls = gather_calls(*ops, *script);
+    ReadResult read = load_mesh(*input, options);
+    HexMesh& mesh = read.mesh;
+    for (const OperationCall& call : calls) {
+      try {
+        const TopologyChange change = apply_operation(mesh, call);
+        say(options, fmt::format("{}: {} (+{} -{} hexes, +{} -{} quads)\n", where(call, *script), call.text,
+                                 change.created_hexes.size(), change.deleted_hexes.size(), change.created_quads.size(),
+                                 change.deleted_quads.size()));
+      } catch (const OperationError& error) {
+        throw CliError(exit_failed, fmt::format("{}: {}: {}", where(call, *script), call.text, error.what()));
+      }
+    }
+    save_mesh(*output, mesh, options);
+    say(options, fmt::format("wrote {} ({} hexes)\n", *output, mesh.topology().num_hexes()));
+    exit_code = exit_ok;
+  });
+}
+
+}  // namespace hexdual::cli

@@ -1,0 +1,61 @@
+// Operations by name, on entities named so that scripts survive renumbering.
+//
+// An entity is named by id ("quad:12") or by a point ("quad@0.5,0.5,1": the quad, hex, edge or vertex whose
+// centroid is nearest). A call is a name and its entities, as a script line holds it:
+//   ap QUAD            atomic pillow                 ap-inverse HEX     remove the pillow HEX is in
+//   fs QUAD            face shrink                   fs-inverse QUAD    undo a face shrink (QUAD = inner quad)
+//   oc QUAD QUAD       open-collapse, two-quad form (k = 1, 2 or 3 shared edges; the second merges into the first)
+//   oc-inverse QUAD QUAD   the open-collapse that undoes an OC1: the two-quad form with 3 shared edges (OC3)
+//   oc-patch QUAD... / QUAD...   the patch form: the kept group, "/", the merged group
+// Where a point names several entities equally near (the two quads on one vertex set after an atomic
+// pillow), the call takes the one on which the operation's preconditions hold; if that still leaves more
+// than one, it fails and lists them.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hexdual/mesh/hex_mesh.h"
+#include "hexdual/topology/topology_change.h"
+
+namespace hexdual {
+
+enum class EntityKind { vertex, edge, quad, hex };
+
+struct EntitySelector {
+  EntityKind kind = EntityKind::quad;
+  std::optional<std::uint32_t> id;  ///< by id, or
+  Vec3 point = Vec3::Zero();        ///< by nearest centroid
+  std::string text;                 ///< as written
+};
+
+struct OperationCall {
+  std::string name;
+  std::vector<EntitySelector> arguments;  ///< for oc-patch: kept group, then merged group
+  std::size_t kept_count = 0;             ///< oc-patch: how many arguments are in the kept group
+  std::size_t line = 0;                   ///< 1-based line in a script, 0 on a command line
+  std::string text;                       ///< as written
+};
+
+/// Parses "quad:12" or "quad@x,y,z"; throws std::invalid_argument naming what is wrong.
+[[nodiscard]] EntitySelector parse_selector(std::string_view text);
+/// Parses one call, e.g. "fs quad@0.5,0.5,1"; throws std::invalid_argument.
+[[nodiscard]] OperationCall parse_operation(std::string_view text, std::size_t line = 0);
+/// Parses a script: one call a line; blank lines and text after '#' are ignored. Throws
+/// std::invalid_argument with "line N: ..." for the first bad line.
+[[nodiscard]] std::vector<OperationCall> parse_script(std::string_view text);
+/// The names parse_operation accepts.
+[[nodiscard]] std::vector<std::string> operation_names();
+
+/// The live entities a selector names: one for an id (throws OperationError when it is not alive),
+/// every entity at the smallest centroid distance for a point.
+[[nodiscard]] std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySelector& selector);
+
+/// Resolves the call's entities and applies the operation, all-or-nothing. Throws OperationError (a
+/// precondition failed, or the selection is ambiguous) with the mesh unchanged.
+TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call);
+
+}  // namespace hexdual

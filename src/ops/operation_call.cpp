@@ -1,0 +1,322 @@
+#include "hexdual/ops/operation_call.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "hexdual/ops/all_or_nothing.h"
+#include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/face_shrink.h"
+#include "hexdual/ops/open_collapse.h"
+#include "hexdual/ops/operation_error.h"
+
+namespace hexdual {
+
+namespace {
+
+struct KindName {
+  EntityKind kind;
+  std::string_view name;
+};
+constexpr KindName kind_names[] = {
+    {EntityKind::vertex, "vertex"}, {EntityKind::edge, "edge"}, {EntityKind::quad, "quad"}, {EntityKind::hex, "hex"}};
+
+std::string_view kind_name(EntityKind kind) {
+  for (const KindName& k : kind_names)
+    if (k.kind == kind) return k.name;
+  return "?";
+}
+
+double parse_number(std::string_view text, std::string_view whole) {
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+    throw std::invalid_argument("'" + std::string(whole) + "': '" + std::string(text) + "' is not a number");
+  return value;
+}
+
+std::vector<std::string_view> split(std::string_view text, char separator) {
+  std::vector<std::string_view> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = text.find(separator, start);
+    parts.push_back(text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+    if (end == std::string_view::npos) return parts;
+    start = end + 1;
+  }
+}
+
+std::vector<std::string_view> words(std::string_view text) {
+  std::vector<std::string_view> result;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    const std::size_t start = i;
+    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (i > start) result.push_back(text.substr(start, i - start));
+  }
+  return result;
+}
+
+// The operations by name: how many entities of which kind, and how to check and apply them.
+struct OperationSpec {
+  std::string_view name;
+  std::vector<EntityKind> kinds;  // empty: the patch form
+  std::function<void(const HexMesh&, const std::vector<std::uint32_t>&)> check;
+  std::function<TopologyChange(HexMesh&, const std::vector<std::uint32_t>&)> apply;
+};
+
+void require_three_shared_edges(const HexMesh& mesh, QuadHandle a, QuadHandle b) {
+  const OpenCollapsePatch patch = open_collapse_two_quad_patch(mesh, a, b);
+  if (patch.path.size() != 3)
+    throw OperationError("open-collapse-inverse", "three-shared-edges",
+                         "quads " + std::to_string(a.index()) + " and " + std::to_string(b.index()) + " share " +
+                             std::to_string(patch.path.size()) + " edges; the inverse of an OC1 is an OC on 3");
+}
+
+const std::vector<OperationSpec>& operation_specs() {
+  static const std::vector<OperationSpec> specs{
+      {"ap", {EntityKind::quad},
+       [](const HexMesh& m, const auto& a) { check_atomic_pillow(m, QuadHandle(a[0])); },
+       [](HexMesh& m, const auto& a) { return atomic_pillow(m, QuadHandle(a[0])); }},
+      {"ap-inverse", {EntityKind::hex},
+       [](const HexMesh& m, const auto& a) { check_atomic_pillow_inverse(m, HexHandle(a[0])); },
+       [](HexMesh& m, const auto& a) { return atomic_pillow_inverse(m, HexHandle(a[0])); }},
+      {"fs", {EntityKind::quad},
+       [](const HexMesh& m, const auto& a) { check_face_shrink(m, QuadHandle(a[0])); },
+       [](HexMesh& m, const auto& a) { return face_shrink(m, QuadHandle(a[0])); }},
+      {"fs-inverse", {EntityKind::quad},
+       [](const HexMesh& m, const auto& a) { check_face_shrink_inverse(m, QuadHandle(a[0])); },
+       [](HexMesh& m, const auto& a) { return face_shrink_inverse(m, QuadHandle(a[0])); }},
+      {"oc", {EntityKind::quad, EntityKind::quad},
+       [](const HexMesh& m, const auto& a) { check_open_collapse(m, QuadHandle(a[0]), QuadHandle(a[1])); },
+       [](HexMesh& m, const auto& a) { return open_collapse(m, QuadHandle(a[0]), QuadHandle(a[1])); }},
+      {"oc-inverse", {EntityKind::quad, EntityKind::quad},
+       [](const HexMesh& m, const auto& a) {
+         require_three_shared_edges(m, QuadHandle(a[0]), QuadHandle(a[1]));
+         check_open_collapse(m, QuadHandle(a[0]), QuadHandle(a[1]));
+       },
+       [](HexMesh& m, const auto& a) { return open_collapse(m, QuadHandle(a[0]), QuadHandle(a[1])); }},
+  };
+  return specs;
+}
+
+const OperationSpec* find_spec(std::string_view name) {
+  for (const OperationSpec& spec : operation_specs())
+    if (spec.name == name) return &spec;
+  return nullptr;
+}
+
+std::string describe(const std::vector<std::uint32_t>& ids, const OperationCall& call) {
+  std::string text;
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    text += (i ? " " : "") + std::string(kind_name(call.arguments[i].kind)) + ":" + std::to_string(ids[i]);
+  return text;
+}
+
+// Every combination of the candidates, in order; stops early when `visit` returns false.
+void for_each_combination(const std::vector<std::vector<std::uint32_t>>& candidates,
+                          const std::function<bool(const std::vector<std::uint32_t>&)>& visit) {
+  std::vector<std::size_t> at(candidates.size(), 0);
+  std::vector<std::uint32_t> ids(candidates.size());
+  while (true) {
+    for (std::size_t i = 0; i < candidates.size(); ++i) ids[i] = candidates[i][at[i]];
+    if (!visit(ids)) return;
+    std::size_t i = 0;
+    while (i < candidates.size() && ++at[i] == candidates[i].size()) at[i++] = 0;
+    if (i == candidates.size()) return;
+  }
+}
+
+TopologyChange apply_patch(HexMesh& mesh, const OperationCall& call) {
+  OpenCollapsePatch patch;
+  for (std::size_t i = 0; i < call.arguments.size(); ++i) {
+    const std::vector<std::uint32_t> ids = select_entities(mesh, call.arguments[i]);
+    if (ids.size() != 1)
+      throw OperationError("open-collapse", "unambiguous-selection",
+                           "'" + call.arguments[i].text + "' names " + std::to_string(ids.size()) + " quads");
+    (i < call.kept_count ? patch.kept : patch.merged).push_back(QuadHandle(ids[0]));
+  }
+  return open_collapse_patch(mesh, patch);
+}
+
+}  // namespace
+
+EntitySelector parse_selector(std::string_view text) {
+  EntitySelector selector;
+  selector.text = std::string(text);
+  const std::size_t mark = text.find_first_of(":@");
+  if (mark == std::string_view::npos)
+    throw std::invalid_argument("'" + std::string(text) + "': name an entity as KIND:ID or KIND@X,Y,Z");
+  const std::string_view kind = text.substr(0, mark);
+  bool known = false;
+  for (const KindName& k : kind_names)
+    if (k.name == kind) {
+      selector.kind = k.kind;
+      known = true;
+    }
+  if (!known)
+    throw std::invalid_argument("'" + std::string(text) + "': the kind must be vertex, edge, quad or hex");
+  const std::string_view rest = text.substr(mark + 1);
+  if (text[mark] == ':') {
+    std::uint32_t id = 0;
+    const auto [end, error] = std::from_chars(rest.data(), rest.data() + rest.size(), id);
+    if (error != std::errc() || end != rest.data() + rest.size() || rest.empty())
+      throw std::invalid_argument("'" + std::string(text) + "': '" + std::string(rest) + "' is not an id");
+    selector.id = id;
+    return selector;
+  }
+  const std::vector<std::string_view> parts = split(rest, ',');
+  if (parts.size() != 3)
+    throw std::invalid_argument("'" + std::string(text) + "': a point needs three coordinates X,Y,Z");
+  for (int i = 0; i < 3; ++i) selector.point[i] = parse_number(parts[i], text);
+  return selector;
+}
+
+std::vector<std::string> operation_names() {
+  std::vector<std::string> names;
+  for (const OperationSpec& spec : operation_specs()) names.emplace_back(spec.name);
+  names.emplace_back("oc-patch");
+  return names;
+}
+
+OperationCall parse_operation(std::string_view text, std::size_t line) {
+  OperationCall call;
+  call.line = line;
+  const std::vector<std::string_view> tokens = words(text);
+  if (tokens.empty()) throw std::invalid_argument("an empty operation");
+  for (std::string_view token : tokens) call.text += (call.text.empty() ? "" : " ") + std::string(token);
+  call.name = std::string(tokens[0]);
+  if (call.name == "oc-patch") {
+    bool after_slash = false;
+    for (std::size_t i = 1; i < tokens.size(); ++i) {
+      if (tokens[i] == "/") {
+        if (after_slash) throw std::invalid_argument("oc-patch: one '/' between the kept and the merged quads");
+        after_slash = true;
+        call.kept_count = call.arguments.size();
+        continue;
+      }
+      call.arguments.push_back(parse_selector(tokens[i]));
+      if (call.arguments.back().kind != EntityKind::quad)
+        throw std::invalid_argument("oc-patch: '" + std::string(tokens[i]) + "' is not a quad");
+    }
+    if (!after_slash || call.kept_count == 0 || call.kept_count == call.arguments.size())
+      throw std::invalid_argument("oc-patch: give the kept quads, '/', then the merged quads");
+    return call;
+  }
+  const OperationSpec* spec = find_spec(call.name);
+  if (spec == nullptr) {
+    std::string known;
+    for (const std::string& n : operation_names()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown operation '" + call.name + "' (known: " + known + ")");
+  }
+  if (tokens.size() - 1 != spec->kinds.size())
+    throw std::invalid_argument(call.name + " takes " + std::to_string(spec->kinds.size()) + " entities, not " +
+                                std::to_string(tokens.size() - 1));
+  for (std::size_t i = 1; i < tokens.size(); ++i) {
+    call.arguments.push_back(parse_selector(tokens[i]));
+    if (call.arguments.back().kind != spec->kinds[i - 1])
+      throw std::invalid_argument(call.name + ": '" + std::string(tokens[i]) + "' must be a " +
+                                  std::string(kind_name(spec->kinds[i - 1])));
+  }
+  return call;
+}
+
+std::vector<OperationCall> parse_script(std::string_view text) {
+  std::vector<OperationCall> calls;
+  std::size_t line = 0;
+  for (std::string_view row : split(text, '\n')) {
+    ++line;
+    const std::size_t comment = row.find('#');
+    if (comment != std::string_view::npos) row = row.substr(0, comment);
+    if (words(row).empty()) continue;
+    try {
+      calls.push_back(parse_operation(row, line));
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument("line " + std::to_string(line) + ": " + error.what());
+    }
+  }
+  return calls;
+}
+
+std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySelector& selector) {
+  const HexTopology& t = mesh.topology();
+  auto alive = [&](std::uint32_t i) {
+    switch (selector.kind) {
+      case EntityKind::vertex: return t.is_alive(VertexHandle(i));
+      case EntityKind::edge: return t.is_alive(EdgeHandle(i));
+      case EntityKind::quad: return t.is_alive(QuadHandle(i));
+      case EntityKind::hex: return t.is_alive(HexHandle(i));
+    }
+    return false;
+  };
+  if (selector.id) {
+    if (!alive(*selector.id))
+      throw OperationError("select", "entity-exists", "'" + selector.text + "' does not exist");
+    return {*selector.id};
+  }
+  auto centroid = [&](std::uint32_t i) -> Vec3 {
+    switch (selector.kind) {
+      case EntityKind::vertex: return mesh.position(VertexHandle(i));
+      case EntityKind::edge: return mesh.centroid(EdgeHandle(i));
+      case EntityKind::quad: return mesh.centroid(QuadHandle(i));
+      case EntityKind::hex: return mesh.centroid(HexHandle(i));
+    }
+    return Vec3::Zero();
+  };
+  const std::uint32_t capacity = selector.kind == EntityKind::vertex ? t.vertex_capacity()
+                                 : selector.kind == EntityKind::edge ? t.edge_capacity()
+                                 : selector.kind == EntityKind::quad ? t.quad_capacity()
+                                                                      : t.hex_capacity();
+  std::vector<std::pair<double, std::uint32_t>> distances;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::uint32_t i = 0; i < capacity; ++i) {
+    if (!alive(i)) continue;
+    const double d = (centroid(i) - selector.point).norm();
+    best = std::min(best, d);
+    distances.emplace_back(d, i);
+  }
+  if (distances.empty())
+    throw OperationError("select", "entity-exists", "'" + selector.text + "': the mesh has no such entities");
+  // Equally near: within a relative 1e-9 of the nearest (the two quads of a pillow have equal centroids).
+  const double tolerance = 1e-9 * std::max(1.0, best + selector.point.norm());
+  std::vector<std::uint32_t> nearest;
+  for (const auto& [d, i] : distances)
+    if (d <= best + tolerance) nearest.push_back(i);
+  return nearest;
+}
+
+TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call) {
+  if (call.name == "oc-patch") return apply_patch(mesh, call);
+  const OperationSpec* spec = find_spec(call.name);
+  if (spec == nullptr) throw OperationError(call.name, "known-operation", "unknown operation '" + call.name + "'");
+  std::vector<std::vector<std::uint32_t>> candidates;
+  for (const EntitySelector& selector : call.arguments) candidates.push_back(select_entities(mesh, selector));
+  std::vector<std::vector<std::uint32_t>> legal;
+  std::optional<OperationError> first_failure;
+  std::size_t tried = 0;
+  for_each_combination(candidates, [&](const std::vector<std::uint32_t>& ids) {
+    if (++tried > 64) return false;  // a point that names many entities: report what was tried
+    try {
+      spec->check(mesh, ids);
+      legal.push_back(ids);
+    } catch (const OperationError& error) {
+      if (!first_failure) first_failure = error;
+    }
+    return true;
+  });
+  if (legal.empty()) throw *first_failure;
+  if (legal.size() > 1) {
+    std::string options;
+    for (const auto& ids : legal) options += (options.empty() ? "" : "; ") + describe(ids, call);
+    throw OperationError(call.name, "unambiguous-selection",
+                         "'" + call.text + "' names more than one legal place: " + options);
+  }
+  return all_or_nothing(mesh, [&] { return spec->apply(mesh, legal.front()); });
+}
+
+}  // namespace hexdual

@@ -1,0 +1,74 @@
+"""hexdual apply: operations by id or by point, scripts, failures that write nothing."""
+from reference import FLIP_SIDES
+
+
+def test_ap_then_fs_by_point_gives_the_seven_hex_pillow(hexdual, tmp_path):
+    cube = tmp_path / "cube.mesh"
+    hexdual("generate", "grid", 1, 1, 1, "-o", cube)
+    out = tmp_path / "pillow.mesh"
+    # After the AP two quads lie on the top face's vertices; FS is legal on one of them only.
+    hexdual("apply", cube, "-o", out, "--op", "ap quad@0.5,0.5,1", "--op", "fs quad@0.5,0.5,1")
+    info = hexdual.json("info", out, "--json")
+    hexes, boundary_quads, interior_vertices, quads, edges, vertices = FLIP_SIDES["03"]
+    assert (info["vertices"], info["edges"], info["quads"], info["hexes"]) == (vertices, edges, quads, hexes)
+    assert info["interior_vertices"] == interior_vertices
+    assert info["boundary_quads"] == boundary_quads
+
+
+def test_fs_on_two_hexes_gives_side_02(hexdual, tmp_path):
+    grid = tmp_path / "two.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    out = tmp_path / "out.mesh"
+    hexdual("apply", grid, "-o", out, "--op", "fs quad@1,0.5,0.5")
+    info = hexdual.json("info", out, "--json")
+    hexes, boundary_quads, interior_vertices, quads, edges, vertices = FLIP_SIDES["02"]
+    assert (info["vertices"], info["edges"], info["quads"], info["hexes"]) == (vertices, edges, quads, hexes)
+
+
+def test_a_script_with_comments_runs_in_order(hexdual, tmp_path):
+    grid = tmp_path / "two.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    script = tmp_path / "ops.txt"
+    script.write_text("# shrink the middle face and undo it\nfs quad@1,0.5,0.5\n\nfs-inverse quad@1,0.5,0.5  # inner quad\n")
+    out = tmp_path / "out.mesh"
+    hexdual("apply", grid, "-o", out, "--script", script)
+    info = hexdual.json("info", out, "--json")
+    assert (info["vertices"], info["hexes"], info["valid"]) == (12, 2, True)
+
+
+def test_a_failing_operation_stops_with_its_line_and_writes_nothing(hexdual, tmp_path):
+    grid = tmp_path / "two.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    script = tmp_path / "ops.txt"
+    script.write_text("fs quad@1,0.5,0.5\nfs quad@0,0.5,0.5\n")
+    out = tmp_path / "out.mesh"
+    result = hexdual("apply", grid, "-o", out, "--script", script, check=False)
+    assert result.returncode == 1
+    assert "ops.txt:2" in result.stderr
+    assert "fs" in result.stderr and "interior" in result.stderr  # the failed precondition
+    assert not out.exists()
+
+
+def test_a_bad_script_line_is_a_usage_error(hexdual, tmp_path):
+    grid = tmp_path / "two.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    for bad in ("fly quad:1", "fs quad:x", "fs hex:1", "fs quad@1,2"):
+        result = hexdual("apply", grid, "-o", tmp_path / "out.mesh", "--op", bad, check=False)
+        assert result.returncode == 2, bad
+        assert result.stderr.startswith("hexdual: ")
+
+
+def test_pillow_state_written_as_ovm_and_removed_again(hexdual, tmp_path):
+    grid = tmp_path / "two.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    pillowed = tmp_path / "pillowed.ovm"
+    hexdual("apply", grid, "-o", pillowed, "--op", "ap quad@1,0.5,0.5")
+    info = hexdual.json("info", pillowed, "--json")
+    assert (info["vertices"], info["edges"], info["quads"], info["hexes"]) == (16, 28, 17, 4)
+    refused = hexdual("apply", grid, "-o", tmp_path / "pillowed.mesh", "--op", "ap quad@1,0.5,0.5", check=False)
+    assert refused.returncode == 1 and ".ovm" in refused.stderr
+    back = tmp_path / "back.mesh"
+    # The pillow hexes' centroids lie near the pulled-in quad; name one by id instead: hexes 2 and 3 are new.
+    hexdual("apply", pillowed, "-o", back, "--op", "ap-inverse hex:2")
+    info = hexdual.json("info", back, "--json")
+    assert (info["vertices"], info["edges"], info["quads"], info["hexes"], info["valid"]) == (12, 20, 11, 2, True)
