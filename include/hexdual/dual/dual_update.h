@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "hexdual/dual/hex_dual.h"
+#include "hexdual/mesh/edit_log.h"
 #include "hexdual/topology/hex_topology.h"
 #include "hexdual/topology/topology_change.h"
 
@@ -43,5 +44,13 @@ struct DualUpdateHints {
 /// Brings `dual` (the dual of the topology before the edit) up to date with `after`; see above.
 void update_dual(HexDual& dual, const HexTopology& after, const TopologyChange& change,
                  const DualUpdateHints& hints = {});
+
+/// The change and the hints an edit log implies: entities created and deleted (net, over the whole log),
+/// and the surviving quads and edges whose incidences one dimension up it changed.
+[[nodiscard]] std::pair<TopologyChange, DualUpdateHints> change_from_edit_log(const EditLog& log);
+
+/// Brings `dual` up to date after the edits in `log` (e.g. an operation run with a log attached, or a
+/// journal step): the same as update_dual with change_from_edit_log(log).
+void update_dual(HexDual& dual, const HexTopology& after, const EditLog& log);
 
 }  // namespace hexdual
