@@ -1,0 +1,103 @@
+// Property test: thousands of random operations and inverses on random places of jittered grids. After
+// every success the incidences are consistent and the hex count kept its parity; every refusal is an
+// OperationError that left the mesh exactly as it was (full fingerprint).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "hexdual/generate/bern_flip.h"
+#include "hexdual/generate/grid.h"
+#include "hexdual/io/mesh_io.h"
+#include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/face_shrink.h"
+#include "hexdual/ops/open_collapse.h"
+#include "hexdual/ops/operation_error.h"
+#include "ops_test_support.h"
+#include "test_support.h"
+
+namespace hexdual {
+namespace {
+
+template <class H, class Range>
+H random_live(const Range& range, std::mt19937_64& rng) {
+  std::vector<H> live(range.begin(), range.end());
+  return live[std::uniform_int_distribution<std::size_t>(0, live.size() - 1)(rng)];
+}
+
+// One random operation at a random place; returns whether it was applied.
+bool random_operation(HexMesh& mesh, std::mt19937_64& rng) {
+  const HexTopology& t = mesh.topology();
+  const int kind = std::uniform_int_distribution<int>(0, 5)(rng);
+  switch (kind) {
+    case 0: atomic_pillow(mesh, random_live<QuadHandle>(t.quads(), rng)); return true;
+    case 1: face_shrink(mesh, random_live<QuadHandle>(t.quads(), rng)); return true;
+    case 2: atomic_pillow_inverse(mesh, random_live<HexHandle>(t.hexes(), rng)); return true;
+    case 3: face_shrink_inverse(mesh, random_live<QuadHandle>(t.quads(), rng)); return true;
+    default: {
+      // Two quads around a random edge (opposite, or neighbours): every OC form gets tried.
+      const EdgeStar star = t.edge_star(random_live<EdgeHandle>(t.edges(), rng));
+      if (star.quads.size() < 2) throw OperationError("test", "no-pair", "edge with one quad");
+      const std::size_t i = std::uniform_int_distribution<std::size_t>(0, star.quads.size() - 1)(rng);
+      const std::size_t j = std::uniform_int_distribution<std::size_t>(0, star.quads.size() - 1)(rng);
+      open_collapse(mesh, star.quads[i], star.quads[j]);
+      return true;
+    }
+  }
+}
+
+TEST(RandomOperations, KeepIncidencesConsistentAndRefusalsChangeNothing) {
+  std::mt19937_64 rng(20261213);
+  int applied = 0;
+  int refused = 0;
+  for (int round = 0; round < 40; ++round) {
+    HexMesh mesh = round % 4 == 3 ? make_bern_flip_side("03")
+                                  : make_grid({.nx = 2 + round % 3, .ny = 2, .nz = 2, .jitter = 0.1,
+                                               .seed = static_cast<std::uint64_t>(round)});
+    for (int step = 0; step < 50; ++step) {
+      const std::string before = test::fingerprint(mesh);
+      const std::size_t parity = mesh.topology().num_hexes() % 2;
+      try {
+        random_operation(mesh, rng);
+        ++applied;
+      } catch (const OperationError&) {
+        ++refused;
+        ASSERT_EQ(test::fingerprint(mesh), before) << "a refused operation changed the mesh";
+        continue;
+      }
+      ASSERT_EQ(mesh.topology().num_hexes() % 2, parity) << "an operation changed the parity";
+      const auto broken = test::broken_incidences(mesh);
+      ASSERT_TRUE(broken.empty()) << broken.front();
+      for (VertexHandle v : mesh.topology().vertices()) ASSERT_TRUE(mesh.position(v).allFinite());
+    }
+  }
+  // Both outcomes must actually occur for the test to mean anything.
+  EXPECT_GT(applied, 200);
+  EXPECT_GT(refused, 200);
+}
+
+TEST(RandomOperations, OnTheRealMeshes) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  std::mt19937_64 rng(7);
+  for (const auto& [name, steps] : {std::pair{"fichera.vtk", 200}, std::pair{"beam-hex.vtk", 200},
+                                    std::pair{"Cylinder.ovm", 100}, std::pair{"rockerarm.mesh", 20}}) {
+    HexMesh mesh = read_mesh(test::shared_data() / "real" / name).mesh;
+    int applied = 0;
+    for (int step = 0; step < steps; ++step) {
+      const std::size_t hexes = mesh.topology().num_hexes();
+      try {
+        random_operation(mesh, rng);
+        ++applied;
+      } catch (const OperationError&) {
+        ASSERT_EQ(mesh.topology().num_hexes(), hexes) << name;
+        continue;
+      }
+      ASSERT_EQ(mesh.topology().num_hexes() % 2, hexes % 2) << name;
+    }
+    const auto broken = test::broken_incidences(mesh);
+    EXPECT_TRUE(broken.empty()) << name << ": " << (broken.empty() ? "" : broken.front());
+    EXPECT_GT(applied, 0) << name;
+  }
+}
+
+}  // namespace
+}  // namespace hexdual
