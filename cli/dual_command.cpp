@@ -1,0 +1,143 @@
+// hexdual dual FILE [--json] [--vtu OUT]: the sheets and chords of a mesh, and how the sheets cross.
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "cli_support.h"
+#include "hexdual/dual/dual_export.h"
+#include "hexdual/dual/hex_dual.h"
+
+namespace hexdual::cli {
+
+namespace {
+
+constexpr std::size_t max_chords_listed = 50;
+
+const char* yes_no(bool value) { return value ? "yes" : "no"; }
+
+std::string count_of(long long count, const char* singular, const char* plural) {
+  return fmt::format("{} {}", count, count == 1 ? singular : plural);
+}
+
+std::vector<unsigned> ids_of(const std::vector<ChordId>& chords) {
+  std::vector<unsigned> ids;
+  ids.reserve(chords.size());
+  for (const ChordId chord : chords) ids.push_back(chord.index());
+  return ids;
+}
+
+nlohmann::ordered_json sheet_json(const Sheet& sheet) {
+  return {{"id", sheet.id.index()},
+          {"edges", sheet.edges.size()},
+          {"hexes", sheet.hexes.size()},
+          {"closed", sheet.closed()},
+          {"meets_boundary", sheet.meets_boundary},
+          {"boundary_loops", sheet.boundary_loops},
+          {"euler_characteristic", sheet.euler_characteristic},
+          {"orientable", sheet.orientable},
+          {"self_intersecting", sheet.self_intersecting},
+          {"self_touching", sheet.self_touching}};
+}
+
+nlohmann::ordered_json chord_json(const Chord& chord) {
+  return {{"id", chord.id.index()},
+          {"quads", chord.quads.size()},
+          {"hexes", chord.hexes.size()},
+          {"closed", chord.closed},
+          {"self_intersecting", chord.self_intersecting},
+          {"sheets", {chord.sheets[0].index(), chord.sheets[1].index()}}};
+}
+
+nlohmann::ordered_json dual_json(const HexDual& dual) {
+  nlohmann::ordered_json sheets = nlohmann::ordered_json::array();
+  for (const Sheet& sheet : dual.sheets()) sheets.push_back(sheet_json(sheet));
+  nlohmann::ordered_json chords = nlohmann::ordered_json::array();
+  for (const Chord& chord : dual.chords()) chords.push_back(chord_json(chord));
+  nlohmann::ordered_json crossings = nlohmann::ordered_json::array();
+  for (const SheetCrossing& crossing : dual.crossings())
+    crossings.push_back({{"sheets", {crossing.first.index(), crossing.second.index()}},
+                         {"chords", ids_of(crossing.chords)}});
+  return {{"sheets", dual.sheets().size()},
+          {"chords", dual.chords().size()},
+          {"sheet_list", std::move(sheets)},
+          {"chord_list", std::move(chords)},
+          {"crossings", std::move(crossings)}};
+}
+
+std::string sheet_line(const Sheet& sheet) {
+  return fmt::format(
+      "  sheet {}: {} edges, {} hexes, closed {}, {}, euler {}, orientable {}, self-intersecting {}\n",
+      sheet.id.index(), sheet.edges.size(), sheet.hexes.size(), yes_no(sheet.closed()),
+      count_of(sheet.boundary_loops, "boundary loop", "boundary loops"),
+      sheet.euler_characteristic, yes_no(sheet.orientable), yes_no(sheet.self_intersecting));
+}
+
+std::string chord_line(const Chord& chord) {
+  return fmt::format("  chord {}: {} quads, {} hexes, {}, self-intersecting {}, sheets {} and {}\n",
+                     chord.id.index(), chord.quads.size(), chord.hexes.size(), chord.closed ? "closed" : "open",
+                     yes_no(chord.self_intersecting), chord.sheets[0].index(), chord.sheets[1].index());
+}
+
+std::string chord_summary(const std::vector<Chord>& chords) {
+  const auto closed = std::ranges::count_if(chords, [](const Chord& chord) { return chord.closed; });
+  const auto self_intersecting = std::ranges::count_if(chords, [](const Chord& chord) { return chord.self_intersecting; });
+  std::string text = fmt::format("chords: {} open, {} closed, {} self-intersecting\n",
+                                 static_cast<long>(chords.size()) - closed, closed, self_intersecting);
+  if (chords.size() <= max_chords_listed)
+    for (const Chord& chord : chords) text += chord_line(chord);
+  else
+    text += fmt::format("  ({} chords: listed with --json)\n", chords.size());
+  return text;
+}
+
+std::string dual_text(const std::string& input, const HexDual& dual) {
+  std::string text = fmt::format("{}\n{} sheets, {} chords\nsheets:\n", input, dual.sheets().size(), dual.chords().size());
+  for (const Sheet& sheet : dual.sheets()) text += sheet_line(sheet);
+  return text + chord_summary(dual.chords());
+}
+
+DualExportPaths export_vtu(const std::string& prefix, const HexMesh& mesh, const HexDual& dual) {
+  try {
+    return write_dual_vtu(prefix, mesh, dual);
+  } catch (const std::exception& error) {
+    throw CliError(exit_bad_input, error.what());
+  }
+}
+
+std::string written_text(const DualExportPaths& paths) {
+  return fmt::format("wrote {}, {}, {}\n", paths.mesh.string(), paths.sheets.string(), paths.chords.string());
+}
+
+}  // namespace
+
+void add_dual_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
+  auto* command = app.add_subcommand("dual", "extract the dual: sheets, chords and the sheets' crossings");
+  auto input = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto vtu = std::make_shared<std::string>();
+  command->add_option("FILE", *input, "mesh (.mesh .vtk .msh .ovm)")->required();
+  command->add_flag("--json", *json, "print the dual as JSON");
+  command->add_option("--vtu", *vtu, "write OUT.vtu, OUT_sheets.vtu and OUT_chords.vtu for ParaView");
+  command->callback([&options, &exit_code, input, json, vtu] {
+    const ReadResult read = load_mesh(*input, options);
+    const HexDual dual = HexDual::build(read.mesh.topology());
+    if (*json)
+      fmt::print("{}\n", dual_json(dual).dump(2));
+    else
+      say(options, dual_text(*input, dual));
+    if (!vtu->empty()) {
+      const std::string written = written_text(export_vtu(*vtu, read.mesh, dual));
+      // With --json, stdout stays pure JSON: the written files are named on stderr.
+      if (!*json)
+        say(options, written);
+      else if (!options.quiet)
+        fmt::print(stderr, "{}", written);
+    }
+    exit_code = exit_ok;
+  });
+}
+
+}  // namespace hexdual::cli
