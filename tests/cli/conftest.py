@@ -17,8 +17,9 @@ def hexdual_bin():
 
 @pytest.fixture(scope="session")
 def shared_data():
-    path = pathlib.Path(os.environ.get("HEXDUAL_SHARED_DATA", ""))
-    if not path.is_dir():
+    value = os.environ.get("HEXDUAL_SHARED_DATA", "")
+    path = pathlib.Path(value)
+    if not value or not path.is_dir():
         pytest.skip("../shared/data is absent")
     return path
 
