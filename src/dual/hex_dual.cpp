@@ -17,8 +17,9 @@ namespace {
 /// Union-find over edges; parity_[x] is the parity of x's direction relative to its parent's.
 class ParityUnionFind {
  public:
-  explicit ParityUnionFind(std::uint32_t size) : parent_(size), parity_(size, 0), rank_(size, 0), conflict_(size, 0) {
-    for (std::uint32_t i = 0; i < size; ++i) parent_[i] = i;
+  explicit ParityUnionFind(std::uint32_t size) : parity_(size, 0), rank_(size, 0), conflict_(size, 0) {
+    parent_.reserve(size);
+    for (std::uint32_t i = 0; i < size; ++i) parent_.push_back(i);
   }
 
   /// The root of x; compresses the path and leaves parity_[x] relative to the root.
@@ -84,9 +85,9 @@ class Builder {
   void build(std::vector<Sheet>& sheets, std::vector<Chord>& chords, std::vector<std::uint32_t>& edge_min_edge,
              std::vector<std::uint32_t>& sheet_by_min_edge, std::vector<std::uint32_t>& quad_min_quad,
              std::vector<std::uint32_t>& chord_by_min_quad) {
-    std::vector<std::uint32_t> scratch = find_sheets(sheets, edge_min_edge, sheet_by_min_edge);
+    scratch_ = find_sheets(sheets, edge_min_edge, sheet_by_min_edge);
     count_quads(sheets);
-    count_boundary(sheets, std::move(scratch));
+    count_boundary(sheets, scratch_);
     count_hexes(sheets);
     find_self_touching(sheets);
     for (std::size_t s = 0; s < sheets.size(); ++s) {
@@ -116,20 +117,20 @@ class Builder {
     edge_sheet_.assign(num_edges, invalid_index);
     edge_min_edge.assign(num_edges, invalid_index);
     sheet_by_min_edge.assign(num_edges, invalid_index);
-    std::vector<std::uint32_t> root_sheet(num_edges, invalid_index);
+    // edge_sheet_[root] doubles as the root's sheet: the root is in that sheet too.
     std::vector<std::uint32_t> sizes;
     for (EdgeHandle e : t_.edges()) {
       if (links.singleton(e.index())) continue;
       const std::uint32_t root = links.find(e.index());
-      if (root_sheet[root] == invalid_index) {
-        root_sheet[root] = static_cast<std::uint32_t>(sheets.size());
-        sheet_by_min_edge[e.index()] = root_sheet[root];
+      if (edge_sheet_[root] == invalid_index) {
+        edge_sheet_[root] = static_cast<std::uint32_t>(sheets.size());
+        sheet_by_min_edge[e.index()] = edge_sheet_[root];
         Sheet& sheet = sheets.emplace_back();
-        sheet.id = SheetId(root_sheet[root]);
+        sheet.id = SheetId(edge_sheet_[root]);
         sheet.orientable = !links.conflict(root);
         sizes.push_back(0);
       }
-      const std::uint32_t s = root_sheet[root];
+      const std::uint32_t s = edge_sheet_[root];
       edge_sheet_[e.index()] = s;
       ++sizes[s];
     }
@@ -172,7 +173,7 @@ class Builder {
 
   // Boundary quads (sheet vertices), boundary edges (sheet edges) and the boundary loops: components of
   // the (boundary quad, pair) nodes linked through boundary edges. `first_node` is edge-sized scratch.
-  void count_boundary(std::vector<Sheet>& sheets, std::vector<std::uint32_t> first_node) {
+  void count_boundary(std::vector<Sheet>& sheets, std::vector<std::uint32_t>& first_node) {
     std::fill(first_node.begin(), first_node.end(), invalid_index);
     std::vector<std::uint32_t> parent;
     std::vector<std::uint32_t> node_sheet;
@@ -229,7 +230,8 @@ class Builder {
 
   // Two edges of one sheet at one vertex: walk each sheet's edges, stamping their ends with the sheet.
   void find_self_touching(std::vector<Sheet>& sheets) {
-    std::vector<std::uint32_t> stamp(t_.vertex_capacity(), invalid_index);
+    std::vector<std::uint32_t>& stamp = scratch_;  // already paged in
+    stamp.assign(t_.vertex_capacity(), invalid_index);
     for (std::uint32_t s = 0; s < sheets.size(); ++s)
       for (EdgeHandle e : sheets[s].edges)
         for (VertexHandle v : t_.edge_vertices(e)) {
@@ -243,14 +245,25 @@ class Builder {
   void find_chords(std::vector<Chord>& chords, std::vector<std::uint32_t>& quad_min_quad,
                    std::vector<std::uint32_t>& chord_by_min_quad) {
     const std::uint32_t num_quads = t_.quad_capacity();
-    std::vector<std::uint32_t> quad_found(num_quads, invalid_index);
-    std::vector<std::uint32_t> hex_stamp(t_.hex_capacity(), invalid_index);
+    // quad_min_quad holds the index in `found` of each quad's chord until the renumbering below; the
+    // edge-sized scratch (already paged in) serves as the hex stamps.
+    quad_min_quad.assign(num_quads, invalid_index);
+    std::vector<std::uint32_t>& quad_found = quad_min_quad;
+    std::vector<std::uint32_t>& hex_stamp = scratch_;
+    hex_stamp.assign(t_.hex_capacity(), invalid_index);
     std::vector<Chord> found;
     std::vector<std::uint32_t> min_quad;
+    Chord scratch;
     const auto walk = [&](QuadHandle q) {
       const auto index = static_cast<std::uint32_t>(found.size());
+      scratch.quads.clear();
+      scratch.hexes.clear();
+      scratch.closed = false;
+      dual_detail::walk_chord(t_, q, t_.quad_hexes(q)[0], scratch, num_quads);
       Chord& chord = found.emplace_back();
-      dual_detail::walk_chord(t_, q, t_.quad_hexes(q)[0], chord, num_quads);
+      chord.quads.assign(scratch.quads.begin(), scratch.quads.end());
+      chord.hexes.assign(scratch.hexes.begin(), scratch.hexes.end());
+      chord.closed = scratch.closed;
       std::uint32_t smallest = q.index();
       for (QuadHandle x : chord.quads) {
         quad_found[x.index()] = index;
@@ -270,13 +283,12 @@ class Builder {
     for (QuadHandle q : t_.quads())
       if (t_.num_quad_hexes(q) == 2 && quad_found[q.index()] == invalid_index) walk(q);
 
-    quad_min_quad.assign(num_quads, invalid_index);
     chord_by_min_quad.assign(num_quads, invalid_index);
     chords.reserve(found.size());
     for (QuadHandle q : t_.quads()) {
       const std::uint32_t f = quad_found[q.index()];
       if (f == invalid_index) continue;
-      quad_min_quad[q.index()] = min_quad[f];
+      quad_found[q.index()] = min_quad[f];  // now quad_min_quad
       if (min_quad[f] != q.index()) continue;
       chord_by_min_quad[q.index()] = static_cast<std::uint32_t>(chords.size());
       Chord& chord = chords.emplace_back(std::move(found[f]));
@@ -287,6 +299,7 @@ class Builder {
   const HexTopology& t_;
   std::vector<std::uint32_t> edge_sheet_;  // dense sheet index by edge, during the build
   std::vector<SheetCounts> counts_;
+  std::vector<std::uint32_t> scratch_;  // edge-sized scratch, reused across passes
 };
 
 template <class H>
