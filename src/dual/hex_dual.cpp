@@ -100,7 +100,11 @@ class Builder {
   }
 
  private:
-  [[nodiscard]] std::uint32_t sheet_index(EdgeHandle e) const { return edge_sheet_[e.index()]; }
+  // The sheet of a live edge on some quad, through the output arrays (the second load hits one entry per
+  // sheet, which stays in cache).
+  [[nodiscard]] std::uint32_t sheet_index(EdgeHandle e) const {
+    return (*sheet_by_min_edge_)[(*edge_min_edge_)[e.index()]];
+  }
 
   // Sheets by union-find; ids by smallest edge. Returns an edge-sized scratch array for reuse.
   std::vector<std::uint32_t> find_sheets(std::vector<Sheet>& sheets, std::vector<std::uint32_t>& edge_min_edge,
@@ -114,30 +118,33 @@ class Builder {
       links.unite(sides[0].index(), sides[2].index(), dual_detail::pair_parity(v, 0));
       links.unite(sides[1].index(), sides[3].index(), dual_detail::pair_parity(v, 1));
     }
-    edge_sheet_.assign(num_edges, invalid_index);
     edge_min_edge.assign(num_edges, invalid_index);
     sheet_by_min_edge.assign(num_edges, invalid_index);
-    // edge_sheet_[root] doubles as the root's sheet: the root is in that sheet too.
+    edge_min_edge_ = &edge_min_edge;
+    sheet_by_min_edge_ = &sheet_by_min_edge;
+    // sheet_by_min_edge[root] also holds the root's sheet (the root is in it; only entries at smallest
+    // edges are ever read afterwards), and edge_min_edge[e] holds e's sheet until the second pass.
     std::vector<std::uint32_t> sizes;
     for (EdgeHandle e : t_.edges()) {
       if (links.singleton(e.index())) continue;
       const std::uint32_t root = links.find(e.index());
-      if (edge_sheet_[root] == invalid_index) {
-        edge_sheet_[root] = static_cast<std::uint32_t>(sheets.size());
-        sheet_by_min_edge[e.index()] = edge_sheet_[root];
+      if (sheet_by_min_edge[root] == invalid_index) {
+        const auto id = static_cast<std::uint32_t>(sheets.size());
+        sheet_by_min_edge[root] = id;
+        sheet_by_min_edge[e.index()] = id;
         Sheet& sheet = sheets.emplace_back();
-        sheet.id = SheetId(edge_sheet_[root]);
+        sheet.id = SheetId(id);
         sheet.orientable = !links.conflict(root);
         sizes.push_back(0);
       }
-      const std::uint32_t s = edge_sheet_[root];
-      edge_sheet_[e.index()] = s;
+      const std::uint32_t s = sheet_by_min_edge[root];
+      edge_min_edge[e.index()] = s;
       ++sizes[s];
     }
     counts_.assign(sheets.size(), {});
     for (std::size_t s = 0; s < sheets.size(); ++s) sheets[s].edges.reserve(sizes[s]);
     for (EdgeHandle e : t_.edges()) {
-      const std::uint32_t s = edge_sheet_[e.index()];
+      const std::uint32_t s = edge_min_edge[e.index()];
       if (s == invalid_index) continue;
       sheets[s].edges.push_back(e);
       edge_min_edge[e.index()] = sheets[s].edges.front().index();
@@ -274,7 +281,7 @@ class Builder {
         hex_stamp[h.index()] = index;
       }
       const auto sides = t_.quad_edges(q);
-      chord.sheets = {SheetId(edge_sheet_[sides[0].index()]), SheetId(edge_sheet_[sides[1].index()])};
+      chord.sheets = {SheetId(sheet_index(sides[0])), SheetId(sheet_index(sides[1]))};
       if (chord.sheets[1] < chord.sheets[0]) std::swap(chord.sheets[0], chord.sheets[1]);
       min_quad.push_back(smallest);
     };
@@ -297,7 +304,8 @@ class Builder {
   }
 
   const HexTopology& t_;
-  std::vector<std::uint32_t> edge_sheet_;  // dense sheet index by edge, during the build
+  const std::vector<std::uint32_t>* edge_min_edge_ = nullptr;      // the output arrays, for sheet_index
+  const std::vector<std::uint32_t>* sheet_by_min_edge_ = nullptr;
   std::vector<SheetCounts> counts_;
   std::vector<std::uint32_t> scratch_;  // edge-sized scratch, reused across passes
 };
