@@ -290,6 +290,7 @@ class Builder {
     for (QuadHandle q : t_.quads())
       if (t_.num_quad_hexes(q) == 2 && quad_found[q.index()] == invalid_index) walk(q);
 
+    chord_by_min_quad = std::move(scratch_);  // already paged in; the hex stamps are no longer needed
     chord_by_min_quad.assign(num_quads, invalid_index);
     chords.reserve(found.size());
     for (QuadHandle q : t_.quads()) {
