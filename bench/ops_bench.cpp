@@ -3,7 +3,8 @@
 // Each iteration applies an operation and its inverse at the centre of the grid (so the mesh does not grow)
 // with an edit log attached, and brings the HexDual up to date from each log. The goal: the time per
 // operation does not depend on the mesh size (the 100^3 / 10^3 ratio stays below 2). The baseline in the
-// same run, BM_CentroidOfOneHex, is the cost of touching one hex of the mesh.
+// same run, BM_CentroidOfOneHex, is the cost of touching one hex of the mesh. BM_*WithoutDual time the
+// operations alone.
 #include <benchmark/benchmark.h>
 
 #include "hexdual/dual/dual_update.h"
@@ -30,6 +31,11 @@ Site make_site(int n) {
   const HexHandle b(a.index() + 1);
   for (QuadHandle q : site.mesh.topology().hex_quads(a))
     if (site.mesh.topology().local_face(b, q) >= 0) site.centre = q;
+  // The builder sizes every array exactly, so the first edit grows them all (amortised O(1) per entity,
+  // but one copy of the whole mesh): do it before timing, so the benchmark shows the steady state.
+  const TopologyChange warm = face_shrink(site.mesh, site.centre);
+  site.centre = face_shrink_inverse(site.mesh, warm.created_quads[0]).created_quads[0];
+  site.dual = HexDual::build(site.mesh.topology());
   return site;
 }
 
@@ -61,6 +67,18 @@ void BM_FaceShrinkAndInverse(benchmark::State& state) {
       benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// The same without the dual: the operations alone.
+void BM_FaceShrinkAndInverseWithoutDual(benchmark::State& state) {
+  Site site = make_site(static_cast<int>(state.range(0)));
+  QuadHandle f = site.centre;
+  for (auto _ : state) {
+    const TopologyChange shrink = face_shrink(site.mesh, f);
+    f = face_shrink_inverse(site.mesh, shrink.created_quads[0]).created_quads[0];
+  }
+  state.counters["ns_per_operation"] =
+      benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void BM_AtomicPillowAndInverse(benchmark::State& state) {
   Site site = make_site(static_cast<int>(state.range(0)));
   for (auto _ : state) {
@@ -75,4 +93,5 @@ void BM_AtomicPillowAndInverse(benchmark::State& state) {
 
 BENCHMARK(BM_CentroidOfOneHex)->Arg(10)->Arg(100);
 BENCHMARK(BM_FaceShrinkAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FaceShrinkAndInverseWithoutDual)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AtomicPillowAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
