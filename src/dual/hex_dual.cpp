@@ -14,27 +14,28 @@ using dual_detail::invalid_index;
 
 namespace {
 
-/// Union-find over edges; parity_[x] is the parity of x's direction relative to its parent's.
+/// Union-find over edges; the parity of x's direction relative to its parent's, the conflict flag and
+/// the rank share one word per edge, so that both arrays can be handed on as scratch afterwards.
 class ParityUnionFind {
  public:
-  explicit ParityUnionFind(std::uint32_t size) : parity_(size, 0), rank_(size, 0), conflict_(size, 0) {
+  explicit ParityUnionFind(std::uint32_t size) : meta_(size, 0) {
     parent_.reserve(size);
     for (std::uint32_t i = 0; i < size; ++i) parent_.push_back(i);
   }
 
-  /// The root of x; compresses the path and leaves parity_[x] relative to the root.
+  /// The root of x; compresses the path and leaves parity(x) relative to the root.
   std::uint32_t find(std::uint32_t x) {
     std::uint32_t root = x;
-    std::uint8_t total = 0;
+    std::uint32_t total = 0;
     while (parent_[root] != root) {
-      total ^= parity_[root];
+      total ^= meta_[root] & kParity;
       root = parent_[root];
     }
     while (parent_[x] != root && x != root) {
       const std::uint32_t next = parent_[x];
-      const std::uint8_t step = parity_[x];
+      const std::uint32_t step = meta_[x] & kParity;
       parent_[x] = root;
-      parity_[x] = total;
+      meta_[x] = (meta_[x] & ~kParity) | total;
       total ^= step;
       x = next;
     }
@@ -45,31 +46,35 @@ class ParityUnionFind {
   void unite(std::uint32_t a, std::uint32_t b, std::uint8_t parity) {
     std::uint32_t ra = find(a);
     std::uint32_t rb = find(b);
-    const std::uint8_t relative = parity ^ parity_of(a) ^ parity_of(b);
+    const std::uint32_t relative = (parity ^ parity_of(a) ^ parity_of(b)) & kParity;
     if (ra == rb) {
-      conflict_[ra] |= relative;
+      if (relative != 0) meta_[ra] |= kConflict;
       return;
     }
-    if (rank_[ra] < rank_[rb]) std::swap(ra, rb);
+    if (rank(ra) < rank(rb)) std::swap(ra, rb);
     parent_[rb] = ra;
-    parity_[rb] = relative;
-    conflict_[ra] |= conflict_[rb];
-    if (rank_[ra] == rank_[rb]) ++rank_[ra];
+    meta_[rb] = (meta_[rb] & ~kParity) | relative;
+    meta_[ra] |= meta_[rb] & kConflict;
+    if (rank(ra) == rank(rb)) meta_[ra] += kRankOne;
   }
 
-  [[nodiscard]] bool singleton(std::uint32_t x) const { return parent_[x] == x && rank_[x] == 0; }
-  [[nodiscard]] bool conflict(std::uint32_t root) const { return conflict_[root] != 0; }
-  /// Frees the arrays but `parent_`, which the caller may reuse.
+  [[nodiscard]] bool singleton(std::uint32_t x) const { return parent_[x] == x && rank(x) == 0; }
+  [[nodiscard]] bool conflict(std::uint32_t root) const { return (meta_[root] & kConflict) != 0; }
+  /// Hands on the arrays (paged in, contents unspecified) for reuse.
   std::vector<std::uint32_t> release_parent() { return std::move(parent_); }
+  std::vector<std::uint32_t> release_meta() { return std::move(meta_); }
 
  private:
+  static constexpr std::uint32_t kParity = 1;
+  static constexpr std::uint32_t kConflict = 2;
+  static constexpr std::uint32_t kRankOne = 4;
+
+  [[nodiscard]] std::uint32_t rank(std::uint32_t x) const { return meta_[x] >> 2; }
   // Parity of x relative to its root, valid right after find(x) (x is then a root or a root's child).
-  [[nodiscard]] std::uint8_t parity_of(std::uint32_t x) const { return parent_[x] == x ? 0 : parity_[x]; }
+  [[nodiscard]] std::uint32_t parity_of(std::uint32_t x) const { return parent_[x] == x ? 0 : meta_[x] & kParity; }
 
   std::vector<std::uint32_t> parent_;
-  std::vector<std::uint8_t> parity_;
-  std::vector<std::uint8_t> rank_;
-  std::vector<std::uint8_t> conflict_;
+  std::vector<std::uint32_t> meta_;
 };
 
 struct SheetCounts {
@@ -149,6 +154,7 @@ class Builder {
       sheets[s].edges.push_back(e);
       edge_min_edge[e.index()] = sheets[s].edges.front().index();
     }
+    scratch2_ = links.release_meta();
     return links.release_parent();
   }
 
@@ -254,6 +260,7 @@ class Builder {
     const std::uint32_t num_quads = t_.quad_capacity();
     // quad_min_quad holds the index in `found` of each quad's chord until the renumbering below; the
     // edge-sized scratch (already paged in) serves as the hex stamps.
+    quad_min_quad = std::move(scratch2_);  // paged in by the union-find
     quad_min_quad.assign(num_quads, invalid_index);
     std::vector<std::uint32_t>& quad_found = quad_min_quad;
     std::vector<std::uint32_t>& hex_stamp = scratch_;
@@ -308,7 +315,8 @@ class Builder {
   const std::vector<std::uint32_t>* edge_min_edge_ = nullptr;      // the output arrays, for sheet_index
   const std::vector<std::uint32_t>* sheet_by_min_edge_ = nullptr;
   std::vector<SheetCounts> counts_;
-  std::vector<std::uint32_t> scratch_;  // edge-sized scratch, reused across passes
+  std::vector<std::uint32_t> scratch_;   // edge-sized scratch, reused across passes
+  std::vector<std::uint32_t> scratch2_;  // another, for quad_min_quad
 };
 
 template <class H>
