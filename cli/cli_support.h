@@ -67,5 +67,6 @@ void add_generate_command(CLI::App& app, const GlobalOptions& options, int& exit
 void add_dual_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 void add_sheet_diagram_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
+void add_compare_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 
 }  // namespace hexdual::cli

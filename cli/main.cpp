@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   add_dual_command(app, options, exit_code);
   add_sheet_diagram_command(app, options, exit_code);
   add_apply_command(app, options, exit_code);
+  add_compare_command(app, options, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

@@ -72,3 +72,23 @@ def test_pillow_state_written_as_ovm_and_removed_again(hexdual, tmp_path):
     hexdual("apply", pillowed, "-o", back, "--op", "ap-inverse hex:2")
     info = hexdual.json("info", back, "--json")
     assert (info["vertices"], info["edges"], info["quads"], info["hexes"], info["valid"]) == (12, 20, 11, 2, True)
+
+
+def test_compare_tells_the_4_4_flip_sides_apart_only_with_the_boundary_fixed(hexdual, tmp_path):
+    # bern-flips.md: the two sides of a 4-4 flip are isomorphic as complexes, not with the boundary fixed.
+    a, b = tmp_path / "a.mesh", tmp_path / "b.mesh"
+    hexdual("generate", "flip", "11a", "-o", a)
+    hexdual("generate", "flip", "11b", "-o", b)
+    assert hexdual("compare", a, b, check=False).returncode == 0
+    assert hexdual("compare", a, b, "--fix-boundary", check=False).returncode == 1
+    assert hexdual("compare", a, a, "--fix-boundary", check=False).returncode == 0
+
+
+def test_ap_then_fs_is_the_side_03(hexdual, tmp_path):
+    cube, pillow, side = tmp_path / "cube.mesh", tmp_path / "pillow.mesh", tmp_path / "side.mesh"
+    hexdual("generate", "grid", 1, 1, 1, "-o", cube)
+    hexdual("apply", cube, "-o", pillow, "--op", "ap quad@0.5,0.5,1", "--op", "fs quad@0.5,0.5,1")
+    hexdual("generate", "flip", "03", "-o", side)
+    assert hexdual("compare", pillow, side, check=False).returncode == 0
+    hexdual("generate", "flip", "21", "-o", tmp_path / "other.mesh")
+    assert hexdual("compare", pillow, tmp_path / "other.mesh", check=False).returncode == 1
