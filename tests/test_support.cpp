@@ -16,4 +16,10 @@ HexMesh unit_cube() {
   return build_hex_mesh(source).mesh;
 }
 
+QuadHandle quad_between(const HexMesh& mesh, HexHandle a, HexHandle b) {
+  for (QuadHandle q : mesh.topology().hex_quads(a))
+    if (mesh.topology().local_face(b, q) >= 0) return q;
+  return QuadHandle();
+}
+
 }  // namespace hexdual::test

@@ -14,6 +14,9 @@ std::filesystem::path shared_data();
 /// One unit cube, corners in VTK order, built through build_hex_mesh.
 HexMesh unit_cube();
 
+/// The quad hexes a and b share (the first, if several), or an invalid handle.
+QuadHandle quad_between(const HexMesh& mesh, HexHandle a, HexHandle b);
+
 }  // namespace hexdual::test
 
 #define HEXDUAL_REQUIRE_SHARED_DATA()                                              \

@@ -9,14 +9,12 @@
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
 
+#include "test_support.h"
+
 namespace hexdual {
 namespace {
 
-QuadHandle quad_between(const HexMesh& mesh, HexHandle a, HexHandle b) {
-  for (QuadHandle q : mesh.topology().hex_quads(a))
-    if (mesh.topology().local_face(b, q) >= 0) return q;
-  return QuadHandle();
-}
+using test::quad_between;
 
 // Runs `operation` with a log attached, updates `dual` from the log, and compares with a rebuild.
 template <class Operation>

@@ -10,15 +10,12 @@
 #include "hexdual/ops/operation_error.h"
 #include "ops_test_support.h"
 
+#include "test_support.h"
+
 namespace hexdual {
 namespace {
 
-// The quad between the hexes with the given grid indices (i fastest) of an nx x ny x nz grid.
-QuadHandle quad_between(const HexMesh& mesh, HexHandle a, HexHandle b) {
-  for (QuadHandle q : mesh.topology().hex_quads(a))
-    if (mesh.topology().local_face(b, q) >= 0) return q;
-  return QuadHandle();
-}
+using test::quad_between;
 
 TEST(FaceShrink, OnTwoHexesGivesTheCountsOfSide02) {
   // bern-flips.md: side 20 (two hexes sharing a quad) and side 02 (6 hexes): (V,E,Q,H) 12,20,11,2 -> 16,32,23,6.

@@ -9,14 +9,12 @@
 #include "hexdual/ops/face_shrink.h"
 #include "ops_test_support.h"
 
+#include "test_support.h"
+
 namespace hexdual {
 namespace {
 
-QuadHandle quad_between(const HexMesh& mesh, HexHandle a, HexHandle b) {
-  for (QuadHandle q : mesh.topology().hex_quads(a))
-    if (mesh.topology().local_face(b, q) >= 0) return q;
-  return QuadHandle();
-}
+using test::quad_between;
 
 TEST(Journal, UndoAndRedoAreExact) {
   HexMesh mesh = make_grid({.nx = 3, .ny = 2, .nz = 2, .jitter = 0.1, .seed = 5});

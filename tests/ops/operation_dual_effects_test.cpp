@@ -10,14 +10,12 @@
 #include "hexdual/ops/open_collapse.h"
 #include "hexdual/topology/isomorphism.h"
 
+#include "test_support.h"
+
 namespace hexdual {
 namespace {
 
-QuadHandle quad_between(const HexMesh& mesh, HexHandle a, HexHandle b) {
-  for (QuadHandle q : mesh.topology().hex_quads(a))
-    if (mesh.topology().local_face(b, q) >= 0) return q;
-  return QuadHandle();
-}
+using test::quad_between;
 
 TEST(OperationDualEffects, APAddsOneClosedSheetThroughTheTwoPillowHexes) {
   HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 2});
