@@ -21,13 +21,11 @@ foreach(reader IN LISTS HEXDUAL_FUZZ_READERS)
   target_link_libraries(${target} PRIVATE hexdual_lib)
   target_compile_options(${target} PRIVATE ${HEXDUAL_FUZZ_FLAGS})
   target_link_options(${target} PRIVATE ${HEXDUAL_FUZZ_FLAGS})
-  if(HEXDUAL_BUILD_TESTS)
-    set(corpus_copy ${CMAKE_CURRENT_BINARY_DIR}/corpus/${reader})
-    add_test(NAME ${target}_setup
-      COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${reader} ${corpus_copy})
-    add_test(NAME ${target}
-      COMMAND ${target} -max_total_time=20 -rss_limit_mb=2048 -timeout=10 ${corpus_copy})
-    set_tests_properties(${target}_setup PROPERTIES FIXTURES_SETUP ${target}_corpus)
-    set_tests_properties(${target} PROPERTIES FIXTURES_REQUIRED ${target}_corpus TIMEOUT 120 LABELS fuzz)
-  endif()
+  set(corpus_copy ${CMAKE_CURRENT_BINARY_DIR}/corpus/${reader})
+  add_test(NAME ${target}_setup
+    COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${reader} ${corpus_copy})
+  add_test(NAME ${target}
+    COMMAND ${target} -max_total_time=20 -rss_limit_mb=2048 -timeout=10 ${corpus_copy})
+  set_tests_properties(${target}_setup PROPERTIES FIXTURES_SETUP ${target}_corpus)
+  set_tests_properties(${target} PROPERTIES FIXTURES_REQUIRED ${target}_corpus TIMEOUT 120 LABELS fuzz)
 endforeach()

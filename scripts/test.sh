@@ -13,16 +13,16 @@ cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Debug -DHEXDUAL_SANITI
   -DHEXDUAL_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$root/build-asan" -j"$jobs" >/dev/null
 (cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --output-on-failure -j"$jobs" -LE slow)
+  ctest --output-on-failure --no-tests=error -j"$jobs" -LE slow)
 
 echo "== 2/3 fuzzing every reader (bounded)"
 CXX=clang++ cmake -S "$root" -B "$root/build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXDUAL_BUILD_FUZZERS=ON \
   -DHEXDUAL_BUILD_TESTS=OFF -DHEXDUAL_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$root/build-fuzz" -j"$jobs" >/dev/null
-(cd "$root/build-fuzz" && ctest --output-on-failure -j"$jobs")
+(cd "$root/build-fuzz" && ctest --output-on-failure --no-tests=error -j"$jobs")
 
 echo "== 3/3 test suite (Release)"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$root/build" -j"$jobs" >/dev/null
 cd "$root/build"
-ctest --output-on-failure -j"$jobs"
+ctest --output-on-failure --no-tests=error -j"$jobs"
