@@ -14,6 +14,16 @@ std::filesystem::path shared_data();
 /// One unit cube, corners in VTK order, built through build_hex_mesh.
 HexMesh unit_cube();
 
+/// The atomic-pillow state, built by hand with no vertex look-up: the unit cube H, and pillow hexes P1 and
+/// P2 on its top face, on the same 8 vertices and sharing 5 quads; Q1 (on H and P1) and Q2 (on P2 only, the
+/// boundary) lie on the same 4 vertices and edges.
+struct PillowState {
+  HexMesh mesh;
+  HexHandle cube, p1, p2;
+  QuadHandle q1, q2;
+};
+PillowState pillow_state();
+
 /// The quad hexes a and b share (the first, if several), or an invalid handle.
 QuadHandle quad_between(const HexMesh& mesh, HexHandle a, HexHandle b);
 

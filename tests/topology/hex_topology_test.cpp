@@ -12,55 +12,13 @@
 namespace hexdual {
 namespace {
 
-// Builds, by hand and without vertex lookups, the atomic-pillow state on the top face of a unit cube:
-// the cube H, and pillow hexes P1 and P2 on the same 8 vertices sharing 5 quads; Q1 (on H and P1) and Q2
-// (on P2 only, the boundary) lie on the same 4 vertices and edges.
-struct PillowState {
-  HexTopology t;
-  HexHandle cube, p1, p2;
-  QuadHandle q1, q2;
-};
-
-PillowState make_pillow_state() {
-  PillowState s;
-  HexTopology& t = s.t;
-  std::array<VertexHandle, 12> v;
-  for (auto& x : v) x = t.add_vertex();
-  auto edge = [&](int a, int b) { return t.add_edge(v[a], v[b]); };
-  // Cube corners 0..7; pillow vertices 8..11 above 4..7.
-  std::array<EdgeHandle, 12> ce;
-  for (int i = 0; i < 12; ++i) ce[i] = edge(reference_hex::edge_corners[i][0], reference_hex::edge_corners[i][1]);
-  auto quad_of = [&](std::array<int, 4> c, std::array<EdgeHandle, 4> e) {
-    return t.add_quad({v[c[0]], v[c[1]], v[c[2]], v[c[3]]}, e);
-  };
-  // Faces of the cube; its top face 5 is (4,5,6,7) with edges 4,5,6,7.
-  std::array<QuadHandle, 6> cq;
-  cq[0] = quad_of({0, 4, 7, 3}, {ce[8], ce[7], ce[11], ce[3]});
-  cq[1] = quad_of({1, 2, 6, 5}, {ce[1], ce[10], ce[5], ce[9]});
-  cq[2] = quad_of({0, 1, 5, 4}, {ce[0], ce[9], ce[4], ce[8]});
-  cq[3] = quad_of({3, 7, 6, 2}, {ce[11], ce[6], ce[10], ce[2]});
-  cq[4] = quad_of({0, 3, 2, 1}, {ce[3], ce[2], ce[1], ce[0]});
-  cq[5] = quad_of({4, 5, 6, 7}, {ce[4], ce[5], ce[6], ce[7]});
-  s.q1 = cq[5];
-  s.cube = t.add_hex({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]}, cq);
-  s.q2 = quad_of({4, 5, 6, 7}, {ce[4], ce[5], ce[6], ce[7]});
-  // Pillow: vertical edges 4-8, 5-9, 6-10, 7-11 and the inner quad (8,9,10,11).
-  std::array<EdgeHandle, 4> up{edge(4, 8), edge(5, 9), edge(6, 10), edge(7, 11)};
-  std::array<EdgeHandle, 4> inner{edge(8, 9), edge(9, 10), edge(10, 11), edge(11, 8)};
-  const QuadHandle top = quad_of({8, 9, 10, 11}, inner);
-  const QuadHandle x0 = quad_of({4, 8, 11, 7}, {up[0], inner[3], up[3], ce[7]});
-  const QuadHandle x1 = quad_of({5, 6, 10, 9}, {ce[5], up[2], inner[1], up[1]});
-  const QuadHandle y0 = quad_of({4, 5, 9, 8}, {ce[4], up[1], inner[0], up[0]});
-  const QuadHandle y1 = quad_of({7, 11, 10, 6}, {up[3], inner[2], up[2], ce[6]});
-  // P1 sits on Q1 with corners (4,5,6,7, 8,9,10,11); P2 the same on Q2.
-  s.p1 = t.add_hex({v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]}, {x0, x1, y0, y1, s.q1, top});
-  s.p2 = t.add_hex({v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]}, {x0, x1, y0, y1, s.q2, top});
-  return s;
-}
+// The atomic-pillow state (tests/test_support.h), built by hand without vertex look-ups.
+using test::PillowState;
+PillowState make_pillow_state() { return test::pillow_state(); }
 
 TEST(HexTopology, PillowStateIsHeldExactly) {
   PillowState s = make_pillow_state();
-  const HexTopology& t = s.t;
+  const HexTopology& t = s.mesh.topology();
   // Counts by hand: 8+4 vertices, 12+8 edges, 6+6 quads, 3 hexes (operations.md: AP adds 4, 8, 6, 2).
   EXPECT_EQ(t.num_vertices(), 12u);
   EXPECT_EQ(t.num_edges(), 20u);
@@ -84,7 +42,7 @@ TEST(HexTopology, PillowStateIsHeldExactly) {
 
 TEST(HexTopology, EdgeStarWalksCyclesAndFans) {
   PillowState s = make_pillow_state();
-  const HexTopology& t = s.t;
+  const HexTopology& t = s.mesh.topology();
   // The cube's top edge 4-5 carries: the cube's y- face, Q1, Q2, and the pillow side (4,5,9,8).
   const EdgeHandle e45 = t.quad_edges(s.q1)[0];
   const EdgeStar star = t.edge_star(e45);
