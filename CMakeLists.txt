@@ -25,7 +25,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # The library: one folder per layer; each layer includes only the layers listed before it.
-set(HEXDUAL_LAYERS topology mesh geometry io validate generate dual ops)
+set(HEXDUAL_LAYERS topology mesh geometry io validate generate dual ops search)
 set(HEXDUAL_SOURCES)
 foreach(layer IN LISTS HEXDUAL_LAYERS)
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
