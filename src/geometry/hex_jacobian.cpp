@@ -44,4 +44,8 @@ double min_corner_jacobian(const std::array<Vec3, 8>& corners) {
   return *std::min_element(jacobians.begin(), jacobians.end());
 }
 
+double min_jacobian(const std::array<Vec3, 8>& corners) {
+  return std::min(min_corner_jacobian(corners), centre_jacobian(corners));
+}
+
 }  // namespace hexdual

@@ -4,7 +4,8 @@
 // the hex's edges in reference_hex::corner_neighbours order; it is positive at every corner of a positively
 // oriented hex (the unit cube in VTK order gives 1 at each corner). The centre Jacobian is the determinant
 // of the three principal axes, each (sum of the corners of the + face - sum of the corners of the - face)/4,
-// as Verdict computes them; it is 1 for the unit cube too.
+// as Verdict computes them; it is 1 for the unit cube too. Verdict's hex Jacobian measure is the smallest of
+// these 9 values (min_jacobian).
 #pragma once
 
 #include <array>
@@ -27,5 +28,8 @@ namespace hexdual {
 
 /// The smallest of the 8 corner Jacobians; a hex with a value <= 0 is inverted (or flat) at that corner.
 [[nodiscard]] double min_corner_jacobian(const std::array<Vec3, 8>& corners);
+
+/// The smallest of the 8 corner Jacobians and the centre Jacobian: Verdict's (and VTK's) hex Jacobian.
+[[nodiscard]] double min_jacobian(const std::array<Vec3, 8>& corners);
 
 }  // namespace hexdual
