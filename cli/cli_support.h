@@ -68,5 +68,6 @@ void add_dual_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
 void add_sheet_diagram_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 void add_compare_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
+void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 
 }  // namespace hexdual::cli

@@ -14,7 +14,8 @@ void add_info_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
   command->add_flag("--json", *json, "print the report as JSON");
   command->callback([&options, &exit_code, input, json] {
     const ReadResult read = load_mesh(*input, options);
-    const MeshReport report = make_mesh_report(read);
+    MeshReport report = make_mesh_report(read);
+    report.quality = summarize_quality(read.mesh, all_hex_measures);
     if (*json)
       fmt::print("{}\n", mesh_report_json(report).dump(2));
     else

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   add_sheet_diagram_command(app, options, exit_code);
   add_apply_command(app, options, exit_code);
   add_compare_command(app, options, exit_code);
+  add_quality_command(app, options, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

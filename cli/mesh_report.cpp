@@ -2,6 +2,9 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace hexdual::cli {
 
 namespace {
@@ -55,7 +58,7 @@ nlohmann::json mesh_report_json(const MeshReport& report) {
   nlohmann::json counts = nlohmann::json::object();
   for (const CodeCount& c : report.validation.counts) counts[c.code] = c.count;
   for (const Finding& f : report.read.findings) counts[f.code] = counts.value(f.code, 0) + 1;
-  return {{"format", report.read.format},
+  nlohmann::json result = {{"format", report.read.format},
           {"vertices", s.num_vertices},
           {"edges", s.num_edges},
           {"quads", s.num_quads},
@@ -75,6 +78,8 @@ nlohmann::json mesh_report_json(const MeshReport& report) {
           {"skipped", report.read.skipped},
           {"finding_counts", counts},
           {"findings", findings_json(all_findings(report))}};
+  if (!report.quality.empty()) result["quality"] = quality_json(report.quality);
+  return result;
 }
 
 std::string findings_text(const std::vector<Finding>& findings) {
@@ -97,10 +102,69 @@ std::string mesh_report_text(const MeshReport& report) {
   text += fmt::format("scaled jacobian min {:.4f}  mean {:.4f}  inverted {}  degenerate {}\n",
                       s.quality.min_scaled_jacobian, s.quality.mean_scaled_jacobian, s.quality.num_inverted,
                       s.quality.num_degenerate);
+  if (!report.quality.empty()) {
+    text += quality_table_text(report.quality);
+    for (const MeasureSummary& summary : report.quality)
+      if (summary.measure == HexMeasure::scaled_jacobian) text += histogram_text(summary);
+  }
   for (const auto& [what, count] : report.read.skipped) text += fmt::format("skipped {} x {}\n", count, what);
   text += fmt::format("valid {}\n", report.valid ? "yes" : "no");
   for (const CodeCount& c : report.validation.counts)
     text += fmt::format("  {} {}: {}\n", to_string(c.severity), c.code, c.count);
+  return text;
+}
+
+std::vector<MeasureSummary> summarize_quality(const HexMesh& mesh, std::span<const HexMeasure> measures) {
+  std::vector<MeasureSummary> summaries;
+  for (HexMeasure measure : measures) summaries.push_back(summarize_measure(mesh, measure));
+  return summaries;
+}
+
+nlohmann::json quality_json(std::span<const MeasureSummary> summaries) {
+  nlohmann::json result = nlohmann::json::object();
+  for (const MeasureSummary& m : summaries) {
+    const bool any = m.num_measured > 0;
+    result[std::string(measure_name(m.measure))] = {
+        {"min", any ? nlohmann::json(m.min) : nlohmann::json(nullptr)},
+        {"max", any ? nlohmann::json(m.max) : nlohmann::json(nullptr)},
+        {"mean", any ? nlohmann::json(m.mean) : nlohmann::json(nullptr)},
+        {"measured", m.num_measured},
+        {"degenerate", m.num_degenerate},
+        {"histogram", {{"low", m.histogram.low}, {"high", m.histogram.high}, {"counts", m.histogram.counts}}}};
+  }
+  return result;
+}
+
+std::string quality_table_text(std::span<const MeasureSummary> summaries) {
+  std::string text = fmt::format("{:<16} {:>12} {:>12} {:>12} {:>10}\n", "measure", "min", "mean", "max", "degenerate");
+  for (const MeasureSummary& m : summaries) {
+    if (m.num_measured == 0) {
+      text += fmt::format("{:<16} {:>12} {:>12} {:>12} {:>10}\n", measure_name(m.measure), "-", "-", "-",
+                          m.num_degenerate);
+      continue;
+    }
+    text += fmt::format("{:<16} {:>12.6g} {:>12.6g} {:>12.6g} {:>10}\n", measure_name(m.measure), m.min, m.mean, m.max,
+                        m.num_degenerate);
+  }
+  return text;
+}
+
+std::string histogram_text(const MeasureSummary& summary) {
+  const Histogram& h = summary.histogram;
+  const auto first = std::find_if(h.counts.begin(), h.counts.end(), [](std::size_t c) { return c > 0; });
+  if (first == h.counts.end()) return {};
+  const auto last = std::find_if(h.counts.rbegin(), h.counts.rend(), [](std::size_t c) { return c > 0; }).base();
+  const std::size_t largest = *std::max_element(h.counts.begin(), h.counts.end());
+  const double width = (h.high - h.low) / static_cast<double>(h.counts.size());
+  std::string text = fmt::format("{} histogram:\n", measure_name(summary.measure));
+  for (auto bin = first; bin != last; ++bin) {
+    const auto i = static_cast<double>(bin - h.counts.begin());
+    const bool is_last = bin + 1 == h.counts.end();
+    // 40 characters for the largest bin, at least one for any bin that is not empty.
+    const auto bar = static_cast<std::size_t>(std::ceil(40.0 * static_cast<double>(*bin) / static_cast<double>(largest)));
+    text += fmt::format("  [{:>8.4g}, {:>8.4g}{} {:>9} {}\n", h.low + i * width, h.low + (i + 1) * width,
+                        is_last ? "]" : ")", *bin, std::string(bar, '#'));
+  }
   return text;
 }
 

@@ -2,8 +2,11 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
+#include <vector>
 
+#include "hexdual/geometry/quality_summary.h"
 #include "hexdual/io/mesh_io.h"
 #include "hexdual/validate/validate.h"
 
@@ -14,6 +17,8 @@ struct MeshReport {
   ValidationReport validation;
   ReadReport read;
   bool valid = false;  ///< the validator says valid and the reader left nothing out
+  /// The summaries of the quality measures, when the caller asked for them (info does, validate does not).
+  std::vector<MeasureSummary> quality;
 };
 
 [[nodiscard]] MeshReport make_mesh_report(const ReadResult& read);
@@ -23,5 +28,15 @@ struct MeshReport {
 [[nodiscard]] std::string findings_text(const std::vector<Finding>& findings);
 /// A short human summary: counts, boundary, topology, quality, findings by code.
 [[nodiscard]] std::string mesh_report_text(const MeshReport& report);
+
+/// The summary of each measure over the live hexes of the mesh.
+[[nodiscard]] std::vector<MeasureSummary> summarize_quality(const HexMesh& mesh, std::span<const HexMeasure> measures);
+/// {"NAME": {"min", "max", "mean", "measured", "degenerate", "histogram": {"low", "high", "counts"}}, ...};
+/// min, max and mean are null when no hex is measured.
+[[nodiscard]] nlohmann::json quality_json(std::span<const MeasureSummary> summaries);
+/// A table of the summaries, one line per measure.
+[[nodiscard]] std::string quality_table_text(std::span<const MeasureSummary> summaries);
+/// The histogram as one line per bin from the first non-empty bin to the last, with a bar.
+[[nodiscard]] std::string histogram_text(const MeasureSummary& summary);
 
 }  // namespace hexdual::cli
