@@ -6,6 +6,7 @@
 #include <optional>
 #include <ostream>
 
+#include "hexdual/topology/huge_pages.h"
 #include "text_cursor.h"
 #include "vertex_lists.h"
 
@@ -116,8 +117,8 @@ class MeditReader {
     if (vertices_seen_) cursor_.fail("a second Vertices section");
     vertices_seen_ = true;
     const std::size_t count = cursor_.read_count("the number of vertices", min_entry_bytes(4));
-    source_.points.reserve(count);
-    source_.point_labels.reserve(count);
+    reserve_with_huge_pages(source_.points, count);
+    reserve_with_huge_pages(source_.point_labels, count);
     for (std::size_t i = 0; i < count; ++i) {
       const double x = cursor_.read_double("a vertex x coordinate");
       const double y = cursor_.read_double("a vertex y coordinate");
@@ -133,8 +134,8 @@ class MeditReader {
     hexahedra_seen_ = true;
     hexahedra_line_ = cursor_.line();
     const std::size_t count = cursor_.read_count("the number of hexahedra", min_entry_bytes(9));
-    source_.hexes.reserve(count);
-    source_.hex_labels.reserve(count);
+    reserve_with_huge_pages(source_.hexes, count);
+    reserve_with_huge_pages(source_.hex_labels, count);
     for (std::size_t i = 0; i < count; ++i) {
       std::array<std::uint32_t, 8> corners;
       for (auto& corner : corners) corner = read_vertex_index(i);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "hexdual/topology/hex_reference_element.h"
+#include "hexdual/topology/huge_pages.h"
 
 namespace hexdual {
 
@@ -22,6 +23,7 @@ class VertexBucketedTable {
   VertexBucketedTable(std::size_t num_vertices, const ForEachKey& for_each_key) : offsets_(num_vertices + 1, 0) {
     for_each_key([&](std::uint32_t first, const Rest&) { ++offsets_[first + 1]; });
     for (std::size_t i = 0; i < num_vertices; ++i) offsets_[i + 1] += offsets_[i];
+    reserve_with_huge_pages(rests_, offsets_[num_vertices]);
     rests_.resize(offsets_[num_vertices]);
     {
       std::vector<std::uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
@@ -39,7 +41,7 @@ class VertexBucketedTable {
     }
     offsets_[num_vertices] = out;
     rests_.resize(out);
-    rests_.shrink_to_fit();
+    reserve_with_huge_pages(payloads_, out);
     payloads_.assign(out, Payload{});
   }
 

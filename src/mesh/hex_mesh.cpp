@@ -1,6 +1,7 @@
 #include "hexdual/mesh/hex_mesh.h"
 
 #include "hexdual/mesh/edit_log.h"
+#include "hexdual/topology/huge_pages.h"
 
 namespace hexdual {
 
@@ -301,7 +302,7 @@ void redo_edits(HexMesh& mesh, const EditLog& log) {
 
 void HexMesh::reserve(std::size_t vertices, std::size_t edges, std::size_t quads, std::size_t hexes) {
   topology_.reserve(vertices, edges, quads, hexes);
-  positions_.reserve(vertices);
+  reserve_with_huge_pages(positions_, vertices);
 }
 
 CompactionMap HexMesh::compact() {

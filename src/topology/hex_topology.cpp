@@ -4,6 +4,7 @@
 #include <string>
 
 #include "hexdual/topology/hex_reference_element.h"
+#include "hexdual/topology/huge_pages.h"
 
 namespace hexdual {
 
@@ -42,17 +43,17 @@ std::array<VertexHandle, 4> hex_face_vertices(const HexTopology& topology, HexHa
 }
 
 void HexTopology::reserve(std::size_t vertices, std::size_t edges, std::size_t quads, std::size_t hexes) {
-  vertex_alive_.reserve(vertices);
-  vertex_first_edge_slot_.reserve(vertices);
-  edge_vertices_.reserve(2 * edges);
-  edge_next_slot_.reserve(2 * edges);
-  edge_first_quad_slot_.reserve(edges);
-  quad_reversed_.reserve(quads);
-  quad_edges_.reserve(4 * quads);
-  quad_next_slot_.reserve(4 * quads);
-  quad_hexes_.reserve(2 * quads);
-  hex_vertices_.reserve(8 * hexes);
-  hex_quads_.reserve(6 * hexes);
+  reserve_with_huge_pages(vertex_alive_, vertices);
+  reserve_with_huge_pages(vertex_first_edge_slot_, vertices);
+  reserve_with_huge_pages(edge_vertices_, 2 * edges);
+  reserve_with_huge_pages(edge_next_slot_, 2 * edges);
+  reserve_with_huge_pages(edge_first_quad_slot_, edges);
+  reserve_with_huge_pages(quad_reversed_, quads);
+  reserve_with_huge_pages(quad_edges_, 4 * quads);
+  reserve_with_huge_pages(quad_next_slot_, 4 * quads);
+  reserve_with_huge_pages(quad_hexes_, 2 * quads);
+  reserve_with_huge_pages(hex_vertices_, 8 * hexes);
+  reserve_with_huge_pages(hex_quads_, 6 * hexes);
 }
 
 // A quad's hexes are kept sorted by handle, so that its state depends only on which hexes it has (an undo
