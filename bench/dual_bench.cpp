@@ -55,7 +55,8 @@ void BM_HexDualBuild(benchmark::State& state) {
 }
 
 // Deleting one boundary quad's hex would change the mesh between iterations; instead, the update is told
-// that one corner quad changed (its sheets and chord are re-extracted and everything is renumbered).
+// that one corner quad changed; the dual is then refreshed (its sheets and chord re-extracted, everything
+// renumbered).
 void BM_UpdateDualOneQuad(benchmark::State& state) {
   const hexdual::HexTopology& t = grid(static_cast<int>(state.range(0))).topology();
   hexdual::HexDual dual = hexdual::HexDual::build(t);
@@ -64,6 +65,7 @@ void BM_UpdateDualOneQuad(benchmark::State& state) {
   hints.modified_quads.push_back(hexdual::QuadHandle(0));
   for (auto _ : state) {
     hexdual::update_dual(dual, t, change, hints);
+    dual.refresh(t);
     benchmark::DoNotOptimize(dual.sheets().data());
   }
 }

@@ -2,9 +2,11 @@
 //
 // Each iteration applies an operation and its inverse at the centre of the grid (so the mesh does not grow)
 // with an edit log attached, and brings the HexDual up to date from each log. The goal: the time per
-// operation does not depend on the mesh size (the 100^3 / 10^3 ratio stays below 2). The baseline in the
-// same run, BM_CentroidOfOneHex, is the cost of touching one hex of the mesh. BM_*WithoutDual time the
-// operations alone.
+// operation does not depend on the mesh size (the 100^3 / 10^3 ratio stays below 2). update_dual keeps
+// sheet_of, chord_of and the set of sheets and chords current; HexDual::refresh (recomputing the stale
+// sheets' lists and facts, O(their size), and renumbering) is not part of an operation and is timed by
+// BM_FaceShrinkInverseAndRefresh. The baseline in the same run, BM_CentroidOfOneHex, is the cost of
+// touching one hex of the mesh. BM_*WithoutDual time the operations alone.
 #include <benchmark/benchmark.h>
 
 #include "hexdual/dual/dual_update.h"
@@ -89,9 +91,21 @@ void BM_AtomicPillowAndInverse(benchmark::State& state) {
       benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// One FS and its inverse, then a refresh of the dual (the stale sheets re-extracted, all renumbered).
+void BM_FaceShrinkInverseAndRefresh(benchmark::State& state) {
+  Site site = make_site(static_cast<int>(state.range(0)));
+  QuadHandle f = site.centre;
+  for (auto _ : state) {
+    const TopologyChange shrink = logged(site, [&] { return face_shrink(site.mesh, f); });
+    f = logged(site, [&] { return face_shrink_inverse(site.mesh, shrink.created_quads[0]); }).created_quads[0];
+    site.dual.refresh(site.mesh.topology());
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_CentroidOfOneHex)->Arg(10)->Arg(100);
 BENCHMARK(BM_FaceShrinkAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FaceShrinkAndInverseWithoutDual)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AtomicPillowAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FaceShrinkInverseAndRefresh)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);

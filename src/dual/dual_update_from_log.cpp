@@ -91,9 +91,9 @@ std::pair<TopologyChange, DualUpdateHints> change_from_edit_log(const EditLog& l
   return {change, hints};
 }
 
-void update_dual(HexDual& dual, const HexTopology& after, const EditLog& log) {
+DualUpdateReport update_dual(HexDual& dual, const HexTopology& after, const EditLog& log) {
   const auto [change, hints] = change_from_edit_log(log);
-  update_dual(dual, after, change, hints);
+  return update_dual(dual, after, change, hints);
 }
 
 }  // namespace hexdual

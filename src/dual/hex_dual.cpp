@@ -4,6 +4,7 @@
 #include "hexdual/dual/hex_dual.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <tuple>
 
 #include "dual_extract.h"
@@ -62,7 +63,6 @@ class ParityUnionFind {
   [[nodiscard]] bool conflict(std::uint32_t root) const { return (meta_[root] & kConflict) != 0; }
   /// Hands on the arrays (paged in, contents unspecified) for reuse.
   std::vector<std::uint32_t> release_parent() { return std::move(parent_); }
-  std::vector<std::uint32_t> release_meta() { return std::move(meta_); }
 
  private:
   static constexpr std::uint32_t kParity = 1;
@@ -87,10 +87,9 @@ class Builder {
  public:
   explicit Builder(const HexTopology& topology) : t_(topology) {}
 
-  void build(std::vector<Sheet>& sheets, std::vector<Chord>& chords, std::vector<std::uint32_t>& edge_min_edge,
-             std::vector<std::uint32_t>& sheet_by_min_edge, std::vector<std::uint32_t>& quad_min_quad,
-             std::vector<std::uint32_t>& chord_by_min_quad) {
-    scratch_ = find_sheets(sheets, edge_min_edge, sheet_by_min_edge);
+  void build(std::vector<Sheet>& sheets, std::vector<Chord>& chords, dual_detail::ClassLabels& sheet_labels,
+             dual_detail::ClassLabels& chord_labels, std::vector<std::uint32_t>& chord_min_quad) {
+    scratch_ = find_sheets(sheets, sheet_labels);
     count_quads(sheets);
     count_boundary(sheets, scratch_);
     count_hexes(sheets);
@@ -101,19 +100,15 @@ class Builder {
       sheets[s].euler_characteristic =
           c.vertices - c.edges - c.boundary_edges + static_cast<long long>(sheets[s].edges.size());
     }
-    find_chords(chords, quad_min_quad, chord_by_min_quad);
+    find_chords(chords, chord_labels, chord_min_quad);
   }
 
  private:
-  // The sheet of a live edge on some quad, through the output arrays (the second load hits one entry per
-  // sheet, which stays in cache).
-  [[nodiscard]] std::uint32_t sheet_index(EdgeHandle e) const {
-    return (*sheet_by_min_edge_)[(*edge_min_edge_)[e.index()]];
-  }
+  // The sheet of a live edge on some quad (a built dual's keys are its ids).
+  [[nodiscard]] std::uint32_t sheet_index(EdgeHandle e) const { return (*edge_sheet_)[e.index()]; }
 
   // Sheets by union-find; ids by smallest edge. Returns an edge-sized scratch array for reuse.
-  std::vector<std::uint32_t> find_sheets(std::vector<Sheet>& sheets, std::vector<std::uint32_t>& edge_min_edge,
-                                         std::vector<std::uint32_t>& sheet_by_min_edge) {
+  std::vector<std::uint32_t> find_sheets(std::vector<Sheet>& sheets, dual_detail::ClassLabels& labels) {
     const std::uint32_t num_edges = t_.edge_capacity();
     ParityUnionFind links(num_edges);
     for (QuadHandle q : t_.quads()) {
@@ -123,38 +118,38 @@ class Builder {
       links.unite(sides[0].index(), sides[2].index(), dual_detail::pair_parity(v, 0));
       links.unite(sides[1].index(), sides[3].index(), dual_detail::pair_parity(v, 1));
     }
-    edge_min_edge.assign(num_edges, invalid_index);
-    sheet_by_min_edge.assign(num_edges, invalid_index);
-    edge_min_edge_ = &edge_min_edge;
-    sheet_by_min_edge_ = &sheet_by_min_edge;
-    // sheet_by_min_edge[root] also holds the root's sheet (the root is in it; only entries at smallest
-    // edges are ever read afterwards), and edge_min_edge[e] holds e's sheet until the second pass.
+    std::vector<std::uint32_t>& edge_sheet = labels.key_of;
+    edge_sheet.assign(num_edges, invalid_index);
+    edge_sheet_ = &edge_sheet;
+    // Sheets are numbered in the order of their first edge, which is their smallest; sheet_of_root holds
+    // each union-find root's sheet (an edge-sized scratch array the chords reuse).
+    std::vector<std::uint32_t> sheet_of_root(num_edges, invalid_index);
     std::vector<std::uint32_t> sizes;
     for (EdgeHandle e : t_.edges()) {
       if (links.singleton(e.index())) continue;
       const std::uint32_t root = links.find(e.index());
-      if (sheet_by_min_edge[root] == invalid_index) {
+      if (sheet_of_root[root] == invalid_index) {
         const auto id = static_cast<std::uint32_t>(sheets.size());
-        sheet_by_min_edge[root] = id;
-        sheet_by_min_edge[e.index()] = id;
+        sheet_of_root[root] = id;
         Sheet& sheet = sheets.emplace_back();
         sheet.id = SheetId(id);
         sheet.orientable = !links.conflict(root);
         sizes.push_back(0);
       }
-      const std::uint32_t s = sheet_by_min_edge[root];
-      edge_min_edge[e.index()] = s;
+      const std::uint32_t s = sheet_of_root[root];
+      edge_sheet[e.index()] = s;
       ++sizes[s];
     }
+    labels.parent.resize(sheets.size());
+    for (std::uint32_t s = 0; s < sheets.size(); ++s) labels.parent[s] = s;
+    labels.id_of = labels.parent;
     counts_.assign(sheets.size(), {});
     for (std::size_t s = 0; s < sheets.size(); ++s) sheets[s].edges.reserve(sizes[s]);
     for (EdgeHandle e : t_.edges()) {
-      const std::uint32_t s = edge_min_edge[e.index()];
-      if (s == invalid_index) continue;
-      sheets[s].edges.push_back(e);
-      edge_min_edge[e.index()] = sheets[s].edges.front().index();
+      const std::uint32_t s = edge_sheet[e.index()];
+      if (s != invalid_index) sheets[s].edges.push_back(e);
     }
-    scratch2_ = links.release_meta();
+    scratch2_ = std::move(sheet_of_root);
     return links.release_parent();
   }
 
@@ -253,16 +248,14 @@ class Builder {
         }
   }
 
-  // Chords: open ones from their smaller boundary quad, then closed ones from their smallest quad; ids by
-  // smallest quad.
-  void find_chords(std::vector<Chord>& chords, std::vector<std::uint32_t>& quad_min_quad,
-                   std::vector<std::uint32_t>& chord_by_min_quad) {
+  // Chords: open ones from their smaller boundary quad, then closed ones from their smallest quad. A chord's
+  // key is the order in which it was found; its id, the rank of its smallest quad.
+  void find_chords(std::vector<Chord>& chords, dual_detail::ClassLabels& labels,
+                   std::vector<std::uint32_t>& chord_min_quad) {
     const std::uint32_t num_quads = t_.quad_capacity();
-    // quad_min_quad holds the index in `found` of each quad's chord until the renumbering below; the
-    // edge-sized scratch (already paged in) serves as the hex stamps.
-    quad_min_quad = std::move(scratch2_);  // paged in by the union-find
-    quad_min_quad.assign(num_quads, invalid_index);
-    std::vector<std::uint32_t>& quad_found = quad_min_quad;
+    std::vector<std::uint32_t>& quad_found = labels.key_of;
+    quad_found = std::move(scratch2_);  // already paged in
+    quad_found.assign(num_quads, invalid_index);
     std::vector<std::uint32_t>& hex_stamp = scratch_;
     hex_stamp.assign(t_.hex_capacity(), invalid_index);
     std::vector<Chord> found;
@@ -297,33 +290,29 @@ class Builder {
     for (QuadHandle q : t_.quads())
       if (t_.num_quad_hexes(q) == 2 && quad_found[q.index()] == invalid_index) walk(q);
 
-    chord_by_min_quad = std::move(scratch_);  // already paged in; the hex stamps are no longer needed
-    chord_by_min_quad.assign(num_quads, invalid_index);
+    // Ids by smallest quad: sort the keys by it.
+    std::vector<std::uint32_t> order(found.size());
+    for (std::uint32_t f = 0; f < order.size(); ++f) order[f] = f;
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return min_quad[a] < min_quad[b]; });
+    labels.parent = order;  // overwritten below; reuses the allocation
+    labels.id_of.assign(found.size(), invalid_index);
     chords.reserve(found.size());
-    for (QuadHandle q : t_.quads()) {
-      const std::uint32_t f = quad_found[q.index()];
-      if (f == invalid_index) continue;
-      quad_found[q.index()] = min_quad[f];  // now quad_min_quad
-      if (min_quad[f] != q.index()) continue;
-      chord_by_min_quad[q.index()] = static_cast<std::uint32_t>(chords.size());
+    chord_min_quad.reserve(found.size());
+    for (std::uint32_t f : order) {
+      labels.id_of[f] = static_cast<std::uint32_t>(chords.size());
       Chord& chord = chords.emplace_back(std::move(found[f]));
       chord.id = ChordId(static_cast<std::uint32_t>(chords.size() - 1));
+      chord_min_quad.push_back(min_quad[f]);
     }
+    for (std::uint32_t f = 0; f < order.size(); ++f) labels.parent[f] = f;
   }
 
   const HexTopology& t_;
-  const std::vector<std::uint32_t>* edge_min_edge_ = nullptr;      // the output arrays, for sheet_index
-  const std::vector<std::uint32_t>* sheet_by_min_edge_ = nullptr;
+  const std::vector<std::uint32_t>* edge_sheet_ = nullptr;  // the output array, for sheet_index
   std::vector<SheetCounts> counts_;
   std::vector<std::uint32_t> scratch_;   // edge-sized scratch, reused across passes
-  std::vector<std::uint32_t> scratch2_;  // another, for quad_min_quad
+  std::vector<std::uint32_t> scratch2_;  // another, for the chord labels
 };
-
-template <class H>
-H lookup(const std::vector<std::uint32_t>& min_of, const std::vector<std::uint32_t>& id_by_min, std::uint32_t i) {
-  if (i >= min_of.size() || min_of[i] == invalid_index) return H();
-  return H(id_by_min[min_of[i]]);
-}
 
 template <class V>
 std::size_t bytes(const std::vector<V>& v) {
@@ -334,16 +323,39 @@ std::size_t bytes(const std::vector<V>& v) {
 
 HexDual HexDual::build(const HexTopology& topology) {
   HexDual dual;
-  Builder(topology).build(dual.sheets_, dual.chords_, dual.edge_min_edge_, dual.sheet_by_min_edge_,
-                          dual.quad_min_quad_, dual.chord_by_min_quad_);
+  Builder(topology).build(dual.sheets_, dual.chords_, dual.sheet_labels_, dual.chord_labels_, dual.chord_min_quad_);
+  dual.live_sheets_ = dual.sheets_.size();
+  dual.live_chords_ = dual.chords_.size();
   return dual;
 }
 
-SheetId HexDual::sheet_of(EdgeHandle e) const { return lookup<SheetId>(edge_min_edge_, sheet_by_min_edge_, e.index()); }
+void HexDual::require_fresh() const {
+  if (!is_fresh())
+    throw std::logic_error("HexDual: changed by update_dual and not refreshed; call refresh(topology) first");
+}
 
-ChordId HexDual::chord_of(QuadHandle q) const { return lookup<ChordId>(quad_min_quad_, chord_by_min_quad_, q.index()); }
+const std::vector<Sheet>& HexDual::sheets() const {
+  require_fresh();
+  return sheets_;
+}
+
+const std::vector<Chord>& HexDual::chords() const {
+  require_fresh();
+  return chords_;
+}
+
+const Sheet& HexDual::sheet(SheetId s) const {
+  require_fresh();
+  return sheets_.at(s.index());
+}
+
+const Chord& HexDual::chord(ChordId c) const {
+  require_fresh();
+  return chords_.at(c.index());
+}
 
 std::vector<SheetCrossing> HexDual::crossings() const {
+  require_fresh();
   std::vector<std::tuple<SheetId, SheetId, ChordId>> pairs;
   pairs.reserve(chords_.size());
   for (const Chord& c : chords_) pairs.emplace_back(c.sheets[0], c.sheets[1], c.id);
@@ -357,20 +369,23 @@ std::vector<SheetCrossing> HexDual::crossings() const {
 }
 
 std::size_t HexDual::memory_bytes() const {
-  std::size_t total = bytes(sheets_) + bytes(chords_) + bytes(edge_min_edge_) + bytes(sheet_by_min_edge_) +
-                      bytes(quad_min_quad_) + bytes(chord_by_min_quad_);
+  std::size_t total = bytes(sheets_) + bytes(chords_) + sheet_labels_.memory_bytes() + chord_labels_.memory_bytes() +
+                      bytes(chord_min_quad_) + bytes(stale_sheets_) + bytes(stale_sheet_seeds_) +
+                      bytes(stale_chords_) + bytes(stale_chord_seeds_);
   for (const Sheet& s : sheets_) total += bytes(s.edges) + bytes(s.hexes) + bytes(s.quads);
   for (const Chord& c : chords_) total += bytes(c.quads) + bytes(c.hexes);
   return total;
 }
 
 bool operator==(const HexDual& a, const HexDual& b) {
+  a.require_fresh();
+  b.require_fresh();
   if (a.sheets_ != b.sheets_ || a.chords_ != b.chords_) return false;
-  const std::size_t edges = std::max(a.edge_min_edge_.size(), b.edge_min_edge_.size());
+  const std::size_t edges = std::max(a.sheet_labels_.key_of.size(), b.sheet_labels_.key_of.size());
   for (std::size_t e = 0; e < edges; ++e)
     if (a.sheet_of(EdgeHandle(static_cast<std::uint32_t>(e))) != b.sheet_of(EdgeHandle(static_cast<std::uint32_t>(e))))
       return false;
-  const std::size_t quads = std::max(a.quad_min_quad_.size(), b.quad_min_quad_.size());
+  const std::size_t quads = std::max(a.chord_labels_.key_of.size(), b.chord_labels_.key_of.size());
   for (std::size_t q = 0; q < quads; ++q)
     if (a.chord_of(QuadHandle(static_cast<std::uint32_t>(q))) != b.chord_of(QuadHandle(static_cast<std::uint32_t>(q))))
       return false;

@@ -2,6 +2,8 @@
 // rebuild (issue: the dual kept up to date).
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "hexdual/dual/dual_update.h"
 #include "hexdual/generate/grid.h"
 #include "hexdual/mesh/edit_log.h"
@@ -16,15 +18,41 @@ namespace {
 
 using test::quad_between;
 
-// Runs `operation` with a log attached, updates `dual` from the log, and compares with a rebuild.
+// Runs `operation` with a log attached, updates `dual` from the log, and compares with a rebuild: first the
+// partition (sheet_of and chord_of, up to renaming, since ids are canonical only after refresh), then,
+// refreshed, everything. `local` says the update must have done without walking any sheet or chord whole.
 template <class Operation>
-TopologyChange step(HexMesh& mesh, HexDual& dual, Operation operation) {
+TopologyChange step(HexMesh& mesh, HexDual& dual, Operation operation, bool local = true) {
   EditLog log;
   mesh.set_edit_log(&log);
   const TopologyChange change = operation();
   mesh.set_edit_log(nullptr);
-  update_dual(dual, mesh.topology(), log);
-  EXPECT_TRUE(dual == HexDual::build(mesh.topology()));
+  const DualUpdateReport report = update_dual(dual, mesh.topology(), log);
+  if (local) {
+    EXPECT_EQ(report.edges_walked, 0u);
+    EXPECT_EQ(report.quads_walked, 0u);
+  }
+  const HexTopology& t = mesh.topology();
+  const HexDual rebuilt = HexDual::build(t);
+  EXPECT_EQ(dual.num_sheets(), rebuilt.sheets().size());
+  EXPECT_EQ(dual.num_chords(), rebuilt.chords().size());
+  std::map<std::uint32_t, std::uint32_t> sheet_map, chord_map;
+  for (EdgeHandle e : t.edges()) {
+    EXPECT_EQ(dual.sheet_of(e).is_valid(), rebuilt.sheet_of(e).is_valid());
+    if (dual.sheet_of(e).is_valid() && rebuilt.sheet_of(e).is_valid())
+      EXPECT_EQ(sheet_map.try_emplace(rebuilt.sheet_of(e).index(), dual.sheet_of(e).index()).first->second,
+                dual.sheet_of(e).index());
+  }
+  for (QuadHandle q : t.quads()) {
+    EXPECT_EQ(dual.chord_of(q).is_valid(), rebuilt.chord_of(q).is_valid());
+    if (dual.chord_of(q).is_valid() && rebuilt.chord_of(q).is_valid())
+      EXPECT_EQ(chord_map.try_emplace(rebuilt.chord_of(q).index(), dual.chord_of(q).index()).first->second,
+                dual.chord_of(q).index());
+  }
+  EXPECT_EQ(sheet_map.size(), rebuilt.sheets().size());  // distinct rebuilt sheets have distinct ids
+  EXPECT_EQ(chord_map.size(), rebuilt.chords().size());
+  dual.refresh(t);
+  EXPECT_TRUE(dual == rebuilt);
   return change;
 }
 
@@ -47,7 +75,7 @@ TEST(DualUpdateAfterOperations, EqualsARebuildAfterEveryStep) {
   ASSERT_TRUE(interior.is_valid());
   const EdgeStar star = mesh.topology().edge_star(interior);
   ASSERT_EQ(star.quads.size(), 4u);
-  step(mesh, dual, [&] { return open_collapse(mesh, star.quads[0], star.quads[2]); });
+  step(mesh, dual, [&] { return open_collapse(mesh, star.quads[0], star.quads[2]); }, false);
   // Undo what can be undone: FS^-1 on the inner quad, AP^-1 on a pillow hex.
   step(mesh, dual, [&] { return face_shrink_inverse(mesh, fs.created_quads[0]); });
   step(mesh, dual, [&] { return atomic_pillow_inverse(mesh, ap.created_hexes[0]); });

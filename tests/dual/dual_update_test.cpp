@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "dual/dual_test_meshes.h"
@@ -94,10 +95,33 @@ HexHandle add_hex_on(HexMesh& mesh, QuadHandle q, TopologyChange& change, DualUp
   return h;
 }
 
+// The partition into sheets and chords right after the update (ids not yet canonical) is a rebuild's up to
+// renaming: two edges share a sheet exactly when they do in the rebuild, and likewise for quads.
+template <class H, class Updated, class Rebuilt>
+void expect_same_partition(std::uint32_t capacity, Updated updated, Rebuilt rebuilt) {
+  std::map<std::uint32_t, std::uint32_t> forward, backward;
+  for (std::uint32_t i = 0; i < capacity; ++i) {
+    const auto a = updated(H(i));
+    const auto b = rebuilt(H(i));
+    ASSERT_EQ(a.is_valid(), b.is_valid()) << "handle " << i;
+    if (!a.is_valid()) continue;
+    EXPECT_EQ(forward.try_emplace(a.index(), b.index()).first->second, b.index()) << "handle " << i;
+    EXPECT_EQ(backward.try_emplace(b.index(), a.index()).first->second, a.index()) << "handle " << i;
+  }
+}
+
 void expect_update_matches_rebuild(const HexTopology& after, HexDual& dual, const TopologyChange& change,
                                    const DualUpdateHints& hints = {}) {
   update_dual(dual, after, change, hints);
   const HexDual rebuilt = HexDual::build(after);
+  EXPECT_EQ(dual.num_sheets(), rebuilt.sheets().size());
+  EXPECT_EQ(dual.num_chords(), rebuilt.chords().size());
+  expect_same_partition<EdgeHandle>(after.edge_capacity(), [&](EdgeHandle e) { return dual.sheet_of(e); },
+                                    [&](EdgeHandle e) { return rebuilt.sheet_of(e); });
+  expect_same_partition<QuadHandle>(after.quad_capacity(), [&](QuadHandle q) { return dual.chord_of(q); },
+                                    [&](QuadHandle q) { return rebuilt.chord_of(q); });
+  dual.refresh(after);
+  ASSERT_TRUE(dual.is_fresh());
   EXPECT_EQ(dual.sheets().size(), rebuilt.sheets().size());
   EXPECT_EQ(dual.chords().size(), rebuilt.chords().size());
   EXPECT_TRUE(dual == rebuilt);
@@ -120,6 +144,22 @@ TEST(DualUpdate, ReextractingEverythingLocallyGivesTheRebuild) {
     for (QuadHandle q : t.quads()) hints.modified_quads.push_back(q);
     expect_update_matches_rebuild(t, dual, change, hints);
   }
+}
+
+TEST(DualUpdate, AStaleDualRefusesToBeReadUntilRefreshed) {
+  HexMesh mesh = test::grid(3, 3, 3);
+  HexDual dual = HexDual::build(mesh.topology());
+  TopologyChange change;
+  DualUpdateHints hints;
+  delete_hex_and_orphans(mesh, HexHandle(0), change, hints);
+  update_dual(dual, mesh.topology(), change, hints);
+  EXPECT_FALSE(dual.is_fresh());
+  EXPECT_THROW((void)dual.sheets(), std::logic_error);
+  EXPECT_THROW((void)dual.chord(ChordId(0)), std::logic_error);
+  EXPECT_THROW((void)dual.crossings(), std::logic_error);
+  dual.refresh(mesh.topology());
+  EXPECT_TRUE(dual.is_fresh());
+  EXPECT_EQ(dual.sheets().size(), 9u);
 }
 
 TEST(DualUpdate, NothingChangedKeepsTheDual) {

@@ -1,11 +1,17 @@
 // HexDual: the sheets and chords of a hex mesh (its dual surfaces and dual curves), and how they meet.
 //
 // A sheet is a class of edges linked by "opposite edge in a quad"; a chord is a class of quads linked by
-// "opposite quad in a hex" (paper, section 2.1). Both are found in time linear in the mesh. Ids are dense
-// and stable: sheets are numbered by their smallest edge handle, chords by their smallest quad handle, so the
-// same mesh always gives the same ids. Every list in a Sheet or Chord is a function of the topology alone
-// (see the order rules below), so two duals of the same topology compare equal (operator==), however they
-// were obtained (HexDual::build, or update_dual in dual/dual_update.h).
+// "opposite quad in a hex" (paper, section 2.1). Both are found in time linear in the mesh. HexDual::build
+// numbers them canonically: sheets by their smallest edge handle, chords by their smallest quad handle, so
+// the same mesh always gives the same ids. Every list in a Sheet or Chord is a function of the topology
+// alone (see the order rules below), so two duals of the same topology compare equal (operator==).
+//
+// Kept up to date (dual/dual_update.h): update_dual brings sheet_of, chord_of and the set of sheets and
+// chords up to date in time proportional to the edit; ids of untouched sheets and chords do not change
+// (new ones get new ids, and ids of sheets or chords that vanished are left unused). The sheets and chords
+// it touched become stale: their lists and facts are recomputed by refresh(topology), which also renumbers
+// everything canonically, so that a refreshed dual equals HexDual::build of the same topology, ids and all.
+// Reading a sheet or chord of a dual that is not fresh throws std::logic_error (is_fresh() says).
 //
 // A sheet seen as a surface (its sheet diagram): a vertex per (hex, direction) it crosses and per (boundary
 // quad, pair of opposite edges) it meets, an edge per (quad, pair of opposite edges) it crosses and per
@@ -29,8 +35,6 @@ struct ChordTag {};
 using SheetId = Handle<SheetTag>;
 using ChordId = Handle<ChordTag>;
 
-struct TopologyChange;   // topology/topology_change.h
-struct DualUpdateHints;  // dual/dual_update.h
 
 struct Chord {
   ChordId id;
@@ -84,40 +88,90 @@ struct SheetCrossing {
   friend bool operator==(const SheetCrossing&, const SheetCrossing&) = default;
 };
 
+namespace dual_detail {
+
+/// Which class (sheet or chord) each entity of one kind belongs to, as entity -> key -> id. Keys are stable
+/// handles of classes: merging two classes points one key at the other (O(1)), and renumbering the classes
+/// rewrites one id per key instead of one per entity.
+struct ClassLabels {
+  static constexpr std::uint32_t none = 0xffffffffU;
+  std::vector<std::uint32_t> key_of;  ///< by entity index: its key, or none
+  std::vector<std::uint32_t> parent;  ///< by key: the key it was merged into, or itself
+  std::vector<std::uint32_t> id_of;   ///< by key, meaningful at roots: the class id
+  [[nodiscard]] std::uint32_t root(std::uint32_t key) const {
+    while (parent[key] != key) key = parent[key];
+    return key;
+  }
+  [[nodiscard]] std::uint32_t id(std::uint32_t entity) const {
+    if (entity >= key_of.size() || key_of[entity] == none) return none;
+    return id_of[root(key_of[entity])];
+  }
+  std::uint32_t new_key(std::uint32_t id) {
+    const auto key = static_cast<std::uint32_t>(parent.size());
+    parent.push_back(key);
+    id_of.push_back(id);
+    return key;
+  }
+  [[nodiscard]] std::size_t memory_bytes() const {
+    return (key_of.capacity() + parent.capacity() + id_of.capacity()) * sizeof(std::uint32_t);
+  }
+};
+
+}  // namespace dual_detail
+
 class HexDual {
  public:
   /// Extracts every sheet and chord of the mesh; linear time, flat arrays.
   [[nodiscard]] static HexDual build(const HexTopology& topology);
 
-  [[nodiscard]] const std::vector<Sheet>& sheets() const { return sheets_; }
-  [[nodiscard]] const std::vector<Chord>& chords() const { return chords_; }
-  [[nodiscard]] const Sheet& sheet(SheetId s) const { return sheets_[s.index()]; }
-  [[nodiscard]] const Chord& chord(ChordId c) const { return chords_[c.index()]; }
-  /// The sheet an edge belongs to; invalid for a dead edge or an edge on no quad.
-  [[nodiscard]] SheetId sheet_of(EdgeHandle e) const;
-  /// The chord a quad belongs to; invalid for a dead quad or a quad on no hex.
-  [[nodiscard]] ChordId chord_of(QuadHandle q) const;
+  /// Every slot by id; requires is_fresh() (then there is no unused id).
+  [[nodiscard]] const std::vector<Sheet>& sheets() const;
+  [[nodiscard]] const std::vector<Chord>& chords() const;
+  /// Requires is_fresh().
+  [[nodiscard]] const Sheet& sheet(SheetId s) const;
+  [[nodiscard]] const Chord& chord(ChordId c) const;
+  /// The sheet an edge belongs to; invalid for a dead edge or an edge on no quad. Always current.
+  [[nodiscard]] SheetId sheet_of(EdgeHandle e) const { return SheetId(sheet_labels_.id(e.index())); }
+  /// The chord a quad belongs to; invalid for a dead quad or a quad on no hex. Always current.
+  [[nodiscard]] ChordId chord_of(QuadHandle q) const { return ChordId(chord_labels_.id(q.index())); }
+  /// Live sheets and chords; always current.
+  [[nodiscard]] std::size_t num_sheets() const { return live_sheets_; }
+  [[nodiscard]] std::size_t num_chords() const { return live_chords_; }
   /// The sheet intersection graph: which sheets cross which, along which chords, sorted by (first, second).
+  /// Requires is_fresh().
   [[nodiscard]] std::vector<SheetCrossing> crossings() const;
+
+  /// False after an update_dual that changed something, until refresh.
+  [[nodiscard]] bool is_fresh() const { return stale_sheets_.empty() && stale_chords_.empty() && canonical_; }
+  /// Recomputes the stale sheets and chords from `topology` (the one last given to update_dual) and
+  /// renumbers all canonically: afterwards *this == HexDual::build(topology). Time: the sizes of the stale
+  /// sheets and chords, plus O(number of sheets + chords) for the renumbering.
+  void refresh(const HexTopology& topology);
 
   /// Bytes held (capacity), for memory benchmarks.
   [[nodiscard]] std::size_t memory_bytes() const;
 
-  /// Same sheets, same chords (ids and contents), same sheet_of and chord_of for every handle.
+  /// Same sheets, same chords (ids and contents), same sheet_of and chord_of for every handle. Both must
+  /// be fresh.
   friend bool operator==(const HexDual& a, const HexDual& b);
 
  private:
-  friend void update_dual(HexDual&, const HexTopology&, const TopologyChange&, const DualUpdateHints&);
+  friend class DualUpdater;  // dual_update.cpp
 
-  std::vector<Sheet> sheets_;
+  void require_fresh() const;
+
+  std::vector<Sheet> sheets_;  // by id; an unused id (after update_dual) has an invalid Sheet::id
   std::vector<Chord> chords_;
-  // Handles are looked up through the smallest element of their class, which does not change when other
-  // sheets or chords are renumbered: sheet_of(e) = sheet_by_min_edge_[edge_min_edge_[e]]. That is what
-  // lets update_dual renumber in O(sheets + chords) instead of rewriting every edge and quad.
-  std::vector<std::uint32_t> edge_min_edge_;      // by edge index: smallest edge of its sheet, or invalid
-  std::vector<std::uint32_t> sheet_by_min_edge_;  // by edge index: sheet id, valid at smallest edges
-  std::vector<std::uint32_t> quad_min_quad_;      // by quad index: smallest quad of its chord, or invalid
-  std::vector<std::uint32_t> chord_by_min_quad_;  // by quad index: chord id, valid at smallest quads
+  dual_detail::ClassLabels sheet_labels_;  // edges -> sheet ids
+  dual_detail::ClassLabels chord_labels_;  // quads -> chord ids
+  std::vector<std::uint32_t> chord_min_quad_;  // by chord id: its smallest quad (the canonical order)
+  std::vector<std::uint32_t> stale_sheets_;    // ids to recompute, with a live edge of each
+  std::vector<std::uint32_t> stale_sheet_seeds_;
+  std::vector<std::uint32_t> stale_chords_;    // ids to recompute, with a live quad of each
+  std::vector<std::uint32_t> stale_chord_seeds_;
+  std::size_t live_sheets_ = 0;
+  std::size_t live_chords_ = 0;
+  bool canonical_ = true;  // ids are those of a rebuild
 };
 
 }  // namespace hexdual
