@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "dual_extract.h"
+#include "hexdual/topology/huge_pages.h"
 
 namespace hexdual {
 
@@ -19,8 +20,10 @@ namespace {
 /// the rank share one word per edge, so that both arrays can be handed on as scratch afterwards.
 class ParityUnionFind {
  public:
-  explicit ParityUnionFind(std::uint32_t size) : meta_(size, 0) {
-    parent_.reserve(size);
+  explicit ParityUnionFind(std::uint32_t size) {
+    reserve_with_huge_pages(meta_, size);
+    meta_.assign(size, 0);
+    reserve_with_huge_pages(parent_, size);
     for (std::uint32_t i = 0; i < size; ++i) parent_.push_back(i);
   }
 
@@ -119,11 +122,14 @@ class Builder {
       links.unite(sides[1].index(), sides[3].index(), dual_detail::pair_parity(v, 1));
     }
     std::vector<std::uint32_t>& edge_sheet = labels.key_of;
+    reserve_with_huge_pages(edge_sheet, num_edges);
     edge_sheet.assign(num_edges, invalid_index);
     edge_sheet_ = &edge_sheet;
     // Sheets are numbered in the order of their first edge, which is their smallest; sheet_of_root holds
     // each union-find root's sheet (an edge-sized scratch array the chords reuse).
-    std::vector<std::uint32_t> sheet_of_root(num_edges, invalid_index);
+    std::vector<std::uint32_t> sheet_of_root;
+    reserve_with_huge_pages(sheet_of_root, std::max(num_edges, t_.quad_capacity()));  // reused for the chords
+    sheet_of_root.assign(num_edges, invalid_index);
     std::vector<std::uint32_t> sizes;
     for (EdgeHandle e : t_.edges()) {
       if (links.singleton(e.index())) continue;
