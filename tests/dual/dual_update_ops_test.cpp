@@ -2,6 +2,7 @@
 // rebuild (issue: the dual kept up to date).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 #include "hexdual/dual/dual_update.h"
@@ -75,7 +76,33 @@ TEST(DualUpdateAfterOperations, EqualsARebuildAfterEveryStep) {
   ASSERT_TRUE(interior.is_valid());
   const EdgeStar star = mesh.topology().edge_star(interior);
   ASSERT_EQ(star.quads.size(), 4u);
+  // OC1 merges two sheets (it deletes and recreates the quads around the merged edges, so the local check
+  // does not always suffice and the update may walk). The OC3 that undoes it splits them again, which only
+  // a walk can show: the report says it walked.
+  const std::size_t before_oc = dual.num_sheets();
   step(mesh, dual, [&] { return open_collapse(mesh, star.quads[0], star.quads[2]); }, false);
+  EXPECT_EQ(dual.num_sheets(), before_oc - 1);
+  const HexTopology& t = mesh.topology();
+  QuadHandle kept, twin;  // the two quads on one vertex cycle sharing 3 edges (AP's two share all 4)
+  for (QuadHandle q : t.quads())
+    for (QuadHandle r : t.quads()) {
+      if (!(q < r) || t.num_quad_hexes(q) != 2 || t.num_quad_hexes(r) != 2) continue;
+      const auto qe = t.quad_edges(q);
+      const auto shared = std::count_if(qe.begin(), qe.end(), [&](EdgeHandle e) { return t.local_edge(r, e) >= 0; });
+      if (shared == 3) {
+        kept = q;
+        twin = r;
+      }
+    }
+  ASSERT_TRUE(kept.is_valid());
+  EditLog oc3;
+  mesh.set_edit_log(&oc3);
+  open_collapse(mesh, kept, twin);
+  mesh.set_edit_log(nullptr);
+  EXPECT_GT(update_dual(dual, t, oc3).edges_walked, 0u);
+  EXPECT_EQ(dual.num_sheets(), before_oc);
+  dual.refresh(t);
+  EXPECT_TRUE(dual == HexDual::build(t));
   // Undo what can be undone: FS^-1 on the inner quad, AP^-1 on a pillow hex.
   step(mesh, dual, [&] { return face_shrink_inverse(mesh, fs.created_quads[0]); });
   step(mesh, dual, [&] { return atomic_pillow_inverse(mesh, ap.created_hexes[0]); });

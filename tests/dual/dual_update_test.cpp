@@ -197,6 +197,11 @@ TEST(DualUpdate, DeletingAMiddleSliceHexSplitsAndRenumbers) {
   TopologyChange change;
   DualUpdateHints hints;
   delete_hex_and_orphans(mesh, HexHandle(1), change, hints);
+  // The x-chord and the sheets across the cut split, which only a walk can show.
+  HexDual walked = dual;
+  const DualUpdateReport report = update_dual(walked, mesh.topology(), change, hints);
+  EXPECT_GT(report.edges_walked, 0u);
+  EXPECT_GT(report.quads_walked, 0u);
   expect_update_matches_rebuild(mesh.topology(), dual, change, hints);
   // Two separate cubes: 6 sheets, 6 chords.
   EXPECT_EQ(dual.sheets().size(), 6u);

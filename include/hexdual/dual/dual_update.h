@@ -24,8 +24,9 @@
 // class; created entities take its key. The cost is that of reading the region's links: constant per
 // operation for AP, FS and their inverses, whatever the mesh size (bench/ops_bench). When a touched class
 // fails the check (it may have split, as an open-collapse can split a sheet), the classes through the
-// region are walked whole and relabelled under new keys: O(their size). DualUpdateReport says how many
-// entities were walked that way.
+// region are walked whole and relabelled under new keys: O(their size). Open-collapses, which delete and
+// recreate the quads around what they merge, take that path today (tests/dual/dual_update_ops_test.cpp).
+// DualUpdateReport says how many entities were walked that way.
 //
 // Facts: a sheet's lists, Euler characteristic, boundary loops, orientability and self-intersection need
 // a pass over the whole sheet, so they are not kept up to date entity by entity: refresh recomputes them
