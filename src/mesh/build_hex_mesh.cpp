@@ -29,15 +29,16 @@ class VertexBucketedTable {
       std::vector<std::uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
       for_each_key([&](std::uint32_t first, const Rest& rest) { rests_[fill[first]++] = rest; });
     }
-    // Sort and deduplicate each bucket, closing the gaps as we go.
+    // Sort and deduplicate each bucket, closing the gaps as we go. Buckets hold a handful of keys: a plain
+    // loop beats std::unique and std::copy, which call memcmp and memmove for each bucket.
     std::uint32_t out = 0;
     for (std::size_t v = 0; v < num_vertices; ++v) {
-      const auto begin = rests_.begin() + offsets_[v];
-      const auto end = rests_.begin() + offsets_[v + 1];
-      std::sort(begin, end);
-      const auto last = std::unique(begin, end);
+      const std::uint32_t begin = offsets_[v];
+      const std::uint32_t end = offsets_[v + 1];
+      std::sort(rests_.begin() + begin, rests_.begin() + end);
       offsets_[v] = out;
-      out = static_cast<std::uint32_t>(std::copy(begin, last, rests_.begin() + out) - rests_.begin());
+      for (std::uint32_t i = begin; i < end; ++i)
+        if (i == begin || !equal(rests_[i], rests_[i - 1])) rests_[out++] = rests_[i];
     }
     offsets_[num_vertices] = out;
     rests_.resize(out);
@@ -65,9 +66,29 @@ class VertexBucketedTable {
   std::vector<Payload> payloads_;
 };
 
+// Keys are split three times each (count, fill, look up), tens of millions of times for a big mesh: a
+// sorting network for the 2 and 4 vertices of edges and faces instead of std::sort's general loop.
+template <std::size_t M>
+void sort_key(std::array<std::uint32_t, M>& key) {
+  const auto order = [&key](std::size_t i, std::size_t j) {
+    if (key[j] < key[i]) std::swap(key[i], key[j]);
+  };
+  if constexpr (M == 2) {
+    order(0, 1);
+  } else if constexpr (M == 4) {
+    order(0, 1);
+    order(2, 3);
+    order(0, 2);
+    order(1, 3);
+    order(1, 2);
+  } else {
+    std::sort(key.begin(), key.end());
+  }
+}
+
 template <std::size_t M>
 std::pair<std::uint32_t, std::array<std::uint32_t, M - 1>> split_key(std::array<std::uint32_t, M> key) {
-  std::sort(key.begin(), key.end());
+  sort_key(key);
   std::array<std::uint32_t, M - 1> rest;
   std::copy(key.begin() + 1, key.end(), rest.begin());
   return {key[0], rest};
