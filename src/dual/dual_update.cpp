@@ -16,6 +16,7 @@ using dual_detail::ClassLabels;
 namespace {
 
 constexpr std::uint32_t none = ClassLabels::none;
+constexpr std::uint32_t listed_without_seed = none - 1;  // a stale id that vanished (its id may come back)
 
 template <class T>
 void sort_unique(std::vector<T>& v) {
@@ -60,15 +61,24 @@ struct ClassState {
   std::vector<Class>& slots;
   std::size_t& live;
   std::vector<std::uint32_t>& stale;
-  std::vector<std::uint32_t>& stale_seeds;
+  std::vector<std::uint32_t>& seed_of;  // by id
+  std::vector<std::uint32_t>& free_ids;
 
   void mark_stale(std::uint32_t id, std::uint32_t seed) {
-    stale.push_back(id);
-    stale_seeds.push_back(seed);
+    if (seed_of.size() <= id) seed_of.resize(id + 1, none);
+    if (seed_of[id] == none) stale.push_back(id);
+    seed_of[id] = seed;
   }
   std::uint32_t new_slot() {
-    const auto id = static_cast<std::uint32_t>(slots.size());
-    slots.emplace_back().id = decltype(Class::id)(id);
+    std::uint32_t id = 0;
+    if (!free_ids.empty()) {
+      id = free_ids.back();
+      free_ids.pop_back();
+    } else {
+      id = static_cast<std::uint32_t>(slots.size());
+      slots.emplace_back();
+    }
+    slots[id].id = decltype(Class::id)(id);
     ++live;
     return id;
   }
@@ -76,6 +86,8 @@ struct ClassState {
     if (!slots[id].id.is_valid()) return;
     slots[id] = Class{};
     --live;
+    free_ids.push_back(id);
+    if (id < seed_of.size() && seed_of[id] != none) seed_of[id] = listed_without_seed;  // stays listed once
   }
 };
 
@@ -294,10 +306,10 @@ class DualUpdater {
     const bool changed = !sheets.region.empty() || !sheets.deleted.empty() || !chords.region.empty() ||
                          !chords.deleted.empty();
     ClassState<Sheet> sheet_state{dual.sheet_labels_, dual.sheets_, dual.live_sheets_, dual.stale_sheets_,
-                                  dual.stale_sheet_seeds_};
+                                  dual.stale_sheet_seed_, dual.free_sheet_ids_};
     report.edges_walked = relabel(sheet_state, SheetLinks{after}, std::move(sheets));
     ClassState<Chord> chord_state{dual.chord_labels_, dual.chords_, dual.live_chords_, dual.stale_chords_,
-                                  dual.stale_chord_seeds_};
+                                  dual.stale_chord_seed_, dual.free_chord_ids_};
     report.quads_walked = relabel(chord_state, ChordLinks{after}, std::move(chords));
     // Sheets whose partition did not change can still cross quads that changed hexes (boundary, hexes).
     for (QuadHandle q : hex_changed)
@@ -316,19 +328,18 @@ DualUpdateReport update_dual(HexDual& dual, const HexTopology& after, const Topo
 
 namespace {
 
-/// The latest seed of each stale id still in use (ids marked by several updates keep their last seed).
+/// The stale ids still in use, with their seeds; clears the marks.
 template <class Class>
-std::vector<std::pair<std::uint32_t, std::uint32_t>> stale_seeds(const std::vector<Class>& slots,
-                                                                  const std::vector<std::uint32_t>& stale,
-                                                                  const std::vector<std::uint32_t>& seeds) {
+std::vector<std::pair<std::uint32_t, std::uint32_t>> take_stale(const std::vector<Class>& slots,
+                                                                 std::vector<std::uint32_t>& stale,
+                                                                 std::vector<std::uint32_t>& seed_of) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> result;
-  std::vector<bool> done(slots.size(), false);
-  for (std::size_t i = stale.size(); i-- > 0;) {
-    const std::uint32_t id = stale[i];
-    if (done[id] || !slots[id].id.is_valid()) continue;
-    done[id] = true;
-    result.emplace_back(id, seeds[i]);
+  for (std::uint32_t id : stale) {
+    if (seed_of[id] == none) continue;  // listed twice
+    if (seed_of[id] != listed_without_seed && slots[id].id.is_valid()) result.emplace_back(id, seed_of[id]);
+    seed_of[id] = none;
   }
+  stale.clear();
   return result;
 }
 
@@ -356,21 +367,21 @@ std::vector<std::uint32_t> renumber(std::vector<Class>& slots, ClassLabels& labe
 }  // namespace
 
 void HexDual::refresh(const HexTopology& topology) {
-  for (const auto& [id, seed] : stale_seeds(sheets_, stale_sheets_, stale_sheet_seeds_)) {
+  for (const auto& [id, seed] : take_stale(sheets_, stale_sheets_, stale_sheet_seed_)) {
     sheets_[id] = dual_detail::extract_sheet(topology, EdgeHandle(seed));
     sheets_[id].id = SheetId(id);
   }
   chord_min_quad_.resize(chords_.size(), none);
-  for (const auto& [id, seed] : stale_seeds(chords_, stale_chords_, stale_chord_seeds_)) {
+  for (const auto& [id, seed] : take_stale(chords_, stale_chords_, stale_chord_seed_)) {
     chords_[id] = dual_detail::extract_chord(topology, QuadHandle(seed));
     chords_[id].id = ChordId(id);
     chord_min_quad_[id] = std::min_element(chords_[id].quads.begin(), chords_[id].quads.end())->index();
   }
-  stale_sheets_.clear();
-  stale_sheet_seeds_.clear();
-  stale_chords_.clear();
-  stale_chord_seeds_.clear();
   if (canonical_) return;
+  free_sheet_ids_.clear();  // renumbering leaves no unused id
+  free_chord_ids_.clear();
+  stale_sheet_seed_.clear();
+  stale_chord_seed_.clear();
   renumber(sheets_, sheet_labels_, [&](std::uint32_t id) { return sheets_[id].edges.front(); });
   const std::vector<std::uint32_t> min_quad = chord_min_quad_;
   const std::vector<std::uint32_t> new_id = renumber(chords_, chord_labels_, [&](std::uint32_t id) { return min_quad[id]; });

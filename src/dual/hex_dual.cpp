@@ -376,8 +376,9 @@ std::vector<SheetCrossing> HexDual::crossings() const {
 
 std::size_t HexDual::memory_bytes() const {
   std::size_t total = bytes(sheets_) + bytes(chords_) + sheet_labels_.memory_bytes() + chord_labels_.memory_bytes() +
-                      bytes(chord_min_quad_) + bytes(stale_sheets_) + bytes(stale_sheet_seeds_) +
-                      bytes(stale_chords_) + bytes(stale_chord_seeds_);
+                      bytes(chord_min_quad_) + bytes(stale_sheets_) + bytes(stale_sheet_seed_) +
+                      bytes(free_sheet_ids_) + bytes(stale_chords_) + bytes(stale_chord_seed_) +
+                      bytes(free_chord_ids_);
   for (const Sheet& s : sheets_) total += bytes(s.edges) + bytes(s.hexes) + bytes(s.quads);
   for (const Chord& c : chords_) total += bytes(c.quads) + bytes(c.hexes);
   return total;

@@ -108,5 +108,33 @@ TEST(DualUpdateAfterOperations, EqualsARebuildAfterEveryStep) {
   step(mesh, dual, [&] { return atomic_pillow_inverse(mesh, ap.created_hexes[0]); });
 }
 
+TEST(DualUpdateAfterOperations, RepeatedOperationsWithoutRefreshDoNotGrowTheDual) {
+  // Ids of vanished sheets and chords are given to new ones, and a stale id is listed once: pillowing and
+  // unpillowing one quad many times without a refresh keeps the dual's size.
+  HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  HexDual dual = HexDual::build(mesh.topology());
+  const QuadHandle q = quad_between(mesh, HexHandle(13), HexHandle(14));
+  const auto cycle = [&] {
+    EditLog log;
+    mesh.set_edit_log(&log);
+    const TopologyChange pillow = atomic_pillow(mesh, q);
+    atomic_pillow_inverse(mesh, pillow.created_hexes[0]);
+    mesh.set_edit_log(nullptr);
+    update_dual(dual, mesh.topology(), log);
+  };
+  for (int i = 0; i < 3; ++i) cycle();
+  const std::size_t bytes = dual.memory_bytes();
+  for (int i = 0; i < 50; ++i) cycle();
+  // The kernel does not reuse handles, so the per-edge and per-quad labels grow with its capacity (at most
+  // twice, by doubling); nothing else may. A slot per pillow sheet and its chords would add 50 * (one Sheet
+  // and three Chords).
+  const HexTopology& t = mesh.topology();
+  const std::size_t labels = 2 * sizeof(std::uint32_t) * (t.edge_capacity() + t.quad_capacity());
+  EXPECT_LE(dual.memory_bytes(), bytes + labels);
+  EXPECT_GT(50 * (sizeof(Sheet) + 3 * sizeof(Chord)), labels);  // so the bound above can fail
+  dual.refresh(mesh.topology());
+  EXPECT_TRUE(dual == HexDual::build(mesh.topology()));
+}
+
 }  // namespace
 }  // namespace hexdual

@@ -8,7 +8,7 @@
 //
 // Kept up to date (dual/dual_update.h): update_dual brings sheet_of, chord_of and the set of sheets and
 // chords up to date in time proportional to the edit; ids of untouched sheets and chords do not change
-// (new ones get new ids, and ids of sheets or chords that vanished are left unused). The sheets and chords
+// (new ones get the ids of vanished ones, or new ids). The sheets and chords
 // it touched become stale: their lists and facts are recomputed by refresh(topology), which also renumbers
 // everything canonically, so that a refreshed dual equals HexDual::build of the same topology, ids and all.
 // Reading a sheet or chord of a dual that is not fresh throws std::logic_error (is_fresh() says).
@@ -165,10 +165,12 @@ class HexDual {
   dual_detail::ClassLabels sheet_labels_;  // edges -> sheet ids
   dual_detail::ClassLabels chord_labels_;  // quads -> chord ids
   std::vector<std::uint32_t> chord_min_quad_;  // by chord id: its smallest quad (the canonical order)
-  std::vector<std::uint32_t> stale_sheets_;    // ids to recompute, with a live edge of each
-  std::vector<std::uint32_t> stale_sheet_seeds_;
-  std::vector<std::uint32_t> stale_chords_;    // ids to recompute, with a live quad of each
-  std::vector<std::uint32_t> stale_chord_seeds_;
+  std::vector<std::uint32_t> stale_sheets_;      // ids to recompute (each once)...
+  std::vector<std::uint32_t> stale_sheet_seed_;  // ...by id: a live edge of it, or none
+  std::vector<std::uint32_t> free_sheet_ids_;    // unused ids, given to new sheets first
+  std::vector<std::uint32_t> stale_chords_;      // the same for chords (seeds are quads)
+  std::vector<std::uint32_t> stale_chord_seed_;
+  std::vector<std::uint32_t> free_chord_ids_;
   std::size_t live_sheets_ = 0;
   std::size_t live_chords_ = 0;
   bool canonical_ = true;  // ids are those of a rebuild
