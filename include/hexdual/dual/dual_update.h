@@ -4,9 +4,11 @@
 // An operation reports what it created and deleted in a TopologyChange, and the surviving entities it
 // changed that the change does not name in DualUpdateHints (or an EditLog, which implies both).
 // update_dual(dual, after, change, hints) then brings every sheet_of and chord_of up to date, and the set of
-// sheets and chords: untouched ones keep their ids, new ones get new ids, vanished ones leave their ids
-// unused. The sheets and chords it touched are marked stale; HexDual::refresh(after) recomputes them and
-// renumbers everything canonically, after which the dual equals HexDual::build(after), ids and all.
+// sheets and chords: untouched ones keep their ids, new ones take the ids of vanished ones (or new ids).
+// The sheets and chords it touched are marked stale; HexDual::refresh(after) recomputes them and
+// renumbers everything canonically, after which the dual equals HexDual::build(after), ids and all. The
+// refresh costs the size of the stale sheets plus O(sheets + chords): call it when you need to read
+// sheets, not after every operation (bench/ops_bench BM_FaceShrinkInverseAndRefresh).
 //
 // Method (the same for sheets, edges linked through quads, and for chords, quads linked through hexes).
 // The region is the entities whose links may have changed: for sheets the created edges, the surviving
