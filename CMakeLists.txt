@@ -25,13 +25,26 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # The library: one folder per layer; each layer includes only the layers listed before it.
-set(HEXDUAL_LAYERS topology mesh geometry io validate generate dual ops search)
+set(HEXDUAL_LAYERS topology mesh geometry io validate generate dual ops flip search)
 set(HEXDUAL_SOURCES)
 foreach(layer IN LISTS HEXDUAL_LAYERS)
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
   list(APPEND HEXDUAL_SOURCES ${layer_sources})
 endforeach()
+
+# The flip recipes in data/flips/ are data the library reads: compiled in as a table of strings.
+file(GLOB HEXDUAL_RECIPE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/flips/*.recipe)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HEXDUAL_RECIPE_FILES})
+set(recipe_table "")
+foreach(recipe_file IN LISTS HEXDUAL_RECIPE_FILES)
+  get_filename_component(recipe_side ${recipe_file} NAME_WE)
+  file(READ ${recipe_file} recipe_text)
+  string(APPEND recipe_table "{\"${recipe_side}\", R\"hexdual_recipe(${recipe_text})hexdual_recipe\"},\n")
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/flip_recipe_data.inc CONTENT "${recipe_table}" @ONLY)
+
 add_library(hexdual_lib ${HEXDUAL_SOURCES})
+target_include_directories(hexdual_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(hexdual_lib PROPERTIES OUTPUT_NAME hexdual)
 target_include_directories(hexdual_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hexdual_lib PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)

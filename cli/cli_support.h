@@ -69,5 +69,6 @@ void add_sheet_diagram_command(CLI::App& app, const GlobalOptions& options, int&
 void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 void add_compare_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
+void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 
 }  // namespace hexdual::cli

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   add_apply_command(app, options, exit_code);
   add_compare_command(app, options, exit_code);
   add_quality_command(app, options, exit_code);
+  add_flip_command(app, options, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

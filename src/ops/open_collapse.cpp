@@ -472,6 +472,7 @@ void OpenCollapsePlan::assign_sides() {
       refuse("cut-not-two-sided", name(h) + " at a split entity is on neither side of the patch");
   // Side 0 keeps the original entities: the side of the outside, if the patch touches it.
   std::size_t side0 = uf.find(node_of(t_.quad_hexes(patch_.kept.front())[0]));
+  if (patch_.keep_side.is_valid() && hex_index_.contains(patch_.keep_side)) side0 = uf.find(node_of(patch_.keep_side));
   if (components.contains(uf.find(outside))) side0 = uf.find(outside);
   for (HexHandle h : region_hexes_)
     side_[h] = touched_hexes_.contains(h) && uf.find(node_of(h)) != side0 ? 1 : 0;

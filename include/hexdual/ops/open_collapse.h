@@ -28,6 +28,8 @@
 // A split vertex's two copies move by +-1/4 of the mean offset from its patch quads' centres to the centres
 // of their hexes on the new side (a boundary vertex's original stays). No NaN: nothing is normalised.
 //
+// created_vertices are the copies of the split vertices (the vertices inside the path), in the order of the
+// split vertices' handles.
 // Every hex that contains a changed entity is re-created (new handle, same label): the TopologyChange lists
 // it as deleted and created; modified_hexes stays empty. Hexes elsewhere keep their handles.
 #pragma once
@@ -44,6 +46,11 @@ struct OpenCollapsePatch {
   std::vector<QuadHandle> kept;    ///< group A: its entities survive (Q1 in the two-quad form)
   std::vector<QuadHandle> merged;  ///< group B: merged into A by the reflection across the path (Q2)
   std::vector<EdgeHandle> path;    ///< the edges A and B share, in any order; empty: derived from A and B
+  /// Optional: a hex on the side of the patch that keeps the original entities (the other side gets the
+  /// copies and its hexes are re-created). Ignored when the patch touches the boundary: then the outside's
+  /// side keeps them. Default: the side of the first hex of kept.front(). A flip run inside a bigger mesh
+  /// names a hex outside the flip's region here, so that nothing outside the region changes handle.
+  HexHandle keep_side;
 };
 
 /// The patch of the two-quad form: kept = {q1}, merged = {q2}, path = the k = 1, 2 or 3 consecutive edges

@@ -1,0 +1,210 @@
+// hexdual flip: Bern's flips, each run as its recipe of dual operations (data/flips/), where the flip's
+// configuration occurs in a mesh; --list shows where they occur; --recipe-of prints a recipe.
+#include <fmt/core.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_support.h"
+#include "hexdual/flip/apply_flip.h"
+#include "hexdual/flip/flip_place.h"
+#include "hexdual/flip/flip_recipe.h"
+#include "hexdual/flip/reverse_flip_recipe.h"
+#include "hexdual/generate/bern_flip.h"
+#include "hexdual/ops/operation_call.h"
+#include "hexdual/ops/operation_error.h"
+
+namespace hexdual::cli {
+
+namespace {
+
+struct FlipArguments {
+  std::string input, output, from, recipe_file, recipe_of, reverse_of;
+  std::vector<std::string> at;
+  bool list = false, json = false;
+};
+
+// The two sides of a 4-4 flip are the same configuration: list it once, under the first name.
+bool listed_under_other_name(const std::string& side) { return side == "11b" || side == "00b"; }
+
+nlohmann::json place_json(const HexMesh& mesh, const FlipPlace& place) {
+  nlohmann::json hexes = nlohmann::json::array(), centroids = nlohmann::json::array();
+  for (HexHandle h : place.hexes) {
+    hexes.push_back(h.index());
+    const Vec3 c = mesh.centroid(h);
+    centroids.push_back({c.x(), c.y(), c.z()});
+  }
+  nlohmann::json j{{"flip", place.side}, {"hexes", hexes}, {"centroids", centroids}};
+  if (place.side == "11a" || place.side == "00a") j["also"] = std::string(bern_flip_other_side(place.side));
+  return j;
+}
+
+std::string place_text(const HexMesh& mesh, const FlipPlace& place) {
+  std::string text = fmt::format("{:>4}  hexes", place.side);
+  for (HexHandle h : place.hexes) text += fmt::format(" {}", h.index());
+  const Vec3 c = mesh.centroid(place.hexes.front());
+  return text + fmt::format("  (hex {} at {:g},{:g},{:g})", place.hexes.front().index(), c.x(), c.y(), c.z());
+}
+
+void list_places(const HexMesh& mesh, const FlipArguments& args, const GlobalOptions& options) {
+  nlohmann::json places = nlohmann::json::array();
+  nlohmann::json counts = nlohmann::json::object();
+  std::string text;
+  for (const std::string& side : bern_flip_side_names()) {
+    if (listed_under_other_name(side)) continue;
+    const std::vector<FlipPlace> found = find_flip_places(mesh, side);
+    counts[side] = found.size();
+    for (const FlipPlace& place : found) {
+      if (args.json) places.push_back(place_json(mesh, place));
+      else text += place_text(mesh, place) + "\n";
+    }
+  }
+  if (args.json) {
+    fmt::print("{}\n", nlohmann::json{{"places", places}, {"counts", counts}}.dump(2));
+    return;
+  }
+  say(options, text);
+  std::string summary = "places:";
+  for (const auto& [side, n] : counts.items()) summary += fmt::format(" {} {}", side, n.get<std::size_t>());
+  say(options, summary + " (11a and 00a include 11b and 00b: the two sides of a 4-4 flip are one configuration)\n");
+}
+
+FlipRecipe read_recipe(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CliError(exit_bad_input, path + ": cannot be opened");
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    return parse_flip_recipe(text.str());
+  } catch (const std::invalid_argument& error) {
+    throw CliError(exit_bad_input, path + ": " + error.what());
+  }
+}
+
+FlipRecipe recipe_for(const FlipArguments& args) {
+  if (!args.recipe_file.empty()) {
+    FlipRecipe recipe = read_recipe(args.recipe_file);
+    if (recipe.from != args.from)
+      throw CliError(exit_bad_input, fmt::format("{}: the recipe starts from {}, not --from {}", args.recipe_file,
+                                                 recipe.from, args.from));
+    return recipe;
+  }
+  std::optional<FlipRecipe> recipe = builtin_flip_recipe(args.from);
+  if (!recipe)
+    throw CliError(exit_failed, fmt::format("flip {}: no composition of AP, OC and FS is known for this flip "
+                                            "(docs/flips.md says what the search shows); give one with --recipe",
+                                            args.from));
+  return *recipe;
+}
+
+std::vector<HexHandle> selected_hexes(const HexMesh& mesh, const std::vector<std::string>& at) {
+  std::vector<HexHandle> hexes;
+  for (const std::string& text : at) {
+    EntitySelector selector;
+    try {
+      selector = parse_selector(text);
+    } catch (const std::invalid_argument& error) {
+      throw CliError(exit_bad_input, fmt::format("--at {}: {}", text, error.what()));
+    }
+    if (selector.kind != EntityKind::hex)
+      throw CliError(exit_bad_input, fmt::format("--at {}: name a hex (hex:ID or hex@x,y,z)", text));
+    std::vector<std::uint32_t> ids;
+    try {
+      ids = select_entities(mesh, selector);
+    } catch (const OperationError& error) {
+      throw CliError(exit_failed, fmt::format("--at {}: {}", text, error.what()));
+    }
+    if (ids.size() != 1) {
+      std::string list;
+      for (std::uint32_t id : ids) list += fmt::format(" hex:{}", id);
+      throw CliError(exit_failed, fmt::format("--at {}: {} hexes are equally near:{}", text, ids.size(), list));
+    }
+    hexes.push_back(HexHandle(ids[0]));
+  }
+  return hexes;
+}
+
+void run_flip(const FlipArguments& args, const GlobalOptions& options) {
+  if (args.output.empty()) throw CliError(exit_bad_input, "flip: give -o OUT (or --list)");
+  try {
+    (void)bern_flip_other_side(args.from);
+  } catch (const std::invalid_argument& error) {
+    throw CliError(exit_bad_input, fmt::format("--from: {}", error.what()));
+  }
+  const FlipRecipe recipe = recipe_for(args);
+  ReadResult read = load_mesh(args.input, options);
+  HexMesh& mesh = read.mesh;
+  const std::vector<HexHandle> at = selected_hexes(mesh, args.at);
+  const std::vector<FlipPlace> places = find_flip_places(mesh, args.from, at);
+  if (places.size() != 1) {
+    std::string text = places.empty()
+                           ? fmt::format("the configuration of side {} does not occur{}", args.from,
+                                         at.empty() ? "" : " at the hexes given by --at")
+                           : fmt::format("the configuration of side {} occurs {} times{}; name one with --at:",
+                                         args.from, places.size(), at.empty() ? "" : " at the hexes given");
+    for (std::size_t i = 0; i < places.size() && i < 20; ++i) text += "\n  " + place_text(mesh, places[i]);
+    if (places.size() > 20) text += fmt::format("\n  ... and {} more", places.size() - 20);
+    throw CliError(exit_failed, fmt::format("flip {}: {}", args.input, text));
+  }
+  FlipResult result;
+  try {
+    result = apply_flip(mesh, places.front(), recipe);
+  } catch (const OperationError& error) {
+    throw CliError(exit_failed, fmt::format("flip {}: {}", args.from, error.what()));
+  }
+  for (std::size_t i = 0; i < result.steps.size(); ++i)
+    say(options, fmt::format("step {}: {}   ({})\n", i + 1, format_recipe_step(recipe.steps[i]), result.steps[i]));
+  save_mesh(args.output, mesh, options);
+  say(options, fmt::format("flipped {} into {}: {} hexes replaced by {}; wrote {} ({} hexes)\n", args.from,
+                           bern_flip_other_side(args.from), result.change.deleted_hexes.size(), result.hexes.size(),
+                           args.output, mesh.topology().num_hexes()));
+}
+
+}  // namespace
+
+void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
+  auto* command = app.add_subcommand(
+      "flip", "Bern's flips as compositions of the dual operations: apply one, --list where they occur, or print "
+              "a recipe");
+  auto args = std::make_shared<FlipArguments>();
+  command->add_option("IN", args->input, "input mesh");
+  command->add_option("--from", args->from,
+                      "the side to flip: 30 03 20 02 10 01 21 12 11a 11b 00a 00b (30 turns one hex into 7)");
+  command->add_option("--at", args->at, "a hex of the configuration: hex:ID or hex@x,y,z (repeatable)");
+  command->add_option("-o,--output", args->output, "output mesh");
+  command->add_option("--recipe", args->recipe_file, "a recipe file to use instead of the built-in one");
+  command->add_flag("--list", args->list, "list every place where some flip's configuration occurs");
+  command->add_flag("--json", args->json, "with --list: print JSON");
+  command->add_option("--recipe-of", args->recipe_of, "print the built-in recipe that starts from this side");
+  command->add_option("--reverse-recipe", args->reverse_of,
+                      "print the recipe for the way back, derived from the recipe in this file");
+  command->callback([&options, &exit_code, args] {
+    if (!args->recipe_of.empty()) {
+      std::optional<FlipRecipe> recipe;
+      try {
+        recipe = builtin_flip_recipe(args->recipe_of);
+      } catch (const std::invalid_argument& error) {
+        throw CliError(exit_bad_input, fmt::format("--recipe-of: {}", error.what()));
+      }
+      if (!recipe) throw CliError(exit_failed, fmt::format("no recipe is known for side {}", args->recipe_of));
+      fmt::print("{}", format_flip_recipe(*recipe));
+    } else if (!args->reverse_of.empty()) {
+      try {
+        fmt::print("{}", format_flip_recipe(reverse_flip_recipe(read_recipe(args->reverse_of))));
+      } catch (const OperationError& error) {
+        throw CliError(exit_failed, fmt::format("{}: {}", args->reverse_of, error.what()));
+      }
+    } else if (args->input.empty()) {
+      throw CliError(exit_bad_input, "flip: give IN (or --recipe-of / --reverse-recipe)");
+    } else if (args->list) {
+      list_places(load_mesh(args->input, options).mesh, *args, options);
+    } else {
+      if (args->from.empty()) throw CliError(exit_bad_input, "flip: give --from SIDE (or --list)");
+      run_flip(*args, options);
+    }
+    exit_code = exit_ok;
+  });
+}
+
+}  // namespace hexdual::cli

@@ -1,0 +1,32 @@
+// Where a flip's configuration occurs in a mesh.
+//
+// A place of side S (a side of one of Bern's flips, generate/bern_flip.h) is an embedding of S's hexes into
+// the mesh: hex k of S goes to a hex of the mesh, vertex i to a vertex, one to one, preserving every corner
+// and every quad S's hexes share. The vertices, edges and quads inside S (not on its boundary) must have no
+// hex outside the place, so that replacing the place by the other side changes nothing around it; and the
+// other side, put in its place, must meet every hex around in one common face (none, a vertex, or an edge
+// or quad of the boundary), so that a cell complex stays one. Places are listed once per set of hexes (the
+// symmetries of S give the same place several times).
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hexdual/mesh/hex_mesh.h"
+
+namespace hexdual {
+
+struct FlipPlace {
+  std::string side;                    ///< the side matched: "30", "03", ..., "00b"
+  std::vector<HexHandle> hexes;        ///< hexes[k]: the mesh hex playing the side's hex k
+  std::vector<VertexHandle> vertices;  ///< vertices[i]: the mesh vertex playing the side's vertex i (v(i+1))
+};
+
+/// Every place of `side` in `mesh` whose hexes include all of `containing`, in the order of their smallest
+/// hex handle. Throws std::invalid_argument for an unknown side.
+[[nodiscard]] std::vector<FlipPlace> find_flip_places(const HexMesh& mesh, std::string_view side,
+                                                      std::span<const HexHandle> containing = {});
+
+}  // namespace hexdual

@@ -1,0 +1,333 @@
+#include "hexdual/flip/apply_flip.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <map>
+#include <set>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "hexdual/flip/recipe_state.h"
+#include "hexdual/generate/bern_flip.h"
+#include "hexdual/mesh/mesh_isomorphism.h"
+#include "hexdual/ops/all_or_nothing.h"
+#include "hexdual/ops/open_collapse.h"
+#include "hexdual/ops/operation_call.h"
+#include "hexdual/ops/operation_error.h"
+#include "hexdual/topology/isomorphism.h"
+
+namespace hexdual {
+
+namespace {
+
+[[noreturn]] void refuse(const std::string& precondition, const std::string& message) {
+  throw OperationError("flip", precondition, message);
+}
+
+// The place's hexes as a mesh of their own, with the maps back to the mesh they come from.
+struct Region {
+  HexMesh mesh;
+  std::vector<VertexHandle> vertex_origin;
+  std::vector<QuadHandle> quad_origin;
+  std::vector<HexHandle> hex_origin;
+  std::unordered_map<VertexHandle, VertexHandle> vertex_of;  // mesh vertex -> region vertex
+};
+
+Region extract_region(const HexMesh& mesh, const std::vector<HexHandle>& hexes) {
+  const HexTopology& t = mesh.topology();
+  Region r;
+  std::unordered_map<EdgeHandle, EdgeHandle> edge_of;
+  std::unordered_map<QuadHandle, QuadHandle> quad_of;
+  auto vertex = [&](VertexHandle v) {
+    auto [it, fresh] = r.vertex_of.try_emplace(v);
+    if (fresh) {
+      it->second = r.mesh.add_vertex(mesh.position(v));
+      r.vertex_origin.push_back(v);
+    }
+    return it->second;
+  };
+  auto edge = [&](EdgeHandle e) {
+    auto [it, fresh] = edge_of.try_emplace(e);
+    if (fresh) it->second = r.mesh.add_edge(vertex(t.edge_vertices(e)[0]), vertex(t.edge_vertices(e)[1]));
+    return it->second;
+  };
+  auto quad = [&](QuadHandle q) {
+    auto [it, fresh] = quad_of.try_emplace(q);
+    if (fresh) {
+      std::array<VertexHandle, 4> v;
+      std::array<EdgeHandle, 4> e;
+      for (int i = 0; i < 4; ++i) {
+        v[i] = vertex(t.quad_vertices(q)[i]);
+        e[i] = edge(t.quad_edges(q)[i]);
+      }
+      it->second = r.mesh.add_quad(v, e);
+      r.quad_origin.push_back(q);
+    }
+    return it->second;
+  };
+  for (HexHandle h : hexes) {
+    std::array<VertexHandle, 8> v;
+    std::array<QuadHandle, 6> q;
+    for (int i = 0; i < 8; ++i) v[i] = vertex(t.hex_vertices(h)[i]);
+    for (int f = 0; f < 6; ++f) q[f] = quad(t.hex_quads(h)[f]);
+    r.mesh.add_hex(v, q);
+    r.hex_origin.push_back(h);
+  }
+  return r;
+}
+
+// The vertices on the boundary quads of a mesh.
+std::vector<VertexHandle> boundary_vertices(const HexTopology& t) {
+  std::set<VertexHandle> on;
+  for (QuadHandle q : t.quads())
+    if (t.is_boundary(q))
+      for (VertexHandle v : t.quad_vertices(q)) on.insert(v);
+  return {on.begin(), on.end()};
+}
+
+// The lockstep run of one recipe.
+class FlipRun {
+ public:
+  FlipRun(HexMesh& mesh, const FlipPlace& place, const FlipRecipe& recipe)
+      : mesh_(mesh), place_(place), recipe_(recipe), canonical_(place.side) {
+    region_.assign(place.hexes.begin(), place.hexes.end());
+    for (VertexHandle v : boundary_vertices(canonical_.mesh().topology())) {
+      rim_.emplace_back(v, place.vertices[v.index()]);
+      rim_positions_[place.vertices[v.index()]] = mesh.position(place.vertices[v.index()]);
+    }
+  }
+
+  FlipResult run() {
+    for (const RecipeStep& step : recipe_.steps) run_step(step);
+    check_result();
+    place_inside_vertices();
+    FlipResult result;
+    result.change = net_change();
+    result.hexes = region_;
+    result.steps = steps_;
+    return result;
+  }
+
+ private:
+  void run_step(const RecipeStep& step) {
+    const std::string where = "step " + std::to_string(step.line) + " '" + format_recipe_step(step) + "'";
+    OperationCall call;
+    try {
+      call = canonical_.resolve(step);
+    } catch (const OperationError& error) {
+      refuse("recipe-step", where + " does not apply to side " + place_.side + ": " + error.what());
+    }
+    const Region region = extract_region(mesh_, region_);
+    IsomorphismOptions options;
+    for (const auto& [c, m] : rim_) options.fixed_vertices.emplace_back(c, region.vertex_of.at(m));
+    const auto map = find_isomorphism(canonical_.mesh().topology(), region.mesh.topology(), options);
+    if (!map) refuse("in-lockstep", where + ": the place no longer matches the recipe's side (a bug)");
+    OperationCall in_mesh = call;
+    in_mesh.text.clear();
+    for (EntitySelector& s : in_mesh.arguments) {
+      s.id = s.kind == EntityKind::quad ? region.quad_origin[(*map)(QuadHandle(*s.id)).index()].index()
+                                        : region.hex_origin[(*map)(HexHandle(*s.id)).index()].index();
+      s.text = (s.kind == EntityKind::quad ? "quad:" : "hex:") + std::to_string(*s.id);
+      in_mesh.text += (in_mesh.text.empty() ? "" : " ") + s.text;
+    }
+    in_mesh.text = call.name + " " + in_mesh.text;
+    steps_.push_back(in_mesh.text);
+    const std::set<HexHandle> inside(region_.begin(), region_.end());
+    const auto outside_before = hexes_next_to(in_mesh, inside);
+    TopologyChange change;
+    try {
+      change = run_in_mesh(in_mesh, inside);
+    } catch (const OperationError& error) {
+      refuse("recipe-step", where + " failed in the mesh as '" + in_mesh.text + "': " + error.what());
+    }
+    (void)canonical_.apply(step);
+    track(change, inside, outside_before);
+  }
+
+  // The hexes outside the place at the vertices of the call's quads, with their corners.
+  [[nodiscard]] std::map<HexHandle, std::array<VertexHandle, 8>> hexes_next_to(const OperationCall& call,
+                                                                               const std::set<HexHandle>& inside) const {
+    const HexTopology& t = mesh_.topology();
+    std::map<HexHandle, std::array<VertexHandle, 8>> outside;
+    for (const EntitySelector& s : call.arguments) {
+      std::vector<VertexHandle> corners;
+      if (s.kind == EntityKind::quad) {
+        for (VertexHandle v : t.quad_vertices(QuadHandle(*s.id))) corners.push_back(v);
+      } else {
+        for (VertexHandle v : t.hex_vertices(HexHandle(*s.id))) corners.push_back(v);
+      }
+      for (VertexHandle v : corners)
+        for (HexHandle h : t.hexes_at_vertex(v))
+          if (!inside.contains(h)) std::copy(t.hex_vertices(h).begin(), t.hex_vertices(h).end(), outside[h].begin());
+    }
+    return outside;
+  }
+
+  TopologyChange run_in_mesh(const OperationCall& call, const std::set<HexHandle>& inside) {
+    if (!call.name.starts_with("oc")) return apply_operation(mesh_, call);
+    const HexTopology& t = mesh_.topology();
+    OpenCollapsePatch patch;
+    if (call.name == "oc-patch") {
+      for (std::size_t i = 0; i < call.arguments.size(); ++i)
+        (i < call.kept_count ? patch.kept : patch.merged).push_back(QuadHandle(*call.arguments[i].id));
+    } else {
+      patch = open_collapse_two_quad_patch(mesh_, QuadHandle(*call.arguments[0].id), QuadHandle(*call.arguments[1].id));
+    }
+    // The side outside the place keeps the original entities, so that nothing outside changes handle.
+    for (const auto* group : {&patch.kept, &patch.merged})
+      for (QuadHandle q : *group)
+        for (HexHandle h : t.quad_hexes(q))
+          if (h.is_valid() && !inside.contains(h) && !patch.keep_side.is_valid()) patch.keep_side = h;
+    return open_collapse_patch(mesh_, patch);
+  }
+
+  // The place after a step: its hexes minus the deleted, plus the created that are not re-created
+  // neighbours (an open-collapse re-creates the hexes at what it changes, outside ones included).
+  void track(const TopologyChange& change, const std::set<HexHandle>& inside,
+             std::map<HexHandle, std::array<VertexHandle, 8>> outside) {
+    const HexTopology& t = mesh_.topology();
+    std::vector<std::array<VertexHandle, 8>> recreated;
+    for (HexHandle h : change.deleted_hexes)
+      if (!inside.contains(h) && outside.contains(h)) recreated.push_back(outside.at(h));
+    std::erase_if(region_, [&](HexHandle h) { return !t.is_alive(h); });
+    for (HexHandle h : change.created_hexes) {
+      std::array<VertexHandle, 8> corners;
+      std::copy(t.hex_vertices(h).begin(), t.hex_vertices(h).end(), corners.begin());
+      const auto match = std::find(recreated.begin(), recreated.end(), corners);
+      if (match != recreated.end()) {
+        recreated.erase(match);
+        continue;
+      }
+      region_.push_back(h);
+    }
+    record(change);
+  }
+
+  void record(const TopologyChange& c) {
+    auto merge = [](auto& created, auto& deleted, const auto& made, const auto& gone) {
+      for (auto h : gone) {
+        if (created.erase(h) == 0) deleted.insert(h);
+      }
+      created.insert(made.begin(), made.end());
+    };
+    merge(created_v_, deleted_v_, c.created_vertices, c.deleted_vertices);
+    merge(created_e_, deleted_e_, c.created_edges, c.deleted_edges);
+    merge(created_q_, deleted_q_, c.created_quads, c.deleted_quads);
+    merge(created_h_, deleted_h_, c.created_hexes, c.deleted_hexes);
+  }
+
+  [[nodiscard]] TopologyChange net_change() const {
+    TopologyChange c;
+    const std::set<HexHandle> inside(region_.begin(), region_.end());
+    c.created_vertices.assign(created_v_.begin(), created_v_.end());
+    c.deleted_vertices.assign(deleted_v_.begin(), deleted_v_.end());
+    c.created_edges.assign(created_e_.begin(), created_e_.end());
+    c.deleted_edges.assign(deleted_e_.begin(), deleted_e_.end());
+    c.created_quads.assign(created_q_.begin(), created_q_.end());
+    c.deleted_quads.assign(deleted_q_.begin(), deleted_q_.end());
+    for (HexHandle h : created_h_)
+      if (inside.contains(h)) c.created_hexes.push_back(h);
+    for (HexHandle h : deleted_h_)
+      if (std::find(place_.hexes.begin(), place_.hexes.end(), h) != place_.hexes.end()) c.deleted_hexes.push_back(h);
+    return c;
+  }
+
+  // The place must now hold the other side, with its boundary where it was.
+  void check_result() {
+    const HexMesh other = make_bern_flip_side(bern_flip_other_side(place_.side));
+    const Region region = extract_region(mesh_, region_);
+    const auto pairs = pair_boundary_vertices(canonical_.mesh(), other, 1e-9);
+    if (!pairs) refuse("result", "the recipe moved the boundary of side " + place_.side + " (a bug)");
+    IsomorphismOptions options;
+    std::map<VertexHandle, VertexHandle> mesh_of;  // canonical boundary vertex -> mesh vertex
+    for (const auto& [c, m] : rim_) mesh_of[c] = m;
+    for (const auto& [c, o] : *pairs) options.fixed_vertices.emplace_back(o, region.vertex_of.at(mesh_of.at(c)));
+    other_to_region_ = find_isomorphism(other.topology(), region.mesh.topology(), options);
+    if (!other_to_region_)
+      refuse("result", "the recipe for " + place_.side + " did not give side " +
+                           std::string(bern_flip_other_side(place_.side)) + " with the boundary fixed");
+    region_origin_ = region.vertex_origin;
+    other_ = other;
+  }
+
+  void place_inside_vertices() {
+    const HexTopology& o = other_.topology();
+    std::vector<Eigen::Vector3d> from, to;
+    for (const auto& [c, m] : rim_) {
+      (void)c;
+      to.push_back(rim_positions_.at(m));
+    }
+    std::vector<VertexHandle> boundary, inside;
+    const std::vector<VertexHandle> on = boundary_vertices(o);
+    for (VertexHandle v : o.vertices())
+      (std::binary_search(on.begin(), on.end(), v) ? boundary : inside).push_back(v);
+    from.clear();
+    to.clear();
+    for (VertexHandle v : boundary) {
+      from.push_back(other_.position(v));
+      to.push_back(mesh_.position(region_origin_[(*other_to_region_)(v).index()]));
+    }
+    // Affine least-squares fit of the other side's boundary onto the place's boundary.
+    Eigen::MatrixXd a(from.size(), 4), b(from.size(), 3);
+    for (std::size_t i = 0; i < from.size(); ++i) {
+      a.row(static_cast<Eigen::Index>(i)) << from[i].x(), from[i].y(), from[i].z(), 1.0;
+      b.row(static_cast<Eigen::Index>(i)) = to[i].transpose();
+    }
+    const Eigen::MatrixXd fit = a.colPivHouseholderQr().solve(b);
+    auto affine = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+      return (Eigen::RowVector4d(p.x(), p.y(), p.z(), 1.0) * fit).transpose();
+    };
+    for (VertexHandle v : inside) {
+      const Eigen::Vector3d p = other_.position(v);
+      Eigen::Vector3d residual = Eigen::Vector3d::Zero();
+      double weights = 0.0;
+      for (std::size_t i = 0; i < from.size(); ++i) {
+        const double d2 = (from[i] - p).squaredNorm();
+        const double w = 1.0 / std::max(d2 * d2, 1e-300);
+        residual += w * (to[i] - affine(from[i]));
+        weights += w;
+      }
+      Eigen::Vector3d q = affine(p) + residual / weights;
+      if (!q.allFinite()) q = affine(p);
+      mesh_.set_position(region_origin_[(*other_to_region_)(v).index()], q);
+    }
+    for (const auto& [m, p] : rim_positions_) mesh_.set_position(m, p);
+  }
+
+  HexMesh& mesh_;
+  const FlipPlace& place_;
+  const FlipRecipe& recipe_;
+  RecipeState canonical_;
+  std::vector<HexHandle> region_;
+  std::vector<std::pair<VertexHandle, VertexHandle>> rim_;  // canonical boundary vertex -> mesh vertex
+  std::map<VertexHandle, Vec3> rim_positions_;
+  std::vector<std::string> steps_;
+  std::set<VertexHandle> created_v_, deleted_v_;
+  std::set<EdgeHandle> created_e_, deleted_e_;
+  std::set<QuadHandle> created_q_, deleted_q_;
+  std::set<HexHandle> created_h_, deleted_h_;
+  std::optional<IsomorphismMap> other_to_region_;
+  std::vector<VertexHandle> region_origin_;
+  HexMesh other_;
+};
+
+}  // namespace
+
+FlipResult apply_flip(HexMesh& mesh, const FlipPlace& place, const FlipRecipe& recipe) {
+  if (recipe.from != place.side)
+    refuse("recipe-side", "the recipe starts from side " + recipe.from + ", the place is side " + place.side);
+  const HexTopology& t = mesh.topology();
+  for (HexHandle h : place.hexes)
+    if (!t.is_alive(h)) refuse("place-exists", "hex " + std::to_string(h.index()) + " of the place does not exist");
+  return all_or_nothing(mesh, [&] { return FlipRun(mesh, place, recipe).run(); });
+}
+
+FlipResult apply_flip(HexMesh& mesh, const FlipPlace& place) {
+  const std::optional<FlipRecipe> recipe = builtin_flip_recipe(place.side);
+  if (!recipe)
+    refuse("recipe-known", "no composition of the dual operations is known for the flip from side " + place.side +
+                               " (see docs/flips.md)");
+  return apply_flip(mesh, place, *recipe);
+}
+
+}  // namespace hexdual

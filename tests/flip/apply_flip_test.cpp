@@ -1,0 +1,213 @@
+// Flips applied in place: on the sides themselves, on the convex and MOAB files, inside grids (the rest
+// untouched, the whole a valid cell complex), chains of flips, parity, and all-or-nothing.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+#include "hexdual/flip/apply_flip.h"
+#include "hexdual/flip/flip_place.h"
+#include "hexdual/flip/flip_recipe.h"
+#include "hexdual/generate/bern_flip.h"
+#include "hexdual/generate/grid.h"
+#include "hexdual/generate/pad_boundary.h"
+#include "hexdual/io/mesh_io.h"
+#include "hexdual/mesh/mesh_isomorphism.h"
+#include "hexdual/ops/operation_error.h"
+#include "hexdual/validate/validate.h"
+#include "ops/ops_test_support.h"
+#include "test_support.h"
+
+namespace hexdual {
+namespace {
+
+using test::counts;
+using test::fingerprint;
+using test::topology_errors;
+
+const std::vector<std::string> sides_with_recipes{"30", "03", "20", "02", "10", "01", "21", "12", "00a", "00b"};
+
+FlipResult flip_only_place(HexMesh& mesh, const std::string& side) {
+  const std::vector<FlipPlace> places = find_flip_places(mesh, side);
+  if (places.size() != 1) throw std::runtime_error(side + " occurs " + std::to_string(places.size()) + " times");
+  return apply_flip(mesh, places.front());
+}
+
+std::multiset<std::array<VertexHandle, 8>> corner_lists(const HexMesh& mesh, const std::set<HexHandle>& leave_out) {
+  std::multiset<std::array<VertexHandle, 8>> lists;
+  for (HexHandle h : mesh.topology().hexes()) {
+    if (leave_out.contains(h)) continue;
+    std::array<VertexHandle, 8> c;
+    std::copy(mesh.topology().hex_vertices(h).begin(), mesh.topology().hex_vertices(h).end(), c.begin());
+    lists.insert(c);
+  }
+  return lists;
+}
+
+TEST(ApplyFlip, EachSideBecomesTheOtherSideWithValidConvexGeometry) {
+  for (const std::string& side : sides_with_recipes) {
+    HexMesh mesh = make_bern_flip_side(side);
+    const FlipResult result = flip_only_place(mesh, side);
+    const HexMesh other = make_bern_flip_side(bern_flip_other_side(side));
+    EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, other, 1e-9).has_value()) << side;
+    EXPECT_EQ(result.hexes.size(), other.topology().num_hexes()) << side;
+    // The other side's convex coordinates are used inside: every corner Jacobian is positive.
+    EXPECT_TRUE(validate(mesh).valid) << side;
+  }
+}
+
+TEST(ApplyFlip, ConvexFilesFlipIntoTheirPartners) {
+  for (const std::string& side : sides_with_recipes) {
+    const std::string other(bern_flip_other_side(side));
+    HexMesh mesh = read_mesh(test::shared_data() / "bern-flips-convex" / ("side_" + side + ".mesh")).mesh;
+    const HexMesh partner = read_mesh(test::shared_data() / "bern-flips-convex" / ("side_" + other + ".mesh")).mesh;
+    (void)flip_only_place(mesh, side);
+    EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, partner, 1e-9).has_value()) << side;
+  }
+}
+
+TEST(ApplyFlip, MoabMeshesFlipIntoTheirPartners) {
+  // MOAB's before/after pairs: hexAB.vtk and hexBA.vtk share their boundary; 111/112 and 001/002 are the
+  // two sides of the 4-4 flips (which of 00a/00b a file is, the places tell).
+  const std::vector<std::pair<std::string, std::string>> pairs{
+      {"30", "03"}, {"03", "30"}, {"20", "02"}, {"02", "20"}, {"10", "01"}, {"01", "10"},
+      {"21", "12"}, {"12", "21"}, {"001", "002"}, {"002", "001"}};
+  for (const auto& [a, b] : pairs) {
+    HexMesh mesh = read_mesh(test::shared_data() / "bern-flips-moab" / ("hex" + a + ".vtk")).mesh;
+    const HexMesh partner = read_mesh(test::shared_data() / "bern-flips-moab" / ("hex" + b + ".vtk")).mesh;
+    std::string side = a.size() == 2 ? a : "";
+    if (side.empty())
+      for (const char* s : {"00a", "00b"})
+        if (find_flip_places(mesh, s).size() == 1 && find_flip_places(mesh, s)[0].hexes.size() == 4) side = s;
+    ASSERT_FALSE(side.empty()) << a;
+    const std::vector<FlipPlace> places = find_flip_places(mesh, side);
+    ASSERT_EQ(places.size(), 1u) << "hex" << a << ".vtk as side " << side;
+    (void)apply_flip(mesh, places.front());
+    EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, partner, 1e-6).has_value()) << "hex" << a << " -> hex" << b;
+  }
+}
+
+TEST(ApplyFlip, InsideAGridOnlyThePlaceChanges) {
+  for (const std::string side : {"30", "20", "21"}) {
+    HexMesh mesh = make_grid(GridOptions{4, 4, 4});
+    const HexMesh before = mesh;
+    const HexHandle inner(21);  // (1,1,1)
+    const HexHandle c[] = {inner};
+    const std::vector<FlipPlace> places = find_flip_places(mesh, side, c);
+    ASSERT_FALSE(places.empty()) << side;
+    const FlipPlace place = places.front();
+    const FlipResult result = apply_flip(mesh, place);
+    EXPECT_TRUE(topology_errors(mesh).empty()) << side;
+    // Every hex away from the place keeps its corners, every old vertex its position.
+    const std::set<HexHandle> old_place(place.hexes.begin(), place.hexes.end());
+    const std::set<HexHandle> new_place(result.hexes.begin(), result.hexes.end());
+    EXPECT_EQ(corner_lists(before, old_place), corner_lists(mesh, new_place)) << side;
+    for (VertexHandle v : before.topology().vertices())
+      if (mesh.topology().is_alive(v)) EXPECT_EQ(mesh.position(v), before.position(v)) << side;
+    // The counts change as the two sides differ.
+    const auto a = counts(make_bern_flip_side(side)), b = counts(make_bern_flip_side(bern_flip_other_side(side)));
+    const auto n0 = counts(before), n1 = counts(mesh);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(n1[i] - n0[i], b[i] - a[i]) << side << " count " << i;
+  }
+}
+
+TEST(ApplyFlip, AFlipAndItsReverseGiveTheGridBack) {
+  for (const std::string side : {"30", "20", "21"}) {
+    HexMesh mesh = make_grid(GridOptions{3, 3, 3});
+    const HexMesh grid = mesh;
+    const HexHandle centre[] = {HexHandle(13)};
+    const FlipResult there = apply_flip(mesh, find_flip_places(mesh, side, centre).front());
+    const std::string other(bern_flip_other_side(side));
+    const std::vector<FlipPlace> back = find_flip_places(mesh, other, there.hexes);
+    ASSERT_EQ(back.size(), 1u) << side;
+    (void)apply_flip(mesh, back.front());
+    EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, grid, 1e-9).has_value()) << side;
+    EXPECT_TRUE(validate(mesh).valid) << side;
+  }
+}
+
+TEST(ApplyFlip, EachSideFlipsInsideAPaddedCopyOfItself) {
+  // The side with a layer of hexes around it: the flip changes only the inside, and the result is the
+  // other side with the same layer around it.
+  for (const std::string& side : sides_with_recipes) {
+    HexMesh mesh = pad_boundary(make_bern_flip_side(side));
+    const HexMesh before = mesh;
+    std::vector<HexHandle> inside;
+    for (std::uint32_t i = 0; i < make_bern_flip_side(side).topology().num_hexes(); ++i) inside.emplace_back(i);
+    const std::vector<FlipPlace> places = find_flip_places(mesh, side, inside);
+    ASSERT_EQ(places.size(), 1u) << side;
+    const FlipResult result = apply_flip(mesh, places.front());
+    const std::set<HexHandle> old_place(inside.begin(), inside.end());
+    const std::set<HexHandle> new_place(result.hexes.begin(), result.hexes.end());
+    EXPECT_EQ(corner_lists(before, old_place), corner_lists(mesh, new_place)) << side;
+    const HexMesh expected = pad_boundary(make_bern_flip_side(bern_flip_other_side(side)));
+    EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, expected, 1e-9).has_value()) << side;
+    EXPECT_TRUE(validate(mesh).valid) << side;
+  }
+}
+
+TEST(ApplyFlip, ConfigurationsThatNoGridHasAppearAfterFlips) {
+  // No grid has a (1,0) or (1,1) place (no interior edge of valence 3); a few flips make them. Then the
+  // (1,0) flip there, and the (0,1) flip of its result, keep the mesh a valid cell complex.
+  HexMesh mesh = make_grid(GridOptions{3, 3, 3});
+  std::mt19937 random(1);
+  std::vector<FlipPlace> tens;
+  for (int round = 0; round < 30 && tens.empty(); ++round) {
+    std::vector<FlipPlace> places;
+    for (const char* side : {"30", "20", "21"})
+      for (FlipPlace& p : find_flip_places(mesh, side)) places.push_back(std::move(p));
+    (void)apply_flip(mesh, places[random() % places.size()]);
+    tens = find_flip_places(mesh, "10");
+  }
+  ASSERT_FALSE(tens.empty());
+  const FlipResult ten = apply_flip(mesh, tens.front());
+  EXPECT_TRUE(topology_errors(mesh).empty()) << testing::PrintToString(topology_errors(mesh));
+  const std::vector<FlipPlace> ones = find_flip_places(mesh, "01", ten.hexes);
+  ASSERT_EQ(ones.size(), 1u);
+  (void)apply_flip(mesh, ones.front());
+  EXPECT_TRUE(topology_errors(mesh).empty()) << testing::PrintToString(topology_errors(mesh));
+}
+
+TEST(ApplyFlip, ParityOfTheHexCountNeverChanges) {
+  std::mt19937 random(7);
+  HexMesh mesh = make_grid(GridOptions{3, 3, 3});
+  const std::size_t parity = mesh.topology().num_hexes() % 2;
+  int flips = 0;
+  for (int round = 0; round < 12; ++round) {
+    std::vector<FlipPlace> places;
+    for (const std::string& side : sides_with_recipes)
+      for (FlipPlace& p : find_flip_places(mesh, side)) places.push_back(std::move(p));
+    ASSERT_FALSE(places.empty());
+    const FlipPlace& place = places[random() % places.size()];
+    (void)apply_flip(mesh, place);
+    ++flips;
+    EXPECT_EQ(mesh.topology().num_hexes() % 2, parity) << "after flip " << flips << " (" << place.side << ")";
+    EXPECT_TRUE(topology_errors(mesh).empty()) << "after flip " << flips << " (" << place.side << ")";
+  }
+}
+
+TEST(ApplyFlip, AFailingRecipeLeavesTheMeshUnchanged) {
+  HexMesh mesh = make_grid(GridOptions{3, 3, 3});
+  const std::string before = fingerprint(mesh);
+  const HexHandle centre[] = {HexHandle(13)};
+  const FlipPlace place = find_flip_places(mesh, "30", centre).front();
+  // A step that cannot apply after two good ones, and a recipe that stops half-way.
+  const FlipRecipe bad_step = parse_flip_recipe(
+      "from 30\nap quad(v1 v5 v7 v3)\nfs quad(v1 v5 v7 v3):interior\nfs-inverse quad(v1 v5 v7 v3)\n");
+  const FlipRecipe half_way = parse_flip_recipe("from 30\nap quad(v1 v5 v7 v3)\n");
+  for (const FlipRecipe& recipe : {bad_step, half_way}) {
+    try {
+      (void)apply_flip(mesh, place, recipe);
+      ADD_FAILURE() << "accepted";
+    } catch (const OperationError& error) {
+      EXPECT_EQ(error.operation(), "flip");
+    }
+    EXPECT_EQ(fingerprint(mesh), before);
+  }
+  const FlipRecipe wrong_side = parse_flip_recipe("from 20\nfs quad(v2 v8 v11 v5)\n");
+  EXPECT_THROW((void)apply_flip(mesh, place, wrong_side), OperationError);
+  EXPECT_EQ(fingerprint(mesh), before);
+}
+
+}  // namespace
+}  // namespace hexdual

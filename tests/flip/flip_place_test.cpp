@@ -1,0 +1,65 @@
+// Where flip configurations occur: counts in grids by hand, the sides themselves, and the interior rule.
+#include <gtest/gtest.h>
+
+#include "hexdual/flip/flip_place.h"
+#include "hexdual/generate/bern_flip.h"
+#include "hexdual/generate/grid.h"
+
+namespace hexdual {
+namespace {
+
+HexMesh grid(int n) { return make_grid(GridOptions{n, n, n}); }
+
+TEST(FlipPlace, GridCountsByHand) {
+  const HexMesh g = grid(3);
+  // Every hex is a (3,0) side; every interior quad a (2,0) side: 3 axes x 2 layers x 9 quads.
+  EXPECT_EQ(find_flip_places(g, "30").size(), 27u);
+  EXPECT_EQ(find_flip_places(g, "20").size(), 54u);
+  // Three in a row: 3 axes x 9 lines, each of length 3.
+  EXPECT_EQ(find_flip_places(g, "21").size(), 27u);
+  // Nothing with an edge of valence 3 or an inner vertex of valence 4 in a grid.
+  for (const char* side : {"10", "01", "03", "02", "12", "11a", "11b", "00a", "00b"})
+    EXPECT_TRUE(find_flip_places(g, side).empty()) << side;
+}
+
+TEST(FlipPlace, EachSideIsOnePlaceOfItself) {
+  for (const std::string& side : bern_flip_side_names()) {
+    const HexMesh mesh = make_bern_flip_side(side);
+    const std::vector<FlipPlace> places = find_flip_places(mesh, side);
+    ASSERT_EQ(places.size(), 1u) << side;
+    EXPECT_EQ(places[0].hexes.size(), mesh.topology().num_hexes());
+    EXPECT_EQ(places[0].side, side);
+  }
+}
+
+TEST(FlipPlace, ThePlaceMapsCornersOntoCorners) {
+  const HexMesh g = grid(2);
+  for (const FlipPlace& place : find_flip_places(g, "21")) {
+    const HexMesh side = make_bern_flip_side("21");
+    for (HexHandle h : side.topology().hexes()) {
+      std::set<VertexHandle> image, corners;
+      for (VertexHandle v : side.topology().hex_vertices(h)) image.insert(place.vertices[v.index()]);
+      for (VertexHandle v : g.topology().hex_vertices(place.hexes[h.index()])) corners.insert(v);
+      EXPECT_EQ(image, corners);
+    }
+  }
+}
+
+TEST(FlipPlace, ContainingRestrictsThePlaces) {
+  const HexMesh g = grid(3);
+  const HexHandle centre(13);  // x = y = z = 1
+  const HexHandle c[] = {centre};
+  // The centre hex is in 6 face-pairs, and in 3 rows of three as the middle (the ends are on the boundary).
+  EXPECT_EQ(find_flip_places(g, "20", c).size(), 6u);
+  EXPECT_EQ(find_flip_places(g, "21", c).size(), 3u);
+  EXPECT_EQ(find_flip_places(g, "30", c).size(), 1u);
+  const HexHandle corner_and_centre[] = {HexHandle(0), centre};
+  EXPECT_TRUE(find_flip_places(g, "20", corner_and_centre).empty());
+}
+
+TEST(FlipPlace, UnknownSideIsRefused) {
+  EXPECT_THROW((void)find_flip_places(grid(1), "44"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hexdual
