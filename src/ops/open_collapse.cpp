@@ -740,7 +740,7 @@ OpenCollapsePatch open_collapse_two_quad_patch(const HexMesh& mesh, QuadHandle q
       refuse("quads-share-a-hex", name(q1) + " and " + name(q2) + " are both faces of " + name(h));
   if (t.is_boundary(q1) && t.is_boundary(q2))
     refuse("both-on-boundary", name(q1) + " and " + name(q2) + " are both on the boundary");
-  return OpenCollapsePatch{{q1}, {q2}, std::move(path)};
+  return OpenCollapsePatch{{q1}, {q2}, std::move(path), HexHandle()};
 }
 
 void check_open_collapse_patch(const HexMesh& mesh, const OpenCollapsePatch& patch) {

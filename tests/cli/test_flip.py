@@ -1,0 +1,89 @@
+"""hexdual flip: every recipe on the convex files against its partner (compare --fix-boundary), flips at
+places chosen by point inside a grid, --list counts by hand, and refusals that write nothing."""
+import pytest
+
+from reference import FLIP_SIDES
+
+SIDES_WITH_RECIPES = ["30", "03", "20", "02", "10", "01", "21", "12", "00a", "00b"]
+OTHER = {"30": "03", "03": "30", "20": "02", "02": "20", "10": "01", "01": "10", "21": "12", "12": "21",
+         "11a": "11b", "11b": "11a", "00a": "00b", "00b": "00a"}
+
+
+@pytest.mark.parametrize("side", SIDES_WITH_RECIPES)
+def test_each_convex_side_flips_into_its_partner(hexdual, shared_data, tmp_path, side):
+    source = shared_data / "bern-flips-convex" / f"side_{side}.mesh"
+    partner = shared_data / "bern-flips-convex" / f"side_{OTHER[side]}.mesh"
+    out = tmp_path / "out.mesh"
+    hexdual("flip", source, "--from", side, "-o", out)
+    assert hexdual("compare", out, partner, "--fix-boundary", check=False).returncode == 0
+    info = hexdual.json("info", out, "--json")
+    hexes, boundary_quads, interior_vertices, quads, edges, vertices = FLIP_SIDES[OTHER[side]]
+    assert (info["vertices"], info["edges"], info["quads"], info["hexes"]) == (vertices, edges, quads, hexes)
+    assert hexdual("validate", out, check=False).returncode == 0
+
+
+def test_list_counts_places_in_a_grid_by_hand(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 3, 3, 3, "-o", grid)
+    listing = hexdual.json("flip", grid, "--list", "--json")
+    counts = listing["counts"]
+    # Every hex; every interior quad (3 axes x 2 layers x 9); every row of three (3 axes x 9 lines).
+    assert (counts["30"], counts["20"], counts["21"]) == (27, 54, 27)
+    assert all(counts[s] == 0 for s in ("03", "02", "10", "01", "12", "11a", "00a"))
+    first = listing["places"][0]
+    assert first["flip"] == "30" and len(first["hexes"]) == 1 and len(first["centroids"][0]) == 3
+
+
+def test_a_flip_by_point_in_a_grid_and_back(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 3, 3, 3, "-o", grid)
+    pillowed = tmp_path / "p.mesh"
+    hexdual("flip", grid, "--from", "30", "--at", "hex@1.5,1.5,1.5", "-o", pillowed)
+    assert hexdual.json("info", pillowed, "--json")["hexes"] == 27 + 6
+    assert hexdual("validate", pillowed, check=False).returncode == 0
+    back = tmp_path / "b.mesh"
+    hexdual("flip", pillowed, "--from", "03", "-o", back)  # the only (0,3) place
+    assert hexdual("compare", back, grid, "--fix-boundary", check=False).returncode == 0
+
+
+def test_an_ambiguous_flip_lists_the_places_and_writes_nothing(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    out = tmp_path / "out.mesh"
+    result = hexdual("flip", grid, "--from", "30", "-o", out, check=False)
+    assert result.returncode == 1
+    assert "occurs 2 times" in result.stderr and "hexes 0" in result.stderr and "hexes 1" in result.stderr
+    assert not out.exists()
+    result = hexdual("flip", grid, "--from", "10", "-o", out, check=False)
+    assert result.returncode == 1 and "does not occur" in result.stderr
+    assert not out.exists()
+
+
+def test_refusals_name_the_problem(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    out = tmp_path / "out.mesh"
+    result = hexdual("flip", grid, "--from", "44", "-o", out, check=False)
+    assert result.returncode == 2 and "44" in result.stderr
+    result = hexdual("flip", grid, "--from", "20", "--at", "quad:0", "-o", out, check=False)
+    assert result.returncode == 2 and "name a hex" in result.stderr
+    side = tmp_path / "side.mesh"
+    hexdual("generate", "flip", "11a", "-o", side)
+    result = hexdual("flip", side, "--from", "11a", "-o", out, check=False)
+    assert result.returncode == 1 and "no composition" in result.stderr
+    bad = tmp_path / "bad.recipe"
+    bad.write_text("from 30\nap quad(v1 v2 v3)\n")
+    result = hexdual("flip", grid, "--from", "30", "--at", "hex:0", "--recipe", bad, "-o", out, check=False)
+    assert result.returncode == 2 and "line 2" in result.stderr
+    assert not out.exists()
+
+
+def test_recipes_print_and_reverse(hexdual, tmp_path):
+    text = hexdual("flip", "--recipe-of", "10").stdout
+    assert "from 10" in text and text.count("\n") >= 5
+    recipe = tmp_path / "10.recipe"
+    recipe.write_text(text)
+    back = hexdual("flip", "--reverse-recipe", recipe).stdout
+    assert "from 01" in back
+    ops = [line.split()[0] for line in back.splitlines() if line and not line.startswith(("#", "from"))]
+    assert ops[0] == "ap" and ops[-1] == "fs-inverse" and len(ops) == 5
