@@ -4,7 +4,11 @@
 #   2. generates both sides of each of Bern et al.'s six flips from the 4-cube;
 #   3. composes the (3,0)-(0,3) flip from dual operations (AP then FS, the paper's section 3.2), checks the
 #      result against the 7-hex side from the 4-cube, and undoes a face shrink;
-#   4. extracts the dual of the result: sheets, chords, sheet diagrams (SVG) and a 3D export.
+#   4. extracts the dual of the result: sheets, chords, sheet diagrams (SVG) and a 3D export;
+#   5. applies all six flips in both directions, each as its recipe of dual operations (data/flips/), on the
+#      sides built from the 4-cube and inside a grid, verifies every result against the other side (exact
+#      isomorphism with the boundary fixed, and the validator), draws the sheets before and after, and
+#      writes a report (out/demo/flips/report.md).
 # Outputs go to out/demo/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -42,4 +46,55 @@ run validate "$out/pillow_without_fs.ovm" || echo "(expected: an atomic pillow a
 echo "== 4. the dual"
 run dual "$out/pillow.mesh" --vtu "$out/pillow_dual"
 run sheet-diagram "$out/pillow.mesh" --all -o "$out/pillow_sheets"
+echo "== 5. Bern's six flips, both ways, as compositions of AP, OC and FS"
+flips="$out/flips"
+mkdir -p "$flips"
+report="$flips/report.md"
+{
+  echo "# Bern's flips as compositions of the dual operations"
+  echo
+  echo "Each side is built from the 4-cube (hexdual generate flip), flipped by its recipe (hexdual flip), and the"
+  echo "result compared with the other side, isomorphism with the boundary fixed (hexdual compare --fix-boundary)."
+  echo
+  echo "| from | to | operations | hexes before -> after | other side, boundary fixed | valid |"
+  echo "|---|---|---|---|---|---|"
+} >"$report"
+other() { case $1 in 30) echo 03;; 03) echo 30;; 20) echo 02;; 02) echo 20;; 10) echo 01;; 01) echo 10;;
+  21) echo 12;; 12) echo 21;; 11a) echo 11b;; 11b) echo 11a;; 00a) echo 00b;; 00b) echo 00a;; esac; }
+for side in 30 03 20 02 10 01 21 12 00a 00b 11a 11b; do
+  to=$(other "$side")
+  if ! "$hexdual" flip --recipe-of "$side" >"$flips/$side.recipe" 2>/dev/null; then
+    rm -f "$flips/$side.recipe"
+    echo "| $side | $to | no composition known (docs/flips.md) | | | |" >>"$report"
+    echo "$side -> $to: no composition of AP, OC and FS is known"
+    continue
+  fi
+  run flip "$out/flip_$side.mesh" --from "$side" -o "$flips/${side}_to_$to.mesh"
+  if "$hexdual" --quiet compare "$flips/${side}_to_$to.mesh" "$out/flip_$to.mesh" --fix-boundary; then same=yes; else same=NO; fi
+  if "$hexdual" --quiet validate "$flips/${side}_to_$to.mesh"; then valid=yes; else valid=NO; fi
+  steps=$(grep -cv '^\(#\|from\|$\)' "$flips/$side.recipe")
+  ops=$(grep -v '^\(#\|from\|$\)' "$flips/$side.recipe" | cut -d' ' -f1 | tr '\n' ' ')
+  before=$("$hexdual" info "$out/flip_$side.mesh" --json | grep -o '"hexes": *[0-9]*' | head -1 | grep -o '[0-9]*$')
+  after=$("$hexdual" info "$flips/${side}_to_$to.mesh" --json | grep -o '"hexes": *[0-9]*' | head -1 | grep -o '[0-9]*$')
+  echo "| $side | $to | $steps: $ops| $before -> $after | $same | $valid |" >>"$report"
+  "$hexdual" --quiet sheet-diagram "$out/flip_$side.mesh" --all -o "$flips/sheets_$side"
+  "$hexdual" --quiet sheet-diagram "$flips/${side}_to_$to.mesh" --all -o "$flips/sheets_${side}_to_$to"
+done
+{
+  echo
+  echo "Inside a 3 x 3 x 3 grid: where the flips occur (hexdual flip --list), the (3,0) flip at the centre and"
+  echo "the (0,3) flip back, compared with the grid."
+} >>"$report"
+run generate grid 3 3 3 -o "$flips/grid.mesh"
+"$hexdual" flip "$flips/grid.mesh" --list | tail -1 | tee -a "$report"
+run flip "$flips/grid.mesh" --from 30 --at hex@1.5,1.5,1.5 -o "$flips/grid_30.mesh"
+run flip "$flips/grid_30.mesh" --from 03 -o "$flips/grid_30_03.mesh"
+if "$hexdual" --quiet compare "$flips/grid_30_03.mesh" "$flips/grid.mesh" --fix-boundary; then
+  echo "the grid after (3,0) and (0,3): the grid again, with the boundary fixed" | tee -a "$report"
+else
+  echo "the grid after (3,0) and (0,3): NOT the grid" | tee -a "$report"
+fi
+echo
+cat "$report"
+echo
 echo "Wrote $(find "$out" -type f | wc -l) files to $out (open the .vtu files in ParaView, the .svg in a browser)."
