@@ -115,6 +115,8 @@ class Embedding {
  public:
   Embedding(const Pattern& p, const HexTopology& t) : p_(p), t_(t) {}
 
+  /// Maps the side's hexes and vertices from `root` under `s0`; false when they do not fit. The conditions
+  /// on the place's surroundings are checked separately (surroundings_fit), once per set of hexes.
   bool run(HexHandle root, const CubeSymmetry& s0) {
     const std::size_t n = p_.order.size();
     hexes_.assign(n, HexHandle());
@@ -139,8 +141,10 @@ class Embedding {
       }
       if (fit == nullptr || !place(step.hex, next, *fit)) return false;
     }
-    return inside_is_closed();
+    return true;
   }
+
+  [[nodiscard]] bool surroundings_fit() const { return inside_is_closed(); }
 
   [[nodiscard]] FlipPlace place_found(std::string_view side) const {
     return {std::string(side), hexes_, vertices_};
@@ -267,18 +271,20 @@ std::vector<FlipPlace> find_flip_places(const HexMesh& mesh, std::string_view si
     roots = hexes_near(t, containing.front(), pattern.order.size());
   }
   std::vector<FlipPlace> places;
-  std::set<std::vector<HexHandle>> seen;
+  std::set<std::vector<HexHandle>> seen;  // hex sets tried: a symmetry of the side gives the same place again
   Embedding embedding(pattern, t);
+  std::vector<HexHandle> key;
   for (HexHandle root : roots)
     for (const CubeSymmetry& s : cube_symmetries()) {
       if (!embedding.run(root, s)) continue;
       FlipPlace place = embedding.place_found(side);
-      std::vector<HexHandle> key = place.hexes;
+      key = place.hexes;
       std::sort(key.begin(), key.end());
       const bool has_all = std::all_of(containing.begin(), containing.end(), [&](HexHandle h) {
         return std::binary_search(key.begin(), key.end(), h);
       });
-      if (has_all && seen.insert(key).second) places.push_back(std::move(place));
+      if (!has_all || !seen.insert(key).second) continue;
+      if (embedding.surroundings_fit()) places.push_back(std::move(place));
     }
   std::stable_sort(places.begin(), places.end(), [](const FlipPlace& a, const FlipPlace& b) {
     return *std::min_element(a.hexes.begin(), a.hexes.end()) < *std::min_element(b.hexes.begin(), b.hexes.end());

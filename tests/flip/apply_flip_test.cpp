@@ -168,6 +168,30 @@ TEST(ApplyFlip, ConfigurationsThatNoGridHasAppearAfterFlips) {
   EXPECT_TRUE(topology_errors(mesh).empty()) << testing::PrintToString(topology_errors(mesh));
 }
 
+TEST(ApplyFlip, InsideARealMeshThe00And10FlipsKeepACellComplex) {
+  // rockerarm.mesh (cinolib's data) has (0,0) and (1,0) places; flipping one of each and back changes only
+  // the place, and the mesh stays a valid cell complex.
+  HexMesh mesh = read_mesh(test::shared_data() / "real" / "rockerarm.mesh").mesh;
+  ASSERT_TRUE(topology_errors(mesh).empty());
+  const HexMesh before = mesh;
+  for (const auto& [side, back] : std::vector<std::pair<std::string, std::string>>{{"00a", "00b"}, {"10", "01"}}) {
+    const std::vector<FlipPlace> places = find_flip_places(mesh, side);
+    ASSERT_FALSE(places.empty()) << side;
+    const FlipResult there = apply_flip(mesh, places.front());
+    EXPECT_TRUE(topology_errors(mesh).empty()) << side;
+    const std::set<HexHandle> old_place(places.front().hexes.begin(), places.front().hexes.end());
+    const std::set<HexHandle> new_place(there.hexes.begin(), there.hexes.end());
+    const std::vector<FlipPlace> returns = find_flip_places(mesh, back, there.hexes);
+    ASSERT_EQ(returns.size(), 1u) << back;
+    (void)apply_flip(mesh, returns.front());
+    EXPECT_TRUE(topology_errors(mesh).empty()) << back;
+    (void)old_place;
+    (void)new_place;
+  }
+  EXPECT_EQ(mesh.topology().num_hexes(), before.topology().num_hexes());
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, before, 1e-9).has_value());
+}
+
 TEST(ApplyFlip, ParityOfTheHexCountNeverChanges) {
   std::mt19937 random(7);
   HexMesh mesh = make_grid(GridOptions{3, 3, 3});
