@@ -2,6 +2,7 @@
 // configuration occurs in a mesh; --list shows where they occur; --recipe-of prints a recipe.
 #include <fmt/core.h>
 
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "hexdual/flip/apply_flip.h"
 #include "hexdual/flip/flip_place.h"
 #include "hexdual/flip/flip_recipe.h"
+#include "hexdual/flip/recipe_state.h"
 #include "hexdual/flip/reverse_flip_recipe.h"
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/ops/operation_call.h"
@@ -20,7 +22,7 @@ namespace hexdual::cli {
 namespace {
 
 struct FlipArguments {
-  std::string input, output, from, recipe_file, recipe_of, reverse_of;
+  std::string input, output, from, recipe_file, recipe_of, reverse_of, script_to_recipe;
   std::vector<std::string> at;
   bool list = false, json = false;
 };
@@ -161,6 +163,35 @@ void run_flip(const FlipArguments& args, const GlobalOptions& options) {
                            args.output, mesh.topology().num_hexes()));
 }
 
+// An apply script with ids (as `hexdual compose` prints it) for the side as generated, as a recipe.
+FlipRecipe recipe_from_script(const std::string& path, const std::string& side) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CliError(exit_bad_input, path + ": cannot be opened");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::vector<OperationCall> calls;
+  try {
+    (void)bern_flip_other_side(side);
+    calls = parse_script(text.str());
+  } catch (const std::invalid_argument& error) {
+    throw CliError(exit_bad_input, path + ": " + error.what());
+  }
+  RecipeState state(side);
+  FlipRecipe recipe;
+  recipe.from = side;
+  recipe.comment = "Written from " + std::filesystem::path(path).filename().string() + " by hexdual flip --script-to-recipe.\n";
+  for (const OperationCall& call : calls) {
+    try {
+      RecipeStep step = state.describe(call);
+      (void)state.apply(step);
+      recipe.steps.push_back(std::move(step));
+    } catch (const OperationError& error) {
+      throw CliError(exit_failed, fmt::format("{}:{}: {}", path, call.line, error.what()));
+    }
+  }
+  return recipe;
+}
+
 }  // namespace
 
 void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
@@ -179,8 +210,14 @@ void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
   command->add_option("--recipe-of", args->recipe_of, "print the built-in recipe that starts from this side");
   command->add_option("--reverse-recipe", args->reverse_of,
                       "print the recipe for the way back, derived from the recipe in this file");
+  command->add_option("--script-to-recipe", args->script_to_recipe,
+                      "print, as a recipe for side --from, an apply script with ids (as hexdual compose writes it "
+                      "for the side as hexdual generate flip makes it)");
   command->callback([&options, &exit_code, args] {
-    if (!args->recipe_of.empty()) {
+    if (!args->script_to_recipe.empty()) {
+      if (args->from.empty()) throw CliError(exit_bad_input, "--script-to-recipe: give --from SIDE");
+      fmt::print("{}", format_flip_recipe(recipe_from_script(args->script_to_recipe, args->from)));
+    } else if (!args->recipe_of.empty()) {
       std::optional<FlipRecipe> recipe;
       try {
         recipe = builtin_flip_recipe(args->recipe_of);

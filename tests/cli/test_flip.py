@@ -4,7 +4,7 @@ import pytest
 
 from reference import FLIP_SIDES
 
-SIDES_WITH_RECIPES = ["30", "03", "20", "02", "10", "01", "21", "12", "00a", "00b"]
+SIDES_WITH_RECIPES = ["30", "03", "20", "02", "10", "01", "21", "12", "11a", "11b", "00a", "00b"]
 OTHER = {"30": "03", "03": "30", "20": "02", "02": "20", "10": "01", "01": "10", "21": "12", "12": "21",
          "11a": "11b", "11b": "11a", "00a": "00b", "00b": "00a"}
 
@@ -68,9 +68,11 @@ def test_refusals_name_the_problem(hexdual, tmp_path):
     result = hexdual("flip", grid, "--from", "20", "--at", "quad:0", "-o", out, check=False)
     assert result.returncode == 2 and "name a hex" in result.stderr
     side = tmp_path / "side.mesh"
-    hexdual("generate", "flip", "11a", "-o", side)
-    result = hexdual("flip", side, "--from", "11a", "-o", out, check=False)
-    assert result.returncode == 1 and "no composition" in result.stderr
+    hexdual("generate", "flip", "10", "-o", side)
+    wrong = tmp_path / "wrong.recipe"
+    wrong.write_text("from 10\nfs quad(v4 v11 v13 v6)\n")  # stops half-way: not the other side
+    result = hexdual("flip", side, "--from", "10", "--recipe", wrong, "-o", out, check=False)
+    assert result.returncode == 1 and "did not give side 01" in result.stderr
     bad = tmp_path / "bad.recipe"
     bad.write_text("from 30\nap quad(v1 v2 v3)\n")
     result = hexdual("flip", grid, "--from", "30", "--at", "hex:0", "--recipe", bad, "-o", out, check=False)

@@ -25,7 +25,8 @@ using test::counts;
 using test::fingerprint;
 using test::topology_errors;
 
-const std::vector<std::string> sides_with_recipes{"30", "03", "20", "02", "10", "01", "21", "12", "00a", "00b"};
+const std::vector<std::string> sides_with_recipes{"30", "03", "20", "02", "10", "01",
+                                                  "21", "12", "11a", "11b", "00a", "00b"};
 
 FlipResult flip_only_place(HexMesh& mesh, const std::string& side) {
   const std::vector<FlipPlace> places = find_flip_places(mesh, side);
@@ -71,13 +72,13 @@ TEST(ApplyFlip, MoabMeshesFlipIntoTheirPartners) {
   // two sides of the 4-4 flips (which of 00a/00b a file is, the places tell).
   const std::vector<std::pair<std::string, std::string>> pairs{
       {"30", "03"}, {"03", "30"}, {"20", "02"}, {"02", "20"}, {"10", "01"}, {"01", "10"},
-      {"21", "12"}, {"12", "21"}, {"001", "002"}, {"002", "001"}};
+      {"21", "12"}, {"12", "21"}, {"001", "002"}, {"002", "001"}, {"111", "112"}, {"112", "111"}};
   for (const auto& [a, b] : pairs) {
     HexMesh mesh = read_mesh(test::shared_data() / "bern-flips-moab" / ("hex" + a + ".vtk")).mesh;
     const HexMesh partner = read_mesh(test::shared_data() / "bern-flips-moab" / ("hex" + b + ".vtk")).mesh;
     std::string side = a.size() == 2 ? a : "";
     if (side.empty())
-      for (const char* s : {"00a", "00b"})
+      for (const char* s : {"00a", "00b", "11a", "11b"})
         if (find_flip_places(mesh, s).size() == 1 && find_flip_places(mesh, s)[0].hexes.size() == 4) side = s;
     ASSERT_FALSE(side.empty()) << a;
     const std::vector<FlipPlace> places = find_flip_places(mesh, side);

@@ -94,7 +94,7 @@ TEST_P(BuiltinRecipe, TurnsItsSideIntoTheOtherWithTheBoundaryFixed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sides, BuiltinRecipe,
-                         testing::Values("30", "03", "20", "02", "10", "01", "21", "12", "00a", "00b"));
+                         testing::Values("30", "03", "20", "02", "10", "01", "21", "12", "11a", "11b", "00a", "00b"));
 
 TEST(FlipRecipe, NamesAreStableAndDescribeInvertsResolve) {
   // AP's new vertices follow the written quad; describe gives back a step that resolves to the same call.
@@ -133,9 +133,8 @@ TEST(FlipRecipe, NamesThatFitPlacesWithDifferentResultsAreRefused) {
   }
 }
 
-TEST(FlipRecipe, TheElevenFlipHasNoRecipe) {
-  EXPECT_FALSE(builtin_flip_recipe("11a").has_value());
-  EXPECT_FALSE(builtin_flip_recipe("11b").has_value());
+TEST(FlipRecipe, EverySideHasARecipeAndUnknownSidesAreRefused) {
+  for (const std::string& side : bern_flip_side_names()) EXPECT_TRUE(builtin_flip_recipe(side).has_value()) << side;
   EXPECT_THROW((void)builtin_flip_recipe("44"), std::invalid_argument);
 }
 
