@@ -17,3 +17,7 @@ add_test(NAME cli_pytest
 set_tests_properties(cli_pytest PROPERTIES
   ENVIRONMENT "HEXDUAL_BIN=$<TARGET_FILE:hexdual>;HEXDUAL_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/data"
   TIMEOUT 900)
+
+# Smoothing after 100 face shrinks on each real mesh takes too long under the sanitizers: label slow.
+add_test(NAME smooth_real_meshes COMMAND hexdual_tests --gtest_filter=SmoothTargetsSlow.*)
+set_tests_properties(smooth_real_meshes PROPERTIES LABELS slow ENVIRONMENT HEXDUAL_SLOW_TESTS=1 TIMEOUT 1800)

@@ -1,0 +1,74 @@
+// Local smoothing: make every hex of a region valid, then raise its worst scaled Jacobian.
+//
+// smooth_region works on a SmoothingRegion (region.h) in two steps over the region's movable vertices:
+//   1. untangling with the foldover-free energy and its eps continuation (untangle.h), which makes every
+//      corner and centre frame positive where that is possible and evens shapes out towards cubes;
+//   2. raising the worst quality, on the hexes within weak_margin of the worst (their movable vertices move;
+//      every hex at those vertices counts): a sequence of barriers
+//        sum over frames f of  -log(s_f - t) + shape_weight * F_f
+//      with s_f the frame's scaled Jacobian (the 9 values whose minimum is hex_quality.h's scaled Jacobian)
+//      and F_f its foldover-free energy (untangle.h, at step 1's last eps), each minimised by L-BFGS from
+//      the previous minimiser, with t raised towards the current minimum m after each round (from
+//      t = m - max(0.1, (1 - m) / 2) to t + 0.7 (m - t)). The barrier alone lets edges collapse (the
+//      scaled Jacobian does not see size); the foldover-free term keeps sizes and shapes.
+// It is all-or-nothing in spirit: the region's quality is measured with scaled_jacobian (hex_quality.h)
+// before and for each step's result; the best result (fewest invalid hexes, then the highest minimum) is
+// kept only if it is not worse than the input in either respect, otherwise the input geometry stays and the
+// result says so. A hex is invalid here when it is degenerate or its scaled Jacobian is <= 0. No position
+// written is ever NaN or infinite. Nothing is printed; progress goes to options.progress.
+#pragma once
+
+#include <cstddef>
+#include <span>
+
+#include "hexdual/geometry/region.h"
+#include "hexdual/geometry/untangle.h"
+
+namespace hexdual {
+
+struct RegionQuality {
+  std::size_t num_hexes = 0;
+  std::size_t num_invalid = 0;       ///< degenerate, or scaled Jacobian <= 0
+  double min_scaled_jacobian = 1.0;  ///< over the hexes (0 for a degenerate one); 1 when there are none
+};
+
+/// The quality of the given live hexes, measured with scaled_jacobian.
+[[nodiscard]] RegionQuality region_quality(const HexMesh& mesh, std::span<const HexHandle> hexes);
+
+struct SmoothOptions {
+  UntangleOptions untangle;    ///< step 1 (its progress is ignored; see progress below)
+  bool maximise_worst = true;  ///< run step 2
+  int max_rounds = 12;         ///< barrier rounds of step 2 at most
+  int max_iterations = 80;     ///< L-BFGS iterations per barrier round at most
+  int max_evaluations = 150;   ///< energy evaluations of step 2 at most, over all its rounds
+  double shape_weight = 3.0;   ///< weight of the foldover-free energy (at step 1's last eps) in step 2
+  double weak_margin = 0.3;    ///< step 2 moves the hexes within this of the worst, and their neighbours
+  ProgressCallback progress;
+};
+
+enum class SmoothOutcome {
+  smoothed,    ///< the region's geometry changed and is not worse than the input in either respect
+  unchanged,   ///< nothing could move (no movable vertex)
+  kept_input,  ///< the best result was worse than the input, so the input geometry was kept
+};
+
+struct SmoothResult {
+  SmoothOutcome outcome = SmoothOutcome::unchanged;
+  RegionQuality before;      ///< the region as given
+  RegionQuality after;       ///< the region as left (equal to before unless smoothed)
+  RegionQuality attempted;   ///< the best result found, kept or not
+  UntangleResult untangle;   ///< what step 1 did
+  double max_min_before = 0; ///< step 2: smallest scaled Jacobian of the movable frames before it
+  double max_min_after = 0;  ///< and after it
+  std::size_t num_movable = 0;  ///< free plus sliding vertices
+  /// Hexes no move of the movable vertices can make valid: a corner frame at det <= 0 whose determinant
+  /// no move changes (all its points fixed, or flat against a fixed or sliding planar boundary).
+  std::size_t num_stuck_hexes = 0;
+  int evaluations = 0;          ///< energy evaluations, both steps
+};
+
+/// Smooths the region in place as described above. Throws std::invalid_argument when a position of the
+/// region is not finite (nothing is changed then).
+SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const SmoothOptions& options = {});
+
+}  // namespace hexdual

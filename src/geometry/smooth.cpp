@@ -1,0 +1,206 @@
+#include "hexdual/geometry/smooth.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "hexdual/geometry/hex_quality.h"
+#include "smoothing_steps.h"
+
+namespace hexdual {
+
+namespace {
+
+using smoothing_detail::Mat3;
+using smoothing_detail::RegionProblem;
+using smoothing_detail::Vector;
+
+void tally(RegionQuality& quality, const ScaledJacobian& sj) {
+  ++quality.num_hexes;
+  if (sj.degenerate || sj.value <= 0.0) ++quality.num_invalid;
+  quality.min_scaled_jacobian = std::min(quality.min_scaled_jacobian, sj.degenerate ? 0.0 : sj.value);
+}
+
+RegionQuality quality_of(const RegionProblem& problem, const std::vector<Vec3>& points) {
+  RegionQuality quality;
+  for (const RegionProblem::Hex& hex : problem.hexes()) tally(quality, scaled_jacobian(problem.corners(points, hex)));
+  return quality;
+}
+
+bool better(const RegionQuality& a, const RegionQuality& b) {
+  return a.num_invalid < b.num_invalid ||
+         (a.num_invalid == b.num_invalid && a.min_scaled_jacobian > b.min_scaled_jacobian);
+}
+
+bool worse_in_some_respect(const RegionQuality& result, const RegionQuality& input) {
+  return result.num_invalid > input.num_invalid || result.min_scaled_jacobian < input.min_scaled_jacobian;
+}
+
+bool all_finite(const std::vector<Vec3>& points) {
+  return std::ranges::all_of(points, [](const Vec3& p) { return p.allFinite(); });
+}
+
+// The part of the region step 2 works on: the movable vertices of the hexes whose scaled Jacobian (at
+// `points`) is within weak_margin of the worst, and every region hex at one of these vertices. Raising the
+// worst hexes rarely needs to move vertices further away (on the grid targets it did as well as the whole
+// region), and the smaller problem makes the barrier rounds several times faster.
+SmoothingRegion weak_part(const RegionProblem& problem, const SmoothingRegion& region, const std::vector<Vec3>& points,
+                          double weak_margin) {
+  const auto& hexes = problem.hexes();
+  std::vector<double> quality(hexes.size());
+  double worst = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < hexes.size(); ++i) {
+    const ScaledJacobian sj = scaled_jacobian(problem.corners(points, hexes[i]));
+    quality[i] = sj.degenerate ? -1.0 : sj.value;
+    worst = std::min(worst, quality[i]);
+  }
+  std::vector<std::vector<std::uint32_t>> hexes_at_point(problem.num_points());
+  for (std::size_t i = 0; i < hexes.size(); ++i)
+    for (std::uint32_t p : hexes[i].point) hexes_at_point[p].push_back(static_cast<std::uint32_t>(i));
+  std::unordered_set<std::uint32_t> moving;  // vertex indices
+  std::unordered_set<std::uint32_t> touched;  // local hex indices
+  for (std::size_t i = 0; i < hexes.size(); ++i) {
+    if (!(quality[i] < worst + weak_margin)) continue;
+    for (std::uint32_t p : hexes[i].point)
+      if (problem.movable(p) && moving.insert(problem.vertex(p).index()).second)
+        for (std::uint32_t j : hexes_at_point[p]) touched.insert(j);
+  }
+  SmoothingRegion part;
+  for (std::uint32_t j : touched) part.hexes.push_back(hexes[j].handle);
+  std::ranges::sort(part.hexes);
+  for (VertexHandle v : region.free_vertices)
+    if (moving.contains(v.index())) part.free_vertices.push_back(v);
+  for (const SlidingVertex& s : region.sliding_vertices)
+    if (moving.contains(s.vertex.index())) part.sliding_vertices.push_back(s);
+  return part;
+}
+
+}  // namespace
+
+RegionQuality region_quality(const HexMesh& mesh, std::span<const HexHandle> hexes) {
+  RegionQuality quality;
+  for (HexHandle h : hexes)
+    if (mesh.topology().is_alive(h)) tally(quality, scaled_jacobian(mesh.hex_corners(h)));
+  return quality;
+}
+
+namespace smoothing_detail {
+
+MaxMinResult maximise_worst(const RegionProblem& problem, Vector& x, const MaxMinOptions& options) {
+  MaxMinResult result;
+  const double min_length = degenerate_length_ratio * problem.length_scale();
+  auto min_sj = [&](const Vector& at) {
+    return problem.min_over_frames(
+        at, [&](const Mat3& e, const RegionProblem::Hex&) { return frame_scaled_jacobian(e, min_length); });
+  };
+  double m = min_sj(x);
+  result.min_before = m;
+  result.min_after = m;
+  // A degenerate frame (-2) has no scaled Jacobian to raise; the barrier cannot start there.
+  if (problem.num_variables() == 0 || problem.num_active_frames() == 0 || !(m > -1.5)) return result;
+  double t = m - std::max(0.1, 0.5 * (1.0 - m));
+  int stalled = 0;
+  for (int round = 0; round < options.max_rounds && result.evaluations < options.max_evaluations; ++round) {
+    const auto param =
+        lbfgs_settings(std::min(options.max_iterations, options.max_evaluations - result.evaluations), 1e-6);
+    auto barrier = [&](const Vector& at, Vector& grad) {
+      return problem.evaluate(at, grad, [&](const Mat3& e, const RegionProblem::Hex& hex, Mat3& ge) {
+        return barrier_energy(e, hex.inverse_size, t, min_length, options.eps, options.theta, options.shape_weight, ge);
+      });
+    };
+    result.evaluations += minimise(barrier, x, param);
+    ++result.rounds;
+    const double m_new = min_sj(x);
+    if (options.progress) options.progress(static_cast<double>(round + 1) / options.max_rounds);
+    stalled = m_new < m + 1e-4 ? stalled + 1 : 0;
+    m = std::max(m, m_new);
+    if (stalled >= 2 || m - t < 1e-4) break;
+    t += 0.7 * (m_new - t);
+  }
+  result.min_after = min_sj(x);
+  return result;
+}
+
+}  // namespace smoothing_detail
+
+SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const SmoothOptions& options) {
+  for (HexHandle h : region.hexes)
+    if (mesh.topology().is_alive(h))
+      for (const Vec3& p : mesh.hex_corners(h))
+        if (!p.allFinite())
+          throw std::invalid_argument("smooth: hex " + std::to_string(h.index()) +
+                                      " has a vertex position that is not finite");
+  SmoothResult result;
+  result.before = region_quality(mesh, region.hexes);
+  result.after = result.before;
+  result.attempted = result.before;
+  result.num_movable = region.num_movable();
+  const RegionProblem problem(mesh, region);
+  result.num_stuck_hexes = problem.num_stuck_hexes();
+  if (problem.num_variables() == 0) return result;
+
+  auto report = [&options](double offset) {
+    return [&options, offset](double fraction) {
+      if (options.progress) options.progress(offset + 0.5 * fraction);
+    };
+  };
+  // Step 1 on the whole region.
+  Vector x = Vector::Zero(problem.num_variables());
+  UntangleOptions untangle_options = options.untangle;
+  untangle_options.progress = report(0.0);
+  result.untangle = smoothing_detail::untangle(problem, x, untangle_options);
+  result.evaluations += result.untangle.evaluations;
+  std::vector<Vec3> best;
+  problem.positions(x, best);
+  RegionQuality best_quality = quality_of(problem, best);
+
+  // Step 2 on the part around the weakest hexes, from step 1's positions.
+  if (options.maximise_worst && all_finite(best)) {
+    std::unordered_map<std::uint32_t, std::size_t> point_of;
+    for (std::size_t i = 0; i < problem.num_points(); ++i) point_of.emplace(problem.vertex(i).index(), i);
+    const std::vector<Vec3> untangled = best;
+    const SmoothingRegion part = weak_part(problem, region, untangled, options.weak_margin);
+    const RegionProblem sub(mesh, part, [&](VertexHandle v) { return untangled[point_of.at(v.index())]; });
+    Vector y = Vector::Zero(sub.num_variables());
+    smoothing_detail::MaxMinOptions max_min;
+    max_min.max_rounds = options.max_rounds;
+    max_min.max_iterations = options.max_iterations;
+    max_min.max_evaluations = options.max_evaluations;
+    max_min.shape_weight = options.shape_weight;
+    max_min.progress = report(0.5);
+    max_min.eps = result.untangle.final_eps;
+    max_min.theta = options.untangle.theta;
+    const smoothing_detail::MaxMinResult step = smoothing_detail::maximise_worst(sub, y, max_min);
+    result.evaluations += step.evaluations;
+    result.max_min_before = step.min_before;
+    result.max_min_after = step.min_after;
+    std::vector<Vec3> moved;
+    sub.positions(y, moved);
+    std::vector<Vec3> raised = untangled;
+    for (std::size_t i = 0; i < sub.num_points(); ++i)
+      if (sub.movable(i)) raised[point_of.at(sub.vertex(i).index())] = moved[i];
+    const RegionQuality quality = quality_of(problem, raised);
+    if (all_finite(raised) && !better(best_quality, quality)) {
+      best = std::move(raised);
+      best_quality = quality;
+    }
+  }
+  if (options.progress) options.progress(1.0);
+  if (!all_finite(best)) return result;
+  result.attempted = best_quality;
+  if (worse_in_some_respect(best_quality, result.before)) {
+    result.outcome = SmoothOutcome::kept_input;
+    return result;
+  }
+  for (std::size_t i = 0; i < problem.num_points(); ++i)
+    if (problem.movable(i)) mesh.set_position(problem.vertex(i), best[i]);
+  result.after = region_quality(mesh, region.hexes);
+  result.outcome = SmoothOutcome::smoothed;
+  return result;
+}
+
+}  // namespace hexdual

@@ -1,0 +1,223 @@
+// Smoothing regions, the foldover-free energy and smooth_region's contract, on meshes whose answers are
+// known by hand: grids (a region's counts), a folded grid (the perfect grid is the optimum), a stretched
+// grid (step 1 would make it worse, so the input stays).
+#include "hexdual/geometry/smooth.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "hexdual/generate/grid.h"
+#include "hexdual/geometry/hex_quality.h"
+#include "hexdual/geometry/region.h"
+#include "hexdual/geometry/untangle.h"
+
+namespace hexdual {
+namespace {
+
+HexHandle grid_hex(int n, int i, int j, int k) { return HexHandle(static_cast<std::uint32_t>(i + n * (j + n * k))); }
+
+std::vector<Vec3> all_positions(const HexMesh& mesh) {
+  std::vector<Vec3> p;
+  for (VertexHandle v : mesh.topology().vertices()) p.push_back(mesh.position(v));
+  return p;
+}
+
+TEST(FoldoverEnergy, ChiIsPositiveAndTendsToTheDeterminant) {
+  for (double det : {-10.0, -1.0, -1e-3, 0.0, 1e-3, 1.0, 10.0})
+    for (double eps : {1.0, 1e-3, 1e-10}) {
+      EXPECT_GT(foldover_chi(det, eps), 0.0) << det << " " << eps;
+      // chi is the positive root of chi^2 - d chi - eps^2/4 = 0.
+      const double c = foldover_chi(det, eps);
+      EXPECT_NEAR(c * c - det * c, eps * eps / 4.0, 1e-12 * std::max(1.0, c * c));
+    }
+  EXPECT_NEAR(foldover_chi(2.0, 1e-10), 2.0, 1e-15);
+  EXPECT_NEAR(foldover_chi(0.0, 0.5), 0.25, 1e-15);
+}
+
+TEST(FoldoverEnergy, UnitCubeCornerHasTheClosedFormValueAndZeroGradient) {
+  // J = I: |J|^2 = 3, det = 1, chi -> 1, so F = (1 - theta) 3 + theta 2; the cube is the minimum.
+  Eigen::Matrix3d gradient;
+  const double value = foldover_frame_energy(Eigen::Matrix3d::Identity(), 1.0, 1e-12, 0.5, gradient);
+  EXPECT_NEAR(value, 2.5, 1e-12);
+  EXPECT_LT(gradient.norm(), 1e-10);
+  // The same corner scaled by 2 in a hex of mean edge 2 is the same frame.
+  const double scaled = foldover_frame_energy(2.0 * Eigen::Matrix3d::Identity(), 0.5, 1e-12, 0.5, gradient);
+  EXPECT_NEAR(scaled, 2.5, 1e-12);
+}
+
+TEST(FoldoverEnergy, GradientMatchesFiniteDifferencesAlsoForFoldedFrames) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::Matrix3d e;
+    for (int i = 0; i < 9; ++i) e(i / 3, i % 3) = u(rng);
+    const double eps = trial % 2 == 0 ? 0.3 : 1e-2;
+    const double inverse_size = 0.5 + 0.5 * (u(rng) + 1.0);
+    Eigen::Matrix3d gradient, unused;
+    foldover_frame_energy(e, inverse_size, eps, 0.5, gradient);
+    for (int i = 0; i < 9; ++i) {
+      const double h = 1e-6;
+      Eigen::Matrix3d plus = e, minus = e;
+      plus(i / 3, i % 3) += h;
+      minus(i / 3, i % 3) -= h;
+      const double numeric = (foldover_frame_energy(plus, inverse_size, eps, 0.5, unused) -
+                              foldover_frame_energy(minus, inverse_size, eps, 0.5, unused)) / (2.0 * h);
+      EXPECT_NEAR(gradient(i / 3, i % 3), numeric, 1e-5 * std::max(1.0, std::abs(numeric))) << trial << " " << i;
+    }
+  }
+}
+
+TEST(FoldoverEnergy, ValueUsesTheExactCubeRoot) {
+  // An independent evaluation of F with std::cbrt.
+  Eigen::Matrix3d e;
+  e << 1.0, 0.2, -0.1, 0.3, 0.7, 0.2, 0.0, 0.1, 1.3;
+  for (double inverse_size : {1e-3, 0.7, 1.0, 40.0}) {
+    const Eigen::Matrix3d j = e * inverse_size;
+    const double det = j.determinant();
+    const double chi = foldover_chi(det, 1e-4);
+    const double expected = 0.5 * j.squaredNorm() / std::pow(std::cbrt(chi), 2) + 0.5 * (det * det + 1.0) / chi;
+    Eigen::Matrix3d gradient;
+    EXPECT_NEAR(foldover_frame_energy(e, inverse_size, 1e-4, 0.5, gradient), expected, 1e-13 * expected);
+  }
+}
+
+TEST(SmoothingRegion, GrowsByVertexRings) {
+  const HexMesh mesh = make_grid({.nx = 5, .ny = 5, .nz = 5});
+  const std::vector<HexHandle> centre{grid_hex(5, 2, 2, 2)};
+  EXPECT_EQ(grow_by_rings(mesh.topology(), centre, 0).size(), 1u);
+  EXPECT_EQ(grow_by_rings(mesh.topology(), centre, 1).size(), 27u);   // the 3x3x3 block around it
+  EXPECT_EQ(grow_by_rings(mesh.topology(), centre, 2).size(), 125u);  // the whole 5x5x5 grid
+  const std::vector<HexHandle> corner{grid_hex(5, 0, 0, 0)};
+  EXPECT_EQ(grow_by_rings(mesh.topology(), corner, 1).size(), 8u);
+  EXPECT_THROW((void)grow_by_rings(mesh.topology(), corner, -1), std::invalid_argument);
+}
+
+TEST(SmoothingRegion, FreeVerticesAreInsideTheRimAndOffTheBoundary) {
+  const HexMesh mesh = make_grid({.nx = 5, .ny = 5, .nz = 5});
+  // The 3x3x3 block around the centre: its 4x4x4 vertices, of which the inner 2x2x2 are free.
+  const std::vector<HexHandle> centre{grid_hex(5, 2, 2, 2)};
+  const SmoothingRegion block = make_region(mesh, centre, {.rings = 1});
+  EXPECT_EQ(block.free_vertices.size(), 8u);
+  for (VertexHandle v : block.free_vertices) {
+    const Vec3 p = mesh.position(v);
+    for (int axis = 0; axis < 3; ++axis) EXPECT_TRUE(p[axis] == 2.0 || p[axis] == 3.0) << p.transpose();
+  }
+  // The 2x2x2 block at a corner: only its middle vertex (1,1,1) is off both the boundary and the rim.
+  const std::vector<HexHandle> corner{grid_hex(5, 0, 0, 0)};
+  const SmoothingRegion at_corner = make_region(mesh, corner, {.rings = 1});
+  ASSERT_EQ(at_corner.free_vertices.size(), 1u);
+  EXPECT_EQ(mesh.position(at_corner.free_vertices[0]), Vec3(1, 1, 1));
+  EXPECT_TRUE(at_corner.sliding_vertices.empty());
+}
+
+TEST(SmoothingRegion, SlidingFollowsFacesAndEdgesAndFixesCorners) {
+  const HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  const SmoothingRegion region = whole_mesh_region(mesh, {.slide_boundary = true});
+  // 4^3 vertices: 8 interior, 24 inside the 6 faces (2 directions), 24 inside the 12 edges (1), 8 corners.
+  EXPECT_EQ(region.hexes.size(), 27u);
+  EXPECT_EQ(region.free_vertices.size(), 8u);
+  std::size_t on_faces = 0, on_edges = 0;
+  for (const SlidingVertex& s : region.sliding_vertices) {
+    const Vec3 p = mesh.position(s.vertex);
+    int on_boundary_planes = 0;
+    for (int axis = 0; axis < 3; ++axis) on_boundary_planes += (p[axis] == 0.0 || p[axis] == 3.0);
+    ASSERT_EQ(static_cast<int>(s.directions.size()), 3 - on_boundary_planes) << p.transpose();
+    for (const Vec3& d : s.directions)
+      for (int axis = 0; axis < 3; ++axis)
+        if (p[axis] == 0.0 || p[axis] == 3.0) EXPECT_NEAR(d[axis], 0.0, 1e-12);  // stays in the face's plane
+    (s.directions.size() == 2 ? on_faces : on_edges) += 1;
+  }
+  EXPECT_EQ(on_faces, 24u);
+  EXPECT_EQ(on_edges, 24u);
+  EXPECT_TRUE(whole_mesh_region(mesh).sliding_vertices.empty());  // fixed by default
+}
+
+TEST(SmoothRegion, UnfoldsAFoldedGridBackToCubes) {
+  HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  // Push interior vertex (1,1,1) through to beyond (2,2,2): several hexes fold.
+  VertexHandle folded;
+  for (VertexHandle v : mesh.topology().vertices())
+    if (mesh.position(v) == Vec3(1, 1, 1)) folded = v;
+  mesh.set_position(folded, Vec3(2.4, 2.3, 2.5));
+  const SmoothingRegion region = whole_mesh_region(mesh);
+  const SmoothResult result = smooth_region(mesh, region);
+  EXPECT_GT(result.before.num_invalid, 0u);
+  EXPECT_EQ(result.outcome, SmoothOutcome::smoothed);
+  EXPECT_EQ(result.after.num_invalid, 0u);
+  // The unit grid is the optimum (every hex a cube): the result must come close to it.
+  for (HexHandle h : mesh.topology().hexes()) EXPECT_GT(scaled_jacobian(mesh.hex_corners(h)).value, 0.95);
+  EXPECT_EQ(result.after.min_scaled_jacobian, region_quality(mesh, region.hexes).min_scaled_jacobian);
+}
+
+TEST(SmoothRegion, LeavesAPerfectGridAsItIs) {
+  HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  const auto before = all_positions(mesh);
+  const SmoothResult result = smooth_region(mesh, whole_mesh_region(mesh));
+  EXPECT_EQ(result.after.num_invalid, 0u);
+  EXPECT_EQ(result.after.min_scaled_jacobian, 1.0);
+  const auto after = all_positions(mesh);
+  for (std::size_t i = 0; i < before.size(); ++i) EXPECT_LT((after[i] - before[i]).norm(), 1e-9);
+}
+
+TEST(SmoothRegion, KeepsTheInputWhenTheResultIsWorse) {
+  // A 3x3x3 grid whose middle column of hexes is 3 long: every hex is a box (scaled Jacobian 1), but the
+  // foldover-free energy wants the long boxes bigger (their reference cube has the mean edge, 5/3), so
+  // step 1 alone bends them: worse than the input, which must stay exactly as it was.
+  HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  for (VertexHandle v : mesh.topology().vertices()) {
+    Vec3 p = mesh.position(v);
+    p.x() = p.x() == 2.0 ? 4.0 : (p.x() == 3.0 ? 5.0 : p.x());
+    mesh.set_position(v, p);
+  }
+  const auto before = all_positions(mesh);
+  SmoothOptions options;
+  options.maximise_worst = false;
+  const SmoothResult result = smooth_region(mesh, whole_mesh_region(mesh), options);
+  EXPECT_EQ(result.before.min_scaled_jacobian, 1.0);
+  EXPECT_LT(result.attempted.min_scaled_jacobian, 1.0);
+  EXPECT_EQ(result.outcome, SmoothOutcome::kept_input);
+  EXPECT_EQ(all_positions(mesh), before);
+  EXPECT_EQ(result.after.min_scaled_jacobian, 1.0);
+}
+
+TEST(SmoothRegion, RefusesNonFinitePositionsAndChangesNothing) {
+  HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 2});
+  VertexHandle centre;
+  for (VertexHandle v : mesh.topology().vertices())
+    if (mesh.position(v) == Vec3(1, 1, 1)) centre = v;
+  VertexHandle corner(0);
+  mesh.set_position(corner, Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0));
+  const SmoothingRegion region = whole_mesh_region(mesh);
+  mesh.set_position(centre, Vec3(1.5, 1.2, 0.9));
+  EXPECT_THROW(smooth_region(mesh, region), std::invalid_argument);
+  EXPECT_EQ(mesh.position(centre), Vec3(1.5, 1.2, 0.9));
+}
+
+TEST(SmoothRegion, ReportsProgressFromZeroToOne) {
+  HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3, .jitter = 0.15, .seed = 5});
+  std::vector<double> seen;
+  SmoothOptions options;
+  options.progress = [&](double f) { seen.push_back(f); };
+  smooth_region(mesh, whole_mesh_region(mesh), options);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back(), 1.0);
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_GE(seen[i], 0.0);
+    EXPECT_LE(seen[i], 1.0);
+    if (i > 0) EXPECT_GE(seen[i], seen[i - 1]);
+  }
+}
+
+TEST(SmoothRegion, NothingMovableChangesNothing) {
+  HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 2});
+  const SmoothResult result = smooth_region(mesh, make_region(mesh, std::vector<HexHandle>{HexHandle(0)}, {.rings = 0}));
+  EXPECT_EQ(result.outcome, SmoothOutcome::unchanged);
+  EXPECT_EQ(result.num_movable, 0u);
+}
+
+}  // namespace
+}  // namespace hexdual

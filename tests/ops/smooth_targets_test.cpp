@@ -1,0 +1,159 @@
+// The smoothing targets of issue 6 after the dual operations: Face Shrink in a 10x10x10 grid (>= 0.3), the
+// 7-hex pillow from one hex (>= 0.5), and 100 local face shrinks on each real mesh (every hex valid). The
+// minimum scaled Jacobian is measured with hex_quality.h's scaled_jacobian over the whole mesh.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "hexdual/generate/grid.h"
+#include "hexdual/geometry/hex_quality.h"
+#include "hexdual/geometry/smooth.h"
+#include "hexdual/io/mesh_io.h"
+#include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/face_shrink.h"
+#include "hexdual/ops/operation_error.h"
+#include "test_support.h"
+
+namespace hexdual {
+namespace {
+
+using test::quad_between;
+
+HexHandle grid_hex(int i, int j, int k) { return HexHandle(static_cast<std::uint32_t>(i + 10 * (j + 10 * k))); }
+
+struct MeshQuality {
+  double min = 1.0;
+  std::size_t invalid = 0;
+};
+
+MeshQuality quality_of(const HexMesh& mesh, const std::vector<HexHandle>& skip = {}) {
+  MeshQuality q;
+  for (HexHandle h : mesh.topology().hexes()) {
+    if (std::ranges::find(skip, h) != skip.end()) continue;
+    const ScaledJacobian sj = scaled_jacobian(mesh.hex_corners(h));
+    const double value = sj.degenerate ? 0.0 : sj.value;
+    q.min = std::min(q.min, value);
+    q.invalid += value <= 0.0;
+  }
+  return q;
+}
+
+// A face shrink on the quad between grid hexes a and b, then smoothing around what it changed.
+struct ShrunkGrid {
+  HexMesh mesh;
+  SmoothResult result;
+};
+
+ShrunkGrid shrink_and_smooth(std::array<int, 3> a, std::array<int, 3> b, const RegionOptions& region_options = {}) {
+  ShrunkGrid s{make_grid({.nx = 10, .ny = 10, .nz = 10}), {}};
+  const QuadHandle f = quad_between(s.mesh, grid_hex(a[0], a[1], a[2]), grid_hex(b[0], b[1], b[2]));
+  const TopologyChange change = face_shrink(s.mesh, f);
+  s.result = smooth_region(s.mesh, region_of_change(s.mesh, change, region_options));
+  return s;
+}
+
+TEST(SmoothTargets, FaceShrinkOnInteriorQuadsOfAGridReachesPointThree) {
+  // Quads deep inside, next to the boundary (a hex of the pair has a boundary face), along each axis.
+  const std::vector<std::pair<std::array<int, 3>, std::array<int, 3>>> quads{
+      {{4, 4, 4}, {5, 4, 4}}, {{4, 4, 4}, {4, 5, 4}}, {{4, 4, 4}, {4, 4, 5}}, {{1, 1, 1}, {2, 1, 1}},
+      {{0, 4, 4}, {1, 4, 4}}, {{4, 4, 0}, {4, 4, 1}}, {{8, 3, 6}, {9, 3, 6}}, {{1, 1, 1}, {1, 1, 2}}};
+  for (const auto& [a, b] : quads) {
+    const ShrunkGrid s = shrink_and_smooth(a, b);
+    const MeshQuality q = quality_of(s.mesh);
+    std::printf("FS between (%d,%d,%d) and (%d,%d,%d): min scaled Jacobian %.4f -> %.4f, invalid %zu -> %zu\n", a[0],
+                a[1], a[2], b[0], b[1], b[2], s.result.before.min_scaled_jacobian, q.min, s.result.before.num_invalid,
+                q.invalid);
+    EXPECT_EQ(s.result.outcome, SmoothOutcome::smoothed);
+    EXPECT_EQ(q.invalid, 0u);
+    EXPECT_GE(q.min, 0.3);
+  }
+}
+
+TEST(SmoothTargets, FaceShrinkOnAQuadWithABoundaryEdgeCannotReachTheTarget) {
+  // F between (4,4,0) and (5,4,0) has its bottom edge on the boundary plane z = 0. The ring hex on that
+  // edge has two faces in that plane meeting at the edge, so its two corners on the edge are flat whatever
+  // moves in the plane: the target (>= 0.3) cannot be met there without bending the boundary. With the
+  // boundary fixed, the two ring hexes on F's vertical edges are flat too (their corner on the boundary
+  // sits on a fixed straight line); sliding frees them. Every other hex must still reach 0.3.
+  for (bool slide : {false, true}) {
+    ShrunkGrid s{make_grid({.nx = 10, .ny = 10, .nz = 10}), {}};
+    const TopologyChange change = face_shrink(s.mesh, quad_between(s.mesh, grid_hex(4, 4, 0), grid_hex(5, 4, 0)));
+    s.result = smooth_region(s.mesh, region_of_change(s.mesh, change, {.slide_boundary = slide}));
+    const std::size_t stuck_expected = slide ? 1 : 3;
+    EXPECT_EQ(s.result.num_stuck_hexes, stuck_expected);
+    std::vector<HexHandle> flat;
+    for (HexHandle h : s.mesh.topology().hexes())
+      if (scaled_jacobian(s.mesh.hex_corners(h)).value <= 0.0) flat.push_back(h);
+    EXPECT_EQ(flat.size(), stuck_expected);
+    for (HexHandle h : flat)  // only ring hexes are flat, and exactly flat (not folded)
+      EXPECT_NEAR(scaled_jacobian(s.mesh.hex_corners(h)).value, 0.0, 1e-12);
+    const MeshQuality others = quality_of(s.mesh, flat);
+    std::printf("FS with a boundary edge (%s boundary): %zu flat ring hexes, the others >= %.4f\n",
+                slide ? "sliding" : "fixed", flat.size(), others.min);
+    EXPECT_GE(others.min, 0.3);
+  }
+}
+
+TEST(SmoothTargets, SevenHexPillowFromOneHexReachesPointFive) {
+  // Paper, section 3.2: AP on a face of the unit cube, then FS on the quad between the cube and the pillow
+  // hex on it. The boundary (the cube's faces) stays; the optimum is 1/sqrt(3) = 0.577 (every corner of an
+  // outer hex at a cube corner sees two cube edges and the diagonal).
+  HexMesh mesh = make_grid({});
+  const QuadHandle top = mesh.topology().hex_quads(HexHandle(0))[5];
+  atomic_pillow(mesh, top);
+  const TopologyChange change = face_shrink(mesh, top);
+  ASSERT_EQ(mesh.topology().num_hexes(), 7u);
+  const SmoothResult result = smooth_region(mesh, region_of_change(mesh, change));
+  const MeshQuality q = quality_of(mesh);
+  std::printf("7-hex pillow: min scaled Jacobian %.4f -> %.4f\n", result.before.min_scaled_jacobian, q.min);
+  EXPECT_EQ(q.invalid, 0u);
+  EXPECT_GE(q.min, 0.5);
+  EXPECT_LE(q.min, 1.0 / std::sqrt(3.0) + 1e-9);
+}
+
+// 100 face shrinks at random interior places of a real mesh (quads none of whose vertices is on the
+// boundary: at a quad with a boundary edge the ring hex on that edge keeps two boundary faces meeting at
+// the boundary's own angle, flat on a smooth boundary), each smoothed around what it changed.
+// Too slow for the sanitizer pass: CTest runs it as smooth_real_meshes with the label slow.
+TEST(SmoothTargetsSlow, HundredFaceShrinksOnEachRealMeshEndValid) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  if (std::getenv("HEXDUAL_SLOW_TESTS") == nullptr) GTEST_SKIP() << "set HEXDUAL_SLOW_TESTS=1 (ctest -L slow)";
+  for (const char* name : {"Cylinder.ovm", "ellipsoid.mesh", "rockerarm.mesh", "beam-hex.vtk", "fichera.vtk"}) {
+    HexMesh mesh = read_mesh(test::shared_data() / "real" / name).mesh;
+    const MeshQuality input = quality_of(mesh);
+    std::vector<bool> on_boundary(mesh.topology().vertex_capacity(), false);
+    for (QuadHandle b : mesh.topology().boundary_quads())
+      for (VertexHandle v : mesh.topology().quad_vertices(b)) on_boundary[v.index()] = true;
+    std::mt19937_64 rng(2026);
+    int done = 0, attempts = 0, kept = 0;
+    while (done < 100 && attempts < 20000) {
+      ++attempts;
+      const std::uint32_t capacity = mesh.topology().quad_capacity();
+      const QuadHandle q(static_cast<std::uint32_t>(rng() % capacity));
+      if (!mesh.topology().is_alive(q) || mesh.topology().is_boundary(q)) continue;
+      const auto corners = mesh.topology().quad_vertices(q);
+      if (std::ranges::any_of(corners, [&](VertexHandle v) { return v.index() < on_boundary.size() && on_boundary[v.index()]; }))
+        continue;
+      try {
+        check_face_shrink(mesh, q);
+      } catch (const OperationError&) {
+        continue;
+      }
+      const TopologyChange change = face_shrink(mesh, q);
+      const SmoothResult result = smooth_region(mesh, region_of_change(mesh, change));
+      kept += result.outcome == SmoothOutcome::kept_input;
+      ++done;
+    }
+    const MeshQuality q = quality_of(mesh);
+    std::printf("%s: %d face shrinks (%d kept the input), min scaled Jacobian %.4f before, %.4f after, %zu invalid\n",
+                name, done, kept, input.min, q.min, q.invalid);
+    if (done == 0) continue;  // no interior place (beam-hex, fichera: every quad touches the boundary)
+    EXPECT_EQ(done, 100) << name;
+    EXPECT_EQ(q.invalid, 0u) << name;
+  }
+}
+
+}  // namespace
+}  // namespace hexdual
