@@ -6,7 +6,9 @@
 
 #include "cli_support.h"
 #include "hexdual/ops/operation_call.h"
+#include "hexdual/geometry/region.h"
 #include "hexdual/ops/operation_error.h"
+#include "smooth_support.h"
 
 namespace hexdual::cli {
 
@@ -47,19 +49,30 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
   command->add_option("-o,--output", *output, "output mesh (.ovm keeps every state)")->required();
   command->add_option("--op", *ops, "an operation, e.g. \"fs quad@0.5,0.5,1\" or \"ap quad:12\" (repeatable)");
   command->add_option("--script", *script, "a file with one operation a line ('#' starts a comment)");
-  command->callback([&options, &exit_code, input, output, ops, script] {
+  auto smooth = std::make_shared<bool>(false);
+  auto smooth_options = std::make_shared<SmoothCliOptions>();
+  command->add_flag("--smooth", *smooth, "after the operations, untangle and smooth around the hexes they changed");
+  add_smooth_options(*command, *smooth_options, "with --smooth");
+  command->callback([&options, &exit_code, input, output, ops, script, smooth, smooth_options] {
     const std::vector<OperationCall> calls = gather_calls(*ops, *script);
     ReadResult read = load_mesh(*input, options);
     HexMesh& mesh = read.mesh;
+    std::vector<HexHandle> touched;  // by every operation; smoothed once at the end so that later points
+                                     // name what they would have named without --smooth
     for (const OperationCall& call : calls) {
       try {
         const TopologyChange change = apply_operation(mesh, call);
+        for (HexHandle h : touched_hexes(mesh.topology(), change)) touched.push_back(h);
         say(options, fmt::format("{}: {} (+{} -{} hexes, +{} -{} quads)\n", where(call, *script), call.text,
                                  change.created_hexes.size(), change.deleted_hexes.size(), change.created_quads.size(),
                                  change.deleted_quads.size()));
       } catch (const OperationError& error) {
         throw CliError(exit_failed, fmt::format("{}: {}: {}", where(call, *script), call.text, error.what()));
       }
+    }
+    if (*smooth) {
+      std::erase_if(touched, [&](HexHandle h) { return !mesh.topology().is_alive(h); });
+      say(options, smooth_report_text(smooth_mesh(mesh, touched, false, *smooth_options, options)));
     }
     save_mesh(*output, mesh, options);
     say(options, fmt::format("wrote {} ({} hexes)\n", *output, mesh.topology().num_hexes()));

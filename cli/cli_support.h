@@ -70,5 +70,6 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
 void add_compare_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
+void add_smooth_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 
 }  // namespace hexdual::cli

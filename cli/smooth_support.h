@@ -1,0 +1,36 @@
+// What `smooth`, `apply --smooth` (and `flip --smooth`) share: the smoothing options on the command line,
+// running smooth_region around some hexes (or the whole mesh) with progress, and reporting the result.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli_support.h"
+#include "hexdual/geometry/smooth.h"
+
+namespace hexdual::cli {
+
+struct SmoothCliOptions {
+  int rings = 2;
+  bool slide_boundary = false;
+};
+
+/// Adds --rings and --slide-boundary to a subcommand; `what` says what they apply to ("with --smooth").
+void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std::string& what = "");
+
+/// The mesh-wide and the region's quality before and after, and what smooth_region did.
+struct SmoothReport {
+  RegionQuality mesh_before, mesh_after;
+  std::size_t region_hexes = 0;
+  SmoothResult result;
+};
+
+/// Smooths the region grown from `seeds` (every hex when `all`), with progress on a terminal.
+SmoothReport smooth_mesh(HexMesh& mesh, const std::vector<HexHandle>& seeds, bool all, const SmoothCliOptions& options,
+                         const GlobalOptions& global);
+
+[[nodiscard]] std::string smooth_report_text(const SmoothReport& report);
+[[nodiscard]] nlohmann::json smooth_report_json(const SmoothReport& report);
+
+}  // namespace hexdual::cli

@@ -1,0 +1,101 @@
+"""hexdual smooth and apply --smooth: the targets measured by a scaled Jacobian written here from Verdict's
+definition (not hexdual's), on files read back by meshio."""
+import meshio
+import numpy as np
+import pytest
+
+# Corner c's three neighbours along the hex's edges, right-handed in a positively oriented VTK hex.
+CORNER_NEIGHBOURS = [(1, 3, 4), (2, 0, 5), (3, 1, 6), (0, 2, 7), (7, 5, 0), (4, 6, 1), (5, 7, 2), (6, 4, 3)]
+
+
+def scaled_jacobian(p):
+    """Verdict's hex scaled Jacobian: the smallest normalised determinant over the 8 corners and the centre."""
+    frames = [[p[n] - p[c] for n in CORNER_NEIGHBOURS[c]] for c in range(8)]
+    frames.append([(p[1] + p[2] + p[6] + p[5]) - (p[0] + p[3] + p[7] + p[4]),
+                   (p[3] + p[2] + p[6] + p[7]) - (p[0] + p[1] + p[5] + p[4]),
+                   (p[4] + p[5] + p[6] + p[7]) - (p[0] + p[1] + p[2] + p[3])])
+    values = []
+    for a, b, c in frames:
+        lengths = np.linalg.norm(a) * np.linalg.norm(b) * np.linalg.norm(c)
+        values.append(np.dot(a, np.cross(b, c)) / lengths if lengths > 0 else 0.0)
+    return min(values)
+
+
+def mesh_scaled_jacobians(path):
+    mesh = meshio.read(path)
+    hexes = np.concatenate([block.data for block in mesh.cells if block.type == "hexahedron"])
+    return [scaled_jacobian(mesh.points[h]) for h in hexes]
+
+
+def test_face_shrink_in_a_grid_then_smooth_reaches_the_target(hexdual, tmp_path):
+    grid = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 10, 10, 10, "-o", grid)
+    out = tmp_path / "out.mesh"
+    result = hexdual("apply", grid, "-o", out, "--op", "fs quad@5,4.5,4.5", "--smooth")
+    assert "smoothed" in result.stdout
+    values = mesh_scaled_jacobians(out)
+    assert len(values) == 1004
+    assert min(values) >= 0.3
+
+
+def test_without_smooth_the_face_shrink_leaves_flat_ring_hexes(hexdual, tmp_path):
+    grid = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 4, 4, 4, "-o", grid)
+    out = tmp_path / "out.mesh"
+    hexdual("apply", grid, "-o", out, "--op", "fs quad@2,1.5,1.5")
+    assert min(mesh_scaled_jacobians(out)) <= 1e-12
+
+
+def test_the_seven_hex_pillow_reaches_point_five(hexdual, tmp_path):
+    cube = tmp_path / "cube.mesh"
+    hexdual("generate", "grid", 1, 1, 1, "-o", cube)
+    out = tmp_path / "pillow.mesh"
+    hexdual("apply", cube, "-o", out, "--op", "ap quad@0.5,0.5,1", "--op", "fs quad@0.5,0.5,1", "--smooth")
+    values = mesh_scaled_jacobians(out)
+    assert len(values) == 7
+    assert min(values) >= 0.5
+
+
+def test_smooth_unfolds_a_folded_grid_and_reports_before_and_after(hexdual, tmp_path):
+    grid = tmp_path / "grid.vtk"
+    hexdual("generate", "grid", 3, 3, 3, "-o", grid)
+    mesh = meshio.read(grid)
+    folded = int(np.argmin(np.linalg.norm(mesh.points - [1, 1, 1], axis=1)))
+    mesh.points[folded] = [2.4, 2.3, 2.5]
+    bad = tmp_path / "folded.vtk"
+    meshio.write(bad, mesh, binary=False)
+    before = mesh_scaled_jacobians(bad)
+    out = tmp_path / "out.vtk"
+    report = hexdual.json("smooth", bad, "-o", out, "--all", "--json")
+    after = mesh_scaled_jacobians(out)
+    assert report["outcome"] == "smoothed"
+    assert report["before"]["invalid_hexes"] == sum(v <= 0 for v in before) > 0
+    assert report["after"]["invalid_hexes"] == sum(v <= 0 for v in after) == 0
+    assert report["before"]["min_scaled_jacobian"] == pytest.approx(min(before), abs=1e-9)
+    assert report["after"]["min_scaled_jacobian"] == pytest.approx(min(after), abs=1e-9)
+    assert min(after) > 0.95  # the unit grid (all cubes) is the optimum
+
+
+def test_a_region_by_id_and_by_point_moves_only_its_interior(hexdual, tmp_path):
+    grid = tmp_path / "grid.vtk"
+    hexdual("generate", "grid", 6, 6, 6, "-o", grid, "--jitter", "0.15", "--seed", "3")
+    out = tmp_path / "out.vtk"
+    report = hexdual.json("smooth", grid, "-o", out, "--region", "hex:0,hex@3.5,3.5,3.5", "--rings", "1", "--json")
+    assert report["region_hexes"] == 8 + 27
+    assert report["movable_vertices"] == 1 + 8
+    moved = np.linalg.norm(meshio.read(out).points - meshio.read(grid).points, axis=1) > 0
+    assert 0 < moved.sum() <= 9
+
+
+@pytest.mark.parametrize("args", [
+    ["--region", "quad:1"], ["--region", "hex:99999"], ["--region", "hex:x"], ["--region", "hex:1", "--all"],
+    ["--rings", "-1"],
+])
+def test_bad_smoothing_arguments_are_usage_errors(hexdual, tmp_path, args):
+    grid = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 2, 2, 2, "-o", grid)
+    out = tmp_path / "out.mesh"
+    result = hexdual("smooth", grid, "-o", out, *args, check=False)
+    assert result.returncode == 2, result.stderr
+    assert result.stderr.startswith("hexdual: ") or "--" in result.stderr
+    assert not out.exists()
