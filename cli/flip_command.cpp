@@ -16,6 +16,7 @@
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
+#include "smooth_support.h"
 
 namespace hexdual::cli {
 
@@ -25,6 +26,8 @@ struct FlipArguments {
   std::string input, output, from, recipe_file, recipe_of, reverse_of, script_to_recipe;
   std::vector<std::string> at;
   bool list = false, json = false;
+  bool smooth = false;
+  SmoothCliOptions smoothing;
 };
 
 // The two sides of a 4-4 flip are the same configuration: list it once, under the first name.
@@ -157,6 +160,7 @@ void run_flip(const FlipArguments& args, const GlobalOptions& options) {
   }
   for (std::size_t i = 0; i < result.steps.size(); ++i)
     say(options, fmt::format("step {}: {}   ({})\n", i + 1, format_recipe_step(recipe.steps[i]), result.steps[i]));
+  if (args.smooth) say(options, smooth_report_text(smooth_mesh(mesh, result.hexes, false, args.smoothing, options)));
   save_mesh(args.output, mesh, options);
   say(options, fmt::format("flipped {} into {}: {} hexes replaced by {}; wrote {} ({} hexes)\n", args.from,
                            bern_flip_other_side(args.from), result.change.deleted_hexes.size(), result.hexes.size(),
@@ -205,6 +209,8 @@ void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
   command->add_option("--at", args->at, "a hex of the configuration: hex:ID or hex@x,y,z (repeatable)");
   command->add_option("-o,--output", args->output, "output mesh");
   command->add_option("--recipe", args->recipe_file, "a recipe file to use instead of the built-in one");
+  command->add_flag("--smooth", args->smooth, "after the flip, untangle and smooth around the new side");
+  add_smooth_options(*command, args->smoothing, "with --smooth");
   command->add_flag("--list", args->list, "list every place where some flip's configuration occurs");
   command->add_flag("--json", args->json, "with --list: print JSON");
   command->add_option("--recipe-of", args->recipe_of, "print the built-in recipe that starts from this side");

@@ -99,3 +99,15 @@ def test_bad_smoothing_arguments_are_usage_errors(hexdual, tmp_path, args):
     assert result.returncode == 2, result.stderr
     assert result.stderr.startswith("hexdual: ") or "--" in result.stderr
     assert not out.exists()
+
+
+def test_flip_then_smooth_in_a_grid_reaches_the_target(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 10, 10, 10, "-o", grid)
+    out = tmp_path / "f.mesh"
+    result = hexdual("flip", grid, "--from", "20", "--at", "hex@5.5,5.5,5.5", "--at", "hex@6.5,5.5,5.5", "--smooth",
+                     "-o", out)
+    assert "smoothed" in result.stdout
+    values = mesh_scaled_jacobians(out)
+    assert len(values) == 1000 + 4
+    assert min(values) >= 0.3
