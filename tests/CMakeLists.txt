@@ -9,7 +9,9 @@ target_link_libraries(hexdual_tests PRIVATE hexdual_lib GTest::gtest_main)
 target_compile_definitions(hexdual_tests PRIVATE
   HEXDUAL_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
   HEXDUAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(hexdual_tests DISCOVERY_TIMEOUT 60)
+# Tests in a suite whose name ends in "Slow" take minutes: CTest label `slow` (CI runs them only in Release).
+gtest_discover_tests(hexdual_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Slow.*")
+gtest_discover_tests(hexdual_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*Slow.*" PROPERTIES LABELS slow TIMEOUT 1200)
 
 # CLI tests: pytest with Debian's python3, against the built binary; meshio is the independent oracle.
 add_test(NAME cli_pytest

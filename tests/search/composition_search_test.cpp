@@ -1,0 +1,99 @@
+// The composition search rediscovers Bern's flips from the two 4-cube sides alone. Reference lengths are
+// those of docs/bern-flips.md (found there by an independent prototype); each returned script is replayed
+// through the `apply` path (parse_script + apply_operation, ids as written) on the side as generated, and
+// the result is checked isomorphic to the other side with the boundary fixed.
+#include "hexdual/search/composition_search.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "hexdual/generate/bern_flip.h"
+#include "hexdual/mesh/mesh_isomorphism.h"
+#include "hexdual/ops/operation_call.h"
+
+namespace hexdual {
+namespace {
+
+std::string script_of(const std::vector<Move>& moves) {
+  std::string text;
+  for (const Move& m : moves) text += script_line(m) + "\n";
+  return text;
+}
+
+// Replays the script the way `hexdual apply --script` does and compares with B, boundary fixed.
+void expect_script_reaches(const std::string& from, const std::string& to, const std::string& script) {
+  HexMesh mesh = make_bern_flip_side(from);
+  for (const OperationCall& call : parse_script(script)) apply_operation(mesh, call);
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, make_bern_flip_side(to), 1e-9))
+      << from << " -> " << to << " script:\n" << script;
+}
+
+CompositionResult search(const std::string& from, const std::string& to, int max_depth,
+                         OperationSet set = OperationSet{}) {
+  CompositionSearchOptions options;
+  options.max_depth = max_depth;
+  options.operations = set;
+  return find_composition(make_bern_flip_side(from), make_bern_flip_side(to), options);
+}
+
+void expect_shortest(const std::string& from, const std::string& to, std::size_t length) {
+  const CompositionResult result = search(from, to, static_cast<int>(length) + 1);
+  ASSERT_TRUE(result.found) << from << " -> " << to;
+  // A bidirectional breadth-first search returns a shortest sequence: none of length - 1 or fewer exists.
+  EXPECT_EQ(result.moves.size(), length) << from << " -> " << to << ":\n" << script_of(result.moves);
+  expect_script_reaches(from, to, script_of(result.moves));
+}
+
+TEST(CountLowerBound, MatchesHandCounts) {
+  const OperationSet all;
+  // 30 -> 03: H 1 -> 7, V 8 -> 16: AP + FS (dH = 6 = 2 + 4, dV = 8 = 4 + 4).
+  EXPECT_EQ(count_lower_bound(8, 1, 16, 7, all), 2);
+  // 10 -> 01: dH = 2, dV = 2: one AP (+4 vertices) and one OC1 (-2): 2.
+  EXPECT_EQ(count_lower_bound(14, 3, 16, 5, all), 2);
+  // An odd change in H cannot be made; without AP an H change of 2 cannot either.
+  EXPECT_FALSE(count_lower_bound(8, 1, 8, 2, all));
+  EXPECT_FALSE(count_lower_bound(8, 1, 12, 3, OperationSet::parse("fs,oc")));
+  // FS from AP and OC only: 2 AP (+8 vertices) and two OC1 (-4): 4; with the 2+2 patch (up to -4): 3.
+  EXPECT_EQ(count_lower_bound(12, 2, 16, 6, OperationSet::parse("ap,oc")), 4);
+  EXPECT_EQ(count_lower_bound(12, 2, 16, 6, OperationSet::parse("ap,oc,oc-patch")), 3);
+  // OC1 (dV = -2) from AP and FS only: impossible, they change V by multiples of 4.
+  EXPECT_FALSE(count_lower_bound(16, 4, 14, 4, OperationSet::parse("ap,fs")));
+}
+
+TEST(CompositionSearch, FaceShrinkFlipInOneOperation) {
+  expect_shortest("20", "02", 1);
+  expect_shortest("02", "20", 1);
+}
+
+TEST(CompositionSearch, ThreeZeroFlipInTwoOperations) {
+  expect_shortest("30", "03", 2);
+  expect_shortest("03", "30", 2);
+}
+
+TEST(CompositionSearch, NoneWithinTooSmallABound) {
+  const CompositionResult result = search("30", "03", 1);
+  EXPECT_FALSE(result.found);
+  EXPECT_EQ(result.exhausted_depth, 1);
+}
+
+TEST(CompositionSearch, DifferentBoundariesAreRefused) {
+  EXPECT_THROW((void)search("30", "02", 3), std::invalid_argument);
+}
+
+TEST(CompositionSearchSlow, OneZeroFlipInFiveOperations) {
+  expect_shortest("10", "01", 5);
+  expect_shortest("01", "10", 5);
+}
+
+TEST(CompositionSearchSlow, TwoOneFlipInSixOperations) {
+  expect_shortest("21", "12", 6);
+  expect_shortest("12", "21", 6);
+}
+
+TEST(CompositionSearchSlow, ZeroZeroFlipInEightOperations) {
+  expect_shortest("00a", "00b", 8);
+}
+
+}  // namespace
+}  // namespace hexdual
