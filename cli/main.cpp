@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   add_quality_command(app, options, exit_code);
   add_flip_command(app, options, exit_code);
   add_smooth_command(app, options, exit_code);
+  add_compose_command(app, options, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

@@ -1,0 +1,112 @@
+// hexdual compose A B [--max-depth N] [--ops ap,fs,oc,oc-patch] [--json] [-o SCRIPT]: the shortest sequence
+// of dual operations turning A into B with the boundary fixed (search/composition_search.h).
+#include <fmt/core.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_support.h"
+#include "hexdual/mesh/mesh_isomorphism.h"
+#include "hexdual/search/composition_search.h"
+
+namespace hexdual::cli {
+
+namespace {
+
+std::string script_text(const std::string& a, const std::string& b, const CompositionResult& result) {
+  std::string text = fmt::format("# {} -> {}: {} operations found by hexdual compose; ids valid on {} as read\n", a,
+                                 b, result.moves.size(), a);
+  for (const Move& move : result.moves) text += fmt::format("{:<40} # {}\n", script_line(move), move_name(move));
+  return text;
+}
+
+nlohmann::json json_of(const CompositionResult& result, const CompositionSearchOptions& search) {
+  nlohmann::json out;
+  out["found"] = result.found;
+  out["max_depth"] = search.max_depth;
+  out["ops"] = search.operations.to_string();
+  if (result.found) {
+    out["length"] = result.moves.size();
+    out["operations"] = nlohmann::json::array();
+    for (const Move& move : result.moves)
+      out["operations"].push_back({{"script", script_line(move)}, {"name", move_name(move)}, {"handles", move.handles}});
+  } else {
+    out["exhausted_depth"] = result.exhausted_depth;
+  }
+  out["states"] = {{"forward", result.forward_states}, {"backward", result.backward_states}};
+  out["moves_applied"] = result.moves_applied;
+  out["pruned_by_counts"] = result.pruned;
+  out["seconds"] = result.seconds;
+  return out;
+}
+
+}  // namespace
+
+void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
+  auto* command = app.add_subcommand(
+      "compose", "search the shortest sequence of AP, FS, OC (and inverses) turning A into B, boundary fixed");
+  auto first = std::make_shared<std::string>();
+  auto second = std::make_shared<std::string>();
+  auto output = std::make_shared<std::string>();
+  auto ops = std::make_shared<std::string>("ap,fs,oc");
+  auto max_depth = std::make_shared<int>(8);
+  auto json = std::make_shared<bool>(false);
+  auto max_states = std::make_shared<std::size_t>(3'000'000);
+  command->add_option("A", *first, "the mesh to start from")->required();
+  command->add_option("B", *second, "the mesh to reach (same boundary as A)")->required();
+  command->add_option("--max-depth", *max_depth, "longest sequence searched (exhaustive to this depth)")
+      ->check(CLI::Range(0, 64));
+  command->add_option("--ops", *ops, "operations to use: a comma list of ap, fs, oc, oc-patch");
+  command->add_flag("--json", *json, "print the result as JSON");
+  command->add_option("-o,--output", *output, "write the sequence as an `hexdual apply --script` file");
+  command->add_option("--max-states", *max_states, "stop with an error beyond this many states (memory guard)");
+  command->callback([&options, &exit_code, first, second, output, ops, max_depth, json, max_states] {
+    CompositionSearchOptions search;
+    try {
+      search.operations = OperationSet::parse(*ops);
+    } catch (const std::invalid_argument& error) {
+      throw CliError(exit_bad_input, std::string("--ops: ") + error.what());
+    }
+    search.max_depth = *max_depth;
+    search.max_states = *max_states;
+    const ReadResult a = load_mesh(*first, options);
+    const ReadResult b = load_mesh(*second, options);
+    if (!pair_boundary_vertices(a.mesh, b.mesh, search.tolerance))
+      throw CliError(exit_failed, fmt::format("{} and {} do not have the same boundary (their boundary vertices do "
+                                              "not pair one to one by position)",
+                                              *first, *second));
+    CompositionResult result;
+    {
+      TerminalProgress progress(options, "compose");
+      const ProgressCallback show = progress.callback();
+      if (show) search.progress = [&show](const SearchProgress& p) { show(p.fraction); };
+      try {
+        result = find_composition(a.mesh, b.mesh, search);
+      } catch (const std::length_error& error) {
+        throw CliError(exit_failed, error.what());
+      }
+    }
+    if (*json) {
+      if (!options.quiet) fmt::print("{}\n", json_of(result, search).dump(2));
+    } else if (result.found) {
+      say(options, fmt::format("{} operations turn {} into {} (boundary fixed; {} + {} states, {:.1f} s):\n",
+                               result.moves.size(), *first, *second, result.forward_states, result.backward_states,
+                               result.seconds));
+      for (std::size_t i = 0; i < result.moves.size(); ++i)
+        say(options, fmt::format("  {}. {:<36} # {}\n", i + 1, script_line(result.moves[i]), move_name(result.moves[i])));
+    } else {
+      say(options, fmt::format("no sequence of {} or fewer operations from {{{}}} turns {} into {} ({} + {} states, "
+                               "{:.1f} s)\n",
+                               result.exhausted_depth, search.operations.to_string(), *first, *second,
+                               result.forward_states, result.backward_states, result.seconds));
+    }
+    if (result.found && !output->empty()) {
+      std::ofstream out(*output, std::ios::binary);
+      out << script_text(*first, *second, result);
+      if (!out) throw CliError(exit_bad_input, *output + ": cannot be written");
+    }
+    exit_code = result.found ? exit_ok : exit_failed;
+  });
+}
+
+}  // namespace hexdual::cli

@@ -1,0 +1,66 @@
+"""hexdual compose: the shortest composition between two flip sides, replayed with apply and compared."""
+import json
+
+
+def sides(hexdual, tmp_path, a, b, ext="vtk"):
+    pa, pb = tmp_path / f"side_{a}.{ext}", tmp_path / f"side_{b}.{ext}"
+    hexdual("generate", "flip", a, "-o", pa)
+    hexdual("generate", "flip", b, "-o", pb)
+    return pa, pb
+
+
+def test_three_zero_flip_is_found_in_two_operations_and_the_script_replays(hexdual, tmp_path):
+    a, b = sides(hexdual, tmp_path, "30", "03")
+    script = tmp_path / "flip.txt"
+    result = hexdual("compose", a, b, "-o", script)
+    # Reference (bern-flips.md, the paper): AP on a face of the hex, then FS.
+    assert "2 operations" in result.stdout
+    lines = [l.split("#")[0].split() for l in script.read_text().splitlines()]
+    names = [l[0] for l in lines if l]
+    assert sorted(names) == ["ap", "fs"]
+    out = tmp_path / "out.ovm"
+    hexdual("apply", a, "-o", out, "--script", script)
+    assert hexdual("compare", out, b, "--fix-boundary", check=False).returncode == 0
+
+
+def test_json_and_the_reverse_direction(hexdual, tmp_path):
+    a, b = sides(hexdual, tmp_path, "02", "20", ext="mesh")
+    data = json.loads(hexdual("compose", b, a, "--json").stdout)
+    assert data["found"] is True and data["length"] == 1
+    assert data["operations"][0]["name"] == "FS" and data["operations"][0]["script"].startswith("fs quad:")
+    back = json.loads(hexdual("compose", a, b, "--json").stdout)
+    assert back["length"] == 1 and back["operations"][0]["name"] == "FS^-1"
+
+
+def test_none_within_the_bound_exits_1_and_says_so(hexdual, tmp_path):
+    a, b = sides(hexdual, tmp_path, "30", "03")
+    result = hexdual("compose", a, b, "--max-depth", "1", check=False)
+    assert result.returncode == 1
+    assert "no sequence of 1 or fewer operations from {ap,fs,oc}" in result.stdout
+    # Without FS the hex count 1 -> 7 needs three APs and then OCs: not within 2.
+    result = hexdual("compose", a, b, "--max-depth", "2", "--ops", "ap,oc", "--json", check=False)
+    assert result.returncode == 1
+    assert json.loads(result.stdout)["found"] is False
+
+
+def test_different_boundaries_are_refused(hexdual, tmp_path):
+    a, _ = sides(hexdual, tmp_path, "30", "03")
+    _, c = sides(hexdual, tmp_path, "20", "02")
+    result = hexdual("compose", a, c, check=False)
+    assert result.returncode == 1
+    assert "do not have the same boundary" in result.stderr
+
+
+def test_a_bad_operation_list_is_a_command_line_error(hexdual, tmp_path):
+    a, b = sides(hexdual, tmp_path, "30", "03")
+    result = hexdual("compose", a, b, "--ops", "ap,xx", check=False)
+    assert result.returncode == 2
+    assert "unknown operation 'xx'" in result.stderr
+
+
+def test_quiet_prints_nothing_and_still_writes_the_script(hexdual, tmp_path):
+    a, b = sides(hexdual, tmp_path, "20", "02")
+    script = tmp_path / "s.txt"
+    result = hexdual("-q", "compose", a, b, "-o", script)
+    assert result.stdout == "" and result.stderr == ""
+    assert script.read_text().count("fs quad:") == 1
