@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "hexdual/generate/bern_flip.h"
@@ -93,6 +95,38 @@ TEST(CompositionSearchSlow, TwoOneFlipInSixOperations) {
 
 TEST(CompositionSearchSlow, ZeroZeroFlipInEightOperations) {
   expect_shortest("00a", "00b", 8);
+}
+
+}  // namespace
+}  // namespace hexdual
+
+namespace hexdual {
+namespace {
+
+std::string read_data(const std::string& name) {
+  std::ifstream in(std::string(HEXDUAL_SOURCE_DIR) + "/tests/search/data/" + name, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The stored (1,1) composition: replayed by the apply path on side 11a, it gives side 11b.
+TEST(CompositionSearch, StoredOneOneScriptTurnsSide11aInto11b) {
+  const std::string script = read_data("flip_11a_to_11b.txt");
+  ASSERT_FALSE(script.empty());
+  EXPECT_EQ(parse_script(script).size(), 6U);
+  expect_script_reaches("11a", "11b", script);
+  const std::string back = read_data("flip_11b_to_11a.txt");
+  EXPECT_EQ(parse_script(back).size(), 6U);
+  expect_script_reaches("11b", "11a", back);
+}
+
+// With the 2+2 patch OC the (1,1) flip has a composition of 6 operations and none shorter.
+TEST(CompositionSearchSlow, OneOneFlipWithThePatchOpenCollapseInSixOperations) {
+  const CompositionResult result = search("11a", "11b", 6, OperationSet::parse("ap,fs,oc,oc-patch"));
+  ASSERT_TRUE(result.found);
+  EXPECT_EQ(result.moves.size(), 6U);
+  expect_script_reaches("11a", "11b", script_of(result.moves));
 }
 
 }  // namespace
