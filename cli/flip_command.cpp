@@ -12,6 +12,9 @@
 #include "hexdual/flip/flip_place.h"
 #include "hexdual/flip/flip_recipe.h"
 #include "hexdual/flip/recipe_state.h"
+#include "hexdual/dual/hex_dual.h"
+#include "hexdual/dual/sheet_diagram.h"
+#include "hexdual/dual/sheet_diagram_svg.h"
 #include "hexdual/flip/reverse_flip_recipe.h"
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/ops/operation_call.h"
@@ -23,7 +26,7 @@ namespace hexdual::cli {
 namespace {
 
 struct FlipArguments {
-  std::string input, output, from, recipe_file, recipe_of, reverse_of, script_to_recipe;
+  std::string input, output, from, recipe_file, recipe_of, reverse_of, script_to_recipe, steps_folder;
   std::vector<std::string> at;
   bool list = false, json = false;
   bool smooth = false;
@@ -167,6 +170,37 @@ void run_flip(const FlipArguments& args, const GlobalOptions& options) {
                            args.output, mesh.topology().num_hexes()));
 }
 
+// The recipe's states on its side, one by one: DIR/step_K.ovm, the sheet diagrams of each in
+// DIR/step_K_sheets/, and DIR/steps.md saying what each step did.
+void write_recipe_steps(const FlipRecipe& recipe, const std::filesystem::path& folder, const GlobalOptions& options) {
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error) throw CliError(exit_bad_input, folder.string() + ": cannot create the folder: " + error.message());
+  RecipeState state(recipe.from);
+  std::string index = fmt::format("# The recipe from side {}, step by step\n\n", recipe.from);
+  for (std::size_t k = 0; k <= recipe.steps.size(); ++k) {
+    if (k > 0) (void)state.apply(recipe.steps[k - 1]);
+    const HexTopology& t = state.mesh().topology();
+    const std::string name = fmt::format("step_{}", k);
+    save_mesh(folder / (name + ".ovm"), state.mesh(), GlobalOptions{true});
+    const std::filesystem::path sheets = folder / (name + "_sheets");
+    std::filesystem::create_directories(sheets, error);
+    const HexDual dual = HexDual::build(t);
+    for (const SheetDiagram& diagram : build_sheet_diagrams(t, dual)) {
+      std::ofstream out(sheets / fmt::format("sheet_{}.svg", diagram.sheet.index()), std::ios::binary);
+      out << sheet_diagram_svg(diagram);
+      if (!out) throw CliError(exit_bad_input, sheets.string() + ": cannot be written");
+    }
+    index += fmt::format("{}. {}: {} vertices, {} edges, {} quads, {} hexes, {} sheets ({}.ovm, {}_sheets/)\n", k,
+                         k == 0 ? "the side" : format_recipe_step(recipe.steps[k - 1]), t.num_vertices(),
+                         t.num_edges(), t.num_quads(), t.num_hexes(), dual.sheets().size(), name, name);
+  }
+  std::ofstream out(folder / "steps.md", std::ios::binary);
+  out << index;
+  if (!out) throw CliError(exit_bad_input, folder.string() + "/steps.md: cannot be written");
+  say(options, fmt::format("wrote {} states and their sheet diagrams to {}\n", recipe.steps.size() + 1, folder.string()));
+}
+
 // An apply script with ids (as `hexdual compose` prints it) for the side as generated, as a recipe.
 FlipRecipe recipe_from_script(const std::string& path, const std::string& side) {
   std::ifstream in(path, std::ios::binary);
@@ -214,6 +248,9 @@ void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
   command->add_flag("--list", args->list, "list every place where some flip's configuration occurs");
   command->add_flag("--json", args->json, "with --list: print JSON");
   command->add_option("--recipe-of", args->recipe_of, "print the built-in recipe that starts from this side");
+  command->add_option("--steps", args->steps_folder,
+                      "with --recipe-of: write each state of the recipe on its side (.ovm) and its sheet diagrams "
+                      "into this folder");
   command->add_option("--reverse-recipe", args->reverse_of,
                       "print the recipe for the way back, derived from the recipe in this file");
   command->add_option("--script-to-recipe", args->script_to_recipe,
@@ -231,7 +268,8 @@ void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
         throw CliError(exit_bad_input, fmt::format("--recipe-of: {}", error.what()));
       }
       if (!recipe) throw CliError(exit_failed, fmt::format("no recipe is known for side {}", args->recipe_of));
-      fmt::print("{}", format_flip_recipe(*recipe));
+      if (args->steps_folder.empty()) fmt::print("{}", format_flip_recipe(*recipe));
+      else write_recipe_steps(*recipe, args->steps_folder, options);
     } else if (!args->reverse_of.empty()) {
       try {
         fmt::print("{}", format_flip_recipe(reverse_flip_recipe(read_recipe(args->reverse_of))));

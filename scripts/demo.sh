@@ -7,8 +7,8 @@
 #   4. extracts the dual of the result: sheets, chords, sheet diagrams (SVG) and a 3D export;
 #   5. applies all six flips in both directions, each as its recipe of dual operations (data/flips/), on the
 #      sides built from the 4-cube and inside a grid, verifies every result against the other side (exact
-#      isomorphism with the boundary fixed, and the validator), draws the sheets before and after, and
-#      writes a report (out/demo/flips/report.md).
+#      isomorphism with the boundary fixed, and the validator), writes every recipe's states with their
+#      sheet diagrams (out/demo/flips/steps_SIDE/steps.md) and a report (out/demo/flips/report.md).
 # Outputs go to out/demo/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -77,8 +77,7 @@ for side in 30 03 20 02 10 01 21 12 00a 00b 11a 11b; do
   before=$("$hexdual" info "$out/flip_$side.mesh" --json | grep -o '"hexes": *[0-9]*' | head -1 | grep -o '[0-9]*$')
   after=$("$hexdual" info "$flips/${side}_to_$to.mesh" --json | grep -o '"hexes": *[0-9]*' | head -1 | grep -o '[0-9]*$')
   echo "| $side | $to | $steps: $ops| $before -> $after | $same | $valid |" >>"$report"
-  "$hexdual" --quiet sheet-diagram "$out/flip_$side.mesh" --all -o "$flips/sheets_$side"
-  "$hexdual" --quiet sheet-diagram "$flips/${side}_to_$to.mesh" --all -o "$flips/sheets_${side}_to_$to"
+  "$hexdual" --quiet flip --recipe-of "$side" --steps "$flips/steps_$side"  # each state and its sheet diagrams
 done
 {
   echo

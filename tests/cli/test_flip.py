@@ -89,3 +89,14 @@ def test_recipes_print_and_reverse(hexdual, tmp_path):
     assert "from 01" in back
     ops = [line.split()[0] for line in back.splitlines() if line and not line.startswith(("#", "from"))]
     assert ops[0] == "ap" and ops[-1] == "fs-inverse" and len(ops) == 5
+
+
+def test_recipe_steps_are_written_with_their_sheet_diagrams(hexdual, tmp_path):
+    folder = tmp_path / "steps"
+    hexdual("flip", "--recipe-of", "30", "--steps", folder)
+    lines = [l for l in (folder / "steps.md").read_text().splitlines() if l[:1].isdigit()]
+    assert len(lines) == 3  # the side, AP, FS
+    # AP adds a sheet (one hex: 3 sheets, then 4); FS adds none.
+    assert "3 sheets" in lines[0] and "4 sheets" in lines[1] and "4 sheets" in lines[2]
+    assert len(list((folder / "step_1_sheets").glob("sheet_*.svg"))) == 4
+    assert hexdual.json("info", folder / "step_2.ovm", "--json")["hexes"] == 7
