@@ -9,6 +9,7 @@
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/operation_error.h"
+#include "flip/flip_test_support.h"
 #include "ops/ops_test_support.h"
 
 namespace hexdual {
@@ -16,6 +17,7 @@ namespace {
 
 using test::broken_incidences;
 using test::counts;
+using test::named_hexes;
 using test::topology_errors;
 
 // (vertices, edges, quads, hexes) of each side: the table of bern-flips.md.
@@ -24,18 +26,6 @@ const std::map<std::string, std::array<long long, 4>> side_counts{
     {"10", {14, 25, 15, 3}},  {"01", {16, 31, 21, 5}},  {"21", {16, 28, 16, 3}},  {"12", {16, 32, 22, 5}},
     {"11a", {16, 30, 19, 4}}, {"11b", {16, 30, 19, 4}}, {"00a", {15, 28, 18, 4}}, {"00b", {15, 28, 18, 4}},
 };
-
-// The state a recipe leaves, with every hex written by vertex names (for failure messages).
-std::string named_hexes(const RecipeState& state) {
-  std::string text;
-  const HexTopology& t = state.mesh().topology();
-  for (HexHandle h : t.hexes()) {
-    text += "  hex " + std::to_string(h.index()) + ":";
-    for (VertexHandle v : t.hex_vertices(h)) text += " " + state.name(v);
-    text += "\n";
-  }
-  return text;
-}
 
 TEST(FlipRecipe, ParsesAndFormatsBackToTheSameText) {
   const std::string text =

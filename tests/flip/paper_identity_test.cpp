@@ -21,6 +21,7 @@
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/face_shrink.h"
+#include "flip/flip_test_support.h"
 #include "ops/ops_test_support.h"
 
 namespace hexdual {
@@ -28,6 +29,7 @@ namespace {
 
 using test::broken_incidences;
 using test::counts;
+using test::named_hexes;
 using test::topology_errors;
 
 // Side 20's x+ quads are H0's (v8 v11 v12 v9) and H1's (v7 v10 v11 v8), the y+ quads (v5 v6 v12 v11) and
@@ -56,18 +58,6 @@ constexpr const char* paper_sequence =
     "oc quad(v2 v3 n12 v1) quad(v2 v3 n17 n16)\n"
     "# OC3 of H1's x- quad with the quad on the same four vertices (splits v2, v5: n19, n20)\n"
     "oc quad(v1 v2 v5 v4):boundary quad(v5 v4 v1 v2):interior\n";
-
-// The state, every hex written by vertex names (for failure messages).
-std::string named_hexes(const RecipeState& state) {
-  std::string text;
-  const HexTopology& t = state.mesh().topology();
-  for (HexHandle h : t.hexes()) {
-    text += "  hex " + std::to_string(h.index()) + ":";
-    for (VertexHandle v : t.hex_vertices(h)) text += " " + state.name(v);
-    text += "\n";
-  }
-  return text;
-}
 
 // The paper's picture of the state before -FS, as counts: "the two original hexes, surrounded by a 4-sided
 // ring of elements, where each segment of the ring consists of two hexes sharing two faces". Returns, per n,
