@@ -136,7 +136,7 @@ void add_patch_moves(const HexMesh& mesh, std::vector<Move>& out, bool checked) 
                 std::array<std::uint32_t, 4> key{std::min(a1.index(), a2.index()), std::max(a1.index(), a2.index()),
                                                  std::min(b1.index(), b2.index()), std::max(b1.index(), b2.index())};
                 if (!seen.insert(key).second) continue;
-                const OpenCollapsePatch patch{{a1, a2}, {b1, b2}, {}};
+                const OpenCollapsePatch patch{{a1, a2}, {b1, b2}, {}, HexHandle()};
                 if (!checked || passes([&] { check_open_collapse_patch(mesh, patch); }))
                   out.push_back({MoveKind::oc_patch, {a1.index(), a2.index(), b1.index(), b2.index()}, 2, 0});
               }

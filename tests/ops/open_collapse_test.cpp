@@ -424,7 +424,7 @@ TEST(OpenCollapse, MergingTwoBoundaryVerticesIsRefused) {
 TEST(OpenCollapse, Figure14PatchEqualsOc1ThenOc2) {
   Figure14 one_step;
   const Counts start = counts(one_step.mesh);
-  const OpenCollapsePatch patch{{one_step.bkji, one_step.jkfg}, {one_step.bcdk, one_step.kdef}, {}};
+  const OpenCollapsePatch patch{{one_step.bkji, one_step.jkfg}, {one_step.bcdk, one_step.kdef}, {}, HexHandle()};
   EXPECT_NO_THROW(check_open_collapse_patch(one_step.mesh, patch));
   const TopologyChange change = open_collapse_patch(one_step.mesh, patch);
   const Counts d = delta(start, counts(one_step.mesh));
