@@ -124,13 +124,15 @@ class Embedding {
     vertices_.assign(p_.side.topology().num_vertices(), VertexHandle());
     used_.clear();
     used_hexes_.clear();
+    used_.reserve(vertices_.size());
+    used_hexes_.reserve(n);
     if (!place(0, root, s0)) return false;
     for (std::size_t i = 1; i < n; ++i) {
       const Pattern::Step& step = p_.order[i];
       const HexHandle parent = hexes_[step.parent];
       const QuadHandle quad = t_.hex_quads(parent)[symmetry_[step.parent]->face[step.parent_face]];
       const HexHandle next = t_.other_hex(quad, parent);
-      if (!next.is_valid() || used_hexes_.contains(next)) return false;
+      if (!next.is_valid() || is_used(next)) return false;
       const CubeSymmetry* fit = nullptr;
       for (const CubeSymmetry& s : cube_symmetries()) {
         if (t_.hex_quads(next)[s.face[step.face]] != quad) continue;
@@ -169,13 +171,19 @@ class Embedding {
         if (mapped != image) return false;
         continue;
       }
-      if (!used_.insert(image).second) return false;  // two side vertices on one mesh vertex
+      const bool taken = std::find(used_.begin(), used_.end(), image) != used_.end();
+      if (taken) return false;  // two side vertices on one mesh vertex
+      used_.push_back(image);
       mapped = image;
     }
     hexes_[k] = h;
     symmetry_[k] = &s;
-    used_hexes_.insert(h);
+    used_hexes_.push_back(h);
     return true;
+  }
+
+  [[nodiscard]] bool is_used(HexHandle h) const {
+    return std::find(used_hexes_.begin(), used_hexes_.end(), h) != used_hexes_.end();
   }
 
   [[nodiscard]] QuadHandle image_quad(std::size_t k, int face) const {
@@ -188,18 +196,18 @@ class Embedding {
       if (image_quad(q.a, q.face_a) != image_quad(q.b, q.face_b)) return false;
     for (const auto& [k, face] : p_.boundary) {
       const HexHandle across = t_.other_hex(image_quad(k, face), hexes_[k]);
-      if (across.is_valid() && used_hexes_.contains(across)) return false;
+      if (across.is_valid() && is_used(across)) return false;
     }
     for (std::uint32_t v : p_.inner_vertices)
       for (HexHandle h : t_.hexes_at_vertex(vertices_[v]))
-        if (!used_hexes_.contains(h)) return false;
+        if (!is_used(h)) return false;
     for (const auto& [a, b] : p_.inner_edges)
       for (EdgeHandle e : t_.edges_at_vertex(vertices_[a])) {
         const auto ends = t_.edge_vertices(e);
         if (ends[0] != vertices_[b] && ends[1] != vertices_[b]) continue;
         for (QuadHandle q : t_.quads_at_edge(e))
           for (HexHandle h : t_.quad_hexes(q))
-            if (h.is_valid() && !used_hexes_.contains(h)) return false;
+            if (h.is_valid() && !is_used(h)) return false;
       }
     return other_side_fits();
   }
@@ -209,20 +217,26 @@ class Embedding {
   // (Otherwise the flip would leave two hexes meeting in more than one cell, or two edges on one pair of
   // vertices: the result would not be a cell complex.)
   [[nodiscard]] bool other_side_fits() const {
+    std::vector<std::pair<VertexHandle, std::int64_t>> on_boundary;  // mesh vertex -> this side's index
+    std::vector<HexHandle> around;
+    std::vector<std::int64_t> shared;
     for (const auto& corners : p_.other_hexes) {
-      std::map<VertexHandle, std::int64_t> on_boundary;  // mesh vertex -> this side's index
+      on_boundary.clear();
       for (std::int64_t c : corners)
-        if (c >= 0) on_boundary[vertices_[static_cast<std::size_t>(c)]] = c;
-      std::set<HexHandle> around;
+        if (c >= 0) on_boundary.emplace_back(vertices_[static_cast<std::size_t>(c)], c);
+      around.clear();
       for (const auto& [v, c] : on_boundary)
         for (HexHandle h : t_.hexes_at_vertex(v))
-          if (!used_hexes_.contains(h)) around.insert(h);
+          if (!is_used(h)) around.push_back(h);
+      std::sort(around.begin(), around.end());
+      around.erase(std::unique(around.begin(), around.end()), around.end());
       for (HexHandle h : around) {
-        std::vector<std::int64_t> shared;
+        shared.clear();
         for (VertexHandle v : t_.hex_vertices(h))
-          if (on_boundary.contains(v)) shared.push_back(on_boundary.at(v));
-        std::sort(shared.begin(), shared.end());
+          for (const auto& [w, c] : on_boundary)
+            if (w == v) shared.push_back(c);
         if (shared.size() <= 1) continue;
+        std::sort(shared.begin(), shared.end());
         if (!p_.other_boundary_faces.contains(shared)) return false;
       }
     }
@@ -234,8 +248,9 @@ class Embedding {
   std::vector<HexHandle> hexes_;
   std::vector<const CubeSymmetry*> symmetry_;
   std::vector<VertexHandle> vertices_;
-  std::unordered_set<VertexHandle> used_;
-  std::unordered_set<HexHandle> used_hexes_;
+  // The mesh vertices and hexes used so far: a few dozen at most, so flat vectors (no allocation per try).
+  std::vector<VertexHandle> used_;
+  std::vector<HexHandle> used_hexes_;
 };
 
 // The hexes within `steps` quad-steps of `start`.
