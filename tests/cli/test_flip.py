@@ -100,3 +100,27 @@ def test_recipe_steps_are_written_with_their_sheet_diagrams(hexdual, tmp_path):
     assert "3 sheets" in lines[0] and "4 sheets" in lines[1] and "4 sheets" in lines[2]
     assert len(list((folder / "step_1_sheets").glob("sheet_*.svg"))) == 4
     assert hexdual.json("info", folder / "step_2.ovm", "--json")["hexes"] == 7
+
+
+def test_flips_with_smooth_in_a_grid_reach_point_three(hexdual, tmp_path):
+    # Issue 6's flip target through the command line: the (2,0) flip at the centre of a 10^3 grid, then the
+    # (1,0) flip at a place its six hexes made, each with --smooth; the whole mesh ends valid with a minimum
+    # scaled Jacobian >= 0.3 (hexdual quality).
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 10, 10, 10, "-o", grid)
+    first = tmp_path / "a.mesh"
+    printed = hexdual("flip", grid, "--from", "20", "--at", "hex@5.5,5.5,5.5", "--at", "hex@6.5,5.5,5.5",
+                      "--smooth", "-o", first).stdout
+    assert "smoothed" in printed
+    assert hexdual.json("quality", first, "--json")["measures"]["scaled_jacobian"]["min"] >= 0.3
+    listing = hexdual.json("flip", first, "--list", "--json")
+    assert listing["counts"]["10"] > 0  # a grid has none; the (0,2) side has some
+    place = next(p for p in listing["places"] if p["flip"] == "10")
+    second = tmp_path / "b.mesh"
+    at = [arg for h in place["hexes"] for arg in ("--at", f"hex:{h}")]
+    hexdual("flip", first, "--from", "10", *at, "--smooth", "-o", second)
+    quality = hexdual.json("quality", second, "--json")
+    assert quality["hexes"] == 1000 + 4 + 2  # 2 -> 6, then 3 -> 5
+    assert quality["inverted"] == 0
+    assert quality["measures"]["scaled_jacobian"]["min"] >= 0.3
+    assert hexdual("validate", second, check=False).returncode == 0
