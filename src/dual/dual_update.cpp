@@ -4,9 +4,9 @@
 #include "hexdual/dual/dual_update.h"
 
 #include <algorithm>
-#include <deque>
-#include <numeric>
+#include <unordered_map>
 
+#include "../validate/union_find.h"
 #include "dual_extract.h"
 
 namespace hexdual {
@@ -97,32 +97,160 @@ struct ClassEdit {
   std::vector<std::uint32_t> deleted;  // entities that existed before and are gone
 };
 
-/// Union-find over the few nodes of a local check.
-class LocalUnionFind {
+/// The graph of one update: the entities explored so far (the region, the entities one link away, and what
+/// the search for connections walked), a node per class met, and a union-find over both. An explored entity
+/// is expanded once all its links are in the union-find; the region is expanded from the start. A class is
+/// resolved once it is known which component its unexplored entities join.
+template <class Links>
+class UpdateGraph {
  public:
-  explicit LocalUnionFind(std::size_t size) : parent_(size) { std::iota(parent_.begin(), parent_.end(), 0U); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
+  UpdateGraph(const ClassLabels& labels, const Links& links, const std::vector<std::uint32_t>& touched)
+      : labels_(labels), links_(links), touched_(touched) {}
+
+  /// Elements of the union-find: the entities' nodes and the classes' nodes, by index.
+  [[nodiscard]] std::uint32_t size() const { return static_cast<std::uint32_t>(entity_.size()); }
+  [[nodiscard]] bool is_entity(std::uint32_t n) const { return entity_[n] != none; }
+  [[nodiscard]] std::uint32_t entity(std::uint32_t n) const { return entity_[n]; }
+  [[nodiscard]] std::uint32_t old_id(std::uint32_t n) const { return old_id_[n]; }
+  [[nodiscard]] bool expanded(std::uint32_t n) const { return expanded_[n] != 0; }
+  [[nodiscard]] bool is_touched(std::uint32_t id) const { return std::binary_search(touched_.begin(), touched_.end(), id); }
+  std::uint32_t find(std::uint32_t n) { return sets_.find(n); }
+  std::uint32_t find_class(std::uint32_t id) { return sets_.find(class_node(id)); }
+  void unite(std::uint32_t a, std::uint32_t b) { sets_.unite(a, b); }
+  /// Open: explored, not expanded, of a touched class: the unexplored rest of its class may hang on it.
+  [[nodiscard]] bool is_open(std::uint32_t n) const { return !expanded(n) && old_id_[n] != none && is_touched(old_id_[n]); }
+
+  /// The node of entity x, added if new. An untouched class lost nothing, so its node joins its class's.
+  std::uint32_t add(std::uint32_t x) {
+    const auto [it, inserted] = node_of_.try_emplace(x, static_cast<std::uint32_t>(sets_.size()));
+    if (!inserted) return it->second;
+    const std::uint32_t n = sets_.add();
+    entity_.push_back(x);
+    old_id_.push_back(labels_.id(x));
+    expanded_.push_back(0);
+    if (old_id_[n] != none) {
+      const std::uint32_t c = class_node(old_id_[n]);
+      if (class_key_[old_id_[n]] == none) class_key_[old_id_[n]] = labels_.root(labels_.key_of[x]);
+      if (!is_touched(old_id_[n])) sets_.unite(n, c);
+    }
+    return n;
   }
-  void unite(std::uint32_t a, std::uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  [[nodiscard]] bool has(std::uint32_t x) const { return node_of_.contains(x); }
+  /// Calls f(y) for every entity y linked to node n, and marks n expanded (the caller unites them).
+  template <class F>
+  void expand(std::uint32_t n, F f) {
+    expanded_[n] = 1;
+    links_.for_each_neighbour(entity_[n], f);
+  }
+  void expand(std::uint32_t n) {
+    expand(n, [&](std::uint32_t y) { sets_.unite(n, add(y)); });
+  }
+  /// The classes met, and for each the root of a key that labelled it before the update.
+  [[nodiscard]] const std::unordered_map<std::uint32_t, std::uint32_t>& class_keys() const { return class_key_; }
+  std::uint32_t class_node(std::uint32_t id) {
+    const auto [it, inserted] = class_uf_.try_emplace(id, none);
+    if (inserted) {
+      it->second = sets_.add();
+      entity_.push_back(none);
+      old_id_.push_back(none);
+      expanded_.push_back(1);  // never open
+      class_key_.emplace(id, none);
+    }
+    return it->second;
   }
 
  private:
-  std::vector<std::uint32_t> parent_;
+  const ClassLabels& labels_;
+  const Links& links_;
+  const std::vector<std::uint32_t>& touched_;
+  validation::UnionFind sets_;
+  std::unordered_map<std::uint32_t, std::uint32_t> node_of_;    // entity -> node
+  std::unordered_map<std::uint32_t, std::uint32_t> class_uf_;   // class id -> its element in sets_
+  std::unordered_map<std::uint32_t, std::uint32_t> class_key_;  // class id -> root key before the update
+  std::vector<std::uint32_t> entity_;  // by element of sets_ (none for a class's element)
+  std::vector<std::uint32_t> old_id_;
+  std::vector<char> expanded_;
 };
 
-/// Relabels after an edit. The local check: the nodes are the region and the entities one link away from
-/// it, joined by every link at a region entity, and each class untouched by the edit joins the nodes it
-/// labels. A touched class whose nodes all lie in one component has not split (every surviving entity of
-/// it reaches one of its region entities without crossing a changed link), so it joins that component too;
-/// repeated until nothing changes. If every touched class passes, each component is one class after the
-/// edit: it keeps the smallest id among the classes it joined (the others are merged into it, O(1) through
-/// their keys), or gets a new id. Otherwise the classes through the region are walked whole. Returns the
-/// number of entities walked (0 when the local check sufficed).
+/// Resolves the touched class `id` whose open nodes lie in more than one component by searching outwards
+/// from all of those components in turn, one node each, until at most one of them has open nodes left:
+/// components whose searches meet join, and a component whose search runs dry is complete. The cost is
+/// about (number of components) x (all but the largest), never the whole class unless it really split
+/// into pieces of comparable size. Returns the number of nodes expanded.
+template <class Links>
+std::size_t race(UpdateGraph<Links>& graph, std::uint32_t id) {
+  struct Front {
+    std::vector<std::uint32_t> queue;
+    std::size_t head = 0;
+    bool alive = true;
+    [[nodiscard]] bool pending() const { return alive && head < queue.size(); }
+  };
+  std::vector<Front> fronts;
+  std::unordered_map<std::uint32_t, std::uint32_t> front_of;  // component root -> front
+  for (std::uint32_t n = 0; n < graph.size(); ++n) {
+    if (!graph.is_open(n) || graph.old_id(n) != id) continue;
+    const auto [it, inserted] = front_of.try_emplace(graph.find(n), static_cast<std::uint32_t>(fronts.size()));
+    if (inserted) fronts.emplace_back();
+    fronts[it->second].queue.push_back(n);
+  }
+  // Joins the components of a and b, and their fronts (the smaller queue into the larger).
+  const auto join = [&](std::uint32_t a, std::uint32_t b) {
+    const std::uint32_t ra = graph.find(a), rb = graph.find(b);
+    if (ra == rb) return;
+    const auto fa = front_of.find(ra), fb = front_of.find(rb);
+    std::uint32_t front = none;
+    if (fa != front_of.end() && fb != front_of.end()) {
+      Front* big = &fronts[fa->second];
+      Front* small = &fronts[fb->second];
+      front = fa->second;
+      if (big->queue.size() - big->head < small->queue.size() - small->head) {
+        std::swap(big, small);
+        front = fb->second;
+      }
+      big->queue.insert(big->queue.end(), small->queue.begin() + static_cast<std::ptrdiff_t>(small->head), small->queue.end());
+      small->alive = false;
+    } else if (fa != front_of.end()) {
+      front = fa->second;
+    } else if (fb != front_of.end()) {
+      front = fb->second;
+    }
+    front_of.erase(ra);
+    front_of.erase(rb);
+    graph.unite(ra, rb);
+    if (front != none) front_of[graph.find(ra)] = front;
+  };
+  std::size_t expanded = 0;
+  const auto pending = [&] {
+    return std::count_if(fronts.begin(), fronts.end(), [](const Front& f) { return f.pending(); });
+  };
+  while (pending() > 1) {
+    for (std::size_t f = 0; f < fronts.size(); ++f) {
+      if (!fronts[f].pending()) continue;
+      const std::uint32_t n = fronts[f].queue[fronts[f].head++];
+      if (graph.expanded(n)) continue;
+      ++expanded;
+      // The links one by one, so that fronts meeting through n join before n's new neighbours are queued.
+      graph.expand(n, [&](std::uint32_t y) {
+        const bool fresh = !graph.has(y);
+        const std::uint32_t m = graph.add(y);
+        join(n, m);
+        if (fresh && graph.is_open(m) && graph.old_id(m) == id)
+          if (const auto it = front_of.find(graph.find(n)); it != front_of.end()) fronts[it->second].queue.push_back(m);
+      });
+    }
+  }
+  return expanded;
+}
+
+/// Relabels after an edit (see dual_update.h for the argument). The graph starts as the region, expanded,
+/// and the entities one link away. A touched class is resolved when its open nodes lie in one component
+/// (its unexplored rest hangs on them, along links the edit did not change, so it joins that component) or
+/// when it has none; a resolved class's node joins that component, which can resolve others. A class left
+/// unresolved may have split: race() searches outwards until it is resolved. Then each component is one
+/// class after the edit. A component that holds class nodes keeps the smallest of their ids and the key of
+/// that class (the others are merged into it, O(1) through their keys: their unexplored entities follow);
+/// a component without any (all its entities explored) gets a fresh key and an unused id it met, or a new
+/// one. Explored entities take their component's key. Returns the number of nodes the races expanded.
 template <class Class, class Links>
 std::size_t relabel(ClassState<Class>& state, const Links& links, ClassEdit edit) {
   ClassLabels& labels = state.labels;
@@ -143,129 +271,121 @@ std::size_t relabel(ClassState<Class>& state, const Links& links, ClassEdit edit
   sort_unique(touched);
   if (region.empty() && touched.empty()) return 0;
 
-  // The local graph.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-  for (std::uint32_t x : region) links.for_each_neighbour(x, [&](std::uint32_t y) { pairs.emplace_back(x, y); });
-  std::vector<std::uint32_t> nodes = region;
-  for (const auto& [x, y] : pairs) nodes.push_back(y);
-  sort_unique(nodes);
-  const auto node = [&](std::uint32_t x) {
-    return static_cast<std::uint32_t>(std::lower_bound(nodes.begin(), nodes.end(), x) - nodes.begin());
-  };
-  std::vector<std::uint32_t> ids = touched;
-  std::vector<std::uint32_t> node_id(nodes.size());
-  for (std::size_t n = 0; n < nodes.size(); ++n) {
-    node_id[n] = labels.id(nodes[n]);
-    if (node_id[n] != none) ids.push_back(node_id[n]);
-  }
-  sort_unique(ids);
-  const auto id_node = [&](std::uint32_t id) {
-    return static_cast<std::uint32_t>(nodes.size() + (std::lower_bound(ids.begin(), ids.end(), id) - ids.begin()));
-  };
-  LocalUnionFind components(nodes.size() + ids.size());
-  for (const auto& [x, y] : pairs) components.unite(node(x), node(y));
-  const auto is_touched = [&](std::uint32_t id) { return std::binary_search(touched.begin(), touched.end(), id); };
-  for (std::size_t n = 0; n < nodes.size(); ++n)
-    if (node_id[n] != none && !is_touched(node_id[n])) components.unite(static_cast<std::uint32_t>(n), id_node(node_id[n]));
-  std::vector<bool> verified(ids.size(), false);
-  for (bool progress = true; progress;) {
-    progress = false;
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-      if (verified[i] || !is_touched(ids[i])) continue;
-      std::uint32_t root = none;
-      bool one = true;
-      for (std::size_t n = 0; n < nodes.size() && one; ++n) {
-        if (node_id[n] != ids[i]) continue;
-        const std::uint32_t r = components.find(static_cast<std::uint32_t>(n));
-        one = root == none || r == root;
-        root = r;
-      }
-      if (!one) continue;
-      verified[i] = true;
-      progress = true;
-      if (root != none) components.unite(root, static_cast<std::uint32_t>(nodes.size() + i));
-    }
-  }
-  const bool local = std::all_of(ids.begin(), ids.end(), [&](std::uint32_t id) {
-    return !is_touched(id) || verified[static_cast<std::size_t>(id_node(id) - nodes.size())];
-  });
+  UpdateGraph<Links> graph(labels, links, touched);
+  std::vector<std::uint32_t> region_nodes;
+  for (std::uint32_t x : region) region_nodes.push_back(graph.add(x));
+  for (std::uint32_t n : region_nodes) graph.expand(n);
+  // An unlabelled entity that is not in the region should not occur (it would be created, or have changed
+  // links); if one does, its links are read too, so that nothing rests on its missing label.
+  for (std::uint32_t n = 0; n < graph.size(); ++n)
+    if (graph.is_entity(n) && !graph.expanded(n) && graph.old_id(n) == none) graph.expand(n);
 
-  if (local) {
-    // Each component: the ids it joined (smallest first) and one node of it.
-    std::vector<std::uint32_t> keep(nodes.size() + ids.size(), none);  // by component root: the id kept
-    std::vector<std::uint32_t> key_of_id(ids.size(), none);
-    for (std::size_t n = 0; n < nodes.size(); ++n)
-      if (node_id[n] != none) key_of_id[id_node(node_id[n]) - nodes.size()] = labels.root(labels.key_of[nodes[n]]);
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-      const std::uint32_t idn = static_cast<std::uint32_t>(nodes.size() + i);
-      const std::uint32_t root = components.find(idn);
-      if (root == idn) continue;  // no node left: the class is gone (below)
-      std::uint32_t& kept = keep[root];
-      if (kept == none) {
-        kept = ids[i];  // ids ascend, so the first is the smallest
-        continue;
-      }
-      labels.parent[key_of_id[i]] = key_of_id[id_node(kept) - nodes.size()];  // merged into the kept one
-      state.kill(ids[i]);
-    }
-    for (std::size_t i = 0; i < ids.size(); ++i)  // touched, and no node left: gone
-      if (components.find(static_cast<std::uint32_t>(nodes.size() + i)) == nodes.size() + i) state.kill(ids[i]);
-    std::vector<std::uint32_t> key_of_root(nodes.size() + ids.size(), none);
-    for (std::size_t n = 0; n < nodes.size(); ++n) {
-      const std::uint32_t root = components.find(static_cast<std::uint32_t>(n));
-      std::uint32_t& key = key_of_root[root];
-      if (key == none) {
-        const std::uint32_t id = keep[root] != none ? keep[root] : state.new_slot();
-        key = keep[root] != none ? key_of_id[id_node(id) - nodes.size()] : labels.new_key(id);
-        state.mark_stale(id, nodes[n]);
-      }
-      if (labels.key_of[nodes[n]] == none) labels.key_of[nodes[n]] = key;
-    }
-    return 0;
-  }
-
-  // A split could not be ruled out: walk the classes through the region whole, each under a new key.
-  const auto first_new_key = static_cast<std::uint32_t>(labels.parent.size());
-  const auto visited = [&](std::uint32_t x) { return labels.key_of[x] != none && labels.key_of[x] >= first_new_key; };
-  std::vector<std::uint32_t> assigned;  // old ids given to a component
-  std::vector<std::uint32_t> seen;      // old ids met
   std::size_t walked = 0;
-  std::deque<std::uint32_t> queue;
-  for (std::uint32_t seed : region) {
-    if (visited(seed)) continue;
-    const std::uint32_t key = labels.new_key(none);
-    std::vector<std::uint32_t> old_ids;
-    queue.push_back(seed);
-    if (const std::uint32_t id = labels.id(seed); id != none) old_ids.push_back(id);
-    labels.key_of[seed] = key;
-    while (!queue.empty()) {
-      const std::uint32_t x = queue.front();
-      queue.pop_front();
-      ++walked;
-      links.for_each_neighbour(x, [&](std::uint32_t y) {
-        if (visited(y)) return;
-        if (const std::uint32_t id = labels.id(y); id != none) old_ids.push_back(id);
-        labels.key_of[y] = key;
-        queue.push_back(y);
-      });
+  std::vector<std::uint32_t> unresolved = touched;
+  // Resolves what the components show; true when every touched class is resolved.
+  const auto settle = [&] {
+    for (bool progress = true; progress;) {
+      progress = false;
+      for (auto it = unresolved.begin(); it != unresolved.end();) {
+        std::uint32_t root = none;
+        bool one = true;
+        for (std::uint32_t n = 0; n < graph.size() && one; ++n) {
+          if (graph.old_id(n) != *it || !graph.is_open(n)) continue;
+          const std::uint32_t r = graph.find(n);
+          one = root == none || r == root;
+          root = r;
+        }
+        if (!one) {
+          ++it;
+          continue;
+        }
+        if (root != none) graph.unite(root, graph.class_node(*it));
+        it = unresolved.erase(it);
+        progress = true;
+      }
     }
-    sort_unique(old_ids);
+    return unresolved.empty();
+  };
+  while (!settle()) {
+    const std::uint32_t id = unresolved.front();
+    walked += race(graph, id);
+    // race() leaves at most one component with open nodes of `id`; were it otherwise, walk them all.
+    for (bool more = true; more;) {
+      more = false;
+      std::uint32_t root = none;
+      for (std::uint32_t n = 0; n < graph.size() && !more; ++n)
+        if (graph.is_open(n) && graph.old_id(n) == id) {
+          more = root != none && graph.find(n) != root;
+          root = graph.find(n);
+        }
+      if (!more) break;
+      for (std::uint32_t n = 0; n < graph.size(); ++n)
+        if (graph.is_open(n) && graph.old_id(n) == id) {
+          ++walked;
+          graph.expand(n);
+        }
+    }
+  }
+
+  // The components: those holding class nodes first (they keep one of those ids), then the others.
+  struct Component {
+    std::vector<std::uint32_t> class_ids;  // sorted
     std::uint32_t id = none;
-    for (std::uint32_t candidate : old_ids)
-      if (!std::binary_search(assigned.begin(), assigned.end(), candidate) && state.slots[candidate].id.is_valid()) {
-        id = candidate;
+    std::uint32_t key = none;
+    std::uint32_t seed = none;
+  };
+  std::unordered_map<std::uint32_t, Component> components;  // by root
+  for (std::uint32_t n = 0; n < graph.size(); ++n) {
+    if (!graph.is_entity(n)) continue;
+    Component& c = components[graph.find(n)];
+    if (c.seed == none) c.seed = graph.entity(n);
+  }
+  std::vector<std::uint32_t> met = touched;
+  for (const auto& [id, key] : graph.class_keys()) {
+    met.push_back(id);
+    if (const auto it = components.find(graph.find_class(id)); it != components.end()) it->second.class_ids.push_back(id);
+  }
+  sort_unique(met);
+  std::vector<std::uint32_t> used;  // ids kept by a component
+  for (auto& [root, c] : components) {
+    if (c.class_ids.empty()) continue;
+    std::sort(c.class_ids.begin(), c.class_ids.end());
+    c.id = c.class_ids.front();
+    c.key = graph.class_keys().at(c.id);
+    for (std::size_t i = 1; i < c.class_ids.size(); ++i) labels.parent[graph.class_keys().at(c.class_ids[i])] = c.key;
+    used.push_back(c.id);
+  }
+  // Components without class nodes: all their entities were explored; each takes the smallest unused id
+  // it met, in the order of their seeds so that the result does not depend on hashing.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> explored;  // (seed, root)
+  for (const auto& [root, c] : components)
+    if (c.key == none) explored.emplace_back(c.seed, root);
+  std::sort(explored.begin(), explored.end());
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> met_by;  // root -> ids its entities had
+  if (!explored.empty())
+    for (std::uint32_t n = 0; n < graph.size(); ++n)
+      if (graph.is_entity(n) && graph.old_id(n) != none && components.at(graph.find(n)).key == none) met_by[graph.find(n)].push_back(graph.old_id(n));
+  for (const auto& [seed, root] : explored) {
+    std::vector<std::uint32_t>& ids = met_by[root];
+    sort_unique(ids);
+    for (std::uint32_t id : ids)
+      if (std::find(used.begin(), used.end(), id) == used.end()) {
+        components.at(root).id = id;
+        used.push_back(id);
         break;
       }
-    if (id == none) id = state.new_slot();
-    assigned.insert(std::upper_bound(assigned.begin(), assigned.end(), id), id);
-    seen.insert(seen.end(), old_ids.begin(), old_ids.end());
-    labels.id_of[key] = id;
-    state.mark_stale(id, seed);
   }
-  seen.insert(seen.end(), touched.begin(), touched.end());
-  sort_unique(seen);
-  for (std::uint32_t id : seen)
-    if (!std::binary_search(assigned.begin(), assigned.end(), id)) state.kill(id);
+  // Every other class met vanished; its id is free (new classes take freed ids first).
+  for (std::uint32_t id : met)
+    if (std::find(used.begin(), used.end(), id) == used.end()) state.kill(id);
+  for (const auto& [seed, root] : explored) {
+    Component& c = components.at(root);
+    if (c.id == none) c.id = state.new_slot();
+    c.key = labels.new_key(c.id);
+  }
+  for (auto& [root, c] : components) state.mark_stale(c.id, c.seed);
+  for (std::uint32_t n = 0; n < graph.size(); ++n)
+    if (graph.is_entity(n)) labels.key_of[graph.entity(n)] = components.at(graph.find(n)).key;
   return walked;
 }
 

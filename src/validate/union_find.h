@@ -19,6 +19,15 @@ class UnionFind {
     size_.assign(n, 1);
   }
 
+  /// Adds a singleton and returns it (for a union-find that grows as a search meets new elements).
+  std::uint32_t add() {
+    parent_.push_back(static_cast<std::uint32_t>(parent_.size()));
+    size_.push_back(1);
+    return parent_.back();
+  }
+
+  [[nodiscard]] std::size_t size() const { return parent_.size(); }
+
   /// The number of disjoint sets.
   [[nodiscard]] std::size_t num_sets() const {
     std::size_t count = 0;
