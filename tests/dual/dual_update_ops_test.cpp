@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <ostream>
 #include <map>
 
 #include "hexdual/dual/dual_update.h"
@@ -76,9 +78,9 @@ TEST(DualUpdateAfterOperations, EqualsARebuildAfterEveryStep) {
   ASSERT_TRUE(interior.is_valid());
   const EdgeStar star = mesh.topology().edge_star(interior);
   ASSERT_EQ(star.quads.size(), 4u);
-  // OC1 merges two sheets (it deletes and recreates the quads around the merged edges, so the local check
-  // does not always suffice and the update may walk). The OC3 that undoes it splits them again, which only
-  // a walk can show: the report says it walked.
+  // OC1 merges two sheets, and cuts the two chords through its quads, each into two halves that join the
+  // other's halves (a real split of chords, so the update searches: not local). The OC3 that undoes it
+  // splits the two sheets again, which only a search over one of them can show: the report says so.
   const std::size_t before_oc = dual.num_sheets();
   step(mesh, dual, [&] { return open_collapse(mesh, star.quads[0], star.quads[2]); }, false);
   EXPECT_EQ(dual.num_sheets(), before_oc - 1);
@@ -106,6 +108,161 @@ TEST(DualUpdateAfterOperations, EqualsARebuildAfterEveryStep) {
   // Undo what can be undone: FS^-1 on the inner quad, AP^-1 on a pillow hex.
   step(mesh, dual, [&] { return face_shrink_inverse(mesh, fs.created_quads[0]); });
   step(mesh, dual, [&] { return atomic_pillow_inverse(mesh, ap.created_hexes[0]); });
+}
+
+// ---- Open-collapses in an n^3 grid, at two sizes ------------------------------------------------------------
+
+// Vertex (i, j, k) of an n^3 grid, and the quad on four vertices.
+VertexHandle grid_vertex(int n, int i, int j, int k) {
+  return VertexHandle(static_cast<std::uint32_t>(i + (n + 1) * (j + (n + 1) * k)));
+}
+QuadHandle quad_on(const HexTopology& t, std::array<VertexHandle, 4> corners) {
+  for (EdgeHandle e : t.edges_at_vertex(corners[0]))
+    for (QuadHandle q : t.quads_at_edge(e)) {
+      const auto cycle = t.quad_vertices(q);
+      if (std::all_of(corners.begin(), corners.end(),
+                      [&](VertexHandle v) { return std::find(cycle.begin(), cycle.end(), v) != cycle.end(); }))
+        return q;
+    }
+  return QuadHandle();
+}
+// The quad OC created that holds all of `corners` (the copy of a kept quad), other than `kept`.
+QuadHandle created_quad_holding(const HexTopology& t, const TopologyChange& change, QuadHandle kept,
+                                std::initializer_list<VertexHandle> corners) {
+  for (QuadHandle q : change.created_quads) {
+    if (!t.is_alive(q) || q == kept) continue;
+    const auto cycle = t.quad_vertices(q);
+    if (std::all_of(corners.begin(), corners.end(),
+                    [&](VertexHandle v) { return std::find(cycle.begin(), cycle.end(), v) != cycle.end(); }))
+      return q;
+  }
+  return QuadHandle();
+}
+
+struct Walked {
+  std::size_t edges, quads;
+  bool operator==(const Walked&) const = default;
+};
+std::ostream& operator<<(std::ostream& os, const Walked& w) { return os << "(" << w.edges << ", " << w.quads << ")"; }
+
+// Runs `operation` with a log, updates `dual`, checks it against a rebuild (partition and, on a refreshed
+// copy, everything), and returns what the update walked.
+template <class Operation>
+Walked logged_step(HexMesh& mesh, HexDual& dual, Operation operation) {
+  EditLog log;
+  mesh.set_edit_log(&log);
+  operation();
+  mesh.set_edit_log(nullptr);
+  const DualUpdateReport report = update_dual(dual, mesh.topology(), log);
+  HexDual refreshed = dual;
+  refreshed.refresh(mesh.topology());
+  const HexDual rebuilt = HexDual::build(mesh.topology());
+  EXPECT_TRUE(refreshed == rebuilt);
+  EXPECT_EQ(dual.num_sheets(), rebuilt.sheets().size());
+  EXPECT_EQ(dual.num_chords(), rebuilt.chords().size());
+  return {report.edges_walked, report.quads_walked};
+}
+
+// In the plane x = i of an n^3 grid, around the edge (i,m,m)-(i,m+1,m) with m = n/2: OC1 on the quad below
+// (z < m) and the quad above, then (oc3 = true) the OC3 on the kept quad and its copy, which undoes it.
+struct OpenCollapseSite {
+  HexMesh mesh;
+  HexDual dual;
+  int n, m;
+  explicit OpenCollapseSite(int size)
+      : mesh(make_grid({.nx = size, .ny = size, .nz = size})), dual(HexDual::build(mesh.topology())), n(size), m(size / 2) {}
+  VertexHandle v(int i, int j, int k) const { return grid_vertex(n, i, j, k); }
+  // Returns the OC1's walk and the OC3's arguments.
+  std::pair<Walked, std::pair<QuadHandle, QuadHandle>> oc1(int i) {
+    const HexTopology& t = mesh.topology();
+    const QuadHandle below = quad_on(t, {v(i, m, m), v(i, m + 1, m), v(i, m + 1, m - 1), v(i, m, m - 1)});
+    const QuadHandle above = quad_on(t, {v(i, m, m), v(i, m + 1, m), v(i, m + 1, m + 1), v(i, m, m + 1)});
+    TopologyChange change;
+    const Walked walked = logged_step(mesh, dual, [&] { change = open_collapse(mesh, below, above); });
+    return {walked, {below, created_quad_holding(t, change, below, {v(i, m, m - 1), v(i, m + 1, m - 1), v(i, m, m)})}};
+  }
+  Walked oc(std::pair<QuadHandle, QuadHandle> quads) {
+    return logged_step(mesh, dual, [&] { open_collapse(mesh, quads.first, quads.second); });
+  }
+  // Figure 14's patch in the plane x = i, around k = (i,m,m): A = {bkji, jkfg} (y < m), B = {bcdk, kdef};
+  // returns its walk and the patch that undoes it (kept = A, merged = A's copies).
+  std::pair<Walked, OpenCollapsePatch> patch(int i) {
+    const HexTopology& t = mesh.topology();
+    const auto at = [&](int dy, int dz) { return v(i, m + dy, m + dz); };
+    const VertexHandle b = at(0, -1), k = at(0, 0), f = at(0, 1), iv = at(-1, -1), j = at(-1, 0), g = at(-1, 1);
+    const VertexHandle c = at(1, -1), d = at(1, 0), e = at(1, 1);
+    const QuadHandle bkji = quad_on(t, {b, k, j, iv}), jkfg = quad_on(t, {j, k, f, g});
+    const QuadHandle bcdk = quad_on(t, {b, c, d, k}), kdef = quad_on(t, {k, d, e, f});
+    TopologyChange change;
+    const Walked walked = logged_step(mesh, dual, [&] { change = open_collapse_patch(mesh, {{bkji, jkfg}, {bcdk, kdef}, {}}); });
+    return {walked, {{bkji, jkfg}, {created_quad_holding(t, change, bkji, {b, iv, j}), created_quad_holding(t, change, jkfg, {j, g, f})}, {}}};
+  }
+  Walked patch(const OpenCollapsePatch& p) {
+    return logged_step(mesh, dual, [&] { open_collapse_patch(mesh, p); });
+  }
+};
+
+// An OC1 two hexes beside an earlier one joins the same two sheets and cuts the same two chords: no sheet
+// or chord of the mesh splits for good (the chords between the two sites close into a ring of a few
+// quads). Its update and that of the OC3 undoing it must then cost the same on a 12^3 and a 24^3 grid (the
+// search finds the pieces' connections, or a ring's end, within a few entities), where a walk of the
+// touched sheets or chords would grow with the grid.
+TEST(DualUpdateAfterOperations, OpenCollapseAndItsInverseUpdateLocally) {
+  std::vector<std::array<Walked, 2>> walks;
+  for (int n : {12, 24}) {
+    OpenCollapseSite site(n);
+    site.oc1(site.m);  // the earlier OC1: it joins the sheets and cuts the chords (a real split, searched)
+    const auto [oc1, oc3_quads] = site.oc1(site.m + 2);
+    ASSERT_TRUE(oc3_quads.second.is_valid());
+    const Walked oc3 = site.oc(oc3_quads);
+    walks.push_back({oc1, oc3});
+  }
+  EXPECT_EQ(walks[0][0], walks[1][0]);
+  EXPECT_EQ(walks[0][1], walks[1][1]);
+  for (const auto& w : walks[1]) EXPECT_LE(w.edges + w.quads, 16u);  // a few entities (hand count: 4 and 2)
+}
+
+TEST(DualUpdateAfterOperations, PatchOpenCollapseAndItsInverseUpdateLocally) {
+  std::vector<std::array<Walked, 2>> walks;
+  for (int n : {12, 24}) {
+    OpenCollapseSite site(n);
+    site.patch(site.m);
+    const auto [patch, inverse] = site.patch(site.m + 2);
+    ASSERT_TRUE(inverse.merged[0].is_valid() && inverse.merged[1].is_valid());
+    const std::size_t sheets = site.dual.num_sheets();
+    const Walked undo = site.patch(inverse);
+    EXPECT_EQ(site.dual.num_sheets(), sheets);
+    walks.push_back({patch, undo});
+  }
+  EXPECT_EQ(walks[0][0], walks[1][0]);
+  EXPECT_EQ(walks[0][1], walks[1][1]);
+  for (const auto& w : walks[1]) EXPECT_LE(w.edges + w.quads, 16u);
+}
+
+// The OC3 that undoes the only OC1 splits the joined sheet into the two grid layers it was: the update must
+// find that (the sheet count goes back up, and the dual equals a rebuild), by a search over a whole layer,
+// which grows with the grid. The same for the patch form.
+TEST(DualUpdateAfterOperations, ARealSplitAfterAnOpenCollapseIsFound) {
+  std::vector<std::size_t> oc3_edges, patch_edges;
+  for (int n : {6, 12}) {
+    OpenCollapseSite site(n);
+    const std::size_t sheets = site.dual.num_sheets();
+    EXPECT_EQ(sheets, 3u * n);  // an n^3 grid has 3n sheets
+    const auto [oc1, oc3_quads] = site.oc1(site.m);
+    EXPECT_EQ(site.dual.num_sheets(), sheets - 1);
+    oc3_edges.push_back(site.oc(oc3_quads).edges);
+    EXPECT_EQ(site.dual.num_sheets(), sheets);
+
+    OpenCollapseSite patch_site(n);
+    const auto [patch, inverse] = patch_site.patch(patch_site.m);
+    EXPECT_EQ(patch_site.dual.num_sheets(), sheets - 1);
+    patch_edges.push_back(patch_site.patch(inverse).edges);
+    EXPECT_EQ(patch_site.dual.num_sheets(), sheets);
+  }
+  // A layer of an n^3 grid has (n+1)^2 edges in a direction: the search covers about one layer.
+  EXPECT_GT(oc3_edges[1], oc3_edges[0]);
+  EXPECT_GT(oc3_edges[1], 13u * 13u / 2);
+  EXPECT_GT(patch_edges[1], patch_edges[0]);
 }
 
 TEST(DualUpdateAfterOperations, RepeatedOperationsWithoutRefreshDoNotGrowTheDual) {
