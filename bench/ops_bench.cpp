@@ -7,6 +7,13 @@
 // sheets' lists and facts, O(their size), and renumbering) is not part of an operation and is timed by
 // BM_FaceShrinkInverseAndRefresh. The baseline in the same run, BM_CentroidOfOneHex, is the cost of
 // touching one hex of the mesh. BM_*WithoutDual time the operations alone.
+//
+// Open-collapse: an OC1 in a grid joins two sheets and cuts two chords (each into halves that join the
+// other's), so the OC3 undoing it splits a sheet of O(n^2) edges, which no local update can avoid walking
+// (BM_OpenCollapseSplittingAndInverse shows that cost). BM_OpenCollapseAndInverse and
+// BM_OpenCollapsePatchAndInverse run beside an earlier OC of the same kind (two hexes away, done before
+// timing), which already joined the same sheets and cut the same chords: there no sheet or chord splits for
+// good, and the update is local (dual/dual_update.h).
 #include <benchmark/benchmark.h>
 
 #include "hexdual/dual/dual_update.h"
@@ -14,6 +21,9 @@
 #include "hexdual/mesh/edit_log.h"
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/face_shrink.h"
+#include "hexdual/ops/open_collapse.h"
+
+#include <stdexcept>
 
 namespace {
 
@@ -102,10 +112,170 @@ void BM_FaceShrinkInverseAndRefresh(benchmark::State& state) {
   }
 }
 
+// ---- Open-collapse ------------------------------------------------------------------------------------------
+
+// Vertex (i, j, k) of an n^3 grid (the warm-up in make_site leaves the grid's vertex handles as they were).
+VertexHandle grid_vertex(int n, int i, int j, int k) {
+  return VertexHandle(static_cast<std::uint32_t>(i + (n + 1) * (j + (n + 1) * k)));
+}
+
+EdgeHandle edge_between(const HexTopology& t, VertexHandle a, VertexHandle b) {
+  for (EdgeHandle e : t.edges_at_vertex(a))
+    if (t.edge_vertices(e)[0] == b || t.edge_vertices(e)[1] == b) return e;
+  throw std::logic_error("ops_bench: no edge");
+}
+
+// The quad opposite q around an edge on 4 quads.
+QuadHandle opposite_around(const HexTopology& t, EdgeHandle e, QuadHandle q) {
+  const EdgeStar star = t.edge_star(e);
+  for (std::size_t p = 0; p < star.quads.size() && star.quads.size() == 4; ++p)
+    if (star.quads[p] == q) return star.quads[(p + 2) % 4];
+  throw std::logic_error("ops_bench: no opposite quad");
+}
+
+// The quad OC created that shares `shared` edges with q.
+QuadHandle created_sharing(const HexTopology& t, const TopologyChange& change, QuadHandle q, int shared) {
+  for (QuadHandle r : change.created_quads) {
+    if (!t.is_alive(r) || r == q) continue;
+    int count = 0;
+    for (EdgeHandle e : t.quad_edges(q)) count += t.local_edge(r, e) >= 0;
+    if (count == shared) return r;
+  }
+  throw std::logic_error("ops_bench: no copy");
+}
+
+// The two-quad OC around the edge ab = (i,m,m)-(i,m+1,m) in the plane x = i: OC1 keeps the quad below ab
+// (z < m) and merges the quad opposite it; the OC3 on the kept quad and its copy undoes it. Both the kept
+// quad and ab keep their handles through the pair.
+struct TwoQuadSite {
+  EdgeHandle ab;
+  QuadHandle below;
+};
+TwoQuadSite two_quad_site(const HexMesh& mesh, int n, int i) {
+  const int m = n / 2;
+  const HexTopology& t = mesh.topology();
+  const EdgeHandle ab = edge_between(t, grid_vertex(n, i, m, m), grid_vertex(n, i, m + 1, m));
+  const VertexHandle lower = grid_vertex(n, i, m, m - 1);
+  for (QuadHandle q : t.quads_at_edge(ab)) {
+    const auto cycle = t.quad_vertices(q);
+    if (std::find(cycle.begin(), cycle.end(), lower) != cycle.end()) return {ab, q};
+  }
+  throw std::logic_error("ops_bench: no quad below");
+}
+template <class Update>
+void open_collapse_and_inverse(Site& site, const TwoQuadSite& oc, Update update) {
+  const HexTopology& t = site.mesh.topology();
+  const QuadHandle above = opposite_around(t, oc.ab, oc.below);
+  const TopologyChange oc1 = update([&] { return open_collapse(site.mesh, oc.below, above); });
+  const QuadHandle twin = created_sharing(t, oc1, oc.below, 3);
+  update([&] { return open_collapse(site.mesh, oc.below, twin); });
+}
+
+const auto unlogged = [](auto op) { return op(); };
+
+void BM_OpenCollapseAndInverse(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  Site site = make_site(n);
+  const TwoQuadSite earlier = two_quad_site(site.mesh, n, n / 2);
+  open_collapse(site.mesh, earlier.below, opposite_around(site.mesh.topology(), earlier.ab, earlier.below));  // stays
+  const TwoQuadSite oc = two_quad_site(site.mesh, n, n / 2 + 2);
+  open_collapse_and_inverse(site, oc, unlogged);  // warm-up
+  site.dual = HexDual::build(site.mesh.topology());
+  for (auto _ : state) open_collapse_and_inverse(site, oc, [&](auto op) { return logged(site, op); });
+  state.counters["ns_per_operation"] =
+      benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// The same without the dual: the operations alone.
+void BM_OpenCollapseAndInverseWithoutDual(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  Site site = make_site(n);
+  const TwoQuadSite earlier = two_quad_site(site.mesh, n, n / 2);
+  open_collapse(site.mesh, earlier.below, opposite_around(site.mesh.topology(), earlier.ab, earlier.below));
+  const TwoQuadSite oc = two_quad_site(site.mesh, n, n / 2 + 2);
+  for (auto _ : state) open_collapse_and_inverse(site, oc, unlogged);
+  state.counters["ns_per_operation"] =
+      benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// The same on a grid without the earlier OC: the OC3 splits a sheet of (n+1)^2 edges in two.
+void BM_OpenCollapseSplittingAndInverse(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  Site site = make_site(n);
+  const TwoQuadSite oc = two_quad_site(site.mesh, n, n / 2 + 2);
+  for (auto _ : state) open_collapse_and_inverse(site, oc, [&](auto op) { return logged(site, op); });
+  state.counters["ns_per_operation"] =
+      benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// Figure 14's patch in the plane x = i around k = (i,m,m): A = {bkji, jkfg} (y < m), B = {bcdk, kdef}
+// (y > m), the path b-k-f; the inverse is the patch OC with A kept and A's copies merged. A's quads and the
+// path's edges bk and kf keep their handles; B's quads are found again across them.
+struct PatchSite {
+  EdgeHandle bk, kf;
+  QuadHandle bkji, jkfg;
+  VertexHandle b, i, j, g, f;
+};
+PatchSite patch_site(const HexMesh& mesh, int n, int x) {
+  const int m = n / 2;
+  const HexTopology& t = mesh.topology();
+  const auto at = [&](int dy, int dz) { return grid_vertex(n, x, m + dy, m + dz); };
+  PatchSite p{edge_between(t, at(0, -1), at(0, 0)), edge_between(t, at(0, 0), at(0, 1)), {}, {},
+              at(0, -1), at(-1, -1), at(-1, 0), at(-1, 1), at(0, 1)};
+  const auto on_side = [&](EdgeHandle e, VertexHandle v) {
+    for (QuadHandle q : t.quads_at_edge(e)) {
+      const auto cycle = t.quad_vertices(q);
+      if (std::find(cycle.begin(), cycle.end(), v) != cycle.end()) return q;
+    }
+    throw std::logic_error("ops_bench: no patch quad");
+  };
+  p.bkji = on_side(p.bk, p.j);
+  p.jkfg = on_side(p.kf, p.j);
+  return p;
+}
+OpenCollapsePatch forward_patch(const HexTopology& t, const PatchSite& p) {
+  return {{p.bkji, p.jkfg}, {opposite_around(t, p.bk, p.bkji), opposite_around(t, p.kf, p.jkfg)}, {}, {}};
+}
+
+template <class Update>
+void patch_and_inverse(Site& site, const PatchSite& p, Update update) {
+  const HexTopology& t = site.mesh.topology();
+  const OpenCollapsePatch patch = forward_patch(t, p);
+  const TopologyChange change = update([&] { return open_collapse_patch(site.mesh, patch); });
+  // A's copies: the created quads that share A's rim (b, i, j and j, g, f) with A's quads.
+  const auto copy_of = [&](QuadHandle kept, std::array<VertexHandle, 3> rim) {
+    for (QuadHandle q : change.created_quads) {
+      if (!t.is_alive(q) || q == kept) continue;
+      const auto cycle = t.quad_vertices(q);
+      if (std::all_of(rim.begin(), rim.end(), [&](VertexHandle v) { return std::find(cycle.begin(), cycle.end(), v) != cycle.end(); }))
+        return q;
+    }
+    throw std::logic_error("ops_bench: no copy");
+  };
+  const OpenCollapsePatch inverse{{p.bkji, p.jkfg}, {copy_of(p.bkji, {p.b, p.i, p.j}), copy_of(p.jkfg, {p.j, p.g, p.f})}, {}, {}};
+  update([&] { return open_collapse_patch(site.mesh, inverse); });
+}
+
+void BM_OpenCollapsePatchAndInverse(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  Site site = make_site(n);
+  open_collapse_patch(site.mesh, forward_patch(site.mesh.topology(), patch_site(site.mesh, n, n / 2)));  // stays
+  const PatchSite p = patch_site(site.mesh, n, n / 2 + 2);
+  patch_and_inverse(site, p, unlogged);  // warm-up
+  site.dual = HexDual::build(site.mesh.topology());
+  for (auto _ : state) patch_and_inverse(site, p, [&](auto op) { return logged(site, op); });
+  state.counters["ns_per_operation"] =
+      benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace
 
 BENCHMARK(BM_CentroidOfOneHex)->Arg(10)->Arg(100);
 BENCHMARK(BM_FaceShrinkAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FaceShrinkAndInverseWithoutDual)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AtomicPillowAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OpenCollapseAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OpenCollapseAndInverseWithoutDual)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OpenCollapsePatchAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OpenCollapseSplittingAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FaceShrinkInverseAndRefresh)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);

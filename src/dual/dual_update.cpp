@@ -1,6 +1,6 @@
-// update_dual: relabel what an edit changed by a local connectivity check (falling back to a walk over the
-// touched sheets or chords when a split cannot be ruled out locally); refresh: recompute what is stale and
-// renumber canonically.
+// update_dual: relabel what an edit changed by a local connectivity check, and where that cannot rule out a
+// split, a search outwards from the pieces that stops once at most one is still growing; refresh:
+// recompute what is stale and renumber canonically.
 #include "hexdual/dual/dual_update.h"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
-// update_dual: keeping a HexDual up to date after a topology edit, in time proportional to the edit (not to
-// the sheets and chords it touched, nor to the mesh).
+// update_dual: keeping a HexDual up to date after a topology edit, in time proportional to the edit, and
+// where the edit really splits a sheet or chord, to the smaller pieces (never to the mesh).
 //
 // An operation reports what it created and deleted in a TopologyChange, and the surviving entities it
 // changed that the change does not name in DualUpdateHints (or an EditLog, which implies both).
@@ -15,20 +15,31 @@
 // edges whose set of quads changed and the edges of created quads; for chords the created quads and the
 // surviving quads whose set of hexes changed. A class (sheet or chord) is touched if it held a deleted or a
 // region entity. Every entity keeps a key, and every key an id (see dual_detail::ClassLabels in
-// hex_dual.h). The local check builds a small graph: the region and the entities one link away, joined by
-// every link at a region entity, plus a node per class met, joined to the entities it labels when it is
-// untouched (an untouched class lost nothing, so it is still connected). A touched class cannot have
-// split if all its entities in the graph are in one component: any surviving entity of it reaches one of
-// its region entities along unchanged links, and those are connected in the new mesh; it then joins that
-// component, and the check repeats until nothing changes. When every touched class passes, each component
-// is one class of the new mesh: it keeps the smallest id of the classes it joined (the others are merged
-// into it in O(1), by pointing their keys at its key) or, holding only created entities, becomes a new
-// class; created entities take its key. The cost is that of reading the region's links: constant per
-// operation for AP, FS and their inverses, whatever the mesh size (bench/ops_bench). When a touched class
-// fails the check (it may have split, as an open-collapse can split a sheet), the classes through the
-// region are walked whole and relabelled under new keys: O(their size). Open-collapses, which delete and
-// recreate the quads around what they merge, take that path today (tests/dual/dual_update_ops_test.cpp).
-// DualUpdateReport says how many entities were walked that way.
+// hex_dual.h). The update builds a graph, with a union-find over it: the region with all its links, the
+// entities one link away, plus a node per class met, joined to the entities it labels when it is
+// untouched (an untouched class lost nothing, so it is still connected). An explored entity outside the
+// region whose links have not all been read is open. Why that suffices: a surviving entity of a touched
+// class that was not explored reaches, along links the edit did not change (so within its old class), an
+// open entity of that class; so a touched class whose open entities all lie in one component has not
+// split, and its unexplored rest joins that component (its class node joins it, which can settle others;
+// repeated until nothing changes). A class with open entities in several components may have split: a
+// search then reads the links of those components' open entities in turn, one component at a time, one
+// entity each, joining components whose searches meet, until at most one of them has open entities left;
+// the others ran dry, so they are complete classes. This costs about the number of pieces times the size of
+// all but the largest, never the whole class unless it really split into large pieces. Then each
+// component is one class of the new mesh. One that holds class nodes keeps the smallest of their ids and
+// its key (the other classes' keys are pointed at it, O(1), so their unexplored entities follow); one that
+// holds none (all its entities were explored) takes a fresh key and an id of a vanished class it met, or
+// a new id. Explored entities take their component's key.
+// Cost: AP, FS and their inverses settle in the region's neighbourhood (no search). An open-collapse
+// deletes and re-creates the hexes around what it merges, and cuts the chords through its quads; the search
+// then finds the reconnections (or a ring of a few quads) within a few entities whenever the sheets and
+// chords it cuts stay connected nearby, e.g. beside an earlier OC of the same sheets, and the cost is the
+// same on a 10^3- and a 10^6-hex grid (bench/ops_bench BM_OpenCollapse*AndInverse). A real split costs its
+// smaller pieces: the OC3 that undoes the only OC1 in a grid splits a sheet into two layers of (n+1)^2
+// edges each, and the search reads about both (BM_OpenCollapseSplittingAndInverse); no local check can
+// know that two large pieces are apart without reading one of them. DualUpdateReport says how many
+// entities the searches read (tests/dual/dual_update_ops_test.cpp).
 //
 // Facts: a sheet's lists, Euler characteristic, boundary loops, orientability and self-intersection need
 // a pass over the whole sheet, so they are not kept up to date entity by entity: refresh recomputes them
@@ -55,7 +66,8 @@ struct DualUpdateHints {
   std::vector<QuadHandle> modified_quads;  ///< alive before and after, with a changed set of hexes
 };
 
-/// What an update cost beyond the local check: entities walked because a split could not be ruled out.
+/// What an update cost beyond the region's neighbourhood: entities whose links the search for a possible
+/// split read (0 when every touched class settled locally).
 struct DualUpdateReport {
   std::size_t edges_walked = 0;
   std::size_t quads_walked = 0;
