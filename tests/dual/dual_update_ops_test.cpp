@@ -239,6 +239,50 @@ TEST(DualUpdateAfterOperations, PatchOpenCollapseAndItsInverseUpdateLocally) {
   for (const auto& w : walks[1]) EXPECT_LE(w.edges + w.quads, 16u);
 }
 
+// After an OC1 (as in Figure 14), the quad beside the kept one and the quad beside the merged one share two
+// edges. The OC2 on them cuts the two chords through them, each into halves that join the other's (a real
+// split: on a fresh grid the update reads a chord's half, O(n)). Beside an earlier OC1 and OC2 on the same
+// rows (two hexes away), the OC2 and the OC2 on the kept quad and its copy (which undoes it) update in the
+// same few entities on a 12^3 and a 24^3 grid.
+TEST(DualUpdateAfterOperations, Oc2AndTheOc2UndoingItUpdateLocally) {
+  std::vector<std::array<Walked, 2>> walks;
+  std::vector<std::size_t> fresh_quads;
+  for (int n : {12, 24}) {
+    OpenCollapseSite site(n);
+    const int m = site.m;
+    const HexTopology& t = site.mesh.topology();
+    // The OC2 at x = i after an OC1 there: its walk, and the OC2 that undoes it.
+    const auto oc2 = [&](int i) {
+      const QuadHandle kept = quad_on(t, {site.v(i, m + 1, m - 1), site.v(i, m + 2, m - 1), site.v(i, m + 2, m), site.v(i, m + 1, m)});
+      QuadHandle merged;
+      for (EdgeHandle e : t.quad_edges(kept))  // the merged quad shares two of kept's edges
+        for (QuadHandle r : t.quads_at_edge(e)) {
+          const auto cycle = t.quad_vertices(r);
+          const auto holds = [&](VertexHandle v) { return std::find(cycle.begin(), cycle.end(), v) != cycle.end(); };
+          if (r != kept && holds(site.v(i, m + 2, m)) && holds(site.v(i, m + 2, m + 1)) && holds(site.v(i, m + 1, m)) &&
+              holds(site.v(i, m + 1, m - 1)))
+            merged = r;
+        }
+      EXPECT_TRUE(kept.is_valid() && merged.is_valid());
+      TopologyChange change;
+      const Walked walked = logged_step(site.mesh, site.dual, [&] { change = open_collapse(site.mesh, kept, merged); });
+      const QuadHandle copy = created_quad_holding(t, change, kept, {site.v(i, m + 1, m - 1), site.v(i, m + 2, m - 1), site.v(i, m + 2, m)});
+      EXPECT_TRUE(copy.is_valid());
+      return std::pair{walked, std::pair{kept, copy}};
+    };
+    site.oc1(m);
+    fresh_quads.push_back(oc2(m).first.quads);
+    site.oc1(m + 2);
+    const auto [forward, undo_quads] = oc2(m + 2);
+    const Walked undo = site.oc(undo_quads);
+    walks.push_back({forward, undo});
+  }
+  EXPECT_GT(fresh_quads[1], fresh_quads[0]);  // the real split on the fresh rows grows with the grid
+  EXPECT_EQ(walks[0][0], walks[1][0]);
+  EXPECT_EQ(walks[0][1], walks[1][1]);
+  for (const auto& w : walks[1]) EXPECT_LE(w.edges + w.quads, 16u);
+}
+
 // The OC3 that undoes the only OC1 splits the joined sheet into the two grid layers it was: the update must
 // find that (the sheet count goes back up, and the dual equals a rebuild), by a search over a whole layer,
 // which grows with the grid. The same for the patch form.
