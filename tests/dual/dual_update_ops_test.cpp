@@ -204,12 +204,12 @@ struct OpenCollapseSite {
 
 // An OC1 two hexes beside an earlier one joins the same two sheets and cuts the same two chords: no sheet
 // or chord of the mesh splits for good (the chords between the two sites close into a ring of a few
-// quads). Its update and that of the OC3 undoing it must then cost the same on a 12^3 and a 24^3 grid (the
+// quads). Its update and that of the OC3 undoing it must then cost the same on a 10^3 and a 20^3 grid (the
 // search finds the pieces' connections, or a ring's end, within a few entities), where a walk of the
 // touched sheets or chords would grow with the grid.
 TEST(DualUpdateAfterOperations, OpenCollapseAndItsInverseUpdateLocally) {
   std::vector<std::array<Walked, 2>> walks;
-  for (int n : {12, 24}) {
+  for (int n : {10, 20}) {
     OpenCollapseSite site(n);
     site.oc1(site.m);  // the earlier OC1: it joins the sheets and cuts the chords (a real split, searched)
     const auto [oc1, oc3_quads] = site.oc1(site.m + 2);
@@ -224,7 +224,7 @@ TEST(DualUpdateAfterOperations, OpenCollapseAndItsInverseUpdateLocally) {
 
 TEST(DualUpdateAfterOperations, PatchOpenCollapseAndItsInverseUpdateLocally) {
   std::vector<std::array<Walked, 2>> walks;
-  for (int n : {12, 24}) {
+  for (int n : {10, 20}) {
     OpenCollapseSite site(n);
     site.patch(site.m);
     const auto [patch, inverse] = site.patch(site.m + 2);
@@ -243,11 +243,11 @@ TEST(DualUpdateAfterOperations, PatchOpenCollapseAndItsInverseUpdateLocally) {
 // edges. The OC2 on them cuts the two chords through them, each into halves that join the other's (a real
 // split: on a fresh grid the update reads a chord's half, O(n)). Beside an earlier OC1 and OC2 on the same
 // rows (two hexes away), the OC2 and the OC2 on the kept quad and its copy (which undoes it) update in the
-// same few entities on a 12^3 and a 24^3 grid.
+// same few entities on a 10^3 and a 20^3 grid.
 TEST(DualUpdateAfterOperations, Oc2AndTheOc2UndoingItUpdateLocally) {
   std::vector<std::array<Walked, 2>> walks;
   std::vector<std::size_t> fresh_quads;
-  for (int n : {12, 24}) {
+  for (int n : {10, 20}) {
     OpenCollapseSite site(n);
     const int m = site.m;
     const HexTopology& t = site.mesh.topology();
