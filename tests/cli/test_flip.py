@@ -103,13 +103,14 @@ def test_recipe_steps_are_written_with_their_sheet_diagrams(hexdual, tmp_path):
 
 
 def test_flips_with_smooth_in_a_grid_reach_point_three(hexdual, tmp_path):
-    # Issue 6's flip target through the command line: the (2,0) flip at the centre of a 10^3 grid, then the
-    # (1,0) flip at a place its six hexes made, each with --smooth; the whole mesh ends valid with a minimum
-    # scaled Jacobian >= 0.3 (hexdual quality).
+    # Issue 6's flip target through the command line: the (2,0) flip at the centre of a grid, then the (1,0)
+    # flip at a place its six hexes made, each with --smooth; the whole mesh ends valid with a minimum scaled
+    # Jacobian >= 0.3 (hexdual quality). A 6^3 grid keeps it quick under the sanitizers; the 10^3 grid and
+    # all 12 directed flips are in tests/flip/flip_smooth_test.cpp.
     grid = tmp_path / "g.mesh"
-    hexdual("generate", "grid", 10, 10, 10, "-o", grid)
+    hexdual("generate", "grid", 6, 6, 6, "-o", grid)
     first = tmp_path / "a.mesh"
-    printed = hexdual("flip", grid, "--from", "20", "--at", "hex@5.5,5.5,5.5", "--at", "hex@6.5,5.5,5.5",
+    printed = hexdual("flip", grid, "--from", "20", "--at", "hex@2.5,2.5,2.5", "--at", "hex@3.5,2.5,2.5",
                       "--smooth", "-o", first).stdout
     assert "smoothed" in printed
     assert hexdual.json("quality", first, "--json")["measures"]["scaled_jacobian"]["min"] >= 0.3
@@ -120,7 +121,7 @@ def test_flips_with_smooth_in_a_grid_reach_point_three(hexdual, tmp_path):
     at = [arg for h in place["hexes"] for arg in ("--at", f"hex:{h}")]
     hexdual("flip", first, "--from", "10", *at, "--smooth", "-o", second)
     quality = hexdual.json("quality", second, "--json")
-    assert quality["hexes"] == 1000 + 4 + 2  # 2 -> 6, then 3 -> 5
+    assert quality["hexes"] == 216 + 4 + 2  # 2 -> 6, then 3 -> 5
     assert quality["inverted"] == 0
     assert quality["measures"]["scaled_jacobian"]["min"] >= 0.3
     assert hexdual("validate", second, check=False).returncode == 0

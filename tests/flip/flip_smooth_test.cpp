@@ -98,9 +98,11 @@ struct DirectedFlip {
   std::vector<std::string> before;  // the flips that make its place
 };
 
-class FlipSmooth : public testing::TestWithParam<DirectedFlip> {};
+// Under the sanitizers (Debug) each case takes 3 to 40 s (about 0.05 to 0.25 s in Release): a Slow suite, run
+// by CTest in the Release pass only.
+class FlipSmoothSlow : public testing::TestWithParam<DirectedFlip> {};
 
-TEST_P(FlipSmooth, InsideAGridThenSmoothingReachesPointThree) {
+TEST_P(FlipSmoothSlow, InsideAGridThenSmoothingReachesPointThree) {
   const DirectedFlip& f = GetParam();
   HexMesh mesh = make_grid({.nx = 10, .ny = 10, .nz = 10});
   std::vector<std::string> chain = f.before;
@@ -125,7 +127,7 @@ TEST_P(FlipSmooth, InsideAGridThenSmoothingReachesPointThree) {
 
 std::string name_of(const testing::TestParamInfo<DirectedFlip>& info) { return "side_" + info.param.side; }
 
-INSTANTIATE_TEST_SUITE_P(AllTwelve, FlipSmooth,
+INSTANTIATE_TEST_SUITE_P(AllTwelve, FlipSmoothSlow,
                          testing::Values(DirectedFlip{"30", {}}, DirectedFlip{"03", {"30"}},
                                          DirectedFlip{"20", {}}, DirectedFlip{"02", {"20"}},
                                          DirectedFlip{"21", {}}, DirectedFlip{"12", {"21"}},
