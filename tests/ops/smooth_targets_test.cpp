@@ -10,12 +10,14 @@
 #include <random>
 
 #include "hexdual/generate/grid.h"
+#include "hexdual/geometry/hex_jacobian.h"
 #include "hexdual/geometry/hex_quality.h"
 #include "hexdual/geometry/smooth.h"
 #include "hexdual/io/mesh_io.h"
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/operation_error.h"
+#include "hexdual/topology/hex_reference_element.h"
 #include "test_support.h"
 
 namespace hexdual {
@@ -115,10 +117,87 @@ TEST(SmoothTargets, SevenHexPillowFromOneHexReachesPointFive) {
   EXPECT_LE(q.min, 1.0 / std::sqrt(3.0) + 1e-9);
 }
 
-// 100 face shrinks at random interior places of a real mesh (quads none of whose vertices is on the
-// boundary: at a quad with a boundary edge the ring hex on that edge keeps two boundary faces meeting at
-// the boundary's own angle, flat on a smooth boundary), each smoothed around what it changed.
-// Too slow for the sanitizer pass: CTest runs it as smooth_real_meshes with the label slow.
+// Why a face shrink at interior quad q can have no valid geometry, whatever smoothing does (docs/smoothing.md,
+// "What the targets gave"). FS lowers the valence of F's 4 edges by one and gives each corner u of F a cap
+// quad spanning the edges from u to H's and K's corners above and below it.
+enum class ShrinkObstacle { none, valence_three_edge, doubled_corner };
+
+ShrinkObstacle shrink_obstacle(const HexMesh& mesh, QuadHandle q) {
+  const HexTopology& t = mesh.topology();
+  // An edge of F with 3 hexes keeps 2: the two hexes then share both faces at that edge, so their corner
+  // frames at its ends are the same three vectors in opposite orders (determinants of opposite sign).
+  for (EdgeHandle e : t.quad_edges(q))
+    if (t.edge_valence(e) <= 3) return ShrinkObstacle::valence_three_edge;
+  // A quad that already spans the two edges u-up and u-down (the cap of an earlier FS at u) and the new
+  // cap would be two quads on the same corner: the corner tetrahedra at u could then only all be positive
+  // with the hexes at u covering its neighbourhood twice.
+  const auto f = t.quad_vertices(q);
+  auto beyond = [&](HexHandle h, VertexHandle u) {  // h's neighbour of u that is not on F
+    const auto corners = t.hex_vertices(h);
+    const int c = static_cast<int>(std::ranges::find(corners, u) - corners.begin());
+    for (int n : reference_hex::corner_neighbours[c])
+      if (std::ranges::find(f, corners[n]) == f.end()) return corners[n];
+    return VertexHandle();
+  };
+  auto edge_to = [&](VertexHandle u, VertexHandle w) {
+    for (EdgeHandle e : t.edges_at_vertex(u)) {
+      const auto ends = t.edge_vertices(e);
+      if (ends[0] == w || ends[1] == w) return e;
+    }
+    return EdgeHandle();
+  };
+  const auto hk = t.quad_hexes(q);
+  for (VertexHandle u : f) {
+    const EdgeHandle up = edge_to(u, beyond(hk[0], u));
+    const EdgeHandle down = edge_to(u, beyond(hk[1], u));
+    for (QuadHandle other : t.quads_at_edge(up))
+      if (std::ranges::find(t.quad_edges(other), down) != t.quad_edges(other).end())
+        return ShrinkObstacle::doubled_corner;
+  }
+  return ShrinkObstacle::none;
+}
+
+TEST(SmoothTargets, FaceShrinkOnAQuadWithAValenceThreeEdgeCannotEndValid) {
+  // The inner quad F* of a face shrink has 3 hexes at each edge (H', K' and a ring hex). A face shrink on
+  // F* leaves 2 at each: the two hexes share both faces at the edge, so at each end of it their corner
+  // frames hold the same three vectors in opposite orders, and one of the two is invalid whatever moves.
+  HexMesh mesh = make_grid({.nx = 10, .ny = 10, .nz = 10});
+  const TopologyChange first = face_shrink(mesh, quad_between(mesh, grid_hex(4, 4, 4), grid_hex(5, 4, 4)));
+  smooth_region(mesh, region_of_change(mesh, first));
+  const QuadHandle inner = first.created_quads.front();
+  EXPECT_EQ(shrink_obstacle(mesh, inner), ShrinkObstacle::valence_three_edge);
+  const TopologyChange second = face_shrink(mesh, inner);
+  SmoothOptions short_run;  // the identity below holds for every geometry; a short run keeps the test fast
+  short_run.untangle.max_rounds = 10;
+  smooth_region(mesh, region_of_change(mesh, second), short_run);
+  const HexTopology& t = mesh.topology();
+  int edges_of_two = 0;
+  for (EdgeHandle e : t.edges()) {
+    if (!t.is_alive(e)) continue;
+    const EdgeStar star = t.edge_star(e);
+    if (!star.closed || star.hexes.size() != 2) continue;
+    ++edges_of_two;
+    for (VertexHandle v : t.edge_vertices(e)) {
+      std::array<double, 2> det{};
+      for (int i = 0; i < 2; ++i) {
+        const auto corners = t.hex_vertices(star.hexes[i]);
+        const int c = static_cast<int>(std::ranges::find(corners, v) - corners.begin());
+        det[i] = corner_jacobians(mesh.hex_corners(star.hexes[i]))[c];
+      }
+      EXPECT_NEAR(det[0], -det[1], 1e-12);
+      EXPECT_LE(std::min(det[0], det[1]), 0.0);
+    }
+  }
+  EXPECT_EQ(edges_of_two, 4);
+  EXPECT_GE(quality_of(mesh).invalid, 1u);
+}
+
+// 100 face shrinks at random interior places of a real mesh, each smoothed around what it changed, must
+// leave every hex valid. A place is an interior quad none of whose vertices is on the boundary (at a quad
+// with a boundary edge the ring hex on that edge keeps two boundary faces meeting at the boundary's own
+// angle, flat on a smooth boundary) and whose face shrink has a valid geometry at all (shrink_obstacle; the
+// random picks without one are counted and printed). beam-hex.vtk and fichera.vtk have no interior vertex,
+// so no place. Too slow for the sanitizer pass: CTest runs it as smooth_real_meshes with the label slow.
 TEST(SmoothTargetsSlow, HundredFaceShrinksOnEachRealMeshEndValid) {
   HEXDUAL_REQUIRE_SHARED_DATA();
   if (std::getenv("HEXDUAL_SLOW_TESTS") == nullptr) GTEST_SKIP() << "set HEXDUAL_SLOW_TESTS=1 (ctest -L slow)";
@@ -132,7 +211,7 @@ TEST(SmoothTargetsSlow, HundredFaceShrinksOnEachRealMeshEndValid) {
     for (QuadHandle b : mesh.topology().boundary_quads())
       for (VertexHandle v : mesh.topology().quad_vertices(b)) on_boundary[v.index()] = true;
     std::mt19937_64 rng(2026);
-    int done = 0, attempts = 0, kept = 0;
+    int done = 0, attempts = 0, kept = 0, valence_three = 0, doubled = 0;
     while (done < 100 && attempts < 20000) {
       ++attempts;
       const std::uint32_t capacity = mesh.topology().quad_capacity();
@@ -146,23 +225,28 @@ TEST(SmoothTargetsSlow, HundredFaceShrinksOnEachRealMeshEndValid) {
       } catch (const OperationError&) {
         continue;
       }
+      const ShrinkObstacle obstacle = shrink_obstacle(mesh, q);
+      valence_three += obstacle == ShrinkObstacle::valence_three_edge;
+      doubled += obstacle == ShrinkObstacle::doubled_corner;
+      if (obstacle != ShrinkObstacle::none) continue;
       const TopologyChange change = face_shrink(mesh, q);
       const SmoothResult result = smooth_region(mesh, region_of_change(mesh, change, {.rings = rings}));
       kept += result.outcome == SmoothOutcome::kept_input;
       // All-or-nothing: never more invalid hexes nor a lower minimum than the operation left.
       EXPECT_LE(result.after.num_invalid, result.before.num_invalid) << name << " operation " << done;
       EXPECT_GE(result.after.min_scaled_jacobian, result.before.min_scaled_jacobian) << name << " operation " << done;
+      EXPECT_EQ(result.after.num_invalid, 0u) << name << " operation " << done << " at quad " << q.index();
       ++done;
     }
     const MeshQuality q = quality_of(mesh);
-    std::printf("%s: %d face shrinks (%d kept the input), min scaled Jacobian %.4f before, %.4f after, %zu invalid\n",
-                name, done, kept, input.min, q.min, q.invalid);
+    std::printf("%s: %d face shrinks (%d kept the input; %d random picks with a valence-3 edge and %d with a "
+                "doubled corner left out), min scaled Jacobian %.4f before, %.4f after, %zu invalid\n",
+                name, done, kept, valence_three, doubled, input.min, q.min, q.invalid);
+    RecordProperty(std::string(name) + "_min_scaled_jacobian", std::to_string(q.min));
     if (done == 0) continue;  // no interior place (beam-hex, fichera: every quad touches the boundary)
     EXPECT_EQ(done, 100) << name;
-    // The target (every hex valid) is not met yet: the count is reported, not asserted, so that the suite
-    // stays green; docs/smoothing.md lists the numbers.
-    if (q.invalid > 0) std::printf("%s: TARGET NOT MET: %zu invalid hexes after 100 smoothed face shrinks\n", name, q.invalid);
-    RecordProperty(std::string(name) + "_invalid_hexes", static_cast<int>(q.invalid));
+    EXPECT_EQ(q.invalid, 0u) << name;
+    EXPECT_GT(q.min, 0.0) << name;
   }
 }
 

@@ -36,7 +36,7 @@ double foldover_frame_energy(const Eigen::Matrix3d& e, double inverse_size, doub
 
 struct UntangleOptions {
   double theta = 0.5;          ///< weight of the volume term against the shape term, in [0, 1)
-  int max_rounds = 40;         ///< eps updates at most
+  int max_rounds = 150;        ///< eps updates at most (a hard region took 66; see docs/smoothing.md)
   int max_iterations = 150;    ///< L-BFGS iterations per round at most
   double energy_tolerance = 1e-3;  ///< stop once no frame is folded and the energy changes less than this, relatively
   ProgressCallback progress;
