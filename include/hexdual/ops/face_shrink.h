@@ -6,6 +6,10 @@
 //
 // Preconditions: F is live and interior, H and K are distinct, share no quad but F and no vertex outside F.
 // Placement: a* = the midpoint of a and F's centroid (the inner quad at half the size, in F's plane).
+// Geometry: FS takes one hex from each edge of F, so an edge of F with 3 hexes is left with 2, which share
+// both faces there and cannot both be valid; and a corner u of F where a quad already spans the edges from u
+// to H's and K's corners above and below it (an earlier FS's cap) ends with two quads on one corner. Neither
+// has a valid geometry (docs/smoothing.md); everywhere else smoothing (geometry/smooth.h) made FS valid.
 //
 // Inverse (FS^-1), on an inner quad F* between H' and K' ringed as FS leaves it: each edge of F* has exactly
 // three hexes around it (H', K' and one ring hex), the four ring hexes are distinct, each vertex of F* has
