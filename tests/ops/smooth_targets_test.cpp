@@ -9,6 +9,8 @@
 #include <string>
 #include <random>
 
+#include "hexdual/flip/apply_flip.h"
+#include "hexdual/flip/flip_place.h"
 #include "hexdual/generate/grid.h"
 #include "hexdual/geometry/hex_jacobian.h"
 #include "hexdual/geometry/hex_quality.h"
@@ -247,6 +249,60 @@ TEST(SmoothTargetsSlow, HundredFaceShrinksOnEachRealMeshEndValid) {
     EXPECT_EQ(done, 100) << name;
     EXPECT_EQ(q.invalid, 0u) << name;
     EXPECT_GT(q.min, 0.0) << name;
+  }
+}
+
+// The same with flips mixed in: each operation is, at random, a face shrink as above or a flip from side 30
+// (one hex becomes the 7-hex pillow) or 20 (two hexes become 6) at a random place whose vertices are all
+// interior, smoothed around the flip's new hexes.
+TEST(SmoothTargetsSlow, HundredFlipsOrFaceShrinksOnEachRealMeshEndValid) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  if (std::getenv("HEXDUAL_SLOW_TESTS") == nullptr) GTEST_SKIP() << "set HEXDUAL_SLOW_TESTS=1 (ctest -L slow)";
+  const char* only = std::getenv("HEXDUAL_SMOOTH_MESH");
+  for (const char* name : {"Cylinder.ovm", "ellipsoid.mesh", "rockerarm.mesh"}) {
+    if (only && std::string(only) != name) continue;
+    HexMesh mesh = read_mesh(test::shared_data() / "real" / name).mesh;
+    std::vector<bool> on_boundary(mesh.topology().vertex_capacity(), false);
+    for (QuadHandle b : mesh.topology().boundary_quads())
+      for (VertexHandle v : mesh.topology().quad_vertices(b)) on_boundary[v.index()] = true;
+    auto boundary = [&](VertexHandle v) { return v.index() < on_boundary.size() && on_boundary[v.index()]; };
+    std::mt19937_64 rng(7);
+    int flips = 0, shrinks = 0, attempts = 0;
+    while (flips + shrinks < 100 && attempts < 20000) {
+      ++attempts;
+      if (rng() % 2 == 0) {
+        const HexHandle h(static_cast<std::uint32_t>(rng() % mesh.topology().hex_capacity()));
+        if (!mesh.topology().is_alive(h)) continue;
+        const HexHandle containing[] = {h};
+        const std::vector<FlipPlace> places = find_flip_places(mesh, rng() % 2 ? "30" : "20", containing);
+        if (places.empty()) continue;
+        const FlipPlace& place = places[rng() % places.size()];
+        if (std::ranges::any_of(place.vertices, boundary)) continue;
+        const FlipResult flip = apply_flip(mesh, place);
+        const SmoothResult result = smooth_region(mesh, make_region(mesh, flip.hexes));
+        EXPECT_EQ(result.after.num_invalid, 0u) << name << " flip " << place.side << " at hex " << h.index();
+        ++flips;
+      } else {
+        const QuadHandle q(static_cast<std::uint32_t>(rng() % mesh.topology().quad_capacity()));
+        if (!mesh.topology().is_alive(q) || mesh.topology().is_boundary(q)) continue;
+        if (std::ranges::any_of(mesh.topology().quad_vertices(q), boundary)) continue;
+        try {
+          check_face_shrink(mesh, q);
+        } catch (const OperationError&) {
+          continue;
+        }
+        if (shrink_obstacle(mesh, q) != ShrinkObstacle::none) continue;
+        const TopologyChange change = face_shrink(mesh, q);
+        const SmoothResult result = smooth_region(mesh, region_of_change(mesh, change));
+        EXPECT_EQ(result.after.num_invalid, 0u) << name << " face shrink at quad " << q.index();
+        ++shrinks;
+      }
+    }
+    const MeshQuality q = quality_of(mesh);
+    std::printf("%s: %d flips and %d face shrinks, min scaled Jacobian %.4f after, %zu invalid\n", name, flips,
+                shrinks, q.min, q.invalid);
+    EXPECT_EQ(flips + shrinks, 100) << name;
+    EXPECT_EQ(q.invalid, 0u) << name;
   }
 }
 
