@@ -2,11 +2,15 @@
 // one-hex edit (update_dual) against rebuilding it.
 //
 // Counters: ns_per_hex (time / hexes), dual_bytes_per_hex and dual_MB (HexDual::memory_bytes, by capacity).
-// The baseline in the same run is BM_QuadEdgePass: one pass over all quads' edges (4 loads and a sum per
-// quad), the least any sheet extraction does.
+// Baselines in the same run: BM_QuadEdgePass, one pass over all quads' edges (4 loads and a sum per quad),
+// the least any sheet extraction does; and BM_FreshVectors, allocating and filling as many bytes as the
+// built dual holds (100 per hex on a grid) in vectors of one chord's size, then freeing them: the cost of
+// the output memory alone (on a virtual machine, mostly page faults on fresh 4 KiB pages).
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <map>
+#include <vector>
 
 #include "hexdual/dual/dual_update.h"
 #include "hexdual/dual/hex_dual.h"
@@ -41,6 +45,22 @@ void BM_QuadEdgePass(benchmark::State& state) {
   set_per_hex(state, t.num_hexes());
 }
 
+void BM_FreshVectors(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const std::size_t hexes = n * n * n;
+  const std::size_t per_vector = n + 1;  // a chord's quads
+  const std::size_t vectors = 100 * hexes / (per_vector * sizeof(std::uint32_t));
+  for (auto _ : state) {
+    std::vector<std::vector<std::uint32_t>> lists(vectors);
+    for (auto& list : lists) {
+      list.reserve(per_vector);
+      for (std::size_t i = 0; i < per_vector; ++i) list.push_back(static_cast<std::uint32_t>(i));
+    }
+    benchmark::DoNotOptimize(lists.data());
+  }
+  set_per_hex(state, hexes);
+}
+
 void BM_HexDualBuild(benchmark::State& state) {
   const hexdual::HexTopology& t = grid(static_cast<int>(state.range(0))).topology();
   std::size_t bytes = 0;
@@ -71,6 +91,7 @@ void BM_UpdateDualOneQuad(benchmark::State& state) {
 }
 
 BENCHMARK(BM_QuadEdgePass)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FreshVectors)->Arg(100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HexDualBuild)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_UpdateDualOneQuad)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
 
