@@ -104,6 +104,24 @@ std::array<std::uint32_t, 4> face_key(const std::array<std::uint32_t, 8>& hex, i
   return key;
 }
 
+// A quad's faces in the face table: up to two quads on the same 4 vertices, each with the code of its
+// cycle (see diagonal_code).
+struct FaceSlot {
+  std::array<QuadHandle, 2> quads;
+  std::array<std::uint8_t, 2> cycle{};
+};
+
+// Which of the 3 cycles on 4 distinct vertices `key` is, up to rotation and reversal: a cycle is fixed by
+// the vertex diagonally opposite the smallest one, and the code is that vertex's place in the sorted rest.
+// Comparing codes is same_cycle without reading the quad back from the kernel.
+std::uint8_t diagonal_code(const std::array<std::uint32_t, 4>& key, const std::array<std::uint32_t, 3>& rest) {
+  int smallest = 0;
+  for (int i = 1; i < 4; ++i)
+    if (key[i] < key[smallest]) smallest = i;
+  const std::uint32_t opposite = key[(smallest + 2) % 4];
+  return static_cast<std::uint8_t>(opposite == rest[0] ? 0 : opposite == rest[1] ? 1 : 2);
+}
+
 bool has_repeated_corner(const std::array<std::uint32_t, 8>& hex) {
   std::array<std::uint32_t, 8> sorted = hex;
   std::sort(sorted.begin(), sorted.end());
@@ -163,59 +181,80 @@ BuildResult build_hex_mesh(const HexMeshSource& source) {
       }
   };
   VertexBucketedTable<1, EdgeHandle> edges(num_points, for_each_edge_key);
-  VertexBucketedTable<3, std::array<QuadHandle, 2>> faces(num_points, for_each_face_key);
+  VertexBucketedTable<3, FaceSlot> faces(num_points, for_each_face_key);
 
-  mesh.reserve(num_points, edges.size(), faces.size(), kept.size());
-  for (std::size_t i = 0; i < num_points; ++i)
-    mesh.add_vertex(source.points[i], source.point_labels.empty() ? 0 : source.point_labels[i]);
+  // The kernel is built directly, without the per-entity checks of its add_*: every precondition holds by
+  // construction (corners are distinct, a quad is made from a hex face's own cycle and reused only for the
+  // same cycle on fewer than 2 hexes).
+  HexTopology topology;
+  topology.reserve(num_points, edges.size(), faces.size(), kept.size());
+  for (std::size_t i = 0; i < num_points; ++i) topology.add_vertex();
 
   auto vertex = [](std::uint32_t i) { return VertexHandle(i); };
   auto edge_between = [&](std::uint32_t a, std::uint32_t b) {
     const auto [first, rest] = split_key(std::array<std::uint32_t, 2>{a, b});
     EdgeHandle& e = edges.at(first, rest);
-    if (!e.is_valid()) e = mesh.add_edge(vertex(a), vertex(b));
+    if (!e.is_valid()) e = topology.add_edge_unchecked(vertex(a), vertex(b));
     return e;
   };
 
+  std::vector<int> hex_labels;
+  if (!source.hex_labels.empty()) reserve_with_huge_pages(hex_labels, kept.size());
   for (std::size_t h : kept) {
     const auto& corners = source.hexes[h];
     std::array<QuadHandle, 6> quads;
     for (int f = 0; f < 6; ++f) {
       const auto key = face_key(corners, f);
       const auto [first, rest] = split_key(key);
-      std::array<QuadHandle, 2>& made = faces.at(first, rest);
-      std::array<VertexHandle, 4> cycle;
-      for (int i = 0; i < 4; ++i) cycle[i] = vertex(key[i]);
+      FaceSlot& made = faces.at(first, rest);
+      const std::uint8_t cycle_code = diagonal_code(key, rest);
       // Reuse the quad made for this vertex set if it has the same cycle and room for one more hex.
       QuadHandle quad;
-      for (QuadHandle candidate : made)
-        if (candidate.is_valid() && mesh.topology().num_quad_hexes(candidate) < 2 &&
-            same_cycle(mesh.topology().quad_vertices(candidate), cycle))
-          quad = candidate;
+      for (int c = 0; c < 2; ++c)
+        if (made.quads[c].is_valid() && made.cycle[c] == cycle_code && topology.num_quad_hexes(made.quads[c]) < 2)
+          quad = made.quads[c];
       if (!quad.is_valid()) {
+        std::array<VertexHandle, 4> cycle;
         std::array<EdgeHandle, 4> sides;
-        for (int i = 0; i < 4; ++i) sides[i] = edge_between(key[i], key[(i + 1) % 4]);
-        quad = mesh.add_quad(cycle, sides);
-        if (made[0].is_valid()) {
+        for (int i = 0; i < 4; ++i) {
+          cycle[i] = vertex(key[i]);
+          sides[i] = edge_between(key[i], key[(i + 1) % 4]);
+        }
+        quad = topology.add_quad_unchecked(cycle, sides);
+        if (made.quads[0].is_valid()) {
           Finding finding;
-          finding.code = mesh.topology().num_quad_hexes(made[0]) == 2 ? "face-on-more-than-two-hexes"
-                                                                       : "face-vertex-order-mismatch";
+          finding.code = topology.num_quad_hexes(made.quads[0]) == 2 ? "face-on-more-than-two-hexes"
+                                                                     : "face-vertex-order-mismatch";
           finding.message = "face " + std::to_string(f) + " of input hex " + std::to_string(h) +
                             (finding.code == "face-on-more-than-two-hexes"
                                  ? " is already shared by two hexes; it got a quad of its own"
                                  : " has the vertices of another hex's face in a different cyclic order");
           finding.file_elements = {h};
-          finding.quads = {made[0], quad};
+          finding.quads = {made.quads[0], quad};
           result.findings.push_back(std::move(finding));
         }
-        (made[0].is_valid() ? made[1] : made[0]) = quad;
+        const int c = made.quads[0].is_valid() ? 1 : 0;
+        made.quads[c] = quad;
+        made.cycle[c] = cycle_code;
       }
       quads[f] = quad;
     }
     std::array<VertexHandle, 8> hv;
     for (int i = 0; i < 8; ++i) hv[i] = vertex(corners[i]);
-    mesh.add_hex(hv, quads, source.hex_labels.empty() ? 0 : source.hex_labels[h]);
+    topology.add_hex_unchecked(hv, quads);
+    if (!source.hex_labels.empty()) hex_labels.push_back(source.hex_labels[h]);
   }
+
+  std::vector<Vec3> positions;
+  reserve_with_huge_pages(positions, num_points);
+  positions.assign(source.points.begin(), source.points.end());
+  std::vector<int> vertex_labels;
+  if (!source.point_labels.empty()) {
+    reserve_with_huge_pages(vertex_labels, num_points);
+    vertex_labels.assign(source.point_labels.begin(), source.point_labels.end());
+  }
+  result.mesh = HexMesh::from_parts(std::move(topology), std::move(positions), std::move(vertex_labels),
+                                    std::move(hex_labels));
   return result;
 }
 

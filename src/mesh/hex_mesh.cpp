@@ -1,5 +1,9 @@
 #include "hexdual/mesh/hex_mesh.h"
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
 #include "hexdual/mesh/edit_log.h"
 #include "hexdual/topology/huge_pages.h"
 
@@ -298,6 +302,28 @@ void undo_edits(HexMesh& mesh, const EditLog& log) {
 void redo_edits(HexMesh& mesh, const EditLog& log) {
   const DetachedLog detached(mesh);
   for (const Edit& edit : log.edits()) replay(mesh, edit, true);
+}
+
+HexMesh HexMesh::from_parts(HexTopology topology, std::vector<Vec3> positions, std::vector<int> vertex_labels,
+                            std::vector<int> hex_labels) {
+  const auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("HexMesh::from_parts: ") + what);
+  };
+  require(positions.size() == topology.vertex_capacity(), "one position per vertex slot");
+  require(vertex_labels.empty() || vertex_labels.size() == topology.vertex_capacity(), "one label per vertex slot");
+  require(hex_labels.empty() || hex_labels.size() == topology.hex_capacity(), "one label per hex slot");
+  // Labels are stored only when some label is not 0.
+  const auto all_zero = [](const std::vector<int>& labels) {
+    return std::all_of(labels.begin(), labels.end(), [](int label) { return label == 0; });
+  };
+  if (all_zero(vertex_labels)) vertex_labels = {};
+  if (all_zero(hex_labels)) hex_labels = {};
+  HexMesh mesh;
+  mesh.topology_ = std::move(topology);
+  mesh.positions_ = std::move(positions);
+  mesh.vertex_labels_ = std::move(vertex_labels);
+  mesh.hex_labels_ = std::move(hex_labels);
+  return mesh;
 }
 
 void HexMesh::reserve(std::size_t vertices, std::size_t edges, std::size_t quads, std::size_t hexes) {

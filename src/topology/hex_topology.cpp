@@ -191,6 +191,20 @@ VertexHandle HexTopology::add_vertex() {
 
 EdgeHandle HexTopology::add_edge(VertexHandle a, VertexHandle b) {
   check_new_edge(a, b, "add_edge");
+  return add_edge_unchecked(a, b);
+}
+
+QuadHandle HexTopology::add_quad(const std::array<VertexHandle, 4>& vertices, const std::array<EdgeHandle, 4>& edges) {
+  check_new_quad(vertices, edges, "add_quad");
+  return add_quad_unchecked(vertices, edges);
+}
+
+HexHandle HexTopology::add_hex(const std::array<VertexHandle, 8>& vertices, const std::array<QuadHandle, 6>& quads) {
+  check_new_hex(vertices, quads, "add_hex");
+  return add_hex_unchecked(vertices, quads);
+}
+
+EdgeHandle HexTopology::add_edge_unchecked(VertexHandle a, VertexHandle b) {
   const EdgeHandle e(edge_capacity());
   edge_vertices_.resize(edge_vertices_.size() + 2);
   edge_next_slot_.resize(edge_next_slot_.size() + 2, no_slot);
@@ -199,8 +213,8 @@ EdgeHandle HexTopology::add_edge(VertexHandle a, VertexHandle b) {
   return e;
 }
 
-QuadHandle HexTopology::add_quad(const std::array<VertexHandle, 4>& vertices, const std::array<EdgeHandle, 4>& edges) {
-  check_new_quad(vertices, edges, "add_quad");
+QuadHandle HexTopology::add_quad_unchecked(const std::array<VertexHandle, 4>& vertices,
+                                           const std::array<EdgeHandle, 4>& edges) {
   const QuadHandle q(quad_capacity());
   quad_edges_.resize(quad_edges_.size() + 4);
   quad_next_slot_.resize(quad_next_slot_.size() + 4, no_slot);
@@ -210,8 +224,8 @@ QuadHandle HexTopology::add_quad(const std::array<VertexHandle, 4>& vertices, co
   return q;
 }
 
-HexHandle HexTopology::add_hex(const std::array<VertexHandle, 8>& vertices, const std::array<QuadHandle, 6>& quads) {
-  check_new_hex(vertices, quads, "add_hex");
+HexHandle HexTopology::add_hex_unchecked(const std::array<VertexHandle, 8>& vertices,
+                                         const std::array<QuadHandle, 6>& quads) {
   const HexHandle h(hex_capacity());
   hex_vertices_.resize(hex_vertices_.size() + 8);
   hex_quads_.resize(hex_quads_.size() + 6);

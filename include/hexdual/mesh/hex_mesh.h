@@ -21,6 +21,12 @@ class HexMesh {
  public:
   [[nodiscard]] const HexTopology& topology() const { return topology_; }
 
+  /// A mesh of an already built kernel, for builders (build_hex_mesh): a position per vertex slot and,
+  /// unless empty, a label per vertex slot and per hex slot. Throws std::invalid_argument on sizes that do
+  /// not match the kernel's capacities.
+  [[nodiscard]] static HexMesh from_parts(HexTopology topology, std::vector<Vec3> positions,
+                                          std::vector<int> vertex_labels, std::vector<int> hex_labels);
+
   // ---- geometry and labels ----------------------------------------------------------------------------
   [[nodiscard]] const Vec3& position(VertexHandle v) const { return positions_[v.index()]; }
   void set_position(VertexHandle v, const Vec3& p);

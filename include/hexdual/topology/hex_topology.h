@@ -133,6 +133,13 @@ class HexTopology {
   /// A new hex with corners in VTK order and quads[f] on local face f: each quad's vertex cycle must be
   /// face f's corners up to rotation and reversal, and each quad must have fewer than 2 hexes.
   HexHandle add_hex(const std::array<VertexHandle, 8>& vertices, const std::array<QuadHandle, 6>& quads);
+  /// The same three without checking their preconditions, for a builder that guarantees them by
+  /// construction (build_hex_mesh: distinct corners, quads made from the hexes' own faces, at most two
+  /// hexes per quad); checking them costs a third of building a million hexes. A violated precondition
+  /// leaves the kernel inconsistent: everything else uses the checked ones.
+  EdgeHandle add_edge_unchecked(VertexHandle a, VertexHandle b);
+  QuadHandle add_quad_unchecked(const std::array<VertexHandle, 4>& vertices, const std::array<EdgeHandle, 4>& edges);
+  HexHandle add_hex_unchecked(const std::array<VertexHandle, 8>& vertices, const std::array<QuadHandle, 6>& quads);
 
   /// Bring a deleted entity back under its old handle, with the same preconditions as add_*; the handle
   /// must be a tombstone (deleted and not compacted away). Undo uses these to restore exact handles.
