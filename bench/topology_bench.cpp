@@ -2,10 +2,16 @@
 //
 // Counters: ns_per_hex (time / hexes), topology_bytes_per_hex (the kernel with every adjacency) and
 // mesh_bytes_per_hex (kernel + positions + labels), both by capacity.
-// The baseline in the same run is BM_CopyHexLists: copying the input corner lists, the least any builder does.
+// Baselines in the same run: BM_CopyHexLists, copying the input corner lists (into memory already paged
+// in), the least any builder does; BM_FreshMemory, writing as many bytes of fresh memory (huge pages
+// asked for, as the kernel's arrays do) as the built mesh holds: what the output alone costs.
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
+#include <vector>
+
 #include "hexdual/mesh/build_hex_mesh.h"
+#include "hexdual/topology/huge_pages.h"
 
 namespace {
 
@@ -35,6 +41,20 @@ void BM_CopyHexLists(benchmark::State& state) {
       static_cast<double>(source.hexes.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+void BM_FreshMemory(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const std::size_t hexes = n * n * n;
+  const std::size_t words = 271 * hexes / sizeof(std::uint32_t);  // mesh_bytes_per_hex of the built grid
+  for (auto _ : state) {
+    std::vector<std::uint32_t> memory;
+    hexdual::reserve_with_huge_pages(memory, words);
+    memory.assign(words, 1);
+    benchmark::DoNotOptimize(memory.data());
+  }
+  state.counters["ns_per_hex"] = benchmark::Counter(
+      static_cast<double>(hexes), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void BM_BuildGridTopology(benchmark::State& state) {
   const hexdual::HexMeshSource source = grid_source(static_cast<int>(state.range(0)));
   std::size_t mesh_bytes = 0;
@@ -55,4 +75,5 @@ void BM_BuildGridTopology(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_CopyHexLists)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FreshMemory)->Arg(100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildGridTopology)->Arg(20)->Arg(100)->Unit(benchmark::kMillisecond);
