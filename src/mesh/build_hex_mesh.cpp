@@ -148,7 +148,6 @@ void check_source(const HexMeshSource& source) {
 BuildResult build_hex_mesh(const HexMeshSource& source) {
   check_source(source);
   BuildResult result;
-  HexMesh& mesh = result.mesh;
   const std::size_t num_points = source.points.size();
 
   std::vector<std::size_t> kept;  // file positions of the hexes that are built
