@@ -7,6 +7,7 @@
 #include "cli_support.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/geometry/region.h"
+#include "hexdual/ops/face_shrink_obstacle.h"
 #include "hexdual/ops/operation_error.h"
 #include "smooth_support.h"
 
@@ -36,6 +37,21 @@ std::string where(const OperationCall& call, const std::string& script) {
   return call.line > 0 ? fmt::format("{}:{}", script, call.line) : fmt::format("--op '{}'", call.text);
 }
 
+// A face shrink that no geometry can make valid still runs (its topology is legal), but the user hears of
+// it before smoothing spends its rounds on it: on stderr, even with --quiet.
+void warn_if_shrink_has_no_valid_geometry(const HexMesh& mesh, const OperationCall& call, const std::string& at) {
+  if (call.name != "fs" || call.arguments.size() != 1) return;
+  std::vector<std::uint32_t> quads;
+  try {
+    quads = select_entities(mesh, call.arguments[0]);
+  } catch (const OperationError&) {
+    return;  // apply_operation reports it
+  }
+  if (quads.size() != 1) return;
+  if (const FaceShrinkObstacle obstacle = face_shrink_obstacle(mesh, QuadHandle(quads[0])))
+    fmt::print(stderr, "hexdual: warning: {}: {}: {}\n", at, call.text, describe(obstacle));
+}
+
 }  // namespace
 
 void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
@@ -61,6 +77,7 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
                                      // name what they would have named without --smooth
     for (const OperationCall& call : calls) {
       try {
+        warn_if_shrink_has_no_valid_geometry(mesh, call, where(call, *script));
         const TopologyChange change = apply_operation(mesh, call);
         for (HexHandle h : touched_hexes(mesh.topology(), change)) touched.push_back(h);
         say(options, fmt::format("{}: {} (+{} -{} hexes, +{} -{} quads)\n", where(call, *script), call.text,

@@ -20,6 +20,10 @@ set_tests_properties(cli_pytest PROPERTIES
   ENVIRONMENT "HEXDUAL_BIN=$<TARGET_FILE:hexdual>;HEXDUAL_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/data"
   TIMEOUT 900)
 
-# Smoothing after 100 face shrinks on each real mesh takes too long under the sanitizers: label slow.
-add_test(NAME smooth_real_meshes COMMAND hexdual_tests --gtest_filter=SmoothTargetsSlow.*)
-set_tests_properties(smooth_real_meshes PROPERTIES LABELS slow ENVIRONMENT HEXDUAL_SLOW_TESTS=1 TIMEOUT 1800)
+# 100 smoothed operations on each real mesh take too long under the sanitizers: label slow, one CTest entry
+# each (about 26 s and 18 s in Release on an idle core).
+foreach(target_test IN ITEMS HundredFaceShrinksOnEachRealMeshEndValid HundredFlipsOrFaceShrinksOnEachRealMeshEndValid)
+  add_test(NAME smooth_real_meshes.${target_test} COMMAND hexdual_tests --gtest_filter=SmoothTargetsSlow.${target_test})
+  set_tests_properties(smooth_real_meshes.${target_test} PROPERTIES LABELS slow ENVIRONMENT HEXDUAL_SLOW_TESTS=1
+                       TIMEOUT 1200)
+endforeach()

@@ -92,3 +92,18 @@ def test_ap_then_fs_is_the_side_03(hexdual, tmp_path):
     assert hexdual("compare", pillow, side, check=False).returncode == 0
     hexdual("generate", "flip", "21", "-o", tmp_path / "other.mesh")
     assert hexdual("compare", pillow, tmp_path / "other.mesh", check=False).returncode == 1
+
+
+def test_a_face_shrink_without_a_valid_geometry_is_warned_about_and_still_runs(hexdual, tmp_path):
+    grid = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 4, 3, 3, "-o", grid)
+    out = tmp_path / "out.ovm"
+    # The quad x = 2 between the middle hexes has 4 hexes at each edge: no warning for the first shrink. Its
+    # inner quad, at the same centroid, has 3 (H', K' and a ring hex): shrinking it leaves two hexes sharing
+    # both faces at an edge.
+    first = hexdual("apply", grid, "-o", out, "--op", "fs quad@2,1.5,1.5")
+    assert "warning" not in first.stderr
+    second = hexdual("--quiet", "apply", grid, "-o", out, "--op", "fs quad@2,1.5,1.5", "--op", "fs quad@2,1.5,1.5")
+    assert second.stderr.count("warning") == 1
+    assert "--op 'fs quad@2,1.5,1.5'" in second.stderr and "has 3 hexes" in second.stderr
+    assert hexdual.json("info", out, "--json")["hexes"] == 36 + 8

@@ -18,6 +18,7 @@
 #include "hexdual/io/mesh_io.h"
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/face_shrink.h"
+#include "hexdual/ops/face_shrink_obstacle.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/topology/hex_reference_element.h"
 #include "test_support.h"
@@ -119,46 +120,6 @@ TEST(SmoothTargets, SevenHexPillowFromOneHexReachesPointFive) {
   EXPECT_LE(q.min, 1.0 / std::sqrt(3.0) + 1e-9);
 }
 
-// Why a face shrink at interior quad q can have no valid geometry, whatever smoothing does (docs/smoothing.md,
-// "What the targets gave"). FS lowers the valence of F's 4 edges by one and gives each corner u of F a cap
-// quad spanning the edges from u to H's and K's corners above and below it.
-enum class ShrinkObstacle { none, valence_three_edge, doubled_corner };
-
-ShrinkObstacle shrink_obstacle(const HexMesh& mesh, QuadHandle q) {
-  const HexTopology& t = mesh.topology();
-  // An edge of F with 3 hexes keeps 2: the two hexes then share both faces at that edge, so their corner
-  // frames at its ends are the same three vectors in opposite orders (determinants of opposite sign).
-  for (EdgeHandle e : t.quad_edges(q))
-    if (t.edge_valence(e) <= 3) return ShrinkObstacle::valence_three_edge;
-  // A quad that already spans the two edges u-up and u-down (the cap of an earlier FS at u) and the new
-  // cap would be two quads on the same corner: the corner tetrahedra at u could then only all be positive
-  // with the hexes at u covering its neighbourhood twice.
-  const auto f = t.quad_vertices(q);
-  auto beyond = [&](HexHandle h, VertexHandle u) {  // h's neighbour of u that is not on F
-    const auto corners = t.hex_vertices(h);
-    const int c = static_cast<int>(std::ranges::find(corners, u) - corners.begin());
-    for (int n : reference_hex::corner_neighbours[c])
-      if (std::ranges::find(f, corners[n]) == f.end()) return corners[n];
-    return VertexHandle();
-  };
-  auto edge_to = [&](VertexHandle u, VertexHandle w) {
-    for (EdgeHandle e : t.edges_at_vertex(u)) {
-      const auto ends = t.edge_vertices(e);
-      if (ends[0] == w || ends[1] == w) return e;
-    }
-    return EdgeHandle();
-  };
-  const auto hk = t.quad_hexes(q);
-  for (VertexHandle u : f) {
-    const EdgeHandle up = edge_to(u, beyond(hk[0], u));
-    const EdgeHandle down = edge_to(u, beyond(hk[1], u));
-    for (QuadHandle other : t.quads_at_edge(up))
-      if (std::ranges::find(t.quad_edges(other), down) != t.quad_edges(other).end())
-        return ShrinkObstacle::doubled_corner;
-  }
-  return ShrinkObstacle::none;
-}
-
 TEST(SmoothTargets, FaceShrinkOnAQuadWithAValenceThreeEdgeCannotEndValid) {
   // The inner quad F* of a face shrink has 3 hexes at each edge (H', K' and a ring hex). A face shrink on
   // F* leaves 2 at each: the two hexes share both faces at the edge, so at each end of it their corner
@@ -167,7 +128,7 @@ TEST(SmoothTargets, FaceShrinkOnAQuadWithAValenceThreeEdgeCannotEndValid) {
   const TopologyChange first = face_shrink(mesh, quad_between(mesh, grid_hex(4, 4, 4), grid_hex(5, 4, 4)));
   smooth_region(mesh, region_of_change(mesh, first));
   const QuadHandle inner = first.created_quads.front();
-  EXPECT_EQ(shrink_obstacle(mesh, inner), ShrinkObstacle::valence_three_edge);
+  EXPECT_EQ(face_shrink_obstacle(mesh, inner).kind, FaceShrinkObstacle::Kind::valence_three_edge);
   const TopologyChange second = face_shrink(mesh, inner);
   SmoothOptions short_run;  // the identity below holds for every geometry; a short run keeps the test fast
   short_run.untangle.max_rounds = 10;
@@ -197,7 +158,7 @@ TEST(SmoothTargets, FaceShrinkOnAQuadWithAValenceThreeEdgeCannotEndValid) {
 // 100 face shrinks at random interior places of a real mesh, each smoothed around what it changed, must
 // leave every hex valid. A place is an interior quad none of whose vertices is on the boundary (at a quad
 // with a boundary edge the ring hex on that edge keeps two boundary faces meeting at the boundary's own
-// angle, flat on a smooth boundary) and whose face shrink has a valid geometry at all (shrink_obstacle; the
+// angle, flat on a smooth boundary) and whose face shrink has a valid geometry at all (face_shrink_obstacle; the
 // random picks without one are counted and printed). beam-hex.vtk and fichera.vtk have no interior vertex,
 // so no place. Too slow for the sanitizer pass: CTest runs it as smooth_real_meshes with the label slow.
 TEST(SmoothTargetsSlow, HundredFaceShrinksOnEachRealMeshEndValid) {
@@ -227,10 +188,10 @@ TEST(SmoothTargetsSlow, HundredFaceShrinksOnEachRealMeshEndValid) {
       } catch (const OperationError&) {
         continue;
       }
-      const ShrinkObstacle obstacle = shrink_obstacle(mesh, q);
-      valence_three += obstacle == ShrinkObstacle::valence_three_edge;
-      doubled += obstacle == ShrinkObstacle::doubled_corner;
-      if (obstacle != ShrinkObstacle::none) continue;
+      const FaceShrinkObstacle obstacle = face_shrink_obstacle(mesh, q);
+      valence_three += obstacle.kind == FaceShrinkObstacle::Kind::valence_three_edge;
+      doubled += obstacle.kind == FaceShrinkObstacle::Kind::doubled_corner;
+      if (obstacle) continue;
       const TopologyChange change = face_shrink(mesh, q);
       const SmoothResult result = smooth_region(mesh, region_of_change(mesh, change, {.rings = rings}));
       kept += result.outcome == SmoothOutcome::kept_input;
@@ -291,7 +252,7 @@ TEST(SmoothTargetsSlow, HundredFlipsOrFaceShrinksOnEachRealMeshEndValid) {
         } catch (const OperationError&) {
           continue;
         }
-        if (shrink_obstacle(mesh, q) != ShrinkObstacle::none) continue;
+        if (face_shrink_obstacle(mesh, q)) continue;
         const TopologyChange change = face_shrink(mesh, q);
         const SmoothResult result = smooth_region(mesh, region_of_change(mesh, change));
         EXPECT_EQ(result.after.num_invalid, 0u) << name << " face shrink at quad " << q.index();
@@ -302,6 +263,8 @@ TEST(SmoothTargetsSlow, HundredFlipsOrFaceShrinksOnEachRealMeshEndValid) {
     std::printf("%s: %d flips and %d face shrinks, min scaled Jacobian %.4f after, %zu invalid\n", name, flips,
                 shrinks, q.min, q.invalid);
     EXPECT_EQ(flips + shrinks, 100) << name;
+    EXPECT_GT(flips, 0) << name;  // both kinds ran: a mix, not face shrinks alone
+    EXPECT_GT(shrinks, 0) << name;
     EXPECT_EQ(q.invalid, 0u) << name;
   }
 }

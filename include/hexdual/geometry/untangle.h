@@ -17,12 +17,9 @@
 #include <functional>
 
 #include "hexdual/geometry/region.h"
+#include "hexdual/mesh/progress_callback.h"
 
 namespace hexdual {
-
-/// Called now and then with the fraction of the work done, in [0, 1]. The same type as io's
-/// ProgressCallback (geometry comes before io, so it is declared here too).
-using ProgressCallback = std::function<void(double fraction)>;
 
 /// chi(d, eps) above, computed without cancellation for d <= 0; always > 0 when eps > 0.
 [[nodiscard]] double foldover_chi(double det, double eps);

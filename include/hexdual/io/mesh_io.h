@@ -20,6 +20,7 @@
 
 #include "hexdual/mesh/finding.h"
 #include "hexdual/mesh/hex_mesh.h"
+#include "hexdual/mesh/progress_callback.h"
 
 namespace hexdual {
 
@@ -43,9 +44,6 @@ class UnrepresentableError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-/// Called now and then with the fraction of the work done, in [0, 1]; never prints anything itself.
-using ProgressCallback = std::function<void(double fraction)>;
 
 struct ReadOptions {
   ProgressCallback progress;

@@ -9,7 +9,8 @@
 // Geometry: FS takes one hex from each edge of F, so an edge of F with 3 hexes is left with 2, which share
 // both faces there and cannot both be valid; and a corner u of F where a quad already spans the edges from u
 // to H's and K's corners above and below it (an earlier FS's cap) ends with two quads on one corner. Neither
-// has a valid geometry (docs/smoothing.md); everywhere else smoothing (geometry/smooth.h) made FS valid.
+// has a valid geometry (face_shrink_obstacle.h finds both; docs/smoothing.md); at every other place tried,
+// smoothing (geometry/smooth.h) made FS valid.
 //
 // Inverse (FS^-1), on an inner quad F* between H' and K' ringed as FS leaves it: each edge of F* has exactly
 // three hexes around it (H', K' and one ring hex), the four ring hexes are distinct, each vertex of F* has
