@@ -20,6 +20,7 @@
 
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/topology/hex_reference_element.h"
+#include "../validate/union_find.h"
 
 namespace hexdual {
 namespace {
@@ -40,15 +41,7 @@ Key key(std::uint32_t index, int copy) { return (Key{index} << 1) | static_cast<
 std::uint32_t key_index(Key k) { return static_cast<std::uint32_t>(k >> 1); }
 int key_copy(Key k) { return static_cast<int>(k & 1U); }
 
-struct UnionFind {
-  std::vector<std::size_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t{0}); }
-  std::size_t find(std::size_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
-};
+using validation::UnionFind;
 
 bool is_boundary_edge(const HexTopology& t, EdgeHandle e) {
   for (QuadHandle q : t.quads_at_edge(e))
