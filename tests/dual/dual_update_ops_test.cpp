@@ -219,7 +219,7 @@ TEST(DualUpdateAfterOperations, OpenCollapseAndItsInverseUpdateLocally) {
   }
   EXPECT_EQ(walks[0][0], walks[1][0]);
   EXPECT_EQ(walks[0][1], walks[1][1]);
-  for (const auto& w : walks[1]) EXPECT_LE(w.edges + w.quads, 16u);  // a few entities (hand count: 4 and 2)
+  for (const auto& w : walks[1]) EXPECT_LE(w.edges + w.quads, 16u);  // a few entities
 }
 
 TEST(DualUpdateAfterOperations, PatchOpenCollapseAndItsInverseUpdateLocally) {

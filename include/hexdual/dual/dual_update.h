@@ -35,7 +35,7 @@
 // deletes and re-creates the hexes around what it merges, and cuts the chords through its quads; the search
 // then finds the reconnections (or a ring of a few quads) within a few entities whenever the sheets and
 // chords it cuts stay connected nearby, e.g. beside an earlier OC of the same sheets, and the cost is the
-// same on a 10^3- and a 10^6-hex grid (bench/ops_bench BM_OpenCollapse*AndInverse). A real split costs its
+// same on a 10^3- and a 10^6-hex grid (bench/ops_bench BM_OpenCollapseAndInverse, BM_OpenCollapsePatchAndInverse). A real split costs its
 // smaller pieces: the OC3 that undoes the only OC1 in a grid splits a sheet into two layers of (n+1)^2
 // edges each, and the search reads about both (BM_OpenCollapseSplittingAndInverse); no local check can
 // know that two large pieces are apart without reading one of them. DualUpdateReport says how many
