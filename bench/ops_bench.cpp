@@ -61,6 +61,12 @@ TopologyChange logged(Site& site, Operation operation) {
   return change;
 }
 
+// Each iteration applies an operation and its inverse: report ns per operation.
+void count_two_operations_per_iteration(benchmark::State& state) {
+  state.counters["ns_per_operation"] =
+      benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void BM_CentroidOfOneHex(benchmark::State& state) {
   Site site = make_site(static_cast<int>(state.range(0)));
   const HexHandle h = site.mesh.topology().quad_hexes(site.centre)[0];
@@ -75,8 +81,7 @@ void BM_FaceShrinkAndInverse(benchmark::State& state) {
     const TopologyChange back = logged(site, [&] { return face_shrink_inverse(site.mesh, shrink.created_quads[0]); });
     f = back.created_quads[0];
   }
-  state.counters["ns_per_operation"] =
-      benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  count_two_operations_per_iteration(state);
 }
 
 // The same without the dual: the operations alone.
@@ -87,8 +92,7 @@ void BM_FaceShrinkAndInverseWithoutDual(benchmark::State& state) {
     const TopologyChange shrink = face_shrink(site.mesh, f);
     f = face_shrink_inverse(site.mesh, shrink.created_quads[0]).created_quads[0];
   }
-  state.counters["ns_per_operation"] =
-      benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  count_two_operations_per_iteration(state);
 }
 
 void BM_AtomicPillowAndInverse(benchmark::State& state) {
@@ -97,8 +101,7 @@ void BM_AtomicPillowAndInverse(benchmark::State& state) {
     const TopologyChange pillow = logged(site, [&] { return atomic_pillow(site.mesh, site.centre); });
     logged(site, [&] { return atomic_pillow_inverse(site.mesh, pillow.created_hexes[0]); });
   }
-  state.counters["ns_per_operation"] =
-      benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  count_two_operations_per_iteration(state);
 }
 
 // One FS and its inverse, then a refresh of the dual (the stale sheets re-extracted, all renumbered).
@@ -182,8 +185,7 @@ void BM_OpenCollapseAndInverse(benchmark::State& state) {
   open_collapse_and_inverse(site, oc, unlogged);  // warm-up
   site.dual = HexDual::build(site.mesh.topology());
   for (auto _ : state) open_collapse_and_inverse(site, oc, [&](auto op) { return logged(site, op); });
-  state.counters["ns_per_operation"] =
-      benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  count_two_operations_per_iteration(state);
 }
 
 // The same without the dual: the operations alone.
@@ -194,8 +196,7 @@ void BM_OpenCollapseAndInverseWithoutDual(benchmark::State& state) {
   open_collapse(site.mesh, earlier.below, opposite_around(site.mesh.topology(), earlier.ab, earlier.below));
   const TwoQuadSite oc = two_quad_site(site.mesh, n, n / 2 + 2);
   for (auto _ : state) open_collapse_and_inverse(site, oc, unlogged);
-  state.counters["ns_per_operation"] =
-      benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  count_two_operations_per_iteration(state);
 }
 
 // The same on a grid without the earlier OC: the OC3 splits a sheet of (n+1)^2 edges in two.
@@ -204,8 +205,7 @@ void BM_OpenCollapseSplittingAndInverse(benchmark::State& state) {
   Site site = make_site(n);
   const TwoQuadSite oc = two_quad_site(site.mesh, n, n / 2 + 2);
   for (auto _ : state) open_collapse_and_inverse(site, oc, [&](auto op) { return logged(site, op); });
-  state.counters["ns_per_operation"] =
-      benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  count_two_operations_per_iteration(state);
 }
 
 // Figure 14's patch in the plane x = i around k = (i,m,m): A = {bkji, jkfg} (y < m), B = {bcdk, kdef}
@@ -264,8 +264,7 @@ void BM_OpenCollapsePatchAndInverse(benchmark::State& state) {
   patch_and_inverse(site, p, unlogged);  // warm-up
   site.dual = HexDual::build(site.mesh.topology());
   for (auto _ : state) patch_and_inverse(site, p, [&](auto op) { return logged(site, op); });
-  state.counters["ns_per_operation"] =
-      benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  count_two_operations_per_iteration(state);
 }
 
 }  // namespace

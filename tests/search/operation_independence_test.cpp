@@ -26,12 +26,25 @@ HexMesh after(const HexMesh& mesh, const Move& move) {
   return next;
 }
 
-const Move& first_move(const HexMesh& mesh, const std::string& ops, MoveKind kind, int shared_edges = 0) {
-  static std::vector<Move> moves;
-  moves = legal_moves(mesh, OperationSet::parse(ops));
-  for (const Move& m : moves)
+Move first_move(const HexMesh& mesh, const std::string& ops, MoveKind kind, int shared_edges = 0) {
+  for (const Move& m : legal_moves(mesh, OperationSet::parse(ops)))
     if (m.kind == kind && m.shared_edges == shared_edges) return m;
   throw std::logic_error("no such move");
+}
+
+// Without `ops`, no composition of up to 12 moves turns a into b, and the counts alone show it: the search
+// keeps only the two end states.
+void expect_ruled_out_by_counts(const HexMesh& a, const HexMesh& b, const std::string& ops) {
+  const CompositionResult without = search(a, b, ops, 12);
+  EXPECT_FALSE(without.found);
+  EXPECT_EQ(without.forward_states + without.backward_states, 2U) << "the counts alone rule every state out";
+}
+
+// With `ops`, one move does it: the search could have found b, so "not found" above means something.
+void expect_one_move_does_it(const HexMesh& a, const HexMesh& b, const std::string& ops, int depth) {
+  const CompositionResult with = search(a, b, ops, depth);
+  ASSERT_TRUE(with.found);
+  EXPECT_EQ(with.moves.size(), 1U);
 }
 
 TEST(OperationIndependence, AtomicPillowIsNoCompositionOfFaceShrinkAndOpenCollapse) {
@@ -39,24 +52,16 @@ TEST(OperationIndependence, AtomicPillowIsNoCompositionOfFaceShrinkAndOpenCollap
   const HexMesh b = after(a, first_move(a, "ap", MoveKind::ap));
   ASSERT_EQ(b.topology().num_hexes(), a.topology().num_hexes() + 2);
   EXPECT_FALSE(count_lower_bound(16, 3, 20, 5, OperationSet::parse("fs,oc,oc-patch")));
-  const CompositionResult without = search(a, b, "fs,oc,oc-patch", 12);
-  EXPECT_FALSE(without.found);
-  EXPECT_EQ(without.forward_states + without.backward_states, 2U) << "the counts alone rule every state out";
-  const CompositionResult with = search(a, b, "ap", 2);
-  ASSERT_TRUE(with.found);
-  EXPECT_EQ(with.moves.size(), 1U);
+  expect_ruled_out_by_counts(a, b, "fs,oc,oc-patch");
+  expect_one_move_does_it(a, b, "ap", 2);
 }
 
 TEST(OperationIndependence, OpenCollapseIsNoCompositionOfAtomicPillowAndFaceShrink) {
   const HexMesh a = make_grid({.nx = 4, .ny = 4, .nz = 4});  // OC1 needs an interior rim (open-collapse.md)
   const HexMesh b = after(a, first_move(a, "oc", MoveKind::oc, 1));
   ASSERT_EQ(b.topology().num_vertices() + 2, a.topology().num_vertices());
-  const CompositionResult without = search(a, b, "ap,fs", 12);
-  EXPECT_FALSE(without.found);
-  EXPECT_EQ(without.forward_states + without.backward_states, 2U) << "the counts alone rule every state out";
-  const CompositionResult with = search(a, b, "oc", 2);
-  ASSERT_TRUE(with.found);
-  EXPECT_EQ(with.moves.size(), 1U);
+  expect_ruled_out_by_counts(a, b, "ap,fs");
+  expect_one_move_does_it(a, b, "oc", 2);
 }
 
 TEST(OperationIndependence, FaceShrinkFromAtomicPillowAndOpenCollapseNeedsMoreThanSixOperations) {
@@ -66,9 +71,7 @@ TEST(OperationIndependence, FaceShrinkFromAtomicPillowAndOpenCollapseNeedsMoreTh
   EXPECT_FALSE(without.found);
   EXPECT_EQ(without.exhausted_depth, 7);
   EXPECT_GT(without.forward_states, 100U) << "the search must have looked, not only the counts";
-  const CompositionResult with = search(a, b, "fs", 1);
-  ASSERT_TRUE(with.found);
-  EXPECT_EQ(with.moves.size(), 1U);
+  expect_one_move_does_it(a, b, "fs", 1);
 }
 
 TEST(OperationIndependenceSlow, FaceShrinkFromAtomicPillowAndOpenCollapseNeedsMoreThanNineOperations) {
