@@ -4,8 +4,10 @@
 // Counters: ns_per_hex (time / hexes), dual_bytes_per_hex and dual_MB (HexDual::memory_bytes, by capacity).
 // Baselines in the same run: BM_QuadEdgePass, one pass over all quads' edges (4 loads and a sum per quad),
 // the least any sheet extraction does; and BM_FreshVectors, allocating and filling as many bytes as the
-// built dual holds (100 per hex on a grid) in vectors of one chord's size, then freeing them: the cost of
-// the output memory alone (on a virtual machine, mostly page faults on fresh 4 KiB pages).
+// built dual holds (100 per hex on a grid) in vectors of one chord's size, then freeing them: what the
+// output memory alone costs as separate heap vectors (on a virtual machine, mostly page faults on fresh
+// 4 KiB pages), which is why HexDual keeps its lists in a huge-page arena instead. Goal: the 100^3 build
+// in at most 0.3 s of CPU.
 #include <benchmark/benchmark.h>
 
 #include <cstdint>

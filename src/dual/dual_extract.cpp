@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <span>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -39,12 +40,13 @@ void walk_chord(const HexTopology& topology, QuadHandle start, HexHandle h, Chor
 
 namespace {
 
-bool has_repeated_hex(std::vector<HexHandle> hexes) {
+bool has_repeated_hex(std::span<const HexHandle> chord_hexes) {
+  std::vector<HexHandle> hexes(chord_hexes.begin(), chord_hexes.end());
   std::sort(hexes.begin(), hexes.end());
   return std::adjacent_find(hexes.begin(), hexes.end()) != hexes.end();
 }
 
-QuadHandle smallest(const std::vector<QuadHandle>& quads) { return *std::min_element(quads.begin(), quads.end()); }
+QuadHandle smallest(std::span<const QuadHandle> quads) { return *std::min_element(quads.begin(), quads.end()); }
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include "hexdual/dual/dual_update.h"
 
 #include <algorithm>
+#include <memory>
 #include <unordered_map>
 
 #include "../validate/union_find.h"
@@ -463,6 +464,14 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> take_stale(const std::vecto
   return result;
 }
 
+/// Puts `value` into `slot`, lists and all. Assigning would copy the lists into the slot's allocator, which
+/// for a built dual is its arena: an arena never frees, so every refresh would grow it.
+template <class Class>
+void replace_slot(Class& slot, Class&& value) {
+  std::destroy_at(&slot);
+  std::construct_at(&slot, std::move(value));
+}
+
 /// Compacts `slots` into the order of `key`, and rewrites the labels' ids to match.
 template <class Class, class Key>
 std::vector<std::uint32_t> renumber(std::vector<Class>& slots, ClassLabels& labels, Key key) {
@@ -488,12 +497,12 @@ std::vector<std::uint32_t> renumber(std::vector<Class>& slots, ClassLabels& labe
 
 void HexDual::refresh(const HexTopology& topology) {
   for (const auto& [id, seed] : take_stale(sheets_, stale_sheets_, stale_sheet_seed_)) {
-    sheets_[id] = dual_detail::extract_sheet(topology, EdgeHandle(seed));
+    replace_slot(sheets_[id], dual_detail::extract_sheet(topology, EdgeHandle(seed)));
     sheets_[id].id = SheetId(id);
   }
   chord_min_quad_.resize(chords_.size(), none);
   for (const auto& [id, seed] : take_stale(chords_, stale_chords_, stale_chord_seed_)) {
-    chords_[id] = dual_detail::extract_chord(topology, QuadHandle(seed));
+    replace_slot(chords_[id], dual_detail::extract_chord(topology, QuadHandle(seed)));
     chords_[id].id = ChordId(id);
     chord_min_quad_[id] = std::min_element(chords_[id].quads.begin(), chords_[id].quads.end())->index();
   }

@@ -88,7 +88,7 @@ struct SheetCounts {
 
 class Builder {
  public:
-  explicit Builder(const HexTopology& topology) : t_(topology) {}
+  Builder(const HexTopology& topology, std::pmr::memory_resource* lists) : t_(topology), lists_(lists) {}
 
   void build(std::vector<Sheet>& sheets, std::vector<Chord>& chords, dual_detail::ClassLabels& sheet_labels,
              dual_detail::ClassLabels& chord_labels, std::vector<std::uint32_t>& chord_min_quad) {
@@ -137,7 +137,7 @@ class Builder {
       if (sheet_of_root[root] == invalid_index) {
         const auto id = static_cast<std::uint32_t>(sheets.size());
         sheet_of_root[root] = id;
-        Sheet& sheet = sheets.emplace_back();
+        Sheet& sheet = sheets.emplace_back(lists_);
         sheet.id = SheetId(id);
         sheet.orientable = !links.conflict(root);
         sizes.push_back(0);
@@ -273,7 +273,7 @@ class Builder {
       scratch.hexes.clear();
       scratch.closed = false;
       dual_detail::walk_chord(t_, q, t_.quad_hexes(q)[0], scratch, num_quads);
-      Chord& chord = found.emplace_back();
+      Chord& chord = found.emplace_back(lists_);
       chord.quads.assign(scratch.quads.begin(), scratch.quads.end());
       chord.hexes.assign(scratch.hexes.begin(), scratch.hexes.end());
       chord.closed = scratch.closed;
@@ -314,22 +314,41 @@ class Builder {
   }
 
   const HexTopology& t_;
+  std::pmr::memory_resource* lists_;  // where the sheets' and chords' lists go
   const std::vector<std::uint32_t>* edge_sheet_ = nullptr;  // the output array, for sheet_index
   std::vector<SheetCounts> counts_;
   std::vector<std::uint32_t> scratch_;   // edge-sized scratch, reused across passes
   std::vector<std::uint32_t> scratch2_;  // another, for the chord labels
 };
 
-template <class V>
-std::size_t bytes(const std::vector<V>& v) {
+template <class V, class A>
+std::size_t bytes(const std::vector<V, A>& v) {
   return v.capacity() * sizeof(V);
+}
+
+// The bytes of every list of a built dual, nearly: each edge is in one sheet, each quad in one chord and
+// crossed by one or two sheets, each hex crossed by up to three sheets and in up to three chords.
+std::size_t expected_list_bytes(const HexTopology& t) {
+  const std::size_t handles = t.num_edges() + 3 * t.num_quads() + 6 * t.num_hexes();
+  return handles * sizeof(std::uint32_t) + (std::size_t{1} << 20);
 }
 
 }  // namespace
 
+HexDual::~HexDual() {
+  sheets_.clear();  // before the arena their lists live in
+  chords_.clear();
+}
+
+HexDual& HexDual::operator=(const HexDual& other) {
+  if (this != &other) *this = HexDual(other);  // never copy-assign lists into this dual's arena
+  return *this;
+}
+
 HexDual HexDual::build(const HexTopology& topology) {
   HexDual dual;
-  Builder(topology).build(dual.sheets_, dual.chords_, dual.sheet_labels_, dual.chord_labels_, dual.chord_min_quad_);
+  dual.lists_arena_ = std::make_shared<HugePageArena>(expected_list_bytes(topology));
+  Builder(topology, dual.lists_arena_.get()).build(dual.sheets_, dual.chords_, dual.sheet_labels_, dual.chord_labels_, dual.chord_min_quad_);
   dual.live_sheets_ = dual.sheets_.size();
   dual.live_chords_ = dual.chords_.size();
   return dual;

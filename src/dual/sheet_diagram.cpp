@@ -106,7 +106,7 @@ class DiagramBuilder {
     diagram_.sheet = sheet;
     diagram_.orientable = s.orientable;
     diagram_.self_intersecting = s.self_intersecting;
-    edges_ = s.edges;
+    edges_.assign(s.edges.begin(), s.edges.end());
     std::sort(edges_.begin(), edges_.end());
   }
 

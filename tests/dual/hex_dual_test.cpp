@@ -2,11 +2,13 @@
 // pillow, the atomic pillow and twisted rings; real meshes against an independent count from corner lists.
 #include "hexdual/dual/hex_dual.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include "dual/dual_test_meshes.h"
@@ -206,8 +208,8 @@ TEST(HexDual, AtomicPillowSheetIsASphereThroughTwoHexes) {
   // The cube's 3 sheets (the two horizontal ones run on into the pillow) and the pillow sheet.
   ASSERT_EQ(dual.sheets().size(), 4u);
   const Sheet& pillow = dual.sheet(dual.sheet_of(s.up[0]));
-  EXPECT_EQ(pillow.edges, (std::vector<EdgeHandle>(s.up.begin(), s.up.end())));
-  EXPECT_EQ(pillow.hexes, (std::vector<HexHandle>{s.p1, s.p2}));
+  EXPECT_THAT(pillow.edges, testing::ElementsAreArray(s.up));
+  EXPECT_THAT(pillow.hexes, testing::ElementsAre(s.p1, s.p2));
   EXPECT_TRUE(pillow.closed());
   EXPECT_EQ(pillow.boundary_loops, 0);
   // V = 2 (P1, P2), E = 4 side quads, F = 4 edges.
@@ -443,6 +445,38 @@ TEST(HexDual, RealMeshesMatchAnIndependentCount) {
       EXPECT_EQ(quad_crossings, 2 * t.num_quads()) << name;
     }
   }
+}
+
+// A built dual keeps its lists in an arena it owns; copies (of the dual, of a sheet, of a chord) hold their
+// own lists and outlive it, and assignment over a built dual leaves a dual equal to its source. Under
+// AddressSanitizer a list left in a freed arena would be reported here.
+TEST(HexDual, CopiesOutliveTheBuiltDual) {
+  const HexMesh mesh = grid(3, 2, 2);
+  std::optional<HexDual> built = HexDual::build(mesh.topology());
+  const HexDual copy = *built;
+  const Sheet sheet = built->sheet(SheetId(0));
+  const Chord chord = built->chord(ChordId(0));
+  built.reset();
+  const HexDual again = HexDual::build(mesh.topology());
+  EXPECT_TRUE(copy == again);
+  EXPECT_EQ(sheet, again.sheet(SheetId(0)));
+  EXPECT_EQ(chord, again.chord(ChordId(0)));
+  EXPECT_FALSE(sheet.edges.empty());
+}
+
+TEST(HexDual, AssignmentOverABuiltDual) {
+  const HexMesh small = grid(1, 1, 1);
+  const HexMesh large = grid(3, 3, 3);
+  HexDual a = HexDual::build(small.topology());
+  HexDual b = HexDual::build(large.topology());
+  a = b;                                      // copy over a built dual
+  b = HexDual::build(small.topology());       // move over a built dual
+  EXPECT_TRUE(a == HexDual::build(large.topology()));
+  EXPECT_TRUE(b == HexDual::build(small.topology()));
+  HexDual c = std::move(a);
+  EXPECT_TRUE(c == HexDual::build(large.topology()));
+  EXPECT_EQ(c.num_sheets(), 9u);  // n1 + n2 + n3
+  EXPECT_EQ(b.num_chords(), 3u);  // one hex
 }
 
 }  // namespace

@@ -24,9 +24,12 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <memory_resource>
 #include <vector>
 
 #include "hexdual/topology/hex_topology.h"
+#include "hexdual/topology/huge_page_arena.h"
 
 namespace hexdual {
 
@@ -35,15 +38,24 @@ struct ChordTag {};
 using SheetId = Handle<SheetTag>;
 using ChordId = Handle<ChordTag>;
 
+/// The lists of a sheet or chord. Those of a built dual live in one arena it owns (for speed on big meshes,
+/// see topology/huge_page_arena.h); a copy of a Sheet or Chord, like a default-constructed one, holds its
+/// lists on the heap, so it stays valid after the dual is gone.
+template <class H>
+using HandleList = std::pmr::vector<H>;
 
 struct Chord {
+  Chord() = default;
+  /// Empty lists that allocate from `lists`.
+  explicit Chord(std::pmr::memory_resource* lists) : quads(lists), hexes(lists) {}
+
   ChordId id;
   /// The quads in order along the chord; hexes[i] lies between quads[i] and quads[i+1] (and for a closed
   /// chord hexes.back() between quads.back() and quads.front()). An open chord starts at the smaller of its
   /// two boundary quads and ends on the other; a closed chord starts at its smallest quad and leaves it
   /// through that quad's first hex (HexTopology::quad_hexes(q)[0]).
-  std::vector<QuadHandle> quads;
-  std::vector<HexHandle> hexes;
+  HandleList<QuadHandle> quads;
+  HandleList<HexHandle> hexes;
   bool closed = false;             ///< a cycle, meeting no boundary
   bool self_intersecting = false;  ///< passes through some hex twice (through two pairs of its faces)
   /// The two sheets it lies on (the sheets of its quads' two pairs of opposite edges), sheets[0] <= sheets[1].
@@ -54,10 +66,14 @@ struct Chord {
 };
 
 struct Sheet {
+  Sheet() = default;
+  /// Empty lists that allocate from `lists`.
+  explicit Sheet(std::pmr::memory_resource* lists) : edges(lists), hexes(lists), quads(lists) {}
+
   SheetId id;
-  std::vector<EdgeHandle> edges;   ///< sorted; edges.front() is the smallest, which gives the id order
-  std::vector<HexHandle> hexes;    ///< each hex it crosses, once, sorted
-  std::vector<QuadHandle> quads;   ///< each quad it crosses (has a pair of opposite edges in it), once, sorted
+  HandleList<EdgeHandle> edges;   ///< sorted; edges.front() is the smallest, which gives the id order
+  HandleList<HexHandle> hexes;    ///< each hex it crosses, once, sorted
+  HandleList<QuadHandle> quads;   ///< each quad it crosses (has a pair of opposite edges in it), once, sorted
   bool meets_boundary = false;     ///< some of its edges are boundary edges
   /// Crosses some hex in two or three of its directions. Equivalently: some chord has both its sheets
   /// equal to this one (the sheet passes through itself along that chord).
@@ -121,6 +137,13 @@ struct ClassLabels {
 
 class HexDual {
  public:
+  HexDual() = default;
+  ~HexDual();
+  HexDual(HexDual&&) noexcept = default;
+  HexDual& operator=(HexDual&&) noexcept = default;
+  HexDual(const HexDual&) = default;  // the copy's lists are on the heap
+  HexDual& operator=(const HexDual& other);
+
   /// Extracts every sheet and chord of the mesh; linear time, flat arrays.
   [[nodiscard]] static HexDual build(const HexTopology& topology);
 
@@ -174,6 +197,10 @@ class HexDual {
   std::size_t live_sheets_ = 0;
   std::size_t live_chords_ = 0;
   bool canonical_ = true;  // ids are those of a rebuild
+  // The arena of the built lists. Declared last so that a move assignment drops the old lists before the
+  // old arena; the destructor drops the lists first (hex_dual.cpp). Shared only to keep copying simple: a
+  // copy's lists are on the heap and never use it.
+  std::shared_ptr<HugePageArena> lists_arena_;
 };
 
 }  // namespace hexdual
