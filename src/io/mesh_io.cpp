@@ -4,11 +4,12 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cctype>
-#include <span>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
+#include <random>
+#include <span>
 #include <sstream>
 #include <system_error>
 #include <unistd.h>
@@ -64,11 +65,13 @@ std::string read_whole_file(const std::filesystem::path& path) {
   return text;
 }
 
-// A name beside `path` that no other writer in this process or another one is using.
+// A name beside `path` that no other writer in this process or another one is using: the process id and
+// 64 random bits (no counter: the library keeps no global state).
 std::filesystem::path temporary_beside(const std::filesystem::path& path) {
-  static std::atomic<unsigned> counter{0};
+  std::random_device entropy;
+  const std::uint64_t salt = (std::uint64_t{entropy()} << 32U) ^ entropy();
   std::filesystem::path temp = path;
-  temp.replace_filename(fmt::format(".{}.tmp-{}-{}", path.filename().string(), ::getpid(), counter++));
+  temp.replace_filename(fmt::format(".{}.tmp-{}-{:016x}", path.filename().string(), ::getpid(), salt));
   return temp;
 }
 
