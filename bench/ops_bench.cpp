@@ -33,6 +33,7 @@ struct Site {
   HexMesh mesh;
   HexDual dual;
   QuadHandle centre;  // the quad between the two middle hexes
+  std::size_t walked = 0;  // entities the dual updates' searches read (DualUpdateReport)
 };
 
 Site make_site(int n) {
@@ -57,7 +58,8 @@ TopologyChange logged(Site& site, Operation operation) {
   site.mesh.set_edit_log(&log);
   TopologyChange change = operation();
   site.mesh.set_edit_log(nullptr);
-  update_dual(site.dual, site.mesh.topology(), log);
+  const DualUpdateReport report = update_dual(site.dual, site.mesh.topology(), log);
+  site.walked += report.edges_walked + report.quads_walked;
   return change;
 }
 
@@ -65,6 +67,13 @@ TopologyChange logged(Site& site, Operation operation) {
 void count_two_operations_per_iteration(benchmark::State& state) {
   state.counters["ns_per_operation"] =
       benchmark::Counter(2, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// The same, and how many entities the dual updates' searches read per operation (0 when all settled locally).
+void count_two_operations_per_iteration(benchmark::State& state, const Site& site) {
+  count_two_operations_per_iteration(state);
+  state.counters["walked_per_operation"] =
+      benchmark::Counter(static_cast<double>(site.walked) / 2, benchmark::Counter::kAvgIterations);
 }
 
 void BM_CentroidOfOneHex(benchmark::State& state) {
@@ -185,7 +194,7 @@ void BM_OpenCollapseAndInverse(benchmark::State& state) {
   open_collapse_and_inverse(site, oc, unlogged);  // warm-up
   site.dual = HexDual::build(site.mesh.topology());
   for (auto _ : state) open_collapse_and_inverse(site, oc, [&](auto op) { return logged(site, op); });
-  count_two_operations_per_iteration(state);
+  count_two_operations_per_iteration(state, site);
 }
 
 // The same without the dual: the operations alone.
@@ -205,7 +214,7 @@ void BM_OpenCollapseSplittingAndInverse(benchmark::State& state) {
   Site site = make_site(n);
   const TwoQuadSite oc = two_quad_site(site.mesh, n, n / 2 + 2);
   for (auto _ : state) open_collapse_and_inverse(site, oc, [&](auto op) { return logged(site, op); });
-  count_two_operations_per_iteration(state);
+  count_two_operations_per_iteration(state, site);
 }
 
 // Figure 14's patch in the plane x = i around k = (i,m,m): A = {bkji, jkfg} (y < m), B = {bcdk, kdef}
@@ -264,7 +273,7 @@ void BM_OpenCollapsePatchAndInverse(benchmark::State& state) {
   patch_and_inverse(site, p, unlogged);  // warm-up
   site.dual = HexDual::build(site.mesh.topology());
   for (auto _ : state) patch_and_inverse(site, p, [&](auto op) { return logged(site, op); });
-  count_two_operations_per_iteration(state);
+  count_two_operations_per_iteration(state, site);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <memory>
-#include <unordered_map>
+#include <utility>
 
 #include "../validate/union_find.h"
 #include "dual_extract.h"
@@ -98,45 +98,121 @@ struct ClassEdit {
   std::vector<std::uint32_t> deleted;  // entities that existed before and are gone
 };
 
+/// The class id of entity x before the update (none if unlabelled), shortening the key chain it walks
+/// (merges point keys at keys, so chains grow over many updates; a root keeps its id).
+std::uint32_t old_class_id(ClassLabels& labels, std::uint32_t x) {
+  if (x >= labels.key_of.size() || labels.key_of[x] == none) return none;
+  std::uint32_t key = labels.key_of[x];
+  std::uint32_t root = key;
+  while (labels.parent[root] != root) root = labels.parent[root];
+  while (labels.parent[key] != root && key != root) key = std::exchange(labels.parent[key], root);
+  return labels.id_of[root];
+}
+
+/// A map from 32-bit keys to 32-bit values (keys below `none`), open addressing with linear probing,
+/// doubling when half full: a lookup is a multiply and a probe or two, and the memory is proportional to
+/// the number of keys (what the update explored), never to the mesh.
+class FlatIndex {
+ public:
+  FlatIndex() { rehash(64); }
+  [[nodiscard]] std::uint32_t find(std::uint32_t key) const {
+    for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
+      if (keys_[i] == key) return values_[i];
+      if (keys_[i] == none) return none;
+    }
+  }
+  /// Inserts (key, value) unless key is present; returns the value held and whether it was inserted.
+  std::pair<std::uint32_t, bool> insert(std::uint32_t key, std::uint32_t value) {
+    if (2 * (size_ + 1) > keys_.size()) rehash(2 * keys_.size());
+    for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
+      if (keys_[i] == key) return {values_[i], false};
+      if (keys_[i] == none) {
+        keys_[i] = key;
+        values_[i] = value;
+        ++size_;
+        return {value, true};
+      }
+    }
+  }
+
+ private:
+  [[nodiscard]] std::size_t slot(std::uint32_t key) const {
+    return static_cast<std::size_t>((std::uint64_t{key} * 0x9E3779B97F4A7C15ULL) >> shift_);
+  }
+  void rehash(std::size_t capacity) {  // capacity: a power of two
+    std::vector<std::uint32_t> keys(capacity, none), values(capacity, none);
+    keys.swap(keys_);
+    values.swap(values_);
+    mask_ = capacity - 1;
+    shift_ = 64;
+    for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
+    size_ = 0;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (keys[i] != none) insert(keys[i], values[i]);
+  }
+  std::vector<std::uint32_t> keys_, values_;
+  std::size_t size_ = 0;
+  std::size_t mask_ = 0;
+  int shift_ = 64;
+};
+
 /// The graph of one update: the entities explored so far (the region, the entities one link away, and what
 /// the search for connections walked), a node per class met, and a union-find over both. An explored entity
-/// is expanded once all its links are in the union-find; the region is expanded from the start. A class is
-/// resolved once it is known which component its unexplored entities join.
+/// is expanded once all its links are in the union-find; the region is expanded from the start. Every array
+/// is by node (or by class met), so the update's memory and time follow what it explores.
 template <class Links>
 class UpdateGraph {
  public:
-  UpdateGraph(const ClassLabels& labels, const Links& links, const std::vector<std::uint32_t>& touched)
-      : labels_(labels), links_(links), touched_(touched) {}
+  struct ClassMet {
+    std::uint32_t id = none;    // its id before the update
+    std::uint32_t node = none;  // its element in the union-find
+    std::uint32_t key = none;   // the root of a key that labelled it before the update (none: none met)
+    bool touched = false;       // held a deleted or region entity
+    bool resolved = false;      // it is known which component its unexplored entities join
+    std::vector<std::uint32_t> open;  // its nodes that were open when added (some expanded since)
+  };
+
+  UpdateGraph(ClassLabels& labels, const Links& links, const std::vector<std::uint32_t>& touched)
+      : labels_(labels), links_(links) {
+    for (std::uint32_t id : touched) classes_[class_index(id)].touched = true;
+  }
 
   /// Elements of the union-find: the entities' nodes and the classes' nodes, by index.
   [[nodiscard]] std::uint32_t size() const { return static_cast<std::uint32_t>(entity_.size()); }
   [[nodiscard]] bool is_entity(std::uint32_t n) const { return entity_[n] != none; }
   [[nodiscard]] std::uint32_t entity(std::uint32_t n) const { return entity_[n]; }
-  [[nodiscard]] std::uint32_t old_id(std::uint32_t n) const { return old_id_[n]; }
+  /// The class (index into classes()) that labelled entity node n before the update, or none.
+  [[nodiscard]] std::uint32_t class_of(std::uint32_t n) const { return class_of_[n]; }
   [[nodiscard]] bool expanded(std::uint32_t n) const { return expanded_[n] != 0; }
-  [[nodiscard]] bool is_touched(std::uint32_t id) const { return std::binary_search(touched_.begin(), touched_.end(), id); }
-  std::uint32_t find(std::uint32_t n) { return sets_.find(n); }
-  std::uint32_t find_class(std::uint32_t id) { return sets_.find(class_node(id)); }
-  void unite(std::uint32_t a, std::uint32_t b) { sets_.unite(a, b); }
   /// Open: explored, not expanded, of a touched class: the unexplored rest of its class may hang on it.
-  [[nodiscard]] bool is_open(std::uint32_t n) const { return !expanded(n) && old_id_[n] != none && is_touched(old_id_[n]); }
+  [[nodiscard]] bool is_open(std::uint32_t n) const {
+    return !expanded(n) && class_of_[n] != none && classes_[class_of_[n]].touched;
+  }
+  std::uint32_t find(std::uint32_t n) { return sets_.find(n); }
+  void unite(std::uint32_t a, std::uint32_t b) { sets_.unite(a, b); }
+  [[nodiscard]] std::vector<ClassMet>& classes() { return classes_; }
+  /// Scratch by node, for race(): the front whose search grows the component rooted there.
+  [[nodiscard]] std::uint32_t& front_at(std::uint32_t root) { return front_[root]; }
 
   /// The node of entity x, added if new. An untouched class lost nothing, so its node joins its class's.
   std::uint32_t add(std::uint32_t x) {
-    const auto [it, inserted] = node_of_.try_emplace(x, static_cast<std::uint32_t>(sets_.size()));
-    if (!inserted) return it->second;
-    const std::uint32_t n = sets_.add();
-    entity_.push_back(x);
-    old_id_.push_back(labels_.id(x));
-    expanded_.push_back(0);
-    if (old_id_[n] != none) {
-      const std::uint32_t c = class_node(old_id_[n]);
-      if (class_key_[old_id_[n]] == none) class_key_[old_id_[n]] = labels_.root(labels_.key_of[x]);
-      if (!is_touched(old_id_[n])) sets_.unite(n, c);
+    if (const std::uint32_t n = node_of_.find(x); n != none) return n;
+    const std::uint32_t id = old_class_id(labels_, x);
+    const std::uint32_t c = id == none ? none : class_index(id);
+    const std::uint32_t n = push_node(x, c);
+    node_of_.insert(x, n);
+    if (c != none) {
+      ClassMet& k = classes_[c];
+      if (k.key == none) {
+        k.key = labels_.key_of[x];
+        while (labels_.parent[k.key] != k.key) k.key = labels_.parent[k.key];
+      }
+      if (k.touched) k.open.push_back(n);
+      else sets_.unite(n, k.node);
     }
     return n;
   }
-  [[nodiscard]] bool has(std::uint32_t x) const { return node_of_.contains(x); }
+  [[nodiscard]] bool has(std::uint32_t x) const { return node_of_.find(x) != none; }
   /// Calls f(y) for every entity y linked to node n, and marks n expanded (the caller unites them).
   template <class F>
   void expand(std::uint32_t n, F f) {
@@ -146,100 +222,138 @@ class UpdateGraph {
   void expand(std::uint32_t n) {
     expand(n, [&](std::uint32_t y) { sets_.unite(n, add(y)); });
   }
-  /// The classes met, and for each the root of a key that labelled it before the update.
-  [[nodiscard]] const std::unordered_map<std::uint32_t, std::uint32_t>& class_keys() const { return class_key_; }
-  std::uint32_t class_node(std::uint32_t id) {
-    const auto [it, inserted] = class_uf_.try_emplace(id, none);
-    if (inserted) {
-      it->second = sets_.add();
-      entity_.push_back(none);
-      old_id_.push_back(none);
-      expanded_.push_back(1);  // never open
-      class_key_.emplace(id, none);
+  /// True when every open node of class c lies in one component (or there is none); drops from its list
+  /// the nodes expanded since. `root` gets that component's root (none when there is no open node).
+  bool open_in_one_component(std::uint32_t c, std::uint32_t& root) {
+    std::vector<std::uint32_t>& open = classes_[c].open;
+    std::erase_if(open, [&](std::uint32_t n) { return expanded(n); });
+    root = none;
+    for (std::uint32_t n : open) {
+      const std::uint32_t r = find(n);
+      if (root != none && r != root) return false;
+      root = r;
     }
-    return it->second;
+    return true;
   }
 
  private:
-  const ClassLabels& labels_;
+  std::uint32_t push_node(std::uint32_t entity, std::uint32_t c) {
+    const std::uint32_t n = sets_.add();
+    entity_.push_back(entity);
+    class_of_.push_back(c);
+    expanded_.push_back(entity == none ? 1 : 0);  // a class's node is never open
+    front_.push_back(none);
+    return n;
+  }
+  std::uint32_t class_index(std::uint32_t id) {
+    const auto [c, inserted] = class_index_.insert(id, static_cast<std::uint32_t>(classes_.size()));
+    if (inserted) {
+      ClassMet& k = classes_.emplace_back();
+      k.id = id;
+      k.node = push_node(none, none);
+    }
+    return c;
+  }
+
+  ClassLabels& labels_;
   const Links& links_;
-  const std::vector<std::uint32_t>& touched_;
   validation::UnionFind sets_;
-  std::unordered_map<std::uint32_t, std::uint32_t> node_of_;    // entity -> node
-  std::unordered_map<std::uint32_t, std::uint32_t> class_uf_;   // class id -> its element in sets_
-  std::unordered_map<std::uint32_t, std::uint32_t> class_key_;  // class id -> root key before the update
-  std::vector<std::uint32_t> entity_;  // by element of sets_ (none for a class's element)
-  std::vector<std::uint32_t> old_id_;
+  FlatIndex node_of_;      // entity -> node
+  FlatIndex class_index_;  // class id -> index in classes_
+  std::vector<ClassMet> classes_;
+  std::vector<std::uint32_t> entity_;    // by node (none for a class's node)
+  std::vector<std::uint32_t> class_of_;  // by node
   std::vector<char> expanded_;
+  std::vector<std::uint32_t> front_;
 };
 
-/// Resolves the touched class `id` whose open nodes lie in more than one component by searching outwards
+/// Resolves the touched class c whose open nodes lie in more than one component by searching outwards
 /// from all of those components in turn, one node each, until at most one of them has open nodes left:
-/// components whose searches meet join, and a component whose search runs dry is complete. The cost is
-/// about (number of components) x (all but the largest), never the whole class unless it really split
-/// into pieces of comparable size. Returns the number of nodes expanded.
+/// components whose searches meet join, and a component whose search runs dry is complete. Each round
+/// reads one node per growing search, so the cost is about (number of components) x (all but the largest),
+/// never the whole class unless it really split into pieces of comparable size. Returns the number of
+/// nodes expanded.
 template <class Links>
-std::size_t race(UpdateGraph<Links>& graph, std::uint32_t id) {
+std::size_t race(UpdateGraph<Links>& graph, std::uint32_t c) {
   struct Front {
     std::vector<std::uint32_t> queue;
     std::size_t head = 0;
+    std::uint32_t root = none;  // the component it grows
     bool alive = true;
+    bool scheduled = false;  // in the next round's list
     [[nodiscard]] bool pending() const { return alive && head < queue.size(); }
   };
   std::vector<Front> fronts;
-  std::unordered_map<std::uint32_t, std::uint32_t> front_of;  // component root -> front
-  for (std::uint32_t n = 0; n < graph.size(); ++n) {
-    if (!graph.is_open(n) || graph.old_id(n) != id) continue;
-    const auto [it, inserted] = front_of.try_emplace(graph.find(n), static_cast<std::uint32_t>(fronts.size()));
-    if (inserted) fronts.emplace_back();
-    fronts[it->second].queue.push_back(n);
+  for (std::uint32_t n : graph.classes()[c].open) {
+    if (graph.expanded(n)) continue;
+    const std::uint32_t r = graph.find(n);
+    std::uint32_t& f = graph.front_at(r);
+    if (f == none) {
+      f = static_cast<std::uint32_t>(fronts.size());
+      fronts.emplace_back().root = r;
+    }
+    fronts[f].queue.push_back(n);
   }
+  std::vector<std::uint32_t> round, next;
+  const auto schedule = [&](std::uint32_t f) {
+    if (fronts[f].scheduled || !fronts[f].pending()) return;
+    fronts[f].scheduled = true;
+    next.push_back(f);
+  };
   // Joins the components of a and b, and their fronts (the smaller queue into the larger).
   const auto join = [&](std::uint32_t a, std::uint32_t b) {
     const std::uint32_t ra = graph.find(a), rb = graph.find(b);
     if (ra == rb) return;
-    const auto fa = front_of.find(ra), fb = front_of.find(rb);
-    std::uint32_t front = none;
-    if (fa != front_of.end() && fb != front_of.end()) {
-      Front* big = &fronts[fa->second];
-      Front* small = &fronts[fb->second];
-      front = fa->second;
-      if (big->queue.size() - big->head < small->queue.size() - small->head) {
-        std::swap(big, small);
-        front = fb->second;
-      }
-      big->queue.insert(big->queue.end(), small->queue.begin() + static_cast<std::ptrdiff_t>(small->head), small->queue.end());
-      small->alive = false;
-    } else if (fa != front_of.end()) {
-      front = fa->second;
-    } else if (fb != front_of.end()) {
-      front = fb->second;
-    }
-    front_of.erase(ra);
-    front_of.erase(rb);
+    std::uint32_t fa = std::exchange(graph.front_at(ra), none);
+    std::uint32_t fb = std::exchange(graph.front_at(rb), none);
     graph.unite(ra, rb);
-    if (front != none) front_of[graph.find(ra)] = front;
+    if (fa == none) std::swap(fa, fb);
+    if (fa == none) return;
+    if (fb != none) {
+      if (fronts[fa].queue.size() - fronts[fa].head < fronts[fb].queue.size() - fronts[fb].head) std::swap(fa, fb);
+      Front& big = fronts[fa];
+      Front& small = fronts[fb];
+      big.queue.insert(big.queue.end(), small.queue.begin() + static_cast<std::ptrdiff_t>(small.head), small.queue.end());
+      small.alive = false;
+      small.queue = {};
+    }
+    fronts[fa].root = graph.find(ra);
+    graph.front_at(fronts[fa].root) = fa;
+    schedule(fa);
   };
   std::size_t expanded = 0;
-  const auto pending = [&] {
-    return std::count_if(fronts.begin(), fronts.end(), [](const Front& f) { return f.pending(); });
-  };
-  while (pending() > 1) {
-    for (std::size_t f = 0; f < fronts.size(); ++f) {
+  for (std::uint32_t f = 0; f < fronts.size(); ++f) schedule(f);
+  while (next.size() > 1) {
+    round.swap(next);
+    next.clear();
+    for (std::uint32_t f : round) fronts[f].scheduled = false;
+    for (std::uint32_t f : round) {
       if (!fronts[f].pending()) continue;
       const std::uint32_t n = fronts[f].queue[fronts[f].head++];
-      if (graph.expanded(n)) continue;
-      ++expanded;
-      // The links one by one, so that fronts meeting through n join before n's new neighbours are queued.
-      graph.expand(n, [&](std::uint32_t y) {
-        const bool fresh = !graph.has(y);
-        const std::uint32_t m = graph.add(y);
-        join(n, m);
-        if (fresh && graph.is_open(m) && graph.old_id(m) == id)
-          if (const auto it = front_of.find(graph.find(n)); it != front_of.end()) fronts[it->second].queue.push_back(m);
-      });
+      if (!graph.expanded(n)) {
+        ++expanded;
+        // The links one by one, so that fronts meeting through n join before n's new neighbours are queued.
+        graph.expand(n, [&](std::uint32_t y) {
+          const bool fresh = !graph.has(y);
+          const std::uint32_t m = graph.add(y);
+          join(n, m);
+          if (fresh && graph.is_open(m) && graph.class_of(m) == c) {
+            const std::uint32_t g = graph.front_at(graph.find(n));
+            fronts[g].queue.push_back(m);
+            schedule(g);
+          }
+        });
+      }
+      if (fronts[f].alive) schedule(f);
     }
+    std::erase_if(next, [&](std::uint32_t f) {
+      if (fronts[f].pending()) return false;
+      fronts[f].scheduled = false;
+      return true;
+    });
   }
+  for (const Front& f : fronts)
+    if (f.alive) graph.front_at(f.root) = none;
   return expanded;
 }
 
@@ -250,22 +364,22 @@ std::size_t race(UpdateGraph<Links>& graph, std::uint32_t id) {
 /// unresolved may have split: race() searches outwards until it is resolved. Then each component is one
 /// class after the edit. A component that holds class nodes keeps the smallest of their ids and the key of
 /// that class (the others are merged into it, O(1) through their keys: their unexplored entities follow);
-/// a component without any (all its entities explored) gets a fresh key and an unused id it met, or a new
-/// one. Explored entities take their component's key. Returns the number of nodes the races expanded.
+/// a component without any (all its entities were explored) gets a fresh key and an unused id it met, or a
+/// new one. Explored entities take their component's key. Returns the number of nodes the races expanded.
 template <class Class, class Links>
 std::size_t relabel(ClassState<Class>& state, const Links& links, ClassEdit edit) {
   ClassLabels& labels = state.labels;
   if (labels.key_of.size() < links.capacity()) labels.key_of.resize(links.capacity(), none);
   std::vector<std::uint32_t> touched;
   for (std::uint32_t x : edit.deleted) {
-    if (const std::uint32_t id = labels.id(x); id != none) touched.push_back(id);
+    if (const std::uint32_t id = old_class_id(labels, x); id != none) touched.push_back(id);
     labels.key_of[x] = none;
   }
   for (std::uint32_t x : edit.created) labels.key_of[x] = none;
   sort_unique(edit.region);
   std::vector<std::uint32_t> region;
   for (std::uint32_t x : edit.region) {
-    if (const std::uint32_t id = labels.id(x); id != none) touched.push_back(id);
+    if (const std::uint32_t id = old_class_id(labels, x); id != none) touched.push_back(id);
     if (links.in_class(x)) region.push_back(x);
     else labels.key_of[x] = none;
   }
@@ -274,119 +388,112 @@ std::size_t relabel(ClassState<Class>& state, const Links& links, ClassEdit edit
 
   UpdateGraph<Links> graph(labels, links, touched);
   std::vector<std::uint32_t> region_nodes;
+  region_nodes.reserve(region.size());
   for (std::uint32_t x : region) region_nodes.push_back(graph.add(x));
   for (std::uint32_t n : region_nodes) graph.expand(n);
   // An unlabelled entity that is not in the region should not occur (it would be created, or have changed
   // links); if one does, its links are read too, so that nothing rests on its missing label.
   for (std::uint32_t n = 0; n < graph.size(); ++n)
-    if (graph.is_entity(n) && !graph.expanded(n) && graph.old_id(n) == none) graph.expand(n);
+    if (graph.is_entity(n) && !graph.expanded(n) && graph.class_of(n) == none) graph.expand(n);
 
   std::size_t walked = 0;
-  std::vector<std::uint32_t> unresolved = touched;
+  auto& classes = graph.classes();
+  std::vector<std::uint32_t> unresolved;  // indices into classes
+  for (std::uint32_t c = 0; c < classes.size(); ++c)
+    if (classes[c].touched) unresolved.push_back(c);
   // Resolves what the components show; true when every touched class is resolved.
   const auto settle = [&] {
     for (bool progress = true; progress;) {
       progress = false;
-      for (auto it = unresolved.begin(); it != unresolved.end();) {
+      std::erase_if(unresolved, [&](std::uint32_t c) {
         std::uint32_t root = none;
-        bool one = true;
-        for (std::uint32_t n = 0; n < graph.size() && one; ++n) {
-          if (graph.old_id(n) != *it || !graph.is_open(n)) continue;
-          const std::uint32_t r = graph.find(n);
-          one = root == none || r == root;
-          root = r;
-        }
-        if (!one) {
-          ++it;
-          continue;
-        }
-        if (root != none) graph.unite(root, graph.class_node(*it));
-        it = unresolved.erase(it);
+        if (!graph.open_in_one_component(c, root)) return false;
+        if (root != none) graph.unite(root, classes[c].node);
+        classes[c].resolved = true;
         progress = true;
-      }
+        return true;
+      });
     }
     return unresolved.empty();
   };
   while (!settle()) {
-    const std::uint32_t id = unresolved.front();
-    walked += race(graph, id);
-    // race() leaves at most one component with open nodes of `id`; were it otherwise, walk them all.
-    for (bool more = true; more;) {
-      more = false;
-      std::uint32_t root = none;
-      for (std::uint32_t n = 0; n < graph.size() && !more; ++n)
-        if (graph.is_open(n) && graph.old_id(n) == id) {
-          more = root != none && graph.find(n) != root;
-          root = graph.find(n);
-        }
-      if (!more) break;
-      for (std::uint32_t n = 0; n < graph.size(); ++n)
-        if (graph.is_open(n) && graph.old_id(n) == id) {
+    const std::uint32_t c = unresolved.front();
+    walked += race(graph, c);
+    // race() leaves at most one component with open nodes of c; were it otherwise, walk them all.
+    for (std::uint32_t root = none; !graph.open_in_one_component(c, root);) {
+      const std::vector<std::uint32_t> open = classes[c].open;
+      for (std::uint32_t n : open)
+        if (!graph.expanded(n)) {
           ++walked;
           graph.expand(n);
         }
     }
   }
 
-  // The components: those holding class nodes first (they keep one of those ids), then the others.
-  struct Component {
-    std::vector<std::uint32_t> class_ids;  // sorted
-    std::uint32_t id = none;
-    std::uint32_t key = none;
-    std::uint32_t seed = none;
-  };
-  std::unordered_map<std::uint32_t, Component> components;  // by root
-  for (std::uint32_t n = 0; n < graph.size(); ++n) {
-    if (!graph.is_entity(n)) continue;
-    Component& c = components[graph.find(n)];
-    if (c.seed == none) c.seed = graph.entity(n);
+  // The components, by root node: each entity's component, and the first entity met in it (its seed).
+  const std::uint32_t nodes = graph.size();
+  std::vector<std::uint32_t> seed(nodes, none), id(nodes, none), key(nodes, none);
+  for (std::uint32_t n = 0; n < nodes; ++n)
+    if (graph.is_entity(n))
+      if (std::uint32_t& s = seed[graph.find(n)]; s == none) s = graph.entity(n);
+  // Components holding class nodes keep the smallest of their ids and its key; the others' keys point there.
+  std::vector<char> used(classes.size(), 0);  // by class met: its id is kept by a component
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> by_root;  // (root, class id)
+  FlatIndex class_by_id;
+  for (std::uint32_t c = 0; c < classes.size(); ++c) {
+    class_by_id.insert(classes[c].id, c);
+    if (classes[c].key == none) continue;  // no entity of it was met: it only lost entities
+    const std::uint32_t r = graph.find(classes[c].node);
+    if (seed[r] != none) by_root.emplace_back(r, classes[c].id);
   }
-  std::vector<std::uint32_t> met = touched;
-  for (const auto& [id, key] : graph.class_keys()) {
-    met.push_back(id);
-    if (const auto it = components.find(graph.find_class(id)); it != components.end()) it->second.class_ids.push_back(id);
-  }
-  sort_unique(met);
-  std::vector<std::uint32_t> used;  // ids kept by a component
-  for (auto& [root, c] : components) {
-    if (c.class_ids.empty()) continue;
-    std::sort(c.class_ids.begin(), c.class_ids.end());
-    c.id = c.class_ids.front();
-    c.key = graph.class_keys().at(c.id);
-    for (std::size_t i = 1; i < c.class_ids.size(); ++i) labels.parent[graph.class_keys().at(c.class_ids[i])] = c.key;
-    used.push_back(c.id);
+  std::sort(by_root.begin(), by_root.end());
+  for (std::size_t i = 0; i < by_root.size(); ++i) {
+    const auto [r, class_id] = by_root[i];
+    const auto& k = classes[class_by_id.find(class_id)];
+    if (i == 0 || by_root[i - 1].first != r) {
+      id[r] = class_id;
+      key[r] = k.key;
+      used[class_by_id.find(class_id)] = 1;
+    } else {
+      labels.parent[k.key] = key[r];
+    }
   }
   // Components without class nodes: all their entities were explored; each takes the smallest unused id
-  // it met, in the order of their seeds so that the result does not depend on hashing.
+  // it met, in the order of their seeds so that the result does not depend on the order of exploring.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> explored;  // (seed, root)
-  for (const auto& [root, c] : components)
-    if (c.key == none) explored.emplace_back(c.seed, root);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> met_by;   // (root, id its entities had)
+  for (std::uint32_t n = 0; n < nodes; ++n) {
+    if (!graph.is_entity(n)) continue;
+    const std::uint32_t r = graph.find(n);
+    if (key[r] != none) continue;
+    if (seed[r] == graph.entity(n)) explored.emplace_back(seed[r], r);
+    if (graph.class_of(n) != none) met_by.emplace_back(r, classes[graph.class_of(n)].id);
+  }
   std::sort(explored.begin(), explored.end());
-  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> met_by;  // root -> ids its entities had
-  if (!explored.empty())
-    for (std::uint32_t n = 0; n < graph.size(); ++n)
-      if (graph.is_entity(n) && graph.old_id(n) != none && components.at(graph.find(n)).key == none) met_by[graph.find(n)].push_back(graph.old_id(n));
-  for (const auto& [seed, root] : explored) {
-    std::vector<std::uint32_t>& ids = met_by[root];
-    sort_unique(ids);
-    for (std::uint32_t id : ids)
-      if (std::find(used.begin(), used.end(), id) == used.end()) {
-        components.at(root).id = id;
-        used.push_back(id);
+  sort_unique(met_by);
+  for (const auto& [s, r] : explored) {
+    for (auto it = std::lower_bound(met_by.begin(), met_by.end(), std::pair{r, std::uint32_t{0}});
+         it != met_by.end() && it->first == r; ++it)
+      if (char& u = used[class_by_id.find(it->second)]; !u) {
+        u = 1;
+        id[r] = it->second;
         break;
       }
   }
   // Every other class met vanished; its id is free (new classes take freed ids first).
-  for (std::uint32_t id : met)
-    if (std::find(used.begin(), used.end(), id) == used.end()) state.kill(id);
-  for (const auto& [seed, root] : explored) {
-    Component& c = components.at(root);
-    if (c.id == none) c.id = state.new_slot();
-    c.key = labels.new_key(c.id);
+  std::vector<std::uint32_t> vanished;
+  for (std::uint32_t c = 0; c < classes.size(); ++c)
+    if (!used[c]) vanished.push_back(classes[c].id);
+  std::sort(vanished.begin(), vanished.end());
+  for (std::uint32_t v : vanished) state.kill(v);
+  for (const auto& [s, r] : explored) {
+    if (id[r] == none) id[r] = state.new_slot();
+    key[r] = labels.new_key(id[r]);
   }
-  for (auto& [root, c] : components) state.mark_stale(c.id, c.seed);
-  for (std::uint32_t n = 0; n < graph.size(); ++n)
-    if (graph.is_entity(n)) labels.key_of[graph.entity(n)] = components.at(graph.find(n)).key;
+  for (std::uint32_t r = 0; r < nodes; ++r)
+    if (seed[r] != none) state.mark_stale(id[r], seed[r]);
+  for (std::uint32_t n = 0; n < nodes; ++n)
+    if (graph.is_entity(n)) labels.key_of[graph.entity(n)] = key[graph.find(n)];
   return walked;
 }
 

@@ -208,6 +208,38 @@ TEST(DualUpdate, DeletingAMiddleSliceHexSplitsAndRenumbers) {
   EXPECT_EQ(dual.chords().size(), 6u);
 }
 
+TEST(DualUpdate, ABarCutTwiceInOneEditSplitsIntoThreePieces) {
+  // Hexes 1 and 3 of a 5-hex bar go in one edit: the bar's chord and the sheets across it fall into three
+  // pieces each (the search runs three fronts, two of which run dry).
+  HexMesh mesh = test::grid(5, 1, 1);
+  HexDual dual = HexDual::build(mesh.topology());
+  TopologyChange change;
+  DualUpdateHints hints;
+  delete_hex_and_orphans(mesh, HexHandle(1), change, hints);
+  delete_hex_and_orphans(mesh, HexHandle(3), change, hints);
+  HexDual walked = dual;
+  const DualUpdateReport report = update_dual(walked, mesh.topology(), change, hints);
+  EXPECT_GT(report.edges_walked, 0u);
+  EXPECT_GT(report.quads_walked, 0u);
+  expect_update_matches_rebuild(mesh.topology(), dual, change, hints);
+  // Three separate cubes: 3 sheets and 3 chords each.
+  EXPECT_EQ(dual.sheets().size(), 9u);
+  EXPECT_EQ(dual.chords().size(), 9u);
+}
+
+TEST(DualUpdate, SeveralHolesInOneEditSplitSomeClassesAndNotOthers) {
+  // A 7 x 5 x 2 block loses, in one edit, three hexes in a row of the bottom layer and one above the middle
+  // one: the bottom row's chord is cut into four pieces, while the sheets around the holes stay connected
+  // around them; the update must tell the two apart.
+  HexMesh mesh = test::grid(7, 5, 2);
+  HexDual dual = HexDual::build(mesh.topology());
+  TopologyChange change;
+  DualUpdateHints hints;
+  const auto hex = [](std::uint32_t x, std::uint32_t y, std::uint32_t z) { return HexHandle(x + 7 * (y + 5 * z)); };
+  for (HexHandle h : {hex(1, 2, 0), hex(3, 2, 0), hex(5, 2, 0), hex(3, 2, 1)}) delete_hex_and_orphans(mesh, h, change, hints);
+  expect_update_matches_rebuild(mesh.topology(), dual, change, hints);
+}
+
 TEST(DualUpdate, AddingHexesOnBoundaryQuads) {
   HexMesh mesh = test::grid(2, 2, 2);
   HexDual dual = HexDual::build(mesh.topology());
