@@ -1,5 +1,6 @@
+// change_from_edit_log: the net TopologyChange and DualUpdateHints of an edit log, in one pass over the log
+// and a sort of what it names (O(L log L) for L edits).
 #include <algorithm>
-#include <map>
 
 #include "hexdual/dual/dual_update.h"
 
@@ -7,33 +8,55 @@ namespace hexdual {
 
 namespace {
 
+template <class H>
+void sort_unique(std::vector<H>& list) {
+  std::sort(list.begin(), list.end());
+  list.erase(std::unique(list.begin(), list.end()), list.end());
+}
+
 // Net fate of an entity over a log: created (did not exist before), deleted (existed before), or touched.
 enum class Fate { created, deleted, created_then_deleted, deleted_then_revived };
 
-template <class H>
-void push_unique(std::vector<H>& list, H h) {
-  if (std::find(list.begin(), list.end(), h) == list.end()) list.push_back(h);
-}
-
-// Tracks the net fate of each handle of one kind as the log is read in order.
+// The adds and deletes of one kind of handle, in log order; collect() folds them into each handle's net fate.
 class FateTable {
  public:
-  void created(std::uint32_t i) { fate_[i] = fate_.count(i) && fate_[i] == Fate::deleted ? Fate::deleted_then_revived : Fate::created; }
-  void deleted(std::uint32_t i) {
-    fate_[i] = fate_.count(i) && (fate_[i] == Fate::created) ? Fate::created_then_deleted : Fate::deleted;
-  }
+  void created(std::uint32_t i) { events_.push_back({i, true}); }
+  void deleted(std::uint32_t i) { events_.push_back({i, false}); }
+  /// Appends the handles by net fate, each list sorted.
   template <class H>
-  void collect(std::vector<H>& created, std::vector<H>& deleted, std::vector<H>& modified) const {
-    for (const auto& [i, fate] : fate_) {
-      if (fate == Fate::created) created.push_back(H(i));
-      if (fate == Fate::deleted) deleted.push_back(H(i));
-      if (fate == Fate::deleted_then_revived) modified.push_back(H(i));
+  void collect(std::vector<H>& created, std::vector<H>& deleted, std::vector<H>& modified) {
+    std::stable_sort(events_.begin(), events_.end(), [](const Event& a, const Event& b) { return a.index < b.index; });
+    for (std::size_t i = 0; i < events_.size();) {
+      const std::uint32_t index = events_[i].index;
+      bool seen = false;
+      Fate fate{};
+      for (; i < events_.size() && events_[i].index == index; ++i) {
+        if (events_[i].created) fate = seen && fate == Fate::deleted ? Fate::deleted_then_revived : Fate::created;
+        else fate = seen && fate == Fate::created ? Fate::created_then_deleted : Fate::deleted;
+        seen = true;
+      }
+      if (fate == Fate::created) created.push_back(H(index));
+      if (fate == Fate::deleted) deleted.push_back(H(index));
+      if (fate == Fate::deleted_then_revived) modified.push_back(H(index));
     }
   }
 
  private:
-  std::map<std::uint32_t, Fate> fate_;
+  struct Event {
+    std::uint32_t index;
+    bool created;
+  };
+  std::vector<Event> events_;
 };
+
+// Appends the handles of `touched` that are in neither sorted list (the survivors).
+template <class H>
+void append_survivors(std::vector<H>& out, const std::vector<H>& touched, const std::vector<H>& created,
+                      const std::vector<H>& deleted) {
+  for (H h : touched)
+    if (!std::binary_search(created.begin(), created.end(), h) && !std::binary_search(deleted.begin(), deleted.end(), h))
+      out.push_back(h);
+}
 
 }  // namespace
 
@@ -53,17 +76,17 @@ std::pair<TopologyChange, DualUpdateHints> change_from_edit_log(const EditLog& l
       case Kind::add_quad:
       case Kind::delete_quad:
         (edit.kind == Kind::add_quad ? quads.created(edit.index) : quads.deleted(edit.index));
-        for (int i = 0; i < 4; ++i) push_unique(touched_edges, EdgeHandle(edit.below[i]));
+        for (int i = 0; i < 4; ++i) touched_edges.emplace_back(edit.below[i]);
         break;
       case Kind::add_hex:
       case Kind::delete_hex:
         (edit.kind == Kind::add_hex ? hexes.created(edit.index) : hexes.deleted(edit.index));
-        for (int f = 0; f < 6; ++f) push_unique(touched_quads, QuadHandle(edit.below[f]));
+        for (int f = 0; f < 6; ++f) touched_quads.emplace_back(edit.below[f]);
         break;
       case Kind::replace_hex_quad:
-        push_unique(touched_quads, QuadHandle(edit.old_quad));
-        push_unique(touched_quads, QuadHandle(edit.new_quad));
-        push_unique(modified_hexes, HexHandle(edit.index));
+        touched_quads.emplace_back(edit.old_quad);
+        touched_quads.emplace_back(edit.new_quad);
+        modified_hexes.emplace_back(edit.index);
         break;
       case Kind::set_position:
       case Kind::set_vertex_label:
@@ -79,15 +102,17 @@ std::pair<TopologyChange, DualUpdateHints> change_from_edit_log(const EditLog& l
   edges.collect(change.created_edges, change.deleted_edges, revived_edges);
   quads.collect(change.created_quads, change.deleted_quads, revived_quads);
   hexes.collect(change.created_hexes, change.deleted_hexes, modified_hexes);
+  sort_unique(modified_hexes);
   change.modified_hexes = modified_hexes;
   // Every surviving quad or edge the log touched may have changed one dimension up; listing more is harmless.
-  auto is_in = [](const auto& list, auto h) { return std::find(list.begin(), list.end(), h) != list.end(); };
-  for (QuadHandle q : touched_quads)
-    if (!is_in(change.created_quads, q) && !is_in(change.deleted_quads, q)) push_unique(hints.modified_quads, q);
-  for (QuadHandle q : revived_quads) push_unique(hints.modified_quads, q);
-  for (EdgeHandle e : touched_edges)
-    if (!is_in(change.created_edges, e) && !is_in(change.deleted_edges, e)) push_unique(hints.modified_edges, e);
-  for (EdgeHandle e : revived_edges) push_unique(hints.modified_edges, e);
+  sort_unique(touched_quads);
+  sort_unique(touched_edges);
+  append_survivors(hints.modified_quads, touched_quads, change.created_quads, change.deleted_quads);
+  hints.modified_quads.insert(hints.modified_quads.end(), revived_quads.begin(), revived_quads.end());
+  sort_unique(hints.modified_quads);
+  append_survivors(hints.modified_edges, touched_edges, change.created_edges, change.deleted_edges);
+  hints.modified_edges.insert(hints.modified_edges.end(), revived_edges.begin(), revived_edges.end());
+  sort_unique(hints.modified_edges);
   return {change, hints};
 }
 
