@@ -15,10 +15,9 @@
 #include <numeric>
 #include <set>
 #include <string>
-#include <unordered_map>
-#include <unordered_set>
 
 #include "hexdual/ops/operation_error.h"
+#include "flat_hash_map.h"
 #include "hexdual/topology/hex_reference_element.h"
 #include "../validate/union_find.h"
 
@@ -42,6 +41,21 @@ std::uint32_t key_index(Key k) { return static_cast<std::uint32_t>(k >> 1); }
 int key_copy(Key k) { return static_cast<int>(k & 1U); }
 
 using validation::UnionFind;
+using ops_detail::FlatHashMap;
+using ops_detail::FlatHashSet;
+
+template <class T>
+void sort_unique(std::vector<T>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+/// True when the n values are pairwise distinct.
+template <class T, std::size_t N>
+bool all_distinct(std::array<T, N> values) {
+  std::sort(values.begin(), values.end());
+  return std::adjacent_find(values.begin(), values.end()) == values.end();
+}
 
 bool is_boundary_edge(const HexTopology& t, EdgeHandle e) {
   for (QuadHandle q : t.quads_at_edge(e))
@@ -190,6 +204,12 @@ class OpenCollapsePlan {
   Vec3 split_offset(VertexHandle v) const;
 
   [[nodiscard]] bool split(VertexHandle v) const { return split_vertices_.contains(v); }
+  /// is_boundary_vertex, remembered (each vertex is asked about several times).
+  bool on_boundary(VertexHandle v) {
+    const auto [known, fresh] = boundary_vertex_.try_emplace(v, 0);
+    if (fresh) *known = is_boundary_vertex(t_, v) ? 1 : 0;
+    return *known != 0;
+  }
   [[nodiscard]] bool touched(EdgeHandle e) const {
     const auto ends = t_.edge_vertices(e);
     return split_edges_.contains(e) || split(ends[0]) || split(ends[1]);
@@ -203,39 +223,49 @@ class OpenCollapsePlan {
     const auto it = sigma.find(x);
     return it == sigma.end() ? x : it->second;
   }
-  [[nodiscard]] Key vertex_token(VertexHandle v, int side) const { return key(image(v, sigma_v_).index(), split(v) ? side : 0); }
-  [[nodiscard]] Key edge_token(EdgeHandle e, int side) const { return key(image(e, sigma_e_).index(), touched(e) ? side : 0); }
-  [[nodiscard]] Key quad_token(QuadHandle q, int side) const { return key(image(q, sigma_q_).index(), touched(q) ? side : 0); }
+  template <class H>
+  static H image(H x, const FlatHashMap<H, H>& sigma) {
+    const H* y = sigma.find(x);
+    return y == nullptr ? x : *y;
+  }
+  [[nodiscard]] Key vertex_token(VertexHandle v, int side) const { return key(image(v, sigma_v_hashed_).index(), split(v) ? side : 0); }
+  [[nodiscard]] Key edge_token(EdgeHandle e, int side) const { return key(image(e, sigma_e_hashed_).index(), touched(e) ? side : 0); }
+  [[nodiscard]] Key quad_token(QuadHandle q, int side) const { return key(image(q, sigma_q_hashed_).index(), touched(q) ? side : 0); }
 
   const HexMesh& mesh_;
   const HexTopology& t_;
   const OpenCollapsePatch& patch_;
 
-  std::unordered_map<QuadHandle, int> group_;  // 0: kept (A), 1: merged (B)
+  FlatHashMap<QuadHandle, int> group_;  // 0: kept (A), 1: merged (B)
   std::vector<QuadHandle> all_quads_;
   QuadSetShape shape_;
   std::set<EdgeHandle> path_;
-  std::set<VertexHandle> split_vertices_;
-  std::set<EdgeHandle> split_edges_;
+  FlatHashSet<VertexHandle> split_vertices_;  // (both inserted in handle order)
+  FlatHashSet<EdgeHandle> split_edges_;
   std::map<VertexHandle, VertexHandle> sigma_v_, sigma_v_inverse_;
   std::map<EdgeHandle, EdgeHandle> sigma_e_;
   std::map<QuadHandle, QuadHandle> sigma_q_;
+  // The reflection once found, for the many lookups that follow.
+  FlatHashMap<VertexHandle, VertexHandle> sigma_v_hashed_;
+  FlatHashMap<EdgeHandle, EdgeHandle> sigma_e_hashed_;
+  FlatHashMap<QuadHandle, QuadHandle> sigma_q_hashed_;
 
   std::vector<HexHandle> region_hexes_;  // every hex that is re-created
-  std::unordered_map<HexHandle, std::size_t> hex_index_;
+  FlatHashMap<HexHandle, std::size_t> hex_index_;
   std::set<HexHandle> touched_hexes_;
-  std::unordered_map<HexHandle, int> side_;
+  FlatHashMap<HexHandle, int> side_;
   std::map<QuadHandle, std::array<HexHandle, 2>> patch_quad_side_hex_;  // invalid: the outside
 
-  std::map<Key, NewEdge> new_edges_;
-  std::map<Key, NewQuad> new_quads_;
+  FlatHashMap<Key, NewEdge> new_edges_;
+  FlatHashMap<Key, NewQuad> new_quads_;
   std::vector<NewHex> new_hexes_;
-  std::set<Key> new_vertices_;
+  FlatHashSet<Key> new_vertices_;
   std::set<VertexHandle> deleted_vertices_;
   std::set<EdgeHandle> deleted_edges_;
   std::set<QuadHandle> deleted_quads_;
-  std::set<Key> surviving_edges_, surviving_quads_;
-  std::map<Key, Vec3> positions_;
+  FlatHashSet<Key> surviving_edges_, surviving_quads_;
+  FlatHashMap<Key, Vec3> positions_;
+  FlatHashMap<VertexHandle, char> boundary_vertex_;
 };
 
 // ---- the patch ------------------------------------------------------------------------------------------
@@ -245,7 +275,7 @@ void OpenCollapsePlan::check_handles() {
   for (int g = 0; g < 2; ++g)
     for (QuadHandle q : g == 0 ? patch_.kept : patch_.merged) {
       if (!t_.is_alive(q)) refuse("dead-handle", name(q) + " is not a live quad");
-      if (!group_.emplace(q, g).second) refuse("quad-repeated", name(q) + " is listed twice in the patch");
+      if (!group_.try_emplace(q, g).second) refuse("quad-repeated", name(q) + " is listed twice in the patch");
       all_quads_.push_back(q);
       if (t_.num_quad_hexes(q) == 0) refuse("quad-on-no-hex", name(q) + " bounds no hex");
     }
@@ -397,6 +427,9 @@ void OpenCollapsePlan::find_reflection() {
       if (sigma_v_.contains(v)) refuse("groups-not-equivalent", "the reflection moves the path's " + name(v));
   for (const auto& [b, a] : sigma_e_)
     if (path_.contains(b)) refuse("groups-not-equivalent", "the reflection moves the path's " + name(b));
+  for (const auto& [b, a] : sigma_v_) sigma_v_hashed_.try_emplace(b, a);
+  for (const auto& [b, a] : sigma_e_) sigma_e_hashed_.try_emplace(b, a);
+  for (const auto& [b, a] : sigma_q_) sigma_q_hashed_.try_emplace(b, a);
 }
 
 // ---- the region and its two sides -------------------------------------------------------------------------
@@ -490,7 +523,7 @@ void OpenCollapsePlan::check_merges() {
         refuse("quads-share-a-hex", name(b) + " and " + name(a) + " are both faces of " + name(hb[s]));
   }
   for (const auto& [u, v] : sigma_v_)
-    if (is_boundary_vertex(t_, u) && is_boundary_vertex(t_, v))
+    if (on_boundary(u) && on_boundary(v))
       refuse("boundary-merge", name(u) + " and " + name(v) + " are both on the boundary");
   for (const auto& [d, e] : sigma_e_)
     if (is_boundary_edge(t_, d) && is_boundary_edge(t_, e))
@@ -522,15 +555,13 @@ Key OpenCollapsePlan::define_quad(QuadHandle q, int side) {
     quad.vertices[i] = vertex_token(t_.quad_vertex(rep, i), copy);
     quad.edges[i] = define_edge(t_.quad_edges(rep)[i], copy);
   }
-  std::set<Key> distinct(quad.vertices.begin(), quad.vertices.end());
-  if (distinct.size() != 4) refuse("degenerate-result", "merging would give " + name(rep) + " a repeated vertex");
+  if (!all_distinct(quad.vertices)) refuse("degenerate-result", "merging would give " + name(rep) + " a repeated vertex");
   new_quads_[token] = quad;
   return token;
 }
 
 void OpenCollapsePlan::check_hex_faces(const NewHex& hex) const {
-  if (std::set<Key>(hex.vertices.begin(), hex.vertices.end()).size() != 8 ||
-      std::set<Key>(hex.quads.begin(), hex.quads.end()).size() != 6)
+  if (!all_distinct(hex.vertices) || !all_distinct(hex.quads))
     refuse("degenerate-result", "merging would give " + name(hex.old) + " a repeated vertex or quad");
   for (int f = 0; f < 6; ++f) {
     std::array<Key, 4> face;
@@ -562,32 +593,34 @@ void OpenCollapsePlan::build_new_configuration() {
 }
 
 void OpenCollapsePlan::decide_survivors() {
-  std::set<QuadHandle> old_quads;
-  std::set<EdgeHandle> old_edges;
+  std::vector<QuadHandle> old_quads;
+  std::vector<EdgeHandle> old_edges;
   for (HexHandle h : region_hexes_)
     for (QuadHandle q : t_.hex_quads(h)) {
-      old_quads.insert(q);
-      for (EdgeHandle e : t_.quad_edges(q)) old_edges.insert(e);
+      old_quads.push_back(q);
+      for (EdgeHandle e : t_.quad_edges(q)) old_edges.push_back(e);
     }
+  sort_unique(old_quads);
+  sort_unique(old_edges);
   for (EdgeHandle e : old_edges) {
-    const auto it = new_edges_.find(key(e.index(), 0));
+    const NewEdge* edge = new_edges_.find(key(e.index(), 0));
     const auto ends = t_.edge_vertices(e);
-    const bool same = it != new_edges_.end() && !sigma_e_.contains(e) && it->second.a == key(ends[0].index(), 0) &&
-                      it->second.b == key(ends[1].index(), 0);
+    const bool same = edge != nullptr && !sigma_e_hashed_.contains(e) && edge->a == key(ends[0].index(), 0) &&
+                      edge->b == key(ends[1].index(), 0);
     if (same) surviving_edges_.insert(key(e.index(), 0));
     else deleted_edges_.insert(e);
   }
   for (QuadHandle q : old_quads) {
-    const auto it = new_quads_.find(key(q.index(), 0));
-    bool same = it != new_quads_.end() && !sigma_q_.contains(q);
+    const NewQuad* quad = new_quads_.find(key(q.index(), 0));
+    bool same = quad != nullptr && !sigma_q_hashed_.contains(q);
     for (int i = 0; i < 4 && same; ++i)
-      same = it->second.edges[i] == key(t_.quad_edges(q)[i].index(), 0) && surviving_edges_.contains(it->second.edges[i]);
+      same = quad->edges[i] == key(t_.quad_edges(q)[i].index(), 0) && surviving_edges_.contains(quad->edges[i]);
     if (same) surviving_quads_.insert(key(q.index(), 0));
     else deleted_quads_.insert(q);
   }
   for (const auto& [u, v] : sigma_v_) deleted_vertices_.insert(u);
   check_nothing_dangles();
-  std::map<Key, int> hexes_on;
+  FlatHashMap<Key, int> hexes_on;
   for (Key q : surviving_quads_)
     for (HexHandle h : t_.quad_hexes(QuadHandle(key_index(q))))
       if (h.is_valid() && !hex_index_.contains(h)) ++hexes_on[q];
@@ -626,12 +659,12 @@ void OpenCollapsePlan::place_vertices() {
   for (Key token : new_vertices_) {
     const VertexHandle v(key_index(token));
     const auto inverse = sigma_v_inverse_.find(v);
-    const bool boundary = is_boundary_vertex(t_, v);
+    const bool boundary = on_boundary(v);
     Vec3 base = mesh_.position(v);
     bool fixed = boundary;
     if (inverse != sigma_v_inverse_.end() && !boundary) {
       const VertexHandle u = inverse->second;
-      fixed = is_boundary_vertex(t_, u);
+      fixed = on_boundary(u);
       base = fixed ? mesh_.position(u) : Vec3(0.5 * (mesh_.position(u) + mesh_.position(v)));
     }
     if (split(v)) {
@@ -658,8 +691,8 @@ TopologyChange OpenCollapsePlan::apply(HexMesh& mesh) const {
   change.deleted_edges.assign(deleted_edges_.begin(), deleted_edges_.end());
   change.deleted_vertices.assign(deleted_vertices_.begin(), deleted_vertices_.end());
 
-  std::map<Key, VertexHandle> vertices;
-  for (Key token : new_vertices_) {
+  FlatHashMap<Key, VertexHandle> vertices;
+  for (Key token : new_vertices_.sorted_keys()) {
     const VertexHandle old(key_index(token));
     if (key_copy(token) == 0) {
       vertices[token] = old;
@@ -669,8 +702,9 @@ TopologyChange OpenCollapsePlan::apply(HexMesh& mesh) const {
       change.created_vertices.push_back(vertices[token]);
     }
   }
-  std::map<Key, EdgeHandle> edges;
-  for (const auto& [token, edge] : new_edges_) {
+  FlatHashMap<Key, EdgeHandle> edges;
+  for (Key token : new_edges_.sorted_keys()) {
+    const NewEdge& edge = new_edges_.at(token);
     if (surviving_edges_.contains(token)) {
       edges[token] = EdgeHandle(key_index(token));
       continue;
@@ -678,8 +712,9 @@ TopologyChange OpenCollapsePlan::apply(HexMesh& mesh) const {
     edges[token] = mesh.add_edge(vertices.at(edge.a), vertices.at(edge.b));
     change.created_edges.push_back(edges[token]);
   }
-  std::map<Key, QuadHandle> quads;
-  for (const auto& [token, quad] : new_quads_) {
+  FlatHashMap<Key, QuadHandle> quads;
+  for (Key token : new_quads_.sorted_keys()) {
+    const NewQuad& quad = new_quads_.at(token);
     if (surviving_quads_.contains(token)) {
       quads[token] = QuadHandle(key_index(token));
       continue;
