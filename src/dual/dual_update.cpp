@@ -121,6 +121,14 @@ class FlatIndex {
       if (keys_[i] == none) return none;
     }
   }
+  /// Sets the value of a key that is present.
+  void assign(std::uint32_t key, std::uint32_t value) {
+    for (std::size_t i = slot(key);; i = (i + 1) & mask_)
+      if (keys_[i] == key) {
+        values_[i] = value;
+        return;
+      }
+  }
   /// Inserts (key, value) unless key is present; returns the value held and whether it was inserted.
   std::pair<std::uint32_t, bool> insert(std::uint32_t key, std::uint32_t value) {
     if (2 * (size_ + 1) > keys_.size()) rehash(2 * keys_.size());
@@ -195,12 +203,15 @@ class UpdateGraph {
   [[nodiscard]] std::uint32_t& front_at(std::uint32_t root) { return front_[root]; }
 
   /// The node of entity x, added if new. An untouched class lost nothing, so its node joins its class's.
-  std::uint32_t add(std::uint32_t x) {
-    if (const std::uint32_t n = node_of_.find(x); n != none) return n;
+  std::uint32_t add(std::uint32_t x) { return add_fresh(x).first; }
+  /// The same, and whether x was new.
+  std::pair<std::uint32_t, bool> add_fresh(std::uint32_t x) {
+    const auto [held, inserted] = node_of_.insert(x, size());
+    if (!inserted) return {held, false};
     const std::uint32_t id = old_class_id(labels_, x);
-    const std::uint32_t c = id == none ? none : class_index(id);
+    const std::uint32_t c = id == none ? none : class_index(id);  // may add the class's node first...
     const std::uint32_t n = push_node(x, c);
-    node_of_.insert(x, n);
+    if (n != held) node_of_.assign(x, n);  // ...after the one x was given
     if (c != none) {
       ClassMet& k = classes_[c];
       if (k.key == none) {
@@ -210,9 +221,8 @@ class UpdateGraph {
       if (k.touched) k.open.push_back(n);
       else sets_.unite(n, k.node);
     }
-    return n;
+    return {n, true};
   }
-  [[nodiscard]] bool has(std::uint32_t x) const { return node_of_.find(x) != none; }
   /// Calls f(y) for every entity y linked to node n, and marks n expanded (the caller unites them).
   template <class F>
   void expand(std::uint32_t n, F f) {
@@ -334,8 +344,7 @@ std::size_t race(UpdateGraph<Links>& graph, std::uint32_t c) {
         ++expanded;
         // The links one by one, so that fronts meeting through n join before n's new neighbours are queued.
         graph.expand(n, [&](std::uint32_t y) {
-          const bool fresh = !graph.has(y);
-          const std::uint32_t m = graph.add(y);
+          const auto [m, fresh] = graph.add_fresh(y);
           join(n, m);
           if (fresh && graph.is_open(m) && graph.class_of(m) == c) {
             const std::uint32_t g = graph.front_at(graph.find(n));
@@ -467,7 +476,8 @@ std::size_t relabel(ClassState<Class>& state, const Links& links, ClassEdit edit
     const std::uint32_t r = graph.find(n);
     if (key[r] != none) continue;
     if (seed[r] == graph.entity(n)) explored.emplace_back(seed[r], r);
-    if (graph.class_of(n) != none) met_by.emplace_back(r, classes[graph.class_of(n)].id);
+    if (graph.class_of(n) != none && (met_by.empty() || met_by.back() != std::pair{r, classes[graph.class_of(n)].id}))
+      met_by.emplace_back(r, classes[graph.class_of(n)].id);
   }
   std::sort(explored.begin(), explored.end());
   sort_unique(met_by);
