@@ -276,6 +276,35 @@ void BM_OpenCollapsePatchAndInverse(benchmark::State& state) {
   count_two_operations_per_iteration(state, site);
 }
 
+// The reference for a real split's cost per entity: a plain breadth-first search over one sheet of the grid
+// (an (n+1)^2-edge layer, the size of each piece BM_OpenCollapseSplittingAndInverse splits off), reading the
+// same links through the same HexTopology calls as update_dual's search, with a visited array allocated once.
+void BM_SheetBreadthFirstSearch(benchmark::State& state) {
+  Site site = make_site(static_cast<int>(state.range(0)));
+  const HexTopology& t = site.mesh.topology();
+  const EdgeHandle start = t.quad_edges(site.centre)[0];
+  std::vector<char> seen(t.edge_capacity(), 0);
+  std::vector<EdgeHandle> queue;
+  std::size_t edges = 0;
+  for (auto _ : state) {
+    queue.assign(1, start);
+    seen[start.index()] = 1;
+    for (std::size_t head = 0; head < queue.size(); ++head)
+      for (QuadHandle q : t.quads_at_edge(queue[head])) {
+        const EdgeHandle next = t.quad_edges(q)[(t.local_edge(q, queue[head]) + 2) % 4];
+        if (!seen[next.index()]) {
+          seen[next.index()] = 1;
+          queue.push_back(next);
+        }
+      }
+    for (EdgeHandle e : queue) seen[e.index()] = 0;
+    edges = queue.size();
+  }
+  state.counters["edges"] = static_cast<double>(edges);
+  state.counters["ns_per_edge"] = benchmark::Counter(static_cast<double>(edges),
+                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace
 
 BENCHMARK(BM_CentroidOfOneHex)->Arg(10)->Arg(100);
@@ -286,4 +315,5 @@ BENCHMARK(BM_OpenCollapseAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicros
 BENCHMARK(BM_OpenCollapseAndInverseWithoutDual)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OpenCollapsePatchAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OpenCollapseSplittingAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SheetBreadthFirstSearch)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FaceShrinkInverseAndRefresh)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);

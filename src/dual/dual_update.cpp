@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <stdexcept>
 #include <utility>
 
 #include "../validate/union_find.h"
@@ -164,10 +165,15 @@ class FlatIndex {
   int shift_ = 64;
 };
 
+/// Marks a label that holds a node of the update instead of a key (keys and nodes stay below it).
+constexpr std::uint32_t node_tag = 0x80000000U;
+
 /// The graph of one update: the entities explored so far (the region, the entities one link away, and what
 /// the search for connections walked), a node per class met, and a union-find over both. An explored entity
 /// is expanded once all its links are in the union-find; the region is expanded from the start. Every array
-/// is by node (or by class met), so the update's memory and time follow what it explores.
+/// is by node (or by class met), so the update's memory and time follow what it explores. An entity's node
+/// is found through its label: once explored, its old class is kept with its node and its label holds the
+/// node (tagged) until relabel() gives it its new key, so a lookup is one read of the labels.
 template <class Links>
 class UpdateGraph {
  public:
@@ -206,21 +212,21 @@ class UpdateGraph {
   std::uint32_t add(std::uint32_t x) { return add_fresh(x).first; }
   /// The same, and whether x was new.
   std::pair<std::uint32_t, bool> add_fresh(std::uint32_t x) {
-    const auto [held, inserted] = node_of_.insert(x, size());
-    if (!inserted) return {held, false};
+    std::uint32_t& label = labels_.key_of[x];
+    if (label != none && (label & node_tag) != 0) return {label & ~node_tag, false};
     const std::uint32_t id = old_class_id(labels_, x);
-    const std::uint32_t c = id == none ? none : class_index(id);  // may add the class's node first...
+    const std::uint32_t c = id == none ? none : class_index(id);
     const std::uint32_t n = push_node(x, c);
-    if (n != held) node_of_.assign(x, n);  // ...after the one x was given
     if (c != none) {
       ClassMet& k = classes_[c];
       if (k.key == none) {
-        k.key = labels_.key_of[x];
+        k.key = label;
         while (labels_.parent[k.key] != k.key) k.key = labels_.parent[k.key];
       }
       if (k.touched) k.open.push_back(n);
       else sets_.unite(n, k.node);
     }
+    label = n | node_tag;
     return {n, true};
   }
   /// Calls f(y) for every entity y linked to node n, and marks n expanded (the caller unites them).
@@ -268,7 +274,6 @@ class UpdateGraph {
   ClassLabels& labels_;
   const Links& links_;
   validation::UnionFind sets_;
-  FlatIndex node_of_;      // entity -> node
   FlatIndex class_index_;  // class id -> index in classes_
   std::vector<ClassMet> classes_;
   std::vector<std::uint32_t> entity_;    // by node (none for a class's node)
@@ -379,6 +384,8 @@ template <class Class, class Links>
 std::size_t relabel(ClassState<Class>& state, const Links& links, ClassEdit edit) {
   ClassLabels& labels = state.labels;
   if (labels.key_of.size() < links.capacity()) labels.key_of.resize(links.capacity(), none);
+  if (labels.parent.size() >= node_tag || labels.key_of.size() >= node_tag)
+    throw std::length_error("update_dual: more than 2^31 keys or entities");
   std::vector<std::uint32_t> touched;
   for (std::uint32_t x : edit.deleted) {
     if (const std::uint32_t id = old_class_id(labels, x); id != none) touched.push_back(id);
