@@ -10,7 +10,9 @@
 //
 // Open-collapse: an OC1 in a grid joins two sheets and cuts two chords (each into halves that join the
 // other's), so the OC3 undoing it splits a sheet of O(n^2) edges, which no local update can avoid walking
-// (BM_OpenCollapseSplittingAndInverse shows that cost). BM_OpenCollapseAndInverse and
+// (BM_OpenCollapseSplittingAndInverse shows that cost;
+// walked_per_operation counts what the searches read, and BM_SheetBreadthFirstSearch is the cost per entity of
+// a plain search through the same topology calls). BM_OpenCollapseAndInverse and
 // BM_OpenCollapsePatchAndInverse run beside an earlier OC of the same kind (two hexes away, done before
 // timing), which already joined the same sheets and cut the same chords: there no sheet or chord splits for
 // good, and the update is local (dual/dual_update.h).
@@ -34,6 +36,7 @@ struct Site {
   HexDual dual;
   QuadHandle centre;  // the quad between the two middle hexes
   std::size_t walked = 0;  // entities the dual updates' searches read (DualUpdateReport)
+  std::size_t walked_by_first = 0;  // of which by the first operation of each pair
 };
 
 Site make_site(int n) {
@@ -74,6 +77,9 @@ void count_two_operations_per_iteration(benchmark::State& state, const Site& sit
   count_two_operations_per_iteration(state);
   state.counters["walked_per_operation"] =
       benchmark::Counter(static_cast<double>(site.walked) / 2, benchmark::Counter::kAvgIterations);
+  if (site.walked_by_first > 0)
+    state.counters["walked_by_first"] =
+        benchmark::Counter(static_cast<double>(site.walked_by_first), benchmark::Counter::kAvgIterations);
 }
 
 void BM_CentroidOfOneHex(benchmark::State& state) {
@@ -178,7 +184,9 @@ template <class Update>
 void open_collapse_and_inverse(Site& site, const TwoQuadSite& oc, Update update) {
   const HexTopology& t = site.mesh.topology();
   const QuadHandle above = opposite_around(t, oc.ab, oc.below);
+  const std::size_t before = site.walked;
   const TopologyChange oc1 = update([&] { return open_collapse(site.mesh, oc.below, above); });
+  site.walked_by_first += site.walked - before;
   const QuadHandle twin = created_sharing(t, oc1, oc.below, 3);
   update([&] { return open_collapse(site.mesh, oc.below, twin); });
 }

@@ -31,16 +31,23 @@
 // its key (the other classes' keys are pointed at it, O(1), so their unexplored entities follow); one that
 // holds none (all its entities were explored) takes a fresh key and an id of a vanished class it met, or
 // a new id. Explored entities take their component's key.
-// Cost: AP, FS and their inverses settle in the region's neighbourhood (no search). An open-collapse
-// deletes and re-creates the hexes around what it merges, and cuts the chords through its quads; the search
-// then finds the reconnections (or a ring of a few quads) within a few entities whenever the sheets and
-// chords it cuts stay connected nearby, e.g. beside an earlier OC of the same sheets, and the cost is the
-// same on a 10^3- and a 10^6-hex grid (bench/ops_bench BM_OpenCollapseAndInverse, BM_OpenCollapsePatchAndInverse). A real split costs its
-// smaller pieces: the OC3 that undoes the only OC1 in a grid splits a sheet into two layers of (n+1)^2
-// edges each, and the search reads about both (BM_OpenCollapseSplittingAndInverse); no local check can
-// know that two large pieces are apart without reading one of them. DualUpdateReport says how many
-// entities the searches read (tests/dual/dual_update_ops_test.cpp).
-//
+// Cost: the update's work is by node of that graph, over flat arrays (a node per explored entity, found
+// through the entity's label while the update runs; each touched class keeps a list of its open nodes),
+// so it costs what it explores, never a pass over the mesh. AP, FS and their inverses settle in the
+// region's neighbourhood (no search). An open-collapse deletes and re-creates the hexes around what it
+// merges, and cuts the chords through its quads; the search then finds the reconnections within a few
+// entities whenever what it cuts stays connected nearby (beside an earlier OC of the same sheets), and the
+// cost is the same on a 10^3- and a 10^6-hex grid (bench/ops_bench BM_OpenCollapseAndInverse,
+// BM_OpenCollapsePatchAndInverse). What is bounded is therefore: every AP, FS and inverse, and every OC
+// whose cut sheets and chords stay connected near it. What is not: an edit that really splits a sheet or
+// chord into two large pieces must give one of them new labels, and no structure that answers sheet_of
+// in O(1) and keeps per-sheet lists can avoid reading that piece; the search reads about twice the
+// smaller piece (the pieces grow in turn until one runs dry). So the first OC at a fresh place of a grid
+// costs O(n) (it splits the chords through its quads), and the OC3 undoing the only OC1 costs O(n^2) (it
+// splits a sheet into two layers of (n+1)^2 edges): BM_OpenCollapseSplittingAndInverse, and per entity
+// read about twice BM_SheetBreadthFirstSearch, a plain search through the same topology calls (see
+// docs/design.md for the numbers). A ring-shaped sheet or chord cut once is read whole before the two
+// fronts meet. DualUpdateReport says how many entities the searches read.
 // Facts: a sheet's lists, Euler characteristic, boundary loops, orientability and self-intersection need
 // a pass over the whole sheet, so they are not kept up to date entity by entity: refresh recomputes them
 // for the stale sheets only (those touched, and those crossing a quad whose hexes changed), from a live
