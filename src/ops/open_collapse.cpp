@@ -672,7 +672,7 @@ void OpenCollapsePlan::place_vertices() {
       if (key_copy(token) == 1) base += offset;
       else if (!fixed) base -= offset;
     }
-    positions_[token] = base;
+    positions_.try_emplace(token, base);
   }
 }
 
