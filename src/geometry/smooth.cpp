@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <unordered_map>
@@ -127,6 +128,77 @@ MaxMinResult maximise_worst(const RegionProblem& problem, Vector& x, const MaxMi
 
 }  // namespace smoothing_detail
 
+namespace {
+
+// What one pass of the two steps found, on the points of the problem it ran on.
+struct Pass {
+  std::vector<Vec3> points;
+  RegionQuality quality;
+  UntangleResult untangle;
+  double max_min_before = 0.0;
+  double max_min_after = 0.0;
+  int evaluations = 0;
+};
+
+// Steps 1 and 2 once, from the problem's positions (x = 0); progress goes to report(fraction of the pass).
+Pass smoothing_pass(const HexMesh& mesh, const SmoothingRegion& region, const RegionProblem& problem,
+                    const SmoothOptions& options, const std::function<void(double)>& report) {
+  Pass pass;
+  // Step 1 on the whole region.
+  Vector x = Vector::Zero(problem.num_variables());
+  UntangleOptions untangle_options = options.untangle;
+  untangle_options.progress = [&report](double f) { report(0.5 * f); };
+  pass.untangle = smoothing_detail::untangle(problem, x, untangle_options);
+  pass.evaluations += pass.untangle.evaluations;
+  problem.positions(x, pass.points);
+  pass.quality = quality_of(problem, pass.points);
+
+  // Step 2 on the part around the weakest hexes, from step 1's positions.
+  if (options.maximise_worst && all_finite(pass.points)) {
+    std::unordered_map<std::uint32_t, std::size_t> point_of;
+    for (std::size_t i = 0; i < problem.num_points(); ++i) point_of.emplace(problem.vertex(i).index(), i);
+    const std::vector<Vec3> untangled = pass.points;
+    const SmoothingRegion part = weak_part(problem, region, untangled, options.weak_margin);
+    const RegionProblem sub(mesh, part, [&](VertexHandle v) { return untangled[point_of.at(v.index())]; });
+    Vector y = Vector::Zero(sub.num_variables());
+    smoothing_detail::MaxMinOptions max_min;
+    max_min.max_rounds = options.max_rounds;
+    max_min.max_iterations = options.max_iterations;
+    max_min.max_evaluations = options.max_evaluations;
+    max_min.shape_weight = options.shape_weight;
+    max_min.progress = [&report](double f) { report(0.5 + 0.5 * f); };
+    max_min.eps = pass.untangle.final_eps;
+    max_min.theta = options.untangle.theta;
+    const smoothing_detail::MaxMinResult step = smoothing_detail::maximise_worst(sub, y, max_min);
+    pass.evaluations += step.evaluations;
+    pass.max_min_before = step.min_before;
+    pass.max_min_after = step.min_after;
+    std::vector<Vec3> moved;
+    sub.positions(y, moved);
+    std::vector<Vec3> raised = untangled;
+    for (std::size_t i = 0; i < sub.num_points(); ++i)
+      if (sub.movable(i)) raised[point_of.at(sub.vertex(i).index())] = moved[i];
+    const RegionQuality quality = quality_of(problem, raised);
+    if (all_finite(raised) && !better(pass.quality, quality)) {
+      pass.points = std::move(raised);
+      pass.quality = quality;
+    }
+  }
+  return pass;
+}
+
+// Whether another pass from `result` is worth running: it is not yet good enough, and the pass that made it
+// improved on where it started.
+bool worth_another_pass(const RegionQuality& result, const RegionQuality& start, const SmoothOptions& options) {
+  const bool good_enough = result.num_invalid == 0 && result.min_scaled_jacobian >= options.target;
+  const bool improved = result.num_invalid < start.num_invalid ||
+                        (result.num_invalid == start.num_invalid &&
+                         result.min_scaled_jacobian > start.min_scaled_jacobian + options.min_pass_gain);
+  return !good_enough && improved;
+}
+
+}  // namespace
+
 SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const SmoothOptions& options) {
   for (HexHandle h : region.hexes)
     if (mesh.topology().is_alive(h))
@@ -143,54 +215,44 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
   result.num_stuck_hexes = problem.num_stuck_hexes();
   if (problem.num_variables() == 0) return result;
 
-  auto report = [&options](double offset) {
-    return [&options, offset](double fraction) {
-      if (options.progress) options.progress(offset + 0.5 * fraction);
+  // The passes: the first from the mesh's positions, each next one from the previous result (a new problem,
+  // so that step 1's continuation starts again from that result's determinants).
+  const int max_passes = std::max(1, options.max_passes);
+  std::unordered_map<std::uint32_t, std::size_t> point_of;
+  for (std::size_t i = 0; i < problem.num_points(); ++i) point_of.emplace(problem.vertex(i).index(), i);
+  std::vector<Vec3> best;  // on problem's points
+  RegionQuality best_quality;
+  RegionQuality start_quality = result.before;
+  for (int pass_index = 0; pass_index < max_passes; ++pass_index) {
+    auto report = [&options, pass_index, max_passes](double fraction) {
+      if (options.progress) options.progress((pass_index + fraction) / max_passes);
     };
-  };
-  // Step 1 on the whole region.
-  Vector x = Vector::Zero(problem.num_variables());
-  UntangleOptions untangle_options = options.untangle;
-  untangle_options.progress = report(0.0);
-  result.untangle = smoothing_detail::untangle(problem, x, untangle_options);
-  result.evaluations += result.untangle.evaluations;
-  std::vector<Vec3> best;
-  problem.positions(x, best);
-  RegionQuality best_quality = quality_of(problem, best);
-
-  // Step 2 on the part around the weakest hexes, from step 1's positions.
-  if (options.maximise_worst && all_finite(best)) {
-    std::unordered_map<std::uint32_t, std::size_t> point_of;
-    for (std::size_t i = 0; i < problem.num_points(); ++i) point_of.emplace(problem.vertex(i).index(), i);
-    const std::vector<Vec3> untangled = best;
-    const SmoothingRegion part = weak_part(problem, region, untangled, options.weak_margin);
-    const RegionProblem sub(mesh, part, [&](VertexHandle v) { return untangled[point_of.at(v.index())]; });
-    Vector y = Vector::Zero(sub.num_variables());
-    smoothing_detail::MaxMinOptions max_min;
-    max_min.max_rounds = options.max_rounds;
-    max_min.max_iterations = options.max_iterations;
-    max_min.max_evaluations = options.max_evaluations;
-    max_min.shape_weight = options.shape_weight;
-    max_min.progress = report(0.5);
-    max_min.eps = result.untangle.final_eps;
-    max_min.theta = options.untangle.theta;
-    const smoothing_detail::MaxMinResult step = smoothing_detail::maximise_worst(sub, y, max_min);
-    result.evaluations += step.evaluations;
-    result.max_min_before = step.min_before;
-    result.max_min_after = step.min_after;
-    std::vector<Vec3> moved;
-    sub.positions(y, moved);
-    std::vector<Vec3> raised = untangled;
-    for (std::size_t i = 0; i < sub.num_points(); ++i)
-      if (sub.movable(i)) raised[point_of.at(sub.vertex(i).index())] = moved[i];
-    const RegionQuality quality = quality_of(problem, raised);
-    if (all_finite(raised) && !better(best_quality, quality)) {
-      best = std::move(raised);
-      best_quality = quality;
+    Pass pass;
+    if (pass_index == 0) {
+      pass = smoothing_pass(mesh, region, problem, options, report);
+    } else {
+      const RegionProblem again(mesh, region, [&](VertexHandle v) { return best[point_of.at(v.index())]; });
+      pass = smoothing_pass(mesh, region, again, options, report);
+      std::vector<Vec3> points(problem.num_points());
+      for (std::size_t i = 0; i < again.num_points(); ++i) points[point_of.at(again.vertex(i).index())] = pass.points[i];
+      pass.points = std::move(points);
     }
+    ++result.passes;
+    result.evaluations += pass.evaluations;
+    result.untangle = pass.untangle;
+    result.max_min_before = pass.max_min_before;
+    result.max_min_after = pass.max_min_after;
+    if (!all_finite(pass.points)) break;
+    const bool first = pass_index == 0;
+    if (first || !better(best_quality, pass.quality)) {
+      best = std::move(pass.points);
+      best_quality = pass.quality;
+    }
+    if (!worth_another_pass(best_quality, start_quality, options)) break;
+    start_quality = best_quality;
   }
   if (options.progress) options.progress(1.0);
-  if (!all_finite(best)) return result;
+  if (best.empty()) return result;
   result.attempted = best_quality;
   if (worse_in_some_respect(best_quality, result.before)) {
     result.outcome = SmoothOutcome::kept_input;

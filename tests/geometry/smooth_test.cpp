@@ -159,6 +159,7 @@ TEST(SmoothRegion, LeavesAPerfectGridAsItIs) {
   const SmoothResult result = smooth_region(mesh, whole_mesh_region(mesh));
   EXPECT_EQ(result.after.num_invalid, 0u);
   EXPECT_EQ(result.after.min_scaled_jacobian, 1.0);
+  EXPECT_EQ(result.passes, 1);  // at the target after one pass: no second one
   const auto after = all_positions(mesh);
   for (std::size_t i = 0; i < before.size(); ++i) EXPECT_LT((after[i] - before[i]).norm(), 1e-9);
 }
@@ -182,6 +183,36 @@ TEST(SmoothRegion, KeepsTheInputWhenTheResultIsWorse) {
   EXPECT_EQ(result.outcome, SmoothOutcome::kept_input);
   EXPECT_EQ(all_positions(mesh), before);
   EXPECT_EQ(result.after.min_scaled_jacobian, 1.0);
+  EXPECT_EQ(result.passes, 1);  // the pass made it worse: no second pass from there
+}
+
+TEST(SmoothRegion, RepeatsPassesOnlyWhileTheyImproveAndSumsTheirWork) {
+  // A jittered grid, with a target no hex can reach (a scaled Jacobian is at most 1): passes run while they
+  // raise the minimum, at most max_passes, each from the previous result.
+  const HexMesh input = make_grid({.nx = 3, .ny = 3, .nz = 3, .jitter = 0.16, .seed = 11});
+  const SmoothingRegion region = whole_mesh_region(input);
+  SmoothOptions once;
+  once.max_passes = 1;
+  HexMesh a = input;
+  const SmoothResult one = smooth_region(a, region, once);
+  SmoothOptions repeated;
+  repeated.target = 2.0;
+  repeated.max_passes = 3;
+  HexMesh b = input;
+  const SmoothResult many = smooth_region(b, region, repeated);
+  EXPECT_EQ(one.passes, 1);
+  EXPECT_GE(many.passes, 1);
+  EXPECT_LE(many.passes, 3);
+  EXPECT_EQ(many.before.min_scaled_jacobian, one.before.min_scaled_jacobian);  // before is the input
+  EXPECT_EQ(many.after.min_scaled_jacobian, region_quality(b, region.hexes).min_scaled_jacobian);
+  EXPECT_GE(many.after.min_scaled_jacobian, one.after.min_scaled_jacobian);
+  EXPECT_EQ(many.after.num_invalid, 0u);
+  // The first pass improves on the input, so a second one runs; when the first already reached 1 (every
+  // hex a box), the second cannot raise the minimum and is the last.
+  EXPECT_GT(one.after.min_scaled_jacobian, one.before.min_scaled_jacobian);
+  EXPECT_GE(many.passes, 2);
+  if (one.after.min_scaled_jacobian > 1.0 - repeated.min_pass_gain) EXPECT_EQ(many.passes, 2);
+  EXPECT_GT(many.evaluations, one.evaluations);  // summed over the passes
 }
 
 TEST(SmoothRegion, RefusesNonFinitePositionsAndChangesNothing) {

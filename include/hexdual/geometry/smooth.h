@@ -11,10 +11,16 @@
 //      the previous minimiser, with t raised towards the current minimum m after each round (from
 //      t = m - max(0.1, (1 - m) / 2) to t + 0.7 (m - t)). The barrier alone lets edges collapse (the
 //      scaled Jacobian does not see size); the foldover-free term keeps sizes and shapes.
+// One pass of the two steps can end early on a hard region: step 1's continuation stops once every frame
+// is positive, possibly at a large eps, and step 2 then starts from a barely valid shape. So after a pass
+// whose result still has an invalid hex or a minimum below options.target, and which improved on where
+// it started (fewer invalid hexes, or as many and the minimum up by more than min_pass_gain), another pass
+// runs from that result, with a new problem (sizes and continuation from the result), up to max_passes.
+// A region that reaches the target in one pass costs one pass.
 // It is all-or-nothing in spirit: the region's quality is measured with scaled_jacobian (hex_quality.h)
-// before and for each step's result; the best result (fewest invalid hexes, then the highest minimum) is
-// kept only if it is not worse than the input in either respect, otherwise the input geometry stays and the
-// result says so. A hex is invalid here when it is degenerate or its scaled Jacobian is <= 0. No position
+// before and for each step's result; the best result over the passes (fewest invalid hexes, then the
+// highest minimum) is kept only if it is not worse than the input in either respect, otherwise the input
+// geometry stays and the result says so. A hex is invalid here when it is degenerate or its scaled Jacobian is <= 0. No position
 // written is ever NaN or infinite. Nothing is printed; progress goes to options.progress.
 #pragma once
 
@@ -43,6 +49,12 @@ struct SmoothOptions {
   int max_evaluations = 150;   ///< energy evaluations of step 2 at most, over all its rounds
   double shape_weight = 3.0;   ///< weight of the foldover-free energy (at step 1's last eps) in step 2
   double weak_margin = 0.3;    ///< step 2 moves the hexes within this of the worst, and their neighbours
+  /// Passes of steps 1 and 2 at most (1: a single pass); the budgets above are per pass.
+  int max_passes = 4;
+  /// No further pass once the result has no invalid hex and its minimum scaled Jacobian is at least this.
+  double target = 0.3;
+  /// A pass counts as an improvement when the minimum rises by more than this (or invalid hexes go).
+  double min_pass_gain = 1e-3;
   ProgressCallback progress;
 };
 
@@ -57,14 +69,15 @@ struct SmoothResult {
   RegionQuality before;      ///< the region as given
   RegionQuality after;       ///< the region as left (equal to before unless smoothed)
   RegionQuality attempted;   ///< the best result found, kept or not
-  UntangleResult untangle;   ///< what step 1 did
-  double max_min_before = 0; ///< step 2: smallest scaled Jacobian of the movable frames before it
+  UntangleResult untangle;   ///< what step 1 did in the last pass
+  double max_min_before = 0; ///< step 2 of the last pass: smallest scaled Jacobian of its frames before it
   double max_min_after = 0;  ///< and after it
+  int passes = 0;            ///< passes of steps 1 and 2 run (0 when nothing could move)
   std::size_t num_movable = 0;  ///< free plus sliding vertices
   /// Hexes no move of the movable vertices can make valid: a corner frame at det <= 0 whose determinant
   /// no move changes (all its points fixed, or flat against a fixed or sliding planar boundary).
   std::size_t num_stuck_hexes = 0;
-  int evaluations = 0;          ///< energy evaluations, both steps
+  int evaluations = 0;          ///< energy evaluations, both steps, all passes
 };
 
 /// Smooths the region in place as described above. Throws std::invalid_argument when a position of the
