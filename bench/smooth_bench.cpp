@@ -6,6 +6,8 @@
 // BM_FoldoverEnergyOfRegion, is one evaluation of the foldover-free energy over the region's 936 frames
 // through the public foldover_frame_energy (the unit the optimiser spends); BM_SmoothRegion reports its time
 // as ratio_to_energy_evaluation (measured in the same process) and the minimum scaled Jacobian it reaches.
+// BM_SmoothRegionOnePass smooths the same region with max_passes = 1: the region reaches the target in one
+// pass, so the default passes must cost the same (ratio_to_one_pass, both timed in this process).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -61,6 +63,25 @@ void BM_FoldoverEnergyOfRegion(benchmark::State& state) {
   state.counters["region_hexes"] = static_cast<double>(site.region.hexes.size());
 }
 
+// Puts the free vertices back where the face shrink left them, then times one smooth_region call (seconds).
+double time_one_call(Site& site, const SmoothOptions& options, SmoothResult& result) {
+  for (std::size_t i = 0; i < site.start.size(); ++i) site.mesh.set_position(site.region.free_vertices[i], site.start[i]);
+  const auto start = std::chrono::steady_clock::now();
+  result = smooth_region(site.mesh, site.region, options);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void BM_SmoothRegionOnePass(benchmark::State& state) {
+  Site site = make_site();
+  SmoothOptions one_pass;
+  one_pass.max_passes = 1;
+  SmoothResult result;
+  for (auto _ : state) benchmark::DoNotOptimize(time_one_call(site, one_pass, result));
+  state.counters["passes"] = result.passes;
+  state.counters["evaluations"] = result.evaluations;
+  state.counters["min_scaled_jacobian"] = result.after.min_scaled_jacobian;
+}
+
 void BM_SmoothRegion(benchmark::State& state) {
   Site site = make_site();
   // The baseline, timed here too so that the ratio comes from one process.
@@ -71,23 +92,33 @@ void BM_SmoothRegion(benchmark::State& state) {
   benchmark::DoNotOptimize(sink);
   const double evaluation_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / evaluations;
+  // And one pass, interleaved in rounds with the default passes below so that load changes hit both.
+  SmoothOptions one_pass;
+  one_pass.max_passes = 1;
   SmoothResult result;
+  double one_pass_seconds = 0.0;
+  int one_pass_calls = 0;
   double smoothing_seconds = 0.0;
   for (auto _ : state) {
-    for (std::size_t i = 0; i < site.start.size(); ++i) site.mesh.set_position(site.region.free_vertices[i], site.start[i]);
-    const auto start = std::chrono::steady_clock::now();
-    result = smooth_region(site.mesh, site.region);
-    smoothing_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    smoothing_seconds += time_one_call(site, SmoothOptions{}, result);
+    state.PauseTiming();
+    SmoothResult unused;
+    one_pass_seconds += time_one_call(site, one_pass, unused);
+    ++one_pass_calls;
+    state.ResumeTiming();
   }
   const double per_call = smoothing_seconds / static_cast<double>(state.iterations());
   state.counters["region_hexes"] = static_cast<double>(site.region.hexes.size());
   state.counters["ms_per_region"] = 1e3 * per_call;
   state.counters["ratio_to_energy_evaluation"] = per_call / evaluation_seconds;
+  state.counters["ratio_to_one_pass"] = per_call / (one_pass_seconds / one_pass_calls);
+  state.counters["passes"] = result.passes;
   state.counters["evaluations"] = result.evaluations;
   state.counters["min_scaled_jacobian"] = result.after.min_scaled_jacobian;
 }
 
 BENCHMARK(BM_FoldoverEnergyOfRegion)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SmoothRegionOnePass)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SmoothRegion)->Unit(benchmark::kMillisecond);
 
 }  // namespace
