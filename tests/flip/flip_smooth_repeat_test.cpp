@@ -142,9 +142,10 @@ TEST_P(RepeatedSmoothingSlow, EndsAtLeastAsGoodAsOnePass) {
   const SmoothResult many = smooth_region(repeated, region);
   const MeshQuality q_once = quality_of(once);
   const MeshQuality q_many = quality_of(repeated);
-  std::printf("%s: after the flip %.4f; one pass %.4f (%zu invalid), %d passes %.4f (%zu invalid)\n", c.name.c_str(),
-              quality_of(flipped).min_scaled_jacobian, q_once.min_scaled_jacobian, q_once.invalid, many.passes,
-              q_many.min_scaled_jacobian, q_many.invalid);
+  std::printf("%s: after the flip %.4f; one pass %.4f (%zu invalid; step 1 ended at eps %.3g after %d rounds), "
+              "%d passes %.4f (%zu invalid)\n",
+              c.name.c_str(), quality_of(flipped).min_scaled_jacobian, q_once.min_scaled_jacobian, q_once.invalid,
+              one.untangle.final_eps, one.untangle.rounds, many.passes, q_many.min_scaled_jacobian, q_many.invalid);
 
   EXPECT_EQ(one.passes, 1);
   EXPECT_GE(many.passes, 1);
@@ -164,7 +165,7 @@ TEST_P(RepeatedSmoothingSlow, EndsAtLeastAsGoodAsOnePass) {
 
 std::vector<Case> cases() {
   std::vector<Case> all = {{"documented_02_after_21_30_20", {"21", "30", "20"}, "02", 0}};
-  for (const char* side : {"02", "10", "03"})
+  for (const char* side : {"02", "10", "03", "20", "21", "30"})
     for (unsigned seed = 0; seed < 6; ++seed)
       all.push_back({"random_" + std::string(side) + "_seed_" + std::to_string(seed), {}, side, seed});
   return all;
