@@ -82,6 +82,7 @@ nlohmann::json smooth_report_json(const SmoothReport& report) {
           {"region_before", quality_json(r.before)},
           {"region_after", quality_json(r.after)},
           {"attempted", quality_json(r.attempted)},
+          {"passes", r.passes},
           {"evaluations", r.evaluations}};
 }
 
