@@ -23,6 +23,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(tsl-ordered-map REQUIRED)
 # LBFGS++ (Debian's liblbfgspp-dev) is header-only and ships no CMake package.
 find_path(LBFGSPP_INCLUDE_DIR LBFGS.h PATH_SUFFIXES include REQUIRED)
 
@@ -49,7 +50,7 @@ add_library(hexdual_lib ${HEXDUAL_SOURCES})
 target_include_directories(hexdual_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(hexdual_lib PROPERTIES OUTPUT_NAME hexdual)
 target_include_directories(hexdual_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hexdual_lib PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
+target_link_libraries(hexdual_lib PUBLIC Eigen3::Eigen PRIVATE fmt::fmt tsl::ordered_map)
 target_include_directories(hexdual_lib SYSTEM PRIVATE ${LBFGSPP_INCLUDE_DIR})
 target_compile_options(hexdual_lib PRIVATE -Wall -Wextra -Wpedantic)
 

@@ -1,13 +1,18 @@
 // FlatHashMap, FlatHashSet (internal to ops): hash containers for the few hundred entities an operation
-// plans with. Open addressing with linear probing over one array of slots, entries in a vector in insertion
-// order, no allocation per entry: a lookup costs a multiply and a probe or two, where a std::map costs a
-// pointer chase per level and an allocation per insert. Keys are handles or 64-bit integers. Iteration is in
-// insertion order; sort where an order matters (sorted_keys).
+// plans with, over tsl::ordered_map / tsl::ordered_set (Debian's libtsl-ordered-map-dev): open addressing
+// over one bucket array, entries in a vector in insertion order, no allocation per entry. A lookup costs a
+// hash and a probe or two, where a std::map costs a pointer chase per level and an allocation per insert.
+// Keys are handles or 64-bit integers. Iteration is in insertion order; sort where an order matters
+// (sorted_keys). This wrapper only fixes the hash (the tables mask the hash's low bits, so keys are mixed
+// first) and gives the pointer-returning interface open_collapse.cpp uses.
 #pragma once
+
+#include <tsl/ordered_map.h>
+#include <tsl/ordered_set.h>
 
 #include <algorithm>
 #include <cstdint>
-#include <stdexcept>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -21,126 +26,89 @@ std::uint64_t hash_key(Handle<Tag> h) {
   return h.index();
 }
 
-/// The slots of an open-addressing table over entries held elsewhere (by index), keyed by key_of(i).
-class FlatSlots {
- public:
-  static constexpr std::uint32_t empty = 0xffffffffU;
-
-  /// The entry whose key is k, or empty; equal(i) tells whether entry i has key k.
-  template <class Equal>
-  [[nodiscard]] std::uint32_t find(std::uint64_t hash, Equal equal) const {
-    if (slots_.empty()) return empty;
-    for (std::size_t s = slot(hash);; s = (s + 1) & mask_) {
-      const std::uint32_t i = slots_[s];
-      if (i == empty || equal(i)) return i;
-    }
+/// Fibonacci hashing, folded so that the low bits depend on every bit of the key.
+struct MixedHash {
+  template <class K>
+  std::size_t operator()(const K& k) const noexcept {
+    const std::uint64_t h = hash_key(k) * 0x9E3779B97F4A7C15ULL;
+    return static_cast<std::size_t>(h ^ (h >> 32U));
   }
-  /// Records entry i (not present) under hash; entries must be re-added by rehash when this grows.
-  template <class HashOf>
-  void insert(std::uint64_t hash, std::uint32_t i, std::size_t entries, HashOf hash_of) {
-    if (2 * entries > slots_.size()) {
-      slots_.assign(std::max<std::size_t>(16, 2 * slots_.size()), empty);
-      mask_ = slots_.size() - 1;
-      shift_ = 64;
-      for (std::size_t c = slots_.size(); c > 1; c >>= 1) --shift_;
-      for (std::uint32_t j = 0; j < i; ++j) place(hash_of(j), j);
-    }
-    place(hash, i);
-  }
-  void clear() { slots_.clear(); }
-
- private:
-  [[nodiscard]] std::size_t slot(std::uint64_t hash) const {
-    return static_cast<std::size_t>((hash * 0x9E3779B97F4A7C15ULL) >> shift_);
-  }
-  void place(std::uint64_t hash, std::uint32_t i) {
-    std::size_t s = slot(hash);
-    while (slots_[s] != empty) s = (s + 1) & mask_;
-    slots_[s] = i;
-  }
-  std::vector<std::uint32_t> slots_;
-  std::size_t mask_ = 0;
-  int shift_ = 64;
 };
+
+// Sparser than the tables' default (0.75), so probes stay short, and sized at once for a typical plan's
+// few dozen entries, so they rarely grow (together a third faster than the defaults on ops_bench's OC).
+inline constexpr float max_load = 0.5F;
+inline constexpr std::size_t initial_entries = 32;
 
 template <class K, class V>
 class FlatHashMap {
  public:
   using value_type = std::pair<K, V>;
 
+  FlatHashMap() {
+    map_.max_load_factor(max_load);
+    map_.reserve(initial_entries);
+  }
+
   [[nodiscard]] V* find(const K& k) {
-    const std::uint32_t i = index_of(k);
-    return i == FlatSlots::empty ? nullptr : &entries_[i].second;
+    auto it = map_.find(k);
+    return it == map_.end() ? nullptr : &it.value();
   }
   [[nodiscard]] const V* find(const K& k) const {
-    const std::uint32_t i = index_of(k);
-    return i == FlatSlots::empty ? nullptr : &entries_[i].second;
+    const auto it = map_.find(k);
+    return it == map_.end() ? nullptr : &it->second;
   }
-  [[nodiscard]] bool contains(const K& k) const { return index_of(k) != FlatSlots::empty; }
+  [[nodiscard]] bool contains(const K& k) const { return map_.count(k) != 0; }
   /// Inserts (k, v) unless k is present; the value held, and whether it was inserted.
   std::pair<V*, bool> try_emplace(const K& k, V v = V{}) {
-    if (V* held = find(k)) return {held, false};
-    const auto i = static_cast<std::uint32_t>(entries_.size());
-    entries_.emplace_back(k, std::move(v));
-    slots_.insert(hash_key(k), i, entries_.size(), [&](std::uint32_t j) { return hash_key(entries_[j].first); });
-    return {&entries_[i].second, true};
+    auto [it, inserted] = map_.try_emplace(k, std::move(v));
+    return {&it.value(), inserted};
   }
-  V& operator[](const K& k) { return *try_emplace(k).first; }
-  [[nodiscard]] const V& at(const K& k) const {
-    const V* v = find(k);
-    if (v == nullptr) throw std::out_of_range("FlatHashMap::at: no such key");
-    return *v;
-  }
-  [[nodiscard]] std::size_t size() const { return entries_.size(); }
-  [[nodiscard]] bool empty() const { return entries_.empty(); }
+  V& operator[](const K& k) { return map_[k]; }
+  /// Throws std::out_of_range when k is absent.
+  [[nodiscard]] const V& at(const K& k) const { return map_.at(k); }
+  [[nodiscard]] std::size_t size() const { return map_.size(); }
+  [[nodiscard]] bool empty() const { return map_.empty(); }
   /// The entries in insertion order.
-  [[nodiscard]] auto begin() const { return entries_.begin(); }
-  [[nodiscard]] auto end() const { return entries_.end(); }
+  [[nodiscard]] auto begin() const { return map_.begin(); }
+  [[nodiscard]] auto end() const { return map_.end(); }
   /// The keys, sorted.
   [[nodiscard]] std::vector<K> sorted_keys() const {
     std::vector<K> keys;
-    keys.reserve(entries_.size());
-    for (const auto& entry : entries_) keys.push_back(entry.first);
+    keys.reserve(map_.size());
+    for (const auto& entry : map_) keys.push_back(entry.first);
     std::sort(keys.begin(), keys.end());
     return keys;
   }
 
  private:
-  [[nodiscard]] std::uint32_t index_of(const K& k) const {
-    return slots_.find(hash_key(k), [&](std::uint32_t i) { return entries_[i].first == k; });
-  }
-  FlatSlots slots_;
-  std::vector<value_type> entries_;
+  tsl::ordered_map<K, V, MixedHash, std::equal_to<K>, std::allocator<value_type>, std::vector<value_type>> map_;
 };
 
 template <class K>
 class FlatHashSet {
  public:
-  [[nodiscard]] bool contains(const K& k) const {
-    return slots_.find(hash_key(k), [&](std::uint32_t i) { return keys_[i] == k; }) != FlatSlots::empty;
+  FlatHashSet() {
+    set_.max_load_factor(max_load);
+    set_.reserve(initial_entries);
   }
+
+  [[nodiscard]] bool contains(const K& k) const { return set_.count(k) != 0; }
   /// True when k was not there.
-  bool insert(const K& k) {
-    if (contains(k)) return false;
-    const auto i = static_cast<std::uint32_t>(keys_.size());
-    keys_.push_back(k);
-    slots_.insert(hash_key(k), i, keys_.size(), [&](std::uint32_t j) { return hash_key(keys_[j]); });
-    return true;
-  }
-  [[nodiscard]] std::size_t size() const { return keys_.size(); }
-  [[nodiscard]] bool empty() const { return keys_.empty(); }
+  bool insert(const K& k) { return set_.insert(k).second; }
+  [[nodiscard]] std::size_t size() const { return set_.size(); }
+  [[nodiscard]] bool empty() const { return set_.empty(); }
   /// The keys in insertion order.
-  [[nodiscard]] auto begin() const { return keys_.begin(); }
-  [[nodiscard]] auto end() const { return keys_.end(); }
+  [[nodiscard]] auto begin() const { return set_.begin(); }
+  [[nodiscard]] auto end() const { return set_.end(); }
   [[nodiscard]] std::vector<K> sorted_keys() const {
-    std::vector<K> keys = keys_;
+    std::vector<K> keys(set_.begin(), set_.end());
     std::sort(keys.begin(), keys.end());
     return keys;
   }
 
  private:
-  FlatSlots slots_;
-  std::vector<K> keys_;
+  tsl::ordered_set<K, MixedHash, std::equal_to<K>, std::allocator<K>, std::vector<K>> set_;
 };
 
 }  // namespace hexdual::ops_detail
