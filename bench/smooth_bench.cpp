@@ -6,8 +6,9 @@
 // BM_FoldoverEnergyOfRegion, is one evaluation of the foldover-free energy over the region's 936 frames
 // through the public foldover_frame_energy (the unit the optimiser spends); BM_SmoothRegion reports its time
 // as ratio_to_energy_evaluation (measured in the same process) and the minimum scaled Jacobian it reaches.
-// BM_SmoothRegionOnePass smooths the same region with max_passes = 1: the region reaches the target in one
-// pass, so the default passes must cost the same (ratio_to_one_pass, both timed in this process).
+// BM_SmoothRegion allows 4 passes (SmoothOptions::max_passes); BM_SmoothRegionOnePass smooths the same
+// region with 1: the region reaches the target in one pass, so 4 allowed passes must cost the same
+// (ratio_to_one_pass, both timed in this process).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -92,15 +93,17 @@ void BM_SmoothRegion(benchmark::State& state) {
   benchmark::DoNotOptimize(sink);
   const double evaluation_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / evaluations;
-  // And one pass, interleaved in rounds with the default passes below so that load changes hit both.
+  // And one pass, interleaved in rounds with the 4 allowed passes below so that load changes hit both.
   SmoothOptions one_pass;
   one_pass.max_passes = 1;
+  SmoothOptions passes;
+  passes.max_passes = 4;
   SmoothResult result;
   double one_pass_seconds = 0.0;
   int one_pass_calls = 0;
   double smoothing_seconds = 0.0;
   for (auto _ : state) {
-    smoothing_seconds += time_one_call(site, SmoothOptions{}, result);
+    smoothing_seconds += time_one_call(site, passes, result);
     state.PauseTiming();
     SmoothResult unused;
     one_pass_seconds += time_one_call(site, one_pass, unused);

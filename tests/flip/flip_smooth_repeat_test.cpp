@@ -63,6 +63,12 @@ SmoothOptions one_pass() {
   return options;
 }
 
+SmoothOptions four_passes() {
+  SmoothOptions options;
+  options.max_passes = 4;
+  return options;
+}
+
 // Flips at `place` and smooths its new side with one pass (rings 2, boundary fixed); returns the new side.
 std::vector<HexHandle> flip_and_smooth_once(HexMesh& mesh, const FlipPlace& place) {
   const FlipResult flip = apply_flip(mesh, place);
@@ -139,7 +145,7 @@ TEST_P(RepeatedSmoothingSlow, EndsAtLeastAsGoodAsOnePass) {
   HexMesh once = flipped;
   const SmoothResult one = smooth_region(once, region, one_pass());
   HexMesh repeated = flipped;
-  const SmoothResult many = smooth_region(repeated, region);
+  const SmoothResult many = smooth_region(repeated, region, four_passes());
   const MeshQuality q_once = quality_of(once);
   const MeshQuality q_many = quality_of(repeated);
   std::printf("%s: after the flip %.4f; one pass %.4f (%zu invalid; step 1 ended at eps %.3g after %d rounds), "
@@ -149,13 +155,13 @@ TEST_P(RepeatedSmoothingSlow, EndsAtLeastAsGoodAsOnePass) {
 
   EXPECT_EQ(one.passes, 1);
   EXPECT_GE(many.passes, 1);
-  EXPECT_LE(many.passes, SmoothOptions{}.max_passes);
+  EXPECT_LE(many.passes, four_passes().max_passes);
   // At least as good: no more invalid hexes, and with as many, a minimum at least as high.
   EXPECT_LE(q_many.invalid, q_once.invalid);
   if (q_many.invalid == q_once.invalid) EXPECT_GE(q_many.min_scaled_jacobian, q_once.min_scaled_jacobian);
   if (q_once.invalid == 0) EXPECT_EQ(q_many.invalid, 0u);
   // A second pass only runs when the first did not reach the target.
-  if (q_once.invalid == 0 && q_once.min_scaled_jacobian >= SmoothOptions{}.target) EXPECT_EQ(many.passes, 1);
+  if (q_once.invalid == 0 && q_once.min_scaled_jacobian >= four_passes().target) EXPECT_EQ(many.passes, 1);
   if (c.name == "documented_02_after_21_30_20") {
     // docs/smoothing.md: one pass 0.193; a second call reached 0.404.
     EXPECT_GT(q_many.min_scaled_jacobian, q_once.min_scaled_jacobian + 0.1);

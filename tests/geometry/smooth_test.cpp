@@ -156,7 +156,9 @@ TEST(SmoothRegion, UnfoldsAFoldedGridBackToCubes) {
 TEST(SmoothRegion, LeavesAPerfectGridAsItIs) {
   HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
   const auto before = all_positions(mesh);
-  const SmoothResult result = smooth_region(mesh, whole_mesh_region(mesh));
+  SmoothOptions options;
+  options.max_passes = 4;
+  const SmoothResult result = smooth_region(mesh, whole_mesh_region(mesh), options);
   EXPECT_EQ(result.after.num_invalid, 0u);
   EXPECT_EQ(result.after.min_scaled_jacobian, 1.0);
   EXPECT_EQ(result.passes, 1);  // at the target after one pass: no second one
@@ -177,6 +179,7 @@ TEST(SmoothRegion, KeepsTheInputWhenTheResultIsWorse) {
   const auto before = all_positions(mesh);
   SmoothOptions options;
   options.maximise_worst = false;
+  options.max_passes = 4;
   const SmoothResult result = smooth_region(mesh, whole_mesh_region(mesh), options);
   EXPECT_EQ(result.before.min_scaled_jacobian, 1.0);
   EXPECT_LT(result.attempted.min_scaled_jacobian, 1.0);

@@ -15,8 +15,8 @@
 // is positive, possibly at a large eps, and step 2 then starts from a barely valid shape. So after a pass
 // whose result still has an invalid hex or a minimum below options.target, and which improved on where
 // it started (fewer invalid hexes, or as many and the minimum up by more than min_pass_gain), another pass
-// runs from that result, with a new problem (sizes and continuation from the result), up to max_passes.
-// A region that reaches the target in one pass costs one pass.
+// runs from that result, with a new problem (sizes and continuation from the result), up to max_passes
+// (1 by default: opt-in). A region that reaches the target in one pass costs one pass.
 // It is all-or-nothing in spirit: the region's quality is measured with scaled_jacobian (hex_quality.h)
 // before and for each step's result; the best result over the passes (fewest invalid hexes, then the
 // highest minimum) is kept only if it is not worse than the input in either respect, otherwise the input
@@ -49,8 +49,11 @@ struct SmoothOptions {
   int max_evaluations = 150;   ///< energy evaluations of step 2 at most, over all its rounds
   double shape_weight = 3.0;   ///< weight of the foldover-free energy (at step 1's last eps) in step 2
   double weak_margin = 0.3;    ///< step 2 moves the hexes within this of the worst, and their neighbours
-  /// Passes of steps 1 and 2 at most (1: a single pass); the budgets above are per pass.
-  int max_passes = 4;
+  /// Passes of steps 1 and 2 at most; the budgets above are per pass. 1 (the default) is a single pass:
+  /// more passes change the path of long operation sequences, and on one of 100 face shrinks on the
+  /// Cylinder (docs/smoothing.md) that left a hex invalid where a single pass had not; 4 is a good value
+  /// for a single hard flip.
+  int max_passes = 1;
   /// No further pass once the result has no invalid hex and its minimum scaled Jacobian is at least this.
   double target = 0.3;
   /// A pass counts as an improvement when the minimum rises by more than this (or invalid hexes go).
