@@ -39,6 +39,11 @@ void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std:
       ->capture_default_str();
   command.add_flag("--slide-boundary", options.slide_boundary,
                    "let boundary vertices slide in the tangent plane (or along the crease) of the boundary" + suffix);
+  command.add_option("--passes", options.passes,
+                     "smoothing passes at most: another runs from the result while the last improved a region that "
+                     "is still invalid or below a scaled Jacobian of 0.3" + suffix)
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 }
 
 SmoothReport smooth_mesh(HexMesh& mesh, const std::vector<HexHandle>& seeds, bool all, const SmoothCliOptions& options,
@@ -52,6 +57,7 @@ SmoothReport smooth_mesh(HexMesh& mesh, const std::vector<HexHandle>& seeds, boo
   TerminalProgress progress(global, "smoothing");
   SmoothOptions smooth_options;
   smooth_options.progress = progress.callback();
+  smooth_options.max_passes = options.passes;
   report.result = smooth_region(mesh, region, smooth_options);
   report.mesh_after = region_quality(mesh, hexes);
   return report;

@@ -14,9 +14,10 @@ namespace hexdual::cli {
 struct SmoothCliOptions {
   int rings = 2;
   bool slide_boundary = false;
+  int passes = 1;  ///< SmoothOptions::max_passes
 };
 
-/// Adds --rings and --slide-boundary to a subcommand; `what` says what they apply to ("with --smooth").
+/// Adds --rings, --slide-boundary and --passes to a subcommand; `what` says what they apply to ("with --smooth").
 void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std::string& what = "");
 
 /// The mesh-wide and the region's quality before and after, and what smooth_region did.

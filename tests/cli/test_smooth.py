@@ -74,6 +74,42 @@ def test_smooth_unfolds_a_folded_grid_and_reports_before_and_after(hexdual, tmp_
     assert report["before"]["min_scaled_jacobian"] == pytest.approx(min(before), abs=1e-9)
     assert report["after"]["min_scaled_jacobian"] == pytest.approx(min(after), abs=1e-9)
     assert min(after) > 0.95  # the unit grid (all cubes) is the optimum
+    assert report["passes"] == 1
+
+
+def test_more_passes_stop_when_a_pass_cannot_improve(hexdual, tmp_path):
+    # A face shrink whose quad has an edge on the boundary plane z = 0 (tests/ops/smooth_targets_test.cpp):
+    # with the boundary fixed, 3 ring hexes stay exactly flat whatever moves. The first pass makes the rest
+    # valid (fewer invalid hexes), so a second runs; it cannot unflatten those 3 nor raise the minimum (0),
+    # so it is the last.
+    grid = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 10, 10, 10, "-o", grid)
+    shrunk = tmp_path / "shrunk.mesh"
+    hexdual("apply", grid, "-o", shrunk, "--op", "fs quad@5,4.5,0.5")
+    before = mesh_scaled_jacobians(shrunk)
+    once = tmp_path / "once.mesh"
+    one = hexdual.json("smooth", shrunk, "-o", once, "--region", "hex@4.5,4.5,0.5", "--json")
+    more = tmp_path / "more.mesh"
+    four = hexdual.json("smooth", shrunk, "-o", more, "--region", "hex@4.5,4.5,0.5", "--passes", "4", "--json")
+    flat_before = sum(v <= 0 for v in before)
+    flat_once, flat_more = sum(v <= 0 for v in mesh_scaled_jacobians(once)), sum(v <= 0 for v in mesh_scaled_jacobians(more))
+    assert flat_before > flat_once == flat_more == 3
+    assert one["passes"] == 1
+    assert four["passes"] == 2
+
+
+def test_more_passes_stop_once_the_region_reaches_the_target(hexdual, tmp_path):
+    # The folded grid above smooths back to nearly cubes (> 0.95 >= 0.3) in one pass: --passes 4 runs one.
+    grid = tmp_path / "grid.vtk"
+    hexdual("generate", "grid", 3, 3, 3, "-o", grid)
+    mesh = meshio.read(grid)
+    mesh.points[int(np.argmin(np.linalg.norm(mesh.points - [1, 1, 1], axis=1)))] = [2.4, 2.3, 2.5]
+    bad = tmp_path / "folded.vtk"
+    meshio.write(bad, mesh, binary=False)
+    out = tmp_path / "out.vtk"
+    report = hexdual.json("smooth", bad, "-o", out, "--all", "--passes", "4", "--json")
+    assert report["passes"] == 1
+    assert min(mesh_scaled_jacobians(out)) > 0.95
 
 
 def test_a_region_by_id_and_by_point_moves_only_its_interior(hexdual, tmp_path):
@@ -89,7 +125,7 @@ def test_a_region_by_id_and_by_point_moves_only_its_interior(hexdual, tmp_path):
 
 @pytest.mark.parametrize("args", [
     ["--region", "quad:1"], ["--region", "hex:99999"], ["--region", "hex:x"], ["--region", "hex:1", "--all"],
-    ["--rings", "-1"],
+    ["--rings", "-1"], ["--passes", "0"], ["--passes", "x"],
 ])
 def test_bad_smoothing_arguments_are_usage_errors(hexdual, tmp_path, args):
     grid = tmp_path / "grid.mesh"
