@@ -467,7 +467,7 @@ void OpenCollapsePlan::assign_sides() {
     return h.is_valid() ? node_of(h) : outside;
   };
   auto join_quads_at = [&](EdgeHandle e) {  // everything at an edge that is not split is on one side
-    std::vector<QuadHandle> quads = t_.quads_at_edge(e);
+    std::vector<QuadHandle> quads = t_.quads_at_edge(e).to_vector();
     if (quads.empty()) refuse("dangling-entity", name(e) + " at a split vertex bounds no quad");
     for (QuadHandle q : quads) {
       if (t_.num_quad_hexes(q) == 0) refuse("dangling-entity", name(q) + " at a split entity bounds no hex");

@@ -81,7 +81,7 @@ void add_oc_moves(const HexMesh& mesh, std::vector<Move>& out, bool checked) {
   const HexTopology& t = mesh.topology();
   std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
   for (EdgeHandle e : t.edges()) {
-    const std::vector<QuadHandle> quads = t.quads_at_edge(e);
+    const std::vector<QuadHandle> quads = t.quads_at_edge(e).to_vector();
     for (QuadHandle a : quads)
       for (QuadHandle b : quads) {
         if (a == b || !seen.insert({a.index(), b.index()}).second) continue;

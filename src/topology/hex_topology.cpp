@@ -388,13 +388,6 @@ std::vector<EdgeHandle> HexTopology::edges_at_vertex(VertexHandle v) const {
   return result;
 }
 
-std::vector<QuadHandle> HexTopology::quads_at_edge(EdgeHandle e) const {
-  std::vector<QuadHandle> result;
-  for (std::uint32_t slot = edge_first_quad_slot_[e.index()]; slot != no_slot; slot = quad_next_slot_[slot])
-    result.emplace_back(slot / 4);
-  return result;
-}
-
 std::size_t HexTopology::edge_valence(EdgeHandle e) const {
   std::size_t count = 0;
   for (std::uint32_t slot = edge_first_quad_slot_[e.index()]; slot != no_slot; slot = quad_next_slot_[slot]) ++count;
@@ -410,11 +403,6 @@ std::vector<HexHandle> HexTopology::hexes_at_vertex(VertexHandle v) const {
   std::sort(result.begin(), result.end());
   result.erase(std::unique(result.begin(), result.end()), result.end());
   return result;
-}
-
-int HexTopology::num_quad_hexes(QuadHandle q) const {
-  const auto hexes = quad_hexes(q);
-  return int{hexes[0].is_valid()} + int{hexes[1].is_valid()};
 }
 
 HexHandle HexTopology::other_hex(QuadHandle q, HexHandle h) const {
@@ -456,7 +444,7 @@ QuadHandle HexTopology::other_quad_at_edge(HexHandle h, QuadHandle q, EdgeHandle
 
 EdgeStar HexTopology::edge_star(EdgeHandle e) const {
   EdgeStar star;
-  const std::vector<QuadHandle> all = quads_at_edge(e);
+  const std::vector<QuadHandle> all = quads_at_edge(e).to_vector();
   if (all.empty()) return star;
   // Start a fan at one of its ends, so that a boundary edge is walked from boundary quad to boundary quad.
   QuadHandle start = all.front();

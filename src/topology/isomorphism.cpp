@@ -461,7 +461,7 @@ class Matcher {
 
   std::vector<QuadHandle> hexless_candidates(QuadHandle q) const {
     for (EdgeHandle e : a_.quad_edges(q))
-      if (is_mapped(edge_kind, e.index())) return b_.quads_at_edge(EdgeHandle(image(edge_kind, e.index())));
+      if (is_mapped(edge_kind, e.index())) return b_.quads_at_edge(EdgeHandle(image(edge_kind, e.index()))).to_vector();
     return hexless_quads_b_;
   }
 

@@ -72,7 +72,7 @@ void check_edge_manifold(const HexTopology& topology, FindingSink& sink) {
     if (problem.empty()) continue;
     sink.report("non-manifold-edge", Severity::error, [&](Finding& f) {
       f.edges = {e};
-      f.quads = topology.quads_at_edge(e);
+      f.quads = topology.quads_at_edge(e).to_vector();
       f.message = name(e) + " is not manifold: " + problem;
     });
   }

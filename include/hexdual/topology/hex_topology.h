@@ -20,6 +20,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -95,6 +96,57 @@ class HandleRange {
  private:
   const Kernel* kernel_;
   std::uint32_t end_;
+};
+
+/// The quads that have an edge as a side, read straight from the kernel's lists without allocating: a
+/// forward range of QuadHandle, valid until the topology changes. HexTopology::quads_at_edge returns it.
+class QuadsAtEdge {
+ public:
+  static constexpr std::uint32_t end_slot = Handle<QuadTag>::invalid_index;
+
+  class iterator {
+   public:
+    using value_type = QuadHandle;
+    using difference_type = std::ptrdiff_t;
+    using reference = QuadHandle;
+    using pointer = void;
+    using iterator_category = std::input_iterator_tag;  // yields values, not references
+    using iterator_concept = std::forward_iterator_tag;
+
+    iterator() = default;
+    iterator(const std::uint32_t* next_slot, std::uint32_t slot) : next_slot_(next_slot), slot_(slot) {}
+    QuadHandle operator*() const { return QuadHandle(slot_ / 4); }  // a slot is 4 * quad + side
+    iterator& operator++() {
+      slot_ = next_slot_[slot_];
+      return *this;
+    }
+    iterator operator++(int) {
+      iterator before = *this;
+      ++*this;
+      return before;
+    }
+    friend bool operator==(const iterator& a, const iterator& b) { return a.slot_ == b.slot_; }
+
+   private:
+    const std::uint32_t* next_slot_ = nullptr;
+    std::uint32_t slot_ = end_slot;
+  };
+
+  QuadsAtEdge(const std::uint32_t* next_slot, std::uint32_t first_slot) : next_slot_(next_slot), first_(first_slot) {}
+  [[nodiscard]] iterator begin() const { return {next_slot_, first_}; }
+  [[nodiscard]] iterator end() const { return {next_slot_, end_slot}; }
+  [[nodiscard]] bool empty() const { return first_ == end_slot; }
+  /// Counts them (a walk along the list).
+  [[nodiscard]] std::size_t size() const {
+    std::size_t n = 0;
+    for (auto it = begin(); it != end(); ++it) ++n;
+    return n;
+  }
+  [[nodiscard]] std::vector<QuadHandle> to_vector() const { return {begin(), end()}; }
+
+ private:
+  const std::uint32_t* next_slot_;
+  std::uint32_t first_;
 };
 
 class HexTopology {
@@ -183,15 +235,20 @@ class HexTopology {
   // ---- upward incidences ------------------------------------------------------------------------------
   /// Every edge that has v as an end, in no particular order.
   [[nodiscard]] std::vector<EdgeHandle> edges_at_vertex(VertexHandle v) const;
-  /// Every quad that has e as a side, in no particular order (use edge_star for the cyclic order).
-  [[nodiscard]] std::vector<QuadHandle> quads_at_edge(EdgeHandle e) const;
+  /// Every quad that has e as a side, in no particular order (use edge_star for the cyclic order); a lazy
+  /// range (.to_vector() for a list).
+  [[nodiscard]] QuadsAtEdge quads_at_edge(EdgeHandle e) const {
+    return {quad_next_slot_.data(), edge_first_quad_slot_[e.index()]};
+  }
   /// Every hex that has v as a corner, each once, sorted by handle.
   [[nodiscard]] std::vector<HexHandle> hexes_at_vertex(VertexHandle v) const;
   /// The 0, 1 or 2 hexes on quad q, sorted by handle; the second is invalid when q has fewer than 2.
   [[nodiscard]] std::array<HexHandle, 2> quad_hexes(QuadHandle q) const {
     return {quad_hexes_[2 * std::size_t{q.index()}], quad_hexes_[2 * std::size_t{q.index()} + 1]};
   }
-  [[nodiscard]] int num_quad_hexes(QuadHandle q) const;
+  [[nodiscard]] int num_quad_hexes(QuadHandle q) const {
+    return int{quad_hexes_[2 * std::size_t{q.index()}].is_valid()} + int{quad_hexes_[2 * std::size_t{q.index()} + 1].is_valid()};
+  }
   [[nodiscard]] std::size_t edge_valence(EdgeHandle e) const;  ///< number of quads at e
 
   // ---- queries the dual needs -------------------------------------------------------------------------
@@ -220,6 +277,7 @@ class HexTopology {
  private:
   // A slot names one downward incidence: (edge, end k) as 2e+k, (quad, side i) as 4q+i.
   static constexpr std::uint32_t no_slot = Handle<VertexTag>::invalid_index;
+  static_assert(no_slot == QuadsAtEdge::end_slot);
 
   void check_new_edge(VertexHandle a, VertexHandle b, const char* what) const;
   void check_new_quad(const std::array<VertexHandle, 4>& vertices, const std::array<EdgeHandle, 4>& edges,
