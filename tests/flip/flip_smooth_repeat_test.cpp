@@ -20,9 +20,13 @@
 #include "hexdual/generate/grid.h"
 #include "hexdual/geometry/hex_quality.h"
 #include "hexdual/geometry/smooth.h"
+#include "flip/flip_test_support.h"
 
 namespace hexdual {
 namespace {
+
+using test::places_near;
+using test::sorted;
 
 struct MeshQuality {
   std::size_t invalid = 0;  // degenerate or scaled Jacobian <= 0
@@ -38,23 +42,6 @@ MeshQuality quality_of(const HexMesh& mesh) {
     q.min_scaled_jacobian = std::min(q.min_scaled_jacobian, value);
   }
   return q;
-}
-
-std::vector<HexHandle> sorted(std::vector<HexHandle> hexes) {
-  std::sort(hexes.begin(), hexes.end());
-  return hexes;
-}
-
-// The places of `side` with a hex among `near`, each once, in find_flip_places's order.
-std::vector<FlipPlace> places_near(const HexMesh& mesh, const std::string& side, const std::vector<HexHandle>& near) {
-  std::vector<FlipPlace> places;
-  std::set<std::vector<HexHandle>> seen;
-  for (HexHandle h : near) {
-    const HexHandle containing[] = {h};
-    for (FlipPlace& p : find_flip_places(mesh, side, containing))
-      if (seen.insert(sorted(p.hexes)).second) places.push_back(std::move(p));
-  }
-  return places;
 }
 
 SmoothOptions one_pass() {

@@ -20,10 +20,14 @@
 #include "hexdual/generate/grid.h"
 #include "hexdual/geometry/hex_quality.h"
 #include "hexdual/geometry/smooth.h"
+#include "flip/flip_test_support.h"
 #include "ops/ops_test_support.h"
 
 namespace hexdual {
 namespace {
+
+using test::places_near;
+using test::sorted;
 
 double worst_scaled_jacobian(const HexMesh& mesh) {
   double worst = 1.0;
@@ -34,23 +38,6 @@ double worst_scaled_jacobian(const HexMesh& mesh) {
 // Side "pq" has 4 - p + q hexes (the 4-cube construction, generate/bern_flip.h); the 4-4 sides have 4.
 std::size_t hex_count_of_side(const std::string& side) {
   return static_cast<std::size_t>(4 - (side[0] - '0') + (side[1] - '0'));
-}
-
-std::vector<HexHandle> sorted(std::vector<HexHandle> hexes) {
-  std::sort(hexes.begin(), hexes.end());
-  return hexes;
-}
-
-// The places of `side` with a hex among `near`, each once.
-std::vector<FlipPlace> places_near(const HexMesh& mesh, const std::string& side, const std::vector<HexHandle>& near) {
-  std::vector<FlipPlace> places;
-  std::set<std::vector<HexHandle>> seen;
-  for (HexHandle h : near) {
-    const HexHandle containing[] = {h};
-    for (FlipPlace& p : find_flip_places(mesh, side, containing))
-      if (seen.insert(sorted(p.hexes)).second) places.push_back(std::move(p));
-  }
-  return places;
 }
 
 struct FlipMeasure {
