@@ -69,9 +69,9 @@ struct CanonicalFormer::Walk {
   std::span<const std::uint32_t> labels;
   CanonicalFormer& scratch;
   const FrameTables& tables = frame_tables();
-  std::vector<std::uint32_t> word;
-  std::vector<std::uint32_t> best;
-  std::vector<std::uint32_t> order;  // hexes in the order the walk numbers them
+  std::vector<std::uint32_t> word{};
+  std::vector<std::uint32_t> best{};
+  std::vector<std::uint32_t> order{};  // hexes in the order the walk numbers them
   std::uint32_t vertices = 0, edges = 0, quads = 0;
   bool less = false;           // the word so far is already below best's prefix
   std::size_t best_updates = 0;
