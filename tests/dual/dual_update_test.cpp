@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <initializer_list>
 #include <map>
 #include <set>
 
@@ -127,6 +128,24 @@ void expect_update_matches_rebuild(const HexTopology& after, HexDual& dual, cons
   EXPECT_TRUE(dual == rebuilt);
 }
 
+/// Deletes `hexes` (and what only they held) from `mesh` in one edit, updates a dual built before it and
+/// checks it against a rebuild; returns the refreshed dual. With `expect_search`, also checks that the update
+/// had to search (a split shows only to a walk).
+HexDual delete_in_one_edit(HexMesh& mesh, std::initializer_list<HexHandle> hexes, bool expect_search) {
+  HexDual dual = HexDual::build(mesh.topology());
+  TopologyChange change;
+  DualUpdateHints hints;
+  for (HexHandle h : hexes) delete_hex_and_orphans(mesh, h, change, hints);
+  if (expect_search) {
+    HexDual walked = dual;
+    const DualUpdateReport report = update_dual(walked, mesh.topology(), change, hints);
+    EXPECT_GT(report.edges_walked, 0u);
+    EXPECT_GT(report.quads_walked, 0u);
+  }
+  expect_update_matches_rebuild(mesh.topology(), dual, change, hints);
+  return dual;
+}
+
 TEST(DualUpdate, ReextractingEverythingLocallyGivesTheRebuild) {
   // Listing every quad as modified touches every sheet and chord: the local walks must give exactly what
   // the whole-mesh build gives, on every kind of sheet the tests know.
@@ -192,17 +211,9 @@ TEST(DualUpdate, DeletingAnInnerHexLeavesACavity) {
 }
 
 TEST(DualUpdate, DeletingAMiddleSliceHexSplitsAndRenumbers) {
-  HexMesh mesh = test::grid(3, 1, 1);
-  HexDual dual = HexDual::build(mesh.topology());
-  TopologyChange change;
-  DualUpdateHints hints;
-  delete_hex_and_orphans(mesh, HexHandle(1), change, hints);
   // The x-chord and the sheets across the cut split, which only a walk can show.
-  HexDual walked = dual;
-  const DualUpdateReport report = update_dual(walked, mesh.topology(), change, hints);
-  EXPECT_GT(report.edges_walked, 0u);
-  EXPECT_GT(report.quads_walked, 0u);
-  expect_update_matches_rebuild(mesh.topology(), dual, change, hints);
+  HexMesh mesh = test::grid(3, 1, 1);
+  const HexDual dual = delete_in_one_edit(mesh, {HexHandle(1)}, true);
   // Two separate cubes: 6 sheets, 6 chords.
   EXPECT_EQ(dual.sheets().size(), 6u);
   EXPECT_EQ(dual.chords().size(), 6u);
@@ -212,16 +223,7 @@ TEST(DualUpdate, ABarCutTwiceInOneEditSplitsIntoThreePieces) {
   // Hexes 1 and 3 of a 5-hex bar go in one edit: the bar's chord and the sheets across it fall into three
   // pieces each (the search runs three fronts, two of which run dry).
   HexMesh mesh = test::grid(5, 1, 1);
-  HexDual dual = HexDual::build(mesh.topology());
-  TopologyChange change;
-  DualUpdateHints hints;
-  delete_hex_and_orphans(mesh, HexHandle(1), change, hints);
-  delete_hex_and_orphans(mesh, HexHandle(3), change, hints);
-  HexDual walked = dual;
-  const DualUpdateReport report = update_dual(walked, mesh.topology(), change, hints);
-  EXPECT_GT(report.edges_walked, 0u);
-  EXPECT_GT(report.quads_walked, 0u);
-  expect_update_matches_rebuild(mesh.topology(), dual, change, hints);
+  const HexDual dual = delete_in_one_edit(mesh, {HexHandle(1), HexHandle(3)}, true);
   // Three separate cubes: 3 sheets and 3 chords each.
   EXPECT_EQ(dual.sheets().size(), 9u);
   EXPECT_EQ(dual.chords().size(), 9u);
@@ -232,12 +234,8 @@ TEST(DualUpdate, SeveralHolesInOneEditSplitSomeClassesAndNotOthers) {
   // one: the bottom row's chord is cut into four pieces, while the sheets around the holes stay connected
   // around them; the update must tell the two apart.
   HexMesh mesh = test::grid(7, 5, 2);
-  HexDual dual = HexDual::build(mesh.topology());
-  TopologyChange change;
-  DualUpdateHints hints;
   const auto hex = [](std::uint32_t x, std::uint32_t y, std::uint32_t z) { return HexHandle(x + 7 * (y + 5 * z)); };
-  for (HexHandle h : {hex(1, 2, 0), hex(3, 2, 0), hex(5, 2, 0), hex(3, 2, 1)}) delete_hex_and_orphans(mesh, h, change, hints);
-  expect_update_matches_rebuild(mesh.topology(), dual, change, hints);
+  delete_in_one_edit(mesh, {hex(1, 2, 0), hex(3, 2, 0), hex(5, 2, 0), hex(3, 2, 1)}, true);
 }
 
 TEST(DualUpdate, AddingHexesOnBoundaryQuads) {
