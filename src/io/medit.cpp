@@ -167,8 +167,9 @@ class MeditReader {
   void skip_section(const SkippedSection& section) {
     const std::string what = "the number of " + std::string(section.keyword);
     const std::size_t count = cursor_.read_count(what, min_entry_bytes(section.tokens_per_entry));
+    const std::string entry_what = "an entry of " + std::string(section.keyword);  // built once, not per token
     for (std::size_t i = 0; i < count * section.tokens_per_entry; ++i) {
-      const std::string_view token = cursor_.expect_token("an entry of " + std::string(section.keyword));
+      const std::string_view token = cursor_.expect_token(entry_what);
       if (!looks_numeric(token))
         cursor_.fail(fmt::format("expected a number in {} (entry {} of {}), found '{}'", section.keyword,
                                  i / section.tokens_per_entry + 1, count, TextCursor::printable(token)));
