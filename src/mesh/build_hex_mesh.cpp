@@ -1,6 +1,7 @@
 #include "hexdual/mesh/build_hex_mesh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -11,121 +12,17 @@ namespace hexdual {
 
 namespace {
 
-// A table of keys bucketed by their smallest vertex (compressed-row layout), each key unique in its
-// bucket and carrying a slot for the handle it gets. Lookups scan one bucket, which holds a handful of keys.
-// The keys come from `for_each_key(visit)`, called twice (count, then fill), so no list of all keys is kept.
-template <std::size_t N, class Payload>
-class VertexBucketedTable {
- public:
-  using Rest = std::array<std::uint32_t, N>;  // the key's other vertices, sorted
-
-  template <class ForEachKey>
-  VertexBucketedTable(std::size_t num_vertices, const ForEachKey& for_each_key) : offsets_(num_vertices + 1, 0) {
-    for_each_key([&](std::uint32_t first, const Rest&) { ++offsets_[first + 1]; });
-    for (std::size_t i = 0; i < num_vertices; ++i) offsets_[i + 1] += offsets_[i];
-    reserve_with_huge_pages(rests_, offsets_[num_vertices]);
-    rests_.resize(offsets_[num_vertices]);
-    {
-      std::vector<std::uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
-      for_each_key([&](std::uint32_t first, const Rest& rest) { rests_[fill[first]++] = rest; });
-    }
-    // Sort and deduplicate each bucket, closing the gaps as we go. Buckets hold a handful of keys: a plain
-    // loop beats std::unique and std::copy, which call memcmp and memmove for each bucket.
-    std::uint32_t out = 0;
-    for (std::size_t v = 0; v < num_vertices; ++v) {
-      const std::uint32_t begin = offsets_[v];
-      const std::uint32_t end = offsets_[v + 1];
-      std::sort(rests_.begin() + begin, rests_.begin() + end);
-      offsets_[v] = out;
-      for (std::uint32_t i = begin; i < end; ++i)
-        if (i == begin || !equal(rests_[i], rests_[i - 1])) rests_[out++] = rests_[i];
-    }
-    offsets_[num_vertices] = out;
-    rests_.resize(out);
-    reserve_with_huge_pages(payloads_, out);
-    payloads_.assign(out, Payload{});
-  }
-
-  Payload& at(std::uint32_t first, const Rest& rest) {
-    for (std::uint32_t i = offsets_[first]; i < offsets_[first + 1]; ++i)
-      if (equal(rests_[i], rest)) return payloads_[i];
-    throw std::logic_error("build_hex_mesh: key missing from its bucket");
-  }
-
-  [[nodiscard]] std::size_t size() const { return rests_.size(); }
-
- private:
-  static bool equal(const Rest& a, const Rest& b) {
-    for (std::size_t i = 0; i < N; ++i)
-      if (a[i] != b[i]) return false;
-    return true;
-  }
-
-  std::vector<std::uint32_t> offsets_;
-  std::vector<Rest> rests_;
-  std::vector<Payload> payloads_;
-};
-
-// Keys are split three times each (count, fill, look up), tens of millions of times for a big mesh: a
-// sorting network for the 2 and 4 vertices of edges and faces instead of std::sort's general loop.
-template <std::size_t M>
-void sort_key(std::array<std::uint32_t, M>& key) {
-  const auto order = [&key](std::size_t i, std::size_t j) {
-    if (key[j] < key[i]) std::swap(key[i], key[j]);
-  };
-  if constexpr (M == 2) {
-    order(0, 1);
-  } else if constexpr (M == 4) {
-    order(0, 1);
-    order(2, 3);
-    order(0, 2);
-    order(1, 3);
-    order(1, 2);
-  } else {
-    std::sort(key.begin(), key.end());
-  }
-}
-
-template <std::size_t M>
-std::pair<std::uint32_t, std::array<std::uint32_t, M - 1>> split_key(std::array<std::uint32_t, M> key) {
-  sort_key(key);
-  std::array<std::uint32_t, M - 1> rest;
-  std::copy(key.begin() + 1, key.end(), rest.begin());
-  return {key[0], rest};
-}
-
-std::array<std::uint32_t, 2> edge_key(const std::array<std::uint32_t, 8>& hex, int edge) {
-  return {hex[reference_hex::edge_corners[edge][0]], hex[reference_hex::edge_corners[edge][1]]};
-}
-
-std::array<std::uint32_t, 4> face_key(const std::array<std::uint32_t, 8>& hex, int face) {
-  std::array<std::uint32_t, 4> key;
-  for (int i = 0; i < 4; ++i) key[i] = hex[reference_hex::face_corners[face][i]];
-  return key;
-}
-
-// A quad's faces in the face table: up to two quads on the same 4 vertices, each with the code of its
-// cycle (see diagonal_code).
-struct FaceSlot {
-  std::array<QuadHandle, 2> quads;
-  std::array<std::uint8_t, 2> cycle{};
-};
-
-// Which of the 3 cycles on 4 distinct vertices `key` is, up to rotation and reversal: a cycle is fixed by
-// the vertex diagonally opposite the smallest one, and the code is that vertex's place in the sorted rest.
-// Comparing codes is same_cycle without reading the quad back from the kernel.
-std::uint8_t diagonal_code(const std::array<std::uint32_t, 4>& key, const std::array<std::uint32_t, 3>& rest) {
-  int smallest = 0;
-  for (int i = 1; i < 4; ++i)
-    if (key[i] < key[smallest]) smallest = i;
-  const std::uint32_t opposite = key[(smallest + 2) % 4];
-  return static_cast<std::uint8_t>(opposite == rest[0] ? 0 : opposite == rest[1] ? 1 : 2);
+std::array<VertexHandle, 4> face_cycle(const std::array<std::uint32_t, 8>& hex, int face) {
+  std::array<VertexHandle, 4> cycle;
+  for (int i = 0; i < 4; ++i) cycle[i] = VertexHandle(hex[reference_hex::face_corners[face][i]]);
+  return cycle;
 }
 
 bool has_repeated_corner(const std::array<std::uint32_t, 8>& hex) {
-  std::array<std::uint32_t, 8> sorted = hex;
-  std::sort(sorted.begin(), sorted.end());
-  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+  for (int i = 0; i < 8; ++i)
+    for (int j = i + 1; j < 8; ++j)
+      if (hex[i] == hex[j]) return true;
+  return false;
 }
 
 void check_source(const HexMeshSource& source) {
@@ -143,104 +40,134 @@ void check_source(const HexMeshSource& source) {
                                 std::to_string(source.hexes.size()) + " hexes");
 }
 
+// The hexes with a repeated corner, by file position, each with its finding.
+std::vector<std::size_t> hexes_left_out(const HexMeshSource& source, std::vector<Finding>& findings) {
+  std::vector<std::size_t> left_out;
+  for (std::size_t h = 0; h < source.hexes.size(); ++h) {
+    if (!has_repeated_corner(source.hexes[h])) continue;
+    left_out.push_back(h);
+    Finding finding;
+    finding.severity = Severity::error;
+    finding.code = "hex-repeated-vertex";
+    finding.message = "hex " + std::to_string(h) + " of the input repeats a corner vertex; it was left out";
+    finding.file_elements = {h};
+    findings.push_back(std::move(finding));
+  }
+  return left_out;
+}
+
+// Room for the edges and quads of a mesh of `hexes` hexes shaped like a cube, n^3 hexes, which has
+// 3n^3 + 6n^2 + 3n edges and 3n^3 + 3n^2 quads; other shapes have more per hex and grow the arrays.
+std::pair<std::size_t, std::size_t> expected_edges_and_quads(std::size_t hexes) {
+  const auto n = static_cast<std::size_t>(std::ceil(std::cbrt(static_cast<double>(hexes))));
+  return {3 * hexes + 6 * n * n + 3 * n + 12, 3 * hexes + 3 * n * n + 6};
+}
+
+// Builds the kernel hex by hex, finding each face's quad and each side's edge in the kernel's own upward
+// lists (the edges at a vertex, the quads at an edge), so no table of all faces or edges is kept.
+class KernelBuilder {
+ public:
+  KernelBuilder(HexTopology& topology, std::vector<Finding>& findings) : t_(topology), findings_(findings) {}
+
+  // Face f of input hex h: the quad made for the same cycle when it has room for one more hex, else a new
+  // quad (with a finding when another quad is on the same 4 vertices).
+  QuadHandle quad_for(const std::array<VertexHandle, 4>& cycle, std::size_t h, int f) {
+    // A quad with this cycle has all 4 of its sides, side 0 included, so one list holds every candidate.
+    std::array<EdgeHandle, 4> sides{t_.find_edge(cycle[0], cycle[1]), {}, {}, {}};
+    QuadHandle reusable;
+    QuadHandle first_on_vertices;  // the oldest quad on the same 4 vertices, whatever its cycle
+    const auto note_same_vertices = [&](QuadHandle q) {
+      if (!first_on_vertices.is_valid() || q < first_on_vertices) first_on_vertices = q;
+    };
+    if (sides[0].is_valid()) {
+      const QuadsAtEdge at = t_.quads_at_edge(sides[0]);
+      for (auto it = at.begin(); it != at.end(); ++it) {
+        // q has this side at it.side(): it is on the same 4 vertices when its opposite side joins
+        // cycle[2] and cycle[3], and in the same cycle when its next side joins cycle[1] and cycle[2] or
+        // cycle[3] and cycle[0] (not a diagonal).
+        const QuadHandle q = *it;
+        if (!joins(side_of(q, it.side() + 2), cycle[2], cycle[3])) continue;
+        note_same_vertices(q);
+        const auto next = side_of(q, it.side() + 1);
+        const bool same_cycle = joins(next, cycle[1], cycle[2]) || joins(next, cycle[3], cycle[0]);
+        if (same_cycle && t_.num_quad_hexes(q) < 2 && (!reusable.is_valid() || reusable < q)) reusable = q;
+      }
+      if (reusable.is_valid()) return reusable;
+    }
+    // Of the other two cycles on these 4 vertices, each has side 0 or side 3 of this one.
+    sides[3] = t_.find_edge(cycle[3], cycle[0]);
+    if (sides[3].is_valid()) {
+      const QuadsAtEdge at = t_.quads_at_edge(sides[3]);
+      for (auto it = at.begin(); it != at.end(); ++it)
+        if (joins(side_of(*it, it.side() + 2), cycle[1], cycle[2])) note_same_vertices(*it);
+    }
+    for (int i = 0; i < 4; ++i) {
+      if (i == 1 || i == 2) sides[i] = t_.find_edge(cycle[i], cycle[i + 1]);
+      if (!sides[i].is_valid()) sides[i] = t_.add_edge_unchecked(cycle[i], cycle[(i + 1) % 4]);
+    }
+    const QuadHandle quad = t_.add_quad_unchecked(cycle, sides);
+    if (first_on_vertices.is_valid()) report_second_quad(first_on_vertices, quad, h, f);
+    return quad;
+  }
+
+ private:
+  // The ends of side i (mod 4) of quad q.
+  [[nodiscard]] std::array<VertexHandle, 2> side_of(QuadHandle q, std::uint32_t i) const {
+    return t_.edge_vertices(t_.quad_edges(q)[i % 4]);
+  }
+
+  static bool joins(const std::array<VertexHandle, 2>& ends, VertexHandle a, VertexHandle b) {
+    return (ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a);
+  }
+
+  void report_second_quad(QuadHandle first, QuadHandle quad, std::size_t h, int f) {
+    Finding finding;
+    const bool full = t_.num_quad_hexes(first) == 2;
+    finding.code = full ? "face-on-more-than-two-hexes" : "face-vertex-order-mismatch";
+    finding.message = "face " + std::to_string(f) + " of input hex " + std::to_string(h) +
+                      (full ? " is already shared by two hexes; it got a quad of its own"
+                            : " has the vertices of another hex's face in a different cyclic order");
+    finding.file_elements = {h};
+    finding.quads = {first, quad};
+    findings_.push_back(std::move(finding));
+  }
+
+  HexTopology& t_;
+  std::vector<Finding>& findings_;
+};
+
 }  // namespace
 
 BuildResult build_hex_mesh(const HexMeshSource& source) {
   check_source(source);
   BuildResult result;
   const std::size_t num_points = source.points.size();
-
-  std::vector<std::size_t> kept;  // file positions of the hexes that are built
-  kept.reserve(source.hexes.size());
-  for (std::size_t h = 0; h < source.hexes.size(); ++h) {
-    if (!has_repeated_corner(source.hexes[h])) {
-      kept.push_back(h);
-      continue;
-    }
-    Finding finding;
-    finding.severity = Severity::error;
-    finding.code = "hex-repeated-vertex";
-    finding.message = "hex " + std::to_string(h) + " of the input repeats a corner vertex; it was left out";
-    finding.file_elements = {h};
-    result.findings.push_back(std::move(finding));
-  }
-
-  const auto for_each_edge_key = [&](const auto& visit) {
-    for (std::size_t h : kept)
-      for (int e = 0; e < 12; ++e) {
-        const auto [first, rest] = split_key(edge_key(source.hexes[h], e));
-        visit(first, rest);
-      }
-  };
-  const auto for_each_face_key = [&](const auto& visit) {
-    for (std::size_t h : kept)
-      for (int f = 0; f < 6; ++f) {
-        const auto [first, rest] = split_key(face_key(source.hexes[h], f));
-        visit(first, rest);
-      }
-  };
-  VertexBucketedTable<1, EdgeHandle> edges(num_points, for_each_edge_key);
-  VertexBucketedTable<3, FaceSlot> faces(num_points, for_each_face_key);
+  const std::vector<std::size_t> left_out = hexes_left_out(source, result.findings);
+  const std::size_t num_kept = source.hexes.size() - left_out.size();
 
   // The kernel is built directly, without the per-entity checks of its add_*: every precondition holds by
   // construction (corners are distinct, a quad is made from a hex face's own cycle and reused only for the
-  // same cycle on fewer than 2 hexes).
+  // same cycle on fewer than 2 hexes, an edge only made where none joins its vertices).
   HexTopology topology;
-  topology.reserve(num_points, edges.size(), faces.size(), kept.size());
+  const auto [edges, quads] = expected_edges_and_quads(num_kept);
+  topology.reserve(num_points, edges, quads, num_kept);
   for (std::size_t i = 0; i < num_points; ++i) topology.add_vertex();
-
-  auto vertex = [](std::uint32_t i) { return VertexHandle(i); };
-  auto edge_between = [&](std::uint32_t a, std::uint32_t b) {
-    const auto [first, rest] = split_key(std::array<std::uint32_t, 2>{a, b});
-    EdgeHandle& e = edges.at(first, rest);
-    if (!e.is_valid()) e = topology.add_edge_unchecked(vertex(a), vertex(b));
-    return e;
-  };
+  KernelBuilder builder(topology, result.findings);
 
   std::vector<int> hex_labels;
-  if (!source.hex_labels.empty()) reserve_with_huge_pages(hex_labels, kept.size());
-  for (std::size_t h : kept) {
-    const auto& corners = source.hexes[h];
-    std::array<QuadHandle, 6> quads;
-    for (int f = 0; f < 6; ++f) {
-      const auto key = face_key(corners, f);
-      const auto [first, rest] = split_key(key);
-      FaceSlot& made = faces.at(first, rest);
-      const std::uint8_t cycle_code = diagonal_code(key, rest);
-      // Reuse the quad made for this vertex set if it has the same cycle and room for one more hex.
-      QuadHandle quad;
-      for (int c = 0; c < 2; ++c)
-        if (made.quads[c].is_valid() && made.cycle[c] == cycle_code && topology.num_quad_hexes(made.quads[c]) < 2)
-          quad = made.quads[c];
-      if (!quad.is_valid()) {
-        std::array<VertexHandle, 4> cycle;
-        std::array<EdgeHandle, 4> sides;
-        for (int i = 0; i < 4; ++i) {
-          cycle[i] = vertex(key[i]);
-          sides[i] = edge_between(key[i], key[(i + 1) % 4]);
-        }
-        quad = topology.add_quad_unchecked(cycle, sides);
-        if (made.quads[0].is_valid()) {
-          Finding finding;
-          finding.code = topology.num_quad_hexes(made.quads[0]) == 2 ? "face-on-more-than-two-hexes"
-                                                                     : "face-vertex-order-mismatch";
-          finding.message = "face " + std::to_string(f) + " of input hex " + std::to_string(h) +
-                            (finding.code == "face-on-more-than-two-hexes"
-                                 ? " is already shared by two hexes; it got a quad of its own"
-                                 : " has the vertices of another hex's face in a different cyclic order");
-          finding.file_elements = {h};
-          finding.quads = {made.quads[0], quad};
-          result.findings.push_back(std::move(finding));
-        }
-        const int c = made.quads[0].is_valid() ? 1 : 0;
-        made.quads[c] = quad;
-        made.cycle[c] = cycle_code;
-      }
-      quads[f] = quad;
+  if (!source.hex_labels.empty()) reserve_with_huge_pages(hex_labels, num_kept);
+  auto next_left_out = left_out.begin();
+  for (std::size_t h = 0; h < source.hexes.size(); ++h) {
+    if (next_left_out != left_out.end() && *next_left_out == h) {
+      ++next_left_out;
+      continue;
     }
+    const auto& corners = source.hexes[h];
+    std::array<QuadHandle, 6> hex_quads;
+    for (int f = 0; f < 6; ++f) hex_quads[f] = builder.quad_for(face_cycle(corners, f), h, f);
     std::array<VertexHandle, 8> hv;
-    for (int i = 0; i < 8; ++i) hv[i] = vertex(corners[i]);
-    topology.add_hex_unchecked(hv, quads);
+    for (int i = 0; i < 8; ++i) hv[i] = VertexHandle(corners[i]);
+    topology.add_hex_unchecked(hv, hex_quads);
     if (!source.hex_labels.empty()) hex_labels.push_back(source.hex_labels[h]);
   }
 

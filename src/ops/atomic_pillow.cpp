@@ -162,7 +162,7 @@ Pillow find_pillow(const HexMesh& mesh, HexHandle h) {
   const auto top_vertices = t.quad_vertices(p.top);
   std::copy(top_vertices.begin(), top_vertices.end(), p.inner_vertices.begin());
   for (VertexHandle v : p.inner_vertices) {
-    const std::vector<EdgeHandle> at_v = t.edges_at_vertex(v);
+    const std::vector<EdgeHandle> at_v = t.edges_at_vertex(v).to_vector();
     if (at_v.size() != 3)
       throw OperationError(ap_inverse, "inner-vertex-private",
                            "vertex " + std::to_string(v.index()) + " of the pillow's inner quad " +

@@ -25,12 +25,7 @@ bool is_interior_edge_with_three_hexes(const HexTopology& t, EdgeHandle e) {
 }
 
 EdgeHandle edge_between(const HexTopology& t, VertexHandle u, VertexHandle w) {
-  if (!w.is_valid()) return {};
-  for (EdgeHandle e : t.edges_at_vertex(u)) {
-    const auto ends = t.edge_vertices(e);
-    if (ends[0] == w || ends[1] == w) return e;
-  }
-  return {};
+  return w.is_valid() ? t.find_edge(u, w) : EdgeHandle{};
 }
 
 }  // namespace

@@ -373,21 +373,6 @@ CompactionMap HexTopology::compact() {
 
 // ---- incidences ---------------------------------------------------------------------------------------
 
-std::array<VertexHandle, 2> HexTopology::edge_vertices(EdgeHandle e) const {
-  return {edge_vertices_[2 * std::size_t{e.index()}], edge_vertices_[2 * std::size_t{e.index()} + 1]};
-}
-
-std::array<VertexHandle, 4> HexTopology::quad_vertices(QuadHandle q) const {
-  return {quad_vertex(q, 0), quad_vertex(q, 1), quad_vertex(q, 2), quad_vertex(q, 3)};
-}
-
-std::vector<EdgeHandle> HexTopology::edges_at_vertex(VertexHandle v) const {
-  std::vector<EdgeHandle> result;
-  for (std::uint32_t slot = vertex_first_edge_slot_[v.index()]; slot != no_slot; slot = edge_next_slot_[slot])
-    result.emplace_back(slot / 2);
-  return result;
-}
-
 std::size_t HexTopology::edge_valence(EdgeHandle e) const {
   std::size_t count = 0;
   for (std::uint32_t slot = edge_first_quad_slot_[e.index()]; slot != no_slot; slot = quad_next_slot_[slot]) ++count;

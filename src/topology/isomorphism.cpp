@@ -500,7 +500,7 @@ class Matcher {
 
   std::vector<EdgeHandle> quadless_candidates(EdgeHandle e) const {
     for (VertexHandle v : a_.edge_vertices(e))
-      if (is_mapped(vertex_kind, v.index())) return b_.edges_at_vertex(VertexHandle(image(vertex_kind, v.index())));
+      if (is_mapped(vertex_kind, v.index())) return b_.edges_at_vertex(VertexHandle(image(vertex_kind, v.index()))).to_vector();
     return quadless_edges_b_;
   }
 

@@ -2,7 +2,8 @@
 //
 // This is the one place that identifies entities by their vertices, as vertex-list file formats require:
 // hex faces with the same 4 vertices in the same cycle become one quad, hex edges with the same 2 vertices
-// one edge. It runs in time linear in the mesh (entities are bucketed by their smallest vertex).
+// one edge. It runs in time linear in the mesh: what already exists is found in the kernel's own upward
+// lists (the quads at a face's first side, the edges at a side's first vertex), a handful of entries each.
 // Input it cannot turn into the kernel's states is reported, not guessed at: a hex with a repeated corner is
 // left out, and a face already on two hexes gets a quad of its own for each further hex.
 #pragma once

@@ -98,24 +98,28 @@ class HandleRange {
   std::uint32_t end_;
 };
 
-/// The quads that have an edge as a side, read straight from the kernel's lists without allocating: a
-/// forward range of QuadHandle, valid until the topology changes. HexTopology::quads_at_edge returns it.
-class QuadsAtEdge {
+/// The entities threaded on one of the kernel's upward lists (the quads at an edge, the edges at a vertex),
+/// read straight from the list without allocating: a forward range of H, valid until the topology changes.
+/// A list links slots, one per downward incidence: slot s is side s % SlotsPerEntity of entity s / SlotsPerEntity.
+template <class H, std::uint32_t SlotsPerEntity>
+class SlotChain {
  public:
-  static constexpr std::uint32_t end_slot = Handle<QuadTag>::invalid_index;
+  static constexpr std::uint32_t end_slot = 0xffffffffU;
 
   class iterator {
    public:
-    using value_type = QuadHandle;
+    using value_type = H;
     using difference_type = std::ptrdiff_t;
-    using reference = QuadHandle;
+    using reference = H;
     using pointer = void;
     using iterator_category = std::input_iterator_tag;  // yields values, not references
     using iterator_concept = std::forward_iterator_tag;
 
     iterator() = default;
     iterator(const std::uint32_t* next_slot, std::uint32_t slot) : next_slot_(next_slot), slot_(slot) {}
-    QuadHandle operator*() const { return QuadHandle(slot_ / 4); }  // a slot is 4 * quad + side
+    H operator*() const { return H(slot_ / SlotsPerEntity); }
+    /// Which of the entity's sides (an edge's end, a quad's side) links it into the list.
+    [[nodiscard]] std::uint32_t side() const { return slot_ % SlotsPerEntity; }
     iterator& operator++() {
       slot_ = next_slot_[slot_];
       return *this;
@@ -132,7 +136,7 @@ class QuadsAtEdge {
     std::uint32_t slot_ = end_slot;
   };
 
-  QuadsAtEdge(const std::uint32_t* next_slot, std::uint32_t first_slot) : next_slot_(next_slot), first_(first_slot) {}
+  SlotChain(const std::uint32_t* next_slot, std::uint32_t first_slot) : next_slot_(next_slot), first_(first_slot) {}
   [[nodiscard]] iterator begin() const { return {next_slot_, first_}; }
   [[nodiscard]] iterator end() const { return {next_slot_, end_slot}; }
   [[nodiscard]] bool empty() const { return first_ == end_slot; }
@@ -142,12 +146,17 @@ class QuadsAtEdge {
     for (auto it = begin(); it != end(); ++it) ++n;
     return n;
   }
-  [[nodiscard]] std::vector<QuadHandle> to_vector() const { return {begin(), end()}; }
+  [[nodiscard]] std::vector<H> to_vector() const { return {begin(), end()}; }
 
  private:
   const std::uint32_t* next_slot_;
   std::uint32_t first_;
 };
+
+/// The quads that have an edge as a side (HexTopology::quads_at_edge).
+using QuadsAtEdge = SlotChain<QuadHandle, 4>;
+/// The edges that have a vertex as an end (HexTopology::edges_at_vertex).
+using EdgesAtVertex = SlotChain<EdgeHandle, 2>;
 
 class HexTopology {
  public:
@@ -214,9 +223,13 @@ class HexTopology {
   CompactionMap compact();
 
   // ---- downward incidences ----------------------------------------------------------------------------
-  [[nodiscard]] std::array<VertexHandle, 2> edge_vertices(EdgeHandle e) const;
+  [[nodiscard]] std::array<VertexHandle, 2> edge_vertices(EdgeHandle e) const {
+    return {edge_vertices_[2 * std::size_t{e.index()}], edge_vertices_[2 * std::size_t{e.index()} + 1]};
+  }
   /// The quad's 4 vertices in cyclic order (held as its edges and the direction each is traversed in).
-  [[nodiscard]] std::array<VertexHandle, 4> quad_vertices(QuadHandle q) const;
+  [[nodiscard]] std::array<VertexHandle, 4> quad_vertices(QuadHandle q) const {
+    return {quad_vertex(q, 0), quad_vertex(q, 1), quad_vertex(q, 2), quad_vertex(q, 3)};
+  }
   /// Vertex i of quad q: the end of edge i that the cycle leaves from.
   [[nodiscard]] VertexHandle quad_vertex(QuadHandle q, int i) const {
     const std::size_t slot = 4 * std::size_t{q.index()} + static_cast<std::size_t>(i);
@@ -233,8 +246,17 @@ class HexTopology {
   }
 
   // ---- upward incidences ------------------------------------------------------------------------------
-  /// Every edge that has v as an end, in no particular order.
-  [[nodiscard]] std::vector<EdgeHandle> edges_at_vertex(VertexHandle v) const;
+  /// Every edge that has v as an end, in no particular order; a lazy range (.to_vector() for a list).
+  [[nodiscard]] EdgesAtVertex edges_at_vertex(VertexHandle v) const {
+    return {edge_next_slot_.data(), vertex_first_edge_slot_[v.index()]};
+  }
+  /// An edge joining a and b (the first on a's list), or an invalid handle when there is none.
+  [[nodiscard]] EdgeHandle find_edge(VertexHandle a, VertexHandle b) const {
+    const EdgesAtVertex at_a = edges_at_vertex(a);
+    for (auto it = at_a.begin(); it != at_a.end(); ++it)
+      if (edge_vertices_[2 * std::size_t{(*it).index()} + 1 - it.side()] == b) return *it;
+    return {};
+  }
   /// Every quad that has e as a side, in no particular order (use edge_star for the cyclic order); a lazy
   /// range (.to_vector() for a list).
   [[nodiscard]] QuadsAtEdge quads_at_edge(EdgeHandle e) const {
@@ -277,7 +299,7 @@ class HexTopology {
  private:
   // A slot names one downward incidence: (edge, end k) as 2e+k, (quad, side i) as 4q+i.
   static constexpr std::uint32_t no_slot = Handle<VertexTag>::invalid_index;
-  static_assert(no_slot == QuadsAtEdge::end_slot);
+  static_assert(no_slot == QuadsAtEdge::end_slot && no_slot == EdgesAtVertex::end_slot);
 
   void check_new_edge(VertexHandle a, VertexHandle b, const char* what) const;
   void check_new_quad(const std::array<VertexHandle, 4>& vertices, const std::array<EdgeHandle, 4>& edges,
