@@ -92,6 +92,25 @@ TEST(HexTopology, QueriesOnAGrid) {
   EXPECT_EQ(t.opposite_edge(shared, sides[0]), sides[2]);
 }
 
+TEST(HexTopology, FindEdgeAndTheEdgesAtAVertex) {
+  HexTopology t;
+  const VertexHandle a = t.add_vertex(), b = t.add_vertex(), c = t.add_vertex();
+  const EdgeHandle ab = t.add_edge(a, b), cb = t.add_edge(c, b);
+  EXPECT_EQ(t.find_edge(a, b), ab);
+  EXPECT_EQ(t.find_edge(b, a), ab);
+  EXPECT_EQ(t.find_edge(b, c), cb);
+  EXPECT_EQ(t.find_edge(c, b), cb);
+  EXPECT_FALSE(t.find_edge(a, c).is_valid());
+  EXPECT_EQ(t.edges_at_vertex(b).size(), 2u);
+  EXPECT_TRUE(t.edges_at_vertex(a).to_vector() == std::vector<EdgeHandle>{ab});
+  // side(): which end links the edge into the vertex's list (b is end 1 of ab and end 1 of cb).
+  for (auto it = t.edges_at_vertex(b).begin(); it != t.edges_at_vertex(b).end(); ++it)
+    EXPECT_EQ(t.edge_vertices(*it)[it.side()], b);
+  t.delete_edge(ab);
+  EXPECT_FALSE(t.find_edge(a, b).is_valid());
+  EXPECT_TRUE(t.edges_at_vertex(a).empty());
+}
+
 TEST(HexTopology, DeleteAndCompactKeepHandlesUntilCompaction) {
   HexMesh mesh = test::unit_cube();
   const HexHandle h(0);
