@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <set>
+#include <string>
 
 namespace hexdual {
 namespace {
@@ -50,6 +51,13 @@ void expect_one_edge_per_vertex_pair(const HexTopology& t) {
   }
 }
 
+// `built` has exactly one finding, with `code`, naming input hex `hex`.
+void expect_one_finding(const BuildResult& built, const std::string& code, std::size_t hex) {
+  ASSERT_EQ(built.findings.size(), 1u);
+  EXPECT_EQ(built.findings[0].code, code);
+  EXPECT_EQ(built.findings[0].file_elements, std::vector<std::size_t>{hex});
+}
+
 TEST(BuildHexMesh, TwoStackedCubesShareOneQuad) {
   HexMeshSource source = column(2);
   source.hexes = {cube(0, 4), cube(4, 8)};
@@ -73,10 +81,9 @@ TEST(BuildHexMesh, AFaceOnAThirdHexGetsAQuadOfItsOwn) {
   source.hexes = {cube(0, 4), cube(4, 8), cube(4, 12)};
   const BuildResult built = build_hex_mesh(source);
   const HexTopology& t = built.mesh.topology();
-  ASSERT_EQ(built.findings.size(), 1u);
+  expect_one_finding(built, "face-on-more-than-two-hexes", 2);
+  if (built.findings.empty()) return;
   const Finding& finding = built.findings[0];
-  EXPECT_EQ(finding.code, "face-on-more-than-two-hexes");
-  EXPECT_EQ(finding.file_elements, std::vector<std::size_t>{2});
   EXPECT_EQ(t.num_hexes(), 3u);
   // The third cube adds 4 verticals and 4 top edges, and all 6 of its faces as new quads.
   EXPECT_EQ(t.num_edges(), 28u);
@@ -105,10 +112,9 @@ TEST_P(OtherCycle, IsAnotherQuadWithAFinding) {
   source.hexes = {cube(0, 4), {bottom[0], bottom[1], bottom[2], bottom[3], 8, 9, 10, 11}};
   const BuildResult built = build_hex_mesh(source);
   const HexTopology& t = built.mesh.topology();
-  ASSERT_EQ(built.findings.size(), 1u);
+  expect_one_finding(built, "face-vertex-order-mismatch", 1);
+  if (built.findings.empty()) return;
   const Finding& finding = built.findings[0];
-  EXPECT_EQ(finding.code, "face-vertex-order-mismatch");
-  EXPECT_EQ(finding.file_elements, std::vector<std::size_t>{1});
   const std::vector<QuadHandle> middle = quads_on(t, middle_square);
   ASSERT_EQ(middle.size(), 2u);
   const QuadHandle lower_top = t.hex_quads(HexHandle(0))[5];
@@ -144,9 +150,7 @@ TEST(BuildHexMesh, AHexWithARepeatedCornerIsLeftOutAndTheLabelsFollow) {
   source.hexes = {cube(0, 4), {4, 5, 6, 6, 8, 9, 10, 11}, cube(8, 12)};
   source.hex_labels = {7, 8, 9};
   const BuildResult built = build_hex_mesh(source);
-  ASSERT_EQ(built.findings.size(), 1u);
-  EXPECT_EQ(built.findings[0].code, "hex-repeated-vertex");
-  EXPECT_EQ(built.findings[0].file_elements, std::vector<std::size_t>{1});
+  expect_one_finding(built, "hex-repeated-vertex", 1);
   const HexMesh& mesh = built.mesh;
   ASSERT_EQ(mesh.topology().num_hexes(), 2u);
   EXPECT_EQ(mesh.hex_label(HexHandle(0)), 7);
