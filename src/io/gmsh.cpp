@@ -255,7 +255,7 @@ class GmshReader {
     source.hexes = std::move(hexes_);
     source.hex_labels = std::move(hex_labels_);
     report_.format = "gmsh";
-    return detail::build_read_result(source, std::move(report_));
+    return detail::build_read_result(std::move(source), std::move(report_));
   }
 
   TextCursor cursor_;

@@ -78,7 +78,7 @@ class MeditReader {
     check_deferred_indices();
     cursor_.finish_progress();
     report_.format = "medit";
-    return detail::build_read_result(source_, std::move(report_));
+    return detail::build_read_result(std::move(source_), std::move(report_));
   }
 
  private:

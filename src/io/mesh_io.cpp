@@ -253,8 +253,8 @@ HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_n
   return lists;
 }
 
-ReadResult build_read_result(const HexMeshSource& source, ReadReport report) {
-  BuildResult built = build_hex_mesh(source);
+ReadResult build_read_result(HexMeshSource&& source, ReadReport report) {
+  BuildResult built = build_hex_mesh(std::move(source));
   report.findings.insert(report.findings.end(), std::make_move_iterator(built.findings.begin()),
                          std::make_move_iterator(built.findings.end()));
   return ReadResult{std::move(built.mesh), std::move(report)};

@@ -19,8 +19,8 @@ namespace hexdual::detail {
 /// and `format_name` when representable_as_vertex_lists finds any.
 [[nodiscard]] HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_name);
 
-/// Builds the mesh from what a reader parsed; corner indices must already be checked.
-[[nodiscard]] ReadResult build_read_result(const HexMeshSource& source, ReadReport report);
+/// Builds the mesh from what a reader parsed (its points are moved); corner indices must already be checked.
+[[nodiscard]] ReadResult build_read_result(HexMeshSource&& source, ReadReport report);
 
 void write_medit_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
 void write_vtk_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);

@@ -467,7 +467,7 @@ class VtkReader {
     }
     source.point_labels = std::move(point_labels_);
     report_.format = "vtk";
-    return detail::build_read_result(source, std::move(report_));
+    return detail::build_read_result(std::move(source), std::move(report_));
   }
 
   TextCursor cursor_;

@@ -136,9 +136,8 @@ class KernelBuilder {
   std::vector<Finding>& findings_;
 };
 
-}  // namespace
-
-BuildResult build_hex_mesh(const HexMeshSource& source) {
+// The build; the points and point labels are moved out of `movable` when it is given (it is then `source`).
+BuildResult build(const HexMeshSource& source, HexMeshSource* movable) {
   check_source(source);
   BuildResult result;
   const std::size_t num_points = source.points.size();
@@ -172,16 +171,27 @@ BuildResult build_hex_mesh(const HexMeshSource& source) {
   }
 
   std::vector<Vec3> positions;
-  reserve_with_huge_pages(positions, num_points);
-  positions.assign(source.points.begin(), source.points.end());
   std::vector<int> vertex_labels;
-  if (!source.point_labels.empty()) {
-    reserve_with_huge_pages(vertex_labels, num_points);
-    vertex_labels.assign(source.point_labels.begin(), source.point_labels.end());
+  if (movable != nullptr) {
+    positions = std::move(movable->points);
+    vertex_labels = std::move(movable->point_labels);
+  } else {
+    reserve_with_huge_pages(positions, num_points);
+    positions.assign(source.points.begin(), source.points.end());
+    if (!source.point_labels.empty()) {
+      reserve_with_huge_pages(vertex_labels, num_points);
+      vertex_labels.assign(source.point_labels.begin(), source.point_labels.end());
+    }
   }
   result.mesh = HexMesh::from_parts(std::move(topology), std::move(positions), std::move(vertex_labels),
                                     std::move(hex_labels));
   return result;
 }
+
+}  // namespace
+
+BuildResult build_hex_mesh(const HexMeshSource& source) { return build(source, nullptr); }
+
+BuildResult build_hex_mesh(HexMeshSource&& source) { return build(source, &source); }
 
 }  // namespace hexdual

@@ -33,5 +33,8 @@ struct BuildResult {
 /// Builds vertices (one per point, same order), edges, quads and hexes (same order, less those left out).
 /// Throws std::invalid_argument when a corner index is out of range or a label array has the wrong size.
 [[nodiscard]] BuildResult build_hex_mesh(const HexMeshSource& source);
+/// The same, moving the points and point labels into the mesh instead of copying them (the readers' way:
+/// a million points are 24 MB). `source` is left valid but unspecified.
+[[nodiscard]] BuildResult build_hex_mesh(HexMeshSource&& source);
 
 }  // namespace hexdual
