@@ -173,5 +173,27 @@ TEST(BuildHexMesh, ALongBarGrowsBeyondTheCubeShapedReservation) {
     EXPECT_EQ(t.hex_quads(HexHandle(k))[5], t.hex_quads(HexHandle(k + 1))[4]) << "level " << k + 1;
 }
 
+TEST(BuildHexMesh, MovingTheSourceGivesTheSameMesh) {
+  HexMeshSource source = column(2);
+  source.hexes = {cube(0, 4), cube(4, 8)};
+  source.point_labels.assign(source.points.size(), 0);
+  source.point_labels[5] = 3;
+  source.hex_labels = {1, 2};
+  const HexMeshSource kept = source;
+  const BuildResult copied = build_hex_mesh(kept);
+  const BuildResult moved = build_hex_mesh(std::move(source));
+  const HexTopology& t = moved.mesh.topology();
+  ASSERT_EQ(t.num_vertices(), kept.points.size());
+  for (VertexHandle v : t.vertices()) {
+    EXPECT_EQ(moved.mesh.position(v), kept.points[v.index()]);
+    EXPECT_EQ(moved.mesh.vertex_label(v), kept.point_labels[v.index()]);
+    EXPECT_EQ(copied.mesh.position(v), kept.points[v.index()]);
+  }
+  EXPECT_EQ(moved.mesh.hex_label(HexHandle(1)), 2);
+  EXPECT_EQ(t.num_quads(), copied.mesh.topology().num_quads());
+  for (HexHandle h : t.hexes())
+    for (int f = 0; f < 6; ++f) EXPECT_EQ(t.hex_quads(h)[f], copied.mesh.topology().hex_quads(h)[f]);
+}
+
 }  // namespace
 }  // namespace hexdual
