@@ -275,12 +275,14 @@ class TextCursor {
     return count;
   }
 
-  // The number whose 8 decimal digits (values 0 to 9) are the bytes of `digits`, the first in the lowest byte:
-  // pairs, then quadruples, then the whole, each step one multiplication.
+  // The number whose 8 decimal digits (values 0 to 9) are the bytes of `digits`, the first in the lowest byte.
+  // First each byte pair becomes 10 a + b (in its lower byte); then two multiplications place the four pairs,
+  // times 10^6, 10^4, 10^2 and 1, in the upper 32 bits, which hold at most 99999999.
   static std::uint64_t eight_digits_value(std::uint64_t digits) {
-    const std::uint64_t pairs = (digits * 10 + (digits >> 8)) & 0x00ff00ff00ff00ffu;  // 10 a + b in each 16 bits
-    const std::uint64_t quads = (pairs * 100 + (pairs >> 16)) & 0x0000ffff0000ffffu;  // 100 ab + cd in each 32
-    return (quads * 10000 + (quads >> 32)) & 0xffffffffu;
+    const std::uint64_t pairs = digits * 10 + (digits >> 8);
+    const std::uint64_t pairs_0_2 = pairs & 0x000000ff000000ffu;
+    const std::uint64_t pairs_1_3 = (pairs >> 16) & 0x000000ff000000ffu;
+    return (pairs_0_2 * (100 + (std::uint64_t{1000000} << 32)) + pairs_1_3 * (1 + (std::uint64_t{10000} << 32))) >> 32;
   }
 
   template <class Int>
