@@ -4,7 +4,8 @@ include(GoogleTest)
 # C++ tests mirror the source tree: tests/<layer>/<name>_test.cpp.
 file(GLOB_RECURSE HEXDUAL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(hexdual_tests ${HEXDUAL_TEST_SOURCES} test_support.cpp)
-target_include_directories(hexdual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# src/ too: some tests check internal pieces (e.g. io/text_cursor.h).
+target_include_directories(hexdual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hexdual_tests PRIVATE hexdual_lib GTest::gtest_main)
 target_compile_definitions(hexdual_tests PRIVATE
   HEXDUAL_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"

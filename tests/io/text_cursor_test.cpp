@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "../../src/io/text_cursor.h"
+#include "io/text_cursor.h"
 
 namespace hexdual {
 namespace {
