@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "io/text_cursor.h"
@@ -42,23 +43,17 @@ std::string_view without_plus(std::string_view token) {
   return token;
 }
 
-template <class Int>
-Expected expected_integer(std::string_view token, Int& value) {
+// What TextCursor::read_integer (Number integral) or read_double must report for `token`, by std::from_chars.
+template <class Number>
+Expected expected_number(std::string_view token, Number& value) {
   const std::string_view digits = without_plus(token);
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (error == std::errc::result_out_of_range) return {false, "a number '" + shown(digits) + "' is out of range"};
+  const std::string kind = std::is_integral_v<Number> ? "an integer" : "a number";
   if (error != std::errc() || end != digits.data() + digits.size())
-    return {false, "expected a number (an integer), found '" + shown(digits) + "'"};
-  return {true, ""};
-}
-
-Expected expected_double(std::string_view token, double& value) {
-  const std::string_view digits = without_plus(token);
-  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (error == std::errc::result_out_of_range) return {false, "a number '" + shown(digits) + "' is out of range"};
-  if (error != std::errc() || end != digits.data() + digits.size())
-    return {false, "expected a number (a number), found '" + shown(digits) + "'"};
-  if (!std::isfinite(value)) return {false, "a number is not finite ('" + shown(digits) + "')"};
+    return {false, "expected a number (" + kind + "), found '" + shown(digits) + "'"};
+  if constexpr (std::is_floating_point_v<Number>)
+    if (!std::isfinite(value)) return {false, "a number is not finite ('" + shown(digits) + "')"};
   return {true, ""};
 }
 
@@ -102,7 +97,7 @@ void check_integer(const std::string& token) {
       token, [](TextCursor& cursor) { return cursor.read_integer<Int>("a number"); },
       [](const std::string& t) {
         Int value{};
-        const Expected expected = expected_integer<Int>(t, value);
+        const Expected expected = expected_number<Int>(t, value);
         return std::pair{expected, value};
       },
       [](Int a, Int b) { return a == b; });
@@ -114,7 +109,7 @@ void check_double(const std::string& token) {
       token, [](TextCursor& cursor) { return cursor.read_double("a number"); },
       [](const std::string& t) {
         double value = 0;
-        const Expected expected = expected_double(t, value);
+        const Expected expected = expected_number(t, value);
         return std::pair{expected, value};
       },
       // Bit for bit: -0 and 0 differ.
