@@ -429,15 +429,28 @@ QuadHandle HexTopology::other_quad_at_edge(HexHandle h, QuadHandle q, EdgeHandle
 
 EdgeStar HexTopology::edge_star(EdgeHandle e) const {
   EdgeStar star;
-  const std::vector<QuadHandle> all = quads_at_edge(e).to_vector();
-  if (all.empty()) return star;
+  edge_star(e, star);
+  return star;
+}
+
+void HexTopology::edge_star(EdgeHandle e, EdgeStar& star) const {
+  star.quads.clear();
+  star.hexes.clear();
+  star.closed = false;
+  star.complete = true;
+  const QuadsAtEdge all = quads_at_edge(e);
+  if (all.empty()) return;
   // Start a fan at one of its ends, so that a boundary edge is walked from boundary quad to boundary quad.
-  QuadHandle start = all.front();
-  for (QuadHandle q : all)
-    if (num_quad_hexes(q) < 2) {
+  QuadHandle start = *all.begin();
+  bool at_an_end = false;
+  std::size_t count = 0;
+  for (QuadHandle q : all) {
+    ++count;
+    if (!at_an_end && num_quad_hexes(q) < 2) {
       start = q;
-      break;
+      at_an_end = true;
     }
+  }
   QuadHandle current = start;
   HexHandle came_through;
   while (true) {
@@ -456,8 +469,7 @@ EdgeStar HexTopology::edge_star(EdgeHandle e) const {
     came_through = next_hex;
     current = next;
   }
-  star.complete = star.quads.size() == all.size();
-  return star;
+  star.complete = star.quads.size() == count;
 }
 
 std::vector<QuadHandle> HexTopology::boundary_quads() const {

@@ -47,28 +47,39 @@ CornerMask mask_in(const HexTopology& t, HexHandle h, const std::vector<VertexHa
   return mask;
 }
 
+/// The edge entities joining the ends of a reference edge: at most one side of each of the hex's two
+/// faces there (a quad's 4 vertices are distinct, so it has at most one side on a pair of them).
+struct EdgeEntities {
+  std::array<EdgeHandle, 2> edges;
+  int count = 0;
+  [[nodiscard]] bool contains(EdgeHandle e) const { return (count > 0 && edges[0] == e) || (count > 1 && edges[1] == e); }
+};
+
 /// The edge entities joining the ends of reference edge r, as the sides of h's two faces at r.
-std::vector<EdgeHandle> edge_entities(const HexTopology& t, HexHandle h, int r) {
+EdgeEntities edge_entities(const HexTopology& t, HexHandle h, int r) {
   static constexpr auto faces = face_masks();
   static constexpr auto edges = edge_masks();
   const auto corners = t.hex_vertices(h);
   const VertexHandle a = corners[reference_hex::edge_corners[r][0]];
   const VertexHandle b = corners[reference_hex::edge_corners[r][1]];
-  std::vector<EdgeHandle> result;
+  EdgeEntities result;
   for (int f = 0; f < 6; ++f) {
     if ((faces[f] & edges[r]) != edges[r]) continue;
     for (EdgeHandle e : t.quad_edges(t.hex_quads(h)[f])) {
       const auto ends = t.edge_vertices(e);
-      if ((ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)) result.push_back(e);
+      if (((ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)) && result.count < 2)
+        result.edges[static_cast<std::size_t>(result.count++)] = e;
     }
   }
   return result;
 }
 
 bool share_edge_entity(const HexTopology& t, HexHandle h1, int r1, HexHandle h2, int r2) {
-  const std::vector<EdgeHandle> first = edge_entities(t, h1, r1);
-  const std::vector<EdgeHandle> second = edge_entities(t, h2, r2);
-  return std::ranges::any_of(first, [&](EdgeHandle e) { return std::ranges::find(second, e) != second.end(); });
+  const EdgeEntities first = edge_entities(t, h1, r1);
+  const EdgeEntities second = edge_entities(t, h2, r2);
+  for (int i = 0; i < first.count; ++i)
+    if (second.contains(first.edges[static_cast<std::size_t>(i)])) return true;
+  return false;
 }
 
 bool meet_properly(const HexTopology& t, HexHandle h1, CornerMask mask1, HexHandle h2, CornerMask mask2) {

@@ -65,9 +65,10 @@ std::size_t count_hex_groups(const HexTopology& t, VertexHandle v, std::span<con
 }  // namespace
 
 void check_edge_manifold(const HexTopology& topology, FindingSink& sink) {
+  EdgeStar star;
   for (EdgeHandle e : topology.edges()) {
     if (topology.edge_valence(e) == 0) continue;  // dangling: reported elsewhere
-    const EdgeStar star = topology.edge_star(e);
+    topology.edge_star(e, star);
     const std::string problem = star_problem(topology, star);
     if (problem.empty()) continue;
     sink.report("non-manifold-edge", Severity::error, [&](Finding& f) {

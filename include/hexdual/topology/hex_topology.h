@@ -290,6 +290,8 @@ class HexTopology {
   [[nodiscard]] QuadHandle other_quad_at_edge(HexHandle h, QuadHandle q, EdgeHandle e) const;
   /// The quads around e in cyclic order, walking from quad to quad through the hexes.
   [[nodiscard]] EdgeStar edge_star(EdgeHandle e) const;
+  /// The same into `star`, reusing its lists' memory (for a pass over every edge).
+  void edge_star(EdgeHandle e, EdgeStar& star) const;
   /// Every live quad on exactly one hex.
   [[nodiscard]] std::vector<QuadHandle> boundary_quads() const;
 
