@@ -61,6 +61,24 @@ TEST(HexTopology, EdgeStarWalksCyclesAndFans) {
   EXPECT_EQ(inner.hexes.size(), 2u);
 }
 
+TEST(HexTopology, EdgeStarIntoAReusedStarStartsAfresh) {
+  PillowState s = make_pillow_state();
+  const HexTopology& t = s.mesh.topology();
+  const EdgeHandle fan_edge = t.quad_edges(s.q1)[0];
+  const EdgeHandle cycle_edge = t.quad_edges(t.opposite_quad(s.p1, s.q1))[0];
+  EdgeStar reused;
+  t.edge_star(cycle_edge, reused);
+  EXPECT_TRUE(reused.closed);
+  t.edge_star(fan_edge, reused);  // after a cycle: not closed, and only the fan's entities
+  const EdgeStar fresh = t.edge_star(fan_edge);
+  EXPECT_EQ(reused.closed, fresh.closed);
+  EXPECT_EQ(reused.complete, fresh.complete);
+  EXPECT_EQ(reused.quads, fresh.quads);
+  EXPECT_EQ(reused.hexes, fresh.hexes);
+  EXPECT_FALSE(reused.closed);
+  EXPECT_EQ(reused.quads.size(), 4u);
+}
+
 TEST(HexTopology, QueriesOnAGrid) {
   HexMeshSource source;
   // 2 x 1 x 1 hexes: points (i, j, k) for i in 0..2, j, k in 0..1.
