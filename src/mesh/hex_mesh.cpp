@@ -6,6 +6,7 @@
 
 #include "hexdual/mesh/edit_log.h"
 #include "hexdual/topology/huge_pages.h"
+#include "hexdual/topology/make_room.h"
 
 namespace hexdual {
 
@@ -36,6 +37,12 @@ Vec3 HexMesh::centroid(HexHandle h) const {
 namespace {
 
 // Sets labels[index] = label, allocating the (all-zero) label array on the first label that is not 0.
+/// Lets store_label(labels, _, capacity, label) go through without allocating.
+void make_room_for_label(std::vector<int>& labels, std::size_t capacity, int label) {
+  if (labels.empty() && label == 0) return;
+  if (labels.size() < capacity) make_room(labels, capacity - labels.size());
+}
+
 void store_label(std::vector<int>& labels, std::size_t index, std::size_t capacity, int label) {
   if (labels.empty() && label == 0) return;
   if (labels.size() < capacity) labels.resize(capacity, 0);
@@ -99,8 +106,12 @@ Edit describe_hex(const HexMesh& mesh, HexHandle h, Edit::Kind kind) {
 
 }  // namespace
 
+// Every edit allocates what it needs (room in the log, in the label arrays, in the kernel's arrays) before its
+// first change, so that it is all-or-nothing even when memory runs out.
+
 void HexMesh::set_position(VertexHandle v, const Vec3& p) {
   if (log_) {
+    log_.log->make_room_for_one();
     Edit edit = edit_of(Edit::Kind::set_position, v.index());
     edit.old_position = positions_[v.index()];
     edit.new_position = p;
@@ -110,7 +121,9 @@ void HexMesh::set_position(VertexHandle v, const Vec3& p) {
 }
 
 void HexMesh::set_vertex_label(VertexHandle v, int label) {
+  make_room_for_label(vertex_labels_, topology_.vertex_capacity(), label);
   if (log_) {
+    log_.log->make_room_for_one();
     Edit edit = edit_of(Edit::Kind::set_vertex_label, v.index());
     edit.old_label = vertex_label(v);
     edit.new_label = label;
@@ -120,7 +133,9 @@ void HexMesh::set_vertex_label(VertexHandle v, int label) {
 }
 
 void HexMesh::set_hex_label(HexHandle h, int label) {
+  make_room_for_label(hex_labels_, topology_.hex_capacity(), label);
   if (log_) {
+    log_.log->make_room_for_one();
     Edit edit = edit_of(Edit::Kind::set_hex_label, h.index());
     edit.old_label = hex_label(h);
     edit.new_label = label;
@@ -130,6 +145,9 @@ void HexMesh::set_hex_label(HexHandle h, int label) {
 }
 
 VertexHandle HexMesh::add_vertex(const Vec3& position, int label) {
+  if (log_) log_.log->make_room_for_one();
+  make_room(positions_, 1);
+  make_room_for_label(vertex_labels_, topology_.vertex_capacity() + std::size_t{1}, label);
   const VertexHandle v = topology_.add_vertex();
   positions_.push_back(position);
   if (!vertex_labels_.empty()) vertex_labels_.push_back(0);
@@ -144,18 +162,22 @@ VertexHandle HexMesh::add_vertex(const Vec3& position, int label) {
 }
 
 EdgeHandle HexMesh::add_edge(VertexHandle a, VertexHandle b) {
+  if (log_) log_.log->make_room_for_one();
   const EdgeHandle e = topology_.add_edge(a, b);
   if (log_) log_.log->record(describe_edge(topology_, e, Edit::Kind::add_edge));
   return e;
 }
 
 QuadHandle HexMesh::add_quad(const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e) {
+  if (log_) log_.log->make_room_for_one();
   const QuadHandle q = topology_.add_quad(v, e);
   if (log_) log_.log->record(describe_quad(topology_, q, Edit::Kind::add_quad));
   return q;
 }
 
 HexHandle HexMesh::add_hex(const std::array<VertexHandle, 8>& v, const std::array<QuadHandle, 6>& q, int label) {
+  if (log_) log_.log->make_room_for_one();
+  make_room_for_label(hex_labels_, topology_.hex_capacity() + std::size_t{1}, label);
   const HexHandle h = topology_.add_hex(v, q);
   if (!hex_labels_.empty()) hex_labels_.push_back(0);
   store_label(hex_labels_, h.index(), topology_.hex_capacity(), label);
@@ -164,6 +186,7 @@ HexHandle HexMesh::add_hex(const std::array<VertexHandle, 8>& v, const std::arra
 }
 
 void HexMesh::replace_hex_quad(HexHandle h, int face, QuadHandle q) {
+  if (log_) log_.log->make_room_for_one();
   const QuadHandle old = topology_.is_alive(h) && face >= 0 && face < 6 ? topology_.hex_quads(h)[face] : QuadHandle();
   topology_.replace_hex_quad(h, face, q);
   if (log_) {
@@ -176,6 +199,7 @@ void HexMesh::replace_hex_quad(HexHandle h, int face, QuadHandle q) {
 }
 
 void HexMesh::delete_vertex(VertexHandle v) {
+  if (log_) log_.log->make_room_for_one();
   Edit edit = edit_of(Edit::Kind::delete_vertex, v.index());
   if (log_) {
     edit.old_position = position(v);
@@ -186,24 +210,28 @@ void HexMesh::delete_vertex(VertexHandle v) {
 }
 
 void HexMesh::delete_edge(EdgeHandle e) {
+  if (log_) log_.log->make_room_for_one();
   const Edit edit = log_ && topology_.is_alive(e) ? describe_edge(topology_, e, Edit::Kind::delete_edge) : Edit{};
   topology_.delete_edge(e);
   if (log_) log_.log->record(edit);
 }
 
 void HexMesh::delete_quad(QuadHandle q) {
+  if (log_) log_.log->make_room_for_one();
   const Edit edit = log_ && topology_.is_alive(q) ? describe_quad(topology_, q, Edit::Kind::delete_quad) : Edit{};
   topology_.delete_quad(q);
   if (log_) log_.log->record(edit);
 }
 
 void HexMesh::delete_hex(HexHandle h) {
+  if (log_) log_.log->make_room_for_one();
   const Edit edit = log_ && topology_.is_alive(h) ? describe_hex(*this, h, Edit::Kind::delete_hex) : Edit{};
   topology_.delete_hex(h);
   if (log_) log_.log->record(edit);
 }
 
 void HexMesh::revive_vertex(VertexHandle v, const Vec3& position, int label) {
+  make_room_for_label(vertex_labels_, topology_.vertex_capacity(), label);
   topology_.revive_vertex(v);
   positions_[v.index()] = position;
   store_label(vertex_labels_, v.index(), topology_.vertex_capacity(), label);
@@ -217,6 +245,7 @@ void HexMesh::revive_quad(QuadHandle q, const std::array<VertexHandle, 4>& v, co
 
 void HexMesh::revive_hex(HexHandle h, const std::array<VertexHandle, 8>& v, const std::array<QuadHandle, 6>& q,
                          int label) {
+  make_room_for_label(hex_labels_, topology_.hex_capacity(), label);
   topology_.revive_hex(h, v, q);
   store_label(hex_labels_, h.index(), topology_.hex_capacity(), label);
 }

@@ -5,6 +5,7 @@
 
 #include "hexdual/topology/hex_reference_element.h"
 #include "hexdual/topology/huge_pages.h"
+#include "hexdual/topology/make_room.h"
 
 namespace hexdual {
 
@@ -183,6 +184,8 @@ void HexTopology::fill_hex(HexHandle h, const std::array<VertexHandle, 8>& verti
 }
 
 VertexHandle HexTopology::add_vertex() {
+  make_room(vertex_alive_, 1);  // every allocation before the first change: all-or-nothing
+  make_room(vertex_first_edge_slot_, 1);
   vertex_alive_.push_back(1);
   vertex_first_edge_slot_.push_back(no_slot);
   ++live_vertices_;
@@ -206,6 +209,9 @@ HexHandle HexTopology::add_hex(const std::array<VertexHandle, 8>& vertices, cons
 
 EdgeHandle HexTopology::add_edge_unchecked(VertexHandle a, VertexHandle b) {
   const EdgeHandle e(edge_capacity());
+  make_room(edge_vertices_, 2);
+  make_room(edge_next_slot_, 2);
+  make_room(edge_first_quad_slot_, 1);
   edge_vertices_.resize(edge_vertices_.size() + 2);
   edge_next_slot_.resize(edge_next_slot_.size() + 2, no_slot);
   edge_first_quad_slot_.push_back(no_slot);
@@ -216,6 +222,10 @@ EdgeHandle HexTopology::add_edge_unchecked(VertexHandle a, VertexHandle b) {
 QuadHandle HexTopology::add_quad_unchecked(const std::array<VertexHandle, 4>& vertices,
                                            const std::array<EdgeHandle, 4>& edges) {
   const QuadHandle q(quad_capacity());
+  make_room(quad_edges_, 4);
+  make_room(quad_next_slot_, 4);
+  make_room(quad_reversed_, 1);
+  make_room(quad_hexes_, 2);
   quad_edges_.resize(quad_edges_.size() + 4);
   quad_next_slot_.resize(quad_next_slot_.size() + 4, no_slot);
   quad_reversed_.push_back(0);
@@ -227,6 +237,8 @@ QuadHandle HexTopology::add_quad_unchecked(const std::array<VertexHandle, 4>& ve
 HexHandle HexTopology::add_hex_unchecked(const std::array<VertexHandle, 8>& vertices,
                                          const std::array<QuadHandle, 6>& quads) {
   const HexHandle h(hex_capacity());
+  make_room(hex_vertices_, 8);
+  make_room(hex_quads_, 6);
   hex_vertices_.resize(hex_vertices_.size() + 8);
   hex_quads_.resize(hex_quads_.size() + 6);
   fill_hex(h, vertices, quads);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hexdual/mesh/hex_mesh.h"
+#include "hexdual/topology/make_room.h"
 
 namespace hexdual {
 
@@ -32,6 +33,9 @@ struct Edit {
 
 class EditLog {
  public:
+  /// Lets the next record() go through without allocating: the mesh calls it before it changes anything,
+  /// so that an edit is never made and then left out of the log for want of memory.
+  void make_room_for_one() { make_room(edits_, 1); }
   void record(const Edit& edit) { edits_.push_back(edit); }
   void append(const EditLog& other) { edits_.insert(edits_.end(), other.edits_.begin(), other.edits_.end()); }
   void clear() { edits_.clear(); }

@@ -3,6 +3,7 @@
 // Operations check every precondition before their first edit, so a refused call never starts editing.
 // This is the second line of defence: the edit runs with an EditLog attached, and if anything throws
 // half-way (a bug, an allocation failure) the log is undone, handles included, and the exception goes on.
+// Undoing allocates nothing (deleted entities keep their slots), so it cannot fail in turn.
 // An outer log attached to the mesh (a journal's) receives the edits of a successful run.
 #pragma once
 
@@ -20,8 +21,8 @@ auto all_or_nothing(HexMesh& mesh, Edit&& edit) -> decltype(edit()) {
   mesh.set_edit_log(&local);
   try {
     auto result = std::forward<Edit>(edit)();
+    if (outer != nullptr) outer->append(local);  // may run out of memory: still inside the try
     mesh.set_edit_log(outer);
-    if (outer != nullptr) outer->append(local);
     return result;
   } catch (...) {
     mesh.set_edit_log(nullptr);

@@ -27,11 +27,21 @@ class Journal {
       EditLog* outer;
       ~Restore() { mesh.set_edit_log(outer); }
     } restore{mesh, outer};
+    // Everything that can run out of memory comes before the edit or is undone with it, so that a failure
+    // leaves the mesh and the journal as they were.
+    steps_.reserve(done_ + 1);
     auto result = all_or_nothing(mesh, std::forward<Edit>(edit));
+    if (outer != nullptr) {
+      try {
+        outer->append(step);
+      } catch (...) {
+        undo_edits(mesh, step);
+        throw;
+      }
+    }
     steps_.resize(done_);
     steps_.push_back({std::move(description), std::move(step)});
     ++done_;
-    if (outer != nullptr) outer->append(steps_.back().log);
     return result;
   }
 
