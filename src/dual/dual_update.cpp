@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
 #include "../validate/union_find.h"
+#include "hexdual/topology/make_room.h"
 #include "dual_extract.h"
 
 namespace hexdual {
@@ -56,9 +58,73 @@ struct ChordLinks {
   }
 };
 
+/// Every change an update makes to a HexDual, in order, with what it overwrote: an update that fails half-way
+/// (it allocates as it explores, and can run out of memory anywhere) is undone, so update_dual is
+/// all-or-nothing. Recording comes before each change, so a change is never made without its record; undo()
+/// allocates nothing (a popped element goes back into the capacity it left).
+class UpdateUndo {
+ public:
+  /// Remembers the size of `v`, which the update only grows, to cut it back to.
+  template <class T>
+  void keep_size(std::vector<T>& v) {
+    sizes_.push_back({&v, v.size(), [](void* p, std::size_t n) {
+                        auto& w = *static_cast<std::vector<T>*>(p);
+                        w.erase(w.begin() + static_cast<std::ptrdiff_t>(n), w.end());
+                      }});
+  }
+  void set(std::vector<std::uint32_t>& v, std::size_t i, std::uint32_t value) {
+    record(&v, i, v[i], [](void* p, std::size_t j, std::uint32_t old) { (*static_cast<std::vector<std::uint32_t>*>(p))[j] = old; });
+    v[i] = value;
+  }
+  /// Appends to `v`, which is not one of the kept sizes (it also shrinks).
+  void push(std::vector<std::uint32_t>& v, std::uint32_t value) {
+    make_room(v, 1);
+    record(&v, 0, 0, [](void* p, std::size_t, std::uint32_t) { static_cast<std::vector<std::uint32_t>*>(p)->pop_back(); });
+    v.push_back(value);
+  }
+  std::uint32_t pop(std::vector<std::uint32_t>& v) {
+    const std::uint32_t value = v.back();
+    record(&v, 0, value, [](void* p, std::size_t, std::uint32_t old) { static_cast<std::vector<std::uint32_t>*>(p)->push_back(old); });
+    v.pop_back();
+    return value;
+  }
+  /// Sets the id of slot i of a list of sheets or chords.
+  template <class Class>
+  void set_slot_id(std::vector<Class>& slots, std::size_t i, decltype(Class::id) id) {
+    record(&slots, i, slots[i].id.index(),
+           [](void* p, std::size_t j, std::uint32_t old) { (*static_cast<std::vector<Class>*>(p))[j].id = decltype(Class::id)(old); });
+    slots[i].id = id;
+  }
+  /// Puts everything back as it was when the sizes were kept.
+  void undo() noexcept {
+    for (auto it = changes_.rbegin(); it != changes_.rend(); ++it) it->revert(it->target, it->index, it->old);
+    for (const Size& size : sizes_) size.cut(size.target, size.size);
+  }
+
+ private:
+  using Revert = void (*)(void*, std::size_t, std::uint32_t);
+  struct Change {
+    void* target;
+    std::size_t index;
+    std::uint32_t old;
+    Revert revert;
+  };
+  struct Size {
+    void* target;
+    std::size_t size;
+    void (*cut)(void*, std::size_t);
+  };
+  void record(void* target, std::size_t index, std::uint32_t old, Revert revert) {
+    changes_.push_back({target, index, old, revert});
+  }
+  std::vector<Change> changes_;
+  std::vector<Size> sizes_;
+};
+
 /// One kind of class (sheets or chords) of a HexDual, and what an edit did to its entities.
 template <class Class>
 struct ClassState {
+  UpdateUndo& undo;
   ClassLabels& labels;
   std::vector<Class>& slots;
   std::size_t& live;
@@ -66,30 +132,44 @@ struct ClassState {
   std::vector<std::uint32_t>& seed_of;  // by id
   std::vector<std::uint32_t>& free_ids;
 
+  /// Remembers the sizes of what the update grows (before it changes anything).
+  void keep_sizes() {
+    undo.keep_size(labels.key_of);
+    undo.keep_size(labels.parent);
+    undo.keep_size(labels.id_of);
+    undo.keep_size(slots);
+    undo.keep_size(stale);
+    undo.keep_size(seed_of);
+  }
   void mark_stale(std::uint32_t id, std::uint32_t seed) {
     if (seed_of.size() <= id) seed_of.resize(id + 1, none);
     if (seed_of[id] == none) stale.push_back(id);
-    seed_of[id] = seed;
+    undo.set(seed_of, id, seed);
+  }
+  std::uint32_t new_key(std::uint32_t id) {
+    make_room(labels.parent, 1);  // both allocations before the first change
+    make_room(labels.id_of, 1);
+    return labels.new_key(id);
   }
   std::uint32_t new_slot() {
     std::uint32_t id = 0;
     if (!free_ids.empty()) {
-      id = free_ids.back();
-      free_ids.pop_back();
+      id = undo.pop(free_ids);
     } else {
       id = static_cast<std::uint32_t>(slots.size());
       slots.emplace_back();
     }
-    slots[id].id = decltype(Class::id)(id);
+    undo.set_slot_id(slots, id, decltype(Class::id)(id));
     ++live;
     return id;
   }
+  /// The slot's lists stay until refresh drops them (clearing them could not be undone without allocating).
   void kill(std::uint32_t id) {
     if (!slots[id].id.is_valid()) return;
-    slots[id] = Class{};
+    undo.push(free_ids, id);
+    undo.set_slot_id(slots, id, decltype(Class::id)());
     --live;
-    free_ids.push_back(id);
-    if (id < seed_of.size() && seed_of[id] != none) seed_of[id] = listed_without_seed;  // stays listed once
+    if (id < seed_of.size() && seed_of[id] != none) undo.set(seed_of, id, listed_without_seed);  // stays listed once
   }
 };
 
@@ -101,12 +181,16 @@ struct ClassEdit {
 
 /// The class id of entity x before the update (none if unlabelled), shortening the key chain it walks
 /// (merges point keys at keys, so chains grow over many updates; a root keeps its id).
-std::uint32_t old_class_id(ClassLabels& labels, std::uint32_t x) {
+std::uint32_t old_class_id(ClassLabels& labels, std::uint32_t x, UpdateUndo& undo) {
   if (x >= labels.key_of.size() || labels.key_of[x] == none) return none;
   std::uint32_t key = labels.key_of[x];
   std::uint32_t root = key;
   while (labels.parent[root] != root) root = labels.parent[root];
-  while (labels.parent[key] != root && key != root) key = std::exchange(labels.parent[key], root);
+  while (labels.parent[key] != root && key != root) {
+    const std::uint32_t next = labels.parent[key];
+    undo.set(labels.parent, key, root);
+    key = next;
+  }
   return labels.id_of[root];
 }
 
@@ -186,8 +270,8 @@ class UpdateGraph {
     std::vector<std::uint32_t> open;  // its nodes that were open when added (some expanded since)
   };
 
-  UpdateGraph(ClassLabels& labels, const Links& links, const std::vector<std::uint32_t>& touched)
-      : labels_(labels), links_(links) {
+  UpdateGraph(ClassLabels& labels, UpdateUndo& undo, const Links& links, const std::vector<std::uint32_t>& touched)
+      : labels_(labels), undo_(undo), links_(links) {
     for (std::uint32_t id : touched) classes_[class_index(id)].touched = true;
   }
 
@@ -212,9 +296,9 @@ class UpdateGraph {
   std::uint32_t add(std::uint32_t x) { return add_fresh(x).first; }
   /// The same, and whether x was new.
   std::pair<std::uint32_t, bool> add_fresh(std::uint32_t x) {
-    std::uint32_t& label = labels_.key_of[x];
+    const std::uint32_t label = labels_.key_of[x];
     if (label != none && (label & node_tag) != 0) return {label & ~node_tag, false};
-    const std::uint32_t id = old_class_id(labels_, x);
+    const std::uint32_t id = old_class_id(labels_, x, undo_);
     const std::uint32_t c = id == none ? none : class_index(id);
     const std::uint32_t n = push_node(x, c);
     if (c != none) {
@@ -226,7 +310,7 @@ class UpdateGraph {
       if (k.touched) k.open.push_back(n);
       else sets_.unite(n, k.node);
     }
-    label = n | node_tag;
+    undo_.set(labels_.key_of, x, n | node_tag);
     return {n, true};
   }
   /// Calls f(y) for every entity y linked to node n, and marks n expanded (the caller unites them).
@@ -272,6 +356,7 @@ class UpdateGraph {
   }
 
   ClassLabels& labels_;
+  UpdateUndo& undo_;
   const Links& links_;
   validation::UnionFind sets_;
   FlatIndex class_index_;  // class id -> index in classes_
@@ -383,26 +468,28 @@ std::size_t race(UpdateGraph<Links>& graph, std::uint32_t c) {
 template <class Class, class Links>
 std::size_t relabel(ClassState<Class>& state, const Links& links, ClassEdit edit) {
   ClassLabels& labels = state.labels;
+  UpdateUndo& undo = state.undo;
+  state.keep_sizes();
   if (labels.key_of.size() < links.capacity()) labels.key_of.resize(links.capacity(), none);
   if (labels.parent.size() >= node_tag || labels.key_of.size() >= node_tag)
     throw std::length_error("update_dual: more than 2^31 keys or entities");
   std::vector<std::uint32_t> touched;
   for (std::uint32_t x : edit.deleted) {
-    if (const std::uint32_t id = old_class_id(labels, x); id != none) touched.push_back(id);
-    labels.key_of[x] = none;
+    if (const std::uint32_t id = old_class_id(labels, x, undo); id != none) touched.push_back(id);
+    undo.set(labels.key_of, x, none);
   }
-  for (std::uint32_t x : edit.created) labels.key_of[x] = none;
+  for (std::uint32_t x : edit.created) undo.set(labels.key_of, x, none);
   sort_unique(edit.region);
   std::vector<std::uint32_t> region;
   for (std::uint32_t x : edit.region) {
-    if (const std::uint32_t id = old_class_id(labels, x); id != none) touched.push_back(id);
+    if (const std::uint32_t id = old_class_id(labels, x, undo); id != none) touched.push_back(id);
     if (links.in_class(x)) region.push_back(x);
-    else labels.key_of[x] = none;
+    else undo.set(labels.key_of, x, none);
   }
   sort_unique(touched);
   if (region.empty() && touched.empty()) return 0;
 
-  UpdateGraph<Links> graph(labels, links, touched);
+  UpdateGraph<Links> graph(labels, undo, links, touched);
   std::vector<std::uint32_t> region_nodes;
   region_nodes.reserve(region.size());
   for (std::uint32_t x : region) region_nodes.push_back(graph.add(x));
@@ -471,7 +558,7 @@ std::size_t relabel(ClassState<Class>& state, const Links& links, ClassEdit edit
       key[r] = k.key;
       used[class_by_id.find(class_id)] = 1;
     } else {
-      labels.parent[k.key] = key[r];
+      undo.set(labels.parent, k.key, key[r]);
     }
   }
   // Components without class nodes: all their entities were explored; each takes the smallest unused id
@@ -505,12 +592,12 @@ std::size_t relabel(ClassState<Class>& state, const Links& links, ClassEdit edit
   for (std::uint32_t v : vanished) state.kill(v);
   for (const auto& [s, r] : explored) {
     if (id[r] == none) id[r] = state.new_slot();
-    key[r] = labels.new_key(id[r]);
+    key[r] = state.new_key(id[r]);
   }
   for (std::uint32_t r = 0; r < nodes; ++r)
     if (seed[r] != none) state.mark_stale(id[r], seed[r]);
   for (std::uint32_t n = 0; n < nodes; ++n)
-    if (graph.is_entity(n)) labels.key_of[graph.entity(n)] = key[graph.find(n)];
+    if (graph.is_entity(n)) undo.set(labels.key_of, graph.entity(n), key[graph.find(n)]);
   return walked;
 }
 
@@ -550,10 +637,30 @@ class DualUpdater {
 
     const bool changed = !sheets.region.empty() || !sheets.deleted.empty() || !chords.region.empty() ||
                          !chords.deleted.empty();
-    ClassState<Sheet> sheet_state{dual.sheet_labels_, dual.sheets_, dual.live_sheets_, dual.stale_sheets_,
+    // All-or-nothing: what the update changes is undone if anything throws (it can run out of memory).
+    UpdateUndo undo;
+    const std::size_t live_sheets = dual.live_sheets_;
+    const std::size_t live_chords = dual.live_chords_;
+    try {
+      report = relabel_both(dual, after, std::move(sheets), std::move(chords), hex_changed, undo);
+    } catch (...) {
+      undo.undo();
+      dual.live_sheets_ = live_sheets;
+      dual.live_chords_ = live_chords;
+      throw;
+    }
+    if (changed) dual.canonical_ = false;
+    return report;
+  }
+
+ private:
+  static DualUpdateReport relabel_both(HexDual& dual, const HexTopology& after, ClassEdit sheets, ClassEdit chords,
+                                       const std::vector<QuadHandle>& hex_changed, UpdateUndo& undo) {
+    DualUpdateReport report;
+    ClassState<Sheet> sheet_state{undo, dual.sheet_labels_, dual.sheets_, dual.live_sheets_, dual.stale_sheets_,
                                   dual.stale_sheet_seed_, dual.free_sheet_ids_};
     report.edges_walked = relabel(sheet_state, SheetLinks{after}, std::move(sheets));
-    ClassState<Chord> chord_state{dual.chord_labels_, dual.chords_, dual.live_chords_, dual.stale_chords_,
+    ClassState<Chord> chord_state{undo, dual.chord_labels_, dual.chords_, dual.live_chords_, dual.stale_chords_,
                                   dual.stale_chord_seed_, dual.free_chord_ids_};
     report.quads_walked = relabel(chord_state, ChordLinks{after}, std::move(chords));
     // Sheets whose partition did not change can still cross quads that changed hexes (boundary, hexes).
@@ -561,7 +668,6 @@ class DualUpdater {
       if (after.is_alive(q))
         for (EdgeHandle e : after.quad_edges(q))
           if (const SheetId s = dual.sheet_of(e); s.is_valid()) sheet_state.mark_stale(s.index(), e.index());
-    if (changed) dual.canonical_ = false;
     return report;
   }
 };
@@ -573,19 +679,23 @@ DualUpdateReport update_dual(HexDual& dual, const HexTopology& after, const Topo
 
 namespace {
 
-/// The stale ids still in use, with their seeds; clears the marks.
+/// The stale ids still in use, with their seeds (changes nothing).
 template <class Class>
-std::vector<std::pair<std::uint32_t, std::uint32_t>> take_stale(const std::vector<Class>& slots,
-                                                                 std::vector<std::uint32_t>& stale,
-                                                                 std::vector<std::uint32_t>& seed_of) {
+std::vector<std::pair<std::uint32_t, std::uint32_t>> stale_in_use(const std::vector<Class>& slots,
+                                                                   const std::vector<std::uint32_t>& stale,
+                                                                   const std::vector<std::uint32_t>& seed_of) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> result;
-  for (std::uint32_t id : stale) {
-    if (seed_of[id] == none) continue;  // listed twice
-    if (seed_of[id] != listed_without_seed && slots[id].id.is_valid()) result.emplace_back(id, seed_of[id]);
-    seed_of[id] = none;
-  }
-  stale.clear();
+  for (std::uint32_t id : stale)
+    if (seed_of[id] != none && seed_of[id] != listed_without_seed && slots[id].id.is_valid())
+      result.emplace_back(id, seed_of[id]);
+  sort_unique(result);  // in case an id was listed twice
   return result;
+}
+
+/// Clears the stale marks (allocates nothing).
+void clear_stale(std::vector<std::uint32_t>& stale, std::vector<std::uint32_t>& seed_of) {
+  for (std::uint32_t id : stale) seed_of[id] = none;
+  stale.clear();
 }
 
 /// Puts `value` into `slot`, lists and all. Assigning would copy the lists into the slot's allocator, which
@@ -596,51 +706,91 @@ void replace_slot(Class& slot, Class&& value) {
   std::construct_at(&slot, std::move(value));
 }
 
-/// Compacts `slots` into the order of `key`, and rewrites the labels' ids to match.
-template <class Class, class Key>
-std::vector<std::uint32_t> renumber(std::vector<Class>& slots, ClassLabels& labels, Key key) {
-  std::vector<std::uint32_t> order;
-  for (std::uint32_t id = 0; id < slots.size(); ++id)
-    if (slots[id].id.is_valid()) order.push_back(id);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
-  std::vector<std::uint32_t> new_id(slots.size(), none);
-  std::vector<Class> renumbered;
-  renumbered.reserve(order.size());
-  for (std::uint32_t old : order) {
-    new_id[old] = static_cast<std::uint32_t>(renumbered.size());
-    Class& c = renumbered.emplace_back(std::move(slots[old]));
-    c.id = decltype(c.id)(new_id[old]);
+/// The canonical renumbering of the used slots (by `key`), prepared so that carrying it out allocates nothing.
+template <class Class>
+struct Renumbering {
+  std::vector<std::uint32_t> order;   // the used ids, by key: new id i is order[i]
+  std::vector<std::uint32_t> new_id;  // by old id (none for an unused one)
+  std::vector<Class> renumbered;      // empty, with room for all
+
+  template <class Key>
+  Renumbering(const std::vector<Class>& slots, Key key) : new_id(slots.size(), none) {
+    for (std::uint32_t id = 0; id < slots.size(); ++id)
+      if (slots[id].id.is_valid()) order.push_back(id);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+    for (std::uint32_t i = 0; i < order.size(); ++i) new_id[order[i]] = i;
+    renumbered.reserve(order.size());
   }
-  slots = std::move(renumbered);
-  for (std::uint32_t k = 0; k < labels.parent.size(); ++k)
-    if (labels.parent[k] == k) labels.id_of[k] = labels.id_of[k] < new_id.size() ? new_id[labels.id_of[k]] : none;
-  return new_id;
+  /// Compacts `slots` into the new order, and rewrites the labels' ids to match.
+  void apply(std::vector<Class>& slots, ClassLabels& labels) {
+    for (std::uint32_t old : order) {
+      Class& c = renumbered.emplace_back(std::move(slots[old]));
+      c.id = decltype(c.id)(new_id[old]);
+    }
+    slots = std::move(renumbered);
+    for (std::uint32_t k = 0; k < labels.parent.size(); ++k)
+      if (labels.parent[k] == k) labels.id_of[k] = labels.id_of[k] < new_id.size() ? new_id[labels.id_of[k]] : none;
+  }
+};
+
+/// Where each stale id's recomputed class is in `fresh` (none for the others).
+std::vector<std::uint32_t> position_of(std::size_t slots, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& stale) {
+  std::vector<std::uint32_t> position(slots, none);
+  for (std::uint32_t i = 0; i < stale.size(); ++i) position[stale[i].first] = i;
+  return position;
 }
 
 }  // namespace
 
+// All-or-nothing: everything that allocates (the recomputed sheets and chords, the renumbering) is made
+// first; the dual then changes without allocating, so a refresh that runs out of memory changes nothing.
 void HexDual::refresh(const HexTopology& topology) {
-  for (const auto& [id, seed] : take_stale(sheets_, stale_sheets_, stale_sheet_seed_)) {
-    replace_slot(sheets_[id], dual_detail::extract_sheet(topology, EdgeHandle(seed)));
+  const auto stale_sheets = stale_in_use(sheets_, stale_sheets_, stale_sheet_seed_);
+  const auto stale_chords = stale_in_use(chords_, stale_chords_, stale_chord_seed_);
+  std::vector<Sheet> fresh_sheets;
+  fresh_sheets.reserve(stale_sheets.size());
+  for (const auto& [id, seed] : stale_sheets) fresh_sheets.push_back(dual_detail::extract_sheet(topology, EdgeHandle(seed)));
+  std::vector<Chord> fresh_chords;
+  fresh_chords.reserve(stale_chords.size());
+  for (const auto& [id, seed] : stale_chords) fresh_chords.push_back(dual_detail::extract_chord(topology, QuadHandle(seed)));
+  std::vector<std::uint32_t> min_quad = chord_min_quad_;
+  min_quad.resize(chords_.size(), none);
+  for (std::size_t i = 0; i < stale_chords.size(); ++i)
+    min_quad[stale_chords[i].first] = std::min_element(fresh_chords[i].quads.begin(), fresh_chords[i].quads.end())->index();
+  std::optional<Renumbering<Sheet>> sheet_order;
+  std::optional<Renumbering<Chord>> chord_order;
+  std::vector<std::uint32_t> renumbered_min_quad;
+  if (!canonical_) {
+    const std::vector<std::uint32_t> sheet_position = position_of(sheets_.size(), stale_sheets);
+    sheet_order.emplace(sheets_, [&](std::uint32_t id) {
+      return (sheet_position[id] != none ? fresh_sheets[sheet_position[id]] : sheets_[id]).edges.front();
+    });
+    chord_order.emplace(chords_, [&](std::uint32_t id) { return min_quad[id]; });
+    for (std::uint32_t old : chord_order->order) renumbered_min_quad.push_back(min_quad[old]);
+  }
+
+  // From here on nothing allocates.
+  for (std::size_t i = 0; i < stale_sheets.size(); ++i) {
+    const std::uint32_t id = stale_sheets[i].first;
+    replace_slot(sheets_[id], std::move(fresh_sheets[i]));
     sheets_[id].id = SheetId(id);
   }
-  chord_min_quad_.resize(chords_.size(), none);
-  for (const auto& [id, seed] : take_stale(chords_, stale_chords_, stale_chord_seed_)) {
-    replace_slot(chords_[id], dual_detail::extract_chord(topology, QuadHandle(seed)));
+  for (std::size_t i = 0; i < stale_chords.size(); ++i) {
+    const std::uint32_t id = stale_chords[i].first;
+    replace_slot(chords_[id], std::move(fresh_chords[i]));
     chords_[id].id = ChordId(id);
-    chord_min_quad_[id] = std::min_element(chords_[id].quads.begin(), chords_[id].quads.end())->index();
   }
+  clear_stale(stale_sheets_, stale_sheet_seed_);
+  clear_stale(stale_chords_, stale_chord_seed_);
+  chord_min_quad_ = std::move(min_quad);
   if (canonical_) return;
   free_sheet_ids_.clear();  // renumbering leaves no unused id
   free_chord_ids_.clear();
   stale_sheet_seed_.clear();
   stale_chord_seed_.clear();
-  renumber(sheets_, sheet_labels_, [&](std::uint32_t id) { return sheets_[id].edges.front(); });
-  const std::vector<std::uint32_t> min_quad = chord_min_quad_;
-  const std::vector<std::uint32_t> new_id = renumber(chords_, chord_labels_, [&](std::uint32_t id) { return min_quad[id]; });
-  chord_min_quad_.assign(chords_.size(), none);
-  for (std::size_t old = 0; old < new_id.size(); ++old)
-    if (new_id[old] != none) chord_min_quad_[new_id[old]] = min_quad[old];
+  sheet_order->apply(sheets_, sheet_labels_);
+  chord_order->apply(chords_, chord_labels_);
+  chord_min_quad_ = std::move(renumbered_min_quad);
   for (Chord& chord : chords_) {
     const auto sides = topology.quad_edges(chord.quads.front());
     chord.sheets = {sheet_of(sides[0]), sheet_of(sides[1])};

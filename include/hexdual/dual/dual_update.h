@@ -52,6 +52,9 @@
 // a pass over the whole sheet, so they are not kept up to date entity by entity: refresh recomputes them
 // for the stale sheets only (those touched, and those crossing a quad whose hexes changed), from a live
 // entity recorded by the update. A full rebuild, HexDual::build, stays available.
+// All-or-nothing: the update records every label it overwrites and every array it grows, and puts them
+// back if it throws (it allocates as it explores, so it can run out of memory anywhere); refresh computes
+// everything it needs before it changes anything. Either leaves the dual as it was when it throws.
 #pragma once
 
 #include <vector>
