@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # C++ tests mirror the source tree: tests/<layer>/<name>_test.cpp.
 file(GLOB_RECURSE HEXDUAL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(FILTER HEXDUAL_TEST_SOURCES EXCLUDE REGEX "/alloc_failure/")
 add_executable(hexdual_tests ${HEXDUAL_TEST_SOURCES} test_support.cpp)
 # src/ too: some tests check internal pieces (e.g. io/text_cursor.h).
 target_include_directories(hexdual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
@@ -14,11 +15,21 @@ target_compile_definitions(hexdual_tests PRIVATE
 gtest_discover_tests(hexdual_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Slow.*")
 gtest_discover_tests(hexdual_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*Slow.*" PROPERTIES LABELS slow TIMEOUT 1200)
 
+# All-or-nothing under allocation failure: its own executable, since it replaces the global operator new.
+file(GLOB HEXDUAL_ALLOC_FAILURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/alloc_failure/*.cpp)
+add_executable(hexdual_alloc_failure_tests ${HEXDUAL_ALLOC_FAILURE_SOURCES} test_support.cpp)
+target_include_directories(hexdual_alloc_failure_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hexdual_alloc_failure_tests PRIVATE hexdual_lib GTest::gtest_main)
+target_compile_definitions(hexdual_alloc_failure_tests PRIVATE
+  HEXDUAL_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+  HEXDUAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(hexdual_alloc_failure_tests DISCOVERY_TIMEOUT 60)
+
 # CLI tests: pytest with Debian's python3, against the built binary; meshio is the independent oracle.
 add_test(NAME cli_pytest
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set_tests_properties(cli_pytest PROPERTIES
-  ENVIRONMENT "HEXDUAL_BIN=$<TARGET_FILE:hexdual>;HEXDUAL_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/data"
+  ENVIRONMENT "HEXDUAL_BIN=$<TARGET_FILE:hexdual>;HEXDUAL_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/data;HEXDUAL_SANITIZED=$<BOOL:${HEXDUAL_SANITIZE}>"
   TIMEOUT 900)
 
 # 100 smoothed operations on each real mesh take too long under the sanitizers: label slow, one CTest entry

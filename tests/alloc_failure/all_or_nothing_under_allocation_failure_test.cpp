@@ -1,0 +1,208 @@
+// Every operation is all-or-nothing even when an allocation fails half-way: each allocation an operation
+// (or a dual update, a journal's undo and redo, a flip) makes is made to fail in turn, and after each
+// failure the mesh, the dual or the journal must be exactly as before; then the call runs through and its
+// result is checked against a reference (a rebuild of the dual, the fingerprint of an undisturbed run).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "allocation_failure.h"
+#include "hexdual/dual/dual_update.h"
+#include "hexdual/dual/hex_dual.h"
+#include "hexdual/flip/apply_flip.h"
+#include "hexdual/flip/flip_place.h"
+#include "hexdual/generate/bern_flip.h"
+#include "hexdual/generate/grid.h"
+#include "hexdual/mesh/edit_log.h"
+#include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/face_shrink.h"
+#include "hexdual/ops/journal.h"
+#include "hexdual/ops/open_collapse.h"
+#include "ops/ops_test_support.h"
+#include "test_support.h"
+
+namespace hexdual {
+namespace {
+
+using test::fail_each_allocation_in_turn;
+using test::fingerprint;
+using test::quad_between;
+
+// A 3x3x3 grid with jittered interior vertices: hex (i,j,k) is i + 3 (j + 3 k), hex 13 the centre one.
+HexMesh grid3() { return make_grid({.nx = 3, .ny = 3, .nz = 3, .jitter = 0.1, .seed = 3}); }
+
+// The two quads opposite each other around an interior edge of `mesh` that meet hex `h` (for an OC1).
+std::pair<QuadHandle, QuadHandle> opposite_quads_at_an_interior_edge(const HexMesh& mesh, HexHandle h) {
+  const HexTopology& t = mesh.topology();
+  for (QuadHandle q : t.hex_quads(h))
+    for (EdgeHandle e : t.quad_edges(q)) {
+      const EdgeStar star = t.edge_star(e);
+      if (star.quads.size() == 4 && star.hexes.size() == 4) return {star.quads[0], star.quads[2]};
+    }
+  return {};
+}
+
+// The quad `q` shares exactly `shared` edges with, other than itself, or invalid.
+QuadHandle quad_sharing_edges(const HexTopology& t, QuadHandle q, int shared) {
+  for (QuadHandle r : t.quads()) {
+    if (r == q) continue;
+    const auto re = t.quad_edges(r);
+    const auto n = std::count_if(re.begin(), re.end(), [&](EdgeHandle e) { return t.local_edge(q, e) >= 0; });
+    if (n == shared) return r;
+  }
+  return {};
+}
+
+// Runs `operation` on `mesh` with each of its allocations failing in turn: the mesh must not change (every
+// live entity, handle, incidence, position and label). Then it runs through, and must give the hexes a run
+// without failures gives (the handles differ: those a failed run took are not given out again).
+// Returns the failures injected.
+template <class Operation>
+std::size_t expect_all_or_nothing(HexMesh& mesh, Operation operation) {
+  HexMesh undisturbed = mesh;
+  operation(undisturbed);
+  const std::string before = fingerprint(mesh);
+  const std::size_t failures =
+      fail_each_allocation_in_turn([&] { operation(mesh); }, [&] { ASSERT_EQ(fingerprint(mesh), before); });
+  EXPECT_EQ(test::counts(mesh), test::counts(undisturbed));
+  EXPECT_EQ(test::hexes_by_position(mesh), test::hexes_by_position(undisturbed));
+  EXPECT_TRUE(test::broken_incidences(mesh).empty());
+  return failures;
+}
+
+TEST(AllocationFailure, AtomicPillowAndItsInverseChangeNothingWhenAnAllocationFails) {
+  HexMesh mesh = grid3();
+  const QuadHandle interior = quad_between(mesh, HexHandle(13), HexHandle(14));
+  EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { atomic_pillow(m, interior); }), 10u);
+  QuadHandle boundary;
+  for (QuadHandle q : mesh.topology().quads())
+    if (mesh.topology().is_boundary(q)) boundary = q;
+  TopologyChange ap;  // from the last run, the one that went through
+  EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { ap = atomic_pillow(m, boundary); }), 10u);
+  const HexHandle pillow = ap.created_hexes.front();
+  EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { atomic_pillow_inverse(m, pillow); }), 0u);
+}
+
+TEST(AllocationFailure, FaceShrinkAndItsInverseChangeNothingWhenAnAllocationFails) {
+  HexMesh mesh = grid3();
+  const QuadHandle shrunk = quad_between(mesh, HexHandle(13), HexHandle(22));
+  TopologyChange fs;  // from the last run, the one that went through
+  EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { fs = face_shrink(m, shrunk); }), 10u);
+  const QuadHandle inner = fs.created_quads.front();  // on the two hexes the 4 new ones ring
+  EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { face_shrink_inverse(m, inner); }), 0u);
+}
+
+TEST(AllocationFailure, OpenCollapsesChangeNothingWhenAnAllocationFails) {
+  HexMesh mesh = grid3();
+  const auto [q1, q2] = opposite_quads_at_an_interior_edge(mesh, HexHandle(13));
+  ASSERT_TRUE(q1.is_valid());
+  EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { open_collapse(m, q1, q2); }), 10u);
+  // OC1 leaves the kept quad and its copy sharing 3 edges: the OC3 on them undoes it.
+  const QuadHandle twin = quad_sharing_edges(mesh.topology(), q1, 3);
+  ASSERT_TRUE(twin.is_valid());
+  EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { open_collapse(m, q1, twin); }), 10u);
+  // The same OC1 as a patch OC, on a fresh grid.
+  mesh = grid3();
+  EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) {
+              open_collapse_patch(m, open_collapse_two_quad_patch(m, q1, q2));
+            }),
+            10u);
+}
+
+TEST(AllocationFailure, AFlipChangesNothingWhenAnAllocationFails) {
+  HexMesh mesh = make_bern_flip_side("02");
+  const std::vector<FlipPlace> places = find_flip_places(mesh, "02");
+  ASSERT_EQ(places.size(), 1u);
+  EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { (void)apply_flip(m, places.front()); }), 10u);
+}
+
+TEST(AllocationFailure, TheJournalKeepsItsStateWhenAnAllocationFails) {
+  HexMesh mesh = grid3();
+  Journal journal;
+  const QuadHandle shrunk = quad_between(mesh, HexHandle(13), HexHandle(22));
+  const std::string original = fingerprint(mesh);
+  fail_each_allocation_in_turn([&] { journal.apply(mesh, "fs", [&] { return face_shrink(mesh, shrunk); }); },
+                               [&] {
+                                 ASSERT_EQ(fingerprint(mesh), original);
+                                 ASSERT_EQ(journal.num_steps(), 0u);
+                               });
+  const std::string shrunk_state = fingerprint(mesh);
+  ASSERT_EQ(journal.num_applied(), 1u);
+  fail_each_allocation_in_turn([&] { journal.undo(mesh); },
+                               [&] {
+                                 ASSERT_EQ(fingerprint(mesh), shrunk_state);
+                                 ASSERT_EQ(journal.num_applied(), 1u);
+                               });
+  EXPECT_EQ(fingerprint(mesh), original);
+  fail_each_allocation_in_turn([&] { journal.redo(mesh); },
+                               [&] {
+                                 ASSERT_EQ(fingerprint(mesh), original);
+                                 ASSERT_EQ(journal.num_applied(), 0u);
+                               });
+  EXPECT_EQ(fingerprint(mesh), shrunk_state);
+}
+
+// Runs `operation` with a log, then update_dual with each of its allocations failing in turn: the dual must
+// stay what it was. Then the update runs through and, refreshed, must equal a rebuild.
+template <class Operation>
+std::size_t expect_dual_update_all_or_nothing(HexMesh& mesh, HexDual& dual, Operation operation) {
+  EditLog log;
+  mesh.set_edit_log(&log);
+  operation();
+  mesh.set_edit_log(nullptr);
+  const HexDual before = dual;
+  const std::size_t failures = fail_each_allocation_in_turn(
+      [&] { update_dual(dual, mesh.topology(), log); },
+      [&] {
+        ASSERT_TRUE(dual.is_fresh());
+        ASSERT_EQ(dual.num_sheets(), before.num_sheets());
+        ASSERT_EQ(dual.num_chords(), before.num_chords());
+        ASSERT_TRUE(dual == before);
+      });
+  dual.refresh(mesh.topology());
+  EXPECT_TRUE(dual == HexDual::build(mesh.topology()));
+  return failures;
+}
+
+TEST(AllocationFailure, ADualUpdateChangesNothingWhenAnAllocationFails) {
+  HexMesh mesh = grid3();
+  HexDual dual = HexDual::build(mesh.topology());
+  const QuadHandle interior = quad_between(mesh, HexHandle(13), HexHandle(14));
+  EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { atomic_pillow(mesh, interior); }), 10u);
+  const QuadHandle shrunk = quad_between(mesh, HexHandle(4), HexHandle(13));
+  EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { face_shrink(mesh, shrunk); }), 10u);
+  // On a fresh grid, OC1 at an edge of the centre hex (both ends inside) merges two sheets and cuts chords
+  // (the update searches); the OC3 undoing it splits the sheets again.
+  mesh = grid3();
+  dual = HexDual::build(mesh.topology());
+  const auto [q1, q2] = opposite_quads_at_an_interior_edge(mesh, HexHandle(13));
+  ASSERT_TRUE(q1.is_valid());
+  EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { open_collapse(mesh, q1, q2); }), 10u);
+  const QuadHandle twin = quad_sharing_edges(mesh.topology(), q1, 3);
+  ASSERT_TRUE(twin.is_valid());
+  EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { open_collapse(mesh, q1, twin); }), 10u);
+}
+
+TEST(AllocationFailure, ARefreshChangesNothingWhenAnAllocationFails) {
+  HexMesh mesh = grid3();
+  HexDual dual = HexDual::build(mesh.topology());
+  EditLog log;
+  mesh.set_edit_log(&log);
+  face_shrink(mesh, quad_between(mesh, HexHandle(13), HexHandle(14)));
+  mesh.set_edit_log(nullptr);
+  update_dual(dual, mesh.topology(), log);
+  ASSERT_FALSE(dual.is_fresh());
+  const HexDual stale = dual;
+  const std::size_t failures = fail_each_allocation_in_turn(
+      [&] { dual.refresh(mesh.topology()); },
+      [&] {
+        ASSERT_FALSE(dual.is_fresh());
+        for (EdgeHandle e : mesh.topology().edges()) ASSERT_EQ(dual.sheet_of(e), stale.sheet_of(e));
+        for (QuadHandle q : mesh.topology().quads()) ASSERT_EQ(dual.chord_of(q), stale.chord_of(q));
+      });
+  EXPECT_GT(failures, 5u);
+  EXPECT_TRUE(dual == HexDual::build(mesh.topology()));
+}
+
+}  // namespace
+}  // namespace hexdual

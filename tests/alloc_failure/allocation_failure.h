@@ -1,0 +1,30 @@
+// Allocation-failure injection for the tests in this folder: this executable replaces the global operator
+// new, so that a test can make exactly one chosen allocation throw std::bad_alloc and check that what was
+// running left everything as it was (the all-or-nothing guarantee under the one failure that any call can
+// meet). Only this test executable replaces operator new; the library has no such hook.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <functional>
+#include <new>
+
+namespace hexdual::test {
+
+/// From now on, the allocation numbered `n` (0 = the next one) throws std::bad_alloc, once.
+void fail_allocation(std::size_t n);
+/// No allocation fails (the default).
+void stop_failing_allocations();
+/// Whether the armed failure has happened since fail_allocation.
+[[nodiscard]] bool allocation_failed();
+
+/// Runs `attempt` with allocation 0, 1, 2, ... failing in turn, calling `unchanged()` (which asserts that
+/// the failed attempt changed nothing) after each failure, until an attempt runs without meeting its failure.
+/// Returns the number of failures injected (every allocation `attempt` makes, when it succeeds at last).
+/// Any exception other than std::bad_alloc fails the test; so does an attempt that still fails after
+/// `limit` allocations.
+std::size_t fail_each_allocation_in_turn(const std::function<void()>& attempt,
+                                         const std::function<void()>& unchanged, std::size_t limit = 200000);
+
+}  // namespace hexdual::test
