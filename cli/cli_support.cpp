@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <new>
 
 namespace hexdual::cli {
 
@@ -37,6 +38,8 @@ ReadResult load_mesh(const std::filesystem::path& path, const GlobalOptions& opt
     return read_mesh(path, read_options);
   } catch (const CliError&) {
     throw;
+  } catch (const std::bad_alloc&) {
+    throw;  // main() reports it
   } catch (const std::exception& error) {
     throw CliError(exit_bad_input, error.what());
   }
@@ -53,6 +56,8 @@ void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Glo
     throw CliError(exit_failed, path.string() + ": " + error.what());
   } catch (const std::invalid_argument& error) {
     throw CliError(exit_bad_input, path.string() + ": " + error.what());
+  } catch (const std::bad_alloc&) {
+    throw;  // main() reports it
   } catch (const std::exception& error) {
     throw CliError(exit_bad_input, error.what());
   }

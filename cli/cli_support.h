@@ -16,6 +16,7 @@ enum ExitCode : int {
   exit_failed = 1,      ///< the mesh is not valid, an operation's precondition failed, a write was refused
   exit_bad_input = 2,   ///< a file cannot be read, or the command line is wrong
   exit_internal = 3,    ///< a bug in hexdual
+  exit_out_of_memory = 4,  ///< memory ran out (every edit is all-or-nothing, so nothing was half-changed)
 };
 
 /// An error the CLI reports as "hexdual: MESSAGE" and exits with `code`.

@@ -3,6 +3,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -102,6 +103,8 @@ std::string dual_text(const std::string& input, const HexDual& dual) {
 DualExportPaths export_vtu(const std::string& prefix, const HexMesh& mesh, const HexDual& dual) {
   try {
     return write_dual_vtu(prefix, mesh, dual);
+  } catch (const std::bad_alloc&) {
+    throw;  // main() reports it
   } catch (const std::exception& error) {
     throw CliError(exit_bad_input, error.what());
   }

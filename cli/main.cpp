@@ -1,4 +1,6 @@
 // hexdual: the command-line front end. Each subcommand lives in its own file and registers itself here.
+#include <new>
+
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
@@ -13,6 +15,7 @@ constexpr const char* exit_codes_help =
     "  1  the mesh is not valid, an operation's precondition failed, or a write was refused\n"
     "  2  a file cannot be read, or the command line is wrong\n"
     "  3  an internal error (please report it)\n"
+    "  4  out of memory\n"
     "Errors are printed on stderr as 'hexdual: FILE:LINE: what is wrong'.";
 
 }  // namespace
@@ -49,6 +52,9 @@ int main(int argc, char** argv) {
   } catch (const CliError& error) {
     fmt::print(stderr, "hexdual: {}\n", error.what());
     return error.code();
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "hexdual: out of memory\n");
+    return exit_out_of_memory;
   } catch (const std::exception& error) {
     fmt::print(stderr, "hexdual: internal error: {}\n", error.what());
     return exit_internal;

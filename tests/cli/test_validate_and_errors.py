@@ -1,5 +1,8 @@
 """hexdual validate's exit codes and findings, and the shape of errors on bad input."""
+import os
 import re
+import resource
+import subprocess
 
 import pytest
 
@@ -65,6 +68,31 @@ def test_missing_file_exits_2(hexdual, tmp_path):
     result = hexdual("info", tmp_path / "nothing.mesh", check=False)
     assert result.returncode == 2
     assert result.stderr.startswith("hexdual: ")
+
+
+@pytest.mark.skipif(os.environ.get("HEXDUAL_SANITIZED") == "1",
+                    reason="AddressSanitizer needs more address space than the limit leaves")
+@pytest.mark.parametrize("command", [["generate", "grid", 200, 200, 200, "-o", "OUT"], ["convert", "IN", "OUT"]],
+                         ids=["generate", "convert"])
+def test_out_of_memory_exits_4_and_writes_nothing(hexdual, hexdual_bin, tmp_path, command):
+    """With 300 MiB of address space, building 8M hexes (or reading a 1M-hex file) runs out of memory."""
+    source = tmp_path / "in" / "grid.mesh"
+    source.parent.mkdir()
+    if "IN" in command:
+        hexdual("generate", "grid", 100, 100, 100, "-o", source)
+    out = tmp_path / "out" / "grid.mesh"
+    out.parent.mkdir()
+    args = [{"IN": source, "OUT": out}.get(a, a) for a in command]
+    limit = 300 * 2**20
+
+    def limit_address_space():
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+    result = subprocess.run([hexdual_bin, "--quiet", *map(str, args)], preexec_fn=limit_address_space,
+                            capture_output=True, text=True, timeout=600)
+    assert result.returncode == 4, result.stderr
+    assert result.stderr == "hexdual: out of memory\n"
+    assert list(out.parent.iterdir()) == []
 
 
 def test_unknown_extension_exits_2(hexdual, tmp_path):
