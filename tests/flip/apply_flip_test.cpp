@@ -58,6 +58,7 @@ TEST(ApplyFlip, EachSideBecomesTheOtherSideWithValidConvexGeometry) {
 }
 
 TEST(ApplyFlip, ConvexFilesFlipIntoTheirPartners) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
   for (const std::string& side : sides_with_recipes) {
     const std::string other(bern_flip_other_side(side));
     HexMesh mesh = read_mesh(test::shared_data() / "bern-flips-convex" / ("side_" + side + ".mesh")).mesh;
@@ -68,6 +69,7 @@ TEST(ApplyFlip, ConvexFilesFlipIntoTheirPartners) {
 }
 
 TEST(ApplyFlip, MoabMeshesFlipIntoTheirPartners) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
   // MOAB's before/after pairs: hexAB.vtk and hexBA.vtk share their boundary; 111/112 and 001/002 are the
   // two sides of the 4-4 flips (which of 00a/00b a file is, the places tell).
   const std::vector<std::pair<std::string, std::string>> pairs{
@@ -170,6 +172,7 @@ TEST(ApplyFlip, ConfigurationsThatNoGridHasAppearAfterFlips) {
 }
 
 TEST(ApplyFlip, InsideARealMeshThe00And10FlipsKeepACellComplex) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
   // rockerarm.mesh (cinolib's data) has (0,0) and (1,0) places; flipping one of each and back changes only
   // the place, and the mesh stays a valid cell complex.
   HexMesh mesh = read_mesh(test::shared_data() / "real" / "rockerarm.mesh").mesh;
