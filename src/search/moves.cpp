@@ -10,6 +10,7 @@
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
+#include "hexdual/ops/open_collapse_candidates.h"
 #include "hexdual/ops/operation_error.h"
 
 namespace hexdual {
@@ -75,8 +76,6 @@ void add_fs_moves(const HexMesh& mesh, std::vector<Move>& out, bool checked) {
   }
 }
 
-bool share_hex(const HexTopology& t, QuadHandle a, QuadHandle b);
-
 void add_oc_moves(const HexMesh& mesh, std::vector<Move>& out, bool checked) {
   const HexTopology& t = mesh.topology();
   std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
@@ -87,64 +86,20 @@ void add_oc_moves(const HexMesh& mesh, std::vector<Move>& out, bool checked) {
         if (a == b || !seen.insert({a.index(), b.index()}).second) continue;
         if (t.num_quad_hexes(a) == 1 && t.num_quad_hexes(b) == 1) continue;  // both-on-boundary
         const int k = shared_edge_count(t, a, b);
-        if (k == 4 || share_hex(t, a, b)) continue;  // quads-share-all-edges, quads-share-a-hex
+        if (k == 4 || quads_share_a_hex(t, a, b)) continue;  // quads-share-all-edges, quads-share-a-hex
         if (!checked || passes([&] { check_open_collapse(mesh, a, b); }))
           out.push_back({MoveKind::oc, {a.index(), b.index()}, 0, k});
       }
   }
 }
 
-bool share_hex(const HexTopology& t, QuadHandle a, QuadHandle b) {
-  for (HexHandle x : t.quad_hexes(a))
-    if (x.is_valid() && (t.quad_hexes(b)[0] == x || t.quad_hexes(b)[1] == x)) return true;
-  return false;
-}
-
-// The image under the reflection that maps quad b onto quad a fixing their shared edge e: for each side
-// of b, the side of a it lands on (-1 when b and a do not both contain e).
-std::array<int, 4> reflection_sides(const HexTopology& t, QuadHandle b, QuadHandle a, EdgeHandle e) {
-  std::array<int, 4> side{-1, -1, -1, -1};
-  const int ib = t.local_edge(b, e);
-  const int ia = t.local_edge(a, e);
-  if (ib < 0 || ia < 0) return side;
-  // Side ib of b runs from vertex ib to ib+1; the same edge in a may run either way.
-  const bool same_direction = t.quad_vertex(b, ib) == t.quad_vertex(a, ia);
-  for (int i = 0; i < 4; ++i) side[(ib + i) % 4] = same_direction ? (ia + i) % 4 : (ia - i + 4) % 4;
-  return side;
-}
-
-// Patch OCs on A = {a1, a2} and B = {b1, b2}: a1 and a2 adjacent, b1 on an edge e of a1 with the reflection
-// across e taking b1 to a1, b2 adjacent to b1 across the edge the reflection takes to an edge a1 shares
-// with a2. That reaches every 2+2 patch whose groups the reflection matches; the checks decide the rest.
+// Patch OCs on the 2+2 candidates (ops/open_collapse_candidates.h).
 void add_patch_moves(const HexMesh& mesh, std::vector<Move>& out, bool checked) {
-  const HexTopology& t = mesh.topology();
-  std::set<std::array<std::uint32_t, 4>> seen;
-  for (QuadHandle a1 : t.quads()) {
-    const auto edges_a1 = t.quad_edges(a1);
-    for (EdgeHandle shared_a : edges_a1)
-      for (QuadHandle a2 : t.quads_at_edge(shared_a)) {
-        if (a2 == a1) continue;
-        for (EdgeHandle e : edges_a1) {
-          if (t.local_edge(a2, e) >= 0) continue;  // e would lie on three quads of the patch
-          for (QuadHandle b1 : t.quads_at_edge(e)) {
-            if (b1 == a1 || b1 == a2 || share_hex(t, a1, b1)) continue;
-            const std::array<int, 4> side = reflection_sides(t, b1, a1, e);
-            for (int i = 0; i < 4; ++i) {
-              if (edges_a1[side[i]] != shared_a) continue;
-              for (QuadHandle b2 : t.quads_at_edge(t.quad_edges(b1)[i])) {
-                if (b2 == b1 || b2 == a1 || b2 == a2 || share_hex(t, a2, b2)) continue;
-                std::array<std::uint32_t, 4> key{std::min(a1.index(), a2.index()), std::max(a1.index(), a2.index()),
-                                                 std::min(b1.index(), b2.index()), std::max(b1.index(), b2.index())};
-                if (!seen.insert(key).second) continue;
-                const OpenCollapsePatch patch{{a1, a2}, {b1, b2}, {}, HexHandle()};
-                if (!checked || passes([&] { check_open_collapse_patch(mesh, patch); }))
-                  out.push_back({MoveKind::oc_patch, {a1.index(), a2.index(), b1.index(), b2.index()}, 2, 0});
-              }
-            }
-          }
-        }
-      }
-  }
+  for (const OpenCollapsePatch& patch : two_by_two_patch_candidates(mesh.topology()))
+    if (!checked || passes([&] { check_open_collapse_patch(mesh, patch); }))
+      out.push_back({MoveKind::oc_patch,
+                     {patch.kept[0].index(), patch.kept[1].index(), patch.merged[0].index(), patch.merged[1].index()},
+                     2, 0});
 }
 
 }  // namespace
