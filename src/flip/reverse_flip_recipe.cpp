@@ -3,21 +3,27 @@
 #include "hexdual/flip/recipe_state.h"
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
+#include "hexdual/ops/open_collapse_candidates.h"
 #include "hexdual/ops/operation_error.h"
 
 namespace hexdual {
 
 namespace {
 
-OperationCall call_on(std::string name, std::vector<std::pair<EntityKind, std::uint32_t>> entities) {
+/// The call `name` on `entities` by id; for oc-patch the first `kept` of them are the kept group.
+OperationCall call_on(std::string name, std::vector<std::pair<EntityKind, std::uint32_t>> entities,
+                      std::size_t kept = 0) {
   OperationCall call;
   call.name = std::move(name);
+  call.kept_count = kept;
+  call.text = call.name;
   for (const auto& [kind, id] : entities) {
     EntitySelector s;
     s.kind = kind;
     s.id = id;
     s.text = (kind == EntityKind::quad ? "quad:" : "hex:") + std::to_string(id);
-    call.text += (call.text.empty() ? call.name + " " : " ") + s.text;
+    if (kept > 0 && call.arguments.size() == kept) call.text += " /";
+    call.text += " " + s.text;
     call.arguments.push_back(std::move(s));
   }
   return call;
@@ -38,6 +44,13 @@ std::vector<OperationCall> undoing_calls(const HexMesh& mesh, const std::string&
     for (QuadHandle a : t.quads())
       for (QuadHandle b : t.quads())
         if (a != b) calls.push_back(call_on("oc", {{EntityKind::quad, a.index()}, {EntityKind::quad, b.index()}}));
+  } else if (forward_operation == "oc-patch") {
+    // Recipes use 2+2 patches, whose inverses are 2+2 patches too (ops/open_collapse_candidates.h).
+    for (const OpenCollapsePatch& p : two_by_two_patch_candidates(t))
+      calls.push_back(call_on("oc-patch",
+                              {{EntityKind::quad, p.kept[0].index()}, {EntityKind::quad, p.kept[1].index()},
+                               {EntityKind::quad, p.merged[0].index()}, {EntityKind::quad, p.merged[1].index()}},
+                              2));
   } else {
     throw OperationError("reverse-recipe", "reversible-step", "'" + forward_operation + "' steps are not reversed yet");
   }

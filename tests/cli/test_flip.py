@@ -91,6 +91,16 @@ def test_recipes_print_and_reverse(hexdual, tmp_path):
     assert ops[0] == "ap" and ops[-1] == "fs-inverse" and len(ops) == 5
 
 
+def test_a_recipe_with_patch_open_collapses_reverses(hexdual, tmp_path):
+    # 11a: FS, three 2+2 patch OCs, two AP^-1; the way back undoes them in reverse order.
+    recipe = tmp_path / "11a.recipe"
+    recipe.write_text(hexdual("flip", "--recipe-of", "11a").stdout)
+    back = hexdual("flip", "--reverse-recipe", recipe).stdout
+    assert "from 11b" in back
+    ops = [line.split()[0] for line in back.splitlines() if line and not line.startswith(("#", "from"))]
+    assert ops == ["ap", "ap", "oc-patch", "oc-patch", "oc-patch", "fs-inverse"]
+
+
 def test_recipe_steps_are_written_with_their_sheet_diagrams(hexdual, tmp_path):
     folder = tmp_path / "steps"
     hexdual("flip", "--recipe-of", "30", "--steps", folder)
