@@ -61,9 +61,14 @@ struct ChordLinks {
 /// Every change an update makes to a HexDual, in order, with what it overwrote: an update that fails half-way
 /// (it allocates as it explores, and can run out of memory anywhere) is undone, so update_dual is
 /// all-or-nothing. Recording comes before each change, so a change is never made without its record; undo()
-/// allocates nothing (a popped element goes back into the capacity it left).
+/// allocates nothing (a popped element goes back into the capacity it left). Label writes, two or three per
+/// explored entity, are recorded in 12 bytes each; the rare rest (free ids, slot ids) through a function.
 class UpdateUndo {
  public:
+  UpdateUndo() {
+    sizes_.reserve(12);  // six arrays each for sheets and chords
+    arrays_.reserve(6);
+  }
   /// Remembers the size of `v`, which the update only grows, to cut it back to.
   template <class T>
   void keep_size(std::vector<T>& v) {
@@ -72,8 +77,9 @@ class UpdateUndo {
                         w.erase(w.begin() + static_cast<std::ptrdiff_t>(n), w.end());
                       }});
   }
+  /// v[i] = value, recorded.
   void set(std::vector<std::uint32_t>& v, std::size_t i, std::uint32_t value) {
-    record(&v, i, v[i], [](void* p, std::size_t j, std::uint32_t old) { (*static_cast<std::vector<std::uint32_t>*>(p))[j] = old; });
+    writes_.push_back({array_index(v), static_cast<std::uint32_t>(i), v[i]});
     v[i] = value;
   }
   /// Appends to `v`, which is not one of the kept sizes (it also shrinks).
@@ -95,13 +101,20 @@ class UpdateUndo {
            [](void* p, std::size_t j, std::uint32_t old) { (*static_cast<std::vector<Class>*>(p))[j].id = decltype(Class::id)(old); });
     slots[i].id = id;
   }
-  /// Puts everything back as it was when the sizes were kept.
+  /// Puts everything back as it was when the sizes were kept. (Shortened key chains stay: they change no
+  /// class, see old_class_id.)
   void undo() noexcept {
+    for (auto it = writes_.rbegin(); it != writes_.rend(); ++it) (*arrays_[it->array])[it->index] = it->old;
     for (auto it = changes_.rbegin(); it != changes_.rend(); ++it) it->revert(it->target, it->index, it->old);
     for (const Size& size : sizes_) size.cut(size.target, size.size);
   }
 
  private:
+  struct Write {
+    std::uint32_t array;  // index into arrays_
+    std::uint32_t index;
+    std::uint32_t old;
+  };
   using Revert = void (*)(void*, std::size_t, std::uint32_t);
   struct Change {
     void* target;
@@ -114,9 +127,17 @@ class UpdateUndo {
     std::size_t size;
     void (*cut)(void*, std::size_t);
   };
+  std::uint32_t array_index(std::vector<std::uint32_t>& v) {
+    for (std::uint32_t a = 0; a < arrays_.size(); ++a)
+      if (arrays_[a] == &v) return a;
+    arrays_.push_back(&v);
+    return static_cast<std::uint32_t>(arrays_.size() - 1);
+  }
   void record(void* target, std::size_t index, std::uint32_t old, Revert revert) {
     changes_.push_back({target, index, old, revert});
   }
+  std::vector<std::vector<std::uint32_t>*> arrays_;  // the label arrays written (a handful)
+  std::vector<Write> writes_;
   std::vector<Change> changes_;
   std::vector<Size> sizes_;
 };
@@ -181,16 +202,15 @@ struct ClassEdit {
 
 /// The class id of entity x before the update (none if unlabelled), shortening the key chain it walks
 /// (merges point keys at keys, so chains grow over many updates; a root keeps its id).
-std::uint32_t old_class_id(ClassLabels& labels, std::uint32_t x, UpdateUndo& undo) {
+/// The chains are shortened before this update merges anything (merges come at the end of relabel), so
+/// they point at roots of the keys before the update, ancestors of the keys they leave: the same classes
+/// whether or not the update is later undone, so the shortening is not recorded.
+std::uint32_t old_class_id(ClassLabels& labels, std::uint32_t x) {
   if (x >= labels.key_of.size() || labels.key_of[x] == none) return none;
   std::uint32_t key = labels.key_of[x];
   std::uint32_t root = key;
   while (labels.parent[root] != root) root = labels.parent[root];
-  while (labels.parent[key] != root && key != root) {
-    const std::uint32_t next = labels.parent[key];
-    undo.set(labels.parent, key, root);
-    key = next;
-  }
+  while (labels.parent[key] != root && key != root) key = std::exchange(labels.parent[key], root);
   return labels.id_of[root];
 }
 
@@ -298,7 +318,7 @@ class UpdateGraph {
   std::pair<std::uint32_t, bool> add_fresh(std::uint32_t x) {
     const std::uint32_t label = labels_.key_of[x];
     if (label != none && (label & node_tag) != 0) return {label & ~node_tag, false};
-    const std::uint32_t id = old_class_id(labels_, x, undo_);
+    const std::uint32_t id = old_class_id(labels_, x);
     const std::uint32_t c = id == none ? none : class_index(id);
     const std::uint32_t n = push_node(x, c);
     if (c != none) {
@@ -475,14 +495,14 @@ std::size_t relabel(ClassState<Class>& state, const Links& links, ClassEdit edit
     throw std::length_error("update_dual: more than 2^31 keys or entities");
   std::vector<std::uint32_t> touched;
   for (std::uint32_t x : edit.deleted) {
-    if (const std::uint32_t id = old_class_id(labels, x, undo); id != none) touched.push_back(id);
+    if (const std::uint32_t id = old_class_id(labels, x); id != none) touched.push_back(id);
     undo.set(labels.key_of, x, none);
   }
   for (std::uint32_t x : edit.created) undo.set(labels.key_of, x, none);
   sort_unique(edit.region);
   std::vector<std::uint32_t> region;
   for (std::uint32_t x : edit.region) {
-    if (const std::uint32_t id = old_class_id(labels, x, undo); id != none) touched.push_back(id);
+    if (const std::uint32_t id = old_class_id(labels, x); id != none) touched.push_back(id);
     if (links.in_class(x)) region.push_back(x);
     else undo.set(labels.key_of, x, none);
   }
