@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "hexdual/mesh/edit_log.h"
 #include "hexdual/topology/hex_reference_element.h"
 
 namespace hexdual::smoothing_detail {
@@ -152,6 +153,8 @@ void RegionProblem::pull_back(const std::vector<Vec3>& point_gradient, Vector& g
 void RegionProblem::write(HexMesh& mesh, const Vector& x) const {
   std::vector<Vec3> p;
   positions(x, p);
+  // All-or-nothing: room in an attached log for every write before the first (the writes then cannot throw).
+  if (EditLog* log = mesh.edit_log()) log->make_room_for(base_.size());
   for (std::size_t i = 0; i < base_.size(); ++i)
     if (dofs_[i] > 0) mesh.set_position(vertex_[i], p[i]);
 }

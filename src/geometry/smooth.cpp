@@ -8,8 +8,11 @@
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
+#include <vector>
 
 #include "hexdual/geometry/hex_quality.h"
+#include "hexdual/mesh/edit_log.h"
 #include "smoothing_steps.h"
 
 namespace hexdual {
@@ -258,9 +261,20 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
     result.outcome = SmoothOutcome::kept_input;
     return result;
   }
+  // All-or-nothing: the old positions kept and room in an attached log for every write (and its undoing)
+  // before the first; if measuring the result throws, the old positions go back.
+  std::vector<std::pair<VertexHandle, Vec3>> old;
+  for (std::size_t i = 0; i < problem.num_points(); ++i)
+    if (problem.movable(i)) old.emplace_back(problem.vertex(i), mesh.position(problem.vertex(i)));
+  if (EditLog* log = mesh.edit_log()) log->make_room_for(2 * old.size());
   for (std::size_t i = 0; i < problem.num_points(); ++i)
     if (problem.movable(i)) mesh.set_position(problem.vertex(i), best[i]);
-  result.after = region_quality(mesh, region.hexes);
+  try {
+    result.after = region_quality(mesh, region.hexes);
+  } catch (...) {
+    for (const auto& [v, p] : old) mesh.set_position(v, p);
+    throw;
+  }
   result.outcome = SmoothOutcome::smoothed;
   return result;
 }

@@ -13,6 +13,9 @@
 #include "hexdual/flip/flip_place.h"
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/generate/grid.h"
+#include "hexdual/geometry/region.h"
+#include "hexdual/geometry/smooth.h"
+#include "hexdual/geometry/untangle.h"
 #include "hexdual/mesh/edit_log.h"
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/face_shrink.h"
@@ -140,6 +143,40 @@ TEST(AllocationFailure, TheJournalKeepsItsStateWhenAnAllocationFails) {
                                  ASSERT_EQ(journal.num_applied(), 0u);
                                });
   EXPECT_EQ(fingerprint(mesh), shrunk_state);
+}
+
+TEST(AllocationFailure, SmoothingChangesNothingWhenAnAllocationFails) {
+  // A 3x3x3 grid with an inner vertex pushed out of place (hexes fold); smoothing writes the 8 inner
+  // positions, with a log attached as an operation or the journal attaches it, and without one.
+  for (const bool logged : {false, true}) {
+    HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+    for (VertexHandle v : mesh.topology().vertices())
+      if (mesh.position(v) == Vec3(1, 1, 1)) mesh.set_position(v, Vec3(2.4, 2.3, 2.5));
+    const SmoothingRegion region = whole_mesh_region(mesh);
+    EditLog log;
+    if (logged) mesh.set_edit_log(&log);
+    const std::string before = fingerprint(mesh);
+    SmoothResult result;
+    const std::size_t failures = fail_each_allocation_in_turn([&] { result = smooth_region(mesh, region); },
+                                                              [&] { ASSERT_EQ(fingerprint(mesh), before); },
+                                                              200000, 1);
+    EXPECT_GT(failures, 100u);
+    EXPECT_EQ(result.outcome, SmoothOutcome::smoothed);
+    EXPECT_EQ(result.after.num_invalid, 0u);
+    // Untangling alone, from the same folded start.
+    mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+    for (VertexHandle v : mesh.topology().vertices())
+      if (mesh.position(v) == Vec3(1, 1, 1)) mesh.set_position(v, Vec3(2.4, 2.3, 2.5));
+    EditLog untangle_log;  // a fresh one, whose growth the writes meet
+    if (logged) mesh.set_edit_log(&untangle_log);
+    const std::string folded = fingerprint(mesh);
+    UntangleResult untangled;
+    EXPECT_GT(fail_each_allocation_in_turn([&] { untangled = untangle_region(mesh, region); },
+                                           [&] { ASSERT_EQ(fingerprint(mesh), folded); }),
+              100u);
+    EXPECT_TRUE(untangled.untangled);
+    mesh.set_edit_log(nullptr);
+  }
 }
 
 // Runs `operation` with a log, then update_dual with each of its allocations failing in turn: the dual must

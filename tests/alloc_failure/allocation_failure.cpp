@@ -74,8 +74,10 @@ void stop_failing_allocations() { injection.armed = false; }
 bool allocation_failed() { return injection.failed; }
 
 std::size_t fail_each_allocation_in_turn(const std::function<void()>& attempt,
-                                         const std::function<void()>& unchanged, std::size_t limit) {
-  for (std::size_t n = 0; n < limit; ++n) {
+                                         const std::function<void()>& unchanged, std::size_t limit,
+                                         std::size_t stride) {
+  std::size_t failures = 0;
+  for (std::size_t n = 0; n < limit; n += stride, ++failures) {
     fail_allocation(n);
     try {
       attempt();
@@ -85,7 +87,7 @@ std::size_t fail_each_allocation_in_turn(const std::function<void()>& attempt,
       unchanged();
       if (failed_assertions() != failures_before) {
         ADD_FAILURE() << "after allocation " << n << " failed";
-        return n + 1;
+        return failures + 1;
       }
       continue;
     } catch (...) {
@@ -94,7 +96,7 @@ std::size_t fail_each_allocation_in_turn(const std::function<void()>& attempt,
     }
     stop_failing_allocations();
     EXPECT_FALSE(allocation_failed()) << "allocation " << n << " failed and the attempt swallowed it";
-    return n;
+    return failures;
   }
   ADD_FAILURE() << "still failing after " << limit << " allocations";
   return limit;

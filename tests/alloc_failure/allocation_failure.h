@@ -19,12 +19,13 @@ void stop_failing_allocations();
 /// Whether the armed failure has happened since fail_allocation.
 [[nodiscard]] bool allocation_failed();
 
-/// Runs `attempt` with allocation 0, 1, 2, ... failing in turn, calling `unchanged()` (which asserts that
-/// the failed attempt changed nothing) after each failure, until an attempt runs without meeting its failure.
-/// Returns the number of failures injected (every allocation `attempt` makes, when it succeeds at last).
-/// Any exception other than std::bad_alloc fails the test; so does an attempt that still fails after
-/// `limit` allocations.
+/// Runs `attempt` with allocation 0, 1, 2, ... failing in turn (0, stride, 2 stride, ... for a call that
+/// allocates too often to try each), calling `unchanged()` (which asserts that the failed attempt changed
+/// nothing) after each failure, until an attempt runs without meeting its failure. Returns the number of
+/// failures injected. Any exception other than std::bad_alloc fails the test; so does an attempt that still
+/// fails after `limit` allocations.
 std::size_t fail_each_allocation_in_turn(const std::function<void()>& attempt,
-                                         const std::function<void()>& unchanged, std::size_t limit = 200000);
+                                         const std::function<void()>& unchanged, std::size_t limit = 200000,
+                                         std::size_t stride = 1);
 
 }  // namespace hexdual::test

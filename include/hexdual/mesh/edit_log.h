@@ -36,6 +36,8 @@ class EditLog {
   /// Lets the next record() go through without allocating: the mesh calls it before it changes anything,
   /// so that an edit is never made and then left out of the log for want of memory.
   void make_room_for_one() { make_room(edits_, 1); }
+  /// The same for the next n records (a caller about to make n edits that must not stop half-way).
+  void make_room_for(std::size_t n) { make_room(edits_, n); }
   void record(const Edit& edit) { edits_.push_back(edit); }
   void append(const EditLog& other) { edits_.insert(edits_.end(), other.edits_.begin(), other.edits_.end()); }
   void clear() { edits_.clear(); }
