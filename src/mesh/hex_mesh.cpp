@@ -360,21 +360,23 @@ void HexMesh::reserve(std::size_t vertices, std::size_t edges, std::size_t quads
   reserve_with_huge_pages(positions_, vertices);
 }
 
+// All-or-nothing: the new arrays are allocated before the kernel compacts (which is all-or-nothing itself);
+// after it nothing allocates.
 CompactionMap HexMesh::compact() {
-  const std::vector<Vec3> old_positions = std::move(positions_);
-  const std::vector<int> old_vertex_labels = std::move(vertex_labels_);
-  const std::vector<int> old_hex_labels = std::move(hex_labels_);
+  std::vector<Vec3> positions(topology_.num_vertices(), Vec3::Zero());
+  std::vector<int> vertex_labels(vertex_labels_.empty() ? 0 : topology_.num_vertices(), 0);
+  std::vector<int> hex_labels(hex_labels_.empty() ? 0 : topology_.num_hexes(), 0);
   CompactionMap map = topology_.compact();
-  positions_.assign(topology_.num_vertices(), Vec3::Zero());
-  if (!old_vertex_labels.empty()) vertex_labels_.assign(topology_.num_vertices(), 0);
-  if (!old_hex_labels.empty()) hex_labels_.assign(topology_.num_hexes(), 0);
   for (std::size_t i = 0; i < map.vertices.size(); ++i) {
     if (!map.vertices[i].is_valid()) continue;
-    positions_[map.vertices[i].index()] = old_positions[i];
-    if (!old_vertex_labels.empty()) vertex_labels_[map.vertices[i].index()] = old_vertex_labels[i];
+    positions[map.vertices[i].index()] = positions_[i];
+    if (!vertex_labels.empty()) vertex_labels[map.vertices[i].index()] = vertex_labels_[i];
   }
   for (std::size_t i = 0; i < map.hexes.size(); ++i)
-    if (map.hexes[i].is_valid() && !old_hex_labels.empty()) hex_labels_[map.hexes[i].index()] = old_hex_labels[i];
+    if (map.hexes[i].is_valid() && !hex_labels.empty()) hex_labels[map.hexes[i].index()] = hex_labels_[i];
+  positions_ = std::move(positions);
+  vertex_labels_ = std::move(vertex_labels);
+  hex_labels_ = std::move(hex_labels);
   return map;
 }
 

@@ -119,6 +119,23 @@ TEST(AllocationFailure, AFlipChangesNothingWhenAnAllocationFails) {
   EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { (void)apply_flip(m, places.front()); }), 10u);
 }
 
+TEST(AllocationFailure, CompactionChangesNothingWhenAnAllocationFails) {
+  // After an FS and an AP^-1 there are dead slots to compact away; labels ride along.
+  HexMesh mesh = grid3();
+  mesh.set_hex_label(HexHandle(5), 7);
+  mesh.set_vertex_label(VertexHandle(9), 3);
+  const TopologyChange ap = atomic_pillow(mesh, quad_between(mesh, HexHandle(13), HexHandle(14)));
+  (void)atomic_pillow_inverse(mesh, ap.created_hexes.front());
+  (void)face_shrink(mesh, quad_between(mesh, HexHandle(4), HexHandle(13)));
+  HexMesh undisturbed = mesh;
+  (void)undisturbed.compact();
+  const std::string before = fingerprint(mesh);
+  EXPECT_GT(fail_each_allocation_in_turn([&] { (void)mesh.compact(); }, [&] { ASSERT_EQ(fingerprint(mesh), before); }),
+            10u);
+  EXPECT_EQ(fingerprint(mesh), fingerprint(undisturbed));
+  EXPECT_EQ(mesh.topology().vertex_capacity(), mesh.topology().num_vertices());
+}
+
 TEST(AllocationFailure, TheJournalKeepsItsStateWhenAnAllocationFails) {
   HexMesh mesh = grid3();
   Journal journal;
