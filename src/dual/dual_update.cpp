@@ -65,9 +65,11 @@ struct ChordLinks {
 /// explored entity, are recorded in 12 bytes each; the rare rest (free ids, slot ids) through a function.
 class UpdateUndo {
  public:
-  UpdateUndo() {
+  UpdateUndo() {  // room for a local update (AP, FS: about a hundred writes) in one allocation each
     sizes_.reserve(12);  // six arrays each for sheets and chords
     arrays_.reserve(6);
+    writes_.reserve(256);
+    changes_.reserve(16);
   }
   /// Remembers the size of `v`, which the update only grows, to cut it back to.
   template <class T>
