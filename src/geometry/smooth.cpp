@@ -261,18 +261,23 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
     result.outcome = SmoothOutcome::kept_input;
     return result;
   }
-  // All-or-nothing: the old positions kept and room in an attached log for every write (and its undoing)
-  // before the first; if measuring the result throws, the old positions go back.
+  // All-or-nothing: the old positions kept and room in an attached log for every write before the first;
+  // if measuring the result throws, the old positions go back and the log is cut back to where it was.
   std::vector<std::pair<VertexHandle, Vec3>> old;
   for (std::size_t i = 0; i < problem.num_points(); ++i)
     if (problem.movable(i)) old.emplace_back(problem.vertex(i), mesh.position(problem.vertex(i)));
-  if (EditLog* log = mesh.edit_log()) log->make_room_for(2 * old.size());
+  EditLog* const log = mesh.edit_log();
+  const std::size_t logged = log != nullptr ? log->edits().size() : 0;
+  if (log != nullptr) log->make_room_for(old.size());
   for (std::size_t i = 0; i < problem.num_points(); ++i)
     if (problem.movable(i)) mesh.set_position(problem.vertex(i), best[i]);
   try {
     result.after = region_quality(mesh, region.hexes);
   } catch (...) {
+    mesh.set_edit_log(nullptr);
     for (const auto& [v, p] : old) mesh.set_position(v, p);
+    if (log != nullptr) log->truncate(logged);
+    mesh.set_edit_log(log);
     throw;
   }
   result.outcome = SmoothOutcome::smoothed;

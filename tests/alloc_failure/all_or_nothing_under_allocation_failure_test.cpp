@@ -30,6 +30,7 @@ namespace {
 using test::fail_each_allocation_in_turn;
 using test::fingerprint;
 using test::quad_between;
+using test::Shortage;
 
 // A 3x3x3 grid with jittered interior vertices: hex (i,j,k) is i + 3 (j + 3 k), hex 13 the centre one.
 HexMesh grid3() { return make_grid({.nx = 3, .ny = 3, .nz = 3, .jitter = 0.1, .seed = 3}); }
@@ -56,20 +57,30 @@ QuadHandle quad_sharing_edges(const HexTopology& t, QuadHandle q, int shared) {
   return {};
 }
 
-// Runs `operation` on `mesh` with each of its allocations failing in turn: the mesh must not change (every
-// live entity, handle, incidence, position and label). Then it runs through, and must give the hexes a run
-// without failures gives (the handles differ: those a failed run took are not given out again).
-// Returns the failures injected.
+// Runs `operation` on `mesh` with each of its allocations failing in turn, memory short once and then from
+// the failure on (so rolling back must need none): the mesh must not change (every live entity, handle,
+// incidence, position and label, and the upward incidences consistent). Then it runs through, and must give
+// the hexes a run without failures gives (the handles differ: those a failed run took are not given out
+// again). Returns the failures injected in each of the two runs.
 template <class Operation>
 std::size_t expect_all_or_nothing(HexMesh& mesh, Operation operation) {
   HexMesh undisturbed = mesh;
   operation(undisturbed);
+  const HexMesh start = mesh;
   const std::string before = fingerprint(mesh);
-  const std::size_t failures =
-      fail_each_allocation_in_turn([&] { operation(mesh); }, [&] { ASSERT_EQ(fingerprint(mesh), before); });
-  EXPECT_EQ(test::counts(mesh), test::counts(undisturbed));
-  EXPECT_EQ(test::hexes_by_position(mesh), test::hexes_by_position(undisturbed));
-  EXPECT_TRUE(test::broken_incidences(mesh).empty());
+  std::size_t failures = 0;
+  for (const Shortage shortage : {Shortage::from_then_on, Shortage::once}) {
+    mesh = start;
+    failures = fail_each_allocation_in_turn([&] { operation(mesh); },
+                                            [&] {
+                                              ASSERT_EQ(fingerprint(mesh), before);
+                                              ASSERT_EQ(test::broken_incidences(mesh), std::vector<std::string>{});
+                                            },
+                                            200000, 1, shortage);
+    EXPECT_EQ(test::counts(mesh), test::counts(undisturbed));
+    EXPECT_EQ(test::hexes_by_position(mesh), test::hexes_by_position(undisturbed));
+    EXPECT_TRUE(test::broken_incidences(mesh).empty());
+  }
   return failures;
 }
 
@@ -139,26 +150,35 @@ TEST(AllocationFailure, CompactionChangesNothingWhenAnAllocationFails) {
 TEST(AllocationFailure, TheJournalKeepsItsStateWhenAnAllocationFails) {
   HexMesh mesh = grid3();
   Journal journal;
+  EditLog outer;  // a log around the journal (an enclosing all_or_nothing), which must not keep a failed step
+  mesh.set_edit_log(&outer);
   const QuadHandle shrunk = quad_between(mesh, HexHandle(13), HexHandle(22));
   const std::string original = fingerprint(mesh);
   fail_each_allocation_in_turn([&] { journal.apply(mesh, "fs", [&] { return face_shrink(mesh, shrunk); }); },
                                [&] {
                                  ASSERT_EQ(fingerprint(mesh), original);
                                  ASSERT_EQ(journal.num_steps(), 0u);
-                               });
+                                 ASSERT_TRUE(outer.empty());
+                                 ASSERT_EQ(mesh.edit_log(), &outer);
+                               },
+                               200000, 1, Shortage::from_then_on);
+  EXPECT_FALSE(outer.empty());
+  mesh.set_edit_log(nullptr);
   const std::string shrunk_state = fingerprint(mesh);
   ASSERT_EQ(journal.num_applied(), 1u);
   fail_each_allocation_in_turn([&] { journal.undo(mesh); },
                                [&] {
                                  ASSERT_EQ(fingerprint(mesh), shrunk_state);
                                  ASSERT_EQ(journal.num_applied(), 1u);
-                               });
+                               },
+                               200000, 1, Shortage::from_then_on);
   EXPECT_EQ(fingerprint(mesh), original);
   fail_each_allocation_in_turn([&] { journal.redo(mesh); },
                                [&] {
                                  ASSERT_EQ(fingerprint(mesh), original);
                                  ASSERT_EQ(journal.num_applied(), 0u);
-                               });
+                               },
+                               200000, 1, Shortage::from_then_on);
   EXPECT_EQ(fingerprint(mesh), shrunk_state);
 }
 
@@ -174,9 +194,21 @@ TEST(AllocationFailure, SmoothingChangesNothingWhenAnAllocationFails) {
     if (logged) mesh.set_edit_log(&log);
     const std::string before = fingerprint(mesh);
     SmoothResult result;
+    const auto unchanged = [&] {
+      ASSERT_EQ(fingerprint(mesh), before);
+      ASSERT_TRUE(log.empty());
+    };
+    // Memory short from the failure on: every 5th allocation (each attempt reruns the smoothing).
+    EXPECT_GT(fail_each_allocation_in_turn([&] { result = smooth_region(mesh, region); }, unchanged, 200000, 5,
+                                           Shortage::from_then_on),
+              20u);
+    mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+    for (VertexHandle v : mesh.topology().vertices())
+      if (mesh.position(v) == Vec3(1, 1, 1)) mesh.set_position(v, Vec3(2.4, 2.3, 2.5));
+    log.clear();
+    if (logged) mesh.set_edit_log(&log);
     const std::size_t failures = fail_each_allocation_in_turn([&] { result = smooth_region(mesh, region); },
-                                                              [&] { ASSERT_EQ(fingerprint(mesh), before); },
-                                                              200000, 1);
+                                                              unchanged, 200000, 1);
     EXPECT_GT(failures, 100u);
     EXPECT_EQ(result.outcome, SmoothOutcome::smoothed);
     EXPECT_EQ(result.after.num_invalid, 0u);
@@ -196,25 +228,37 @@ TEST(AllocationFailure, SmoothingChangesNothingWhenAnAllocationFails) {
   }
 }
 
-// Runs `operation` with a log, then update_dual with each of its allocations failing in turn: the dual must
-// stay what it was. Then the update runs through and, refreshed, must equal a rebuild.
+// Runs `operation` with a log, then update_dual with each of its allocations failing in turn (memory short
+// once, and from then on): the dual must stay what it was. Then the update runs through and (`refresh`),
+// refreshed, must equal a rebuild.
 template <class Operation>
-std::size_t expect_dual_update_all_or_nothing(HexMesh& mesh, HexDual& dual, Operation operation) {
+std::size_t expect_dual_update_all_or_nothing(HexMesh& mesh, HexDual& dual, Operation operation, bool refresh = true) {
   EditLog log;
   mesh.set_edit_log(&log);
   operation();
   mesh.set_edit_log(nullptr);
   const HexDual before = dual;
-  const std::size_t failures = fail_each_allocation_in_turn(
-      [&] { update_dual(dual, mesh.topology(), log); },
-      [&] {
-        ASSERT_TRUE(dual.is_fresh());
-        ASSERT_EQ(dual.num_sheets(), before.num_sheets());
-        ASSERT_EQ(dual.num_chords(), before.num_chords());
-        ASSERT_TRUE(dual == before);
-      });
-  dual.refresh(mesh.topology());
-  EXPECT_TRUE(dual == HexDual::build(mesh.topology()));
+  const HexTopology& t = mesh.topology();
+  std::size_t failures = 0;
+  for (const Shortage shortage : {Shortage::from_then_on, Shortage::once}) {
+    dual = before;
+    failures = fail_each_allocation_in_turn(
+        [&] { update_dual(dual, t, log); },
+        [&] {
+          // Every handle's label, dead ones and those of entities the edit created included.
+          for (std::uint32_t e = 0; e < t.edge_capacity(); ++e)
+            ASSERT_EQ(dual.sheet_of(EdgeHandle(e)), before.sheet_of(EdgeHandle(e))) << "edge " << e;
+          for (std::uint32_t q = 0; q < t.quad_capacity(); ++q)
+            ASSERT_EQ(dual.chord_of(QuadHandle(q)), before.chord_of(QuadHandle(q))) << "quad " << q;
+          ASSERT_EQ(dual.is_fresh(), before.is_fresh());
+          if (before.is_fresh()) ASSERT_TRUE(dual == before);
+        },
+        200000, 1, shortage);
+  }
+  if (refresh) {
+    dual.refresh(t);
+    EXPECT_TRUE(dual == HexDual::build(t));
+  }
   return failures;
 }
 
@@ -237,6 +281,20 @@ TEST(AllocationFailure, ADualUpdateChangesNothingWhenAnAllocationFails) {
   EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { open_collapse(mesh, q1, twin); }), 10u);
 }
 
+TEST(AllocationFailure, ADualUpdateOfAStaleDualChangesNothingWhenAnAllocationFails) {
+  // OC1 and then the OC3 undoing it with no refresh between: the second update starts from stale marks and
+  // freed ids (the sheet OC1 merged away), and takes a freed id for the sheet it splits off again.
+  HexMesh mesh = grid3();
+  HexDual dual = HexDual::build(mesh.topology());
+  const auto [q1, q2] = opposite_quads_at_an_interior_edge(mesh, HexHandle(13));
+  ASSERT_TRUE(q1.is_valid());
+  EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { open_collapse(mesh, q1, q2); }, false), 10u);
+  ASSERT_FALSE(dual.is_fresh());
+  const QuadHandle twin = quad_sharing_edges(mesh.topology(), q1, 3);
+  ASSERT_TRUE(twin.is_valid());
+  EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { open_collapse(mesh, q1, twin); }), 10u);
+}
+
 TEST(AllocationFailure, ARefreshChangesNothingWhenAnAllocationFails) {
   HexMesh mesh = grid3();
   HexDual dual = HexDual::build(mesh.topology());
@@ -250,9 +308,12 @@ TEST(AllocationFailure, ARefreshChangesNothingWhenAnAllocationFails) {
   const std::size_t failures = fail_each_allocation_in_turn(
       [&] { dual.refresh(mesh.topology()); },
       [&] {
-        ASSERT_FALSE(dual.is_fresh());
         for (EdgeHandle e : mesh.topology().edges()) ASSERT_EQ(dual.sheet_of(e), stale.sheet_of(e));
         for (QuadHandle q : mesh.topology().quads()) ASSERT_EQ(dual.chord_of(q), stale.chord_of(q));
+        // What it still has to recompute is still marked: refreshing a copy gives the rebuild.
+        HexDual copy = dual;
+        copy.refresh(mesh.topology());
+        ASSERT_TRUE(copy == HexDual::build(mesh.topology()));
       });
   EXPECT_GT(failures, 5u);
   EXPECT_TRUE(dual == HexDual::build(mesh.topology()));

@@ -10,6 +10,7 @@ namespace {
 struct Injection {
   bool armed = false;
   bool failed = false;
+  bool persistent = false;  // Shortage::from_then_on
   std::size_t countdown = 0;
 };
 Injection injection;
@@ -20,7 +21,7 @@ bool should_fail() {
     --injection.countdown;
     return false;
   }
-  injection.armed = false;
+  injection.armed = injection.persistent;
   injection.failed = true;
   return true;
 }
@@ -69,16 +70,18 @@ int failed_assertions() {
 
 }  // namespace
 
-void fail_allocation(std::size_t n) { injection = {.armed = true, .failed = false, .countdown = n}; }
+void fail_allocation(std::size_t n, Shortage shortage) {
+  injection = {.armed = true, .failed = false, .persistent = shortage == Shortage::from_then_on, .countdown = n};
+}
 void stop_failing_allocations() { injection.armed = false; }
 bool allocation_failed() { return injection.failed; }
 
 std::size_t fail_each_allocation_in_turn(const std::function<void()>& attempt,
                                          const std::function<void()>& unchanged, std::size_t limit,
-                                         std::size_t stride) {
+                                         std::size_t stride, Shortage shortage) {
   std::size_t failures = 0;
   for (std::size_t n = 0; n < limit; n += stride, ++failures) {
-    fail_allocation(n);
+    fail_allocation(n, shortage);
     try {
       attempt();
     } catch (const std::bad_alloc&) {

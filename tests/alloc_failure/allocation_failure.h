@@ -12,8 +12,14 @@
 
 namespace hexdual::test {
 
-/// From now on, the allocation numbered `n` (0 = the next one) throws std::bad_alloc, once.
-void fail_allocation(std::size_t n);
+/// How long memory stays short once the chosen allocation has failed.
+enum class Shortage {
+  once,        ///< only that allocation fails
+  from_then_on ///< it and every later one fail (until stop_failing_allocations): what rolling back meets
+};
+
+/// From now on, the allocation numbered `n` (0 = the next one) throws std::bad_alloc.
+void fail_allocation(std::size_t n, Shortage shortage = Shortage::once);
 /// No allocation fails (the default).
 void stop_failing_allocations();
 /// Whether the armed failure has happened since fail_allocation.
@@ -26,6 +32,6 @@ void stop_failing_allocations();
 /// fails after `limit` allocations.
 std::size_t fail_each_allocation_in_turn(const std::function<void()>& attempt,
                                          const std::function<void()>& unchanged, std::size_t limit = 200000,
-                                         std::size_t stride = 1);
+                                         std::size_t stride = 1, Shortage shortage = Shortage::once);
 
 }  // namespace hexdual::test

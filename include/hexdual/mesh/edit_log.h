@@ -6,6 +6,7 @@
 // all-or-nothing even if something fails half-way, and the journal uses it for undo and redo.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -41,6 +42,8 @@ class EditLog {
   void record(const Edit& edit) { edits_.push_back(edit); }
   void append(const EditLog& other) { edits_.insert(edits_.end(), other.edits_.begin(), other.edits_.end()); }
   void clear() { edits_.clear(); }
+  /// Drops the records after the first n (allocates nothing).
+  void truncate(std::size_t n) { edits_.resize(std::min(n, edits_.size())); }
   [[nodiscard]] bool empty() const { return edits_.empty(); }
   [[nodiscard]] const std::vector<Edit>& edits() const { return edits_; }
 
