@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "allocation_failure.h"
 #include "hexdual/dual/dual_update.h"
@@ -165,20 +166,20 @@ TEST(AllocationFailure, TheJournalKeepsItsStateWhenAnAllocationFails) {
   EXPECT_FALSE(outer.empty());
   mesh.set_edit_log(nullptr);
   const std::string shrunk_state = fingerprint(mesh);
-  ASSERT_EQ(journal.num_applied(), 1u);
-  fail_each_allocation_in_turn([&] { journal.undo(mesh); },
-                               [&] {
-                                 ASSERT_EQ(fingerprint(mesh), shrunk_state);
-                                 ASSERT_EQ(journal.num_applied(), 1u);
-                               },
-                               200000, 1, Shortage::from_then_on);
+  // Undo, then redo: each leaves the mesh and the journal's position as they were when it fails.
+  const auto expect_step_all_or_nothing = [&](const std::function<void()>& step, const std::string& from,
+                                              std::size_t applied) {
+    ASSERT_EQ(journal.num_applied(), applied);
+    fail_each_allocation_in_turn(step,
+                                 [&] {
+                                   ASSERT_EQ(fingerprint(mesh), from);
+                                   ASSERT_EQ(journal.num_applied(), applied);
+                                 },
+                                 200000, 1, Shortage::from_then_on);
+  };
+  expect_step_all_or_nothing([&] { journal.undo(mesh); }, shrunk_state, 1);
   EXPECT_EQ(fingerprint(mesh), original);
-  fail_each_allocation_in_turn([&] { journal.redo(mesh); },
-                               [&] {
-                                 ASSERT_EQ(fingerprint(mesh), original);
-                                 ASSERT_EQ(journal.num_applied(), 0u);
-                               },
-                               200000, 1, Shortage::from_then_on);
+  expect_step_all_or_nothing([&] { journal.redo(mesh); }, original, 0);
   EXPECT_EQ(fingerprint(mesh), shrunk_state);
 }
 
@@ -262,6 +263,19 @@ std::size_t expect_dual_update_all_or_nothing(HexMesh& mesh, HexDual& dual, Oper
   return failures;
 }
 
+// On a fresh grid: OC1 at an edge of the centre hex (both ends inside; it merges two sheets and cuts chords,
+// so the update searches), then the OC3 undoing it (it splits the sheets again), with a refresh between or not.
+void expect_oc1_then_oc3_updates_all_or_nothing(HexMesh& mesh, HexDual& dual, bool refresh_between) {
+  const auto [q1, q2] = opposite_quads_at_an_interior_edge(mesh, HexHandle(13));
+  ASSERT_TRUE(q1.is_valid());
+  EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { open_collapse(mesh, q1, q2); }, refresh_between),
+            10u);
+  EXPECT_EQ(dual.is_fresh(), refresh_between);
+  const QuadHandle twin = quad_sharing_edges(mesh.topology(), q1, 3);
+  ASSERT_TRUE(twin.is_valid());
+  EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { open_collapse(mesh, q1, twin); }), 10u);
+}
+
 TEST(AllocationFailure, ADualUpdateChangesNothingWhenAnAllocationFails) {
   HexMesh mesh = grid3();
   HexDual dual = HexDual::build(mesh.topology());
@@ -269,30 +283,17 @@ TEST(AllocationFailure, ADualUpdateChangesNothingWhenAnAllocationFails) {
   EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { atomic_pillow(mesh, interior); }), 10u);
   const QuadHandle shrunk = quad_between(mesh, HexHandle(4), HexHandle(13));
   EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { face_shrink(mesh, shrunk); }), 10u);
-  // On a fresh grid, OC1 at an edge of the centre hex (both ends inside) merges two sheets and cuts chords
-  // (the update searches); the OC3 undoing it splits the sheets again.
   mesh = grid3();
   dual = HexDual::build(mesh.topology());
-  const auto [q1, q2] = opposite_quads_at_an_interior_edge(mesh, HexHandle(13));
-  ASSERT_TRUE(q1.is_valid());
-  EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { open_collapse(mesh, q1, q2); }), 10u);
-  const QuadHandle twin = quad_sharing_edges(mesh.topology(), q1, 3);
-  ASSERT_TRUE(twin.is_valid());
-  EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { open_collapse(mesh, q1, twin); }), 10u);
+  expect_oc1_then_oc3_updates_all_or_nothing(mesh, dual, true);
 }
 
 TEST(AllocationFailure, ADualUpdateOfAStaleDualChangesNothingWhenAnAllocationFails) {
-  // OC1 and then the OC3 undoing it with no refresh between: the second update starts from stale marks and
-  // freed ids (the sheet OC1 merged away), and takes a freed id for the sheet it splits off again.
+  // No refresh between: the second update starts from stale marks and freed ids (the sheet OC1 merged
+  // away), and takes a freed id for the sheet it splits off again.
   HexMesh mesh = grid3();
   HexDual dual = HexDual::build(mesh.topology());
-  const auto [q1, q2] = opposite_quads_at_an_interior_edge(mesh, HexHandle(13));
-  ASSERT_TRUE(q1.is_valid());
-  EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { open_collapse(mesh, q1, q2); }, false), 10u);
-  ASSERT_FALSE(dual.is_fresh());
-  const QuadHandle twin = quad_sharing_edges(mesh.topology(), q1, 3);
-  ASSERT_TRUE(twin.is_valid());
-  EXPECT_GT(expect_dual_update_all_or_nothing(mesh, dual, [&] { open_collapse(mesh, q1, twin); }), 10u);
+  expect_oc1_then_oc3_updates_all_or_nothing(mesh, dual, false);
 }
 
 TEST(AllocationFailure, ARefreshChangesNothingWhenAnAllocationFails) {
