@@ -1,5 +1,8 @@
 #include "test_support.h"
 
+#include <fstream>
+#include <sstream>
+
 #include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/topology/hex_reference_element.h"
 
@@ -8,6 +11,13 @@ namespace hexdual::test {
 std::filesystem::path shared_data() {
   std::filesystem::path path(HEXDUAL_SHARED_DATA);
   return std::filesystem::is_directory(path) ? path : std::filesystem::path();
+}
+
+std::string project_file(const std::string& relative_path) {
+  std::ifstream in(std::filesystem::path(HEXDUAL_SOURCE_DIR) / relative_path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 HexMesh unit_cube() {

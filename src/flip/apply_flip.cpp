@@ -119,18 +119,24 @@ class FlipRun {
     }
     const Region region = extract_region(mesh_, region_);
     IsomorphismOptions options;
-    for (const auto& [c, m] : rim_) options.fixed_vertices.emplace_back(c, region.vertex_of.at(m));
+    for (const auto& [c, m] : rim_) {
+      const auto in_region = region.vertex_of.find(m);
+      if (in_region == region.vertex_of.end())
+        refuse("in-lockstep", where + ": vertex " + std::to_string(m.index()) + " of the place's boundary is gone");
+      options.fixed_vertices.emplace_back(c, in_region->second);
+    }
     const auto map = find_isomorphism(canonical_.mesh().topology(), region.mesh.topology(), options);
     if (!map) refuse("in-lockstep", where + ": the place no longer matches the recipe's side (a bug)");
     OperationCall in_mesh = call;
-    in_mesh.text.clear();
     for (EntitySelector& s : in_mesh.arguments) {
       s.id = s.kind == EntityKind::quad ? region.quad_origin[(*map)(QuadHandle(*s.id)).index()].index()
                                         : region.hex_origin[(*map)(HexHandle(*s.id)).index()].index();
       s.text = (s.kind == EntityKind::quad ? "quad:" : "hex:") + std::to_string(*s.id);
-      in_mesh.text += (in_mesh.text.empty() ? "" : " ") + s.text;
     }
-    in_mesh.text = call.name + " " + in_mesh.text;
+    keep_rim_vertices(in_mesh);
+    in_mesh.text = call.name;
+    for (std::size_t i = 0; i < in_mesh.arguments.size(); ++i)
+      in_mesh.text += (call.name == "oc-patch" && i == in_mesh.kept_count ? " / " : " ") + in_mesh.arguments[i].text;
     steps_.push_back(in_mesh.text);
     const std::set<HexHandle> inside(region_.begin(), region_.end());
     const auto outside_before = hexes_next_to(in_mesh, inside);
@@ -140,8 +146,53 @@ class FlipRun {
     } catch (const OperationError& error) {
       refuse("recipe-step", where + " failed in the mesh as '" + in_mesh.text + "': " + error.what());
     }
+    std::vector<Vec3> rim_before;
+    for (const auto& [c, m] : rim_) rim_before.push_back(canonical_.mesh().position(c));
     (void)canonical_.apply(step);
+    follow_merged_rim(rim_before, where);
     track(change, inside, outside_before);
+  }
+
+  // An open-collapse deletes the vertices of its merged group that the kept group lacks (each merges into
+  // its image). When those include vertices of the place's rim, the mesh runs the other direction, which
+  // gives the same result up to isomorphism (the merge identifies each pair either way), so that the rim
+  // and everything outside keep their handles.
+  void keep_rim_vertices(OperationCall& call) const {
+    if (!call.name.starts_with("oc")) return;
+    const std::size_t kept = call.name == "oc-patch" ? call.kept_count : 1;
+    const HexTopology& t = mesh_.topology();
+    const auto vertices_of = [&](std::size_t from, std::size_t to) {
+      std::set<VertexHandle> vertices;
+      for (std::size_t i = from; i < to; ++i)
+        for (VertexHandle v : t.quad_vertices(QuadHandle(*call.arguments[i].id))) vertices.insert(v);
+      return vertices;
+    };
+    const std::set<VertexHandle> kept_vertices = vertices_of(0, kept);
+    const std::set<VertexHandle> merged_vertices = vertices_of(kept, call.arguments.size());
+    const auto loses_rim = [&](const std::set<VertexHandle>& deleted, const std::set<VertexHandle>& kept_side) {
+      return std::any_of(deleted.begin(), deleted.end(),
+                         [&](VertexHandle v) { return !kept_side.contains(v) && rim_positions_.contains(v); });
+    };
+    if (!loses_rim(merged_vertices, kept_vertices) || loses_rim(kept_vertices, merged_vertices)) return;
+    std::rotate(call.arguments.begin(), call.arguments.begin() + static_cast<std::ptrdiff_t>(kept),
+                call.arguments.end());
+    if (call.name == "oc-patch") call.kept_count = call.arguments.size() - kept;
+  }
+
+  // A rim vertex that the step merged away on the canonical side lives on in its partner, which the merge
+  // leaves where the rim vertex was (a merged pair stays at its boundary vertex).
+  void follow_merged_rim(const std::vector<Vec3>& before, const std::string& where) {
+    const HexMesh& canonical = canonical_.mesh();
+    for (std::size_t i = 0; i < rim_.size(); ++i) {
+      if (canonical.topology().is_alive(rim_[i].first)) continue;
+      const auto vertices = canonical.topology().vertices();
+      const auto partner = std::find_if(vertices.begin(), vertices.end(),
+                                        [&](VertexHandle v) { return canonical.position(v) == before[i]; });
+      if (partner == vertices.end())
+        refuse("in-lockstep", where + " merged away vertex " + canonical_.side() + " boundary vertex " +
+                                  std::to_string(rim_[i].first.index() + 1) + " of the recipe's side (a bug)");
+      rim_[i].first = *partner;
+    }
   }
 
   // The hexes outside the place at the vertices of the call's quads, with their corners.
@@ -253,16 +304,10 @@ class FlipRun {
   void place_inside_vertices() {
     const HexTopology& o = other_.topology();
     std::vector<Eigen::Vector3d> from, to;
-    for (const auto& [c, m] : rim_) {
-      (void)c;
-      to.push_back(rim_positions_.at(m));
-    }
     std::vector<VertexHandle> boundary, inside;
     const std::vector<VertexHandle> on = boundary_vertices(o);
     for (VertexHandle v : o.vertices())
       (std::binary_search(on.begin(), on.end(), v) ? boundary : inside).push_back(v);
-    from.clear();
-    to.clear();
     for (VertexHandle v : boundary) {
       from.push_back(other_.position(v));
       to.push_back(mesh_.position(region_origin_[(*other_to_region_)(v).index()]));

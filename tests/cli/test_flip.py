@@ -1,5 +1,7 @@
 """hexdual flip: every recipe on the convex files against its partner (compare --fix-boundary), flips at
 places chosen by point inside a grid, --list counts by hand, and refusals that write nothing."""
+from pathlib import Path
+
 import pytest
 
 from reference import FLIP_SIDES
@@ -99,6 +101,24 @@ def test_a_recipe_with_patch_open_collapses_reverses(hexdual, tmp_path):
     assert "from 11b" in back
     ops = [line.split()[0] for line in back.splitlines() if line and not line.startswith(("#", "from"))]
     assert ops == ["ap", "ap", "oc-patch", "oc-patch", "oc-patch", "fs-inverse"]
+
+
+@pytest.mark.parametrize("side", ["11a", "11b"])
+def test_the_one_one_flip_with_two_quad_open_collapses_only(hexdual, tmp_path, side):
+    # data/flips/two-quad-oc/: 9 steps, no patch OC; the result is the other side with the boundary fixed.
+    recipe = Path(__file__).resolve().parents[2] / "data" / "flips" / "two-quad-oc" / f"{side}.recipe"
+    source, partner, out = tmp_path / "side.mesh", tmp_path / "partner.mesh", tmp_path / "out.ovm"
+    hexdual("generate", "flip", side, "-o", source)
+    hexdual("generate", "flip", OTHER[side], "-o", partner)
+    run = hexdual("flip", source, "--from", side, "--recipe", recipe, "-o", out)
+    steps = [line for line in run.stdout.splitlines() if line.startswith("step ")]
+    assert len(steps) == 9 and not any("oc-patch" in line for line in steps)
+    assert hexdual("compare", out, partner, "--fix-boundary", check=False).returncode == 0
+    assert hexdual("validate", out, check=False).returncode == 0
+    # The way back, derived from it, has 9 steps too.
+    back = hexdual("flip", "--reverse-recipe", recipe).stdout
+    ops = [line.split()[0] for line in back.splitlines() if line and not line.startswith(("#", "from"))]
+    assert len(ops) == 9 and ops[0] == "ap" and ops[-1] == "fs-inverse"
 
 
 def test_recipe_steps_are_written_with_their_sheet_diagrams(hexdual, tmp_path):

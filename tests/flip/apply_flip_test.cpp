@@ -129,23 +129,43 @@ TEST(ApplyFlip, AFlipAndItsReverseGiveTheGridBack) {
   }
 }
 
+// The side with a layer of hexes around it: the flip changes only the inside, and the result is the other
+// side with the same layer around it.
+void expect_flip_inside_padded_copy(const std::string& side, const FlipRecipe& recipe) {
+  HexMesh mesh = pad_boundary(make_bern_flip_side(side));
+  const HexMesh before = mesh;
+  std::vector<HexHandle> inside;
+  for (std::uint32_t i = 0; i < make_bern_flip_side(side).topology().num_hexes(); ++i) inside.emplace_back(i);
+  const std::vector<FlipPlace> places = find_flip_places(mesh, side, inside);
+  ASSERT_EQ(places.size(), 1u) << side;
+  const FlipResult result = apply_flip(mesh, places.front(), recipe);
+  const std::set<HexHandle> old_place(inside.begin(), inside.end());
+  const std::set<HexHandle> new_place(result.hexes.begin(), result.hexes.end());
+  EXPECT_EQ(corner_lists(before, old_place), corner_lists(mesh, new_place)) << side;
+  const HexMesh expected = pad_boundary(make_bern_flip_side(bern_flip_other_side(side)));
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, expected, 1e-9).has_value()) << side;
+  EXPECT_TRUE(validate(mesh).valid) << side;
+}
+
 TEST(ApplyFlip, EachSideFlipsInsideAPaddedCopyOfItself) {
-  // The side with a layer of hexes around it: the flip changes only the inside, and the result is the
-  // other side with the same layer around it.
-  for (const std::string& side : sides_with_recipes) {
-    HexMesh mesh = pad_boundary(make_bern_flip_side(side));
-    const HexMesh before = mesh;
-    std::vector<HexHandle> inside;
-    for (std::uint32_t i = 0; i < make_bern_flip_side(side).topology().num_hexes(); ++i) inside.emplace_back(i);
-    const std::vector<FlipPlace> places = find_flip_places(mesh, side, inside);
+  for (const std::string& side : sides_with_recipes) expect_flip_inside_padded_copy(side, *builtin_flip_recipe(side));
+}
+
+// The (1,1) recipes with the two-quad OC only (data/flips/two-quad-oc/) merge some of the side's boundary
+// vertices into new ones on the recipe's side; in the mesh the rim must keep its handles all the same.
+TEST(ApplyFlip, TwoQuadOpenCollapseRecipesFlipTheSideAloneAndInsideAPaddedCopy) {
+  for (const std::string side : {"11a", "11b"}) {
+    const FlipRecipe recipe =
+        parse_flip_recipe(test::project_file("data/flips/two-quad-oc/" + std::string(side) + ".recipe"));
+    HexMesh mesh = make_bern_flip_side(side);
+    const std::vector<FlipPlace> places = find_flip_places(mesh, side);
     ASSERT_EQ(places.size(), 1u) << side;
-    const FlipResult result = apply_flip(mesh, places.front());
-    const std::set<HexHandle> old_place(inside.begin(), inside.end());
-    const std::set<HexHandle> new_place(result.hexes.begin(), result.hexes.end());
-    EXPECT_EQ(corner_lists(before, old_place), corner_lists(mesh, new_place)) << side;
-    const HexMesh expected = pad_boundary(make_bern_flip_side(bern_flip_other_side(side)));
-    EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, expected, 1e-9).has_value()) << side;
+    const FlipResult result = apply_flip(mesh, places.front(), recipe);
+    EXPECT_EQ(result.steps.size(), 9u) << side;
+    EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, make_bern_flip_side(bern_flip_other_side(side)), 1e-9))
+        << side;
     EXPECT_TRUE(validate(mesh).valid) << side;
+    expect_flip_inside_padded_copy(side, recipe);
   }
 }
 

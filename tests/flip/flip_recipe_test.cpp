@@ -11,6 +11,7 @@
 #include "hexdual/ops/operation_error.h"
 #include "flip/flip_test_support.h"
 #include "ops/ops_test_support.h"
+#include "test_support.h"
 
 namespace hexdual {
 namespace {
@@ -62,16 +63,13 @@ TEST(FlipRecipe, RefusesBadTextNamingTheLine) {
   EXPECT_NE(message("# only a comment\n").find("no 'from SIDE' line"), std::string::npos);
 }
 
-class BuiltinRecipe : public testing::TestWithParam<std::string> {};
-
-TEST_P(BuiltinRecipe, TurnsItsSideIntoTheOtherWithTheBoundaryFixed) {
-  const std::string side = GetParam();
-  const std::optional<FlipRecipe> recipe = builtin_flip_recipe(side);
-  ASSERT_TRUE(recipe.has_value()) << "no recipe for " << side;
-  EXPECT_EQ(recipe->from, side);
+// Runs the recipe on its side as built from the 4-cube, checking incidences after every step, and expects
+// the other side's counts and the other side itself, with the boundary fixed.
+void expect_recipe_reaches_other_side(const FlipRecipe& recipe) {
+  const std::string& side = recipe.from;
   RecipeState state(side);
   EXPECT_EQ(counts(state.mesh()), side_counts.at(side));
-  for (const RecipeStep& step : recipe->steps) {
+  for (const RecipeStep& step : recipe.steps) {
     ASSERT_NO_THROW((void)state.apply(step)) << "step " << step.line << " '" << format_recipe_step(step)
                                             << "' on\n" << named_hexes(state);
     EXPECT_TRUE(broken_incidences(state.mesh()).empty());
@@ -83,8 +81,31 @@ TEST_P(BuiltinRecipe, TurnsItsSideIntoTheOtherWithTheBoundaryFixed) {
       << "the result of " << side << "'s recipe is not side " << other << ":\n" << named_hexes(state);
 }
 
+class BuiltinRecipe : public testing::TestWithParam<std::string> {};
+
+TEST_P(BuiltinRecipe, TurnsItsSideIntoTheOtherWithTheBoundaryFixed) {
+  const std::string side = GetParam();
+  const std::optional<FlipRecipe> recipe = builtin_flip_recipe(side);
+  ASSERT_TRUE(recipe.has_value()) << "no recipe for " << side;
+  EXPECT_EQ(recipe->from, side);
+  expect_recipe_reaches_other_side(*recipe);
+}
+
 INSTANTIATE_TEST_SUITE_P(Sides, BuiltinRecipe,
                          testing::Values("30", "03", "20", "02", "10", "01", "21", "12", "11a", "11b", "00a", "00b"));
+
+// data/flips/two-quad-oc/: the (1,1) flip with the two-quad OC only, 9 steps and no patch OC.
+TEST(FlipRecipe, TwoQuadOpenCollapseRecipesOfTheOneOneFlipReachTheOtherSide) {
+  for (const std::string side : {"11a", "11b"}) {
+    const std::string text = test::project_file("data/flips/two-quad-oc/" + side + ".recipe");
+    ASSERT_FALSE(text.empty()) << side;
+    const FlipRecipe recipe = parse_flip_recipe(text);
+    EXPECT_EQ(recipe.from, side);
+    EXPECT_EQ(recipe.steps.size(), 9U);
+    for (const RecipeStep& step : recipe.steps) EXPECT_EQ(format_recipe_step(step).find("oc-patch"), std::string::npos);
+    expect_recipe_reaches_other_side(recipe);
+  }
+}
 
 TEST(FlipRecipe, NamesAreStableAndDescribeInvertsResolve) {
   // AP's new vertices follow the written quad; describe gives back a step that resolves to the same call.

@@ -6,13 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/operation_call.h"
+#include "test_support.h"
 
 namespace hexdual {
 namespace {
@@ -103,12 +102,7 @@ TEST(CompositionSearchSlow, ZeroZeroFlipInEightOperations) {
 namespace hexdual {
 namespace {
 
-std::string read_data(const std::string& name) {
-  std::ifstream in(std::string(HEXDUAL_SOURCE_DIR) + "/tests/search/data/" + name, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read_data(const std::string& name) { return test::project_file("tests/search/data/" + name); }
 
 // The stored (1,1) composition: replayed by the apply path on side 11a, it gives side 11b.
 TEST(CompositionSearch, StoredOneOneScriptTurnsSide11aInto11b) {
