@@ -1,7 +1,7 @@
 #include "test_support.h"
 
 #include <fstream>
-#include <sstream>
+#include <iterator>
 
 #include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/topology/hex_reference_element.h"
@@ -13,11 +13,13 @@ std::filesystem::path shared_data() {
   return std::filesystem::is_directory(path) ? path : std::filesystem::path();
 }
 
+std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 std::string project_file(const std::string& relative_path) {
-  std::ifstream in(std::filesystem::path(HEXDUAL_SOURCE_DIR) / relative_path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return file_text(std::filesystem::path(HEXDUAL_SOURCE_DIR) / relative_path);
 }
 
 HexMesh unit_cube() {

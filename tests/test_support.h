@@ -11,6 +11,9 @@ namespace hexdual::test {
 /// ../shared/data beside the project, or an empty path when it is absent (tests then skip).
 std::filesystem::path shared_data();
 
+/// The bytes of a file; empty when it cannot be read.
+std::string file_text(const std::filesystem::path& path);
+
 /// The text of a file of the project, by its path from the repository's root ("data/flips/10.recipe");
 /// empty when it cannot be read.
 std::string project_file(const std::string& relative_path);

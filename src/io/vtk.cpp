@@ -55,9 +55,12 @@ struct DataType {
   bool is_signed;
 };
 
-constexpr std::array<DataType, 16> data_types{{
+// vtkIdType: VTK's own writer stores it as a 32-bit int (and its reader reads it so).
+constexpr std::array<DataType, 18> data_types{{
     {"unsigned_char", 1, false, false},
     {"char", 1, false, true},
+    {"signed_char", 1, false, true},
+    {"vtkIdType", 4, false, true},
     {"unsigned_short", 2, false, false},
     {"short", 2, false, true},
     {"unsigned_int", 4, false, false},
@@ -323,7 +326,7 @@ class VtkReader {
     }
     const DataType& type = find_data_type(type_name);
     const std::vector<double> values = read_array<double>(checked_product(attached_count_, components), type, "SCALARS " + name);
-    if (components == 1 && is_label_name(name)) take_labels(values);
+    if (!(components == 1 && is_label_name(name) && take_labels(values))) note_skipped("SCALARS", name);
   }
 
   void read_field() {
@@ -334,10 +337,17 @@ class VtkReader {
       const std::string name(cursor_.expect_token("a FIELD array name"));
       const std::size_t components = cursor_.read_count("the FIELD array's component count", 0);
       const std::size_t tuples = cursor_.read_count("the FIELD array's tuple count", 0);
+      if (is_string_type(cursor_.peek_token())) {
+        cursor_.next_token();
+        skip_strings(checked_product(components, tuples), "FIELD array " + name);
+        note_skipped("FIELD array of strings", name);
+        continue;
+      }
       const DataType& type = read_data_type();
       const std::vector<double> values = read_array<double>(checked_product(components, tuples), type, "FIELD array " + name);
-      if (components == 1 && attached_ != Attached::none && tuples == attached_count_ && is_label_name(name))
-        take_labels(values);
+      if (!(components == 1 && attached_ != Attached::none && tuples == attached_count_ && is_label_name(name) &&
+            take_labels(values)))
+        note_skipped("FIELD array", name);
       if (next_is_keyword_after_space("METADATA")) {
         cursor_.next_token();
         skip_metadata();
@@ -360,6 +370,7 @@ class VtkReader {
     const std::string name(cursor_.expect_token("the attribute name"));
     const DataType& type = read_data_type();
     read_array<double>(checked_product(attached_count_, components), type, std::string(keyword) + " " + name);
+    note_skipped(keyword, name);
   }
 
   void skip_texture_coordinates() {
@@ -388,19 +399,50 @@ class VtkReader {
     read_array<double>(checked_product(size, 4), binary_ ? binary_color : ascii_color, "LOOKUP_TABLE");
   }
 
-  void take_labels(const std::vector<double>& values) {
+  // Takes the values as the labels of what they are attached to; false when they are not labels or the
+  // first label field has already been taken.
+  bool take_labels(const std::vector<double>& values) {
     std::vector<int>& labels = attached_ == Attached::cells ? cell_labels_ : point_labels_;
-    if (!labels.empty()) return;  // the first label field wins
+    if (!labels.empty()) return false;  // the first label field wins
     std::vector<int> converted;
     converted.reserve(values.size());
     for (double value : values) {
-      if (value != std::floor(value) || value < -2147483648.0 || value > 2147483647.0) return;  // not labels
+      if (value != std::floor(value) || value < -2147483648.0 || value > 2147483647.0) return false;
       converted.push_back(static_cast<int>(value));
     }
     labels = std::move(converted);
+    return true;
+  }
+
+  // An attribute read past, in the report: "vtk cell data VECTORS 'disp'".
+  void note_skipped(std::string_view kind, std::string_view name) {
+    const char* where = attached_ == Attached::cells ? "cell data " : attached_ == Attached::points ? "point data " : "";
+    ++report_.skipped[fmt::format("vtk {}{} '{}'", where, kind, TextCursor::printable(name))];
   }
 
   // ---- arrays -----------------------------------------------------------------------------------------
+  static bool is_string_type(std::string_view name) { return iequals(name, "string") || iequals(name, "utf8_string"); }
+
+  // An array of strings, as VTK's writer stores it: in ASCII one line per string; in BINARY each string
+  // after a big-endian length whose top two bits say its size (11: 1 byte, 10: 2, 01: 4, 00: 8 bytes).
+  void skip_strings(std::size_t count, const std::string& what) {
+    cursor_.rest_of_line();
+    for (std::size_t i = 0; i < count; ++i) {
+      if (cursor_.remaining_bytes() == 0) cursor_.fail(what + ": the file ends inside the strings");
+      if (!binary_) {
+        cursor_.rest_of_line();
+        continue;
+      }
+      const auto first = static_cast<unsigned char>(cursor_.take_bytes(1, what)[0]);
+      const std::size_t size_bytes = std::array<std::size_t, 4>{8, 4, 2, 1}[first >> 6];
+      std::uint64_t length = first & 0x3Fu;
+      for (unsigned char byte : cursor_.take_bytes(size_bytes - 1, what)) length = length << 8 | byte;
+      if (length > cursor_.remaining_bytes()) cursor_.fail(what + ": a string is longer than the rest of the file");
+      cursor_.take_bytes(static_cast<std::size_t>(length), what);
+    }
+    if (binary_) cursor_.rest_of_line();
+  }
+
   const DataType& find_data_type(std::string_view name) {
     for (const DataType& type : data_types)
       if (iequals(type.name, name)) return type;

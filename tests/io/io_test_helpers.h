@@ -8,6 +8,7 @@
 #include <iterator>
 #include <string>
 
+#include "test_support.h"
 #include "hexdual/io/mesh_io.h"
 #include "hexdual/mesh/build_hex_mesh.h"
 
@@ -50,11 +51,6 @@ inline void expect_same_mesh(const HexMesh& expected, const HexMesh& actual, boo
     EXPECT_TRUE(std::equal(va.begin(), va.end(), vb.begin())) << "hex " << h;
     EXPECT_EQ(expected.hex_label(HexHandle(h)), actual.hex_label(HexHandle(h))) << "hex " << h;
   }
-}
-
-inline std::string file_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 /// Runs `read` on `text` and expects a ParseError at `line` whose message contains `fragment`.

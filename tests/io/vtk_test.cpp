@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <map>
 #include <sstream>
 
 #include "io_test_helpers.h"
@@ -62,7 +63,11 @@ TEST(Vtk, ReadsHexesSkipsOtherCellsAndTakesLabelsFromAField) {
   EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 4);
   EXPECT_EQ(result.report.skipped.at("vtk cell type 9 (quad)"), 1u);
   EXPECT_EQ(result.report.skipped.at("vtk cell type 1 (vertex)"), 1u);
-  EXPECT_EQ(result.report.skipped.size(), 2u);
+  // Every attribute read past is reported too; the label field is not.
+  EXPECT_EQ(result.report.skipped.at("vtk point data VECTORS 'velocity'"), 1u);
+  EXPECT_EQ(result.report.skipped.at("vtk cell data SCALARS 'pressure'"), 1u);
+  EXPECT_EQ(result.report.skipped.at("vtk cell data FIELD array 'weight'"), 1u);
+  EXPECT_EQ(result.report.skipped.size(), 5u);
 }
 
 TEST(Vtk, ReadsTheVtk51OffsetsLayout) {
@@ -147,6 +152,44 @@ TEST(Vtk, ReadsTheTwelveMoabFlipFiles) {
     EXPECT_EQ(result.mesh.topology().num_vertices(), declared_points(text)) << name;
     EXPECT_FALSE(has_errors(result.report.findings)) << name;
   }
+}
+
+// Files written by VTK 9.1's own vtkUnstructuredGridWriter (tests/io/data/vtk9/write_files.py): arrays
+// typed vtkIdType, signed_char and string are read past, in file versions 4.2 and 5.1, ASCII and BINARY.
+TEST(Vtk, ReadsFilesWrittenByVtkItselfWithEveryArrayType) {
+  for (const std::string name : {"vtk42_ascii.vtk", "vtk42_binary.vtk", "vtk51_ascii.vtk", "vtk51_binary.vtk"}) {
+    const std::string text = test::project_file("tests/io/data/vtk9/" + name);
+    ASSERT_FALSE(text.empty()) << name;
+    const ReadResult result = read_vtk(text, name);
+    EXPECT_EQ(result.mesh.topology().num_vertices(), 18u) << name;
+    ASSERT_EQ(result.mesh.topology().num_hexes(), 4u) << name;
+    for (std::uint32_t h = 0; h < 4; ++h) EXPECT_EQ(result.mesh.hex_label(HexHandle(h)), int(5 + h)) << name;
+    EXPECT_EQ(result.mesh.position(VertexHandle(17)), Vec3(2, 2, 1)) << name;
+    const std::map<std::string, std::size_t> skipped{{"vtk cell data FIELD array 'vtkOriginalCellIds'", 1},
+                                                     {"vtk cell data FIELD array 'flags'", 1},
+                                                     {"vtk cell data FIELD array of strings 'names'", 1},
+                                                     {"vtk point data FIELD array 'disp'", 1}};
+    EXPECT_EQ(result.report.skipped, skipped) << name;
+    EXPECT_FALSE(has_errors(result.report.findings)) << name;
+  }
+}
+
+// Strings in BINARY: each after a length whose top two bits give its size; a length past the end is refused.
+TEST(Vtk, BinaryStringLengthsOfEverySizeAreReadPast) {
+  std::string text = test::project_file("tests/io/data/vtk9/vtk42_binary.vtk");
+  const std::size_t at = text.find("names 1 4 string\n");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t data = at + std::string("names 1 4 string\n").size();
+  // Rewrite "hex 0" (1-byte length 0xC5) with a 2-byte length, and "hex 1" with a 4-byte one.
+  ASSERT_EQ(static_cast<unsigned char>(text[data]), 0xC5);
+  text.replace(data, 1, std::string("\x80\x05", 2));
+  ASSERT_EQ(static_cast<unsigned char>(text[data + 7]), 0xC5);
+  text.replace(data + 7, 1, std::string("\x40\x00\x00\x05", 4));
+  const ReadResult result = read_vtk(text, "lengths.vtk");
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 4u);
+  EXPECT_EQ(result.report.skipped.at("vtk cell data FIELD array of strings 'names'"), 1u);
+  text.replace(data, 2, std::string("\xBF\xFF", 2));  // 16383 bytes: more than the file holds
+  EXPECT_THROW((void)read_vtk(text, "long.vtk"), ParseError);
 }
 
 TEST(Vtk, ReadsAGmshMadeFile) {
