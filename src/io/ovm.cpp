@@ -74,7 +74,7 @@ class Lines {
       const std::string_view line = trimmed(text_.substr(pos_, end - pos_));
       pos_ = newline == std::string_view::npos ? text_.size() : newline + 1;
       ++number_;
-      if (!line.empty()) return line;
+      if (!line.empty() && line.front() != '#') return line;  // '#' starts a comment line, as in OpenVolumeMesh
     }
     number_ = physical_lines() + 1;  // errors at the end name the line after the last one
     return std::nullopt;
@@ -114,6 +114,7 @@ class Fields {
   }
 
   [[nodiscard]] bool done() const { return trimmed(rest_).empty(); }
+  [[nodiscard]] std::string_view rest() const { return rest_; }
 
  private:
   std::string_view rest_;
@@ -309,7 +310,7 @@ class OvmReader {
     read_edges();
     read_faces();
     read_cells();
-    skip_properties();
+    read_properties();
     if (options_.progress) options_.progress(1.0);
     result_.report.format = "ovm";
     return std::move(result_);
@@ -500,14 +501,62 @@ class OvmReader {
     }
   }
 
-  // Property blocks ("Vertex_Property", "Cell_Property", ...) follow the topology in newer files.
-  void skip_properties() {
-    constexpr std::string_view suffix = "_property";
+  // Property blocks follow the topology. OpenVolumeMesh writes each as a line `VProp int "name"` (VProp,
+  // EProp, HEProp, FProp, HFProp, CProp or MProp) and then one line per entity of that kind; VProp and CProp
+  // int "label" hold the vertex and hex labels (what the writer below writes). Older files have blocks
+  // headed "Vertex_Property", "Cell_Property", ...: reported and read past.
+  void read_properties() {
     while (const auto line = lines_.next()) {
       Fields fields(*line);
       const std::string_view word = *fields.next();
+      if (const auto entities = property_entities(word)) {
+        read_property(word, fields, *entities);
+        continue;
+      }
+      constexpr std::string_view suffix = "_property";
       if (word.size() > suffix.size() && iequals(word.substr(word.size() - suffix.size()), suffix))
         ++result_.report.skipped[fmt::format("ovm {}", printable(word))];
+    }
+  }
+
+  // How many values a property of this kind has, or nullopt when `word` names no kind.
+  [[nodiscard]] std::optional<std::size_t> property_entities(std::string_view word) const {
+    const HexTopology& t = topology();
+    if (word == "VProp") return t.num_vertices();
+    if (word == "EProp") return t.num_edges();
+    if (word == "HEProp") return 2 * t.num_edges();
+    if (word == "FProp") return t.num_quads();
+    if (word == "HFProp") return 2 * t.num_quads();
+    if (word == "CProp") return t.num_hexes();
+    if (word == "MProp") return 1;
+    return std::nullopt;
+  }
+
+  void read_property(std::string_view kind, Fields& fields, std::size_t values) {
+    const auto type = fields.next();
+    if (!type) fail(fmt::format("{} without a type", kind));
+    const std::string_view rest = trimmed(fields.rest());
+    if (rest.size() < 2 || rest.front() != '"' || rest.back() != '"')
+      fail(fmt::format("{} {}: expected a quoted name, found '{}'", kind, printable(*type), printable(rest)));
+    const std::string_view name = rest.substr(1, rest.size() - 2);
+    const bool labels = *type == "int" && name == "label" && (kind == "VProp" || kind == "CProp");
+    std::vector<int> read;
+    for (std::size_t i = 0; i < values; ++i) {
+      const std::string_view line = expect_line(fmt::format("value {} of {} of {} \"{}\"", i, values, kind, printable(name)));
+      if (!labels) continue;
+      int label = 0;
+      const auto [end, error] = std::from_chars(line.data(), line.data() + line.size(), label);
+      if (error != std::errc() || end != line.data() + line.size())
+        fail(fmt::format("{} int \"label\": value {} is not an int: '{}'", kind, i, printable(line)));
+      read.push_back(label);
+    }
+    if (!labels) {
+      ++result_.report.skipped[fmt::format("ovm {} {} \"{}\"", kind, printable(*type), printable(name))];
+      return;
+    }
+    for (std::uint32_t i = 0; i < read.size(); ++i) {
+      if (kind == "VProp") mesh().set_vertex_label(VertexHandle(i), read[i]);
+      else mesh().set_hex_label(HexHandle(i), read[i]);
     }
   }
 
@@ -567,6 +616,7 @@ class OvmWriter {
     write_edges();
     write_faces();
     write_cells();
+    write_labels();
     flush(1.0);
   }
 
@@ -610,6 +660,23 @@ class OvmWriter {
       fmt::format_to(std::back_inserter(buffer_), "6");
       for (int f = 0; f < 6; ++f) fmt::format_to(std::back_inserter(buffer_), " {}", halfface_of_face(t_, n_, h, f));
       buffer_.push_back('\n');
+    }
+  }
+
+  // Vertex and hex labels as OpenVolumeMesh properties, `VProp int "label"` and `CProp int "label"`, each
+  // written only when some label is not 0.
+  void write_labels() {
+    const bool vertex_labels = std::any_of(t_.vertices().begin(), t_.vertices().end(),
+                                           [&](VertexHandle v) { return mesh_.vertex_label(v) != 0; });
+    if (vertex_labels) {
+      fmt::format_to(std::back_inserter(buffer_), "VProp int \"label\"\n");
+      for (VertexHandle v : t_.vertices()) fmt::format_to(std::back_inserter(buffer_), "{}\n", mesh_.vertex_label(v));
+    }
+    const bool hex_labels = std::any_of(t_.hexes().begin(), t_.hexes().end(),
+                                        [&](HexHandle h) { return mesh_.hex_label(h) != 0; });
+    if (hex_labels) {
+      fmt::format_to(std::back_inserter(buffer_), "CProp int \"label\"\n");
+      for (HexHandle h : t_.hexes()) fmt::format_to(std::back_inserter(buffer_), "{}\n", mesh_.hex_label(h));
     }
   }
 

@@ -82,8 +82,11 @@ static TopologyChange atomic_pillow_edits(HexMesh& mesh, QuadHandle q) {
   p1_quads.push_back(q);
   std::vector<QuadHandle> p2_quads = shared;
   p2_quads.push_back(q2);
-  change.created_hexes.push_back(mesh.add_hex(p1_corners, ops_detail::quads_of_hex(t, p1_quads, p1_corners)));
-  change.created_hexes.push_back(mesh.add_hex(p2_corners, ops_detail::quads_of_hex(t, p2_quads, p2_corners)));
+  // The pillow bulges into the second hex (out of the first): it takes that hex's label (material), or
+  // the first hex's on the boundary.
+  const int label = mesh.hex_label(second.is_valid() ? second : first);
+  change.created_hexes.push_back(mesh.add_hex(p1_corners, ops_detail::quads_of_hex(t, p1_quads, p1_corners), label));
+  change.created_hexes.push_back(mesh.add_hex(p2_corners, ops_detail::quads_of_hex(t, p2_quads, p2_corners), label));
   return change;
 }
 

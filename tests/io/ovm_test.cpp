@@ -7,9 +7,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -17,6 +16,7 @@
 
 #include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/topology/hex_reference_element.h"
+#include "io_test_helpers.h"
 #include "test_support.h"
 
 namespace hexdual {
@@ -47,11 +47,6 @@ std::string cube_with_line(std::size_t number, const std::string& replacement) {
   std::vector<std::string> lines = cube_lines;
   lines.at(number - 1) = replacement;
   return join(lines);
-}
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 std::string written(const HexMesh& mesh) {
@@ -94,6 +89,10 @@ bool same_handles(const Span& a, const Span& b) {
   for (HexHandle h : s.hexes())
     if (!same_handles(s.hex_vertices(h), t.hex_vertices(h)) || !same_handles(s.hex_quads(h), t.hex_quads(h)))
       return ::testing::AssertionFailure() << "hex " << h.index();
+  for (VertexHandle v : s.vertices())
+    if (a.vertex_label(v) != b.vertex_label(v)) return ::testing::AssertionFailure() << "label of vertex " << v.index();
+  for (HexHandle h : s.hexes())
+    if (a.hex_label(h) != b.hex_label(h)) return ::testing::AssertionFailure() << "label of hex " << h.index();
   return ::testing::AssertionSuccess();
 }
 
@@ -128,7 +127,7 @@ Pillow make_pillow() { return test::pillow_state(); }
 
 // ---- a real file -----------------------------------------------------------------------------------------
 
-ReadResult read_cylinder() { return read_ovm(read_file(test::shared_data() / "real/Cylinder.ovm"), "Cylinder.ovm"); }
+ReadResult read_cylinder() { return read_ovm(test::file_text(test::shared_data() / "real/Cylinder.ovm"), "Cylinder.ovm"); }
 
 TEST(Ovm, CylinderReadsWithTheFileCounts) {
   HEXDUAL_REQUIRE_SHARED_DATA();
@@ -181,7 +180,7 @@ std::vector<std::set<std::uint32_t>> cell_vertex_sets(const std::string& text) {
 
 TEST(Ovm, CylinderHexesMatchTheFileAndRebuildFromVertexLists) {
   HEXDUAL_REQUIRE_SHARED_DATA();
-  const std::string text = read_file(test::shared_data() / "real/Cylinder.ovm");
+  const std::string text = test::file_text(test::shared_data() / "real/Cylinder.ovm");
   const HexMesh mesh = read_ovm(text, "Cylinder.ovm").mesh;
   const HexTopology& t = mesh.topology();
   const auto file_cells = cell_vertex_sets(text);
@@ -299,6 +298,23 @@ TEST(Ovm, DanglingEntitiesArePreserved) {
 
 TEST(Ovm, EmptyMeshRoundTrips) { EXPECT_TRUE(same_mesh(HexMesh(), round_trip(HexMesh()))); }
 
+// Labels travel as OpenVolumeMesh properties, VProp and CProp int "label", written only when not all 0;
+// so the lossless format keeps them, through an atomic pillow too.
+TEST(Ovm, VertexAndHexLabelsRoundTripAsProperties) {
+  HexMesh mesh = test::labelled_grid();
+  const std::string text = written(mesh);
+  EXPECT_NE(text.find("\nVProp int \"label\"\n"), std::string::npos);
+  EXPECT_NE(text.find("\nCProp int \"label\"\n"), std::string::npos);
+  EXPECT_TRUE(same_mesh(mesh, round_trip(mesh)));
+  EXPECT_EQ(round_trip(mesh).hex_label(HexHandle(3)), 4);
+  test::PillowState s = test::pillow_state();
+  s.mesh.set_hex_label(s.cube, 9);
+  s.mesh.set_hex_label(s.p1, 9);
+  s.mesh.set_hex_label(s.p2, 9);
+  EXPECT_TRUE(same_mesh(s.mesh, round_trip(s.mesh)));
+  EXPECT_EQ(written(test::pillow_state().mesh).find("Prop"), std::string::npos);
+}
+
 // ---- leniency ------------------------------------------------------------------------------------------------
 
 TEST(Ovm, BlankLinesCaseAndPropertyBlocksAreTolerated) {
@@ -309,6 +325,44 @@ TEST(Ovm, BlankLinesCaseAndPropertyBlocksAreTolerated) {
   const ReadResult result = read_ovm(text, "cube.ovm");
   EXPECT_TRUE(same_mesh(result.mesh, read_ovm(join(cube_lines), "cube.ovm").mesh));
   EXPECT_EQ(result.report.skipped.size(), 2u);
+}
+
+// As OpenVolumeMesh writes and reads them: '#' comment lines anywhere, and property blocks (a header line,
+// then one value a line per entity of its kind), read past and reported unless they are the labels.
+TEST(Ovm, CommentLinesAndOpenVolumeMeshPropertiesAreReadAndReported) {
+  std::vector<std::string> lines = cube_lines;
+  lines.insert(lines.begin() + 1, "# written by OpenVolumeMesh");
+  lines.insert(lines.begin() + 13, "   # a comment between sections");
+  lines.push_back("EProp double \"weight of the edge\"");
+  for (int i = 0; i < 12; ++i) lines.push_back("0.5");
+  lines.push_back("HFProp vec3d \"normal\"");
+  for (int i = 0; i < 12; ++i) lines.push_back("0 0 1");
+  lines.push_back("CProp int \"label\"");
+  lines.push_back("-7");
+  lines.push_back("MProp std::string \"author\"");
+  lines.push_back("someone");
+  const ReadResult result = read_ovm(join(lines), "cube.ovm");
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 1u);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), -7);
+  const std::map<std::string, std::size_t> skipped{{"ovm EProp double \"weight of the edge\"", 1},
+                                                   {"ovm HFProp vec3d \"normal\"", 1},
+                                                   {"ovm MProp std::string \"author\"", 1}};
+  EXPECT_EQ(result.report.skipped, skipped);
+}
+
+TEST(Ovm, BadPropertiesNameTheLine) {
+  std::vector<std::string> lines = cube_lines;
+  lines.push_back("CProp int \"label\"");  // line 37
+  lines.push_back("x");
+  EXPECT_EQ(error_line(join(lines)), 38u);
+  lines.back() = "3";
+  lines.push_back("VProp int \"label\"");  // 8 values declared by the 8 vertices; 2 given
+  lines.push_back("1");
+  lines.push_back("2");
+  EXPECT_EQ(error_line(join(lines)), 42u);
+  lines.resize(37);
+  lines.back() = "CProp int label";
+  EXPECT_EQ(error_line(join(lines)), 37u);
 }
 
 // ---- errors, each naming its line --------------------------------------------------------------------------

@@ -65,6 +65,33 @@ TEST(AtomicPillow, OnABoundaryQuadLeavesTheNewQuadOnTheBoundary) {
   for (VertexHandle v : change.created_vertices) EXPECT_TRUE(mesh.position(v).allFinite());
 }
 
+// The pillow belongs to the region it bulges into: the second hex's label inside, the only hex's on the
+// boundary. Labels elsewhere do not change.
+TEST(AtomicPillow, PillowHexesTakeTheLabelOfTheHexTheyBulgeInto) {
+  HexMesh mesh = make_grid({.nx = 2});
+  const QuadHandle q = interior_quad(mesh);
+  const auto [h1, h2] = mesh.topology().quad_hexes(q);
+  mesh.set_hex_label(h1, 3);
+  mesh.set_hex_label(h2, 7);
+  const TopologyChange inside = atomic_pillow(mesh, q);
+  for (HexHandle p : inside.created_hexes) EXPECT_EQ(mesh.hex_label(p), 7);
+  // The pillow's inner vertices lie on h2's side of q.
+  const auto centroid = [&](HexHandle h) {
+    Vec3 c = Vec3::Zero();
+    for (VertexHandle v : mesh.topology().hex_vertices(h)) c += mesh.position(v) / 8.0;
+    return c;
+  };
+  const Vec3 to_h2 = centroid(h2) - centroid(h1);
+  for (VertexHandle v : inside.created_vertices)
+    EXPECT_GT((mesh.position(v) - mesh.position(mesh.topology().quad_vertices(q)[0])).dot(to_h2), 0.0);
+  EXPECT_EQ(mesh.hex_label(h1), 3);
+  EXPECT_EQ(mesh.hex_label(h2), 7);
+  const QuadHandle top = mesh.topology().hex_quads(h1)[5];
+  ASSERT_TRUE(mesh.topology().is_boundary(top));
+  const TopologyChange boundary = atomic_pillow(mesh, top);
+  for (HexHandle p : boundary.created_hexes) EXPECT_EQ(mesh.hex_label(p), 3);
+}
+
 TEST(AtomicPillow, InverseGivesBackTheMesh) {
   for (bool interior : {true, false}) {
     HexMesh mesh = make_grid({.nx = 2, .ny = 2});

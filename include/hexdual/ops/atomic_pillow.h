@@ -8,6 +8,7 @@
 // Placement: a' is a pulled halfway toward Q's centroid, then lifted by a quarter of Q's mean edge length
 // along the outward normal of Q's first hex (into the second hex, or out of the mesh on the boundary).
 // No placement gives both pillow hexes positive volume (operations.md).
+// Labels: P1 and P2 take the label of the hex they bulge into (the second), on the boundary the first's.
 //
 // Inverse (AP^-1): removes a pillow: two hexes that share 5 quads, whose sixth quads lie on the same
 // vertices and edges, and whose inner 4 vertices are used by nothing else. The surviving quad keeps both
