@@ -69,3 +69,27 @@ def test_hexdual_reads_binary_vtk_from_meshio(hexdual, tmp_path):
     points, hexes = read_medit_by_hand(back)
     np.testing.assert_allclose(points, mesh.points, rtol=0, atol=1e-12)
     np.testing.assert_array_equal(hexes, meshio_hexes(mesh))
+
+
+def test_labels_survive_the_lossless_format_and_an_atomic_pillow(hexdual, tmp_path):
+    # meshio writes a 2 x 1 x 1 block with hex refs 4 and 9 and vertex refs 0..11; through .ovm and back
+    # they are the same (meshio reads the result), and a (3,0) flip of hex 1 (AP, then FS) gives its
+    # 7 hexes ref 9.
+    points = np.array([[i, j, k] for k in range(2) for j in range(2) for i in range(3)], dtype=float)
+    index = lambda i, j, k: i + 3 * (j + 2 * k)
+    hexes = [[index(i, 0, 0), index(i + 1, 0, 0), index(i + 1, 1, 0), index(i, 1, 0),
+              index(i, 0, 1), index(i + 1, 0, 1), index(i + 1, 1, 1), index(i, 1, 1)] for i in range(2)]
+    source = tmp_path / "block.mesh"
+    meshio.write(source, meshio.Mesh(points, [("hexahedron", np.array(hexes))],
+                                     point_data={"medit:ref": np.arange(12)},
+                                     cell_data={"medit:ref": [np.array([4, 9])]}))
+    lossless, back = tmp_path / "block.ovm", tmp_path / "back.mesh"
+    hexdual("convert", source, lossless)
+    hexdual("convert", lossless, back)
+    mesh = meshio.read(back)
+    assert list(mesh.cell_data["medit:ref"][0]) == [4, 9]
+    assert list(mesh.point_data["medit:ref"]) == list(range(12))
+    flipped = tmp_path / "flipped.mesh"
+    hexdual("flip", source, "--from", "30", "--at", "hex@1.5,0.5,0.5", "-o", flipped)
+    refs = sorted(int(r) for r in meshio.read(flipped).cell_data["medit:ref"][0])
+    assert refs == [4] + [9] * 7
