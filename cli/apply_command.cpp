@@ -1,6 +1,7 @@
 // hexdual apply IN -o OUT --op "fs quad@0.5,0.5,1" ... | --script FILE: dual operations in order.
 #include <fmt/core.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -20,14 +21,17 @@ std::vector<OperationCall> gather_calls(const std::vector<std::string>& ops, con
   try {
     for (const std::string& op : ops) calls.push_back(parse_operation(op));
     if (!script.empty()) {
+      if (std::filesystem::is_directory(script)) throw CliError(exit_bad_input, script + ": is a folder, not a script");
       std::ifstream in(script, std::ios::binary);
       if (!in) throw CliError(exit_bad_input, script + ": cannot be opened");
       std::ostringstream text;
       text << in.rdbuf();
-      for (OperationCall& call : parse_script(text.str())) calls.push_back(std::move(call));
+      std::vector<OperationCall> lines = parse_script(text.str());
+      if (lines.empty()) throw CliError(exit_bad_input, script + ": the script holds no operation");
+      for (OperationCall& call : lines) calls.push_back(std::move(call));
     }
   } catch (const std::invalid_argument& error) {
-    throw CliError(exit_bad_input, (script.empty() ? std::string("--op") : script) + ": " + error.what());
+    throw CliError(exit_bad_input, located_error(script.empty() ? std::string("--op") : script, error));
   }
   if (calls.empty()) throw CliError(exit_bad_input, "apply: give at least one --op or a --script");
   return calls;
@@ -72,6 +76,7 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
   command->callback([&options, &exit_code, input, output, ops, script, smooth, smooth_options] {
     const std::vector<OperationCall> calls = gather_calls(*ops, *script);
     ReadResult read = load_mesh(*input, options);
+    warn_about_read_findings(*input, read);
     HexMesh& mesh = read.mesh;
     std::vector<HexHandle> touched;  // by every operation; smoothed once at the end so that later points
                                      // name what they would have named without --smooth

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <new>
 
+#include "hexdual/ops/operation_call.h"
+
 namespace hexdual::cli {
 
 TerminalProgress::TerminalProgress(const GlobalOptions& options, std::string label)
@@ -43,6 +45,24 @@ ReadResult load_mesh(const std::filesystem::path& path, const GlobalOptions& opt
   } catch (const std::exception& error) {
     throw CliError(exit_bad_input, error.what());
   }
+}
+
+std::string located_error(const std::string& file, const std::invalid_argument& error) {
+  if (const auto* script = dynamic_cast<const ScriptError*>(&error))
+    return fmt::format("{}:{}: {}", file, script->line(), script->message());
+  return file + ": " + error.what();
+}
+
+void warn_about_read_findings(const std::filesystem::path& path, const ReadResult& read) {
+  constexpr std::size_t shown = 5;
+  std::size_t count = 0;
+  for (const Finding& finding : read.report.findings) {
+    if (finding.severity == Severity::info) continue;
+    if (++count <= shown) fmt::print(stderr, "hexdual: warning: {}: {}\n", path.string(), finding.message);
+  }
+  if (count > shown)
+    fmt::print(stderr, "hexdual: warning: {}: and {} more such findings (hexdual validate lists them all)\n",
+               path.string(), count - shown);
 }
 
 void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const GlobalOptions& options,

@@ -51,8 +51,16 @@ class TerminalProgress {
   int last_percent_ = -1;
 };
 
+/// "FILE:LINE: what is wrong" for a ScriptError (a bad line of a script or recipe), else "FILE: what".
+[[nodiscard]] std::string located_error(const std::string& file, const std::invalid_argument& error);
+
 /// Reads a mesh, turning every reading error into CliError(exit_bad_input, "FILE:LINE: ...").
 [[nodiscard]] ReadResult load_mesh(const std::filesystem::path& path, const GlobalOptions& options);
+
+/// Prints on stderr, as "hexdual: warning: FILE: ...", the first few findings of severity warning or error
+/// that reading `path` produced (e.g. a hex left out for a repeated corner), so that commands which go on
+/// with the mesh do not lose them silently; info and validate report them themselves.
+void warn_about_read_findings(const std::filesystem::path& path, const ReadResult& read);
 /// Writes a mesh; a refused state is CliError(exit_failed), an I/O error CliError(exit_bad_input).
 void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const GlobalOptions& options,
                const WriteOptions& write_options = {});

@@ -87,7 +87,7 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
       }
     }
     if (*json) {
-      if (!options.quiet) fmt::print("{}\n", json_of(result, search).dump(2));
+      fmt::print("{}\n", json_of(result, search).dump(2));
     } else if (result.found) {
       say(options, fmt::format("{} operations turn {} into {} (boundary fixed; {} + {} states, {:.1f} s):\n",
                                result.moves.size(), *first, *second, result.forward_states, result.backward_states,

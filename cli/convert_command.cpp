@@ -15,6 +15,7 @@ void add_convert_command(CLI::App& app, const GlobalOptions& options, int& exit_
   command->add_flag("--binary", *binary, "legacy VTK: write BINARY instead of ASCII");
   command->callback([&options, &exit_code, input, output, binary] {
     const ReadResult read = load_mesh(*input, options);
+    warn_about_read_findings(*input, read);
     WriteOptions write_options;
     write_options.binary = *binary;
     save_mesh(*output, read.mesh, options, write_options);

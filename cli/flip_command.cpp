@@ -86,7 +86,7 @@ FlipRecipe read_recipe(const std::string& path) {
   try {
     return parse_flip_recipe(text.str());
   } catch (const std::invalid_argument& error) {
-    throw CliError(exit_bad_input, path + ": " + error.what());
+    throw CliError(exit_bad_input, located_error(path, error));
   }
 }
 
@@ -142,6 +142,7 @@ void run_flip(const FlipArguments& args, const GlobalOptions& options) {
   }
   const FlipRecipe recipe = recipe_for(args);
   ReadResult read = load_mesh(args.input, options);
+  warn_about_read_findings(args.input, read);
   HexMesh& mesh = read.mesh;
   const std::vector<HexHandle> at = selected_hexes(mesh, args.at);
   const std::vector<FlipPlace> places = find_flip_places(mesh, args.from, at);
@@ -212,7 +213,7 @@ FlipRecipe recipe_from_script(const std::string& path, const std::string& side) 
     (void)bern_flip_other_side(side);
     calls = parse_script(text.str());
   } catch (const std::invalid_argument& error) {
-    throw CliError(exit_bad_input, path + ": " + error.what());
+    throw CliError(exit_bad_input, located_error(path, error));
   }
   RecipeState state(side);
   FlipRecipe recipe;

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   app.footer(exit_codes_help);
   app.require_subcommand(1);
   GlobalOptions options;
-  app.add_flag("-q,--quiet", options.quiet, "print nothing but errors, and no progress");
+  app.add_flag("-q,--quiet", options.quiet, "no progress and no text reports; errors, warnings and --json output still print");
   int exit_code = exit_ok;
   add_info_command(app, options, exit_code);
   add_validate_command(app, options, exit_code);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace hexdual::cli {
 
@@ -111,6 +112,10 @@ std::string mesh_report_text(const MeshReport& report) {
   text += fmt::format("valid {}\n", report.valid ? "yes" : "no");
   for (const CodeCount& c : report.validation.counts)
     text += fmt::format("  {} {}: {}\n", to_string(c.severity), c.code, c.count);
+  std::map<std::pair<Severity, std::string>, std::size_t> read_counts;  // what reading the file found
+  for (const Finding& f : report.read.findings) ++read_counts[{f.severity, f.code}];
+  for (const auto& [key, count] : read_counts)
+    text += fmt::format("  {} {}: {} (in the file as read)\n", to_string(key.first), key.second, count);
   return text;
 }
 

@@ -68,6 +68,7 @@ void add_smooth_command(CLI::App& app, const GlobalOptions& options, int& exit_c
   command->add_flag("--json", *json, "print the report as JSON");
   command->callback([&options, &exit_code, input, output, region, all, json, smooth] {
     ReadResult read = load_mesh(*input, options);
+    warn_about_read_findings(*input, read);
     HexMesh& mesh = read.mesh;
     const std::vector<HexHandle> seeds = region_seeds(mesh, *region);
     const SmoothReport report = smooth_mesh(mesh, seeds, region->empty(), *smooth, options);

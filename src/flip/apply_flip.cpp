@@ -110,7 +110,9 @@ class FlipRun {
 
  private:
   void run_step(const RecipeStep& step) {
-    const std::string where = "step " + std::to_string(step.line) + " '" + format_recipe_step(step) + "'";
+    const auto index = static_cast<std::size_t>(&step - recipe_.steps.data()) + 1;
+    const std::string where =
+        "step " + std::to_string(index) + " (line " + std::to_string(step.line) + ") '" + format_recipe_step(step) + "'";
     OperationCall call;
     try {
       call = canonical_.resolve(step);

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "hexdual/generate/bern_flip.h"
+#include "hexdual/ops/operation_call.h"
 
 namespace hexdual {
 
@@ -27,9 +28,7 @@ const OperationArity* find_arity(std::string_view name) {
   return nullptr;
 }
 
-[[noreturn]] void fail(std::size_t line, const std::string& message) {
-  throw std::invalid_argument("line " + std::to_string(line) + ": " + message);
-}
+[[noreturn]] void fail(std::size_t line, const std::string& message) { throw ScriptError(line, message); }
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);

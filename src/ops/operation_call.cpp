@@ -237,7 +237,7 @@ std::vector<OperationCall> parse_script(std::string_view text) {
     try {
       calls.push_back(parse_operation(row, line));
     } catch (const std::invalid_argument& error) {
-      throw std::invalid_argument("line " + std::to_string(line) + ": " + error.what());
+      throw ScriptError(line, error.what());
     }
   }
   return calls;

@@ -107,3 +107,20 @@ def test_a_face_shrink_without_a_valid_geometry_is_warned_about_and_still_runs(h
     assert second.stderr.count("warning") == 1
     assert "--op 'fs quad@2,1.5,1.5'" in second.stderr and "has 3 hexes" in second.stderr
     assert hexdual.json("info", out, "--json")["hexes"] == 36 + 8
+
+
+def test_script_errors_name_the_file_and_line_and_an_empty_script_is_refused(hexdual, tmp_path):
+    grid = tmp_path / "two.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    out = tmp_path / "out.mesh"
+    script = tmp_path / "s.txt"
+    script.write_text("# a script\nfs quad@1,0.5,0.5\nfs quad:abc\n")
+    result = hexdual("apply", grid, "-o", out, "--script", script, check=False)
+    assert result.returncode == 2 and result.stderr.startswith(f"hexdual: {script}:3: ")
+    for text in ("", "# only a comment\n\n"):
+        script.write_text(text)
+        result = hexdual("apply", grid, "-o", out, "--script", script, check=False)
+        assert result.returncode == 2 and "holds no operation" in result.stderr
+    result = hexdual("apply", grid, "-o", out, "--script", tmp_path, check=False)
+    assert result.returncode == 2 and "is a folder" in result.stderr
+    assert not out.exists()

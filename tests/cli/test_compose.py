@@ -64,3 +64,10 @@ def test_quiet_prints_nothing_and_still_writes_the_script(hexdual, tmp_path):
     result = hexdual("-q", "compose", a, b, "-o", script)
     assert result.stdout == "" and result.stderr == ""
     assert script.read_text().count("fs quad:") == 1
+
+
+def test_quiet_still_prints_the_json_result(hexdual, tmp_path):
+    # --quiet silences progress and text, not a result asked for with --json (as in every other command).
+    a, b = sides(hexdual, tmp_path, "20", "02")
+    result = hexdual("-q", "compose", a, b, "--json")
+    assert result.stderr == "" and json.loads(result.stdout)["found"] is True

@@ -78,7 +78,7 @@ def test_refusals_name_the_problem(hexdual, tmp_path):
     bad = tmp_path / "bad.recipe"
     bad.write_text("from 30\nap quad(v1 v2 v3)\n")
     result = hexdual("flip", grid, "--from", "30", "--at", "hex:0", "--recipe", bad, "-o", out, check=False)
-    assert result.returncode == 2 and "line 2" in result.stderr
+    assert result.returncode == 2 and f"{bad}:2: " in result.stderr  # FILE:LINE, as documented
     assert not out.exists()
 
 

@@ -169,3 +169,27 @@ def test_state_a_vertex_list_format_cannot_hold_is_refused(hexdual, tmp_path):
     hexdual("convert", source, again)
     info_again = hexdual.json("info", again, "--json")
     assert (info_again["vertices"], info_again["edges"], info_again["quads"], info_again["hexes"]) == (12, 20, 12, 3)
+
+
+def test_a_hex_left_out_on_reading_is_warned_about_when_the_mesh_is_used(hexdual, tmp_path):
+    # The second hex repeats a corner: the reader leaves it out. convert says so on stderr and info lists it.
+    points = CUBE_POINTS + [(2, 0, 0)]
+    source = tmp_path / "repeated.mesh"
+    source.write_text(medit(points, [list(range(8)), [1, 8, 8, 2, 5, 8, 8, 6]]))
+    out = tmp_path / "out.mesh"
+    result = hexdual("convert", source, out)
+    assert "hexdual: warning:" in result.stderr and "left out" in result.stderr
+    info = hexdual("info", source, check=False).stdout
+    assert "hex-repeated-vertex: 1" in info
+
+
+def test_compare_refuses_a_bad_tolerance_and_says_when_boundaries_do_not_pair(hexdual, tmp_path):
+    a, b = tmp_path / "a.ovm", tmp_path / "b.msh"
+    hexdual("generate", "grid", 2, 2, 2, "-o", a)
+    hexdual("generate", "grid", 2, 2, 2, "-o", b)
+    for bad in ("-1", "nan", "inf"):
+        assert hexdual("compare", a, b, "--fix-boundary", "--tolerance", bad, check=False).returncode == 2, bad
+    assert hexdual("compare", a, b, "--tolerance", "0.1", check=False).returncode == 2  # needs --fix-boundary
+    result = hexdual("compare", a, b, "--fix-boundary", "--tolerance", "1", check=False)
+    assert result.returncode == 1 and "do not have the same boundary" in result.stdout
+    assert hexdual("compare", a, b, "--fix-boundary", "--tolerance", "0.4", check=False).returncode == 0

@@ -48,8 +48,8 @@ struct FlipRecipe {
   std::string comment;  ///< the text of the comment lines before "from", without '#'
 };
 
-/// Parses a recipe. Throws std::invalid_argument "line N: what is wrong" (unknown operation, a bad entity,
-/// a missing or unknown "from" side, a wrong number of entities).
+/// Parses a recipe. Throws ScriptError (ops/operation_call.h), "line N: what is wrong" (unknown operation,
+/// a bad entity, a missing or unknown "from" side, a wrong number of entities).
 [[nodiscard]] FlipRecipe parse_flip_recipe(std::string_view text);
 /// The recipe as text that parse_flip_recipe reads back to the same recipe.
 [[nodiscard]] std::string format_flip_recipe(const FlipRecipe& recipe);

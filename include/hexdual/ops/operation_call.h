@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,12 +41,25 @@ struct OperationCall {
   std::string text;                       ///< as written
 };
 
+/// A line of a script (or of a flip recipe) that cannot be parsed; what() is "line N: what is wrong".
+class ScriptError : public std::invalid_argument {
+ public:
+  ScriptError(std::size_t line, const std::string& message)
+      : std::invalid_argument("line " + std::to_string(line) + ": " + message), line_(line), message_(message) {}
+  [[nodiscard]] std::size_t line() const { return line_; }
+  [[nodiscard]] const std::string& message() const { return message_; }
+
+ private:
+  std::size_t line_;
+  std::string message_;
+};
+
 /// Parses "quad:12" or "quad@x,y,z"; throws std::invalid_argument naming what is wrong.
 [[nodiscard]] EntitySelector parse_selector(std::string_view text);
 /// Parses one call, e.g. "fs quad@0.5,0.5,1"; throws std::invalid_argument.
 [[nodiscard]] OperationCall parse_operation(std::string_view text, std::size_t line = 0);
-/// Parses a script: one call a line; blank lines and text after '#' are ignored. Throws
-/// std::invalid_argument with "line N: ..." for the first bad line.
+/// Parses a script: one call a line; blank lines and text after '#' are ignored. Throws ScriptError for
+/// the first bad line.
 [[nodiscard]] std::vector<OperationCall> parse_script(std::string_view text);
 /// The names parse_operation accepts.
 [[nodiscard]] std::vector<std::string> operation_names();
