@@ -22,7 +22,7 @@ struct SkippedSection {
   std::size_t tokens_per_entry;
 };
 
-constexpr std::array<SkippedSection, 24> skipped_sections{{
+constexpr std::array<SkippedSection, 35> skipped_sections{{
     {"Edges", 3},
     {"Triangles", 4},
     {"Quadrilaterals", 5},
@@ -35,6 +35,17 @@ constexpr std::array<SkippedSection, 24> skipped_sections{{
     {"RequiredEdges", 1},
     {"RequiredTriangles", 1},
     {"RequiredQuadrilaterals", 1},
+    {"RequiredTetrahedra", 1},
+    {"RequiredHexahedra", 1},
+    {"VertexOnGeometricVertex", 2},
+    {"VertexOnGeometricEdge", 3},
+    {"VertexOnGeometricTriangle", 4},
+    {"VertexOnGeometricQuadrilateral", 4},
+    {"EdgeOnGeometricEdge", 2},
+    {"TriangleOnGeometricTriangle", 2},
+    {"TriangleOnGeometricQuadrilateral", 2},
+    {"QuadrilateralOnGeometricTriangle", 2},
+    {"QuadrilateralOnGeometricQuadrilateral", 2},
     {"Normals", 3},
     {"Tangents", 3},
     {"NormalAtVertices", 2},
@@ -96,6 +107,7 @@ class MeditReader {
     if (detail::iequals(keyword, "Vertices")) return read_vertices();
     if (detail::iequals(keyword, "Hexahedra")) return read_hexahedra();
     if (const auto section = find_skipped_section(keyword)) return skip_section(*section);
+    if (detail::iequals(keyword, "Identifier") || detail::iequals(keyword, "Geometry")) return skip_string(keyword);
     if (!looks_numeric(keyword))
       cursor_.fail("unknown MEDIT keyword '" + TextCursor::printable(keyword) + "' (its entry size is unknown)");
     cursor_.fail("expected a MEDIT keyword, found '" + TextCursor::printable(keyword) +
@@ -128,15 +140,16 @@ class MeditReader {
     }
   }
 
+  // Several Hexahedra sections (meshio writes one per cell block) are read one after the other.
   void read_hexahedra() {
     require_dimension("Hexahedra");
-    if (hexahedra_seen_) cursor_.fail("a second Hexahedra section");
+    if (!hexahedra_seen_) hexahedra_line_ = cursor_.line();
     hexahedra_seen_ = true;
-    hexahedra_line_ = cursor_.line();
     const std::size_t count = cursor_.read_count("the number of hexahedra", min_entry_bytes(9));
-    reserve_with_huge_pages(source_.hexes, count);
-    reserve_with_huge_pages(source_.hex_labels, count);
-    for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t first = source_.hexes.size();
+    reserve_with_huge_pages(source_.hexes, first + count);
+    reserve_with_huge_pages(source_.hex_labels, first + count);
+    for (std::size_t i = first; i < first + count; ++i) {
       std::array<std::uint32_t, 8> corners;
       for (auto& corner : corners) corner = read_vertex_index(i);
       source_.hexes.push_back(corners);
@@ -164,6 +177,15 @@ class MeditReader {
                                                        std::uint64_t{corner} + 1, i + 1, source_.points.size()));
   }
 
+  // Identifier and Geometry hold one string, in double quotes (or a bare word).
+  void skip_string(std::string_view keyword) {
+    const std::string what = "the string of " + std::string(keyword);
+    std::string_view token = cursor_.expect_token(what);
+    if (token.front() == '"')
+      while (token.size() < 2 || token.back() != '"') token = cursor_.expect_token(what + " (a closing '\"')");
+    ++report_.skipped["medit " + std::string(keyword)];
+  }
+
   void skip_section(const SkippedSection& section) {
     const std::string what = "the number of " + std::string(section.keyword);
     const std::size_t count = cursor_.read_count(what, min_entry_bytes(section.tokens_per_entry));
@@ -174,7 +196,7 @@ class MeditReader {
         cursor_.fail(fmt::format("expected a number in {} (entry {} of {}), found '{}'", section.keyword,
                                  i / section.tokens_per_entry + 1, count, TextCursor::printable(token)));
     }
-    report_.skipped["medit " + std::string(section.keyword)] += count;
+    if (count > 0) report_.skipped["medit " + std::string(section.keyword)] += count;
   }
 
   TextCursor cursor_;

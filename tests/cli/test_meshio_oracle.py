@@ -93,3 +93,20 @@ def test_labels_survive_the_lossless_format_and_an_atomic_pillow(hexdual, tmp_pa
     hexdual("flip", source, "--from", "30", "--at", "hex@1.5,0.5,0.5", "-o", flipped)
     refs = sorted(int(r) for r in meshio.read(flipped).cell_data["medit:ref"][0])
     assert refs == [4] + [9] * 7
+
+
+def test_a_medit_file_meshio_writes_with_two_hex_blocks_is_read_whole(hexdual, tmp_path):
+    # meshio writes one Hexahedra section per cell block; hexdual reads them in order, with their refs.
+    points = np.array([[i, j, k] for k in range(2) for j in range(2) for i in range(3)], dtype=float)
+    index = lambda i, j, k: i + 3 * (j + 2 * k)
+    hexes = [[index(i, 0, 0), index(i + 1, 0, 0), index(i + 1, 1, 0), index(i, 1, 0),
+              index(i, 0, 1), index(i + 1, 0, 1), index(i + 1, 1, 1), index(i, 1, 1)] for i in range(2)]
+    source = tmp_path / "blocks.mesh"
+    meshio.write(source, meshio.Mesh(points, [("hexahedron", np.array(hexes[:1])), ("hexahedron", np.array(hexes[1:]))],
+                                     cell_data={"medit:ref": [np.array([3]), np.array([8])]}))
+    assert open(source).read().count("Hexahedra") == 2
+    info = hexdual.json("info", source, "--json")
+    assert info["hexes"] == 2 and info["valid"]
+    back = tmp_path / "back.mesh"
+    hexdual("convert", source, back)
+    assert list(meshio.read(back).cell_data["medit:ref"][0]) == [3, 8]

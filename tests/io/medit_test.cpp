@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <sstream>
 
 #include "io_test_helpers.h"
@@ -67,6 +68,32 @@ TEST(Medit, KeywordsAnyCaseCountsOnTheirOwnLinesCommentsAndSkippedSections) {
   EXPECT_EQ(result.report.skipped.at("medit Corners"), 1u);
   EXPECT_EQ(result.report.skipped.at("medit Ridges"), 1u);
   EXPECT_EQ(result.report.skipped.at("medit Triangles"), 1u);
+}
+
+// libMeshb's string sections and geometry links, and one Hexahedra section per cell block as meshio writes
+// them: all read, the hexes of later sections numbered after the earlier ones.
+TEST(Medit, StringSectionsGeometryLinksAndSeveralHexahedraSectionsAreRead) {
+  const std::string text =
+      "MeshVersionFormatted 2\nIdentifier\n\"block of two\"\nGeometry \"box.meshb\"\nDimension 3\n"
+      "Vertices 12\n0 0 0 1\n1 0 0 1\n1 1 0 1\n0 1 0 1\n0 0 1 1\n1 0 1 1\n1 1 1 1\n0 1 1 1\n"
+      "2 0 0 2\n2 1 0 2\n2 0 1 2\n2 1 1 2\n"
+      "Hexahedra 1\n1 2 3 4 5 6 7 8 4\n"
+      "VertexOnGeometricVertex 1\n1 1\nVertexOnGeometricEdge 1\n2 1 0.5\nVertexOnGeometricTriangle 1\n3 1 0.5 0.5\n"
+      "RequiredHexahedra 1\n1\nTetrahedra 0\n"
+      "Hexahedra\n1\n2 9 10 3 6 11 12 7 9\nEnd\n";
+  const ReadResult result = read_medit(text, "blocks.mesh");
+  ASSERT_EQ(result.mesh.topology().num_hexes(), 2u);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 4);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(1)), 9);
+  EXPECT_EQ(result.mesh.topology().hex_vertices(HexHandle(1))[1], VertexHandle(8));
+  const std::map<std::string, std::size_t> skipped{{"medit Identifier", 1},
+                                                   {"medit Geometry", 1},
+                                                   {"medit VertexOnGeometricVertex", 1},
+                                                   {"medit VertexOnGeometricEdge", 1},
+                                                   {"medit VertexOnGeometricTriangle", 1},
+                                                   {"medit RequiredHexahedra", 1}};
+  EXPECT_EQ(result.report.skipped, skipped);
+  expect_parse_error(read_medit, "MeshVersionFormatted 2\nIdentifier \"never closed\n", 3, "closing");
 }
 
 TEST(Medit, RoundTripKeepsPointsHexesAndLabelsExactly) {
