@@ -97,6 +97,8 @@ class GmshReader {
       cursor_.fail("the file must start with $MeshFormat, found $" + TextCursor::printable(name));
     if (name == "MeshFormat") read_format();
     else if (name == "Entities") read_entities();
+    else if (name == "PartitionedEntities") read_partitioned_entities();
+    else if (name == "NodeData" && nodes_seen_) read_node_data();
     else if (name == "Nodes") read_nodes();
     else if (name == "Elements") read_elements();
     else return skip_section(name);
@@ -140,8 +142,29 @@ class GmshReader {
       for (std::size_t i = 0; i < counts[dim]; ++i) read_entity(dim);
   }
 
-  void read_entity(int dim) {
+  // A partitioned file (gmsh -part N) gives every piece of an entity a new tag, with its parent and its
+  // partitions before the same fields as $Entities; the element blocks refer to those tags.
+  void read_partitioned_entities() {
+    cursor_.read_count("the number of partitions", 1);
+    const std::size_t ghosts = cursor_.read_count("the number of ghost entities", 4);
+    for (std::size_t i = 0; i < ghosts; ++i) {
+      cursor_.read_integer<std::int64_t>("a ghost entity tag");
+      cursor_.read_integer<std::int64_t>("a ghost entity's partition");
+    }
+    std::array<std::size_t, 4> counts;
+    for (auto& count : counts) count = cursor_.read_count("an entity count", 8);
+    for (int dim = 0; dim < 4; ++dim)
+      for (std::size_t i = 0; i < counts[dim]; ++i) read_entity(dim, true);
+  }
+
+  void read_entity(int dim, bool partitioned = false) {
     const auto tag = cursor_.read_integer<std::int64_t>("an entity tag");
+    if (partitioned) {
+      cursor_.read_integer<int>("the parent entity's dimension");
+      cursor_.read_integer<std::int64_t>("the parent entity's tag");
+      const std::size_t partitions = cursor_.read_count("the number of partitions of the entity", 2);
+      for (std::size_t k = 0; k < partitions; ++k) cursor_.read_integer<std::int64_t>("a partition tag");
+    }
     for (int k = 0; k < (dim == 0 ? 3 : 6); ++k) cursor_.read_double("an entity bounding box coordinate");
     const std::size_t physicals = cursor_.read_count("the number of physical tags", 2);
     int first_physical = 0;
@@ -154,6 +177,38 @@ class GmshReader {
       for (std::size_t k = 0; k < bounding; ++k) cursor_.read_integer<std::int64_t>("a bounding entity tag");
     }
     if (dim == 3) volume_physical_[tag] = first_physical;
+  }
+
+  // ---- $NodeData: a view named "label" holds vertex labels (what the writer below writes) -------------
+  void read_node_data() {
+    const std::size_t strings = cursor_.read_count("the number of string tags", 2);
+    cursor_.rest_of_line();
+    std::string name;
+    for (std::size_t i = 0; i < strings; ++i) {
+      const std::string_view line = cursor_.rest_of_line();
+      const std::size_t first = line.find_first_not_of(" \t");
+      if (i == 0 && first != std::string_view::npos)
+        name = std::string(line.substr(first, line.find_last_not_of(" \t") + 1 - first));
+    }
+    const std::size_t reals = cursor_.read_count("the number of real tags", 2);
+    for (std::size_t i = 0; i < reals; ++i) cursor_.read_double("a real tag");
+    const std::size_t integers = cursor_.read_count("the number of integer tags", 2);
+    std::array<std::int64_t, 3> tags{0, 1, 0};  // time step, components, nodes
+    for (std::size_t i = 0; i < integers; ++i) {
+      const auto value = cursor_.read_integer<std::int64_t>("an integer tag");
+      if (i < 3) tags[i] = value;
+    }
+    if (tags[1] < 1 || tags[2] < 0) cursor_.fail("$NodeData: bad component or node count");
+    const bool labels = name == "\"label\"" && tags[1] == 1;
+    if (labels) point_labels_.assign(points_.size(), 0);
+    for (std::int64_t i = 0; i < tags[2]; ++i) {
+      const std::uint32_t index = read_node_reference();
+      for (std::int64_t c = 0; c < tags[1]; ++c) {
+        if (labels) point_labels_[index] = cursor_.read_integer<int>("a vertex label");
+        else cursor_.read_double("a node data value");
+      }
+    }
+    if (!labels) ++report_.skipped[fmt::format("gmsh $NodeData {}", TextCursor::printable(name))];
   }
 
   // ---- $Nodes -------------------------------------------------------------------------------------------
@@ -254,6 +309,7 @@ class GmshReader {
     source.points = std::move(points_);
     source.hexes = std::move(hexes_);
     source.hex_labels = std::move(hex_labels_);
+    source.point_labels = std::move(point_labels_);
     report_.format = "gmsh";
     return detail::build_read_result(std::move(source), std::move(report_));
   }
@@ -269,6 +325,7 @@ class GmshReader {
   NodeTagMap tag_map_;
   std::vector<std::array<std::uint32_t, 8>> hexes_;
   std::vector<int> hex_labels_;
+  std::vector<int> point_labels_;
 };
 
 }  // namespace
@@ -345,6 +402,15 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
     }
   }
   fmt::format_to(to, "$EndElements\n");
+  // Vertex labels as a node-data view named "label" (one string tag, time 0, step 0, 1 component).
+  if (std::any_of(lists.point_labels.begin(), lists.point_labels.end(), [](int l) { return l != 0; })) {
+    fmt::format_to(to, "$NodeData\n1\n\"label\"\n1\n0\n3\n0\n1\n{}\n", n);
+    for (std::size_t i = 0; i < n; ++i) {
+      fmt::format_to(to, "{} {}\n", i + 1, lists.point_labels[i]);
+      flush_buffer(out, buffer, flush_threshold);
+    }
+    fmt::format_to(to, "$EndNodeData\n");
+  }
   flush_buffer(out, buffer);
   progress.finish();
 }

@@ -70,8 +70,20 @@ TEST(Gmsh, RoundTripKeepsPointsHexesAndLabels) {
   write_gmsh(out, mesh);
   EXPECT_TRUE(out.str().starts_with("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"));
   const ReadResult back = read_gmsh(out.str(), "round.msh");
-  test::expect_same_mesh(mesh, back.mesh, /*vertex_labels=*/false);
+  test::expect_same_mesh(mesh, back.mesh);  // vertex labels too, as the $NodeData view "label"
+  EXPECT_NE(out.str().find("$NodeData\n1\n\"label\"\n"), std::string::npos);
   EXPECT_TRUE(back.report.skipped.empty());
+}
+
+// Other node-data views (results, as gmsh or a solver writes them) are read past and reported.
+TEST(Gmsh, OtherNodeDataViewsAreReadPastAndReported) {
+  std::ostringstream out;
+  write_gmsh(out, test::labelled_grid());
+  std::string text = out.str();
+  text += "$NodeData\n1\n\"temperature\"\n1\n0.5\n3\n2\n3\n2\n1 0 0 1\n7 1 1 1\n$EndNodeData\n";
+  const ReadResult result = read_gmsh(text, "results.msh");
+  EXPECT_EQ(result.report.skipped.at("gmsh $NodeData \"temperature\""), 1u);
+  test::expect_same_mesh(test::labelled_grid(), result.mesh);
 }
 
 TEST(Gmsh, WritesAnEmptyMesh) {
@@ -81,6 +93,18 @@ TEST(Gmsh, WritesAnEmptyMesh) {
     return out.str();
   }(), "empty.msh");
   EXPECT_EQ(back.mesh.topology().num_vertices(), 0u);
+}
+
+// The same box cut into 2 partitions by gmsh (-part 2): its element blocks refer to the partitioned
+// entities of $PartitionedEntities, whose physical tags label the hexes as in the unpartitioned file.
+TEST(Gmsh, ReadsAPartitionedGmshFileWithItsPhysicalTags) {
+  const std::string text = test::project_file("tests/io/data/box_partitioned.msh");
+  ASSERT_FALSE(text.empty());
+  const ReadResult result = read_gmsh(text, "box_partitioned.msh");
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 368u);
+  for (HexHandle h : result.mesh.topology().hexes()) ASSERT_EQ(result.mesh.hex_label(h), 7) << h.index();
+  EXPECT_FALSE(result.report.skipped.contains("gmsh section $PartitionedEntities"));
+  EXPECT_FALSE(has_errors(result.report.findings));
 }
 
 TEST(Gmsh, ReadsAGmshMadeFile) {

@@ -1,4 +1,6 @@
-// Gmsh .msh 4.1 ASCII: hexahedra (element type 5) with their physical tags as labels; other elements are skipped and counted.
+// Gmsh .msh 4.1 ASCII: hexahedra (element type 5) with their physical tags as labels, also in partitioned
+// files ($PartitionedEntities); vertex labels as the $NodeData view "label"; other elements and node-data
+// views are skipped and counted.
 #pragma once
 
 #include <iosfwd>
