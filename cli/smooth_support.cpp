@@ -2,6 +2,10 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <array>
+
+#include "hexdual/geometry/hex_quality.h"
 #include "hexdual/geometry/region.h"
 
 namespace hexdual::cli {
@@ -25,9 +29,27 @@ nlohmann::json quality_json(const RegionQuality& q) {
   return {{"hexes", q.num_hexes}, {"invalid_hexes", q.num_invalid}, {"min_scaled_jacobian", q.min_scaled_jacobian}};
 }
 
+nlohmann::json mesh_quality_json(const RegionQuality& q, double max_edge_ratio) {
+  nlohmann::json json = quality_json(q);
+  json["max_edge_ratio"] = max_edge_ratio;
+  return json;
+}
+
 std::string quality_text(const RegionQuality& q) {
   return fmt::format("min scaled Jacobian {:.4f}, {} invalid of {} hexes", q.min_scaled_jacobian, q.num_invalid,
                      q.num_hexes);
+}
+
+// The largest edge ratio (longest over shortest edge) of the hexes that have one: how stretched the worst is.
+double max_edge_ratio(const HexMesh& mesh) {
+  double worst = 1.0;
+  for (HexHandle h : mesh.topology().hexes()) {
+    std::array<Vec3, 8> corners;
+    for (int c = 0; c < 8; ++c) corners[c] = mesh.position(mesh.topology().hex_vertices(h)[c]);
+    const QualityValue ratio = hex_measure(HexMeasure::edge_ratio, corners);
+    if (!ratio.degenerate) worst = std::max(worst, ratio.value);
+  }
+  return worst;
 }
 
 }  // namespace
@@ -39,6 +61,12 @@ void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std:
       ->capture_default_str();
   command.add_flag("--slide-boundary", options.slide_boundary,
                    "let boundary vertices slide in the tangent plane (or along the crease) of the boundary" + suffix);
+  command
+      .add_option("--shape-weight", options.shape_weight,
+                  "weight of the size-and-shape term while the worst scaled Jacobian is raised: higher keeps hexes "
+                  "less stretched (lower edge ratio) at some cost to the worst scaled Jacobian" + suffix)
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   command.add_option("--passes", options.passes,
                      "smoothing passes at most: another runs from the result while the last improved a region that "
                      "is still invalid or below a scaled Jacobian of 0.3" + suffix)
@@ -51,6 +79,7 @@ SmoothReport smooth_mesh(HexMesh& mesh, const std::vector<HexHandle>& seeds, boo
   SmoothReport report;
   const std::vector<HexHandle> hexes = every_hex(mesh);
   report.mesh_before = region_quality(mesh, hexes);
+  report.max_edge_ratio_before = max_edge_ratio(mesh);
   const RegionOptions region_options{.rings = options.rings, .slide_boundary = options.slide_boundary};
   const SmoothingRegion region = all ? whole_mesh_region(mesh, region_options) : make_region(mesh, seeds, region_options);
   report.region_hexes = region.hexes.size();
@@ -58,8 +87,10 @@ SmoothReport smooth_mesh(HexMesh& mesh, const std::vector<HexHandle>& seeds, boo
   SmoothOptions smooth_options;
   smooth_options.progress = progress.callback();
   smooth_options.max_passes = options.passes;
+  smooth_options.shape_weight = options.shape_weight;
   report.result = smooth_region(mesh, region, smooth_options);
   report.mesh_after = region_quality(mesh, hexes);
+  report.max_edge_ratio_after = max_edge_ratio(mesh);
   return report;
 }
 
@@ -67,8 +98,9 @@ std::string smooth_report_text(const SmoothReport& report) {
   const SmoothResult& r = report.result;
   std::string text = fmt::format("smoothing {} hexes ({} movable vertices): {}\n", report.region_hexes, r.num_movable,
                                  outcome_name(r.outcome));
-  text += fmt::format("  mesh before: {}\n  mesh after:  {}\n", quality_text(report.mesh_before),
-                      quality_text(report.mesh_after));
+  text += fmt::format("  mesh before: {}, max edge ratio {:.2f}\n  mesh after:  {}, max edge ratio {:.2f}\n",
+                      quality_text(report.mesh_before), report.max_edge_ratio_before, quality_text(report.mesh_after),
+                      report.max_edge_ratio_after);
   if (r.outcome == SmoothOutcome::kept_input)
     text += fmt::format("  kept the input geometry: the best result found ({}) was worse\n", quality_text(r.attempted));
   if (r.num_stuck_hexes > 0)
@@ -83,8 +115,8 @@ nlohmann::json smooth_report_json(const SmoothReport& report) {
           {"region_hexes", report.region_hexes},
           {"movable_vertices", r.num_movable},
           {"stuck_hexes", r.num_stuck_hexes},
-          {"before", quality_json(report.mesh_before)},
-          {"after", quality_json(report.mesh_after)},
+          {"before", mesh_quality_json(report.mesh_before, report.max_edge_ratio_before)},
+          {"after", mesh_quality_json(report.mesh_after, report.max_edge_ratio_after)},
           {"region_before", quality_json(r.before)},
           {"region_after", quality_json(r.after)},
           {"attempted", quality_json(r.attempted)},

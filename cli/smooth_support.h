@@ -15,14 +15,16 @@ struct SmoothCliOptions {
   int rings = 2;
   bool slide_boundary = false;
   int passes = 1;  ///< SmoothOptions::max_passes
+  double shape_weight = SmoothOptions{}.shape_weight;  ///< SmoothOptions::shape_weight
 };
 
-/// Adds --rings, --slide-boundary and --passes to a subcommand; `what` says what they apply to ("with --smooth").
+/// Adds --rings, --slide-boundary, --passes and --shape-weight to a subcommand; `what` says what they apply to ("with --smooth").
 void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std::string& what = "");
 
 /// The mesh-wide and the region's quality before and after, and what smooth_region did.
 struct SmoothReport {
   RegionQuality mesh_before, mesh_after;
+  double max_edge_ratio_before = 1, max_edge_ratio_after = 1;  ///< over the mesh (the worst stretching)
   std::size_t region_hexes = 0;
   SmoothResult result;
 };

@@ -147,3 +147,23 @@ def test_flip_then_smooth_in_a_grid_reaches_the_target(hexdual, tmp_path):
     values = mesh_scaled_jacobians(out)
     assert len(values) == 1000 + 4
     assert min(values) >= 0.3
+
+
+def test_a_higher_shape_weight_stretches_less(hexdual, tmp_path):
+    # A face shrink deep in a grid, smoothed with the default weight and with 30: both valid; 30 gives a
+    # lower largest edge ratio (docs/smoothing.md: 8.35 against 4.65) and a lower, still good, worst scaled
+    # Jacobian. The report's edge ratios are checked against hexdual quality's.
+    grid, shrunk = tmp_path / "g.mesh", tmp_path / "fs.mesh"
+    hexdual("generate", "grid", 10, 10, 10, "-o", grid)
+    hexdual("apply", grid, "-o", shrunk, "--op", "fs quad@5,4.5,4.5")
+    reports = {}
+    for weight in ("3", "30"):
+        out = tmp_path / f"w{weight}.mesh"
+        reports[weight] = hexdual.json("smooth", shrunk, "-o", out, "--region", "hex@5,4.5,4.5",
+                                       "--shape-weight", weight, "--json")
+        quality = hexdual.json("quality", out, "--json")
+        assert reports[weight]["after"]["invalid_hexes"] == 0
+        assert abs(reports[weight]["after"]["max_edge_ratio"] - quality["measures"]["edge_ratio"]["max"]) < 1e-9
+    assert reports["30"]["after"]["max_edge_ratio"] < 0.7 * reports["3"]["after"]["max_edge_ratio"]
+    assert 0.5 < reports["30"]["after"]["min_scaled_jacobian"] < reports["3"]["after"]["min_scaled_jacobian"]
+    assert hexdual("smooth", shrunk, "-o", tmp_path / "x.mesh", "--shape-weight", "0", check=False).returncode == 2
