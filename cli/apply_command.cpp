@@ -71,8 +71,9 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
   command->add_option("--script", *script, "a file with one operation a line ('#' starts a comment)");
   auto smooth = std::make_shared<bool>(false);
   auto smooth_options = std::make_shared<SmoothCliOptions>();
-  command->add_flag("--smooth", *smooth, "after the operations, untangle and smooth around the hexes they changed");
-  add_smooth_options(*command, *smooth_options, "with --smooth");
+  auto* smooth_flag =
+      command->add_flag("--smooth", *smooth, "after the operations, untangle and smooth around the hexes they changed");
+  add_smooth_options(*command, *smooth_options, "with --smooth", smooth_flag);
   command->callback([&options, &exit_code, input, output, ops, script, smooth, smooth_options] {
     const std::vector<OperationCall> calls = gather_calls(*ops, *script);
     ReadResult read = load_mesh(*input, options);

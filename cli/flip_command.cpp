@@ -244,8 +244,8 @@ void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
   command->add_option("--at", args->at, "a hex of the configuration: hex:ID or hex@x,y,z (repeatable)");
   command->add_option("-o,--output", args->output, "output mesh");
   command->add_option("--recipe", args->recipe_file, "a recipe file to use instead of the built-in one");
-  command->add_flag("--smooth", args->smooth, "after the flip, untangle and smooth around the new side");
-  add_smooth_options(*command, args->smoothing, "with --smooth");
+  auto* smooth_flag = command->add_flag("--smooth", args->smooth, "after the flip, untangle and smooth around the new side");
+  add_smooth_options(*command, args->smoothing, "with --smooth", smooth_flag);
   command->add_flag("--list", args->list, "list every place where some flip's configuration occurs");
   command->add_flag("--json", args->json, "with --list: print JSON");
   command->add_option("--recipe-of", args->recipe_of, "print the built-in recipe that starts from this side");

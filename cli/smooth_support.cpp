@@ -54,24 +54,28 @@ double max_edge_ratio(const HexMesh& mesh) {
 
 }  // namespace
 
-void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std::string& what) {
+void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std::string& what, CLI::Option* needs) {
   const std::string suffix = what.empty() ? "" : " (" + what + ")";
-  command.add_option("--rings", options.rings, "grow the region by this many rings of hexes sharing a vertex" + suffix)
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  command.add_flag("--slide-boundary", options.slide_boundary,
-                   "let boundary vertices slide in the tangent plane (or along the crease) of the boundary" + suffix);
-  command
-      .add_option("--shape-weight", options.shape_weight,
-                  "weight of the size-and-shape term while the worst scaled Jacobian is raised: higher keeps hexes "
-                  "less stretched (lower edge ratio) at some cost to the worst scaled Jacobian" + suffix)
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  command.add_option("--passes", options.passes,
-                     "smoothing passes at most: another runs from the result while the last improved a region that "
-                     "is still invalid or below a scaled Jacobian of 0.3" + suffix)
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  const std::array<CLI::Option*, 4> added{
+      command.add_option("--rings", options.rings, "grow the region by this many rings of hexes sharing a vertex" + suffix)
+          ->check(CLI::NonNegativeNumber)
+          ->capture_default_str(),
+      command.add_flag("--slide-boundary", options.slide_boundary,
+                       "let boundary vertices slide in the tangent plane (or along the crease) of the boundary" + suffix),
+      command
+          .add_option("--shape-weight", options.shape_weight,
+                      "weight of the size-and-shape term while the worst scaled Jacobian is raised: higher keeps hexes "
+                      "less stretched (lower edge ratio) at some cost to the worst scaled Jacobian" + suffix)
+          ->check(CLI::PositiveNumber)
+          ->capture_default_str(),
+      command
+          .add_option("--passes", options.passes,
+                      "smoothing passes at most: another runs from the result while the last improved a region that "
+                      "is still invalid or below a scaled Jacobian of 0.3" + suffix)
+          ->check(CLI::PositiveNumber)
+          ->capture_default_str()};
+  if (needs != nullptr)
+    for (CLI::Option* option : added) option->needs(needs);
 }
 
 SmoothReport smooth_mesh(HexMesh& mesh, const std::vector<HexHandle>& seeds, bool all, const SmoothCliOptions& options,

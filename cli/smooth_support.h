@@ -18,8 +18,10 @@ struct SmoothCliOptions {
   double shape_weight = SmoothOptions{}.shape_weight;  ///< SmoothOptions::shape_weight
 };
 
-/// Adds --rings, --slide-boundary, --passes and --shape-weight to a subcommand; `what` says what they apply to ("with --smooth").
-void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std::string& what = "");
+/// Adds --rings, --slide-boundary, --passes and --shape-weight to a subcommand; `what` says what they apply to
+/// ("with --smooth"); when `needs` is given (the --smooth flag), each of them is refused without it.
+void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std::string& what = "",
+                        CLI::Option* needs = nullptr);
 
 /// The mesh-wide and the region's quality before and after, and what smooth_region did.
 struct SmoothReport {
