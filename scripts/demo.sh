@@ -5,7 +5,8 @@
 #   3. composes the (3,0)-(0,3) flip from dual operations (AP then FS, the paper's section 3.2), checks the
 #      result against the 7-hex side from the 4-cube, and undoes a face shrink;
 #   4. extracts the dual of the result: sheets, chords, sheet diagrams (SVG) and a 3D export;
-#   5. applies all six flips in both directions, each as its recipe of dual operations (data/flips/), on the
+#   5. applies all six flips in both directions, each as its recipe of dual operations (data/flips/; the
+#      (1,1) flip also with the two-quad open-collapse alone, data/flips/two-quad-oc/), on the
 #      sides built from the 4-cube and inside a grid, verifies every result against the other side (exact
 #      isomorphism with the boundary fixed, and the validator), writes every recipe's states with their
 #      sheet diagrams (out/demo/flips/steps_SIDE/steps.md) and a report (out/demo/flips/report.md).
@@ -78,6 +79,20 @@ for side in 30 03 20 02 10 01 21 12 00a 00b 11a 11b; do
   after=$("$hexdual" info "$flips/${side}_to_$to.mesh" --json | grep -o '"hexes": *[0-9]*' | head -1 | grep -o '[0-9]*$')
   echo "| $side | $to | $steps: $ops| $before -> $after | $same | $valid |" >>"$report"
   "$hexdual" --quiet flip --recipe-of "$side" --steps "$flips/steps_$side"  # each state and its sheet diagrams
+done
+{
+  echo
+  echo "The (1,1)-(1,1) flip with the two-quad open-collapse alone (data/flips/two-quad-oc/, 9 steps, no patch OC):"
+} >>"$report"
+for side in 11a 11b; do
+  to=$(other "$side")
+  run flip "$out/flip_$side.mesh" --from "$side" --recipe "$root/data/flips/two-quad-oc/$side.recipe" \
+    -o "$flips/${side}_to_${to}_two_quad.mesh"
+  if "$hexdual" --quiet compare "$flips/${side}_to_${to}_two_quad.mesh" "$out/flip_$to.mesh" --fix-boundary; then
+    echo "- $side -> $to in 9 two-quad operations: the other side, with the boundary fixed" >>"$report"
+  else
+    echo "- $side -> $to in 9 two-quad operations: NOT the other side" >>"$report"
+  fi
 done
 {
   echo
