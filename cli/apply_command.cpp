@@ -83,6 +83,7 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
                                      // name what they would have named without --smooth
     for (const OperationCall& call : calls) {
       try {
+        for (const EntitySelector& selector : call.arguments) warn_if_point_is_far(mesh, selector, where(call, *script));
         warn_if_shrink_has_no_valid_geometry(mesh, call, where(call, *script));
         const TopologyChange change = apply_operation(mesh, call);
         for (HexHandle h : touched_hexes(mesh.topology(), change)) touched.push_back(h);

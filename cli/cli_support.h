@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hexdual/io/mesh_io.h"
+#include "hexdual/ops/operation_call.h"
 
 namespace hexdual::cli {
 
@@ -53,6 +54,11 @@ class TerminalProgress {
 
 /// "FILE:LINE: what is wrong" for a ScriptError (a bad line of a script or recipe), else "FILE: what".
 [[nodiscard]] std::string located_error(const std::string& file, const std::invalid_argument& error);
+
+/// Warns on stderr ("hexdual: warning: WHERE: ...") when `selector` names an entity by a point that lies
+/// far outside the entity it picks (farther from its centroid than twice the entity's own radius): a
+/// likely typo in a coordinate, which would otherwise silently pick some entity at the mesh's edge.
+void warn_if_point_is_far(const HexMesh& mesh, const EntitySelector& selector, const std::string& where);
 
 /// Reads a mesh, turning every reading error into CliError(exit_bad_input, "FILE:LINE: ...").
 [[nodiscard]] ReadResult load_mesh(const std::filesystem::path& path, const GlobalOptions& options);

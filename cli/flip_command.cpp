@@ -117,6 +117,7 @@ std::vector<HexHandle> selected_hexes(const HexMesh& mesh, const std::vector<std
     }
     if (selector.kind != EntityKind::hex)
       throw CliError(exit_bad_input, fmt::format("--at {}: name a hex (hex:ID or hex@x,y,z)", text));
+    warn_if_point_is_far(mesh, selector, "--at");
     std::vector<std::uint32_t> ids;
     try {
       ids = select_entities(mesh, selector);

@@ -154,3 +154,13 @@ def test_flips_with_smooth_in_a_grid_reach_point_three(hexdual, tmp_path):
     assert quality["inverted"] == 0
     assert quality["measures"]["scaled_jacobian"]["min"] >= 0.3
     assert hexdual("validate", second, check=False).returncode == 0
+
+
+def test_a_point_far_outside_every_hex_is_warned_about(hexdual, tmp_path):
+    # hex@1000,1000,1000 still names the nearest hex (the documented rule), but the user hears of it.
+    grid, out = tmp_path / "g.mesh", tmp_path / "far.mesh"
+    hexdual("generate", "grid", 3, 3, 3, "-o", grid)
+    result = hexdual("flip", grid, "--from", "30", "--at", "hex@1000,1000,1000", "-o", out)
+    assert "warning" in result.stderr and "far outside" in result.stderr and "hex:26" in result.stderr
+    result = hexdual("flip", grid, "--from", "30", "--at", "hex@1.5,1.5,1.5", "-o", out)
+    assert "warning" not in result.stderr
