@@ -71,14 +71,20 @@ def test_hexdual_reads_binary_vtk_from_meshio(hexdual, tmp_path):
     np.testing.assert_array_equal(hexes, meshio_hexes(mesh))
 
 
-def test_labels_survive_the_lossless_format_and_an_atomic_pillow(hexdual, tmp_path):
-    # meshio writes a 2 x 1 x 1 block with hex refs 4 and 9 and vertex refs 0..11; through .ovm and back
-    # they are the same (meshio reads the result), and a (3,0) flip of hex 1 (AP, then FS) gives its
-    # 7 hexes ref 9.
+def two_unit_cubes_in_a_row():
+    """12 points and 2 hexes (VTK corner order): the unit cubes at x = 0 and x = 1."""
     points = np.array([[i, j, k] for k in range(2) for j in range(2) for i in range(3)], dtype=float)
     index = lambda i, j, k: i + 3 * (j + 2 * k)
     hexes = [[index(i, 0, 0), index(i + 1, 0, 0), index(i + 1, 1, 0), index(i, 1, 0),
               index(i, 0, 1), index(i + 1, 0, 1), index(i + 1, 1, 1), index(i, 1, 1)] for i in range(2)]
+    return points, hexes
+
+
+def test_labels_survive_the_lossless_format_and_an_atomic_pillow(hexdual, tmp_path):
+    # meshio writes a 2 x 1 x 1 block with hex refs 4 and 9 and vertex refs 0..11; through .ovm and back
+    # they are the same (meshio reads the result), and a (3,0) flip of hex 1 (AP, then FS) gives its
+    # 7 hexes ref 9.
+    points, hexes = two_unit_cubes_in_a_row()
     source = tmp_path / "block.mesh"
     meshio.write(source, meshio.Mesh(points, [("hexahedron", np.array(hexes))],
                                      point_data={"medit:ref": np.arange(12)},
@@ -97,12 +103,10 @@ def test_labels_survive_the_lossless_format_and_an_atomic_pillow(hexdual, tmp_pa
 
 def test_a_medit_file_meshio_writes_with_two_hex_blocks_is_read_whole(hexdual, tmp_path):
     # meshio writes one Hexahedra section per cell block; hexdual reads them in order, with their refs.
-    points = np.array([[i, j, k] for k in range(2) for j in range(2) for i in range(3)], dtype=float)
-    index = lambda i, j, k: i + 3 * (j + 2 * k)
-    hexes = [[index(i, 0, 0), index(i + 1, 0, 0), index(i + 1, 1, 0), index(i, 1, 0),
-              index(i, 0, 1), index(i + 1, 0, 1), index(i + 1, 1, 1), index(i, 1, 1)] for i in range(2)]
+    points, hexes = two_unit_cubes_in_a_row()
     source = tmp_path / "blocks.mesh"
-    meshio.write(source, meshio.Mesh(points, [("hexahedron", np.array(hexes[:1])), ("hexahedron", np.array(hexes[1:]))],
+    meshio.write(source, meshio.Mesh(points, [("hexahedron", np.array(hexes[:1])),
+                                              ("hexahedron", np.array(hexes[1:]))],
                                      cell_data={"medit:ref": [np.array([3]), np.array([8])]}))
     assert open(source).read().count("Hexahedra") == 2
     info = hexdual.json("info", source, "--json")

@@ -11,6 +11,7 @@
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/operation_call.h"
+#include "search/search_test_support.h"
 #include "test_support.h"
 
 namespace hexdual {
@@ -22,13 +23,7 @@ std::string script_of(const std::vector<Move>& moves) {
   return text;
 }
 
-// Replays the script the way `hexdual apply --script` does and compares with B, boundary fixed.
-void expect_script_reaches(const std::string& from, const std::string& to, const std::string& script) {
-  HexMesh mesh = make_bern_flip_side(from);
-  for (const OperationCall& call : parse_script(script)) apply_operation(mesh, call);
-  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, make_bern_flip_side(to), 1e-9))
-      << from << " -> " << to << " script:\n" << script;
-}
+using test::expect_script_reaches;
 
 CompositionResult search(const std::string& from, const std::string& to, int max_depth,
                          OperationSet set = OperationSet{}) {

@@ -14,6 +14,7 @@
 #include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/search/composition_search.h"
+#include "search/search_test_support.h"
 #include "test_support.h"
 
 namespace hexdual {
@@ -66,12 +67,7 @@ std::string without_comments(const std::string& script) {
   return text;
 }
 
-void expect_reaches(const std::string& from, const std::string& to, const std::string& script) {
-  HexMesh mesh = make_bern_flip_side(from);
-  for (const OperationCall& call : parse_script(script)) apply_operation(mesh, call);
-  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, make_bern_flip_side(to), 1e-9))
-      << from << " -> " << to << ":\n" << script;
-}
+using test::expect_script_reaches;
 
 void expect_two_quad_only(const std::string& script, std::size_t length) {
   const std::vector<OperationCall> calls = parse_script(script);
@@ -97,10 +93,10 @@ TEST(OneOneFlipTwoQuad, EachPatchOpenCollapseIsTwoTwoQuadOpenCollapses) {
 TEST(OneOneFlipTwoQuad, NineOperationScriptsTurnEachSideIntoTheOther) {
   const std::string forward = read_data("flip_11a_to_11b_two_quad_oc.txt");
   expect_two_quad_only(forward, 9);
-  expect_reaches("11a", "11b", forward);
+  expect_script_reaches("11a", "11b", forward);
   const std::string back = read_data("flip_11b_to_11a_two_quad_oc.txt");
   expect_two_quad_only(back, 9);
-  expect_reaches("11b", "11a", back);
+  expect_script_reaches("11b", "11a", back);
 }
 
 }  // namespace
