@@ -132,7 +132,8 @@ void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Glo
   } catch (const UnrepresentableError& error) {
     throw CliError(exit_failed, path.string() + ": " + error.what());
   } catch (const std::invalid_argument& error) {
-    throw CliError(exit_bad_input, path.string() + ": " + error.what());
+    const std::string what = error.what();  // names the file itself when it is about the file name
+    throw CliError(exit_bad_input, what.find(path.string()) != std::string::npos ? what : path.string() + ": " + what);
   } catch (const std::bad_alloc&) {
     throw;  // main() reports it
   } catch (const std::exception& error) {

@@ -30,6 +30,16 @@ class CliError : public std::runtime_error {
   ExitCode code_;
 };
 
+/// The exit codes and the error format, as --help shows them.
+inline constexpr const char* exit_codes_help =
+    "Exit codes:\n"
+    "  0  success (validate: the mesh is a valid cell complex with positive corner Jacobians)\n"
+    "  1  the mesh is not valid, an operation's precondition failed, or a write was refused\n"
+    "  2  a file cannot be read, or the command line is wrong\n"
+    "  3  an internal error (please report it)\n"
+    "  4  out of memory\n"
+    "Errors are printed on stderr as 'hexdual: FILE:LINE: what is wrong'.";
+
 /// Options every subcommand has.
 struct GlobalOptions {
   bool quiet = false;

@@ -1,24 +1,13 @@
 // hexdual: the command-line front end. Each subcommand lives in its own file and registers itself here.
+#include <algorithm>
 #include <new>
+#include <string>
 
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
 
 #include "cli_support.h"
-
-namespace {
-
-constexpr const char* exit_codes_help =
-    "Exit codes:\n"
-    "  0  success (validate: the mesh is a valid cell complex with positive corner Jacobians)\n"
-    "  1  the mesh is not valid, an operation's precondition failed, or a write was refused\n"
-    "  2  a file cannot be read, or the command line is wrong\n"
-    "  3  an internal error (please report it)\n"
-    "  4  out of memory\n"
-    "Errors are printed on stderr as 'hexdual: FILE:LINE: what is wrong'.";
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace hexdual::cli;
@@ -40,6 +29,14 @@ int main(int argc, char** argv) {
   add_flip_command(app, options, exit_code);
   add_smooth_command(app, options, exit_code);
   add_compose_command(app, options, exit_code);
+  const auto is_command = [&app](const std::string& name) {
+    const auto commands = app.get_subcommands([](const CLI::App*) { return true; });
+    return std::any_of(commands.begin(), commands.end(), [&](const CLI::App* c) { return c->get_name() == name; });
+  };
+  if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
+    fmt::print(stderr, "hexdual: unknown command '{}'\nSee 'hexdual --help' for the commands.\n", argv[1]);
+    return exit_bad_input;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {
@@ -47,7 +44,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& help) {
     return app.exit(help);
   } catch (const CLI::ParseError& error) {
-    app.exit(error);
+    fmt::print(stderr, "hexdual: {}\nSee 'hexdual --help' and 'hexdual COMMAND --help'.\n", error.what());
     return exit_bad_input;
   } catch (const CliError& error) {
     fmt::print(stderr, "hexdual: {}\n", error.what());

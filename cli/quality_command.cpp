@@ -47,7 +47,7 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
   command->footer(
       "A value that divides by a zero length (a collapsed edge or principal axis) is reported as degenerate "
       "(null in JSON) and left out of the summary, where Verdict would return 1e30. Exits 0 whatever the "
-      "quality; hexdual validate judges validity.");
+      "quality; hexdual validate judges validity.\n\n" + std::string(exit_codes_help));
   auto input = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   auto per_hex = std::make_shared<bool>(false);

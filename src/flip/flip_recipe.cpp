@@ -136,6 +136,7 @@ std::string format_entity(const RecipeEntity& entity) {
 }  // namespace
 
 FlipRecipe parse_flip_recipe(std::string_view text) {
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // a UTF-8 byte order mark
   FlipRecipe recipe;
   bool have_from = false;
   std::size_t line = 0;

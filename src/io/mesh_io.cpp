@@ -48,6 +48,8 @@ const char* format_name(MeshFormat format) {
 }
 
 std::string read_whole_file(const std::filesystem::path& path) {
+  if (std::filesystem::is_directory(path))
+    throw std::runtime_error(fmt::format("'{}' is a folder, not a mesh file", path.string()));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(fmt::format("cannot open '{}' for reading", path.string()));
   std::string text;
@@ -78,6 +80,8 @@ std::filesystem::path temporary_beside(const std::filesystem::path& path) {
 // Runs `write(stream)` into a temporary file and renames it to `path`; nothing is left behind on failure.
 template <class Write>
 void write_atomically(const std::filesystem::path& path, Write write) {
+  if (std::filesystem::is_directory(path))
+    throw std::runtime_error(fmt::format("cannot write '{}': it is a folder", path.string()));
   const std::filesystem::path temp = temporary_beside(path);
   try {
     {
@@ -87,7 +91,9 @@ void write_atomically(const std::filesystem::path& path, Write write) {
       out.flush();
       if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
     }
-    std::filesystem::rename(temp, path);
+    std::error_code renamed;
+    std::filesystem::rename(temp, path, renamed);
+    if (renamed) throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), renamed.message()));
   } catch (...) {
     std::error_code ignored;
     std::filesystem::remove(temp, ignored);
@@ -171,7 +177,8 @@ MeshFormat format_for_path(const std::filesystem::path& path) {
   if (ext == ".msh") return MeshFormat::gmsh;
   if (ext == ".ovm") return MeshFormat::ovm;
   throw std::invalid_argument(fmt::format(
-      "'{}': unknown mesh file extension '{}' (expected .mesh, .vtk, .vtu, .msh or .ovm)", path.string(), ext));
+      "'{}': unknown mesh file extension '{}' (hexdual reads .mesh, .vtk, .msh and .ovm, and writes these and .vtu)",
+      path.string(), ext));
 }
 
 bool can_read(MeshFormat format) { return format != MeshFormat::vtu; }

@@ -227,6 +227,7 @@ OperationCall parse_operation(std::string_view text, std::size_t line) {
 }
 
 std::vector<OperationCall> parse_script(std::string_view text) {
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // a UTF-8 byte order mark, as some editors write
   std::vector<OperationCall> calls;
   std::size_t line = 0;
   for (std::string_view row : split(text, '\n')) {

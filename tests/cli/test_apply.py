@@ -132,3 +132,11 @@ def test_smoothing_options_without_smooth_are_refused(hexdual, tmp_path):
     for option in (["--rings", "1"], ["--passes", "2"], ["--shape-weight", "30"], ["--slide-boundary"]):
         result = hexdual("apply", grid, "-o", tmp_path / "o.mesh", "--op", "ap quad:0", *option, check=False)
         assert result.returncode == 2 and "requires --smooth" in result.stderr, option
+
+
+def test_a_script_saved_with_a_byte_order_mark_runs(hexdual, tmp_path):
+    grid, out, script = tmp_path / "two.mesh", tmp_path / "out.ovm", tmp_path / "s.txt"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    script.write_bytes(b"\xef\xbb\xbfap quad:0\n")
+    hexdual("apply", grid, "-o", out, "--script", script)
+    assert hexdual.json("info", out, "--json")["hexes"] == 4

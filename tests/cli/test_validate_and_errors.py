@@ -193,3 +193,19 @@ def test_compare_refuses_a_bad_tolerance_and_says_when_boundaries_do_not_pair(he
     result = hexdual("compare", a, b, "--fix-boundary", "--tolerance", "1", check=False)
     assert result.returncode == 1 and "do not have the same boundary" in result.stdout
     assert hexdual("compare", a, b, "--fix-boundary", "--tolerance", "0.4", check=False).returncode == 0
+
+
+def test_folders_and_unknown_commands_get_plain_messages(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 1, 1, 1, "-o", grid)
+    folder = tmp_path / "folder.mesh"
+    folder.mkdir()
+    result = hexdual("info", folder, check=False)
+    assert result.returncode == 2 and "is a folder" in result.stderr
+    result = hexdual("convert", grid, folder, check=False)
+    assert result.returncode == 2 and "is a folder" in result.stderr and "filesystem error" not in result.stderr
+    assert sorted(tmp_path.iterdir()) == sorted([grid, folder])  # no temporary file left behind
+    result = hexdual("frobnicate", check=False)
+    assert result.returncode == 2 and result.stderr.startswith("hexdual: unknown command 'frobnicate'")
+    result = hexdual("convert", grid, tmp_path / "out.xyz", check=False)
+    assert result.returncode == 2 and result.stderr.count("out.xyz") == 1
