@@ -502,7 +502,8 @@ class OvmReader {
   }
 
   // Property blocks follow the topology. OpenVolumeMesh writes each as a line `VProp int "name"` (VProp,
-  // EProp, HEProp, FProp, HFProp, CProp or MProp) and then one line per entity of that kind; VProp and CProp
+  // EProp, HEProp, FProp, HFProp, CProp or MProp; it reads them in any case) and then one line per entity
+  // of that kind; VProp and CProp
   // int "label" hold the vertex and hex labels (what the writer below writes). Older files have blocks
   // headed "Vertex_Property", "Cell_Property", ...: reported and read past.
   void read_properties() {
@@ -522,13 +523,13 @@ class OvmReader {
   // How many values a property of this kind has, or nullopt when `word` names no kind.
   [[nodiscard]] std::optional<std::size_t> property_entities(std::string_view word) const {
     const HexTopology& t = topology();
-    if (word == "VProp") return t.num_vertices();
-    if (word == "EProp") return t.num_edges();
-    if (word == "HEProp") return 2 * t.num_edges();
-    if (word == "FProp") return t.num_quads();
-    if (word == "HFProp") return 2 * t.num_quads();
-    if (word == "CProp") return t.num_hexes();
-    if (word == "MProp") return 1;
+    if (iequals(word, "VProp")) return t.num_vertices();
+    if (iequals(word, "EProp")) return t.num_edges();
+    if (iequals(word, "HEProp")) return 2 * t.num_edges();
+    if (iequals(word, "FProp")) return t.num_quads();
+    if (iequals(word, "HFProp")) return 2 * t.num_quads();
+    if (iequals(word, "CProp")) return t.num_hexes();
+    if (iequals(word, "MProp")) return 1;
     return std::nullopt;
   }
 
@@ -539,7 +540,8 @@ class OvmReader {
     if (rest.size() < 2 || rest.front() != '"' || rest.back() != '"')
       fail(fmt::format("{} {}: expected a quoted name, found '{}'", kind, printable(*type), printable(rest)));
     const std::string_view name = rest.substr(1, rest.size() - 2);
-    const bool labels = *type == "int" && name == "label" && (kind == "VProp" || kind == "CProp");
+    const bool vertices = iequals(kind, "VProp");
+    const bool labels = *type == "int" && name == "label" && (vertices || iequals(kind, "CProp"));
     std::vector<int> read;
     for (std::size_t i = 0; i < values; ++i) {
       const std::string_view line = expect_line(fmt::format("value {} of {} of {} \"{}\"", i, values, kind, printable(name)));
@@ -555,7 +557,7 @@ class OvmReader {
       return;
     }
     for (std::uint32_t i = 0; i < read.size(); ++i) {
-      if (kind == "VProp") mesh().set_vertex_label(VertexHandle(i), read[i]);
+      if (vertices) mesh().set_vertex_label(VertexHandle(i), read[i]);
       else mesh().set_hex_label(HexHandle(i), read[i]);
     }
   }

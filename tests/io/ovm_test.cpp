@@ -337,7 +337,7 @@ TEST(Ovm, CommentLinesAndOpenVolumeMeshPropertiesAreReadAndReported) {
   for (int i = 0; i < 12; ++i) lines.push_back("0.5");
   lines.push_back("HFProp vec3d \"normal\"");
   for (int i = 0; i < 12; ++i) lines.push_back("0 0 1");
-  lines.push_back("CProp int \"label\"");
+  lines.push_back("cprop int \"label\"");  // OpenVolumeMesh reads the kind in any case
   lines.push_back("-7");
   lines.push_back("MProp std::string \"author\"");
   lines.push_back("someone");
