@@ -35,8 +35,8 @@ void add_compare_command(CLI::App& app, const GlobalOptions& options, int& exit_
     const ReadResult a = load_mesh(*first, options);
     const ReadResult b = load_mesh(*second, options);
     if (*fix_boundary && !pair_boundary_vertices(a.mesh, b.mesh, *tolerance)) {
-      say(options, fmt::format("{} and {} do not have the same boundary: their boundary vertices do not pair one to "
-                               "one by position within {}\n",
+      say(options, fmt::format("{} and {}: their boundary vertices do not pair one to one by position within {} "
+                               "(not the same boundary, or a tolerance as large as the boundary's spacing)\n",
                                *first, *second, *tolerance));
       exit_code = exit_failed;
       return;

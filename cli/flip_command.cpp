@@ -78,13 +78,22 @@ void list_places(const HexMesh& mesh, const FlipArguments& args, const GlobalOpt
   say(options, summary + " (11a and 00a include 11b and 00b: the two sides of a 4-4 flip are one configuration)\n");
 }
 
-FlipRecipe read_recipe(const std::string& path) {
+// The text of a recipe or script file; refuses a folder and an empty file by name.
+std::string read_text_file(const std::string& path, const char* what) {
+  if (std::filesystem::is_directory(path)) throw CliError(exit_bad_input, fmt::format("{}: is a folder, not {}", path, what));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CliError(exit_bad_input, path + ": cannot be opened");
   std::ostringstream text;
   text << in.rdbuf();
+  if (text.str().find_first_not_of(" \t\r\n") == std::string::npos)
+    throw CliError(exit_bad_input, fmt::format("{}: is empty, not {}", path, what));
+  return text.str();
+}
+
+FlipRecipe read_recipe(const std::string& path) {
+  const std::string text = read_text_file(path, "a recipe");
   try {
-    return parse_flip_recipe(text.str());
+    return parse_flip_recipe(text);
   } catch (const std::invalid_argument& error) {
     throw CliError(exit_bad_input, located_error(path, error));
   }
@@ -205,14 +214,11 @@ void write_recipe_steps(const FlipRecipe& recipe, const std::filesystem::path& f
 
 // An apply script with ids (as `hexdual compose` prints it) for the side as generated, as a recipe.
 FlipRecipe recipe_from_script(const std::string& path, const std::string& side) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CliError(exit_bad_input, path + ": cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = read_text_file(path, "a script");
   std::vector<OperationCall> calls;
   try {
     (void)bern_flip_other_side(side);
-    calls = parse_script(text.str());
+    calls = parse_script(text);
   } catch (const std::invalid_argument& error) {
     throw CliError(exit_bad_input, located_error(path, error));
   }

@@ -294,7 +294,13 @@ class FlipRun {
     IsomorphismOptions options;
     std::map<VertexHandle, VertexHandle> mesh_of;  // canonical boundary vertex -> mesh vertex
     for (const auto& [c, m] : rim_) mesh_of[c] = m;
-    for (const auto& [c, o] : *pairs) options.fixed_vertices.emplace_back(o, region.vertex_of.at(mesh_of.at(c)));
+    for (const auto& [c, o] : *pairs) {
+      const auto m = mesh_of.find(c);
+      const auto in_region = m == mesh_of.end() ? region.vertex_of.end() : region.vertex_of.find(m->second);
+      if (in_region == region.vertex_of.end())
+        refuse("result", "a boundary vertex of side " + place_.side + " is no longer on the place's boundary (a bug)");
+      options.fixed_vertices.emplace_back(o, in_region->second);
+    }
     other_to_region_ = find_isomorphism(other.topology(), region.mesh.topology(), options);
     if (!other_to_region_)
       refuse("result", "the recipe for " + place_.side + " did not give side " +

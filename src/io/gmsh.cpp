@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <map>
 #include <ostream>
@@ -199,16 +200,21 @@ class GmshReader {
       if (i < 3) tags[i] = value;
     }
     if (tags[1] < 1 || tags[2] < 0) cursor_.fail("$NodeData: bad component or node count");
-    const bool labels = name == "\"label\"" && tags[1] == 1;
-    if (labels) point_labels_.assign(points_.size(), 0);
+    // The values as numbers; they are labels when the view is "label" with one component of whole numbers
+    // (meshio writes them as 0.0, 1.0, ...).
+    bool labels = name == "\"label\"" && tags[1] == 1;
+    std::vector<int> read(labels ? points_.size() : 0, 0);
     for (std::int64_t i = 0; i < tags[2]; ++i) {
       const std::uint32_t index = read_node_reference();
       for (std::int64_t c = 0; c < tags[1]; ++c) {
-        if (labels) point_labels_[index] = cursor_.read_integer<int>("a vertex label");
-        else cursor_.read_double("a node data value");
+        const double value = cursor_.read_double("a node data value");
+        if (!labels) continue;
+        if (value != std::floor(value) || value < -2147483648.0 || value > 2147483647.0) labels = false;
+        else read[index] = static_cast<int>(value);
       }
     }
-    if (!labels) ++report_.skipped[fmt::format("gmsh $NodeData {}", TextCursor::printable(name))];
+    if (labels) point_labels_ = std::move(read);
+    else ++report_.skipped[fmt::format("gmsh $NodeData {}", TextCursor::printable(name))];
   }
 
   // ---- $Nodes -------------------------------------------------------------------------------------------

@@ -341,18 +341,23 @@ class VtkReader {
         cursor_.next_token();
         skip_strings(checked_product(components, tuples), "FIELD array " + name);
         note_skipped("FIELD array of strings", name);
-        continue;
+      } else {
+        read_field_array(name, components, tuples);
       }
-      const DataType& type = read_data_type();
-      const std::vector<double> values = read_array<double>(checked_product(components, tuples), type, "FIELD array " + name);
-      if (!(components == 1 && attached_ != Attached::none && tuples == attached_count_ && is_label_name(name) &&
-            take_labels(values)))
-        note_skipped("FIELD array", name);
       if (next_is_keyword_after_space("METADATA")) {
         cursor_.next_token();
         skip_metadata();
       }
     }
+  }
+
+  // A numeric FIELD array: the labels when it is one, else read past.
+  void read_field_array(const std::string& name, std::size_t components, std::size_t tuples) {
+    const DataType& type = read_data_type();
+    const std::vector<double> values = read_array<double>(checked_product(components, tuples), type, "FIELD array " + name);
+    if (!(components == 1 && attached_ != Attached::none && tuples == attached_count_ && is_label_name(name) &&
+          take_labels(values)))
+      note_skipped("FIELD array", name);
   }
 
   bool next_is_keyword_after_space(std::string_view keyword) { return iequals(cursor_.peek_token(), keyword); }

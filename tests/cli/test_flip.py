@@ -164,3 +164,18 @@ def test_a_point_far_outside_every_hex_is_warned_about(hexdual, tmp_path):
     assert "warning" in result.stderr and "far outside" in result.stderr and "hex:26" in result.stderr
     result = hexdual("flip", grid, "--from", "30", "--at", "hex@1.5,1.5,1.5", "-o", out)
     assert "warning" not in result.stderr
+
+
+def test_a_folder_or_an_empty_file_as_recipe_or_script_is_named(hexdual, tmp_path):
+    side, out, empty = tmp_path / "side.mesh", tmp_path / "out.mesh", tmp_path / "empty.recipe"
+    hexdual("generate", "flip", "10", "-o", side)
+    empty.write_text("\n")
+    for args in (["flip", side, "--from", "10", "--recipe", tmp_path, "-o", out],
+                 ["flip", "--reverse-recipe", tmp_path], ["flip", "--from", "10", "--script-to-recipe", tmp_path]):
+        result = hexdual(*args, check=False)
+        assert result.returncode == 2 and "is a folder" in result.stderr, args
+    for args in (["flip", side, "--from", "10", "--recipe", empty, "-o", out],
+                 ["flip", "--from", "10", "--script-to-recipe", empty]):
+        result = hexdual(*args, check=False)
+        assert result.returncode == 2 and "is empty" in result.stderr, args
+    assert not out.exists()

@@ -191,7 +191,7 @@ def test_compare_refuses_a_bad_tolerance_and_says_when_boundaries_do_not_pair(he
         assert hexdual("compare", a, b, "--fix-boundary", "--tolerance", bad, check=False).returncode == 2, bad
     assert hexdual("compare", a, b, "--tolerance", "0.1", check=False).returncode == 2  # needs --fix-boundary
     result = hexdual("compare", a, b, "--fix-boundary", "--tolerance", "1", check=False)
-    assert result.returncode == 1 and "do not have the same boundary" in result.stdout
+    assert result.returncode == 1 and "do not pair one to one" in result.stdout
     assert hexdual("compare", a, b, "--fix-boundary", "--tolerance", "0.4", check=False).returncode == 0
 
 

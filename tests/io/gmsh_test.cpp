@@ -75,6 +75,26 @@ TEST(Gmsh, RoundTripKeepsPointsHexesAndLabels) {
   EXPECT_TRUE(back.report.skipped.empty());
 }
 
+// A "label" view written as floats (meshio writes 0.0, 1.0, ...) is taken when every value is whole;
+// one that is not is read past and reported, never refused.
+TEST(Gmsh, LabelViewsOfWholeFloatsAreLabelsAndOthersAreSkipped) {
+  std::ostringstream out;
+  write_gmsh(out, test::labelled_grid());
+  const std::string text = out.str();
+  const std::size_t view = text.find("$NodeData");
+  ASSERT_NE(view, std::string::npos);
+  std::string whole = text.substr(0, view) + "$NodeData\n1\n\"label\"\n1\n0.0\n3\n0\n1\n2\n1 4.0\n2 -3.0\n$EndNodeData\n";
+  const ReadResult labels = read_gmsh(whole, "whole.msh");
+  EXPECT_EQ(labels.mesh.vertex_label(VertexHandle(0)), 4);
+  EXPECT_EQ(labels.mesh.vertex_label(VertexHandle(1)), -3);
+  EXPECT_EQ(labels.mesh.vertex_label(VertexHandle(2)), 0);
+  std::string fractional = whole;
+  fractional.replace(fractional.find("2 -3.0"), 6, "2 -3.5");
+  const ReadResult skipped = read_gmsh(fractional, "fractional.msh");
+  EXPECT_EQ(skipped.report.skipped.at("gmsh $NodeData \"label\""), 1u);
+  EXPECT_EQ(skipped.mesh.vertex_label(VertexHandle(0)), 0);
+}
+
 // Other node-data views (results, as gmsh or a solver writes them) are read past and reported.
 TEST(Gmsh, OtherNodeDataViewsAreReadPastAndReported) {
   std::ostringstream out;

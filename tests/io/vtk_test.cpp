@@ -180,11 +180,14 @@ TEST(Vtk, BinaryStringLengthsOfEverySizeAreReadPast) {
   const std::size_t at = text.find("names 1 4 string\n");
   ASSERT_NE(at, std::string::npos);
   const std::size_t data = at + std::string("names 1 4 string\n").size();
-  // Rewrite "hex 0" (1-byte length 0xC5) with a 2-byte length, and "hex 1" with a 4-byte one.
+  // The strings are "hex 0", "" and "hex 2" (1-byte lengths 0xC5, 0xC0, 0xC5): rewrite the first with a
+  // 2-byte length, the empty one with an 8-byte one and the third with a 4-byte one.
   ASSERT_EQ(static_cast<unsigned char>(text[data]), 0xC5);
   text.replace(data, 1, std::string("\x80\x05", 2));
-  ASSERT_EQ(static_cast<unsigned char>(text[data + 7]), 0xC5);
-  text.replace(data + 7, 1, std::string("\x40\x00\x00\x05", 4));
+  ASSERT_EQ(static_cast<unsigned char>(text[data + 7]), 0xC0);
+  text.replace(data + 7, 1, std::string(8, '\0'));
+  ASSERT_EQ(static_cast<unsigned char>(text[data + 15]), 0xC5);
+  text.replace(data + 15, 1, std::string("\x40\x00\x00\x05", 4));
   const ReadResult result = read_vtk(text, "lengths.vtk");
   EXPECT_EQ(result.mesh.topology().num_hexes(), 4u);
   EXPECT_EQ(result.report.skipped.at("vtk cell data FIELD array of strings 'names'"), 1u);

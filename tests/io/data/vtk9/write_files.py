@@ -1,7 +1,7 @@
 """Writes the legacy VTK files of this folder with VTK's own writer (Debian's python3-vtk9, VTK 9.1): four
 hexes in a 2 x 2 x 1 block with cell labels 5..8 and the arrays VTK writes with type names that other
-writers do not use (vtkIdType, signed_char, string) plus a 3-component point array with component names
-(a METADATA block), in file versions 4.2 and 5.1, ASCII and BINARY. Run from this folder."""
+writers do not use (vtkIdType, signed_char, string, the strings with a component name and so a METADATA
+block) plus a 3-component point array with component names (another METADATA block), in file versions 4.2 and 5.1, ASCII and BINARY. Run from this folder."""
 import vtk
 
 points = vtk.vtkPoints()
@@ -36,7 +36,9 @@ def cell_array(array, name, values):
 cell_array(vtk.vtkIntArray(), "label", [5, 6, 7, 8])
 cell_array(vtk.vtkIdTypeArray(), "vtkOriginalCellIds", range(4))
 cell_array(vtk.vtkSignedCharArray(), "flags", range(4))
-cell_array(vtk.vtkStringArray(), "names", [f"hex {n}" for n in range(4)])
+names = vtk.vtkStringArray()
+names.SetComponentName(0, "name")  # makes VTK write a METADATA block after the strings
+cell_array(names, "names", ["hex 0", "", "hex 2", "hex 3"])  # an empty string is an empty line in ASCII
 displacement = vtk.vtkDoubleArray()
 displacement.SetName("disp")
 displacement.SetNumberOfComponents(3)
