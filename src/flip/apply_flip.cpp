@@ -231,7 +231,41 @@ class FlipRun {
       for (QuadHandle q : *group)
         for (HexHandle h : t.quad_hexes(q))
           if (h.is_valid() && !inside.contains(h) && !patch.keep_side.is_valid()) patch.keep_side = h;
+    if (!patch.keep_side.is_valid()) patch.keep_side = outside_hex_at_split_entities(patch, inside);
     return open_collapse_patch(mesh_, patch);
+  }
+
+  // A hex outside the place at an entity the open-collapse splits (an edge of two patch quads, or a vertex
+  // on no rim edge of the patch): such a hex touches the patch only there, not through a patch quad, and
+  // must be on the side that keeps the originals too. Invalid when there is none.
+  [[nodiscard]] HexHandle outside_hex_at_split_entities(const OpenCollapsePatch& patch,
+                                                        const std::set<HexHandle>& inside) const {
+    const HexTopology& t = mesh_.topology();
+    std::map<EdgeHandle, int> quads_at;  // how many patch quads have each edge
+    for (const auto* group : {&patch.kept, &patch.merged})
+      for (QuadHandle q : *group)
+        for (EdgeHandle e : t.quad_edges(q)) ++quads_at[e];
+    std::set<VertexHandle> on_rim, split_vertices;
+    for (const auto& [e, count] : quads_at)
+      if (count == 1)
+        for (VertexHandle v : t.edge_vertices(e)) on_rim.insert(v);
+    for (const auto& [e, count] : quads_at)
+      for (VertexHandle v : t.edge_vertices(e))
+        if (!on_rim.contains(v)) split_vertices.insert(v);
+    const auto outside_at = [&](VertexHandle v) {
+      for (HexHandle h : t.hexes_at_vertex(v))
+        if (!inside.contains(h)) return h;
+      return HexHandle();
+    };
+    for (VertexHandle v : split_vertices)
+      if (const HexHandle h = outside_at(v); h.is_valid()) return h;
+    for (const auto& [e, count] : quads_at) {
+      if (count < 2) continue;
+      for (QuadHandle q : t.quads_at_edge(e).to_vector())
+        for (HexHandle h : t.quad_hexes(q))
+          if (h.is_valid() && !inside.contains(h)) return h;
+    }
+    return HexHandle();
   }
 
   // The place after a step: its hexes minus the deleted, plus the created that are not re-created

@@ -8,6 +8,7 @@
 #include "hexdual/flip/apply_flip.h"
 #include "hexdual/flip/flip_place.h"
 #include "hexdual/flip/flip_recipe.h"
+#include "hexdual/flip/reverse_flip_recipe.h"
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/generate/grid.h"
 #include "hexdual/generate/pad_boundary.h"
@@ -166,6 +167,10 @@ TEST(ApplyFlip, TwoQuadOpenCollapseRecipesFlipTheSideAloneAndInsideAPaddedCopy) 
         << side;
     EXPECT_TRUE(validate(mesh).valid) << side;
     expect_flip_inside_padded_copy(side, recipe);
+    // The way back derived from it: an OC whose split vertices touch the padding only through a vertex
+    // must keep the padding's side (the patch's own hexes are all inside).
+    const FlipRecipe back = reverse_flip_recipe(recipe);
+    expect_flip_inside_padded_copy(back.from, back);
   }
 }
 
