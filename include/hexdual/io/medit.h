@@ -1,7 +1,8 @@
 // MEDIT .mesh (ASCII): Vertices, Hexahedra with refs (several Hexahedra sections, as meshio writes one per
-// cell block, are read in order); Quadrilaterals, the other element and geometry-link sections of libMeshb,
-// Identifier and Geometry are read past and reported as skipped. Another keyword is refused: the size of
-// its entries is unknown, so the rest of the file could not be read reliably.
+// cell block, are read in order); Quadrilaterals, the other element sections, MEDIT's geometry links
+// (VertexOnGeometricVertex, ... in the singular forms; libMeshb's plural VerticesOnGeometricEdges, ... are
+// not known), Identifier and Geometry are read past and reported as skipped. Another keyword is refused:
+// the size of its entries is unknown, so the rest of the file could not be read reliably.
 #pragma once
 
 #include <iosfwd>
