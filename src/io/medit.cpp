@@ -177,12 +177,16 @@ class MeditReader {
                                                        std::uint64_t{corner} + 1, i + 1, source_.points.size()));
   }
 
-  // Identifier and Geometry hold one string, in double quotes (or a bare word).
+  // Identifier and Geometry hold one string, in double quotes on one line (or a bare word); a '#' inside
+  // the quotes is part of the string, not a comment.
   void skip_string(std::string_view keyword) {
     const std::string what = "the string of " + std::string(keyword);
-    std::string_view token = cursor_.expect_token(what);
-    if (token.front() == '"')
-      while (token.size() < 2 || token.back() != '"') token = cursor_.expect_token(what + " (a closing '\"')");
+    const std::string_view token = cursor_.expect_token(what);
+    if (token.front() == '"' && (token.size() < 2 || token.back() != '"')) {
+      const std::size_t line = cursor_.line();
+      if (cursor_.rest_of_line().find('"') == std::string_view::npos)
+        cursor_.fail_at(line, "the string of " + std::string(keyword) + " has no closing '\"' on its line");
+    }
     ++report_.skipped["medit " + std::string(keyword)];
   }
 

@@ -74,7 +74,7 @@ TEST(Medit, KeywordsAnyCaseCountsOnTheirOwnLinesCommentsAndSkippedSections) {
 // them: all read, the hexes of later sections numbered after the earlier ones.
 TEST(Medit, StringSectionsGeometryLinksAndSeveralHexahedraSectionsAreRead) {
   const std::string text =
-      "MeshVersionFormatted 2\nIdentifier\n\"block of two\"\nGeometry \"box.meshb\"\nDimension 3\n"
+      "MeshVersionFormatted 2\nIdentifier\n\"block # of two\"\nGeometry \"box.meshb\"\nDimension 3\n"
       "Vertices 12\n0 0 0 1\n1 0 0 1\n1 1 0 1\n0 1 0 1\n0 0 1 1\n1 0 1 1\n1 1 1 1\n0 1 1 1\n"
       "2 0 0 2\n2 1 0 2\n2 0 1 2\n2 1 1 2\n"
       "Hexahedra 1\n1 2 3 4 5 6 7 8 4\n"
@@ -93,7 +93,7 @@ TEST(Medit, StringSectionsGeometryLinksAndSeveralHexahedraSectionsAreRead) {
                                                    {"medit VertexOnGeometricTriangle", 1},
                                                    {"medit RequiredHexahedra", 1}};
   EXPECT_EQ(result.report.skipped, skipped);
-  expect_parse_error(read_medit, "MeshVersionFormatted 2\nIdentifier \"never closed\n", 3, "closing");
+  expect_parse_error(read_medit, "MeshVersionFormatted 2\nIdentifier \"never closed\nDimension 3\n", 2, "closing");
 }
 
 TEST(Medit, RoundTripKeepsPointsHexesAndLabelsExactly) {
