@@ -70,7 +70,7 @@ TEST(Medit, KeywordsAnyCaseCountsOnTheirOwnLinesCommentsAndSkippedSections) {
   EXPECT_EQ(result.report.skipped.at("medit Triangles"), 1u);
 }
 
-// libMeshb's string sections and geometry links, and one Hexahedra section per cell block as meshio writes
+// MEDIT's string sections and geometry links, and one Hexahedra section per cell block as meshio writes
 // them: all read, the hexes of later sections numbered after the earlier ones.
 TEST(Medit, StringSectionsGeometryLinksAndSeveralHexahedraSectionsAreRead) {
   const std::string text =
