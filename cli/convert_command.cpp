@@ -1,6 +1,8 @@
 // hexdual convert IN OUT: reads a mesh and writes it in the format OUT's extension names.
 #include <fmt/core.h>
 
+#include <filesystem>
+
 #include "cli_support.h"
 
 namespace hexdual::cli {
@@ -14,6 +16,8 @@ void add_convert_command(CLI::App& app, const GlobalOptions& options, int& exit_
   command->add_option("OUT", *output, "output mesh (.mesh .vtk .vtu .msh .ovm)")->required();
   command->add_flag("--binary", *binary, "legacy VTK: write BINARY instead of ASCII");
   command->callback([&options, &exit_code, input, output, binary] {
+    if (*binary && std::filesystem::path(*output).extension() != ".vtk")
+      throw CliError(exit_bad_input, *output + ": --binary applies to legacy VTK (.vtk) output only");
     const ReadResult read = load_mesh(*input, options);
     warn_about_read_findings(*input, read);
     WriteOptions write_options;

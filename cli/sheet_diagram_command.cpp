@@ -48,6 +48,10 @@ void write_one_sheet(const SheetDiagramRequest& request, const HexTopology& topo
                      const GlobalOptions& options) {
   const SheetId sheet = checked_sheet_id(request.sheet, dual);
   const bool dot = request.dot || has_dot_extension(request.output);
+  const std::string extension = std::filesystem::path(request.output).extension().string();
+  if (!request.dot && extension != ".svg" && extension != ".dot")  // e.g. .png: not what would be written
+    throw CliError(exit_bad_input, fmt::format("{}: sheet diagrams are written as SVG (.svg) or DOT (.dot, or --dot)",
+                                               request.output));
   const SheetDiagram diagram = build_sheet_diagram(topology, dual, sheet);
   write_text_file(request.output, drawing_of(diagram, dot));
   say(options, fmt::format("wrote {} ({})\n", request.output, sheet_diagram_title(diagram)));

@@ -210,6 +210,9 @@ def test_sheet_diagram_one_sheet_svg_and_dot(hexdual, tmp_path):
     for path in (by_extension, by_flag):
         assert "graph" in path.read_text().split("{")[0]
     assert by_extension.read_text() == by_flag.read_text()
+    png = tmp_path / "s.png"  # not a format hexdual writes: refused, not SVG under another name
+    result = hexdual("sheet-diagram", mesh, "--sheet", 1, "-o", png, check=False)
+    assert result.returncode == 2 and "SVG" in result.stderr and not png.exists()
 
 
 @pytest.mark.parametrize("sheet", [3, 99, -1])

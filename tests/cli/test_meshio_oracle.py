@@ -114,3 +114,10 @@ def test_a_medit_file_meshio_writes_with_two_hex_blocks_is_read_whole(hexdual, t
     back = tmp_path / "back.mesh"
     hexdual("convert", source, back)
     assert list(meshio.read(back).cell_data["medit:ref"][0]) == [3, 8]
+
+
+def test_binary_is_refused_for_formats_other_than_legacy_vtk(hexdual, tmp_path):
+    source, out = tmp_path / "g.mesh", tmp_path / "g.msh"
+    hexdual("generate", "grid", 1, 1, 1, "-o", source)
+    result = hexdual("convert", source, out, "--binary", check=False)
+    assert result.returncode == 2 and ".vtk" in result.stderr and not out.exists()
