@@ -76,6 +76,7 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
   add_smooth_options(*command, *smooth_options, "with --smooth", smooth_flag);
   command->callback([&options, &exit_code, input, output, ops, script, smooth, smooth_options] {
     const std::vector<OperationCall> calls = gather_calls(*ops, *script);
+    check_output_path(*output, "-o");
     ReadResult read = load_mesh(*input, options);
     warn_about_read_findings(*input, read);
     HexMesh& mesh = read.mesh;
@@ -99,7 +100,7 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
       say(options, smooth_report_text(smooth_mesh(mesh, touched, false, *smooth_options, options)));
     }
     save_mesh(*output, mesh, options);
-    say(options, fmt::format("wrote {} ({} hexes)\n", *output, mesh.topology().num_hexes()));
+    say(options, fmt::format("wrote {} ({})\n", *output, counted(mesh.topology().num_hexes(), "hex", "hexes")));
     exit_code = exit_ok;
   });
 }

@@ -122,6 +122,22 @@ void warn_about_read_findings(const std::filesystem::path& path, const ReadResul
                path.string(), count - shown);
 }
 
+void check_output_path(const std::filesystem::path& path, const std::string& option) {
+  try {
+    (void)format_for_path(path);
+  } catch (const std::invalid_argument& error) {
+    throw CliError(exit_bad_input, fmt::format("{}: {}", option, error.what()));
+  }
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored))
+    throw CliError(exit_bad_input, fmt::format("{}: cannot write '{}': it is a folder", option, path.string()));
+  const std::filesystem::path folder = path.parent_path();
+  if (!folder.empty() && !std::filesystem::is_directory(folder, ignored))
+    throw CliError(exit_bad_input,
+                   fmt::format("{}: cannot write '{}': the folder '{}' does not exist", option, path.string(),
+                               folder.string()));
+}
+
 void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const GlobalOptions& options,
                const WriteOptions& write_options) {
   try {
@@ -139,6 +155,10 @@ void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Glo
   } catch (const std::exception& error) {
     throw CliError(exit_bad_input, error.what());
   }
+}
+
+std::string counted(std::size_t n, std::string_view one, std::string_view many) {
+  return fmt::format("{} {}", n, n == 1 ? one : many);
 }
 
 void say(const GlobalOptions& options, const std::string& text) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "hexdual/io/mesh_io.h"
 #include "hexdual/ops/operation_call.h"
@@ -77,9 +78,15 @@ void warn_if_point_is_far(const HexMesh& mesh, const EntitySelector& selector, c
 /// that reading `path` produced (e.g. a hex left out for a repeated corner), so that commands which go on
 /// with the mesh do not lose them silently; info and validate report them themselves.
 void warn_about_read_findings(const std::filesystem::path& path, const ReadResult& read);
+/// Checks, before any work is done, that a mesh can be written to `path`: a name with a known extension of a
+/// writable format, not a folder, in a folder that exists. Throws CliError(exit_bad_input) naming `option`.
+void check_output_path(const std::filesystem::path& path, const std::string& option);
 /// Writes a mesh; a refused state is CliError(exit_failed), an I/O error CliError(exit_bad_input).
 void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const GlobalOptions& options,
                const WriteOptions& write_options = {});
+
+/// "1 hex", "8 hexes": a count with its noun in the right number.
+[[nodiscard]] std::string counted(std::size_t n, std::string_view one, std::string_view many);
 
 /// Prints to stdout unless --quiet.
 void say(const GlobalOptions& options, const std::string& text);

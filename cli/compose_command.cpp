@@ -89,8 +89,8 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
     if (*json) {
       fmt::print("{}\n", json_of(result, search).dump(2));
     } else if (result.found) {
-      say(options, fmt::format("{} operations turn {} into {} (boundary fixed; {} + {} states, {:.1f} s):\n",
-                               result.moves.size(), *first, *second, result.forward_states, result.backward_states,
+      say(options, fmt::format("{} {} into {} (boundary fixed; {} + {} states, {:.1f} s):\n",
+                               counted(result.moves.size(), "operation turns", "operations turn"), *first, *second, result.forward_states, result.backward_states,
                                result.seconds));
       for (std::size_t i = 0; i < result.moves.size(); ++i)
         say(options, fmt::format("  {}. {:<36} # {}\n", i + 1, script_line(result.moves[i]), move_name(result.moves[i])));

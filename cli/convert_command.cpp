@@ -16,6 +16,7 @@ void add_convert_command(CLI::App& app, const GlobalOptions& options, int& exit_
   command->add_option("OUT", *output, "output mesh (.mesh .vtk .vtu .msh .ovm)")->required();
   command->add_flag("--binary", *binary, "legacy VTK: write BINARY instead of ASCII");
   command->callback([&options, &exit_code, input, output, binary] {
+    check_output_path(*output, "OUT");
     if (*binary && std::filesystem::path(*output).extension() != ".vtk")
       throw CliError(exit_bad_input, *output + ": --binary applies to legacy VTK (.vtk) output only");
     const ReadResult read = load_mesh(*input, options);
@@ -25,8 +26,8 @@ void add_convert_command(CLI::App& app, const GlobalOptions& options, int& exit_
     save_mesh(*output, read.mesh, options, write_options);
     for (const auto& [what, count] : read.report.skipped)
       say(options, fmt::format("skipped {} x {}\n", count, what));
-    say(options, fmt::format("wrote {} ({} vertices, {} hexes)\n", *output, read.mesh.topology().num_vertices(),
-                             read.mesh.topology().num_hexes()));
+    say(options, fmt::format("wrote {} ({} vertices, {})\n", *output, read.mesh.topology().num_vertices(),
+                             counted(read.mesh.topology().num_hexes(), "hex", "hexes")));
     exit_code = exit_ok;
   });
 }

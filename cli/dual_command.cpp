@@ -123,7 +123,9 @@ void add_dual_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
   auto vtu = std::make_shared<std::string>();
   command->add_option("FILE", *input, "mesh (.mesh .vtk .msh .ovm)")->required();
   command->add_flag("--json", *json, "print the dual as JSON");
-  command->add_option("--vtu", *vtu, "write OUT.vtu, OUT_sheets.vtu and OUT_chords.vtu for ParaView");
+  command->add_option("--vtu", *vtu, "write OUT.vtu, OUT_sheets.vtu and OUT_chords.vtu for ParaView")
+      ->check(CLI::Validator([](const std::string& prefix) { return prefix.empty() ? "give a file name" : ""; },
+                             "OUT"));
   command->callback([&options, &exit_code, input, json, vtu] {
     const ReadResult read = load_mesh(*input, options);
     const HexDual dual = HexDual::build(read.mesh.topology());

@@ -2,6 +2,7 @@
 // configuration occurs in a mesh; --list shows where they occur; --recipe-of prints a recipe.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -52,15 +53,26 @@ std::string place_text(const HexMesh& mesh, const FlipPlace& place) {
   std::string text = fmt::format("{:>4}  hexes", place.side);
   for (HexHandle h : place.hexes) text += fmt::format(" {}", h.index());
   const Vec3 c = mesh.centroid(place.hexes.front());
-  return text + fmt::format("  (hex {} at {:g},{:g},{:g})", place.hexes.front().index(), c.x(), c.y(), c.z());
+  // + 0.0 prints a zero coordinate as 0, never -0
+  return text + fmt::format("  (hex {} at {:g},{:g},{:g})", place.hexes.front().index(), c.x() + 0.0, c.y() + 0.0,
+                            c.z() + 0.0);
 }
 
 void list_places(const HexMesh& mesh, const FlipArguments& args, const GlobalOptions& options) {
   nlohmann::json places = nlohmann::json::array();
   nlohmann::json counts = nlohmann::json::object();
   std::string text;
-  for (const std::string& side : bern_flip_side_names()) {
-    if (listed_under_other_name(side)) continue;
+  std::vector<std::string> sides = bern_flip_side_names();
+  if (!args.from.empty()) {
+    if (std::find(sides.begin(), sides.end(), args.from) == sides.end()) {
+      std::string names;
+      for (const std::string& side : sides) names += " " + side;
+      throw CliError(exit_bad_input, fmt::format("--from {}: not a side of a flip (one of{})", args.from, names));
+    }
+    sides = {args.from};  // --list --from SIDE: only that side's places
+  }
+  for (const std::string& side : sides) {
+    if (args.from.empty() && listed_under_other_name(side)) continue;
     const std::vector<FlipPlace> found = find_flip_places(mesh, side);
     counts[side] = found.size();
     for (const FlipPlace& place : found) {
@@ -75,7 +87,9 @@ void list_places(const HexMesh& mesh, const FlipArguments& args, const GlobalOpt
   say(options, text);
   std::string summary = "places:";
   for (const auto& [side, n] : counts.items()) summary += fmt::format(" {} {}", side, n.get<std::size_t>());
-  say(options, summary + " (11a and 00a include 11b and 00b: the two sides of a 4-4 flip are one configuration)\n");
+  if (args.from.empty())
+    summary += " (11a and 00a include 11b and 00b: the two sides of a 4-4 flip are one configuration)";
+  say(options, summary + "\n");
 }
 
 // The text of a recipe or script file; refuses a folder and an empty file by name.
@@ -150,6 +164,7 @@ void run_flip(const FlipArguments& args, const GlobalOptions& options) {
   } catch (const std::invalid_argument& error) {
     throw CliError(exit_bad_input, fmt::format("--from: {}", error.what()));
   }
+  check_output_path(args.output, "-o");
   const FlipRecipe recipe = recipe_for(args);
   ReadResult read = load_mesh(args.input, options);
   warn_about_read_findings(args.input, read);
@@ -176,9 +191,9 @@ void run_flip(const FlipArguments& args, const GlobalOptions& options) {
     say(options, fmt::format("step {}: {}   ({})\n", i + 1, format_recipe_step(recipe.steps[i]), result.steps[i]));
   if (args.smooth) say(options, smooth_report_text(smooth_mesh(mesh, result.hexes, false, args.smoothing, options)));
   save_mesh(args.output, mesh, options);
-  say(options, fmt::format("flipped {} into {}: {} hexes replaced by {}; wrote {} ({} hexes)\n", args.from,
-                           bern_flip_other_side(args.from), result.change.deleted_hexes.size(), result.hexes.size(),
-                           args.output, mesh.topology().num_hexes()));
+  say(options, fmt::format("flipped {} into {}: {} replaced by {}; wrote {} ({})\n", args.from,
+                           bern_flip_other_side(args.from), counted(result.change.deleted_hexes.size(), "hex", "hexes"),
+                           result.hexes.size(), args.output, counted(mesh.topology().num_hexes(), "hex", "hexes")));
 }
 
 // The recipe's states on its side, one by one: DIR/step_K.ovm, the sheet diagrams of each in
@@ -248,13 +263,15 @@ void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
   command->add_option("IN", args->input, "input mesh");
   command->add_option("--from", args->from,
                       "the side to flip: 30 03 20 02 10 01 21 12 11a 11b 00a 00b (30 turns one hex into 7)");
-  command->add_option("--at", args->at, "a hex of the configuration: hex:ID or hex@x,y,z (repeatable)");
-  command->add_option("-o,--output", args->output, "output mesh");
-  command->add_option("--recipe", args->recipe_file, "a recipe file to use instead of the built-in one");
+  auto* at_option = command->add_option("--at", args->at, "a hex of the configuration: hex:ID or hex@x,y,z (repeatable)");
+  auto* output_option = command->add_option("-o,--output", args->output, "output mesh");
+  auto* recipe_option = command->add_option("--recipe", args->recipe_file, "a recipe file to use instead of the built-in one");
   auto* smooth_flag = command->add_flag("--smooth", args->smooth, "after the flip, untangle and smooth around the new side");
   add_smooth_options(*command, args->smoothing, "with --smooth", smooth_flag);
-  command->add_flag("--list", args->list, "list every place where some flip's configuration occurs");
-  command->add_flag("--json", args->json, "with --list: print JSON");
+  auto* list_flag = command->add_flag(
+      "--list", args->list, "list every place where some flip's configuration occurs (with --from: that side's)");
+  list_flag->excludes(at_option)->excludes(output_option)->excludes(recipe_option)->excludes(smooth_flag);
+  command->add_flag("--json", args->json, "with --list: print JSON")->needs(list_flag);
   command->add_option("--recipe-of", args->recipe_of, "print the built-in recipe that starts from this side");
   command->add_option("--steps", args->steps_folder,
                       "with --recipe-of: write each state of the recipe on its side (.ovm) and its sheet diagrams "

@@ -21,6 +21,7 @@ void add_grid(CLI::App& generate, const GlobalOptions& options, int& exit_code) 
   command->add_option("--seed", grid->seed, "seed of the jitter");
   command->add_option("-o,--output", *output, "output mesh")->required();
   command->callback([&options, &exit_code, grid, output] {
+    check_output_path(*output, "-o");
     HexMesh mesh;
     try {
       mesh = make_grid(*grid);
@@ -28,7 +29,7 @@ void add_grid(CLI::App& generate, const GlobalOptions& options, int& exit_code) 
       throw CliError(exit_bad_input, error.what());
     }
     save_mesh(*output, mesh, options);
-    say(options, fmt::format("wrote {} ({} hexes)\n", *output, mesh.topology().num_hexes()));
+    say(options, fmt::format("wrote {} ({})\n", *output, counted(mesh.topology().num_hexes(), "hex", "hexes")));
     exit_code = exit_ok;
   });
 }
@@ -42,6 +43,7 @@ void add_flip(CLI::App& generate, const GlobalOptions& options, int& exit_code) 
   command->add_option("NAME", *name, "the side: 30 is one hex, 03 the 7-hex pillow, ...")->required();
   command->add_option("-o,--output", *output, "output mesh")->required();
   command->callback([&options, &exit_code, name, output] {
+    check_output_path(*output, "-o");
     HexMesh mesh;
     try {
       mesh = make_bern_flip_side(*name);
@@ -49,7 +51,8 @@ void add_flip(CLI::App& generate, const GlobalOptions& options, int& exit_code) 
       throw CliError(exit_bad_input, error.what());
     }
     save_mesh(*output, mesh, options);
-    say(options, fmt::format("wrote {} (side {}: {} hexes)\n", *output, *name, mesh.topology().num_hexes()));
+    say(options, fmt::format("wrote {} (side {}: {})\n", *output, *name,
+                             counted(mesh.topology().num_hexes(), "hex", "hexes")));
     exit_code = exit_ok;
   });
 }

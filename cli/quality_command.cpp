@@ -102,7 +102,8 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
         text += "\n";
       }
     }
-    text += fmt::format("{}: {} hexes, {} inverted (some corner Jacobian <= 0)\n", *input, mesh.topology().num_hexes(),
+    text += fmt::format("{}: {}, {} inverted (some corner Jacobian <= 0)\n", *input,
+                        counted(mesh.topology().num_hexes(), "hex", "hexes"),
                         validity.num_inverted);
     text += quality_table_text(summaries);
     for (const MeasureSummary& summary : summaries) text += histogram_text(summary);

@@ -41,8 +41,8 @@ std::vector<HexHandle> region_seeds(const HexMesh& mesh, const std::vector<std::
     if (selector.kind != EntityKind::hex) throw CliError(exit_bad_input, "--region: '" + text + "' is not a hex");
     try {
       for (std::uint32_t id : select_entities(mesh, selector)) seeds.emplace_back(id);
-    } catch (const OperationError& error) {
-      throw CliError(exit_bad_input, std::string("--region: ") + error.what());
+    } catch (const OperationError& error) {  // the mesh has no such hex: as for apply's and flip's selections
+      throw CliError(exit_failed, std::string("--region: ") + error.what());
     }
   }
   return seeds;
@@ -67,6 +67,7 @@ void add_smooth_command(CLI::App& app, const GlobalOptions& options, int& exit_c
   add_smooth_options(*command, *smooth);
   command->add_flag("--json", *json, "print the report as JSON");
   command->callback([&options, &exit_code, input, output, region, all, json, smooth] {
+    check_output_path(*output, "-o");
     ReadResult read = load_mesh(*input, options);
     warn_about_read_findings(*input, read);
     HexMesh& mesh = read.mesh;

@@ -36,8 +36,8 @@ nlohmann::json mesh_quality_json(const RegionQuality& q, double max_edge_ratio) 
 }
 
 std::string quality_text(const RegionQuality& q) {
-  return fmt::format("min scaled Jacobian {:.4f}, {} invalid of {} hexes", q.min_scaled_jacobian, q.num_invalid,
-                     q.num_hexes);
+  return fmt::format("min scaled Jacobian {:.4f}, {} invalid of {}", q.min_scaled_jacobian, q.num_invalid,
+                     counted(q.num_hexes, "hex", "hexes"));
 }
 
 // The largest edge ratio (longest over shortest edge) of the hexes that have one: how stretched the worst is.
@@ -100,7 +100,8 @@ SmoothReport smooth_mesh(HexMesh& mesh, const std::vector<HexHandle>& seeds, boo
 
 std::string smooth_report_text(const SmoothReport& report) {
   const SmoothResult& r = report.result;
-  std::string text = fmt::format("smoothing {} hexes ({} movable vertices): {}\n", report.region_hexes, r.num_movable,
+  std::string text = fmt::format("smoothing {} ({}): {}\n", counted(report.region_hexes, "hex", "hexes"),
+                                 counted(r.num_movable, "movable vertex", "movable vertices"),
                                  outcome_name(r.outcome));
   text += fmt::format("  mesh before: {}, max edge ratio {:.2f}\n  mesh after:  {}, max edge ratio {:.2f}\n",
                       quality_text(report.mesh_before), report.max_edge_ratio_before, quality_text(report.mesh_after),

@@ -170,6 +170,7 @@ ParseError::ParseError(std::string source, std::size_t line, const std::string& 
       message_(message) {}
 
 MeshFormat format_for_path(const std::filesystem::path& path) {
+  if (path.empty()) throw std::invalid_argument("the mesh file name is empty");
   const std::string ext = lower_extension(path);
   if (ext == ".mesh") return MeshFormat::medit;
   if (ext == ".vtk") return MeshFormat::vtk;

@@ -261,3 +261,8 @@ def test_sheet_diagram_renders_with_rsvg(hexdual, tmp_path):
     subprocess.run(["rsvg-convert", "-o", blank_png, blank_svg], check=True, timeout=120)
     assert png_size(blank_png) == (width, height)
     assert png.stat().st_size > 5 * blank_png.stat().st_size
+
+
+def test_dual_vtu_needs_a_file_name(hexdual, tmp_path):
+    result = hexdual("dual", make_flip(hexdual, tmp_path, "30"), "--vtu", "", check=False)
+    assert result.returncode == 2 and "--vtu" in result.stderr and "file name" in result.stderr

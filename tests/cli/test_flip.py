@@ -36,6 +36,31 @@ def test_list_counts_places_in_a_grid_by_hand(hexdual, tmp_path):
     assert first["flip"] == "30" and len(first["hexes"]) == 1 and len(first["centroids"][0]) == 3
 
 
+def test_list_from_one_side_lists_only_its_places(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 3, 1, 1, "-o", grid)
+    # A row of three hexes: 3 single hexes, 2 interior quads, 1 row of three (counted by hand).
+    listing = hexdual.json("flip", grid, "--list", "--from", "20", "--json")
+    assert listing["counts"] == {"20": 2}
+    assert [place["flip"] for place in listing["places"]] == ["20", "20"]
+    text = hexdual("flip", grid, "--list", "--from", "21").stdout
+    assert "places: 21 1" in text and " 30 " not in text
+
+
+def test_list_refuses_what_it_would_ignore(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    out = tmp_path / "out.mesh"
+    for extra in (["-o", out], ["--at", "hex:0"], ["--smooth"]):
+        result = hexdual("flip", grid, "--list", *extra, check=False)
+        assert result.returncode == 2 and "--list" in result.stderr, extra
+    assert not out.exists()
+    result = hexdual("flip", grid, "--list", "--from", "44", check=False)
+    assert result.returncode == 2 and "44" in result.stderr
+    result = hexdual("flip", grid, "--from", "30", "--at", "hex:0", "--json", "-o", out, check=False)
+    assert result.returncode == 2 and "--json" in result.stderr and not out.exists()
+
+
 def test_a_flip_by_point_in_a_grid_and_back(hexdual, tmp_path):
     grid = tmp_path / "g.mesh"
     hexdual("generate", "grid", 3, 3, 3, "-o", grid)

@@ -124,10 +124,11 @@ def test_a_region_by_id_and_by_point_moves_only_its_interior(hexdual, tmp_path):
 
 
 @pytest.mark.parametrize("args", [
-    ["--region", "quad:1"], ["--region", "hex:99999"], ["--region", "hex:x"], ["--region", "hex:1", "--all"],
+    ["--region", "quad:1"], ["--region", "hex:x"], ["--region", "hex:1", "--all"],
     ["--rings", "-1"], ["--passes", "0"], ["--passes", "x"],
 ])
 def test_bad_smoothing_arguments_are_usage_errors(hexdual, tmp_path, args):
+    # (a hex id the mesh lacks is a failed selection, exit 1 as in apply and flip: test_validate_and_errors.py)
     grid = tmp_path / "grid.mesh"
     hexdual("generate", "grid", 2, 2, 2, "-o", grid)
     out = tmp_path / "out.mesh"

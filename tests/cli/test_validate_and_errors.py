@@ -209,3 +209,40 @@ def test_folders_and_unknown_commands_get_plain_messages(hexdual, tmp_path):
     assert result.returncode == 2 and result.stderr.startswith("hexdual: unknown command 'frobnicate'")
     result = hexdual("convert", grid, tmp_path / "out.xyz", check=False)
     assert result.returncode == 2 and result.stderr.count("out.xyz") == 1
+
+
+@pytest.mark.parametrize("make_command", [
+    lambda grid, out: ["apply", grid, "-o", out, "--op", "ap quad:0"],
+    lambda grid, out: ["smooth", grid, "-o", out],
+    lambda grid, out: ["flip", grid, "--from", "30", "--at", "hex:0", "-o", out],
+    lambda grid, out: ["convert", grid, out],
+    lambda grid, out: ["generate", "grid", 1, 1, 1, "-o", out],
+])
+def test_an_output_that_cannot_be_written_is_refused_before_any_work(hexdual, tmp_path, make_command):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    for out, says in ((tmp_path / "picture.png", ".png"), ("", "file name is empty"),
+                      (tmp_path / "no-such-folder" / "out.mesh", "does not exist")):
+        result = hexdual(*make_command(grid, out), check=False)
+        named = says in result.stderr or (out == "" and "give -o" in result.stderr)  # flip: -o '' is no -o
+        assert result.returncode == 2 and named, (out, result.stderr)
+        assert result.stdout == "", result.stdout  # nothing was run: no operation or smoothing report
+    assert sorted(tmp_path.iterdir()) == [grid]
+
+
+def test_a_missing_entity_fails_the_same_way_in_every_command(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    out = tmp_path / "out.mesh"
+    for command in (["apply", grid, "-o", out, "--op", "fs quad:9999"],
+                    ["flip", grid, "--from", "30", "--at", "hex:9999", "-o", out],
+                    ["smooth", grid, "-o", out, "--region", "hex:9999"]):
+        result = hexdual(*command, check=False)
+        assert result.returncode == 1 and "9999" in result.stderr and "does not exist" in result.stderr, command
+    assert not out.exists()
+
+
+def test_counts_of_one_are_singular(hexdual, tmp_path):
+    out = tmp_path / "one.mesh"
+    assert "(1 hex)" in hexdual("generate", "grid", 1, 1, 1, "-o", out).stdout
+    assert "1 hex," in hexdual("quality", out).stdout
