@@ -19,6 +19,7 @@
 #include "hexdual/io/ovm.h"
 #include "hexdual/io/vtk.h"
 #include "hexdual/io/vtu.h"
+#include "hexdual/topology/hex_reference_element.h"
 #include "vertex_lists.h"
 
 namespace hexdual {
@@ -257,6 +258,20 @@ HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_n
     for (int i = 0; i < 8; ++i) corners[i] = dense[vertices[i].index()];
     lists.hexes.push_back(corners);
     lists.hex_labels.push_back(mesh.hex_label(h));
+  }
+  if (mesh.has_quad_labels()) {
+    for (QuadHandle q : t.quads()) {
+      if (mesh.quad_label(q) == 0) continue;
+      // As the face of its (first) hex: outward on the boundary. Every quad is on a hex here.
+      const HexHandle h = t.quad_hexes(q)[0];
+      const auto quads = t.hex_quads(h);
+      const auto face = static_cast<int>(std::find(quads.begin(), quads.end(), q) - quads.begin());
+      const auto vertices = t.hex_vertices(h);
+      std::array<std::uint32_t, 4> corners;
+      for (int i = 0; i < 4; ++i) corners[i] = dense[vertices[reference_hex::face_corners[face][i]].index()];
+      lists.faces.push_back(corners);
+      lists.face_labels.push_back(mesh.quad_label(q));
+    }
   }
   return lists;
 }

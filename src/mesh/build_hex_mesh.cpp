@@ -38,6 +38,62 @@ void check_source(const HexMeshSource& source) {
   if (!source.hex_labels.empty() && source.hex_labels.size() != source.hexes.size())
     throw std::invalid_argument("hex labels: " + std::to_string(source.hex_labels.size()) + " for " +
                                 std::to_string(source.hexes.size()) + " hexes");
+  if (source.face_labels.size() != source.faces.size())
+    throw std::invalid_argument("face labels: " + std::to_string(source.face_labels.size()) + " for " +
+                                std::to_string(source.faces.size()) + " faces");
+  for (std::size_t f = 0; f < source.faces.size(); ++f)
+    for (std::uint32_t c : source.faces[f])
+      if (c >= n)
+        throw std::invalid_argument("face " + std::to_string(f) + " has corner index " + std::to_string(c) +
+                                    ", but there are only " + std::to_string(n) + " points");
+}
+
+// The quad on the 4 vertices of `face` (any cyclic order), a boundary one first; invalid when none is.
+QuadHandle quad_on_vertices(const HexTopology& t, const std::array<std::uint32_t, 4>& face) {
+  std::array<VertexHandle, 4> wanted;
+  for (int i = 0; i < 4; ++i) wanted[i] = VertexHandle(face[i]);
+  std::sort(wanted.begin(), wanted.end());
+  QuadHandle found;
+  for (EdgeHandle e : t.edges_at_vertex(wanted[0])) {
+    for (QuadHandle q : t.quads_at_edge(e)) {
+      std::array<VertexHandle, 4> has = t.quad_vertices(q);
+      std::sort(has.begin(), has.end());
+      if (has != wanted) continue;
+      if (t.num_quad_hexes(q) == 1) return q;
+      if (!found.is_valid()) found = q;
+    }
+  }
+  return found;
+}
+
+// Gives each labelled face's label to its quad; reports the faces that are no quad of the mesh.
+void label_faces(HexMesh& mesh, const HexMeshSource& source, std::vector<Finding>& findings) {
+  std::size_t dropped = 0;
+  for (std::size_t f = 0; f < source.faces.size(); ++f) {
+    if (source.face_labels[f] == 0) continue;
+    const QuadHandle q = quad_on_vertices(mesh.topology(), source.faces[f]);
+    if (q.is_valid()) {
+      mesh.set_quad_label(q, source.face_labels[f]);
+      continue;
+    }
+    constexpr std::size_t listed = 20;  // a file of faces that fit no hex need not give a finding each
+    if (++dropped > listed) continue;
+    Finding finding;
+    finding.severity = Severity::warning;
+    finding.code = "face-not-on-mesh";
+    finding.message = "face " + std::to_string(f) + " of the input (label " + std::to_string(source.face_labels[f]) +
+                      ") is no quad of a hex; its label was dropped";
+    finding.file_elements = {f};
+    findings.push_back(std::move(finding));
+  }
+  if (dropped > 20) {
+    Finding finding;
+    finding.severity = Severity::warning;
+    finding.code = "face-not-on-mesh";
+    finding.message = std::to_string(dropped - 20) + " more faces of the input are no quad of a hex; their labels "
+                      "were dropped";
+    findings.push_back(std::move(finding));
+  }
 }
 
 // The hexes with a repeated corner, by file position, each with its finding.
@@ -185,6 +241,7 @@ BuildResult build(const HexMeshSource& source, HexMeshSource* movable) {
   }
   result.mesh = HexMesh::from_parts(std::move(topology), std::move(positions), std::move(vertex_labels),
                                     std::move(hex_labels));
+  label_faces(result.mesh, source, result.findings);
   return result;
 }
 

@@ -83,14 +83,15 @@ Edit describe_edge(const HexTopology& t, EdgeHandle e, Edit::Kind kind) {
   return edit;
 }
 
-Edit describe_quad(const HexTopology& t, QuadHandle q, Edit::Kind kind) {
+Edit describe_quad(const HexMesh& mesh, QuadHandle q, Edit::Kind kind) {
   Edit edit = edit_of(kind, q.index());
-  const auto v = t.quad_vertices(q);
-  const auto e = t.quad_edges(q);
+  const auto v = mesh.topology().quad_vertices(q);
+  const auto e = mesh.topology().quad_edges(q);
   for (int i = 0; i < 4; ++i) {
     edit.vertices[i] = v[i].index();
     edit.below[i] = e[i].index();
   }
+  edit.new_label = mesh.quad_label(q);
   return edit;
 }
 
@@ -144,6 +145,18 @@ void HexMesh::set_hex_label(HexHandle h, int label) {
   store_label(hex_labels_, h.index(), topology_.hex_capacity(), label);
 }
 
+void HexMesh::set_quad_label(QuadHandle q, int label) {
+  make_room_for_label(quad_labels_, topology_.quad_capacity(), label);
+  if (log_) {
+    log_.log->make_room_for_one();
+    Edit edit = edit_of(Edit::Kind::set_quad_label, q.index());
+    edit.old_label = quad_label(q);
+    edit.new_label = label;
+    log_.log->record(edit);
+  }
+  store_label(quad_labels_, q.index(), topology_.quad_capacity(), label);
+}
+
 VertexHandle HexMesh::add_vertex(const Vec3& position, int label) {
   if (log_) log_.log->make_room_for_one();
   make_room(positions_, 1);
@@ -168,10 +181,13 @@ EdgeHandle HexMesh::add_edge(VertexHandle a, VertexHandle b) {
   return e;
 }
 
-QuadHandle HexMesh::add_quad(const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e) {
+QuadHandle HexMesh::add_quad(const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e, int label) {
   if (log_) log_.log->make_room_for_one();
+  make_room_for_label(quad_labels_, topology_.quad_capacity() + std::size_t{1}, label);
   const QuadHandle q = topology_.add_quad(v, e);
-  if (log_) log_.log->record(describe_quad(topology_, q, Edit::Kind::add_quad));
+  if (!quad_labels_.empty()) quad_labels_.resize(topology_.quad_capacity(), 0);
+  store_label(quad_labels_, q.index(), topology_.quad_capacity(), label);
+  if (log_) log_.log->record(describe_quad(*this, q, Edit::Kind::add_quad));
   return q;
 }
 
@@ -218,7 +234,7 @@ void HexMesh::delete_edge(EdgeHandle e) {
 
 void HexMesh::delete_quad(QuadHandle q) {
   if (log_) log_.log->make_room_for_one();
-  const Edit edit = log_ && topology_.is_alive(q) ? describe_quad(topology_, q, Edit::Kind::delete_quad) : Edit{};
+  const Edit edit = log_ && topology_.is_alive(q) ? describe_quad(*this, q, Edit::Kind::delete_quad) : Edit{};
   topology_.delete_quad(q);
   if (log_) log_.log->record(edit);
 }
@@ -239,8 +255,11 @@ void HexMesh::revive_vertex(VertexHandle v, const Vec3& position, int label) {
 
 void HexMesh::revive_edge(EdgeHandle e, VertexHandle a, VertexHandle b) { topology_.revive_edge(e, a, b); }
 
-void HexMesh::revive_quad(QuadHandle q, const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e) {
+void HexMesh::revive_quad(QuadHandle q, const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e,
+                          int label) {
+  make_room_for_label(quad_labels_, topology_.quad_capacity(), label);
   topology_.revive_quad(q, v, e);
+  store_label(quad_labels_, q.index(), topology_.quad_capacity(), label);
 }
 
 void HexMesh::revive_hex(HexHandle h, const std::array<VertexHandle, 8>& v, const std::array<QuadHandle, 6>& q,
@@ -281,7 +300,7 @@ void replay(HexMesh& mesh, const Edit& edit, bool forward) {
     case Kind::delete_quad:
       if (creates)
         mesh.revive_quad(QuadHandle(edit.index), handles_of<VertexHandle, 4>(edit.vertices),
-                         handles_of<EdgeHandle, 4>(edit.below));
+                         handles_of<EdgeHandle, 4>(edit.below), edit.new_label);
       else
         mesh.delete_quad(QuadHandle(edit.index));
       return;
@@ -304,6 +323,9 @@ void replay(HexMesh& mesh, const Edit& edit, bool forward) {
       return;
     case Kind::set_hex_label:
       mesh.set_hex_label(HexHandle(edit.index), forward ? edit.new_label : edit.old_label);
+      return;
+    case Kind::set_quad_label:
+      mesh.set_quad_label(QuadHandle(edit.index), forward ? edit.new_label : edit.old_label);
       return;
   }
 }
@@ -334,24 +356,27 @@ void redo_edits(HexMesh& mesh, const EditLog& log) {
 }
 
 HexMesh HexMesh::from_parts(HexTopology topology, std::vector<Vec3> positions, std::vector<int> vertex_labels,
-                            std::vector<int> hex_labels) {
+                            std::vector<int> hex_labels, std::vector<int> quad_labels) {
   const auto require = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("HexMesh::from_parts: ") + what);
   };
   require(positions.size() == topology.vertex_capacity(), "one position per vertex slot");
   require(vertex_labels.empty() || vertex_labels.size() == topology.vertex_capacity(), "one label per vertex slot");
   require(hex_labels.empty() || hex_labels.size() == topology.hex_capacity(), "one label per hex slot");
+  require(quad_labels.empty() || quad_labels.size() == topology.quad_capacity(), "one label per quad slot");
   // Labels are stored only when some label is not 0.
   const auto all_zero = [](const std::vector<int>& labels) {
     return std::all_of(labels.begin(), labels.end(), [](int label) { return label == 0; });
   };
   if (all_zero(vertex_labels)) vertex_labels = {};
   if (all_zero(hex_labels)) hex_labels = {};
+  if (all_zero(quad_labels)) quad_labels = {};
   HexMesh mesh;
   mesh.topology_ = std::move(topology);
   mesh.positions_ = std::move(positions);
   mesh.vertex_labels_ = std::move(vertex_labels);
   mesh.hex_labels_ = std::move(hex_labels);
+  mesh.quad_labels_ = std::move(quad_labels);
   return mesh;
 }
 
@@ -366,6 +391,7 @@ CompactionMap HexMesh::compact() {
   std::vector<Vec3> positions(topology_.num_vertices(), Vec3::Zero());
   std::vector<int> vertex_labels(vertex_labels_.empty() ? 0 : topology_.num_vertices(), 0);
   std::vector<int> hex_labels(hex_labels_.empty() ? 0 : topology_.num_hexes(), 0);
+  std::vector<int> quad_labels(quad_labels_.empty() ? 0 : topology_.num_quads(), 0);
   CompactionMap map = topology_.compact();
   for (std::size_t i = 0; i < map.vertices.size(); ++i) {
     if (!map.vertices[i].is_valid()) continue;
@@ -374,15 +400,18 @@ CompactionMap HexMesh::compact() {
   }
   for (std::size_t i = 0; i < map.hexes.size(); ++i)
     if (map.hexes[i].is_valid() && !hex_labels.empty()) hex_labels[map.hexes[i].index()] = hex_labels_[i];
+  for (std::size_t i = 0; i < map.quads.size(); ++i)
+    if (map.quads[i].is_valid() && !quad_labels.empty()) quad_labels[map.quads[i].index()] = quad_labels_[i];
   positions_ = std::move(positions);
   vertex_labels_ = std::move(vertex_labels);
   hex_labels_ = std::move(hex_labels);
+  quad_labels_ = std::move(quad_labels);
   return map;
 }
 
 std::size_t HexMesh::memory_bytes() const {
   return topology_.memory_bytes() + positions_.capacity() * sizeof(Vec3) +
-         (vertex_labels_.capacity() + hex_labels_.capacity()) * sizeof(int);
+         (vertex_labels_.capacity() + hex_labels_.capacity() + quad_labels_.capacity()) * sizeof(int);
 }
 
 }  // namespace hexdual

@@ -30,7 +30,7 @@ inline std::string fingerprint(const HexMesh& mesh) {
     for (EdgeHandle e : t.quad_edges(q)) out << " e" << e.index();
     for (VertexHandle v : t.quad_vertices(q)) out << " v" << v.index();
     for (HexHandle h : t.quad_hexes(q)) out << " h" << (h.is_valid() ? static_cast<long long>(h.index()) : -1LL);
-    out << "\n";
+    out << " " << mesh.quad_label(q) << "\n";
   }
   for (HexHandle h : t.hexes()) {
     out << "h" << h.index();

@@ -23,6 +23,13 @@ struct HexMeshSource {
   std::vector<std::array<std::uint32_t, 8>> hexes;
   std::vector<int> point_labels;  ///< empty, or one per point
   std::vector<int> hex_labels;    ///< empty, or one per hex
+  /// Labelled faces (a file's quadrilaterals: boundary conditions, named surfaces), 4 point indices each
+  /// in any cyclic order, and one label per face. The builder gives each label to the quad of the mesh on
+  /// those 4 vertices (a boundary one when there are several); a face that is no quad of the mesh is
+  /// reported and its label dropped. Writers get the labelled quads here, each a boundary quad in the
+  /// outward order of its hex's face.
+  std::vector<std::array<std::uint32_t, 4>> faces;
+  std::vector<int> face_labels;
 };
 
 struct BuildResult {

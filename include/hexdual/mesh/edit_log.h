@@ -20,7 +20,7 @@ struct Edit {
   enum class Kind : std::uint8_t {
     add_vertex, add_edge, add_quad, add_hex,
     delete_vertex, delete_edge, delete_quad, delete_hex,
-    replace_hex_quad, set_position, set_vertex_label, set_hex_label
+    replace_hex_quad, set_position, set_vertex_label, set_hex_label, set_quad_label
   };
   Kind kind{};
   std::uint32_t index = 0;                 ///< the entity's handle index

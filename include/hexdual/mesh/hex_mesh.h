@@ -1,8 +1,10 @@
 // HexMesh: a hex mesh with geometry, the topology kernel plus a position per vertex and integer labels.
 //
 // Every vertex has a position (created with it) and a label (MEDIT's "ref", a Gmsh physical tag), every
-// hex a label; labels default to 0, cost nothing until one is not 0, and survive compaction. Edits go through HexMesh so that the per-vertex
-// and per-hex data always line up with the kernel's handles; read-only topology is topology().
+// quad and hex a label; labels default to 0, cost nothing until one is not 0, and survive compaction. A
+// quad's label is what files call a boundary face's ref or tag (a boundary condition, a named surface).
+// Edits go through HexMesh so that the per-vertex, per-quad and per-hex data always line up with the
+// kernel's handles; read-only topology is topology().
 #pragma once
 
 #include <Eigen/Core>
@@ -22,10 +24,11 @@ class HexMesh {
   [[nodiscard]] const HexTopology& topology() const { return topology_; }
 
   /// A mesh of an already built kernel, for builders (build_hex_mesh): a position per vertex slot and,
-  /// unless empty, a label per vertex slot and per hex slot. Throws std::invalid_argument on sizes that do
-  /// not match the kernel's capacities.
+  /// unless empty, a label per vertex slot, per hex slot and per quad slot. Throws std::invalid_argument on
+  /// sizes that do not match the kernel's capacities.
   [[nodiscard]] static HexMesh from_parts(HexTopology topology, std::vector<Vec3> positions,
-                                          std::vector<int> vertex_labels, std::vector<int> hex_labels);
+                                          std::vector<int> vertex_labels, std::vector<int> hex_labels,
+                                          std::vector<int> quad_labels = {});
 
   // ---- geometry and labels ----------------------------------------------------------------------------
   [[nodiscard]] const Vec3& position(VertexHandle v) const { return positions_[v.index()]; }
@@ -34,9 +37,12 @@ class HexMesh {
   void set_vertex_label(VertexHandle v, int label);
   [[nodiscard]] int hex_label(HexHandle h) const { return hex_labels_.empty() ? 0 : hex_labels_[h.index()]; }
   void set_hex_label(HexHandle h, int label);
-  /// Whether some vertex (hex) has a label other than 0.
+  [[nodiscard]] int quad_label(QuadHandle q) const { return quad_labels_.empty() ? 0 : quad_labels_[q.index()]; }
+  void set_quad_label(QuadHandle q, int label);
+  /// Whether some vertex (hex, quad) has a label other than 0.
   [[nodiscard]] bool has_vertex_labels() const { return !vertex_labels_.empty(); }
   [[nodiscard]] bool has_hex_labels() const { return !hex_labels_.empty(); }
+  [[nodiscard]] bool has_quad_labels() const { return !quad_labels_.empty(); }
 
   /// The 8 corner positions of h in VTK order.
   [[nodiscard]] std::array<Vec3, 8> hex_corners(HexHandle h) const;
@@ -48,7 +54,7 @@ class HexMesh {
   // ---- edits (see HexTopology for preconditions) ------------------------------------------------------
   VertexHandle add_vertex(const Vec3& position, int label = 0);
   EdgeHandle add_edge(VertexHandle a, VertexHandle b);
-  QuadHandle add_quad(const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e);
+  QuadHandle add_quad(const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e, int label = 0);
   HexHandle add_hex(const std::array<VertexHandle, 8>& v, const std::array<QuadHandle, 6>& q, int label = 0);
   void replace_hex_quad(HexHandle h, int face, QuadHandle q);
   void delete_vertex(VertexHandle v);
@@ -62,7 +68,8 @@ class HexMesh {
   /// Bring back deleted entities under their old handles (see HexTopology::revive_*): for undo.
   void revive_vertex(VertexHandle v, const Vec3& position, int label);
   void revive_edge(EdgeHandle e, VertexHandle a, VertexHandle b);
-  void revive_quad(QuadHandle q, const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e);
+  void revive_quad(QuadHandle q, const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e,
+                   int label);
   void revive_hex(HexHandle h, const std::array<VertexHandle, 8>& v, const std::array<QuadHandle, 6>& q, int label);
 
   /// Attaches a log that records every edit from now on (nullptr detaches). The mesh does not own it.
@@ -78,6 +85,7 @@ class HexMesh {
   // Labels are stored only once some label is not 0 (most meshes have none): empty means all 0.
   std::vector<int> vertex_labels_;
   std::vector<int> hex_labels_;
+  std::vector<int> quad_labels_;
   // A copy of a mesh does not record into the original's log.
   struct LogPointer {
     EditLog* log = nullptr;
