@@ -22,10 +22,9 @@ struct SkippedSection {
   std::size_t tokens_per_entry;
 };
 
-constexpr std::array<SkippedSection, 35> skipped_sections{{
+constexpr std::array<SkippedSection, 34> skipped_sections{{
     {"Edges", 3},
     {"Triangles", 4},
-    {"Quadrilaterals", 5},
     {"Tetrahedra", 5},
     {"Prisms", 7},
     {"Pyramids", 6},
@@ -106,6 +105,7 @@ class MeditReader {
     if (detail::iequals(keyword, "Dimension")) return read_dimension();
     if (detail::iequals(keyword, "Vertices")) return read_vertices();
     if (detail::iequals(keyword, "Hexahedra")) return read_hexahedra();
+    if (detail::iequals(keyword, "Quadrilaterals")) return read_quadrilaterals();
     if (const auto section = find_skipped_section(keyword)) return skip_section(*section);
     if (detail::iequals(keyword, "Identifier") || detail::iequals(keyword, "Geometry")) return skip_string(keyword);
     if (!looks_numeric(keyword))
@@ -151,30 +151,56 @@ class MeditReader {
     reserve_with_huge_pages(source_.hex_labels, first + count);
     for (std::size_t i = first; i < first + count; ++i) {
       std::array<std::uint32_t, 8> corners;
-      for (auto& corner : corners) corner = read_vertex_index(i);
+      for (auto& corner : corners) corner = read_vertex_index("hexahedron", i);
       source_.hexes.push_back(corners);
       source_.hex_labels.push_back(cursor_.read_integer<int>("a hexahedron ref"));
     }
   }
 
-  std::uint32_t read_vertex_index(std::size_t hex) {
+  // Boundary faces with their refs (boundary conditions): the refs become the labels of the mesh's quads on
+  // the same vertices (build_hex_mesh reports a face that is no quad of a hex).
+  void read_quadrilaterals() {
+    require_dimension("Quadrilaterals");
+    if (!quadrilaterals_seen_) quadrilaterals_line_ = cursor_.line();
+    quadrilaterals_seen_ = true;
+    const std::size_t count = cursor_.read_count("the number of quadrilaterals", min_entry_bytes(5));
+    const std::size_t first = source_.faces.size();
+    source_.faces.reserve(first + count);
+    source_.face_labels.reserve(first + count);
+    for (std::size_t i = first; i < first + count; ++i) {
+      std::array<std::uint32_t, 4> corners;
+      for (auto& corner : corners) corner = read_vertex_index("quadrilateral", i);
+      source_.faces.push_back(corners);
+      source_.face_labels.push_back(cursor_.read_integer<int>("a quadrilateral ref"));
+    }
+  }
+
+  std::uint32_t read_vertex_index(const char* element, std::size_t number) {
     const auto index = cursor_.read_integer<std::int64_t>("a vertex index");
-    if (index == 0) cursor_.fail(fmt::format("vertex index 0 in hexahedron {}: MEDIT indices are 1-based", hex + 1));
-    if (index < 0) cursor_.fail(fmt::format("negative vertex index {} in hexahedron {}", index, hex + 1));
+    if (index == 0)
+      cursor_.fail(fmt::format("vertex index 0 in {} {}: MEDIT indices are 1-based", element, number + 1));
+    if (index < 0) cursor_.fail(fmt::format("negative vertex index {} in {} {}", index, element, number + 1));
     const std::size_t limit = vertices_seen_ ? source_.points.size() : std::size_t{0xffffffffu};
     if (static_cast<std::uint64_t>(index) > limit)
-      cursor_.fail(fmt::format("vertex index {} in hexahedron {} is out of range: the file has {} vertices", index,
-                               hex + 1, source_.points.size()));
+      cursor_.fail(fmt::format("vertex index {} in {} {} is out of range: the file has {} vertices", index, element,
+                               number + 1, source_.points.size()));
     return static_cast<std::uint32_t>(index - 1);
   }
 
-  // Hexahedra may come before Vertices: their indices are then checked at the end.
+  // Hexahedra and Quadrilaterals may come before Vertices: their indices are then checked at the end.
   void check_deferred_indices() {
-    for (std::size_t i = 0; i < source_.hexes.size(); ++i)
-      for (std::uint32_t corner : source_.hexes[i])
+    check_deferred(source_.hexes, "hexahedron", hexahedra_line_);
+    check_deferred(source_.faces, "quadrilateral", quadrilaterals_line_);
+  }
+
+  template <std::size_t N>
+  void check_deferred(const std::vector<std::array<std::uint32_t, N>>& elements, const char* element,
+                      std::size_t line) {
+    for (std::size_t i = 0; i < elements.size(); ++i)
+      for (std::uint32_t corner : elements[i])
         if (corner >= source_.points.size())
-          cursor_.fail_at(hexahedra_line_, fmt::format("vertex index {} in hexahedron {} is out of range: the file has {} vertices",
-                                                       std::uint64_t{corner} + 1, i + 1, source_.points.size()));
+          cursor_.fail_at(line, fmt::format("vertex index {} in {} {} is out of range: the file has {} vertices",
+                                            std::uint64_t{corner} + 1, element, i + 1, source_.points.size()));
   }
 
   // Identifier and Geometry hold one string, in double quotes on one line (or a bare word); a '#' inside
@@ -209,7 +235,9 @@ class MeditReader {
   bool dimension_seen_ = false;
   bool vertices_seen_ = false;
   bool hexahedra_seen_ = false;
+  bool quadrilaterals_seen_ = false;
   std::size_t hexahedra_line_ = 0;
+  std::size_t quadrilaterals_line_ = 0;
 };
 
 }  // namespace
@@ -242,6 +270,14 @@ void write_medit_lists(std::ostream& out, const HexMeshSource& lists, const Writ
                    h[6] + 1, h[7] + 1, lists.hex_labels[i]);
     flush_buffer(out, buffer, flush_threshold);
     progress.item(lists.points.size() + i);
+  }
+  if (!lists.faces.empty()) {
+    fmt::format_to(to, "\nQuadrilaterals\n{}\n", lists.faces.size());
+    for (std::size_t i = 0; i < lists.faces.size(); ++i) {
+      const auto& f = lists.faces[i];
+      fmt::format_to(to, "{} {} {} {} {}\n", f[0] + 1, f[1] + 1, f[2] + 1, f[3] + 1, lists.face_labels[i]);
+      flush_buffer(out, buffer, flush_threshold);
+    }
   }
   fmt::format_to(to, "\nEnd\n");
   flush_buffer(out, buffer);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "io_test_helpers.h"
@@ -63,7 +64,11 @@ TEST(Medit, KeywordsAnyCaseCountsOnTheirOwnLinesCommentsAndSkippedSections) {
       "Triangles 1\n1 2 3 0\nEND\n";
   const ReadResult result = read_medit(text, "t.mesh");
   EXPECT_EQ(result.mesh.topology().num_hexes(), 1u);
-  EXPECT_EQ(result.report.skipped.at("medit Quadrilaterals"), 2u);
+  // The two Quadrilaterals are the hex's bottom and top faces: their refs label those quads.
+  EXPECT_FALSE(result.report.skipped.contains("medit Quadrilaterals"));
+  int labelled = 0;
+  for (QuadHandle q : result.mesh.topology().quads()) labelled += result.mesh.quad_label(q) == 5;
+  EXPECT_EQ(labelled, 2);
   EXPECT_EQ(result.report.skipped.at("medit Edges"), 2u);
   EXPECT_EQ(result.report.skipped.at("medit Corners"), 1u);
   EXPECT_EQ(result.report.skipped.at("medit Ridges"), 1u);
@@ -127,9 +132,10 @@ TEST(Medit, ReadsRockerarm) {
   const ReadResult result = read_medit(text, "rockerarm.mesh");
   EXPECT_EQ(result.mesh.topology().num_vertices(), 12751u);
   EXPECT_EQ(result.mesh.topology().num_hexes(), 10600u);
-  // The Quadrilaterals section's count is on the line after its keyword (line 12757).
-  EXPECT_EQ(result.report.skipped.size(), 1u);
-  EXPECT_GT(result.report.skipped.at("medit Quadrilaterals"), 0u);
+  // The Quadrilaterals section (its count on the line after its keyword, line 12757) is read: its 4076
+  // boundary faces all have ref 0 (counted with awk), so no quad gets a label and nothing is skipped.
+  EXPECT_TRUE(result.report.skipped.empty());
+  EXPECT_FALSE(result.mesh.has_quad_labels());
   EXPECT_FALSE(has_errors(result.report.findings));
 }
 
@@ -168,7 +174,9 @@ TEST(Medit, BadInputNamesTheLine) {
                      "unexpected end of file");
   expect_parse_error(read_medit, std::string("MeshVersionFormatted 1\nVertices\n1\n0 0 0 0\n"), 2, "before Dimension");
   expect_parse_error(read_medit, std::string("MeshVersionFormatted 1\nDimension 3\nQuadrilaterals 2\n1 2 3 4 0\nHexahedra 0\nEnd\n"), 5,
-                     "expected a number in Quadrilaterals");
+                     "expected a vertex index");
+  expect_parse_error(read_medit, std::string("MeshVersionFormatted 1\nDimension 3\nQuadrilaterals 1\n0 1 2 3 7\nEnd\n"), 4,
+                     "vertex index 0 in quadrilateral 1: MEDIT indices are 1-based");
   expect_parse_error(read_medit, std::string("\x01\x02\xff garbage\0\0", 14), 1, "not a MEDIT");
 }
 
@@ -177,6 +185,49 @@ TEST(Medit, HexahedraBeforeVerticesAreCheckedAtTheEnd) {
       "MeshVersionFormatted 1\nDimension 3\nHexahedra\n1\n1 2 3 4 5 6 7 9 0\n"
       "Vertices\n8\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\nEnd\n";
   expect_parse_error(read_medit, text, 3, "vertex index 9 in hexahedron 1 is out of range");
+}
+
+// Boundary faces with refs, written by hand: a 2x1x1 block's x = 0 face (ref 3) and x = 2 face (ref 4).
+// Each ref labels the boundary quad on those 4 vertices, a face on no hex is reported, and a written file
+// holds them as a Quadrilaterals section that reads back to the same labels.
+TEST(Medit, QuadrilateralRefsLabelTheBoundaryQuadsAndRoundTrip) {
+  const std::string text =
+      "MeshVersionFormatted 2\nDimension 3\nVertices\n12\n"
+      "0 0 0 0\n1 0 0 0\n2 0 0 0\n0 1 0 0\n1 1 0 0\n2 1 0 0\n0 0 1 0\n1 0 1 0\n2 0 1 0\n0 1 1 0\n1 1 1 0\n2 1 1 0\n"
+      "Hexahedra\n2\n1 2 5 4 7 8 11 10 1\n2 3 6 5 8 9 12 11 1\n"
+      "Quadrilaterals\n3\n1 4 10 7 3\n3 9 12 6 4\n1 3 9 7 8\nEnd\n";  // the third is no face of a hex
+  const ReadResult result = read_medit(text, "block.mesh");
+  const HexMesh& mesh = result.mesh;
+  std::map<double, int> label_at_x;  // boundary quads with all 4 corners at one x
+  for (QuadHandle q : mesh.topology().boundary_quads()) {
+    const auto v = mesh.topology().quad_vertices(q);
+    const double x = mesh.position(v[0]).x();
+    bool flat = true;
+    for (VertexHandle u : v) flat = flat && mesh.position(u).x() == x;
+    if (flat) label_at_x[x] = mesh.quad_label(q);
+    else EXPECT_EQ(mesh.quad_label(q), 0);
+  }
+  EXPECT_EQ(label_at_x, (std::map<double, int>{{0.0, 3}, {2.0, 4}}));
+  ASSERT_EQ(result.report.findings.size(), 1u);
+  EXPECT_EQ(result.report.findings[0].code, "face-not-on-mesh");
+  EXPECT_NE(result.report.findings[0].message.find("face 2 of the input (label 8)"), std::string::npos);
+
+  std::ostringstream written;
+  write_medit(written, mesh);
+  EXPECT_NE(written.str().find("Quadrilaterals\n2\n"), std::string::npos);
+  const ReadResult again = read_medit(written.str(), "again.mesh");
+  EXPECT_TRUE(again.report.findings.empty());
+  std::multiset<int> labels;
+  for (QuadHandle q : again.mesh.topology().quads())
+    if (again.mesh.quad_label(q) != 0) labels.insert(again.mesh.quad_label(q));
+  EXPECT_EQ(labels, (std::multiset<int>{3, 4}));
+}
+
+TEST(Medit, QuadrilateralsBeforeVerticesAreCheckedAtTheEnd) {
+  const std::string text =
+      "MeshVersionFormatted 1\nDimension 3\nQuadrilaterals\n1\n1 2 3 99 2\nHexahedra\n1\n1 2 3 4 5 6 7 8 0\n"
+      "Vertices\n8\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\nEnd\n";
+  expect_parse_error(read_medit, text, 3, "vertex index 99 in quadrilateral 1 is out of range");
 }
 
 }  // namespace

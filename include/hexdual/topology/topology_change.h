@@ -5,6 +5,7 @@
 // surviving hexes whose quads were replaced.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "hexdual/topology/handles.h"
@@ -17,6 +18,9 @@ struct TopologyChange {
   std::vector<QuadHandle> created_quads, deleted_quads;
   std::vector<HexHandle> created_hexes, deleted_hexes;
   std::vector<HexHandle> modified_hexes;
+  /// Labelled quads (boundary conditions) whose label the edit could not carry to a successor
+  /// (carry_quad_labels): callers warn about them.
+  std::size_t lost_quad_labels = 0;
 };
 
 }  // namespace hexdual

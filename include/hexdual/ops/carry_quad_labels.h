@@ -1,0 +1,23 @@
+// carry_quad_labels: keeps boundary-face labels (boundary conditions) on the boundary through an edit.
+//
+// Operations rebuild quads: an atomic pillow on a boundary quad puts a new quad on the boundary and turns the
+// old one inward; its inverse and the flips delete boundary quads and make new ones on the same vertices.
+// After such an edit, read from its EditLog, every quad now on the boundary that the edit made or touched
+// and that has no label takes the label of a quad on the same 4 vertices that the edit deleted or turned
+// inward (which then drops it: the label belongs to the boundary). A labelled quad deleted without such a
+// successor (an open-collapse merged its vertices, a face shrink removed an interior quad that labelled an
+// internal surface) loses its label; the count is returned so that callers can say so.
+#pragma once
+
+#include <cstddef>
+
+#include "hexdual/mesh/edit_log.h"
+#include "hexdual/mesh/hex_mesh.h"
+
+namespace hexdual {
+
+/// Carries labels as above, recording the relabelling in the mesh's attached log; returns how many labelled
+/// quads lost their label. Does nothing (and allocates nothing) when the mesh has no quad labels.
+std::size_t carry_quad_labels(HexMesh& mesh, const EditLog& log);
+
+}  // namespace hexdual
