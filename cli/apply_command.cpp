@@ -87,6 +87,7 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
         for (const EntitySelector& selector : call.arguments) warn_if_point_is_far(mesh, selector, where(call, *script));
         warn_if_shrink_has_no_valid_geometry(mesh, call, where(call, *script));
         const TopologyChange change = apply_operation(mesh, call);
+        warn_about_lost_quad_labels(change, fmt::format("{}: {}", where(call, *script), call.text));
         for (HexHandle h : touched_hexes(mesh.topology(), change)) touched.push_back(h);
         say(options, fmt::format("{}: {} (+{} -{} hexes, +{} -{} quads)\n", where(call, *script), call.text,
                                  change.created_hexes.size(), change.deleted_hexes.size(), change.created_quads.size(),

@@ -122,6 +122,12 @@ void warn_about_read_findings(const std::filesystem::path& path, const ReadResul
                path.string(), count - shown);
 }
 
+void warn_about_lost_quad_labels(const TopologyChange& change, const std::string& where) {
+  if (change.lost_quad_labels == 0) return;
+  fmt::print(stderr, "hexdual: warning: {}: the label of {} was dropped: no quad on the same 4 vertices is left\n",
+             where, change.lost_quad_labels == 1 ? std::string("a labelled quad") : counted(change.lost_quad_labels, "", "labelled quads"));
+}
+
 void check_output_path(const std::filesystem::path& path, const std::string& option) {
   try {
     (void)format_for_path(path);

@@ -81,6 +81,9 @@ void warn_about_read_findings(const std::filesystem::path& path, const ReadResul
 /// Checks, before any work is done, that a mesh can be written to `path`: a name with a known extension of a
 /// writable format, not a folder, in a folder that exists. Throws CliError(exit_bad_input) naming `option`.
 void check_output_path(const std::filesystem::path& path, const std::string& option);
+/// Warns on stderr ("hexdual: warning: WHERE: ...") when an operation could not carry the labels of some
+/// quads (boundary conditions) to successors (TopologyChange::lost_quad_labels).
+void warn_about_lost_quad_labels(const TopologyChange& change, const std::string& where);
 /// Writes a mesh; a refused state is CliError(exit_failed), an I/O error CliError(exit_bad_input).
 void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const GlobalOptions& options,
                const WriteOptions& write_options = {});

@@ -189,6 +189,7 @@ void run_flip(const FlipArguments& args, const GlobalOptions& options) {
   }
   for (std::size_t i = 0; i < result.steps.size(); ++i)
     say(options, fmt::format("step {}: {}   ({})\n", i + 1, format_recipe_step(recipe.steps[i]), result.steps[i]));
+  warn_about_lost_quad_labels(result.change, "flip " + args.from);
   if (args.smooth) say(options, smooth_report_text(smooth_mesh(mesh, result.hexes, false, args.smoothing, options)));
   save_mesh(args.output, mesh, options);
   say(options, fmt::format("flipped {} into {}: {} replaced by {}; wrote {} ({})\n", args.from,

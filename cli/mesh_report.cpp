@@ -23,10 +23,36 @@ std::vector<Finding> all_findings(const MeshReport& report) {
   return findings;
 }
 
+template <class Range, class Label>
+std::map<int, std::size_t> label_counts(const Range& handles, Label label_of) {
+  std::map<int, std::size_t> counts;
+  for (auto h : handles)
+    if (const int label = label_of(h); label != 0) ++counts[label];
+  return counts;
+}
+
+nlohmann::json label_counts_json(const std::map<int, std::size_t>& counts) {
+  nlohmann::json result = nlohmann::json::object();
+  for (const auto& [label, count] : counts) result[std::to_string(label)] = count;
+  return result;
+}
+
+std::string label_counts_text(const std::string& what, const std::map<int, std::size_t>& counts) {
+  if (counts.empty()) return "";
+  std::string text = "labels of " + what + " (label: how many):";
+  for (const auto& [label, count] : counts) text += fmt::format(" {}: {}", label, count);
+  return text + "\n";
+}
+
 }  // namespace
 
 MeshReport make_mesh_report(const ReadResult& read) {
   MeshReport report;
+  const HexMesh& mesh = read.mesh;
+  const HexTopology& t = mesh.topology();
+  report.vertex_labels = label_counts(t.vertices(), [&](VertexHandle v) { return mesh.vertex_label(v); });
+  report.quad_labels = label_counts(t.quads(), [&](QuadHandle q) { return mesh.quad_label(q); });
+  report.hex_labels = label_counts(t.hexes(), [&](HexHandle h) { return mesh.hex_label(h); });
   report.validation = validate(read.mesh);
   report.read = read.report;
   report.valid = report.validation.valid && !has_errors(read.report.findings);
@@ -77,6 +103,10 @@ nlohmann::json mesh_report_json(const MeshReport& report) {
             {"inverted", s.quality.num_inverted},
             {"degenerate", s.quality.num_degenerate}}},
           {"skipped", report.read.skipped},
+          {"labels",
+           {{"vertices", label_counts_json(report.vertex_labels)},
+            {"quads", label_counts_json(report.quad_labels)},
+            {"hexes", label_counts_json(report.hex_labels)}}},
           {"finding_counts", counts},
           {"findings", findings_json(all_findings(report))}};
   if (!report.quality.empty()) result["quality"] = quality_json(report.quality);
@@ -108,6 +138,9 @@ std::string mesh_report_text(const MeshReport& report) {
     for (const MeasureSummary& summary : report.quality)
       if (summary.measure == HexMeasure::scaled_jacobian) text += histogram_text(summary);
   }
+  text += label_counts_text("vertices", report.vertex_labels);
+  text += label_counts_text("quads", report.quad_labels);
+  text += label_counts_text("hexes", report.hex_labels);
   for (const auto& [what, count] : report.read.skipped) text += fmt::format("skipped {} x {}\n", count, what);
   text += fmt::format("valid {}\n", report.valid ? "yes" : "no");
   for (const CodeCount& c : report.validation.counts)

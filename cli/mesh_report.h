@@ -1,6 +1,7 @@
 // What `info` and `validate` say about a mesh: the reader's findings and the validator's, as text or JSON.
 #pragma once
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
@@ -19,6 +20,8 @@ struct MeshReport {
   bool valid = false;  ///< the validator says valid and the reader left nothing out
   /// The summaries of the quality measures, when the caller asked for them (info does, validate does not).
   std::vector<MeasureSummary> quality;
+  /// How many vertices, quads (boundary conditions) and hexes (materials) carry each label other than 0.
+  std::map<int, std::size_t> vertex_labels, quad_labels, hex_labels;
 };
 
 [[nodiscard]] MeshReport make_mesh_report(const ReadResult& read);
