@@ -49,11 +49,13 @@ std::set<QuadHandle> touched_quads(const EditLog& log) {
   return quads;
 }
 
-// A label that may move to the boundary: from a quad that is gone (kept = invalid) or turned inward.
-struct LabelSource {
-  int label = 0;
-  QuadHandle kept;
-  bool used = false;  // its label went to a boundary quad
+// The labels that may move to a successor at one vertex set: of quads the run deleted (that existed before
+// it), and of a quad it turned inward (kept), which gives its label only to a boundary quad.
+struct LabelSources {
+  std::vector<int> deleted;  // labels not yet given to a successor
+  std::size_t deleted_before_run = 0;
+  int inward_label = 0;
+  QuadHandle inward;
 };
 
 }  // namespace
@@ -61,38 +63,67 @@ struct LabelSource {
 std::size_t carry_quad_labels(HexMesh& mesh, const EditLog& log) {
   if (!mesh.has_quad_labels()) return 0;
   const HexTopology& t = mesh.topology();
-  // The label each deleted quad had when it was deleted (the last deletion counts).
-  std::map<VertexKey, LabelSource> sources;
-  std::map<QuadHandle, VertexKey> deleted;
-  for (const Edit& edit : log.edits())
-    if (edit.kind == Edit::Kind::delete_quad && edit.new_label != 0 && !t.is_alive(QuadHandle(edit.index))) {
-      sources[sorted_key(edit.vertices)] = LabelSource{edit.new_label, QuadHandle(), false};
-      deleted[QuadHandle(edit.index)] = sorted_key(edit.vertices);
-    }
+  std::set<QuadHandle> created, relabelled;  // in the run: made, or given a label (an inner step's carry)
+  std::map<VertexKey, LabelSources> sources;
+  for (const Edit& edit : log.edits()) {
+    if (edit.kind == Edit::Kind::add_quad) created.insert(QuadHandle(edit.index));
+    if (edit.kind == Edit::Kind::set_quad_label && edit.new_label != 0) relabelled.insert(QuadHandle(edit.index));
+    if (edit.kind != Edit::Kind::delete_quad || edit.new_label == 0 || t.is_alive(QuadHandle(edit.index))) continue;
+    LabelSources& at = sources[sorted_key(edit.vertices)];
+    at.deleted.push_back(edit.new_label);
+    at.deleted_before_run += !created.contains(QuadHandle(edit.index));
+  }
   const std::set<QuadHandle> touched = touched_quads(log);
-  std::vector<QuadHandle> targets;
+  std::vector<QuadHandle> boundary_targets, interior_targets;
   for (QuadHandle q : touched) {
     if (!t.is_alive(q)) continue;
-    if (t.num_quad_hexes(q) == 1 && mesh.quad_label(q) == 0) targets.push_back(q);
-    else if (t.num_quad_hexes(q) == 2 && mesh.quad_label(q) != 0)
-      sources.try_emplace(sorted_key(t, q), LabelSource{mesh.quad_label(q), q, false});
+    const bool boundary = t.num_quad_hexes(q) == 1;
+    if (mesh.quad_label(q) == 0) {
+      (boundary ? boundary_targets : interior_targets).push_back(q);
+    } else if (!boundary) {
+      LabelSources& at = sources[sorted_key(t, q)];
+      if (!at.inward.is_valid()) {
+        at.inward_label = mesh.quad_label(q);
+        at.inward = q;
+      }
+    }
   }
-  for (QuadHandle q : targets) {
-    const auto source = sources.find(sorted_key(t, q));
-    if (source == sources.end()) continue;
-    mesh.set_quad_label(q, source->second.label);
-    if (source->second.kept.is_valid() && !source->second.used) mesh.set_quad_label(source->second.kept, 0);
-    source->second.used = true;
+  // Boundary quads first (from a deleted quad, else from one turned inward), then interior ones (an
+  // internal surface rebuilt by the run) from deleted quads only.
+  for (QuadHandle q : boundary_targets) {
+    const auto at = sources.find(sorted_key(t, q));
+    if (at == sources.end()) continue;
+    if (!at->second.deleted.empty()) {
+      mesh.set_quad_label(q, at->second.deleted.back());
+      at->second.deleted.pop_back();
+      relabelled.insert(q);
+    } else if (at->second.inward.is_valid()) {
+      mesh.set_quad_label(q, at->second.inward_label);
+      mesh.set_quad_label(at->second.inward, 0);
+      at->second.inward = QuadHandle();
+    }
   }
-  // Lost: the vertex sets of deleted labelled quads that no live quad labels now (a label carried by an
-  // inner step of a composed edit, a flip, is on a quad made then and is not lost).
-  std::set<VertexKey> labelled_now;
+  for (QuadHandle q : interior_targets) {
+    const auto at = sources.find(sorted_key(t, q));
+    if (at == sources.end() || at->second.deleted.empty()) continue;
+    mesh.set_quad_label(q, at->second.deleted.back());
+    at->second.deleted.pop_back();
+    relabelled.insert(q);
+  }
+  // Lost: labels of quads that existed before the run, were deleted and went to no quad now alive. A label
+  // that this carry or an inner step's (of a composed run, a flip) gave on lives on a quad made or
+  // relabelled in the run.
+  std::map<VertexKey, std::size_t> labelled_made;
   for (QuadHandle q : touched)
-    if (t.is_alive(q) && mesh.quad_label(q) != 0) labelled_now.insert(sorted_key(t, q));
-  std::set<VertexKey> lost;
-  for (const auto& [quad, key] : deleted)
-    if (!labelled_now.contains(key)) lost.insert(key);
-  return lost.size();
+    if (t.is_alive(q) && mesh.quad_label(q) != 0 && (created.contains(q) || relabelled.contains(q)))
+      ++labelled_made[sorted_key(t, q)];
+  std::size_t lost = 0;
+  for (const auto& [key, at] : sources) {
+    const auto made = labelled_made.find(key);
+    const std::size_t successors = made == labelled_made.end() ? 0 : made->second;
+    if (at.deleted_before_run > successors) lost += at.deleted_before_run - successors;
+  }
+  return lost;
 }
 
 }  // namespace hexdual

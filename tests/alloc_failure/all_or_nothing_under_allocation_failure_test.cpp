@@ -131,11 +131,30 @@ TEST(AllocationFailure, AFlipChangesNothingWhenAnAllocationFails) {
   EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { (void)apply_flip(m, places.front()); }), 10u);
 }
 
+// With boundary-face labels the operations also carry them (carry_quad_labels allocates inside the run).
+TEST(AllocationFailure, OperationsOnAMeshWithQuadLabelsChangeNothingWhenAnAllocationFails) {
+  HexMesh mesh = grid3();
+  int label = 0;
+  for (QuadHandle q : mesh.topology().boundary_quads()) mesh.set_quad_label(q, ++label);
+  const QuadHandle boundary = mesh.topology().boundary_quads().front();
+  TopologyChange ap;
+  EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { ap = atomic_pillow(m, boundary); }), 10u);
+  EXPECT_EQ(ap.lost_quad_labels, 0u);
+  const HexHandle pillow = ap.created_hexes.front();
+  EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { atomic_pillow_inverse(m, pillow); }), 0u);
+  HexMesh side = make_bern_flip_side("02");
+  for (QuadHandle q : side.topology().boundary_quads()) side.set_quad_label(q, 1 + static_cast<int>(q.index()));
+  const std::vector<FlipPlace> places = find_flip_places(side, "02");
+  ASSERT_EQ(places.size(), 1u);
+  EXPECT_GT(expect_all_or_nothing(side, [&](HexMesh& m) { (void)apply_flip(m, places.front()); }), 10u);
+}
+
 TEST(AllocationFailure, CompactionChangesNothingWhenAnAllocationFails) {
   // After an FS and an AP^-1 there are dead slots to compact away; labels ride along.
   HexMesh mesh = grid3();
   mesh.set_hex_label(HexHandle(5), 7);
   mesh.set_vertex_label(VertexHandle(9), 3);
+  mesh.set_quad_label(mesh.topology().boundary_quads().back(), 4);
   const TopologyChange ap = atomic_pillow(mesh, quad_between(mesh, HexHandle(13), HexHandle(14)));
   (void)atomic_pillow_inverse(mesh, ap.created_hexes.front());
   (void)face_shrink(mesh, quad_between(mesh, HexHandle(4), HexHandle(13)));

@@ -24,25 +24,30 @@ H random_live(const Range& range, std::mt19937_64& rng) {
   return live[std::uniform_int_distribution<std::size_t>(0, live.size() - 1)(rng)];
 }
 
-// One random operation at a random place; returns whether it was applied.
-bool random_operation(HexMesh& mesh, std::mt19937_64& rng) {
+// One random operation at a random place, and what it changed.
+TopologyChange random_change(HexMesh& mesh, std::mt19937_64& rng) {
   const HexTopology& t = mesh.topology();
   const int kind = std::uniform_int_distribution<int>(0, 5)(rng);
   switch (kind) {
-    case 0: atomic_pillow(mesh, random_live<QuadHandle>(t.quads(), rng)); return true;
-    case 1: face_shrink(mesh, random_live<QuadHandle>(t.quads(), rng)); return true;
-    case 2: atomic_pillow_inverse(mesh, random_live<HexHandle>(t.hexes(), rng)); return true;
-    case 3: face_shrink_inverse(mesh, random_live<QuadHandle>(t.quads(), rng)); return true;
+    case 0: return atomic_pillow(mesh, random_live<QuadHandle>(t.quads(), rng));
+    case 1: return face_shrink(mesh, random_live<QuadHandle>(t.quads(), rng));
+    case 2: return atomic_pillow_inverse(mesh, random_live<HexHandle>(t.hexes(), rng));
+    case 3: return face_shrink_inverse(mesh, random_live<QuadHandle>(t.quads(), rng));
     default: {
       // Two quads around a random edge (opposite, or neighbours): every OC form gets tried.
       const EdgeStar star = t.edge_star(random_live<EdgeHandle>(t.edges(), rng));
       if (star.quads.size() < 2) throw OperationError("test", "no-pair", "edge with one quad");
       const std::size_t i = std::uniform_int_distribution<std::size_t>(0, star.quads.size() - 1)(rng);
       const std::size_t j = std::uniform_int_distribution<std::size_t>(0, star.quads.size() - 1)(rng);
-      open_collapse(mesh, star.quads[i], star.quads[j]);
-      return true;
+      return open_collapse(mesh, star.quads[i], star.quads[j]);
     }
   }
+}
+
+// One random operation at a random place; returns whether it was applied.
+bool random_operation(HexMesh& mesh, std::mt19937_64& rng) {
+  (void)random_change(mesh, rng);
+  return true;
 }
 
 TEST(RandomOperations, KeepIncidencesConsistentAndRefusalsChangeNothing) {
@@ -73,6 +78,43 @@ TEST(RandomOperations, KeepIncidencesConsistentAndRefusalsChangeNothing) {
   // Both outcomes must actually occur for the test to mean anything.
   EXPECT_GT(applied, 200);
   EXPECT_GT(refused, 200);
+}
+
+// With every boundary quad labelled: each label is either carried to one quad or counted as lost, never
+// copied; labelled quads are live; a refusal changes no label (the fingerprint holds them).
+TEST(RandomOperations, CarryQuadLabelsOrCountThemAsLost) {
+  std::mt19937_64 rng(20261218);
+  int applied = 0, lost = 0;
+  const auto labelled = [](const HexMesh& mesh) {
+    std::size_t n = 0;
+    for (QuadHandle q : mesh.topology().quads()) n += mesh.quad_label(q) != 0;
+    return n;
+  };
+  for (int round = 0; round < 30; ++round) {
+    HexMesh mesh = make_grid({.nx = 2 + round % 3, .ny = 2, .nz = 2, .jitter = 0.1,
+                              .seed = static_cast<std::uint64_t>(round)});
+    int label = 0;
+    for (QuadHandle q : mesh.topology().boundary_quads()) mesh.set_quad_label(q, ++label);
+    for (int step = 0; step < 40; ++step) {
+      const std::string before = test::fingerprint(mesh);
+      const std::size_t labelled_before = labelled(mesh);
+      TopologyChange change;
+      try {
+        change = random_change(mesh, rng);
+      } catch (const OperationError&) {
+        ASSERT_EQ(test::fingerprint(mesh), before);
+        continue;
+      }
+      ++applied;
+      lost += static_cast<int>(change.lost_quad_labels);
+      const std::size_t labelled_after = labelled(mesh);
+      ASSERT_LE(labelled_after, labelled_before) << "a label was copied";
+      ASSERT_GE(labelled_after + change.lost_quad_labels, labelled_before) << "a label vanished uncounted";
+      ASSERT_TRUE(test::broken_incidences(mesh).empty());
+    }
+  }
+  EXPECT_GT(applied, 200);
+  EXPECT_GT(lost, 0);  // some operations (open-collapses merging boundary vertices) do lose labels
 }
 
 TEST(RandomOperations, OnTheRealMeshes) {
