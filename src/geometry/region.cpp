@@ -63,6 +63,24 @@ std::vector<Vec3> sliding_directions(const std::vector<Vec3>& normals, double co
   return {};
 }
 
+// A boundary vertex on the outline of a labelled boundary region (a boundary condition) may only slide
+// along that outline, so that smoothing keeps the outline: along the straight line its two outline edges
+// make, when that line also lies in the directions the geometry allows; else (a junction of outlines, a
+// bend, an outline across a crease) it stays put.
+std::vector<Vec3> along_label_outline(const HexMesh& mesh, VertexHandle v, const std::vector<VertexHandle>& outline,
+                                      const std::vector<Vec3>& directions, double cos_feature) {
+  if (outline.size() != 2 || directions.empty()) return {};
+  const Vec3 a = mesh.position(outline[0]) - mesh.position(v);
+  const Vec3 b = mesh.position(outline[1]) - mesh.position(v);
+  if (!(a.norm() > 0.0 && b.norm() > 0.0)) return {};
+  if (a.normalized().dot(-b.normalized()) < cos_feature) return {};  // the outline bends here
+  const Vec3 line = (a.normalized() - b.normalized()).normalized();
+  Vec3 allowed = Vec3::Zero();  // the line's part in the directions the geometry allows
+  for (const Vec3& d : directions) allowed += line.dot(d) * d;
+  if (allowed.norm() < cos_feature) return {};
+  return {allowed.normalized()};
+}
+
 }  // namespace
 
 std::vector<HexHandle> grow_by_rings(const HexTopology& topology, std::span<const HexHandle> seeds, int rings) {
@@ -117,20 +135,31 @@ SmoothingRegion make_region(const HexMesh& mesh, std::span<const HexHandle> seed
     bool fixed = false;
     bool boundary = false;
     std::vector<Vec3> normals;
+    std::vector<VertexHandle> outline;  // neighbours along edges between boundary quads of different labels
   };
   std::unordered_map<std::uint32_t, VertexInfo> vertices;
+  std::unordered_map<EdgeHandle, std::vector<int>> boundary_edge_labels;  // with quad labels only
   for (HexHandle h : region.hexes) {
     const bool distinct = has_distinct_corners(topology, h);
     for (VertexHandle v : topology.hex_vertices(h)) vertices[v.index()].fixed |= !distinct;
     for (int face = 0; face < 6; ++face) {
-      if (!topology.is_boundary(topology.hex_quads(h)[face])) continue;
+      const QuadHandle q = topology.hex_quads(h)[face];
+      if (!topology.is_boundary(q)) continue;
       const std::optional<Vec3> normal = outward_normal(mesh, h, face);
       for (VertexHandle v : hex_face_vertices(topology, h, face)) {
         VertexInfo& info = vertices[v.index()];
         info.boundary = true;
         if (normal) info.normals.push_back(*normal);
       }
+      if (mesh.has_quad_labels())
+        for (EdgeHandle e : topology.quad_edges(q)) boundary_edge_labels[e].push_back(mesh.quad_label(q));
     }
+  }
+  for (const auto& [e, labels] : boundary_edge_labels) {
+    if (std::ranges::all_of(labels, [&](int label) { return label == labels.front(); })) continue;
+    const auto ends = topology.edge_vertices(e);
+    vertices[ends[0].index()].outline.push_back(ends[1]);
+    vertices[ends[1].index()].outline.push_back(ends[0]);
   }
   const double cos_feature = std::cos(options.feature_angle_degrees * std::numbers::pi / 180.0);
   for (auto& [index, info] : vertices) {
@@ -142,6 +171,7 @@ SmoothingRegion make_region(const HexMesh& mesh, std::span<const HexHandle> seed
       region.free_vertices.push_back(v);
     } else if (options.slide_boundary) {
       std::vector<Vec3> directions = sliding_directions(info.normals, cos_feature);
+      if (!info.outline.empty()) directions = along_label_outline(mesh, v, info.outline, directions, cos_feature);
       if (!directions.empty()) region.sliding_vertices.push_back({v, std::move(directions)});
     }
   }

@@ -136,6 +136,37 @@ TEST(SmoothingRegion, SlidingFollowsFacesAndEdgesAndFixesCorners) {
   EXPECT_TRUE(whole_mesh_region(mesh).sliding_vertices.empty());  // fixed by default
 }
 
+// The top of a 4x4x1 grid in two labelled halves (x < 2: label 1, x > 2: label 2), counted by hand: the 3
+// vertices inside the outline x = 2 slide only along it (y), the other 6 inside the top in its plane, and
+// the outline's two ends (where it meets the unlabelled sides) are fixed.
+TEST(SmoothingRegion, SlidingKeepsTheOutlineBetweenQuadLabels) {
+  HexMesh mesh = make_grid({.nx = 4, .ny = 4, .nz = 1});
+  for (QuadHandle q : mesh.topology().boundary_quads()) {
+    const Vec3 c = mesh.centroid(q);
+    if (c.z() == 1.0) mesh.set_quad_label(q, c.x() < 2.0 ? 1 : 2);
+  }
+  const SmoothingRegion region = whole_mesh_region(mesh, {.slide_boundary = true});
+  std::size_t on_outline = 0, in_top = 0;
+  for (const SlidingVertex& s : region.sliding_vertices) {
+    const Vec3 p = mesh.position(s.vertex);
+    if (p.z() != 1.0 || p.x() == 0.0 || p.x() == 4.0 || p.y() == 0.0 || p.y() == 4.0) continue;
+    if (p.x() == 2.0) {
+      ASSERT_EQ(s.directions.size(), 1u) << p.transpose();
+      EXPECT_NEAR(std::abs(s.directions[0].y()), 1.0, 1e-12);
+      ++on_outline;
+    } else {
+      EXPECT_EQ(s.directions.size(), 2u) << p.transpose();
+      ++in_top;
+    }
+  }
+  EXPECT_EQ(on_outline, 3u);
+  EXPECT_EQ(in_top, 6u);
+  for (const SlidingVertex& s : region.sliding_vertices) {
+    const Vec3 p = mesh.position(s.vertex);
+    EXPECT_FALSE(p.z() == 1.0 && p.x() == 2.0 && (p.y() == 0.0 || p.y() == 4.0)) << "an outline end slides";
+  }
+}
+
 TEST(SmoothRegion, UnfoldsAFoldedGridBackToCubes) {
   HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
   // Push interior vertex (1,1,1) through to beyond (2,2,2): several hexes fold.

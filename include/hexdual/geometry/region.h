@@ -15,6 +15,11 @@
 // moves along the line through it in the direction n1 x n2 (1 degree of freedom). Three or more: a corner,
 // fixed. Moving in a tangent plane keeps a planar boundary exactly; on a curved one the vertex leaves the
 // surface by about d^2 / (2R) for a move d on a surface of radius R.
+//
+// Quad labels (boundary conditions) are kept too: a vertex on the outline between boundary quads of
+// different labels slides only along that outline, where it is straight and lies in the directions above;
+// at a junction or bend of outlines it is fixed. So sliding never moves a labelled region's outline off its
+// line, and the labels of the boundary quads keep meaning the same surface.
 #pragma once
 
 #include <cstdint>
