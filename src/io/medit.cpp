@@ -22,7 +22,7 @@ struct SkippedSection {
   std::size_t tokens_per_entry;
 };
 
-constexpr std::array<SkippedSection, 34> skipped_sections{{
+constexpr std::array<SkippedSection, 25> skipped_sections{{
     {"Edges", 3},
     {"Triangles", 4},
     {"Tetrahedra", 5},
@@ -36,15 +36,6 @@ constexpr std::array<SkippedSection, 34> skipped_sections{{
     {"RequiredQuadrilaterals", 1},
     {"RequiredTetrahedra", 1},
     {"RequiredHexahedra", 1},
-    {"VertexOnGeometricVertex", 2},
-    {"VertexOnGeometricEdge", 3},
-    {"VertexOnGeometricTriangle", 4},
-    {"VertexOnGeometricQuadrilateral", 4},
-    {"EdgeOnGeometricEdge", 2},
-    {"TriangleOnGeometricTriangle", 2},
-    {"TriangleOnGeometricQuadrilateral", 2},
-    {"QuadrilateralOnGeometricTriangle", 2},
-    {"QuadrilateralOnGeometricQuadrilateral", 2},
     {"Normals", 3},
     {"Tangents", 3},
     {"NormalAtVertices", 2},
@@ -62,6 +53,23 @@ constexpr std::array<SkippedSection, 34> skipped_sections{{
 std::optional<SkippedSection> find_skipped_section(std::string_view keyword) {
   for (const SkippedSection& section : skipped_sections)
     if (detail::iequals(section.keyword, keyword)) return section;
+  return std::nullopt;
+}
+
+// Links to the geometry, in MEDIT's singular names and libMeshb's plural ones. Their entries differ in
+// size between the MEDIT manual and libMeshb's versions (VertexOnGeometricEdge: 3 numbers in MEDIT, 4 in
+// libMeshb), so the size is taken from the first entry's line: 2 to 5 numbers.
+constexpr std::array<std::string_view, 14> geometry_link_sections{{
+    "VertexOnGeometricVertex", "VertexOnGeometricEdge", "VertexOnGeometricTriangle",
+    "VertexOnGeometricQuadrilateral", "EdgeOnGeometricEdge", "TriangleOnGeometricTriangle",
+    "TriangleOnGeometricQuadrilateral", "QuadrilateralOnGeometricTriangle", "QuadrilateralOnGeometricQuadrilateral",
+    "VerticesOnGeometricVertices", "VerticesOnGeometricEdges", "VerticesOnGeometricTriangles",
+    "VerticesOnGeometricQuadrilaterals", "EdgesOnGeometricEdges",
+}};
+
+std::optional<std::string_view> find_geometry_link_section(std::string_view keyword) {
+  for (std::string_view section : geometry_link_sections)
+    if (detail::iequals(section, keyword)) return section;
   return std::nullopt;
 }
 
@@ -107,6 +115,7 @@ class MeditReader {
     if (detail::iequals(keyword, "Hexahedra")) return read_hexahedra();
     if (detail::iequals(keyword, "Quadrilaterals")) return read_quadrilaterals();
     if (const auto section = find_skipped_section(keyword)) return skip_section(*section);
+    if (const auto section = find_geometry_link_section(keyword)) return skip_geometry_links(*section);
     if (detail::iequals(keyword, "Identifier") || detail::iequals(keyword, "Geometry")) return skip_string(keyword);
     if (!looks_numeric(keyword))
       cursor_.fail("unknown MEDIT keyword '" + TextCursor::printable(keyword) + "' (its entry size is unknown)");
@@ -227,6 +236,45 @@ class MeditReader {
                                  i / section.tokens_per_entry + 1, count, TextCursor::printable(token)));
     }
     if (count > 0) report_.skipped["medit " + std::string(section.keyword)] += count;
+  }
+
+  // A geometry-link section: its count, then entries of as many numbers as the first entry's line holds.
+  void skip_geometry_links(std::string_view keyword) {
+    const std::size_t count = cursor_.read_count("the number of " + std::string(keyword), min_entry_bytes(2));
+    if (count == 0) return;
+    std::size_t line = cursor_.line();
+    std::string_view first = cursor_.rest_of_line();  // the first entry may follow the count on its line
+    if (is_blank(first) && !cursor_.at_end()) {         // else it starts the next line that is not blank
+      line = cursor_.line();
+      first = cursor_.rest_of_line();
+    }
+    std::size_t size = 0;
+    for (std::string_view rest = first; !is_blank(rest);) {
+      rest.remove_prefix(std::min(rest.find_first_not_of(" \t"), rest.size()));
+      const std::string_view token = rest.substr(0, rest.find_first_of(" \t"));
+      if (token.empty() || token.front() == '#') break;
+      if (!looks_numeric(token))
+        cursor_.fail_at(line, fmt::format("expected a number in {} (entry 1 of {}), found '{}'", keyword, count,
+                                          TextCursor::printable(token)));
+      ++size;
+      rest.remove_prefix(token.size());
+    }
+    if (size < 2 || size > 5)
+      cursor_.fail_at(line, fmt::format("the first entry of {} has {} numbers; expected 2 to 5, one entry a line",
+                                        keyword, size));
+    cursor_.check_count_fits(count - 1, min_entry_bytes(size), "the number of " + std::string(keyword));
+    for (std::size_t i = 0; i < (count - 1) * size; ++i) {
+      const std::string_view token = cursor_.expect_token("an entry of " + std::string(keyword));
+      if (!looks_numeric(token))
+        cursor_.fail(fmt::format("expected a number in {} (entry {} of {}), found '{}'", keyword, i / size + 2, count,
+                                 TextCursor::printable(token)));
+    }
+    report_.skipped["medit " + std::string(keyword)] += count;
+  }
+
+  static bool is_blank(std::string_view line) {
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    return first == std::string_view::npos || line[first] == '#';
   }
 
   TextCursor cursor_;

@@ -101,6 +101,36 @@ TEST(Medit, StringSectionsGeometryLinksAndSeveralHexahedraSectionsAreRead) {
   expect_parse_error(read_medit, "MeshVersionFormatted 2\nIdentifier \"never closed\nDimension 3\n", 2, "closing");
 }
 
+// libMeshb's geometry links in both of its entry sizes (version 7 writes VerticesOnGeometricVertices with
+// 2 numbers, version 6 with 3; both write VerticesOnGeometricEdges with 4), one entry a line as libMeshb
+// writes them: each section's size comes from its first entry, and everything after them is read. (Line
+// numbers: the cube's text takes lines 1-13.)
+TEST(Medit, LibMeshbGeometryLinksOfEitherEntrySizeAreReadPast) {
+  const std::string cube =
+      "MeshVersionFormatted 2\nDimension\n3\nVertices\n8\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n0 0 1 0\n"
+      "1 0 1 0\n1 1 1 0\n0 1 1 0\n";
+  const std::string hexes = "Hexahedra\n1\n1 2 3 4 5 6 7 8 3\nEnd\n";
+  for (const std::string links :
+       {std::string("VerticesOnGeometricVertices\n2\n1 1\n2 2\nVerticesOnGeometricEdges\n2\n1 1 0 0\n2 1 1 0\n"
+                    "EdgesOnGeometricEdges\n1\n1 1\n"),
+        std::string("VerticesOnGeometricVertices\n2\n1 1 0\n2 2 0\nVerticesOnGeometricEdges\n2\n1 1 0 0\n"
+                    "2 1 1 0\nEdgesOnGeometricEdges 1 1 1 0\n")}) {
+    const ReadResult result = read_medit(cube + links + hexes, "links.meshb.mesh");
+    ASSERT_EQ(result.mesh.topology().num_hexes(), 1u);
+    EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 3);
+    const std::map<std::string, std::size_t> skipped{{"medit VerticesOnGeometricVertices", 2},
+                                                     {"medit VerticesOnGeometricEdges", 2},
+                                                     {"medit EdgesOnGeometricEdges", 1}};
+    EXPECT_EQ(result.report.skipped, skipped);
+  }
+  expect_parse_error(read_medit, cube + "VerticesOnGeometricEdges\n2\n1 1 0 0 0 0\n2 1 1 0\n" + hexes, 16,
+                     "the first entry of VerticesOnGeometricEdges has 6 numbers");
+  expect_parse_error(read_medit, cube + "VerticesOnGeometricEdges\n2\n1 1 0 x\n" + hexes, 16,
+                     "expected a number in VerticesOnGeometricEdges (entry 1 of 2), found 'x'");
+  expect_parse_error(read_medit, cube + "VerticesOnGeometricEdges\n3\n1 1 0 0\n2 1 1 0\n" + hexes, 18,
+                     "expected a number in VerticesOnGeometricEdges (entry 3 of 3), found 'Hexahedra'");
+}
+
 TEST(Medit, RoundTripKeepsPointsHexesAndLabelsExactly) {
   const HexMesh mesh = test::labelled_grid();
   std::ostringstream out;

@@ -1,8 +1,10 @@
 // MEDIT .mesh (ASCII): Vertices, Hexahedra with refs (several Hexahedra sections, as meshio writes one per
-// cell block, are read in order); Quadrilaterals, the other element sections, MEDIT's geometry links
-// (VertexOnGeometricVertex, ... in the singular forms; libMeshb's plural VerticesOnGeometricEdges, ... are
-// not known), Identifier and Geometry are read past and reported as skipped. Another keyword is refused:
-// the size of its entries is unknown, so the rest of the file could not be read reliably.
+// cell block, are read in order); Quadrilaterals with refs, whose refs label the boundary quads on their
+// vertices (boundary conditions; written back the same way). The other element sections, the geometry
+// links (MEDIT's VertexOnGeometricVertex, ... and libMeshb's VerticesOnGeometricEdges, ..., whose entry
+// size is taken from the first entry's line), Identifier and Geometry are read past and reported as
+// skipped. Another keyword is refused: the size of its entries is unknown, so the rest of the file could not
+// be read reliably.
 #pragma once
 
 #include <iosfwd>
