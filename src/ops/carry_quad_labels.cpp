@@ -49,81 +49,108 @@ std::set<QuadHandle> touched_quads(const EditLog& log) {
   return quads;
 }
 
-// The labels that may move to a successor at one vertex set: of quads the run deleted (that existed before
-// it), and of a quad it turned inward (kept), which gives its label only to a boundary quad.
-struct LabelSources {
-  std::vector<int> deleted;  // labels not yet given to a successor
-  std::size_t deleted_before_run = 0;
-  int inward_label = 0;
-  QuadHandle inward;
+// A labelled quad the run deleted (that existed before it), and whether its label has gone to a successor.
+struct DeletedLabel {
+  int label = 0;
+  VertexKey vertices;
+  std::array<Vec3, 4> points;  // where its corners were
+  bool carried = false;
 };
+
+// A labelled quad the run turned inward; its label may go only to a boundary quad.
+struct InwardLabel {
+  int label = 0;
+  QuadHandle quad;
+  bool carried = false;
+};
+
+using PointKey = std::array<std::array<double, 3>, 4>;
+
+PointKey point_key(const std::array<Vec3, 4>& points) {
+  PointKey key;
+  for (int i = 0; i < 4; ++i) key[i] = {points[i].x(), points[i].y(), points[i].z()};
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+std::array<Vec3, 4> corner_points(const HexMesh& mesh, QuadHandle q) {
+  std::array<Vec3, 4> points;
+  const auto v = mesh.topology().quad_vertices(q);
+  for (int i = 0; i < 4; ++i) points[i] = mesh.position(v[i]);
+  return points;
+}
+
+// The labelled quads the run deleted, with where their corners were: a corner still alive is where it is
+// now (a boundary vertex keeps its place), a deleted one where it was when deleted.
+std::vector<DeletedLabel> deleted_labels(const HexMesh& mesh, const EditLog& log) {
+  const HexTopology& t = mesh.topology();
+  std::set<QuadHandle> created;
+  std::map<std::uint32_t, Vec3> deleted_at;
+  for (const Edit& edit : log.edits())
+    if (edit.kind == Edit::Kind::delete_vertex) deleted_at[edit.index] = edit.old_position;
+  std::vector<DeletedLabel> deleted;
+  for (const Edit& edit : log.edits()) {
+    if (edit.kind == Edit::Kind::add_quad) created.insert(QuadHandle(edit.index));
+    if (edit.kind != Edit::Kind::delete_quad || edit.new_label == 0 || created.contains(QuadHandle(edit.index)))
+      continue;
+    DeletedLabel d{edit.new_label, sorted_key(edit.vertices), {}, false};
+    for (int i = 0; i < 4; ++i) {
+      const VertexHandle v(edit.vertices[i]);
+      const auto gone = deleted_at.find(v.index());
+      d.points[i] = t.is_alive(v) || gone == deleted_at.end() ? mesh.position(v) : gone->second;
+    }
+    deleted.push_back(d);
+  }
+  return deleted;
+}
 
 }  // namespace
 
 std::size_t carry_quad_labels(HexMesh& mesh, const EditLog& log) {
   if (!mesh.has_quad_labels()) return 0;
   const HexTopology& t = mesh.topology();
-  std::set<QuadHandle> created, relabelled;  // in the run: made, or given a label (an inner step's carry)
-  std::map<VertexKey, LabelSources> sources;
-  for (const Edit& edit : log.edits()) {
-    if (edit.kind == Edit::Kind::add_quad) created.insert(QuadHandle(edit.index));
-    if (edit.kind == Edit::Kind::set_quad_label && edit.new_label != 0) relabelled.insert(QuadHandle(edit.index));
-    if (edit.kind != Edit::Kind::delete_quad || edit.new_label == 0 || t.is_alive(QuadHandle(edit.index))) continue;
-    LabelSources& at = sources[sorted_key(edit.vertices)];
-    at.deleted.push_back(edit.new_label);
-    at.deleted_before_run += !created.contains(QuadHandle(edit.index));
-  }
-  const std::set<QuadHandle> touched = touched_quads(log);
+  std::vector<DeletedLabel> deleted = deleted_labels(mesh, log);
+  std::map<VertexKey, InwardLabel> inward;
   std::vector<QuadHandle> boundary_targets, interior_targets;
-  for (QuadHandle q : touched) {
+  for (QuadHandle q : touched_quads(log)) {
     if (!t.is_alive(q)) continue;
     const bool boundary = t.num_quad_hexes(q) == 1;
-    if (mesh.quad_label(q) == 0) {
-      (boundary ? boundary_targets : interior_targets).push_back(q);
-    } else if (!boundary) {
-      LabelSources& at = sources[sorted_key(t, q)];
-      if (!at.inward.is_valid()) {
-        at.inward_label = mesh.quad_label(q);
-        at.inward = q;
+    if (mesh.quad_label(q) == 0) (boundary ? boundary_targets : interior_targets).push_back(q);
+    else if (!boundary) inward.try_emplace(sorted_key(t, q), InwardLabel{mesh.quad_label(q), q, false});
+  }
+  const auto take_deleted = [&](QuadHandle q, auto matches) {
+    for (DeletedLabel& d : deleted)
+      if (!d.carried && matches(d)) {
+        mesh.set_quad_label(q, d.label);
+        d.carried = true;
+        return true;
       }
-    }
-  }
-  // Boundary quads first (from a deleted quad, else from one turned inward), then interior ones (an
-  // internal surface rebuilt by the run) from deleted quads only.
+    return false;
+  };
+  const auto same_vertices = [&](QuadHandle q) {
+    return [key = sorted_key(t, q)](const DeletedLabel& d) { return d.vertices == key; };
+  };
+  // A boundary quad takes the label of a deleted quad on the same vertices, else of one turned inward on
+  // them, else of a deleted quad at the same 4 points (an open-collapse that merged an interior quad into
+  // a boundary one: the survivor has the interior quad's vertices at the boundary quad's points).
+  std::vector<QuadHandle> unmatched;
   for (QuadHandle q : boundary_targets) {
-    const auto at = sources.find(sorted_key(t, q));
-    if (at == sources.end()) continue;
-    if (!at->second.deleted.empty()) {
-      mesh.set_quad_label(q, at->second.deleted.back());
-      at->second.deleted.pop_back();
-      relabelled.insert(q);
-    } else if (at->second.inward.is_valid()) {
-      mesh.set_quad_label(q, at->second.inward_label);
-      mesh.set_quad_label(at->second.inward, 0);
-      at->second.inward = QuadHandle();
+    if (take_deleted(q, same_vertices(q))) continue;
+    if (const auto in = inward.find(sorted_key(t, q)); in != inward.end() && !in->second.carried) {
+      mesh.set_quad_label(q, in->second.label);
+      mesh.set_quad_label(in->second.quad, 0);
+      in->second.carried = true;
+      continue;
     }
+    unmatched.push_back(q);
   }
-  for (QuadHandle q : interior_targets) {
-    const auto at = sources.find(sorted_key(t, q));
-    if (at == sources.end() || at->second.deleted.empty()) continue;
-    mesh.set_quad_label(q, at->second.deleted.back());
-    at->second.deleted.pop_back();
-    relabelled.insert(q);
+  for (QuadHandle q : unmatched) {
+    const PointKey at = point_key(corner_points(mesh, q));
+    (void)take_deleted(q, [&](const DeletedLabel& d) { return point_key(d.points) == at; });
   }
-  // Lost: labels of quads that existed before the run, were deleted and went to no quad now alive. A label
-  // that this carry or an inner step's (of a composed run, a flip) gave on lives on a quad made or
-  // relabelled in the run.
-  std::map<VertexKey, std::size_t> labelled_made;
-  for (QuadHandle q : touched)
-    if (t.is_alive(q) && mesh.quad_label(q) != 0 && (created.contains(q) || relabelled.contains(q)))
-      ++labelled_made[sorted_key(t, q)];
-  std::size_t lost = 0;
-  for (const auto& [key, at] : sources) {
-    const auto made = labelled_made.find(key);
-    const std::size_t successors = made == labelled_made.end() ? 0 : made->second;
-    if (at.deleted_before_run > successors) lost += at.deleted_before_run - successors;
-  }
-  return lost;
+  // An interior quad rebuilt by the run (an internal surface) takes its deleted predecessor's label.
+  for (QuadHandle q : interior_targets) (void)take_deleted(q, same_vertices(q));
+  return static_cast<std::size_t>(std::ranges::count(deleted, false, &DeletedLabel::carried));
 }
 
 }  // namespace hexdual

@@ -3,6 +3,7 @@
 // OperationError that left the mesh exactly as it was (full fingerprint).
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 
 #include "hexdual/generate/bern_flip.h"
@@ -80,8 +81,10 @@ TEST(RandomOperations, KeepIncidencesConsistentAndRefusalsChangeNothing) {
   EXPECT_GT(refused, 200);
 }
 
-// With every boundary quad labelled: each label is either carried to one quad or counted as lost, never
-// copied; labelled quads are live; a refusal changes no label (the fingerprint holds them).
+// Every boundary quad labelled (its own label) and some interior ones (internal surfaces). No operation
+// changes the boundary's geometry (open-collapse never merges two boundary entities, and a pillow's new
+// boundary quad lies on the old one's corners), so each boundary position keeps its label and no boundary
+// label is lost; an interior label is carried or counted as lost, never copied.
 TEST(RandomOperations, CarryQuadLabelsOrCountThemAsLost) {
   std::mt19937_64 rng(20261218);
   int applied = 0, lost = 0;
@@ -90,11 +93,21 @@ TEST(RandomOperations, CarryQuadLabelsOrCountThemAsLost) {
     for (QuadHandle q : mesh.topology().quads()) n += mesh.quad_label(q) != 0;
     return n;
   };
+  const auto boundary_labels = [](const HexMesh& mesh) {
+    std::map<std::array<long, 3>, int> labels;
+    for (QuadHandle q : mesh.topology().boundary_quads()) {
+      const Vec3 c = mesh.centroid(q) * 1e6;
+      labels[{std::lround(c.x()), std::lround(c.y()), std::lround(c.z())}] = mesh.quad_label(q);
+    }
+    return labels;
+  };
   for (int round = 0; round < 30; ++round) {
     HexMesh mesh = make_grid({.nx = 2 + round % 3, .ny = 2, .nz = 2, .jitter = 0.1,
                               .seed = static_cast<std::uint64_t>(round)});
     int label = 0;
-    for (QuadHandle q : mesh.topology().boundary_quads()) mesh.set_quad_label(q, ++label);
+    for (QuadHandle q : mesh.topology().quads())
+      if (mesh.topology().is_boundary(q) || q.index() % 7 == 0) mesh.set_quad_label(q, ++label);
+    const auto boundary = boundary_labels(mesh);
     for (int step = 0; step < 40; ++step) {
       const std::string before = test::fingerprint(mesh);
       const std::size_t labelled_before = labelled(mesh);
@@ -110,11 +123,12 @@ TEST(RandomOperations, CarryQuadLabelsOrCountThemAsLost) {
       const std::size_t labelled_after = labelled(mesh);
       ASSERT_LE(labelled_after, labelled_before) << "a label was copied";
       ASSERT_GE(labelled_after + change.lost_quad_labels, labelled_before) << "a label vanished uncounted";
+      ASSERT_EQ(boundary_labels(mesh), boundary) << "round " << round << " step " << step;
       ASSERT_TRUE(test::broken_incidences(mesh).empty());
     }
   }
   EXPECT_GT(applied, 200);
-  EXPECT_GT(lost, 0);  // some operations (open-collapses merging boundary vertices) do lose labels
+  EXPECT_GT(lost, 0);  // interior labels on quads that a face shrink removes
 }
 
 TEST(RandomOperations, OnTheRealMeshes) {

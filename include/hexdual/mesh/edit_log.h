@@ -46,9 +46,14 @@ class EditLog {
   void truncate(std::size_t n) { edits_.resize(std::min(n, edits_.size())); }
   [[nodiscard]] bool empty() const { return edits_.empty(); }
   [[nodiscard]] const std::vector<Edit>& edits() const { return edits_; }
+  /// Marks the log of one all_or_nothing run, so that a run nested in it (an operation inside a flip)
+  /// knows it is part of a larger one.
+  void mark_as_run() { run_ = true; }
+  [[nodiscard]] bool is_run() const { return run_; }
 
  private:
   std::vector<Edit> edits_;
+  bool run_ = false;
 };
 
 /// Undoes the log's edits, newest first. The mesh must be in the state the log left it in.

@@ -5,8 +5,9 @@
 // half-way (a bug, an allocation failure) the log is undone, handles included, and the exception goes on.
 // Undoing allocates nothing (deleted entities keep their slots), so it cannot fail in turn.
 // An outer log attached to the mesh (a journal's) receives the edits of a successful run.
-// A successful run then carries quad labels to the boundary quads it made (carry_quad_labels), as part of
-// the same run, and counts the labels it could not carry into the result's TopologyChange.
+// A successful outermost run then carries quad labels to the boundary quads it made (carry_quad_labels),
+// as part of the same run, and counts the labels it could not carry into the result's TopologyChange; a
+// run nested in another (the operations of a flip) leaves that to the outermost one, which sees all edits.
 #pragma once
 
 #include <utility>
@@ -21,12 +22,16 @@ template <class Edit>
 auto all_or_nothing(HexMesh& mesh, Edit&& edit) -> decltype(edit()) {
   EditLog* outer = mesh.edit_log();
   EditLog local;
+  local.mark_as_run();
+  const bool outermost = outer == nullptr || !outer->is_run();
   mesh.set_edit_log(&local);
   try {
     auto result = std::forward<Edit>(edit)();
-    const std::size_t lost = carry_quad_labels(mesh, local);
-    if constexpr (requires { result.lost_quad_labels; }) result.lost_quad_labels = lost;
-    else if constexpr (requires { result.change.lost_quad_labels; }) result.change.lost_quad_labels = lost;
+    if (outermost) {
+      const std::size_t lost = carry_quad_labels(mesh, local);
+      if constexpr (requires { result.lost_quad_labels; }) result.lost_quad_labels = lost;
+      else if constexpr (requires { result.change.lost_quad_labels; }) result.change.lost_quad_labels = lost;
+    }
     if (outer != nullptr) outer->append(local);  // may run out of memory: still inside the try
     mesh.set_edit_log(outer);
     return result;

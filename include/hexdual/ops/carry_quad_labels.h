@@ -1,12 +1,15 @@
 // carry_quad_labels: keeps boundary-face labels (boundary conditions) on the boundary through an edit.
 //
 // Operations rebuild quads: an atomic pillow on a boundary quad puts a new quad on the boundary and turns the
-// old one inward; its inverse and the flips delete boundary quads and make new ones on the same vertices.
-// After such an edit, read from its EditLog, every quad now on the boundary that the edit made or touched
-// and that has no label takes the label of a quad on the same 4 vertices that the edit deleted or turned
-// inward (which then drops it: the label belongs to the boundary). A labelled quad deleted without such a
-// successor (an open-collapse merged its vertices, a face shrink removed an interior quad that labelled an
-// internal surface) loses its label; the count is returned so that callers can say so.
+// old one inward; its inverse and the flips delete boundary quads and make new ones on the same vertices;
+// an open-collapse can merge an interior quad into a boundary one, which leaves the interior quad's vertices
+// at the boundary quad's points. After such an edit, read from its EditLog, every quad now on the boundary
+// that the edit made or touched and that has no label takes the label of a quad on the same 4 vertices that
+// the edit deleted, else of one it turned inward (which then drops it: the label belongs to the boundary),
+// else of a deleted quad whose corners were at the same 4 points. An interior quad the edit rebuilt on the
+// same vertices keeps its label (an internal surface). A labelled quad deleted without a successor (a face
+// shrink removed an interior quad that labelled an internal surface) loses its label; the count is returned
+// so that callers can say so.
 #pragma once
 
 #include <cstddef>
