@@ -1,6 +1,7 @@
 #include "hexdual/io/vtk.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <array>
 #include <bit>
@@ -18,6 +19,7 @@ namespace {
 using detail::iequals;
 using detail::TextCursor;
 
+constexpr int vtk_quad = 9;
 constexpr int vtk_hexahedron = 12;
 
 const char* cell_type_name(std::int64_t type) {
@@ -500,21 +502,42 @@ class VtkReader {
         cursor_.fail_at(cells_line_, fmt::format("a cell refers to point {}, but there are {} points", index, source.points.size()));
     for (std::size_t cell = 0; cell < num_cells(); ++cell) {
       const std::int64_t type = cell_types_[cell];
-      if (type != vtk_hexahedron) {
-        report_.skipped[fmt::format("vtk cell type {} ({})", type, cell_type_name(type))] += 1;
-        continue;
-      }
-      if (offsets_[cell + 1] - offsets_[cell] != 8)
-        cursor_.fail_at(cells_line_, fmt::format("cell {} is a hexahedron (type 12) with {} points instead of 8", cell,
-                                                 offsets_[cell + 1] - offsets_[cell]));
-      std::array<std::uint32_t, 8> corners;
-      std::copy_n(connectivity_.begin() + static_cast<std::ptrdiff_t>(offsets_[cell]), 8, corners.begin());
-      source.hexes.push_back(corners);
-      if (!cell_labels_.empty()) source.hex_labels.push_back(cell_labels_[cell]);
+      if (type == vtk_hexahedron) take_hex(cell, source);
+      else if (type == vtk_quad) take_quad(cell, source);
+      else report_.skipped[fmt::format("vtk cell type {} ({})", type, cell_type_name(type))] += 1;
     }
     source.point_labels = std::move(point_labels_);
     report_.format = "vtk";
     return detail::build_read_result(std::move(source), std::move(report_));
+  }
+
+  // The corners of a cell that must have `count` of them, else the file is broken.
+  template <std::size_t count>
+  std::array<std::uint32_t, count> corners_of(std::size_t cell, std::string_view type_name, int type) const {
+    if (offsets_[cell + 1] - offsets_[cell] != count)
+      cursor_.fail_at(cells_line_, fmt::format("cell {} is a {} (type {}) with {} points instead of {}", cell, type_name,
+                                               type, offsets_[cell + 1] - offsets_[cell], count));
+    std::array<std::uint32_t, count> corners;
+    std::copy_n(connectivity_.begin() + static_cast<std::ptrdiff_t>(offsets_[cell]), count, corners.begin());
+    return corners;
+  }
+
+  void take_hex(std::size_t cell, HexMeshSource& source) const {
+    source.hexes.push_back(corners_of<8>(cell, "hexahedron", vtk_hexahedron));
+    if (!cell_labels_.empty()) source.hex_labels.push_back(cell_labels_[cell]);
+  }
+
+  // A quad is a labelled face (a boundary condition, a named surface) when the cell label array gives it a
+  // label; without one there is nothing to keep, and it is reported as skipped.
+  void take_quad(std::size_t cell, HexMeshSource& source) {
+    const auto corners = corners_of<4>(cell, "quad", vtk_quad);
+    const int label = cell_labels_.empty() ? 0 : cell_labels_[cell];
+    if (label == 0) {
+      report_.skipped[fmt::format("vtk cell type {} ({})", vtk_quad, cell_type_name(vtk_quad))] += 1;
+      return;
+    }
+    source.faces.push_back(corners);
+    source.face_labels.push_back(label);
   }
 
   TextCursor cursor_;
@@ -580,18 +603,23 @@ void write_vtk_lists(std::ostream& out, const HexMeshSource& lists, const WriteO
     progress.item(i);
   }
   if (binary) buffer.push_back('\n');
-  fmt::format_to(to, "CELLS {} {}\n", lists.hexes.size(), 9 * lists.hexes.size());
-  for (std::size_t i = 0; i < lists.hexes.size(); ++i) {
-    const auto& h = lists.hexes[i];
+  // Labelled quads (boundary faces) are quad cells after the hexes; the label array covers both.
+  const std::size_t cells = lists.hexes.size() + lists.faces.size();
+  fmt::format_to(to, "CELLS {} {}\n", cells, 9 * lists.hexes.size() + 5 * lists.faces.size());
+  auto write_cell = [&](const auto& corners) {
     if (binary) {
-      append_int32(buffer, 8);
-      for (std::uint32_t corner : h) append_int32(buffer, corner);
+      append_int32(buffer, static_cast<std::int64_t>(corners.size()));
+      for (std::uint32_t corner : corners) append_int32(buffer, corner);
     } else {
-      fmt::format_to(to, "8 {} {} {} {} {} {} {} {}\n", h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7]);
+      fmt::format_to(to, "{} {}\n", corners.size(), fmt::join(corners, " "));
     }
     flush_buffer(out, buffer, flush_threshold);
+  };
+  for (std::size_t i = 0; i < lists.hexes.size(); ++i) {
+    write_cell(lists.hexes[i]);
     progress.item(lists.points.size() + i);
   }
+  for (const auto& face : lists.faces) write_cell(face);
   if (binary) buffer.push_back('\n');
   auto write_ints = [&](const auto& values) {
     for (const auto value : values) {
@@ -601,10 +629,14 @@ void write_vtk_lists(std::ostream& out, const HexMeshSource& lists, const WriteO
     }
     if (binary) buffer.push_back('\n');
   };
-  fmt::format_to(to, "CELL_TYPES {}\n", lists.hexes.size());
-  write_ints(std::vector<int>(lists.hexes.size(), vtk_hexahedron));
-  fmt::format_to(to, "CELL_DATA {}\nSCALARS label int 1\nLOOKUP_TABLE default\n", lists.hexes.size());
-  write_ints(lists.hex_labels);
+  std::vector<int> types(lists.hexes.size(), vtk_hexahedron);
+  types.resize(cells, vtk_quad);
+  fmt::format_to(to, "CELL_TYPES {}\n", cells);
+  write_ints(types);
+  std::vector<int> labels = lists.hex_labels;
+  labels.insert(labels.end(), lists.face_labels.begin(), lists.face_labels.end());
+  fmt::format_to(to, "CELL_DATA {}\nSCALARS label int 1\nLOOKUP_TABLE default\n", cells);
+  write_ints(labels);
   if (any_nonzero(lists.point_labels)) {
     fmt::format_to(to, "POINT_DATA {}\nSCALARS label int 1\nLOOKUP_TABLE default\n", lists.points.size());
     write_ints(lists.point_labels);

@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <string>
 
 #include "test_support.h"
@@ -51,6 +54,30 @@ inline void expect_same_mesh(const HexMesh& expected, const HexMesh& actual, boo
     EXPECT_TRUE(std::equal(va.begin(), va.end(), vb.begin())) << "hex " << h;
     EXPECT_EQ(expected.hex_label(HexHandle(h)), actual.hex_label(HexHandle(h))) << "hex " << h;
   }
+}
+
+/// labelled_grid() with labels on some of its boundary quads: three distinct labels (one negative), and
+/// some boundary quads left unlabelled.
+inline HexMesh grid_with_face_labels() {
+  HexMesh mesh = labelled_grid();
+  const std::vector<QuadHandle> boundary = mesh.topology().boundary_quads();
+  for (std::size_t i = 0; i < boundary.size(); ++i)
+    if (i % 3 != 0) mesh.set_quad_label(boundary[i], std::array<int, 3>{7, 30, -2}[i % 3 == 1 ? 0 : (i / 3) % 2 + 1]);
+  return mesh;
+}
+
+/// The nonzero quad labels of `mesh` by the sorted vertex indices of their quads.
+inline std::map<std::array<std::uint32_t, 4>, int> face_labels_by_vertices(const HexMesh& mesh) {
+  std::map<std::array<std::uint32_t, 4>, int> labels;
+  for (QuadHandle q : mesh.topology().quads()) {
+    if (mesh.quad_label(q) == 0) continue;
+    std::array<std::uint32_t, 4> key;
+    const auto vertices = mesh.topology().quad_vertices(q);
+    for (int i = 0; i < 4; ++i) key[i] = vertices[i].index();
+    std::sort(key.begin(), key.end());
+    labels[key] = mesh.quad_label(q);
+  }
+  return labels;
 }
 
 /// Runs `read` on `text` and expects a ParseError at `line` whose message contains `fragment`.

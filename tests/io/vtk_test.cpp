@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <map>
 #include <sstream>
@@ -55,19 +56,71 @@ std::size_t declared_points(const std::string& text) {
   return std::stoul(text.substr(at + 7));
 }
 
-TEST(Vtk, ReadsHexesSkipsOtherCellsAndTakesLabelsFromAField) {
+// The quad of cube_vtk on these points (its bottom, cell 1) has label 5 in the gmsh:physical field.
+const std::map<std::array<std::uint32_t, 4>, int> cube_vtk_face_labels{{{0, 1, 2, 3}, 5}};
+
+TEST(Vtk, ReadsHexesAndLabelledQuadsSkipsOtherCellsAndTakesLabelsFromAField) {
   const ReadResult result = read_vtk(cube_vtk, "cube.vtk");
   EXPECT_EQ(result.report.format, "vtk");
   EXPECT_EQ(result.mesh.topology().num_vertices(), 9u);
   ASSERT_EQ(result.mesh.topology().num_hexes(), 1u);
   EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 4);
-  EXPECT_EQ(result.report.skipped.at("vtk cell type 9 (quad)"), 1u);
+  EXPECT_EQ(test::face_labels_by_vertices(result.mesh), cube_vtk_face_labels);
+  EXPECT_EQ(result.report.skipped.count("vtk cell type 9 (quad)"), 0u);  // its label was taken
   EXPECT_EQ(result.report.skipped.at("vtk cell type 1 (vertex)"), 1u);
   // Every attribute read past is reported too; the label field is not.
   EXPECT_EQ(result.report.skipped.at("vtk point data VECTORS 'velocity'"), 1u);
   EXPECT_EQ(result.report.skipped.at("vtk cell data SCALARS 'pressure'"), 1u);
   EXPECT_EQ(result.report.skipped.at("vtk cell data FIELD array 'weight'"), 1u);
-  EXPECT_EQ(result.report.skipped.size(), 5u);
+  EXPECT_EQ(result.report.skipped.size(), 4u);
+  EXPECT_TRUE(result.report.findings.empty());
+}
+
+// Two hexes side by side (x 0..2) and five quads: labelled ones on the boundary (given in another cyclic
+// order and orientation than the hexes' faces), one with label 0 (nothing to keep: skipped), one on the
+// interior face (a label there is kept too) and one on no hex face (reported, its label dropped).
+const std::string two_hexes_with_quads_vtk =
+    "# vtk DataFile Version 3.0\n"
+    "two hexes and their boundary conditions\n"
+    "ASCII\n"
+    "DATASET UNSTRUCTURED_GRID\n"
+    "POINTS 12 double\n"
+    "0 0 0\n1 0 0\n2 0 0\n0 1 0\n1 1 0\n2 1 0\n"
+    "0 0 1\n1 0 1\n2 0 1\n0 1 1\n1 1 1\n2 1 1\n"
+    "CELLS 8 48\n"
+    "8 0 1 4 3 6 7 10 9\n"
+    "4 0 3 9 6\n"      // x = 0, label 11
+    "8 1 2 5 4 7 8 11 10\n"
+    "4 8 2 5 11\n"     // x = 2, label 12
+    "4 6 7 10 9\n"     // top of the first hex, label 0
+    "4 1 4 10 7\n"     // x = 1, between the hexes, label 13
+    "4 0 1 8 2\n"      // no hex face, label 14
+    "4 2 8 7 1\n"      // y = 0 of the second hex, label -3
+    "CELL_TYPES 8\n12\n9\n12\n9\n9\n9\n9\n9\n"
+    "CELL_DATA 8\n"
+    "SCALARS material int 1\nLOOKUP_TABLE default\n"
+    "1\n11\n2\n12\n0\n13\n14\n-3\n";
+
+TEST(Vtk, QuadCellsWithALabelBecomeQuadLabels) {
+  const ReadResult result = read_vtk(two_hexes_with_quads_vtk, "two.vtk");
+  ASSERT_EQ(result.mesh.topology().num_hexes(), 2u);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(1)), 2);
+  const std::map<std::array<std::uint32_t, 4>, int> expected{
+      {{0, 3, 6, 9}, 11}, {{2, 5, 8, 11}, 12}, {{1, 4, 7, 10}, 13}, {{1, 2, 7, 8}, -3}};
+  EXPECT_EQ(test::face_labels_by_vertices(result.mesh), expected);
+  EXPECT_EQ(result.report.skipped.at("vtk cell type 9 (quad)"), 1u);  // the one with label 0
+  EXPECT_EQ(result.report.skipped.size(), 1u);
+  ASSERT_EQ(result.report.findings.size(), 1u);
+  EXPECT_EQ(result.report.findings[0].code, "face-not-on-mesh");
+}
+
+TEST(Vtk, QuadCellsWithoutALabelArrayAreSkipped) {
+  const std::string text = two_hexes_with_quads_vtk.substr(0, two_hexes_with_quads_vtk.find("CELL_DATA"));
+  const ReadResult result = read_vtk(text, "two.vtk");
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 2u);
+  EXPECT_FALSE(result.mesh.has_quad_labels());
+  EXPECT_EQ(result.report.skipped.at("vtk cell type 9 (quad)"), 6u);
+  EXPECT_TRUE(result.report.findings.empty());
 }
 
 TEST(Vtk, ReadsTheVtk51OffsetsLayout) {
@@ -80,7 +133,9 @@ TEST(Vtk, ReadsTheVtk51OffsetsLayout) {
   const ReadResult result = read_vtk(text, "v51.vtk");
   ASSERT_EQ(result.mesh.topology().num_hexes(), 1u);
   EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 3);
-  EXPECT_EQ(result.report.skipped.at("vtk cell type 9 (quad)"), 1u);
+  const std::map<std::array<std::uint32_t, 4>, int> top{{{4, 5, 6, 7}, 4}};
+  EXPECT_EQ(test::face_labels_by_vertices(result.mesh), top);
+  EXPECT_TRUE(result.report.skipped.empty());
 }
 
 TEST(Vtk, AsciiAndBinaryRoundTrips) {
@@ -95,6 +150,38 @@ TEST(Vtk, AsciiAndBinaryRoundTrips) {
     test::expect_same_mesh(mesh, back.mesh);
     EXPECT_TRUE(back.report.skipped.empty());
   }
+}
+
+TEST(Vtk, QuadLabelsRoundTripAsQuadCellsAfterTheHexes) {
+  const HexMesh mesh = test::grid_with_face_labels();
+  const auto labels = test::face_labels_by_vertices(mesh);
+  ASSERT_EQ(labels.size(), 10u);
+  for (const bool binary : {false, true}) {
+    std::ostringstream out;
+    WriteOptions options;
+    options.binary = binary;
+    write_vtk(out, mesh, options);
+    EXPECT_NE(out.str().find("CELLS 14 86\n"), std::string::npos);  // 4 x 9 + 10 x 5
+    EXPECT_NE(out.str().find("CELL_DATA 14\n"), std::string::npos);
+    const ReadResult back = read_vtk(out.str(), binary ? "binary.vtk" : "ascii.vtk");
+    test::expect_same_mesh(mesh, back.mesh);
+    EXPECT_EQ(test::face_labels_by_vertices(back.mesh), labels);
+    EXPECT_TRUE(back.report.skipped.empty());
+    EXPECT_TRUE(back.report.findings.empty());
+  }
+}
+
+// Without quad labels nothing changes: the same bytes as a mesh that never had any.
+TEST(Vtk, NoQuadLabelsNoQuadCells) {
+  HexMesh mesh = test::labelled_grid();
+  std::ostringstream before;
+  write_vtk(before, mesh);
+  mesh.set_quad_label(mesh.topology().boundary_quads()[0], 5);
+  mesh.set_quad_label(mesh.topology().boundary_quads()[0], 0);
+  std::ostringstream after;
+  write_vtk(after, mesh);
+  EXPECT_EQ(before.str(), after.str());
+  EXPECT_EQ(before.str().find("\n9\n"), std::string::npos);
 }
 
 // A BINARY file written here, not by write_vtk: float points, VTK 5.1 cells with 64-bit offsets, data after.
@@ -202,12 +289,17 @@ TEST(Vtk, ReadsAGmshMadeFile) {
   // Counted in the file: CELL_TYPES holds 368 x 12, 252 x 9, 56 x 3 and 8 x 1.
   EXPECT_EQ(result.mesh.topology().num_vertices(), 539u);
   EXPECT_EQ(result.mesh.topology().num_hexes(), 368u);
-  EXPECT_EQ(result.report.skipped.at("vtk cell type 9 (quad)"), 252u);
+  EXPECT_EQ(result.report.skipped.count("vtk cell type 9 (quad)"), 0u);
   EXPECT_EQ(result.report.skipped.at("vtk cell type 3 (line)"), 56u);
   EXPECT_EQ(result.report.skipped.at("vtk cell type 1 (vertex)"), 8u);
-  EXPECT_FALSE(has_errors(result.report.findings));
-  // CellEntityIds: gmsh writes the physical tag, Physical Volume(7) in box.geo.
+  EXPECT_TRUE(result.report.findings.empty());
+  // CellEntityIds: gmsh writes the physical tag, Physical Volume(7) in box.geo, and -1 on the elements in
+  // no physical group (all 252 quads, every one on the boundary), which is kept as their label.
   EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 7);
+  const auto faces = test::face_labels_by_vertices(result.mesh);
+  EXPECT_EQ(faces.size(), 252u);
+  EXPECT_TRUE(std::all_of(faces.begin(), faces.end(), [](const auto& face) { return face.second == -1; }));
+  EXPECT_EQ(result.mesh.topology().boundary_quads().size(), 252u);
 }
 
 TEST(Vtk, UnknownDataAfterTheCellsIsIgnored) {
@@ -227,6 +319,10 @@ TEST(Vtk, BadInputNamesTheLine) {
   expect_parse_error(read_vtk, replace_line(cube_vtk, 5, "POINTS 99999999999 float"), 5, "more than the rest");
   expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "8 0 1 2 3 4 5 6 9"), 16, "refers to point 9");
   expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "8 0 1 2 3 4 5 6 -1"), 16, "refers to point -1");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 17, "4 0 1 2 9"), 17, "refers to point 9");
+  expect_parse_error(read_vtk, replace_line(cube_vtk, 17, "4 0 -1 2 3"), 17, "refers to point -1");
+  expect_parse_error(read_vtk, replace_line(replace_line(cube_vtk, 17, "3 0 1 2"), 15, "CELLS 3 15"), 15,
+                     "quad (type 9) with 3 points");
   expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "9 0 1 2 3 4 5 6 7"), 17, "cell list");
   expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "7 0 1 2 3 4 5 6 7"), 18, "cell list");
   expect_parse_error(read_vtk, replace_line(replace_line(cube_vtk, 16, "7 0 1 2 3 4 5 6"), 15, "CELLS 3 15"), 15,
