@@ -1,6 +1,7 @@
 #include "hexdual/io/vtu.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <ostream>
 
@@ -16,28 +17,37 @@ namespace detail {
 
 namespace {
 
+template <class Value, class Format>
+void write_line(std::ostream& out, fmt::memory_buffer& buffer, const Value& value, Format format_one) {
+  auto to = std::back_inserter(buffer);
+  format_one(to, value);
+  buffer.push_back('\n');
+  flush_buffer(out, buffer, flush_threshold);
+}
+
 template <class Values, class Format>
 void write_data_array(std::ostream& out, fmt::memory_buffer& buffer, std::string_view attributes, const Values& values,
                       Format format_one) {
   auto to = std::back_inserter(buffer);
   fmt::format_to(to, "        <DataArray {} format=\"ascii\">\n", attributes);
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    format_one(to, values[i]);
-    buffer.push_back('\n');
-    flush_buffer(out, buffer, flush_threshold);
-  }
+  for (std::size_t i = 0; i < values.size(); ++i) write_line(out, buffer, values[i], format_one);
   fmt::format_to(to, "        </DataArray>\n");
 }
 
 }  // namespace
 
 void write_vtu_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options) {
+  constexpr int vtk_quad = 9;
   constexpr int vtk_hexahedron = 12;
   const WriteProgress progress(options, 1);
   fmt::memory_buffer buffer;
   auto to = std::back_inserter(buffer);
   const std::size_t n = lists.points.size();
-  const std::size_t m = lists.hexes.size();
+  // Labelled quads (boundary faces) are quad cells after the hexes; the label array covers both.
+  const std::size_t hexes = lists.hexes.size();
+  const std::size_t m = hexes + lists.faces.size();
+  std::vector<int> labels = lists.hex_labels;
+  labels.insert(labels.end(), lists.face_labels.begin(), lists.face_labels.end());
   auto write_int = [](auto& it, auto value) { fmt::format_to(it, "{}", value); };
   fmt::format_to(to,
                  "<?xml version=\"1.0\"?>\n"
@@ -48,18 +58,22 @@ void write_vtu_lists(std::ostream& out, const HexMeshSource& lists, const WriteO
   fmt::format_to(to, "      <PointData Scalars=\"label\">\n");
   write_data_array(out, buffer, "type=\"Int32\" Name=\"label\"", lists.point_labels, write_int);
   fmt::format_to(to, "      </PointData>\n      <CellData Scalars=\"label\">\n");
-  write_data_array(out, buffer, "type=\"Int32\" Name=\"label\"", lists.hex_labels, write_int);
+  write_data_array(out, buffer, "type=\"Int32\" Name=\"label\"", labels, write_int);
   fmt::format_to(to, "      </CellData>\n      <Points>\n");
   write_data_array(out, buffer, "type=\"Float64\" NumberOfComponents=\"3\"", lists.points,
                    [](auto& it, const Vec3& p) { fmt::format_to(it, "{} {} {}", p.x(), p.y(), p.z()); });
   fmt::format_to(to, "      </Points>\n      <Cells>\n");
-  write_data_array(out, buffer, "type=\"Int64\" Name=\"connectivity\"", lists.hexes, [](auto& it, const auto& h) {
-    fmt::format_to(it, "{} {} {} {} {} {} {} {}", h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7]);
-  });
+  auto write_corners = [](auto& it, const auto& corners) { fmt::format_to(it, "{}", fmt::join(corners, " ")); };
+  fmt::format_to(to, "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
+  for (const auto& h : lists.hexes) write_line(out, buffer, h, write_corners);
+  for (const auto& f : lists.faces) write_line(out, buffer, f, write_corners);
+  fmt::format_to(to, "        </DataArray>\n");
   std::vector<std::size_t> offsets(m);
-  for (std::size_t i = 0; i < m; ++i) offsets[i] = 8 * (i + 1);
+  for (std::size_t i = 0; i < m; ++i) offsets[i] = i < hexes ? 8 * (i + 1) : 8 * hexes + 4 * (i + 1 - hexes);
   write_data_array(out, buffer, "type=\"Int64\" Name=\"offsets\"", offsets, write_int);
-  write_data_array(out, buffer, "type=\"UInt8\" Name=\"types\"", std::vector<int>(m, vtk_hexahedron), write_int);
+  std::vector<int> types(hexes, vtk_hexahedron);
+  types.resize(m, vtk_quad);
+  write_data_array(out, buffer, "type=\"UInt8\" Name=\"types\"", types, write_int);
   fmt::format_to(to, "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
   flush_buffer(out, buffer);
   progress.finish();

@@ -33,6 +33,20 @@ TEST(Vtu, WritesPointsCellsAndLabels) {
   EXPECT_TRUE(text.ends_with("</VTKFile>\n"));
 }
 
+// Labelled quads are quad cells (type 9) after the hexes, with offsets of 4 and labels after the hexes'.
+TEST(Vtu, WritesLabelledQuadsAfterTheHexes) {
+  std::ostringstream out;
+  write_vtu(out, test::grid_with_face_labels());
+  const std::string text = out.str();
+  EXPECT_NE(text.find("NumberOfPoints=\"18\" NumberOfCells=\"14\""), std::string::npos);
+  EXPECT_NE(text.find("\n32\n36\n40\n"), std::string::npos);  // offsets: the first quads after 4 hexes
+  EXPECT_NE(text.find("\n12\n12\n12\n12\n9\n"), std::string::npos);  // types
+  EXPECT_EQ(count_of(text, "<DataArray"), 6u);
+  std::ostringstream plain;
+  write_vtu(plain, test::labelled_grid());
+  EXPECT_EQ(plain.str().find("\n9\n"), std::string::npos);
+}
+
 TEST(Vtu, RefusesAnOrphanQuad) {
   HexMesh mesh = test::unit_cube();
   mesh.delete_hex(HexHandle(0));
