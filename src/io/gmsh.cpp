@@ -19,6 +19,7 @@ namespace {
 
 using detail::TextCursor;
 
+constexpr int gmsh_quad = 3;
 constexpr int gmsh_hexahedron = 5;
 
 struct ElementType {
@@ -135,7 +136,7 @@ class GmshReader {
     if (binary != 0) cursor_.fail("binary Gmsh files are not supported: save as ASCII .msh 4.1 (gmsh -format msh41, Mesh.Binary = 0)");
   }
 
-  // ---- $Entities: physical tags of volumes label their hexes ---------------------------------------------
+  // ---- $Entities: physical tags of volumes label their hexes, of surfaces their quads --------------------
   void read_entities() {
     std::array<std::size_t, 4> counts;
     for (auto& count : counts) count = cursor_.read_count("an entity count", 8);
@@ -178,6 +179,7 @@ class GmshReader {
       for (std::size_t k = 0; k < bounding; ++k) cursor_.read_integer<std::int64_t>("a bounding entity tag");
     }
     if (dim == 3) volume_physical_[tag] = first_physical;
+    if (dim == 2) surface_physical_[tag] = first_physical;
   }
 
   // ---- $NodeData: a view named "label" holds vertex labels (what the writer below writes) -------------
@@ -275,10 +277,10 @@ class GmshReader {
     const ElementType* known = find_element_type(type);
     const std::size_t min_bytes = 2 * (known ? known->nodes + 1 : 1);
     const std::size_t count = cursor_.read_count("the number of elements in the block", min_bytes);
+    if (type == gmsh_quad && dim == 2) return read_quads(entity, count);
     if (type != gmsh_hexahedron) return skip_elements(type, known, count);
     if (dim != 3) cursor_.fail(fmt::format("hexahedra in an entity of dimension {}", dim));
-    const auto physical = volume_physical_.find(entity);
-    const int label = physical == volume_physical_.end() ? 0 : physical->second;
+    const int label = physical_of(volume_physical_, entity);
     hexes_.reserve(hexes_.size() + count);
     for (std::size_t i = 0; i < count; ++i) {
       cursor_.read_integer<std::uint64_t>("an element tag");
@@ -287,6 +289,26 @@ class GmshReader {
       hexes_.push_back(corners);
       hex_labels_.push_back(label);
     }
+  }
+
+  static int physical_of(const std::map<std::int64_t, int>& physicals, std::int64_t entity) {
+    const auto physical = physicals.find(entity);
+    return physical == physicals.end() ? 0 : physical->second;
+  }
+
+  // Quads on a surface in a physical group are labelled faces (a boundary condition, a named surface);
+  // on a surface in none there is nothing to keep, and they are reported as skipped.
+  void read_quads(std::int64_t entity, std::size_t count) {
+    const int label = physical_of(surface_physical_, entity);
+    for (std::size_t i = 0; i < count; ++i) {
+      cursor_.read_integer<std::uint64_t>("an element tag");
+      std::array<std::uint32_t, 4> corners;
+      for (auto& corner : corners) corner = read_node_reference();
+      if (label == 0) continue;
+      faces_.push_back(corners);
+      face_labels_.push_back(label);
+    }
+    if (label == 0) report_.skipped[fmt::format("gmsh element type {} (quad)", gmsh_quad)] += count;
   }
 
   std::uint32_t read_node_reference() {
@@ -316,6 +338,8 @@ class GmshReader {
     source.hexes = std::move(hexes_);
     source.hex_labels = std::move(hex_labels_);
     source.point_labels = std::move(point_labels_);
+    source.faces = std::move(faces_);
+    source.face_labels = std::move(face_labels_);
     report_.format = "gmsh";
     return detail::build_read_result(std::move(source), std::move(report_));
   }
@@ -326,12 +350,15 @@ class GmshReader {
   bool nodes_seen_ = false;
   bool elements_seen_ = false;
   std::map<std::int64_t, int> volume_physical_;
+  std::map<std::int64_t, int> surface_physical_;
   std::vector<Vec3> points_;
   std::vector<std::uint64_t> tags_;
   NodeTagMap tag_map_;
   std::vector<std::array<std::uint32_t, 8>> hexes_;
   std::vector<int> hex_labels_;
   std::vector<int> point_labels_;
+  std::vector<std::array<std::uint32_t, 4>> faces_;
+  std::vector<int> face_labels_;
 };
 
 }  // namespace
@@ -346,12 +373,15 @@ void write_gmsh(std::ostream& out, const HexMesh& mesh, const WriteOptions& opti
 
 namespace detail {
 
-// One volume entity per hex label (label 0: no physical group); all nodes on the first volume.
+// One volume entity per hex label (label 0: no physical group) and one surface entity per face label, the
+// label its physical tag; all nodes on the first volume.
 void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options) {
   const WriteProgress progress(options, lists.points.size() + lists.hexes.size());
   std::map<int, std::vector<std::size_t>> hexes_by_label;
   for (std::size_t i = 0; i < lists.hexes.size(); ++i) hexes_by_label[lists.hex_labels[i]].push_back(i);
   if (hexes_by_label.empty()) hexes_by_label[0];
+  std::map<int, std::vector<std::size_t>> faces_by_label;  // labels are never 0 here
+  for (std::size_t i = 0; i < lists.faces.size(); ++i) faces_by_label[lists.face_labels[i]].push_back(i);
 
   Vec3 low = Vec3::Zero(), high = Vec3::Zero();
   if (!lists.points.empty()) {
@@ -365,7 +395,11 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
   fmt::memory_buffer buffer;
   auto to = std::back_inserter(buffer);
   fmt::format_to(to, "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
-  fmt::format_to(to, "$Entities\n0 0 0 {}\n", hexes_by_label.size());
+  fmt::format_to(to, "$Entities\n0 0 {} {}\n", faces_by_label.size(), hexes_by_label.size());
+  int surface = 1;
+  for (const auto& [label, faces] : faces_by_label)
+    fmt::format_to(to, "{} {} {} {} {} {} {} 1 {} 0\n", surface++, low.x(), low.y(), low.z(), high.x(), high.y(),
+                   high.z(), label);
   int volume = 1;
   for (const auto& [label, hexes] : hexes_by_label) {
     fmt::format_to(to, "{} {} {} {} {} {} {} ", volume++, low.x(), low.y(), low.z(), high.x(), high.y(), high.z());
@@ -389,8 +423,8 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
   }
   fmt::format_to(to, "$EndNodes\n");
 
-  const std::size_t m = lists.hexes.size();
-  std::size_t blocks = 0;
+  const std::size_t m = lists.hexes.size() + lists.faces.size();
+  std::size_t blocks = faces_by_label.size();
   for (const auto& [label, hexes] : hexes_by_label) blocks += !hexes.empty();
   fmt::format_to(to, "$Elements\n{} {} {} {}\n", blocks, m, m ? 1 : 0, m);
   std::size_t tag = 1;
@@ -405,6 +439,15 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
                      h[5] + 1, h[6] + 1, h[7] + 1);
       flush_buffer(out, buffer, flush_threshold);
       progress.item(n + tag);
+    }
+  }
+  surface = 1;
+  for (const auto& [label, faces] : faces_by_label) {
+    fmt::format_to(to, "2 {} {} {}\n", surface++, gmsh_quad, faces.size());
+    for (std::size_t i : faces) {
+      const auto& f = lists.faces[i];
+      fmt::format_to(to, "{} {} {} {} {}\n", tag++, f[0] + 1, f[1] + 1, f[2] + 1, f[3] + 1);
+      flush_buffer(out, buffer, flush_threshold);
     }
   }
   fmt::format_to(to, "$EndElements\n");

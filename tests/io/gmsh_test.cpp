@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <map>
 #include <sstream>
 
 #include "io_test_helpers.h"
@@ -62,6 +64,43 @@ TEST(Gmsh, ReadsSparseTagsPhysicalLabelsAndSkipsOtherElements) {
   EXPECT_EQ(result.report.skipped.at("gmsh element type 3 (quad)"), 1u);
   EXPECT_EQ(result.report.skipped.at("gmsh section $PhysicalNames"), 1u);
   EXPECT_EQ(result.report.skipped.at("gmsh section $Comments"), 1u);
+}
+
+// cube_msh with surface 1 in physical group 17 and a second quad block on surface 2 (physical 18) holding
+// the top face, in reverse, and a quad on no face of the hex.
+std::string cube_msh_with_labelled_quads() {
+  std::string text = replace_line(cube_msh, 10, "1 0 0 0 1 1 0 1 17 0\n2 0 0 1 1 1 1 2 18 99 0");
+  text = replace_line(text, 9, "0 0 2 1");
+  text = replace_line(text, 36, "3 4 1 4");  // the $Elements header (line 35 before the extra entity)
+  const std::string block = "2 1 3 1\n1 10 20 30 40\n";
+  return text.replace(text.find(block), block.size(), block + "2 2 3 2\n3 1000 700 600 500\n4 10 30 700 500\n");
+}
+
+TEST(Gmsh, QuadsOnPhysicalSurfacesAreQuadLabels) {
+  const ReadResult result = read_gmsh(cube_msh_with_labelled_quads(), "cube.msh");
+  ASSERT_EQ(result.mesh.topology().num_hexes(), 1u);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 42);
+  // Node tags 10 20 30 40 are points 0-3, 500 600 700 1000 points 4-7.
+  const std::map<std::array<std::uint32_t, 4>, int> expected{{{0, 1, 2, 3}, 17}, {{4, 5, 6, 7}, 18}};
+  EXPECT_EQ(test::face_labels_by_vertices(result.mesh), expected);
+  EXPECT_EQ(result.report.skipped.count("gmsh element type 3 (quad)"), 0u);
+  ASSERT_EQ(result.report.findings.size(), 1u);  // the quad on no face
+  EXPECT_EQ(result.report.findings[0].code, "face-not-on-mesh");
+}
+
+TEST(Gmsh, RoundTripKeepsQuadLabels) {
+  const HexMesh mesh = test::grid_with_face_labels();
+  std::ostringstream out;
+  write_gmsh(out, mesh);
+  EXPECT_NE(out.str().find("$Entities\n0 0 3 4\n"), std::string::npos);  // a surface per face label
+  const ReadResult back = read_gmsh(out.str(), "round.msh");
+  test::expect_same_mesh(mesh, back.mesh);
+  EXPECT_EQ(test::face_labels_by_vertices(back.mesh), test::face_labels_by_vertices(mesh));
+  EXPECT_TRUE(back.report.skipped.empty());
+  EXPECT_TRUE(back.report.findings.empty());
+  std::ostringstream plain;
+  write_gmsh(plain, test::labelled_grid());
+  EXPECT_NE(plain.str().find("$Entities\n0 0 0 4\n"), std::string::npos);
 }
 
 TEST(Gmsh, RoundTripKeepsPointsHexesAndLabels) {
@@ -150,6 +189,7 @@ TEST(Gmsh, BadInputNamesTheLine) {
   expect_parse_error(read_gmsh, replace_line(cube_msh, 1, "$Nodes"), 1, "must start with $MeshFormat");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 21, "1 nan 0"), 21, "not finite");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 39, "2 10 20 30 40 500 600 700 999"), 39, "node tag 999 is not in $Nodes");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 37, "1 10 20 30 999"), 37, "node tag 999 is not in $Nodes");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 28, "500"), 32, "node tag 500 is used twice");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 14, "2 9 10 1000"), 32, "declares 9 nodes but its blocks hold 8");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 24, "3 3 1 99999999999"), 24, "more than the rest");
