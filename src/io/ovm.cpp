@@ -503,8 +503,8 @@ class OvmReader {
 
   // Property blocks follow the topology. OpenVolumeMesh writes each as a line `VProp int "name"` (VProp,
   // EProp, HEProp, FProp, HFProp, CProp or MProp; it reads them in any case) and then one line per entity
-  // of that kind; VProp and CProp
-  // int "label" hold the vertex and hex labels (what the writer below writes). Older files have blocks
+  // of that kind; VProp, FProp and CProp int "label" hold the vertex, quad and hex labels (what the writer
+  // below writes). Older files have blocks
   // headed "Vertex_Property", "Cell_Property", ...: reported and read past.
   void read_properties() {
     while (const auto line = lines_.next()) {
@@ -540,8 +540,8 @@ class OvmReader {
     if (rest.size() < 2 || rest.front() != '"' || rest.back() != '"')
       fail(fmt::format("{} {}: expected a quoted name, found '{}'", kind, printable(*type), printable(rest)));
     const std::string_view name = rest.substr(1, rest.size() - 2);
-    const bool vertices = iequals(kind, "VProp");
-    const bool labels = *type == "int" && name == "label" && (vertices || iequals(kind, "CProp"));
+    const bool labels = *type == "int" && name == "label" &&
+                        (iequals(kind, "VProp") || iequals(kind, "FProp") || iequals(kind, "CProp"));
     std::vector<int> read;
     for (std::size_t i = 0; i < values; ++i) {
       const std::string_view line = expect_line(fmt::format("value {} of {} of {} \"{}\"", i, values, kind, printable(name)));
@@ -557,7 +557,8 @@ class OvmReader {
       return;
     }
     for (std::uint32_t i = 0; i < read.size(); ++i) {
-      if (vertices) mesh().set_vertex_label(VertexHandle(i), read[i]);
+      if (iequals(kind, "VProp")) mesh().set_vertex_label(VertexHandle(i), read[i]);
+      else if (iequals(kind, "FProp")) mesh().set_quad_label(QuadHandle(i), read[i]);
       else mesh().set_hex_label(HexHandle(i), read[i]);
     }
   }
@@ -665,14 +666,22 @@ class OvmWriter {
     }
   }
 
-  // Vertex and hex labels as OpenVolumeMesh properties, `VProp int "label"` and `CProp int "label"`, each
-  // written only when some label is not 0.
+  // Vertex, quad and hex labels as OpenVolumeMesh properties, `VProp int "label"`, `FProp int "label"` and
+  // `CProp int "label"`, each written only when some label is not 0. Faces are explicit here, so a label on
+  // any quad (interior ones, and each of two quads on the same vertices) survives.
   void write_labels() {
     const bool vertex_labels = std::any_of(t_.vertices().begin(), t_.vertices().end(),
                                            [&](VertexHandle v) { return mesh_.vertex_label(v) != 0; });
     if (vertex_labels) {
       fmt::format_to(std::back_inserter(buffer_), "VProp int \"label\"\n");
       for (VertexHandle v : t_.vertices()) fmt::format_to(std::back_inserter(buffer_), "{}\n", mesh_.vertex_label(v));
+    }
+    const bool quad_labels = mesh_.has_quad_labels() && std::any_of(t_.quads().begin(), t_.quads().end(), [&](QuadHandle q) {
+      return mesh_.quad_label(q) != 0;
+    });
+    if (quad_labels) {
+      fmt::format_to(std::back_inserter(buffer_), "FProp int \"label\"\n");
+      for (QuadHandle q : t_.quads()) fmt::format_to(std::back_inserter(buffer_), "{}\n", mesh_.quad_label(q));
     }
     const bool hex_labels = std::any_of(t_.hexes().begin(), t_.hexes().end(),
                                         [&](HexHandle h) { return mesh_.hex_label(h) != 0; });

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -93,6 +94,8 @@ bool same_handles(const Span& a, const Span& b) {
     if (a.vertex_label(v) != b.vertex_label(v)) return ::testing::AssertionFailure() << "label of vertex " << v.index();
   for (HexHandle h : s.hexes())
     if (a.hex_label(h) != b.hex_label(h)) return ::testing::AssertionFailure() << "label of hex " << h.index();
+  for (QuadHandle q : s.quads())
+    if (a.quad_label(q) != b.quad_label(q)) return ::testing::AssertionFailure() << "label of quad " << q.index();
   return ::testing::AssertionSuccess();
 }
 
@@ -313,6 +316,41 @@ TEST(Ovm, VertexAndHexLabelsRoundTripAsProperties) {
   s.mesh.set_hex_label(s.p2, 9);
   EXPECT_TRUE(same_mesh(s.mesh, round_trip(s.mesh)));
   EXPECT_EQ(written(test::pillow_state().mesh).find("Prop"), std::string::npos);
+}
+
+// Quad labels travel as `FProp int "label"`, one per face of the file: on boundary and interior quads, and
+// on each of the two quads of an atomic pillow on the same vertices, which vertex lists could not tell apart.
+TEST(Ovm, QuadLabelsRoundTripAsAFaceProperty) {
+  HexMesh mesh = test::grid_with_face_labels();
+  mesh.set_quad_label(test::quad_between(mesh, HexHandle(0), HexHandle(1)), 99);  // an interior quad
+  const std::string text = written(mesh);
+  EXPECT_NE(text.find("\nFProp int \"label\"\n"), std::string::npos);
+  const HexMesh back = round_trip(mesh);
+  EXPECT_TRUE(same_mesh(mesh, back));
+  EXPECT_EQ(test::face_labels_by_vertices(back), test::face_labels_by_vertices(mesh));
+  test::PillowState s = test::pillow_state();
+  s.mesh.set_quad_label(s.q1, 5);
+  s.mesh.set_quad_label(s.q2, 6);
+  const HexMesh pillow = round_trip(s.mesh);
+  EXPECT_TRUE(same_mesh(s.mesh, pillow));
+  EXPECT_EQ(pillow.quad_label(s.q1), 5);
+  EXPECT_EQ(pillow.quad_label(s.q2), 6);
+  s.mesh.set_quad_label(s.q1, 0);
+  s.mesh.set_quad_label(s.q2, 0);
+  EXPECT_EQ(written(s.mesh).find("FProp"), std::string::npos);  // all 0: nothing written
+}
+
+// A hand-written face property: its values label the faces in file order, the kind in any case.
+TEST(Ovm, AFacePropertyLabelsTheFacesInFileOrder) {
+  std::vector<std::string> lines = cube_lines;
+  lines.push_back("fprop int \"label\"");
+  for (const char* value : {"0", "3", "0", "-4", "0", "12"}) lines.push_back(value);
+  const ReadResult result = read_ovm(join(lines), "cube.ovm");
+  const std::array<int, 6> expected{0, 3, 0, -4, 0, 12};
+  for (std::uint32_t i = 0; i < 6; ++i) EXPECT_EQ(result.mesh.quad_label(QuadHandle(i)), expected[i]) << i;
+  EXPECT_TRUE(result.report.skipped.empty());
+  lines.resize(cube_lines.size() + 3);  // a value missing
+  EXPECT_EQ(error_line(join(lines)), cube_lines.size() + 4);
 }
 
 // ---- leniency ------------------------------------------------------------------------------------------------
