@@ -621,22 +621,22 @@ void write_vtk_lists(std::ostream& out, const HexMeshSource& lists, const WriteO
   }
   for (const auto& face : lists.faces) write_cell(face);
   if (binary) buffer.push_back('\n');
-  auto write_ints = [&](const auto& values) {
-    for (const auto value : values) {
-      if (binary) append_int32(buffer, value);
-      else fmt::format_to(to, "{}\n", value);
-      flush_buffer(out, buffer, flush_threshold);
-    }
+  // One array from the values of `parts` in turn (hexes', then faces').
+  auto write_ints = [&](const auto&... parts) {
+    auto write_part = [&](const auto& values) {
+      for (const auto value : values) {
+        if (binary) append_int32(buffer, value);
+        else fmt::format_to(to, "{}\n", value);
+        flush_buffer(out, buffer, flush_threshold);
+      }
+    };
+    (write_part(parts), ...);
     if (binary) buffer.push_back('\n');
   };
-  std::vector<int> types(lists.hexes.size(), vtk_hexahedron);
-  types.resize(cells, vtk_quad);
   fmt::format_to(to, "CELL_TYPES {}\n", cells);
-  write_ints(types);
-  std::vector<int> labels = lists.hex_labels;
-  labels.insert(labels.end(), lists.face_labels.begin(), lists.face_labels.end());
+  write_ints(std::vector<int>(lists.hexes.size(), vtk_hexahedron), std::vector<int>(lists.faces.size(), vtk_quad));
   fmt::format_to(to, "CELL_DATA {}\nSCALARS label int 1\nLOOKUP_TABLE default\n", cells);
-  write_ints(labels);
+  write_ints(lists.hex_labels, lists.face_labels);
   if (any_nonzero(lists.point_labels)) {
     fmt::format_to(to, "POINT_DATA {}\nSCALARS label int 1\nLOOKUP_TABLE default\n", lists.points.size());
     write_ints(lists.point_labels);
