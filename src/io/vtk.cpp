@@ -328,7 +328,7 @@ class VtkReader {
     }
     const DataType& type = find_data_type(type_name);
     const std::vector<double> values = read_array<double>(checked_product(attached_count_, components), type, "SCALARS " + name);
-    if (!(components == 1 && is_label_name(name) && take_labels(values))) note_skipped("SCALARS", name);
+    if (!(components == 1 && is_label_name(name) && take_labels(values, name))) note_skipped("SCALARS", name);
   }
 
   void read_field() {
@@ -358,7 +358,7 @@ class VtkReader {
     const DataType& type = read_data_type();
     const std::vector<double> values = read_array<double>(checked_product(components, tuples), type, "FIELD array " + name);
     if (!(components == 1 && attached_ != Attached::none && tuples == attached_count_ && is_label_name(name) &&
-          take_labels(values)))
+          take_labels(values, name)))
       note_skipped("FIELD array", name);
   }
 
@@ -407,15 +407,17 @@ class VtkReader {
   }
 
   // Takes the values as the labels of what they are attached to; false when they are not labels or the
-  // first label field has already been taken.
-  bool take_labels(const std::vector<double>& values) {
+  // first label field has already been taken. Gmsh's CellEntityIds gives -1 to elements in no physical
+  // group: that is label 0 (none) here.
+  bool take_labels(const std::vector<double>& values, std::string_view name) {
+    const bool minus_one_is_none = name == "CellEntityIds";
     std::vector<int>& labels = attached_ == Attached::cells ? cell_labels_ : point_labels_;
     if (!labels.empty()) return false;  // the first label field wins
     std::vector<int> converted;
     converted.reserve(values.size());
     for (double value : values) {
       if (value != std::floor(value) || value < -2147483648.0 || value > 2147483647.0) return false;
-      converted.push_back(static_cast<int>(value));
+      converted.push_back(minus_one_is_none && value == -1.0 ? 0 : static_cast<int>(value));
     }
     labels = std::move(converted);
     return true;

@@ -289,16 +289,14 @@ TEST(Vtk, ReadsAGmshMadeFile) {
   // Counted in the file: CELL_TYPES holds 368 x 12, 252 x 9, 56 x 3 and 8 x 1.
   EXPECT_EQ(result.mesh.topology().num_vertices(), 539u);
   EXPECT_EQ(result.mesh.topology().num_hexes(), 368u);
-  EXPECT_EQ(result.report.skipped.count("vtk cell type 9 (quad)"), 0u);
   EXPECT_EQ(result.report.skipped.at("vtk cell type 3 (line)"), 56u);
   EXPECT_EQ(result.report.skipped.at("vtk cell type 1 (vertex)"), 8u);
   EXPECT_TRUE(result.report.findings.empty());
   // CellEntityIds: gmsh writes the physical tag, Physical Volume(7) in box.geo, and -1 on the elements in
-  // no physical group (all 252 quads, every one on the boundary), which is kept as their label.
+  // no physical group (all 252 quads, every one on the boundary): no label, so those quads are skipped.
   EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 7);
-  const auto faces = test::face_labels_by_vertices(result.mesh);
-  EXPECT_EQ(faces.size(), 252u);
-  EXPECT_TRUE(std::all_of(faces.begin(), faces.end(), [](const auto& face) { return face.second == -1; }));
+  EXPECT_FALSE(result.mesh.has_quad_labels());
+  EXPECT_EQ(result.report.skipped.at("vtk cell type 9 (quad)"), 252u);
   EXPECT_EQ(result.mesh.topology().boundary_quads().size(), 252u);
 }
 

@@ -3,6 +3,7 @@
 #include "hexdual/io/vtu.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <sstream>
@@ -57,7 +58,9 @@ TEST(Vtu, RefusesAnOrphanQuad) {
 
 TEST(Vtu, MeshioReadsIt) {
   if (std::system("/usr/bin/python3 -c 'import meshio' > /dev/null 2>&1") != 0) GTEST_SKIP() << "no meshio";
-  const fs::path path = fs::temp_directory_path() / "hexdual_vtu_test.vtu";
+  // Names of this process's own: test runs of other builds may run at the same time.
+  const std::string unique = std::to_string(::getpid());
+  const fs::path path = fs::temp_directory_path() / ("hexdual_vtu_test_" + unique + ".vtu");
   write_mesh(path, test::labelled_grid());
   // meshio must see 18 points, 4 hexahedra with the grid's first hex, and the labels.
   const std::string script =
@@ -70,7 +73,7 @@ TEST(Vtu, MeshioReadsIt) {
       "assert list(m.cell_data['label'][0]) == [1, 2, 3, 4]\n"
       "assert int(m.point_data['label'][4]) == 11\n"
       "assert abs(m.points[17][2] - (0.7 + 1e10)) < 1e-3\n";
-  const fs::path script_path = fs::temp_directory_path() / "hexdual_vtu_test.py";
+  const fs::path script_path = fs::temp_directory_path() / ("hexdual_vtu_test_" + unique + ".py");
   { std::ofstream(script_path) << script; }
   const std::string command = "/usr/bin/python3 " + script_path.string() + " " + path.string();
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
