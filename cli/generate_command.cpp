@@ -19,6 +19,9 @@ void add_grid(CLI::App& generate, const GlobalOptions& options, int& exit_code) 
   command->add_option("NZ", grid->nz, "hexes along z")->required();
   command->add_option("--jitter", grid->jitter, "move interior vertices by up to this fraction of an edge");
   command->add_option("--seed", grid->seed, "seed of the jitter");
+  command->add_flag("--label-sides", grid->label_sides,
+                    "label the boundary faces by side (1, 2 at x = 0, x = NX; 3, 4 for y; 5, 6 for z), as boundary "
+                    "conditions");
   command->add_option("-o,--output", *output, "output mesh")->required();
   command->callback([&options, &exit_code, grid, output] {
     check_output_path(*output, "-o");

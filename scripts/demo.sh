@@ -9,7 +9,8 @@
 #      (1,1) flip also with the two-quad open-collapse alone, data/flips/two-quad-oc/), on the
 #      sides built from the 4-cube and inside a grid, verifies every result against the other side (exact
 #      isomorphism with the boundary fixed, and the validator), writes every recipe's states with their
-#      sheet diagrams (out/demo/flips/steps_SIDE/steps.md) and a report (out/demo/flips/report.md).
+#      sheet diagrams (out/demo/flips/steps_SIDE/steps.md) and a report (out/demo/flips/report.md);
+#   6. flips at a corner of a grid whose sides carry boundary-condition labels, which the flip keeps.
 # Outputs go to out/demo/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -108,6 +109,17 @@ if "$hexdual" --quiet compare "$flips/grid_30_03.mesh" "$flips/grid.mesh" --fix-
 else
   echo "the grid after (3,0) and (0,3): NOT the grid" | tee -a "$report"
 fi
+{
+  echo
+  echo "Boundary conditions through a flip: a 3 x 3 x 3 grid with its sides labelled 1-6 (generate --label-sides),"
+  echo "the (3,0) flip at a corner hex (its three boundary faces are rebuilt), the labels counted before and after."
+} >>"$report"
+run generate grid 3 3 3 --label-sides -o "$flips/grid_labelled.mesh"
+run flip "$flips/grid_labelled.mesh" --from 30 --at hex@0.5,0.5,0.5 -o "$flips/grid_labelled_30.mesh"
+labels_before=$("$hexdual" info "$flips/grid_labelled.mesh" | grep '^labels of quads')
+labels_after=$("$hexdual" info "$flips/grid_labelled_30.mesh" | grep '^labels of quads')
+echo "- before: $labels_before" | tee -a "$report"
+echo "- after:  $labels_after" | tee -a "$report"
 echo
 cat "$report"
 echo

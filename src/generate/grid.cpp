@@ -141,6 +141,27 @@ void add_hexes(HexMesh& mesh, const GridNumbering& n) {
                       n.z_quad(i, j, k + 1)});
 }
 
+// Labels each boundary quad by its side: the quads of the planes i = 0 and i = nx get 1 and 2, and so on.
+void label_sides(HexMesh& mesh, const GridNumbering& n, const GridOptions& o) {
+  const auto nx = static_cast<std::uint32_t>(o.nx), ny = static_cast<std::uint32_t>(o.ny),
+             nz = static_cast<std::uint32_t>(o.nz);
+  for (std::uint32_t k = 0; k < nz; ++k)
+    for (std::uint32_t j = 0; j < ny; ++j) {
+      mesh.set_quad_label(n.x_quad(0, j, k), 1);
+      mesh.set_quad_label(n.x_quad(nx, j, k), 2);
+    }
+  for (std::uint32_t k = 0; k < nz; ++k)
+    for (std::uint32_t i = 0; i < nx; ++i) {
+      mesh.set_quad_label(n.y_quad(i, 0, k), 3);
+      mesh.set_quad_label(n.y_quad(i, ny, k), 4);
+    }
+  for (std::uint32_t j = 0; j < ny; ++j)
+    for (std::uint32_t i = 0; i < nx; ++i) {
+      mesh.set_quad_label(n.z_quad(i, j, 0), 5);
+      mesh.set_quad_label(n.z_quad(i, j, nz), 6);
+    }
+}
+
 }  // namespace
 
 HexMesh make_grid(const GridOptions& options) {
@@ -152,6 +173,7 @@ HexMesh make_grid(const GridOptions& options) {
   add_edges(mesh, numbering);
   add_quads(mesh, numbering);
   add_hexes(mesh, numbering);
+  if (options.label_sides) label_sides(mesh, numbering, options);
   return mesh;
 }
 

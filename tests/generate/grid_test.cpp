@@ -64,6 +64,22 @@ INSTANTIATE_TEST_SUITE_P(Sizes, GridCounts,
                                   std::to_string(info.param.nz);
                          });
 
+// The side of each quad, from its centroid (the reference): 1..6 on the planes x = 0, x = nx, ..., 0 inside.
+TEST(Grid, LabelSidesLabelsEachBoundaryQuadByItsSide) {
+  const HexMesh mesh = make_grid({.nx = 2, .ny = 3, .nz = 4, .label_sides = true});
+  const Vec3 extent(2, 3, 4);
+  for (QuadHandle q : mesh.topology().quads()) {
+    const Vec3 c = mesh.centroid(q);
+    int side = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (c[axis] == 0.0) side = 1 + 2 * axis;
+      if (c[axis] == extent[axis]) side = 2 + 2 * axis;
+    }
+    EXPECT_EQ(mesh.quad_label(q), side) << c.transpose();
+  }
+  EXPECT_FALSE(make_grid({.nx = 2}).has_quad_labels());
+}
+
 TEST(Grid, SpacingAndOriginPlaceTheVertices) {
   const HexMesh mesh = make_grid({.nx = 2, .ny = 3, .nz = 4, .spacing = {0.5, 2.0, 1.5}, .origin = {1, -1, 3}});
   const auto corners = mesh.hex_corners(HexHandle(0));

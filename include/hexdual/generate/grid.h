@@ -10,6 +10,8 @@
 // the corner's 3x3 matrix (scaled by 1/spacing per axis) has diagonal > 1 - 2j and off-diagonal column sums
 // < 4j, strictly diagonally dominant when j < 1/6. The bound is tight: at j = 1/6 some draws reach det 0
 // (the worst case is 1 - 6j), and above it some draws invert a corner, so a bound of 0.5 would not do.
+// With label_sides, each boundary quad is labelled by the side of the block it lies on (a boundary condition
+// per side): 1 at x = min, 2 at x = max, 3 and 4 for y, 5 and 6 for z.
 #pragma once
 
 #include <cstdint>
@@ -29,6 +31,7 @@ struct GridOptions {
   Vec3 origin{0.0, 0.0, 0.0};    ///< position of vertex (0, 0, 0)
   double jitter = 0.0;           ///< fraction of spacing, in [0, max_grid_jitter)
   std::uint64_t seed = 0;        ///< seed of the jitter's std::mt19937_64
+  bool label_sides = false;      ///< label the boundary quads 1..6 by side (see above)
 };
 
 /// The grid described by `options`. Throws std::invalid_argument, naming the value, when a count is < 1,
