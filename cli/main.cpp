@@ -15,7 +15,10 @@ int main(int argc, char** argv) {
   app.footer(exit_codes_help);
   app.require_subcommand(1);
   GlobalOptions options;
-  app.add_flag("-q,--quiet", options.quiet, "no progress and no text reports; errors, warnings and --json output still print");
+  app.add_flag("-q,--quiet", options.quiet,
+               "no progress and no text reports (validate -q answers by its exit code alone); errors, warnings and "
+               "--json output still print. Before or after the command");
+  app.fallthrough();  // `hexdual validate -q FILE` as well as `hexdual -q validate FILE`
   int exit_code = exit_ok;
   add_info_command(app, options, exit_code);
   add_validate_command(app, options, exit_code);

@@ -246,3 +246,18 @@ def test_counts_of_one_are_singular(hexdual, tmp_path):
     out = tmp_path / "one.mesh"
     assert "(1 hex)" in hexdual("generate", "grid", 1, 1, 1, "-o", out).stdout
     assert "1 hex," in hexdual("quality", out).stdout
+
+
+def test_quiet_goes_before_or_after_the_command_and_validate_answers_by_exit_code(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    for args in (["-q", "generate", "grid", 2, 1, 1, "-o", grid], ["generate", "grid", 2, 1, 1, "-o", grid, "-q"]):
+        result = hexdual(*args)
+        assert result.stdout == "" and result.stderr == "", args
+    assert hexdual("validate", grid, "-q").stdout == ""
+    invalid = tmp_path / "inverted.vtk"
+    invalid.write_text("# vtk DataFile Version 3.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n"
+                       "0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1\nCELLS 1 9\n8 4 5 6 7 0 1 2 3\n"
+                       "CELL_TYPES 1\n12\n")  # corners 0-3 and 4-7 swapped: inverted
+    result = hexdual("validate", "-q", invalid, check=False)
+    assert result.returncode == 1 and result.stdout == ""
+    assert hexdual("validate", invalid, check=False).stdout != ""
