@@ -151,36 +151,33 @@ class MeditReader {
 
   // Several Hexahedra sections (meshio writes one per cell block) are read one after the other.
   void read_hexahedra() {
-    require_dimension("Hexahedra");
-    if (!hexahedra_seen_) hexahedra_line_ = cursor_.line();
-    hexahedra_seen_ = true;
-    const std::size_t count = cursor_.read_count("the number of hexahedra", min_entry_bytes(9));
-    const std::size_t first = source_.hexes.size();
-    reserve_with_huge_pages(source_.hexes, first + count);
-    reserve_with_huge_pages(source_.hex_labels, first + count);
-    for (std::size_t i = first; i < first + count; ++i) {
-      std::array<std::uint32_t, 8> corners;
-      for (auto& corner : corners) corner = read_vertex_index("hexahedron", i);
-      source_.hexes.push_back(corners);
-      source_.hex_labels.push_back(cursor_.read_integer<int>("a hexahedron ref"));
-    }
+    read_elements("Hexahedra", "hexahedron", source_.hexes, source_.hex_labels, hexahedra_line_);
   }
 
   // Boundary faces with their refs (boundary conditions): the refs become the labels of the mesh's quads on
   // the same vertices (build_hex_mesh reports a face that is no quad of a hex).
   void read_quadrilaterals() {
-    require_dimension("Quadrilaterals");
-    if (!quadrilaterals_seen_) quadrilaterals_line_ = cursor_.line();
-    quadrilaterals_seen_ = true;
-    const std::size_t count = cursor_.read_count("the number of quadrilaterals", min_entry_bytes(5));
-    const std::size_t first = source_.faces.size();
-    source_.faces.reserve(first + count);
-    source_.face_labels.reserve(first + count);
+    read_elements("Quadrilaterals", "quadrilateral", source_.faces, source_.face_labels, quadrilaterals_line_);
+  }
+
+  // A section of elements of N corners and a ref each; `first_line` keeps the line of the first such section
+  // (0 before it) for the indices checked at the end.
+  template <std::size_t N>
+  void read_elements(std::string_view keyword, const char* element, std::vector<std::array<std::uint32_t, N>>& elements,
+                     std::vector<int>& refs, std::size_t& first_line) {
+    require_dimension(keyword);
+    if (first_line == 0) first_line = cursor_.line();
+    const std::size_t count =
+        cursor_.read_count("the number of " + std::string(keyword), min_entry_bytes(N + 1));
+    const std::size_t first = elements.size();
+    reserve_with_huge_pages(elements, first + count);
+    reserve_with_huge_pages(refs, first + count);
+    const std::string ref_what = "a " + std::string(element) + " ref";
     for (std::size_t i = first; i < first + count; ++i) {
-      std::array<std::uint32_t, 4> corners;
-      for (auto& corner : corners) corner = read_vertex_index("quadrilateral", i);
-      source_.faces.push_back(corners);
-      source_.face_labels.push_back(cursor_.read_integer<int>("a quadrilateral ref"));
+      std::array<std::uint32_t, N> corners;
+      for (auto& corner : corners) corner = read_vertex_index(element, i);
+      elements.push_back(corners);
+      refs.push_back(cursor_.read_integer<int>(ref_what));
     }
   }
 
@@ -282,8 +279,6 @@ class MeditReader {
   ReadReport report_;
   bool dimension_seen_ = false;
   bool vertices_seen_ = false;
-  bool hexahedra_seen_ = false;
-  bool quadrilaterals_seen_ = false;
   std::size_t hexahedra_line_ = 0;
   std::size_t quadrilaterals_line_ = 0;
 };

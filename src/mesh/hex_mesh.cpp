@@ -70,6 +70,20 @@ Edit edit_of(Edit::Kind kind, std::uint32_t index) {
   return edit;
 }
 
+// Sets labels[index], an entity's label of the kind the edit names, recording the change in `log` if any.
+void set_label(EditLog* log, std::vector<int>& labels, std::size_t capacity, Edit::Kind kind, std::uint32_t index,
+               int label) {
+  make_room_for_label(labels, capacity, label);
+  if (log != nullptr) {
+    log->make_room_for_one();
+    Edit edit = edit_of(kind, index);
+    edit.old_label = labels.empty() ? 0 : labels[index];
+    edit.new_label = label;
+    log->record(edit);
+  }
+  store_label(labels, index, capacity, label);
+}
+
 }  // namespace
 
 // ---- the entity's full description, as an edit log keeps it -----------------------------------------------
@@ -122,39 +136,15 @@ void HexMesh::set_position(VertexHandle v, const Vec3& p) {
 }
 
 void HexMesh::set_vertex_label(VertexHandle v, int label) {
-  make_room_for_label(vertex_labels_, topology_.vertex_capacity(), label);
-  if (log_) {
-    log_.log->make_room_for_one();
-    Edit edit = edit_of(Edit::Kind::set_vertex_label, v.index());
-    edit.old_label = vertex_label(v);
-    edit.new_label = label;
-    log_.log->record(edit);
-  }
-  store_label(vertex_labels_, v.index(), topology_.vertex_capacity(), label);
+  set_label(log_.log, vertex_labels_, topology_.vertex_capacity(), Edit::Kind::set_vertex_label, v.index(), label);
 }
 
 void HexMesh::set_hex_label(HexHandle h, int label) {
-  make_room_for_label(hex_labels_, topology_.hex_capacity(), label);
-  if (log_) {
-    log_.log->make_room_for_one();
-    Edit edit = edit_of(Edit::Kind::set_hex_label, h.index());
-    edit.old_label = hex_label(h);
-    edit.new_label = label;
-    log_.log->record(edit);
-  }
-  store_label(hex_labels_, h.index(), topology_.hex_capacity(), label);
+  set_label(log_.log, hex_labels_, topology_.hex_capacity(), Edit::Kind::set_hex_label, h.index(), label);
 }
 
 void HexMesh::set_quad_label(QuadHandle q, int label) {
-  make_room_for_label(quad_labels_, topology_.quad_capacity(), label);
-  if (log_) {
-    log_.log->make_room_for_one();
-    Edit edit = edit_of(Edit::Kind::set_quad_label, q.index());
-    edit.old_label = quad_label(q);
-    edit.new_label = label;
-    log_.log->record(edit);
-  }
-  store_label(quad_labels_, q.index(), topology_.quad_capacity(), label);
+  set_label(log_.log, quad_labels_, topology_.quad_capacity(), Edit::Kind::set_quad_label, q.index(), label);
 }
 
 VertexHandle HexMesh::add_vertex(const Vec3& position, int label) {
