@@ -161,8 +161,9 @@ class GmshReader {
 
   void read_entity(int dim, bool partitioned = false) {
     const auto tag = cursor_.read_integer<std::int64_t>("an entity tag");
+    int parent_dim = dim;
     if (partitioned) {
-      cursor_.read_integer<int>("the parent entity's dimension");
+      parent_dim = cursor_.read_integer<int>("the parent entity's dimension");
       cursor_.read_integer<std::int64_t>("the parent entity's tag");
       const std::size_t partitions = cursor_.read_count("the number of partitions of the entity", 2);
       for (std::size_t k = 0; k < partitions; ++k) cursor_.read_integer<std::int64_t>("a partition tag");
@@ -174,6 +175,13 @@ class GmshReader {
       const int physical = cursor_.read_integer<int>("a physical tag");
       if (k == 0) first_physical = physical;
     }
+    // A piece of a partition's interface is a surface whose parent is a volume: it carries the volume's
+    // physical tags, which do not label its quads.
+    if (dim == 2 && parent_dim == 3) first_physical = 0;
+    else if (physicals > 1 && (dim == 2 || dim == 3))
+      report_.skipped[dim == 3 ? "gmsh physical tags after the first of a volume (its hexes take the first)"
+                               : "gmsh physical tags after the first of a surface (its quads take the first)"] +=
+          physicals - 1;
     if (dim > 0) {
       const std::size_t bounding = cursor_.read_count("the number of bounding entities", 2);
       for (std::size_t k = 0; k < bounding; ++k) cursor_.read_integer<std::int64_t>("a bounding entity tag");

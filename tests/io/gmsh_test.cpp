@@ -166,6 +166,33 @@ TEST(Gmsh, ReadsAPartitionedGmshFileWithItsPhysicalTags) {
   EXPECT_FALSE(has_errors(result.report.findings));
 }
 
+// box_surfaces.geo: a 3x3x3 box with physical surfaces 10, 20, 30 (two faces) and 40 and volume 100, meshed
+// by gmsh whole and in 2 partitions. The quads of the cut between the partitions lie on surfaces whose parent
+// is the volume: they carry its physical tag 100, which must not label them. Both files must give the same
+// labels at the same places, 9 quads a face (counted: 3 x 3), the sixth face unlabelled.
+TEST(Gmsh, APartitionedFileGivesTheSameFaceLabelsAsTheWholeOne) {
+  const auto labels_by_position = [](const HexMesh& mesh) {
+    std::map<std::array<long, 3>, int> labels;
+    for (QuadHandle q : mesh.topology().quads()) {
+      if (mesh.quad_label(q) == 0) continue;
+      const Vec3 c = mesh.centroid(q) * 1e6;
+      labels[{std::lround(c.x()), std::lround(c.y()), std::lround(c.z())}] = mesh.quad_label(q);
+    }
+    return labels;
+  };
+  const ReadResult whole = read_gmsh(test::project_file("tests/io/data/box_surfaces.msh"), "box_surfaces.msh");
+  const ReadResult parts =
+      read_gmsh(test::project_file("tests/io/data/box_surfaces_partitioned.msh"), "box_surfaces_partitioned.msh");
+  const auto expected = labels_by_position(whole.mesh);
+  EXPECT_EQ(expected.size(), 45u);
+  std::map<int, int> per_label;
+  for (const auto& [at, label] : expected) ++per_label[label];
+  EXPECT_EQ(per_label, (std::map<int, int>{{10, 9}, {20, 9}, {30, 18}, {40, 9}}));
+  EXPECT_EQ(labels_by_position(parts.mesh), expected);
+  for (QuadHandle q : parts.mesh.topology().quads())
+    if (!parts.mesh.topology().is_boundary(q)) EXPECT_EQ(parts.mesh.quad_label(q), 0) << "quad " << q.index();
+}
+
 TEST(Gmsh, ReadsAGmshMadeFile) {
   const std::string text = test::file_text(std::filesystem::path(HEXDUAL_SOURCE_DIR) / "tests/io/data/box.msh");
   ASSERT_FALSE(text.empty());
