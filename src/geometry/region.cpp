@@ -64,21 +64,24 @@ std::vector<Vec3> sliding_directions(const std::vector<Vec3>& normals, double co
 }
 
 // A boundary vertex on the outline of a labelled boundary region (a boundary condition) may only slide
-// along that outline, so that smoothing keeps the outline: along the straight line its two outline edges
-// make, when that line also lies in the directions the geometry allows; else (a junction of outlines, a
-// bend, an outline across a crease) it stays put.
+// along that outline, so that smoothing keeps the outline exactly: along the line its two outline edges
+// make where they are straight (to rounding), and that line lies in the directions the geometry allows.
+// Anywhere else (a junction of outlines, a bend however slight, a curved outline, an outline across a
+// crease) it stays put: sliding along a chord would move the outline.
 std::vector<Vec3> along_label_outline(const HexMesh& mesh, VertexHandle v, const std::vector<VertexHandle>& outline,
-                                      const std::vector<Vec3>& directions, double cos_feature) {
+                                      const std::vector<Vec3>& directions) {
+  constexpr double straight = 1e-9;  // |sin| of the angle between the two edges, and off the allowed plane
   if (outline.size() != 2 || directions.empty()) return {};
   const Vec3 a = mesh.position(outline[0]) - mesh.position(v);
   const Vec3 b = mesh.position(outline[1]) - mesh.position(v);
   if (!(a.norm() > 0.0 && b.norm() > 0.0)) return {};
-  if (a.normalized().dot(-b.normalized()) < cos_feature) return {};  // the outline bends here
-  const Vec3 line = (a.normalized() - b.normalized()).normalized();
+  const Vec3 ua = a.normalized(), ub = b.normalized();
+  if (ua.dot(ub) >= 0.0 || ua.cross(ub).norm() > straight) return {};  // the outline bends here
+  const Vec3 line = (ua - ub).normalized();
   Vec3 allowed = Vec3::Zero();  // the line's part in the directions the geometry allows
   for (const Vec3& d : directions) allowed += line.dot(d) * d;
-  if (allowed.norm() < cos_feature) return {};
-  return {allowed.normalized()};
+  if ((allowed - line).norm() > straight) return {};
+  return {line};
 }
 
 }  // namespace
@@ -171,7 +174,7 @@ SmoothingRegion make_region(const HexMesh& mesh, std::span<const HexHandle> seed
       region.free_vertices.push_back(v);
     } else if (options.slide_boundary) {
       std::vector<Vec3> directions = sliding_directions(info.normals, cos_feature);
-      if (!info.outline.empty()) directions = along_label_outline(mesh, v, info.outline, directions, cos_feature);
+      if (!info.outline.empty()) directions = along_label_outline(mesh, v, info.outline, directions);
       if (!directions.empty()) region.sliding_vertices.push_back({v, std::move(directions)});
     }
   }

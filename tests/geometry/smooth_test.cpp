@@ -167,6 +167,28 @@ TEST(SmoothingRegion, SlidingKeepsTheOutlineBetweenQuadLabels) {
   }
 }
 
+// The same outline with its middle vertex moved off the line by 0.05 (a bend of about 3 degrees, well
+// under the feature angle): sliding along a chord would move the outline, so the middle vertex and its
+// two outline neighbours are fixed; the rest of the top still slides.
+TEST(SmoothingRegion, ABentOutlineBetweenQuadLabelsIsFixed) {
+  HexMesh mesh = make_grid({.nx = 4, .ny = 4, .nz = 1});
+  for (QuadHandle q : mesh.topology().boundary_quads()) {
+    const Vec3 c = mesh.centroid(q);
+    if (c.z() == 1.0) mesh.set_quad_label(q, c.x() < 2.0 ? 1 : 2);
+  }
+  for (VertexHandle v : mesh.topology().vertices())
+    if (mesh.position(v) == Vec3(2, 2, 1)) mesh.set_position(v, Vec3(2.05, 2, 1));
+  const SmoothingRegion region = whole_mesh_region(mesh, {.slide_boundary = true});
+  std::size_t in_top = 0;
+  for (const SlidingVertex& s : region.sliding_vertices) {
+    const Vec3 p = mesh.position(s.vertex);
+    if (p.z() != 1.0 || p.x() == 0.0 || p.x() == 4.0 || p.y() == 0.0 || p.y() == 4.0) continue;
+    EXPECT_GT(std::abs(p.x() - 2.0), 0.1) << "an outline vertex slides: " << p.transpose();
+    ++in_top;
+  }
+  EXPECT_EQ(in_top, 6u);
+}
+
 TEST(SmoothRegion, UnfoldsAFoldedGridBackToCubes) {
   HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
   // Push interior vertex (1,1,1) through to beyond (2,2,2): several hexes fold.

@@ -17,9 +17,10 @@
 // surface by about d^2 / (2R) for a move d on a surface of radius R.
 //
 // Quad labels (boundary conditions) are kept too: a vertex on the outline between boundary quads of
-// different labels slides only along that outline, where it is straight and lies in the directions above;
-// at a junction or bend of outlines it is fixed. So sliding never moves a labelled region's outline off its
-// line, and the labels of the boundary quads keep meaning the same surface.
+// different labels slides only along that outline, where the outline is straight there (to rounding) and
+// its line lies in the directions above; anywhere else (a junction, any bend, a curved outline) it is
+// fixed. So sliding never moves a labelled region's outline, and the labels of the boundary quads keep
+// meaning the same surface.
 #pragma once
 
 #include <cstdint>
