@@ -123,9 +123,13 @@ void warn_about_read_findings(const std::filesystem::path& path, const ReadResul
 }
 
 void warn_about_lost_quad_labels(const TopologyChange& change, const std::string& where) {
-  if (change.lost_quad_labels == 0) return;
-  fmt::print(stderr, "hexdual: warning: {}: the label of {} was dropped: no quad on the same 4 vertices is left\n",
-             where, change.lost_quad_labels == 1 ? std::string("a labelled quad") : counted(change.lost_quad_labels, "", "labelled quads"));
+  const std::vector<int>& lost = change.lost_quad_labels;
+  if (lost.empty()) return;
+  std::string labels;
+  for (std::size_t i = 0; i < lost.size(); ++i) labels += (i == 0 ? "" : ", ") + std::to_string(lost[i]);
+  fmt::print(stderr, "hexdual: warning: {}: {} lost {} ({}): no successor quad on the same 4 vertices or points\n",
+             where, counted(lost.size(), "labelled quad", "labelled quads"), lost.size() == 1 ? "its label" : "their labels",
+             labels);
 }
 
 void check_output_path(const std::filesystem::path& path, const std::string& option) {

@@ -159,7 +159,7 @@ SmoothingRegion make_region(const HexMesh& mesh, std::span<const HexHandle> seed
     }
   }
   for (const auto& [e, labels] : boundary_edge_labels) {
-    if (std::ranges::all_of(labels, [&](int label) { return label == labels.front(); })) continue;
+    if (std::ranges::adjacent_find(labels, std::ranges::not_equal_to{}) == labels.end()) continue;  // one label
     const auto ends = topology.edge_vertices(e);
     vertices[ends[0].index()].outline.push_back(ends[1]);
     vertices[ends[1].index()].outline.push_back(ends[0]);

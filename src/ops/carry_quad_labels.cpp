@@ -49,11 +49,27 @@ std::set<QuadHandle> touched_quads(const EditLog& log) {
   return quads;
 }
 
+// By quad: how many more hexes it had before the run than it has now (the run detached hexes from it:
+// deleted them or replaced it in them, less those it attached).
+std::map<QuadHandle, int> hexes_lost(const EditLog& log) {
+  std::map<QuadHandle, int> lost;
+  for (const Edit& edit : log.edits()) {
+    if (edit.kind == Edit::Kind::delete_hex || edit.kind == Edit::Kind::add_hex)
+      for (std::uint32_t q : edit.below) lost[QuadHandle(q)] += edit.kind == Edit::Kind::delete_hex ? 1 : -1;
+    if (edit.kind == Edit::Kind::replace_hex_quad) {
+      ++lost[QuadHandle(edit.old_quad)];
+      --lost[QuadHandle(edit.new_quad)];
+    }
+  }
+  return lost;
+}
+
 // A labelled quad the run deleted (that existed before it), and whether its label has gone to a successor.
 struct DeletedLabel {
   int label = 0;
   VertexKey vertices;
   std::array<Vec3, 4> points;  // where its corners were
+  bool was_boundary = false;   // on one hex before the run
   bool carried = false;
 };
 
@@ -82,7 +98,8 @@ std::array<Vec3, 4> corner_points(const HexMesh& mesh, QuadHandle q) {
 
 // The labelled quads the run deleted, with where their corners were: a corner still alive is where it is
 // now (a boundary vertex keeps its place), a deleted one where it was when deleted.
-std::vector<DeletedLabel> deleted_labels(const HexMesh& mesh, const EditLog& log) {
+std::vector<DeletedLabel> deleted_labels(const HexMesh& mesh, const EditLog& log,
+                                         const std::map<QuadHandle, int>& hexes_lost) {
   const HexTopology& t = mesh.topology();
   std::set<QuadHandle> created;
   std::map<std::uint32_t, Vec3> deleted_at;
@@ -93,7 +110,9 @@ std::vector<DeletedLabel> deleted_labels(const HexMesh& mesh, const EditLog& log
     if (edit.kind == Edit::Kind::add_quad) created.insert(QuadHandle(edit.index));
     if (edit.kind != Edit::Kind::delete_quad || edit.new_label == 0 || created.contains(QuadHandle(edit.index)))
       continue;
-    DeletedLabel d{edit.new_label, sorted_key(edit.vertices), {}, false};
+    const auto lost = hexes_lost.find(QuadHandle(edit.index));
+    DeletedLabel d{edit.new_label, sorted_key(edit.vertices), {}, lost != hexes_lost.end() && lost->second == 1,
+                   false};
     for (int i = 0; i < 4; ++i) {
       const VertexHandle v(edit.vertices[i]);
       const auto gone = deleted_at.find(v.index());
@@ -106,17 +125,22 @@ std::vector<DeletedLabel> deleted_labels(const HexMesh& mesh, const EditLog& log
 
 }  // namespace
 
-std::size_t carry_quad_labels(HexMesh& mesh, const EditLog& log) {
-  if (!mesh.has_quad_labels()) return 0;
+std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
+  if (!mesh.has_quad_labels()) return {};
   const HexTopology& t = mesh.topology();
-  std::vector<DeletedLabel> deleted = deleted_labels(mesh, log);
+  const std::map<QuadHandle, int> detached = hexes_lost(log);
+  std::vector<DeletedLabel> deleted = deleted_labels(mesh, log, detached);
+  std::vector<int> lost;
   std::map<VertexKey, InwardLabel> inward;
-  std::vector<QuadHandle> boundary_targets, interior_targets;
+  std::vector<QuadHandle> boundary_targets, interior_targets, outward;
   for (QuadHandle q : touched_quads(log)) {
     if (!t.is_alive(q)) continue;
     const bool boundary = t.num_quad_hexes(q) == 1;
+    const auto was = detached.find(q);
+    const bool was_interior = was != detached.end() && was->second == 1 && boundary;  // 2 hexes before, 1 now
     if (mesh.quad_label(q) == 0) (boundary ? boundary_targets : interior_targets).push_back(q);
     else if (!boundary) inward.try_emplace(sorted_key(t, q), InwardLabel{mesh.quad_label(q), q, false});
+    else if (was_interior) outward.push_back(q);
   }
   const auto take_deleted = [&](QuadHandle q, auto matches) {
     for (DeletedLabel& d : deleted)
@@ -130,6 +154,15 @@ std::size_t carry_quad_labels(HexMesh& mesh, const EditLog& log) {
   const auto same_vertices = [&](QuadHandle q) {
     return [key = sorted_key(t, q)](const DeletedLabel& d) { return d.vertices == key; };
   };
+  // A labelled interior quad the run turned outward, on the vertices of a labelled boundary quad the run
+  // deleted (the inverse of a pillow whose two quads were both labelled): the boundary label wins, the
+  // internal surface's is lost.
+  for (QuadHandle q : outward) {
+    const int internal = mesh.quad_label(q);
+    const auto key = sorted_key(t, q);
+    if (take_deleted(q, [&](const DeletedLabel& d) { return d.was_boundary && d.vertices == key; }))
+      lost.push_back(internal);
+  }
   // A boundary quad takes the label of a deleted quad on the same vertices, else of one turned inward on
   // them, else of a deleted quad at the same 4 points (an open-collapse that merged an interior quad into
   // a boundary one: the survivor has the interior quad's vertices at the boundary quad's points).
@@ -150,7 +183,9 @@ std::size_t carry_quad_labels(HexMesh& mesh, const EditLog& log) {
   }
   // An interior quad rebuilt by the run (an internal surface) takes its deleted predecessor's label.
   for (QuadHandle q : interior_targets) (void)take_deleted(q, same_vertices(q));
-  return static_cast<std::size_t>(std::ranges::count(deleted, false, &DeletedLabel::carried));
+  for (const DeletedLabel& d : deleted)
+    if (!d.carried) lost.push_back(d.label);
+  return lost;
 }
 
 }  // namespace hexdual

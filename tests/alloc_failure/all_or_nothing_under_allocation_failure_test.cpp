@@ -139,7 +139,7 @@ TEST(AllocationFailure, OperationsOnAMeshWithQuadLabelsChangeNothingWhenAnAlloca
   const QuadHandle boundary = mesh.topology().boundary_quads().front();
   TopologyChange ap;
   EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { ap = atomic_pillow(m, boundary); }), 10u);
-  EXPECT_EQ(ap.lost_quad_labels, 0u);
+  EXPECT_TRUE(ap.lost_quad_labels.empty());
   const HexHandle pillow = ap.created_hexes.front();
   EXPECT_GT(expect_all_or_nothing(mesh, [&](HexMesh& m) { atomic_pillow_inverse(m, pillow); }), 0u);
   HexMesh side = make_bern_flip_side("02");

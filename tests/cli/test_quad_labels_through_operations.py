@@ -79,5 +79,5 @@ def test_a_pillow_on_a_labelled_boundary_face_and_back_keeps_its_label(hexdual, 
 def test_a_label_an_operation_cannot_carry_is_warned_about(hexdual, tmp_path):
     out = tmp_path / "shrunk.mesh"
     result = hexdual("apply", write_block(tmp_path), "-o", out, "--op", "fs quad@1,0.5,0.5")
-    assert "warning" in result.stderr and "label of a labelled quad was dropped" in result.stderr
+    assert "warning" in result.stderr and "1 labelled quad lost its label (7)" in result.stderr
     assert labels_by_face_x(out) == {0.0: 3, 2.0: 4}

@@ -39,12 +39,12 @@ TEST_P(FlipQuadLabels, AFlipAtTheBoundaryAndBackKeepsEveryBoundaryLabel) {
   const std::vector<FlipPlace> places = find_flip_places(mesh, side);
   ASSERT_FALSE(places.empty());
   const FlipResult there = apply_flip(mesh, places.front());  // the first place: at a corner of the grid
-  EXPECT_EQ(there.change.lost_quad_labels, 0u);
+  EXPECT_TRUE(there.change.lost_quad_labels.empty());
   EXPECT_EQ(boundary_labels(mesh), before);
   const std::vector<FlipPlace> back = find_flip_places(mesh, std::string(bern_flip_other_side(side)));
   ASSERT_FALSE(back.empty());
   const FlipResult returned = apply_flip(mesh, back.front());
-  EXPECT_EQ(returned.change.lost_quad_labels, 0u);
+  EXPECT_TRUE(returned.change.lost_quad_labels.empty());
   EXPECT_EQ(boundary_labels(mesh), before);
   for (QuadHandle q : mesh.topology().quads())
     if (mesh.topology().num_quad_hexes(q) == 2) EXPECT_EQ(mesh.quad_label(q), 0) << "quad " << q.index();

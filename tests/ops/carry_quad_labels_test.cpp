@@ -59,13 +59,29 @@ TEST(CarryQuadLabels, APillowOnALabelledBoundaryQuadMovesTheLabelToTheNewBoundar
   ASSERT_TRUE(top.is_valid());
   ASSERT_EQ(mesh.quad_label(top), 6);
   const TopologyChange change = atomic_pillow(mesh, top);
-  EXPECT_EQ(change.lost_quad_labels, 0u);
+  EXPECT_TRUE(change.lost_quad_labels.empty());
   EXPECT_EQ(boundary_labels(mesh), before);     // the boundary quad at (0.5, 0.5, 2) is a new one, labelled 6
   EXPECT_EQ(mesh.quad_label(top), 0);           // the old one is inside now
   EXPECT_NE(boundary_quad_at(mesh, Vec3(0.5, 0.5, 2.0)), top);
   EXPECT_EQ(labelled_interior_quads(mesh), 0);
   const TopologyChange back = atomic_pillow_inverse(mesh, change.created_hexes[0]);
-  EXPECT_EQ(back.lost_quad_labels, 0u);
+  EXPECT_TRUE(back.lost_quad_labels.empty());
+  EXPECT_EQ(boundary_labels(mesh), before);
+  EXPECT_EQ(labelled_interior_quads(mesh), 0);
+}
+
+// Both quads of a pillow on the boundary labelled: the boundary one (6, the side's) and the one inside (9,
+// an internal surface). Undoing the pillow leaves one quad there, on the boundary: it keeps the boundary's
+// label, and the internal surface's label is the one lost.
+TEST(CarryQuadLabels, UndoingAPillowWhoseTwoQuadsAreLabelledKeepsTheBoundaryLabel) {
+  HexMesh mesh = labelled_grid();
+  const auto before = boundary_labels(mesh);
+  const QuadHandle top = boundary_quad_at(mesh, Vec3(0.5, 0.5, 2.0));
+  const TopologyChange change = atomic_pillow(mesh, top);
+  ASSERT_EQ(mesh.topology().num_quad_hexes(top), 2u);  // the old quad, inside now
+  mesh.set_quad_label(top, 9);
+  const TopologyChange back = atomic_pillow_inverse(mesh, change.created_hexes[0]);
+  EXPECT_EQ(back.lost_quad_labels, std::vector<int>{9});
   EXPECT_EQ(boundary_labels(mesh), before);
   EXPECT_EQ(labelled_interior_quads(mesh), 0);
 }
@@ -90,14 +106,14 @@ TEST(CarryQuadLabels, ALabelOnAnInteriorQuadThatAFaceShrinkRemovesIsCountedAsLos
     if (mesh.topology().num_quad_hexes(q) == 2) interior = q;
   mesh.set_quad_label(interior, 4);  // an internal surface
   const TopologyChange change = face_shrink(mesh, interior);
-  EXPECT_EQ(change.lost_quad_labels, 1u);
+  EXPECT_EQ(change.lost_quad_labels, std::vector<int>{4});
   EXPECT_FALSE(mesh.topology().is_alive(interior));
 }
 
 TEST(CarryQuadLabels, AMeshWithoutQuadLabelsGetsNone) {
   HexMesh mesh = make_grid({.nx = 2});
   const TopologyChange change = atomic_pillow(mesh, mesh.topology().boundary_quads().front());
-  EXPECT_EQ(change.lost_quad_labels, 0u);
+  EXPECT_TRUE(change.lost_quad_labels.empty());
   EXPECT_FALSE(mesh.has_quad_labels());
 }
 

@@ -119,10 +119,10 @@ TEST(RandomOperations, CarryQuadLabelsOrCountThemAsLost) {
         continue;
       }
       ++applied;
-      lost += static_cast<int>(change.lost_quad_labels);
+      lost += static_cast<int>(change.lost_quad_labels.size());
       const std::size_t labelled_after = labelled(mesh);
       ASSERT_LE(labelled_after, labelled_before) << "a label was copied";
-      ASSERT_GE(labelled_after + change.lost_quad_labels, labelled_before) << "a label vanished uncounted";
+      ASSERT_GE(labelled_after + change.lost_quad_labels.size(), labelled_before) << "a label vanished uncounted";
       ASSERT_EQ(boundary_labels(mesh), boundary) << "round " << round << " step " << step;
       ASSERT_TRUE(test::broken_incidences(mesh).empty());
     }

@@ -28,9 +28,9 @@ auto all_or_nothing(HexMesh& mesh, Edit&& edit) -> decltype(edit()) {
   try {
     auto result = std::forward<Edit>(edit)();
     if (outermost) {
-      const std::size_t lost = carry_quad_labels(mesh, local);
-      if constexpr (requires { result.lost_quad_labels; }) result.lost_quad_labels = lost;
-      else if constexpr (requires { result.change.lost_quad_labels; }) result.change.lost_quad_labels = lost;
+      std::vector<int> lost = carry_quad_labels(mesh, local);
+      if constexpr (requires { result.lost_quad_labels; }) result.lost_quad_labels = std::move(lost);
+      else if constexpr (requires { result.change.lost_quad_labels; }) result.change.lost_quad_labels = std::move(lost);
     }
     if (outer != nullptr) outer->append(local);  // may run out of memory: still inside the try
     mesh.set_edit_log(outer);

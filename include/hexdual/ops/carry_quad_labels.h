@@ -7,20 +7,22 @@
 // that the edit made or touched and that has no label takes the label of a quad on the same 4 vertices that
 // the edit deleted, else of one it turned inward (which then drops it: the label belongs to the boundary),
 // else of a deleted quad whose corners were at the same 4 points. An interior quad the edit rebuilt on the
-// same vertices keeps its label (an internal surface). A labelled quad deleted without a successor (a face
-// shrink removed an interior quad that labelled an internal surface) loses its label; the count is returned
-// so that callers can say so.
+// same vertices keeps its label (an internal surface); where an interior labelled quad comes to the boundary
+// in place of a deleted labelled boundary quad (the inverse of a pillow whose two quads were both labelled),
+// the boundary's label wins. A labelled quad deleted without a successor (a face shrink removed an interior
+// quad that labelled an internal surface) loses its label; the lost labels are returned so that callers can
+// say so.
 #pragma once
 
-#include <cstddef>
+#include <vector>
 
 #include "hexdual/mesh/edit_log.h"
 #include "hexdual/mesh/hex_mesh.h"
 
 namespace hexdual {
 
-/// Carries labels as above, recording the relabelling in the mesh's attached log; returns how many labelled
-/// quads lost their label. Does nothing (and allocates nothing) when the mesh has no quad labels.
-std::size_t carry_quad_labels(HexMesh& mesh, const EditLog& log);
+/// Carries labels as above, recording the relabelling in the mesh's attached log; returns the labels lost,
+/// one per quad that lost one. Does nothing (and allocates nothing) when the mesh has no quad labels.
+std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log);
 
 }  // namespace hexdual

@@ -5,7 +5,6 @@
 // surviving hexes whose quads were replaced.
 #pragma once
 
-#include <cstddef>
 #include <vector>
 
 #include "hexdual/topology/handles.h"
@@ -18,9 +17,9 @@ struct TopologyChange {
   std::vector<QuadHandle> created_quads, deleted_quads;
   std::vector<HexHandle> created_hexes, deleted_hexes;
   std::vector<HexHandle> modified_hexes;
-  /// Labelled quads (boundary conditions) whose label the edit could not carry to a successor
-  /// (carry_quad_labels): callers warn about them.
-  std::size_t lost_quad_labels = 0;
+  /// The labels (boundary conditions) the edit could not carry to a successor quad (carry_quad_labels), one
+  /// per quad that lost one: callers warn about them.
+  std::vector<int> lost_quad_labels;
 };
 
 }  // namespace hexdual
