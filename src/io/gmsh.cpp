@@ -309,12 +309,13 @@ class GmshReader {
   void read_quads(std::int64_t entity, std::size_t count) {
     const int label = physical_of(surface_physical_, entity);
     for (std::size_t i = 0; i < count; ++i) {
-      cursor_.read_integer<std::uint64_t>("an element tag");
+      const auto tag = cursor_.read_integer<std::uint64_t>("an element tag");
       std::array<std::uint32_t, 4> corners;
       for (auto& corner : corners) corner = read_node_reference();
       if (label == 0) continue;
       faces_.push_back(corners);
       face_labels_.push_back(label);
+      face_tags_.push_back(tag);
     }
     if (label == 0) report_.skipped[fmt::format("gmsh element type {} (quad)", gmsh_quad)] += count;
   }
@@ -348,6 +349,8 @@ class GmshReader {
     source.point_labels = std::move(point_labels_);
     source.faces = std::move(faces_);
     source.face_labels = std::move(face_labels_);
+    source.face_element = "element";
+    source.face_numbers = std::move(face_tags_);
     report_.format = "gmsh";
     return detail::build_read_result(std::move(source), std::move(report_));
   }
@@ -367,6 +370,7 @@ class GmshReader {
   std::vector<int> point_labels_;
   std::vector<std::array<std::uint32_t, 4>> faces_;
   std::vector<int> face_labels_;
+  std::vector<std::uint64_t> face_tags_;  // their element tags, to name them in findings
 };
 
 }  // namespace

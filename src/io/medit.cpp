@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <ostream>
@@ -94,6 +95,7 @@ class MeditReader {
       read_section(keyword);
     }
     check_deferred_indices();
+    name_faces();
     cursor_.finish_progress();
     report_.format = "medit";
     return detail::build_read_result(std::move(source_), std::move(report_));
@@ -191,6 +193,15 @@ class MeditReader {
       cursor_.fail(fmt::format("vertex index {} in {} {} is out of range: the file has {} vertices", index, element,
                                number + 1, source_.points.size()));
     return static_cast<std::uint32_t>(index - 1);
+  }
+
+  // Findings name a face as MEDIT numbers the Quadrilaterals, from 1; the ones with ref 0 label nothing.
+  void name_faces() {
+    source_.face_element = "quadrilateral";
+    source_.face_numbers.resize(source_.faces.size());
+    for (std::size_t i = 0; i < source_.faces.size(); ++i) source_.face_numbers[i] = i + 1;
+    const auto unlabelled = static_cast<std::size_t>(std::count(source_.face_labels.begin(), source_.face_labels.end(), 0));
+    if (unlabelled > 0) report_.skipped["medit Quadrilaterals with ref 0"] += unlabelled;
   }
 
   // Hexahedra and Quadrilaterals may come before Vertices: their indices are then checked at the end.

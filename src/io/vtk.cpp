@@ -415,12 +415,30 @@ class VtkReader {
     if (!labels.empty()) return false;  // the first label field wins
     std::vector<int> converted;
     converted.reserve(values.size());
-    for (double value : values) {
-      if (value != std::floor(value) || value < -2147483648.0 || value > 2147483647.0) return false;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const double value = values[i];
+      if (value != std::floor(value) || value < -2147483648.0 || value > 2147483647.0) {
+        warn_labels_not_taken(name, i, value);
+        return false;
+      }
       converted.push_back(minus_one_is_none && value == -1.0 ? 0 : static_cast<int>(value));
     }
     labels = std::move(converted);
     return true;
+  }
+
+  // A label array with a value that is no label: read past (the labels it gives are lost), with a warning
+  // that names the value, since the file most likely meant them as labels.
+  void warn_labels_not_taken(std::string_view name, std::size_t index, double value) {
+    const bool cells = attached_ == Attached::cells;
+    Finding finding;
+    finding.severity = Severity::warning;
+    finding.code = "labels-not-taken";
+    finding.message = fmt::format("{} data '{}' is not taken as labels: the value of {} {} is {}, not a whole number "
+                                  "in the range of int",
+                                  cells ? "cell" : "point", TextCursor::printable(name), cells ? "cell" : "point",
+                                  index, value);
+    report_.findings.push_back(std::move(finding));
   }
 
   // An attribute read past, in the report: "vtk cell data VECTORS 'disp'".
@@ -540,6 +558,8 @@ class VtkReader {
     }
     source.faces.push_back(corners);
     source.face_labels.push_back(label);
+    source.face_element = "cell";
+    source.face_numbers.push_back(cell);
   }
 
   TextCursor cursor_;

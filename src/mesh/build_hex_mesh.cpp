@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 #include "hexdual/topology/hex_reference_element.h"
 #include "hexdual/topology/huge_pages.h"
@@ -38,6 +39,9 @@ void check_source(const HexMeshSource& source) {
   if (!source.hex_labels.empty() && source.hex_labels.size() != source.hexes.size())
     throw std::invalid_argument("hex labels: " + std::to_string(source.hex_labels.size()) + " for " +
                                 std::to_string(source.hexes.size()) + " hexes");
+  if (!source.face_numbers.empty() && source.face_numbers.size() != source.faces.size())
+    throw std::invalid_argument("face numbers: " + std::to_string(source.face_numbers.size()) + " for " +
+                                std::to_string(source.faces.size()) + " faces");
   if (source.face_labels.size() != source.faces.size())
     throw std::invalid_argument("face labels: " + std::to_string(source.face_labels.size()) + " for " +
                                 std::to_string(source.faces.size()) + " faces");
@@ -66,35 +70,82 @@ QuadHandle quad_on_vertices(const HexTopology& t, const std::array<std::uint32_t
   return found;
 }
 
-// Gives each labelled face's label to its quad; reports the faces that are no quad of the mesh.
-void label_faces(HexMesh& mesh, const HexMeshSource& source, std::vector<Finding>& findings) {
-  std::size_t dropped = 0;
-  for (std::size_t f = 0; f < source.faces.size(); ++f) {
-    if (source.face_labels[f] == 0) continue;
-    const QuadHandle q = quad_on_vertices(mesh.topology(), source.faces[f]);
-    if (q.is_valid()) {
-      mesh.set_quad_label(q, source.face_labels[f]);
-      continue;
-    }
-    constexpr std::size_t listed = 20;  // a file of faces that fit no hex need not give a finding each
-    if (++dropped > listed) continue;
-    Finding finding;
-    finding.severity = Severity::warning;
-    finding.code = "face-not-on-mesh";
-    finding.message = "face " + std::to_string(f) + " of the input (label " + std::to_string(source.face_labels[f]) +
-                      ") is no quad of a hex; its label was dropped";
-    finding.file_elements = {f};
-    findings.push_back(std::move(finding));
+// Whether the face's corners run around the quad's cycle, one way or the other.
+bool follows_cycle(const HexTopology& t, QuadHandle q, const std::array<std::uint32_t, 4>& face) {
+  const auto cycle = t.quad_vertices(q);
+  const auto start = static_cast<int>(std::find(cycle.begin(), cycle.end(), VertexHandle(face[0])) - cycle.begin());
+  bool forward = true, backward = true;
+  for (int i = 1; i < 4; ++i) {
+    forward = forward && cycle[(start + i) % 4] == VertexHandle(face[i]);
+    backward = backward && cycle[(start + 4 - i) % 4] == VertexHandle(face[i]);
   }
-  if (dropped > 20) {
-    Finding finding;
-    finding.severity = Severity::warning;
-    finding.code = "face-not-on-mesh";
-    finding.message = std::to_string(dropped - 20) + " more faces of the input are no quad of a hex; their labels "
-                      "were dropped";
-    findings.push_back(std::move(finding));
-  }
+  return forward || backward;
 }
+
+// Gives each labelled face's label to its quad; reports the faces that are no quad of the mesh, that name
+// its corners out of order, or that label a quad another face labelled otherwise.
+class FaceLabeller {
+ public:
+  FaceLabeller(HexMesh& mesh, const HexMeshSource& source, std::vector<Finding>& findings)
+      : mesh_(mesh), source_(source), findings_(findings) {}
+
+  void run() {
+    for (std::size_t f = 0; f < source_.faces.size(); ++f) {
+      if (source_.face_labels[f] == 0) continue;
+      const QuadHandle q = quad_on_vertices(mesh_.topology(), source_.faces[f]);
+      if (!q.is_valid()) {
+        report(f, "face-not-on-mesh", "is no quad of a hex; its label was dropped", not_on_mesh_);
+        continue;
+      }
+      if (!follows_cycle(mesh_.topology(), q, source_.faces[f]))
+        report(f, "face-vertex-order", "lists its corners in an order that does not go around its quad; labelled "
+                                       "anyway", out_of_order_);
+      const auto [first, fresh] = labelled_by_.try_emplace(q.index(), f);
+      if (!fresh && source_.face_labels[first->second] != source_.face_labels[f])
+        report(f, "face-labelled-twice",
+               "labels the same quad as " + name(first->second) + " (label " +
+                   std::to_string(source_.face_labels[first->second]) + "); the later label is kept",
+               twice_);
+      mesh_.set_quad_label(q, source_.face_labels[f]);
+    }
+    summarise("face-not-on-mesh", "are no quad of a hex; their labels were dropped", not_on_mesh_);
+    summarise("face-vertex-order", "list their corners out of order", out_of_order_);
+    summarise("face-labelled-twice", "label a quad labelled otherwise by another face", twice_);
+  }
+
+ private:
+  static constexpr std::size_t listed = 20;  // a file of bad faces need not give a finding each
+
+  [[nodiscard]] std::string name(std::size_t f) const {
+    const std::uint64_t number = source_.face_numbers.empty() ? f : source_.face_numbers[f];
+    return source_.face_element + " " + std::to_string(number);
+  }
+
+  void report(std::size_t f, const char* code, const std::string& what, std::size_t& count) {
+    if (++count > listed) return;
+    Finding finding;
+    finding.severity = Severity::warning;
+    finding.code = code;
+    finding.message = name(f) + " of the input (label " + std::to_string(source_.face_labels[f]) + ") " + what;
+    finding.file_elements = {source_.face_numbers.empty() ? f : static_cast<std::size_t>(source_.face_numbers[f])};
+    findings_.push_back(std::move(finding));
+  }
+
+  void summarise(const char* code, const std::string& what, std::size_t count) {
+    if (count <= listed) return;
+    Finding finding;
+    finding.severity = Severity::warning;
+    finding.code = code;
+    finding.message = std::to_string(count - listed) + " more faces of the input " + what;
+    findings_.push_back(std::move(finding));
+  }
+
+  HexMesh& mesh_;
+  const HexMeshSource& source_;
+  std::vector<Finding>& findings_;
+  std::unordered_map<std::uint32_t, std::size_t> labelled_by_;  // quad -> the face that labelled it
+  std::size_t not_on_mesh_ = 0, out_of_order_ = 0, twice_ = 0;
+};
 
 // The hexes with a repeated corner, by file position, each with its finding.
 std::vector<std::size_t> hexes_left_out(const HexMeshSource& source, std::vector<Finding>& findings) {
@@ -241,7 +292,7 @@ BuildResult build(const HexMeshSource& source, HexMeshSource* movable) {
   }
   result.mesh = HexMesh::from_parts(std::move(topology), std::move(positions), std::move(vertex_labels),
                                     std::move(hex_labels));
-  label_faces(result.mesh, source, result.findings);
+  FaceLabeller(result.mesh, source, result.findings).run();
   return result;
 }
 

@@ -86,6 +86,8 @@ TEST(Gmsh, QuadsOnPhysicalSurfacesAreQuadLabels) {
   EXPECT_EQ(result.report.skipped.count("gmsh element type 3 (quad)"), 0u);
   ASSERT_EQ(result.report.findings.size(), 1u);  // the quad on no face
   EXPECT_EQ(result.report.findings[0].code, "face-not-on-mesh");
+  EXPECT_NE(result.report.findings[0].message.find("element 4 of the input"), std::string::npos)
+      << result.report.findings[0].message;  // named by its element tag
 }
 
 TEST(Gmsh, RoundTripKeepsQuadLabels) {

@@ -163,8 +163,8 @@ TEST(Medit, ReadsRockerarm) {
   EXPECT_EQ(result.mesh.topology().num_vertices(), 12751u);
   EXPECT_EQ(result.mesh.topology().num_hexes(), 10600u);
   // The Quadrilaterals section (its count on the line after its keyword, line 12757) is read: its 4076
-  // boundary faces all have ref 0 (counted with awk), so no quad gets a label and nothing is skipped.
-  EXPECT_TRUE(result.report.skipped.empty());
+  // boundary faces all have ref 0 (counted with awk), so no quad gets a label, and they are reported.
+  EXPECT_EQ(result.report.skipped, (std::map<std::string, std::size_t>{{"medit Quadrilaterals with ref 0", 4076}}));
   EXPECT_FALSE(result.mesh.has_quad_labels());
   EXPECT_FALSE(has_errors(result.report.findings));
 }
@@ -240,7 +240,7 @@ TEST(Medit, QuadrilateralRefsLabelTheBoundaryQuadsAndRoundTrip) {
   EXPECT_EQ(label_at_x, (std::map<double, int>{{0.0, 3}, {2.0, 4}}));
   ASSERT_EQ(result.report.findings.size(), 1u);
   EXPECT_EQ(result.report.findings[0].code, "face-not-on-mesh");
-  EXPECT_NE(result.report.findings[0].message.find("face 2 of the input (label 8)"), std::string::npos);
+  EXPECT_NE(result.report.findings[0].message.find("quadrilateral 3 of the input (label 8)"), std::string::npos);
 
   std::ostringstream written;
   write_medit(written, mesh);
@@ -251,6 +251,26 @@ TEST(Medit, QuadrilateralRefsLabelTheBoundaryQuadsAndRoundTrip) {
   for (QuadHandle q : again.mesh.topology().quads())
     if (again.mesh.quad_label(q) != 0) labels.insert(again.mesh.quad_label(q));
   EXPECT_EQ(labels, (std::multiset<int>{3, 4}));
+}
+
+// Two faces of one quad with different refs (conflicting boundary conditions), and a face whose corners do
+// not go around its quad (the bottom 1 2 3 4 given as the bow tie 1 3 2 4): each a warning naming the
+// faces as MEDIT numbers them, from 1.
+TEST(Medit, ConflictingAndOutOfOrderFacesAreWarnedAbout) {
+  const std::string cube =
+      "MeshVersionFormatted 2\nDimension 3\nVertices\n8\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n0 0 1 0\n"
+      "1 0 1 0\n1 1 1 0\n0 1 1 0\nHexahedra\n1\n1 2 3 4 5 6 7 8 0\n";
+  const ReadResult twice = read_medit(cube + "Quadrilaterals\n2\n1 4 3 2 5\n2 3 4 1 9\nEnd\n", "twice.mesh");
+  ASSERT_EQ(twice.report.findings.size(), 1u);
+  EXPECT_EQ(twice.report.findings[0].code, "face-labelled-twice");
+  EXPECT_NE(twice.report.findings[0].message.find("quadrilateral 2 of the input (label 9) labels the same quad as "
+                                                  "quadrilateral 1 (label 5)"),
+            std::string::npos)
+      << twice.report.findings[0].message;
+  const ReadResult bow_tie = read_medit(cube + "Quadrilaterals\n1\n1 3 2 4 5\nEnd\n", "bow_tie.mesh");
+  ASSERT_EQ(bow_tie.report.findings.size(), 1u);
+  EXPECT_EQ(bow_tie.report.findings[0].code, "face-vertex-order");
+  EXPECT_TRUE(bow_tie.mesh.has_quad_labels());  // labelled anyway: the vertex set names one quad
 }
 
 TEST(Medit, QuadrilateralsBeforeVerticesAreCheckedAtTheEnd) {

@@ -112,6 +112,25 @@ TEST(Vtk, QuadCellsWithALabelBecomeQuadLabels) {
   EXPECT_EQ(result.report.skipped.size(), 1u);
   ASSERT_EQ(result.report.findings.size(), 1u);
   EXPECT_EQ(result.report.findings[0].code, "face-not-on-mesh");
+  EXPECT_NE(result.report.findings[0].message.find("cell 6 of the input (label 14)"), std::string::npos)
+      << result.report.findings[0].message;  // named as the file numbers its cells
+}
+
+// A label array with a value that is no label (2.5) is read past, and the labels it held are lost: said
+// in a warning that names the value, since the file meant them as labels.
+TEST(Vtk, ALabelArrayWithAFractionIsNotTakenAndWarnedAbout) {
+  std::string text = two_hexes_with_quads_vtk;
+  text.replace(text.find("SCALARS material int 1"), 22, "SCALARS material double 1");
+  text.replace(text.rfind("14\n"), 3, "2.5\n");
+  const ReadResult result = read_vtk(text, "two.vtk");
+  EXPECT_FALSE(result.mesh.has_hex_labels());
+  EXPECT_FALSE(result.mesh.has_quad_labels());
+  const auto warning = std::find_if(result.report.findings.begin(), result.report.findings.end(),
+                                    [](const Finding& f) { return f.code == "labels-not-taken"; });
+  ASSERT_NE(warning, result.report.findings.end());
+  EXPECT_EQ(warning->severity, Severity::warning);
+  EXPECT_NE(warning->message.find("cell data 'material'"), std::string::npos) << warning->message;
+  EXPECT_NE(warning->message.find("cell 6 is 2.5"), std::string::npos) << warning->message;
 }
 
 TEST(Vtk, QuadCellsWithoutALabelArrayAreSkipped) {

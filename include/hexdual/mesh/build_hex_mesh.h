@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <cstdint>
 #include <vector>
 
@@ -30,6 +31,10 @@ struct HexMeshSource {
   /// outward order of its hex's face.
   std::vector<std::array<std::uint32_t, 4>> faces;
   std::vector<int> face_labels;
+  /// How the file names each face in findings: "quadrilateral 3", "cell 32", "element 117". Empty: "face"
+  /// and its position in `faces`, from 0.
+  std::string face_element = "face";
+  std::vector<std::uint64_t> face_numbers;
 };
 
 struct BuildResult {
