@@ -12,7 +12,8 @@ namespace hexdual::cli {
 
 void add_compare_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
   auto* command = app.add_subcommand(
-      "compare", "exit 0 when two meshes are isomorphic (with --fix-boundary: by a map that fixes the boundary)");
+      "compare", "exit 0 when two meshes are isomorphic (with --fix-boundary: by a map that fixes the boundary); "
+                 "the topology only: labels are not compared");
   auto first = std::make_shared<std::string>();
   auto second = std::make_shared<std::string>();
   auto fix_boundary = std::make_shared<bool>(false);

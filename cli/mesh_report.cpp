@@ -37,10 +37,15 @@ nlohmann::json label_counts_json(const std::map<int, std::size_t>& counts) {
   return result;
 }
 
+// "labels of quads (label: how many): 3: 9 4: 9", the first few labels (the JSON has them all).
 std::string label_counts_text(const std::string& what, const std::map<int, std::size_t>& counts) {
   if (counts.empty()) return "";
+  constexpr std::size_t shown = 12;
   std::string text = "labels of " + what + " (label: how many):";
-  for (const auto& [label, count] : counts) text += fmt::format(" {}: {}", label, count);
+  std::size_t listed = 0;
+  for (const auto& [label, count] : counts)
+    if (++listed <= shown) text += fmt::format(" {}: {}", label, count);
+  if (counts.size() > shown) text += fmt::format(" and {} more labels (--json lists them all)", counts.size() - shown);
   return text + "\n";
 }
 

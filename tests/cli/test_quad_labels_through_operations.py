@@ -81,3 +81,20 @@ def test_a_label_an_operation_cannot_carry_is_warned_about(hexdual, tmp_path):
     result = hexdual("apply", write_block(tmp_path), "-o", out, "--op", "fs quad@1,0.5,0.5")
     assert "warning" in result.stderr and "1 labelled quad lost its label (7)" in result.stderr
     assert labels_by_face_x(out) == {0.0: 3, 2.0: 4}
+
+
+def test_info_lists_the_first_labels_and_json_all_of_them(hexdual, tmp_path):
+    # A 4 x 4 x 1 block written by meshio, its 16 bottom faces each with a label of its own (21..36).
+    n = 4
+    points = np.array([[i, j, k] for k in range(2) for j in range(n + 1) for i in range(n + 1)], dtype=float)
+    at = lambda i, j, k: i + (n + 1) * (j + (n + 1) * k)  # noqa: E731
+    hexes = [[at(i, j, 0), at(i + 1, j, 0), at(i + 1, j + 1, 0), at(i, j + 1, 0),
+              at(i, j, 1), at(i + 1, j, 1), at(i + 1, j + 1, 1), at(i, j + 1, 1)] for j in range(n) for i in range(n)]
+    bottoms = [[h[0], h[3], h[2], h[1]] for h in hexes]
+    path = tmp_path / "block.mesh"
+    meshio.write(path, meshio.Mesh(points, [("hexahedron", np.array(hexes)), ("quad", np.array(bottoms))],
+                                   cell_data={"medit:ref": [np.zeros(16, dtype=int), np.arange(21, 37)]}))
+    text = hexdual("info", path).stdout
+    line = next(l for l in text.splitlines() if l.startswith("labels of quads"))
+    assert "21: 1" in line and "32: 1" in line and "33: 1" not in line and "and 4 more labels" in line
+    assert hexdual.json("info", path, "--json")["labels"]["quads"] == {str(label): 1 for label in range(21, 37)}
