@@ -151,8 +151,12 @@ std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
       }
     return false;
   };
-  const auto same_vertices = [&](QuadHandle q) {
-    return [key = sorted_key(t, q)](const DeletedLabel& d) { return d.vertices == key; };
+  // Deleted quads on q's vertices that were on the boundary before the run (or not): a boundary quad
+  // prefers a boundary predecessor's label, an interior one an interior predecessor's.
+  const auto same_vertices = [&](QuadHandle q, bool was_boundary) {
+    return [key = sorted_key(t, q), was_boundary](const DeletedLabel& d) {
+      return d.vertices == key && d.was_boundary == was_boundary;
+    };
   };
   // A labelled interior quad the run turned outward, on the vertices of a labelled boundary quad the run
   // deleted (the inverse of a pillow whose two quads were both labelled): the boundary label wins, the
@@ -164,11 +168,11 @@ std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
       lost.push_back(internal);
   }
   // A boundary quad takes the label of a deleted quad on the same vertices, else of one turned inward on
-  // them, else of a deleted quad at the same 4 points (an open-collapse that merged an interior quad into
-  // a boundary one: the survivor has the interior quad's vertices at the boundary quad's points).
+  // them, else of a deleted boundary quad at the same 4 points (an open-collapse that merged an interior
+  // quad into a boundary one: the survivor has the interior quad's vertices at the boundary quad's points).
   std::vector<QuadHandle> unmatched;
   for (QuadHandle q : boundary_targets) {
-    if (take_deleted(q, same_vertices(q))) continue;
+    if (take_deleted(q, same_vertices(q, true)) || take_deleted(q, same_vertices(q, false))) continue;
     if (const auto in = inward.find(sorted_key(t, q)); in != inward.end() && !in->second.carried) {
       mesh.set_quad_label(q, in->second.label);
       mesh.set_quad_label(in->second.quad, 0);
@@ -179,10 +183,11 @@ std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
   }
   for (QuadHandle q : unmatched) {
     const PointKey at = point_key(corner_points(mesh, q));
-    (void)take_deleted(q, [&](const DeletedLabel& d) { return point_key(d.points) == at; });
+    (void)take_deleted(q, [&](const DeletedLabel& d) { return d.was_boundary && point_key(d.points) == at; });
   }
   // An interior quad rebuilt by the run (an internal surface) takes its deleted predecessor's label.
-  for (QuadHandle q : interior_targets) (void)take_deleted(q, same_vertices(q));
+  for (QuadHandle q : interior_targets)
+    if (!take_deleted(q, same_vertices(q, false))) (void)take_deleted(q, same_vertices(q, true));
   for (const DeletedLabel& d : deleted)
     if (!d.carried) lost.push_back(d.label);
   return lost;
