@@ -58,6 +58,8 @@ MeshReport make_mesh_report(const ReadResult& read) {
   report.vertex_labels = label_counts(t.vertices(), [&](VertexHandle v) { return mesh.vertex_label(v); });
   report.quad_labels = label_counts(t.quads(), [&](QuadHandle q) { return mesh.quad_label(q); });
   report.hex_labels = label_counts(t.hexes(), [&](HexHandle h) { return mesh.hex_label(h); });
+  if (mesh.has_quad_labels())
+    for (QuadHandle q : t.quads()) report.labelled_interior_quads += mesh.quad_label(q) != 0 && !t.is_boundary(q);
   report.validation = validate(read.mesh);
   report.read = read.report;
   report.valid = report.validation.valid && !has_errors(read.report.findings);
@@ -111,7 +113,8 @@ nlohmann::json mesh_report_json(const MeshReport& report) {
           {"labels",
            {{"vertices", label_counts_json(report.vertex_labels)},
             {"quads", label_counts_json(report.quad_labels)},
-            {"hexes", label_counts_json(report.hex_labels)}}},
+            {"hexes", label_counts_json(report.hex_labels)},
+            {"interior_quads", report.labelled_interior_quads}}},
           {"finding_counts", counts},
           {"findings", findings_json(all_findings(report))}};
   if (!report.quality.empty()) result["quality"] = quality_json(report.quality);
@@ -145,6 +148,8 @@ std::string mesh_report_text(const MeshReport& report) {
   }
   text += label_counts_text("vertices", report.vertex_labels);
   text += label_counts_text("quads", report.quad_labels);
+  if (report.labelled_interior_quads > 0)
+    text += fmt::format("  of the labelled quads, {} inside the mesh (internal surfaces)\n", report.labelled_interior_quads);
   text += label_counts_text("hexes", report.hex_labels);
   for (const auto& [what, count] : report.read.skipped) text += fmt::format("skipped {} x {}\n", count, what);
   text += fmt::format("valid {}\n", report.valid ? "yes" : "no");

@@ -22,6 +22,7 @@ struct MeshReport {
   std::vector<MeasureSummary> quality;
   /// How many vertices, quads (boundary conditions) and hexes (materials) carry each label other than 0.
   std::map<int, std::size_t> vertex_labels, quad_labels, hex_labels;
+  std::size_t labelled_interior_quads = 0;  ///< of the labelled quads, those inside (internal surfaces)
 };
 
 [[nodiscard]] MeshReport make_mesh_report(const ReadResult& read);

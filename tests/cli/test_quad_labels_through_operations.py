@@ -58,6 +58,7 @@ def test_info_counts_the_labels(hexdual, tmp_path):
     info = hexdual.json("info", write_block(tmp_path), "--json")
     assert info["labels"]["quads"] == {"3": 1, "4": 1, "7": 1}
     assert info["labels"]["hexes"] == {"1": 2}
+    assert info["labels"]["interior_quads"] == 1  # the face x = 1 between the two hexes
     assert "medit Quadrilaterals" not in info["skipped"]
 
 
