@@ -6,7 +6,8 @@
 // sheet_of, chord_of and the set of sheets and chords current; HexDual::refresh (recomputing the stale
 // sheets' lists and facts, O(their size), and renumbering) is not part of an operation and is timed by
 // BM_FaceShrinkInverseAndRefresh. The baseline in the same run, BM_CentroidOfOneHex, is the cost of
-// touching one hex of the mesh. BM_*WithoutDual time the operations alone.
+// touching one hex of the mesh. BM_*WithoutDual time the operations alone. BM_AtomicPillowAndInverseOn-
+// ALabelledBoundary runs on a grid whose sides carry boundary-condition labels, which each operation carries.
 //
 // Open-collapse: an OC1 in a grid joins two sheets and cuts two chords (each into halves that join the
 // other's), so the OC3 undoing it splits a sheet of O(n^2) edges, which no local update can avoid walking
@@ -39,8 +40,8 @@ struct Site {
   std::size_t walked_by_first = 0;  // of which by the first operation of each pair
 };
 
-Site make_site(int n) {
-  Site site{make_grid({.nx = n, .ny = n, .nz = n}), {}, {}};
+Site make_site(int n, bool label_sides = false) {
+  Site site{make_grid({.nx = n, .ny = n, .nz = n, .label_sides = label_sides}), {}, {}};
   site.dual = HexDual::build(site.mesh.topology());
   const int m = n / 2;
   const HexHandle a(static_cast<std::uint32_t>(m + n * (m + n * m)));
@@ -115,6 +116,26 @@ void BM_AtomicPillowAndInverse(benchmark::State& state) {
   for (auto _ : state) {
     const TopologyChange pillow = logged(site, [&] { return atomic_pillow(site.mesh, site.centre); });
     logged(site, [&] { return atomic_pillow_inverse(site.mesh, pillow.created_hexes[0]); });
+  }
+  count_two_operations_per_iteration(state);
+}
+
+// The same on a labelled boundary quad (the middle of the top of a grid whose sides carry boundary-condition
+// labels): each operation also carries the label (carry_quad_labels).
+void BM_AtomicPillowAndInverseOnALabelledBoundary(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  Site site = make_site(n, true);
+  const int m = n / 2;
+  const HexHandle top(static_cast<std::uint32_t>(m + n * (m + n * (n - 1))));
+  QuadHandle boundary;
+  for (QuadHandle q : site.mesh.topology().hex_quads(top))
+    if (site.mesh.topology().is_boundary(q)) boundary = q;
+  for (auto _ : state) {
+    const TopologyChange pillow = logged(site, [&] { return atomic_pillow(site.mesh, boundary); });
+    const TopologyChange back = logged(site, [&] { return atomic_pillow_inverse(site.mesh, pillow.created_hexes[0]); });
+    for (QuadHandle q : site.mesh.topology().hex_quads(top))
+      if (site.mesh.topology().is_boundary(q)) boundary = q;
+    benchmark::DoNotOptimize(back.lost_quad_labels.size());
   }
   count_two_operations_per_iteration(state);
 }
@@ -319,6 +340,7 @@ BENCHMARK(BM_CentroidOfOneHex)->Arg(10)->Arg(100);
 BENCHMARK(BM_FaceShrinkAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FaceShrinkAndInverseWithoutDual)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AtomicPillowAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AtomicPillowAndInverseOnALabelledBoundary)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OpenCollapseAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OpenCollapseAndInverseWithoutDual)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OpenCollapsePatchAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
