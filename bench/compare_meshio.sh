@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Reading a 1M-hex .mesh: hexdual (parse + every adjacency) against meshio (parse only), in the same run.
-# Both as CPU time (the machine may be shared: wall time then measures the neighbours).
+# Both as the best CPU time of three reads (the machine may be shared: wall time then measures the neighbours).
 # Usage: bench/compare_meshio.sh [BUILD_DIR] [N]   (N^3 hexes, default 100)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -10,7 +10,7 @@ file=$(mktemp --suffix=.mesh)
 trap 'rm -f "$file"' EXIT
 "$build/cli/hexdual" --quiet generate grid "$n" "$n" "$n" -o "$file"
 hexdual_seconds=$("$build/bench/io_bench" --benchmark_filter=BM_ReadMedit --benchmark_format=json 2>/dev/null |
-  /usr/bin/python3 -c 'import json,sys; b=json.load(sys.stdin)["benchmarks"][0]; print(b["cpu_time"]/1e3)')
+  /usr/bin/python3 -c 'import json,sys; print(next(b["cpu_time"] / 1e3 for b in json.load(sys.stdin)["benchmarks"] if b.get("aggregate_name") == "min"))')
 meshio_seconds=$(/usr/bin/python3 - "$file" <<'PY'
 import sys, time, meshio
 best = min((lambda t0: (meshio.read(sys.argv[1]), time.process_time() - t0)[1])(time.process_time()) for _ in range(3))

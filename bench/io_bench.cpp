@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <vector>
 
 #include "hexdual/generate/grid.h"
 #include "hexdual/io/medit.h"
@@ -68,5 +69,12 @@ void BM_WriteMedit(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_ScanText)->Arg(100)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ReadMedit)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
+// Three single reads, and their best as the "_min" aggregate: compare_meshio.sh takes meshio's best of three
+// too (the first read of a process also pays for the memory it is the first to touch).
+BENCHMARK(BM_ReadMedit)
+    ->Arg(100)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ComputeStatistics("min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
 BENCHMARK(BM_WriteMedit)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
