@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "cli_support.h"
+#include "mesh_report.h"
 
 namespace hexdual::cli {
 
@@ -12,8 +13,8 @@ void add_convert_command(CLI::App& app, const GlobalOptions& options, int& exit_
   auto input = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   auto binary = std::make_shared<bool>(false);
-  command->add_option("IN", *input, "input mesh (.mesh .vtk .msh .ovm)")->required();
-  command->add_option("OUT", *output, "output mesh (.mesh .vtk .vtu .msh .ovm)")->required();
+  command->add_option("IN", *input, "input mesh (.mesh .vtk .msh .inp .ovm)")->required();
+  command->add_option("OUT", *output, "output mesh (.mesh .vtk .vtu .msh .inp .ovm)")->required();
   command->add_flag("--binary", *binary, "legacy VTK: write BINARY instead of ASCII");
   command->callback([&options, &exit_code, input, output, binary] {
     check_output_path(*output, "OUT");
@@ -24,6 +25,7 @@ void add_convert_command(CLI::App& app, const GlobalOptions& options, int& exit_
     WriteOptions write_options;
     write_options.binary = *binary;
     save_mesh(*output, read.mesh, options, write_options);
+    say(options, named_labels_text(read.report));
     for (const auto& [what, count] : read.report.skipped)
       say(options, fmt::format("skipped {} x {}\n", count, what));
     say(options, fmt::format("wrote {} ({} vertices, {})\n", *output, read.mesh.topology().num_vertices(),

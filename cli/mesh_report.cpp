@@ -110,6 +110,7 @@ nlohmann::json mesh_report_json(const MeshReport& report) {
             {"inverted", s.quality.num_inverted},
             {"degenerate", s.quality.num_degenerate}}},
           {"skipped", report.read.skipped},
+          {"named_labels", report.read.named_labels},
           {"labels",
            {{"vertices", label_counts_json(report.vertex_labels)},
             {"quads", label_counts_json(report.quad_labels)},
@@ -119,6 +120,18 @@ nlohmann::json mesh_report_json(const MeshReport& report) {
           {"findings", findings_json(all_findings(report))}};
   if (!report.quality.empty()) result["quality"] = quality_json(report.quality);
   return result;
+}
+
+std::string named_labels_text(const ReadReport& read) {
+  if (read.named_labels.empty()) return "";
+  constexpr std::size_t shown = 12;
+  std::string text = "labels of named sets:";
+  std::size_t listed = 0;
+  for (const auto& [name, label] : read.named_labels)
+    if (++listed <= shown) text += fmt::format("{} {} = {}", listed == 1 ? "" : ",", name, label);
+  if (read.named_labels.size() > shown)
+    text += fmt::format(" and {} more (info --json lists them all)", read.named_labels.size() - shown);
+  return text + "\n";
 }
 
 std::string findings_text(const std::vector<Finding>& findings) {
@@ -151,6 +164,7 @@ std::string mesh_report_text(const MeshReport& report) {
   if (report.labelled_interior_quads > 0)
     text += fmt::format("  of the labelled quads, {} inside the mesh (internal surfaces)\n", report.labelled_interior_quads);
   text += label_counts_text("hexes", report.hex_labels);
+  text += named_labels_text(report.read);
   for (const auto& [what, count] : report.read.skipped) text += fmt::format("skipped {} x {}\n", count, what);
   text += fmt::format("valid {}\n", report.valid ? "yes" : "no");
   for (const CodeCount& c : report.validation.counts)

@@ -30,6 +30,8 @@ struct MeshReport {
 [[nodiscard]] nlohmann::json mesh_report_json(const MeshReport& report);
 /// One line per finding, "severity code: message".
 [[nodiscard]] std::string findings_text(const std::vector<Finding>& findings);
+/// "labels of named sets: element set STEEL = 1, surface LOAD = 1" (the first few), or "" when none.
+[[nodiscard]] std::string named_labels_text(const ReadReport& read);
 /// A short human summary: counts, boundary, topology, quality, findings by code.
 [[nodiscard]] std::string mesh_report_text(const MeshReport& report);
 

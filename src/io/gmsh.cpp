@@ -7,9 +7,9 @@
 #include <array>
 #include <map>
 #include <ostream>
-#include <unordered_map>
 #include <utility>
 
+#include "tag_map.h"
 #include "text_cursor.h"
 #include "vertex_lists.h"
 
@@ -46,33 +46,7 @@ const ElementType* find_element_type(int type) {
   return nullptr;
 }
 
-// Node tags are arbitrary positive integers: a dense table when they are nearly contiguous, else a hash map.
-class NodeTagMap {
- public:
-  void build(const std::vector<std::uint64_t>& tags) {
-    const std::uint64_t largest = tags.empty() ? 0 : *std::max_element(tags.begin(), tags.end());
-    dense_ = largest <= 4 * tags.size() + 1024;
-    if (dense_) table_.assign(largest + 1, none);
-    for (std::size_t i = 0; i < tags.size(); ++i) {
-      const auto index = static_cast<std::uint32_t>(i);
-      const bool fresh = dense_ ? std::exchange(table_[tags[i]], index) == none : sparse_.emplace(tags[i], index).second;
-      if (!fresh) duplicate_ = tags[i];
-    }
-  }
-  [[nodiscard]] std::uint64_t duplicate() const { return duplicate_; }
-  [[nodiscard]] std::uint32_t find(std::uint64_t tag) const {
-    if (dense_) return tag < table_.size() ? table_[tag] : none;
-    const auto found = sparse_.find(tag);
-    return found == sparse_.end() ? none : found->second;
-  }
-  static constexpr std::uint32_t none = 0xffffffffu;
-
- private:
-  bool dense_ = true;
-  std::vector<std::uint32_t> table_;
-  std::unordered_map<std::uint64_t, std::uint32_t> sparse_;
-  std::uint64_t duplicate_ = 0;
-};
+using detail::TagMap;
 
 class GmshReader {
  public:
@@ -241,7 +215,7 @@ class GmshReader {
     if (points_.size() != total)
       cursor_.fail(fmt::format("$Nodes declares {} nodes but its blocks hold {}", total, points_.size()));
     tag_map_.build(tags_);
-    if (tag_map_.duplicate() != 0) cursor_.fail(fmt::format("node tag {} is used twice", tag_map_.duplicate()));
+    if (tag_map_.has_duplicate()) cursor_.fail(fmt::format("node tag {} is used twice", tag_map_.duplicate()));
   }
 
   void read_node_block() {
@@ -323,7 +297,7 @@ class GmshReader {
   std::uint32_t read_node_reference() {
     const auto tag = cursor_.read_integer<std::uint64_t>("a node tag");
     const std::uint32_t index = tag_map_.find(tag);
-    if (index == NodeTagMap::none) cursor_.fail(fmt::format("node tag {} is not in $Nodes", tag));
+    if (index == TagMap::none) cursor_.fail(fmt::format("node tag {} is not in $Nodes", tag));
     return index;
   }
 
@@ -364,7 +338,7 @@ class GmshReader {
   std::map<std::int64_t, int> surface_physical_;
   std::vector<Vec3> points_;
   std::vector<std::uint64_t> tags_;
-  NodeTagMap tag_map_;
+  TagMap tag_map_;
   std::vector<std::array<std::uint32_t, 8>> hexes_;
   std::vector<int> hex_labels_;
   std::vector<int> point_labels_;

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "hexdual/io/gmsh.h"
+#include "hexdual/io/abaqus.h"
 #include "hexdual/io/medit.h"
 #include "hexdual/io/ovm.h"
 #include "hexdual/io/vtk.h"
@@ -43,6 +44,7 @@ const char* format_name(MeshFormat format) {
     case MeshFormat::vtk: return "legacy VTK .vtk";
     case MeshFormat::vtu: return "VTU .vtu";
     case MeshFormat::gmsh: return "Gmsh .msh";
+    case MeshFormat::abaqus: return "Abaqus .inp";
     case MeshFormat::ovm: return "OpenVolumeMesh .ovm";
   }
   return "?";
@@ -177,9 +179,10 @@ MeshFormat format_for_path(const std::filesystem::path& path) {
   if (ext == ".vtk") return MeshFormat::vtk;
   if (ext == ".vtu") return MeshFormat::vtu;
   if (ext == ".msh") return MeshFormat::gmsh;
+  if (ext == ".inp") return MeshFormat::abaqus;
   if (ext == ".ovm") return MeshFormat::ovm;
   throw std::invalid_argument(fmt::format(
-      "'{}': unknown mesh file extension '{}' (hexdual reads .mesh, .vtk, .msh and .ovm, and writes these and .vtu)",
+      "'{}': unknown mesh file extension '{}' (hexdual reads .mesh, .vtk, .msh, .inp and .ovm, and writes these and .vtu)",
       path.string(), ext));
 }
 
@@ -195,6 +198,7 @@ ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& optio
     case MeshFormat::medit: return read_medit(text, source, options);
     case MeshFormat::vtk: return read_vtk(text, source, options);
     case MeshFormat::gmsh: return read_gmsh(text, source, options);
+    case MeshFormat::abaqus: return read_abaqus(text, source, options);
     case MeshFormat::ovm: return read_ovm(text, source, options);
     case MeshFormat::vtu: break;
   }
@@ -215,6 +219,7 @@ void write_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Wr
       case MeshFormat::vtk: detail::write_vtk_lists(out, lists, options); break;
       case MeshFormat::vtu: detail::write_vtu_lists(out, lists, options); break;
       case MeshFormat::gmsh: detail::write_gmsh_lists(out, lists, options); break;
+      case MeshFormat::abaqus: detail::write_abaqus_lists(out, lists, options); break;
       case MeshFormat::ovm: break;
     }
   });

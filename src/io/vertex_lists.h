@@ -1,4 +1,4 @@
-// The meeting point of the vertex-list formats (MEDIT, VTK, VTU, Gmsh) and HexMesh, internal to src/io.
+// The meeting point of the vertex-list formats (MEDIT, VTK, VTU, Gmsh, Abaqus) and HexMesh, internal to src/io.
 //
 // Readers fill a HexMeshSource and finish through build_read_result; writers take a HexMeshSource made by
 // export_vertex_lists, which renumbers the live vertices densely and refuses states vertex lists cannot hold.
@@ -26,6 +26,7 @@ void write_medit_lists(std::ostream& out, const HexMeshSource& lists, const Writ
 void write_vtk_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
 void write_vtu_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
 void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
+void write_abaqus_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
 
 /// Writes and clears the buffer once it has grown past `threshold` bytes (0: always).
 inline void flush_buffer(std::ostream& out, fmt::memory_buffer& buffer, std::size_t threshold = 0) {

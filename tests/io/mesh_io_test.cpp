@@ -35,6 +35,7 @@ TEST(MeshIo, FormatForPath) {
   EXPECT_EQ(format_for_path("b.VTK"), MeshFormat::vtk);
   EXPECT_EQ(format_for_path("b.vtu"), MeshFormat::vtu);
   EXPECT_EQ(format_for_path("b.msh"), MeshFormat::gmsh);
+  EXPECT_EQ(format_for_path("c.INP"), MeshFormat::abaqus);
   EXPECT_EQ(format_for_path("b.ovm"), MeshFormat::ovm);
   EXPECT_THROW((void)format_for_path("b.stl"), std::invalid_argument);
   EXPECT_THROW((void)format_for_path("noextension"), std::invalid_argument);
@@ -55,16 +56,17 @@ TEST(MeshIo, ParseErrorMessage) {
 TEST(MeshIo, WritesAndReadsEveryVertexListFormatByExtension) {
   const fs::path folder = scratch_folder("roundtrip");
   const HexMesh mesh = test::labelled_grid();
-  for (const char* name : {"m.mesh", "m.vtk", "m.msh"}) {
+  const std::vector<std::string> names{"m.mesh", "m.vtk", "m.msh", "m.inp"};
+  for (const std::string& name : names) {
     write_mesh(folder / name, mesh);
     const ReadResult back = read_mesh(folder / name);
-    test::expect_same_mesh(mesh, back.mesh, /*vertex_labels=*/std::string(name) != "m.msh");
+    test::expect_same_mesh(mesh, back.mesh, /*vertex_labels=*/name != "m.msh");
   }
   write_mesh(folder / "m.vtu", mesh);
   EXPECT_TRUE(fs::exists(folder / "m.vtu"));
   EXPECT_THROW((void)read_mesh(folder / "m.vtu"), std::invalid_argument);
-  // Only the four files: no temporary left behind.
-  EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 4);
+  // Only these files and the .vtu: no temporary left behind.
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), static_cast<std::ptrdiff_t>(names.size() + 1));
   fs::remove_all(folder);
 }
 
@@ -95,7 +97,7 @@ TEST(MeshIo, AnAtomicPillowIsNotRepresentableAndNothingIsWritten) {
   EXPECT_NE(problems[0].find(".ovm"), std::string::npos);
 
   const fs::path folder = scratch_folder("pillow");
-  for (const char* name : {"p.mesh", "p.vtk", "p.vtu", "p.msh"}) {
+  for (const char* name : {"p.mesh", "p.vtk", "p.vtu", "p.msh", "p.inp"}) {
     try {
       write_mesh(folder / name, mesh);
       ADD_FAILURE() << "no UnrepresentableError for " << name;

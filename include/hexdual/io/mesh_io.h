@@ -1,7 +1,7 @@
 // Reading and writing hex meshes: the shared vocabulary of every format, and dispatch by file extension.
 //
 // Formats: MEDIT .mesh (ASCII), legacy VTK .vtk (ASCII and BINARY), VTU .vtu (write), Gmsh .msh 4.1
-// (ASCII) and OpenVolumeMesh .ovm (ASCII). .ovm stores faces and cells explicitly and so holds every state
+// (ASCII), Abaqus .inp and OpenVolumeMesh .ovm (ASCII). .ovm stores faces and cells explicitly and so holds every state
 // of the topology kernel; the others store hexes as vertex lists and are rebuilt by build_hex_mesh, so a
 // writer refuses a state they cannot hold (see representable_as_vertex_lists) rather than write it wrong.
 //
@@ -50,9 +50,11 @@ struct ReadOptions {
 };
 
 struct ReadReport {
-  std::string format;                                ///< "medit", "vtk", "gmsh", "ovm"
+  std::string format;                                ///< "medit", "vtk", "gmsh", "abaqus", "ovm"
   std::map<std::string, std::size_t> skipped;        ///< what was not read, e.g. {"vtk cell type 9 (quad)": 24}
   std::vector<Finding> findings;                     ///< from the reader and from build_hex_mesh
+  /// The labels given to sets the file names, e.g. {"element set STEEL": 1, "surface LOAD": 2} (Abaqus).
+  std::map<std::string, int> named_labels;
 };
 
 struct ReadResult {
@@ -65,9 +67,9 @@ struct WriteOptions {
   bool binary = false;  ///< legacy VTK: write BINARY instead of ASCII
 };
 
-enum class MeshFormat { medit, vtk, vtu, gmsh, ovm };
+enum class MeshFormat { medit, vtk, vtu, gmsh, abaqus, ovm };
 
-/// The format for a path's extension (.mesh, .vtk, .vtu, .msh, .ovm); throws std::invalid_argument otherwise.
+/// The format for a path's extension (.mesh, .vtk, .vtu, .msh, .inp, .ovm); throws std::invalid_argument otherwise.
 [[nodiscard]] MeshFormat format_for_path(const std::filesystem::path& path);
 /// Whether the format can be read (VTU is write-only).
 [[nodiscard]] bool can_read(MeshFormat format);

@@ -1,0 +1,39 @@
+// Abaqus .inp (the input files of Abaqus, also written by Cubit, Gmsh, HyperMesh, ANSA and most FEA
+// pre-processors): nodes, 8-node bricks, and the named sets that carry materials and boundary conditions.
+//
+// Reading:
+// - *NODE and *ELEMENT. The bricks (C3D8 and its variants C3D8R, C3D8I, C3D8H..., the heat-transfer and
+//   acoustic DC3D8 and AC3D8, and the continuum shell SC8R) are the hexes, in the file's order; the
+//   corners are in VTK's order. Every other element type is skipped and counted ("abaqus element type
+//   C3D20R"), and so is every keyword that defines no mesh (*MATERIAL, *STEP...).
+// - Named sets become labels. Element sets (*ELSET, and ELSET= on *ELEMENT) label hexes; node sets
+//   (*NSET, NSET= on *NODE) label vertices; element-based surfaces (*SURFACE, faces S1-S6) label quads.
+//   - A set named LABEL_n (as hexdual writes them) gives label n.
+//   - Every other set gets the smallest unused positive label of its kind, in file order, and
+//     ReadReport::named_labels says which.
+//   - An entity in several sets takes the label of the smallest set (a material set rather than an
+//     all-elements set), with a warning.
+//   - Sets marked INTERNAL (Abaqus/CAE's helpers for surfaces) give no label.
+// - Abaqus/CAE's parts and assemblies: one part with at most one instance, placed by that instance's
+//   translation and rotation. Nodes defined at assembly level (reference points) are skipped. Several parts
+//   or instances, *INCLUDE and cylindrical or spherical node coordinates are refused with a ParseError
+//   that names the line.
+//
+// Writing: *NODE, one *ELEMENT of type C3D8, and one LABEL_n set per label: *NSET for vertex labels,
+// *ELSET for hex labels, *SURFACE for quad labels (each face as element and side). Numbers start at 1.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <string_view>
+
+#include "hexdual/io/mesh_io.h"
+
+namespace hexdual {
+
+/// Parses `text` (a whole file); `source` names it in errors. Throws ParseError.
+[[nodiscard]] ReadResult read_abaqus(std::string_view text, const std::string& source, const ReadOptions& options = {});
+/// Writes `mesh`. Throws UnrepresentableError, before writing anything, for a state the format cannot hold.
+void write_abaqus(std::ostream& out, const HexMesh& mesh, const WriteOptions& options = {});
+
+}  // namespace hexdual

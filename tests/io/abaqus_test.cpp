@@ -1,0 +1,251 @@
+// Tests of the Abaqus .inp reader and writer: nodes and bricks, other elements skipped, continuation lines,
+// named sets as labels, the brick sides S1-S6 (checked against the face table of Abaqus's manual by the
+// faces' positions), an Abaqus/CAE part with a placed instance, round trips, and bad input.
+#include "hexdual/io/abaqus.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "io_test_helpers.h"
+#include "test_support.h"
+
+namespace hexdual {
+namespace {
+
+using test::expect_parse_error;
+
+// Two unit cubes in a row (x in [0,1] and [1,2]), sparse node numbers, a tet and a 20-node brick.
+const std::string two_bricks =
+    "*HEADING\n"                                    // 1
+    "two bricks, a tet and a 20-node brick\n"       // 2
+    "** a comment\n"                                // 3
+    "*NODE, NSET=ALLNODES\n"                        // 4
+    "10, 0., 0., 0.\n"                              // 5
+    "20, 1., 0., 0.\n"                              // 6
+    "30, 2., 0., 0.\n"                              // 7
+    "40, 0., 1., 0.\n"                              // 8
+    "50, 1., 1., 0.\n"                              // 9
+    "60, 2., 1., 0.\n"                              // 10
+    "70, 0., 0., 1.\n"                              // 11
+    "80, 1., 0., 1.\n"                              // 12
+    "90, 2., 0., 1.\n"                              // 13
+    "100, 0., 1., 1.\n"                             // 14
+    "110, 1., 1., 1.\n"                             // 15
+    "120, 2.e0, +1.0, 1\n"                          // 16
+    "*Element, type=C3D8R, elset=Left\n"            // 17
+    "7, 10, 20, 50, 40, 70, 80, 110, 100\n"         // 18
+    "*ELEMENT, TYPE=C3D8, ELSET=RIGHT\n"            // 19
+    "3, 20, 30, 60, 50,\n"                          // 20
+    "   80, 90, 120, 110\n"                         // 21
+    "*ELEMENT, TYPE=C3D4\n"                         // 22
+    "5, 10, 20, 40, 70\n"                           // 23
+    "*ELEMENT, TYPE=C3D20R\n"                       // 24
+    "9, 10, 20, 50, 40, 70, 80, 110, 100, 10, 20, 50, 40, 70, 80, 110,\n"  // 25
+    "100, 10, 20, 50, 40\n"                         // 26
+    "*MATERIAL, NAME=STEEL\n"                       // 27
+    "*ELASTIC\n"                                    // 28
+    "210000., 0.3\n";                               // 29
+
+std::string replace_line(const std::string& text, std::size_t number, const std::string& replacement) {
+  std::istringstream in(text);
+  std::string line, out;
+  for (std::size_t i = 1; std::getline(in, line); ++i) out += (i == number ? replacement : line) + "\n";
+  return out;
+}
+
+std::vector<Vec3> corner_positions(const HexMesh& mesh, HexHandle h) {
+  std::vector<Vec3> corners;
+  for (VertexHandle v : mesh.topology().hex_vertices(h)) corners.push_back(mesh.position(v));
+  return corners;
+}
+
+Vec3 centre(const HexMesh& mesh, QuadHandle q) {
+  Vec3 sum = Vec3::Zero();
+  for (VertexHandle v : mesh.topology().quad_vertices(q)) sum += mesh.position(v);
+  return sum / 4;
+}
+
+// The label of the quad whose centre is `at`, or nullopt when there is none.
+std::optional<int> label_of_quad_at(const HexMesh& mesh, const Vec3& at) {
+  for (QuadHandle q : mesh.topology().quads())
+    if ((centre(mesh, q) - at).norm() < 1e-12) return mesh.quad_label(q);
+  return std::nullopt;
+}
+
+TEST(Abaqus, ReadsNodesAndBricksAndSkipsOtherElements) {
+  const ReadResult result = read_abaqus(two_bricks, "two.inp");
+  EXPECT_EQ(result.report.format, "abaqus");
+  const HexMesh& mesh = result.mesh;
+  ASSERT_EQ(mesh.topology().num_vertices(), 12u);
+  ASSERT_EQ(mesh.topology().num_hexes(), 2u);
+  const std::vector<Vec3> left{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  EXPECT_EQ(corner_positions(mesh, HexHandle(0)), left);  // element 7, first in the file
+  std::vector<Vec3> right = left;
+  for (Vec3& p : right) p.x() += 1;
+  EXPECT_EQ(corner_positions(mesh, HexHandle(1)), right);  // element 3, its nodes over two lines
+  EXPECT_EQ(mesh.position(VertexHandle(11)), Vec3(2, 1, 1));  // "2.e0, +1.0, 1"
+  // 2 hexes sharing one face: 20 edges, 11 quads (hand count).
+  EXPECT_EQ(mesh.topology().num_edges(), 20u);
+  EXPECT_EQ(mesh.topology().num_quads(), 11u);
+  const std::map<std::string, std::size_t> skipped{{"abaqus element type C3D4", 1},
+                                                   {"abaqus element type C3D20R", 1},
+                                                   {"abaqus keywords without mesh data", 2}};
+  EXPECT_EQ(result.report.skipped, skipped);
+}
+
+TEST(Abaqus, NamedSetsBecomeLabelsAndTheSmallestSetWins) {
+  const std::string text = two_bricks +
+                           "*ELSET, ELSET=EALL\n7, 3\n"
+                           "*ELSET, ELSET=LABEL_7\n3\n"
+                           "*NSET, NSET=BOTTOM, GENERATE\n10, 60, 10\n"
+                           "*NSET, NSET=_HELPER, INTERNAL\n10\n"
+                           "*ELSET, ELSET=BOTH\nLEFT, RIGHT\n";
+  const ReadResult result = read_abaqus(text, "sets.inp");
+  const HexMesh& mesh = result.mesh;
+  // Element sets: Left {7} = 1, RIGHT {3} = 2, EALL = 3, LABEL_7 = 7, BOTH = 4. Element 3 is in RIGHT and
+  // LABEL_7, both of one element: the first in the file wins.
+  EXPECT_EQ(mesh.hex_label(HexHandle(0)), 1);
+  EXPECT_EQ(mesh.hex_label(HexHandle(1)), 2);
+  // Node sets: ALLNODES = 1, BOTTOM (the 6 nodes at z = 0) = 2; _HELPER is internal.
+  for (VertexHandle v : mesh.topology().vertices())
+    EXPECT_EQ(mesh.vertex_label(v), mesh.position(v).z() == 0 ? 2 : 1) << "vertex " << v.index();
+  const std::map<std::string, int> named{{"node set ALLNODES", 1}, {"node set BOTTOM", 2}, {"element set Left", 1},
+                                         {"element set RIGHT", 2}, {"element set EALL", 3}, {"element set BOTH", 4}};
+  EXPECT_EQ(result.report.named_labels, named);
+  bool overlap_reported = false;
+  for (const Finding& f : result.report.findings) overlap_reported |= f.code == "abaqus-overlapping-sets";
+  EXPECT_TRUE(overlap_reported);
+}
+
+// A unit cube with one surface per side: by Abaqus's face table S1 = nodes 1-2-3-4 (z = 0), S2 = 5-8-7-6
+// (z = 1), S3 = 1-5-6-2 (y = 0), S4 = 2-6-7-3 (x = 1), S5 = 3-7-8-4 (y = 1), S6 = 4-8-5-1 (x = 0).
+TEST(Abaqus, BrickSidesLabelTheQuadsOfAbaqussFaceTable) {
+  std::string text =
+      "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0, 0, 1\n6, 1, 0, 1\n7, 1, 1, 1\n8, 0, 1, 1\n"
+      "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 8\n"
+      "*ELSET, ELSET=CUBE\n1\n"
+      "*SURFACE, NAME=LABEL_1\n1, S1\n"
+      "*SURFACE, TYPE=ELEMENT, NAME=LABEL_2\nCUBE, S2\n";
+  for (int side = 3; side <= 6; ++side) text += fmt::format("*Surface, name=label_{}\n1, s{}\n", side, side);
+  text += "*SURFACE, TYPE=NODE, NAME=NODES\n1, 1.0\n";
+  const ReadResult result = read_abaqus(text, "cube.inp");
+  const HexMesh& mesh = result.mesh;
+  EXPECT_EQ(label_of_quad_at(mesh, {0.5, 0.5, 0}), 1);
+  EXPECT_EQ(label_of_quad_at(mesh, {0.5, 0.5, 1}), 2);
+  EXPECT_EQ(label_of_quad_at(mesh, {0.5, 0, 0.5}), 3);
+  EXPECT_EQ(label_of_quad_at(mesh, {1, 0.5, 0.5}), 4);
+  EXPECT_EQ(label_of_quad_at(mesh, {0.5, 1, 0.5}), 5);
+  EXPECT_EQ(label_of_quad_at(mesh, {0, 0.5, 0.5}), 6);
+  EXPECT_EQ(mesh.hex_label(HexHandle(0)), 1);  // CUBE
+  EXPECT_EQ(result.report.skipped.at("abaqus surfaces of TYPE=NODE"), 1u);
+  EXPECT_TRUE(result.report.findings.empty());  // every side goes around its quad
+}
+
+// As Abaqus/CAE writes a model: a part, an instance of it translated by (10, 0, 0) and then turned by 90
+// degrees about the vertical axis through (10, 0, 0), a reference point at assembly level, sets at
+// assembly level, an internal element set for a surface, and the analysis keywords.
+const std::string cae_model =
+    "*Heading\n** Job name: Job-1 Model name: Model-1\n"
+    "*Part, name=Block\n*Node\n"
+    "      1,           0.,           0.,           0.\n      2,           1.,           0.,           0.\n"
+    "      3,           1.,           1.,           0.\n      4,           0.,           1.,           0.\n"
+    "      5,           0.,           0.,           1.\n      6,           1.,           0.,           1.\n"
+    "      7,           1.,           1.,           1.\n      8,           0.,           1.,           1.\n"
+    "*Element, type=C3D8R\n1, 1, 2, 3, 4, 5, 6, 7, 8\n"
+    "*Nset, nset=Set-1, generate\n 1,  8,  1\n*Elset, elset=Set-1, generate\n 1,  1,  1\n"
+    "** Section: Section-1\n*Solid Section, elset=Set-1, material=Steel\n,\n*End Part\n"
+    "*Assembly, name=Assembly\n*Instance, name=Block-1, part=Block\n"
+    "          10.,           0.,           0.\n"
+    "          10.,           0.,           0.,          10.,           0.,           1.,          90.\n"
+    "*End Instance\n*Node\n      1,          0.,           0.,           5.\n*Nset, nset=RP\n 1,\n"
+    "*Nset, nset=Fixed, instance=Block-1\n 1, 4, 5, 8\n"
+    "*Elset, elset=_Top_S2, internal, instance=Block-1\n 1,\n*Surface, type=ELEMENT, name=Top\n_Top_S2, S2\n"
+    "*End Assembly\n*Material, name=Steel\n*Elastic\n210000., 0.3\n"
+    "*Step, name=Step-1\n*Static\n*Boundary\nFixed, ENCASTRE\n*End Step\n";
+
+TEST(Abaqus, ReadsAnAbaqusCaeModelWithItsInstancePlaced) {
+  const ReadResult result = read_abaqus(cae_model, "cae.inp");
+  const HexMesh& mesh = result.mesh;
+  ASSERT_EQ(mesh.topology().num_vertices(), 8u);
+  ASSERT_EQ(mesh.topology().num_hexes(), 1u);
+  // (x, y, z) -> (10 - y, x, z): translated to (10 + x, y, z), then turned about x = 10, y = 0.
+  const auto placed = [](double x, double y, double z) { return Vec3(10 - y, x, z); };
+  const double corners[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  for (std::uint32_t v = 0; v < 8; ++v)
+    EXPECT_LT((mesh.position(VertexHandle(v)) - placed(corners[v][0], corners[v][1], corners[v][2])).norm(), 1e-12) << v;
+  // Set-1 (all nodes) = 1 and Fixed (nodes 1, 4, 5, 8: the part's x = 0 side) = 2; RP holds the
+  // assembly's reference point, which is skipped.
+  for (std::uint32_t v = 0; v < 8; ++v) EXPECT_EQ(mesh.vertex_label(VertexHandle(v)), corners[v][0] == 0 ? 2 : 1) << v;
+  EXPECT_EQ(mesh.hex_label(HexHandle(0)), 1);
+  EXPECT_EQ(label_of_quad_at(mesh, placed(0.5, 0.5, 1)), 1);  // Top: side S2 (the part's z = 1)
+  const std::map<std::string, int> named{{"node set Set-1", 1}, {"node set Fixed", 2}, {"element set Set-1", 1}, {"surface Top", 1}};
+  EXPECT_EQ(result.report.named_labels, named);
+  EXPECT_EQ(result.report.skipped.at("abaqus nodes at assembly level"), 1u);
+  EXPECT_EQ(result.report.skipped.at("abaqus keywords without mesh data"), 7u);
+}
+
+TEST(Abaqus, RoundTripKeepsPointsHexesAndAllLabels) {
+  HexMesh mesh = test::grid_with_face_labels();
+  // An interior quad labelled too (an internal surface).
+  for (QuadHandle q : mesh.topology().quads())
+    if (mesh.topology().num_quad_hexes(q) == 2) {
+      mesh.set_quad_label(q, 11);
+      break;
+    }
+  std::ostringstream out;
+  write_abaqus(out, mesh);
+  EXPECT_NE(out.str().find("*SURFACE, TYPE=ELEMENT, NAME=LABEL_-2\n"), std::string::npos);
+  const ReadResult back = read_abaqus(out.str(), "round.inp");
+  test::expect_same_mesh(mesh, back.mesh);
+  EXPECT_EQ(test::face_labels_by_vertices(back.mesh), test::face_labels_by_vertices(mesh));
+  EXPECT_TRUE(back.report.skipped.empty());
+  EXPECT_TRUE(back.report.named_labels.empty());
+  EXPECT_TRUE(back.report.findings.empty());
+}
+
+TEST(Abaqus, WritesAnEmptyMesh) {
+  std::ostringstream out;
+  write_abaqus(out, HexMesh());
+  EXPECT_EQ(out.str(), "*HEADING\nhexdual: 0 nodes, 0 hexes\n*NODE\n*ELEMENT, TYPE=C3D8\n");
+}
+
+TEST(Abaqus, BadInputNamesTheLine) {
+  const auto read = [](const std::string& text, const std::string& source, const ReadOptions& options) {
+    return read_abaqus(text, source, options);
+  };
+  expect_parse_error(read, replace_line(two_bricks, 18, "7, 10, 20, 50, 40, 70, 80, 110, 999"), 18, "node 999 is not defined");
+  expect_parse_error(read, replace_line(two_bricks, 6, "10, 1., 0., 0."), 6, "node 10 is defined twice (first on line 5)");
+  expect_parse_error(read, replace_line(two_bricks, 20, "7, 20, 30, 60, 50,"), 20, "element 7 is defined twice (first on line 18)");
+  expect_parse_error(read, replace_line(two_bricks, 7, "30, 2., abc, 0."), 7, "'abc' is not a coordinate");
+  expect_parse_error(read, replace_line(two_bricks, 7, "30, nan, 0, 0"), 7, "not finite");
+  expect_parse_error(read, replace_line(two_bricks, 18, "7, 10, 20, 50, 40, 70, 80, 110"), 18, "lists 7 nodes, not 8");
+  expect_parse_error(read, replace_line(two_bricks, 18, "7, 10, 20, 50, 40, 70, 80, 110, 100, 5"), 18, "lists 9 nodes, not 8");
+  expect_parse_error(read, replace_line(two_bricks, 18, "0, 10, 20, 50, 40, 70, 80, 110, 100"), 18, "'0' is no element number");
+  expect_parse_error(read, replace_line(two_bricks, 17, "*Element"), 17, "*ELEMENT without TYPE=");
+  expect_parse_error(read, replace_line(two_bricks, 1, "1, 2, 3"), 1, "data before any keyword");
+  expect_parse_error(read, replace_line(two_bricks, 27, "*INCLUDE, INPUT=mesh.inp"), 27, "*INCLUDE");
+  expect_parse_error(read, replace_line(two_bricks, 4, "*NODE, SYSTEM=C"), 4, "only rectangular coordinates");
+  expect_parse_error(read, replace_line(two_bricks, 4, "*NODE, INPUT=nodes.inp"), 4, "INPUT=");
+  expect_parse_error(read, two_bricks + "*NSET, NSET=X, GENERATE\n1, 99999999999, 1\n", 31, "larger than the file");
+  expect_parse_error(read, two_bricks + "*ELSET, ELSET=X\nNOSUCH\n", 31, "'NOSUCH' is no element set defined before");
+  expect_parse_error(read, std::string(""), 0, "no *NODE or *ELEMENT data");
+  expect_parse_error(read, std::string("\x01\x02\xff*NODE\n\x7f"), 1, "data before any keyword");
+  const std::size_t end_part = cae_model.find("*End Part");
+  expect_parse_error(read, cae_model.substr(0, end_part) + "*End Part\n*Part, name=Other\n" + cae_model.substr(end_part + 10),
+                     23, "a second part 'Other' (the first, 'Block', is on line 3)");
+  const std::size_t end_instance = cae_model.find("*End Instance");
+  expect_parse_error(read, cae_model.substr(0, end_instance) + "*End Instance\n*Instance, name=B2, part=Block\n" +
+                               cae_model.substr(end_instance + 14),
+                     28, "a second instance 'B2' (the first is on line 24)");
+  std::string unknown_part = cae_model;
+  unknown_part.replace(unknown_part.find("part=Block"), 10, "part=Wheel");
+  expect_parse_error(read, unknown_part, 24, "*INSTANCE of part 'Wheel'");
+}
+
+}  // namespace
+}  // namespace hexdual
