@@ -15,7 +15,7 @@ def meshio_hexes(mesh):
 
 
 @pytest.mark.parametrize("extension,extra", [(".mesh", []), (".vtk", []), (".vtk", ["--binary"]), (".vtu", []),
-                                             (".msh", [])])
+                                             (".msh", []), (".inp", [])])
 def test_meshio_reads_what_hexdual_writes(hexdual, tmp_path, extension, extra):
     source = tmp_path / "grid.mesh"
     hexdual("generate", "grid", *GRID, "-o", source)
@@ -43,7 +43,8 @@ def jittered_meshio_mesh():
     return meshio.Mesh(points, [("hexahedron", np.array(hexes))])
 
 
-@pytest.mark.parametrize("extension,file_format", [(".mesh", "medit"), (".vtk", "vtk"), (".msh", "gmsh")])
+@pytest.mark.parametrize("extension,file_format", [(".mesh", "medit"), (".vtk", "vtk"), (".msh", "gmsh"),
+                                                   (".inp", "abaqus")])
 def test_hexdual_reads_what_meshio_writes(hexdual, tmp_path, extension, file_format):
     mesh = jittered_meshio_mesh()
     written = tmp_path / f"meshio{extension}"

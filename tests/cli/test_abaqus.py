@@ -1,0 +1,82 @@
+"""Abaqus .inp checked against meshio, an independent reader and writer: meshio reads hexdual's .inp with
+the points, hexes and named sets of the mesh written here, and hexdual reads the sets of a file meshio
+wrote as labels. The reference values are the ones written here, never hexdual's own output."""
+import meshio
+import numpy as np
+
+# Two unit cubes in a row along x, points numbered i fastest (i in 0..2), then j, then k.
+POINTS = np.array([[i, j, k] for k in range(2) for j in range(2) for i in range(3)], dtype=float)
+
+
+def index(i, j, k):
+    return i + 3 * (j + 2 * k)
+
+
+HEXES = np.array([[index(i, 0, 0), index(i + 1, 0, 0), index(i + 1, 1, 0), index(i, 1, 0),
+                   index(i, 0, 1), index(i + 1, 0, 1), index(i + 1, 1, 1), index(i, 1, 1)] for i in range(2)])
+AT_X0 = [p for p in range(len(POINTS)) if POINTS[p][0] == 0]
+
+
+def write_medit_by_hand(path, point_refs, hex_refs):
+    lines = ["MeshVersionFormatted 2", "Dimension 3", "Vertices", str(len(POINTS))]
+    lines += [f"{x} {y} {z} {ref}" for (x, y, z), ref in zip(POINTS, point_refs)]
+    lines += ["Hexahedra", str(len(HEXES))]
+    lines += [" ".join(str(c + 1) for c in hexa) + f" {ref}" for hexa, ref in zip(HEXES, hex_refs)]
+    path.write_text("\n".join(lines + ["End"]) + "\n")
+
+
+def read_medit_refs(path):
+    """The refs of the vertices and hexes of a MEDIT file, read by hand."""
+    tokens = path.read_text().split()
+    point_refs, hex_refs, i = [], [], 0
+    while i < len(tokens):
+        word = tokens[i].lower()
+        if word == "vertices":
+            n = int(tokens[i + 1]); i += 2
+            point_refs = [int(tokens[i + 4 * k + 3]) for k in range(n)]; i += 4 * n
+        elif word == "hexahedra":
+            n = int(tokens[i + 1]); i += 2
+            hex_refs = [int(tokens[i + 9 * k + 8]) for k in range(n)]; i += 9 * n
+        else:
+            i += 1
+    return point_refs, hex_refs
+
+
+def test_meshio_reads_hexdual_inp_with_its_sets(hexdual, tmp_path):
+    source = tmp_path / "two.mesh"
+    write_medit_by_hand(source, [1 if p in AT_X0 else 0 for p in range(len(POINTS))], [3, 5])
+    out = tmp_path / "two.inp"
+    hexdual("convert", source, out)
+    mesh = meshio.read(out)
+    np.testing.assert_allclose(mesh.points, POINTS, rtol=0, atol=0)
+    hexes = np.concatenate([block.data for block in mesh.cells if block.type == "hexahedron"])
+    np.testing.assert_array_equal(hexes, HEXES)
+    assert sorted(mesh.cell_sets) == ["LABEL_3", "LABEL_5"]
+    assert [list(a) for a in mesh.cell_sets["LABEL_3"]] == [[0]]
+    assert [list(a) for a in mesh.cell_sets["LABEL_5"]] == [[1]]
+    assert sorted(mesh.point_sets["LABEL_1"]) == AT_X0
+
+
+def test_hexdual_reads_meshio_sets_as_labels(hexdual, tmp_path):
+    mesh = meshio.Mesh(POINTS, [("hexahedron", HEXES)], point_sets={"fixed": np.array(AT_X0)},
+                       cell_sets={"steel": [np.array([1])], "all": [np.array([0, 1])]})
+    written = tmp_path / "meshio.inp"
+    meshio.write(written, mesh, file_format="abaqus")
+    info = hexdual.json("info", written, "--json")
+    # In file order, each kind from 1: element sets steel = 1, all = 2; node set fixed = 1.
+    assert info["named_labels"] == {"element set steel": 1, "element set all": 2, "node set fixed": 1}
+    back = tmp_path / "back.mesh"
+    converted = hexdual("convert", written, back)
+    assert "labels of named sets:" in converted.stdout
+    assert "element set steel = 1" in converted.stdout
+    point_refs, hex_refs = read_medit_refs(back)
+    assert hex_refs == [2, 1]  # hex 1 is in steel, the smaller set
+    assert point_refs == [1 if p in AT_X0 else 0 for p in range(len(POINTS))]
+
+
+def test_a_bad_inp_is_refused_naming_its_line(hexdual, tmp_path):
+    bad = tmp_path / "bad.inp"
+    bad.write_text("*NODE\n1, 0, 0, 0\n*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 8\n")
+    result = hexdual("info", bad, check=False)
+    assert result.returncode == 2
+    assert f"{bad}:4: element 1: node 2 is not defined" in result.stderr
