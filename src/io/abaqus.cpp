@@ -69,7 +69,7 @@ std::optional<std::size_t> solid_nodes(std::string_view type) {
     std::size_t n = 0;
     const char* first = type.data() + prefix.size();
     const auto [end, error] = std::from_chars(first, type.data() + type.size(), n);
-    if (error == std::errc() && end != first) return n;
+    if (error == std::errc() && end != first && n <= 27) return n;  // C3D27 has the most nodes
     return std::nullopt;
   }
   return std::nullopt;
@@ -256,6 +256,14 @@ class AbaqusReader {
     return value;
   }
 
+  // Sets that name other sets copy their members; so that a few lines naming each other cannot fill the
+  // memory, the copies and generated ranges together may hold at most 8 entries per byte of the file.
+  void spend(std::uint64_t entries, std::size_t line) {
+    if (entries > entries_left_)
+      fail(line, "the sets name each other or generate ranges into more entries than a file of this size can mean");
+    entries_left_ -= entries;
+  }
+
   // ---- keywords ---------------------------------------------------------------------------------------------
 
   std::optional<Keyword> read_keyword(const Keyword& k) {
@@ -425,6 +433,7 @@ class AbaqusReader {
         if (last < first) fail(at, fmt::format("GENERATE from {} down to {}", first, last));
         // Nothing is allocated for a range the file could not define.
         if ((last - first) / step >= text_.size()) fail(at, fmt::format("GENERATE range {}-{} is larger than the file", first, last));
+        spend((last - first) / step + 1, at);
         for (std::uint64_t i = first; i <= last; i += step) set.members.push_back(i);
         return;
       }
@@ -436,6 +445,7 @@ class AbaqusReader {
         }
         const NamedSet* other = table.find(field);
         if (other == nullptr) fail(at, fmt::format("'{}' is no {} defined before this line", printable(field), kind));
+        spend(other->members.size(), at);
         const std::vector<std::uint64_t> copy = other->members;  // `other` may be `set`
         set.members.insert(set.members.end(), copy.begin(), copy.end());
       }
@@ -468,6 +478,7 @@ class AbaqusReader {
       } else {
         const NamedSet* set = element_sets_.find(f[0]);
         if (set == nullptr) fail(at, fmt::format("'{}' is no element set defined before this line", printable(f[0])));
+        spend(set->members.size(), at);
         entry.elements = set->members;
       }
       surface.entries.push_back(std::move(entry));
@@ -649,6 +660,7 @@ class AbaqusReader {
   const ReadOptions& options_;
   std::size_t progress_step_;
   std::size_t reported_ = 0;  // position at the last progress report
+  std::uint64_t entries_left_ = 8 * std::uint64_t{text_.size()} + 4096;  // see spend()
   std::size_t pos_ = 0;
   std::size_t line_ = 0;
   std::vector<std::string_view> fields_;

@@ -233,6 +233,9 @@ TEST(Abaqus, BadInputNamesTheLine) {
   expect_parse_error(read, replace_line(two_bricks, 4, "*NODE, INPUT=nodes.inp"), 4, "INPUT=");
   expect_parse_error(read, two_bricks + "*NSET, NSET=X, GENERATE\n1, 99999999999, 1\n", 31, "larger than the file");
   expect_parse_error(read, two_bricks + "*ELSET, ELSET=X\nNOSUCH\n", 31, "'NOSUCH' is no element set defined before");
+  std::string quadrupling = two_bricks + "*ELSET, ELSET=A\n7\n";  // each line quadruples A
+  for (int i = 0; i < 40; ++i) quadrupling += "A, A\n";
+  expect_parse_error(read, quadrupling, 38, "more entries than a file of this size can mean");
   expect_parse_error(read, std::string(""), 0, "no *NODE or *ELEMENT data");
   expect_parse_error(read, std::string("\x01\x02\xff*NODE\n\x7f"), 1, "data before any keyword");
   const std::size_t end_part = cae_model.find("*End Part");
