@@ -50,16 +50,31 @@ std::string printable(std::string_view token) {
   return out;
 }
 
-// An element type whose elements are 8-node bricks: C3D8 with its letters (R, I, H, T, P, ...), the
-// heat-transfer and acoustic DC3D8 and AC3D8, and the continuum shells SC8R and SC8RT.
-bool is_brick(std::string_view type) {
-  for (std::string_view prefix : {"DC3D8", "AC3D8", "C3D8", "SC8"}) {
-    if (!type.starts_with(prefix)) continue;
-    const std::string_view rest = type.substr(prefix.size());
-    return std::all_of(rest.begin(), rest.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
+// Whether `type` is one of `families`: a family's name, then nothing or a letter and more letters and digits
+// (C3D8 gives C3D8, C3D8R, C3D8RH, not C3D81).
+bool in_family(std::string_view type, std::initializer_list<std::string_view> families) {
+  for (std::string_view family : families) {
+    if (!type.starts_with(family)) continue;
+    const std::string_view rest = type.substr(family.size());
+    const auto letter = [](char c) { return c >= 'A' && c <= 'Z'; };
+    return rest.empty() || (letter(rest.front()) && std::all_of(rest.begin(), rest.end(), [&](char c) {
+                              return letter(c) || (c >= '0' && c <= '9');
+                            }));
   }
   return false;
 }
+
+// An 8-node brick: C3D8 with its letters (R, I, H, T, P...), the heat-transfer and acoustic DC3D8 and
+// AC3D8, and the continuum shells SC8R and SC8RT.
+bool is_brick(std::string_view type) { return in_family(type, {"DC3D8", "AC3D8", "C3D8", "SC8"}); }
+
+// A 4-node element type, a quad: shells S4 and S4R..., membranes M3D4, surface elements SFM3D4, rigid
+// R3D4, plane CPS4, CPE4, CAX4 and the heat-transfer DS4, DC2D4. Their element sets label faces.
+bool is_quad(std::string_view type) {
+  return in_family(type, {"SFM3D4", "M3D4", "R3D4", "DC2D4", "CPS4", "CPE4", "CAX4", "DS4", "S4"});
+}
+
+enum class ElementKind { brick, quad, other };
 
 // Nodes of a solid element type C3D<n>... (the only elements with more than 15 nodes, so the only ones whose
 // data continues on further lines); nullopt for other types.
@@ -360,8 +375,10 @@ class AbaqusReader {
     if (!in_mesh_numbering()) {
       return read_data([&](std::string_view, std::size_t) { ++report_.skipped["abaqus elements at assembly level"]; });
     }
-    const bool brick = is_brick(type);
-    const std::optional<std::size_t> nodes = brick ? std::optional<std::size_t>(8) : solid_nodes(type);
+    const ElementKind kind = is_brick(type) ? ElementKind::brick : is_quad(type) ? ElementKind::quad : ElementKind::other;
+    const std::optional<std::size_t> nodes = kind == ElementKind::brick ? std::optional<std::size_t>(8)
+                                             : kind == ElementKind::quad ? std::optional<std::size_t>(4)
+                                                                         : solid_nodes(type);
     NamedSet* set = set_named_on(k, "ELSET", element_sets_);
     // An element's numbers may go on over several lines: until it has all its nodes when the type says how
     // many, else while a line ends with a comma.
@@ -377,7 +394,7 @@ class AbaqusReader {
       if (!complete) return;
       if (nodes && record.size() > *nodes + 1)
         fail(record_line, fmt::format("element {} of type {} lists {} nodes, not {}", record[0], type, record.size() - 1, *nodes));
-      add_element(record, brick, type, record_line);
+      add_element(record, kind, type, record_line);
       if (set) set->members.push_back(record[0]);
       record.clear();
     });
@@ -387,21 +404,26 @@ class AbaqusReader {
     return next;
   }
 
-  void add_element(const std::vector<std::uint64_t>& record, bool brick, const std::string& type, std::size_t line) {
+  void add_element(const std::vector<std::uint64_t>& record, ElementKind kind, const std::string& type, std::size_t line) {
     element_numbers_.push_back(record[0]);
     element_lines_.push_back(line);
-    if (!brick) {
-      element_hex_.push_back(TagMap::none);
+    element_hex_.push_back(kind == ElementKind::brick ? static_cast<std::uint32_t>(hex_nodes_.size()) : TagMap::none);
+    element_quad_.push_back(kind == ElementKind::quad ? static_cast<std::uint32_t>(quad_nodes_.size()) : TagMap::none);
+    if (kind == ElementKind::other) {
       ++report_.skipped["abaqus element type " + type];
-      return;
+    } else if (kind == ElementKind::brick) {
+      std::array<std::uint64_t, 8> corners{};
+      std::copy(record.begin() + 1, record.end(), corners.begin());
+      hex_nodes_.push_back(corners);
+      hex_numbers_.push_back(record[0]);
+      hex_lines_.push_back(line);
+    } else {
+      std::array<std::uint64_t, 4> corners{};
+      std::copy(record.begin() + 1, record.end(), corners.begin());
+      quad_nodes_.push_back(corners);
+      quad_numbers_.push_back(record[0]);
+      quad_lines_.push_back(line);
     }
-    if (record.size() != 9) fail(line, fmt::format("element {} of type {} lists {} nodes, not 8", record[0], type, record.size() - 1));
-    element_hex_.push_back(static_cast<std::uint32_t>(hex_nodes_.size()));
-    std::array<std::uint64_t, 8> corners{};
-    std::copy(record.begin() + 1, record.end(), corners.begin());
-    hex_nodes_.push_back(corners);
-    hex_numbers_.push_back(record[0]);
-    hex_lines_.push_back(line);
   }
 
   // The set a NSET= or ELSET= parameter names (its members are added as the data is read), or nullptr.
@@ -499,27 +521,52 @@ class AbaqusReader {
     source.points = std::move(points_);
     place_instance(source.points);
     source.hexes.reserve(hex_nodes_.size());
-    for (std::size_t h = 0; h < hex_nodes_.size(); ++h) {
-      std::array<std::uint32_t, 8> corners{};
-      for (int i = 0; i < 8; ++i) {
-        const std::uint32_t index = node_index.find(hex_nodes_[h][static_cast<std::size_t>(i)]);
-        if (index == TagMap::none)
-          fail(hex_lines_[h], fmt::format("element {}: node {} is not defined", hex_numbers_[h],
-                                          hex_nodes_[h][static_cast<std::size_t>(i)]));
-        corners[static_cast<std::size_t>(i)] = index;
-      }
-      source.hexes.push_back(corners);
-    }
-    source.hex_labels = labels_of(element_sets_, "element set", source.hexes.size(), [&](std::uint64_t n) {
+    for (std::size_t h = 0; h < hex_nodes_.size(); ++h)
+      source.hexes.push_back(corner_indices(node_index, hex_nodes_[h], hex_numbers_[h], hex_lines_[h]));
+    std::vector<std::array<std::uint32_t, 4>> quads;
+    for (std::size_t q = 0; q < quad_nodes_.size(); ++q)
+      quads.push_back(corner_indices(node_index, quad_nodes_[q], quad_numbers_[q], quad_lines_[q]));
+
+    // Element sets label hexes and, through their quad elements, faces; node sets label vertices.
+    const auto in_element_set = [&](std::uint64_t n) {
       const std::uint32_t e = element_index.find(n);
-      return e == TagMap::none ? TagMap::none : element_hex_[e];
-    }, [&](std::uint64_t n) { return element_index.find(n) != TagMap::none; });
-    source.point_labels = labels_of(node_sets_, "node set", source.points.size(),
-                                    [&](std::uint64_t n) { return node_index.find(n); },
-                                    [&](std::uint64_t n) { return node_index.find(n) != TagMap::none; });
-    add_surface_faces(source, element_index);
+      if (e == TagMap::none) return Member{};
+      return Member{true, element_hex_[e], element_quad_[e]};
+    };
+    const Labelling elements = labelling(element_sets_, "element set", in_element_set);
+    source.hex_labels = labels_by_smallest_set(elements, &Member::hex, source.hexes.size(), "hexes");
+    std::vector<FaceCandidate> faces;
+    std::vector<char> quad_used(quads.size(), 0);
+    std::vector<int> quad_labels_taken;  // the surfaces' labels must not collide with these
+    for (std::size_t s = 0; s < elements.members.size(); ++s)
+      for (const Member& m : elements.members[s]) {
+        if (m.quad == TagMap::none) continue;
+        quad_used[m.quad] = 1;
+        faces.push_back({elements.members[s].size(), s, quads[m.quad], elements.label[s], quad_numbers_[m.quad]});
+        quad_labels_taken.push_back(elements.label[s]);
+      }
+    const auto unused = static_cast<std::size_t>(std::count(quad_used.begin(), quad_used.end(), 0));
+    if (unused > 0) report_.skipped["abaqus quad elements in no element set"] += unused;
+    const Labelling nodes = labelling(node_sets_, "node set", [&](std::uint64_t n) {
+      const std::uint32_t v = node_index.find(n);
+      return Member{v != TagMap::none, v, TagMap::none};
+    });
+    source.point_labels = labels_by_smallest_set(nodes, &Member::hex, source.points.size(), "vertices");
+    add_surface_faces(source.hexes, element_index, element_sets_.sets().size(), quad_labels_taken, faces);
+    give_face_labels(faces, source);
     report_.format = "abaqus";
     return detail::build_read_result(std::move(source), std::move(report_));
+  }
+
+  template <std::size_t N>
+  std::array<std::uint32_t, N> corner_indices(const TagMap& node_index, const std::array<std::uint64_t, N>& nodes,
+                                              std::uint64_t element, std::size_t line) const {
+    std::array<std::uint32_t, N> corners{};
+    for (std::size_t i = 0; i < N; ++i) {
+      corners[i] = node_index.find(nodes[i]);
+      if (corners[i] == TagMap::none) fail(line, fmt::format("element {}: node {} is not defined", element, nodes[i]));
+    }
+    return corners;
   }
 
   // Fails at the second definition of `number`.
@@ -538,28 +585,68 @@ class AbaqusReader {
     for (Vec3& p : points) p = rotation_.point + turn * (p + translation_ - rotation_.point);
   }
 
-  // The label of each set that gives labels: LABEL_n gives n, the others the smallest unused labels in
-  // file order (each reported in named_labels as "KIND NAME").
-  template <class Set>
-  std::vector<int> set_labels(const SetTable<Set>& table, const char* kind) {
-    const std::vector<Set>& sets = table.sets();
-    std::vector<int> label(sets.size(), 0);
-    std::vector<int> taken;
+  // A set's member as what it labels: a hex or vertex (`hex`, by position), a quad element (`quad`), or,
+  // for an element of another type, neither; `defined` is false for a number the file does not define.
+  struct Member {
+    bool defined = false;
+    std::uint32_t hex = TagMap::none;
+    std::uint32_t quad = TagMap::none;
+  };
+
+  // The sets of one kind resolved: each set's members that label something, its label (0: none), and the
+  // sets from the largest to the smallest (of equal sizes, in file order), the order in which labels are
+  // given: the smallest set's label is the one kept, and of equal sets the later one's.
+  struct Labelling {
+    std::vector<std::vector<Member>> members;
+    std::vector<int> label;
+    std::vector<std::size_t> largest_first;
+  };
+
+  // Resolves the sets of one kind and numbers those that label something (number_sets).
+  template <class Resolve>
+  Labelling labelling(const SetTable<NamedSet>& table, const char* kind, Resolve resolve) {
+    const std::vector<NamedSet>& sets = table.sets();
+    Labelling result;
+    result.members.resize(sets.size());
     for (std::size_t s = 0; s < sets.size(); ++s) {
-      const std::string name = upper(sets[s].name);
-      int n = 0;
-      if (sets[s].gives_labels && name.starts_with("LABEL_")) {
-        const auto [end, error] = std::from_chars(name.data() + 6, name.data() + name.size(), n);
-        if (error == std::errc() && end == name.data() + name.size() && n != 0) {
-          label[s] = n;
-          taken.push_back(n);
-        }
+      if (!sets[s].gives_labels) continue;
+      std::size_t missing = 0;
+      for (std::uint64_t n : sets[s].members) {
+        const Member m = resolve(n);
+        if (!m.defined) ++missing;
+        else if (m.hex != TagMap::none || m.quad != TagMap::none) result.members[s].push_back(m);
       }
+      if (missing > 0)
+        warn("abaqus-set-member-missing", fmt::format("{} {} (line {}) lists {} numbers that the file does not define; "
+                                                      "they were left out", kind, sets[s].name, sets[s].line, missing));
     }
+    std::vector<bool> labels_something(sets.size());
+    for (std::size_t s = 0; s < sets.size(); ++s) labels_something[s] = !result.members[s].empty();
+    result.label = number_sets(sets, labels_something, kind);
+    result.largest_first.resize(sets.size());
+    std::iota(result.largest_first.begin(), result.largest_first.end(), 0);
+    std::stable_sort(result.largest_first.begin(), result.largest_first.end(), [&](std::size_t a, std::size_t b) {
+      const std::size_t na = result.members[a].size(), nb = result.members[b].size();
+      return na > nb || (na == nb && a < b);
+    });
+    return result;
+  }
+
+  // The label of each set (0 for those that label nothing): LABEL_n gives n, the others the smallest labels
+  // neither so given nor in `taken`, in file order, each reported in named_labels as "KIND NAME".
+  template <class Set>
+  std::vector<int> number_sets(const std::vector<Set>& sets, const std::vector<bool>& labels_something, const char* kind,
+                               std::vector<int> taken = {}) {
+    std::vector<int> label(sets.size(), 0);
+    for (std::size_t s = 0; s < sets.size(); ++s)
+      if (const std::optional<int> n = label_in_name(sets[s].name); n && labels_something[s]) {
+        label[s] = *n;
+        taken.push_back(*n);
+      }
     std::sort(taken.begin(), taken.end());
     int next = 1;
     for (std::size_t s = 0; s < sets.size(); ++s) {
-      if (!sets[s].gives_labels || label[s] != 0) continue;
+      if (!labels_something[s] || label[s] != 0) continue;
       while (std::binary_search(taken.begin(), taken.end(), next)) ++next;
       label[s] = next++;
       report_.named_labels[fmt::format("{} {}", kind, sets[s].name)] = label[s];
@@ -567,59 +654,56 @@ class AbaqusReader {
     return label;
   }
 
-  // Labels per entity from the sets of one kind; an entity in several sets takes the smallest set's label.
-  // `index_of(number)` is the entity's position (none for a number that is another kind of element),
-  // `exists(number)` whether the file defines that number at all.
-  template <class IndexOf, class Exists>
-  std::vector<int> labels_of(const SetTable<NamedSet>& table, const char* kind, std::size_t count, IndexOf index_of, Exists exists) {
-    const std::vector<NamedSet>& sets = table.sets();
-    const std::vector<int> label = set_labels(table, kind);
-    std::vector<std::size_t> order(sets.size());
-    std::iota(order.begin(), order.end(), 0);
-    // Largest first, so that smaller sets overwrite; of equal sizes the first in the file is written last.
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return sets[a].members.size() > sets[b].members.size() || (sets[a].members.size() == sets[b].members.size() && a > b);
-    });
+  // n for a name LABEL_n (any case), as hexdual writes its sets.
+  static std::optional<int> label_in_name(const std::string& name) {
+    const std::string upper_name = upper(name);
+    if (!upper_name.starts_with("LABEL_")) return std::nullopt;
+    int n = 0;
+    const char* end = upper_name.data() + upper_name.size();
+    const auto [stop, error] = std::from_chars(upper_name.data() + 6, end, n);
+    if (error != std::errc() || stop != end || n == 0) return std::nullopt;
+    return n;
+  }
+
+  // A label per entity (`field` of each member: its hex or vertex), the smallest set's where several hold
+  // it; empty when no set labels any.
+  std::vector<int> labels_by_smallest_set(const Labelling& sets, std::uint32_t Member::*field, std::size_t count,
+                                          const char* what) {
     std::vector<int> labels;
-    std::size_t relabelled = 0;
-    for (std::size_t s : order) {
-      if (!sets[s].gives_labels || label[s] == 0) continue;
-      std::size_t missing = 0;
-      for (std::uint64_t n : sets[s].members) {
-        if (!exists(n)) {
-          ++missing;
-          continue;
-        }
-        const std::uint32_t i = index_of(n);
+    std::vector<char> in_several;
+    for (std::size_t s : sets.largest_first)
+      for (const Member& m : sets.members[s]) {
+        const std::uint32_t i = m.*field;
         if (i == TagMap::none) continue;
-        if (labels.empty()) labels.assign(count, 0);
-        if (labels[i] != 0 && labels[i] != label[s]) ++relabelled;
-        labels[i] = label[s];
+        if (labels.empty()) {
+          labels.assign(count, 0);
+          in_several.assign(count, 0);
+        }
+        if (labels[i] != 0 && labels[i] != sets.label[s]) in_several[i] = 1;
+        labels[i] = sets.label[s];
       }
-      if (missing > 0)
-        warn("abaqus-set-member-missing", fmt::format("{} {} (line {}) lists {} numbers that the file does not define; "
-                                                      "they were left out", kind, sets[s].name, sets[s].line, missing));
-    }
-    if (relabelled > 0)
-      warn("abaqus-overlapping-sets", fmt::format("{} entries of {}s are in more than one labelled set; each kept the "
-                                                  "label of its smallest set", relabelled, kind));
+    if (const auto relabelled = std::count(in_several.begin(), in_several.end(), 1); relabelled > 0)
+      warn("abaqus-overlapping-sets", fmt::format("{} {} are in several labelled sets; each kept the label of its "
+                                                  "smallest set (of equal sets, the later one)", relabelled, what));
     return labels;
   }
 
-  void add_surface_faces(HexMeshSource& source, const TagMap& element_index) {
-    const std::vector<int> label = set_labels(surfaces_, "surface");
+  // A face some set labels: the set's size and position (surfaces after the element sets), the face's
+  // corners, the label and the element it is (or is a side of), for findings.
+  struct FaceCandidate {
+    std::size_t set_size;
+    std::size_t set_order;
+    std::array<std::uint32_t, 4> corners;
+    int label;
+    std::uint64_t element;
+  };
+
+  // The faces of the element-based surfaces, numbered as sets so that their labels are none of `taken`.
+  void add_surface_faces(const std::vector<std::array<std::uint32_t, 8>>& hexes, const TagMap& element_index,
+                         std::size_t order_offset, const std::vector<int>& taken, std::vector<FaceCandidate>& candidates) {
     const std::vector<Surface>& surfaces = surfaces_.sets();
-    std::vector<std::size_t> order(surfaces.size());
-    std::iota(order.begin(), order.end(), 0);
-    const auto size = [&](std::size_t s) {
-      std::size_t n = 0;
-      for (const SurfaceEntry& e : surfaces[s].entries) n += e.elements.size();
-      return n;
-    };
-    // Largest first: the builder keeps a quad's later label, so the smallest surface wins.
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return size(a) > size(b); });
-    source.face_element = "surface face on line";
-    for (std::size_t s : order) {
+    std::vector<std::vector<std::pair<std::array<std::uint32_t, 4>, std::uint64_t>>> faces(surfaces.size());
+    for (std::size_t s = 0; s < surfaces.size(); ++s) {
       if (!surfaces[s].gives_labels) continue;
       std::size_t missing = 0;
       for (const SurfaceEntry& entry : surfaces[s].entries)
@@ -635,16 +719,47 @@ class AbaqusReader {
             continue;
           }
           std::array<std::uint32_t, 4> face{};
-          for (int i = 0; i < 4; ++i)
-            face[static_cast<std::size_t>(i)] = source.hexes[h][static_cast<std::size_t>(brick_sides[static_cast<std::size_t>(entry.side)][static_cast<std::size_t>(i)])];
-          source.faces.push_back(face);
-          source.face_labels.push_back(label[s]);
-          source.face_numbers.push_back(entry.line);
+          for (std::size_t i = 0; i < 4; ++i)
+            face[i] = hexes[h][static_cast<std::size_t>(brick_sides[static_cast<std::size_t>(entry.side)][i])];
+          faces[s].emplace_back(face, n);
         }
       if (missing > 0)
         warn("abaqus-set-member-missing", fmt::format("surface {} (line {}) names {} elements that the file does not "
                                                       "define; they were left out", surfaces[s].name, surfaces[s].line, missing));
     }
+    std::vector<bool> labels_something(surfaces.size());
+    for (std::size_t s = 0; s < surfaces.size(); ++s) labels_something[s] = !faces[s].empty();
+    const std::vector<int> label = number_sets(surfaces, labels_something, "surface", taken);
+    for (std::size_t s = 0; s < surfaces.size(); ++s)
+      for (const auto& [corners, element] : faces[s]) candidates.push_back({faces[s].size(), order_offset + s, corners, label[s], element});
+  }
+
+  // Gives each face one label, its smallest set's (of equal sets, the later one's), and lists the faces for
+  // the builder.
+  void give_face_labels(std::vector<FaceCandidate>& candidates, HexMeshSource& source) {
+    std::stable_sort(candidates.begin(), candidates.end(), [](const FaceCandidate& a, const FaceCandidate& b) {
+      return a.set_size > b.set_size || (a.set_size == b.set_size && a.set_order < b.set_order);
+    });
+    std::map<std::array<std::uint32_t, 4>, std::size_t> position;  // by sorted corners
+    std::vector<char> in_several;
+    for (const FaceCandidate& c : candidates) {
+      std::array<std::uint32_t, 4> key = c.corners;
+      std::sort(key.begin(), key.end());
+      const auto [it, fresh] = position.try_emplace(key, source.faces.size());
+      if (fresh) {
+        source.faces.push_back(c.corners);
+        source.face_labels.push_back(c.label);
+        source.face_numbers.push_back(c.element);
+        in_several.push_back(0);
+      } else if (source.face_labels[it->second] != c.label) {
+        in_several[it->second] = 1;
+        source.face_labels[it->second] = c.label;
+      }
+    }
+    if (const auto relabelled = std::count(in_several.begin(), in_several.end(), 1); relabelled > 0)
+      warn("abaqus-overlapping-sets", fmt::format("{} faces are in several labelled sets or surfaces; each kept the "
+                                                  "label of its smallest (of equal ones, the later one)", relabelled));
+    source.face_element = "element";
   }
 
   void warn(const char* code, std::string message) {
@@ -682,6 +797,10 @@ class AbaqusReader {
   std::vector<std::uint64_t> element_numbers_;  // every element, in file order
   std::vector<std::size_t> element_lines_;
   std::vector<std::uint32_t> element_hex_;      // by element: its hex, or none for another type
+  std::vector<std::uint32_t> element_quad_;     // by element: its quad element, or none
+  std::vector<std::array<std::uint64_t, 4>> quad_nodes_;
+  std::vector<std::uint64_t> quad_numbers_;
+  std::vector<std::size_t> quad_lines_;
   std::vector<std::array<std::uint64_t, 8>> hex_nodes_;
   std::vector<std::uint64_t> hex_numbers_;
   std::vector<std::size_t> hex_lines_;

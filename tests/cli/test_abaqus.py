@@ -1,6 +1,10 @@
 """Abaqus .inp checked against meshio, an independent reader and writer: meshio reads hexdual's .inp with
 the points, hexes and named sets of the mesh written here, and hexdual reads the sets of a file meshio
-wrote as labels. The reference values are the ones written here, never hexdual's own output."""
+wrote as labels. The reference values are the ones written here, never hexdual's own output. And gmsh's
+.inp of a box with physical surfaces labels the same quads as gmsh's .msh of it."""
+import pathlib
+import subprocess
+
 import meshio
 import numpy as np
 
@@ -80,3 +84,36 @@ def test_a_bad_inp_is_refused_naming_its_line(hexdual, tmp_path):
     result = hexdual("info", bad, check=False)
     assert result.returncode == 2
     assert f"{bad}:4: element 1: node 2 is not defined" in result.stderr
+
+
+def quad_label_partition(path):
+    """The labelled quads of a mesh, by corner coordinates, grouped by label: {frozenset of quads}."""
+    mesh = meshio.read(path)
+    groups = {}
+    for block, labels in zip(mesh.cells, mesh.cell_data["label"]):
+        if block.type != "quad":
+            continue
+        for quad, label in zip(block.data, labels):
+            key = tuple(sorted(tuple(np.round(mesh.points[p], 9)) for p in quad))  # .inp has 14 digits
+            groups.setdefault(int(label), set()).add(key)
+    return {frozenset(quads) for quads in groups.values()}
+
+
+def test_gmsh_inp_labels_the_quads_of_its_physical_surfaces(hexdual, tmp_path):
+    geo = pathlib.Path(__file__).parent.parent / "io" / "data" / "box_surfaces.geo"
+    for fmt, name in (("inp", "box.inp"), ("msh41", "box.msh")):
+        subprocess.run(["gmsh", "-3", "-format", fmt, str(geo), "-o", str(tmp_path / name)], check=True,
+                       capture_output=True, timeout=300)
+    # hexdual's VTU output of each, read by meshio: the same quads carry one label per physical surface.
+    for name in ("box.inp", "box.msh"):
+        hexdual("convert", tmp_path / name, tmp_path / f"{name}.vtu")
+    from_inp = quad_label_partition(tmp_path / "box.inp.vtu")
+    from_msh = quad_label_partition(tmp_path / "box.msh.vtu")
+    # The .msh has physical surfaces 10, 20, 30 (two sides of the box) and 40 on 5 of the 6 sides; the .inp
+    # has gmsh's elementary surfaces and those physical ones as element sets, the smallest of which labels
+    # each quad: each physical surface is one or more of the .inp's groups (gmsh writes only the elementary
+    # surfaces of physical ones).
+    assert len(from_msh) == 4
+    assert set().union(*from_inp) == set().union(*from_msh)
+    for group in from_msh:
+        assert group == set().union(*[g for g in from_inp if g <= group])

@@ -50,12 +50,12 @@ Mesh.SubdivisionAlgorithm = 2;
 """
 
 
-@pytest.mark.parametrize("extension", [".msh", ".vtk"])
+@pytest.mark.parametrize("extension", [".msh", ".vtk", ".inp"])
 def test_all_hex_mesh_made_by_gmsh(hexdual, tmp_path, extension):
     geo = tmp_path / "box.geo"
     geo.write_text(GEO)
     out = tmp_path / f"box{extension}"
-    fmt = "msh41" if extension == ".msh" else "vtk"
+    fmt = {".msh": "msh41", ".vtk": "vtk", ".inp": "inp"}[extension]
     subprocess.run(["gmsh", "-3", "-format", fmt, str(geo), "-o", str(out)], check=True, capture_output=True,
                    timeout=300)
     reference = meshio.read(out)

@@ -108,9 +108,9 @@ TEST(Abaqus, NamedSetsBecomeLabelsAndTheSmallestSetWins) {
   const ReadResult result = read_abaqus(text, "sets.inp");
   const HexMesh& mesh = result.mesh;
   // Element sets: Left {7} = 1, RIGHT {3} = 2, EALL = 3, LABEL_7 = 7, BOTH = 4. Element 3 is in RIGHT and
-  // LABEL_7, both of one element: the first in the file wins.
+  // LABEL_7, both of one element: the later in the file wins.
   EXPECT_EQ(mesh.hex_label(HexHandle(0)), 1);
-  EXPECT_EQ(mesh.hex_label(HexHandle(1)), 2);
+  EXPECT_EQ(mesh.hex_label(HexHandle(1)), 7);
   // Node sets: ALLNODES = 1, BOTTOM (the 6 nodes at z = 0) = 2; _HELPER is internal.
   for (VertexHandle v : mesh.topology().vertices())
     EXPECT_EQ(mesh.vertex_label(v), mesh.position(v).z() == 0 ? 2 : 1) << "vertex " << v.index();
@@ -144,6 +144,31 @@ TEST(Abaqus, BrickSidesLabelTheQuadsOfAbaqussFaceTable) {
   EXPECT_EQ(mesh.hex_label(HexHandle(0)), 1);  // CUBE
   EXPECT_EQ(result.report.skipped.at("abaqus surfaces of TYPE=NODE"), 1u);
   EXPECT_TRUE(result.report.findings.empty());  // every side goes around its quad
+}
+
+// Gmsh's way: boundary faces as 4-node elements (CPS4, S4R) in element sets; a quad in no set is skipped.
+TEST(Abaqus, ElementSetsOfQuadElementsLabelTheirFaces) {
+  const std::string text =
+      "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0, 0, 1\n6, 1, 0, 1\n7, 1, 1, 1\n8, 0, 1, 1\n"
+      "*ELEMENT, TYPE=CPS4, ELSET=Bottom\n11, 1, 4, 3, 2\n"
+      "*ELEMENT, TYPE=S4R, ELSET=Top\n12, 5, 6, 7, 8\n"
+      "*ELEMENT, TYPE=S4\n13, 1, 2, 6, 5\n"
+      "*ELEMENT, TYPE=C3D8, ELSET=Volume\n1, 1, 2, 3, 4, 5, 6, 7, 8\n"
+      "*ELSET, ELSET=Walls\nBottom, Top\n";
+  const ReadResult result = read_abaqus(text, "quads.inp");
+  const HexMesh& mesh = result.mesh;
+  // Element sets in file order: Bottom = 1, Top = 2, Volume = 3, Walls = 4; Bottom and Top are smaller.
+  EXPECT_EQ(label_of_quad_at(mesh, {0.5, 0.5, 0}), 1);
+  EXPECT_EQ(label_of_quad_at(mesh, {0.5, 0.5, 1}), 2);
+  EXPECT_EQ(label_of_quad_at(mesh, {0.5, 0, 0.5}), 0);  // element 13 is in no set
+  EXPECT_EQ(mesh.hex_label(HexHandle(0)), 3);
+  EXPECT_EQ(result.report.skipped.at("abaqus quad elements in no element set"), 1u);
+  const std::map<std::string, int> named{{"element set Bottom", 1}, {"element set Top", 2}, {"element set Volume", 3},
+                                         {"element set Walls", 4}};
+  EXPECT_EQ(result.report.named_labels, named);
+  ASSERT_EQ(result.report.findings.size(), 1u);  // Bottom and Top are in Walls too
+  EXPECT_EQ(result.report.findings[0].code, "abaqus-overlapping-sets");
+  EXPECT_NE(result.report.findings[0].message.find("2 faces are in several"), std::string::npos);
 }
 
 // As Abaqus/CAE writes a model: a part, an instance of it translated by (10, 0, 0) and then turned by 90

@@ -4,10 +4,13 @@
 // Reading:
 // - *NODE and *ELEMENT. The bricks (C3D8 and its variants C3D8R, C3D8I, C3D8H..., the heat-transfer and
 //   acoustic DC3D8 and AC3D8, and the continuum shell SC8R) are the hexes, in the file's order; the
-//   corners are in VTK's order. Every other element type is skipped and counted ("abaqus element type
-//   C3D20R"), and so is every keyword that defines no mesh (*MATERIAL, *STEP...).
+//   corners are in VTK's order. 4-node elements (S4, S4R, M3D4, SFM3D4, R3D4, CPS4...) are faces: those in
+//   a labelled element set label their quads (as Gmsh writes boundary conditions). Every other element
+//   type is skipped and counted ("abaqus element type C3D20R"), and so is every keyword that defines no
+//   mesh (*MATERIAL, *STEP...).
 // - Named sets become labels. Element sets (*ELSET, and ELSET= on *ELEMENT) label hexes; node sets
-//   (*NSET, NSET= on *NODE) label vertices; element-based surfaces (*SURFACE, faces S1-S6) label quads.
+//   (*NSET, NSET= on *NODE) label vertices; element-based surfaces (*SURFACE, faces S1-S6) and element sets
+//   of 4-node elements label quads. A set that labels nothing (of tets, say) gets no label.
 //   - A set named LABEL_n (as hexdual writes them) gives label n.
 //   - Every other set gets the smallest unused positive label of its kind, in file order, and
 //     ReadReport::named_labels says which.
