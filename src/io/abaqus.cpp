@@ -282,8 +282,11 @@ class AbaqusReader {
   // ---- keywords ---------------------------------------------------------------------------------------------
 
   std::optional<Keyword> read_keyword(const Keyword& k) {
-    if (k.name == "INCLUDE")
-      fail(k.line, "*INCLUDE: included files are not read; put their text in this file");
+    if (k.name == "INCLUDE") {
+      const std::string* input = k.find("INPUT");
+      fail(k.line, fmt::format("*INCLUDE of '{}': included files are not followed; read that file itself, or put "
+                               "its text in this one", printable(input ? *input : "")));
+    }
     if (k.find("INPUT") != nullptr && (k.name == "NODE" || k.name == "ELEMENT" || k.name == "NSET" || k.name == "ELSET"))
       fail(k.line, fmt::format("*{} with INPUT=: data in another file is not read; put it in this file", k.name));
     if (k.name == "NODE") return read_nodes(k);
