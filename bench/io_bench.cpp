@@ -1,7 +1,9 @@
-// Reading and writing a MEDIT .mesh of an n^3 grid, in memory (no disk): ns per hex and MB/s.
+// Reading and writing a MEDIT .mesh and an Abaqus .inp of an n^3 grid, in memory (no disk): ns per hex and
+// MB/s.
 //
 // BM_ReadMedit parses the text and builds every adjacency; BM_WriteMedit formats it. The baseline in the same
 // run is BM_ScanText, one pass over the same bytes counting newlines: the least any reader does.
+// BM_ReadAbaqus and BM_WriteAbaqus do the same for the .inp (its baseline: BM_ReadMedit).
 // bench/compare_meshio.sh runs these with the time meshio takes to read the same file.
 #include <benchmark/benchmark.h>
 
@@ -10,23 +12,28 @@
 #include <vector>
 
 #include "hexdual/generate/grid.h"
+#include "hexdual/io/abaqus.h"
 #include "hexdual/io/medit.h"
 
 namespace {
 
-const std::string& grid_text(int n) {
-  static std::string text;  // built once per process: the benchmarks share it
+// The grid as the text `write` makes of it, built once per process and format: the benchmarks share it.
+template <void (*Write)(std::ostream&, const hexdual::HexMesh&, const hexdual::WriteOptions&)>
+const std::string& text_of_grid(int n) {
+  static std::string text;
   static int built_for = -1;
   if (built_for != n) {
     hexdual::GridOptions options;
     options.nx = options.ny = options.nz = n;
     std::ostringstream out;
-    hexdual::write_medit(out, hexdual::make_grid(options));
+    Write(out, hexdual::make_grid(options), {});
     text = out.str();
     built_for = n;
   }
   return text;
 }
+
+const std::string& grid_text(int n) { return text_of_grid<hexdual::write_medit>(n); }
 
 void set_counters(benchmark::State& state, double hexes, double bytes) {
   state.counters["ns_per_hex"] =
@@ -66,6 +73,31 @@ void BM_WriteMedit(benchmark::State& state) {
   set_counters(state, double(n) * n * n, static_cast<double>(bytes));
 }
 
+void BM_ReadAbaqus(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const std::string& text = text_of_grid<hexdual::write_abaqus>(n);
+  for (auto _ : state) {
+    hexdual::ReadResult result = hexdual::read_abaqus(text, "grid.inp");
+    benchmark::DoNotOptimize(result.mesh.topology().num_hexes());
+  }
+  set_counters(state, double(n) * n * n, static_cast<double>(text.size()));
+}
+
+void BM_WriteAbaqus(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  hexdual::GridOptions options;
+  options.nx = options.ny = options.nz = n;
+  const hexdual::HexMesh mesh = hexdual::make_grid(options);
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    std::ostringstream out;
+    hexdual::write_abaqus(out, mesh);
+    bytes = out.str().size();
+    benchmark::DoNotOptimize(bytes);
+  }
+  set_counters(state, double(n) * n * n, static_cast<double>(bytes));
+}
+
 }  // namespace
 
 BENCHMARK(BM_ScanText)->Arg(100)->Unit(benchmark::kMillisecond);
@@ -78,3 +110,5 @@ BENCHMARK(BM_ReadMedit)
     ->Repetitions(3)
     ->ComputeStatistics("min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
 BENCHMARK(BM_WriteMedit)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_ReadAbaqus)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_WriteAbaqus)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(3);

@@ -15,6 +15,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "hexdual/topology/huge_pages.h"
 #include "tag_map.h"
 #include "vertex_lists.h"
 
@@ -189,6 +190,7 @@ class AbaqusReader {
       : text_(text), source_(source), options_(options), progress_step_(std::max<std::size_t>(text.size() / 100, 1)) {}
 
   ReadResult read() {
+    reserve_for_lines(static_cast<std::size_t>(std::count(text_.begin(), text_.end(), '\n')) + 1);
     std::optional<Keyword> keyword = next_keyword_or_data_error();
     while (keyword) keyword = read_keyword(*keyword);
     if (nodes_.empty() && element_numbers_.empty()) fail(0, "no *NODE or *ELEMENT data: not an Abaqus input file with a mesh");
@@ -198,6 +200,21 @@ class AbaqusReader {
 
  private:
   // ---- lines ----------------------------------------------------------------------------------------------
+
+  // Room for a node or element a line: a million-hex file would otherwise copy its arrays as they grow.
+  // Only what is filled is touched (the rest is address space).
+  void reserve_for_lines(std::size_t lines) {
+    reserve_with_huge_pages(nodes_, lines);
+    reserve_with_huge_pages(node_lines_, lines);
+    reserve_with_huge_pages(points_, lines);
+    reserve_with_huge_pages(element_numbers_, lines);
+    reserve_with_huge_pages(element_lines_, lines);
+    reserve_with_huge_pages(element_hex_, lines);
+    reserve_with_huge_pages(element_quad_, lines);
+    reserve_with_huge_pages(hex_nodes_, lines);
+    reserve_with_huge_pages(hex_numbers_, lines);
+    reserve_with_huge_pages(hex_lines_, lines);
+  }
 
   [[noreturn]] void fail(std::size_t line, const std::string& message) const { throw ParseError(source_, line, message); }
 
