@@ -17,8 +17,11 @@
 
 namespace {
 
-// The grid as the text `write` makes of it, built once per process and format: the benchmarks share it.
-template <void (*Write)(std::ostream&, const hexdual::HexMesh&, const hexdual::WriteOptions&)>
+using ReadFunction = hexdual::ReadResult (*)(std::string_view, const std::string&, const hexdual::ReadOptions&);
+using WriteFunction = void (*)(std::ostream&, const hexdual::HexMesh&, const hexdual::WriteOptions&);
+
+// The grid as the text `Write` makes of it, built once per process and format: the benchmarks share it.
+template <WriteFunction Write>
 const std::string& text_of_grid(int n) {
   static std::string text;
   static int built_for = -1;
@@ -48,17 +51,20 @@ void BM_ScanText(benchmark::State& state) {
   set_counters(state, double(n) * n * n, static_cast<double>(text.size()));
 }
 
-void BM_ReadMedit(benchmark::State& state) {
+// Reads the grid as `Write` writes it, with `Read`: the parse and every adjacency.
+template <ReadFunction Read, WriteFunction Write, const char* Name>
+void read_grid(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const std::string& text = grid_text(n);
+  const std::string& text = text_of_grid<Write>(n);
   for (auto _ : state) {
-    hexdual::ReadResult result = hexdual::read_medit(text, "grid.mesh");
+    hexdual::ReadResult result = Read(text, Name, {});
     benchmark::DoNotOptimize(result.mesh.topology().num_hexes());
   }
   set_counters(state, double(n) * n * n, static_cast<double>(text.size()));
 }
 
-void BM_WriteMedit(benchmark::State& state) {
+template <WriteFunction Write>
+void write_grid(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   hexdual::GridOptions options;
   options.nx = options.ny = options.nz = n;
@@ -66,37 +72,20 @@ void BM_WriteMedit(benchmark::State& state) {
   std::size_t bytes = 0;
   for (auto _ : state) {
     std::ostringstream out;
-    hexdual::write_medit(out, mesh);
+    Write(out, mesh, {});
     bytes = out.str().size();
     benchmark::DoNotOptimize(bytes);
   }
   set_counters(state, double(n) * n * n, static_cast<double>(bytes));
 }
 
-void BM_ReadAbaqus(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const std::string& text = text_of_grid<hexdual::write_abaqus>(n);
-  for (auto _ : state) {
-    hexdual::ReadResult result = hexdual::read_abaqus(text, "grid.inp");
-    benchmark::DoNotOptimize(result.mesh.topology().num_hexes());
-  }
-  set_counters(state, double(n) * n * n, static_cast<double>(text.size()));
-}
+constexpr char medit_name[] = "grid.mesh";
+constexpr char abaqus_name[] = "grid.inp";
 
-void BM_WriteAbaqus(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  hexdual::GridOptions options;
-  options.nx = options.ny = options.nz = n;
-  const hexdual::HexMesh mesh = hexdual::make_grid(options);
-  std::size_t bytes = 0;
-  for (auto _ : state) {
-    std::ostringstream out;
-    hexdual::write_abaqus(out, mesh);
-    bytes = out.str().size();
-    benchmark::DoNotOptimize(bytes);
-  }
-  set_counters(state, double(n) * n * n, static_cast<double>(bytes));
-}
+void BM_ReadMedit(benchmark::State& state) { read_grid<hexdual::read_medit, hexdual::write_medit, medit_name>(state); }
+void BM_WriteMedit(benchmark::State& state) { write_grid<hexdual::write_medit>(state); }
+void BM_ReadAbaqus(benchmark::State& state) { read_grid<hexdual::read_abaqus, hexdual::write_abaqus, abaqus_name>(state); }
+void BM_WriteAbaqus(benchmark::State& state) { write_grid<hexdual::write_abaqus>(state); }
 
 }  // namespace
 

@@ -17,6 +17,7 @@
 
 #include "hexdual/topology/huge_pages.h"
 #include "tag_map.h"
+#include "text_cursor.h"
 #include "vertex_lists.h"
 
 namespace hexdual {
@@ -44,12 +45,7 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::string printable(std::string_view token) {
-  std::string out;
-  for (char c : token.substr(0, 40)) out += (c >= 32 && c < 127) ? c : '?';
-  if (token.size() > 40) out += "...";
-  return out;
-}
+std::string printable(std::string_view token) { return detail::TextCursor::printable(token); }
 
 // Whether `type` is one of `families`: a family's name, then nothing or a letter and more letters and digits
 // (C3D8 gives C3D8, C3D8R, C3D8RH, not C3D81).

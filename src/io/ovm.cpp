@@ -33,6 +33,8 @@
 
 #include "hexdual/topology/hex_reference_element.h"
 
+#include "text_cursor.h"
+
 namespace hexdual {
 namespace {
 
@@ -55,12 +57,7 @@ bool iequals(std::string_view a, std::string_view b) {
   return true;
 }
 
-std::string printable(std::string_view token) {
-  std::string out;
-  for (char c : token.substr(0, 40)) out += (c >= 32 && c < 127) ? c : '?';
-  if (token.size() > 40) out += "...";
-  return out;
-}
+std::string printable(std::string_view token) { return detail::TextCursor::printable(token); }
 
 // The non-blank lines of a text, trimmed, with their 1-based numbers.
 class Lines {

@@ -18,6 +18,7 @@ namespace hexdual {
 namespace {
 
 using test::expect_parse_error;
+using test::replace_line;
 
 // Two unit cubes in a row (x in [0,1] and [1,2]), sparse node numbers, a tet and a 20-node brick.
 const std::string two_bricks =
@@ -51,12 +52,9 @@ const std::string two_bricks =
     "*ELASTIC\n"                                    // 28
     "210000., 0.3\n";                               // 29
 
-std::string replace_line(const std::string& text, std::size_t number, const std::string& replacement) {
-  std::istringstream in(text);
-  std::string line, out;
-  for (std::size_t i = 1; std::getline(in, line); ++i) out += (i == number ? replacement : line) + "\n";
-  return out;
-}
+// The corners of the unit cube, numbered 1-8 in VTK's (and Abaqus's C3D8) order.
+const std::string unit_cube_nodes =
+    "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0, 0, 1\n6, 1, 0, 1\n7, 1, 1, 1\n8, 0, 1, 1\n";
 
 std::vector<Vec3> corner_positions(const HexMesh& mesh, HexHandle h) {
   std::vector<Vec3> corners;
@@ -126,7 +124,7 @@ TEST(Abaqus, NamedSetsBecomeLabelsAndTheSmallestSetWins) {
 // (z = 1), S3 = 1-5-6-2 (y = 0), S4 = 2-6-7-3 (x = 1), S5 = 3-7-8-4 (y = 1), S6 = 4-8-5-1 (x = 0).
 TEST(Abaqus, BrickSidesLabelTheQuadsOfAbaqussFaceTable) {
   std::string text =
-      "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0, 0, 1\n6, 1, 0, 1\n7, 1, 1, 1\n8, 0, 1, 1\n"
+      unit_cube_nodes +
       "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 8\n"
       "*ELSET, ELSET=CUBE\n1\n"
       "*SURFACE, NAME=LABEL_1\n1, S1\n"
@@ -149,7 +147,7 @@ TEST(Abaqus, BrickSidesLabelTheQuadsOfAbaqussFaceTable) {
 // Gmsh's way: boundary faces as 4-node elements (CPS4, S4R) in element sets; a quad in no set is skipped.
 TEST(Abaqus, ElementSetsOfQuadElementsLabelTheirFaces) {
   const std::string text =
-      "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0, 0, 1\n6, 1, 0, 1\n7, 1, 1, 1\n8, 0, 1, 1\n"
+      unit_cube_nodes +
       "*ELEMENT, TYPE=CPS4, ELSET=Bottom\n11, 1, 4, 3, 2\n"
       "*ELEMENT, TYPE=S4R, ELSET=Top\n12, 5, 6, 7, 8\n"
       "*ELEMENT, TYPE=S4\n13, 1, 2, 6, 5\n"

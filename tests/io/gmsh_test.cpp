@@ -15,6 +15,7 @@ namespace hexdual {
 namespace {
 
 using test::expect_parse_error;
+using test::replace_line;
 
 // One cube in volume 3 (physical 42), sparse node tags, a quad on surface 1, an unknown $Section.
 const std::string cube_msh =
@@ -44,13 +45,6 @@ const std::string cube_msh =
     "2 10 20 30 40 500 600 700 1000\n"      // 39
     "$EndElements\n"                        // 40
     "$Comments\nanything $Here\n$EndComments\n";  // 41-43
-
-std::string replace_line(const std::string& text, std::size_t number, const std::string& replacement) {
-  std::istringstream in(text);
-  std::string line, out;
-  for (std::size_t i = 1; std::getline(in, line); ++i) out += (i == number ? replacement : line) + "\n";
-  return out;
-}
 
 TEST(Gmsh, ReadsSparseTagsPhysicalLabelsAndSkipsOtherElements) {
   const ReadResult result = read_gmsh(cube_msh, "cube.msh");

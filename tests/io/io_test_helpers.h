@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "test_support.h"
@@ -78,6 +79,14 @@ inline std::map<std::array<std::uint32_t, 4>, int> face_labels_by_vertices(const
     labels[key] = mesh.quad_label(q);
   }
   return labels;
+}
+
+/// `text` with line `number` (from 1) replaced by `replacement`.
+inline std::string replace_line(const std::string& text, std::size_t number, const std::string& replacement) {
+  std::istringstream in(text);
+  std::string line, out;
+  for (std::size_t i = 1; std::getline(in, line); ++i) out += (i == number ? replacement : line) + "\n";
+  return out;
 }
 
 /// Runs `read` on `text` and expects a ParseError at `line` whose message contains `fragment`.

@@ -15,6 +15,7 @@ namespace hexdual {
 namespace {
 
 using test::expect_parse_error;
+using test::replace_line;
 
 const std::string cube_mesh =
     "MeshVersionFormatted 1\n"   // 1
@@ -33,13 +34,6 @@ const std::string cube_mesh =
     "1\n"                        // 14
     "1 2 3 4 5 6 7 8 7\n"        // 15
     "End\n";                     // 16
-
-std::string replace_line(const std::string& text, std::size_t number, const std::string& replacement) {
-  std::istringstream in(text);
-  std::string line, out;
-  for (std::size_t i = 1; std::getline(in, line); ++i) out += (i == number ? replacement : line) + "\n";
-  return out;
-}
 
 TEST(Medit, ReadsACube) {
   const ReadResult result = read_medit(cube_mesh, "cube.mesh");

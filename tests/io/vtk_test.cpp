@@ -16,6 +16,7 @@ namespace hexdual {
 namespace {
 
 using test::expect_parse_error;
+using test::replace_line;
 
 const std::string cube_vtk =
     "# vtk DataFile Version 3.0\n"          // 1
@@ -42,13 +43,6 @@ const std::string cube_vtk =
     "FIELD FieldData 2\n"                   // 30
     "weight 1 3 float\n0.5 0.5 0.5\n"       // 31-32
     "gmsh:physical 1 3 int\n4 5 6\n";       // 33-34
-
-std::string replace_line(const std::string& text, std::size_t number, const std::string& replacement) {
-  std::istringstream in(text);
-  std::string line, out;
-  for (std::size_t i = 1; std::getline(in, line); ++i) out += (i == number ? replacement : line) + "\n";
-  return out;
-}
 
 // How many points the file declares, read independently of the reader.
 std::size_t declared_points(const std::string& text) {
