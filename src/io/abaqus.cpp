@@ -7,6 +7,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <list>
 #include <map>
 #include <numbers>
 #include <numeric>
@@ -183,7 +184,10 @@ enum class Scope { model, part, assembly, instance };
 class AbaqusReader {
  public:
   AbaqusReader(std::string_view text, const std::string& source, const ReadOptions& options)
-      : text_(text), source_(source), options_(options), progress_step_(std::max<std::size_t>(text.size() / 100, 1)) {}
+      : text_(text), options_(options), progress_step_(std::max<std::size_t>(text.size() / 100, 1)) {
+    open_.push_back({text, 0});
+    sources_.push_back(source);
+  }
 
   ReadResult read() {
     reserve_for_lines(static_cast<std::size_t>(std::count(text_.begin(), text_.end(), '\n')) + 1);
@@ -212,23 +216,69 @@ class AbaqusReader {
     reserve_with_huge_pages(hex_lines_, lines);
   }
 
-  [[noreturn]] void fail(std::size_t line, const std::string& message) const { throw ParseError(source_, line, message); }
+  // A place in the input is a line number, and above bit 40 the file: 0 for the one read, then the files
+  // *INCLUDE brings in, in the order they were opened.
+  static constexpr int file_shift = 40;
+  [[nodiscard]] static std::size_t line_of(std::size_t place) { return place & ((std::size_t{1} << file_shift) - 1); }
+  [[nodiscard]] static std::size_t file_of(std::size_t place) { return place >> file_shift; }
 
-  // The next line that is not blank and not a comment, and its number; nullopt at the end.
+  [[noreturn]] void fail(std::size_t place, const std::string& message) const {
+    throw ParseError(sources_[file_of(place)], line_of(place), message);
+  }
+  // "line 12", or "line 12 of mesh.inp" in an included file.
+  [[nodiscard]] std::string where(std::size_t place) const {
+    if (file_of(place) == 0) return fmt::format("line {}", line_of(place));
+    return fmt::format("line {} of {}", line_of(place), sources_[file_of(place)]);
+  }
+
+  // The next line that is not blank and not a comment, and its place; nullopt at the end. An *INCLUDE line
+  // is replaced by the lines of the file it names.
   std::optional<std::pair<std::string_view, std::size_t>> next_line() {
-    while (pos_ < text_.size()) {
-      const std::size_t newline = std::min(text_.find('\n', pos_), text_.size());
-      const std::string_view line = trim(text_.substr(pos_, newline - pos_));
-      pos_ = newline + 1;
-      ++line_;
-      if (options_.progress && pos_ >= reported_ + progress_step_) {
-        reported_ = pos_;
-        options_.progress(static_cast<double>(std::min(pos_, text_.size())) / static_cast<double>(text_.size()));
+    while (true) {
+      OpenText& t = open_.back();
+      if (t.pos >= t.text.size()) {
+        if (open_.size() == 1) return std::nullopt;
+        open_.pop_back();
+        continue;
+      }
+      const std::size_t newline = std::min(t.text.find('\n', t.pos), t.text.size());
+      const std::string_view line = trim(t.text.substr(t.pos, newline - t.pos));
+      t.pos = newline + 1;
+      ++t.line;
+      if (open_.size() == 1 && options_.progress && t.pos >= reported_ + progress_step_) {
+        reported_ = t.pos;
+        options_.progress(static_cast<double>(std::min(t.pos, t.text.size())) / static_cast<double>(t.text.size()));
       }
       if (line.empty() || line.starts_with("**")) continue;
-      return std::pair{line, line_};
+      const std::size_t place = (t.file << file_shift) | t.line;
+      if (line.front() == '*' && line.size() > 1 && (line[1] == 'I' || line[1] == 'i')) {
+        const Keyword keyword = parse_keyword(line, place);
+        if (keyword.name == "INCLUDE") {
+          open_input(keyword);
+          continue;
+        }
+      }
+      return std::pair{line, place};
     }
-    return std::nullopt;
+  }
+
+  // Reads on in the file an INPUT= parameter names (*INCLUDE's, or the data of *NODE, *ELEMENT...).
+  void open_input(const Keyword& k) {
+    const std::string* input = k.find("INPUT");
+    if (input == nullptr || input->empty()) fail(k.line, fmt::format("*{} without INPUT=", k.name));
+    if (!options_.open_included)
+      fail(k.line, fmt::format("*{}, INPUT={}: the file is not followed here; read this file from disk (hexdual's "
+                               "commands do), or put the text of that one in it", k.name, printable(*input)));
+    if (open_.size() > 16) fail(k.line, "*INCLUDE nested more than 16 deep: does a file include itself?");
+    try {
+      included_.push_back(options_.open_included(*input));
+    } catch (const std::exception& error) {
+      fail(k.line, fmt::format("*{}, INPUT={}: {}", k.name, printable(*input), error.what()));
+    }
+    sources_.push_back(*input);
+    total_bytes_ += included_.back().size();
+    entries_left_ += 8 * std::uint64_t{included_.back().size()};
+    open_.push_back({included_.back(), sources_.size() - 1});
   }
 
   // The data lines after a keyword, each passed to `take(line, at)`, up to the next keyword.
@@ -295,13 +345,9 @@ class AbaqusReader {
   // ---- keywords ---------------------------------------------------------------------------------------------
 
   std::optional<Keyword> read_keyword(const Keyword& k) {
-    if (k.name == "INCLUDE") {
-      const std::string* input = k.find("INPUT");
-      fail(k.line, fmt::format("*INCLUDE of '{}': included files are not followed; read that file itself, or put "
-                               "its text in this one", printable(input ? *input : "")));
-    }
+    // The data of these can be in another file.
     if (k.find("INPUT") != nullptr && (k.name == "NODE" || k.name == "ELEMENT" || k.name == "NSET" || k.name == "ELSET"))
-      fail(k.line, fmt::format("*{} with INPUT=: data in another file is not read; put it in this file", k.name));
+      open_input(k);
     if (k.name == "NODE") return read_nodes(k);
     if (k.name == "ELEMENT") return read_elements(k);
     if (k.name == "NSET") return read_set(k, node_sets_, "node set");
@@ -329,8 +375,8 @@ class AbaqusReader {
     const std::string* name = k.find("NAME");
     const std::string part = name ? *name : std::string();
     if (part_.has_value())
-      fail(k.line, fmt::format("a second part '{}' (the first, '{}', is on line {}): hexdual reads files with one part",
-                               printable(part), printable(part_->first), part_->second));
+      fail(k.line, fmt::format("a second part '{}' (the first, '{}', is on {}): hexdual reads files with one part",
+                               printable(part), printable(part_->first), where(part_->second)));
     part_ = std::pair{part, k.line};
     scope_ = Scope::part;
     return skip_data();
@@ -340,8 +386,8 @@ class AbaqusReader {
     const std::string* name = k.find("NAME");
     const std::string* part = k.find("PART");
     if (instance_line_ != 0)
-      fail(k.line, fmt::format("a second instance '{}' (the first is on line {}): hexdual reads files with one instance "
-                               "of one part", printable(name ? *name : ""), instance_line_));
+      fail(k.line, fmt::format("a second instance '{}' (the first is on {}): hexdual reads files with one instance "
+                               "of one part", printable(name ? *name : ""), where(instance_line_)));
     if (part == nullptr) fail(k.line, "*INSTANCE without PART=: an instance of what?");
     if (!part_ || upper(*part) != upper(part_->first))
       fail(k.line, fmt::format("*INSTANCE of part '{}', which is not the part defined before it", printable(*part)));
@@ -470,7 +516,7 @@ class AbaqusReader {
         const std::uint64_t step = f.size() == 3 ? positive_integer(f[2], at, "increment") : 1;
         if (last < first) fail(at, fmt::format("GENERATE from {} down to {}", first, last));
         // Nothing is allocated for a range the file could not define.
-        if ((last - first) / step >= text_.size()) fail(at, fmt::format("GENERATE range {}-{} is larger than the file", first, last));
+        if ((last - first) / step >= total_bytes_) fail(at, fmt::format("GENERATE range {}-{} is larger than the file", first, last));
         spend((last - first) / step + 1, at);
         for (std::uint64_t i = first; i <= last; i += step) set.members.push_back(i);
         return;
@@ -591,7 +637,7 @@ class AbaqusReader {
     const auto first = std::find(numbers.begin(), numbers.end(), number);
     const auto second = std::find(first + 1, numbers.end(), number);
     fail(lines[static_cast<std::size_t>(second - numbers.begin())],
-         fmt::format("{} {} is defined twice (first on line {})", what, number, lines[static_cast<std::size_t>(first - numbers.begin())]));
+         fmt::format("{} {} is defined twice (first on {})", what, number, where(lines[static_cast<std::size_t>(first - numbers.begin())])));
   }
 
   // The instance's placement: first the translation, then the rotation about the axis through a and b.
@@ -633,8 +679,8 @@ class AbaqusReader {
         else if (m.hex != TagMap::none || m.quad != TagMap::none) result.members[s].push_back(m);
       }
       if (missing > 0)
-        warn("abaqus-set-member-missing", fmt::format("{} {} (line {}) lists {} numbers that the file does not define; "
-                                                      "they were left out", kind, sets[s].name, sets[s].line, missing));
+        warn("abaqus-set-member-missing", fmt::format("{} {} ({}) lists {} numbers that the file does not define; "
+                                                      "they were left out", kind, sets[s].name, where(sets[s].line), missing));
     }
     std::vector<bool> labels_something(sets.size());
     for (std::size_t s = 0; s < sets.size(); ++s) labels_something[s] = !result.members[s].empty();
@@ -740,8 +786,8 @@ class AbaqusReader {
           faces[s].emplace_back(face, n);
         }
       if (missing > 0)
-        warn("abaqus-set-member-missing", fmt::format("surface {} (line {}) names {} elements that the file does not "
-                                                      "define; they were left out", surfaces[s].name, surfaces[s].line, missing));
+        warn("abaqus-set-member-missing", fmt::format("surface {} ({}) names {} elements that the file does not "
+                                                      "define; they were left out", surfaces[s].name, where(surfaces[s].line), missing));
     }
     std::vector<bool> labels_something(surfaces.size());
     for (std::size_t s = 0; s < surfaces.size(); ++s) labels_something[s] = !faces[s].empty();
@@ -786,14 +832,22 @@ class AbaqusReader {
     report_.findings.push_back(std::move(finding));
   }
 
-  std::string_view text_;
-  const std::string& source_;
+  // The text being read: the file, then the included files open inside it, innermost last.
+  struct OpenText {
+    std::string_view text;
+    std::size_t file;  // index into sources_
+    std::size_t pos = 0;
+    std::size_t line = 0;
+  };
+  std::string_view text_;  // the file read
   const ReadOptions& options_;
+  std::vector<OpenText> open_;
+  std::list<std::string> included_;  // the included files' texts (a list: views into them stay valid)
+  std::vector<std::string> sources_;  // by file: its name in messages
+  std::size_t total_bytes_ = text_.size();
   std::size_t progress_step_;
   std::size_t reported_ = 0;  // position at the last progress report
   std::uint64_t entries_left_ = 8 * std::uint64_t{text_.size()} + 4096;  // see spend()
-  std::size_t pos_ = 0;
-  std::size_t line_ = 0;
   std::vector<std::string_view> fields_;
   ReadReport report_;
 

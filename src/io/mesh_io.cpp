@@ -198,7 +198,15 @@ ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& optio
     case MeshFormat::medit: return read_medit(text, source, options);
     case MeshFormat::vtk: return read_vtk(text, source, options);
     case MeshFormat::gmsh: return read_gmsh(text, source, options);
-    case MeshFormat::abaqus: return read_abaqus(text, source, options);
+    case MeshFormat::abaqus: {
+      ReadOptions with_includes = options;
+      if (!with_includes.open_included)
+        with_includes.open_included = [folder = path.parent_path()](const std::string& name) {
+          const std::filesystem::path named(name);
+          return read_whole_file(named.is_absolute() ? named : folder / named);
+        };
+      return read_abaqus(text, source, with_includes);
+    }
     case MeshFormat::ovm: return read_ovm(text, source, options);
     case MeshFormat::vtu: break;
   }

@@ -117,3 +117,22 @@ def test_gmsh_inp_labels_the_quads_of_its_physical_surfaces(hexdual, tmp_path):
     assert set().union(*from_inp) == set().union(*from_msh)
     for group in from_msh:
         assert group == set().union(*[g for g in from_inp if g <= group])
+
+
+def test_included_files_are_read_beside_the_file(hexdual, tmp_path):
+    (tmp_path / "mesh").mkdir()
+    (tmp_path / "mesh" / "nodes.inp").write_text(
+        "".join(f"{p + 1}, {x}, {y}, {z}\n" for p, (x, y, z) in enumerate(POINTS)))
+    (tmp_path / "mesh" / "bricks.inp").write_text(
+        "".join(f"{h + 1}, " + ", ".join(str(c + 1) for c in hexa) + "\n" for h, hexa in enumerate(HEXES)))
+    main = tmp_path / "model.inp"
+    main.write_text("*HEADING\n*NODE\n*INCLUDE, INPUT=mesh/nodes.inp\n*ELEMENT, TYPE=C3D8R, INPUT=mesh/bricks.inp\n")
+    back = tmp_path / "back.mesh"
+    hexdual("convert", main, back)
+    mesh = meshio.read(back)
+    np.testing.assert_allclose(mesh.points, POINTS, rtol=0, atol=0)
+    np.testing.assert_array_equal(mesh.cells_dict["hexahedron"], HEXES)
+    (tmp_path / "mesh" / "bricks.inp").write_text("1, 1, 2, 5, 4, 7, 8, 11, 99\n")
+    result = hexdual("info", main, check=False)
+    assert result.returncode == 2
+    assert "mesh/bricks.inp:1: element 1: node 99 is not defined" in result.stderr

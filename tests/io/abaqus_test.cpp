@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <sstream>
 
 #include "io_test_helpers.h"
@@ -212,6 +213,48 @@ TEST(Abaqus, ReadsAnAbaqusCaeModelWithItsInstancePlaced) {
   EXPECT_EQ(result.report.skipped.at("abaqus keywords without mesh data"), 7u);
 }
 
+// *INCLUDE puts a file's lines in its place (here inside *NODE's data); INPUT= on *ELEMENT reads its data
+// from a file; errors there name the included file and its line.
+TEST(Abaqus, IncludedFilesAreReadInPlace) {
+  std::map<std::string, std::string> files{
+      {"first_nodes.inp", "1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n"},
+      {"more.inp", "** the top\n5, 0, 0, 1\n6, 1, 0, 1\n7, 1, 1, 1\n8, 0, 1, 1\n*NSET, NSET=TOP\n5, 6, 7, 8\n"},
+      {"bricks.inp", "1, 1, 2, 3, 4, 5, 6, 7, 8\n"},
+      {"itself.inp", "*INCLUDE, INPUT=itself.inp\n"}};
+  ReadOptions options;
+  options.open_included = [&](const std::string& name) {
+    const auto found = files.find(name);
+    if (found == files.end()) throw std::runtime_error("cannot open '" + name + "' for reading");
+    return found->second;
+  };
+  const std::string main = "*NODE\n*INCLUDE, INPUT=first_nodes.inp\n*Include, input=more.inp\n"
+                           "*ELEMENT, TYPE=C3D8, INPUT=bricks.inp\n*ELSET, ELSET=ALL\n1\n";
+  const ReadResult result = read_abaqus(main, "main.inp", options);
+  ASSERT_EQ(result.mesh.topology().num_hexes(), 1u);
+  EXPECT_EQ(result.mesh.position(VertexHandle(6)), Vec3(1, 1, 1));
+  EXPECT_EQ(result.mesh.vertex_label(VertexHandle(6)), 1);  // TOP, from more.inp
+  EXPECT_EQ(result.mesh.vertex_label(VertexHandle(0)), 0);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 1);
+
+  const auto expect_error = [&](const std::string& text, const std::string& source, std::size_t line, const std::string& fragment) {
+    try {
+      (void)read_abaqus(text, "main.inp", options);
+      ADD_FAILURE() << "no ParseError for " << fragment;
+    } catch (const ParseError& error) {
+      EXPECT_EQ(error.source(), source) << error.what();
+      EXPECT_EQ(error.line(), line) << error.what();
+      EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos) << error.what();
+    }
+  };
+  files["bricks.inp"] = "1, 1, 2, 3, 4, 5, 6, 7, 9\n";
+  expect_error(main, "bricks.inp", 1, "element 1: node 9 is not defined");
+  files["more.inp"] = "** the top\n5, 0, 0, 1\n6, 1, 0, 1\n7, 1, 1, 1\n1, 0, 1, 1\n";
+  expect_error(main, "more.inp", 5, "node 1 is defined twice (first on line 1 of first_nodes.inp)");
+  expect_error("*NODE\n*INCLUDE, INPUT=missing.inp\n", "main.inp", 2, "*INCLUDE, INPUT=missing.inp: cannot open 'missing.inp'");
+  expect_error("*NODE\n*INCLUDE, INPUT=itself.inp\n", "itself.inp", 1, "nested more than 16 deep");
+  expect_error("*NODE\n*INCLUDE\n", "main.inp", 2, "*INCLUDE without INPUT=");
+}
+
 TEST(Abaqus, RoundTripKeepsPointsHexesAndAllLabels) {
   HexMesh mesh = test::grid_with_face_labels();
   // An interior quad labelled too (an internal surface).
@@ -251,7 +294,8 @@ TEST(Abaqus, BadInputNamesTheLine) {
   expect_parse_error(read, replace_line(two_bricks, 18, "0, 10, 20, 50, 40, 70, 80, 110, 100"), 18, "'0' is no element number");
   expect_parse_error(read, replace_line(two_bricks, 17, "*Element"), 17, "*ELEMENT without TYPE=");
   expect_parse_error(read, replace_line(two_bricks, 1, "1, 2, 3"), 1, "data before any keyword");
-  expect_parse_error(read, replace_line(two_bricks, 27, "*INCLUDE, INPUT=mesh.inp"), 27, "*INCLUDE");
+  expect_parse_error(read, replace_line(two_bricks, 27, "*INCLUDE, INPUT=mesh.inp"), 27,
+                     "*INCLUDE, INPUT=mesh.inp: the file is not followed here");
   expect_parse_error(read, replace_line(two_bricks, 4, "*NODE, SYSTEM=C"), 4, "only rectangular coordinates");
   expect_parse_error(read, replace_line(two_bricks, 4, "*NODE, INPUT=nodes.inp"), 4, "INPUT=");
   expect_parse_error(read, two_bricks + "*NSET, NSET=X, GENERATE\n1, 99999999999, 1\n", 31, "larger than the file");

@@ -19,8 +19,11 @@
 //   - Sets marked INTERNAL (Abaqus/CAE's helpers for surfaces) give no label.
 // - Abaqus/CAE's parts and assemblies: one part with at most one instance, placed by that instance's
 //   translation and rotation. Nodes defined at assembly level (reference points) are skipped. Several parts
-//   or instances, *INCLUDE and cylindrical or spherical node coordinates are refused with a ParseError
-//   that names the line.
+//   or instances and cylindrical or spherical node coordinates are refused with a ParseError that names
+//   the line.
+// - *INCLUDE, INPUT=file reads that file's lines in its place, and INPUT= on *NODE, *ELEMENT, *NSET and
+//   *ELSET reads their data from that file, through ReadOptions::open_included (read_mesh opens them beside
+//   the file); errors in them name the included file and its line.
 //
 // Writing: *NODE, one *ELEMENT of type C3D8, and one LABEL_n set per label: *NSET for vertex labels,
 // *ELSET for hex labels, *SURFACE for quad labels (each face as element and side). Numbers start at 1.

@@ -47,6 +47,10 @@ class UnrepresentableError : public std::runtime_error {
 
 struct ReadOptions {
   ProgressCallback progress;
+  /// For formats that name other files (Abaqus *INCLUDE and INPUT=): the text of the file `name` names.
+  /// read_mesh reads it beside the file read (or as given, when absolute); unset, such a line is an error.
+  /// Throws (e.g. std::runtime_error) when the file cannot be read.
+  std::function<std::string(const std::string& name)> open_included;
 };
 
 struct ReadReport {
