@@ -9,9 +9,11 @@
 #include <cmath>
 #include <list>
 #include <map>
+#include <set>
 #include <numbers>
 #include <numeric>
 #include <optional>
+#include <type_traits>
 #include <ostream>
 #include <unordered_map>
 #include <utility>
@@ -91,15 +93,35 @@ std::optional<std::size_t> solid_nodes(std::string_view type) {
 // A keyword line: "*Element, type=C3D8R, elset=Steel".
 struct Keyword {
   std::string name;  // upper case without blanks: "ELEMENT", "ENDPART"
-  std::vector<std::pair<std::string, std::string>> parameters;  // key in upper case, value as written
+  std::vector<std::pair<std::string, std::string>> parameters;  // key in upper case, value as written (quotes kept)
   std::size_t line = 0;
 
+  /// The value of parameter `key`, which the file may abbreviate to 3 letters or more (GEN for GENERATE).
   [[nodiscard]] const std::string* find(std::string_view key) const {
     for (const auto& [k, v] : parameters)
-      if (k == key) return &v;
+      if (k == key || (k.size() >= 3 && key.starts_with(k))) return &v;
     return nullptr;
   }
 };
+
+// The keywords the reader acts on, which a file may abbreviate (*ELEM for *ELEMENT): a name of 4 letters or
+// more that begins exactly one of them is taken for it.
+constexpr std::array<std::string_view, 22> known_keywords{
+    "NODE", "ELEMENT", "NSET", "ELSET", "SURFACE", "PART", "ENDPART", "ASSEMBLY", "ENDASSEMBLY", "INSTANCE",
+    "ENDINSTANCE", "INCLUDE", "HEADING",
+    // These make or move nodes and elements in ways the reader does not follow: refused.
+    "SYSTEM", "NGEN", "NFILL", "NCOPY", "NMAP", "ELGEN", "ELCOPY", "PARAMETER", "SYMMETRICMODELGENERATION"};
+
+std::string full_keyword(std::string name) {
+  if (std::find(known_keywords.begin(), known_keywords.end(), name) != known_keywords.end() || name.size() < 4) return name;
+  std::string_view match;
+  for (std::string_view known : known_keywords)
+    if (known.starts_with(name)) {
+      if (!match.empty()) return name;  // ambiguous
+      match = known;
+    }
+  return match.empty() ? name : std::string(match);
+}
 
 Keyword parse_keyword(std::string_view text, std::size_t line) {
   Keyword keyword;
@@ -112,14 +134,14 @@ Keyword parse_keyword(std::string_view text, std::size_t line) {
     if (first) {
       for (char c : upper(field))
         if (c != ' ' && c != '\t') keyword.name += c;
+      keyword.name = full_keyword(std::move(keyword.name));
       first = false;
     } else if (!field.empty()) {
       const std::size_t equals = field.find('=');
       std::string key;
       for (char c : upper(trim(field.substr(0, equals))))
         if (c != ' ' && c != '\t') key += c;
-      std::string_view value = equals == std::string_view::npos ? std::string_view() : trim(field.substr(equals + 1));
-      if (value.size() >= 2 && value.front() == '"' && value.back() == '"') value = value.substr(1, value.size() - 2);
+      const std::string_view value = equals == std::string_view::npos ? std::string_view() : trim(field.substr(equals + 1));
       keyword.parameters.emplace_back(std::move(key), std::string(value));
     }
     start = comma + 1;
@@ -127,11 +149,19 @@ Keyword parse_keyword(std::string_view text, std::size_t line) {
   return keyword;
 }
 
+// Sets are named in one of two namespaces: the part's (or the model's, without parts) and the assembly's.
+enum class Namespace { part, assembly };
+
 // A named set or surface as the file gives it: its members (numbers, or earlier sets' names resolved).
 struct NamedSet {
-  std::string name;          // as written
+  std::string name;          // as written, without quotes
   std::size_t line = 0;      // where it was first defined
-  bool gives_labels = true;  // not INTERNAL, and in the mesh's own numbering
+  std::size_t order = 0;     // definitions before it, of sets and surfaces of any kind
+  bool gives_labels = true;  // not INTERNAL
+  bool of_nodes = false;     // a node set
+  bool on_element_line = false;  // named by ELSET= on *ELEMENT
+  Namespace space = Namespace::part;
+  std::string nodes_of_elements;  // a node set given as ELSET=: that element set's name
   std::vector<std::uint64_t> members;  // node or element numbers
 };
 
@@ -145,36 +175,64 @@ struct SurfaceEntry {
 struct Surface {
   std::string name;
   std::size_t line = 0;
+  std::size_t order = 0;
+  Namespace space = Namespace::part;
   bool gives_labels = true;
   std::vector<SurfaceEntry> entries;
 };
 
-// The sets of one kind by upper-case name, in the order they were first defined.
+// Abaqus names: case and blanks do not count, unless the name is in quotes.
+std::string name_key(std::string_view name) {
+  name = trim(name);
+  if (name.size() >= 2 && name.front() == '"' && name.back() == '"') return std::string(name.substr(1, name.size() - 2));
+  std::string key;
+  for (char c : upper(name))
+    if (c != ' ' && c != '\t') key += c;
+  return key;
+}
+
+std::string_view unquoted(std::string_view name) {
+  name = trim(name);
+  return name.size() >= 2 && name.front() == '"' && name.back() == '"' ? name.substr(1, name.size() - 2) : name;
+}
+
+// The sets of one kind by name, in the order they were first defined.
 template <class Set>
 class SetTable {
  public:
-  Set& define(const std::string& name, std::size_t line, bool& fresh) {
-    const std::string key = upper(name);
-    const auto [it, inserted] = index_.try_emplace(key, sets_.size());
-    fresh = inserted;
+  Set& define(std::string_view name, std::size_t line, Namespace space, std::size_t order) {
+    const std::string key = name_key(name);
+    const auto [it, inserted] = index_.try_emplace(std::pair{space, key}, sets_.size());
     if (inserted) {
       sets_.emplace_back();
-      sets_.back().name = name;
-      sets_.back().line = line;
+      Set& set = sets_.back();
+      set.name = std::string(unquoted(name));
+      if (space == Namespace::assembly && index_.count({Namespace::part, key}) != 0) set.name += " (assembly)";
+      set.line = line;
+      set.order = order;
+      set.space = space;
     }
     return sets_[it->second];
   }
-  /// The set named `name` (an instance's "Part-1-1.Set-1" is looked up as "Set-1"), or nullptr.
-  [[nodiscard]] const Set* find(std::string_view name) const {
-    const std::size_t dot = name.rfind('.');
-    if (dot != std::string_view::npos) name = name.substr(dot + 1);
-    const auto it = index_.find(upper(name));
-    return it == index_.end() ? nullptr : &sets_[it->second];
+  /// The set `name` names from `space`: "Part-1-1.Set-1" is the part's Set-1; a plain name is looked up in
+  /// `space`, then in the other namespace. nullptr when there is none.
+  [[nodiscard]] const Set* find(std::string_view name, Namespace space) const {
+    name = trim(name);
+    const std::size_t dot = name.front() == '"' ? std::string_view::npos : name.rfind('.');
+    if (dot != std::string_view::npos) return find_key({Namespace::part, name_key(name.substr(dot + 1))});
+    const std::string key = name_key(name);
+    const Set* found = find_key({space, key});
+    return found ? found : find_key({space == Namespace::part ? Namespace::assembly : Namespace::part, key});
   }
   [[nodiscard]] const std::vector<Set>& sets() const { return sets_; }
+  [[nodiscard]] std::vector<Set>& sets() { return sets_; }
 
  private:
-  std::unordered_map<std::string, std::size_t> index_;
+  [[nodiscard]] const Set* find_key(const std::pair<Namespace, std::string>& key) const {
+    const auto it = index_.find(key);
+    return it == index_.end() ? nullptr : &sets_[it->second];
+  }
+  std::map<std::pair<Namespace, std::string>, std::size_t> index_;
   std::vector<Set> sets_;
 };
 
@@ -186,6 +244,7 @@ class AbaqusReader {
   AbaqusReader(std::string_view text, const std::string& source, const ReadOptions& options)
       : text_(text), options_(options), progress_step_(std::max<std::size_t>(text.size() / 100, 1)) {
     open_.push_back({text, 0});
+    if (text.starts_with("\xEF\xBB\xBF")) open_.back().pos = 3;  // a UTF-8 byte order mark
     sources_.push_back(source);
   }
 
@@ -194,6 +253,9 @@ class AbaqusReader {
     std::optional<Keyword> keyword = next_keyword_or_data_error();
     while (keyword) keyword = read_keyword(*keyword);
     if (nodes_.empty() && element_numbers_.empty()) fail(0, "no *NODE or *ELEMENT data: not an Abaqus input file with a mesh");
+    if (hex_nodes_.empty() && !element_numbers_.empty())
+      warn("abaqus-no-bricks", fmt::format("none of the file's {} elements is an 8-node brick: the mesh has no hexes",
+                                           element_numbers_.size()));
     if (options_.progress) options_.progress(1.0);
     return finish();
   }
@@ -285,7 +347,7 @@ class AbaqusReader {
   template <class Take>
   std::optional<Keyword> read_data(Take take) {
     while (auto line = next_line()) {
-      if (line->first.front() == '*') return parse_keyword(line->first, line->second);
+      if (line->first.front() == '*') return keyword_at(line->first, line->second);
       take(line->first, line->second);
     }
     return std::nullopt;
@@ -299,7 +361,21 @@ class AbaqusReader {
     const auto line = next_line();
     if (!line) return std::nullopt;
     if (line->first.front() != '*') fail(line->second, "data before any keyword: not an Abaqus input file");
-    return parse_keyword(line->first, line->second);
+    return keyword_at(line->first, line->second);
+  }
+
+  // The keyword on `line`, with the lines it goes on to: a keyword line that ends in a comma continues on
+  // the next.
+  Keyword keyword_at(std::string_view line, std::size_t place) {
+    if (line.back() != ',') return parse_keyword(line, place);
+    std::string text(line);
+    while (text.back() == ',') {
+      const auto more = next_line();
+      if (!more) break;
+      if (more->first.front() == '*') fail(more->second, "the keyword line before this one ends in a comma, so this line should go on with its parameters");
+      text += more->first;
+    }
+    return parse_keyword(text, place);
   }
 
   // The comma-separated fields of a line, trimmed; a trailing empty field (a line ending in ',') is dropped.
@@ -316,6 +392,7 @@ class AbaqusReader {
   }
 
   std::uint64_t positive_integer(std::string_view field, std::size_t line, const char* what) const {
+    if (field.size() > 1 && field.front() == '+') field.remove_prefix(1);
     std::uint64_t value = 0;
     const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
     if (error != std::errc() || end != field.data() + field.size() || value == 0)
@@ -348,6 +425,11 @@ class AbaqusReader {
     // The data of these can be in another file.
     if (k.find("INPUT") != nullptr && (k.name == "NODE" || k.name == "ELEMENT" || k.name == "NSET" || k.name == "ELSET"))
       open_input(k);
+    if (k.name == "SYSTEM" || k.name == "NGEN" || k.name == "NFILL" || k.name == "NCOPY" || k.name == "NMAP" ||
+        k.name == "ELGEN" || k.name == "ELCOPY" || k.name == "SYMMETRICMODELGENERATION")
+      fail(k.line, fmt::format("*{} makes or moves nodes or elements, which hexdual does not follow: give them as "
+                               "*NODE and *ELEMENT data", k.name));
+    if (k.name == "PARAMETER") fail(k.line, "*PARAMETER: parametrized input is not read; give the values themselves");
     if (k.name == "NODE") return read_nodes(k);
     if (k.name == "ELEMENT") return read_elements(k);
     if (k.name == "NSET") return read_set(k, node_sets_, "node set");
@@ -370,6 +452,11 @@ class AbaqusReader {
   // Nodes and elements belong to the mesh at model level or in the part; at assembly level they are
   // reference points and the like.
   [[nodiscard]] bool in_mesh_numbering() const { return scope_ == Scope::model || scope_ == Scope::part; }
+
+  void refuse_inside_instance(const Keyword& k) const {
+    if (scope_ == Scope::instance)
+      fail(k.line, fmt::format("*{} inside *INSTANCE: hexdual reads the mesh of a part (*PART)", k.name));
+  }
 
   std::optional<Keyword> enter_part(const Keyword& k) {
     const std::string* name = k.find("NAME");
@@ -398,9 +485,9 @@ class AbaqusReader {
       const auto& f = fields(line);
       std::vector<double> values;
       for (std::string_view field : f) values.push_back(coordinate(field, at));
-      if (placement_line == 0 && values.size() >= 3) {
+      if (placement_line == 0 && values.size() == 3) {
         translation_ = Vec3(values[0], values[1], values[2]);
-      } else if (placement_line == 1 && values.size() >= 7) {
+      } else if (placement_line == 1 && values.size() == 7) {
         const Vec3 a(values[0], values[1], values[2]), b(values[3], values[4], values[5]);
         if ((b - a).norm() == 0) fail(at, "the instance's rotation axis has two equal points");
         rotation_ = {a, (b - a).normalized(), values[6] * std::numbers::pi / 180.0};
@@ -414,6 +501,7 @@ class AbaqusReader {
   std::optional<Keyword> read_nodes(const Keyword& k) {
     if (const std::string* system = k.find("SYSTEM"); system && upper(*system) != "R")
       fail(k.line, fmt::format("*NODE, SYSTEM={}: only rectangular coordinates are read", printable(*system)));
+    refuse_inside_instance(k);
     if (!in_mesh_numbering()) {
       return read_data([&](std::string_view, std::size_t) { ++report_.skipped["abaqus nodes at assembly level"]; });
     }
@@ -434,6 +522,7 @@ class AbaqusReader {
     const std::string* type_parameter = k.find("TYPE");
     if (type_parameter == nullptr) fail(k.line, "*ELEMENT without TYPE=");
     const std::string type = upper(*type_parameter);
+    refuse_inside_instance(k);
     if (!in_mesh_numbering()) {
       return read_data([&](std::string_view, std::size_t) { ++report_.skipped["abaqus elements at assembly level"]; });
     }
@@ -442,8 +531,8 @@ class AbaqusReader {
                                              : kind == ElementKind::quad ? std::optional<std::size_t>(4)
                                                                          : solid_nodes(type);
     NamedSet* set = set_named_on(k, "ELSET", element_sets_);
-    // An element's numbers may go on over several lines: until it has all its nodes when the type says how
-    // many, else while a line ends with a comma.
+    // An element's numbers may go on over several lines, until it has all its nodes, when the type says how
+    // many; an element of another type (15 nodes at most) is one line.
     std::vector<std::uint64_t> record;
     std::size_t record_line = 0;
     std::optional<Keyword> next = read_data([&](std::string_view line, std::size_t at) {
@@ -452,7 +541,7 @@ class AbaqusReader {
         if (field.empty()) fail(at, "an empty field in an element's node list");
         record.push_back(positive_integer(field, at, record.empty() ? "element number" : "node number"));
       }
-      const bool complete = nodes ? record.size() >= *nodes + 1 : line.back() != ',';
+      const bool complete = !nodes || record.size() >= *nodes + 1;
       if (!complete) return;
       if (nodes && record.size() > *nodes + 1)
         fail(record_line, fmt::format("element {} of type {} lists {} nodes, not {}", record[0], type, record.size() - 1, *nodes));
@@ -493,19 +582,24 @@ class AbaqusReader {
   Set* set_named_on(const Keyword& k, const char* parameter, SetTable<Set>& table) {
     const std::string* name = k.find(parameter);
     if (name == nullptr || name->empty()) return nullptr;
-    bool fresh = false;
-    return &table.define(*name, k.line, fresh);
+    Set& set = table.define(*name, k.line, Namespace::part, definitions_++);
+    set.of_nodes = &table == &node_sets_;
+    set.on_element_line = !set.of_nodes;
+    return &set;
   }
 
   std::optional<Keyword> read_set(const Keyword& k, SetTable<NamedSet>& table, const char* kind) {
     const char* parameter = &table == &node_sets_ ? "NSET" : "ELSET";
     const std::string* name = k.find(parameter);
     if (name == nullptr || name->empty()) fail(k.line, fmt::format("*{} without {}=", parameter, parameter));
-    // At assembly level a set without INSTANCE= holds assembly-level entities (reference points).
+    // At assembly level the numbers of a set without INSTANCE= are assembly-level entities (reference
+    // points); the sets it names may still be the instance's.
     const bool own_numbering = in_mesh_numbering() || k.find("INSTANCE") != nullptr;
-    bool fresh = false;
-    NamedSet& set = table.define(*name, k.line, fresh);
-    if (k.find("INTERNAL") != nullptr || !own_numbering) set.gives_labels = false;
+    const Namespace space = in_mesh_numbering() ? Namespace::part : Namespace::assembly;
+    NamedSet& set = table.define(*name, k.line, space, definitions_++);
+    set.of_nodes = &table == &node_sets_;
+    if (k.find("INTERNAL") != nullptr) set.gives_labels = false;
+    if (const std::string* elements = k.find("ELSET"); set.of_nodes && elements != nullptr) set.nodes_of_elements = *elements;
     const bool generate = k.find("GENERATE") != nullptr;
     return read_data([&](std::string_view line, std::size_t at) {
       const auto& f = fields(line);
@@ -517,17 +611,24 @@ class AbaqusReader {
         if (last < first) fail(at, fmt::format("GENERATE from {} down to {}", first, last));
         // Nothing is allocated for a range the file could not define.
         if ((last - first) / step >= total_bytes_) fail(at, fmt::format("GENERATE range {}-{} is larger than the file", first, last));
-        spend((last - first) / step + 1, at);
-        for (std::uint64_t i = first; i <= last; i += step) set.members.push_back(i);
+        const std::uint64_t count = (last - first) / step + 1;
+        spend(count, at);
+        if (!own_numbering) {
+          report_.skipped["abaqus set entries at assembly level"] += count;
+          return;
+        }
+        for (std::uint64_t i = 0; i < count; ++i) set.members.push_back(first + i * step);
         return;
       }
       for (std::string_view field : f) {
         if (field.empty()) continue;
-        if (field.front() >= '0' && field.front() <= '9') {
-          set.members.push_back(positive_integer(field, at, "number"));
+        if ((field.front() >= '0' && field.front() <= '9') || field.front() == '+') {
+          const std::uint64_t n = positive_integer(field, at, "number");
+          if (own_numbering) set.members.push_back(n);
+          else ++report_.skipped["abaqus set entries at assembly level"];
           continue;
         }
-        const NamedSet* other = table.find(field);
+        const NamedSet* other = table.find(field, space);
         if (other == nullptr) fail(at, fmt::format("'{}' is no {} defined before this line", printable(field), kind));
         spend(other->members.size(), at);
         const std::vector<std::uint64_t> copy = other->members;  // `other` may be `set`
@@ -544,12 +645,15 @@ class AbaqusReader {
     }
     const std::string* name = k.find("NAME");
     if (name == nullptr || name->empty()) fail(k.line, "*SURFACE without NAME=");
-    bool fresh = false;
-    Surface& surface = surfaces_.define(*name, k.line, fresh);
+    const Namespace space = in_mesh_numbering() ? Namespace::part : Namespace::assembly;
+    Surface& surface = surfaces_.define(*name, k.line, space, definitions_++);
     if (k.find("INTERNAL") != nullptr) surface.gives_labels = false;
     return read_data([&](std::string_view line, std::size_t at) {
       const auto& f = fields(line);
       const std::string side = f.size() >= 2 ? upper(f[1]) : std::string();
+      if (side.size() >= 2 && side[0] == 'S' && std::all_of(side.begin() + 1, side.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+          (side.size() != 2 || side[1] < '1' || side[1] > '6'))
+        fail(at, fmt::format("{} is no side of an element (bricks have S1 to S6)", side));
       if (side.size() != 2 || side[0] != 'S' || side[1] < '1' || side[1] > '6') {
         ++report_.skipped["abaqus surface lines without a brick side S1-S6"];
         return;
@@ -560,7 +664,7 @@ class AbaqusReader {
       if (!f[0].empty() && f[0].front() >= '0' && f[0].front() <= '9') {
         entry.elements.push_back(positive_integer(f[0], at, "element number"));
       } else {
-        const NamedSet* set = element_sets_.find(f[0]);
+        const NamedSet* set = element_sets_.find(f[0], space);
         if (set == nullptr) fail(at, fmt::format("'{}' is no element set defined before this line", printable(f[0])));
         spend(set->members.size(), at);
         entry.elements = set->members;
@@ -588,34 +692,47 @@ class AbaqusReader {
     std::vector<std::array<std::uint32_t, 4>> quads;
     for (std::size_t q = 0; q < quad_nodes_.size(); ++q)
       quads.push_back(corner_indices(node_index, quad_nodes_[q], quad_numbers_[q], quad_lines_[q]));
+    add_nodes_of_element_sets(element_index);
 
-    // Element sets label hexes and, through their quad elements, faces; node sets label vertices.
-    const auto in_element_set = [&](std::uint64_t n) {
+    // Element sets label hexes and, through their quad elements, faces; surfaces label faces; node sets
+    // label vertices. Element sets and surfaces are numbered together, node sets apart.
+    const std::vector<std::vector<Member>> element_members = resolve(element_sets_, "element set", [&](std::uint64_t n) {
       const std::uint32_t e = element_index.find(n);
-      if (e == TagMap::none) return Member{};
-      return Member{true, element_hex_[e], element_quad_[e]};
-    };
-    const Labelling elements = labelling(element_sets_, "element set", in_element_set);
-    source.hex_labels = labels_by_smallest_set(elements, &Member::hex, source.hexes.size(), "hexes");
-    std::vector<FaceCandidate> faces;
-    std::vector<char> quad_used(quads.size(), 0);
-    std::vector<int> quad_labels_taken;  // the surfaces' labels must not collide with these
-    for (std::size_t s = 0; s < elements.members.size(); ++s)
-      for (const Member& m : elements.members[s]) {
-        if (m.quad == TagMap::none) continue;
-        quad_used[m.quad] = 1;
-        faces.push_back({elements.members[s].size(), s, quads[m.quad], elements.label[s], quad_numbers_[m.quad]});
-        quad_labels_taken.push_back(elements.label[s]);
-      }
-    const auto unused = static_cast<std::size_t>(std::count(quad_used.begin(), quad_used.end(), 0));
-    if (unused > 0) report_.skipped["abaqus quad elements in no element set"] += unused;
-    const Labelling nodes = labelling(node_sets_, "node set", [&](std::uint64_t n) {
+      return e == TagMap::none ? Member{} : Member{true, element_hex_[e], element_quad_[e]};
+    });
+    const std::vector<std::vector<Member>> node_members = resolve(node_sets_, "node set", [&](std::uint64_t n) {
       const std::uint32_t v = node_index.find(n);
       return Member{v != TagMap::none, v, TagMap::none};
     });
-    source.point_labels = labels_by_smallest_set(nodes, &Member::hex, source.points.size(), "vertices");
-    add_surface_faces(source.hexes, element_index, element_sets_.sets().size(), quad_labels_taken, faces);
-    give_face_labels(faces, source);
+    const std::vector<std::vector<FaceOf>> surface_faces = faces_of_surfaces(source.hexes, element_index);
+    std::vector<LabelSource> sources;
+    for (std::size_t s = 0; s < element_sets_.sets().size(); ++s)
+      sources.push_back(source_of(element_sets_.sets()[s], element_members[s].size()));
+    for (std::size_t s = 0; s < surfaces_.sets().size(); ++s)
+      sources.push_back(source_of(surfaces_.sets()[s], surface_faces[s].size()));
+    const std::vector<int> element_labels = number_in_order(sources);
+    std::vector<LabelSource> node_sources;
+    for (std::size_t s = 0; s < node_sets_.sets().size(); ++s)
+      node_sources.push_back(source_of(node_sets_.sets()[s], node_members[s].size()));
+    const std::vector<int> node_labels = number_in_order(node_sources);
+
+    source.hex_labels = labels_by_priority(element_members, sources, element_labels, &Member::hex, source.hexes.size(), "hexes");
+    source.point_labels = labels_by_priority(node_members, node_sources, node_labels, &Member::hex, source.points.size(), "vertices");
+    std::vector<FaceCandidate> faces;
+    std::vector<char> quad_used(quads.size(), 0);
+    for (std::size_t s = 0; s < element_members.size(); ++s)
+      for (const Member& m : element_members[s]) {
+        if (m.quad == TagMap::none) continue;
+        quad_used[m.quad] = 1;
+        faces.push_back({s, quads[m.quad], quad_numbers_[m.quad]});
+      }
+    const std::size_t first_surface = element_sets_.sets().size();
+    for (std::size_t s = 0; s < surface_faces.size(); ++s)
+      for (const FaceOf& f : surface_faces[s]) faces.push_back({first_surface + s, f.corners, f.element});
+    const auto unused = static_cast<std::size_t>(std::count(quad_used.begin(), quad_used.end(), 0));
+    if (unused > 0) report_.skipped["abaqus quad elements in no element set"] += unused;
+    give_face_labels(faces, sources, element_labels, source);
+    name_labels(source, sources, element_labels, node_sources, node_labels);
     report_.format = "abaqus";
     return detail::build_read_result(std::move(source), std::move(report_));
   }
@@ -655,63 +772,120 @@ class AbaqusReader {
     std::uint32_t quad = TagMap::none;
   };
 
-  // The sets of one kind resolved: each set's members that label something, its label (0: none), and the
-  // sets from the largest to the smallest (of equal sizes, in file order), the order in which labels are
-  // given: the smallest set's label is the one kept, and of equal sets the later one's.
-  struct Labelling {
-    std::vector<std::vector<Member>> members;
-    std::vector<int> label;
-    std::vector<std::size_t> largest_first;
+  // A set or surface as a source of labels. Where several label one entity, the one that comes last in
+  // priority order wins: the smallest, and of equal ones the later in the file; before any other come
+  // gmsh's sets of its elementary entities (Volume1, Surface2...), which yield to its physical groups.
+  struct LabelSource {
+    std::string kind;  // "element set", "surface", "node set"
+    std::string name;
+    std::size_t order;
+    std::size_t size;  // what it labels
+    bool yields;
   };
 
-  // Resolves the sets of one kind and numbers those that label something (number_sets).
-  template <class Resolve>
-  Labelling labelling(const SetTable<NamedSet>& table, const char* kind, Resolve resolve) {
-    const std::vector<NamedSet>& sets = table.sets();
-    Labelling result;
-    result.members.resize(sets.size());
-    for (std::size_t s = 0; s < sets.size(); ++s) {
-      if (!sets[s].gives_labels) continue;
-      std::size_t missing = 0;
-      for (std::uint64_t n : sets[s].members) {
-        const Member m = resolve(n);
-        if (!m.defined) ++missing;
-        else if (m.hex != TagMap::none || m.quad != TagMap::none) result.members[s].push_back(m);
-      }
-      if (missing > 0)
-        warn("abaqus-set-member-missing", fmt::format("{} {} ({}) lists {} numbers that the file does not define; "
-                                                      "they were left out", kind, sets[s].name, where(sets[s].line), missing));
+  template <class Set>
+  static LabelSource source_of(const Set& set, std::size_t size) {
+    const char* kind = std::is_same_v<Set, Surface> ? "surface" : "element set";
+    bool yields = false;
+    if constexpr (std::is_same_v<Set, NamedSet>) {
+      kind = set.of_nodes ? "node set" : "element set";
+      yields = set.on_element_line && is_gmsh_entity_name(set.name);
     }
-    std::vector<bool> labels_something(sets.size());
-    for (std::size_t s = 0; s < sets.size(); ++s) labels_something[s] = !result.members[s].empty();
-    result.label = number_sets(sets, labels_something, kind);
-    result.largest_first.resize(sets.size());
-    std::iota(result.largest_first.begin(), result.largest_first.end(), 0);
-    std::stable_sort(result.largest_first.begin(), result.largest_first.end(), [&](std::size_t a, std::size_t b) {
-      const std::size_t na = result.members[a].size(), nb = result.members[b].size();
-      return na > nb || (na == nb && a < b);
-    });
-    return result;
+    return {kind, set.name, set.order, set.gives_labels ? size : 0, yields};
   }
 
-  // The label of each set (0 for those that label nothing): LABEL_n gives n, the others the smallest labels
-  // neither so given nor in `taken`, in file order, each reported in named_labels as "KIND NAME".
-  template <class Set>
-  std::vector<int> number_sets(const std::vector<Set>& sets, const std::vector<bool>& labels_something, const char* kind,
-                               std::vector<int> taken = {}) {
-    std::vector<int> label(sets.size(), 0);
-    for (std::size_t s = 0; s < sets.size(); ++s)
-      if (const std::optional<int> n = label_in_name(sets[s].name); n && labels_something[s]) {
+  static bool is_gmsh_entity_name(const std::string& name) {
+    const std::string key = upper(name);
+    for (std::string_view entity : {"POINT", "LINE", "SURFACE", "VOLUME"})
+      if (key.size() > entity.size() && key.starts_with(entity) &&
+          std::all_of(key.begin() + static_cast<std::ptrdiff_t>(entity.size()), key.end(), [](char c) { return c >= '0' && c <= '9'; }))
+        return true;
+    return false;
+  }
+
+  // The sources' indices from the first to the last in priority (see LabelSource).
+  static std::vector<std::size_t> priority_order(const std::vector<LabelSource>& sources) {
+    std::vector<std::size_t> order(sources.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const LabelSource& x = sources[a];
+      const LabelSource& y = sources[b];
+      if (x.yields != y.yields) return x.yields;
+      if (x.size != y.size) return x.size > y.size;
+      return x.order < y.order;
+    });
+    return order;
+  }
+
+  // Each set's members that label something (none for a set that gives no labels), with a warning for
+  // numbers the file does not define.
+  template <class Resolve>
+  std::vector<std::vector<Member>> resolve(const SetTable<NamedSet>& table, const char* kind, Resolve resolve_number) {
+    std::vector<std::vector<Member>> members(table.sets().size());
+    for (std::size_t s = 0; s < table.sets().size(); ++s) {
+      const NamedSet& set = table.sets()[s];
+      if (!set.gives_labels) continue;
+      std::vector<std::uint64_t> missing;
+      for (std::uint64_t n : set.members) {
+        const Member m = resolve_number(n);
+        if (!m.defined) missing.push_back(n);
+        else if (m.hex != TagMap::none || m.quad != TagMap::none) members[s].push_back(m);
+      }
+      warn_missing(fmt::format("{} {} ({})", kind, set.name, where(set.line)), missing);
+    }
+    return members;
+  }
+
+  void warn_missing(const std::string& what, const std::vector<std::uint64_t>& missing) {
+    if (missing.empty()) return;
+    std::string numbers;
+    for (std::size_t i = 0; i < std::min<std::size_t>(missing.size(), 5); ++i) numbers += (i ? ", " : "") + std::to_string(missing[i]);
+    if (missing.size() > 5) numbers += ", ...";
+    warn("abaqus-set-member-missing", fmt::format("{} lists {} numbers that the file does not define ({}); they were "
+                                                  "left out", what, missing.size(), numbers));
+  }
+
+  // A node set given as ELSET= (the nodes of an element set) gets those nodes.
+  void add_nodes_of_element_sets(const TagMap& element_index) {
+    for (NamedSet& set : node_sets_.sets()) {
+      if (set.nodes_of_elements.empty()) continue;
+      const NamedSet* elements = element_sets_.find(set.nodes_of_elements, set.space);
+      if (elements == nullptr) fail(set.line, fmt::format("'{}' is no element set", printable(set.nodes_of_elements)));
+      for (std::uint64_t n : elements->members) {
+        const std::uint32_t e = element_index.find(n);
+        if (e == TagMap::none) continue;
+        if (element_hex_[e] != TagMap::none) {
+          const auto& corners = hex_nodes_[element_hex_[e]];
+          set.members.insert(set.members.end(), corners.begin(), corners.end());
+        } else if (element_quad_[e] != TagMap::none) {
+          const auto& corners = quad_nodes_[element_quad_[e]];
+          set.members.insert(set.members.end(), corners.begin(), corners.end());
+        } else {
+          ++report_.skipped["abaqus node sets of elements other than bricks and quads"];
+        }
+      }
+    }
+  }
+
+  // The label of each source (0 for those that label nothing): LABEL_n gives n, the others the smallest
+  // labels not so given, in file order.
+  static std::vector<int> number_in_order(const std::vector<LabelSource>& sources) {
+    std::vector<int> label(sources.size(), 0);
+    std::vector<int> taken;
+    for (std::size_t s = 0; s < sources.size(); ++s)
+      if (const std::optional<int> n = label_in_name(sources[s].name); n && sources[s].size > 0) {
         label[s] = *n;
         taken.push_back(*n);
       }
     std::sort(taken.begin(), taken.end());
+    std::vector<std::size_t> by_order(sources.size());
+    std::iota(by_order.begin(), by_order.end(), 0);
+    std::sort(by_order.begin(), by_order.end(), [&](std::size_t a, std::size_t b) { return sources[a].order < sources[b].order; });
     int next = 1;
-    for (std::size_t s = 0; s < sets.size(); ++s) {
-      if (!labels_something[s] || label[s] != 0) continue;
+    for (std::size_t s : by_order) {
+      if (sources[s].size == 0 || label[s] != 0) continue;
       while (std::binary_search(taken.begin(), taken.end(), next)) ++next;
       label[s] = next++;
-      report_.named_labels[fmt::format("{} {}", kind, sets[s].name)] = label[s];
     }
     return label;
   }
@@ -727,52 +901,55 @@ class AbaqusReader {
     return n;
   }
 
-  // A label per entity (`field` of each member: its hex or vertex), the smallest set's where several hold
-  // it; empty when no set labels any.
-  std::vector<int> labels_by_smallest_set(const Labelling& sets, std::uint32_t Member::*field, std::size_t count,
-                                          const char* what) {
+  // A label per entity (`field` of each member: its hex or vertex), the one of the source last in priority;
+  // empty when no set labels any.
+  std::vector<int> labels_by_priority(const std::vector<std::vector<Member>>& members, const std::vector<LabelSource>& sources,
+                                      const std::vector<int>& label, std::uint32_t Member::*field, std::size_t count,
+                                      const char* what) {
     std::vector<int> labels;
     std::vector<char> in_several;
-    for (std::size_t s : sets.largest_first)
-      for (const Member& m : sets.members[s]) {
+    for (std::size_t s : priority_order(sources)) {
+      if (s >= members.size()) continue;  // a surface
+      for (const Member& m : members[s]) {
         const std::uint32_t i = m.*field;
         if (i == TagMap::none) continue;
         if (labels.empty()) {
           labels.assign(count, 0);
           in_several.assign(count, 0);
         }
-        if (labels[i] != 0 && labels[i] != sets.label[s]) in_several[i] = 1;
-        labels[i] = sets.label[s];
+        if (labels[i] != 0 && labels[i] != label[s]) in_several[i] = 1;
+        labels[i] = label[s];
       }
-    if (const auto relabelled = std::count(in_several.begin(), in_several.end(), 1); relabelled > 0)
-      warn("abaqus-overlapping-sets", fmt::format("{} {} are in several labelled sets; each kept the label of its "
-                                                  "smallest set (of equal sets, the later one)", relabelled, what));
+    }
+    warn_overlap(what, in_several);
     return labels;
   }
 
-  // A face some set labels: the set's size and position (surfaces after the element sets), the face's
-  // corners, the label and the element it is (or is a side of), for findings.
-  struct FaceCandidate {
-    std::size_t set_size;
-    std::size_t set_order;
+  void warn_overlap(const char* what, const std::vector<char>& in_several) {
+    const auto count = std::count(in_several.begin(), in_several.end(), 1);
+    if (count > 0)
+      warn("abaqus-overlapping-sets", fmt::format("{} {} are in several labelled sets; each kept the label of its "
+                                                  "smallest set (of equal ones the later; gmsh's entity sets yield to "
+                                                  "its physical groups)", count, what));
+  }
+
+  // A face a surface gives: its corners, and the element it is a side of.
+  struct FaceOf {
     std::array<std::uint32_t, 4> corners;
-    int label;
     std::uint64_t element;
   };
 
-  // The faces of the element-based surfaces, numbered as sets so that their labels are none of `taken`.
-  void add_surface_faces(const std::vector<std::array<std::uint32_t, 8>>& hexes, const TagMap& element_index,
-                         std::size_t order_offset, const std::vector<int>& taken, std::vector<FaceCandidate>& candidates) {
+  std::vector<std::vector<FaceOf>> faces_of_surfaces(const std::vector<std::array<std::uint32_t, 8>>& hexes, const TagMap& element_index) {
     const std::vector<Surface>& surfaces = surfaces_.sets();
-    std::vector<std::vector<std::pair<std::array<std::uint32_t, 4>, std::uint64_t>>> faces(surfaces.size());
+    std::vector<std::vector<FaceOf>> faces(surfaces.size());
     for (std::size_t s = 0; s < surfaces.size(); ++s) {
       if (!surfaces[s].gives_labels) continue;
-      std::size_t missing = 0;
+      std::vector<std::uint64_t> missing;
       for (const SurfaceEntry& entry : surfaces[s].entries)
         for (std::uint64_t n : entry.elements) {
           const std::uint32_t e = element_index.find(n);
           if (e == TagMap::none) {
-            ++missing;
+            missing.push_back(n);
             continue;
           }
           const std::uint32_t h = element_hex_[e];
@@ -783,46 +960,75 @@ class AbaqusReader {
           std::array<std::uint32_t, 4> face{};
           for (std::size_t i = 0; i < 4; ++i)
             face[i] = hexes[h][static_cast<std::size_t>(brick_sides[static_cast<std::size_t>(entry.side)][i])];
-          faces[s].emplace_back(face, n);
+          faces[s].push_back({face, n});
         }
-      if (missing > 0)
-        warn("abaqus-set-member-missing", fmt::format("surface {} ({}) names {} elements that the file does not "
-                                                      "define; they were left out", surfaces[s].name, where(surfaces[s].line), missing));
+      warn_missing(fmt::format("surface {} ({})", surfaces[s].name, where(surfaces[s].line)), missing);
     }
-    std::vector<bool> labels_something(surfaces.size());
-    for (std::size_t s = 0; s < surfaces.size(); ++s) labels_something[s] = !faces[s].empty();
-    const std::vector<int> label = number_sets(surfaces, labels_something, "surface", taken);
-    for (std::size_t s = 0; s < surfaces.size(); ++s)
-      for (const auto& [corners, element] : faces[s]) candidates.push_back({faces[s].size(), order_offset + s, corners, label[s], element});
+    return faces;
   }
 
-  // Gives each face one label, its smallest set's (of equal sets, the later one's), and lists the faces for
-  // the builder.
-  void give_face_labels(std::vector<FaceCandidate>& candidates, HexMeshSource& source) {
-    std::stable_sort(candidates.begin(), candidates.end(), [](const FaceCandidate& a, const FaceCandidate& b) {
-      return a.set_size > b.set_size || (a.set_size == b.set_size && a.set_order < b.set_order);
+  // A face some source labels: the source (an element set, or a surface after them), the corners, and the
+  // element it is or is a side of, for findings.
+  struct FaceCandidate {
+    std::size_t source;
+    std::array<std::uint32_t, 4> corners;
+    std::uint64_t element;
+  };
+
+  // Gives each face one label, the one of its source last in priority, and lists the faces for the builder.
+  void give_face_labels(const std::vector<FaceCandidate>& candidates, const std::vector<LabelSource>& sources,
+                        const std::vector<int>& label, HexMeshSource& source) {
+    std::vector<std::size_t> rank(sources.size());
+    const std::vector<std::size_t> order = priority_order(sources);
+    for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = i;
+    std::vector<std::size_t> by_rank(candidates.size());
+    std::iota(by_rank.begin(), by_rank.end(), 0);
+    std::stable_sort(by_rank.begin(), by_rank.end(), [&](std::size_t a, std::size_t b) {
+      return rank[candidates[a].source] < rank[candidates[b].source];
     });
     std::map<std::array<std::uint32_t, 4>, std::size_t> position;  // by sorted corners
     std::vector<char> in_several;
-    for (const FaceCandidate& c : candidates) {
+    for (std::size_t i : by_rank) {
+      const FaceCandidate& c = candidates[i];
       std::array<std::uint32_t, 4> key = c.corners;
       std::sort(key.begin(), key.end());
       const auto [it, fresh] = position.try_emplace(key, source.faces.size());
       if (fresh) {
         source.faces.push_back(c.corners);
-        source.face_labels.push_back(c.label);
+        source.face_labels.push_back(label[c.source]);
         source.face_numbers.push_back(c.element);
         in_several.push_back(0);
-      } else if (source.face_labels[it->second] != c.label) {
+      } else if (source.face_labels[it->second] != label[c.source]) {
         in_several[it->second] = 1;
-        source.face_labels[it->second] = c.label;
+        source.face_labels[it->second] = label[c.source];
       }
     }
-    if (const auto relabelled = std::count(in_several.begin(), in_several.end(), 1); relabelled > 0)
-      warn("abaqus-overlapping-sets", fmt::format("{} faces are in several labelled sets or surfaces; each kept the "
-                                                  "label of its smallest (of equal ones, the later one)", relabelled));
+    warn_overlap("faces", in_several);
     source.face_element = "element";
   }
+
+  // named_labels: each named source whose label some entity kept, with what it labels.
+  void name_labels(const HexMeshSource& source, const std::vector<LabelSource>& sources, const std::vector<int>& labels,
+                   const std::vector<LabelSource>& node_sources, const std::vector<int>& node_labels) {
+    const std::set<int> on_hexes(source.hex_labels.begin(), source.hex_labels.end());
+    const std::set<int> on_quads(source.face_labels.begin(), source.face_labels.end());
+    const std::set<int> on_vertices(source.point_labels.begin(), source.point_labels.end());
+    const auto name = [&](const LabelSource& s, int label, std::vector<std::string> targets) {
+      if (label == 0 || label_in_name(s.name) || targets.empty()) return;
+      std::string what;
+      for (const std::string& t : targets) what += (what.empty() ? "" : ", ") + t;
+      report_.named_labels[fmt::format("{} {} ({})", s.kind, s.name, what)] = label;
+    };
+    for (std::size_t s = 0; s < sources.size(); ++s) {
+      std::vector<std::string> targets;
+      if (on_hexes.count(labels[s]) != 0 && sources[s].kind == "element set") targets.emplace_back("hexes");
+      if (on_quads.count(labels[s]) != 0) targets.emplace_back("quads");
+      name(sources[s], labels[s], targets);
+    }
+    for (std::size_t s = 0; s < node_sources.size(); ++s)
+      name(node_sources[s], node_labels[s], on_vertices.count(node_labels[s]) != 0 ? std::vector<std::string>{"vertices"} : std::vector<std::string>{});
+  }
+
 
   void warn(const char* code, std::string message) {
     Finding finding;
@@ -854,6 +1060,7 @@ class AbaqusReader {
   Scope scope_ = Scope::model;
   std::optional<std::pair<std::string, std::size_t>> part_;  // name and line
   std::size_t instance_line_ = 0;
+  std::size_t definitions_ = 0;  // sets and surfaces defined so far
   Vec3 translation_ = Vec3::Zero();
   struct Rotation {
     Vec3 point = Vec3::Zero();

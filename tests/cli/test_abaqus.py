@@ -68,11 +68,12 @@ def test_hexdual_reads_meshio_sets_as_labels(hexdual, tmp_path):
     meshio.write(written, mesh, file_format="abaqus")
     info = hexdual.json("info", written, "--json")
     # In file order, each kind from 1: element sets steel = 1, all = 2; node set fixed = 1.
-    assert info["named_labels"] == {"element set steel": 1, "element set all": 2, "node set fixed": 1}
+    assert info["named_labels"] == {"element set steel (hexes)": 1, "element set all (hexes)": 2,
+                                    "node set fixed (vertices)": 1}
     back = tmp_path / "back.mesh"
     converted = hexdual("convert", written, back)
     assert "labels of named sets:" in converted.stdout
-    assert "element set steel = 1" in converted.stdout
+    assert "element set steel (hexes) = 1" in converted.stdout
     point_refs, hex_refs = read_medit_refs(back)
     assert hex_refs == [2, 1]  # hex 1 is in steel, the smaller set
     assert point_refs == [1 if p in AT_X0 else 0 for p in range(len(POINTS))]
@@ -109,14 +110,10 @@ def test_gmsh_inp_labels_the_quads_of_its_physical_surfaces(hexdual, tmp_path):
         hexdual("convert", tmp_path / name, tmp_path / f"{name}.vtu")
     from_inp = quad_label_partition(tmp_path / "box.inp.vtu")
     from_msh = quad_label_partition(tmp_path / "box.msh.vtu")
-    # The .msh has physical surfaces 10, 20, 30 (two sides of the box) and 40 on 5 of the 6 sides; the .inp
-    # has gmsh's elementary surfaces and those physical ones as element sets, the smallest of which labels
-    # each quad: each physical surface is one or more of the .inp's groups (gmsh writes only the elementary
-    # surfaces of physical ones).
+    # The .msh has physical surfaces 10, 20, 30 (two sides of the box) and 40; the .inp has gmsh's elementary
+    # surfaces as element sets too, which yield to the physical groups: the same 4 groups of quads.
     assert len(from_msh) == 4
-    assert set().union(*from_inp) == set().union(*from_msh)
-    for group in from_msh:
-        assert group == set().union(*[g for g in from_inp if g <= group])
+    assert from_inp == from_msh
 
 
 def test_included_files_are_read_beside_the_file(hexdual, tmp_path):

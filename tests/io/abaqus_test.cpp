@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -113,8 +114,9 @@ TEST(Abaqus, NamedSetsBecomeLabelsAndTheSmallestSetWins) {
   // Node sets: ALLNODES = 1, BOTTOM (the 6 nodes at z = 0) = 2; _HELPER is internal.
   for (VertexHandle v : mesh.topology().vertices())
     EXPECT_EQ(mesh.vertex_label(v), mesh.position(v).z() == 0 ? 2 : 1) << "vertex " << v.index();
-  const std::map<std::string, int> named{{"node set ALLNODES", 1}, {"node set BOTTOM", 2}, {"element set Left", 1},
-                                         {"element set RIGHT", 2}, {"element set EALL", 3}, {"element set BOTH", 4}};
+  // Only the sets whose labels some entity kept, with what they label.
+  const std::map<std::string, int> named{{"node set ALLNODES (vertices)", 1}, {"node set BOTTOM (vertices)", 2},
+                                         {"element set Left (hexes)", 1}};
   EXPECT_EQ(result.report.named_labels, named);
   bool overlap_reported = false;
   for (const Finding& f : result.report.findings) overlap_reported |= f.code == "abaqus-overlapping-sets";
@@ -140,7 +142,7 @@ TEST(Abaqus, BrickSidesLabelTheQuadsOfAbaqussFaceTable) {
   EXPECT_EQ(label_of_quad_at(mesh, {1, 0.5, 0.5}), 4);
   EXPECT_EQ(label_of_quad_at(mesh, {0.5, 1, 0.5}), 5);
   EXPECT_EQ(label_of_quad_at(mesh, {0, 0.5, 0.5}), 6);
-  EXPECT_EQ(mesh.hex_label(HexHandle(0)), 1);  // CUBE
+  EXPECT_EQ(mesh.hex_label(HexHandle(0)), 7);  // CUBE: element sets and surfaces are numbered together
   EXPECT_EQ(result.report.skipped.at("abaqus surfaces of TYPE=NODE"), 1u);
   EXPECT_TRUE(result.report.findings.empty());  // every side goes around its quad
 }
@@ -162,8 +164,8 @@ TEST(Abaqus, ElementSetsOfQuadElementsLabelTheirFaces) {
   EXPECT_EQ(label_of_quad_at(mesh, {0.5, 0, 0.5}), 0);  // element 13 is in no set
   EXPECT_EQ(mesh.hex_label(HexHandle(0)), 3);
   EXPECT_EQ(result.report.skipped.at("abaqus quad elements in no element set"), 1u);
-  const std::map<std::string, int> named{{"element set Bottom", 1}, {"element set Top", 2}, {"element set Volume", 3},
-                                         {"element set Walls", 4}};
+  const std::map<std::string, int> named{{"element set Bottom (quads)", 1}, {"element set Top (quads)", 2},
+                                         {"element set Volume (hexes)", 3}};
   EXPECT_EQ(result.report.named_labels, named);
   ASSERT_EQ(result.report.findings.size(), 1u);  // Bottom and Top are in Walls too
   EXPECT_EQ(result.report.findings[0].code, "abaqus-overlapping-sets");
@@ -206,8 +208,10 @@ TEST(Abaqus, ReadsAnAbaqusCaeModelWithItsInstancePlaced) {
   // assembly's reference point, which is skipped.
   for (std::uint32_t v = 0; v < 8; ++v) EXPECT_EQ(mesh.vertex_label(VertexHandle(v)), corners[v][0] == 0 ? 2 : 1) << v;
   EXPECT_EQ(mesh.hex_label(HexHandle(0)), 1);
-  EXPECT_EQ(label_of_quad_at(mesh, placed(0.5, 0.5, 1)), 1);  // Top: side S2 (the part's z = 1)
-  const std::map<std::string, int> named{{"node set Set-1", 1}, {"node set Fixed", 2}, {"element set Set-1", 1}, {"surface Top", 1}};
+  // Top: side S2 (the part's z = 1), numbered after the element set Set-1.
+  EXPECT_EQ(label_of_quad_at(mesh, placed(0.5, 0.5, 1)), 2);
+  const std::map<std::string, int> named{{"node set Set-1 (vertices)", 1}, {"node set Fixed (vertices)", 2},
+                                         {"element set Set-1 (hexes)", 1}, {"surface Top (quads)", 2}};
   EXPECT_EQ(result.report.named_labels, named);
   EXPECT_EQ(result.report.skipped.at("abaqus nodes at assembly level"), 1u);
   EXPECT_EQ(result.report.skipped.at("abaqus keywords without mesh data"), 7u);
@@ -315,6 +319,88 @@ TEST(Abaqus, BadInputNamesTheLine) {
   std::string unknown_part = cae_model;
   unknown_part.replace(unknown_part.find("part=Block"), 10, "part=Wheel");
   expect_parse_error(read, unknown_part, 24, "*INSTANCE of part 'Wheel'");
+}
+
+
+// ---- corner cases a review found -----------------------------------------------------------------------
+
+const std::string cube = unit_cube_nodes + "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 8\n";
+
+bool has_finding(const ReadResult& result, const std::string& code) {
+  return std::any_of(result.report.findings.begin(), result.report.findings.end(),
+                     [&](const Finding& f) { return f.code == code; });
+}
+
+TEST(Abaqus, AbbreviatedKeywordsParametersAndContinuedKeywordLines) {
+  // Abaqus reads keywords and parameters from their first letters, and a keyword line ending in a comma
+  // goes on on the next line.
+  const ReadResult result = read_abaqus(unit_cube_nodes + "*ELEM, TYPE=C3D8,\n  ELSET=EALL\n1, 1, 2, 3, 4, 5, 6, 7, 8\n"
+                                        "*NSET, NSET=A, GEN\n1, 8, 3\n", "abbreviated.inp");
+  ASSERT_EQ(result.mesh.topology().num_hexes(), 1u);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 1);  // EALL
+  for (std::uint32_t v = 0; v < 8; ++v) EXPECT_EQ(result.mesh.vertex_label(VertexHandle(v)), v % 3 == 0 ? 1 : 0) << v;  // 1, 4, 7
+}
+
+TEST(Abaqus, GenerateRangesAtTheLargestNumbersEnd) {
+  // first + step would wrap past 2^64: the range is counted, not stepped through.
+  const ReadResult result = read_abaqus(cube + "*NSET, NSET=A, GENERATE\n18446744073709551610, 18446744073709551615, 4\n", "wrap.inp");
+  EXPECT_TRUE(has_finding(result, "abaqus-set-member-missing"));
+}
+
+TEST(Abaqus, NodeSetsOfElementSetsAndSetsNamingInstanceSets) {
+  const ReadResult nodes = read_abaqus(cube + "*ELSET, ELSET=E1\n1\n*NSET, NSET=NE1, ELSET=E1\n", "nodes_of.inp");
+  for (std::uint32_t v = 0; v < 8; ++v) EXPECT_EQ(nodes.mesh.vertex_label(VertexHandle(v)), 1) << v;
+  // At assembly level: a set of the same name as a part set is another set, and a set without INSTANCE=
+  // that names an instance's set labels what that set holds.
+  std::string model = cae_model;
+  model.replace(model.find("*Nset, nset=RP\n 1,\n"), 17, "*Nset, nset=Set-1\n 1,\n*Elset, elset=Both\nBlock-1.Set-1\n");
+  const ReadResult result = read_abaqus(model, "cae.inp");
+  for (std::uint32_t v = 0; v < 8; ++v) EXPECT_NE(result.mesh.vertex_label(VertexHandle(v)), 0) << v;  // the part's Set-1
+  EXPECT_EQ(result.report.named_labels.at("element set Both (hexes)"), result.mesh.hex_label(HexHandle(0)));
+}
+
+TEST(Abaqus, QuotedNamesKeepTheirCaseAndSpaces) {
+  const ReadResult result = read_abaqus(cube + "*ELSET, ELSET=\"My Set\"\n1\n*SURFACE, NAME=S\n\"My Set\", S1\n"
+                                        "*NSET, NSET=\"top\"\n5, 6\n*NSET, NSET=\"TOP\"\n7, 8\n", "quoted.inp");
+  EXPECT_EQ(label_of_quad_at(result.mesh, {0.5, 0.5, 0}), result.report.named_labels.at("surface S (quads)"));
+  EXPECT_EQ(result.report.named_labels.at("node set top (vertices)"), 1);
+  EXPECT_EQ(result.report.named_labels.at("node set TOP (vertices)"), 2);
+}
+
+TEST(Abaqus, QuadLabelsOfElementSetsAndSurfacesNeverCollide) {
+  const ReadResult result = read_abaqus(cube + "*ELEMENT, TYPE=S4R, ELSET=Inlet\n2, 1, 4, 3, 2\n*SURFACE, NAME=LABEL_1\n1, S2\n", "collide.inp");
+  EXPECT_EQ(label_of_quad_at(result.mesh, {0.5, 0.5, 1}), 1);
+  EXPECT_EQ(label_of_quad_at(result.mesh, {0.5, 0.5, 0}), 2);
+}
+
+TEST(Abaqus, GmshEntitySetsYieldToItsPhysicalGroups) {
+  // As gmsh writes a physical surface "walls" of two elementary surfaces: each is smaller, yet "walls" wins.
+  const ReadResult result = read_abaqus(cube + "*ELEMENT, TYPE=CPS4, ELSET=Surface1\n11, 1, 4, 3, 2\n"
+                                        "*ELEMENT, TYPE=CPS4, ELSET=Surface2\n12, 5, 6, 7, 8\n*ELSET, ELSET=walls\n11, 12\n", "gmsh.inp");
+  const int walls = result.report.named_labels.at("element set walls (quads)");
+  EXPECT_EQ(label_of_quad_at(result.mesh, {0.5, 0.5, 0}), walls);
+  EXPECT_EQ(label_of_quad_at(result.mesh, {0.5, 0.5, 1}), walls);
+}
+
+TEST(Abaqus, OtherElementsAreOneLineAndOddInputIsNamed) {
+  const ReadResult beams = read_abaqus(cube + "*ELEMENT, TYPE=B31\n2, 1, 2,\n3, 2, 3\n", "beams.inp");
+  EXPECT_EQ(beams.report.skipped.at("abaqus element type B31"), 2u);
+  const ReadResult marked = read_abaqus("\xEF\xBB\xBF" + replace_line(cube, 2, "+1, 0, 0, 0"), "bom.inp");
+  EXPECT_EQ(marked.mesh.topology().num_hexes(), 1u);
+  const ReadResult tets = read_abaqus(unit_cube_nodes + "*ELEMENT, TYPE=C3D4\n1, 1, 2, 3, 5\n", "tets.inp");
+  EXPECT_TRUE(has_finding(tets, "abaqus-no-bricks"));
+  const auto read = [](const std::string& text, const std::string& source, const ReadOptions& options) {
+    return read_abaqus(text, source, options);
+  };
+  expect_parse_error(read, cube + "*SURFACE, NAME=S\n1, S7\n", 13, "S7 is no side");
+  expect_parse_error(read, "*SYSTEM\n10, 0, 0\n" + cube, 1, "*SYSTEM makes or moves nodes");
+  expect_parse_error(read, cube + "*ELGEN, ELSET=ALL\n1, 2, 4, 1\n", 12, "*ELGEN makes or moves");
+  std::string rotated_first = cae_model;
+  rotated_first.replace(rotated_first.find("          10.,           0.,           0.\n"), 42, "");
+  expect_parse_error(read, rotated_first, 25, "a translation (3 numbers) and a rotation (7 numbers)");
+  std::string mesh_in_instance = cae_model;
+  mesh_in_instance.replace(mesh_in_instance.find("*End Instance"), 13, "*Node\n9, 0, 0, 0\n*End Instance");
+  expect_parse_error(read, mesh_in_instance, 27, "*NODE inside *INSTANCE");
 }
 
 }  // namespace

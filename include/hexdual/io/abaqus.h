@@ -9,21 +9,27 @@
 //   type is skipped and counted ("abaqus element type C3D20R"), and so is every keyword that defines no
 //   mesh (*MATERIAL, *STEP...).
 // - Named sets become labels. Element sets (*ELSET, and ELSET= on *ELEMENT) label hexes; node sets
-//   (*NSET, NSET= on *NODE) label vertices; element-based surfaces (*SURFACE, faces S1-S6) and element sets
-//   of 4-node elements label quads. A set that labels nothing (of tets, say) gets no label.
+//   (*NSET, NSET= on *NODE, or the nodes of an element set) label vertices; element-based surfaces
+//   (*SURFACE, sides S1-S6) and element sets of 4-node elements label quads. Names follow Abaqus: case and
+//   blanks do not count unless quoted; "Part-1-1.Set-1" is the part's Set-1; the part's and the assembly's
+//   sets are apart.
 //   - A set named LABEL_n (as hexdual writes them) gives label n.
-//   - Every other set gets the smallest unused positive label of its kind, in file order, and
-//     ReadReport::named_labels says which.
+//   - Every other set that labels something gets the smallest unused positive label, in file order:
+//     element sets and surfaces in one numbering, node sets in another. ReadReport::named_labels gives the
+//     sets whose labels some entity kept, with what they label ("element set STEEL (hexes)").
 //   - An entity in several sets takes the label of the smallest set (a material set rather than an
-//     all-elements set), with a warning.
+//     all-elements set), of equal ones the later, with one warning; gmsh's sets of its elementary entities
+//     (Volume1, Surface2 on *ELEMENT) yield to its physical groups.
 //   - Sets marked INTERNAL (Abaqus/CAE's helpers for surfaces) give no label.
 // - Abaqus/CAE's parts and assemblies: one part with at most one instance, placed by that instance's
-//   translation and rotation. Nodes defined at assembly level (reference points) are skipped. Several parts
-//   or instances and cylindrical or spherical node coordinates are refused with a ParseError that names
-//   the line.
+//   translation and rotation. Nodes and set entries at assembly level (reference points) are skipped.
 // - *INCLUDE, INPUT=file reads that file's lines in its place, and INPUT= on *NODE, *ELEMENT, *NSET and
 //   *ELSET reads their data from that file, through ReadOptions::open_included (read_mesh opens them beside
 //   the file); errors in them name the included file and its line.
+// - Keywords and parameters may be abbreviated (*ELEM, GEN) and keyword lines continued after a comma.
+// - Refused with a ParseError that names the line: several parts or instances, a mesh inside *INSTANCE,
+//   cylindrical or spherical node coordinates, and what makes or moves nodes and elements (*SYSTEM, *NGEN,
+//   *NFILL, *NCOPY, *NMAP, *ELGEN, *ELCOPY, *PARAMETER...).
 //
 // Writing: *NODE, one *ELEMENT of type C3D8, and one LABEL_n set per label: *NSET for vertex labels,
 // *ELSET for hex labels, *SURFACE for quad labels (each face as element and side). Numbers start at 1.
