@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <new>
 
+#include "isolated_read.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
 
@@ -36,6 +37,13 @@ ReadResult load_mesh(const std::filesystem::path& path, const GlobalOptions& opt
   try {
     if (!can_read(format_for_path(path)))
       throw CliError(exit_bad_input, path.string() + ": this format can be written but not read");
+    // HDF5 can crash or hang on a damaged file (isolated_read.h): such files are read in a child process,
+    // given a minute and 5 s per MB.
+    if (is_hdf5_file(path)) {
+      std::error_code error;
+      const auto megabytes = static_cast<long long>(std::filesystem::file_size(path, error) >> 20);
+      return read_mesh_in_child(path, std::chrono::seconds(60 + 5 * (error ? 0 : megabytes)));
+    }
     TerminalProgress progress(options, "reading " + path.filename().string());
     ReadOptions read_options;
     read_options.progress = progress.callback();

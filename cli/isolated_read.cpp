@@ -1,0 +1,173 @@
+#include "isolated_read.h"
+
+#include <fmt/format.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <new>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "hexdual/io/ovm.h"
+
+namespace hexdual::cli {
+
+namespace {
+
+using nlohmann::json;
+
+template <class H>
+json indices(const std::vector<H>& handles) {
+  json out = json::array();
+  for (H h : handles) out.push_back(h.index());
+  return out;
+}
+
+template <class H>
+std::vector<H> handles(const json& indices) {
+  std::vector<H> out;
+  for (const json& i : indices) out.push_back(H(i.get<std::uint32_t>()));
+  return out;
+}
+
+// The child's answer: "M" with the report (JSON), a newline and the mesh (OVM); or "P" (a ParseError:
+// source, line, message as JSON), "E" (another error's message) or "N" (out of memory).
+std::string answer(const std::filesystem::path& path) {
+  try {
+    const ReadResult read = read_mesh(path);
+    json report{{"format", read.report.format}, {"skipped", read.report.skipped}, {"named_labels", read.report.named_labels}};
+    json findings = json::array();
+    for (const Finding& f : read.report.findings)
+      findings.push_back({{"severity", static_cast<int>(f.severity)}, {"code", f.code}, {"message", f.message},
+                          {"vertices", indices(f.vertices)}, {"edges", indices(f.edges)}, {"quads", indices(f.quads)},
+                          {"hexes", indices(f.hexes)}, {"file_elements", f.file_elements}});
+    report["findings"] = findings;
+    std::ostringstream out;
+    out << 'M' << report.dump() << '\n';
+    write_ovm(out, read.mesh);
+    return out.str();
+  } catch (const ParseError& error) {
+    return "P" + json{{"source", error.source()}, {"line", error.line()}, {"message", error.message()}}.dump();
+  } catch (const std::bad_alloc&) {
+    return "N";
+  } catch (const std::exception& error) {
+    return std::string("E") + error.what();
+  }
+}
+
+ReadResult from_answer(const std::string& text, const std::filesystem::path& path) {
+  if (text.empty()) throw std::runtime_error(fmt::format("{}: reading it in a child process gave no answer", path.string()));
+  const char kind = text.front();
+  const std::string rest = text.substr(1);
+  if (kind == 'P') {
+    const json error = json::parse(rest);
+    throw ParseError(error.at("source").get<std::string>(), error.at("line").get<std::size_t>(), error.at("message").get<std::string>());
+  }
+  if (kind == 'N') throw std::bad_alloc();
+  if (kind == 'E') throw std::runtime_error(rest);
+  const std::size_t newline = rest.find('\n');
+  const json report = json::parse(rest.substr(0, newline));
+  ReadResult result = read_ovm(std::string_view(rest).substr(newline + 1), path.string());
+  result.report = ReadReport{};
+  result.report.format = report.at("format").get<std::string>();
+  result.report.skipped = report.at("skipped").get<std::map<std::string, std::size_t>>();
+  result.report.named_labels = report.at("named_labels").get<std::map<std::string, int>>();
+  for (const json& f : report.at("findings")) {
+    Finding finding;
+    finding.severity = static_cast<Severity>(f.at("severity").get<int>());
+    finding.code = f.at("code").get<std::string>();
+    finding.message = f.at("message").get<std::string>();
+    finding.vertices = handles<VertexHandle>(f.at("vertices"));
+    finding.edges = handles<EdgeHandle>(f.at("edges"));
+    finding.quads = handles<QuadHandle>(f.at("quads"));
+    finding.hexes = handles<HexHandle>(f.at("hexes"));
+    finding.file_elements = f.at("file_elements").get<std::vector<std::size_t>>();
+    result.report.findings.push_back(std::move(finding));
+  }
+  return result;
+}
+
+void write_all(int fd, const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+// Everything the child writes, until it closes the pipe or the time is up (then false).
+bool read_all(int fd, std::chrono::steady_clock::time_point deadline, std::string& text) {
+  std::array<char, 1 << 16> buffer{};
+  while (true) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    pollfd watched{fd, POLLIN, 0};
+    const int ready = ::poll(&watched, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) continue;
+    const ssize_t n = ::read(fd, buffer.data(), buffer.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return true;
+    text.append(buffer.data(), static_cast<std::size_t>(n));
+  }
+}
+
+}  // namespace
+
+bool is_hdf5_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  constexpr std::string_view signature("\x89HDF\r\n\x1a\n", 8);
+  for (std::streamoff offset : {0, 512, 1024, 2048}) {
+    std::array<char, 8> head{};
+    in.clear();
+    in.seekg(offset);
+    if (!in.read(head.data(), head.size())) return false;
+    if (std::string_view(head.data(), head.size()) == signature) return true;
+  }
+  return false;
+}
+
+ReadResult read_mesh_in_child(const std::filesystem::path& path, std::chrono::seconds timeout) {
+  std::array<int, 2> pipe_ends{};
+  if (::pipe(pipe_ends.data()) != 0) throw std::runtime_error(fmt::format("{}: cannot make a pipe: {}", path.string(), std::strerror(errno)));
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) {
+    ::close(pipe_ends[0]);
+    ::close(pipe_ends[1]);
+    throw std::runtime_error(fmt::format("{}: cannot start a process to read it: {}", path.string(), std::strerror(errno)));
+  }
+  if (child == 0) {
+    ::close(pipe_ends[0]);
+    write_all(pipe_ends[1], answer(path));
+    ::close(pipe_ends[1]);
+    ::_exit(0);
+  }
+  ::close(pipe_ends[1]);
+  std::string text;
+  const bool finished = read_all(pipe_ends[0], std::chrono::steady_clock::now() + timeout, text);
+  ::close(pipe_ends[0]);
+  if (!finished) ::kill(child, SIGKILL);
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!finished)
+    throw std::runtime_error(fmt::format("{}: reading it did not finish in {} s; the HDF5 library may be stuck on a "
+                                         "damaged file", path.string(), timeout.count()));
+  if (WIFSIGNALED(status))
+    throw std::runtime_error(fmt::format("{}: the HDF5 library crashed reading it ({}): the file is damaged",
+                                         path.string(), strsignal(WTERMSIG(status))));
+  return from_answer(text, path);
+}
+
+}  // namespace hexdual::cli
