@@ -907,7 +907,9 @@ class AbaqusReader {
                                       const std::vector<int>& label, std::uint32_t Member::*field, std::size_t count,
                                       const char* what) {
     std::vector<int> labels;
+    std::vector<std::size_t> giver;  // by entity: the source whose label it has
     std::vector<char> in_several;
+    std::string example;
     for (std::size_t s : priority_order(sources)) {
       if (s >= members.size()) continue;  // a surface
       for (const Member& m : members[s]) {
@@ -915,22 +917,28 @@ class AbaqusReader {
         if (i == TagMap::none) continue;
         if (labels.empty()) {
           labels.assign(count, 0);
+          giver.assign(count, 0);
           in_several.assign(count, 0);
         }
-        if (labels[i] != 0 && labels[i] != label[s]) in_several[i] = 1;
+        if (labels[i] != 0 && labels[i] != label[s]) {
+          in_several[i] = 1;
+          if (example.empty()) example = fmt::format("{} and {}", sources[giver[i]].name, sources[s].name);
+        }
         labels[i] = label[s];
+        giver[i] = s;
       }
     }
-    warn_overlap(what, in_several);
+    warn_overlap(what, in_several, example);
     return labels;
   }
 
-  void warn_overlap(const char* what, const std::vector<char>& in_several) {
+  // `example`: "A and B", two of the sets an entity is in.
+  void warn_overlap(const char* what, const std::vector<char>& in_several, const std::string& example) {
     const auto count = std::count(in_several.begin(), in_several.end(), 1);
     if (count > 0)
-      warn("abaqus-overlapping-sets", fmt::format("{} {} are in several labelled sets; each kept the label of its "
-                                                  "smallest set (of equal ones the later; gmsh's entity sets yield to "
-                                                  "its physical groups)", count, what));
+      warn("abaqus-overlapping-sets", fmt::format("{} {} are in several labelled sets (one is in {}); each kept the "
+                                                  "label of its smallest set (of equal ones the later; gmsh's entity "
+                                                  "sets yield to its physical groups)", count, what, example));
   }
 
   // A face a surface gives: its corners, and the element it is a side of.
@@ -988,6 +996,8 @@ class AbaqusReader {
     });
     std::map<std::array<std::uint32_t, 4>, std::size_t> position;  // by sorted corners
     std::vector<char> in_several;
+    std::vector<std::size_t> giver;  // by face: the source whose label it has
+    std::string example;
     for (std::size_t i : by_rank) {
       const FaceCandidate& c = candidates[i];
       std::array<std::uint32_t, 4> key = c.corners;
@@ -998,12 +1008,15 @@ class AbaqusReader {
         source.face_labels.push_back(label[c.source]);
         source.face_numbers.push_back(c.element);
         in_several.push_back(0);
+        giver.push_back(c.source);
       } else if (source.face_labels[it->second] != label[c.source]) {
         in_several[it->second] = 1;
+        if (example.empty()) example = fmt::format("{} and {}", sources[giver[it->second]].name, sources[c.source].name);
         source.face_labels[it->second] = label[c.source];
+        giver[it->second] = c.source;
       }
     }
-    warn_overlap("faces", in_several);
+    warn_overlap("faces", in_several, example);
     source.face_element = "element";
   }
 

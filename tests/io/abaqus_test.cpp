@@ -118,9 +118,12 @@ TEST(Abaqus, NamedSetsBecomeLabelsAndTheSmallestSetWins) {
   const std::map<std::string, int> named{{"node set ALLNODES (vertices)", 1}, {"node set BOTTOM (vertices)", 2},
                                          {"element set Left (hexes)", 1}};
   EXPECT_EQ(result.report.named_labels, named);
-  bool overlap_reported = false;
-  for (const Finding& f : result.report.findings) overlap_reported |= f.code == "abaqus-overlapping-sets";
-  EXPECT_TRUE(overlap_reported);
+  std::vector<std::string> overlaps;  // the start of each overlap warning
+  for (const Finding& f : result.report.findings)
+    if (f.code == "abaqus-overlapping-sets") overlaps.push_back(f.message.substr(0, f.message.find(';')));
+  const std::vector<std::string> expected{"2 hexes are in several labelled sets (one is in EALL and BOTH)",
+                                          "6 vertices are in several labelled sets (one is in ALLNODES and BOTTOM)"};
+  EXPECT_EQ(overlaps, expected);
 }
 
 // A unit cube with one surface per side: by Abaqus's face table S1 = nodes 1-2-3-4 (z = 0), S2 = 5-8-7-6
