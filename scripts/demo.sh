@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on bundled examples: installs what is missing, builds, then
-#   1. generates a grid, reports on it, validates it and converts it (VTU for ParaView, OVM);
+#   1. generates a grid, reports on it, validates it and converts it (VTU for ParaView, OVM, Abaqus with its
+#      sides as surfaces);
 #   2. generates both sides of each of Bern et al.'s six flips from the 4-cube;
 #   3. composes the (3,0)-(0,3) flip from dual operations (AP then FS, the paper's section 3.2), checks the
 #      result against the 7-hex side from the 4-cube, and undoes a face shrink;
@@ -29,6 +30,8 @@ run info "$out/grid.mesh"
 run validate "$out/grid.mesh"
 run convert "$out/grid.mesh" "$out/grid.vtu"
 run convert "$out/grid.mesh" "$out/grid.ovm"
+run generate grid 4 3 2 --label-sides -o "$out/grid_sides.mesh"
+run convert "$out/grid_sides.mesh" "$out/grid_sides.inp"   # Abaqus: the sides as *SURFACE LABEL_1..6
 
 echo "== 2. both sides of Bern's six flips"
 for side in 30 03 20 02 10 01 21 12 11a 11b 00a 00b; do
