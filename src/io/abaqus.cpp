@@ -216,13 +216,15 @@ class SetTable {
   }
   /// The set `name` names from `space`: "Part-1-1.Set-1" is the part's Set-1; a plain name is looked up in
   /// `space`, then in the other namespace. nullptr when there is none.
-  [[nodiscard]] const Set* find(std::string_view name, Namespace space) const {
+  [[nodiscard]] const Set* find(std::string_view name, Namespace space, bool only_in_space = false) const {
     name = trim(name);
+    if (name.empty()) return nullptr;
     const std::size_t dot = name.front() == '"' ? std::string_view::npos : name.rfind('.');
     if (dot != std::string_view::npos) return find_key({Namespace::part, name_key(name.substr(dot + 1))});
     const std::string key = name_key(name);
     const Set* found = find_key({space, key});
-    return found ? found : find_key({space == Namespace::part ? Namespace::assembly : Namespace::part, key});
+    if (found || only_in_space) return found;
+    return find_key({space == Namespace::part ? Namespace::assembly : Namespace::part, key});
   }
   [[nodiscard]] const std::vector<Set>& sets() const { return sets_; }
   [[nodiscard]] std::vector<Set>& sets() { return sets_; }
@@ -301,6 +303,7 @@ class AbaqusReader {
       if (t.pos >= t.text.size()) {
         if (open_.size() == 1) return std::nullopt;
         open_.pop_back();
+        included_.pop_back();  // nothing points into it any more: names and keywords are copies
         continue;
       }
       const std::size_t newline = std::min(t.text.find('\n', t.pos), t.text.size());
@@ -313,12 +316,9 @@ class AbaqusReader {
       }
       if (line.empty() || line.starts_with("**")) continue;
       const std::size_t place = (t.file << file_shift) | t.line;
-      if (line.front() == '*' && line.size() > 1 && (line[1] == 'I' || line[1] == 'i')) {
-        const Keyword keyword = parse_keyword(line, place);
-        if (keyword.name == "INCLUDE") {
-          open_input(keyword);
-          continue;
-        }
+      if (line.front() == '*' && parse_keyword(line, place).name == "INCLUDE") {
+        open_input(keyword_at(line, place));
+        continue;
       }
       return std::pair{line, place};
     }
@@ -332,15 +332,19 @@ class AbaqusReader {
       fail(k.line, fmt::format("*{}, INPUT={}: the file is not followed here; read this file from disk (hexdual's "
                                "commands do), or put the text of that one in it", k.name, printable(*input)));
     if (open_.size() > 16) fail(k.line, "*INCLUDE nested more than 16 deep: does a file include itself?");
+    // A few files including each other ten times over would open billions of files.
+    if (++opened_ > 1000) fail(k.line, "more than 1000 files opened by *INCLUDE and INPUT=: do the files include each other?");
+    const std::string name(unquoted(*input));
     try {
-      included_.push_back(options_.open_included(*input));
+      included_.push_back(options_.open_included(name));
     } catch (const std::exception& error) {
-      fail(k.line, fmt::format("*{}, INPUT={}: {}", k.name, printable(*input), error.what()));
+      fail(k.line, fmt::format("*{}, INPUT={}: {}", k.name, printable(name), error.what()));
     }
-    sources_.push_back(*input);
+    sources_.push_back(name);
     total_bytes_ += included_.back().size();
     entries_left_ += 8 * std::uint64_t{included_.back().size()};
     open_.push_back({included_.back(), sources_.size() - 1});
+    if (included_.back().starts_with("\xEF\xBB\xBF")) open_.back().pos = 3;  // a UTF-8 byte order mark
   }
 
   // The data lines after a keyword, each passed to `take(line, at)`, up to the next keyword.
@@ -628,7 +632,15 @@ class AbaqusReader {
           else ++report_.skipped["abaqus set entries at assembly level"];
           continue;
         }
-        const NamedSet* other = table.find(field, space);
+        // "Part-1-1.3": entity 3 of the (one) instance.
+        if (const std::size_t dot = field.rfind('.'); dot != std::string_view::npos && dot + 1 < field.size() &&
+            std::all_of(field.begin() + static_cast<std::ptrdiff_t>(dot) + 1, field.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+          set.members.push_back(positive_integer(field.substr(dot + 1), at, "number"));
+          continue;
+        }
+        // With INSTANCE=, a name is the instance's (the part's) set.
+        const bool of_instance = k.find("INSTANCE") != nullptr;
+        const NamedSet* other = table.find(field, of_instance ? Namespace::part : space, of_instance);
         if (other == nullptr) fail(at, fmt::format("'{}' is no {} defined before this line", printable(field), kind));
         spend(other->members.size(), at);
         const std::vector<std::uint64_t> copy = other->members;  // `other` may be `set`
@@ -658,6 +670,7 @@ class AbaqusReader {
         ++report_.skipped["abaqus surface lines without a brick side S1-S6"];
         return;
       }
+      if (f[0].empty()) fail(at, "a surface line names an element or an element set first");
       SurfaceEntry entry;
       entry.side = side[1] - '1';
       entry.line = at;
@@ -710,14 +723,12 @@ class AbaqusReader {
       sources.push_back(source_of(element_sets_.sets()[s], element_members[s].size()));
     for (std::size_t s = 0; s < surfaces_.sets().size(); ++s)
       sources.push_back(source_of(surfaces_.sets()[s], surface_faces[s].size()));
-    const std::vector<int> element_labels = number_in_order(sources);
     std::vector<LabelSource> node_sources;
     for (std::size_t s = 0; s < node_sets_.sets().size(); ++s)
       node_sources.push_back(source_of(node_sets_.sets()[s], node_members[s].size()));
-    const std::vector<int> node_labels = number_in_order(node_sources);
-
-    source.hex_labels = labels_by_priority(element_members, sources, element_labels, &Member::hex, source.hexes.size(), "hexes");
-    source.point_labels = labels_by_priority(node_members, node_sources, node_labels, &Member::hex, source.points.size(), "vertices");
+    // First each entity gets the source that wins it (as its index + 1), then the winners are numbered.
+    source.hex_labels = labels_by_priority(element_members, sources, &Member::hex, source.hexes.size(), "hexes");
+    source.point_labels = labels_by_priority(node_members, node_sources, &Member::hex, source.points.size(), "vertices");
     std::vector<FaceCandidate> faces;
     std::vector<char> quad_used(quads.size(), 0);
     for (std::size_t s = 0; s < element_members.size(); ++s)
@@ -731,10 +742,13 @@ class AbaqusReader {
       for (const FaceOf& f : surface_faces[s]) faces.push_back({first_surface + s, f.corners, f.element});
     const auto unused = static_cast<std::size_t>(std::count(quad_used.begin(), quad_used.end(), 0));
     if (unused > 0) report_.skipped["abaqus quad elements in no element set"] += unused;
-    give_face_labels(faces, sources, element_labels, source);
-    name_labels(source, sources, element_labels, node_sources, node_labels);
+    give_face_labels(faces, sources, source);
+    const std::vector<int> element_labels = number_winners(sources, {&source.hex_labels, &source.face_labels});
+    const std::vector<int> node_labels = number_winners(node_sources, {&source.point_labels});
     report_.format = "abaqus";
-    return detail::build_read_result(std::move(source), std::move(report_));
+    ReadResult result = detail::build_read_result(std::move(source), std::move(report_));
+    name_labels(result, sources, element_labels, node_sources, node_labels);
+    return result;
   }
 
   template <std::size_t N>
@@ -851,6 +865,7 @@ class AbaqusReader {
       if (set.nodes_of_elements.empty()) continue;
       const NamedSet* elements = element_sets_.find(set.nodes_of_elements, set.space);
       if (elements == nullptr) fail(set.line, fmt::format("'{}' is no element set", printable(set.nodes_of_elements)));
+      spend(8 * std::uint64_t{elements->members.size()}, set.line);
       for (std::uint64_t n : elements->members) {
         const std::uint32_t e = element_index.find(n);
         if (e == TagMap::none) continue;
@@ -890,6 +905,22 @@ class AbaqusReader {
     return label;
   }
 
+  // Numbers the sources that won some entity (in `winners`' arrays each entity has its winner's index + 1)
+  // and puts the numbers in those arrays; returns each source's number (0: it won nothing).
+  static std::vector<int> number_winners(std::vector<LabelSource> sources, std::initializer_list<std::vector<int>*> winners) {
+    std::vector<char> won(sources.size(), 0);
+    for (const std::vector<int>* labels : winners)
+      for (int l : *labels)
+        if (l > 0) won[static_cast<std::size_t>(l - 1)] = 1;
+    for (std::size_t s = 0; s < sources.size(); ++s)
+      if (!won[s]) sources[s].size = 0;
+    const std::vector<int> number = number_in_order(sources);
+    for (std::vector<int>* labels : winners)
+      for (int& l : *labels)
+        if (l > 0) l = number[static_cast<std::size_t>(l - 1)];
+    return number;
+  }
+
   // n for a name LABEL_n (any case), as hexdual writes its sets.
   static std::optional<int> label_in_name(const std::string& name) {
     const std::string upper_name = upper(name);
@@ -904,8 +935,7 @@ class AbaqusReader {
   // A label per entity (`field` of each member: its hex or vertex), the one of the source last in priority;
   // empty when no set labels any.
   std::vector<int> labels_by_priority(const std::vector<std::vector<Member>>& members, const std::vector<LabelSource>& sources,
-                                      const std::vector<int>& label, std::uint32_t Member::*field, std::size_t count,
-                                      const char* what) {
+                                      std::uint32_t Member::*field, std::size_t count, const char* what) {
     std::vector<int> labels;
     std::vector<std::size_t> giver;  // by entity: the source whose label it has
     std::vector<char> in_several;
@@ -920,11 +950,11 @@ class AbaqusReader {
           giver.assign(count, 0);
           in_several.assign(count, 0);
         }
-        if (labels[i] != 0 && labels[i] != label[s]) {
+        if (labels[i] != 0 && !sources[giver[i]].yields) {
           in_several[i] = 1;
           if (example.empty()) example = fmt::format("{} and {}", sources[giver[i]].name, sources[s].name);
         }
-        labels[i] = label[s];
+        labels[i] = static_cast<int>(s) + 1;
         giver[i] = s;
       }
     }
@@ -985,7 +1015,7 @@ class AbaqusReader {
 
   // Gives each face one label, the one of its source last in priority, and lists the faces for the builder.
   void give_face_labels(const std::vector<FaceCandidate>& candidates, const std::vector<LabelSource>& sources,
-                        const std::vector<int>& label, HexMeshSource& source) {
+                        HexMeshSource& source) {
     std::vector<std::size_t> rank(sources.size());
     const std::vector<std::size_t> order = priority_order(sources);
     for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = i;
@@ -1003,16 +1033,19 @@ class AbaqusReader {
       std::array<std::uint32_t, 4> key = c.corners;
       std::sort(key.begin(), key.end());
       const auto [it, fresh] = position.try_emplace(key, source.faces.size());
+      const int label = static_cast<int>(c.source) + 1;
       if (fresh) {
         source.faces.push_back(c.corners);
-        source.face_labels.push_back(label[c.source]);
+        source.face_labels.push_back(label);
         source.face_numbers.push_back(c.element);
         in_several.push_back(0);
         giver.push_back(c.source);
-      } else if (source.face_labels[it->second] != label[c.source]) {
-        in_several[it->second] = 1;
-        if (example.empty()) example = fmt::format("{} and {}", sources[giver[it->second]].name, sources[c.source].name);
-        source.face_labels[it->second] = label[c.source];
+      } else if (giver[it->second] != c.source) {
+        if (!sources[giver[it->second]].yields) {
+          in_several[it->second] = 1;
+          if (example.empty()) example = fmt::format("{} and {}", sources[giver[it->second]].name, sources[c.source].name);
+        }
+        source.face_labels[it->second] = label;
         giver[it->second] = c.source;
       }
     }
@@ -1020,28 +1053,29 @@ class AbaqusReader {
     source.face_element = "element";
   }
 
-  // named_labels: each named source whose label some entity kept, with what it labels.
-  void name_labels(const HexMeshSource& source, const std::vector<LabelSource>& sources, const std::vector<int>& labels,
-                   const std::vector<LabelSource>& node_sources, const std::vector<int>& node_labels) {
-    const std::set<int> on_hexes(source.hex_labels.begin(), source.hex_labels.end());
-    const std::set<int> on_quads(source.face_labels.begin(), source.face_labels.end());
-    const std::set<int> on_vertices(source.point_labels.begin(), source.point_labels.end());
-    const auto name = [&](const LabelSource& s, int label, std::vector<std::string> targets) {
+  // named_labels: each named source whose label some entity of the built mesh kept, with what it labels.
+  void name_labels(ReadResult& result, const std::vector<LabelSource>& sources, const std::vector<int>& labels,
+                   const std::vector<LabelSource>& node_sources, const std::vector<int>& node_labels) const {
+    const HexMesh& mesh = result.mesh;
+    std::set<int> on_hexes, on_quads, on_vertices;
+    for (HexHandle h : mesh.topology().hexes()) on_hexes.insert(mesh.hex_label(h));
+    for (QuadHandle q : mesh.topology().quads()) on_quads.insert(mesh.quad_label(q));
+    for (VertexHandle v : mesh.topology().vertices()) on_vertices.insert(mesh.vertex_label(v));
+    const auto name = [&](const LabelSource& s, int label, const std::vector<std::string>& targets) {
       if (label == 0 || label_in_name(s.name) || targets.empty()) return;
       std::string what;
       for (const std::string& t : targets) what += (what.empty() ? "" : ", ") + t;
-      report_.named_labels[fmt::format("{} {} ({})", s.kind, s.name, what)] = label;
+      result.report.named_labels[fmt::format("{} {} ({})", s.kind, s.name, what)] = label;
     };
     for (std::size_t s = 0; s < sources.size(); ++s) {
       std::vector<std::string> targets;
-      if (on_hexes.count(labels[s]) != 0 && sources[s].kind == "element set") targets.emplace_back("hexes");
+      if (sources[s].kind == "element set" && on_hexes.count(labels[s]) != 0) targets.emplace_back("hexes");
       if (on_quads.count(labels[s]) != 0) targets.emplace_back("quads");
       name(sources[s], labels[s], targets);
     }
     for (std::size_t s = 0; s < node_sources.size(); ++s)
-      name(node_sources[s], node_labels[s], on_vertices.count(node_labels[s]) != 0 ? std::vector<std::string>{"vertices"} : std::vector<std::string>{});
+      if (on_vertices.count(node_labels[s]) != 0) name(node_sources[s], node_labels[s], {"vertices"});
   }
-
 
   void warn(const char* code, std::string message) {
     Finding finding;
@@ -1064,6 +1098,7 @@ class AbaqusReader {
   std::list<std::string> included_;  // the included files' texts (a list: views into them stay valid)
   std::vector<std::string> sources_;  // by file: its name in messages
   std::size_t total_bytes_ = text_.size();
+  std::size_t opened_ = 0;  // files opened by *INCLUDE and INPUT=
   std::size_t progress_step_;
   std::size_t reported_ = 0;  // position at the last progress report
   std::uint64_t entries_left_ = 8 * std::uint64_t{text_.size()} + 4096;  // see spend()

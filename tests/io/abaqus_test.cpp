@@ -58,6 +58,9 @@ const std::string two_bricks =
 const std::string unit_cube_nodes =
     "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 1, 1, 0\n4, 0, 1, 0\n5, 0, 0, 1\n6, 1, 0, 1\n7, 1, 1, 1\n8, 0, 1, 1\n";
 
+// The unit cube as one C3D8 brick (11 lines).
+const std::string cube = unit_cube_nodes + "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 8\n";
+
 std::vector<Vec3> corner_positions(const HexMesh& mesh, HexHandle h) {
   std::vector<Vec3> corners;
   for (VertexHandle v : mesh.topology().hex_vertices(h)) corners.push_back(mesh.position(v));
@@ -260,6 +263,21 @@ TEST(Abaqus, IncludedFilesAreReadInPlace) {
   expect_error("*NODE\n*INCLUDE, INPUT=missing.inp\n", "main.inp", 2, "*INCLUDE, INPUT=missing.inp: cannot open 'missing.inp'");
   expect_error("*NODE\n*INCLUDE, INPUT=itself.inp\n", "itself.inp", 1, "nested more than 16 deep");
   expect_error("*NODE\n*INCLUDE\n", "main.inp", 2, "*INCLUDE without INPUT=");
+  // Nine small files each including the next ten times would open a billion files.
+  for (int i = 1; i <= 8; ++i) {
+    std::string text;
+    for (int j = 0; j < 10; ++j) text += fmt::format("*INCLUDE, INPUT=f{}.inp\n", i + 1);
+    files[fmt::format("f{}.inp", i)] = text;
+  }
+  files["f9.inp"] = "** leaf\n";
+  expect_error(cube + "*INCLUDE, INPUT=f1.inp\n", "f8.inp", 6, "more than 1000 files opened");
+  // A byte order mark, a continued or blank-spaced *INCLUDE line, a quoted name.
+  files["sets.inp"] = "\xEF\xBB\xBF*ELSET, ELSET=STEEL\n1\n";
+  files["with space.inp"] = "*NSET, NSET=ONE\n1\n";
+  const ReadResult more = read_abaqus(cube + "*MATERIAL, NAME=M\n*INCLUDE,\n INPUT=sets.inp\n* include, input=\"with space.inp\"\n",
+                                      "main.inp", options);
+  EXPECT_EQ(more.mesh.hex_label(HexHandle(0)), 1);
+  EXPECT_EQ(more.mesh.vertex_label(VertexHandle(0)), 1);
 }
 
 TEST(Abaqus, RoundTripKeepsPointsHexesAndAllLabels) {
@@ -327,8 +345,6 @@ TEST(Abaqus, BadInputNamesTheLine) {
 
 // ---- corner cases a review found -----------------------------------------------------------------------
 
-const std::string cube = unit_cube_nodes + "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 8\n";
-
 bool has_finding(const ReadResult& result, const std::string& code) {
   return std::any_of(result.report.findings.begin(), result.report.findings.end(),
                      [&](const Finding& f) { return f.code == code; });
@@ -353,13 +369,22 @@ TEST(Abaqus, GenerateRangesAtTheLargestNumbersEnd) {
 TEST(Abaqus, NodeSetsOfElementSetsAndSetsNamingInstanceSets) {
   const ReadResult nodes = read_abaqus(cube + "*ELSET, ELSET=E1\n1\n*NSET, NSET=NE1, ELSET=E1\n", "nodes_of.inp");
   for (std::uint32_t v = 0; v < 8; ++v) EXPECT_EQ(nodes.mesh.vertex_label(VertexHandle(v)), 1) << v;
+  // Node sets of a large element set count against the entries a file of its size may hold.
+  std::string many = cube + "*ELSET, ELSET=ALL, GENERATE\n1, 300\n";  // lines 12-13
+  for (int i = 0; i < 20; ++i) many += fmt::format("*NSET, NSET=N{}, ELSET=ALL\n", i);
+  const auto read = [](const std::string& text, const std::string& source, const ReadOptions& options) {
+    return read_abaqus(text, source, options);
+  };
+  expect_parse_error(read, many, 17, "more entries than a file of this size can mean");  // the 4th
   // At assembly level: a set of the same name as a part set is another set, and a set without INSTANCE=
   // that names an instance's set labels what that set holds.
   std::string model = cae_model;
-  model.replace(model.find("*Nset, nset=RP\n 1,\n"), 17, "*Nset, nset=Set-1\n 1,\n*Elset, elset=Both\nBlock-1.Set-1\n");
+  model.replace(model.find("*Nset, nset=RP\n 1,\n"), 17,
+                "*Nset, nset=Set-1\n 1,\n*Elset, elset=Both\nBlock-1.Set-1\n*Nset, nset=Corner\nBlock-1.7\n");
   const ReadResult result = read_abaqus(model, "cae.inp");
   for (std::uint32_t v = 0; v < 8; ++v) EXPECT_NE(result.mesh.vertex_label(VertexHandle(v)), 0) << v;  // the part's Set-1
   EXPECT_EQ(result.report.named_labels.at("element set Both (hexes)"), result.mesh.hex_label(HexHandle(0)));
+  EXPECT_EQ(result.mesh.vertex_label(VertexHandle(6)), result.report.named_labels.at("node set Corner (vertices)"));
 }
 
 TEST(Abaqus, QuotedNamesKeepTheirCaseAndSpaces) {
@@ -381,8 +406,10 @@ TEST(Abaqus, GmshEntitySetsYieldToItsPhysicalGroups) {
   const ReadResult result = read_abaqus(cube + "*ELEMENT, TYPE=CPS4, ELSET=Surface1\n11, 1, 4, 3, 2\n"
                                         "*ELEMENT, TYPE=CPS4, ELSET=Surface2\n12, 5, 6, 7, 8\n*ELSET, ELSET=walls\n11, 12\n", "gmsh.inp");
   const int walls = result.report.named_labels.at("element set walls (quads)");
+  EXPECT_EQ(walls, 1);  // the entity sets keep nothing and get no number
   EXPECT_EQ(label_of_quad_at(result.mesh, {0.5, 0.5, 0}), walls);
   EXPECT_EQ(label_of_quad_at(result.mesh, {0.5, 0.5, 1}), walls);
+  EXPECT_FALSE(has_finding(result, "abaqus-overlapping-sets"));  // yielding is no overlap
 }
 
 TEST(Abaqus, OtherElementsAreOneLineAndOddInputIsNamed) {
@@ -396,6 +423,12 @@ TEST(Abaqus, OtherElementsAreOneLineAndOddInputIsNamed) {
     return read_abaqus(text, source, options);
   };
   expect_parse_error(read, cube + "*SURFACE, NAME=S\n1, S7\n", 13, "S7 is no side");
+  expect_parse_error(read, cube + "*SURFACE, NAME=S\n, S1\n", 13, "names an element or an element set first");
+  // A quad element that is no face of a brick: its label is dropped, and so is its name.
+  const ReadResult far = read_abaqus(replace_line(cube, 9, "8, 0, 1, 1\n9, 5, 5, 5\n10, 6, 5, 5\n11, 6, 6, 5\n12, 5, 6, 5") +
+                                     "*ELEMENT, TYPE=S4R, ELSET=FAR\n2, 9, 10, 11, 12\n", "far.inp");
+  EXPECT_TRUE(far.report.named_labels.empty());
+  EXPECT_TRUE(has_finding(far, "face-not-on-mesh"));
   expect_parse_error(read, "*SYSTEM\n10, 0, 0\n" + cube, 1, "*SYSTEM makes or moves nodes");
   expect_parse_error(read, cube + "*ELGEN, ELSET=ALL\n1, 2, 4, 1\n", 12, "*ELGEN makes or moves");
   std::string rotated_first = cae_model;

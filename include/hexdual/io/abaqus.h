@@ -25,7 +25,8 @@
 //   translation and rotation. Nodes and set entries at assembly level (reference points) are skipped.
 // - *INCLUDE, INPUT=file reads that file's lines in its place, and INPUT= on *NODE, *ELEMENT, *NSET and
 //   *ELSET reads their data from that file, through ReadOptions::open_included (read_mesh opens them beside
-//   the file); errors in them name the included file and its line.
+//   the file read, as Abaqus does from its job's folder, included files' includes too); errors in them name
+//   the included file and its line. At most 16 deep and 1000 files.
 // - Keywords and parameters may be abbreviated (*ELEM, GEN) and keyword lines continued after a comma.
 // - Refused with a ParseError that names the line: several parts or instances, a mesh inside *INSTANCE,
 //   cylindrical or spherical node coordinates, and what makes or moves nodes and elements (*SYSTEM, *NGEN,
