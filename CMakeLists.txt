@@ -26,6 +26,9 @@ find_package(CLI11 REQUIRED)
 find_package(tsl-ordered-map REQUIRED)
 # LBFGS++ (Debian's liblbfgspp-dev) is header-only and ships no CMake package.
 find_path(LBFGSPP_INCLUDE_DIR LBFGS.h PATH_SUFFIXES include REQUIRED)
+# netCDF (Debian's libnetcdf-dev) reads and writes Exodus II files; it ships a pkg-config file.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
 
 # The library: one folder per layer; each layer includes only the layers listed before it.
 set(HEXDUAL_LAYERS topology mesh geometry io validate generate dual ops flip search)
@@ -50,7 +53,7 @@ add_library(hexdual_lib ${HEXDUAL_SOURCES})
 target_include_directories(hexdual_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(hexdual_lib PROPERTIES OUTPUT_NAME hexdual)
 target_include_directories(hexdual_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hexdual_lib PUBLIC Eigen3::Eigen PRIVATE fmt::fmt tsl::ordered_map)
+target_link_libraries(hexdual_lib PUBLIC Eigen3::Eigen PRIVATE fmt::fmt tsl::ordered_map PkgConfig::NETCDF)
 target_include_directories(hexdual_lib SYSTEM PRIVATE ${LBFGSPP_INCLUDE_DIR})
 target_compile_options(hexdual_lib PRIVATE -Wall -Wextra -Wpedantic)
 

@@ -7,7 +7,7 @@ list(FILTER HEXDUAL_TEST_SOURCES EXCLUDE REGEX "/alloc_failure/")
 add_executable(hexdual_tests ${HEXDUAL_TEST_SOURCES} test_support.cpp)
 # src/ too: some tests check internal pieces (e.g. io/text_cursor.h).
 target_include_directories(hexdual_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(hexdual_tests PRIVATE hexdual_lib GTest::gtest_main)
+target_link_libraries(hexdual_tests PRIVATE hexdual_lib GTest::gtest_main PkgConfig::NETCDF)  # netCDF: hand-built Exodus files
 target_compile_definitions(hexdual_tests PRIVATE
   HEXDUAL_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
   HEXDUAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -14,6 +14,7 @@
 #include <system_error>
 #include <unistd.h>
 
+#include "hexdual/io/exodus.h"
 #include "hexdual/io/gmsh.h"
 #include "hexdual/io/medit.h"
 #include "hexdual/io/ovm.h"
@@ -44,6 +45,7 @@ const char* format_name(MeshFormat format) {
     case MeshFormat::vtu: return "VTU .vtu";
     case MeshFormat::gmsh: return "Gmsh .msh";
     case MeshFormat::ovm: return "OpenVolumeMesh .ovm";
+    case MeshFormat::exodus: return "Exodus II .exo";
   }
   return "?";
 }
@@ -178,8 +180,10 @@ MeshFormat format_for_path(const std::filesystem::path& path) {
   if (ext == ".vtu") return MeshFormat::vtu;
   if (ext == ".msh") return MeshFormat::gmsh;
   if (ext == ".ovm") return MeshFormat::ovm;
+  if (ext == ".exo" || ext == ".e" || ext == ".ex2" || ext == ".g") return MeshFormat::exodus;
   throw std::invalid_argument(fmt::format(
-      "'{}': unknown mesh file extension '{}' (hexdual reads .mesh, .vtk, .msh and .ovm, and writes these and .vtu)",
+      "'{}': unknown mesh file extension '{}' (hexdual reads .mesh, .vtk, .msh, .ovm and Exodus II .exo .e .ex2 .g, "
+      "and writes these and .vtu)",
       path.string(), ext));
 }
 
@@ -196,6 +200,7 @@ ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& optio
     case MeshFormat::vtk: return read_vtk(text, source, options);
     case MeshFormat::gmsh: return read_gmsh(text, source, options);
     case MeshFormat::ovm: return read_ovm(text, source, options);
+    case MeshFormat::exodus: return read_exodus(text, source, options);
     case MeshFormat::vtu: break;
   }
   throw std::logic_error("read_mesh: unhandled format");
@@ -207,6 +212,7 @@ void write_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Wr
     write_atomically(path, [&](std::ostream& out) { write_ovm(out, mesh, options); });
     return;
   }
+  if (format == MeshFormat::exodus) return write_exodus(path, mesh, options);  // refuses before any file is made
   // Refuse before the file is touched.
   const HexMeshSource lists = detail::export_vertex_lists(mesh, format_name(format));
   write_atomically(path, [&](std::ostream& out) {
@@ -215,7 +221,7 @@ void write_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Wr
       case MeshFormat::vtk: detail::write_vtk_lists(out, lists, options); break;
       case MeshFormat::vtu: detail::write_vtu_lists(out, lists, options); break;
       case MeshFormat::gmsh: detail::write_gmsh_lists(out, lists, options); break;
-      case MeshFormat::ovm: break;
+      case MeshFormat::ovm: case MeshFormat::exodus: break;
     }
   });
 }
@@ -230,6 +236,23 @@ std::vector<std::string> representable_as_vertex_lists(const HexMesh& mesh) {
 }
 
 namespace detail {
+
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(const std::filesystem::path&)>& write) {
+  if (std::filesystem::is_directory(path))
+    throw std::runtime_error(fmt::format("cannot write '{}': it is a folder", path.string()));
+  const std::filesystem::path temp = temporary_beside(path);
+  try {
+    write(temp);
+    std::error_code renamed;
+    std::filesystem::rename(temp, path, renamed);
+    if (renamed) throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), renamed.message()));
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw;
+  }
+}
 
 HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_name) {
   const std::vector<std::string> problems = representable_as_vertex_lists(mesh);

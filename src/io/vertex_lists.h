@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -26,6 +28,14 @@ void write_medit_lists(std::ostream& out, const HexMeshSource& lists, const Writ
 void write_vtk_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
 void write_vtu_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
 void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
+/// Writes an Exodus II file at `path` (netCDF writes files, not streams); `target_name` names it in errors.
+void write_exodus_lists(const std::filesystem::path& path, const std::filesystem::path& target_name,
+                        const HexMeshSource& lists, const WriteOptions& options);
+
+/// Runs `write(temporary)` for a fresh name beside `path`, then renames it to `path`; on failure nothing is
+/// left behind. For writers that make files themselves (netCDF) rather than fill a stream.
+void write_file_atomically(const std::filesystem::path& path,
+                           const std::function<void(const std::filesystem::path&)>& write);
 
 /// Writes and clears the buffer once it has grown past `threshold` bytes (0: always).
 inline void flush_buffer(std::ostream& out, fmt::memory_buffer& buffer, std::size_t threshold = 0) {

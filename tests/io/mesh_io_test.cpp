@@ -36,6 +36,8 @@ TEST(MeshIo, FormatForPath) {
   EXPECT_EQ(format_for_path("b.vtu"), MeshFormat::vtu);
   EXPECT_EQ(format_for_path("b.msh"), MeshFormat::gmsh);
   EXPECT_EQ(format_for_path("b.ovm"), MeshFormat::ovm);
+  for (const char* name : {"b.exo", "b.E", "b.ex2", "b.g"}) EXPECT_EQ(format_for_path(name), MeshFormat::exodus) << name;
+  EXPECT_TRUE(can_read(MeshFormat::exodus));
   EXPECT_THROW((void)format_for_path("b.stl"), std::invalid_argument);
   EXPECT_THROW((void)format_for_path("noextension"), std::invalid_argument);
   EXPECT_TRUE(can_read(MeshFormat::medit));
@@ -95,7 +97,7 @@ TEST(MeshIo, AnAtomicPillowIsNotRepresentableAndNothingIsWritten) {
   EXPECT_NE(problems[0].find(".ovm"), std::string::npos);
 
   const fs::path folder = scratch_folder("pillow");
-  for (const char* name : {"p.mesh", "p.vtk", "p.vtu", "p.msh"}) {
+  for (const char* name : {"p.mesh", "p.vtk", "p.vtu", "p.msh", "p.exo"}) {
     try {
       write_mesh(folder / name, mesh);
       ADD_FAILURE() << "no UnrepresentableError for " << name;

@@ -1,12 +1,14 @@
 // Reading and writing hex meshes: the shared vocabulary of every format, and dispatch by file extension.
 //
 // Formats: MEDIT .mesh (ASCII), legacy VTK .vtk (ASCII and BINARY), VTU .vtu (write), Gmsh .msh 4.1
-// (ASCII) and OpenVolumeMesh .ovm (ASCII). .ovm stores faces and cells explicitly and so holds every state
-// of the topology kernel; the others store hexes as vertex lists and are rebuilt by build_hex_mesh, so a
-// writer refuses a state they cannot hold (see representable_as_vertex_lists) rather than write it wrong.
+// (ASCII), OpenVolumeMesh .ovm (ASCII) and Exodus II .exo .e .ex2 .g (netCDF, through libnetcdf). .ovm
+// stores faces and cells explicitly and so holds every state of the topology kernel; the others store hexes
+// as vertex lists and are rebuilt by build_hex_mesh, so a writer refuses a state they cannot hold (see
+// representable_as_vertex_lists) rather than write it wrong.
 //
-// Readers take the whole text in memory, never trust a count the data does not back, and throw ParseError
-// naming the source and line. They report what they skipped (other cell types, other sections).
+// Readers take the whole file in memory, never trust a count the data does not back, and throw ParseError
+// naming the source and line (0 in binary data). They report what they skipped (other cell types, other
+// sections).
 #pragma once
 
 #include <cstddef>
@@ -50,7 +52,7 @@ struct ReadOptions {
 };
 
 struct ReadReport {
-  std::string format;                                ///< "medit", "vtk", "gmsh", "ovm"
+  std::string format;                                ///< "medit", "vtk", "gmsh", "ovm", "exodus"
   std::map<std::string, std::size_t> skipped;        ///< what was not read, e.g. {"vtk cell type 9 (quad)": 24}
   std::vector<Finding> findings;                     ///< from the reader and from build_hex_mesh
 };
@@ -65,9 +67,10 @@ struct WriteOptions {
   bool binary = false;  ///< legacy VTK: write BINARY instead of ASCII
 };
 
-enum class MeshFormat { medit, vtk, vtu, gmsh, ovm };
+enum class MeshFormat { medit, vtk, vtu, gmsh, ovm, exodus };
 
-/// The format for a path's extension (.mesh, .vtk, .vtu, .msh, .ovm); throws std::invalid_argument otherwise.
+/// The format for a path's extension (.mesh, .vtk, .vtu, .msh, .ovm; .exo .e .ex2 .g: Exodus II); throws
+/// std::invalid_argument otherwise.
 [[nodiscard]] MeshFormat format_for_path(const std::filesystem::path& path);
 /// Whether the format can be read (VTU is write-only).
 [[nodiscard]] bool can_read(MeshFormat format);

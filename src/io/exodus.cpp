@@ -1,0 +1,766 @@
+#include "hexdual/io/exodus.h"
+
+#include <fmt/format.h>
+#include <netcdf.h>
+#include <netcdf_mem.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <climits>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <system_error>
+#include <unordered_map>
+#include <vector>
+
+#include "vertex_lists.h"
+
+namespace hexdual {
+
+namespace {
+
+// libnetcdf (and HDF5 below it) keeps a global table of open files and is not thread-safe; every use of it
+// in this file holds this lock. It is the one piece of process-wide state here, forced by the library.
+std::mutex& netcdf_lock() {
+  static std::mutex lock;
+  return lock;
+}
+
+// The corners of the 6 sides of an Exodus hex (0-based; Exodus numbers sides 1..6 and nodes 1..8), each in
+// the order the Exodus II element conventions list them, outward. SEACAS's element-type documentation:
+// side 1 = nodes 1 2 6 5, 2 = 2 3 7 6, 3 = 3 4 8 7, 4 = 1 5 8 4, 5 = 1 4 3 2, 6 = 5 6 7 8.
+constexpr std::array<std::array<int, 4>, 6> exodus_hex_sides{{
+    {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {0, 4, 7, 3}, {0, 3, 2, 1}, {4, 5, 6, 7}}};
+
+// deflate, the netCDF-4 compression filter, cannot expand data more than about 1032 times; a variable
+// that would decompress to more than that many times the file is not backed by data in it.
+constexpr std::size_t netcdf4_expansion_bound = 1032;
+
+constexpr std::size_t max_text_attribute = 4096;
+
+std::string upper(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return text;
+}
+
+bool is_integer_type(nc_type type) {
+  switch (type) {
+    case NC_BYTE: case NC_UBYTE: case NC_SHORT: case NC_USHORT: case NC_INT: case NC_UINT: case NC_INT64:
+    case NC_UINT64: return true;
+    default: return false;
+  }
+}
+
+std::size_t type_size(nc_type type) {
+  switch (type) {
+    case NC_BYTE: case NC_UBYTE: case NC_CHAR: return 1;
+    case NC_SHORT: case NC_USHORT: return 2;
+    case NC_INT: case NC_UINT: case NC_FLOAT: return 4;
+    case NC_INT64: case NC_UINT64: case NC_DOUBLE: return 8;
+    default: return 8;
+  }
+}
+
+const char* type_name(nc_type type) {
+  switch (type) {
+    case NC_BYTE: return "byte";
+    case NC_UBYTE: return "ubyte";
+    case NC_CHAR: return "char";
+    case NC_SHORT: return "short";
+    case NC_USHORT: return "ushort";
+    case NC_INT: return "int";
+    case NC_UINT: return "uint";
+    case NC_INT64: return "int64";
+    case NC_UINT64: return "uint64";
+    case NC_FLOAT: return "float";
+    case NC_DOUBLE: return "double";
+    case NC_STRING: return "string";
+    default: return "a user-defined type";
+  }
+}
+
+// The first bytes of every file libnetcdf reads here: classic "CDF\1", 64-bit offset "CDF\2", CDF-5
+// "CDF\5", and HDF5's signature (at offset 0; HDF5 also allows it at 512, 1024, ..., which Exodus files
+// never use).
+bool has_netcdf_signature(std::string_view bytes) {
+  if (bytes.size() >= 4 && bytes.substr(0, 3) == "CDF" && (bytes[3] == 1 || bytes[3] == 2 || bytes[3] == 5)) return true;
+  return bytes.size() >= 8 && bytes.substr(0, 8) == std::string_view("\x89HDF\r\n\x1a\n", 8);
+}
+
+class ExodusReader {
+ public:
+  ExodusReader(std::string_view bytes, const std::string& source, const ReadOptions& options)
+      : bytes_(bytes), source_(source), options_(options) {}
+
+  ~ExodusReader() {
+    if (open_) nc_close(id_);
+  }
+  ExodusReader(const ExodusReader&) = delete;
+  ExodusReader& operator=(const ExodusReader&) = delete;
+
+  ReadResult read() {
+    if (bytes_.empty()) fail("the file is empty: not an Exodus II file");
+    if (!has_netcdf_signature(bytes_)) fail("not a netCDF file (no classic CDF or HDF5 signature): not an Exodus II file");
+    // libnetcdf wants writable memory even to read; it gets a private copy. The name given to it is fixed:
+    // netCDF treats some names (URLs) specially, and the source is only for messages.
+    memory_.assign(bytes_.begin(), bytes_.end());
+    check(nc_open_mem("hexdual-exodus-input", NC_NOWRITE, memory_.size(), memory_.data(), &id_),
+          "libnetcdf cannot open it");
+    open_ = true;
+    int format = 0;
+    check(nc_inq_format(id_, &format), "cannot tell its netCDF format");
+    classic_ = format == NC_FORMAT_CLASSIC || format == NC_FORMAT_64BIT_OFFSET || format == NC_FORMAT_CDF5;
+    budget_ = classic_ ? bytes_.size() : bytes_.size() * netcdf4_expansion_bound;
+
+    const std::optional<std::size_t> dims = dimension("num_dim");
+    if (!dims) fail("no dimension num_dim: not an Exodus II file");
+    if (*dims != 3)
+      fail(fmt::format("num_dim is {}: a hex mesh needs 3 coordinates per node", *dims));
+    num_nodes_ = dimension("num_nodes").value_or(0);
+    read_coordinates();
+    progress(0.3);
+    read_blocks();
+    progress(0.6);
+    read_side_sets();
+    read_node_sets();
+    count_results();
+    progress(1.0);
+    return finish();
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& message) const { throw ParseError(source_, 0, message); }
+
+  void check(int status, const std::string& what) const {
+    if (status != NC_NOERR) fail(fmt::format("{} ({})", what, nc_strerror(status)));
+  }
+
+  void progress(double fraction) const {
+    if (options_.progress) options_.progress(fraction);
+  }
+
+  std::optional<std::size_t> dimension(const std::string& name) const {
+    int dim = -1;
+    const int status = nc_inq_dimid(id_, name.c_str(), &dim);
+    if (status == NC_EBADDIM) return std::nullopt;
+    check(status, fmt::format("cannot look up dimension {}", name));
+    std::size_t length = 0;
+    check(nc_inq_dimlen(id_, dim, &length), fmt::format("cannot read dimension {}", name));
+    return length;
+  }
+
+  bool has_variable(const std::string& name) const {
+    int var = -1;
+    return nc_inq_varid(id_, name.c_str(), &var) == NC_NOERR;
+  }
+
+  struct Variable {
+    int id = -1;
+    nc_type type = NC_NAT;
+    std::vector<std::size_t> shape;
+  };
+
+  // The variable `name`, which must have `rank` dimensions; nullopt when absent and not `required`.
+  std::optional<Variable> variable(const std::string& name, int rank, bool required) const {
+    Variable v;
+    const int status = nc_inq_varid(id_, name.c_str(), &v.id);
+    if (status == NC_ENOTVAR) {
+      if (required) fail(fmt::format("no variable {}", name));
+      return std::nullopt;
+    }
+    check(status, fmt::format("cannot look up variable {}", name));
+    int ndims = 0;
+    check(nc_inq_varndims(id_, v.id, &ndims), fmt::format("cannot read variable {}", name));
+    if (ndims != rank) fail(fmt::format("variable {} has {} dimensions, expected {}", name, ndims, rank));
+    check(nc_inq_vartype(id_, v.id, &v.type), fmt::format("cannot read the type of variable {}", name));
+    std::array<int, 2> dimids{};
+    check(nc_inq_vardimid(id_, v.id, dimids.data()), fmt::format("cannot read the dimensions of variable {}", name));
+    for (int i = 0; i < rank; ++i) {
+      std::size_t length = 0;
+      check(nc_inq_dimlen(id_, dimids[i], &length), fmt::format("cannot read the dimensions of variable {}", name));
+      v.shape.push_back(length);
+    }
+    return v;
+  }
+
+  // Refuses a variable whose shape is not `expected`, or whose data cannot be in a file of this size.
+  std::size_t checked_count(const std::string& name, const Variable& v, const std::vector<std::size_t>& expected) const {
+    if (v.shape != expected) {
+      std::string got, want;
+      for (std::size_t i = 0; i < v.shape.size(); ++i) got += fmt::format("{}{}", i ? " x " : "", v.shape[i]);
+      for (std::size_t i = 0; i < expected.size(); ++i) want += fmt::format("{}{}", i ? " x " : "", expected[i]);
+      fail(fmt::format("variable {} is {}, expected {}", name, got, want));
+    }
+    std::size_t count = 1;
+    for (std::size_t length : v.shape) {
+      if (length != 0 && count > SIZE_MAX / length) fail(fmt::format("variable {} is impossibly large", name));
+      count *= length;
+    }
+    if (count > budget_ / type_size(v.type))
+      fail(fmt::format("variable {} claims {} values of type {}, more than a file of {} bytes can hold", name, count,
+                       type_name(v.type), bytes_.size()));
+    return count;
+  }
+
+  std::vector<double> read_reals(const std::string& name, const Variable& v, const std::vector<std::size_t>& expected) const {
+    if (v.type != NC_FLOAT && v.type != NC_DOUBLE)
+      fail(fmt::format("variable {} is of type {}, expected float or double", name, type_name(v.type)));
+    std::vector<double> values(checked_count(name, v, expected));
+    if (!values.empty()) check(nc_get_var_double(id_, v.id, values.data()), fmt::format("cannot read variable {}", name));
+    return values;
+  }
+
+  std::vector<long long> read_integers(const std::string& name, const Variable& v,
+                                       const std::vector<std::size_t>& expected) const {
+    if (!is_integer_type(v.type))
+      fail(fmt::format("variable {} is of type {}, expected an integer type", name, type_name(v.type)));
+    std::vector<long long> values(checked_count(name, v, expected));
+    if (!values.empty()) check(nc_get_var_longlong(id_, v.id, values.data()), fmt::format("cannot read variable {}", name));
+    return values;
+  }
+
+  // ---- nodes ------------------------------------------------------------------------------------------
+  void read_coordinates() {
+    points_.resize(0);
+    if (num_nodes_ == 0) return;
+    std::array<std::vector<double>, 3> axes;
+    if (has_variable("coordx") || has_variable("coordy") || has_variable("coordz")) {
+      const std::array<const char*, 3> names{"coordx", "coordy", "coordz"};
+      for (int a = 0; a < 3; ++a)
+        axes[a] = read_reals(names[a], *variable(names[a], 1, true), {num_nodes_});
+    } else if (has_variable("coord")) {
+      const std::vector<double> all = read_reals("coord", *variable("coord", 2, true), {3, num_nodes_});
+      for (int a = 0; a < 3; ++a)
+        axes[a].assign(all.begin() + static_cast<std::ptrdiff_t>(a * num_nodes_),
+                       all.begin() + static_cast<std::ptrdiff_t>((a + 1) * num_nodes_));
+    } else {
+      fail(fmt::format("{} nodes but no coordinates (neither coordx, coordy, coordz nor coord)", num_nodes_));
+    }
+    points_.reserve(num_nodes_);
+    for (std::size_t i = 0; i < num_nodes_; ++i) points_.emplace_back(axes[0][i], axes[1][i], axes[2][i]);
+  }
+
+  // ---- element blocks ---------------------------------------------------------------------------------
+  std::string text_attribute(int var, const char* attribute, const std::string& owner) const {
+    nc_type type = NC_NAT;
+    std::size_t length = 0;
+    const int status = nc_inq_att(id_, var, attribute, &type, &length);
+    if (status == NC_ENOTATT) return {};
+    check(status, fmt::format("cannot read attribute {} of {}", attribute, owner));
+    if (type != NC_CHAR) fail(fmt::format("attribute {} of {} is of type {}, expected text", attribute, owner, type_name(type)));
+    if (length > max_text_attribute) fail(fmt::format("attribute {} of {} is {} characters long", attribute, owner, length));
+    std::string text(length, '\0');
+    if (length > 0) check(nc_get_att_text(id_, var, attribute, text.data()), fmt::format("cannot read attribute {} of {}", attribute, owner));
+    text.resize(std::strlen(text.c_str()));  // Exodus pads with NULs
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+    return text;
+  }
+
+  // The ids of `count` blocks or sets from `property` (e.g. eb_prop1); 0 or absent: the position 1..count.
+  std::vector<int> ids(const char* property, std::size_t count, const char* what) const {
+    std::vector<int> result(count);
+    for (std::size_t i = 0; i < count; ++i) result[i] = static_cast<int>(i + 1);
+    const std::optional<Variable> v = variable(property, 1, false);
+    if (!v) return result;
+    const std::vector<long long> values = read_integers(property, *v, {count});
+    for (std::size_t i = 0; i < count; ++i) {
+      if (values[i] < INT_MIN || values[i] > INT_MAX)
+        fail(fmt::format("{} {} has id {}, which does not fit a label (a 32-bit integer)", what, i + 1, values[i]));
+      if (values[i] != 0) result[i] = static_cast<int>(values[i]);
+    }
+    return result;
+  }
+
+  struct Block {
+    std::size_t first_element = 0;  // 0-based global element number of its first element
+    std::size_t count = 0;
+    bool hexes = false;
+    std::size_t first_hex = 0;  // position of its first hex in hexes_
+  };
+
+  void read_blocks() {
+    const std::size_t num_blocks = dimension("num_el_blk").value_or(0);
+    // Each block has at least a dimension in the header: a count beyond the file's size is not backed.
+    if (num_blocks > bytes_.size()) fail(fmt::format("num_el_blk is {}, more than the file can hold", num_blocks));
+    const std::vector<int> block_ids = ids("eb_prop1", num_blocks, "element block");
+    std::size_t elements = 0;
+    for (std::size_t b = 0; b < num_blocks; ++b) {
+      const std::string k = std::to_string(b + 1);
+      Block block;
+      block.first_element = elements;
+      block.count = dimension("num_el_in_blk" + k).value_or(0);
+      if (block.count > SIZE_MAX / 2 - elements) fail(fmt::format("element block {} is impossibly large", b + 1));
+      elements += block.count;
+      if (block.count > 0) read_block(b, k, block_ids[b], block);
+      blocks_.push_back(block);
+    }
+    const std::optional<std::size_t> num_elem = dimension("num_elem");
+    if (num_elem && *num_elem != elements)
+      fail(fmt::format("num_elem is {} but the element blocks hold {} elements", *num_elem, elements));
+    num_elements_ = elements;
+  }
+
+  void read_block(std::size_t b, const std::string& k, int id, Block& block) {
+    const std::string name = "connect" + k;
+    const std::optional<std::size_t> nodes = dimension("num_nod_per_el" + k);
+    if (!nodes) fail(fmt::format("element block {} (id {}) has no dimension num_nod_per_el{}", b + 1, id, k));
+    const std::optional<Variable> v = variable(name, 2, true);
+    const std::string type = upper(text_attribute(v->id, "elem_type", "variable " + name));
+    if (type.empty()) fail(fmt::format("variable {} has no elem_type attribute", name));
+    const bool hex_type = type == "HEX" || type == "HEX8" || type == "HEXAHEDRON";
+    if (!hex_type || *nodes != 8) {
+      std::string key = type;
+      if (!std::isdigit(static_cast<unsigned char>(key.back()))) key += std::to_string(*nodes);
+      report_.skipped["exodus element type " + key] += block.count;
+      return;
+    }
+    const std::vector<long long> corners = read_integers(name, *v, {block.count, 8});
+    block.hexes = true;
+    block.first_hex = hexes_.size();
+    hexes_.reserve(hexes_.size() + block.count);
+    for (std::size_t e = 0; e < block.count; ++e) {
+      std::array<std::uint32_t, 8> hex;
+      for (int c = 0; c < 8; ++c) {
+        const long long node = corners[8 * e + c];
+        if (node < 1 || static_cast<unsigned long long>(node) > num_nodes_)
+          fail(fmt::format("element block {} (id {}), element {} of the block (element {} of the file): node {} is "
+                           "not in 1..{}",
+                           b + 1, id, e + 1, block.first_element + e + 1, node, num_nodes_));
+        hex[c] = static_cast<std::uint32_t>(node - 1);
+      }
+      hexes_.push_back(hex);
+      hex_labels_.push_back(id);
+    }
+  }
+
+  // The hex that global element `element` (1-based) is, or nullopt when it is in a block of another type.
+  std::optional<std::size_t> hex_of_element(long long element) const {
+    const auto at = std::upper_bound(blocks_.begin(), blocks_.end(), static_cast<std::size_t>(element - 1),
+                                     [](std::size_t e, const Block& block) { return e < block.first_element; });
+    const Block& block = *(at - 1);
+    if (!block.hexes) return std::nullopt;
+    return block.first_hex + static_cast<std::size_t>(element - 1) - block.first_element;
+  }
+
+  // ---- side sets and node sets ------------------------------------------------------------------------
+  void read_side_sets() {
+    const std::size_t num_sets = dimension("num_side_sets").value_or(0);
+    if (num_sets > bytes_.size()) fail(fmt::format("num_side_sets is {}, more than the file can hold", num_sets));
+    const std::vector<int> set_ids = ids("ss_prop1", num_sets, "side set");
+    for (std::size_t s = 0; s < num_sets; ++s) {
+      const std::string k = std::to_string(s + 1);
+      const std::size_t count = dimension("num_side_ss" + k).value_or(0);
+      if (count == 0) continue;
+      const std::vector<long long> elements = read_integers("elem_ss" + k, *variable("elem_ss" + k, 1, true), {count});
+      const std::vector<long long> sides = read_integers("side_ss" + k, *variable("side_ss" + k, 1, true), {count});
+      if (has_variable("dist_fact_ss" + k)) ++report_.skipped["exodus side set distribution factors"];
+      for (std::size_t i = 0; i < count; ++i) {
+        const long long element = elements[i];
+        if (element < 1 || static_cast<unsigned long long>(element) > num_elements_)
+          fail(fmt::format("side set {} (id {}), entry {}: element {} is not in 1..{}", s + 1, set_ids[s], i + 1,
+                           element, num_elements_));
+        const std::optional<std::size_t> hex = hex_of_element(element);
+        if (!hex) {
+          ++report_.skipped["exodus side set sides on elements that are not hexes"];
+          continue;
+        }
+        const long long side = sides[i];
+        if (side < 1 || side > 6)
+          fail(fmt::format("side set {} (id {}), entry {}: side {} of hex element {} is not in 1..6", s + 1, set_ids[s],
+                           i + 1, side, element));
+        std::array<std::uint32_t, 4> face;
+        for (int c = 0; c < 4; ++c) face[c] = hexes_[*hex][exodus_hex_sides[side - 1][c]];
+        faces_.push_back(face);
+        face_labels_.push_back(set_ids[s]);
+        face_numbers_.push_back(side_entries_ + i + 1);
+      }
+      side_entries_ += count;  // entries are numbered across all side sets, from 1, in findings
+    }
+  }
+
+  void read_node_sets() {
+    const std::size_t num_sets = dimension("num_node_sets").value_or(0);
+    if (num_sets > bytes_.size()) fail(fmt::format("num_node_sets is {}, more than the file can hold", num_sets));
+    const std::vector<int> set_ids = ids("ns_prop1", num_sets, "node set");
+    std::size_t relabelled = 0;
+    for (std::size_t s = 0; s < num_sets; ++s) {
+      const std::string k = std::to_string(s + 1);
+      const std::size_t count = dimension("num_nod_ns" + k).value_or(0);
+      if (count == 0) continue;
+      const std::vector<long long> nodes = read_integers("node_ns" + k, *variable("node_ns" + k, 1, true), {count});
+      if (has_variable("dist_fact_ns" + k)) ++report_.skipped["exodus node set distribution factors"];
+      if (point_labels_.empty()) point_labels_.assign(num_nodes_, 0);
+      for (std::size_t i = 0; i < count; ++i) {
+        const long long node = nodes[i];
+        if (node < 1 || static_cast<unsigned long long>(node) > num_nodes_)
+          fail(fmt::format("node set {} (id {}), entry {}: node {} is not in 1..{}", s + 1, set_ids[s], i + 1, node,
+                           num_nodes_));
+        int& label = point_labels_[static_cast<std::size_t>(node - 1)];
+        if (label != 0 && label != set_ids[s]) ++relabelled;
+        label = set_ids[s];
+      }
+    }
+    if (relabelled > 0) {
+      Finding finding;
+      finding.severity = Severity::warning;
+      finding.code = "node-in-several-node-sets";
+      finding.message = fmt::format(
+          "{} node(s) are in more than one node set; each takes the id of the last such set in the file as its label",
+          relabelled);
+      report_.findings.push_back(std::move(finding));
+    }
+  }
+
+  // Time steps and results are not read: say how many there were.
+  void count_results() {
+    const std::optional<std::size_t> steps = dimension("time_step");
+    if (steps && *steps > 0) report_.skipped["exodus time steps"] += *steps;
+    const std::array<std::pair<const char*, const char*>, 7> kinds{{{"num_nod_var", "exodus nodal variables"},
+                                                                    {"num_elem_var", "exodus element variables"},
+                                                                    {"num_glo_var", "exodus global variables"},
+                                                                    {"num_nset_var", "exodus node set variables"},
+                                                                    {"num_sset_var", "exodus side set variables"},
+                                                                    {"num_edge_var", "exodus edge variables"},
+                                                                    {"num_face_var", "exodus face variables"}}};
+    for (const auto& kind : kinds) {
+      const std::optional<std::size_t> count = dimension(kind.first);
+      if (count && *count > 0) report_.skipped[kind.second] += *count;
+    }
+  }
+
+  ReadResult finish() {
+    nc_close(id_);
+    open_ = false;
+    HexMeshSource source;
+    source.points = std::move(points_);
+    source.hexes = std::move(hexes_);
+    source.hex_labels = std::move(hex_labels_);
+    source.point_labels = std::move(point_labels_);
+    source.faces = std::move(faces_);
+    source.face_labels = std::move(face_labels_);
+    source.face_element = "side set entry";
+    source.face_numbers = std::move(face_numbers_);
+    report_.format = "exodus";
+    return detail::build_read_result(std::move(source), std::move(report_));
+  }
+
+  std::string_view bytes_;
+  const std::string& source_;
+  const ReadOptions& options_;
+  std::vector<char> memory_;
+  int id_ = -1;
+  bool open_ = false;
+  bool classic_ = true;
+  std::size_t budget_ = 0;
+  std::size_t num_nodes_ = 0;
+  std::size_t num_elements_ = 0;
+  ReadReport report_;
+  std::vector<Vec3> points_;
+  std::vector<Block> blocks_;
+  std::vector<std::array<std::uint32_t, 8>> hexes_;
+  std::vector<int> hex_labels_;
+  std::vector<int> point_labels_;
+  std::vector<std::array<std::uint32_t, 4>> faces_;
+  std::vector<int> face_labels_;
+  std::vector<std::uint64_t> face_numbers_;
+  std::uint64_t side_entries_ = 0;
+};
+
+// ---- writing -------------------------------------------------------------------------------------------
+
+// Defines and fills one netCDF file; every call's status is checked and names the file.
+class ExodusWriter {
+ public:
+  ExodusWriter(const std::filesystem::path& path, const std::string& target) : path_(path), target_(target) {}
+  ~ExodusWriter() {
+    if (open_) nc_close(id_);
+  }
+  ExodusWriter(const ExodusWriter&) = delete;
+  ExodusWriter& operator=(const ExodusWriter&) = delete;
+
+  void create() {
+    check(nc_create(path_.c_str(), NC_CLOBBER | NC_64BIT_OFFSET, &id_), "cannot create it");
+    open_ = true;
+  }
+  void check(int status, const std::string& what) const {
+    if (status != NC_NOERR) throw std::runtime_error(fmt::format("cannot write '{}': {} ({})", target_, what, nc_strerror(status)));
+  }
+  int dim(const std::string& name, std::size_t length) {
+    int id = -1;
+    check(nc_def_dim(id_, name.c_str(), length, &id), "defining dimension " + name);
+    return id;
+  }
+  int var(const std::string& name, nc_type type, std::initializer_list<int> dims) {
+    int id = -1;
+    const std::vector<int> ids(dims);
+    check(nc_def_var(id_, name.c_str(), type, static_cast<int>(ids.size()), ids.data(), &id), "defining variable " + name);
+    return id;
+  }
+  void text(int var, const char* name, const std::string& value) {
+    check(nc_put_att_text(id_, var, name, value.size(), value.c_str()), std::string("writing attribute ") + name);
+  }
+  void close() {
+    open_ = false;
+    check(nc_close(id_), "closing it");
+  }
+  [[nodiscard]] int id() const { return id_; }
+
+ private:
+  std::filesystem::path path_;
+  std::string target_;
+  int id_ = -1;
+  bool open_ = false;
+};
+
+std::vector<char> names(const std::vector<std::string>& list, std::size_t width) {
+  std::vector<char> out(list.size() * width, '\0');
+  for (std::size_t i = 0; i < list.size(); ++i) std::copy_n(list[i].begin(), std::min(list[i].size(), width - 1), out.begin() + i * width);
+  return out;
+}
+
+}  // namespace
+
+ReadResult read_exodus(std::string_view bytes, const std::string& source, const ReadOptions& options) {
+  const std::lock_guard<std::mutex> lock(netcdf_lock());
+  return ExodusReader(bytes, source, options).read();
+}
+
+void write_exodus(const std::filesystem::path& path, const HexMesh& mesh, const WriteOptions& options) {
+  // Refuse before any file is made; then write beside the target and rename.
+  const HexMeshSource lists = detail::export_vertex_lists(mesh, "Exodus II .exo");
+  detail::write_file_atomically(path, [&](const std::filesystem::path& temporary) {
+    detail::write_exodus_lists(temporary, path, lists, options);
+  });
+}
+
+namespace detail {
+
+void write_exodus_lists(const std::filesystem::path& path, const std::filesystem::path& target_name,
+                        const HexMeshSource& lists, const WriteOptions& options) {
+  // Everything Exodus stores as 32-bit integers must fit before any file is made.
+  constexpr std::size_t most = INT_MAX;
+  if (lists.points.size() > most || lists.hexes.size() > most || lists.faces.size() > most)
+    throw UnrepresentableError(fmt::format("cannot write this mesh as Exodus II: {} nodes and {} hexes are more than "
+                                           "its 32-bit numbers hold",
+                                           lists.points.size(), lists.hexes.size()));
+  const WriteProgress progress(options, 4);
+
+  // Blocks by hex label; unlabelled hexes take the smallest positive id no label uses.
+  std::map<int, std::vector<std::uint32_t>> blocks;
+  for (std::size_t i = 0; i < lists.hexes.size(); ++i) blocks[lists.hex_labels[i]].push_back(static_cast<std::uint32_t>(i));
+  if (const auto unlabelled = blocks.find(0); unlabelled != blocks.end()) {
+    std::vector<std::uint32_t> hexes = std::move(unlabelled->second);
+    blocks.erase(unlabelled);
+    int fresh = 1;
+    while (blocks.contains(fresh)) ++fresh;
+    blocks[fresh] = std::move(hexes);
+  }
+  // Global element numbers (1-based), blocks in increasing id.
+  std::vector<std::uint32_t> element(lists.hexes.size());
+  std::uint32_t next = 1;
+  for (const auto& block : blocks)
+    for (std::uint32_t h : block.second) element[h] = next++;
+
+  // Each labelled face as (element, side): the hex among those with these 4 corners whose side has the
+  // face's orientation (the hex export_vertex_lists took it from), else any of them.
+  std::map<int, std::vector<std::array<std::int32_t, 2>>> side_sets;
+  if (!lists.faces.empty()) {
+    const auto key = [](std::array<std::uint32_t, 4> corners) {
+      std::sort(corners.begin(), corners.end());
+      return corners;
+    };
+    struct KeyHash {
+      std::size_t operator()(const std::array<std::uint32_t, 4>& k) const {
+        std::uint64_t h = 1469598103934665603ull;
+        for (std::uint32_t v : k) h = (h ^ v) * 1099511628211ull;
+        return static_cast<std::size_t>(h);
+      }
+    };
+    std::unordered_map<std::array<std::uint32_t, 4>, std::vector<std::size_t>, KeyHash> faces_at;
+    for (std::size_t f = 0; f < lists.faces.size(); ++f) faces_at[key(lists.faces[f])].push_back(f);
+    std::vector<std::array<std::int32_t, 3>> found(lists.faces.size(), {0, 0, 0});  // element, side, same orientation
+    for (std::size_t h = 0; h < lists.hexes.size(); ++h)
+      for (int s = 0; s < 6; ++s) {
+        std::array<std::uint32_t, 4> corners;
+        for (int c = 0; c < 4; ++c) corners[c] = lists.hexes[h][exodus_hex_sides[s][c]];
+        const auto at = faces_at.find(key(corners));
+        if (at == faces_at.end()) continue;
+        for (std::size_t f : at->second) {
+          const auto& face = lists.faces[f];
+          const auto start = std::find(corners.begin(), corners.end(), face[0]) - corners.begin();
+          const bool same = corners[(start + 1) % 4] == face[1];
+          if (found[f][0] == 0 || (same && found[f][2] == 0))
+            found[f] = {static_cast<std::int32_t>(element[h]), s + 1, same ? 1 : 0};
+        }
+      }
+    for (std::size_t f = 0; f < lists.faces.size(); ++f) {
+      if (found[f][0] == 0)
+        throw UnrepresentableError(fmt::format("cannot write this mesh as Exodus II: labelled face {} is on no hex", f));
+      side_sets[lists.face_labels[f]].push_back({found[f][0], found[f][1]});
+    }
+  }
+  std::map<int, std::vector<std::int32_t>> node_sets;
+  for (std::size_t i = 0; i < lists.point_labels.size(); ++i)
+    if (lists.point_labels[i] != 0) node_sets[lists.point_labels[i]].push_back(static_cast<std::int32_t>(i + 1));
+
+  const std::lock_guard<std::mutex> lock(netcdf_lock());
+  const std::string target = target_name.string();
+  ExodusWriter out(path, target);
+  out.create();
+  const int nc = out.id();
+  int old_fill = 0;
+  out.check(nc_set_fill(nc, NC_NOFILL, &old_fill), "setting the fill mode");  // every value is written
+  const int global = NC_GLOBAL;
+  const float version = 8.0F;
+  const int word_size = 8, large_model = 1, name_length = 32, int64_status = 0;
+  out.check(nc_put_att_float(nc, global, "api_version", NC_FLOAT, 1, &version), "writing api_version");
+  out.check(nc_put_att_float(nc, global, "version", NC_FLOAT, 1, &version), "writing version");
+  out.check(nc_put_att_int(nc, global, "floating_point_word_size", NC_INT, 1, &word_size), "writing floating_point_word_size");
+  out.check(nc_put_att_int(nc, global, "file_size", NC_INT, 1, &large_model), "writing file_size");
+  out.check(nc_put_att_int(nc, global, "maximum_name_length", NC_INT, 1, &name_length), "writing maximum_name_length");
+  out.check(nc_put_att_int(nc, global, "int64_status", NC_INT, 1, &int64_status), "writing int64_status");
+  out.text(global, "title", "written by hexdual");
+
+  // netCDF cannot have a fixed dimension of length 0: Exodus leaves out the dimensions (and variables) of
+  // what a file has none of.
+  constexpr std::size_t name_width = 33;
+  const int len_string = out.dim("len_string", 33);
+  out.dim("len_line", 81);
+  out.dim("four", 4);
+  const int len_name = out.dim("len_name", name_width);
+  const int time_step = out.dim("time_step", NC_UNLIMITED);
+  const int num_dim = out.dim("num_dim", 3);
+  (void)len_string;
+  const std::size_t n = lists.points.size();
+  int num_nodes = -1;
+  if (n > 0) num_nodes = out.dim("num_nodes", n);
+  if (!lists.hexes.empty()) out.dim("num_elem", lists.hexes.size());
+  const int time_whole = out.var("time_whole", NC_DOUBLE, {time_step});
+  (void)time_whole;
+  const int coor_names = out.var("coor_names", NC_CHAR, {num_dim, len_name});
+  std::array<int, 3> coords{-1, -1, -1};
+  if (n > 0) {
+    const std::array<const char*, 3> axis{"coordx", "coordy", "coordz"};
+    for (int a = 0; a < 3; ++a) coords[a] = out.var(axis[a], NC_DOUBLE, {num_nodes});
+  }
+
+  struct Defined {
+    int ids = -1, status = -1, names = -1;
+  };
+  // The ids, status and names variables of blocks or sets, all of one count dimension.
+  const auto define_entities = [&](const char* count_dim, const char* prefix, std::size_t count) {
+    Defined d;
+    if (count == 0) return d;
+    const int dim = out.dim(count_dim, count);
+    d.status = out.var(std::string(prefix) + "_status", NC_INT, {dim});
+    d.ids = out.var(std::string(prefix) + "_prop1", NC_INT, {dim});
+    out.text(d.ids, "name", "ID");
+    d.names = out.var(std::string(prefix) + "_names", NC_CHAR, {dim, len_name});
+    return d;
+  };
+  const Defined block_vars = define_entities("num_el_blk", "eb", blocks.size());
+  std::vector<int> connect;
+  {
+    std::size_t k = 1;
+    for (const auto& block : blocks) {
+      const int count = out.dim(fmt::format("num_el_in_blk{}", k), block.second.size());
+      const int nodes = out.dim(fmt::format("num_nod_per_el{}", k), 8);
+      connect.push_back(out.var(fmt::format("connect{}", k), NC_INT, {count, nodes}));
+      out.text(connect.back(), "elem_type", "HEX8");
+      ++k;
+    }
+  }
+  const Defined side_vars = define_entities("num_side_sets", "ss", side_sets.size());
+  std::vector<std::array<int, 2>> side_lists;
+  {
+    std::size_t k = 1;
+    for (const auto& set : side_sets) {
+      const int count = out.dim(fmt::format("num_side_ss{}", k), set.second.size());
+      side_lists.push_back({out.var(fmt::format("elem_ss{}", k), NC_INT, {count}),
+                            out.var(fmt::format("side_ss{}", k), NC_INT, {count})});
+      ++k;
+    }
+  }
+  const Defined node_vars = define_entities("num_node_sets", "ns", node_sets.size());
+  std::vector<int> node_lists;
+  {
+    std::size_t k = 1;
+    for (const auto& set : node_sets) {
+      const int count = out.dim(fmt::format("num_nod_ns{}", k), set.second.size());
+      node_lists.push_back(out.var(fmt::format("node_ns{}", k), NC_INT, {count}));
+      ++k;
+    }
+  }
+  out.check(nc_enddef(nc), "ending the definitions");
+  progress.item(1);
+
+  const std::vector<char> axis_names = names({"X", "Y", "Z"}, name_width);
+  out.check(nc_put_var_text(nc, coor_names, axis_names.data()), "writing coor_names");
+  if (n > 0) {
+    std::vector<double> values(n);
+    for (int a = 0; a < 3; ++a) {
+      for (std::size_t i = 0; i < n; ++i) values[i] = lists.points[i][a];
+      out.check(nc_put_var_double(nc, coords[a], values.data()), "writing coordinates");
+    }
+  }
+  progress.item(2);
+
+  // Ids, status 1 and names of blocks or sets, keyed by id.
+  const auto put_entities = [&](const Defined& d, const std::vector<int>& ids, const char* name_prefix) {
+    if (ids.empty()) return;
+    const std::vector<int> status(ids.size(), 1);
+    std::vector<std::string> labels;
+    for (int id : ids) labels.push_back(fmt::format("{}{}", name_prefix, id));
+    const std::vector<char> text = names(labels, name_width);
+    out.check(nc_put_var_int(nc, d.status, status.data()), "writing entity status");
+    out.check(nc_put_var_int(nc, d.ids, ids.data()), "writing entity ids");
+    out.check(nc_put_var_text(nc, d.names, text.data()), "writing entity names");
+  };
+  std::vector<int> ids;
+  for (const auto& block : blocks) ids.push_back(block.first);
+  put_entities(block_vars, ids, "block_");
+  {
+    std::size_t k = 0;
+    std::vector<int> corners;
+    for (const auto& block : blocks) {
+      corners.clear();
+      for (std::uint32_t h : block.second)
+        for (std::uint32_t c : lists.hexes[h]) corners.push_back(static_cast<int>(c + 1));
+      out.check(nc_put_var_int(nc, connect[k++], corners.data()), "writing connectivity");
+    }
+  }
+  progress.item(3);
+  ids.clear();
+  for (const auto& set : side_sets) ids.push_back(set.first);
+  put_entities(side_vars, ids, "surface_");
+  {
+    std::size_t k = 0;
+    for (const auto& set : side_sets) {
+      std::vector<int> elements, sides;
+      for (const auto& entry : set.second) {
+        elements.push_back(entry[0]);
+        sides.push_back(entry[1]);
+      }
+      out.check(nc_put_var_int(nc, side_lists[k][0], elements.data()), "writing side set elements");
+      out.check(nc_put_var_int(nc, side_lists[k][1], sides.data()), "writing side set sides");
+      ++k;
+    }
+  }
+  ids.clear();
+  for (const auto& set : node_sets) ids.push_back(set.first);
+  put_entities(node_vars, ids, "nodelist_");
+  {
+    std::size_t k = 0;
+    for (const auto& set : node_sets) out.check(nc_put_var_int(nc, node_lists[k++], set.second.data()), "writing node sets");
+  }
+  out.close();
+  progress.finish();
+}
+
+}  // namespace detail
+
+}  // namespace hexdual

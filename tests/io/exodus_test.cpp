@@ -1,0 +1,462 @@
+// Tests of the Exodus II reader and writer. The input files are made here through the netCDF C API
+// directly, variable by variable (not by hexdual's writer), so the reader is checked against the format's
+// layout as the Exodus II documentation gives it; the writer is checked by round trips here and by meshio
+// and VTK in tests/cli/test_exodus_oracles.py.
+#include "hexdual/io/exodus.h"
+
+#include <gtest/gtest.h>
+#include <netcdf.h>
+
+#include <array>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "io_test_helpers.h"
+#include "test_support.h"
+
+namespace hexdual {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch_folder(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() /
+                          ("hexdual_exodus_" + name + "_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+// A netCDF file defined dimension by dimension and variable by variable; bytes() ends the definitions,
+// writes the data given and returns the file.
+class NetcdfFile {
+ public:
+  explicit NetcdfFile(int mode = NC_CLOBBER) : folder_(scratch_folder("build")) {
+    EXPECT_EQ(nc_create((folder_ / "f.nc").c_str(), mode, &id_), NC_NOERR);
+  }
+  ~NetcdfFile() { fs::remove_all(folder_); }
+
+  int dim(const std::string& name, std::size_t length) {
+    int d = -1;
+    EXPECT_EQ(nc_def_dim(id_, name.c_str(), length, &d), NC_NOERR) << name;
+    return d;
+  }
+  int var(const std::string& name, nc_type type, const std::vector<int>& dims) {
+    int v = -1;
+    EXPECT_EQ(nc_def_var(id_, name.c_str(), type, static_cast<int>(dims.size()), dims.data(), &v), NC_NOERR) << name;
+    return v;
+  }
+  void text(int var, const std::string& name, const std::string& value) {
+    EXPECT_EQ(nc_put_att_text(id_, var, name.c_str(), value.size(), value.c_str()), NC_NOERR);
+  }
+  int ints(const std::string& name, const std::vector<int>& dims, std::vector<int> values) {
+    const int v = var(name, NC_INT, dims);
+    data_.push_back([this, v, values] { EXPECT_EQ(nc_put_var_int(id_, v, values.data()), NC_NOERR); });
+    return v;
+  }
+  [[nodiscard]] int id() const { return id_; }
+  void doubles(const std::string& name, const std::vector<int>& dims, std::vector<double> values, nc_type type = NC_DOUBLE) {
+    const int v = var(name, type, dims);
+    data_.push_back([this, v, values] { EXPECT_EQ(nc_put_var_double(id_, v, values.data()), NC_NOERR); });
+  }
+  std::string bytes() {
+    EXPECT_EQ(nc_enddef(id_), NC_NOERR);
+    for (const auto& put : data_) put();
+    EXPECT_EQ(nc_close(id_), NC_NOERR);
+    return test::file_text(folder_ / "f.nc");
+  }
+
+ private:
+  fs::path folder_;
+  int id_ = -1;
+  std::vector<std::function<void()>> data_;
+};
+
+// Two unit cubes in a row along x: nodes 1-8 the first cube, 9-12 the far side of the second.
+const std::vector<double> xs{0, 1, 1, 0, 0, 1, 1, 0, 2, 2, 2, 2};
+const std::vector<double> ys{0, 0, 1, 1, 0, 0, 1, 1, 0, 1, 0, 1};
+const std::vector<double> zs{0, 0, 0, 0, 1, 1, 1, 1, 0, 0, 1, 1};
+const std::vector<int> hex1{1, 2, 3, 4, 5, 6, 7, 8};
+const std::vector<int> hex2{2, 9, 10, 3, 6, 11, 12, 7};
+
+struct Parts {
+  int num_dim = 3;
+  bool coordz = true;
+  bool single_coord = false;  // the old `coord` variable, as float
+  std::vector<int> block_ids{10};
+  std::vector<std::vector<int>> connectivity{[] {
+    std::vector<int> both = hex1;
+    both.insert(both.end(), hex2.begin(), hex2.end());
+    return both;
+  }()};
+  std::vector<std::string> types{"HEX8"};
+  std::vector<int> nodes_per_element{8};
+  // side sets and node sets: id, then entries
+  std::vector<std::pair<int, std::vector<std::array<int, 2>>>> side_sets;
+  std::vector<std::pair<int, std::vector<int>>> node_sets;
+  bool nodal_variable = false;
+  int mode = NC_CLOBBER;
+};
+
+// An Exodus II file of `parts`, the layout of the Exodus II documentation.
+std::string exodus_file(const Parts& p) {
+  NetcdfFile f(p.mode);
+  const float version = 8.0F;
+  const int word_size = 8;
+  EXPECT_EQ(nc_put_att_float(f.id(), NC_GLOBAL, "api_version", NC_FLOAT, 1, &version), NC_NOERR);
+  EXPECT_EQ(nc_put_att_float(f.id(), NC_GLOBAL, "version", NC_FLOAT, 1, &version), NC_NOERR);
+  EXPECT_EQ(nc_put_att_int(f.id(), NC_GLOBAL, "floating_point_word_size", NC_INT, 1, &word_size), NC_NOERR);
+  f.dim("len_string", 33);
+  const int len_name = f.dim("len_name", 33);
+  f.dim("four", 4);
+  const int time_step = f.dim("time_step", NC_UNLIMITED);
+  const int num_dim = f.dim("num_dim", static_cast<std::size_t>(p.num_dim));
+  const int num_nodes = f.dim("num_nodes", xs.size());
+  std::size_t elements = 0;
+  for (std::size_t b = 0; b < p.connectivity.size(); ++b) elements += p.connectivity[b].size() / p.nodes_per_element[b];
+  f.dim("num_elem", elements);
+  const int num_el_blk = f.dim("num_el_blk", p.connectivity.size());
+  f.var("time_whole", NC_DOUBLE, {time_step});
+  f.var("coor_names", NC_CHAR, {num_dim, len_name});
+  if (p.single_coord) {
+    std::vector<double> all = xs;
+    all.insert(all.end(), ys.begin(), ys.end());
+    if (p.num_dim == 3) all.insert(all.end(), zs.begin(), zs.end());
+    f.doubles("coord", {num_dim, num_nodes}, all, NC_FLOAT);
+  } else {
+    f.doubles("coordx", {num_nodes}, xs);
+    f.doubles("coordy", {num_nodes}, ys);
+    if (p.coordz) f.doubles("coordz", {num_nodes}, zs);
+  }
+  if (!p.block_ids.empty()) f.ints("eb_prop1", {num_el_blk}, p.block_ids);
+  f.ints("eb_status", {num_el_blk}, std::vector<int>(p.connectivity.size(), 1));
+  for (std::size_t b = 0; b < p.connectivity.size(); ++b) {
+    const std::string k = std::to_string(b + 1);
+    const int count = f.dim("num_el_in_blk" + k, p.connectivity[b].size() / p.nodes_per_element[b]);
+    const int nodes = f.dim("num_nod_per_el" + k, p.nodes_per_element[b]);
+    f.text(f.ints("connect" + k, {count, nodes}, p.connectivity[b]), "elem_type", p.types[b]);
+  }
+  if (!p.side_sets.empty()) {
+    const int num = f.dim("num_side_sets", p.side_sets.size());
+    std::vector<int> ids;
+    for (const auto& set : p.side_sets) ids.push_back(set.first);
+    f.ints("ss_prop1", {num}, ids);
+    for (std::size_t s = 0; s < p.side_sets.size(); ++s) {
+      const std::string k = std::to_string(s + 1);
+      const int count = f.dim("num_side_ss" + k, p.side_sets[s].second.size());
+      std::vector<int> elements_of, sides_of;
+      for (const auto& entry : p.side_sets[s].second) {
+        elements_of.push_back(entry[0]);
+        sides_of.push_back(entry[1]);
+      }
+      f.ints("elem_ss" + k, {count}, elements_of);
+      f.ints("side_ss" + k, {count}, sides_of);
+    }
+  }
+  if (!p.node_sets.empty()) {
+    const int num = f.dim("num_node_sets", p.node_sets.size());
+    std::vector<int> ids;
+    for (const auto& set : p.node_sets) ids.push_back(set.first);
+    f.ints("ns_prop1", {num}, ids);
+    for (std::size_t s = 0; s < p.node_sets.size(); ++s) {
+      const std::string k = std::to_string(s + 1);
+      const int count = f.dim("num_nod_ns" + k, p.node_sets[s].second.size());
+      f.ints("node_ns" + k, {count}, p.node_sets[s].second);
+    }
+  }
+  if (p.nodal_variable) {
+    const int num = f.dim("num_nod_var", 2);
+    f.var("name_nod_var", NC_CHAR, {num, len_name});
+  }
+  return f.bytes();
+}
+
+std::string two_hexes() { return exodus_file(Parts{}); }
+
+void expect_error(const std::string& bytes, const std::string& fragment) {
+  try {
+    (void)read_exodus(bytes, "test.exo");
+    ADD_FAILURE() << "no ParseError; expected '" << fragment << "'";
+  } catch (const ParseError& error) {
+    EXPECT_EQ(error.line(), 0u);
+    EXPECT_EQ(error.source(), "test.exo");
+    EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos) << error.what();
+  }
+}
+
+std::array<std::uint32_t, 4> sorted(std::array<std::uint32_t, 4> a) {
+  std::sort(a.begin(), a.end());
+  return a;
+}
+
+TEST(Exodus, ReadsTwoHexesWithTheirCoordinatesCornersAndBlockId) {
+  const ReadResult result = read_exodus(two_hexes(), "two.exo");
+  EXPECT_EQ(result.report.format, "exodus");
+  const HexTopology& t = result.mesh.topology();
+  ASSERT_EQ(t.num_vertices(), 12u);
+  ASSERT_EQ(t.num_hexes(), 2u);
+  for (std::uint32_t v = 0; v < 12; ++v) EXPECT_EQ(result.mesh.position(VertexHandle(v)), Vec3(xs[v], ys[v], zs[v]));
+  const std::array<std::vector<int>, 2> expected{hex1, hex2};
+  for (std::uint32_t h = 0; h < 2; ++h) {
+    const auto corners = t.hex_vertices(HexHandle(h));
+    for (int c = 0; c < 8; ++c) EXPECT_EQ(corners[c].index() + 1, static_cast<std::uint32_t>(expected[h][c]));
+    EXPECT_EQ(result.mesh.hex_label(HexHandle(h)), 10);
+  }
+  EXPECT_EQ(t.num_quads(), 11u);  // the shared face once
+  EXPECT_TRUE(result.report.skipped.empty());
+  EXPECT_TRUE(result.report.findings.empty());
+}
+
+TEST(Exodus, BlockIdsLabelHexesAndAMissingOrZeroIdIsTheBlockPosition) {
+  Parts p;
+  p.connectivity = {hex1, hex2};
+  p.types = {"HEX8", "hexahedron"};
+  p.nodes_per_element = {8, 8};
+  p.block_ids = {7, 3};
+  ReadResult result = read_exodus(exodus_file(p), "blocks.exo");
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 7);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(1)), 3);
+  p.block_ids = {0, 3};
+  result = read_exodus(exodus_file(p), "zero.exo");
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 1);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(1)), 3);
+  p.block_ids = {};
+  result = read_exodus(exodus_file(p), "none.exo");
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 1);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(1)), 2);
+}
+
+// A TETRA block first (element 1), the hexes after it (elements 2 and 3): the tets are skipped and counted,
+// and so is a side-set side on a tet; global element numbers run across the blocks.
+TEST(Exodus, OtherElementTypesAreSkippedAndCounted) {
+  Parts p;
+  p.connectivity = {{1, 2, 3, 5}, hex1, hex2};
+  p.types = {"TETRA", "HEX", "HEX8"};
+  p.nodes_per_element = {4, 8, 8};
+  p.block_ids = {1, 2, 3};
+  p.side_sets = {{4, {{1, 1}, {3, 2}}}};
+  const ReadResult result = read_exodus(exodus_file(p), "mixed.exo");
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 2u);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 2);
+  EXPECT_EQ(result.report.skipped.at("exodus element type TETRA4"), 1u);
+  EXPECT_EQ(result.report.skipped.at("exodus side set sides on elements that are not hexes"), 1u);
+  // Element 3 is the second hex; its side 2 is its nodes 2 3 7 6: 9 10 12 11, 0-based 8 9 11 10.
+  const std::map<std::array<std::uint32_t, 4>, int> expected{{{8, 9, 10, 11}, 4}};
+  EXPECT_EQ(test::face_labels_by_vertices(result.mesh), expected);
+  Parts shells = p;
+  shells.types = {"SHELL4", "HEX8", "HEX20"};
+  shells.connectivity = {{1, 2, 3, 4}, hex1, std::vector<int>(20, 1)};
+  shells.nodes_per_element = {4, 8, 20};
+  shells.side_sets = {};
+  const ReadResult other = read_exodus(exodus_file(shells), "shells.exo");
+  EXPECT_EQ(other.mesh.topology().num_hexes(), 1u);
+  EXPECT_EQ(other.report.skipped.at("exodus element type SHELL4"), 1u);
+  EXPECT_EQ(other.report.skipped.at("exodus element type HEX20"), 1u);
+}
+
+// Side sets label the quads named by (element, side) through the Exodus hex side table.
+TEST(Exodus, SideSetsLabelTheQuadsOfTheirSides) {
+  Parts p;
+  // Set 21: element 1 side 1 (nodes 1 2 6 5) and side 4 (nodes 1 5 8 4); set 22: element 2 side 5 (its
+  // nodes 1 4 3 2: 2 3 10 9) and side 6 (its nodes 5 6 7 8: 6 11 12 7).
+  p.side_sets = {{21, {{1, 1}, {1, 4}}}, {22, {{2, 5}, {2, 6}}}};
+  const ReadResult result = read_exodus(exodus_file(p), "sides.exo");
+  const std::map<std::array<std::uint32_t, 4>, int> expected{{sorted({0, 1, 5, 4}), 21},
+                                                             {sorted({0, 4, 7, 3}), 21},
+                                                             {sorted({1, 2, 9, 8}), 22},
+                                                             {sorted({5, 10, 11, 6}), 22}};
+  EXPECT_EQ(test::face_labels_by_vertices(result.mesh), expected);
+  EXPECT_TRUE(result.report.findings.empty());
+  // The other four sides of the first hex, one set each.
+  p.side_sets = {{1, {{1, 2}}}, {2, {{1, 3}}}, {3, {{1, 5}}}, {4, {{1, 6}}}};
+  const ReadResult rest = read_exodus(exodus_file(p), "rest.exo");
+  const std::map<std::array<std::uint32_t, 4>, int> others{
+      {sorted({1, 2, 6, 5}), 1}, {sorted({2, 3, 7, 6}), 2}, {sorted({0, 3, 2, 1}), 3}, {sorted({4, 5, 6, 7}), 4}};
+  EXPECT_EQ(test::face_labels_by_vertices(rest.mesh), others);
+}
+
+TEST(Exodus, NodeSetsLabelVerticesAndALaterSetWins) {
+  Parts p;
+  p.node_sets = {{3, {1, 2}}, {4, {2, 12}}};
+  const ReadResult result = read_exodus(exodus_file(p), "nodes.exo");
+  EXPECT_EQ(result.mesh.vertex_label(VertexHandle(0)), 3);
+  EXPECT_EQ(result.mesh.vertex_label(VertexHandle(1)), 4);
+  EXPECT_EQ(result.mesh.vertex_label(VertexHandle(11)), 4);
+  EXPECT_EQ(result.mesh.vertex_label(VertexHandle(5)), 0);
+  ASSERT_EQ(result.report.findings.size(), 1u);
+  EXPECT_EQ(result.report.findings[0].code, "node-in-several-node-sets");
+  EXPECT_EQ(result.report.findings[0].severity, Severity::warning);
+  EXPECT_NE(result.report.findings[0].message.find("1 node(s)"), std::string::npos) << result.report.findings[0].message;
+}
+
+TEST(Exodus, ReadsTheOldSingleCoordVariableInFloatAndCountsResults) {
+  Parts p;
+  p.single_coord = true;
+  p.nodal_variable = true;
+  const ReadResult result = read_exodus(exodus_file(p), "coord.exo");
+  ASSERT_EQ(result.mesh.topology().num_vertices(), 12u);
+  EXPECT_EQ(result.mesh.position(VertexHandle(8)), Vec3(2, 0, 0));
+  EXPECT_EQ(result.report.skipped.at("exodus nodal variables"), 2u);
+}
+
+TEST(Exodus, ReadsANetcdf4File) {
+  Parts p;
+  p.mode = NC_CLOBBER | NC_NETCDF4;
+  p.side_sets = {{21, {{1, 1}}}};
+  const ReadResult result = read_exodus(exodus_file(p), "hdf5.exo");
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 2u);
+  EXPECT_EQ(test::face_labels_by_vertices(result.mesh).size(), 1u);
+}
+
+TEST(Exodus, ConnectivityOutOfRangeIsAnErrorNamingBlockAndElement) {
+  Parts p;
+  p.connectivity[0][12] = 13;  // element 2, corner 5
+  expect_error(exodus_file(p), "element block 1 (id 10), element 2 of the block (element 2 of the file): node 13 is not in 1..12");
+  p.connectivity[0][12] = 0;
+  expect_error(exodus_file(p), "node 0 is not in 1..12");
+}
+
+TEST(Exodus, BadSideSetsAndNodeSetsAreErrors) {
+  Parts p;
+  p.side_sets = {{5, {{3, 1}}}};
+  expect_error(exodus_file(p), "side set 1 (id 5), entry 1: element 3 is not in 1..2");
+  p.side_sets = {{5, {{1, 7}}}};
+  expect_error(exodus_file(p), "side 7 of hex element 1 is not in 1..6");
+  p.side_sets = {};
+  p.node_sets = {{6, {4, 13}}};
+  expect_error(exodus_file(p), "node set 1 (id 6), entry 2: node 13 is not in 1..12");
+}
+
+TEST(Exodus, MissingCoordzIsAnError) {
+  Parts p;
+  p.coordz = false;
+  expect_error(exodus_file(p), "no variable coordz");
+}
+
+TEST(Exodus, TwoDimensionsAreRefused) {
+  Parts p;
+  p.num_dim = 2;
+  p.coordz = false;
+  expect_error(exodus_file(p), "num_dim is 2: a hex mesh needs 3 coordinates");
+}
+
+TEST(Exodus, GarbageEmptyAndTruncatedFilesAreErrors) {
+  expect_error("", "the file is empty");
+  expect_error("solid cube\nfacet normal 0 0 1\n", "not a netCDF file");
+  expect_error(std::string("CDF\x01", 4), "libnetcdf cannot open it");
+  const std::string whole = two_hexes();
+  for (const std::size_t keep : {std::size_t{8}, std::size_t{100}, whole.size() / 2, whole.size() - 8}) {
+    try {
+      (void)read_exodus(whole.substr(0, keep), "cut.exo");
+      ADD_FAILURE() << "a file cut to " << keep << " of " << whole.size() << " bytes was read";
+    } catch (const ParseError& error) {
+      EXPECT_EQ(error.source(), "cut.exo");
+    }
+  }
+  Parts netcdf4;
+  netcdf4.mode = NC_CLOBBER | NC_NETCDF4;
+  const std::string hdf5 = exodus_file(netcdf4);
+  for (const std::size_t keep : {std::size_t{8}, std::size_t{600}, hdf5.size() / 2, hdf5.size() - 8})
+    EXPECT_THROW((void)read_exodus(hdf5.substr(0, keep), "cut.exo"), ParseError) << keep;
+}
+
+// A header whose num_nodes claims far more nodes than the file holds: refused before anything is allocated.
+TEST(Exodus, ACountTheFileCannotHoldIsRefused) {
+  std::string bytes = two_hexes();
+  const std::string name("num_nodes\0\0\0", 12);  // names are padded to 4 bytes
+  const std::size_t at = bytes.find(name);
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at + 12, 4, std::string("\x10\x00\x00\x00", 4));  // 268 million nodes, big-endian
+  expect_error(bytes, "");
+}
+
+// hexes as sets of corner positions, each with its label
+std::map<std::set<std::array<double, 3>>, int> hexes_by_corners(const HexMesh& mesh) {
+  std::map<std::set<std::array<double, 3>>, int> out;
+  for (HexHandle h : mesh.topology().hexes()) {
+    std::set<std::array<double, 3>> corners;
+    for (VertexHandle v : mesh.topology().hex_vertices(h)) {
+      const Vec3 p = mesh.position(v);
+      corners.insert({p.x(), p.y(), p.z()});
+    }
+    out[corners] = mesh.hex_label(h);
+  }
+  return out;
+}
+
+TEST(Exodus, RoundTripKeepsPointsHexesAndAllThreeKindsOfLabels) {
+  const fs::path folder = scratch_folder("round");
+  HexMesh mesh = test::grid_with_face_labels();
+  // Interleave the hex labels so that blocks reorder the hexes, and leave one hex unlabelled.
+  mesh.set_hex_label(HexHandle(0), 9);
+  mesh.set_hex_label(HexHandle(3), 0);
+  write_mesh(folder / "grid.exo", mesh);
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 1);  // no temporary left
+  const ReadResult back = read_mesh(folder / "grid.exo");
+  EXPECT_EQ(back.report.format, "exodus");
+  EXPECT_TRUE(back.report.findings.empty());
+  EXPECT_TRUE(back.report.skipped.empty());
+  const HexTopology& t = back.mesh.topology();
+  ASSERT_EQ(t.num_vertices(), mesh.topology().num_vertices());
+  for (std::uint32_t v = 0; v < t.num_vertices(); ++v) {
+    EXPECT_EQ(back.mesh.position(VertexHandle(v)), mesh.position(VertexHandle(v)));
+    EXPECT_EQ(back.mesh.vertex_label(VertexHandle(v)), mesh.vertex_label(VertexHandle(v))) << v;
+  }
+  // The unlabelled hex is in the block with the smallest free id: 1 (labels are 9, 2, 3).
+  std::map<std::set<std::array<double, 3>>, int> expected = hexes_by_corners(mesh);
+  for (auto& entry : expected)
+    if (entry.second == 0) entry.second = 1;
+  EXPECT_EQ(hexes_by_corners(back.mesh), expected);
+  EXPECT_EQ(test::face_labels_by_vertices(back.mesh), test::face_labels_by_vertices(mesh));
+  // Hexes are in block order: ids 1, 2, 3, 9.
+  EXPECT_EQ(back.mesh.hex_label(HexHandle(0)), 1);
+  EXPECT_EQ(back.mesh.hex_label(HexHandle(3)), 9);
+  fs::remove_all(folder);
+}
+
+TEST(Exodus, RoundTripKeepsAnUnchangedOrderWhenLabelsAreInOrder) {
+  const fs::path folder = scratch_folder("order");
+  const HexMesh mesh = test::labelled_grid();  // hex labels 1..4 in hex order
+  for (const char* name : {"m.exo", "m.e", "m.ex2", "m.g"}) {
+    write_exodus(folder / name, mesh);
+    test::expect_same_mesh(mesh, read_mesh(folder / name).mesh);
+  }
+  fs::remove_all(folder);
+}
+
+TEST(Exodus, WritesAndReadsAnEmptyMesh) {
+  const fs::path folder = scratch_folder("empty");
+  write_mesh(folder / "empty.exo", HexMesh());
+  const ReadResult back = read_mesh(folder / "empty.exo");
+  EXPECT_EQ(back.mesh.topology().num_vertices(), 0u);
+  EXPECT_EQ(back.mesh.topology().num_hexes(), 0u);
+  fs::remove_all(folder);
+}
+
+TEST(Exodus, AnAtomicPillowIsRefusedBeforeAnyFileIsMade) {
+  const fs::path folder = scratch_folder("pillow");
+  const test::PillowState s = test::pillow_state();
+  try {
+    write_mesh(folder / "p.exo", s.mesh);
+    ADD_FAILURE() << "no UnrepresentableError";
+  } catch (const UnrepresentableError& error) {
+    EXPECT_NE(std::string(error.what()).find("Exodus II"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("lie on the same vertices"), std::string::npos) << error.what();
+  }
+  EXPECT_TRUE(fs::is_empty(folder));
+  fs::remove_all(folder);
+}
+
+TEST(Exodus, AWriteIntoAMissingFolderFailsAndLeavesNothing) {
+  const fs::path folder = scratch_folder("missing");
+  EXPECT_THROW(write_mesh(folder / "absent" / "m.exo", test::unit_cube()), std::runtime_error);
+  EXPECT_TRUE(fs::is_empty(folder));
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace hexdual
