@@ -12,8 +12,8 @@ void add_convert_command(CLI::App& app, const GlobalOptions& options, int& exit_
   auto input = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   auto binary = std::make_shared<bool>(false);
-  command->add_option("IN", *input, "input mesh (.mesh .vtk .msh .ovm)")->required();
-  command->add_option("OUT", *output, "output mesh (.mesh .vtk .vtu .msh .ovm)")->required();
+  command->add_option("IN", *input, "input mesh (.mesh .vtk .msh .ovm .exo/.e/.ex2/.g)")->required();
+  command->add_option("OUT", *output, "output mesh (.mesh .vtk .vtu .msh .ovm .exo/.e/.ex2/.g)")->required();
   command->add_flag("--binary", *binary, "legacy VTK: write BINARY instead of ASCII");
   command->callback([&options, &exit_code, input, output, binary] {
     check_output_path(*output, "OUT");

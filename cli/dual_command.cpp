@@ -121,7 +121,7 @@ void add_dual_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
   auto input = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   auto vtu = std::make_shared<std::string>();
-  command->add_option("FILE", *input, "mesh (.mesh .vtk .msh .ovm)")->required();
+  command->add_option("FILE", *input, "mesh (.mesh .vtk .msh .ovm .exo/.e/.ex2/.g)")->required();
   command->add_flag("--json", *json, "print the dual as JSON");
   command->add_option("--vtu", *vtu, "write OUT.vtu, OUT_sheets.vtu and OUT_chords.vtu for ParaView")
       ->check(CLI::Validator([](const std::string& prefix) { return prefix.empty() ? "give a file name" : ""; },

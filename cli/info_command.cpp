@@ -10,7 +10,7 @@ void add_info_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
   auto* command = app.add_subcommand("info", "report counts, boundary, Euler characteristic, parity and quality");
   auto input = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  command->add_option("FILE", *input, "mesh (.mesh .vtk .msh .ovm)")->required();
+  command->add_option("FILE", *input, "mesh (.mesh .vtk .msh .ovm .exo/.e/.ex2/.g)")->required();
   command->add_flag("--json", *json, "print the report as JSON");
   command->callback([&options, &exit_code, input, json] {
     const ReadResult read = load_mesh(*input, options);

@@ -52,7 +52,7 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
   auto json = std::make_shared<bool>(false);
   auto per_hex = std::make_shared<bool>(false);
   auto names = std::make_shared<std::vector<std::string>>();
-  command->add_option("FILE", *input, "mesh (.mesh .vtk .msh .ovm)")->required();
+  command->add_option("FILE", *input, "mesh (.mesh .vtk .msh .ovm .exo/.e/.ex2/.g)")->required();
   command->add_flag("--json", *json, "print the report as JSON");
   command->add_option("--measure", *names,
                       fmt::format("only this measure (repeatable): {}", fmt::join(all_measure_names(), ", ")))

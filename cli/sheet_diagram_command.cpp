@@ -81,7 +81,7 @@ void write_every_sheet(const SheetDiagramRequest& request, const HexTopology& to
 void add_sheet_diagram_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
   auto* command = app.add_subcommand("sheet-diagram", "draw a sheet of the dual as a planar diagram (SVG or DOT)");
   auto request = std::make_shared<SheetDiagramRequest>();
-  command->add_option("FILE", request->input, "mesh (.mesh .vtk .msh .ovm)")->required();
+  command->add_option("FILE", request->input, "mesh (.mesh .vtk .msh .ovm .exo/.e/.ex2/.g)")->required();
   auto* sheet = command->add_option("--sheet", request->sheet, "the sheet id (as hexdual dual lists them)");
   auto* all = command->add_flag("--all", request->all, "every sheet, into FOLDER/sheet_<id>.svg");
   sheet->excludes(all);

@@ -10,7 +10,7 @@ void add_validate_command(CLI::App& app, const GlobalOptions& options, int& exit
   auto* command = app.add_subcommand(
       "validate", "check that the mesh is a conformal, manifold cell complex with positive corner Jacobians");
   auto input = std::make_shared<std::string>();
-  command->add_option("FILE", *input, "mesh (.mesh .vtk .msh .ovm)")->required();
+  command->add_option("FILE", *input, "mesh (.mesh .vtk .msh .ovm .exo/.e/.ex2/.g)")->required();
   command->callback([&options, &exit_code, input] {
     const ReadResult read = load_mesh(*input, options);
     const MeshReport report = make_mesh_report(read);
