@@ -10,7 +10,7 @@ set(HEXDUAL_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover
 target_compile_options(hexdual_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
 target_link_options(hexdual_lib INTERFACE -fsanitize=address,undefined)
 
-set(HEXDUAL_FUZZ_READERS medit vtk gmsh)
+set(HEXDUAL_FUZZ_READERS medit vtk gmsh exodus)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_read_ovm.cpp AND EXISTS ${PROJECT_SOURCE_DIR}/src/io/ovm.cpp)
   list(APPEND HEXDUAL_FUZZ_READERS ovm)
 endif()

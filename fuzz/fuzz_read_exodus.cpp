@@ -1,0 +1,20 @@
+// libFuzzer target: read_exodus (libnetcdf under it) must either read a mesh or throw, never crash, hang,
+// allocate for counts the data does not back, or read out of bounds.
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <string_view>
+
+#include "hexdual/io/exodus.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  try {
+    (void)hexdual::read_exodus(bytes, "fuzz.exo");
+  } catch (const hexdual::ParseError&) {
+    // The expected way to reject an input.
+  } catch (const std::exception&) {
+    // Also acceptable; only crashes, hangs and sanitizer reports are failures.
+  }
+  return 0;
+}
