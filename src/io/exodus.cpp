@@ -91,6 +91,175 @@ bool has_netcdf_signature(std::string_view bytes) {
   return bytes.size() >= 8 && bytes.substr(0, 8) == std::string_view("\x89HDF\r\n\x1a\n", 8);
 }
 
+
+// ---- the classic netCDF header, checked before libnetcdf sees it ---------------------------------------
+//
+// libnetcdf 4.9's classic-format parser trusts the header's counts and names: fuzzing finds inputs that
+// crash it (a dimension count of 3 billion in a 2 KB file: a segfault in NC_hashmapadd) or loop in it for
+// ever. So the header of a classic, 64-bit-offset or CDF-5 file is parsed here first, by the format's
+// grammar (the netCDF "File Format Specification"), and refused unless every count is backed by the bytes
+// that follow, every name is 1..256 bytes and unique in its list, every type and dimension id is valid, at
+// most one dimension is the record dimension and only as a variable's first, and every variable's data
+// lies inside the file. Only then is it handed to libnetcdf.
+class ClassicHeader {
+ public:
+  explicit ClassicHeader(std::string_view bytes) : bytes_(bytes) {}
+
+  // An empty string when the header is sound, else what is wrong.
+  std::string check() {
+    try {
+      parse();
+    } catch (const Refusal& refusal) {
+      return refusal.what;
+    }
+    return {};
+  }
+
+ private:
+  struct Refusal {
+    std::string what;
+  };
+  [[noreturn]] static void refuse(const std::string& what) { throw Refusal{what}; }
+
+  std::uint64_t take(std::size_t width, const char* what) {
+    if (bytes_.size() - at_ < width) refuse(fmt::format("the netCDF header ends inside {} (at byte {})", what, at_));
+    std::uint64_t value = 0;
+    for (std::size_t i = 0; i < width; ++i) value = (value << 8U) | static_cast<unsigned char>(bytes_[at_ + i]);
+    at_ += width;
+    return value;
+  }
+  std::uint64_t count(const char* what) {
+    const std::uint64_t value = take(cdf5_ ? 8 : 4, what);
+    if (!cdf5_ && value > 0x7fffffffu) refuse(fmt::format("the netCDF header has a negative {} (at byte {})", what, at_ - 4));
+    return value;
+  }
+  // A list of `minimum`-byte-or-larger entries cannot have more entries than the bytes left can hold.
+  std::uint64_t list_length(std::uint32_t tag, const char* what, std::size_t minimum) {
+    const std::uint64_t found = take(4, what);
+    const std::uint64_t n = count(what);
+    if (found == 0 && n == 0) return 0;
+    if (found != tag) refuse(fmt::format("the netCDF header has no {} where one must be (at byte {})", what, at_));
+    if (n > (bytes_.size() - at_) / minimum)
+      refuse(fmt::format("the netCDF header claims {} entries in its {}, more than the file can hold", n, what));
+    return n;
+  }
+  std::string name(const char* what) {
+    const std::uint64_t length = count(what);
+    if (length == 0 || length > NC_MAX_NAME) refuse(fmt::format("a {} in the netCDF header is {} bytes long", what, length));
+    if (bytes_.size() - at_ < length) refuse(fmt::format("the netCDF header ends inside a {}", what));
+    std::string text(bytes_.substr(at_, length));
+    if (text.find('\0') != std::string::npos) refuse(fmt::format("a {} in the netCDF header holds a NUL byte", what));
+    skip_padded(length, what);
+    return text;
+  }
+  void skip_padded(std::uint64_t length, const char* what) {
+    const std::uint64_t padded = (length + 3) / 4 * 4;
+    if (length > bytes_.size() || bytes_.size() - at_ < padded) refuse(fmt::format("the netCDF header ends inside {}", what));
+    at_ += static_cast<std::size_t>(padded);
+  }
+  std::size_t type_bytes(std::uint64_t type) const {
+    switch (type) {
+      case NC_BYTE: case NC_CHAR: return 1;
+      case NC_SHORT: return 2;
+      case NC_INT: case NC_FLOAT: return 4;
+      case NC_DOUBLE: return 8;
+      case NC_UBYTE: return cdf5_ ? 1 : 0;
+      case NC_USHORT: return cdf5_ ? 2 : 0;
+      case NC_UINT: return cdf5_ ? 4 : 0;
+      case NC_INT64: case NC_UINT64: return cdf5_ ? 8 : 0;
+      default: return 0;
+    }
+  }
+  void attributes(const char* owner) {
+    const std::uint64_t n = list_length(0x0C, "attribute list", 12);
+    std::vector<std::string> seen;
+    for (std::uint64_t i = 0; i < n; ++i) {
+      std::string attribute = name("attribute name");
+      const std::uint64_t type = take(4, "an attribute type");
+      const std::size_t size = type_bytes(type);
+      if (size == 0) refuse(fmt::format("attribute {} of {} has no valid netCDF type ({})", attribute, owner, type));
+      const std::uint64_t values = count("an attribute length");
+      if (values > (bytes_.size() - at_) / size) refuse(fmt::format("attribute {} of {} is longer than the file", attribute, owner));
+      skip_padded(values * size, "an attribute's values");
+      seen.push_back(std::move(attribute));
+    }
+    unique(seen, "attribute");
+  }
+  static void unique(std::vector<std::string> names, const char* what) {
+    std::sort(names.begin(), names.end());
+    const auto twice = std::adjacent_find(names.begin(), names.end());
+    if (twice != names.end()) refuse(fmt::format("two {}s in the netCDF header are named {}", what, *twice));
+  }
+
+  void parse() {
+    if (bytes_.size() < 8 || bytes_.substr(0, 3) != "CDF") refuse("the netCDF header is cut short");
+    const int version = bytes_[3];
+    cdf5_ = version == 5;
+    at_ = 4;
+    const std::size_t offset_width = version == 1 ? 4 : 8;
+    const std::uint64_t records = take(cdf5_ ? 8 : 4, "the number of records");
+    if (records == (cdf5_ ? ~std::uint64_t{0} : 0xffffffffu)) refuse("a streaming netCDF file (record count unknown) is not supported");
+    if (!cdf5_ && records > 0x7fffffffu) refuse("the netCDF header has a negative record count");
+
+    const std::uint64_t num_dims = list_length(0x0A, "dimension list", 12);
+    std::vector<std::uint64_t> lengths;
+    std::vector<std::string> dim_names;
+    int record_dim = -1;
+    for (std::uint64_t i = 0; i < num_dims; ++i) {
+      dim_names.push_back(name("dimension name"));
+      lengths.push_back(count("a dimension length"));
+      if (lengths.back() == 0) {
+        if (record_dim >= 0) refuse("the netCDF header has two record (unlimited) dimensions");
+        record_dim = static_cast<int>(i);
+      }
+    }
+    unique(dim_names, "dimension");
+    attributes("the file");
+
+    const std::uint64_t num_vars = list_length(0x0B, "variable list", 20);
+    std::vector<std::string> var_names;
+    for (std::uint64_t v = 0; v < num_vars; ++v) {
+      std::string var = name("variable name");
+      const std::uint64_t rank = count("a variable's rank");
+      if (rank > NC_MAX_VAR_DIMS) refuse(fmt::format("variable {} has {} dimensions", var, rank));
+      bool record = false;
+      std::uint64_t values = 1;
+      bool overflow = false;
+      for (std::uint64_t d = 0; d < rank; ++d) {
+        const std::uint64_t dim = count("a dimension id");
+        if (dim >= lengths.size()) refuse(fmt::format("variable {} names dimension id {}, which does not exist", var, dim));
+        if (static_cast<int>(dim) == record_dim) {
+          if (d != 0) refuse(fmt::format("variable {} has the record dimension in place {}, not first", var, d + 1));
+          record = true;
+          continue;
+        }
+        if (lengths[dim] != 0 && values > UINT64_MAX / lengths[dim]) overflow = true;
+        else values *= lengths[dim];
+      }
+      attributes(("variable " + var).c_str());
+      const std::uint64_t type = take(4, "a variable type");
+      const std::size_t size = type_bytes(type);
+      if (size == 0) refuse(fmt::format("variable {} has no valid netCDF type ({})", var, type));
+      count("a variable size");
+      const std::uint64_t begin = take(offset_width, "a variable offset");
+      if (overflow || values > UINT64_MAX / size) refuse(fmt::format("variable {} is impossibly large", var));
+      const std::uint64_t data = values * size;  // one record's worth for a record variable
+      if (begin > bytes_.size() || (!record && data > bytes_.size() - begin) ||
+          (record && records > 0 && data > bytes_.size() - begin))
+        refuse(fmt::format("variable {} lies beyond the end of the file ({} bytes at byte {} of {})", var, data, begin,
+                           bytes_.size()));
+      if (record && records > 0 && data > 0 && records > (bytes_.size() - begin) / data + 1)
+        refuse(fmt::format("variable {} has {} records, more than the file holds", var, records));
+      var_names.push_back(std::move(var));
+    }
+    unique(var_names, "variable");
+  }
+
+  std::string_view bytes_;
+  std::size_t at_ = 0;
+  bool cdf5_ = false;
+};
+
 class ExodusReader {
  public:
   ExodusReader(std::string_view bytes, const std::string& source, const ReadOptions& options)
@@ -105,6 +274,10 @@ class ExodusReader {
   ReadResult read() {
     if (bytes_.empty()) fail("the file is empty: not an Exodus II file");
     if (!has_netcdf_signature(bytes_)) fail("not a netCDF file (no classic CDF or HDF5 signature): not an Exodus II file");
+    if (bytes_[0] == 'C') {
+      const std::string problem = ClassicHeader(bytes_).check();
+      if (!problem.empty()) fail(problem);
+    }
     // libnetcdf wants writable memory even to read; it gets a private copy. The name given to it is fixed:
     // netCDF treats some names (URLs) specially, and the source is only for messages.
     memory_.assign(bytes_.begin(), bytes_.end());

@@ -347,7 +347,7 @@ TEST(Exodus, TwoDimensionsAreRefused) {
 TEST(Exodus, GarbageEmptyAndTruncatedFilesAreErrors) {
   expect_error("", "the file is empty");
   expect_error("solid cube\nfacet normal 0 0 1\n", "not a netCDF file");
-  expect_error(std::string("CDF\x01", 4), "libnetcdf cannot open it");
+  expect_error(std::string("CDF\x01", 4), "the netCDF header is cut short");
   const std::string whole = two_hexes();
   for (const std::size_t keep : {std::size_t{8}, std::size_t{100}, whole.size() / 2, whole.size() - 8}) {
     try {
@@ -372,6 +372,49 @@ TEST(Exodus, ACountTheFileCannotHoldIsRefused) {
   ASSERT_NE(at, std::string::npos);
   bytes.replace(at + 12, 4, std::string("\x10\x00\x00\x00", 4));  // 268 million nodes, big-endian
   expect_error(bytes, "");
+}
+
+// Inputs that crash or hang libnetcdf 4.9.0's classic-header parser (found by fuzzing; see
+// tests/io/data/exodus_libnetcdf_crashes/README.md): the reader's own header check refuses them first.
+TEST(Exodus, HeadersThatCrashLibnetcdfAreRefusedBeforeItSeesThem) {
+  const fs::path folder = fs::path(HEXDUAL_SOURCE_DIR) / "tests/io/data/exodus_libnetcdf_crashes";
+  const std::map<std::string, std::string> expected{
+      {"huge_dimension_count.exo", "claims 788529169 entries in its dimension list, more than the file can hold"},
+      {"hang_dimension_count.exo", "claims 100663313 entries in its dimension list"},
+      {"huge_variable_count.exo", "claims 1342177299 entries in its variable list"},
+      {"huge_variable_count_free.exo", "claims 1634756959 entries in its variable list"},
+      {"negative_dimension_count.exo", "the netCDF header has a negative dimension list"}};
+  for (const auto& [name, fragment] : expected) {
+    const std::string bytes = test::file_text(folder / name);
+    ASSERT_FALSE(bytes.empty()) << name;
+    expect_error(bytes, fragment);
+  }
+}
+
+// The header check's other refusals, on a sound file changed by hand.
+TEST(Exodus, TheClassicHeaderCheckRefusesBadNamesTypesAndOffsets) {
+  const std::string whole = two_hexes();
+  const auto patched = [&](const std::string& find, const std::string& replacement, std::size_t skip = 0) {
+    std::string bytes = whole;
+    const std::size_t at = bytes.find(find);
+    EXPECT_NE(at, std::string::npos) << find;
+    bytes.replace(at + skip, replacement.size(), replacement);
+    return bytes;
+  };
+  // A second dimension named like the first.
+  expect_error(patched("len_name", "num_elem"), "two dimensions in the netCDF header are named num_elem");
+  // A name with a NUL byte.
+  expect_error(patched("four", std::string("fo\0r", 4)), "holds a NUL byte");
+  // coordx's offset beyond the end of the file: its begin (4 bytes in CDF-1) follows its type (double, 6)
+  // and its size (12 doubles).
+  const std::string coordx_tail = std::string("\0\0\0\x06\0\0\0\x60", 8);
+  std::string far = whole;
+  const std::size_t name_at = far.find("coordx");
+  ASSERT_NE(name_at, std::string::npos);
+  const std::size_t type_at = far.find(coordx_tail, name_at);
+  ASSERT_NE(type_at, std::string::npos);
+  far.replace(type_at + 8, 4, std::string("\x7f\0\0\0", 4));
+  expect_error(far, "variable coordx lies beyond the end of the file");
 }
 
 // hexes as sets of corner positions, each with its label
