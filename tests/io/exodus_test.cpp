@@ -303,13 +303,19 @@ TEST(Exodus, ReadsTheOldSingleCoordVariableInFloatAndCountsResults) {
   EXPECT_EQ(result.report.skipped.at("exodus nodal variables"), 2u);
 }
 
-TEST(Exodus, ReadsANetcdf4File) {
-  Parts p;
-  p.mode = NC_CLOBBER | NC_NETCDF4;
-  p.side_sets = {{21, {{1, 1}}}};
-  const ReadResult result = read_exodus(exodus_file(p), "hdf5.exo");
-  EXPECT_EQ(result.mesh.topology().num_hexes(), 2u);
-  EXPECT_EQ(test::face_labels_by_vertices(result.mesh).size(), 1u);
+// netCDF-4 (HDF5), 64-bit offset and CDF-5 files as well as classic ones (the other tests' files).
+TEST(Exodus, ReadsNetcdf4And64BitOffsetAndCdf5Files) {
+  for (const int format : {NC_NETCDF4, NC_64BIT_OFFSET, NC_64BIT_DATA}) {
+    Parts p;
+    p.mode = NC_CLOBBER | format;
+    p.side_sets = {{21, {{1, 1}}}};
+    p.node_sets = {{3, {1, 2}}};
+    const ReadResult result = read_exodus(exodus_file(p), "formats.exo");
+    EXPECT_EQ(result.mesh.topology().num_hexes(), 2u) << format;
+    EXPECT_EQ(result.mesh.position(VertexHandle(11)), Vec3(2, 1, 1)) << format;
+    EXPECT_EQ(test::face_labels_by_vertices(result.mesh).size(), 1u) << format;
+    EXPECT_EQ(result.mesh.vertex_label(VertexHandle(1)), 3) << format;
+  }
 }
 
 TEST(Exodus, ConnectivityOutOfRangeIsAnErrorNamingBlockAndElement) {
@@ -458,6 +464,21 @@ TEST(Exodus, RoundTripKeepsPointsHexesAndAllThreeKindsOfLabels) {
   // Hexes are in block order: ids 1, 2, 3, 9.
   EXPECT_EQ(back.mesh.hex_label(HexHandle(0)), 1);
   EXPECT_EQ(back.mesh.hex_label(HexHandle(3)), 9);
+  fs::remove_all(folder);
+}
+
+// A labelled quad inside the mesh is a side of two hexes: it is written once, as a side of one of them,
+// and read back on the same quad.
+TEST(Exodus, RoundTripKeepsALabelOnAnInteriorQuad) {
+  const fs::path folder = scratch_folder("interior");
+  HexMesh mesh = test::labelled_grid();
+  const QuadHandle between = test::quad_between(mesh, HexHandle(0), HexHandle(1));
+  ASSERT_TRUE(between.is_valid());
+  mesh.set_quad_label(between, 77);
+  write_exodus(folder / "inner.exo", mesh);
+  const ReadResult back = read_mesh(folder / "inner.exo");
+  EXPECT_EQ(test::face_labels_by_vertices(back.mesh), test::face_labels_by_vertices(mesh));
+  EXPECT_TRUE(back.report.findings.empty());
   fs::remove_all(folder);
 }
 
