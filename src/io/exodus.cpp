@@ -486,7 +486,10 @@ class ExodusReader {
     if (type.empty()) fail(fmt::format("variable {} has no elem_type attribute", name));
     const bool hex_type = type == "HEX" || type == "HEX8" || type == "HEXAHEDRON";
     if (!hex_type || *nodes != 8) {
-      std::string key = type;
+      // The type as the file spells it, made printable and kept short: it becomes a key of the report.
+      std::string key = type.substr(0, 32);
+      for (char& c : key)
+        if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
       if (!std::isdigit(static_cast<unsigned char>(key.back()))) key += std::to_string(*nodes);
       report_.skipped["exodus element type " + key] += block.count;
       return;
