@@ -16,6 +16,7 @@
 
 #include "hexdual/io/exodus.h"
 #include "hexdual/io/gmsh.h"
+#include "hexdual/io/abaqus.h"
 #include "hexdual/io/medit.h"
 #include "hexdual/io/ovm.h"
 #include "hexdual/io/vtk.h"
@@ -44,6 +45,7 @@ const char* format_name(MeshFormat format) {
     case MeshFormat::vtk: return "legacy VTK .vtk";
     case MeshFormat::vtu: return "VTU .vtu";
     case MeshFormat::gmsh: return "Gmsh .msh";
+    case MeshFormat::abaqus: return "Abaqus .inp";
     case MeshFormat::ovm: return "OpenVolumeMesh .ovm";
     case MeshFormat::exodus: return "Exodus II .exo";
   }
@@ -179,11 +181,12 @@ MeshFormat format_for_path(const std::filesystem::path& path) {
   if (ext == ".vtk") return MeshFormat::vtk;
   if (ext == ".vtu") return MeshFormat::vtu;
   if (ext == ".msh") return MeshFormat::gmsh;
+  if (ext == ".inp") return MeshFormat::abaqus;
   if (ext == ".ovm") return MeshFormat::ovm;
   if (ext == ".exo" || ext == ".e" || ext == ".ex2" || ext == ".g") return MeshFormat::exodus;
   throw std::invalid_argument(fmt::format(
-      "'{}': unknown mesh file extension '{}' (hexdual reads .mesh, .vtk, .msh, .ovm and Exodus II .exo .e .ex2 .g, "
-      "and writes these and .vtu)",
+      "'{}': unknown mesh file extension '{}' (hexdual reads .mesh, .vtk, .msh, .inp, .ovm and Exodus II .exo .e .ex2 "
+      ".g, and writes these and .vtu)",
       path.string(), ext));
 }
 
@@ -199,6 +202,15 @@ ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& optio
     case MeshFormat::medit: return read_medit(text, source, options);
     case MeshFormat::vtk: return read_vtk(text, source, options);
     case MeshFormat::gmsh: return read_gmsh(text, source, options);
+    case MeshFormat::abaqus: {
+      ReadOptions with_includes = options;
+      if (!with_includes.open_included)
+        with_includes.open_included = [folder = path.parent_path()](const std::string& name) {
+          const std::filesystem::path named(name);
+          return read_whole_file(named.is_absolute() ? named : folder / named);
+        };
+      return read_abaqus(text, source, with_includes);
+    }
     case MeshFormat::ovm: return read_ovm(text, source, options);
     case MeshFormat::exodus: return read_exodus(text, source, options);
     case MeshFormat::vtu: break;
@@ -221,6 +233,7 @@ void write_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Wr
       case MeshFormat::vtk: detail::write_vtk_lists(out, lists, options); break;
       case MeshFormat::vtu: detail::write_vtu_lists(out, lists, options); break;
       case MeshFormat::gmsh: detail::write_gmsh_lists(out, lists, options); break;
+      case MeshFormat::abaqus: detail::write_abaqus_lists(out, lists, options); break;
       case MeshFormat::ovm: case MeshFormat::exodus: break;
     }
   });

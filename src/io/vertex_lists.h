@@ -1,4 +1,4 @@
-// The meeting point of the vertex-list formats (MEDIT, VTK, VTU, Gmsh) and HexMesh, internal to src/io.
+// The meeting point of the vertex-list formats (MEDIT, VTK, VTU, Gmsh, Abaqus) and HexMesh, internal to src/io.
 //
 // Readers fill a HexMeshSource and finish through build_read_result; writers take a HexMeshSource made by
 // export_vertex_lists, which renumbers the live vertices densely and refuses states vertex lists cannot hold.
@@ -28,6 +28,7 @@ void write_medit_lists(std::ostream& out, const HexMeshSource& lists, const Writ
 void write_vtk_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
 void write_vtu_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
 void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
+void write_abaqus_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
 /// Writes an Exodus II file at `path` (netCDF writes files, not streams); `target_name` names it in errors.
 void write_exodus_lists(const std::filesystem::path& path, const std::filesystem::path& target_name,
                         const HexMeshSource& lists, const WriteOptions& options);

@@ -1,10 +1,10 @@
 // Reading and writing hex meshes: the shared vocabulary of every format, and dispatch by file extension.
 //
 // Formats: MEDIT .mesh (ASCII), legacy VTK .vtk (ASCII and BINARY), VTU .vtu (write), Gmsh .msh 4.1
-// (ASCII), OpenVolumeMesh .ovm (ASCII) and Exodus II .exo .e .ex2 .g (netCDF, through libnetcdf). .ovm
-// stores faces and cells explicitly and so holds every state of the topology kernel; the others store hexes
-// as vertex lists and are rebuilt by build_hex_mesh, so a writer refuses a state they cannot hold (see
-// representable_as_vertex_lists) rather than write it wrong.
+// (ASCII), Abaqus .inp, OpenVolumeMesh .ovm (ASCII) and Exodus II .exo .e .ex2 .g (netCDF, through
+// libnetcdf). .ovm stores faces and cells explicitly and so holds every state of the topology kernel; the
+// others store hexes as vertex lists and are rebuilt by build_hex_mesh, so a writer refuses a state they
+// cannot hold (see representable_as_vertex_lists) rather than write it wrong.
 //
 // Readers take the whole file in memory, never trust a count the data does not back, and throw ParseError
 // naming the source and line (0 in binary data). They report what they skipped (other cell types, other
@@ -49,12 +49,18 @@ class UnrepresentableError : public std::runtime_error {
 
 struct ReadOptions {
   ProgressCallback progress;
+  /// For formats that name other files (Abaqus *INCLUDE and INPUT=): the text of the file `name` names.
+  /// read_mesh reads it beside the file read (or as given, when absolute); unset, such a line is an error.
+  /// Throws (e.g. std::runtime_error) when the file cannot be read.
+  std::function<std::string(const std::string& name)> open_included;
 };
 
 struct ReadReport {
-  std::string format;                                ///< "medit", "vtk", "gmsh", "ovm", "exodus"
+  std::string format;                                ///< "medit", "vtk", "gmsh", "abaqus", "ovm", "exodus"
   std::map<std::string, std::size_t> skipped;        ///< what was not read, e.g. {"vtk cell type 9 (quad)": 24}
   std::vector<Finding> findings;                     ///< from the reader and from build_hex_mesh
+  /// The labels given to sets the file names, e.g. {"element set STEEL": 1, "surface LOAD": 2} (Abaqus).
+  std::map<std::string, int> named_labels;
 };
 
 struct ReadResult {
@@ -67,10 +73,10 @@ struct WriteOptions {
   bool binary = false;  ///< legacy VTK: write BINARY instead of ASCII
 };
 
-enum class MeshFormat { medit, vtk, vtu, gmsh, ovm, exodus };
+enum class MeshFormat { medit, vtk, vtu, gmsh, abaqus, ovm, exodus };
 
-/// The format for a path's extension (.mesh, .vtk, .vtu, .msh, .ovm; .exo .e .ex2 .g: Exodus II); throws
-/// std::invalid_argument otherwise.
+/// The format for a path's extension (.mesh, .vtk, .vtu, .msh, .inp, .ovm; .exo .e .ex2 .g: Exodus II);
+/// throws std::invalid_argument otherwise.
 [[nodiscard]] MeshFormat format_for_path(const std::filesystem::path& path);
 /// Whether the format can be read (VTU is write-only).
 [[nodiscard]] bool can_read(MeshFormat format);
