@@ -3,6 +3,8 @@ are read by meshio (through python3-netcdf4) and by VTK's vtkExodusIIReader (bui
 library) with the same points, hexes, block ids, side sets and node sets; files meshio writes (netCDF-4,
 the old single `coord` variable) are read by hexdual with the same points and hexes. The reference labels
 are the ones meshio writes first (tests/cli/test_face_labels.py), never hexdual's own output."""
+import pathlib
+
 import meshio
 import numpy as np
 import pytest
@@ -158,3 +160,14 @@ def test_unreadable_files_exit_2_with_a_message(hexdual, tmp_path, content):
     assert result.returncode == 2
     assert "bad.exo" in result.stderr
     assert "Traceback" not in result.stderr and "HDF5-DIAG" not in result.stderr
+
+
+def test_a_netcdf4_file_that_crashes_hdf5_is_an_error_not_a_crash(hexdual, tmp_path):
+    """HDF5 1.10.8 segfaults on this damaged meshio file (tests/io/data/exodus_libnetcdf_crashes/README.md);
+    the CLI reads HDF5 files in a child process, so hexdual itself exits 2 with a message."""
+    damaged = pathlib.Path(__file__).parents[1] / "io/data/exodus_libnetcdf_crashes/hdf5_segfault_one_byte.exo.hdf5"
+    copy = tmp_path / "damaged.exo"
+    copy.write_bytes(damaged.read_bytes())
+    result = hexdual("info", copy, check=False)
+    assert result.returncode == 2, result.stderr
+    assert "damaged.exo" in result.stderr
