@@ -13,6 +13,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <system_error>
 #include <unordered_map>
 #include <vector>
@@ -448,6 +449,35 @@ class ExodusReader {
     return result;
   }
 
+  // The names of `count` blocks or sets from `variable` (e.g. eb_names: count x len_name characters, each
+  // NUL-padded); empty strings when absent.
+  std::vector<std::string> names(const char* variable_name, std::size_t count) const {
+    std::vector<std::string> result(count);
+    const std::optional<Variable> v = variable(variable_name, 2, false);
+    if (!v || count == 0) return result;
+    if (v->type != NC_CHAR) fail(fmt::format("variable {} is of type {}, expected char", variable_name, type_name(v->type)));
+    const std::size_t width = v->shape[1];
+    if (width == 0) return result;
+    std::string text(checked_count(variable_name, *v, {count, width}), '\0');
+    check(nc_get_var_text(id_, v->id, text.data()), fmt::format("cannot read variable {}", variable_name));
+    for (std::size_t i = 0; i < count; ++i) {
+      std::string name = text.substr(i * width, width);
+      name.resize(std::strlen(name.c_str()));
+      while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back()))) name.pop_back();
+      for (char& c : name)
+        if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+      result[i] = std::move(name);
+    }
+    return result;
+  }
+
+  // Records in the report which name became which label, unless the name is the one hexdual's writer
+  // gives (`default_prefix` and the id), which says nothing more than the label.
+  void name_label(const char* kind, const std::string& name, const char* default_prefix, int label, const char* what) {
+    if (name.empty() || name == fmt::format("{}{}", default_prefix, label)) return;
+    report_.named_labels[fmt::format("{} {} ({})", kind, name, what)] = label;
+  }
+
   struct Block {
     std::size_t first_element = 0;  // 0-based global element number of its first element
     std::size_t count = 0;
@@ -460,6 +490,7 @@ class ExodusReader {
     // Each block has at least a dimension in the header: a count beyond the file's size is not backed.
     if (num_blocks > bytes_.size()) fail(fmt::format("num_el_blk is {}, more than the file can hold", num_blocks));
     const std::vector<int> block_ids = ids("eb_prop1", num_blocks, "element block");
+    const std::vector<std::string> block_names = names("eb_names", num_blocks);
     std::size_t elements = 0;
     for (std::size_t b = 0; b < num_blocks; ++b) {
       const std::string k = std::to_string(b + 1);
@@ -469,6 +500,7 @@ class ExodusReader {
       if (block.count > SIZE_MAX / 2 - elements) fail(fmt::format("element block {} is impossibly large", b + 1));
       elements += block.count;
       if (block.count > 0) read_block(b, k, block_ids[b], block);
+      if (block.hexes) name_label("element block", block_names[b], "block_", block_ids[b], "hexes");
       blocks_.push_back(block);
     }
     const std::optional<std::size_t> num_elem = dimension("num_elem");
@@ -527,6 +559,7 @@ class ExodusReader {
     const std::size_t num_sets = dimension("num_side_sets").value_or(0);
     if (num_sets > bytes_.size()) fail(fmt::format("num_side_sets is {}, more than the file can hold", num_sets));
     const std::vector<int> set_ids = ids("ss_prop1", num_sets, "side set");
+    const std::vector<std::string> set_names = names("ss_names", num_sets);
     for (std::size_t s = 0; s < num_sets; ++s) {
       const std::string k = std::to_string(s + 1);
       const std::size_t count = dimension("num_side_ss" + k).value_or(0);
@@ -534,6 +567,7 @@ class ExodusReader {
       const std::vector<long long> elements = read_integers("elem_ss" + k, *variable("elem_ss" + k, 1, true), {count});
       const std::vector<long long> sides = read_integers("side_ss" + k, *variable("side_ss" + k, 1, true), {count});
       if (has_variable("dist_fact_ss" + k)) ++report_.skipped["exodus side set distribution factors"];
+      const std::size_t faces_before = faces_.size();
       for (std::size_t i = 0; i < count; ++i) {
         const long long element = elements[i];
         if (element < 1 || static_cast<unsigned long long>(element) > num_elements_)
@@ -554,6 +588,7 @@ class ExodusReader {
         face_labels_.push_back(set_ids[s]);
         face_numbers_.push_back(side_entries_ + i + 1);
       }
+      if (faces_.size() > faces_before) name_label("side set", set_names[s], "surface_", set_ids[s], "quads");
       side_entries_ += count;  // entries are numbered across all side sets, from 1, in findings
     }
   }
@@ -562,6 +597,8 @@ class ExodusReader {
     const std::size_t num_sets = dimension("num_node_sets").value_or(0);
     if (num_sets > bytes_.size()) fail(fmt::format("num_node_sets is {}, more than the file can hold", num_sets));
     const std::vector<int> set_ids = ids("ns_prop1", num_sets, "node set");
+    const std::vector<std::string> set_names = names("ns_names", num_sets);
+    std::vector<std::size_t> named;  // the sets with nodes, whose names may go into the report
     std::size_t relabelled = 0;
     for (std::size_t s = 0; s < num_sets; ++s) {
       const std::string k = std::to_string(s + 1);
@@ -579,6 +616,13 @@ class ExodusReader {
         if (label != 0 && label != set_ids[s]) ++relabelled;
         label = set_ids[s];
       }
+      named.push_back(s);
+    }
+    // A set's name is reported when its label is still on some node (a later set may have taken them all).
+    if (!named.empty()) {
+      const std::set<int> kept(point_labels_.begin(), point_labels_.end());
+      for (std::size_t s : named)
+        if (kept.count(set_ids[s]) != 0) name_label("node set", set_names[s], "nodelist_", set_ids[s], "vertices");
     }
     if (relabelled > 0) {
       Finding finding;

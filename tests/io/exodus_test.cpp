@@ -59,6 +59,13 @@ class NetcdfFile {
     return v;
   }
   [[nodiscard]] int id() const { return id_; }
+  // One name per row of `width` characters, NUL-padded.
+  void names(const std::string& name, const std::vector<int>& dims, const std::vector<std::string>& rows, std::size_t width) {
+    const int v = var(name, NC_CHAR, dims);
+    std::string text(rows.size() * width, '\0');
+    for (std::size_t i = 0; i < rows.size(); ++i) text.replace(i * width, rows[i].size(), rows[i]);
+    data_.push_back([this, v, text] { EXPECT_EQ(nc_put_var_text(id_, v, text.data()), NC_NOERR); });
+  }
   void doubles(const std::string& name, const std::vector<int>& dims, std::vector<double> values, nc_type type = NC_DOUBLE) {
     const int v = var(name, type, dims);
     data_.push_back([this, v, values] { EXPECT_EQ(nc_put_var_double(id_, v, values.data()), NC_NOERR); });
@@ -100,6 +107,7 @@ struct Parts {
   std::vector<std::pair<int, std::vector<int>>> node_sets;
   bool nodal_variable = false;
   int mode = NC_CLOBBER;
+  std::vector<std::string> block_names, side_set_names, node_set_names;  // none when empty
 };
 
 // An Exodus II file of `parts`, the layout of the Exodus II documentation.
@@ -134,6 +142,7 @@ std::string exodus_file(const Parts& p) {
   }
   if (!p.block_ids.empty()) f.ints("eb_prop1", {num_el_blk}, p.block_ids);
   f.ints("eb_status", {num_el_blk}, std::vector<int>(p.connectivity.size(), 1));
+  if (!p.block_names.empty()) f.names("eb_names", {num_el_blk, len_name}, p.block_names, 33);
   for (std::size_t b = 0; b < p.connectivity.size(); ++b) {
     const std::string k = std::to_string(b + 1);
     const int count = f.dim("num_el_in_blk" + k, p.connectivity[b].size() / p.nodes_per_element[b]);
@@ -145,6 +154,7 @@ std::string exodus_file(const Parts& p) {
     std::vector<int> ids;
     for (const auto& set : p.side_sets) ids.push_back(set.first);
     f.ints("ss_prop1", {num}, ids);
+    if (!p.side_set_names.empty()) f.names("ss_names", {num, len_name}, p.side_set_names, 33);
     for (std::size_t s = 0; s < p.side_sets.size(); ++s) {
       const std::string k = std::to_string(s + 1);
       const int count = f.dim("num_side_ss" + k, p.side_sets[s].second.size());
@@ -162,6 +172,7 @@ std::string exodus_file(const Parts& p) {
     std::vector<int> ids;
     for (const auto& set : p.node_sets) ids.push_back(set.first);
     f.ints("ns_prop1", {num}, ids);
+    if (!p.node_set_names.empty()) f.names("ns_names", {num, len_name}, p.node_set_names, 33);
     for (std::size_t s = 0; s < p.node_sets.size(); ++s) {
       const std::string k = std::to_string(s + 1);
       const int count = f.dim("num_nod_ns" + k, p.node_sets[s].second.size());
@@ -291,6 +302,25 @@ TEST(Exodus, NodeSetsLabelVerticesAndALaterSetWins) {
   EXPECT_EQ(result.report.findings[0].code, "node-in-several-node-sets");
   EXPECT_EQ(result.report.findings[0].severity, Severity::warning);
   EXPECT_NE(result.report.findings[0].message.find("1 node(s)"), std::string::npos) << result.report.findings[0].message;
+}
+
+// Names of blocks and sets go into ReadReport::named_labels with their labels; the names hexdual's writer
+// gives (block_<id>, ...) and empty ones do not.
+TEST(Exodus, NamesOfBlocksAndSetsAreReportedWithTheirLabels) {
+  Parts p;
+  p.connectivity = {hex1, hex2};
+  p.types = {"HEX8", "HEX8"};
+  p.nodes_per_element = {8, 8};
+  p.block_ids = {7, 3};
+  p.block_names = {"steel", "block_3"};
+  p.side_sets = {{21, {{1, 1}}}, {22, {{2, 2}}}};
+  p.side_set_names = {"inlet", ""};
+  p.node_sets = {{5, {1}}};
+  p.node_set_names = {"fixed"};
+  const ReadResult result = read_exodus(exodus_file(p), "names.exo");
+  const std::map<std::string, int> expected{
+      {"element block steel (hexes)", 7}, {"side set inlet (quads)", 21}, {"node set fixed (vertices)", 5}};
+  EXPECT_EQ(result.report.named_labels, expected);
 }
 
 TEST(Exodus, ReadsTheOldSingleCoordVariableInFloatAndCountsResults) {

@@ -8,14 +8,16 @@
 // (label: the set's id, ss_prop1, or its position), node sets vertex labels (ns_prop1 or position); a node in
 // several node sets takes the label of the last one in the file, and a warning finding counts such nodes.
 // Blocks of other types (TETRA4, SHELL4, HEX20, ...), side-set sides on them, time steps, results variables
-// and distribution factors are skipped and counted in the report. Names (eb_names, ss_names, ns_names),
+// and distribution factors are skipped and counted in the report. Names (eb_names, ss_names, ns_names) are
+// reported in ReadReport::named_labels with the label each became ("element block steel (hexes)": 7);
 // QA and info records, attributes and number maps are ignored. Element numbers in side sets are Exodus's
 // global ones: blocks in file order, the elements of each in order.
 //
 // Writing: one element block per hex label (its id the label; unlabelled hexes in a block whose id is the
 // smallest positive integer no label uses), blocks in increasing id, so the hexes are in the file in block
 // order, which differs from the mesh's order when labels interleave; one side set per quad label, one node
-// set per vertex label, 64-bit-offset netCDF with double coordinates. The file is written beside the target
+// set per vertex label (named block_<id>, surface_<id>, nodelist_<id>), 64-bit-offset netCDF with double
+// coordinates. The file is written beside the target
 // under a temporary name and renamed, so nothing is left half-written; a state vertex lists cannot hold is
 // refused before any file is made.
 //
