@@ -85,25 +85,13 @@ std::filesystem::path temporary_beside(const std::filesystem::path& path) {
 // Runs `write(stream)` into a temporary file and renames it to `path`; nothing is left behind on failure.
 template <class Write>
 void write_atomically(const std::filesystem::path& path, Write write) {
-  if (std::filesystem::is_directory(path))
-    throw std::runtime_error(fmt::format("cannot write '{}': it is a folder", path.string()));
-  const std::filesystem::path temp = temporary_beside(path);
-  try {
-    {
-      std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-      if (!out) throw std::runtime_error(fmt::format("cannot open '{}' for writing", path.string()));
-      write(out);
-      out.flush();
-      if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
-    }
-    std::error_code renamed;
-    std::filesystem::rename(temp, path, renamed);
-    if (renamed) throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), renamed.message()));
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw;
-  }
+  detail::write_file_atomically(path, [&](const std::filesystem::path& temp) {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(fmt::format("cannot open '{}' for writing", path.string()));
+    write(out);
+    out.flush();
+    if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
+  });
 }
 
 // Sorted vertex indices: the identity of an entity in a vertex-list format.
