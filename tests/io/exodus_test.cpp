@@ -5,6 +5,7 @@
 #include "hexdual/io/exodus.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <netcdf.h>
 
 #include <array>
@@ -23,9 +24,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A fresh folder of this process's own: CTest runs the tests in parallel processes.
 fs::path scratch_folder(const std::string& name) {
+  static int made = 0;
   const fs::path folder = fs::temp_directory_path() /
-                          ("hexdual_exodus_" + name + "_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+                          ("hexdual_exodus_" + name + "_" + std::to_string(::getpid()) + "_" + std::to_string(made++));
   fs::remove_all(folder);
   fs::create_directories(folder);
   return folder;
