@@ -38,6 +38,15 @@ std::vector<H> handles(const json& indices) {
   return out;
 }
 
+json numbers_json(const FileNumbers& numbers) {
+  return {{"noun", numbers.noun}, {"first", numbers.first}, {"numbers", numbers.numbers}};
+}
+
+FileNumbers numbers_from_json(const json& numbers) {
+  return {numbers.at("noun").get<std::string>(), numbers.at("first").get<std::uint64_t>(),
+          numbers.at("numbers").get<std::vector<std::uint64_t>>()};
+}
+
 // The child's answer: "M" with the report (JSON), a newline and the mesh (OVM); or "P" (a ParseError:
 // source, line, message as JSON), "E" (another error's message) or "N" (out of memory).
 std::string answer(const std::filesystem::path& path) {
@@ -50,6 +59,8 @@ std::string answer(const std::filesystem::path& path) {
                           {"vertices", indices(f.vertices)}, {"edges", indices(f.edges)}, {"quads", indices(f.quads)},
                           {"hexes", indices(f.hexes)}, {"file_elements", f.file_elements}});
     report["findings"] = findings;
+    report["vertex_numbers"] = numbers_json(read.report.vertex_numbers);
+    report["hex_numbers"] = numbers_json(read.report.hex_numbers);
     std::ostringstream out;
     out << 'M' << report.dump() << '\n';
     write_ovm(out, read.mesh);
@@ -89,9 +100,11 @@ ReadResult from_answer(const std::string& text, const std::filesystem::path& pat
     finding.edges = handles<EdgeHandle>(f.at("edges"));
     finding.quads = handles<QuadHandle>(f.at("quads"));
     finding.hexes = handles<HexHandle>(f.at("hexes"));
-    finding.file_elements = f.at("file_elements").get<std::vector<std::size_t>>();
+    finding.file_elements = f.at("file_elements").get<std::vector<std::uint64_t>>();
     result.report.findings.push_back(std::move(finding));
   }
+  result.report.vertex_numbers = numbers_from_json(report.at("vertex_numbers"));
+  result.report.hex_numbers = numbers_from_json(report.at("hex_numbers"));
   return result;
 }
 

@@ -17,6 +17,35 @@ nlohmann::json indices(const std::vector<H>& handles) {
   return list;
 }
 
+// The file's numbers of the handles, as far as `numbers` covers them.
+template <class H>
+nlohmann::json file_numbers(const std::vector<H>& handles, const FileNumbers& numbers) {
+  nlohmann::json list = nlohmann::json::array();
+  for (H h : handles)
+    if (numbers.covers(h.index())) list.push_back(numbers.number(h.index()));
+  return list;
+}
+
+// Whether the file's numbers say more than the handles do (they are not the handles themselves).
+bool numbers_differ(const FileNumbers& numbers) {
+  return !numbers.noun.empty() && (!numbers.numbers.empty() || numbers.first != 0);
+}
+
+// "node 9, 12" for the handles the numbering covers, at most a few; "" when it says nothing new.
+template <class H>
+std::string file_numbers_text(const std::vector<H>& handles, const FileNumbers& numbers) {
+  if (!numbers_differ(numbers)) return "";
+  constexpr std::size_t shown = 8;
+  std::string text;
+  std::size_t listed = 0;
+  for (H h : handles) {
+    if (!numbers.covers(h.index())) continue;
+    if (++listed > shown) return text + ", ...";
+    text += fmt::format("{}{}", listed == 1 ? numbers.noun + " " : ", ", numbers.number(h.index()));
+  }
+  return text;
+}
+
 std::vector<Finding> all_findings(const MeshReport& report) {
   std::vector<Finding> findings = report.read.findings;
   findings.insert(findings.end(), report.validation.findings.begin(), report.validation.findings.end());
@@ -66,7 +95,7 @@ MeshReport make_mesh_report(const ReadResult& read) {
   return report;
 }
 
-nlohmann::json findings_json(const std::vector<Finding>& findings) {
+nlohmann::json findings_json(const std::vector<Finding>& findings, const ReadReport& read) {
   nlohmann::json list = nlohmann::json::array();
   for (const Finding& f : findings) {
     list.push_back({{"severity", to_string(f.severity)},
@@ -76,7 +105,10 @@ nlohmann::json findings_json(const std::vector<Finding>& findings) {
                     {"edges", indices(f.edges)},
                     {"quads", indices(f.quads)},
                     {"hexes", indices(f.hexes)},
-                    {"file_elements", f.file_elements}});
+                    {"file_elements", f.file_elements},
+                    {"file_numbers",
+                     {{"vertices", file_numbers(f.vertices, read.vertex_numbers)},
+                      {"hexes", file_numbers(f.hexes, read.hex_numbers)}}}});
   }
   return list;
 }
@@ -117,7 +149,8 @@ nlohmann::json mesh_report_json(const MeshReport& report) {
             {"hexes", label_counts_json(report.hex_labels)},
             {"interior_quads", report.labelled_interior_quads}}},
           {"finding_counts", counts},
-          {"findings", findings_json(all_findings(report))}};
+          {"file_numbers", {{"vertices", report.read.vertex_numbers.noun}, {"hexes", report.read.hex_numbers.noun}}},
+          {"findings", findings_json(all_findings(report), report.read)}};
   if (!report.quality.empty()) result["quality"] = quality_json(report.quality);
   return result;
 }
@@ -134,9 +167,16 @@ std::string named_labels_text(const ReadReport& read) {
   return text + "\n";
 }
 
-std::string findings_text(const std::vector<Finding>& findings) {
+std::string findings_text(const std::vector<Finding>& findings, const ReadReport& read) {
   std::string text;
-  for (const Finding& f : findings) text += fmt::format("{} {}: {}\n", to_string(f.severity), f.code, f.message);
+  for (const Finding& f : findings) {
+    text += fmt::format("{} {}: {}", to_string(f.severity), f.code, f.message);
+    const std::string hexes = file_numbers_text(f.hexes, read.hex_numbers);
+    const std::string vertices = file_numbers_text(f.vertices, read.vertex_numbers);
+    if (!hexes.empty() || !vertices.empty())
+      text += fmt::format(" (in the file: {}{}{})", hexes, !hexes.empty() && !vertices.empty() ? "; " : "", vertices);
+    text += "\n";
+  }
   return text;
 }
 

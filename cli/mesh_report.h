@@ -26,10 +26,13 @@ struct MeshReport {
 };
 
 [[nodiscard]] MeshReport make_mesh_report(const ReadResult& read);
-[[nodiscard]] nlohmann::json findings_json(const std::vector<Finding>& findings);
+/// The findings as JSON; each also gives the file's numbers ("file_numbers") of the vertices and hexes it
+/// names, as `read` numbers them.
+[[nodiscard]] nlohmann::json findings_json(const std::vector<Finding>& findings, const ReadReport& read);
 [[nodiscard]] nlohmann::json mesh_report_json(const MeshReport& report);
-/// One line per finding, "severity code: message".
-[[nodiscard]] std::string findings_text(const std::vector<Finding>& findings);
+/// One line per finding, "severity code: message", followed by the file's numbers of the hexes and vertices
+/// it names when they are not their handles: "(in the file: element 1017; node 9, 12)".
+[[nodiscard]] std::string findings_text(const std::vector<Finding>& findings, const ReadReport& read);
 /// "labels of named sets: element set STEEL = 1, surface LOAD = 1" (the first few), or "" when none.
 [[nodiscard]] std::string named_labels_text(const ReadReport& read);
 /// A short human summary: counts, boundary, topology, quality, findings by code.

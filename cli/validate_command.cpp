@@ -16,7 +16,7 @@ void add_validate_command(CLI::App& app, const GlobalOptions& options, int& exit
     const MeshReport report = make_mesh_report(read);
     std::vector<Finding> findings = report.read.findings;
     findings.insert(findings.end(), report.validation.findings.begin(), report.validation.findings.end());
-    say(options, findings_text(findings));
+    say(options, findings_text(findings, report.read));
     say(options, fmt::format("{}: {}\n", *input, report.valid ? "valid" : "not valid"));
     exit_code = report.valid ? exit_ok : exit_failed;
   });

@@ -746,6 +746,9 @@ class AbaqusReader {
     const std::vector<int> element_labels = number_winners(sources, {&source.hex_labels, &source.face_labels});
     const std::vector<int> node_labels = number_winners(node_sources, {&source.point_labels});
     report_.format = "abaqus";
+    source.point_numbers = {"node", 0, std::move(nodes_)};
+    source.hex_numbers = {"element", 0, std::move(hex_numbers_)};
+    source.face_numbers.noun = "element";
     ReadResult result = detail::build_read_result(std::move(source), std::move(report_));
     name_labels(result, sources, element_labels, node_sources, node_labels);
     return result;
@@ -1037,7 +1040,7 @@ class AbaqusReader {
       if (fresh) {
         source.faces.push_back(c.corners);
         source.face_labels.push_back(label);
-        source.face_numbers.push_back(c.element);
+        source.face_numbers.numbers.push_back(c.element);
         in_several.push_back(0);
         giver.push_back(c.source);
       } else if (giver[it->second] != c.source) {
@@ -1050,7 +1053,6 @@ class AbaqusReader {
       }
     }
     warn_overlap("faces", in_several, example);
-    source.face_element = "element";
   }
 
   // named_labels: each named source whose label some entity of the built mesh kept, with what it labels.

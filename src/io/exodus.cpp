@@ -264,7 +264,11 @@ class ClassicHeader {
 class ExodusReader {
  public:
   ExodusReader(std::string_view bytes, const std::string& source, const ReadOptions& options)
-      : bytes_(bytes), source_(source), options_(options) {}
+      : bytes_(bytes), source_(source), options_(options) {
+    mesh_.point_numbers = {"node", 1, {}};
+    mesh_.hex_numbers = {"element", 0, {}};
+    mesh_.face_numbers = {"side set entry", 0, {}};
+  }
 
   ~ExodusReader() {
     if (open_) nc_close(id_);
@@ -299,6 +303,7 @@ class ExodusReader {
     progress(0.3);
     read_blocks();
     progress(0.6);
+    read_number_maps();
     read_side_sets();
     read_node_sets();
     count_results();
@@ -399,7 +404,7 @@ class ExodusReader {
 
   // ---- nodes ------------------------------------------------------------------------------------------
   void read_coordinates() {
-    points_.resize(0);
+    mesh_.points.resize(0);
     if (num_nodes_ == 0) return;
     std::array<std::vector<double>, 3> axes;
     if (has_variable("coordx") || has_variable("coordy") || has_variable("coordz")) {
@@ -414,8 +419,8 @@ class ExodusReader {
     } else {
       fail(fmt::format("{} nodes but no coordinates (neither coordx, coordy, coordz nor coord)", num_nodes_));
     }
-    points_.reserve(num_nodes_);
-    for (std::size_t i = 0; i < num_nodes_; ++i) points_.emplace_back(axes[0][i], axes[1][i], axes[2][i]);
+    mesh_.points.reserve(num_nodes_);
+    for (std::size_t i = 0; i < num_nodes_; ++i) mesh_.points.emplace_back(axes[0][i], axes[1][i], axes[2][i]);
   }
 
   // ---- element blocks ---------------------------------------------------------------------------------
@@ -482,7 +487,7 @@ class ExodusReader {
     std::size_t first_element = 0;  // 0-based global element number of its first element
     std::size_t count = 0;
     bool hexes = false;
-    std::size_t first_hex = 0;  // position of its first hex in hexes_
+    std::size_t first_hex = 0;  // position of its first hex in mesh_.hexes
   };
 
   void read_blocks() {
@@ -528,8 +533,7 @@ class ExodusReader {
     }
     const std::vector<long long> corners = read_integers(name, *v, {block.count, 8});
     block.hexes = true;
-    block.first_hex = hexes_.size();
-    hexes_.reserve(hexes_.size() + block.count);
+    block.first_hex = mesh_.hexes.size();
     for (std::size_t e = 0; e < block.count; ++e) {
       std::array<std::uint32_t, 8> hex;
       for (int c = 0; c < 8; ++c) {
@@ -540,8 +544,9 @@ class ExodusReader {
                            b + 1, id, e + 1, block.first_element + e + 1, node, num_nodes_));
         hex[c] = static_cast<std::uint32_t>(node - 1);
       }
-      hexes_.push_back(hex);
-      hex_labels_.push_back(id);
+      mesh_.hexes.push_back(hex);
+      mesh_.hex_labels.push_back(id);
+      mesh_.hex_numbers.numbers.push_back(block.first_element + e + 1);
     }
   }
 
@@ -552,6 +557,32 @@ class ExodusReader {
     const Block& block = *(at - 1);
     if (!block.hexes) return std::nullopt;
     return block.first_hex + static_cast<std::size_t>(element - 1) - block.first_element;
+  }
+
+  // ---- numbers ----------------------------------------------------------------------------------------
+
+  // Findings name nodes and elements by the numbers the file gives them: node_num_map and elem_num_map
+  // when it has them (the ids a preprocessor such as Cubit shows), else their positions from 1.
+  void read_number_maps() {
+    std::vector<std::uint64_t> node_map = number_map("node_num_map", num_nodes_);
+    if (!node_map.empty()) mesh_.point_numbers = {"node", 0, std::move(node_map)};
+    const std::vector<std::uint64_t> element_map = number_map("elem_num_map", num_elements_);
+    if (!element_map.empty())
+      for (std::uint64_t& number : mesh_.hex_numbers.numbers) number = element_map[number - 1];
+    else if (mesh_.hexes.size() == num_elements_)
+      mesh_.hex_numbers = {"element", 1, {}};  // every element is a hex
+  }
+
+  std::vector<std::uint64_t> number_map(const std::string& name, std::size_t count) const {
+    const std::optional<Variable> v = variable(name, 1, false);
+    if (!v) return {};
+    const std::vector<long long> values = read_integers(name, *v, {count});
+    std::vector<std::uint64_t> numbers(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (values[i] < 1) fail(fmt::format("{} gives entry {} the number {}: Exodus numbers are positive", name, i + 1, values[i]));
+      numbers[i] = static_cast<std::uint64_t>(values[i]);
+    }
+    return numbers;
   }
 
   // ---- side sets and node sets ------------------------------------------------------------------------
@@ -567,7 +598,7 @@ class ExodusReader {
       const std::vector<long long> elements = read_integers("elem_ss" + k, *variable("elem_ss" + k, 1, true), {count});
       const std::vector<long long> sides = read_integers("side_ss" + k, *variable("side_ss" + k, 1, true), {count});
       if (has_variable("dist_fact_ss" + k)) ++report_.skipped["exodus side set distribution factors"];
-      const std::size_t faces_before = faces_.size();
+      const std::size_t faces_before = mesh_.faces.size();
       for (std::size_t i = 0; i < count; ++i) {
         const long long element = elements[i];
         if (element < 1 || static_cast<unsigned long long>(element) > num_elements_)
@@ -583,12 +614,12 @@ class ExodusReader {
           fail(fmt::format("side set {} (id {}), entry {}: side {} of hex element {} is not in 1..6", s + 1, set_ids[s],
                            i + 1, side, element));
         std::array<std::uint32_t, 4> face;
-        for (int c = 0; c < 4; ++c) face[c] = hexes_[*hex][exodus_hex_sides[side - 1][c]];
-        faces_.push_back(face);
-        face_labels_.push_back(set_ids[s]);
-        face_numbers_.push_back(side_entries_ + i + 1);
+        for (int c = 0; c < 4; ++c) face[c] = mesh_.hexes[*hex][exodus_hex_sides[side - 1][c]];
+        mesh_.faces.push_back(face);
+        mesh_.face_labels.push_back(set_ids[s]);
+        mesh_.face_numbers.numbers.push_back(side_entries_ + i + 1);
       }
-      if (faces_.size() > faces_before) name_label("side set", set_names[s], "surface_", set_ids[s], "quads");
+      if (mesh_.faces.size() > faces_before) name_label("side set", set_names[s], "surface_", set_ids[s], "quads");
       side_entries_ += count;  // entries are numbered across all side sets, from 1, in findings
     }
   }
@@ -606,13 +637,13 @@ class ExodusReader {
       if (count == 0) continue;
       const std::vector<long long> nodes = read_integers("node_ns" + k, *variable("node_ns" + k, 1, true), {count});
       if (has_variable("dist_fact_ns" + k)) ++report_.skipped["exodus node set distribution factors"];
-      if (point_labels_.empty()) point_labels_.assign(num_nodes_, 0);
+      if (mesh_.point_labels.empty()) mesh_.point_labels.assign(num_nodes_, 0);
       for (std::size_t i = 0; i < count; ++i) {
         const long long node = nodes[i];
         if (node < 1 || static_cast<unsigned long long>(node) > num_nodes_)
           fail(fmt::format("node set {} (id {}), entry {}: node {} is not in 1..{}", s + 1, set_ids[s], i + 1, node,
                            num_nodes_));
-        int& label = point_labels_[static_cast<std::size_t>(node - 1)];
+        int& label = mesh_.point_labels[static_cast<std::size_t>(node - 1)];
         if (label != 0 && label != set_ids[s]) ++relabelled;
         label = set_ids[s];
       }
@@ -620,7 +651,7 @@ class ExodusReader {
     }
     // A set's name is reported when its label is still on some node (a later set may have taken them all).
     if (!named.empty()) {
-      const std::set<int> kept(point_labels_.begin(), point_labels_.end());
+      const std::set<int> kept(mesh_.point_labels.begin(), mesh_.point_labels.end());
       for (std::size_t s : named)
         if (kept.count(set_ids[s]) != 0) name_label("node set", set_names[s], "nodelist_", set_ids[s], "vertices");
     }
@@ -655,17 +686,8 @@ class ExodusReader {
   ReadResult finish() {
     nc_close(id_);
     open_ = false;
-    HexMeshSource source;
-    source.points = std::move(points_);
-    source.hexes = std::move(hexes_);
-    source.hex_labels = std::move(hex_labels_);
-    source.point_labels = std::move(point_labels_);
-    source.faces = std::move(faces_);
-    source.face_labels = std::move(face_labels_);
-    source.face_element = "side set entry";
-    source.face_numbers = std::move(face_numbers_);
     report_.format = "exodus";
-    return detail::build_read_result(std::move(source), std::move(report_));
+    return detail::build_read_result(std::move(mesh_), std::move(report_));
   }
 
   std::string_view bytes_;
@@ -679,14 +701,10 @@ class ExodusReader {
   std::size_t num_nodes_ = 0;
   std::size_t num_elements_ = 0;
   ReadReport report_;
-  std::vector<Vec3> points_;
+  // What is read goes here. Hexes are numbered as global elements from 1 until read_number_maps; side set
+  // entries are numbered across all side sets, from 1.
+  HexMeshSource mesh_;
   std::vector<Block> blocks_;
-  std::vector<std::array<std::uint32_t, 8>> hexes_;
-  std::vector<int> hex_labels_;
-  std::vector<int> point_labels_;
-  std::vector<std::array<std::uint32_t, 4>> faces_;
-  std::vector<int> face_labels_;
-  std::vector<std::uint64_t> face_numbers_;
   std::uint64_t side_entries_ = 0;
 };
 

@@ -51,7 +51,11 @@ using detail::TagMap;
 class GmshReader {
  public:
   GmshReader(std::string_view text, const std::string& source, const ReadOptions& options)
-      : cursor_(text, source, options) {}
+      : cursor_(text, source, options) {
+    source_.point_numbers = {"node", 0, {}};
+    source_.hex_numbers = {"element", 0, {}};
+    source_.face_numbers = {"element", 0, {}};
+  }
 
   ReadResult read() {
     while (true) {
@@ -187,7 +191,7 @@ class GmshReader {
     // The values as numbers; they are labels when the view is "label" with one component of whole numbers
     // (meshio writes them as 0.0, 1.0, ...).
     bool labels = name == "\"label\"" && tags[1] == 1;
-    std::vector<int> read(labels ? points_.size() : 0, 0);
+    std::vector<int> read(labels ? source_.points.size() : 0, 0);
     for (std::int64_t i = 0; i < tags[2]; ++i) {
       const std::uint32_t index = read_node_reference();
       for (std::int64_t c = 0; c < tags[1]; ++c) {
@@ -197,7 +201,7 @@ class GmshReader {
         else read[index] = static_cast<int>(value);
       }
     }
-    if (labels) point_labels_ = std::move(read);
+    if (labels) source_.point_labels = std::move(read);
     else ++report_.skipped[fmt::format("gmsh $NodeData {}", TextCursor::printable(name))];
   }
 
@@ -209,12 +213,12 @@ class GmshReader {
     const std::size_t total = cursor_.read_count("the number of nodes", 8);
     cursor_.read_integer<std::uint64_t>("the smallest node tag");
     cursor_.read_integer<std::uint64_t>("the largest node tag");
-    points_.reserve(total);
-    tags_.reserve(total);
+    source_.points.reserve(total);
+    source_.point_numbers.numbers.reserve(total);
     for (std::size_t b = 0; b < blocks; ++b) read_node_block();
-    if (points_.size() != total)
-      cursor_.fail(fmt::format("$Nodes declares {} nodes but its blocks hold {}", total, points_.size()));
-    tag_map_.build(tags_);
+    if (source_.points.size() != total)
+      cursor_.fail(fmt::format("$Nodes declares {} nodes but its blocks hold {}", total, source_.points.size()));
+    tag_map_.build(source_.point_numbers.numbers);
     if (tag_map_.has_duplicate()) cursor_.fail(fmt::format("node tag {} is used twice", tag_map_.duplicate()));
   }
 
@@ -228,7 +232,7 @@ class GmshReader {
     for (std::size_t i = 0; i < count; ++i) {
       const auto tag = cursor_.read_integer<std::uint64_t>("a node tag");
       if (tag == 0) cursor_.fail("node tag 0: Gmsh tags start at 1");
-      tags_.push_back(tag);
+      source_.point_numbers.numbers.push_back(tag);
     }
     const int parameters = parametric ? dim : 0;
     for (std::size_t i = 0; i < count; ++i) {
@@ -236,7 +240,7 @@ class GmshReader {
       const double y = cursor_.read_double("a node y coordinate");
       const double z = cursor_.read_double("a node z coordinate");
       for (int k = 0; k < parameters; ++k) cursor_.read_double("a node parametric coordinate");
-      points_.emplace_back(x, y, z);
+      source_.points.emplace_back(x, y, z);
     }
   }
 
@@ -263,13 +267,12 @@ class GmshReader {
     if (type != gmsh_hexahedron) return skip_elements(type, known, count);
     if (dim != 3) cursor_.fail(fmt::format("hexahedra in an entity of dimension {}", dim));
     const int label = physical_of(volume_physical_, entity);
-    hexes_.reserve(hexes_.size() + count);
     for (std::size_t i = 0; i < count; ++i) {
-      cursor_.read_integer<std::uint64_t>("an element tag");
+      source_.hex_numbers.numbers.push_back(cursor_.read_integer<std::uint64_t>("an element tag"));
       std::array<std::uint32_t, 8> corners;
       for (auto& corner : corners) corner = read_node_reference();
-      hexes_.push_back(corners);
-      hex_labels_.push_back(label);
+      source_.hexes.push_back(corners);
+      source_.hex_labels.push_back(label);
     }
   }
 
@@ -287,9 +290,9 @@ class GmshReader {
       std::array<std::uint32_t, 4> corners;
       for (auto& corner : corners) corner = read_node_reference();
       if (label == 0) continue;
-      faces_.push_back(corners);
-      face_labels_.push_back(label);
-      face_tags_.push_back(tag);
+      source_.faces.push_back(corners);
+      source_.face_labels.push_back(label);
+      source_.face_numbers.numbers.push_back(tag);
     }
     if (label == 0) report_.skipped[fmt::format("gmsh element type {} (quad)", gmsh_quad)] += count;
   }
@@ -316,17 +319,8 @@ class GmshReader {
   }
 
   ReadResult finish() {
-    HexMeshSource source;
-    source.points = std::move(points_);
-    source.hexes = std::move(hexes_);
-    source.hex_labels = std::move(hex_labels_);
-    source.point_labels = std::move(point_labels_);
-    source.faces = std::move(faces_);
-    source.face_labels = std::move(face_labels_);
-    source.face_element = "element";
-    source.face_numbers = std::move(face_tags_);
     report_.format = "gmsh";
-    return detail::build_read_result(std::move(source), std::move(report_));
+    return detail::build_read_result(std::move(source_), std::move(report_));
   }
 
   TextCursor cursor_;
@@ -336,15 +330,9 @@ class GmshReader {
   bool elements_seen_ = false;
   std::map<std::int64_t, int> volume_physical_;
   std::map<std::int64_t, int> surface_physical_;
-  std::vector<Vec3> points_;
-  std::vector<std::uint64_t> tags_;
+  // What is read goes here; findings name nodes and elements by their tags.
+  HexMeshSource source_;
   TagMap tag_map_;
-  std::vector<std::array<std::uint32_t, 8>> hexes_;
-  std::vector<int> hex_labels_;
-  std::vector<int> point_labels_;
-  std::vector<std::array<std::uint32_t, 4>> faces_;
-  std::vector<int> face_labels_;
-  std::vector<std::uint64_t> face_tags_;  // their element tags, to name them in findings
 };
 
 }  // namespace

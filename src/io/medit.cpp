@@ -95,7 +95,7 @@ class MeditReader {
       read_section(keyword);
     }
     check_deferred_indices();
-    name_faces();
+    name_entities();
     cursor_.finish_progress();
     report_.format = "medit";
     return detail::build_read_result(std::move(source_), std::move(report_));
@@ -195,11 +195,11 @@ class MeditReader {
     return static_cast<std::uint32_t>(index - 1);
   }
 
-  // Findings name a face as MEDIT numbers the Quadrilaterals, from 1; the ones with ref 0 label nothing.
-  void name_faces() {
-    source_.face_element = "quadrilateral";
-    source_.face_numbers.resize(source_.faces.size());
-    for (std::size_t i = 0; i < source_.faces.size(); ++i) source_.face_numbers[i] = i + 1;
+  // Findings name entities as MEDIT numbers its sections, from 1; Quadrilaterals with ref 0 label nothing.
+  void name_entities() {
+    source_.point_numbers = {"vertex", 1, {}};
+    source_.hex_numbers = {"hexahedron", 1, {}};
+    source_.face_numbers = {"quadrilateral", 1, {}};
     const auto unlabelled = static_cast<std::size_t>(std::count(source_.face_labels.begin(), source_.face_labels.end(), 0));
     if (unlabelled > 0) report_.skipped["medit Quadrilaterals with ref 0"] += unlabelled;
   }

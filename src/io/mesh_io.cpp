@@ -304,6 +304,8 @@ ReadResult build_read_result(HexMeshSource&& source, ReadReport report) {
   BuildResult built = build_hex_mesh(std::move(source));
   report.findings.insert(report.findings.end(), std::make_move_iterator(built.findings.begin()),
                          std::make_move_iterator(built.findings.end()));
+  report.vertex_numbers = std::move(built.vertex_numbers);
+  report.hex_numbers = std::move(built.hex_numbers);
   return ReadResult{std::move(built.mesh), std::move(report)};
 }
 

@@ -310,6 +310,9 @@ class OvmReader {
     read_properties();
     if (options_.progress) options_.progress(1.0);
     result_.report.format = "ovm";
+    // Every vertex and polyhedron of the file is the entity of the same position: handles are its numbers.
+    result_.report.vertex_numbers = {"vertex", 0, {}};
+    result_.report.hex_numbers = {"polyhedron", 0, {}};
     return std::move(result_);
   }
 

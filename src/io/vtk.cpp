@@ -517,6 +517,9 @@ class VtkReader {
     if (cells_seen_ && !cell_types_seen_) cursor_.fail("CELLS without CELL_TYPES");
     HexMeshSource source;
     source.points = std::move(points_);
+    source.point_numbers = {"point", 0, {}};
+    source.hex_numbers = {"cell", 0, {}};
+    source.face_numbers = {"cell", 0, {}};
     for (std::uint32_t index : connectivity_)
       if (index >= source.points.size())
         cursor_.fail_at(cells_line_, fmt::format("a cell refers to point {}, but there are {} points", index, source.points.size()));
@@ -526,6 +529,7 @@ class VtkReader {
       else if (type == vtk_quad) take_quad(cell, source);
       else report_.skipped[fmt::format("vtk cell type {} ({})", type, cell_type_name(type))] += 1;
     }
+    if (source.hexes.size() == num_cells()) source.hex_numbers.numbers.clear();  // every cell is a hex
     source.point_labels = std::move(point_labels_);
     report_.format = "vtk";
     return detail::build_read_result(std::move(source), std::move(report_));
@@ -544,6 +548,7 @@ class VtkReader {
 
   void take_hex(std::size_t cell, HexMeshSource& source) const {
     source.hexes.push_back(corners_of<8>(cell, "hexahedron", vtk_hexahedron));
+    source.hex_numbers.numbers.push_back(cell);  // cleared when every cell is a hex
     if (!cell_labels_.empty()) source.hex_labels.push_back(cell_labels_[cell]);
   }
 
@@ -558,8 +563,7 @@ class VtkReader {
     }
     source.faces.push_back(corners);
     source.face_labels.push_back(label);
-    source.face_element = "cell";
-    source.face_numbers.push_back(cell);
+    source.face_numbers.numbers.push_back(cell);
   }
 
   TextCursor cursor_;

@@ -26,6 +26,12 @@ bool has_repeated_corner(const std::array<std::uint32_t, 8>& hex) {
   return false;
 }
 
+void check_numbers(const FileNumbers& numbers, std::size_t count, const char* what) {
+  if (!numbers.numbers.empty() && numbers.numbers.size() != count)
+    throw std::invalid_argument(std::string("numbers of ") + what + ": " + std::to_string(numbers.numbers.size()) +
+                                " for " + std::to_string(count) + " " + what);
+}
+
 void check_source(const HexMeshSource& source) {
   const std::size_t n = source.points.size();
   for (std::size_t h = 0; h < source.hexes.size(); ++h)
@@ -39,9 +45,9 @@ void check_source(const HexMeshSource& source) {
   if (!source.hex_labels.empty() && source.hex_labels.size() != source.hexes.size())
     throw std::invalid_argument("hex labels: " + std::to_string(source.hex_labels.size()) + " for " +
                                 std::to_string(source.hexes.size()) + " hexes");
-  if (!source.face_numbers.empty() && source.face_numbers.size() != source.faces.size())
-    throw std::invalid_argument("face numbers: " + std::to_string(source.face_numbers.size()) + " for " +
-                                std::to_string(source.faces.size()) + " faces");
+  check_numbers(source.point_numbers, n, "points");
+  check_numbers(source.hex_numbers, source.hexes.size(), "hexes");
+  check_numbers(source.face_numbers, source.faces.size(), "faces");
   if (source.face_labels.size() != source.faces.size())
     throw std::invalid_argument("face labels: " + std::to_string(source.face_labels.size()) + " for " +
                                 std::to_string(source.faces.size()) + " faces");
@@ -116,10 +122,7 @@ class FaceLabeller {
  private:
   static constexpr std::size_t listed = 20;  // a file of bad faces need not give a finding each
 
-  [[nodiscard]] std::string name(std::size_t f) const {
-    const std::uint64_t number = source_.face_numbers.empty() ? f : source_.face_numbers[f];
-    return source_.face_element + " " + std::to_string(number);
-  }
+  [[nodiscard]] std::string name(std::size_t f) const { return source_.face_numbers.name(f); }
 
   void report(std::size_t f, const char* code, const std::string& what, std::size_t& count) {
     if (++count > listed) return;
@@ -127,7 +130,7 @@ class FaceLabeller {
     finding.severity = Severity::warning;
     finding.code = code;
     finding.message = name(f) + " of the input (label " + std::to_string(source_.face_labels[f]) + ") " + what;
-    finding.file_elements = {source_.face_numbers.empty() ? f : static_cast<std::size_t>(source_.face_numbers[f])};
+    finding.file_elements = {source_.face_numbers.number(f)};
     findings_.push_back(std::move(finding));
   }
 
@@ -156,8 +159,8 @@ std::vector<std::size_t> hexes_left_out(const HexMeshSource& source, std::vector
     Finding finding;
     finding.severity = Severity::error;
     finding.code = "hex-repeated-vertex";
-    finding.message = "hex " + std::to_string(h) + " of the input repeats a corner vertex; it was left out";
-    finding.file_elements = {h};
+    finding.message = source.hex_numbers.name(h) + " of the input repeats a corner vertex; it was left out";
+    finding.file_elements = {source.hex_numbers.number(h)};
     findings.push_back(std::move(finding));
   }
   return left_out;
@@ -174,7 +177,8 @@ std::pair<std::size_t, std::size_t> expected_edges_and_quads(std::size_t hexes) 
 // lists (the edges at a vertex, the quads at an edge), so no table of all faces or edges is kept.
 class KernelBuilder {
  public:
-  KernelBuilder(HexTopology& topology, std::vector<Finding>& findings) : t_(topology), findings_(findings) {}
+  KernelBuilder(HexTopology& topology, const FileNumbers& hex_numbers, std::vector<Finding>& findings)
+      : t_(topology), hex_numbers_(hex_numbers), findings_(findings) {}
 
   // Face f of input hex h: the quad made for the same cycle when it has room for one more hex, else a new
   // quad (with a finding when another quad is on the same 4 vertices).
@@ -231,19 +235,21 @@ class KernelBuilder {
     Finding finding;
     const bool full = t_.num_quad_hexes(first) == 2;
     finding.code = full ? "face-on-more-than-two-hexes" : "face-vertex-order-mismatch";
-    finding.message = "face " + std::to_string(f) + " of input hex " + std::to_string(h) +
+    finding.message = "face " + std::to_string(f) + " of input " + hex_numbers_.name(h) +
                       (full ? " is already shared by two hexes; it got a quad of its own"
                             : " has the vertices of another hex's face in a different cyclic order");
-    finding.file_elements = {h};
+    finding.file_elements = {hex_numbers_.number(h)};
     finding.quads = {first, quad};
     findings_.push_back(std::move(finding));
   }
 
   HexTopology& t_;
+  const FileNumbers& hex_numbers_;
   std::vector<Finding>& findings_;
 };
 
-// The build; the points and point labels are moved out of `movable` when it is given (it is then `source`).
+// The build; the points, point labels and numbers are moved out of `movable` when it is given (it is then
+// `source`).
 BuildResult build(const HexMeshSource& source, HexMeshSource* movable) {
   check_source(source);
   BuildResult result;
@@ -258,7 +264,7 @@ BuildResult build(const HexMeshSource& source, HexMeshSource* movable) {
   const auto [edges, quads] = expected_edges_and_quads(num_kept);
   topology.reserve(num_points, edges, quads, num_kept);
   for (std::size_t i = 0; i < num_points; ++i) topology.add_vertex();
-  KernelBuilder builder(topology, result.findings);
+  KernelBuilder builder(topology, source.hex_numbers, result.findings);
 
   std::vector<int> hex_labels;
   if (!source.hex_labels.empty()) reserve_with_huge_pages(hex_labels, num_kept);
@@ -293,6 +299,13 @@ BuildResult build(const HexMeshSource& source, HexMeshSource* movable) {
   result.mesh = HexMesh::from_parts(std::move(topology), std::move(positions), std::move(vertex_labels),
                                     std::move(hex_labels));
   FaceLabeller(result.mesh, source, result.findings).run();
+  if (movable != nullptr && left_out.empty()) {
+    result.vertex_numbers = std::move(movable->point_numbers);
+    result.hex_numbers = std::move(movable->hex_numbers);
+  } else {
+    result.vertex_numbers = source.point_numbers;
+    result.hex_numbers = without(source.hex_numbers, source.hexes.size(), left_out);
+  }
   return result;
 }
 

@@ -171,3 +171,19 @@ def test_a_netcdf4_file_that_crashes_hdf5_is_an_error_not_a_crash(hexdual, tmp_p
     result = hexdual("info", copy, check=False)
     assert result.returncode == 2, result.stderr
     assert "damaged.exo" in result.stderr
+
+
+def test_findings_read_through_the_child_process_name_the_files_element_numbers(hexdual, tmp_path):
+    """meshio writes netCDF-4, which the CLI reads in a child process: the numbers come back with the mesh.
+    A tet block first makes the hexes elements 2 to 5 of the file; the last one is turned inside out."""
+    mesh = jittered_meshio_mesh()
+    hexes = mesh.cells[0].data.copy()
+    hexes[-1] = np.concatenate([hexes[-1][4:], hexes[-1][:4]])
+    mixed = meshio.Mesh(mesh.points, [("tetra", np.array([[0, 1, 3, 9]])), ("hexahedron", hexes)])
+    written = tmp_path / "inverted.exo"
+    meshio.write(written, mixed, file_format="exodus")
+    assert written.read_bytes()[:4] == b"\x89HDF"
+    result = hexdual("validate", written, check=False)
+    assert result.returncode == 1
+    inverted = [line for line in result.stdout.splitlines() if line.startswith("error inverted-hex")]
+    assert len(inverted) == 1 and "(in the file: element 5)" in inverted[0], result.stdout

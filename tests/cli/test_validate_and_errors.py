@@ -52,6 +52,38 @@ def test_inverted_hex_exits_1(hexdual, tmp_path):
     assert "invert" in result.stdout.lower()
 
 
+def abaqus_two_bricks_second_inverted():
+    """Two unit cubes along x as an Abaqus deck, nodes numbered from 101 and the bricks 1001 and 1017, the
+    second listed top face first (inverted)."""
+    points = CUBE_POINTS + [(2, 0, 0), (2, 1, 0), (2, 0, 1), (2, 1, 1)]
+    lines = ["*NODE"] + [f"{101 + i}, {x}, {y}, {z}" for i, (x, y, z) in enumerate(points)]
+    right = [1, 8, 9, 2, 5, 10, 11, 6]  # 0-based, the right cube in VTK order
+    inverted = right[4:] + right[:4]
+    lines += ["*ELEMENT, TYPE=C3D8", "1001, " + ", ".join(str(101 + i) for i in range(8)),
+              "1017, " + ", ".join(str(101 + i) for i in inverted)]
+    return "\n".join(lines + [""])
+
+
+def test_findings_name_the_files_own_numbers(hexdual, tmp_path):
+    path = tmp_path / "two.inp"
+    path.write_text(abaqus_two_bricks_second_inverted())
+    result = hexdual("validate", path, check=False)
+    assert result.returncode == 1
+    inverted = [line for line in result.stdout.splitlines() if "invert" in line]
+    assert inverted and all("(in the file: element 1017" in line for line in inverted), result.stdout
+    info = hexdual.json("info", path, "--json")
+    assert info["file_numbers"] == {"vertices": "node", "hexes": "element"}
+    numbered = [f["file_numbers"]["hexes"] for f in info["findings"] if "invert" in f["code"]]
+    assert numbered and all(hexes == [1017] for hexes in numbered), info["findings"]
+    # MEDIT numbers from 1: the second hexahedron is hex 1.
+    medit_path = tmp_path / "inverted.mesh"
+    right = [1, 8, 9, 2, 5, 10, 11, 6]
+    medit_path.write_text(medit(CUBE_POINTS + [(2, 0, 0), (2, 1, 0), (2, 0, 1), (2, 1, 1)],
+                                [list(range(8)), right[4:] + right[:4]]))
+    result = hexdual("validate", medit_path, check=False)
+    assert "(in the file: hexahedron 2" in result.stdout, result.stdout
+
+
 @pytest.mark.parametrize("text,line", [
     ("MeshVersionFormatted 2\nDimension 3\nVertices\n2\n0 0 0 0\n1 1 1 0\nHexahedra\n1\n1 2 3 4 5 6 7 8 0\nEnd\n", 9),
     ("MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 nan 0 0\nEnd\n", 5),

@@ -101,6 +101,21 @@ TEST(Abaqus, ReadsNodesAndBricksAndSkipsOtherElements) {
   EXPECT_EQ(result.report.skipped, skipped);
 }
 
+TEST(Abaqus, NodesAndElementsKeepTheirNumbersForReports) {
+  const ReadResult result = read_abaqus(two_bricks, "two.inp");
+  EXPECT_EQ(result.report.hex_numbers.name(0), "element 7");
+  EXPECT_EQ(result.report.hex_numbers.name(1), "element 3");
+  EXPECT_EQ(result.report.vertex_numbers.name(0), "node 10");
+  EXPECT_EQ(result.report.vertex_numbers.name(11), "node 120");
+  // A brick with a repeated node is left out and named by its number.
+  const ReadResult bad = read_abaqus(replace_line(two_bricks, 18, "7, 10, 20, 50, 50, 70, 80, 110, 100"), "bad.inp");
+  ASSERT_EQ(bad.mesh.topology().num_hexes(), 1u);
+  EXPECT_EQ(bad.report.hex_numbers.name(0), "element 3");
+  ASSERT_EQ(bad.report.findings.size(), 1u);
+  EXPECT_NE(bad.report.findings[0].message.find("element 7 of the input"), std::string::npos) << bad.report.findings[0].message;
+  EXPECT_EQ(bad.report.findings[0].file_elements, std::vector<std::uint64_t>{7});
+}
+
 TEST(Abaqus, NamedSetsBecomeLabelsAndTheSmallestSetWins) {
   const std::string text = two_bricks +
                            "*ELSET, ELSET=EALL\n7, 3\n"

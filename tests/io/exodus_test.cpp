@@ -111,6 +111,7 @@ struct Parts {
   bool nodal_variable = false;
   int mode = NC_CLOBBER;
   std::vector<std::string> block_names, side_set_names, node_set_names;  // none when empty
+  std::vector<int> node_num_map, elem_num_map;                           // none when empty
 };
 
 // An Exodus II file of `parts`, the layout of the Exodus II documentation.
@@ -129,7 +130,7 @@ std::string exodus_file(const Parts& p) {
   const int num_nodes = f.dim("num_nodes", xs.size());
   std::size_t elements = 0;
   for (std::size_t b = 0; b < p.connectivity.size(); ++b) elements += p.connectivity[b].size() / p.nodes_per_element[b];
-  f.dim("num_elem", elements);
+  const int num_elem = f.dim("num_elem", elements);
   const int num_el_blk = f.dim("num_el_blk", p.connectivity.size());
   f.var("time_whole", NC_DOUBLE, {time_step});
   f.var("coor_names", NC_CHAR, {num_dim, len_name});
@@ -182,6 +183,8 @@ std::string exodus_file(const Parts& p) {
       f.ints("node_ns" + k, {count}, p.node_sets[s].second);
     }
   }
+  if (!p.node_num_map.empty()) f.ints("node_num_map", {num_nodes}, p.node_num_map);
+  if (!p.elem_num_map.empty()) f.ints("elem_num_map", {num_elem}, p.elem_num_map);
   if (p.nodal_variable) {
     const int num = f.dim("num_nod_var", 2);
     f.var("name_nod_var", NC_CHAR, {num, len_name});
@@ -270,6 +273,27 @@ TEST(Exodus, OtherElementTypesAreSkippedAndCounted) {
   EXPECT_EQ(other.mesh.topology().num_hexes(), 1u);
   EXPECT_EQ(other.report.skipped.at("exodus element type SHELL4"), 1u);
   EXPECT_EQ(other.report.skipped.at("exodus element type HEX20"), 1u);
+}
+
+// Nodes and elements are numbered from 1 across the blocks, or as node_num_map and elem_num_map say.
+TEST(Exodus, NodesAndElementsAreNumberedAsTheFileNumbersThem) {
+  Parts p;
+  p.connectivity = {{1, 2, 3, 5}, hex1, hex2};
+  p.types = {"TETRA", "HEX8", "HEX8"};
+  p.nodes_per_element = {4, 8, 8};
+  p.block_ids = {1, 2, 3};
+  const ReadResult positions = read_exodus(exodus_file(p), "mixed.exo");
+  EXPECT_EQ(positions.report.hex_numbers.name(0), "element 2");  // the tet is element 1
+  EXPECT_EQ(positions.report.hex_numbers.name(1), "element 3");
+  EXPECT_EQ(positions.report.vertex_numbers.name(11), "node 12");
+  p.node_num_map = {101, 102, 103, 104, 105, 106, 107, 108, 109, 110, 111, 112};
+  p.elem_num_map = {70, 80, 90};
+  const ReadResult mapped = read_exodus(exodus_file(p), "mapped.exo");
+  EXPECT_EQ(mapped.report.hex_numbers.name(0), "element 80");
+  EXPECT_EQ(mapped.report.hex_numbers.name(1), "element 90");
+  EXPECT_EQ(mapped.report.vertex_numbers.name(0), "node 101");
+  p.elem_num_map = {70, 0, 90};
+  expect_error(exodus_file(p), "elem_num_map gives entry 2 the number 0");
 }
 
 // Side sets label the quads named by (element, side) through the Exodus hex side table.

@@ -60,6 +60,13 @@ TEST(Gmsh, ReadsSparseTagsPhysicalLabelsAndSkipsOtherElements) {
   EXPECT_EQ(result.report.skipped.at("gmsh section $Comments"), 1u);
 }
 
+TEST(Gmsh, NodesAndElementsAreNamedByTheirTags) {
+  const ReadResult result = read_gmsh(cube_msh, "cube.msh");
+  EXPECT_EQ(result.report.vertex_numbers.name(0), "node 10");
+  EXPECT_EQ(result.report.vertex_numbers.name(7), "node 1000");
+  EXPECT_EQ(result.report.hex_numbers.name(0), "element 2");
+}
+
 // cube_msh with surface 1 in physical group 17 and a second quad block on surface 2 (physical 18) holding
 // the top face, in reverse, and a quad on no face of the hex.
 std::string cube_msh_with_labelled_quads() {

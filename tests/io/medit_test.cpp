@@ -45,6 +45,9 @@ TEST(Medit, ReadsACube) {
   EXPECT_EQ(result.mesh.vertex_label(VertexHandle(4)), 2);
   EXPECT_EQ(result.mesh.position(VertexHandle(2)), Vec3(1, 1, 0));
   EXPECT_TRUE(result.report.skipped.empty());
+  // MEDIT numbers from 1.
+  EXPECT_EQ(result.report.vertex_numbers.name(0), "vertex 1");
+  EXPECT_EQ(result.report.hex_numbers.name(0), "hexahedron 1");
 }
 
 TEST(Medit, KeywordsAnyCaseCountsOnTheirOwnLinesCommentsAndSkippedSections) {

@@ -95,6 +95,14 @@ const std::string two_hexes_with_quads_vtk =
     "SCALARS material int 1\nLOOKUP_TABLE default\n"
     "1\n11\n2\n12\n0\n13\n14\n-3\n";
 
+TEST(Vtk, HexesAreNumberedAsCellsOfTheFile) {
+  const ReadResult result = read_vtk(two_hexes_with_quads_vtk, "two.vtk");
+  ASSERT_EQ(result.mesh.topology().num_hexes(), 2u);
+  EXPECT_EQ(result.report.hex_numbers.name(0), "cell 0");
+  EXPECT_EQ(result.report.hex_numbers.name(1), "cell 2");  // cell 1 is a quad
+  EXPECT_EQ(result.report.vertex_numbers.name(5), "point 5");
+}
+
 TEST(Vtk, QuadCellsWithALabelBecomeQuadLabels) {
   const ReadResult result = read_vtk(two_hexes_with_quads_vtk, "two.vtk");
   ASSERT_EQ(result.mesh.topology().num_hexes(), 2u);

@@ -159,6 +159,39 @@ TEST(BuildHexMesh, AHexWithARepeatedCornerIsLeftOutAndTheLabelsFollow) {
   EXPECT_EQ(mesh.topology().num_quads(), 12u);     // two separate cubes
 }
 
+TEST(BuildHexMesh, FindingsAndNumbersFollowTheFilesNumbering) {
+  HexMeshSource source = column(3);
+  source.hexes = {cube(0, 4), {4, 5, 6, 6, 8, 9, 10, 11}, cube(8, 12)};
+  source.hex_numbers = {"element", 0, {1001, 1017, 1002}};
+  source.point_numbers = {"node", 1, {}};
+  BuildResult built = build_hex_mesh(source);
+  expect_one_finding(built, "hex-repeated-vertex", 1017);
+  EXPECT_NE(built.findings[0].message.find("element 1017 of the input"), std::string::npos) << built.findings[0].message;
+  // Hex handles 0 and 1 are elements 1001 and 1002; vertex handle 5 is node 6.
+  ASSERT_TRUE(built.hex_numbers.covers(1));
+  EXPECT_FALSE(built.hex_numbers.covers(2));
+  EXPECT_EQ(built.hex_numbers.name(0), "element 1001");
+  EXPECT_EQ(built.hex_numbers.name(1), "element 1002");
+  EXPECT_EQ(built.vertex_numbers.name(5), "node 6");
+
+  // Numbered by position from 1, as MEDIT does: the hex after the one left out keeps its number 3.
+  source.hex_numbers = {"hexahedron", 1, {}};
+  built = build_hex_mesh(std::move(source));
+  EXPECT_EQ(built.findings[0].file_elements, std::vector<std::uint64_t>{2});
+  EXPECT_EQ(built.hex_numbers.name(1), "hexahedron 3");
+  EXPECT_EQ(built.vertex_numbers.name(0), "node 1");
+}
+
+TEST(BuildHexMesh, NumbersOfTheWrongLengthAreRefused) {
+  HexMeshSource source = column(1);
+  source.hexes = {cube(0, 4)};
+  source.hex_numbers = {"element", 0, {1, 2}};
+  EXPECT_THROW((void)build_hex_mesh(source), std::invalid_argument);
+  source.hex_numbers = {"element", 0, {7}};
+  source.point_numbers = {"node", 0, {1, 2, 3}};
+  EXPECT_THROW((void)build_hex_mesh(source), std::invalid_argument);
+}
+
 TEST(BuildHexMesh, ALongBarGrowsBeyondTheCubeShapedReservation) {
   // 1 x 1 x 50: 5 quads per hex plus one, where a cube-shaped mesh has about 3.
   const int n = 50;

@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hexdual/mesh/file_numbers.h"
 #include "hexdual/mesh/finding.h"
 #include "hexdual/mesh/hex_mesh.h"
 #include "hexdual/mesh/progress_callback.h"
@@ -61,6 +62,10 @@ struct ReadReport {
   std::vector<Finding> findings;                     ///< from the reader and from build_hex_mesh
   /// The labels given to sets the file names, e.g. {"element set STEEL": 1, "surface LOAD": 2} (Abaqus).
   std::map<std::string, int> named_labels;
+  /// How the file numbers what became each vertex and each hex handle: "node 9" for vertex 8 of an Abaqus
+  /// file, "element 1017" for a hex from Gmsh. Valid for the mesh as read, until it is changed.
+  FileNumbers vertex_numbers;
+  FileNumbers hex_numbers;
 };
 
 struct ReadResult {

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hexdual/mesh/file_numbers.h"
 #include "hexdual/mesh/finding.h"
 #include "hexdual/mesh/hex_mesh.h"
 
@@ -31,15 +32,18 @@ struct HexMeshSource {
   /// outward order of its hex's face.
   std::vector<std::array<std::uint32_t, 4>> faces;
   std::vector<int> face_labels;
-  /// How the file names each face in findings: "quadrilateral 3", "cell 32", "element 117". Empty: "face"
-  /// and its position in `faces`, from 0.
-  std::string face_element = "face";
-  std::vector<std::uint64_t> face_numbers;
+  /// How the file numbers its points, hexes and faces ("node 9", "element 1017", "quadrilateral 3"), for
+  /// findings and for BuildResult's numbers. By default their positions here, from 0.
+  FileNumbers point_numbers{"point", 0, {}};
+  FileNumbers hex_numbers{"hex", 0, {}};
+  FileNumbers face_numbers{"face", 0, {}};
 };
 
 struct BuildResult {
   HexMesh mesh;
   std::vector<Finding> findings;  ///< hexes left out, faces on more than two hexes
+  FileNumbers vertex_numbers;     ///< the source's number of each vertex handle's point
+  FileNumbers hex_numbers;        ///< the source's number of each hex handle's hex (those left out skipped)
 };
 
 /// Builds vertices (one per point, same order), edges, quads and hexes (same order, less those left out).

@@ -1,10 +1,11 @@
 // Finding: one thing wrong with (or worth knowing about) a mesh, with the entities involved.
 //
 // Readers, builders and the validator all report in this one shape, so that a CLI can print and a test can
-// assert them uniformly. A finding names the entities by handle and, where it comes from a file, by the
-// 0-based position of the element in that file.
+// assert them uniformly. A finding names the entities by handle and, where it is about an element of an
+// input file that may not have become an entity, by the file's own number of it (see FileNumbers).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,7 @@ struct Finding {
   std::vector<EdgeHandle> edges;
   std::vector<QuadHandle> quads;
   std::vector<HexHandle> hexes;
-  std::vector<std::size_t> file_elements;  ///< 0-based element positions in the input file, if any
+  std::vector<std::uint64_t> file_elements;  ///< the input file's numbers of the elements involved, if any
 };
 
 [[nodiscard]] inline bool has_errors(const std::vector<Finding>& findings) {

@@ -1,0 +1,31 @@
+// FileNumbers: how an input file numbers its points or its elements.
+//
+// A file names its entities its own way: Abaqus by node and element numbers, Gmsh by tags, MEDIT by position
+// from 1, VTK by position from 0 among all its cells. hexdual's handles are positions from 0 among what was
+// built, so "hex 8" of a finding may be element 1017 of the file. A FileNumbers maps an entity's position
+// back to the file's number and noun, so that a report can say both.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hexdual {
+
+struct FileNumbers {
+  std::string noun;                    ///< what the file calls one: "node", "element", "hexahedron", "cell"...
+  std::uint64_t first = 0;             ///< the number of entity 0 when `numbers` is empty
+  std::vector<std::uint64_t> numbers;  ///< empty (numbered first, first + 1, ...), or one per entity
+
+  [[nodiscard]] std::uint64_t number(std::size_t i) const { return numbers.empty() ? first + i : numbers[i]; }
+  /// "element 1017".
+  [[nodiscard]] std::string name(std::size_t i) const { return noun + " " + std::to_string(number(i)); }
+  /// Whether entity i has a number here (an explicit list may be shorter than the entities after a build).
+  [[nodiscard]] bool covers(std::size_t i) const { return !noun.empty() && (numbers.empty() || i < numbers.size()); }
+};
+
+/// The numbers of the entities kept when those at the sorted positions `left_out` are dropped.
+[[nodiscard]] FileNumbers without(const FileNumbers& numbers, std::size_t count, const std::vector<std::size_t>& left_out);
+
+}  // namespace hexdual
