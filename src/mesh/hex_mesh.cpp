@@ -335,6 +335,14 @@ class DetachedLog {
 
 }  // namespace
 
+void HexMesh::release_deleted_tail(const HexTopology::Capacities& floor) {
+  topology_.release_deleted_tail(floor);
+  positions_.resize(topology_.vertex_capacity());
+  if (!vertex_labels_.empty()) vertex_labels_.resize(topology_.vertex_capacity());
+  if (!hex_labels_.empty()) hex_labels_.resize(topology_.hex_capacity());
+  if (!quad_labels_.empty()) quad_labels_.resize(topology_.quad_capacity());
+}
+
 void undo_edits(HexMesh& mesh, const EditLog& log) {
   const DetachedLog detached(mesh);
   for (auto it = log.edits().rbegin(); it != log.edits().rend(); ++it) replay(mesh, *it, false);

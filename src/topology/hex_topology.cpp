@@ -57,6 +57,28 @@ void HexTopology::reserve(std::size_t vertices, std::size_t edges, std::size_t q
   reserve_with_huge_pages(hex_quads_, 6 * hexes);
 }
 
+void HexTopology::release_deleted_tail(const Capacities& floor) {
+  std::uint32_t v = vertex_capacity();
+  while (v > floor.vertices && !is_alive(VertexHandle(v - 1))) --v;
+  vertex_alive_.resize(v);
+  vertex_first_edge_slot_.resize(v);
+  std::uint32_t e = edge_capacity();
+  while (e > floor.edges && !is_alive(EdgeHandle(e - 1))) --e;
+  edge_vertices_.resize(2 * std::size_t{e});
+  edge_next_slot_.resize(2 * std::size_t{e});
+  edge_first_quad_slot_.resize(e);
+  std::uint32_t q = quad_capacity();
+  while (q > floor.quads && !is_alive(QuadHandle(q - 1))) --q;
+  quad_reversed_.resize(q);
+  quad_edges_.resize(4 * std::size_t{q});
+  quad_next_slot_.resize(4 * std::size_t{q});
+  quad_hexes_.resize(2 * std::size_t{q});
+  std::uint32_t h = hex_capacity();
+  while (h > floor.hexes && !is_alive(HexHandle(h - 1))) --h;
+  hex_vertices_.resize(8 * std::size_t{h});
+  hex_quads_.resize(6 * std::size_t{h});
+}
+
 // A quad's hexes are kept sorted by handle, so that its state depends only on which hexes it has (an undo
 // that brings hexes back in another order restores it exactly).
 void HexTopology::attach_hex_to_quad(QuadHandle q, HexHandle h) {

@@ -61,8 +61,8 @@ QuadHandle quad_sharing_edges(const HexTopology& t, QuadHandle q, int shared) {
 // Runs `operation` on `mesh` with each of its allocations failing in turn, memory short once and then from
 // the failure on (so rolling back must need none): the mesh must not change (every live entity, handle,
 // incidence, position and label, and the upward incidences consistent). Then it runs through, and must give
-// the hexes a run without failures gives (the handles differ: those a failed run took are not given out
-// again). Returns the failures injected in each of the two runs.
+// exactly the mesh a run without failures gives, handles included: a failed run gives back the handles it
+// took. Returns the failures injected in each of the two runs.
 template <class Operation>
 std::size_t expect_all_or_nothing(HexMesh& mesh, Operation operation) {
   HexMesh undisturbed = mesh;
@@ -80,6 +80,8 @@ std::size_t expect_all_or_nothing(HexMesh& mesh, Operation operation) {
                                             200000, 1, shortage);
     EXPECT_EQ(test::counts(mesh), test::counts(undisturbed));
     EXPECT_EQ(test::hexes_by_position(mesh), test::hexes_by_position(undisturbed));
+    EXPECT_EQ(fingerprint(mesh), fingerprint(undisturbed));
+    EXPECT_EQ(mesh.topology().capacities(), undisturbed.topology().capacities());
     EXPECT_TRUE(test::broken_incidences(mesh).empty());
   }
   return failures;

@@ -242,6 +242,7 @@ TEST(ApplyFlip, ParityOfTheHexCountNeverChanges) {
 TEST(ApplyFlip, AFailingRecipeLeavesTheMeshUnchanged) {
   HexMesh mesh = make_grid(GridOptions{3, 3, 3});
   const std::string before = fingerprint(mesh);
+  const HexTopology::Capacities capacities = mesh.topology().capacities();
   const HexHandle centre[] = {HexHandle(13)};
   const FlipPlace place = find_flip_places(mesh, "30", centre).front();
   // A step that cannot apply after two good ones, and a recipe that stops half-way.
@@ -256,6 +257,7 @@ TEST(ApplyFlip, AFailingRecipeLeavesTheMeshUnchanged) {
       EXPECT_EQ(error.operation(), "flip");
     }
     EXPECT_EQ(fingerprint(mesh), before);
+    EXPECT_EQ(mesh.topology().capacities(), capacities);  // the handles the steps took are given back
   }
   const FlipRecipe wrong_side = parse_flip_recipe("from 20\nfs quad(v2 v8 v11 v5)\n");
   EXPECT_THROW((void)apply_flip(mesh, place, wrong_side), OperationError);

@@ -65,5 +65,46 @@ TEST(AllOrNothing, AnEditThatThrowsHalfWayIsRolledBack) {
   EXPECT_EQ(mesh.edit_log(), nullptr);
 }
 
+TEST(AllOrNothing, ARolledBackRunGivesBackTheHandlesItTook) {
+  HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 2});
+  mesh.set_quad_label(QuadHandle(0), 4);  // labels are kept per slot too
+  HexMesh untouched = mesh;
+  const HexTopology::Capacities before = mesh.topology().capacities();
+  const QuadHandle shared = quad_between(mesh, HexHandle(0), HexHandle(1));
+  EXPECT_THROW(all_or_nothing(mesh,
+                              [&]() -> int {
+                                face_shrink(mesh, shared);  // 4 hexes, 8 vertices ... beyond the old ends
+                                atomic_pillow(mesh, QuadHandle(0));
+                                throw std::runtime_error("a later step is refused");
+                              }),
+               std::runtime_error);
+  EXPECT_EQ(mesh.topology().capacities(), before);
+  // The next operation makes what it makes on a mesh that never saw the failed run, handles and all.
+  face_shrink(mesh, shared);
+  face_shrink(untouched, shared);
+  EXPECT_EQ(test::fingerprint(mesh), test::fingerprint(untouched));
+  EXPECT_TRUE(test::broken_incidences(mesh).empty());
+}
+
+TEST(AllOrNothing, ANestedRunThatFailsGivesBackOnlyItsOwnHandles) {
+  HexMesh mesh = make_grid({.nx = 2, .ny = 2});
+  const QuadHandle shared = quad_between(mesh, HexHandle(0), HexHandle(1));
+  HexTopology::Capacities after_outer_fs;
+  all_or_nothing(mesh, [&] {
+    face_shrink(mesh, shared);
+    after_outer_fs = mesh.topology().capacities();
+    EXPECT_THROW(all_or_nothing(mesh,
+                                [&]() -> int {
+                                  atomic_pillow(mesh, QuadHandle(0));
+                                  throw std::runtime_error("inner step refused");
+                                }),
+                 std::runtime_error);
+    EXPECT_EQ(mesh.topology().capacities(), after_outer_fs);
+    return 0;
+  });
+  EXPECT_EQ(mesh.topology().capacities(), after_outer_fs);
+  EXPECT_TRUE(test::broken_incidences(mesh).empty());
+}
+
 }  // namespace
 }  // namespace hexdual

@@ -2,8 +2,10 @@
 //
 // Operations check every precondition before their first edit, so a refused call never starts editing.
 // This is the second line of defence: the edit runs with an EditLog attached, and if anything throws
-// half-way (a bug, an allocation failure) the log is undone, handles included, and the exception goes on.
-// Undoing allocates nothing (deleted entities keep their slots), so it cannot fail in turn.
+// half-way (a bug, an allocation failure, a later step of a flip that is refused) the log is undone,
+// handles included, and the exception goes on. Undoing allocates nothing (deleted entities keep their
+// slots), so it cannot fail in turn; then the slots the run added are given back, so the next entities get
+// the handles they would have had without the failed run.
 // An outer log attached to the mesh (a journal's) receives the edits of a successful run.
 // A successful outermost run then carries quad labels to the boundary quads it made (carry_quad_labels),
 // as part of the same run, and counts the labels it could not carry into the result's TopologyChange; a
@@ -24,6 +26,7 @@ auto all_or_nothing(HexMesh& mesh, Edit&& edit) -> decltype(edit()) {
   EditLog local;
   local.mark_as_run();
   const bool outermost = outer == nullptr || !outer->is_run();
+  const HexTopology::Capacities before = mesh.topology().capacities();
   mesh.set_edit_log(&local);
   try {
     auto result = std::forward<Edit>(edit)();
@@ -38,6 +41,7 @@ auto all_or_nothing(HexMesh& mesh, Edit&& edit) -> decltype(edit()) {
   } catch (...) {
     mesh.set_edit_log(nullptr);
     undo_edits(mesh, local);
+    mesh.release_deleted_tail(before);
     mesh.set_edit_log(outer);
     throw;
   }

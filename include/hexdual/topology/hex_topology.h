@@ -171,6 +171,19 @@ class HexTopology {
   [[nodiscard]] std::uint32_t quad_capacity() const { return static_cast<std::uint32_t>(quad_hexes_.size() / 2); }
   [[nodiscard]] std::uint32_t hex_capacity() const { return static_cast<std::uint32_t>(hex_quads_.size() / 6); }
 
+  /// The four capacities at once, e.g. before a run that may be rolled back.
+  struct Capacities {
+    std::uint32_t vertices = 0, edges = 0, quads = 0, hexes = 0;
+    friend bool operator==(const Capacities&, const Capacities&) = default;
+  };
+  [[nodiscard]] Capacities capacities() const {
+    return {vertex_capacity(), edge_capacity(), quad_capacity(), hex_capacity()};
+  }
+  /// Gives back the slots of deleted entities at the end of each kind's slots, but none below `floor`, so
+  /// that a rolled-back run leaves the next handles what they were before it. Nothing refers to a deleted
+  /// entity's slot, so no handle of a live entity changes. Allocates nothing.
+  void release_deleted_tail(const Capacities& floor);
+
   /// Reserve storage for the given numbers of entities (an optimisation for builders).
   void reserve(std::size_t vertices, std::size_t edges, std::size_t quads, std::size_t hexes);
 
