@@ -409,8 +409,15 @@ class AbaqusReader {
     if (field.front() == '+') field.remove_prefix(1);
     double value = 0;
     const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
-    if (error != std::errc() || end != field.data() + field.size())
-      fail(line, fmt::format("'{}' is not a coordinate", printable(field)));
+    if (error != std::errc() || end != field.data() + field.size()) {
+      // Abaqus also takes Fortran's D exponent (1.5D-3), as older decks write it.
+      std::string e_exponent(field);
+      std::replace_if(e_exponent.begin(), e_exponent.end(), [](char c) { return c == 'D' || c == 'd'; }, 'E');
+      const char* last = e_exponent.data() + e_exponent.size();
+      const auto parsed = std::from_chars(e_exponent.data(), last, value);
+      if (e_exponent == field || parsed.ec != std::errc() || parsed.ptr != last)
+        fail(line, fmt::format("'{}' is not a coordinate", printable(field)));
+    }
     if (!std::isfinite(value)) fail(line, fmt::format("coordinate '{}' is not finite", printable(field)));
     return value;
   }

@@ -101,6 +101,14 @@ TEST(Abaqus, ReadsNodesAndBricksAndSkipsOtherElements) {
   EXPECT_EQ(result.report.skipped, skipped);
 }
 
+TEST(Abaqus, CoordinatesMayHaveFortransDExponent) {
+  const ReadResult result = read_abaqus(replace_line(two_bricks, 15, "110, 1.D0, 10.0d-1, 0.1D+1"), "d.inp");
+  EXPECT_EQ(result.mesh.position(VertexHandle(10)), Vec3(1, 1, 1));
+  expect_parse_error(read_abaqus, replace_line(two_bricks, 15, "110, 1.Q0, 1, 1"), 15, "'1.Q0' is not a coordinate");
+  expect_parse_error(read_abaqus, replace_line(two_bricks, 15, "110, D, 1, 1"), 15, "'D' is not a coordinate");
+  expect_parse_error(read_abaqus, replace_line(two_bricks, 15, "110, 1D999, 1, 1"), 15, "'1D999' is not a coordinate");
+}
+
 TEST(Abaqus, NodesAndElementsKeepTheirNumbersForReports) {
   const ReadResult result = read_abaqus(two_bricks, "two.inp");
   EXPECT_EQ(result.report.hex_numbers.name(0), "element 7");
