@@ -156,6 +156,15 @@ void check_output_path(const std::filesystem::path& path, const std::string& opt
                                folder.string()));
 }
 
+WriteOptions keeping_file_numbers(const ReadReport& read) {
+  WriteOptions options;
+  if (read.format == "abaqus" || read.format == "gmsh" || read.format == "exodus") {
+    options.vertex_numbers = read.vertex_numbers;
+    options.hex_numbers = read.hex_numbers;
+  }
+  return options;
+}
+
 void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const GlobalOptions& options,
                const WriteOptions& write_options) {
   try {

@@ -84,6 +84,10 @@ void check_output_path(const std::filesystem::path& path, const std::string& opt
 /// Warns on stderr ("hexdual: warning: WHERE: ...") when an operation could not carry the labels of some
 /// quads (boundary conditions) to successors (TopologyChange::lost_quad_labels).
 void warn_about_lost_quad_labels(const TopologyChange& change, const std::string& where);
+/// Options that write a mesh read as `read` (and edited in place since) with the file's node and element
+/// numbers, when its format numbers them itself (Abaqus, Gmsh, Exodus); new entities get numbers after the
+/// largest. Other formats number by position, and their meshes are written numbered 1, 2, ... as before.
+[[nodiscard]] WriteOptions keeping_file_numbers(const ReadReport& read);
 /// Writes a mesh; a refused state is CliError(exit_failed), an I/O error CliError(exit_bad_input).
 void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const GlobalOptions& options,
                const WriteOptions& write_options = {});

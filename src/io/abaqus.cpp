@@ -1150,7 +1150,7 @@ ReadResult read_abaqus(std::string_view text, const std::string& source, const R
 }
 
 void write_abaqus(std::ostream& out, const HexMesh& mesh, const WriteOptions& options) {
-  detail::write_abaqus_lists(out, detail::export_vertex_lists(mesh, "Abaqus .inp"), options);
+  detail::write_abaqus_lists(out, detail::export_vertex_lists(mesh, "Abaqus .inp", options), options);
 }
 
 namespace detail {
@@ -1198,17 +1198,17 @@ std::vector<std::pair<std::size_t, int>> faces_as_sides(const HexMeshSource& lis
 }
 
 // "*KEYWORD, NAME=LABEL_n" and the numbers of the members, 16 to a line (Abaqus's limit).
-void write_numbers(fmt::memory_buffer& buffer, const std::vector<std::size_t>& numbers) {
+void write_numbers(fmt::memory_buffer& buffer, const std::vector<std::uint64_t>& numbers) {
   auto to = std::back_inserter(buffer);
   for (std::size_t i = 0; i < numbers.size(); ++i)
     fmt::format_to(to, "{}{}", numbers[i], i + 1 == numbers.size() ? "\n" : (i % 16 == 15 ? ",\n" : ", "));
 }
 
-template <class Labels>
-std::map<int, std::vector<std::size_t>> numbers_by_label(const Labels& labels) {
-  std::map<int, std::vector<std::size_t>> by_label;
+// The numbers of the entities of each label other than 0.
+std::map<int, std::vector<std::uint64_t>> numbers_by_label(const std::vector<int>& labels, const FileNumbers& numbers) {
+  std::map<int, std::vector<std::uint64_t>> by_label;
   for (std::size_t i = 0; i < labels.size(); ++i)
-    if (labels[i] != 0) by_label[labels[i]].push_back(i + 1);
+    if (labels[i] != 0) by_label[labels[i]].push_back(numbers.number(i));
   return by_label;
 }
 
@@ -1219,26 +1219,28 @@ void write_abaqus_lists(std::ostream& out, const HexMeshSource& lists, const Wri
   const std::vector<std::pair<std::size_t, int>> sides = faces_as_sides(lists);
   fmt::memory_buffer buffer;
   auto to = std::back_inserter(buffer);
+  const auto node = [&](std::size_t i) { return lists.point_numbers.number(i); };
+  const auto element = [&](std::size_t i) { return lists.hex_numbers.number(i); };
   fmt::format_to(to, "*HEADING\nhexdual: {} nodes, {} hexes\n*NODE\n", lists.points.size(), lists.hexes.size());
   for (std::size_t i = 0; i < lists.points.size(); ++i) {
     const Vec3& p = lists.points[i];
-    fmt::format_to(to, "{}, {}, {}, {}\n", i + 1, p.x(), p.y(), p.z());
+    fmt::format_to(to, "{}, {}, {}, {}\n", node(i), p.x(), p.y(), p.z());
     flush_buffer(out, buffer, flush_threshold);
     progress.item(i);
   }
   fmt::format_to(to, "*ELEMENT, TYPE=C3D8\n");
   for (std::size_t i = 0; i < lists.hexes.size(); ++i) {
     const auto& h = lists.hexes[i];
-    fmt::format_to(to, "{}, {}, {}, {}, {}, {}, {}, {}, {}\n", i + 1, h[0] + 1, h[1] + 1, h[2] + 1, h[3] + 1, h[4] + 1,
-                   h[5] + 1, h[6] + 1, h[7] + 1);
+    fmt::format_to(to, "{}, {}, {}, {}, {}, {}, {}, {}, {}\n", element(i), node(h[0]), node(h[1]), node(h[2]),
+                   node(h[3]), node(h[4]), node(h[5]), node(h[6]), node(h[7]));
     flush_buffer(out, buffer, flush_threshold);
     progress.item(lists.points.size() + i);
   }
-  for (const auto& [label, nodes] : numbers_by_label(lists.point_labels)) {
+  for (const auto& [label, nodes] : numbers_by_label(lists.point_labels, lists.point_numbers)) {
     fmt::format_to(to, "*NSET, NSET=LABEL_{}\n", label);
     write_numbers(buffer, nodes);
   }
-  for (const auto& [label, hexes] : numbers_by_label(lists.hex_labels)) {
+  for (const auto& [label, hexes] : numbers_by_label(lists.hex_labels, lists.hex_numbers)) {
     fmt::format_to(to, "*ELSET, ELSET=LABEL_{}\n", label);
     write_numbers(buffer, hexes);
   }
@@ -1246,7 +1248,7 @@ void write_abaqus_lists(std::ostream& out, const HexMeshSource& lists, const Wri
   for (std::size_t f = 0; f < lists.faces.size(); ++f) faces_by_label[lists.face_labels[f]].push_back(f);
   for (const auto& [label, faces] : faces_by_label) {
     fmt::format_to(to, "*SURFACE, TYPE=ELEMENT, NAME=LABEL_{}\n", label);
-    for (std::size_t f : faces) fmt::format_to(to, "{}, S{}\n", sides[f].first + 1, sides[f].second + 1);
+    for (std::size_t f : faces) fmt::format_to(to, "{}, S{}\n", element(sides[f].first), sides[f].second + 1);
     flush_buffer(out, buffer, flush_threshold);
   }
   flush_buffer(out, buffer);

@@ -569,20 +569,39 @@ class ExodusReader {
     const std::vector<std::uint64_t> element_map = number_map("elem_num_map", num_elements_);
     if (!element_map.empty())
       for (std::uint64_t& number : mesh_.hex_numbers.numbers) number = element_map[number - 1];
-    else if (mesh_.hexes.size() == num_elements_)
-      mesh_.hex_numbers = {"element", 1, {}};  // every element is a hex
   }
 
-  std::vector<std::uint64_t> number_map(const std::string& name, std::size_t count) const {
-    const std::optional<Variable> v = variable(name, 1, false);
-    if (!v) return {};
-    const std::vector<long long> values = read_integers(name, *v, {count});
-    std::vector<std::uint64_t> numbers(values.size());
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (values[i] < 1) fail(fmt::format("{} gives entry {} the number {}: Exodus numbers are positive", name, i + 1, values[i]));
-      numbers[i] = static_cast<std::uint64_t>(values[i]);
+  // A number map, or nothing when the file has none or one that cannot name entities (the wrong shape or
+  // type, a number that is not positive, a number twice): the maps only name entities, so then a warning
+  // says the positions name them, and the file is read all the same.
+  std::vector<std::uint64_t> number_map(const std::string& name, std::size_t count) {
+    if (!has_variable(name)) return {};
+    std::string problem;
+    std::vector<std::uint64_t> numbers;
+    try {
+      const std::vector<long long> values = read_integers(name, *variable(name, 1, true), {count});
+      numbers.resize(values.size());
+      for (std::size_t i = 0; i < values.size() && problem.empty(); ++i) {
+        if (values[i] < 1) problem = fmt::format("it gives entry {} the number {}", i + 1, values[i]);
+        numbers[i] = static_cast<std::uint64_t>(values[i]);
+      }
+      if (problem.empty()) {
+        std::vector<std::uint64_t> sorted = numbers;
+        std::sort(sorted.begin(), sorted.end());
+        const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+        if (twice != sorted.end()) problem = fmt::format("it gives the number {} twice", *twice);
+      }
+    } catch (const ParseError& error) {
+      problem = error.message();
     }
-    return numbers;
+    if (problem.empty()) return numbers;
+    Finding finding;
+    finding.severity = Severity::warning;
+    finding.code = "exodus-number-map-ignored";
+    finding.message = fmt::format("{} cannot number the {}: {}; they are named by their positions from 1", name,
+                                  name == "node_num_map" ? "nodes" : "elements", problem);
+    report_.findings.push_back(std::move(finding));
+    return {};
   }
 
   // ---- side sets and node sets ------------------------------------------------------------------------
@@ -769,7 +788,7 @@ ReadResult read_exodus(std::string_view bytes, const std::string& source, const 
 
 void write_exodus(const std::filesystem::path& path, const HexMesh& mesh, const WriteOptions& options) {
   // Refuse before any file is made; then write beside the target and rename.
-  const HexMeshSource lists = detail::export_vertex_lists(mesh, "Exodus II .exo");
+  const HexMeshSource lists = detail::export_vertex_lists(mesh, "Exodus II .exo", options);
   detail::write_file_atomically(path, [&](const std::filesystem::path& temporary) {
     detail::write_exodus_lists(temporary, path, lists, options);
   });
@@ -841,6 +860,23 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
       side_sets[lists.face_labels[f]].push_back({found[f][0], found[f][1]});
     }
   }
+  // The number maps (node_num_map, elem_num_map in file element order): left out when the numbers are the
+  // positions from 1, or do not fit Exodus's 32-bit integers (then the positions stand).
+  const auto number_map = [](const FileNumbers& numbers, std::size_t count, const auto& position_of) {
+    std::vector<int> map(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::uint64_t number = numbers.number(i);
+      if (number > most) return std::vector<int>{};
+      map[position_of(i)] = static_cast<int>(number);
+    }
+    for (std::size_t i = 0; i < count; ++i)
+      if (map[i] != static_cast<int>(i + 1)) return map;
+    return std::vector<int>{};
+  };
+  const std::vector<int> node_map = number_map(lists.point_numbers, lists.points.size(), [](std::size_t i) { return i; });
+  const std::vector<int> element_map =
+      number_map(lists.hex_numbers, lists.hexes.size(), [&](std::size_t h) { return std::size_t{element[h]} - 1; });
+
   std::map<int, std::vector<std::int32_t>> node_sets;
   for (std::size_t i = 0; i < lists.point_labels.size(); ++i)
     if (lists.point_labels[i] != 0) node_sets[lists.point_labels[i]].push_back(static_cast<std::int32_t>(i + 1));
@@ -876,7 +912,8 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
   const std::size_t n = lists.points.size();
   int num_nodes = -1;
   if (n > 0) num_nodes = out.dim("num_nodes", n);
-  if (!lists.hexes.empty()) out.dim("num_elem", lists.hexes.size());
+  int num_elem = -1;
+  if (!lists.hexes.empty()) num_elem = out.dim("num_elem", lists.hexes.size());
   const int time_whole = out.var("time_whole", NC_DOUBLE, {time_step});
   (void)time_whole;
   const int coor_names = out.var("coor_names", NC_CHAR, {num_dim, len_name});
@@ -900,6 +937,8 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
     d.names = out.var(std::string(prefix) + "_names", NC_CHAR, {dim, len_name});
     return d;
   };
+  const int node_map_var = node_map.empty() ? -1 : out.var("node_num_map", NC_INT, {num_nodes});
+  const int element_map_var = element_map.empty() ? -1 : out.var("elem_num_map", NC_INT, {num_elem});
   const Defined block_vars = define_entities("num_el_blk", "eb", blocks.size());
   std::vector<int> connect;
   {
@@ -945,6 +984,8 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
       out.check(nc_put_var_double(nc, coords[a], values.data()), "writing coordinates");
     }
   }
+  if (!node_map.empty()) out.check(nc_put_var_int(nc, node_map_var, node_map.data()), "writing node_num_map");
+  if (!element_map.empty()) out.check(nc_put_var_int(nc, element_map_var, element_map.data()), "writing elem_num_map");
   progress.item(2);
 
   // Ids, status 1 and names of blocks or sets, keyed by id.

@@ -342,10 +342,22 @@ ReadResult read_gmsh(std::string_view text, const std::string& source, const Rea
 }
 
 void write_gmsh(std::ostream& out, const HexMesh& mesh, const WriteOptions& options) {
-  detail::write_gmsh_lists(out, detail::export_vertex_lists(mesh, "Gmsh .msh"), options);
+  detail::write_gmsh_lists(out, detail::export_vertex_lists(mesh, "Gmsh .msh", options), options);
 }
 
 namespace detail {
+
+namespace {
+
+// The smallest and largest of the numbers of `count` entities ({0, 0} when there are none).
+std::pair<std::uint64_t, std::uint64_t> tag_range(const FileNumbers& numbers, std::size_t count) {
+  if (count == 0) return {0, 0};
+  if (numbers.numbers.empty()) return {numbers.first, numbers.first + count - 1};
+  const auto [low, high] = std::minmax_element(numbers.numbers.begin(), numbers.numbers.end());
+  return {*low, *high};
+}
+
+}  // namespace
 
 // One volume entity per hex label (label 0: no physical group) and one surface entity per face label, the
 // label its physical tag; all nodes on the first volume.
@@ -383,10 +395,12 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
   fmt::format_to(to, "$EndEntities\n");
 
   const std::size_t n = lists.points.size();
-  fmt::format_to(to, "$Nodes\n{} {} {} {}\n", n ? 1 : 0, n, n ? 1 : 0, n);
+  const auto node = [&](std::size_t i) { return lists.point_numbers.number(i); };
+  const auto [min_node, max_node] = tag_range(lists.point_numbers, n);
+  fmt::format_to(to, "$Nodes\n{} {} {} {}\n", n ? 1 : 0, n, min_node, max_node);
   if (n > 0) fmt::format_to(to, "3 1 0 {}\n", n);
   for (std::size_t i = 0; i < n; ++i) {
-    fmt::format_to(to, "{}\n", i + 1);
+    fmt::format_to(to, "{}\n", node(i));
     flush_buffer(out, buffer, flush_threshold);
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -400,8 +414,10 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
   const std::size_t m = lists.hexes.size() + lists.faces.size();
   std::size_t blocks = faces_by_label.size();
   for (const auto& [label, hexes] : hexes_by_label) blocks += !hexes.empty();
-  fmt::format_to(to, "$Elements\n{} {} {} {}\n", blocks, m, m ? 1 : 0, m);
-  std::size_t tag = 1;
+  // Hexes keep their numbers; the quads of labelled faces are numbered after the largest.
+  const auto [min_hex, max_hex] = tag_range(lists.hex_numbers, lists.hexes.size());
+  std::uint64_t tag = max_hex + 1;
+  fmt::format_to(to, "$Elements\n{} {} {} {}\n", blocks, m, min_hex, max_hex + lists.faces.size());
   volume = 1;
   for (const auto& [label, hexes] : hexes_by_label) {
     const int entity = volume++;
@@ -409,10 +425,10 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
     fmt::format_to(to, "3 {} {} {}\n", entity, gmsh_hexahedron, hexes.size());
     for (std::size_t i : hexes) {
       const auto& h = lists.hexes[i];
-      fmt::format_to(to, "{} {} {} {} {} {} {} {} {}\n", tag++, h[0] + 1, h[1] + 1, h[2] + 1, h[3] + 1, h[4] + 1,
-                     h[5] + 1, h[6] + 1, h[7] + 1);
+      fmt::format_to(to, "{} {} {} {} {} {} {} {} {}\n", lists.hex_numbers.number(i), node(h[0]), node(h[1]), node(h[2]),
+                     node(h[3]), node(h[4]), node(h[5]), node(h[6]), node(h[7]));
       flush_buffer(out, buffer, flush_threshold);
-      progress.item(n + tag);
+      progress.item(n + i);
     }
   }
   surface = 1;
@@ -420,7 +436,8 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
     fmt::format_to(to, "2 {} {} {}\n", surface++, gmsh_quad, faces.size());
     for (std::size_t i : faces) {
       const auto& f = lists.faces[i];
-      fmt::format_to(to, "{} {} {} {} {}\n", tag++, f[0] + 1, f[1] + 1, f[2] + 1, f[3] + 1);
+      fmt::format_to(to, "{} {} {} {} {}\n", tag++, node(f[0]), node(f[1]),
+                     node(f[2]), node(f[3]));
       flush_buffer(out, buffer, flush_threshold);
     }
   }
@@ -429,7 +446,7 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
   if (std::any_of(lists.point_labels.begin(), lists.point_labels.end(), [](int l) { return l != 0; })) {
     fmt::format_to(to, "$NodeData\n1\n\"label\"\n1\n0\n3\n0\n1\n{}\n", n);
     for (std::size_t i = 0; i < n; ++i) {
-      fmt::format_to(to, "{} {}\n", i + 1, lists.point_labels[i]);
+      fmt::format_to(to, "{} {}\n", node(i), lists.point_labels[i]);
       flush_buffer(out, buffer, flush_threshold);
     }
     fmt::format_to(to, "$EndNodeData\n");

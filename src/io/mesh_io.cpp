@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <random>
 #include <span>
 #include <sstream>
@@ -214,7 +215,7 @@ void write_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Wr
   }
   if (format == MeshFormat::exodus) return write_exodus(path, mesh, options);  // refuses before any file is made
   // Refuse before the file is touched.
-  const HexMeshSource lists = detail::export_vertex_lists(mesh, format_name(format));
+  const HexMeshSource lists = detail::export_vertex_lists(mesh, format_name(format), options);
   write_atomically(path, [&](std::ostream& out) {
     switch (format) {
       case MeshFormat::medit: detail::write_medit_lists(out, lists, options); break;
@@ -255,7 +256,33 @@ void write_file_atomically(const std::filesystem::path& path,
   }
 }
 
-HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_name) {
+// The numbers to write for the live entities `live` (handle indices, in order): `given`'s, and for the
+// entities it does not cover the numbers after its largest; 1, 2, ... when it has no noun or its numbers
+// of the live entities are not distinct and positive.
+FileNumbers numbers_to_write(const FileNumbers& given, const std::vector<std::uint32_t>& live) {
+  FileNumbers dense{given.noun, 1, {}};
+  if (given.noun.empty()) return dense;
+  FileNumbers numbered{given.noun, 0, {}};
+  numbered.numbers.reserve(live.size());
+  std::uint64_t largest = 0;
+  for (std::uint32_t i : live) {
+    const std::uint64_t number = given.covers(i) ? given.number(i) : 0;
+    if (given.covers(i) && number == 0) return dense;
+    numbered.numbers.push_back(number);
+    largest = std::max(largest, number);
+  }
+  std::vector<std::uint64_t> sorted = numbered.numbers;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+    if (sorted[i] != 0 && sorted[i] == sorted[i - 1]) return dense;
+  const auto uncovered = static_cast<std::uint64_t>(std::count(numbered.numbers.begin(), numbered.numbers.end(), 0));
+  if (largest > std::numeric_limits<std::uint64_t>::max() - uncovered) return dense;  // no room after the largest
+  for (std::uint64_t& number : numbered.numbers)
+    if (number == 0) number = ++largest;
+  return numbered;
+}
+
+HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_name, const WriteOptions& options) {
   const std::vector<std::string> problems = representable_as_vertex_lists(mesh);
   if (!problems.empty()) {
     constexpr std::size_t shown = 10;
@@ -282,6 +309,15 @@ HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_n
     for (int i = 0; i < 8; ++i) corners[i] = dense[vertices[i].index()];
     lists.hexes.push_back(corners);
     lists.hex_labels.push_back(mesh.hex_label(h));
+  }
+  {
+    std::vector<std::uint32_t> live;
+    live.reserve(t.num_vertices());
+    for (VertexHandle v : t.vertices()) live.push_back(v.index());
+    lists.point_numbers = numbers_to_write(options.vertex_numbers, live);
+    live.clear();
+    for (HexHandle h : t.hexes()) live.push_back(h.index());
+    lists.hex_numbers = numbers_to_write(options.hex_numbers, live);
   }
   if (mesh.has_quad_labels()) {
     for (QuadHandle q : t.quads()) {

@@ -18,8 +18,11 @@
 namespace hexdual::detail {
 
 /// The live vertices and hexes of `mesh` as dense lists; throws UnrepresentableError naming the problems
-/// and `format_name` when representable_as_vertex_lists finds any.
-[[nodiscard]] HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_name);
+/// and `format_name` when representable_as_vertex_lists finds any. The lists' point_numbers and
+/// hex_numbers are what the formats with numbers of their own write: options' numbers where they hold
+/// (see WriteOptions), else 1, 2, ...
+[[nodiscard]] HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_name,
+                                                const WriteOptions& options = {});
 
 /// Builds the mesh from what a reader parsed (its points are moved); corner indices must already be checked.
 [[nodiscard]] ReadResult build_read_result(HexMeshSource&& source, ReadReport report);

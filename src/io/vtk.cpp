@@ -529,7 +529,6 @@ class VtkReader {
       else if (type == vtk_quad) take_quad(cell, source);
       else report_.skipped[fmt::format("vtk cell type {} ({})", type, cell_type_name(type))] += 1;
     }
-    if (source.hexes.size() == num_cells()) source.hex_numbers.numbers.clear();  // every cell is a hex
     source.point_labels = std::move(point_labels_);
     report_.format = "vtk";
     return detail::build_read_result(std::move(source), std::move(report_));
@@ -548,7 +547,7 @@ class VtkReader {
 
   void take_hex(std::size_t cell, HexMeshSource& source) const {
     source.hexes.push_back(corners_of<8>(cell, "hexahedron", vtk_hexahedron));
-    source.hex_numbers.numbers.push_back(cell);  // cleared when every cell is a hex
+    source.hex_numbers.numbers.push_back(cell);
     if (!cell_labels_.empty()) source.hex_labels.push_back(cell_labels_[cell]);
   }
 

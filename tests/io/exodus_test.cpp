@@ -292,8 +292,17 @@ TEST(Exodus, NodesAndElementsAreNumberedAsTheFileNumbersThem) {
   EXPECT_EQ(mapped.report.hex_numbers.name(0), "element 80");
   EXPECT_EQ(mapped.report.hex_numbers.name(1), "element 90");
   EXPECT_EQ(mapped.report.vertex_numbers.name(0), "node 101");
-  p.elem_num_map = {70, 0, 90};
-  expect_error(exodus_file(p), "elem_num_map gives entry 2 the number 0");
+  // A map that cannot number (a 0, a number twice) only names things: it is ignored with a warning.
+  for (const std::vector<int>& bad : {std::vector<int>{70, 0, 90}, std::vector<int>{70, 90, 90}}) {
+    p.elem_num_map = bad;
+    const ReadResult ignored = read_exodus(exodus_file(p), "bad-map.exo");
+    EXPECT_EQ(ignored.mesh.topology().num_hexes(), 2u);
+    EXPECT_EQ(ignored.report.hex_numbers.name(0), "element 2");
+    ASSERT_EQ(ignored.report.findings.size(), 1u);
+    EXPECT_EQ(ignored.report.findings[0].code, "exodus-number-map-ignored");
+    EXPECT_EQ(ignored.report.findings[0].severity, Severity::warning);
+    EXPECT_EQ(ignored.report.vertex_numbers.name(0), "node 101");  // the node map still holds
+  }
 }
 
 // Side sets label the quads named by (element, side) through the Exodus hex side table.

@@ -101,6 +101,10 @@ TEST(Vtk, HexesAreNumberedAsCellsOfTheFile) {
   EXPECT_EQ(result.report.hex_numbers.name(0), "cell 0");
   EXPECT_EQ(result.report.hex_numbers.name(1), "cell 2");  // cell 1 is a quad
   EXPECT_EQ(result.report.vertex_numbers.name(5), "point 5");
+  // Hexes before the other cells are numbered as their handles, and no list is kept for that.
+  const ReadResult cube = read_vtk(cube_vtk, "cube.vtk");
+  EXPECT_TRUE(cube.report.hex_numbers.numbers.empty());
+  EXPECT_EQ(cube.report.hex_numbers.name(0), "cell 0");
 }
 
 TEST(Vtk, QuadCellsWithALabelBecomeQuadLabels) {

@@ -162,16 +162,16 @@ TEST(BuildHexMesh, AHexWithARepeatedCornerIsLeftOutAndTheLabelsFollow) {
 TEST(BuildHexMesh, FindingsAndNumbersFollowTheFilesNumbering) {
   HexMeshSource source = column(3);
   source.hexes = {cube(0, 4), {4, 5, 6, 6, 8, 9, 10, 11}, cube(8, 12)};
-  source.hex_numbers = {"element", 0, {1001, 1017, 1002}};
+  source.hex_numbers = {"element", 0, {1001, 1017, 1005}};
   source.point_numbers = {"node", 1, {}};
   BuildResult built = build_hex_mesh(source);
   expect_one_finding(built, "hex-repeated-vertex", 1017);
   EXPECT_NE(built.findings[0].message.find("element 1017 of the input"), std::string::npos) << built.findings[0].message;
-  // Hex handles 0 and 1 are elements 1001 and 1002; vertex handle 5 is node 6.
+  // Hex handles 0 and 1 are elements 1001 and 1005; vertex handle 5 is node 6.
   ASSERT_TRUE(built.hex_numbers.covers(1));
   EXPECT_FALSE(built.hex_numbers.covers(2));
   EXPECT_EQ(built.hex_numbers.name(0), "element 1001");
-  EXPECT_EQ(built.hex_numbers.name(1), "element 1002");
+  EXPECT_EQ(built.hex_numbers.name(1), "element 1005");
   EXPECT_EQ(built.vertex_numbers.name(5), "node 6");
 
   // Numbered by position from 1, as MEDIT does: the hex after the one left out keeps its number 3.
@@ -180,6 +180,15 @@ TEST(BuildHexMesh, FindingsAndNumbersFollowTheFilesNumbering) {
   EXPECT_EQ(built.findings[0].file_elements, std::vector<std::uint64_t>{2});
   EXPECT_EQ(built.hex_numbers.name(1), "hexahedron 3");
   EXPECT_EQ(built.vertex_numbers.name(0), "node 1");
+
+  // Numbers that run on by one keep no list.
+  HexMeshSource tagged = column(2);
+  tagged.hexes = {cube(0, 4), cube(4, 8)};
+  tagged.hex_numbers = {"element", 0, {7, 8}};
+  EXPECT_EQ(without_a_list_if_consecutive(tagged.hex_numbers).numbers.size(), 0u);
+  const BuildResult consecutive = build_hex_mesh(tagged);
+  EXPECT_TRUE(consecutive.hex_numbers.numbers.empty());
+  EXPECT_EQ(consecutive.hex_numbers.name(1), "element 8");
 }
 
 TEST(BuildHexMesh, NumbersOfTheWrongLengthAreRefused) {

@@ -25,6 +25,10 @@ struct FileNumbers {
   [[nodiscard]] bool covers(std::size_t i) const { return !noun.empty() && (numbers.empty() || i < numbers.size()); }
 };
 
+/// The same numbers without the list when they run on by one from the first (Gmsh tags 1..n, VTK hexes that
+/// come before the other cells), so that they read as what they are and take no memory.
+[[nodiscard]] FileNumbers without_a_list_if_consecutive(FileNumbers numbers);
+
 /// The numbers of the entities kept when those at the sorted positions `left_out` are dropped.
 [[nodiscard]] FileNumbers without(const FileNumbers& numbers, std::size_t count, const std::vector<std::size_t>& left_out);
 

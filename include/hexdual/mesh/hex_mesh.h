@@ -71,8 +71,9 @@ class HexMesh {
   void revive_quad(QuadHandle q, const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e,
                    int label);
   void revive_hex(HexHandle h, const std::array<VertexHandle, 8>& v, const std::array<QuadHandle, 6>& q, int label);
-  /// Gives back the trailing slots of deleted entities, none below `floor` (HexTopology::release_deleted_tail),
-  /// with their positions and labels: a rolled-back run hands out the same handles next. Not recorded.
+  /// Gives back the trailing slots of deleted entities, none below `floor` (HexTopology::release_deleted_tail,
+  /// whose condition on `floor` holds here too), with their positions and labels: a rolled-back run hands
+  /// out the same handles next. Not recorded.
   void release_deleted_tail(const HexTopology::Capacities& floor);
 
   /// Attaches a log that records every edit from now on (nullptr detaches). The mesh does not own it.

@@ -30,12 +30,14 @@ class Journal {
     // Everything that can run out of memory comes before the edit or is undone with it, so that a failure
     // leaves the mesh and the journal as they were.
     steps_.reserve(done_ + 1);
+    const HexTopology::Capacities before = mesh.topology().capacities();
     auto result = all_or_nothing(mesh, std::forward<Edit>(edit));
     if (outer != nullptr) {
       try {
         outer->append(step);
       } catch (...) {
         undo_edits(mesh, step);
+        mesh.release_deleted_tail(before);  // as all_or_nothing does: the step's handles are given back
         throw;
       }
     }

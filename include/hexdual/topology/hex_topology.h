@@ -180,8 +180,10 @@ class HexTopology {
     return {vertex_capacity(), edge_capacity(), quad_capacity(), hex_capacity()};
   }
   /// Gives back the slots of deleted entities at the end of each kind's slots, but none below `floor`, so
-  /// that a rolled-back run leaves the next handles what they were before it. Nothing refers to a deleted
-  /// entity's slot, so no handle of a live entity changes. Allocates nothing.
+  /// that a rolled-back run leaves the next handles what they were before it. No live entity refers to a
+  /// deleted one, so no live handle changes; but an edit log (a journal's undone steps) that may revive a
+  /// slot must lie below `floor`: give the capacities from before the edits being rolled back, as
+  /// all_or_nothing does. Allocates nothing.
   void release_deleted_tail(const Capacities& floor);
 
   /// Reserve storage for the given numbers of entities (an optimisation for builders).

@@ -1,0 +1,136 @@
+"""Node and element numbers of the formats that number their own (Abaqus, Gmsh, Exodus) survive hexdual:
+convert writes them as read, and an operation keeps the numbers of what it kept and numbers what it made
+after the largest. The references are the decks written here and outputs parsed by hand (netCDF4 for
+Exodus); gmsh itself reads the Gmsh output."""
+import subprocess
+
+import netCDF4
+import numpy as np
+
+# Three unit cubes in a row along x; node (i, j, k) is number 1000 + 10 * i + 3 * j + 100 * k (sparse and
+# not in file order), the cubes are elements 70, 5 and 1017.
+NODES = {1000 + 10 * i + 3 * j + 100 * k: (float(i), float(j), float(k))
+         for k in (1, 0) for j in range(2) for i in range(4)}
+ELEMENTS = {}
+for number, i in ((70, 0), (5, 1), (1017, 2)):
+    n = lambda di, j, k: 1000 + 10 * (i + di) + 3 * j + 100 * k  # noqa: E731
+    ELEMENTS[number] = [n(0, 0, 0), n(1, 0, 0), n(1, 1, 0), n(0, 1, 0), n(0, 0, 1), n(1, 0, 1), n(1, 1, 1), n(0, 1, 1)]
+
+
+def deck():
+    lines = ["*HEADING", "three bricks, numbered sparsely", "*NODE"]
+    lines += [f"{number}, {x}, {y}, {z}" for number, (x, y, z) in NODES.items()]
+    lines += ["*ELEMENT, TYPE=C3D8, ELSET=STEEL"]
+    lines += [f"{number}, " + ", ".join(map(str, nodes)) for number, nodes in ELEMENTS.items()]
+    lines += ["*ELSET, ELSET=END", "1017"]
+    return "\n".join(lines) + "\n"
+
+
+def read_inp_by_hand(path):
+    """{node: (x, y, z)}, {element: [nodes]}, {set name: [members]} of an .inp as hexdual writes it."""
+    nodes, elements, sets, section = {}, {}, {}, None
+    for line in path.read_text().splitlines():
+        if line.startswith("*"):
+            keyword = line.split(",")[0].upper()
+            section = keyword
+            if keyword in ("*ELSET", "*NSET"):
+                name = line.split("=")[1].strip()
+                section = (keyword, name)
+                sets[section] = []
+            continue
+        fields = [f.strip() for f in line.split(",") if f.strip()]
+        if section == "*NODE":
+            nodes[int(fields[0])] = tuple(float(f) for f in fields[1:4])
+        elif section == "*ELEMENT":
+            elements[int(fields[0])] = [int(f) for f in fields[1:]]
+        elif isinstance(section, tuple):
+            sets[section] += [int(f) for f in fields]
+    return nodes, elements, sets
+
+
+def test_convert_keeps_abaqus_node_and_element_numbers(hexdual, tmp_path):
+    source = tmp_path / "three.inp"
+    source.write_text(deck())
+    out = tmp_path / "out.inp"
+    hexdual("convert", source, out)
+    nodes, elements, sets = read_inp_by_hand(out)
+    assert nodes == NODES
+    assert elements == ELEMENTS
+    # The labels' sets name the elements by the same numbers: END (the smaller set) wins 1017, STEEL the rest.
+    members = sorted(sorted(m) for (kind, _), m in sets.items() if kind == "*ELSET")
+    assert members == [[5, 70], [1017]], members
+
+
+def test_an_operation_keeps_the_numbers_of_what_it_kept(hexdual, tmp_path):
+    source = tmp_path / "three.inp"
+    source.write_text(deck())
+    out = tmp_path / "shrunk.inp"
+    # Face shrink of the quad between elements 70 and 5 (at x = 1): 4 new nodes (operations.md), 4 new hexes.
+    hexdual("apply", source, "-o", out, "--op", "fs quad@1,0.5,0.5")
+    nodes, elements, _ = read_inp_by_hand(out)
+    for number, position in NODES.items():
+        assert nodes[number] == position
+    new_nodes = sorted(set(nodes) - set(NODES))
+    assert new_nodes == list(range(max(NODES) + 1, max(NODES) + 5))
+    # Element 1017 is not touched: same number, same nodes. The new hexes are numbered after the largest.
+    assert elements[1017] == ELEMENTS[1017]
+    assert len(elements) == 3 + 4
+    assert all(number in ELEMENTS or number > max(ELEMENTS) for number in elements)
+
+
+def gmsh_node_tags_by_hand(path):
+    lines = path.read_text().splitlines()
+    at = lines.index("$Nodes")
+    blocks, _, _, _ = map(int, lines[at + 1].split())
+    tags, positions, i = [], [], at + 2
+    for _ in range(blocks):
+        count = int(lines[i].split()[3])
+        tags += [int(t) for t in lines[i + 1:i + 1 + count]]
+        positions += [tuple(float(v) for v in line.split()) for line in lines[i + 1 + count:i + 1 + 2 * count]]
+        i += 1 + 2 * count
+    return dict(zip(tags, positions))
+
+
+def test_abaqus_numbers_become_gmsh_tags_that_gmsh_reads(hexdual, tmp_path):
+    source = tmp_path / "three.inp"
+    source.write_text(deck())
+    out = tmp_path / "three.msh"
+    hexdual("convert", source, out)
+    assert gmsh_node_tags_by_hand(out) == NODES
+    elements = [line for line in out.read_text().split("$Elements\n")[1].splitlines()[1:] if line.count(" ") == 8]
+    assert {int(line.split()[0]): [int(t) for t in line.split()[1:]] for line in elements} == ELEMENTS
+    # gmsh reads it (sparse tags, the header's smallest and largest tags), and so does hexdual, by tag.
+    back = tmp_path / "back.msh"
+    subprocess.run(["gmsh", "-0", str(out), "-o", str(back), "-format", "msh41"], check=True, capture_output=True,
+                   timeout=60)
+    assert gmsh_node_tags_by_hand(back) == NODES
+    again = tmp_path / "again.inp"
+    hexdual("convert", out, again)
+    assert read_inp_by_hand(again)[:2] == (NODES, ELEMENTS)
+
+
+def test_abaqus_numbers_become_exodus_number_maps(hexdual, tmp_path):
+    source = tmp_path / "three.inp"
+    source.write_text(deck())
+    out = tmp_path / "three.exo"
+    hexdual("convert", source, out)
+    with netCDF4.Dataset(out) as exo:
+        node_map = list(exo["node_num_map"][:])
+        element_map = list(exo["elem_num_map"][:])
+        xyz = np.stack([exo["coordx"][:], exo["coordy"][:], exo["coordz"][:]], axis=1)
+        # Elements are numbered block after block (END's block holds 1017).
+        connect = np.concatenate([exo[f"connect{b + 1}"][:] for b in range(exo.dimensions["num_el_blk"].size)])
+    assert {n: tuple(p) for n, p in zip(node_map, xyz)} == NODES
+    assert {e: [node_map[c - 1] for c in nodes] for e, nodes in zip(element_map, connect)} == ELEMENTS
+    again = tmp_path / "again.inp"
+    hexdual("convert", out, again)
+    assert read_inp_by_hand(again)[:2] == (NODES, ELEMENTS)
+
+
+def test_formats_without_numbers_of_their_own_are_numbered_from_1(hexdual, tmp_path):
+    source = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", source)
+    out = tmp_path / "grid.inp"
+    hexdual("convert", source, out)
+    nodes, elements, _ = read_inp_by_hand(out)
+    assert sorted(nodes) == list(range(1, 13)) and sorted(elements) == [1, 2]
