@@ -322,6 +322,39 @@ TEST(Abaqus, RoundTripKeepsPointsHexesAndAllLabels) {
   EXPECT_TRUE(back.report.findings.empty());
 }
 
+TEST(Abaqus, WritesTheNumbersItIsGivenWhereTheyCanNumber) {
+  const ReadResult read = read_abaqus(two_bricks, "two.inp");
+  WriteOptions keep;
+  keep.vertex_numbers = read.report.vertex_numbers;
+  keep.hex_numbers = read.report.hex_numbers;
+  std::ostringstream out;
+  write_abaqus(out, read.mesh, keep);
+  // Node 10 is the first, element 7 the first brick, over the file's node numbers.
+  EXPECT_NE(out.str().find("*NODE\n10, 0, 0, 0\n20, 1, 0, 0\n"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("\n7, 10, 20, 50, 40, 70, 80, 110, 100\n3, 20, 30, 60, 50, 80, 90, 120, 110\n"),
+            std::string::npos) << out.str();
+  const ReadResult back = read_abaqus(out.str(), "back.inp");
+  test::expect_same_mesh(read.mesh, back.mesh);
+  EXPECT_EQ(back.report.hex_numbers.numbers, read.report.hex_numbers.numbers);
+
+  // A vertex made since gets the number after the largest, 121.
+  HexMesh grown = read.mesh;
+  grown.add_vertex(Vec3(5, 5, 5));
+  std::ostringstream more;
+  write_abaqus(more, grown, keep);
+  EXPECT_NE(more.str().find("\n121, 5, 5, 5\n"), std::string::npos) << more.str();
+
+  // Numbers that repeat, or a 0, cannot number: then 1, 2, ...
+  for (const std::vector<std::uint64_t>& bad : {std::vector<std::uint64_t>{4, 4}, std::vector<std::uint64_t>{0, 9}}) {
+    WriteOptions repeated = keep;
+    repeated.hex_numbers.numbers = bad;
+    std::ostringstream dense;
+    write_abaqus(dense, read.mesh, repeated);
+    EXPECT_NE(dense.str().find("*ELEMENT, TYPE=C3D8\n1, 10, 20, 50, 40, 70, 80, 110, 100\n2, "), std::string::npos)
+        << dense.str();
+  }
+}
+
 TEST(Abaqus, WritesAnEmptyMesh) {
   std::ostringstream out;
   write_abaqus(out, HexMesh());
