@@ -26,15 +26,10 @@ nlohmann::json file_numbers(const std::vector<H>& handles, const FileNumbers& nu
   return list;
 }
 
-// Whether the file's numbers say more than the handles do (they are not the handles themselves).
-bool numbers_differ(const FileNumbers& numbers) {
-  return !numbers.noun.empty() && (!numbers.numbers.empty() || numbers.first != 0);
-}
-
 // "node 9, 12" for the handles the numbering covers, at most a few; "" when it says nothing new.
 template <class H>
 std::string file_numbers_text(const std::vector<H>& handles, const FileNumbers& numbers) {
-  if (!numbers_differ(numbers)) return "";
+  if (!numbers_differ_from_handles(numbers)) return "";
   constexpr std::size_t shown = 8;
   std::string text;
   std::size_t listed = 0;
@@ -79,6 +74,10 @@ std::string label_counts_text(const std::string& what, const std::map<int, std::
 }
 
 }  // namespace
+
+bool numbers_differ_from_handles(const FileNumbers& numbers) {
+  return !numbers.noun.empty() && (!numbers.numbers.empty() || numbers.first != 0);
+}
 
 MeshReport make_mesh_report(const ReadResult& read) {
   MeshReport report;

@@ -26,6 +26,8 @@ struct MeshReport {
 };
 
 [[nodiscard]] MeshReport make_mesh_report(const ReadResult& read);
+/// Whether a file's numbers say more than the handles do: they are not the handles themselves.
+[[nodiscard]] bool numbers_differ_from_handles(const FileNumbers& numbers);
 /// The findings as JSON; each also gives the file's numbers ("file_numbers") of the vertices and hexes it
 /// names, as `read` numbers them.
 [[nodiscard]] nlohmann::json findings_json(const std::vector<Finding>& findings, const ReadReport& read);

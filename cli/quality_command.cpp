@@ -57,7 +57,9 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
   command->add_option("--measure", *names,
                       fmt::format("only this measure (repeatable): {}", fmt::join(all_measure_names(), ", ")))
       ->allow_extra_args(false);  // one name per --measure, so that FILE may follow
-  command->add_flag("--per-hex", *per_hex, "also list every hex's values, hexes numbered from 0 in file order");
+  command->add_flag("--per-hex", *per_hex,
+                    "also list every hex's values, by hexdual's id (from 0, in file order) and, where the file "
+                    "numbers its elements itself (Abaqus, Gmsh), by the file's number");
   command->callback([&options, &exit_code, input, json, per_hex, names] {
     const std::vector<HexMeasure> measures = chosen_measures(*names);
     const ReadResult read = load_mesh(*input, options);
@@ -71,6 +73,9 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
     const QualitySummary validity = summarize_scaled_jacobian(mesh);
     std::vector<int> hex_indices;
     for (HexHandle h : mesh.topology().hexes()) hex_indices.push_back(h.index());
+    const FileNumbers& file_numbers = read.report.hex_numbers;
+    // A column of the file's own numbers, when it numbers its elements (Abaqus, Gmsh): not for positions.
+    const bool show_numbers = numbers_differ_from_handles(file_numbers) && !file_numbers.numbers.empty();
 
     if (*json) {
       nlohmann::json report = {{"file", *input},
@@ -79,6 +84,12 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
                                {"measures", quality_json(summaries)}};
       if (*per_hex) {
         nlohmann::json listing = {{"hex", hex_indices}};
+        if (show_numbers) {
+          nlohmann::json numbers = nlohmann::json::array();
+          for (int h : hex_indices) numbers.push_back(file_numbers.number(static_cast<std::size_t>(h)));
+          listing["file_number"] = std::move(numbers);
+          listing["file_noun"] = file_numbers.noun;
+        }
         for (std::size_t m = 0; m < measures.size(); ++m) {
           nlohmann::json column = nlohmann::json::array();
           for (const QualityValue& v : values[m]) column.push_back(value_json(v));
@@ -94,10 +105,12 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
     std::string text;
     if (*per_hex) {
       text += fmt::format("{:>8}", "hex");
+      if (show_numbers) text += fmt::format(" {:>12}", file_numbers.noun);
       for (HexMeasure measure : measures) text += fmt::format(" {:>16}", measure_name(measure));
       text += "\n";
       for (std::size_t i = 0; i < hex_indices.size(); ++i) {
         text += fmt::format("{:>8}", hex_indices[i]);
+        if (show_numbers) text += fmt::format(" {:>12}", file_numbers.number(static_cast<std::size_t>(hex_indices[i])));
         for (const auto& column : values) text += fmt::format(" {:>16}", value_text(column[i]));
         text += "\n";
       }

@@ -134,3 +134,18 @@ def test_formats_without_numbers_of_their_own_are_numbered_from_1(hexdual, tmp_p
     hexdual("convert", source, out)
     nodes, elements, _ = read_inp_by_hand(out)
     assert sorted(nodes) == list(range(1, 13)) and sorted(elements) == [1, 2]
+
+
+def test_quality_per_hex_lists_the_files_element_numbers(hexdual, tmp_path):
+    source = tmp_path / "three.inp"
+    source.write_text(deck())
+    per_hex = hexdual.json("quality", source, "--json", "--per-hex")["per_hex"]
+    assert per_hex["hex"] == [0, 1, 2]
+    assert per_hex["file_noun"] == "element" and per_hex["file_number"] == list(ELEMENTS)
+    text = hexdual("quality", source, "--per-hex", "--measure", "shape").stdout.splitlines()
+    assert text[0].split() == ["hex", "element", "shape"]
+    assert [line.split()[:2] for line in text[1:4]] == [["0", "70"], ["1", "5"], ["2", "1017"]]
+    # A VTK file of hexes only numbers them as hexdual does: no second column.
+    grid = tmp_path / "grid.vtk"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    assert "file_number" not in hexdual.json("quality", grid, "--json", "--per-hex")["per_hex"]
