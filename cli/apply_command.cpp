@@ -75,11 +75,20 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
       command->add_flag("--smooth", *smooth, "after the operations, untangle and smooth around the hexes they changed");
   add_smooth_options(*command, *smooth_options, "with --smooth", smooth_flag);
   command->callback([&options, &exit_code, input, output, ops, script, smooth, smooth_options] {
-    const std::vector<OperationCall> calls = gather_calls(*ops, *script);
+    std::vector<OperationCall> calls = gather_calls(*ops, *script);
     check_output_path(*output, "-o");
     ReadResult read = load_mesh(*input, options);
     warn_about_read_findings(*input, read);
     HexMesh& mesh = read.mesh;
+    // Numbers of the input file ("hex#1017") name the entities as read: resolved before anything changes.
+    for (OperationCall& call : calls)
+      for (EntitySelector& argument : call.arguments) {
+        try {
+          argument = resolve_file_number(mesh, argument, read.report.vertex_numbers, read.report.hex_numbers);
+        } catch (const OperationError& error) {
+          throw CliError(exit_failed, fmt::format("{}: {}: {}", where(call, *script), call.text, error.what()));
+        }
+      }
     std::vector<HexHandle> touched;  // by every operation; smoothed once at the end so that later points
                                      // name what they would have named without --smooth
     for (const OperationCall& call : calls) {

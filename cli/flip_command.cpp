@@ -129,7 +129,7 @@ FlipRecipe recipe_for(const FlipArguments& args) {
   return *recipe;
 }
 
-std::vector<HexHandle> selected_hexes(const HexMesh& mesh, const std::vector<std::string>& at) {
+std::vector<HexHandle> selected_hexes(const HexMesh& mesh, const std::vector<std::string>& at, const ReadReport& read) {
   std::vector<HexHandle> hexes;
   for (const std::string& text : at) {
     EntitySelector selector;
@@ -139,10 +139,11 @@ std::vector<HexHandle> selected_hexes(const HexMesh& mesh, const std::vector<std
       throw CliError(exit_bad_input, fmt::format("--at {}: {}", text, error.what()));
     }
     if (selector.kind != EntityKind::hex)
-      throw CliError(exit_bad_input, fmt::format("--at {}: name a hex (hex:ID or hex@x,y,z)", text));
-    warn_if_point_is_far(mesh, selector, "--at");
+      throw CliError(exit_bad_input, fmt::format("--at {}: name a hex (hex:ID, hex@x,y,z or hex#NUMBER)", text));
     std::vector<std::uint32_t> ids;
     try {
+      selector = resolve_file_number(mesh, selector, read.vertex_numbers, read.hex_numbers);
+      warn_if_point_is_far(mesh, selector, "--at");
       ids = select_entities(mesh, selector);
     } catch (const OperationError& error) {
       throw CliError(exit_failed, fmt::format("--at {}: {}", text, error.what()));
@@ -169,7 +170,7 @@ void run_flip(const FlipArguments& args, const GlobalOptions& options) {
   ReadResult read = load_mesh(args.input, options);
   warn_about_read_findings(args.input, read);
   HexMesh& mesh = read.mesh;
-  const std::vector<HexHandle> at = selected_hexes(mesh, args.at);
+  const std::vector<HexHandle> at = selected_hexes(mesh, args.at, read.report);
   const std::vector<FlipPlace> places = find_flip_places(mesh, args.from, at);
   if (places.size() != 1) {
     std::string text = places.empty()

@@ -29,7 +29,7 @@ std::vector<std::string> region_selectors(const std::vector<std::string>& texts)
   return selectors;
 }
 
-std::vector<HexHandle> region_seeds(const HexMesh& mesh, const std::vector<std::string>& texts) {
+std::vector<HexHandle> region_seeds(const HexMesh& mesh, const std::vector<std::string>& texts, const ReadReport& read) {
   std::vector<HexHandle> seeds;
   for (const std::string& text : region_selectors(texts)) {
     EntitySelector selector;
@@ -40,6 +40,7 @@ std::vector<HexHandle> region_seeds(const HexMesh& mesh, const std::vector<std::
     }
     if (selector.kind != EntityKind::hex) throw CliError(exit_bad_input, "--region: '" + text + "' is not a hex");
     try {
+      selector = resolve_file_number(mesh, selector, read.vertex_numbers, read.hex_numbers);
       for (std::uint32_t id : select_entities(mesh, selector)) seeds.emplace_back(id);
     } catch (const OperationError& error) {  // the mesh has no such hex: as for apply's and flip's selections
       throw CliError(exit_failed, std::string("--region: ") + error.what());
@@ -62,7 +63,7 @@ void add_smooth_command(CLI::App& app, const GlobalOptions& options, int& exit_c
   command->add_option("IN", *input, "input mesh")->required();
   command->add_option("-o,--output", *output, "output mesh")->required();
   auto* region_option =
-      command->add_option("--region", *region, "hexes to start from, e.g. hex:1,hex:2 or hex@x,y,z (repeatable)");
+      command->add_option("--region", *region, "hexes to start from, e.g. hex:1,hex:2, hex@x,y,z or hex#1017 (the file's element 1017) (repeatable)");
   command->add_flag("--all", *all, "smooth the whole mesh (the default without --region)")->excludes(region_option);
   add_smooth_options(*command, *smooth);
   command->add_flag("--json", *json, "print the report as JSON");
@@ -71,7 +72,7 @@ void add_smooth_command(CLI::App& app, const GlobalOptions& options, int& exit_c
     ReadResult read = load_mesh(*input, options);
     warn_about_read_findings(*input, read);
     HexMesh& mesh = read.mesh;
-    const std::vector<HexHandle> seeds = region_seeds(mesh, *region);
+    const std::vector<HexHandle> seeds = region_seeds(mesh, *region, read.report);
     const SmoothReport report = smooth_mesh(mesh, seeds, region->empty(), *smooth, options);
     save_mesh(*output, mesh, options, keeping_file_numbers(read.report));
     if (*json)

@@ -975,7 +975,11 @@ class AbaqusReader {
   // `example`: "A and B", two of the sets an entity is in.
   void warn_overlap(const char* what, const std::vector<char>& in_several, const std::string& example) {
     const auto count = std::count(in_several.begin(), in_several.end(), 1);
-    if (count > 0)
+    if (count == 1)
+      warn("abaqus-overlapping-sets", fmt::format("1 of the {} is in several labelled sets ({}); it kept the label of "
+                                                  "the smallest set (of equal ones the later; gmsh's entity sets yield "
+                                                  "to its physical groups)", what, example));
+    else if (count > 1)
       warn("abaqus-overlapping-sets", fmt::format("{} {} are in several labelled sets (one is in {}); each kept the "
                                                   "label of its smallest set (of equal ones the later; gmsh's entity "
                                                   "sets yield to its physical groups)", count, what, example));

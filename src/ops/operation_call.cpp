@@ -149,9 +149,9 @@ TopologyChange apply_patch(HexMesh& mesh, const OperationCall& call) {
 EntitySelector parse_selector(std::string_view text) {
   EntitySelector selector;
   selector.text = std::string(text);
-  const std::size_t mark = text.find_first_of(":@");
+  const std::size_t mark = text.find_first_of(":@#");
   if (mark == std::string_view::npos)
-    throw std::invalid_argument("'" + std::string(text) + "': name an entity as KIND:ID or KIND@X,Y,Z");
+    throw std::invalid_argument("'" + std::string(text) + "': name an entity as KIND:ID, KIND@X,Y,Z or KIND#NUMBER");
   const std::string_view kind = text.substr(0, mark);
   bool known = false;
   for (const KindName& k : kind_names)
@@ -162,6 +162,16 @@ EntitySelector parse_selector(std::string_view text) {
   if (!known)
     throw std::invalid_argument("'" + std::string(text) + "': the kind must be vertex, edge, quad or hex");
   const std::string_view rest = text.substr(mark + 1);
+  if (text[mark] == '#') {
+    if (selector.kind != EntityKind::vertex && selector.kind != EntityKind::hex)
+      throw std::invalid_argument("'" + std::string(text) + "': files number vertices and hexes only (vertex#N, hex#N)");
+    std::uint64_t number = 0;
+    const auto [end, error] = std::from_chars(rest.data(), rest.data() + rest.size(), number);
+    if (error != std::errc() || end != rest.data() + rest.size() || rest.empty())
+      throw std::invalid_argument("'" + std::string(text) + "': '" + std::string(rest) + "' is not a number");
+    selector.file_number = number;
+    return selector;
+  }
   if (text[mark] == ':') {
     std::uint32_t id = 0;
     const auto [end, error] = std::from_chars(rest.data(), rest.data() + rest.size(), id);
@@ -244,6 +254,28 @@ std::vector<OperationCall> parse_script(std::string_view text) {
   return calls;
 }
 
+EntitySelector resolve_file_number(const HexMesh& mesh, const EntitySelector& selector,
+                                   const FileNumbers& vertex_numbers, const FileNumbers& hex_numbers) {
+  if (!selector.file_number) return selector;
+  const HexTopology& t = mesh.topology();
+  const bool vertex = selector.kind == EntityKind::vertex;
+  const FileNumbers& numbers = vertex ? vertex_numbers : hex_numbers;
+  const std::uint32_t capacity = vertex ? t.vertex_capacity() : t.hex_capacity();
+  for (std::uint32_t i = 0; i < capacity; ++i) {
+    const bool alive = vertex ? t.is_alive(VertexHandle(i)) : t.is_alive(HexHandle(i));
+    if (alive && numbers.covers(i) && numbers.number(i) == *selector.file_number) {
+      EntitySelector resolved = selector;
+      resolved.file_number.reset();
+      resolved.id = i;
+      return resolved;
+    }
+  }
+  const std::string noun = numbers.noun.empty() ? std::string(kind_name(selector.kind)) : numbers.noun;
+  throw OperationError("select", "entity-exists",
+                       "'" + selector.text + "': the mesh has no " + noun + " " + std::to_string(*selector.file_number) +
+                           " of the input file");
+}
+
 std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySelector& selector) {
   const HexTopology& t = mesh.topology();
   auto alive = [&](std::uint32_t i) {
@@ -260,6 +292,9 @@ std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySele
       throw OperationError("select", "entity-exists", "'" + selector.text + "' does not exist");
     return {*selector.id};
   }
+  if (selector.file_number)
+    throw OperationError("select", "entity-exists",
+                         "'" + selector.text + "' names an entity by the input file's number, which is not known here");
   auto centroid = [&](std::uint32_t i) -> Vec3 {
     switch (selector.kind) {
       case EntityKind::vertex: return mesh.position(VertexHandle(i));

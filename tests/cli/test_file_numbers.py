@@ -149,3 +149,22 @@ def test_quality_per_hex_lists_the_files_element_numbers(hexdual, tmp_path):
     grid = tmp_path / "grid.vtk"
     hexdual("generate", "grid", 2, 1, 1, "-o", grid)
     assert "file_number" not in hexdual.json("quality", grid, "--json", "--per-hex")["per_hex"]
+
+
+def test_entities_are_named_by_the_files_numbers(hexdual, tmp_path):
+    """hex#N and vertex#N name what the input file numbers N (Abaqus element 1017, node 1130)."""
+    source = tmp_path / "three.inp"
+    source.write_text(deck())
+    out = tmp_path / "out.inp"
+    # ap-inverse on a hex that is in no pillow fails, naming the hex by hexdual's id: element 5 is hex 1.
+    result = hexdual("apply", source, "-o", out, "--op", "ap-inverse hex#5", check=False)
+    assert result.returncode == 1 and "hex 1 " in result.stderr, result.stderr
+    result = hexdual("apply", source, "-o", out, "--op", "ap-inverse hex#4242", check=False)
+    assert result.returncode == 1 and "no element 4242 of the input file" in result.stderr, result.stderr
+    # flip --at and smooth --region take them too.
+    hexdual("flip", source, "--from", "30", "--at", "hex#1017", "-o", out)
+    nodes, elements, _ = read_inp_by_hand(out)
+    assert 1017 not in elements and elements[70] == ELEMENTS[70] and len(elements) == 2 + 7
+    hexdual("smooth", source, "-o", out, "--region", "hex#70")
+    result = hexdual("apply", source, "-o", out, "--op", "fs quad#3", check=False)
+    assert result.returncode == 2 and "vertices and hexes only" in result.stderr

@@ -1,7 +1,8 @@
 // Operations by name, on entities named so that scripts survive renumbering.
 //
-// An entity is named by id ("quad:12") or by a point ("quad@0.5,0.5,1": the quad, hex, edge or vertex whose
-// centroid is nearest). A call is a name and its entities, as a script line holds it:
+// An entity is named by id ("quad:12"), by a point ("quad@0.5,0.5,1": the quad, hex, edge or vertex whose
+// centroid is nearest), or, for vertices and hexes, by the number the input file gives it ("hex#1017":
+// Abaqus element 1017; see resolve_file_number). A call is a name and its entities, as a script line holds it:
 //   ap QUAD            atomic pillow                 ap-inverse HEX     remove the pillow HEX is in
 //   fs QUAD            face shrink                   fs-inverse QUAD    undo a face shrink (QUAD = inner quad)
 //   oc QUAD QUAD       open-collapse, two-quad form (k = 1, 2 or 3 shared edges; the second merges into the first)
@@ -19,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hexdual/mesh/file_numbers.h"
 #include "hexdual/mesh/hex_mesh.h"
 #include "hexdual/topology/topology_change.h"
 
@@ -28,9 +30,10 @@ enum class EntityKind { vertex, edge, quad, hex };
 
 struct EntitySelector {
   EntityKind kind = EntityKind::quad;
-  std::optional<std::uint32_t> id;  ///< by id, or
-  Vec3 point = Vec3::Zero();        ///< by nearest centroid
-  std::string text;                 ///< as written
+  std::optional<std::uint32_t> id;           ///< by id, or
+  std::optional<std::uint64_t> file_number;  ///< by the input file's number (until resolved to an id), or
+  Vec3 point = Vec3::Zero();                 ///< by nearest centroid
+  std::string text;                          ///< as written
 };
 
 struct OperationCall {
@@ -54,7 +57,8 @@ class ScriptError : public std::invalid_argument {
   std::string message_;
 };
 
-/// Parses "quad:12" or "quad@x,y,z"; throws std::invalid_argument naming what is wrong.
+/// Parses "quad:12", "quad@x,y,z", "hex#1017" or "vertex#9"; throws std::invalid_argument naming what is
+/// wrong.
 [[nodiscard]] EntitySelector parse_selector(std::string_view text);
 /// Parses one call, e.g. "fs quad@0.5,0.5,1"; throws std::invalid_argument.
 [[nodiscard]] OperationCall parse_operation(std::string_view text, std::size_t line = 0);
@@ -64,8 +68,14 @@ class ScriptError : public std::invalid_argument {
 /// The names parse_operation accepts.
 [[nodiscard]] std::vector<std::string> operation_names();
 
+/// A selector by file number ("hex#1017") turned into the id of the live vertex or hex that the numbers
+/// (ReadReport::vertex_numbers, hex_numbers of the file read) give that number; other selectors as they
+/// are. Throws OperationError("select", "entity-exists") when no live entity has the number.
+[[nodiscard]] EntitySelector resolve_file_number(const HexMesh& mesh, const EntitySelector& selector,
+                                                 const FileNumbers& vertex_numbers, const FileNumbers& hex_numbers);
+
 /// The live entities a selector names: one for an id (throws OperationError when it is not alive),
-/// every entity at the smallest centroid distance for a point.
+/// every entity at the smallest centroid distance for a point. A file number must be resolved first.
 [[nodiscard]] std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySelector& selector);
 
 /// Resolves the call's entities and applies the operation, all-or-nothing. Throws OperationError (a
