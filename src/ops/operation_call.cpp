@@ -144,6 +144,16 @@ TopologyChange apply_patch(HexMesh& mesh, const OperationCall& call) {
   return open_collapse_patch(mesh, patch);
 }
 
+// `digits` as a number of type T, all of it; else std::invalid_argument naming `text`.
+template <class T>
+T whole_number(std::string_view digits, std::string_view text, const char* what) {
+  T value = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  if (error != std::errc() || end != digits.data() + digits.size() || digits.empty())
+    throw std::invalid_argument("'" + std::string(text) + "': '" + std::string(digits) + "' is not " + what);
+  return value;
+}
+
 }  // namespace
 
 EntitySelector parse_selector(std::string_view text) {
@@ -165,19 +175,11 @@ EntitySelector parse_selector(std::string_view text) {
   if (text[mark] == '#') {
     if (selector.kind != EntityKind::vertex && selector.kind != EntityKind::hex)
       throw std::invalid_argument("'" + std::string(text) + "': files number vertices and hexes only (vertex#N, hex#N)");
-    std::uint64_t number = 0;
-    const auto [end, error] = std::from_chars(rest.data(), rest.data() + rest.size(), number);
-    if (error != std::errc() || end != rest.data() + rest.size() || rest.empty())
-      throw std::invalid_argument("'" + std::string(text) + "': '" + std::string(rest) + "' is not a number");
-    selector.file_number = number;
+    selector.file_number = whole_number<std::uint64_t>(rest, text, "a number");
     return selector;
   }
   if (text[mark] == ':') {
-    std::uint32_t id = 0;
-    const auto [end, error] = std::from_chars(rest.data(), rest.data() + rest.size(), id);
-    if (error != std::errc() || end != rest.data() + rest.size() || rest.empty())
-      throw std::invalid_argument("'" + std::string(text) + "': '" + std::string(rest) + "' is not an id");
-    selector.id = id;
+    selector.id = whole_number<std::uint32_t>(rest, text, "an id");
     return selector;
   }
   const std::vector<std::string_view> parts = split(rest, ',');

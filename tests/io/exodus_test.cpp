@@ -247,14 +247,20 @@ TEST(Exodus, BlockIdsLabelHexesAndAMissingOrZeroIdIsTheBlockPosition) {
   EXPECT_EQ(result.mesh.hex_label(HexHandle(1)), 2);
 }
 
-// A TETRA block first (element 1), the hexes after it (elements 2 and 3): the tets are skipped and counted,
-// and so is a side-set side on a tet; global element numbers run across the blocks.
-TEST(Exodus, OtherElementTypesAreSkippedAndCounted) {
+// A TETRA block first (element 1), then a block of each hex (elements 2 and 3).
+Parts tet_block_then_two_hex_blocks() {
   Parts p;
   p.connectivity = {{1, 2, 3, 5}, hex1, hex2};
   p.types = {"TETRA", "HEX", "HEX8"};
   p.nodes_per_element = {4, 8, 8};
   p.block_ids = {1, 2, 3};
+  return p;
+}
+
+// The tets are skipped and counted, and so is a side-set side on a tet; global element numbers run across
+// the blocks.
+TEST(Exodus, OtherElementTypesAreSkippedAndCounted) {
+  Parts p = tet_block_then_two_hex_blocks();
   p.side_sets = {{4, {{1, 1}, {3, 2}}}};
   const ReadResult result = read_exodus(exodus_file(p), "mixed.exo");
   EXPECT_EQ(result.mesh.topology().num_hexes(), 2u);
@@ -277,11 +283,7 @@ TEST(Exodus, OtherElementTypesAreSkippedAndCounted) {
 
 // Nodes and elements are numbered from 1 across the blocks, or as node_num_map and elem_num_map say.
 TEST(Exodus, NodesAndElementsAreNumberedAsTheFileNumbersThem) {
-  Parts p;
-  p.connectivity = {{1, 2, 3, 5}, hex1, hex2};
-  p.types = {"TETRA", "HEX8", "HEX8"};
-  p.nodes_per_element = {4, 8, 8};
-  p.block_ids = {1, 2, 3};
+  Parts p = tet_block_then_two_hex_blocks();
   const ReadResult positions = read_exodus(exodus_file(p), "mixed.exo");
   EXPECT_EQ(positions.report.hex_numbers.name(0), "element 2");  // the tet is element 1
   EXPECT_EQ(positions.report.hex_numbers.name(1), "element 3");
