@@ -860,9 +860,11 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
       side_sets[lists.face_labels[f]].push_back({found[f][0], found[f][1]});
     }
   }
-  // The number maps (node_num_map, elem_num_map in file element order): left out when the numbers are the
-  // positions from 1, or do not fit Exodus's 32-bit integers (then the positions stand).
+  // The number maps (node_num_map, elem_num_map in file element order): written when numbers are given,
+  // and left out when they are the positions from 1 or do not fit Exodus's 32-bit integers (then the
+  // positions stand).
   const auto number_map = [](const FileNumbers& numbers, std::size_t count, const auto& position_of) {
+    if (numbers.noun.empty()) return std::vector<int>{};
     std::vector<int> map(count);
     for (std::size_t i = 0; i < count; ++i) {
       const std::uint64_t number = numbers.number(i);

@@ -414,9 +414,11 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
   const std::size_t m = lists.hexes.size() + lists.faces.size();
   std::size_t blocks = faces_by_label.size();
   for (const auto& [label, hexes] : hexes_by_label) blocks += !hexes.empty();
-  // Hexes keep their numbers; the quads of labelled faces are numbered after the largest.
+  // Hexes keep the numbers given (without: 1, 2, ... in the order written); the quads of labelled faces are
+  // numbered after the largest.
+  const bool numbered = !lists.hex_numbers.noun.empty();
   const auto [min_hex, max_hex] = tag_range(lists.hex_numbers, lists.hexes.size());
-  std::uint64_t tag = max_hex + 1;
+  std::uint64_t tag = numbered ? max_hex + 1 : 1;
   fmt::format_to(to, "$Elements\n{} {} {} {}\n", blocks, m, min_hex, max_hex + lists.faces.size());
   volume = 1;
   for (const auto& [label, hexes] : hexes_by_label) {
@@ -425,7 +427,7 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
     fmt::format_to(to, "3 {} {} {}\n", entity, gmsh_hexahedron, hexes.size());
     for (std::size_t i : hexes) {
       const auto& h = lists.hexes[i];
-      fmt::format_to(to, "{} {} {} {} {} {} {} {} {}\n", lists.hex_numbers.number(i), node(h[0]), node(h[1]), node(h[2]),
+      fmt::format_to(to, "{} {} {} {} {} {} {} {} {}\n", numbered ? lists.hex_numbers.number(i) : tag++, node(h[0]), node(h[1]), node(h[2]),
                      node(h[3]), node(h[4]), node(h[5]), node(h[6]), node(h[7]));
       flush_buffer(out, buffer, flush_threshold);
       progress.item(n + i);

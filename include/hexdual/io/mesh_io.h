@@ -76,11 +76,12 @@ struct ReadResult {
 struct WriteOptions {
   ProgressCallback progress;
   bool binary = false;  ///< legacy VTK: write BINARY instead of ASCII
-  /// For the formats that number their own nodes and elements (Abaqus, Gmsh): the number of each vertex and
-  /// hex handle, e.g. a file's as read (ReadReport::vertex_numbers, hex_numbers), so that a mesh edited in
-  /// place keeps the numbers of what it kept (handles survive operations). Entities they do not cover (made
-  /// since) get the numbers after the largest. Without a noun, or when the numbers of the live entities are
-  /// not distinct positive numbers, entities are numbered 1, 2, ... in handle order.
+  /// For the formats that number their own nodes and elements (Abaqus, Gmsh, Exodus's number maps): the
+  /// number of each vertex and hex handle, e.g. a file's as read (ReadReport::vertex_numbers, hex_numbers),
+  /// so that a mesh edited in place keeps the numbers of what it kept (handles survive operations).
+  /// Entities they do not cover (made since) get the numbers after the largest. Without a noun (the
+  /// default), or when the numbers of the live entities are not distinct positive numbers, entities are
+  /// numbered 1, 2, ... as the format writes them (and Exodus gets no number maps).
   FileNumbers vertex_numbers;
   FileNumbers hex_numbers;
 };
