@@ -109,7 +109,7 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
       std::erase_if(touched, [&](HexHandle h) { return !mesh.topology().is_alive(h); });
       say(options, smooth_report_text(smooth_mesh(mesh, touched, false, *smooth_options, options)));
     }
-    save_mesh(*output, mesh, options, keeping_file_numbers(read.report));
+    save_mesh(*output, mesh, options, keeping_file_numbers(read.report, *input));
     say(options, fmt::format("wrote {} ({})\n", *output, counted(mesh.topology().num_hexes(), "hex", "hexes")));
     exit_code = exit_ok;
   });

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <new>
+#include <optional>
+#include <vector>
 
 #include "isolated_read.h"
 #include "hexdual/ops/operation_call.h"
@@ -156,11 +158,29 @@ void check_output_path(const std::filesystem::path& path, const std::string& opt
                                folder.string()));
 }
 
-WriteOptions keeping_file_numbers(const ReadReport& read) {
+namespace {
+
+// A number the list gives twice, if any.
+std::optional<std::uint64_t> repeated_number(const FileNumbers& numbers) {
+  std::vector<std::uint64_t> sorted = numbers.numbers;
+  std::sort(sorted.begin(), sorted.end());
+  const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+  if (twice == sorted.end()) return std::nullopt;
+  return *twice;
+}
+
+}  // namespace
+
+WriteOptions keeping_file_numbers(const ReadReport& read, const std::filesystem::path& input) {
   WriteOptions options;
   if (read.format == "abaqus" || read.format == "gmsh" || read.format == "exodus") {
     options.vertex_numbers = read.vertex_numbers;
     options.hex_numbers = read.hex_numbers;
+    for (const FileNumbers* numbers : {&read.vertex_numbers, &read.hex_numbers})
+      if (const std::optional<std::uint64_t> twice = repeated_number(*numbers))
+        fmt::print(stderr, "hexdual: warning: {}: {} {} is given twice in the file, so the output numbers its {}s "
+                           "1, 2, ... instead of as the file does\n",
+                   input.string(), numbers->noun, *twice, numbers->noun);
   }
   return options;
 }

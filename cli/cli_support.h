@@ -87,7 +87,8 @@ void warn_about_lost_quad_labels(const TopologyChange& change, const std::string
 /// Options that write a mesh read as `read` (and edited in place since) with the file's node and element
 /// numbers, when its format numbers them itself (Abaqus, Gmsh, Exodus); new entities get numbers after the
 /// largest. Other formats number by position, and their meshes are written numbered 1, 2, ... as before.
-[[nodiscard]] WriteOptions keeping_file_numbers(const ReadReport& read);
+/// Numbers that repeat cannot be kept: that is warned about on stderr, naming `input`.
+[[nodiscard]] WriteOptions keeping_file_numbers(const ReadReport& read, const std::filesystem::path& input);
 /// Writes a mesh; a refused state is CliError(exit_failed), an I/O error CliError(exit_bad_input).
 void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const GlobalOptions& options,
                const WriteOptions& write_options = {});

@@ -22,7 +22,7 @@ void add_convert_command(CLI::App& app, const GlobalOptions& options, int& exit_
       throw CliError(exit_bad_input, *output + ": --binary applies to legacy VTK (.vtk) output only");
     const ReadResult read = load_mesh(*input, options);
     warn_about_read_findings(*input, read);
-    WriteOptions write_options = keeping_file_numbers(read.report);
+    WriteOptions write_options = keeping_file_numbers(read.report, *input);
     write_options.binary = *binary;
     save_mesh(*output, read.mesh, options, write_options);
     say(options, named_labels_text(read.report));

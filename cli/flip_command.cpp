@@ -192,7 +192,7 @@ void run_flip(const FlipArguments& args, const GlobalOptions& options) {
     say(options, fmt::format("step {}: {}   ({})\n", i + 1, format_recipe_step(recipe.steps[i]), result.steps[i]));
   warn_about_lost_quad_labels(result.change, "flip " + args.from);
   if (args.smooth) say(options, smooth_report_text(smooth_mesh(mesh, result.hexes, false, args.smoothing, options)));
-  save_mesh(args.output, mesh, options, keeping_file_numbers(read.report));
+  save_mesh(args.output, mesh, options, keeping_file_numbers(read.report, args.input));
   say(options, fmt::format("flipped {} into {}: {} replaced by {}; wrote {} ({})\n", args.from,
                            bern_flip_other_side(args.from), counted(result.change.deleted_hexes.size(), "hex", "hexes"),
                            result.hexes.size(), args.output, counted(mesh.topology().num_hexes(), "hex", "hexes")));

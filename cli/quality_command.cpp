@@ -74,8 +74,10 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
     std::vector<int> hex_indices;
     for (HexHandle h : mesh.topology().hexes()) hex_indices.push_back(h.index());
     const FileNumbers& file_numbers = read.report.hex_numbers;
-    // A column of the file's own numbers, when it numbers its elements (Abaqus, Gmsh): not for positions.
-    const bool show_numbers = numbers_differ_from_handles(file_numbers) && !file_numbers.numbers.empty();
+    // A column of the file's own numbers, when it numbers its elements (Abaqus, Gmsh): not for positions
+    // from 0 or 1.
+    const bool show_numbers = numbers_differ_from_handles(file_numbers) &&
+                              (!file_numbers.numbers.empty() || file_numbers.first > 1);
 
     if (*json) {
       nlohmann::json report = {{"file", *input},

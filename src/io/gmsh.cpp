@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <array>
+#include <limits>
 #include <map>
 #include <ostream>
 #include <utility>
@@ -416,8 +417,10 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
   for (const auto& [label, hexes] : hexes_by_label) blocks += !hexes.empty();
   // Hexes keep the numbers given (without: 1, 2, ... in the order written); the quads of labelled faces are
   // numbered after the largest.
-  const bool numbered = !lists.hex_numbers.noun.empty();
-  const auto [min_hex, max_hex] = tag_range(lists.hex_numbers, lists.hexes.size());
+  const auto given = tag_range(lists.hex_numbers, lists.hexes.size());
+  const bool numbered = !lists.hex_numbers.noun.empty() &&
+                        given.second <= std::numeric_limits<std::uint64_t>::max() - lists.faces.size();
+  const auto [min_hex, max_hex] = numbered ? given : tag_range(FileNumbers{"", 1, {}}, lists.hexes.size());
   std::uint64_t tag = numbered ? max_hex + 1 : 1;
   fmt::format_to(to, "$Elements\n{} {} {} {}\n", blocks, m, min_hex, max_hex + lists.faces.size());
   volume = 1;

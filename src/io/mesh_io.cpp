@@ -257,14 +257,16 @@ void write_file_atomically(const std::filesystem::path& path,
 }
 
 // The numbers to write for the live entities `live` (handle indices, in order): `given`'s, and for the
-// entities it does not cover the numbers after its largest; 1, 2, ... when it has no noun or its numbers
+// entities it does not cover the numbers after the largest it gives (live or not); 1, 2, ... when it has no noun or its numbers
 // of the live entities are not distinct and positive.
 FileNumbers numbers_to_write(const FileNumbers& given, const std::vector<std::uint32_t>& live) {
   FileNumbers dense{given.noun, 1, {}};
   if (given.noun.empty()) return dense;
   FileNumbers numbered{given.noun, 0, {}};
   numbered.numbers.reserve(live.size());
-  std::uint64_t largest = 0;
+  // New entities are numbered after every number given, a deleted entity's too: an outside reference to
+  // a number never reaches another entity.
+  std::uint64_t largest = given.numbers.empty() ? 0 : *std::max_element(given.numbers.begin(), given.numbers.end());
   for (std::uint32_t i : live) {
     const std::uint64_t number = given.covers(i) ? given.number(i) : 0;
     if (given.covers(i) && number == 0) return dense;

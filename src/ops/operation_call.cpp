@@ -263,19 +263,26 @@ EntitySelector resolve_file_number(const HexMesh& mesh, const EntitySelector& se
   const bool vertex = selector.kind == EntityKind::vertex;
   const FileNumbers& numbers = vertex ? vertex_numbers : hex_numbers;
   const std::uint32_t capacity = vertex ? t.vertex_capacity() : t.hex_capacity();
+  std::vector<std::uint32_t> found;
   for (std::uint32_t i = 0; i < capacity; ++i) {
     const bool alive = vertex ? t.is_alive(VertexHandle(i)) : t.is_alive(HexHandle(i));
-    if (alive && numbers.covers(i) && numbers.number(i) == *selector.file_number) {
-      EntitySelector resolved = selector;
-      resolved.file_number.reset();
-      resolved.id = i;
-      return resolved;
-    }
+    if (alive && numbers.covers(i) && numbers.number(i) == *selector.file_number) found.push_back(i);
   }
   const std::string noun = numbers.noun.empty() ? std::string(kind_name(selector.kind)) : numbers.noun;
-  throw OperationError("select", "entity-exists",
-                       "'" + selector.text + "': the mesh has no " + noun + " " + std::to_string(*selector.file_number) +
-                           " of the input file");
+  const std::string named = noun + " " + std::to_string(*selector.file_number);
+  if (found.empty())
+    throw OperationError("select", "entity-exists", "'" + selector.text + "': the mesh has no " + named + " of the input file");
+  if (found.size() > 1) {
+    std::string ids;
+    for (std::size_t k = 0; k < found.size() && k < 8; ++k) ids += (k ? ", " : "") + std::to_string(found[k]);
+    throw OperationError("select", "unambiguous-selection",
+                         "'" + selector.text + "': the input file numbers " + std::to_string(found.size()) + " " +
+                             (vertex ? "vertices " : "hexes ") + named + " (ids " + ids + ")");
+  }
+  EntitySelector resolved = selector;
+  resolved.file_number.reset();
+  resolved.id = found.front();
+  return resolved;
 }
 
 std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySelector& selector) {

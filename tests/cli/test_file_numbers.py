@@ -168,3 +168,40 @@ def test_entities_are_named_by_the_files_numbers(hexdual, tmp_path):
     hexdual("smooth", source, "-o", out, "--region", "hex#70")
     result = hexdual("apply", source, "-o", out, "--op", "fs quad#3", check=False)
     assert result.returncode == 2 and "vertices and hexes only" in result.stderr
+
+
+def test_new_entities_never_take_the_number_of_a_deleted_one(hexdual, tmp_path):
+    """The largest number belongs to a hex the face shrink deletes: new hexes are numbered after it."""
+    source = tmp_path / "three.inp"
+    source.write_text(deck().replace("\n5, ", "\n9999, "))  # the middle brick is 9999 now
+    out = tmp_path / "shrunk.inp"
+    hexdual("apply", source, "-o", out, "--op", "fs quad@1,0.5,0.5")
+    _, elements, _ = read_inp_by_hand(out)
+    assert 9999 not in elements and 70 not in elements  # the two shrunk hexes are made anew
+    assert elements[1017] == ELEMENTS[1017]
+    assert sorted(n for n in elements if n != 1017) == list(range(10000, 10006))
+
+
+def test_repeated_element_tags_are_named_and_not_written(hexdual, tmp_path):
+    source = tmp_path / "three.inp"
+    source.write_text(deck())
+    msh = tmp_path / "three.msh"
+    hexdual("convert", source, msh)
+    text = msh.read_text().replace("\n5 ", "\n70 ")  # elements 70 and 5 both tagged 70
+    dup = tmp_path / "dup.msh"
+    dup.write_text(text)
+    result = hexdual("smooth", dup, "-o", tmp_path / "s.msh", "--region", "hex#70", check=False)
+    assert result.returncode == 1 and "numbers 2 hexes element 70" in result.stderr, result.stderr
+    out = tmp_path / "dup.inp"
+    result = hexdual("convert", dup, out)
+    assert "element 70 is given twice" in result.stderr
+    assert sorted(read_inp_by_hand(out)[1]) == [1, 2, 3]
+
+
+def test_quality_lists_numbers_that_run_on_from_above_1(hexdual, tmp_path):
+    source = tmp_path / "one.inp"
+    nodes = list(ELEMENTS[70])
+    source.write_text("*NODE\n" + "".join(f"{n}, {x}, {y}, {z}\n" for n, (x, y, z) in NODES.items() if n in nodes) +
+                      "*ELEMENT, TYPE=C3D8\n1001, " + ", ".join(map(str, nodes)) + "\n")
+    per_hex = hexdual.json("quality", source, "--json", "--per-hex")["per_hex"]
+    assert per_hex["file_number"] == [1001]

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -146,6 +147,33 @@ TEST(Gmsh, OtherNodeDataViewsAreReadPastAndReported) {
   const ReadResult result = read_gmsh(text, "results.msh");
   EXPECT_EQ(result.report.skipped.at("gmsh $NodeData \"temperature\""), 1u);
   test::expect_same_mesh(test::labelled_grid(), result.mesh);
+}
+
+TEST(Gmsh, WritesTheNumbersItIsGivenAndFallsBackWhenTheQuadsWouldNotFit) {
+  const HexMesh mesh = test::grid_with_face_labels();
+  const std::size_t hexes = mesh.topology().num_hexes();
+  WriteOptions options;
+  options.hex_numbers = {"element", 0, {}};
+  for (std::size_t i = 0; i < hexes; ++i) options.hex_numbers.numbers.push_back(1000 + 10 * i);
+  std::ostringstream numbered;
+  write_gmsh(numbered, mesh, options);
+  const ReadResult back = read_gmsh(numbered.str(), "numbered.msh");
+  EXPECT_EQ(back.report.hex_numbers.number(0), 1000u);
+  EXPECT_EQ(test::face_labels_by_vertices(back.mesh), test::face_labels_by_vertices(mesh));
+  // The largest number leaves no room for the quads' tags after it: elements are numbered 1, 2, ...
+  options.hex_numbers.numbers.back() = std::numeric_limits<std::uint64_t>::max();
+  std::ostringstream full;
+  write_gmsh(full, mesh, options);
+  const std::string text = full.str();
+  const std::size_t at = text.find("$Elements\n");
+  std::istringstream header(text.substr(at + 10));
+  std::size_t blocks = 0, count = 0, low = 0, high = 0;
+  header >> blocks >> count >> low >> high;
+  EXPECT_EQ(low, 1u);
+  EXPECT_EQ(high, count);
+  const ReadResult dense = read_gmsh(text, "dense.msh");
+  EXPECT_EQ(dense.report.hex_numbers.name(0), "element 1");
+  EXPECT_EQ(test::face_labels_by_vertices(dense.mesh), test::face_labels_by_vertices(mesh));
 }
 
 TEST(Gmsh, WritesAnEmptyMesh) {
