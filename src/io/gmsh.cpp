@@ -211,14 +211,24 @@ class GmshReader {
     if (nodes_seen_) cursor_.fail("a second $Nodes section");
     nodes_seen_ = true;
     const std::size_t blocks = cursor_.read_count("the number of node blocks", 8);
-    const std::size_t total = cursor_.read_count("the number of nodes", 8);
+    // The blocks' own counts say what is read. gmsh itself may declare more nodes in all than its blocks
+    // hold (it counts nodes of a surface entity that the volume's block lists), so a total that differs is
+    // a warning, and only what the file can hold is reserved.
+    const auto total = cursor_.read_integer<std::uint64_t>("the number of nodes");
     cursor_.read_integer<std::uint64_t>("the smallest node tag");
     cursor_.read_integer<std::uint64_t>("the largest node tag");
-    source_.points.reserve(total);
-    source_.point_numbers.numbers.reserve(total);
+    const std::size_t room = std::min<std::uint64_t>(total, cursor_.remaining_bytes() / 8);
+    source_.points.reserve(room);
+    source_.point_numbers.numbers.reserve(room);
     for (std::size_t b = 0; b < blocks; ++b) read_node_block();
-    if (source_.points.size() != total)
-      cursor_.fail(fmt::format("$Nodes declares {} nodes but its blocks hold {}", total, source_.points.size()));
+    if (source_.points.size() != total) {
+      Finding finding;
+      finding.severity = Severity::warning;
+      finding.code = "gmsh-node-count";
+      finding.message = fmt::format("$Nodes declares {} nodes but its blocks hold {}; the blocks were read", total,
+                                    source_.points.size());
+      report_.findings.push_back(std::move(finding));
+    }
     tag_map_.build(source_.point_numbers.numbers);
     if (tag_map_.has_duplicate()) cursor_.fail(fmt::format("node tag {} is used twice", tag_map_.duplicate()));
   }

@@ -205,3 +205,17 @@ def test_quality_lists_numbers_that_run_on_from_above_1(hexdual, tmp_path):
                       "*ELEMENT, TYPE=C3D8\n1001, " + ", ".join(map(str, nodes)) + "\n")
     per_hex = hexdual.json("quality", source, "--json", "--per-hex")["per_hex"]
     assert per_hex["file_number"] == [1001]
+
+
+def test_hexdual_reads_back_what_gmsh_rewrites(hexdual, tmp_path):
+    """gmsh -0 of hexdual's .msh declares more nodes than its blocks hold; hexdual reads the blocks."""
+    source = tmp_path / "three.inp"
+    source.write_text(deck())
+    msh = tmp_path / "three.msh"
+    hexdual("convert", source, msh)
+    back = tmp_path / "back.msh"
+    subprocess.run(["gmsh", "-0", str(msh), "-o", str(back), "-format", "msh41"], check=True, capture_output=True,
+                   timeout=60)
+    again = tmp_path / "again.inp"
+    hexdual("convert", back, again)
+    assert read_inp_by_hand(again)[:2] == (NODES, ELEMENTS)

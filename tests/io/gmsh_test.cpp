@@ -241,6 +241,19 @@ TEST(Gmsh, ReadsAGmshMadeFile) {
   EXPECT_EQ(result.mesh.topology().boundary_quads().size(), 252u);
 }
 
+// gmsh itself writes a larger total than its blocks hold when it rewrites a mesh with quads on a surface
+// entity (`gmsh -0` of hexdual's output declares 16 nodes for 8): the blocks are read, with a warning.
+TEST(Gmsh, ATotalNodeCountTheBlocksDoNotHoldIsAWarning) {
+  for (const char* header : {"2 16 10 1000", "2 7 10 1000", "2 99999999999 10 1000"}) {
+    const ReadResult result = read_gmsh(replace_line(cube_msh, 14, header), "total.msh");
+    EXPECT_EQ(result.mesh.topology().num_vertices(), 8u);
+    EXPECT_EQ(result.mesh.topology().num_hexes(), 1u);
+    ASSERT_EQ(result.report.findings.size(), 1u) << header;
+    EXPECT_EQ(result.report.findings[0].code, "gmsh-node-count");
+    EXPECT_EQ(result.report.findings[0].severity, Severity::warning);
+  }
+}
+
 TEST(Gmsh, BadInputNamesTheLine) {
   expect_parse_error(read_gmsh, replace_line(cube_msh, 2, "2.2 0 8"), 2, "version 2.2 is not supported");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 2, "4.1 1 8"), 2, "binary Gmsh files are not supported");
@@ -249,7 +262,6 @@ TEST(Gmsh, BadInputNamesTheLine) {
   expect_parse_error(read_gmsh, replace_line(cube_msh, 39, "2 10 20 30 40 500 600 700 999"), 39, "node tag 999 is not in $Nodes");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 37, "1 10 20 30 999"), 37, "node tag 999 is not in $Nodes");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 28, "500"), 32, "node tag 500 is used twice");
-  expect_parse_error(read_gmsh, replace_line(cube_msh, 14, "2 9 10 1000"), 32, "declares 9 nodes but its blocks hold 8");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 24, "3 3 1 99999999999"), 24, "more than the rest");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 33, "$EndNode"), 33, "expected $EndNodes");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 43, "$EndComment"), 41, "$Comments has no $EndComments");
