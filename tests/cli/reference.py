@@ -55,3 +55,13 @@ def read_medit_by_hand(path):
         else:
             i += 1
     return np.array(points), np.array(hexes, dtype=int)
+
+
+def assert_hexdual_reads_as_written(hexdual, written, points, hexes, tmp_path):
+    """hexdual converts `written` (a file another program wrote) to MEDIT with exactly these points and hex
+    corner lists, read back by hand."""
+    back = tmp_path / "back.mesh"
+    hexdual("convert", written, back)
+    read_points, read_hexes = read_medit_by_hand(back)
+    np.testing.assert_allclose(read_points, points, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(read_hexes, hexes)

@@ -11,7 +11,8 @@ import pytest
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-from reference import grid_hexes_as_coordinates, hexes_as_coordinates, read_medit_by_hand
+from reference import (assert_hexdual_reads_as_written, grid_hexes_as_coordinates, hexes_as_coordinates,
+                       read_medit_by_hand)
 from test_face_labels import EXPECTED, HEX_LABELS, HEXES, POINTS, by_coordinates, write_with_meshio
 from test_meshio_oracle import GRID, jittered_meshio_mesh, meshio_hexes
 
@@ -128,11 +129,7 @@ def test_hexdual_reads_what_meshio_writes(hexdual, tmp_path):
     mesh = jittered_meshio_mesh()
     written = tmp_path / "meshio.exo"
     meshio.write(written, mesh, file_format="exodus")
-    back = tmp_path / "back.mesh"
-    hexdual("convert", written, back)
-    points, hexes = read_medit_by_hand(back)
-    np.testing.assert_allclose(points, mesh.points, rtol=0, atol=1e-12)
-    np.testing.assert_array_equal(hexes, meshio_hexes(mesh))
+    assert_hexdual_reads_as_written(hexdual, written, mesh.points, meshio_hexes(mesh), tmp_path)
 
 
 def test_hexdual_reads_the_node_sets_meshio_writes_and_skips_its_tets(hexdual, tmp_path):

@@ -4,7 +4,8 @@ import meshio
 import numpy as np
 import pytest
 
-from reference import grid_hexes_as_coordinates, hexes_as_coordinates, read_medit_by_hand
+from reference import (assert_hexdual_reads_as_written, grid_hexes_as_coordinates, hexes_as_coordinates,
+                       read_medit_by_hand)
 
 GRID = (3, 2, 2)
 
@@ -54,22 +55,14 @@ def test_hexdual_reads_what_meshio_writes(hexdual, tmp_path, extension, file_for
         meshio.write(written, mesh, file_format="vtk", binary=False)
     else:
         meshio.write(written, mesh, file_format=file_format)
-    back = tmp_path / "back.mesh"
-    hexdual("convert", written, back)
-    points, hexes = read_medit_by_hand(back)
-    np.testing.assert_allclose(points, mesh.points, rtol=0, atol=1e-12)
-    np.testing.assert_array_equal(hexes, meshio_hexes(mesh))
+    assert_hexdual_reads_as_written(hexdual, written, mesh.points, meshio_hexes(mesh), tmp_path)
 
 
 def test_hexdual_reads_binary_vtk_from_meshio(hexdual, tmp_path):
     mesh = jittered_meshio_mesh()
     written = tmp_path / "meshio_binary.vtk"
     meshio.write(written, mesh, file_format="vtk", binary=True)
-    back = tmp_path / "back.mesh"
-    hexdual("convert", written, back)
-    points, hexes = read_medit_by_hand(back)
-    np.testing.assert_allclose(points, mesh.points, rtol=0, atol=1e-12)
-    np.testing.assert_array_equal(hexes, meshio_hexes(mesh))
+    assert_hexdual_reads_as_written(hexdual, written, mesh.points, meshio_hexes(mesh), tmp_path)
 
 
 def two_unit_cubes_in_a_row():

@@ -583,12 +583,5 @@ TEST(Exodus, AnAtomicPillowIsRefusedBeforeAnyFileIsMade) {
   fs::remove_all(folder);
 }
 
-TEST(Exodus, AWriteIntoAMissingFolderFailsAndLeavesNothing) {
-  const fs::path folder = scratch_folder("missing");
-  EXPECT_THROW(write_mesh(folder / "absent" / "m.exo", test::unit_cube()), std::runtime_error);
-  EXPECT_TRUE(fs::is_empty(folder));
-  fs::remove_all(folder);
-}
-
 }  // namespace
 }  // namespace hexdual

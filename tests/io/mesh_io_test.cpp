@@ -132,10 +132,13 @@ TEST(MeshIo, OrphanQuadsEdgesAndDuplicateEdgesAreNamed) {
   EXPECT_NE(orphans[0].find("is on no hex"), std::string::npos);
 }
 
+// Every writable format, the stream writers and Exodus's netCDF file alike.
 TEST(MeshIo, AFailingWriteLeavesNoFile) {
   const fs::path folder = scratch_folder("failing");
-  EXPECT_THROW(write_mesh(folder / "no_such_dir" / "m.mesh", test::unit_cube()), std::runtime_error);
-  EXPECT_TRUE(fs::is_empty(folder));
+  for (const char* name : {"m.mesh", "m.vtk", "m.vtu", "m.msh", "m.inp", "m.ovm", "m.exo"}) {
+    EXPECT_THROW(write_mesh(folder / "no_such_dir" / name, test::unit_cube()), std::runtime_error) << name;
+    EXPECT_TRUE(fs::is_empty(folder)) << name;
+  }
   fs::remove_all(folder);
 }
 
