@@ -3,8 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <ostream>
@@ -265,6 +266,32 @@ class GmshReader {
     cursor_.read_integer<std::uint64_t>("the smallest element tag");
     cursor_.read_integer<std::uint64_t>("the largest element tag");
     for (std::size_t b = 0; b < blocks; ++b) read_element_block();
+    warn_of_a_repeated_element_tag();
+  }
+
+  // Gmsh gives every element a tag of its own. Nothing in the file refers to an element by its tag, so a
+  // tag that two kept elements (hexes, labelled quads) share does not stop the read; but the tags then cannot
+  // name the hexes (`hex#N`) or be written back, so it is a warning.
+  void warn_of_a_repeated_element_tag() {
+    const auto increasing = [](const std::vector<std::uint64_t>& tags) {
+      return std::adjacent_find(tags.begin(), tags.end(), std::greater_equal<>()) == tags.end();
+    };
+    const std::vector<std::uint64_t>& hexes = source_.hex_numbers.numbers;
+    const std::vector<std::uint64_t>& quads = source_.face_numbers.numbers;
+    if (increasing(hexes) && increasing(quads) &&
+        (hexes.empty() || quads.empty() || hexes.back() < quads.front() || quads.back() < hexes.front()))
+      return;  // the usual file: no sort needed
+    std::vector<std::uint64_t> all = hexes;
+    all.insert(all.end(), quads.begin(), quads.end());
+    std::sort(all.begin(), all.end());
+    const auto twice = std::adjacent_find(all.begin(), all.end());
+    if (twice == all.end()) return;
+    Finding finding;
+    finding.severity = Severity::warning;
+    finding.code = "gmsh-element-tag-repeated";
+    finding.message = fmt::format("element tag {} is given to more than one element", *twice);
+    finding.file_elements = {*twice};
+    report_.findings.push_back(std::move(finding));
   }
 
   void read_element_block() {
@@ -279,7 +306,7 @@ class GmshReader {
     if (dim != 3) cursor_.fail(fmt::format("hexahedra in an entity of dimension {}", dim));
     const int label = physical_of(volume_physical_, entity);
     for (std::size_t i = 0; i < count; ++i) {
-      source_.hex_numbers.numbers.push_back(cursor_.read_integer<std::uint64_t>("an element tag"));
+      source_.hex_numbers.numbers.push_back(read_element_tag());
       std::array<std::uint32_t, 8> corners;
       for (auto& corner : corners) corner = read_node_reference();
       source_.hexes.push_back(corners);
@@ -297,7 +324,7 @@ class GmshReader {
   void read_quads(std::int64_t entity, std::size_t count) {
     const int label = physical_of(surface_physical_, entity);
     for (std::size_t i = 0; i < count; ++i) {
-      const auto tag = cursor_.read_integer<std::uint64_t>("an element tag");
+      const std::uint64_t tag = read_element_tag();
       std::array<std::uint32_t, 4> corners;
       for (auto& corner : corners) corner = read_node_reference();
       if (label == 0) continue;
@@ -306,6 +333,12 @@ class GmshReader {
       source_.face_numbers.numbers.push_back(tag);
     }
     if (label == 0) report_.skipped[fmt::format("gmsh element type {} (quad)", gmsh_quad)] += count;
+  }
+
+  std::uint64_t read_element_tag() {
+    const auto tag = cursor_.read_integer<std::uint64_t>("an element tag");
+    if (tag == 0) cursor_.fail("element tag 0: Gmsh tags start at 1");
+    return tag;
   }
 
   std::uint32_t read_node_reference() {

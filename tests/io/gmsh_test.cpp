@@ -254,6 +254,32 @@ TEST(Gmsh, ATotalNodeCountTheBlocksDoNotHoldIsAWarning) {
   }
 }
 
+// Element tags are Gmsh's own numbers for the elements: one that two kept elements share is a warning
+// naming it; hexdual's handles are not affected.
+TEST(Gmsh, AnElementTagGivenTwiceIsAWarning) {
+  const auto repeated_tags = [](const ReadResult& result) {
+    std::vector<Finding> found;
+    for (const Finding& finding : result.report.findings)
+      if (finding.code == "gmsh-element-tag-repeated") found.push_back(finding);
+    return found;
+  };
+  const std::string labelled = cube_msh_with_labelled_quads();  // element tags 1, 2, 3, 4
+  EXPECT_TRUE(repeated_tags(read_gmsh(labelled, "ok.msh")).empty());
+  // The hex (tag 2) takes the tag of the labelled quad 3 1000 700 600 500 (tag 3).
+  const std::string hex_line = "2 10 20 30 40 500 600 700 1000\n";
+  std::string text = labelled;
+  text.replace(text.find(hex_line), hex_line.size(), "3 10 20 30 40 500 600 700 1000\n");
+  const ReadResult result = read_gmsh(text, "twice.msh");
+  const std::vector<Finding> found = repeated_tags(result);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].severity, Severity::warning);
+  EXPECT_EQ(found[0].file_elements, std::vector<std::uint64_t>{3});
+  EXPECT_NE(found[0].message.find("element tag 3"), std::string::npos);
+  EXPECT_EQ(result.mesh.topology().num_hexes(), 1u);
+  // An unlabelled quad is not kept: cube_msh's quad may share the hex's tag without a warning.
+  EXPECT_TRUE(read_gmsh(replace_line(cube_msh, 37, "2 10 20 30 40"), "skipped.msh").report.findings.empty());
+}
+
 TEST(Gmsh, BadInputNamesTheLine) {
   expect_parse_error(read_gmsh, replace_line(cube_msh, 2, "2.2 0 8"), 2, "version 2.2 is not supported");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 2, "4.1 1 8"), 2, "binary Gmsh files are not supported");
@@ -262,6 +288,8 @@ TEST(Gmsh, BadInputNamesTheLine) {
   expect_parse_error(read_gmsh, replace_line(cube_msh, 39, "2 10 20 30 40 500 600 700 999"), 39, "node tag 999 is not in $Nodes");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 37, "1 10 20 30 999"), 37, "node tag 999 is not in $Nodes");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 28, "500"), 32, "node tag 500 is used twice");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 39, "0 10 20 30 40 500 600 700 1000"), 39, "element tag 0");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 37, "0 10 20 30 40"), 37, "element tag 0");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 24, "3 3 1 99999999999"), 24, "more than the rest");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 33, "$EndNode"), 33, "expected $EndNodes");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 43, "$EndComment"), 41, "$Comments has no $EndComments");
