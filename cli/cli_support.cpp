@@ -173,15 +173,16 @@ std::optional<std::uint64_t> repeated_number(const FileNumbers& numbers) {
 
 WriteOptions keeping_file_numbers(const ReadReport& read, const std::filesystem::path& input) {
   WriteOptions options;
-  if (read.format == "abaqus" || read.format == "gmsh" || read.format == "exodus") {
-    options.vertex_numbers = read.vertex_numbers;
-    options.hex_numbers = read.hex_numbers;
-    for (const FileNumbers* numbers : {&read.vertex_numbers, &read.hex_numbers})
-      if (const std::optional<std::uint64_t> twice = repeated_number(*numbers))
-        fmt::print(stderr, "hexdual: warning: {}: {} {} is given twice in the file, so the output numbers its {}s "
-                           "1, 2, ... instead of as the file does\n",
-                   input.string(), numbers->noun, *twice, numbers->noun);
-  }
+  const auto keep = [&](const FileNumbers& numbers, bool are_ids, FileNumbers& kept) {
+    if (!are_ids) return;
+    kept = numbers;
+    if (const std::optional<std::uint64_t> twice = repeated_number(numbers))
+      fmt::print(stderr, "hexdual: warning: {}: {} {} is given twice in the file, so the output numbers its {}s "
+                         "1, 2, ... instead of as the file does\n",
+                 input.string(), numbers.noun, *twice, numbers.noun);
+  };
+  keep(read.vertex_numbers, read.vertex_numbers_are_ids, options.vertex_numbers);
+  keep(read.hex_numbers, read.hex_numbers_are_ids, options.hex_numbers);
   return options;
 }
 

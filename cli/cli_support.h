@@ -85,8 +85,9 @@ void check_output_path(const std::filesystem::path& path, const std::string& opt
 /// quads (boundary conditions) to successors (TopologyChange::lost_quad_labels).
 void warn_about_lost_quad_labels(const TopologyChange& change, const std::string& where);
 /// Options that write a mesh read as `read` (and edited in place since) with the file's node and element
-/// numbers, when its format numbers them itself (Abaqus, Gmsh, Exodus); new entities get numbers after the
-/// largest. Other formats number by position, and their meshes are written numbered 1, 2, ... as before.
+/// numbers, when the file numbers them itself (Abaqus, Gmsh, Exodus, VTK's GlobalNodeId and GlobalElementId:
+/// ReadReport::vertex_numbers_are_ids, hex_numbers_are_ids); new entities get numbers after the largest.
+/// Numbers that are positions are not kept: such meshes are written numbered 1, 2, ... as before.
 /// Numbers that repeat cannot be kept: that is warned about on stderr, naming `input`.
 [[nodiscard]] WriteOptions keeping_file_numbers(const ReadReport& read, const std::filesystem::path& input);
 /// Writes a mesh; a refused state is CliError(exit_failed), an I/O error CliError(exit_bad_input).

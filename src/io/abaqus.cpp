@@ -753,6 +753,7 @@ class AbaqusReader {
     const std::vector<int> element_labels = number_winners(sources, {&source.hex_labels, &source.face_labels});
     const std::vector<int> node_labels = number_winners(node_sources, {&source.point_labels});
     report_.format = "abaqus";
+    report_.vertex_numbers_are_ids = report_.hex_numbers_are_ids = true;
     source.point_numbers = {"node", 0, std::move(nodes_)};
     source.hex_numbers = {"element", 0, std::move(hex_numbers_)};
     source.face_numbers.noun = "element";

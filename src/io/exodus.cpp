@@ -706,6 +706,7 @@ class ExodusReader {
     nc_close(id_);
     open_ = false;
     report_.format = "exodus";
+    report_.vertex_numbers_are_ids = report_.hex_numbers_are_ids = true;
     return detail::build_read_result(std::move(mesh_), std::move(report_));
   }
 

@@ -338,6 +338,25 @@ HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_n
   return lists;
 }
 
+std::vector<std::uint64_t> point_numbers_to_write(const HexMeshSource& lists) {
+  std::vector<std::uint64_t> numbers;
+  if (lists.point_numbers.noun.empty()) return numbers;
+  numbers.reserve(lists.points.size());
+  for (std::size_t i = 0; i < lists.points.size(); ++i) numbers.push_back(lists.point_numbers.number(i));
+  return numbers;
+}
+
+std::vector<std::uint64_t> cell_numbers_to_write(const HexMeshSource& lists) {
+  std::vector<std::uint64_t> numbers;
+  if (lists.hex_numbers.noun.empty()) return numbers;
+  numbers.reserve(lists.hexes.size() + lists.faces.size());
+  for (std::size_t i = 0; i < lists.hexes.size(); ++i) numbers.push_back(lists.hex_numbers.number(i));
+  std::uint64_t largest = numbers.empty() ? 0 : *std::max_element(numbers.begin(), numbers.end());
+  if (largest > std::numeric_limits<std::uint64_t>::max() - lists.faces.size()) return {};
+  for (std::size_t i = 0; i < lists.faces.size(); ++i) numbers.push_back(++largest);
+  return numbers;
+}
+
 ReadResult build_read_result(HexMeshSource&& source, ReadReport report) {
   BuildResult built = build_hex_mesh(std::move(source));
   report.findings.insert(report.findings.end(), std::make_move_iterator(built.findings.begin()),

@@ -6,11 +6,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hexdual/io/mesh_io.h"
 #include "hexdual/mesh/build_hex_mesh.h"
@@ -23,6 +27,23 @@ namespace hexdual::detail {
 /// (see WriteOptions), else 1, 2, ...
 [[nodiscard]] HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_name,
                                                 const WriteOptions& options = {});
+
+/// What VTK files write as GlobalNodeId and GlobalElementId (the names ParaView's Exodus reader gives the
+/// number maps): the points' numbers, and the cells' (the hexes', then the labelled faces' after the
+/// largest). Empty when `lists` carries no numbers (none were given) or the faces' would not fit.
+inline constexpr std::string_view node_numbers_name = "GlobalNodeId";
+inline constexpr std::string_view element_numbers_name = "GlobalElementId";
+[[nodiscard]] std::vector<std::uint64_t> point_numbers_to_write(const HexMeshSource& lists);
+[[nodiscard]] std::vector<std::uint64_t> cell_numbers_to_write(const HexMeshSource& lists);
+
+/// The narrowest of the types VTK files store numbers in that holds all of `numbers`.
+enum class IntegerType { int32, int64, uint64 };
+[[nodiscard]] inline IntegerType integer_type_for(const std::vector<std::uint64_t>& numbers) {
+  const std::uint64_t largest = numbers.empty() ? 0 : *std::max_element(numbers.begin(), numbers.end());
+  if (largest <= static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max())) return IntegerType::int32;
+  if (largest <= static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) return IntegerType::int64;
+  return IntegerType::uint64;
+}
 
 /// Builds the mesh from what a reader parsed (its points are moved); corner indices must already be checked.
 [[nodiscard]] ReadResult build_read_result(HexMeshSource&& source, ReadReport report);

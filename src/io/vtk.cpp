@@ -327,7 +327,10 @@ class VtkReader {
       if (binary_) cursor_.rest_of_line();
     }
     const DataType& type = find_data_type(type_name);
-    const std::vector<double> values = read_array<double>(checked_product(attached_count_, components), type, "SCALARS " + name);
+    const std::size_t count = checked_product(attached_count_, components);
+    if (components == 1 && !type.is_real && is_numbers_name(name))
+      return take_numbers(read_array<std::int64_t>(count, type, "SCALARS " + name), name, "SCALARS");
+    const std::vector<double> values = read_array<double>(count, type, "SCALARS " + name);
     if (!(components == 1 && is_label_name(name) && take_labels(values, name))) note_skipped("SCALARS", name);
   }
 
@@ -356,6 +359,8 @@ class VtkReader {
   // A numeric FIELD array: the labels when it is one, else read past.
   void read_field_array(const std::string& name, std::size_t components, std::size_t tuples) {
     const DataType& type = read_data_type();
+    if (components == 1 && tuples == attached_count_ && !type.is_real && is_numbers_name(name))
+      return take_numbers(read_array<std::int64_t>(tuples, type, "FIELD array " + name), name, "FIELD array");
     const std::vector<double> values = read_array<double>(checked_product(components, tuples), type, "FIELD array " + name);
     if (!(components == 1 && attached_ != Attached::none && tuples == attached_count_ && is_label_name(name) &&
           take_labels(values, name)))
@@ -425,6 +430,32 @@ class VtkReader {
     }
     labels = std::move(converted);
     return true;
+  }
+
+  // GlobalNodeId and GlobalElementId, what ParaView's Exodus reader calls the number maps (and what hexdual
+  // writes the numbers of an Abaqus, Gmsh or Exodus file as): the file's own numbers for its points and
+  // cells, when they are whole numbers >= 0.
+  [[nodiscard]] bool is_numbers_name(std::string_view name) const {
+    return (attached_ == Attached::points && name == detail::node_numbers_name) ||
+           (attached_ == Attached::cells && name == detail::element_numbers_name);
+  }
+
+  void take_numbers(const std::vector<std::int64_t>& values, std::string_view name, std::string_view kind) {
+    std::vector<std::uint64_t>& numbers = attached_ == Attached::cells ? cell_numbers_ : point_numbers_;
+    const auto negative = std::find_if(values.begin(), values.end(), [](std::int64_t value) { return value < 0; });
+    if (!numbers.empty() || negative != values.end()) {
+      if (numbers.empty()) {
+        Finding finding;
+        finding.severity = Severity::warning;
+        finding.code = "numbers-not-taken";
+        finding.message = fmt::format("{} data '{}' is not taken as the file's numbers: entry {} is {}",
+                                      attached_ == Attached::cells ? "cell" : "point", name, negative - values.begin(),
+                                      *negative);
+        report_.findings.push_back(std::move(finding));
+      }
+      return note_skipped(kind, name);
+    }
+    numbers.assign(values.begin(), values.end());
   }
 
   // A label array with a value that is no label: read past (the labels it gives are lost), with a warning
@@ -517,9 +548,11 @@ class VtkReader {
     if (cells_seen_ && !cell_types_seen_) cursor_.fail("CELLS without CELL_TYPES");
     HexMeshSource source;
     source.points = std::move(points_);
-    source.point_numbers = {"point", 0, {}};
-    source.hex_numbers = {"cell", 0, {}};
-    source.face_numbers = {"cell", 0, {}};
+    report_.vertex_numbers_are_ids = !point_numbers_.empty();
+    report_.hex_numbers_are_ids = !cell_numbers_.empty();
+    source.point_numbers = point_numbers_.empty() ? FileNumbers{"point", 0, {}} : FileNumbers{"node", 0, std::move(point_numbers_)};
+    source.hex_numbers = {cell_numbers_.empty() ? "cell" : "element", 0, {}};
+    source.face_numbers = source.hex_numbers;
     for (std::uint32_t index : connectivity_)
       if (index >= source.points.size())
         cursor_.fail_at(cells_line_, fmt::format("a cell refers to point {}, but there are {} points", index, source.points.size()));
@@ -547,7 +580,7 @@ class VtkReader {
 
   void take_hex(std::size_t cell, HexMeshSource& source) const {
     source.hexes.push_back(corners_of<8>(cell, "hexahedron", vtk_hexahedron));
-    source.hex_numbers.numbers.push_back(cell);
+    source.hex_numbers.numbers.push_back(cell_number(cell));
     if (!cell_labels_.empty()) source.hex_labels.push_back(cell_labels_[cell]);
   }
 
@@ -562,8 +595,11 @@ class VtkReader {
     }
     source.faces.push_back(corners);
     source.face_labels.push_back(label);
-    source.face_numbers.numbers.push_back(cell);
+    source.face_numbers.numbers.push_back(cell_number(cell));
   }
+
+  // The file's number of a cell: its GlobalElementId, else its position among all cells.
+  [[nodiscard]] std::uint64_t cell_number(std::size_t cell) const { return cell_numbers_.empty() ? cell : cell_numbers_[cell]; }
 
   TextCursor cursor_;
   ReadReport report_;
@@ -578,6 +614,8 @@ class VtkReader {
   std::vector<std::int64_t> cell_types_;
   std::vector<int> cell_labels_;
   std::vector<int> point_labels_;
+  std::vector<std::uint64_t> cell_numbers_;   // GlobalElementId, if the file has it
+  std::vector<std::uint64_t> point_numbers_;  // GlobalNodeId, if the file has it
   Attached attached_ = Attached::none;
   std::size_t attached_count_ = 0;
 };
@@ -605,7 +643,7 @@ ReadResult read_vtk(std::string_view text, const std::string& source, const Read
 }
 
 void write_vtk(std::ostream& out, const HexMesh& mesh, const WriteOptions& options) {
-  detail::write_vtk_lists(out, detail::export_vertex_lists(mesh, "legacy VTK .vtk"), options);
+  detail::write_vtk_lists(out, detail::export_vertex_lists(mesh, "legacy VTK .vtk", options), options);
 }
 
 namespace detail {
@@ -660,12 +698,31 @@ void write_vtk_lists(std::ostream& out, const HexMeshSource& lists, const WriteO
   };
   fmt::format_to(to, "CELL_TYPES {}\n", cells);
   write_ints(std::vector<int>(lists.hexes.size(), vtk_hexahedron), std::vector<int>(lists.faces.size(), vtk_quad));
+  // The file's numbers, as "int" when they fit (what every reader knows), else as 8 bytes.
+  auto write_numbers = [&](std::string_view name, const std::vector<std::uint64_t>& numbers) {
+    const detail::IntegerType type = detail::integer_type_for(numbers);
+    const bool wide = type != detail::IntegerType::int32;
+    fmt::format_to(to, "SCALARS {} {} 1\nLOOKUP_TABLE default\n", name,
+                   type == detail::IntegerType::int32 ? "int" : type == detail::IntegerType::int64 ? "long" : "unsigned_long");
+    for (const std::uint64_t number : numbers) {
+      if (binary) append_big_endian(buffer, number, wide ? 8 : 4);
+      else fmt::format_to(to, "{}\n", number);
+      flush_buffer(out, buffer, flush_threshold);
+    }
+    if (binary) buffer.push_back('\n');
+  };
   fmt::format_to(to, "CELL_DATA {}\nSCALARS label int 1\nLOOKUP_TABLE default\n", cells);
   write_ints(lists.hex_labels, lists.face_labels);
+  const std::vector<std::uint64_t> cell_numbers = detail::cell_numbers_to_write(lists);
+  if (!cell_numbers.empty()) write_numbers(detail::element_numbers_name, cell_numbers);
+  const std::vector<std::uint64_t> point_numbers = detail::point_numbers_to_write(lists);
+  if (any_nonzero(lists.point_labels) || !point_numbers.empty())
+    fmt::format_to(to, "POINT_DATA {}\n", lists.points.size());
   if (any_nonzero(lists.point_labels)) {
-    fmt::format_to(to, "POINT_DATA {}\nSCALARS label int 1\nLOOKUP_TABLE default\n", lists.points.size());
+    fmt::format_to(to, "SCALARS label int 1\nLOOKUP_TABLE default\n");
     write_ints(lists.point_labels);
   }
+  if (!point_numbers.empty()) write_numbers(detail::node_numbers_name, point_numbers);
   flush_buffer(out, buffer);
   progress.finish();
 }

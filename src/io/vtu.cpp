@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <array>
 #include <ostream>
 
 #include "vertex_lists.h"
@@ -10,7 +11,7 @@
 namespace hexdual {
 
 void write_vtu(std::ostream& out, const HexMesh& mesh, const WriteOptions& options) {
-  detail::write_vtu_lists(out, detail::export_vertex_lists(mesh, "VTU .vtu"), options);
+  detail::write_vtu_lists(out, detail::export_vertex_lists(mesh, "VTU .vtu", options), options);
 }
 
 namespace detail {
@@ -55,10 +56,18 @@ void write_vtu_lists(std::ostream& out, const HexMeshSource& lists, const WriteO
                  "  <UnstructuredGrid>\n"
                  "    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n",
                  n, m);
+  // The file's numbers (as ParaView's Exodus reader names them), when the mesh carries any.
+  constexpr std::array<const char*, 3> vtu_type_names{"Int32", "Int64", "UInt64"};
+  auto write_numbers = [&](std::string_view name, const std::vector<std::uint64_t>& numbers) {
+    if (!numbers.empty())
+      write_data_array(out, buffer, fmt::format("type=\"{}\" Name=\"{}\"", vtu_type_names[static_cast<int>(integer_type_for(numbers))], name), numbers, write_int);
+  };
   fmt::format_to(to, "      <PointData Scalars=\"label\">\n");
   write_data_array(out, buffer, "type=\"Int32\" Name=\"label\"", lists.point_labels, write_int);
+  write_numbers(node_numbers_name, point_numbers_to_write(lists));
   fmt::format_to(to, "      </PointData>\n      <CellData Scalars=\"label\">\n");
   write_data_array(out, buffer, "type=\"Int32\" Name=\"label\"", labels, write_int);
+  write_numbers(element_numbers_name, cell_numbers_to_write(lists));
   fmt::format_to(to, "      </CellData>\n      <Points>\n");
   write_data_array(out, buffer, "type=\"Float64\" NumberOfComponents=\"3\"", lists.points,
                    [](auto& it, const Vec3& p) { fmt::format_to(it, "{} {} {}", p.x(), p.y(), p.z()); });

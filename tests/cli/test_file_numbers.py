@@ -127,6 +127,28 @@ def test_abaqus_numbers_become_exodus_number_maps(hexdual, tmp_path):
     assert read_inp_by_hand(again)[:2] == (NODES, ELEMENTS)
 
 
+def test_abaqus_numbers_become_vtk_global_ids_that_meshio_reads(hexdual, tmp_path):
+    import meshio
+    source = tmp_path / "three.inp"
+    source.write_text(deck())
+    for name, extra in (("out.vtk", []), ("bin.vtk", ["--binary"]), ("out.vtu", [])):
+        out = tmp_path / name
+        hexdual("convert", source, out, *extra)
+        mesh = meshio.read(out)
+        # The arrays ParaView's Exodus reader makes of the number maps: the deck's numbers, point by point.
+        ids = [int(i) for i in mesh.point_data["GlobalNodeId"]]
+        assert sorted(ids) == sorted(NODES), name
+        for number, point in zip(ids, mesh.points):
+            assert tuple(point) == NODES[number], name
+        (hexes,) = [block.data for block in mesh.cells if block.type == "hexahedron"]
+        (elements,) = mesh.cell_data["GlobalElementId"]
+        assert {int(e): [ids[i] for i in corners] for e, corners in zip(elements, hexes)} == ELEMENTS, name
+    # And back: a .vtk that carries them gives the deck's numbers again.
+    again = tmp_path / "again.inp"
+    hexdual("convert", tmp_path / "out.vtk", again)
+    assert read_inp_by_hand(again)[:2] == (NODES, ELEMENTS)
+
+
 def test_formats_without_numbers_of_their_own_are_numbered_from_1(hexdual, tmp_path):
     source = tmp_path / "grid.mesh"
     hexdual("generate", "grid", 2, 1, 1, "-o", source)
@@ -134,6 +156,9 @@ def test_formats_without_numbers_of_their_own_are_numbered_from_1(hexdual, tmp_p
     hexdual("convert", source, out)
     nodes, elements, _ = read_inp_by_hand(out)
     assert sorted(nodes) == list(range(1, 13)) and sorted(elements) == [1, 2]
+    vtk = tmp_path / "grid.vtk"
+    hexdual("convert", source, vtk)
+    assert "Global" not in vtk.read_text()  # positions are not ids: nothing to carry
 
 
 def test_quality_per_hex_lists_the_files_element_numbers(hexdual, tmp_path):

@@ -209,6 +209,63 @@ TEST(Vtk, NoQuadLabelsNoQuadCells) {
   EXPECT_EQ(before.str().find("\n9\n"), std::string::npos);
 }
 
+// The numbers of a file that names its entities itself (an Abaqus deck, a Gmsh file) are written as
+// GlobalNodeId and GlobalElementId, as ParaView's Exodus reader names them, and read back as the file's
+// ids; labelled faces are numbered after the largest hex number. Without numbers none are written.
+TEST(Vtk, FileNumbersAreWrittenAsGlobalIdsAndReadBack) {
+  const HexMesh mesh = test::grid_with_face_labels();  // 18 points, 4 hexes, 10 labelled faces
+  WriteOptions options;
+  options.vertex_numbers = {"node", 0, {}};
+  for (std::uint64_t i = 0; i < 18; ++i) options.vertex_numbers.numbers.push_back(100 + 7 * i);
+  options.hex_numbers = {"element", 0, {9, 3, 5000000000, 12}};  // one past 2^32: written in 8 bytes
+  for (const bool binary : {false, true}) {
+    options.binary = binary;
+    std::ostringstream out;
+    write_vtk(out, mesh, options);
+    const std::string text = out.str();
+    EXPECT_NE(text.find("SCALARS GlobalElementId long 1\n"), std::string::npos);
+    EXPECT_NE(text.find("SCALARS GlobalNodeId int 1\n"), std::string::npos);
+    EXPECT_EQ(text.find("POINT_DATA"), text.rfind("POINT_DATA"));  // one section holds labels and numbers
+    if (!binary) EXPECT_NE(text.find("\n9\n3\n5000000000\n12\n5000000001\n"), std::string::npos);
+    const ReadResult back = read_vtk(text, "numbered.vtk");
+    test::expect_same_mesh(mesh, back.mesh);
+    EXPECT_TRUE(back.report.findings.empty());
+    EXPECT_TRUE(back.report.skipped.empty());
+    EXPECT_TRUE(back.report.vertex_numbers_are_ids);
+    EXPECT_TRUE(back.report.hex_numbers_are_ids);
+    EXPECT_EQ(back.report.vertex_numbers.name(17), "node 219");
+    EXPECT_EQ(back.report.hex_numbers.name(2), "element 5000000000");
+    EXPECT_EQ(back.report.hex_numbers.numbers, options.hex_numbers.numbers);
+  }
+  std::ostringstream plain;
+  write_vtk(plain, mesh);
+  EXPECT_EQ(plain.str().find("Global"), std::string::npos);
+  const ReadResult back = read_vtk(plain.str(), "plain.vtk");
+  EXPECT_FALSE(back.report.vertex_numbers_are_ids);
+  EXPECT_FALSE(back.report.hex_numbers_are_ids);
+  EXPECT_EQ(back.report.hex_numbers.name(3), "cell 3");
+}
+
+// GlobalElementId in a file written by hand, as a FIELD array: the hexes take it as their numbers (cell 1,
+// a quad, has none); a negative entry is not taken, with a warning.
+TEST(Vtk, GlobalElementIdFromAFieldArrayNamesTheHexes) {
+  std::string text = two_hexes_with_quads_vtk + "FIELD f 1\nGlobalElementId 1 8 vtktypeint64\n41 0 43 44 45 46 47 48\n";
+  const ReadResult result = read_vtk(text, "ids.vtk");
+  EXPECT_EQ(result.report.hex_numbers.name(0), "element 41");
+  EXPECT_EQ(result.report.hex_numbers.name(1), "element 43");
+  EXPECT_FALSE(result.report.vertex_numbers_are_ids);
+  EXPECT_TRUE(result.report.hex_numbers_are_ids);
+  text.replace(text.find("41 0 43"), 7, "41 0 -3");
+  const ReadResult negative = read_vtk(text, "negative.vtk");
+  EXPECT_EQ(negative.report.hex_numbers.name(1), "cell 2");
+  EXPECT_FALSE(negative.report.hex_numbers_are_ids);
+  const auto warning = std::find_if(negative.report.findings.begin(), negative.report.findings.end(),
+                                    [](const Finding& f) { return f.code == "numbers-not-taken"; });
+  ASSERT_NE(warning, negative.report.findings.end());
+  EXPECT_NE(warning->message.find("entry 2 is -3"), std::string::npos) << warning->message;
+  EXPECT_EQ(negative.report.skipped.at("vtk cell data FIELD array 'GlobalElementId'"), 1u);
+}
+
 // A BINARY file written here, not by write_vtk: float points, VTK 5.1 cells with 64-bit offsets, data after.
 TEST(Vtk, ReadsBinaryFloatPointsAnd64BitOffsets) {
   std::string text = "# vtk DataFile Version 5.1\nb\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 float\n";

@@ -66,6 +66,10 @@ struct ReadReport {
   /// file, "element 1017" for a hex from Gmsh. Valid for the mesh as read, until it is changed.
   FileNumbers vertex_numbers;
   FileNumbers hex_numbers;
+  /// Whether those numbers are the file's own ids (Abaqus numbers, Gmsh tags, Exodus ids, VTK's
+  /// GlobalNodeId and GlobalElementId) rather than positions: what a writer should keep for an edited mesh.
+  bool vertex_numbers_are_ids = false;
+  bool hex_numbers_are_ids = false;
 };
 
 struct ReadResult {
