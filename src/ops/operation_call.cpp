@@ -132,6 +132,24 @@ void for_each_combination(const std::vector<std::vector<std::uint32_t>>& candida
   }
 }
 
+// Whether the legal places all make the same mesh, so that a point naming several of them is no ambiguity:
+// the two hexes of one pillow (ap-inverse removes the pillow either way), or the same two quads in the
+// other order (an OC merges them either way; only which quad's handle survives differs).
+bool one_place(const HexMesh& mesh, std::string_view operation, const std::vector<std::vector<std::uint32_t>>& legal) {
+  const HexTopology& t = mesh.topology();
+  const std::vector<std::uint32_t>& first = legal.front();
+  return std::all_of(legal.begin() + 1, legal.end(), [&](const std::vector<std::uint32_t>& ids) {
+    if (operation == "ap-inverse") {
+      const auto a = t.hex_quads(HexHandle(first[0]));
+      const auto b = t.hex_quads(HexHandle(ids[0]));
+      const auto shared = std::count_if(a.begin(), a.end(), [&](QuadHandle q) { return std::find(b.begin(), b.end(), q) != b.end(); });
+      return shared == 5;  // the two hexes of a pillow share 5 quads
+    }
+    if (operation == "oc" || operation == "oc-inverse") return ids[0] == first[1] && ids[1] == first[0];
+    return false;
+  });
+}
+
 TopologyChange apply_patch(HexMesh& mesh, const OperationCall& call) {
   OpenCollapsePatch patch;
   for (std::size_t i = 0; i < call.arguments.size(); ++i) {
@@ -355,6 +373,7 @@ TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call) {
     return true;
   });
   if (legal.empty()) throw *first_failure;
+  if (legal.size() > 1 && one_place(mesh, call.name, legal)) legal.resize(1);  // the lowest ids
   if (legal.size() > 1) {
     std::string options;
     for (const auto& ids : legal) options += (options.empty() ? "" : "; ") + describe(ids, call);

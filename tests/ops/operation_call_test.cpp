@@ -1,10 +1,12 @@
 // Selectors of operation calls: by id, by point and by the input file's number ("hex#1017"), which
-// resolve_file_number turns into the id of the entity the file numbers so.
+// resolve_file_number turns into the id of the entity the file numbers so; and points that name several
+// legal places, which are one place only when they make the same mesh.
 #include "hexdual/ops/operation_call.h"
 
 #include <gtest/gtest.h>
 
 #include "hexdual/generate/grid.h"
+#include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/operation_error.h"
 
 namespace hexdual {
@@ -45,6 +47,54 @@ TEST(Selector, FileNumbersResolveToTheEntityTheFileNumbersSo) {
   }
   // An unresolved file number is not guessed at.
   EXPECT_THROW((void)select_entities(mesh, parse_selector("hex#5")), OperationError);
+}
+
+TopologyChange run(HexMesh& mesh, const std::string& line) { return apply_operation(mesh, parse_operation(line, 1)); }
+
+std::string point_of(const Vec3& p) { return std::to_string(p.x()) + "," + std::to_string(p.y()) + "," + std::to_string(p.z()); }
+
+// The two hexes of a pillow are on the same 8 vertices, so a point names both; either removes the pillow.
+TEST(Selector, APointNamesAPillowForApInverse) {
+  const HexMesh grid = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  HexMesh mesh = grid;
+  const TopologyChange pillow = run(mesh, "ap quad@1.5,1.5,1");
+  ASSERT_EQ(pillow.created_hexes.size(), 2u);  // operations.md: AP adds 2 hexes
+  const Vec3 centre = mesh.centroid(pillow.created_hexes[0]);
+  ASSERT_EQ(select_entities(mesh, parse_selector("hex@" + point_of(centre))).size(), 2u);
+  (void)run(mesh, "ap-inverse hex@" + point_of(centre));
+  EXPECT_EQ(mesh.topology().num_hexes(), grid.topology().num_hexes());
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, grid, 1e-9).has_value());
+}
+
+// After an OC1, the two quads of the doubled face have one centroid (with others of the collapsed region):
+// of what "oc-inverse quad@P quad@P" names, the legal places are those two quads in both orders, which
+// merge the same two quads.
+TEST(Selector, APointNamesTheDoubledQuadsForOcInverse) {
+  const HexMesh grid = make_grid({.nx = 4, .ny = 4, .nz = 4});
+  HexMesh mesh = grid;
+  (void)run(mesh, "oc quad@1.5,1.5,2 quad@1.5,2.5,2");
+  ASSERT_GE(select_entities(mesh, parse_selector("quad@1.5,1.5,2")).size(), 2u);
+  (void)run(mesh, "oc-inverse quad@1.5,1.5,2 quad@1.5,1.5,2");
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, grid, 1e-9).has_value());
+}
+
+// Places that make different meshes stay an ambiguity: the centre of the middle hex of a 3^3 grid is
+// equally near its 6 faces, all interior, and a face shrink of each is a different mesh.
+TEST(Selector, APointNamingDifferentLegalPlacesIsRefusedListingThem) {
+  HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  const HexMesh before = mesh;
+  try {
+    (void)run(mesh, "fs quad@1.5,1.5,1.5");
+    ADD_FAILURE() << "an ambiguous face shrink was applied";
+  } catch (const OperationError& error) {
+    EXPECT_EQ(error.precondition(), "unambiguous-selection");
+    const std::string what = error.what();
+    std::size_t places = 0;
+    for (std::size_t at = what.find("quad:"); at != std::string::npos; at = what.find("quad:", at + 1)) ++places;
+    EXPECT_EQ(places, 6u) << what;
+  }
+  EXPECT_EQ(mesh.topology().num_hexes(), before.topology().num_hexes());
+  EXPECT_EQ(mesh.topology().quad_capacity(), before.topology().quad_capacity());
 }
 
 }  // namespace

@@ -9,8 +9,10 @@
 //   oc-inverse QUAD QUAD   the open-collapse that undoes an OC1: the two-quad form with 3 shared edges (OC3)
 //   oc-patch QUAD... / QUAD...   the patch form: the kept group, "/", the merged group
 // Where a point names several entities equally near (the two quads on one vertex set after an atomic
-// pillow), the call takes the one on which the operation's preconditions hold; if that still leaves more
-// than one, it fails and lists them.
+// pillow), the call takes the one on which the operation's preconditions hold. Legal places that make the
+// same mesh are one place, and the lowest ids are taken: the two hexes of one pillow for ap-inverse, the
+// same two quads in either order for oc and oc-inverse. If that still leaves more than one, the call fails
+// and lists them. The patch form takes no ties: each of its points must name one quad.
 #pragma once
 
 #include <cstddef>
