@@ -55,7 +55,8 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
   command->add_option("A", *first, "the mesh to start from")->required();
   command->add_option("B", *second, "the mesh to reach (same boundary as A)")->required();
   command->add_option("--max-depth", *max_depth, "longest sequence searched (exhaustive to this depth)")
-      ->check(CLI::Range(0, 64));
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
   command->add_option("--ops", *ops, "operations to use: a comma list of ap, fs, oc, oc-patch");
   command->add_flag("--json", *json, "print the result as JSON");
   command->add_option("-o,--output", *output, "write the sequence as an `hexdual apply --script` file");

@@ -193,8 +193,11 @@ void run_flip(const FlipArguments& args, const GlobalOptions& options) {
   warn_about_lost_quad_labels(result.change, "flip " + args.from);
   if (args.smooth) say(options, smooth_report_text(smooth_mesh(mesh, result.hexes, false, args.smoothing, options)));
   save_mesh(args.output, mesh, options, keeping_file_numbers(read.report, args.input));
-  say(options, fmt::format("flipped {} into {}: {} replaced by {}; wrote {} ({})\n", args.from,
-                           bern_flip_other_side(args.from), counted(result.change.deleted_hexes.size(), "hex", "hexes"),
+  // The two sides of a 4-4 flip are one configuration: which of them the place is, only the boundary tells.
+  const bool four_four = args.from.starts_with("11") || args.from.starts_with("00");
+  const std::string what = four_four ? fmt::format("the ({},{}) configuration into its other side", args.from[0], args.from[1])
+                                     : fmt::format("{} into {}", args.from, bern_flip_other_side(args.from));
+  say(options, fmt::format("flipped {}: {} replaced by {}; wrote {} ({})\n", what, counted(result.change.deleted_hexes.size(), "hex", "hexes"),
                            result.hexes.size(), args.output, counted(mesh.topology().num_hexes(), "hex", "hexes")));
 }
 
@@ -265,7 +268,7 @@ void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
   command->add_option("IN", args->input, "input mesh");
   command->add_option("--from", args->from,
                       "the side to flip: 30 03 20 02 10 01 21 12 11a 11b 00a 00b (30 turns one hex into 7)");
-  auto* at_option = command->add_option("--at", args->at, "a hex of the configuration: hex:ID or hex@x,y,z (repeatable)");
+  auto* at_option = command->add_option("--at", args->at, "a hex of the configuration: hex:ID, hex@x,y,z or hex#N (the file's element N) (repeatable)");
   auto* output_option = command->add_option("-o,--output", args->output, "output mesh");
   auto* recipe_option = command->add_option("--recipe", args->recipe_file, "a recipe file to use instead of the built-in one");
   auto* smooth_flag = command->add_flag("--smooth", args->smooth, "after the flip, untangle and smooth around the new side");

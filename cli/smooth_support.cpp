@@ -107,7 +107,11 @@ std::string smooth_report_text(const SmoothReport& report) {
                       quality_text(report.mesh_before), report.max_edge_ratio_before, quality_text(report.mesh_after),
                       report.max_edge_ratio_after);
   if (r.outcome == SmoothOutcome::kept_input)
-    text += fmt::format("  kept the input geometry: the best result found ({}) was worse\n", quality_text(r.attempted));
+    // Six digits: the two often agree to four (0.57733 against 0.57735).
+    text += fmt::format("  kept the input geometry: the best result found (min scaled Jacobian {:.6f}, {} invalid) was "
+                        "worse than the region as given ({:.6f}, {} invalid)\n",
+                        r.attempted.min_scaled_jacobian, r.attempted.num_invalid, r.before.min_scaled_jacobian,
+                        r.before.num_invalid);
   if (r.num_stuck_hexes > 0)
     text += fmt::format("  {} hexes cannot become valid with these vertices fixed (a flat corner against the {} boundary)\n",
                         r.num_stuck_hexes, "fixed or planar");

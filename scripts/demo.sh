@@ -79,8 +79,8 @@ for side in 30 03 20 02 10 01 21 12 00a 00b 11a 11b; do
   if "$hexdual" --quiet validate "$flips/${side}_to_$to.mesh"; then valid=yes; else valid=NO; fi
   steps=$(grep -cv '^\(#\|from\|$\)' "$flips/$side.recipe")
   ops=$(grep -v '^\(#\|from\|$\)' "$flips/$side.recipe" | cut -d' ' -f1 | tr '\n' ' ')
-  before=$("$hexdual" info "$out/flip_$side.mesh" --json | grep -o '"hexes": *[0-9]*' | head -1 | grep -o '[0-9]*$')
-  after=$("$hexdual" info "$flips/${side}_to_$to.mesh" --json | grep -o '"hexes": *[0-9]*' | head -1 | grep -o '[0-9]*$')
+  before=$("$hexdual" info "$out/flip_$side.mesh" --json | grep -o '"hexes": *[0-9][0-9]*' | head -1 | grep -o '[0-9]*$')
+  after=$("$hexdual" info "$flips/${side}_to_$to.mesh" --json | grep -o '"hexes": *[0-9][0-9]*' | head -1 | grep -o '[0-9]*$')
   echo "| $side | $to | $steps: $ops| $before -> $after | $same | $valid |" >>"$report"
   "$hexdual" --quiet flip --recipe-of "$side" --steps "$flips/steps_$side"  # each state and its sheet diagrams
 done

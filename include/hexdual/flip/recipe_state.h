@@ -8,8 +8,9 @@
 //                 step first writes the originals
 // and describe() turns a step given by handles back into names, so that sequences found by a search or
 // derived by reverse_flip_recipe become recipes. Resolution is exact: when a step's names fit several
-// places on which the operation is legal, it is refused as ambiguous; the one exception is ap-inverse on
-// the two hexes of one pillow, where either names the same operation.
+// places on which the operation is legal, they count as one place (the first is taken) only when every one
+// of them gives the same mesh up to an isomorphism fixing the boundary, as the two hexes of one pillow do
+// for ap-inverse; otherwise the step is refused as ambiguous.
 #pragma once
 
 #include <string>

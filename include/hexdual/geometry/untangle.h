@@ -49,7 +49,8 @@ struct UntangleResult {
 };
 
 /// Minimises the foldover-free energy over the region's movable vertices and moves them. Frames whose
-/// points are all fixed are left out. It does not judge the result: smooth_region (smooth.h) does, and
+/// determinant no move can change are left out (all 4 points fixed; the corner and two neighbours fixed on
+/// one line; all 4 in a plane every movable one slides in; see docs/smoothing.md). It does not judge the result: smooth_region (smooth.h) does, and
 /// keeps the input when the result is worse. Never writes a non-finite position.
 UntangleResult untangle_region(HexMesh& mesh, const SmoothingRegion& region, const UntangleOptions& options = {});
 

@@ -1,6 +1,7 @@
 // Gmsh .msh 4.1 ASCII: hexahedra (element type 5) with their physical tags as labels, also in partitioned
-// files ($PartitionedEntities); vertex labels as the $NodeData view "label"; other elements and node-data
-// views are skipped and counted.
+// files ($PartitionedEntities); quads (type 3) on a surface in a physical group as labelled faces (boundary
+// conditions); vertex labels as the $NodeData view "label"; other elements and node-data views are skipped
+// and counted. Node and element tags are the file's numbers (ReadReport) and are written back when given.
 #pragma once
 
 #include <iosfwd>

@@ -1,6 +1,6 @@
 // OpenVolumeMesh .ovm ASCII: vertices, edges, faces and cells stored explicitly, so every state of the kernel
-// round-trips exactly (the lossless format). Vertex and hex labels are written as the properties
-// `VProp int "label"` and `CProp int "label"` (when not all 0) and read back; '#' comment lines and other
+// round-trips exactly (the lossless format). Vertex, quad and hex labels are written as the properties
+// `VProp int "label"`, `FProp int "label"` and `CProp int "label"` (when not all 0) and read back; '#' comment lines and other
 // properties are read past, the properties reported as skipped.
 #pragma once
 

@@ -1,4 +1,9 @@
-// Legacy VTK .vtk, ASCII and BINARY UNSTRUCTURED_GRID: hexes are cell type 12; other cells are skipped and counted.
+// Legacy VTK .vtk, ASCII and BINARY UNSTRUCTURED_GRID: hexes are cell type 12, and quad cells (type 9) with a
+// label are labelled faces (boundary conditions); other cells are skipped and counted. Labels come from the
+// first label-like point or cell array ("label", "material", "gmsh:physical", ...; written as "label").
+// The file's node and element numbers are the arrays GlobalNodeId and GlobalElementId (ParaView's names for
+// Exodus number maps): read as the numbers of the points and cells, and written when the mesh carries
+// numbers (WriteOptions); without them points and cells are numbered by position from 0.
 #pragma once
 
 #include <iosfwd>

@@ -1,5 +1,6 @@
-// VTU (VTK XML UnstructuredGrid) writer for ParaView: points, hexes (type 12), and the vertex and hex
-// labels as point and cell data. Write only.
+// VTU (VTK XML UnstructuredGrid) writer for ParaView: points, hexes (type 12), labelled faces as quad cells
+// (type 9) after the hexes, the vertex, hex and face labels as point and cell data "label", and the file's
+// numbers, when the mesh carries them (WriteOptions), as GlobalNodeId and GlobalElementId. Write only.
 #pragma once
 
 #include <iosfwd>

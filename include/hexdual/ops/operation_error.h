@@ -1,7 +1,7 @@
 // OperationError: a dual operation's precondition failed. The mesh is unchanged when it is thrown.
 //
 // what() reads "OPERATION: PRECONDITION: message naming the entities", e.g.
-// "face-shrink: quad-not-interior: quad 12 is on the boundary (one hex)".
+// "face-shrink: quad-interior: quad 12 is not between two hexes" (the precondition as it must hold).
 #pragma once
 
 #include <stdexcept>
