@@ -18,8 +18,15 @@ namespace {
 
 std::vector<OperationCall> gather_calls(const std::vector<std::string>& ops, const std::string& script) {
   std::vector<OperationCall> calls;
+  for (const std::string& op : ops) {
+    try {
+      calls.push_back(parse_operation(op));
+    } catch (const std::invalid_argument& error) {
+      const std::string shown = op.size() > 60 ? op.substr(0, 60) + "..." : op;
+      throw CliError(exit_bad_input, fmt::format("--op '{}': {}", shown, error.what()));
+    }
+  }
   try {
-    for (const std::string& op : ops) calls.push_back(parse_operation(op));
     if (!script.empty()) {
       if (std::filesystem::is_directory(script)) throw CliError(exit_bad_input, script + ": is a folder, not a script");
       std::ifstream in(script, std::ios::binary);
@@ -31,7 +38,7 @@ std::vector<OperationCall> gather_calls(const std::vector<std::string>& ops, con
       for (OperationCall& call : lines) calls.push_back(std::move(call));
     }
   } catch (const std::invalid_argument& error) {
-    throw CliError(exit_bad_input, located_error(script.empty() ? std::string("--op") : script, error));
+    throw CliError(exit_bad_input, located_error(script, error));
   }
   if (calls.empty()) throw CliError(exit_bad_input, "apply: give at least one --op or a --script");
   return calls;

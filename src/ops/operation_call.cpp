@@ -1,6 +1,7 @@
 #include "hexdual/ops/operation_call.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <functional>
@@ -31,11 +32,17 @@ std::string_view kind_name(EntityKind kind) {
   return "?";
 }
 
+// `text` in quotes, cut to 60 characters: an error names what it is about without echoing a huge token.
+std::string quoted(std::string_view text) {
+  constexpr std::size_t shown = 60;
+  return "'" + std::string(text.substr(0, shown)) + (text.size() > shown ? "...'" : "'");
+}
+
 double parse_number(std::string_view text, std::string_view whole) {
   double value = 0.0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
-    throw std::invalid_argument("'" + std::string(whole) + "': '" + std::string(text) + "' is not a number");
+    throw std::invalid_argument(quoted(whole) + ": " + quoted(text) + " is not a number");
   return value;
 }
 
@@ -156,7 +163,7 @@ TopologyChange apply_patch(HexMesh& mesh, const OperationCall& call) {
     const std::vector<std::uint32_t> ids = select_entities(mesh, call.arguments[i]);
     if (ids.size() != 1)
       throw OperationError("open-collapse", "unambiguous-selection",
-                           "'" + call.arguments[i].text + "' names " + std::to_string(ids.size()) + " quads");
+                           quoted(call.arguments[i].text) + " names " + std::to_string(ids.size()) + " quads");
     (i < call.kept_count ? patch.kept : patch.merged).push_back(QuadHandle(ids[0]));
   }
   return open_collapse_patch(mesh, patch);
@@ -168,7 +175,7 @@ T whole_number(std::string_view digits, std::string_view text, const char* what)
   T value = 0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (error != std::errc() || end != digits.data() + digits.size() || digits.empty())
-    throw std::invalid_argument("'" + std::string(text) + "': '" + std::string(digits) + "' is not " + what);
+    throw std::invalid_argument(quoted(text) + ": " + quoted(digits) + " is not " + what);
   return value;
 }
 
@@ -179,7 +186,7 @@ EntitySelector parse_selector(std::string_view text) {
   selector.text = std::string(text);
   const std::size_t mark = text.find_first_of(":@#");
   if (mark == std::string_view::npos)
-    throw std::invalid_argument("'" + std::string(text) + "': name an entity as KIND:ID, KIND@X,Y,Z or KIND#NUMBER");
+    throw std::invalid_argument(quoted(text) + ": name an entity as KIND:ID, KIND@X,Y,Z or KIND#NUMBER");
   const std::string_view kind = text.substr(0, mark);
   bool known = false;
   for (const KindName& k : kind_names)
@@ -188,11 +195,11 @@ EntitySelector parse_selector(std::string_view text) {
       known = true;
     }
   if (!known)
-    throw std::invalid_argument("'" + std::string(text) + "': the kind must be vertex, edge, quad or hex");
+    throw std::invalid_argument(quoted(text) + ": the kind must be vertex, edge, quad or hex");
   const std::string_view rest = text.substr(mark + 1);
   if (text[mark] == '#') {
     if (selector.kind != EntityKind::vertex && selector.kind != EntityKind::hex)
-      throw std::invalid_argument("'" + std::string(text) + "': files number vertices and hexes only (vertex#N, hex#N)");
+      throw std::invalid_argument(quoted(text) + ": files number vertices and hexes only (vertex#N, hex#N)");
     selector.file_number = whole_number<std::uint64_t>(rest, text, "a number");
     return selector;
   }
@@ -202,7 +209,7 @@ EntitySelector parse_selector(std::string_view text) {
   }
   const std::vector<std::string_view> parts = split(rest, ',');
   if (parts.size() != 3)
-    throw std::invalid_argument("'" + std::string(text) + "': a point needs three coordinates X,Y,Z");
+    throw std::invalid_argument(quoted(text) + ": a point needs three coordinates X,Y,Z");
   for (int i = 0; i < 3; ++i) selector.point[i] = parse_number(parts[i], text);
   return selector;
 }
@@ -232,7 +239,7 @@ OperationCall parse_operation(std::string_view text, std::size_t line) {
       }
       call.arguments.push_back(parse_selector(tokens[i]));
       if (call.arguments.back().kind != EntityKind::quad)
-        throw std::invalid_argument("oc-patch: '" + std::string(tokens[i]) + "' is not a quad");
+        throw std::invalid_argument("oc-patch: " + quoted(tokens[i]) + " is not a quad");
     }
     if (!after_slash || call.kept_count == 0 || call.kept_count == call.arguments.size())
       throw std::invalid_argument("oc-patch: give the kept quads, '/', then the merged quads");
@@ -242,7 +249,7 @@ OperationCall parse_operation(std::string_view text, std::size_t line) {
   if (spec == nullptr) {
     std::string known;
     for (const std::string& n : operation_names()) known += (known.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("unknown operation '" + call.name + "' (known: " + known + ")");
+    throw std::invalid_argument("unknown operation " + quoted(call.name) + " (known: " + known + ")");
   }
   if (tokens.size() - 1 != spec->kinds.size())
     throw std::invalid_argument(call.name + " takes " + std::to_string(spec->kinds.size()) + " entities, not " +
@@ -250,11 +257,23 @@ OperationCall parse_operation(std::string_view text, std::size_t line) {
   for (std::size_t i = 1; i < tokens.size(); ++i) {
     call.arguments.push_back(parse_selector(tokens[i]));
     if (call.arguments.back().kind != spec->kinds[i - 1])
-      throw std::invalid_argument(call.name + ": '" + std::string(tokens[i]) + "' must be a " +
+      throw std::invalid_argument(call.name + ": " + quoted(tokens[i]) + " must be a " +
                                   std::string(kind_name(spec->kinds[i - 1])));
   }
   return call;
 }
+
+namespace {
+
+// Where a line's comment starts: a '#' at the start or after a blank (inside a word it names a file number,
+// "hex#1017"); the line's length when there is none.
+std::size_t comment_start(std::string_view row) {
+  for (std::size_t i = 0; i < row.size(); ++i)
+    if (row[i] == '#' && (i == 0 || std::isspace(static_cast<unsigned char>(row[i - 1])))) return i;
+  return row.size();
+}
+
+}  // namespace
 
 std::vector<OperationCall> parse_script(std::string_view text) {
   if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // a UTF-8 byte order mark, as some editors write
@@ -262,8 +281,7 @@ std::vector<OperationCall> parse_script(std::string_view text) {
   std::size_t line = 0;
   for (std::string_view row : split(text, '\n')) {
     ++line;
-    const std::size_t comment = row.find('#');
-    if (comment != std::string_view::npos) row = row.substr(0, comment);
+    row = row.substr(0, comment_start(row));
     if (words(row).empty()) continue;
     try {
       calls.push_back(parse_operation(row, line));
@@ -289,12 +307,12 @@ EntitySelector resolve_file_number(const HexMesh& mesh, const EntitySelector& se
   const std::string noun = numbers.noun.empty() ? std::string(kind_name(selector.kind)) : numbers.noun;
   const std::string named = noun + " " + std::to_string(*selector.file_number);
   if (found.empty())
-    throw OperationError("select", "entity-exists", "'" + selector.text + "': the mesh has no " + named + " of the input file");
+    throw OperationError("select", "entity-exists", quoted(selector.text) + ": the mesh has no " + named + " of the input file");
   if (found.size() > 1) {
     std::string ids;
     for (std::size_t k = 0; k < found.size() && k < 8; ++k) ids += (k ? ", " : "") + std::to_string(found[k]);
     throw OperationError("select", "unambiguous-selection",
-                         "'" + selector.text + "': the input file numbers " + std::to_string(found.size()) + " " +
+                         quoted(selector.text) + ": the input file numbers " + std::to_string(found.size()) + " " +
                              (vertex ? "vertices " : "hexes ") + named + " (ids " + ids + ")");
   }
   EntitySelector resolved = selector;
@@ -316,12 +334,12 @@ std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySele
   };
   if (selector.id) {
     if (!alive(*selector.id))
-      throw OperationError("select", "entity-exists", "'" + selector.text + "' does not exist");
+      throw OperationError("select", "entity-exists", quoted(selector.text) + " does not exist");
     return {*selector.id};
   }
   if (selector.file_number)
     throw OperationError("select", "entity-exists",
-                         "'" + selector.text + "' names an entity by the input file's number, which is not known here");
+                         quoted(selector.text) + " names an entity by the input file's number, which is not known here");
   auto centroid = [&](std::uint32_t i) -> Vec3 {
     switch (selector.kind) {
       case EntityKind::vertex: return mesh.position(VertexHandle(i));
@@ -344,7 +362,7 @@ std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySele
     distances.emplace_back(d, i);
   }
   if (distances.empty())
-    throw OperationError("select", "entity-exists", "'" + selector.text + "': the mesh has no such entities");
+    throw OperationError("select", "entity-exists", quoted(selector.text) + ": the mesh has no such entities");
   // Equally near: within a relative 1e-9 of the nearest (the two quads of a pillow have equal centroids).
   const double tolerance = 1e-9 * std::max(1.0, best + selector.point.norm());
   std::vector<std::uint32_t> nearest;
@@ -356,7 +374,7 @@ std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySele
 TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call) {
   if (call.name == "oc-patch") return apply_patch(mesh, call);
   const OperationSpec* spec = find_spec(call.name);
-  if (spec == nullptr) throw OperationError(call.name, "known-operation", "unknown operation '" + call.name + "'");
+  if (spec == nullptr) throw OperationError(call.name, "known-operation", "unknown operation " + quoted(call.name));
   std::vector<std::vector<std::uint32_t>> candidates;
   for (const EntitySelector& selector : call.arguments) candidates.push_back(select_entities(mesh, selector));
   std::vector<std::vector<std::uint32_t>> legal;
@@ -378,7 +396,7 @@ TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call) {
     std::string options;
     for (const auto& ids : legal) options += (options.empty() ? "" : "; ") + describe(ids, call);
     throw OperationError(call.name, "unambiguous-selection",
-                         "'" + call.text + "' names more than one legal place: " + options);
+                         quoted(call.text) + " names more than one legal place: " + options);
   }
   return all_or_nothing(mesh, [&] { return spec->apply(mesh, legal.front()); });
 }

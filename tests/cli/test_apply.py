@@ -140,3 +140,30 @@ def test_a_script_saved_with_a_byte_order_mark_runs(hexdual, tmp_path):
     script.write_bytes(b"\xef\xbb\xbfap quad:0\n")
     hexdual("apply", grid, "-o", out, "--script", script)
     assert hexdual.json("info", out, "--json")["hexes"] == 4
+
+
+def test_a_script_names_hexes_by_the_files_numbers(hexdual, tmp_path):
+    # '#' starts a comment only at the start of a line or after a blank: hex#N inside a call is a selector.
+    # Element 1 of the deck is hex 0, and no pillow: the call parses and then fails its precondition there.
+    deck = tmp_path / "g.inp"
+    hexdual("generate", "grid", 2, 2, 2, "-o", deck)
+    script = tmp_path / "s.txt"
+    script.write_text("# undo a pillow\nap-inverse hex#1  # element 1\n")
+    result = hexdual("apply", deck, "-o", tmp_path / "o.inp", "--script", script, check=False)
+    assert result.returncode == 1, result.stderr
+    assert f"{script}:2: ap-inverse hex#1: atomic-pillow-inverse: pillow-hex: hex 0 " in result.stderr, result.stderr
+
+
+def test_a_bad_op_is_named_as_the_op_even_with_a_script(hexdual, tmp_path):
+    grid = tmp_path / "two.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    script = tmp_path / "s.txt"
+    script.write_text("ap quad:0\n")
+    result = hexdual("apply", grid, "-o", tmp_path / "o.ovm", "--script", script, "--op", "zz quad:1", check=False)
+    assert result.returncode == 2 and result.stderr.startswith("hexdual: --op 'zz quad:1': unknown operation"), result.stderr
+    # A huge token is not echoed whole.
+    result = hexdual("apply", grid, "-o", tmp_path / "o.ovm", "--op", "fs quad:" + "9" * 100000, check=False)
+    assert result.returncode == 2 and len(result.stderr) < 500, len(result.stderr)
+    script.write_text("a" * 100000 + "\n")
+    result = hexdual("apply", grid, "-o", tmp_path / "o.ovm", "--script", script, check=False)
+    assert result.returncode == 2 and len(result.stderr) < 500, len(result.stderr)

@@ -49,6 +49,16 @@ TEST(Selector, FileNumbersResolveToTheEntityTheFileNumbersSo) {
   EXPECT_THROW((void)select_entities(mesh, parse_selector("hex#5")), OperationError);
 }
 
+// A comment starts at a '#' at the start of a line or after a blank; inside a word it names a file number.
+TEST(Selector, ScriptsTellFileNumbersFromComments) {
+  const std::vector<OperationCall> calls = parse_script("# a comment\nap-inverse hex#12 # pillow\n  #\nfs quad:3\t# x\n");
+  ASSERT_EQ(calls.size(), 2u);
+  EXPECT_EQ(calls[0].line, 2u);
+  EXPECT_EQ(calls[0].arguments[0].file_number, 12u);
+  EXPECT_EQ(calls[1].line, 4u);
+  EXPECT_THROW((void)parse_script("fs quad:3#x\n"), ScriptError);  // "quad:3#x" holds no comment
+}
+
 TopologyChange run(HexMesh& mesh, const std::string& line) { return apply_operation(mesh, parse_operation(line, 1)); }
 
 std::string point_of(const Vec3& p) { return std::to_string(p.x()) + "," + std::to_string(p.y()) + "," + std::to_string(p.z()); }

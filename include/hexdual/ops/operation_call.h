@@ -64,7 +64,8 @@ class ScriptError : public std::invalid_argument {
 [[nodiscard]] EntitySelector parse_selector(std::string_view text);
 /// Parses one call, e.g. "fs quad@0.5,0.5,1"; throws std::invalid_argument.
 [[nodiscard]] OperationCall parse_operation(std::string_view text, std::size_t line = 0);
-/// Parses a script: one call a line; blank lines and text after '#' are ignored. Throws ScriptError for
+/// Parses a script: one call a line; blank lines and comments are ignored. A comment starts at a '#' at the
+/// start of a line or after a blank, so that "hex#1017" in a call is a selector. Throws ScriptError for
 /// the first bad line.
 [[nodiscard]] std::vector<OperationCall> parse_script(std::string_view text);
 /// The names parse_operation accepts.
