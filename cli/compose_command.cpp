@@ -7,6 +7,7 @@
 
 #include "cli_support.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
+#include "hexdual/search/canonical_form.h"
 #include "hexdual/search/composition_search.h"
 
 namespace hexdual::cli {
@@ -72,6 +73,16 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
     search.max_states = *max_states;
     const ReadResult a = load_mesh(*first, options);
     const ReadResult b = load_mesh(*second, options);
+    // The search compares states by a canonical form, which needs every vertex, edge and quad on a hex.
+    for (const auto& [path, read] : {std::pair{first, &a}, std::pair{second, &b}}) {
+      try {
+        (void)canonical_form(read->mesh.topology());
+      } catch (const std::invalid_argument& error) {
+        std::string what = error.what();
+        if (const auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
+        throw CliError(exit_failed, fmt::format("{}: compose needs every vertex, edge and quad on a hex: {}", *path, what));
+      }
+    }
     if (!pair_boundary_vertices(a.mesh, b.mesh, search.tolerance))
       throw CliError(exit_failed, fmt::format("{} and {} do not have the same boundary (their boundary vertices do "
                                               "not pair one to one by position)",

@@ -256,8 +256,7 @@ class AbaqusReader {
     while (keyword) keyword = read_keyword(*keyword);
     if (nodes_.empty() && element_numbers_.empty()) fail(0, "no *NODE or *ELEMENT data: not an Abaqus input file with a mesh");
     if (hex_nodes_.empty() && !element_numbers_.empty())
-      warn("abaqus-no-bricks", fmt::format("none of the file's {} elements is an 8-node brick: the mesh has no hexes",
-                                           element_numbers_.size()));
+      fail(0, fmt::format("none of the file's {} elements is an 8-node brick: not a hex mesh", element_numbers_.size()));
     if (options_.progress) options_.progress(1.0);
     return finish();
   }
@@ -757,7 +756,7 @@ class AbaqusReader {
     source.point_numbers = {"node", 0, std::move(nodes_)};
     source.hex_numbers = {"element", 0, std::move(hex_numbers_)};
     source.face_numbers.noun = "element";
-    ReadResult result = detail::build_read_result(std::move(source), std::move(report_));
+    ReadResult result = detail::build_read_result(std::move(source), std::move(report_), sources_.front());
     name_labels(result, sources, element_labels, node_sources, node_labels);
     return result;
   }

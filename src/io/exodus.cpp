@@ -707,7 +707,7 @@ class ExodusReader {
     open_ = false;
     report_.format = "exodus";
     report_.vertex_numbers_are_ids = report_.hex_numbers_are_ids = true;
-    return detail::build_read_result(std::move(mesh_), std::move(report_));
+    return detail::build_read_result(std::move(mesh_), std::move(report_), source_);
   }
 
   std::string_view bytes_;

@@ -365,7 +365,7 @@ class GmshReader {
   ReadResult finish() {
     report_.format = "gmsh";
     report_.vertex_numbers_are_ids = report_.hex_numbers_are_ids = true;
-    return detail::build_read_result(std::move(source_), std::move(report_));
+    return detail::build_read_result(std::move(source_), std::move(report_), cursor_.source());
   }
 
   TextCursor cursor_;

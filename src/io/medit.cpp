@@ -98,7 +98,7 @@ class MeditReader {
     name_entities();
     cursor_.finish_progress();
     report_.format = "medit";
-    return detail::build_read_result(std::move(source_), std::move(report_));
+    return detail::build_read_result(std::move(source_), std::move(report_), cursor_.source());
   }
 
  private:

@@ -56,6 +56,12 @@ const char* format_name(MeshFormat format) {
 std::string read_whole_file(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path))
     throw std::runtime_error(fmt::format("'{}' is a folder, not a mesh file", path.string()));
+  // A device (/dev/zero, a terminal) never ends or is no file; a pipe is read to its end.
+  std::error_code status_error;
+  const std::filesystem::file_status status = std::filesystem::status(path, status_error);
+  if (!status_error && (std::filesystem::is_character_file(status) || std::filesystem::is_block_file(status) ||
+                        std::filesystem::is_socket(status)))
+    throw std::runtime_error(fmt::format("'{}' is a device, not a mesh file", path.string()));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(fmt::format("cannot open '{}' for reading", path.string()));
   std::string text;
@@ -357,7 +363,18 @@ std::vector<std::uint64_t> cell_numbers_to_write(const HexMeshSource& lists) {
   return numbers;
 }
 
-ReadResult build_read_result(HexMeshSource&& source, ReadReport report) {
+ReadResult build_read_result(HexMeshSource&& source, ReadReport report, const std::string& file) {
+  if (source.hexes.empty() && !source.points.empty()) {  // an empty file is an empty mesh; this is no hex mesh
+    std::string skipped;
+    for (const auto& [what, count] : report.skipped) skipped += fmt::format("{}{} x {}", skipped.empty() ? "" : ", ", count, what);
+    throw ParseError(file, 0, fmt::format("the file has {} points but no hexahedron: not a hex mesh{}", source.points.size(),
+                                          skipped.empty() ? "" : " (read past: " + skipped + ")"));
+  }
+  for (std::size_t i = 0; i < source.points.size(); ++i)
+    if (!source.points[i].allFinite())
+      throw ParseError(file, 0, fmt::format("{} has a coordinate that is not finite ({}, {}, {})",
+                                            source.point_numbers.covers(i) ? source.point_numbers.name(i) : "point " + std::to_string(i),
+                                            source.points[i].x(), source.points[i].y(), source.points[i].z()));
   BuildResult built = build_hex_mesh(std::move(source));
   report.findings.insert(report.findings.end(), std::make_move_iterator(built.findings.begin()),
                          std::make_move_iterator(built.findings.end()));

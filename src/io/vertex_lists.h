@@ -46,7 +46,10 @@ enum class IntegerType { int32, int64, uint64 };
 }
 
 /// Builds the mesh from what a reader parsed (its points are moved); corner indices must already be checked.
-[[nodiscard]] ReadResult build_read_result(HexMeshSource&& source, ReadReport report);
+/// Throws ParseError naming `file` when the file has points but no hexahedron (a mesh of other cells is no
+/// hex mesh: what was read past is named; a file with neither is an empty mesh) or a point that is not finite (Exodus stores raw doubles,
+/// an Abaqus instance's placement can overflow).
+[[nodiscard]] ReadResult build_read_result(HexMeshSource&& source, ReadReport report, const std::string& file);
 
 void write_medit_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);
 void write_vtk_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options);

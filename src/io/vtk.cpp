@@ -564,7 +564,7 @@ class VtkReader {
     }
     source.point_labels = std::move(point_labels_);
     report_.format = "vtk";
-    return detail::build_read_result(std::move(source), std::move(report_));
+    return detail::build_read_result(std::move(source), std::move(report_), cursor_.source());
   }
 
   // The corners of a cell that must have `count` of them, else the file is broken.

@@ -293,3 +293,28 @@ def test_quiet_goes_before_or_after_the_command_and_validate_answers_by_exit_cod
     result = hexdual("validate", "-q", invalid, check=False)
     assert result.returncode == 1 and result.stdout == ""
     assert hexdual("validate", invalid, check=False).stdout != ""
+
+
+def test_a_device_is_refused_and_a_mesh_of_other_cells_is_no_hex_mesh(hexdual, tmp_path):
+    zero = tmp_path / "zero.mesh"
+    zero.symlink_to("/dev/zero")
+    result = hexdual("info", zero, check=False)
+    assert result.returncode == 2 and "is a device, not a mesh file" in result.stderr, result.stderr
+    tets = tmp_path / "tets.vtk"
+    tets.write_text("# vtk DataFile Version 3.0\ntets\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 5 double\n"
+                    "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\nCELLS 2 10\n4 0 1 2 3\n4 1 2 3 4\nCELL_TYPES 2\n10\n10\n")
+    out = tmp_path / "out.vtk"
+    result = hexdual("convert", tets, out, check=False)
+    assert result.returncode == 2 and "no hexahedron: not a hex mesh" in result.stderr, result.stderr
+    assert not out.exists()
+
+
+def test_compose_refuses_a_mesh_with_a_vertex_on_no_hex(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    text = grid.read_text().replace("Vertices\n12", "Vertices\n13").replace("\nHexahedra", "\n9 9 9 0\nHexahedra", 1)
+    extra = tmp_path / "extra.mesh"
+    extra.write_text(text)
+    result = hexdual("compose", extra, extra, check=False)
+    assert result.returncode == 1, result.stderr
+    assert f"{extra}: compose needs every vertex, edge and quad on a hex: vertex 12 lies on no hex" in result.stderr

@@ -473,11 +473,10 @@ TEST(Abaqus, OtherElementsAreOneLineAndOddInputIsNamed) {
   EXPECT_EQ(beams.report.skipped.at("abaqus element type B31"), 2u);
   const ReadResult marked = read_abaqus("\xEF\xBB\xBF" + replace_line(cube, 2, "+1, 0, 0, 0"), "bom.inp");
   EXPECT_EQ(marked.mesh.topology().num_hexes(), 1u);
-  const ReadResult tets = read_abaqus(unit_cube_nodes + "*ELEMENT, TYPE=C3D4\n1, 1, 2, 3, 5\n", "tets.inp");
-  EXPECT_TRUE(has_finding(tets, "abaqus-no-bricks"));
   const auto read = [](const std::string& text, const std::string& source, const ReadOptions& options) {
     return read_abaqus(text, source, options);
   };
+  expect_parse_error(read, unit_cube_nodes + "*ELEMENT, TYPE=C3D4\n1, 1, 2, 3, 5\n", 0, "none of the file's 1 elements is an 8-node brick: not a hex mesh");
   expect_parse_error(read, cube + "*SURFACE, NAME=S\n1, S7\n", 13, "S7 is no side");
   expect_parse_error(read, cube + "*SURFACE, NAME=S\n, S1\n", 13, "names an element or an element set first");
   // A quad element that is no face of a brick: its label is dropped, and so is its name.
@@ -490,6 +489,11 @@ TEST(Abaqus, OtherElementsAreOneLineAndOddInputIsNamed) {
   std::string rotated_first = cae_model;
   rotated_first.replace(rotated_first.find("          10.,           0.,           0.\n"), 42, "");
   expect_parse_error(read, rotated_first, 25, "a translation (3 numbers) and a rotation (7 numbers)");
+  // Finite in the file, infinite once the instance is placed.
+  std::string overflow = cae_model;
+  overflow.replace(overflow.find("          10.,           0.,           0.\n"), 42, "1.7e308, 0, 0\n");
+  overflow.replace(overflow.find("      2,           1.,"), 22, "      2,      1.7e308,");
+  expect_parse_error(read, overflow, 0, "node 2 has a coordinate that is not finite");
   std::string mesh_in_instance = cae_model;
   mesh_in_instance.replace(mesh_in_instance.find("*End Instance"), 13, "*Node\n9, 0, 0, 0\n*End Instance");
   expect_parse_error(read, mesh_in_instance, 27, "*NODE inside *INSTANCE");

@@ -569,6 +569,27 @@ TEST(Exodus, WritesAndReadsAnEmptyMesh) {
   fs::remove_all(folder);
 }
 
+// Exodus stores raw doubles: a NaN or an infinity among the coordinates is refused as the text readers
+// refuse them, naming the node, not passed on to writers that cannot hold it.
+TEST(Exodus, ANonFiniteCoordinateIsRefused) {
+  const fs::path folder = scratch_folder("nan");
+  write_mesh(folder / "cube.exo", test::unit_cube());
+  const std::string good = test::file_text(folder / "cube.exo");
+  const std::string one("\x3f\xf0\0\0\0\0\0\0", 8);  // 1.0 as the big-endian double netCDF stores
+  ASSERT_NE(good.find(one), std::string::npos);
+  for (const char* bad : {"\x7f\xf8\0\0\0\0\0\0", "\x7f\xf0\0\0\0\0\0\0"}) {  // NaN, +inf
+    std::string text = good;
+    text.replace(text.find(one), 8, std::string(bad, 8));
+    try {
+      (void)read_exodus(text, "nan.exo");
+      ADD_FAILURE() << "a non-finite coordinate was read";
+    } catch (const ParseError& error) {
+      EXPECT_NE(std::string(error.what()).find("has a coordinate that is not finite"), std::string::npos) << error.what();
+    }
+  }
+  fs::remove_all(folder);
+}
+
 TEST(Exodus, AnAtomicPillowIsRefusedBeforeAnyFileIsMade) {
   const fs::path folder = scratch_folder("pillow");
   const test::PillowState s = test::pillow_state();

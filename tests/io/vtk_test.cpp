@@ -419,6 +419,17 @@ TEST(Vtk, BadInputNamesTheLine) {
                      6, "more than the rest");
 }
 
+// A mesh of other cells is no hex mesh: refused, naming what was read past. A file with no points and no
+// cells is an empty mesh.
+TEST(Vtk, AFileWithoutHexahedraIsNoHexMesh) {
+  const std::string tets =
+      "# vtk DataFile Version 3.0\ntets\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 5 double\n"
+      "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\nCELLS 2 10\n4 0 1 2 3\n4 1 2 3 4\nCELL_TYPES 2\n10\n10\n";
+  expect_parse_error(read_vtk, tets, 0, "the file has 5 points but no hexahedron: not a hex mesh (read past: 2 x vtk cell type 10 (tetra))");
+  const ReadResult empty = read_vtk("# vtk DataFile Version 3.0\ne\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 0 double\n", "e.vtk");
+  EXPECT_EQ(empty.mesh.topology().num_vertices(), 0u);
+}
+
 TEST(Vtk, BinaryNanIsRefused) {
   std::string text = "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 1 double\n";
   for (int i = 0; i < 3; ++i) text += std::string("\x7f\xf8\0\0\0\0\0\0", 8);
