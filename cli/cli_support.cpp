@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "isolated_read.h"
+#include "hexdual/geometry/smooth.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
 
@@ -130,6 +131,20 @@ void warn_about_read_findings(const std::filesystem::path& path, const ReadResul
   if (count > shown)
     fmt::print(stderr, "hexdual: warning: {}: and {} more such findings (hexdual validate lists them all)\n",
                path.string(), count - shown);
+  // What the mesh does not hold (other cells, data arrays, sections) is lost to what is written from it.
+  std::string skipped;
+  for (const auto& [what, times] : read.report.skipped) skipped += fmt::format("{}{} x {}", skipped.empty() ? "" : ", ", times, what);
+  if (!skipped.empty()) fmt::print(stderr, "hexdual: warning: {}: read past: {}\n", path.string(), skipped);
+}
+
+void warn_if_hexes_are_invalid(const HexMesh& mesh, const std::filesystem::path& output) {
+  const std::vector<HexHandle> hexes(mesh.topology().hexes().begin(), mesh.topology().hexes().end());
+  const RegionQuality quality = region_quality(mesh, hexes);
+  if (quality.num_invalid == 0) return;
+  fmt::print(stderr, "hexdual: warning: {}: {} of its {} hexes {} inverted or degenerate (min scaled Jacobian {:.4f}); "
+                     "--smooth or `hexdual smooth` untangles what it can\n",
+             output.string(), quality.num_invalid, quality.num_hexes, quality.num_invalid == 1 ? "is" : "are",
+             quality.min_scaled_jacobian);
 }
 
 void warn_about_lost_quad_labels(const TopologyChange& change, const std::string& where) {

@@ -76,7 +76,8 @@ void warn_if_point_is_far(const HexMesh& mesh, const EntitySelector& selector, c
 
 /// Prints on stderr, as "hexdual: warning: FILE: ...", the first few findings of severity warning or error
 /// that reading `path` produced (e.g. a hex left out for a repeated corner), so that commands which go on
-/// with the mesh do not lose them silently; info and validate report them themselves.
+/// with the mesh do not lose them silently, and what the reader read past (other cells, data arrays); info
+/// and validate report them themselves.
 void warn_about_read_findings(const std::filesystem::path& path, const ReadResult& read);
 /// Checks, before any work is done, that a mesh can be written to `path`: a name with a known extension of a
 /// writable format, not a folder, in a folder that exists. Throws CliError(exit_bad_input) naming `option`.
@@ -90,6 +91,9 @@ void warn_about_lost_quad_labels(const TopologyChange& change, const std::string
 /// Numbers that are positions are not kept: such meshes are written numbered 1, 2, ... as before.
 /// Numbers that repeat cannot be kept: that is warned about on stderr, naming `input`.
 [[nodiscard]] WriteOptions keeping_file_numbers(const ReadReport& read, const std::filesystem::path& input);
+/// Warns on stderr, even with --quiet, when hexes of a mesh an edit wrote to `output` are inverted or
+/// degenerate (scaled Jacobian <= 0): the topology is what was asked for, but analysis will refuse it.
+void warn_if_hexes_are_invalid(const HexMesh& mesh, const std::filesystem::path& output);
 /// Writes a mesh; a refused state is CliError(exit_failed), an I/O error CliError(exit_bad_input).
 void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const GlobalOptions& options,
                const WriteOptions& write_options = {});

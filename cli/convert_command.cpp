@@ -26,8 +26,6 @@ void add_convert_command(CLI::App& app, const GlobalOptions& options, int& exit_
     write_options.binary = *binary;
     save_mesh(*output, read.mesh, options, write_options);
     say(options, named_labels_text(read.report));
-    for (const auto& [what, count] : read.report.skipped)
-      say(options, fmt::format("skipped {} x {}\n", count, what));
     say(options, fmt::format("wrote {} ({} vertices, {})\n", *output, read.mesh.topology().num_vertices(),
                              counted(read.mesh.topology().num_hexes(), "hex", "hexes")));
     exit_code = exit_ok;

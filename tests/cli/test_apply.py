@@ -102,9 +102,12 @@ def test_a_face_shrink_without_a_valid_geometry_is_warned_about_and_still_runs(h
     # inner quad, at the same centroid, has 3 (H', K' and a ring hex): shrinking it leaves two hexes sharing
     # both faces at an edge.
     first = hexdual("apply", grid, "-o", out, "--op", "fs quad@2,1.5,1.5")
-    assert "warning" not in first.stderr
+    assert "--op" not in first.stderr
+    # Unsmoothed, the ring hexes are flat (the inner quad is placed in F's plane): said about the output.
+    assert f"warning: {out}: 4 of its 40 hexes are inverted or degenerate" in first.stderr, first.stderr
+    assert "--smooth" in first.stderr
     second = hexdual("--quiet", "apply", grid, "-o", out, "--op", "fs quad@2,1.5,1.5", "--op", "fs quad@2,1.5,1.5")
-    assert second.stderr.count("warning") == 1
+    assert second.stderr.count("--op 'fs quad@2,1.5,1.5'") == 1
     assert "--op 'fs quad@2,1.5,1.5'" in second.stderr and "has 3 hexes" in second.stderr
     assert hexdual.json("info", out, "--json")["hexes"] == 36 + 8
 

@@ -318,3 +318,22 @@ def test_compose_refuses_a_mesh_with_a_vertex_on_no_hex(hexdual, tmp_path):
     result = hexdual("compose", extra, extra, check=False)
     assert result.returncode == 1, result.stderr
     assert f"{extra}: compose needs every vertex, edge and quad on a hex: vertex 12 lies on no hex" in result.stderr
+
+
+def test_warnings_of_lost_cells_and_invalid_results_survive_quiet(hexdual, tmp_path):
+    # A hex and a pyramid (cell type 14): the pyramid is not carried, and -q does not hide that.
+    mixed = tmp_path / "mixed.vtk"
+    mixed.write_text("# vtk DataFile Version 3.0\nm\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 9 double\n"
+                     "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n0.5 0.5 2\n"
+                     "CELLS 2 15\n8 0 1 2 3 4 5 6 7\n5 4 5 6 7 8\nCELL_TYPES 2\n12\n14\n")
+    result = hexdual("--quiet", "convert", mixed, tmp_path / "out.mesh")
+    assert result.stdout == ""
+    assert f"warning: {mixed}: read past: 1 x vtk cell type 14 (pyramid)" in result.stderr, result.stderr
+    # The paper's AP then FS on one cube, unsmoothed: one hex is inverted, said on stderr even with -q.
+    cube = tmp_path / "cube.mesh"
+    hexdual("generate", "grid", 1, 1, 1, "-o", cube)
+    out = tmp_path / "seven.mesh"
+    result = hexdual("--quiet", "apply", cube, "-o", out, "--op", "ap quad@0.5,0.5,1", "--op", "fs quad@0.5,0.5,1")
+    assert result.stdout == ""
+    assert f"warning: {out}: 1 of its 7 hexes is inverted or degenerate" in result.stderr, result.stderr
+    assert hexdual("validate", out, check=False).returncode == 1
