@@ -439,17 +439,33 @@ class ExodusReader {
     return text;
   }
 
-  // The ids of `count` blocks or sets from `property` (e.g. eb_prop1); 0 or absent: the position 1..count.
-  std::vector<int> ids(const char* property, std::size_t count, const char* what) const {
+  // The ids of `count` blocks or sets from `property` (e.g. eb_prop1); absent: the positions 1..count. An
+  // id 0 (what some writers leave, meshio among them) gets the smallest positive id no other one has, with
+  // a warning, so that two blocks never share a label.
+  std::vector<int> ids(const char* property, std::size_t count, const char* what) {
     std::vector<int> result(count);
     for (std::size_t i = 0; i < count; ++i) result[i] = static_cast<int>(i + 1);
     const std::optional<Variable> v = variable(property, 1, false);
     if (!v) return result;
     const std::vector<long long> values = read_integers(property, *v, {count});
+    std::set<int> taken;
     for (std::size_t i = 0; i < count; ++i) {
       if (values[i] < INT_MIN || values[i] > INT_MAX)
         fail(fmt::format("{} {} has id {}, which does not fit a label (a 32-bit integer)", what, i + 1, values[i]));
-      if (values[i] != 0) result[i] = static_cast<int>(values[i]);
+      result[i] = static_cast<int>(values[i]);
+      taken.insert(result[i]);
+    }
+    int free_id = 1;
+    for (std::size_t i = 0; i < count; ++i) {
+      if (result[i] != 0) continue;
+      while (taken.count(free_id) != 0) ++free_id;
+      result[i] = free_id;
+      taken.insert(free_id);
+      Finding finding;
+      finding.severity = Severity::warning;
+      finding.code = "exodus-id-0";
+      finding.message = fmt::format("{} {} has id 0; it is read as id {}, which no other {} has", what, i + 1, free_id, what);
+      report_.findings.push_back(std::move(finding));
     }
     return result;
   }

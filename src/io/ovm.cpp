@@ -299,7 +299,7 @@ Derivation derive_hex(const std::array<OutwardFace, 6>& faces) {
 class OvmReader {
  public:
   OvmReader(std::string_view text, const std::string& source, const ReadOptions& options)
-      : lines_(text), source_(source), options_(options) {}
+      : lines_(detail::without_byte_order_mark(text)), source_(source), options_(options) {}
 
   ReadResult read() {
     read_header();

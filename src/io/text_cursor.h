@@ -28,10 +28,17 @@
 
 namespace hexdual::detail {
 
+/// `text` without the UTF-8 byte order mark some editors write at its start.
+[[nodiscard]] inline std::string_view without_byte_order_mark(std::string_view text) {
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+  return text;
+}
+
 class TextCursor {
  public:
   TextCursor(std::string_view text, const std::string& source, const ReadOptions& options, char comment = '\0')
       : text_(text), source_(source), options_(options), comment_(comment) {
+    if (without_byte_order_mark(text_).size() != text_.size()) pos_ = 3;  // offsets stay those of the file
     for (const char c : {' ', '\t', '\r', '\f', '\v'}) class_of_[byte(c)] = kBlank;
     class_of_[byte('\n')] = kNewline;
     if (comment_ != '\0' && class_of_[byte(comment_)] == 0) class_of_[byte(comment_)] = kComment;

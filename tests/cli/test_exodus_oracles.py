@@ -143,10 +143,12 @@ def test_hexdual_reads_the_node_sets_meshio_writes_and_skips_its_tets(hexdual, t
     assert info["hexes"] == 4
     # meshio writes one dummy time step.
     assert info["skipped"] == {"exodus element type TETRA4": 1, "exodus time steps": 1}
-    # meshio gives blocks and node sets the ids 0, 1, ...: an id 0 is the position, 1, so the hex block (id 1)
-    # labels its hexes 1, and both node sets (id 0 -> 1, and id 1) label their 3 nodes 1.
+    # meshio gives blocks and node sets the ids 0, 1, ...: an id 0 takes the smallest id no other has, so the
+    # hex block (id 1) labels its hexes 1, and the node sets stay two labels: a (id 0 -> 2) its 2 nodes, b (id
+    # 1) its 1.
     assert info["labels"]["hexes"] == {"1": 4}
-    assert info["labels"]["vertices"] == {"1": 3}
+    assert info["labels"]["vertices"] == {"2": 2, "1": 1}
+    assert sum(f["code"] == "exodus-id-0" for f in info["findings"]) == 2  # the tet block's and set a's
 
 
 @pytest.mark.parametrize("content", [b"", b"not a mesh at all", b"CDF\x01\x00\x00\x00\x00", b"\x89HDF\r\n\x1a\n junk"])

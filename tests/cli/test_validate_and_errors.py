@@ -337,3 +337,14 @@ def test_warnings_of_lost_cells_and_invalid_results_survive_quiet(hexdual, tmp_p
     assert result.stdout == ""
     assert f"warning: {out}: 1 of its 7 hexes is inverted or degenerate" in result.stderr, result.stderr
     assert hexdual("validate", out, check=False).returncode == 1
+
+
+def test_every_text_format_reads_past_a_byte_order_mark(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "-o", grid)
+    for extension in (".mesh", ".vtk", ".msh", ".ovm", ".inp"):
+        plain = tmp_path / ("plain" + extension)
+        hexdual("convert", grid, plain)
+        marked = tmp_path / ("marked" + extension)
+        marked.write_bytes(b"\xef\xbb\xbf" + plain.read_bytes())
+        assert hexdual.json("info", marked, "--json")["hexes"] == 2, extension

@@ -228,7 +228,7 @@ TEST(Exodus, ReadsTwoHexesWithTheirCoordinatesCornersAndBlockId) {
   EXPECT_TRUE(result.report.findings.empty());
 }
 
-TEST(Exodus, BlockIdsLabelHexesAndAMissingOrZeroIdIsTheBlockPosition) {
+TEST(Exodus, BlockIdsLabelHexesAndAMissingOrZeroIdIsAFreeId) {
   Parts p;
   p.connectivity = {hex1, hex2};
   p.types = {"HEX8", "hexahedron"};
@@ -241,6 +241,15 @@ TEST(Exodus, BlockIdsLabelHexesAndAMissingOrZeroIdIsTheBlockPosition) {
   result = read_exodus(exodus_file(p), "zero.exo");
   EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 1);
   EXPECT_EQ(result.mesh.hex_label(HexHandle(1)), 3);
+  // meshio writes ids 0 and 1: the 0 must not become the other block's 1. Two blocks, two labels.
+  p.block_ids = {0, 1};
+  result = read_exodus(exodus_file(p), "meshio.exo");
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 2);
+  EXPECT_EQ(result.mesh.hex_label(HexHandle(1)), 1);
+  ASSERT_EQ(result.report.findings.size(), 1u);
+  EXPECT_EQ(result.report.findings[0].code, "exodus-id-0");
+  EXPECT_NE(result.report.findings[0].message.find("element block 1 has id 0; it is read as id 2"), std::string::npos)
+      << result.report.findings[0].message;
   p.block_ids = {};
   result = read_exodus(exodus_file(p), "none.exo");
   EXPECT_EQ(result.mesh.hex_label(HexHandle(0)), 1);
