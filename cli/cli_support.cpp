@@ -198,6 +198,7 @@ WriteOptions keeping_file_numbers(const ReadReport& read, const std::filesystem:
   };
   keep(read.vertex_numbers, read.vertex_numbers_are_ids, options.vertex_numbers);
   keep(read.hex_numbers, read.hex_numbers_are_ids, options.hex_numbers);
+  options.label_names = read.label_names;
   return options;
 }
 

@@ -89,7 +89,8 @@ void warn_about_lost_quad_labels(const TopologyChange& change, const std::string
 /// numbers, when the file numbers them itself (Abaqus, Gmsh, Exodus, VTK's GlobalNodeId and GlobalElementId:
 /// ReadReport::vertex_numbers_are_ids, hex_numbers_are_ids); new entities get numbers after the largest.
 /// Numbers that are positions are not kept: such meshes are written numbered 1, 2, ... as before.
-/// Numbers that repeat cannot be kept: that is warned about on stderr, naming `input`.
+/// Numbers that repeat cannot be kept: that is warned about on stderr, naming `input`. The names the file
+/// gives its labels (Abaqus sets, Exodus blocks and sets) go with them, for the writers that name sets.
 [[nodiscard]] WriteOptions keeping_file_numbers(const ReadReport& read, const std::filesystem::path& input);
 /// Warns on stderr, even with --quiet, when hexes of a mesh an edit wrote to `output` are inverted or
 /// degenerate (scaled Jacobian <= 0): the topology is what was asked for, but analysis will refuse it.

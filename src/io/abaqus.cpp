@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <list>
@@ -1079,6 +1080,10 @@ class AbaqusReader {
       std::string what;
       for (const std::string& t : targets) what += (what.empty() ? "" : ", ") + t;
       result.report.named_labels[fmt::format("{} {} ({})", s.kind, s.name, what)] = label;
+      for (const std::string& t : targets) {
+        LabelNames& names = result.report.label_names;
+        (t == "hexes" ? names.hexes : t == "quads" ? names.quads : names.vertices)[label] = s.name;
+      }
     };
     for (std::size_t s = 0; s < sources.size(); ++s) {
       std::vector<std::string> targets;
@@ -1216,6 +1221,46 @@ std::map<int, std::vector<std::uint64_t>> numbers_by_label(const std::vector<int
   return by_label;
 }
 
+// The name each label's set is written under: the name given (WriteOptions::label_names) when Abaqus can
+// take it bare (a letter, then letters, digits, '_' or '-', at most 80) and it is no other label's (Abaqus
+// names are case-blind, and LABEL_n is label n to the reader); else LABEL_n.
+class SetNames {
+ public:
+  SetNames(const std::map<int, std::string>& given, const std::vector<int>& labels) {
+    std::set<std::string> taken;
+    for (const int label : labels) taken.insert(fmt::format("LABEL_{}", label));
+    for (const auto& [label, name] : given) {
+      const std::string key = upper_case(name);
+      if (!usable(name) || key.starts_with("LABEL_") || !taken.insert(key).second) continue;
+      names_[label] = name;
+    }
+  }
+  [[nodiscard]] std::string operator()(int label) const {
+    const auto found = names_.find(label);
+    return found != names_.end() ? found->second : fmt::format("LABEL_{}", label);
+  }
+
+ private:
+  static std::string upper_case(std::string text) {
+    for (char& c : text) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return text;
+  }
+  static bool usable(const std::string& name) {
+    if (name.empty() || name.size() > 80 || !std::isalpha(static_cast<unsigned char>(name[0]))) return false;
+    return std::all_of(name.begin(), name.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    });
+  }
+  std::map<int, std::string> names_;
+};
+
+template <class Map>
+std::vector<int> keys_of(const Map& map) {
+  std::vector<int> keys;
+  for (const auto& entry : map) keys.push_back(entry.first);
+  return keys;
+}
+
 }  // namespace
 
 void write_abaqus_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options) {
@@ -1240,18 +1285,23 @@ void write_abaqus_lists(std::ostream& out, const HexMeshSource& lists, const Wri
     flush_buffer(out, buffer, flush_threshold);
     progress.item(lists.points.size() + i);
   }
-  for (const auto& [label, nodes] : numbers_by_label(lists.point_labels, lists.point_numbers)) {
-    fmt::format_to(to, "*NSET, NSET=LABEL_{}\n", label);
+  const auto node_sets = numbers_by_label(lists.point_labels, lists.point_numbers);
+  const SetNames node_set_names(options.label_names.vertices, keys_of(node_sets));
+  for (const auto& [label, nodes] : node_sets) {
+    fmt::format_to(to, "*NSET, NSET={}\n", node_set_names(label));
     write_numbers(buffer, nodes);
   }
-  for (const auto& [label, hexes] : numbers_by_label(lists.hex_labels, lists.hex_numbers)) {
-    fmt::format_to(to, "*ELSET, ELSET=LABEL_{}\n", label);
+  const auto element_sets = numbers_by_label(lists.hex_labels, lists.hex_numbers);
+  const SetNames element_set_names(options.label_names.hexes, keys_of(element_sets));
+  for (const auto& [label, hexes] : element_sets) {
+    fmt::format_to(to, "*ELSET, ELSET={}\n", element_set_names(label));
     write_numbers(buffer, hexes);
   }
   std::map<int, std::vector<std::size_t>> faces_by_label;
   for (std::size_t f = 0; f < lists.faces.size(); ++f) faces_by_label[lists.face_labels[f]].push_back(f);
+  const SetNames surface_names(options.label_names.quads, keys_of(faces_by_label));
   for (const auto& [label, faces] : faces_by_label) {
-    fmt::format_to(to, "*SURFACE, TYPE=ELEMENT, NAME=LABEL_{}\n", label);
+    fmt::format_to(to, "*SURFACE, TYPE=ELEMENT, NAME={}\n", surface_names(label));
     for (std::size_t f : faces) fmt::format_to(to, "{}, S{}\n", element(sides[f].first), sides[f].second + 1);
     flush_buffer(out, buffer, flush_threshold);
   }

@@ -497,6 +497,8 @@ class ExodusReader {
   void name_label(const char* kind, const std::string& name, const char* default_prefix, int label, const char* what) {
     if (name.empty() || name == fmt::format("{}{}", default_prefix, label)) return;
     report_.named_labels[fmt::format("{} {} ({})", kind, name, what)] = label;
+    LabelNames& names = report_.label_names;
+    (std::string_view(what) == "hexes" ? names.hexes : std::string_view(what) == "quads" ? names.quads : names.vertices)[label] = name;
   }
 
   struct Block {
@@ -1007,12 +1009,21 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
   if (!element_map.empty()) out.check(nc_put_var_int(nc, element_map_var, element_map.data()), "writing elem_num_map");
   progress.item(2);
 
-  // Ids, status 1 and names of blocks or sets, keyed by id.
-  const auto put_entities = [&](const Defined& d, const std::vector<int>& ids, const char* name_prefix) {
+  // Ids, status 1 and names of blocks or sets, keyed by id: the label's name (WriteOptions::label_names)
+  // when it fits and is no other's, else PREFIXid.
+  const auto put_entities = [&](const Defined& d, const std::vector<int>& ids, const char* name_prefix,
+                                const std::map<int, std::string>& given) {
     if (ids.empty()) return;
     const std::vector<int> status(ids.size(), 1);
+    std::set<std::string> taken;
+    for (int id : ids) taken.insert(fmt::format("{}{}", name_prefix, id));
     std::vector<std::string> labels;
-    for (int id : ids) labels.push_back(fmt::format("{}{}", name_prefix, id));
+    for (int id : ids) {
+      const auto name = given.find(id);
+      const bool usable = name != given.end() && !name->second.empty() && name->second.size() < name_width &&
+                          !name->second.starts_with(name_prefix) && taken.insert(name->second).second;
+      labels.push_back(usable ? name->second : fmt::format("{}{}", name_prefix, id));
+    }
     const std::vector<char> text = names(labels, name_width);
     out.check(nc_put_var_int(nc, d.status, status.data()), "writing entity status");
     out.check(nc_put_var_int(nc, d.ids, ids.data()), "writing entity ids");
@@ -1020,7 +1031,7 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
   };
   std::vector<int> ids;
   for (const auto& block : blocks) ids.push_back(block.first);
-  put_entities(block_vars, ids, "block_");
+  put_entities(block_vars, ids, "block_", options.label_names.hexes);
   {
     std::size_t k = 0;
     std::vector<int> corners;
@@ -1034,7 +1045,7 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
   progress.item(3);
   ids.clear();
   for (const auto& set : side_sets) ids.push_back(set.first);
-  put_entities(side_vars, ids, "surface_");
+  put_entities(side_vars, ids, "surface_", options.label_names.quads);
   {
     std::size_t k = 0;
     for (const auto& set : side_sets) {
@@ -1050,7 +1061,7 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
   }
   ids.clear();
   for (const auto& set : node_sets) ids.push_back(set.first);
-  put_entities(node_vars, ids, "nodelist_");
+  put_entities(node_vars, ids, "nodelist_", options.label_names.vertices);
   {
     std::size_t k = 0;
     for (const auto& set : node_sets) out.check(nc_put_var_int(nc, node_lists[k++], set.second.data()), "writing node sets");

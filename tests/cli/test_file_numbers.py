@@ -244,3 +244,32 @@ def test_hexdual_reads_back_what_gmsh_rewrites(hexdual, tmp_path):
     again = tmp_path / "again.inp"
     hexdual("convert", back, again)
     assert read_inp_by_hand(again)[:2] == (NODES, ELEMENTS)
+
+
+def exodus_names(exo, variable):
+    """The names of an Exodus names variable (e.g. eb_names), as netCDF4 reads its characters."""
+    return ["".join(c.decode() for c in row if c not in (b"", b"\x00")).strip() for row in exo[variable][:].data]
+
+
+def test_the_names_of_sets_survive_abaqus_and_exodus(hexdual, tmp_path):
+    # A step file refers to sets by name (*BOUNDARY FIXED): the names must come through as they went in.
+    source = tmp_path / "named.inp"
+    source.write_text(deck() + "*NSET, NSET=FIXED\n1000, 1003, 1100, 1103\n"
+                      "*SURFACE, TYPE=ELEMENT, NAME=LOAD\n1017, S4\n")
+    out = tmp_path / "out.inp"
+    hexdual("convert", source, out)
+    _, _, sets = read_inp_by_hand(out)
+    assert sorted(sets) == [("*ELSET", "END"), ("*ELSET", "STEEL"), ("*NSET", "FIXED")], sets
+    assert sorted(sets[("*NSET", "FIXED")]) == [1000, 1003, 1100, 1103]
+    assert sorted(sets[("*ELSET", "STEEL")]) == [5, 70]
+    assert "*SURFACE, TYPE=ELEMENT, NAME=LOAD\n1017, S4\n" in out.read_text()
+    exo = tmp_path / "named.exo"
+    hexdual("convert", source, exo)
+    with netCDF4.Dataset(exo) as data:
+        assert sorted(exodus_names(data, "eb_names")) == ["END", "STEEL"]
+        assert exodus_names(data, "ns_names") == ["FIXED"]
+        assert exodus_names(data, "ss_names") == ["LOAD"]
+    again = tmp_path / "again.inp"
+    hexdual("convert", exo, again)
+    assert sorted(read_inp_by_hand(again)[2]) == [("*ELSET", "END"), ("*ELSET", "STEEL"), ("*NSET", "FIXED")]
+    assert "NAME=LOAD\n" in again.read_text()

@@ -501,3 +501,27 @@ TEST(Abaqus, OtherElementsAreOneLineAndOddInputIsNamed) {
 
 }  // namespace
 }  // namespace hexdual
+
+namespace hexdual {
+namespace {
+
+// Sets are written under the names given for their labels when Abaqus can take them bare and no other set
+// of the kind has them (case-blind; LABEL_n means label n to the reader): else as LABEL_n.
+TEST(Abaqus, SetsAreWrittenUnderTheNamesGiven) {
+  WriteOptions options;
+  options.label_names.hexes = {{1, "steel part"}, {2, "Steel"}, {3, "STEEL"}, {4, "LABEL_9"}};
+  options.label_names.vertices = {{10, "FIXED"}};
+  std::ostringstream out;
+  write_abaqus(out, test::labelled_grid(), options);  // hexes labelled 1..4, vertex labels 0..22
+  const std::string text = out.str();
+  for (const char* set : {"*ELSET, ELSET=LABEL_1\n", "*ELSET, ELSET=Steel\n", "*ELSET, ELSET=LABEL_3\n",
+                          "*ELSET, ELSET=LABEL_4\n", "*NSET, NSET=FIXED\n", "*NSET, NSET=LABEL_11\n"})
+    EXPECT_NE(text.find(set), std::string::npos) << set;
+  const ReadResult back = read_abaqus(text, "named.inp");
+  EXPECT_EQ(back.report.label_names.hexes.size(), 1u);
+  EXPECT_EQ(back.report.label_names.vertices.size(), 1u);
+  EXPECT_EQ(back.report.label_names.hexes.begin()->second, "Steel");
+}
+
+}  // namespace
+}  // namespace hexdual

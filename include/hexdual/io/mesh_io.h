@@ -56,12 +56,21 @@ struct ReadOptions {
   std::function<std::string(const std::string& name)> open_included;
 };
 
+/// The names a file gives the labels of each kind of entity, e.g. hexes {1: "STEEL"} (an Abaqus element set,
+/// an Exodus block), quads {2: "LOAD"} (a surface, a side set), vertices {3: "FIXED"} (a node set).
+struct LabelNames {
+  std::map<int, std::string> vertices, quads, hexes;
+  [[nodiscard]] bool empty() const { return vertices.empty() && quads.empty() && hexes.empty(); }
+};
+
 struct ReadReport {
   std::string format;                                ///< "medit", "vtk", "gmsh", "abaqus", "ovm", "exodus"
   std::map<std::string, std::size_t> skipped;        ///< what was not read, e.g. {"vtk cell type 9 (quad)": 24}
   std::vector<Finding> findings;                     ///< from the reader and from build_hex_mesh
   /// The labels given to sets the file names, e.g. {"element set STEEL": 1, "surface LOAD": 2} (Abaqus).
   std::map<std::string, int> named_labels;
+  /// The same names by the kind of entity they label: what writers name their sets by (WriteOptions).
+  LabelNames label_names;
   /// How the file numbers what became each vertex and each hex handle: "node 9" for vertex 8 of an Abaqus
   /// file, "element 1017" for a hex from Gmsh. Valid for the mesh as read, until it is changed.
   FileNumbers vertex_numbers;
@@ -88,6 +97,11 @@ struct WriteOptions {
   /// numbered 1, 2, ... as the format writes them (and Exodus gets no number maps).
   FileNumbers vertex_numbers;
   FileNumbers hex_numbers;
+  /// For the formats that name their sets (Abaqus sets and surfaces, Exodus blocks and sets): the name of
+  /// each label, e.g. a file's as read (ReadReport::label_names), so that a step file's `*BOUNDARY FIXED`
+  /// still finds its set. A label without a name, or whose name the format cannot hold, is written as
+  /// LABEL_n (Abaqus) or block_n, surface_n, nodelist_n (Exodus) as before.
+  LabelNames label_names;
 };
 
 enum class MeshFormat { medit, vtk, vtu, gmsh, abaqus, ovm, exodus };
