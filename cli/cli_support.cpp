@@ -199,6 +199,7 @@ WriteOptions keeping_file_numbers(const ReadReport& read, const std::filesystem:
   keep(read.vertex_numbers, read.vertex_numbers_are_ids, options.vertex_numbers);
   keep(read.hex_numbers, read.hex_numbers_are_ids, options.hex_numbers);
   options.label_names = read.label_names;
+  options.hex_element_type = read.hex_element_type;
   return options;
 }
 

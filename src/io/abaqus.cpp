@@ -557,6 +557,7 @@ class AbaqusReader {
       if (nodes && record.size() > *nodes + 1)
         fail(record_line, fmt::format("element {} of type {} lists {} nodes, not {}", record[0], type, record.size() - 1, *nodes));
       add_element(record, kind, type, record_line);
+      if (kind == ElementKind::brick) brick_types_.insert(type);
       if (set) set->members.push_back(record[0]);
       record.clear();
     });
@@ -754,6 +755,13 @@ class AbaqusReader {
     const std::vector<int> node_labels = number_winners(node_sources, {&source.point_labels});
     report_.format = "abaqus";
     report_.vertex_numbers_are_ids = report_.hex_numbers_are_ids = true;
+    if (brick_types_.size() == 1) report_.hex_element_type = *brick_types_.begin();
+    if (brick_types_.size() > 1) {
+      std::string types;
+      for (const std::string& t : brick_types_) types += (types.empty() ? "" : ", ") + t;
+      warn("abaqus-brick-types", fmt::format("the bricks are of {} element types ({}): hexdual keeps one type for all, "
+                                             "and writes them as C3D8", brick_types_.size(), types));
+    }
     source.point_numbers = {"node", 0, std::move(nodes_)};
     source.hex_numbers = {"element", 0, std::move(hex_numbers_)};
     source.face_numbers.noun = "element";
@@ -1146,6 +1154,7 @@ class AbaqusReader {
   std::vector<std::size_t> quad_lines_;
   std::vector<std::array<std::uint64_t, 8>> hex_nodes_;
   std::vector<std::uint64_t> hex_numbers_;
+  std::set<std::string> brick_types_;  // the element types of the bricks, e.g. {"C3D8R"}
   std::vector<std::size_t> hex_lines_;
   SetTable<NamedSet> node_sets_;
   SetTable<NamedSet> element_sets_;
@@ -1277,7 +1286,9 @@ void write_abaqus_lists(std::ostream& out, const HexMeshSource& lists, const Wri
     flush_buffer(out, buffer, flush_threshold);
     progress.item(i);
   }
-  fmt::format_to(to, "*ELEMENT, TYPE=C3D8\n");
+  // The type the file gave all its bricks (C3D8R: reduced integration is the analyst's choice), else C3D8.
+  const std::string type = upper(options.hex_element_type);
+  fmt::format_to(to, "*ELEMENT, TYPE={}\n", is_brick(type) ? type : std::string("C3D8"));
   for (std::size_t i = 0; i < lists.hexes.size(); ++i) {
     const auto& h = lists.hexes[i];
     fmt::format_to(to, "{}, {}, {}, {}, {}, {}, {}, {}, {}\n", element(i), node(h[0]), node(h[1]), node(h[2]),

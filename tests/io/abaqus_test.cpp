@@ -119,9 +119,10 @@ TEST(Abaqus, NodesAndElementsKeepTheirNumbersForReports) {
   const ReadResult bad = read_abaqus(replace_line(two_bricks, 18, "7, 10, 20, 50, 50, 70, 80, 110, 100"), "bad.inp");
   ASSERT_EQ(bad.mesh.topology().num_hexes(), 1u);
   EXPECT_EQ(bad.report.hex_numbers.name(0), "element 3");
-  ASSERT_EQ(bad.report.findings.size(), 1u);
-  EXPECT_NE(bad.report.findings[0].message.find("element 7 of the input"), std::string::npos) << bad.report.findings[0].message;
-  EXPECT_EQ(bad.report.findings[0].file_elements, std::vector<std::uint64_t>{7});
+  ASSERT_EQ(bad.report.findings.size(), 2u);  // and that C3D8R and C3D8 become one type
+  EXPECT_EQ(bad.report.findings[0].code, "abaqus-brick-types");
+  EXPECT_NE(bad.report.findings[1].message.find("element 7 of the input"), std::string::npos) << bad.report.findings[1].message;
+  EXPECT_EQ(bad.report.findings[1].file_elements, std::vector<std::uint64_t>{7});
 }
 
 TEST(Abaqus, NamedSetsBecomeLabelsAndTheSmallestSetWins) {
@@ -517,10 +518,48 @@ TEST(Abaqus, SetsAreWrittenUnderTheNamesGiven) {
   for (const char* set : {"*ELSET, ELSET=LABEL_1\n", "*ELSET, ELSET=Steel\n", "*ELSET, ELSET=LABEL_3\n",
                           "*ELSET, ELSET=LABEL_4\n", "*NSET, NSET=FIXED\n", "*NSET, NSET=LABEL_11\n"})
     EXPECT_NE(text.find(set), std::string::npos) << set;
+  EXPECT_NE(text.find("*ELEMENT, TYPE=C3D8\n"), std::string::npos);
   const ReadResult back = read_abaqus(text, "named.inp");
+  EXPECT_EQ(back.report.hex_element_type, "C3D8");
   EXPECT_EQ(back.report.label_names.hexes.size(), 1u);
   EXPECT_EQ(back.report.label_names.vertices.size(), 1u);
   EXPECT_EQ(back.report.label_names.hexes.begin()->second, "Steel");
+}
+
+}  // namespace
+}  // namespace hexdual
+
+namespace hexdual {
+namespace {
+
+// Reduced integration (C3D8R), incompatible modes (C3D8I): the analyst's choice, kept when the file gives
+// all its bricks one type; several types are a warning, and C3D8 is written.
+TEST(Abaqus, TheBricksElementTypeIsKept) {
+  const auto deck = [](const std::string& types) {
+    std::string text = "*NODE\n";
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 3; ++i) text += fmt::format("{}, {}, {}, {}\n", 1 + i + 3 * j + 6 * k, i, j, k);
+    const std::string first = "1, 1, 2, 5, 4, 7, 8, 11, 10\n", second = "2, 2, 3, 6, 5, 8, 9, 12, 11\n";
+    const auto comma = types.find(',');
+    if (comma == std::string::npos) return text + "*ELEMENT, TYPE=" + types + "\n" + first + second;
+    return text + "*ELEMENT, TYPE=" + types.substr(0, comma) + "\n" + first + "*ELEMENT, TYPE=" + types.substr(comma + 1) +
+           "\n" + second;
+  };
+  const ReadResult reduced = read_abaqus(deck("c3d8r"), "r.inp");
+  EXPECT_EQ(reduced.report.hex_element_type, "C3D8R");
+  WriteOptions options;
+  options.hex_element_type = reduced.report.hex_element_type;
+  std::ostringstream out;
+  write_abaqus(out, reduced.mesh, options);
+  EXPECT_NE(out.str().find("*ELEMENT, TYPE=C3D8R\n"), std::string::npos);
+  const ReadResult mixed = read_abaqus(deck("C3D8R,C3D8I"), "m.inp");
+  EXPECT_TRUE(mixed.report.hex_element_type.empty());
+  EXPECT_TRUE(has_finding(mixed, "abaqus-brick-types"));
+  options.hex_element_type = "C3D4";  // not a brick: C3D8
+  std::ostringstream plain;
+  write_abaqus(plain, reduced.mesh, options);
+  EXPECT_NE(plain.str().find("*ELEMENT, TYPE=C3D8\n"), std::string::npos);
 }
 
 }  // namespace

@@ -32,7 +32,8 @@
 //   cylindrical or spherical node coordinates, and what makes or moves nodes and elements (*SYSTEM, *NGEN,
 //   *NFILL, *NCOPY, *NMAP, *ELGEN, *ELCOPY, *PARAMETER...).
 //
-// Writing: *NODE, one *ELEMENT of type C3D8, and one set per label: *NSET for vertex labels, *ELSET for hex
+// Writing: *NODE, one *ELEMENT of type C3D8 (or WriteOptions::hex_element_type, e.g. the C3D8R the file
+// gave all its bricks), and one set per label: *NSET for vertex labels, *ELSET for hex
 // labels, *SURFACE for quad labels (each face as element and side), named as WriteOptions::label_names
 // names the label (when Abaqus takes the name bare and no other set of the kind has it), else LABEL_n.
 // Numbers start at 1, or are WriteOptions' numbers.

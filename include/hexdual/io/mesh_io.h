@@ -71,6 +71,8 @@ struct ReadReport {
   std::map<std::string, int> named_labels;
   /// The same names by the kind of entity they label: what writers name their sets by (WriteOptions).
   LabelNames label_names;
+  /// The element type the file gives all its hexes, when it names one (Abaqus: "C3D8R"); else empty.
+  std::string hex_element_type;
   /// How the file numbers what became each vertex and each hex handle: "node 9" for vertex 8 of an Abaqus
   /// file, "element 1017" for a hex from Gmsh. Valid for the mesh as read, until it is changed.
   FileNumbers vertex_numbers;
@@ -102,6 +104,9 @@ struct WriteOptions {
   /// still finds its set. A label without a name, or whose name the format cannot hold, is written as
   /// LABEL_n (Abaqus) or block_n, surface_n, nodelist_n (Exodus) as before.
   LabelNames label_names;
+  /// For Abaqus: the element type to write the hexes as, e.g. a file's as read (ReadReport::hex_element_type),
+  /// when it is an 8-node brick (C3D8 and its variants: C3D8R, C3D8I...); else C3D8.
+  std::string hex_element_type;
 };
 
 enum class MeshFormat { medit, vtk, vtu, gmsh, abaqus, ovm, exodus };
