@@ -23,15 +23,20 @@ using smoothing_detail::Mat3;
 using smoothing_detail::RegionProblem;
 using smoothing_detail::Vector;
 
-void tally(RegionQuality& quality, const ScaledJacobian& sj) {
+void tally(RegionQuality& quality, const std::array<Vec3, 8>& corners) {
+  const ScaledJacobian sj = scaled_jacobian(corners);
   ++quality.num_hexes;
   if (sj.degenerate || sj.value <= 0.0) ++quality.num_invalid;
   quality.min_scaled_jacobian = std::min(quality.min_scaled_jacobian, sj.degenerate ? 0.0 : sj.value);
+  if (sj.degenerate || sj.value <= 0.0) return;  // counted as invalid; its stretch says nothing more
+  const QualityValue ratio = hex_measure(HexMeasure::edge_ratio, corners);
+  quality.max_edge_ratio =
+      std::max(quality.max_edge_ratio, ratio.degenerate ? std::numeric_limits<double>::infinity() : ratio.value);
 }
 
 RegionQuality quality_of(const RegionProblem& problem, const std::vector<Vec3>& points) {
   RegionQuality quality;
-  for (const RegionProblem::Hex& hex : problem.hexes()) tally(quality, scaled_jacobian(problem.corners(points, hex)));
+  for (const RegionProblem::Hex& hex : problem.hexes()) tally(quality, problem.corners(points, hex));
   return quality;
 }
 
@@ -40,8 +45,18 @@ bool better(const RegionQuality& a, const RegionQuality& b) {
          (a.num_invalid == b.num_invalid && a.min_scaled_jacobian > b.min_scaled_jacobian);
 }
 
+// Worse: more invalid hexes, a lower worst scaled Jacobian, or an edge all but collapsed. The scaled
+// Jacobian is blind to size, so the untangler can trade an inverted corner for an edge 10^4 times shorter
+// than its neighbours; a worst edge ratio (of the valid hexes) grown past stretch_limit times the input's is
+// refused. Thin hexes next to a flat one that the fixed boundary pins (edge ratio 2 -> 50 on a grid) pass.
+bool stretched(const RegionQuality& result, const RegionQuality& input) {
+  constexpr double stretch_limit = 100.0;
+  return result.max_edge_ratio > stretch_limit * std::max(input.max_edge_ratio, 1.0);
+}
+
 bool worse_in_some_respect(const RegionQuality& result, const RegionQuality& input) {
-  return result.num_invalid > input.num_invalid || result.min_scaled_jacobian < input.min_scaled_jacobian;
+  return result.num_invalid > input.num_invalid || result.min_scaled_jacobian < input.min_scaled_jacobian ||
+         stretched(result, input);
 }
 
 bool all_finite(const std::vector<Vec3>& points) {
@@ -88,7 +103,7 @@ SmoothingRegion weak_part(const RegionProblem& problem, const SmoothingRegion& r
 RegionQuality region_quality(const HexMesh& mesh, std::span<const HexHandle> hexes) {
   RegionQuality quality;
   for (HexHandle h : hexes)
-    if (mesh.topology().is_alive(h)) tally(quality, scaled_jacobian(mesh.hex_corners(h)));
+    if (mesh.topology().is_alive(h)) tally(quality, mesh.hex_corners(h));
   return quality;
 }
 
@@ -246,8 +261,10 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
     result.max_min_before = pass.max_min_before;
     result.max_min_after = pass.max_min_after;
     if (!all_finite(pass.points)) break;
+    // A later pass replaces the best unless it is worse, or stretched past the limit where the best is not.
     const bool first = pass_index == 0;
-    if (first || !better(best_quality, pass.quality)) {
+    const bool over = stretched(pass.quality, result.before), best_over = !first && stretched(best_quality, result.before);
+    if (first || (over == best_over ? !better(best_quality, pass.quality) : best_over)) {
       best = std::move(pass.points);
       best_quality = pass.quality;
     }

@@ -168,3 +168,30 @@ def test_a_higher_shape_weight_stretches_less(hexdual, tmp_path):
     assert reports["30"]["after"]["max_edge_ratio"] < 0.7 * reports["3"]["after"]["max_edge_ratio"]
     assert 0.5 < reports["30"]["after"]["min_scaled_jacobian"] < reports["3"]["after"]["min_scaled_jacobian"]
     assert hexdual("smooth", shrunk, "-o", tmp_path / "x.mesh", "--shape-weight", "0", check=False).returncode == 2
+
+
+HEX_EDGES = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4), (0, 4), (1, 5), (2, 6), (3, 7)]
+
+
+def max_edge_ratio_of_valid_hexes(path):
+    """The largest longest-over-shortest edge of the hexes with a positive scaled Jacobian, by hand."""
+    mesh = meshio.read(path)
+    hexes = np.concatenate([block.data for block in mesh.cells if block.type == "hexahedron"])
+    worst = 1.0
+    for h in hexes:
+        p = mesh.points[h]
+        if scaled_jacobian(p) <= 0:
+            continue
+        lengths = [np.linalg.norm(p[a] - p[b]) for a, b in HEX_EDGES]
+        worst = max(worst, max(lengths) / min(lengths))
+    return worst
+
+
+def test_smoothing_that_would_collapse_an_edge_keeps_the_input(hexdual, shared_data, tmp_path):
+    # On the rockerarm, this face shrink's best untangling shortens an edge 10^4-fold (scaled Jacobian does
+    # not see size): the result is refused and the input geometry kept, and the written mesh has no such hex.
+    out = tmp_path / "r.mesh"
+    result = hexdual("apply", shared_data / "real" / "rockerarm.mesh", "-o", out,
+                     "--op", "fs quad@9.00238928,8.00862334,22.8115103", "--smooth")
+    assert "kept_input" in result.stdout, result.stdout
+    assert max_edge_ratio_of_valid_hexes(out) < 100

@@ -19,8 +19,10 @@
 // (1 by default: opt-in). A region that reaches the target in one pass costs one pass.
 // It is all-or-nothing in spirit: the region's quality is measured with scaled_jacobian (hex_quality.h)
 // before and for each step's result; the best result over the passes (fewest invalid hexes, then the
-// highest minimum) is kept only if it is not worse than the input in either respect, otherwise the input
-// geometry stays and the result says so. A hex is invalid here when it is degenerate or its scaled Jacobian is <= 0. No position
+// highest minimum) is kept only if it is not worse than the input in either respect, and the worst edge
+// ratio of its valid hexes has not grown past 100 times the input's (the scaled Jacobian is blind to an edge
+// collapsing),
+// otherwise the input geometry stays and the result says so. A hex is invalid here when it is degenerate or its scaled Jacobian is <= 0. No position
 // written is ever NaN or infinite. Nothing is printed; progress goes to options.progress.
 #pragma once
 
@@ -36,6 +38,7 @@ struct RegionQuality {
   std::size_t num_hexes = 0;
   std::size_t num_invalid = 0;       ///< degenerate, or scaled Jacobian <= 0
   double min_scaled_jacobian = 1.0;  ///< over the hexes (0 for a degenerate one); 1 when there are none
+  double max_edge_ratio = 1.0;       ///< longest over shortest edge, the worst valid hex's
 };
 
 /// The quality of the given live hexes, measured with scaled_jacobian.
