@@ -16,7 +16,7 @@ namespace hexdual::cli {
 enum ExitCode : int {
   exit_ok = 0,
   exit_failed = 1,      ///< the mesh is not valid, an operation's precondition failed, a write was refused
-  exit_bad_input = 2,   ///< a file cannot be read, or the command line is wrong
+  exit_bad_input = 2,   ///< a file cannot be read or written, or the command line is wrong
   exit_internal = 3,    ///< a bug in hexdual
   exit_out_of_memory = 4,  ///< memory ran out (every edit is all-or-nothing, so nothing was half-changed)
 };
@@ -36,7 +36,7 @@ inline constexpr const char* exit_codes_help =
     "Exit codes:\n"
     "  0  success (validate: the mesh is a valid cell complex with positive corner Jacobians)\n"
     "  1  the mesh is not valid, an operation's precondition failed, or a write was refused\n"
-    "  2  a file cannot be read, or the command line is wrong\n"
+    "  2  a file cannot be read or written, or the command line is wrong\n"
     "  3  an internal error (please report it)\n"
     "  4  out of memory\n"
     "Errors are printed on stderr as 'hexdual: FILE:LINE: what is wrong'.";

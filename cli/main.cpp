@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   CLI::App app{"hexdual: local topological modification of all-hexahedral meshes through their dual"};
   app.footer(exit_codes_help);
   app.require_subcommand(1);
+  app.set_version_flag("--version", "hexdual " HEXDUAL_VERSION);
   GlobalOptions options;
   app.add_flag("-q,--quiet", options.quiet,
                "no progress and no text reports (validate -q answers by its exit code alone); errors, warnings and "
@@ -46,6 +47,8 @@ int main(int argc, char** argv) {
     return app.exit(help);
   } catch (const CLI::CallForAllHelp& help) {
     return app.exit(help);
+  } catch (const CLI::CallForVersion& version) {
+    return app.exit(version);
   } catch (const CLI::ParseError& error) {
     fmt::print(stderr, "hexdual: {}\nSee 'hexdual --help' and 'hexdual COMMAND --help'.\n", error.what());
     return exit_bad_input;

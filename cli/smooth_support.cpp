@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "hexdual/geometry/hex_quality.h"
 #include "hexdual/geometry/region.h"
@@ -26,7 +27,8 @@ const char* outcome_name(SmoothOutcome outcome) {
 }
 
 nlohmann::json quality_json(const RegionQuality& q) {
-  return {{"hexes", q.num_hexes}, {"invalid_hexes", q.num_invalid}, {"min_scaled_jacobian", q.min_scaled_jacobian}};
+  return {{"hexes", q.num_hexes}, {"invalid_hexes", q.num_invalid}, {"min_scaled_jacobian", q.min_scaled_jacobian},
+          {"max_edge_ratio", q.max_edge_ratio}};
 }
 
 nlohmann::json mesh_quality_json(const RegionQuality& q, double max_edge_ratio) {
@@ -56,9 +58,21 @@ double max_edge_ratio(const HexMesh& mesh) {
 
 void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std::string& what, CLI::Option* needs) {
   const std::string suffix = what.empty() ? "" : " (" + what + ")";
+  // CLI::PositiveNumber lets nan through and prints its range as 300 digits.
+  const CLI::Validator finite_and_positive(
+      [](std::string& text) {
+        double value = 0.0;
+        try {
+          value = std::stod(text);
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number";
+        }
+        return std::isfinite(value) && value > 0.0 ? std::string() : "'" + text + "' must be a finite number above 0";
+      },
+      "NUMBER > 0");
   const std::array<CLI::Option*, 4> added{
       command.add_option("--rings", options.rings, "grow the region by this many rings of hexes sharing a vertex" + suffix)
-          ->check(CLI::NonNegativeNumber)
+          ->check(CLI::Range(0, 1000000))
           ->capture_default_str(),
       command.add_flag("--slide-boundary", options.slide_boundary,
                        "let boundary vertices slide in the tangent plane (or along the crease) of the boundary" + suffix),
@@ -66,13 +80,13 @@ void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std:
           .add_option("--shape-weight", options.shape_weight,
                       "weight of the size-and-shape term while the worst scaled Jacobian is raised: higher keeps hexes "
                       "less stretched (lower edge ratio) at some cost to the worst scaled Jacobian" + suffix)
-          ->check(CLI::PositiveNumber)
+          ->check(finite_and_positive)
           ->capture_default_str(),
       command
           .add_option("--passes", options.passes,
                       "smoothing passes at most: another runs from the result while the last improved a region that "
                       "is still invalid or below a scaled Jacobian of 0.3" + suffix)
-          ->check(CLI::PositiveNumber)
+          ->check(CLI::Range(1, 1000))
           ->capture_default_str()};
   if (needs != nullptr)
     for (CLI::Option* option : added) option->needs(needs);
@@ -108,13 +122,14 @@ std::string smooth_report_text(const SmoothReport& report) {
                       report.max_edge_ratio_after);
   if (r.outcome == SmoothOutcome::kept_input)
     // Six digits: the two often agree to four (0.57733 against 0.57735).
-    text += fmt::format("  kept the input geometry: the best result found (min scaled Jacobian {:.6f}, {} invalid) was "
-                        "worse than the region as given ({:.6f}, {} invalid)\n",
-                        r.attempted.min_scaled_jacobian, r.attempted.num_invalid, r.before.min_scaled_jacobian,
-                        r.before.num_invalid);
+    text += fmt::format("  kept the input geometry: the best result found (min scaled Jacobian {:.6f}, {} invalid, "
+                        "max edge ratio {:.4g}) was worse than the region as given ({:.6f}, {} invalid, {:.4g})\n",
+                        r.attempted.min_scaled_jacobian, r.attempted.num_invalid, r.attempted.max_edge_ratio,
+                        r.before.min_scaled_jacobian, r.before.num_invalid, r.before.max_edge_ratio);
   if (r.num_stuck_hexes > 0)
-    text += fmt::format("  {} hexes cannot become valid with these vertices fixed (a flat corner against the {} boundary)\n",
-                        r.num_stuck_hexes, "fixed or planar");
+    text += fmt::format("  {} cannot become valid with these vertices fixed (a corner whose frame no move "
+                        "changes: flat against the fixed or planar boundary)\n",
+                        counted(r.num_stuck_hexes, "hex", "hexes"));
   return text;
 }
 

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -94,7 +96,7 @@ template <class Write>
 void write_atomically(const std::filesystem::path& path, Write write) {
   detail::write_file_atomically(path, [&](const std::filesystem::path& temp) {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(fmt::format("cannot open '{}' for writing", path.string()));
+    if (!out) throw std::runtime_error(fmt::format("cannot open '{}' for writing: {}", path.string(), std::strerror(errno)));
     write(out);
     out.flush();
     if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));

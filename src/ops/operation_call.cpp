@@ -252,7 +252,8 @@ OperationCall parse_operation(std::string_view text, std::size_t line) {
     throw std::invalid_argument("unknown operation " + quoted(call.name) + " (known: " + known + ")");
   }
   if (tokens.size() - 1 != spec->kinds.size())
-    throw std::invalid_argument(call.name + " takes " + std::to_string(spec->kinds.size()) + " entities, not " +
+    throw std::invalid_argument(call.name + " takes " + std::to_string(spec->kinds.size()) +
+                                (spec->kinds.size() == 1 ? " entity, not " : " entities, not ") +
                                 std::to_string(tokens.size() - 1));
   for (std::size_t i = 1; i < tokens.size(); ++i) {
     call.arguments.push_back(parse_selector(tokens[i]));

@@ -126,6 +126,7 @@ def test_a_region_by_id_and_by_point_moves_only_its_interior(hexdual, tmp_path):
 @pytest.mark.parametrize("args", [
     ["--region", "quad:1"], ["--region", "hex:x"], ["--region", "hex:1", "--all"],
     ["--rings", "-1"], ["--passes", "0"], ["--passes", "x"],
+    ["--shape-weight", "0"], ["--shape-weight", "nan"], ["--shape-weight", "inf"], ["--shape-weight", "x"],
 ])
 def test_bad_smoothing_arguments_are_usage_errors(hexdual, tmp_path, args):
     # (a hex id the mesh lacks is a failed selection, exit 1 as in apply and flip: test_validate_and_errors.py)
@@ -135,6 +136,7 @@ def test_bad_smoothing_arguments_are_usage_errors(hexdual, tmp_path, args):
     result = hexdual("smooth", grid, "-o", out, *args, check=False)
     assert result.returncode == 2, result.stderr
     assert result.stderr.startswith("hexdual: ") or "--" in result.stderr
+    assert len(result.stderr) < 300, result.stderr  # no range printed as 300 digits
     assert not out.exists()
 
 

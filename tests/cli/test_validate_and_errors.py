@@ -348,3 +348,13 @@ def test_every_text_format_reads_past_a_byte_order_mark(hexdual, tmp_path):
         marked = tmp_path / ("marked" + extension)
         marked.write_bytes(b"\xef\xbb\xbf" + plain.read_bytes())
         assert hexdual.json("info", marked, "--json")["hexes"] == 2, extension
+
+
+def test_version_and_exit_code_2_for_writes(hexdual, tmp_path):
+    result = hexdual("--version")
+    assert result.stdout.startswith("hexdual ") and result.stdout.strip().split()[1][0].isdigit(), result.stdout
+    assert "2  a file cannot be read or written" in hexdual("--help").stdout
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 1, 1, 1, "-o", grid)
+    result = hexdual("convert", grid, "/proc/g.mesh", check=False)
+    assert result.returncode == 2 and "cannot open '/proc/g.mesh' for writing: " in result.stderr, result.stderr
