@@ -22,8 +22,7 @@ std::vector<OperationCall> gather_calls(const std::vector<std::string>& ops, con
     try {
       calls.push_back(parse_operation(op));
     } catch (const std::invalid_argument& error) {
-      const std::string shown = op.size() > 60 ? op.substr(0, 60) + "..." : op;
-      throw CliError(exit_bad_input, fmt::format("--op '{}': {}", shown, error.what()));
+      throw CliError(exit_bad_input, fmt::format("--op '{}': {}", shortened(op), error.what()));
     }
   }
   try {
@@ -45,7 +44,7 @@ std::vector<OperationCall> gather_calls(const std::vector<std::string>& ops, con
 }
 
 std::string where(const OperationCall& call, const std::string& script) {
-  return call.line > 0 ? fmt::format("{}:{}", script, call.line) : fmt::format("--op '{}'", call.text);
+  return call.line > 0 ? fmt::format("{}:{}", script, call.line) : fmt::format("--op '{}'", shortened(call.text));
 }
 
 // A face shrink that no geometry can make valid still runs (its topology is legal), but the user hears of
@@ -60,7 +59,7 @@ void warn_if_shrink_has_no_valid_geometry(const HexMesh& mesh, const OperationCa
   }
   if (quads.size() != 1) return;
   if (const FaceShrinkObstacle obstacle = face_shrink_obstacle(mesh, QuadHandle(quads[0])))
-    fmt::print(stderr, "hexdual: warning: {}: {}: {}\n", at, call.text, describe(obstacle));
+    fmt::print(stderr, "hexdual: warning: {}: {}: {}\n", at, shortened(call.text), describe(obstacle));
 }
 
 }  // namespace
@@ -93,7 +92,7 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
         try {
           argument = resolve_file_number(mesh, argument, read.report.vertex_numbers, read.report.hex_numbers);
         } catch (const OperationError& error) {
-          throw CliError(exit_failed, fmt::format("{}: {}: {}", where(call, *script), call.text, error.what()));
+          throw CliError(exit_failed, fmt::format("{}: {}: {}", where(call, *script), shortened(call.text), error.what()));
         }
       }
     std::vector<HexHandle> touched;  // by every operation; smoothed once at the end so that later points
@@ -103,13 +102,13 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
         for (const EntitySelector& selector : call.arguments) warn_if_point_is_far(mesh, selector, where(call, *script));
         warn_if_shrink_has_no_valid_geometry(mesh, call, where(call, *script));
         const TopologyChange change = apply_operation(mesh, call);
-        warn_about_lost_quad_labels(change, fmt::format("{}: {}", where(call, *script), call.text));
+        warn_about_lost_quad_labels(change, fmt::format("{}: {}", where(call, *script), shortened(call.text)));
         for (HexHandle h : touched_hexes(mesh.topology(), change)) touched.push_back(h);
-        say(options, fmt::format("{}: {} (+{} -{} hexes, +{} -{} quads)\n", where(call, *script), call.text,
+        say(options, fmt::format("{}: {} (+{} -{} hexes, +{} -{} quads)\n", where(call, *script), shortened(call.text),
                                  change.created_hexes.size(), change.deleted_hexes.size(), change.created_quads.size(),
                                  change.deleted_quads.size()));
       } catch (const OperationError& error) {
-        throw CliError(exit_failed, fmt::format("{}: {}: {}", where(call, *script), call.text, error.what()));
+        throw CliError(exit_failed, fmt::format("{}: {}: {}", where(call, *script), shortened(call.text), error.what()));
       }
     }
     if (*smooth) {

@@ -118,7 +118,7 @@ void warn_if_point_is_far(const HexMesh& mesh, const EntitySelector& selector, c
   const double distance = (centre - selector.point).norm();
   if (distance <= 2.0 * radius) return;
   fmt::print(stderr, "hexdual: warning: {}: '{}' is {:.6g} from the nearest {} ({}:{}), far outside it (its radius is {:.3g})\n",
-             where, selector.text, distance, kind_name(selector.kind), kind_name(selector.kind), nearest.front(), radius);
+             where, shortened(selector.text), distance, kind_name(selector.kind), kind_name(selector.kind), nearest.front(), radius);
 }
 
 void warn_about_read_findings(const std::filesystem::path& path, const ReadResult& read) {
@@ -135,6 +135,11 @@ void warn_about_read_findings(const std::filesystem::path& path, const ReadResul
   std::string skipped;
   for (const auto& [what, times] : read.report.skipped) skipped += fmt::format("{}{} x {}", skipped.empty() ? "" : ", ", times, what);
   if (!skipped.empty()) fmt::print(stderr, "hexdual: warning: {}: read past: {}\n", path.string(), skipped);
+}
+
+std::string shortened(std::string_view text) {
+  constexpr std::size_t shown = 60;
+  return text.size() > shown ? std::string(text.substr(0, shown)) + "..." : std::string(text);
 }
 
 void warn_if_hexes_are_invalid(const HexMesh& mesh, const std::filesystem::path& output) {

@@ -61,6 +61,11 @@ std::string answer(const std::filesystem::path& path) {
     report["findings"] = findings;
     report["vertex_numbers"] = numbers_json(read.report.vertex_numbers);
     report["hex_numbers"] = numbers_json(read.report.hex_numbers);
+    report["vertex_numbers_are_ids"] = read.report.vertex_numbers_are_ids;
+    report["hex_numbers_are_ids"] = read.report.hex_numbers_are_ids;
+    const LabelNames& names = read.report.label_names;
+    report["label_names"] = {{"vertices", names.vertices}, {"quads", names.quads}, {"hexes", names.hexes}};
+    report["hex_element_type"] = read.report.hex_element_type;
     std::ostringstream out;
     out << 'M' << report.dump() << '\n';
     write_ovm(out, read.mesh);
@@ -105,6 +110,14 @@ ReadResult from_answer(const std::string& text, const std::filesystem::path& pat
   }
   result.report.vertex_numbers = numbers_from_json(report.at("vertex_numbers"));
   result.report.hex_numbers = numbers_from_json(report.at("hex_numbers"));
+  result.report.vertex_numbers_are_ids = report.at("vertex_numbers_are_ids").get<bool>();
+  result.report.hex_numbers_are_ids = report.at("hex_numbers_are_ids").get<bool>();
+  const json& names = report.at("label_names");
+  for (auto [kind, map] : {std::pair{"vertices", &result.report.label_names.vertices},
+                           std::pair{"quads", &result.report.label_names.quads},
+                           std::pair{"hexes", &result.report.label_names.hexes}})
+    *map = names.at(kind).get<std::map<int, std::string>>();
+  result.report.hex_element_type = report.at("hex_element_type").get<std::string>();
   return result;
 }
 

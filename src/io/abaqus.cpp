@@ -91,6 +91,17 @@ std::optional<std::size_t> solid_nodes(std::string_view type) {
   return std::nullopt;
 }
 
+// n for a name LABEL_n (any case), as hexdual writes its sets.
+std::optional<int> label_in_name(const std::string& name) {
+  const std::string upper_name = upper(name);
+  if (!upper_name.starts_with("LABEL_")) return std::nullopt;
+  int n = 0;
+  const char* end = upper_name.data() + upper_name.size();
+  const auto [stop, error] = std::from_chars(upper_name.data() + 6, end, n);
+  if (error != std::errc() || stop != end || n == 0) return std::nullopt;
+  return n;
+}
+
 // A keyword line: "*Element, type=C3D8R, elset=Steel".
 struct Keyword {
   std::string name;  // upper case without blanks: "ELEMENT", "ENDPART"
@@ -940,16 +951,6 @@ class AbaqusReader {
     return number;
   }
 
-  // n for a name LABEL_n (any case), as hexdual writes its sets.
-  static std::optional<int> label_in_name(const std::string& name) {
-    const std::string upper_name = upper(name);
-    if (!upper_name.starts_with("LABEL_")) return std::nullopt;
-    int n = 0;
-    const char* end = upper_name.data() + upper_name.size();
-    const auto [stop, error] = std::from_chars(upper_name.data() + 6, end, n);
-    if (error != std::errc() || stop != end || n == 0) return std::nullopt;
-    return n;
-  }
 
   // A label per entity (`field` of each member: its hex or vertex), the one of the source last in priority;
   // empty when no set labels any.
@@ -1232,7 +1233,7 @@ std::map<int, std::vector<std::uint64_t>> numbers_by_label(const std::vector<int
 
 // The name each label's set is written under: the name given (WriteOptions::label_names) when Abaqus can
 // take it bare (a letter, then letters, digits, '_' or '-', at most 80) and it is no other label's (Abaqus
-// names are case-blind, and LABEL_n is label n to the reader); else LABEL_n.
+// names are case-blind, and LABEL_n, n a number, is label n to the reader); else LABEL_n.
 class SetNames {
  public:
   SetNames(const std::map<int, std::string>& given, const std::vector<int>& labels) {
@@ -1240,7 +1241,7 @@ class SetNames {
     for (const int label : labels) taken.insert(fmt::format("LABEL_{}", label));
     for (const auto& [label, name] : given) {
       const std::string key = upper_case(name);
-      if (!usable(name) || key.starts_with("LABEL_") || !taken.insert(key).second) continue;
+      if (!usable(name) || label_in_name(name) || !taken.insert(key).second) continue;
       names_[label] = name;
     }
   }

@@ -1031,7 +1031,13 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
   };
   std::vector<int> ids;
   for (const auto& block : blocks) ids.push_back(block.first);
-  put_entities(block_vars, ids, "block_", options.label_names.hexes);
+  // Only labels that are on hexes name blocks: the unlabelled hexes' block takes a free id, which may be
+  // the label of a set that no hex has any more.
+  std::map<int, std::string> block_names;
+  const std::set<int> hex_labels(lists.hex_labels.begin(), lists.hex_labels.end());
+  for (const auto& [label, name] : options.label_names.hexes)
+    if (label != 0 && hex_labels.count(label) != 0) block_names[label] = name;
+  put_entities(block_vars, ids, "block_", block_names);
   {
     std::size_t k = 0;
     std::vector<int> corners;

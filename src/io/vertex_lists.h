@@ -36,13 +36,14 @@ inline constexpr std::string_view element_numbers_name = "GlobalElementId";
 [[nodiscard]] std::vector<std::uint64_t> point_numbers_to_write(const HexMeshSource& lists);
 [[nodiscard]] std::vector<std::uint64_t> cell_numbers_to_write(const HexMeshSource& lists);
 
-/// The narrowest of the types VTK files store numbers in that holds all of `numbers`.
-enum class IntegerType { int32, int64, uint64 };
+/// The narrowest of the signed types VTK files store numbers in that holds all of `numbers`; none above
+/// 2^63 - 1 (VTK's ids are signed: such numbers are not written).
+enum class IntegerType { int32, int64, none };
 [[nodiscard]] inline IntegerType integer_type_for(const std::vector<std::uint64_t>& numbers) {
   const std::uint64_t largest = numbers.empty() ? 0 : *std::max_element(numbers.begin(), numbers.end());
   if (largest <= static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max())) return IntegerType::int32;
   if (largest <= static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) return IntegerType::int64;
-  return IntegerType::uint64;
+  return IntegerType::none;
 }
 
 /// Builds the mesh from what a reader parsed (its points are moved); corner indices must already be checked.

@@ -434,7 +434,7 @@ class VtkReader {
 
   // GlobalNodeId and GlobalElementId, what ParaView's Exodus reader calls the number maps (and what hexdual
   // writes the numbers of an Abaqus, Gmsh or Exodus file as): the file's own numbers for its points and
-  // cells, when they are whole numbers >= 0.
+  // cells, when they are whole numbers >= 1 (0-based ids are positions, not the numbers FE files give).
   [[nodiscard]] bool is_numbers_name(std::string_view name) const {
     return (attached_ == Attached::points && name == detail::node_numbers_name) ||
            (attached_ == Attached::cells && name == detail::element_numbers_name);
@@ -442,13 +442,13 @@ class VtkReader {
 
   void take_numbers(const std::vector<std::int64_t>& values, std::string_view name, std::string_view kind) {
     std::vector<std::uint64_t>& numbers = attached_ == Attached::cells ? cell_numbers_ : point_numbers_;
-    const auto negative = std::find_if(values.begin(), values.end(), [](std::int64_t value) { return value < 0; });
+    const auto negative = std::find_if(values.begin(), values.end(), [](std::int64_t value) { return value < 1; });
     if (!numbers.empty() || negative != values.end()) {
       if (numbers.empty()) {
         Finding finding;
         finding.severity = Severity::warning;
         finding.code = "numbers-not-taken";
-        finding.message = fmt::format("{} data '{}' is not taken as the file's numbers: entry {} is {}",
+        finding.message = fmt::format("{} data '{}' is not taken as the file's numbers: entry {} is {} (they start at 1)",
                                       attached_ == Attached::cells ? "cell" : "point", name, negative - values.begin(),
                                       *negative);
         report_.findings.push_back(std::move(finding));
@@ -698,12 +698,13 @@ void write_vtk_lists(std::ostream& out, const HexMeshSource& lists, const WriteO
   };
   fmt::format_to(to, "CELL_TYPES {}\n", cells);
   write_ints(std::vector<int>(lists.hexes.size(), vtk_hexahedron), std::vector<int>(lists.faces.size(), vtk_quad));
-  // The file's numbers, as "int" when they fit (what every reader knows), else as 8 bytes.
+  // The file's numbers, as "int" when they fit (what every reader knows), else as vtktypeint64 (not "long",
+  // whose size is the platform's).
   auto write_numbers = [&](std::string_view name, const std::vector<std::uint64_t>& numbers) {
     const detail::IntegerType type = detail::integer_type_for(numbers);
-    const bool wide = type != detail::IntegerType::int32;
-    fmt::format_to(to, "SCALARS {} {} 1\nLOOKUP_TABLE default\n", name,
-                   type == detail::IntegerType::int32 ? "int" : type == detail::IntegerType::int64 ? "long" : "unsigned_long");
+    if (type == detail::IntegerType::none) return;
+    const bool wide = type == detail::IntegerType::int64;
+    fmt::format_to(to, "SCALARS {} {} 1\nLOOKUP_TABLE default\n", name, wide ? "vtktypeint64" : "int");
     for (const std::uint64_t number : numbers) {
       if (binary) append_big_endian(buffer, number, wide ? 8 : 4);
       else fmt::format_to(to, "{}\n", number);

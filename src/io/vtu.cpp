@@ -57,9 +57,9 @@ void write_vtu_lists(std::ostream& out, const HexMeshSource& lists, const WriteO
                  "    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n",
                  n, m);
   // The file's numbers (as ParaView's Exodus reader names them), when the mesh carries any.
-  constexpr std::array<const char*, 3> vtu_type_names{"Int32", "Int64", "UInt64"};
+  constexpr std::array<const char*, 2> vtu_type_names{"Int32", "Int64"};
   auto write_numbers = [&](std::string_view name, const std::vector<std::uint64_t>& numbers) {
-    if (!numbers.empty())
+    if (!numbers.empty() && integer_type_for(numbers) != IntegerType::none)
       write_data_array(out, buffer, fmt::format("type=\"{}\" Name=\"{}\"", vtu_type_names[static_cast<int>(integer_type_for(numbers))], name), numbers, write_int);
   };
   fmt::format_to(to, "      <PointData Scalars=\"label\">\n");

@@ -392,10 +392,12 @@ TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call) {
     return true;
   });
   if (legal.empty()) throw *first_failure;
-  if (legal.size() > 1 && one_place(mesh, call.name, legal)) legal.resize(1);  // the lowest ids
+  if (legal.size() > 1 && one_place(mesh, call.name, legal)) legal = {*std::min_element(legal.begin(), legal.end())};
   if (legal.size() > 1) {
     std::string options;
-    for (const auto& ids : legal) options += (options.empty() ? "" : "; ") + describe(ids, call);
+    constexpr std::size_t listed = 8;
+    for (std::size_t i = 0; i < std::min(listed, legal.size()); ++i) options += (i ? "; " : "") + describe(legal[i], call);
+    if (legal.size() > listed) options += "; and " + std::to_string(legal.size() - listed) + " more";
     throw OperationError(call.name, "unambiguous-selection",
                          quoted(call.text) + " names more than one legal place: " + options);
   }

@@ -273,3 +273,33 @@ def test_the_names_of_sets_survive_abaqus_and_exodus(hexdual, tmp_path):
     hexdual("convert", exo, again)
     assert sorted(read_inp_by_hand(again)[2]) == [("*ELSET", "END"), ("*ELSET", "STEEL"), ("*NSET", "FIXED")]
     assert "NAME=LOAD\n" in again.read_text()
+
+
+def as_netcdf4(classic, target):
+    """A copy of a classic netCDF file as netCDF-4 (HDF5), as meshio writes Exodus: the CLI reads those in a
+    child process, which must hand back everything a writer keeps."""
+    with netCDF4.Dataset(classic) as source, netCDF4.Dataset(target, "w", format="NETCDF4") as copy:
+        copy.setncatts({name: source.getncattr(name) for name in source.ncattrs()})
+        for name, dimension in source.dimensions.items():
+            copy.createDimension(name, None if dimension.isunlimited() else dimension.size)
+        for name, variable in source.variables.items():
+            made = copy.createVariable(name, variable.datatype, variable.dimensions)
+            made.setncatts({a: variable.getncattr(a) for a in variable.ncattrs()})
+            made.set_auto_mask(False)
+            variable.set_auto_mask(False)
+            made[:] = variable[:]
+
+
+def test_numbers_and_names_come_back_from_a_netcdf4_exodus_file(hexdual, tmp_path):
+    source = tmp_path / "named.inp"
+    source.write_text(deck().replace("TYPE=C3D8,", "TYPE=C3D8R,") + "*NSET, NSET=FIXED\n1000, 1003, 1100, 1103\n")
+    classic = tmp_path / "classic.exo"
+    hexdual("convert", source, classic)
+    hdf5 = tmp_path / "hdf5.exo"
+    as_netcdf4(classic, hdf5)
+    assert hdf5.read_bytes()[:4] == b"\x89HDF"
+    out = tmp_path / "out.inp"
+    hexdual("convert", hdf5, out)
+    nodes, elements, sets = read_inp_by_hand(out)
+    assert (nodes, elements) == (NODES, ELEMENTS)
+    assert sorted(sets) == [("*ELSET", "END"), ("*ELSET", "STEEL"), ("*NSET", "FIXED")], sets

@@ -511,18 +511,19 @@ namespace {
 TEST(Abaqus, SetsAreWrittenUnderTheNamesGiven) {
   WriteOptions options;
   options.label_names.hexes = {{1, "steel part"}, {2, "Steel"}, {3, "STEEL"}, {4, "LABEL_9"}};
-  options.label_names.vertices = {{10, "FIXED"}};
+  options.label_names.vertices = {{10, "FIXED"}, {11, "label_x"}};  // label_x is no LABEL_n
   std::ostringstream out;
   write_abaqus(out, test::labelled_grid(), options);  // hexes labelled 1..4, vertex labels 0..22
   const std::string text = out.str();
   for (const char* set : {"*ELSET, ELSET=LABEL_1\n", "*ELSET, ELSET=Steel\n", "*ELSET, ELSET=LABEL_3\n",
-                          "*ELSET, ELSET=LABEL_4\n", "*NSET, NSET=FIXED\n", "*NSET, NSET=LABEL_11\n"})
+                          "*ELSET, ELSET=LABEL_4\n", "*NSET, NSET=FIXED\n", "*NSET, NSET=label_x\n",
+                          "*NSET, NSET=LABEL_12\n"})
     EXPECT_NE(text.find(set), std::string::npos) << set;
   EXPECT_NE(text.find("*ELEMENT, TYPE=C3D8\n"), std::string::npos);
   const ReadResult back = read_abaqus(text, "named.inp");
   EXPECT_EQ(back.report.hex_element_type, "C3D8");
   EXPECT_EQ(back.report.label_names.hexes.size(), 1u);
-  EXPECT_EQ(back.report.label_names.vertices.size(), 1u);
+  EXPECT_EQ(back.report.label_names.vertices.size(), 2u);
   EXPECT_EQ(back.report.label_names.hexes.begin()->second, "Steel");
 }
 

@@ -599,6 +599,22 @@ TEST(Exodus, ANonFiniteCoordinateIsRefused) {
   fs::remove_all(folder);
 }
 
+// Blocks are named by WriteOptions::label_names only for labels that are on hexes: the unlabelled hexes'
+// block takes a free id, which must not borrow the name of a set no hex has any more.
+TEST(Exodus, BlockNamesAreOnlyThoseOfLabelsOnHexes) {
+  const fs::path folder = scratch_folder("names");
+  WriteOptions options;
+  options.label_names.hexes = {{1, "CORE"}, {7, "SHELL"}};
+  HexMesh mesh = test::unit_cube();  // its hex unlabelled
+  write_mesh(folder / "core.exo", mesh, options);
+  EXPECT_TRUE(read_mesh(folder / "core.exo").report.label_names.hexes.empty());
+  mesh.set_hex_label(HexHandle(0), 7);
+  write_mesh(folder / "shell.exo", mesh, options);
+  const ReadResult back = read_mesh(folder / "shell.exo");
+  EXPECT_EQ(back.report.label_names.hexes, (std::map<int, std::string>{{7, "SHELL"}}));
+  fs::remove_all(folder);
+}
+
 TEST(Exodus, AnAtomicPillowIsRefusedBeforeAnyFileIsMade) {
   const fs::path folder = scratch_folder("pillow");
   const test::PillowState s = test::pillow_state();

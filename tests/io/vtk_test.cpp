@@ -223,7 +223,7 @@ TEST(Vtk, FileNumbersAreWrittenAsGlobalIdsAndReadBack) {
     std::ostringstream out;
     write_vtk(out, mesh, options);
     const std::string text = out.str();
-    EXPECT_NE(text.find("SCALARS GlobalElementId long 1\n"), std::string::npos);
+    EXPECT_NE(text.find("SCALARS GlobalElementId vtktypeint64 1\n"), std::string::npos);
     EXPECT_NE(text.find("SCALARS GlobalNodeId int 1\n"), std::string::npos);
     EXPECT_EQ(text.find("POINT_DATA"), text.rfind("POINT_DATA"));  // one section holds labels and numbers
     if (!binary) EXPECT_NE(text.find("\n9\n3\n5000000000\n12\n5000000001\n"), std::string::npos);
@@ -237,6 +237,11 @@ TEST(Vtk, FileNumbersAreWrittenAsGlobalIdsAndReadBack) {
     EXPECT_EQ(back.report.hex_numbers.name(2), "element 5000000000");
     EXPECT_EQ(back.report.hex_numbers.numbers, options.hex_numbers.numbers);
   }
+  options.hex_numbers = {"element", 0, {9, 3, (std::uint64_t{1} << 63) + 5, 12}};  // no signed type holds it
+  std::ostringstream huge;
+  write_vtk(huge, mesh, options);
+  EXPECT_EQ(huge.str().find("GlobalElementId"), std::string::npos);
+  EXPECT_NE(huge.str().find("GlobalNodeId"), std::string::npos);
   std::ostringstream plain;
   write_vtk(plain, mesh);
   EXPECT_EQ(plain.str().find("Global"), std::string::npos);
@@ -247,15 +252,15 @@ TEST(Vtk, FileNumbersAreWrittenAsGlobalIdsAndReadBack) {
 }
 
 // GlobalElementId in a file written by hand, as a FIELD array: the hexes take it as their numbers (cell 1,
-// a quad, has none); a negative entry is not taken, with a warning.
+// a quad, has one too); ids below 1 (negative, or 0-based) are not taken, with a warning.
 TEST(Vtk, GlobalElementIdFromAFieldArrayNamesTheHexes) {
-  std::string text = two_hexes_with_quads_vtk + "FIELD f 1\nGlobalElementId 1 8 vtktypeint64\n41 0 43 44 45 46 47 48\n";
+  std::string text = two_hexes_with_quads_vtk + "FIELD f 1\nGlobalElementId 1 8 vtktypeint64\n41 42 43 44 45 46 47 48\n";
   const ReadResult result = read_vtk(text, "ids.vtk");
   EXPECT_EQ(result.report.hex_numbers.name(0), "element 41");
   EXPECT_EQ(result.report.hex_numbers.name(1), "element 43");
   EXPECT_FALSE(result.report.vertex_numbers_are_ids);
   EXPECT_TRUE(result.report.hex_numbers_are_ids);
-  text.replace(text.find("41 0 43"), 7, "41 0 -3");
+  text.replace(text.find("41 42 43"), 8, "41 42 -3");
   const ReadResult negative = read_vtk(text, "negative.vtk");
   EXPECT_EQ(negative.report.hex_numbers.name(1), "cell 2");
   EXPECT_FALSE(negative.report.hex_numbers_are_ids);
@@ -264,6 +269,8 @@ TEST(Vtk, GlobalElementIdFromAFieldArrayNamesTheHexes) {
   ASSERT_NE(warning, negative.report.findings.end());
   EXPECT_NE(warning->message.find("entry 2 is -3"), std::string::npos) << warning->message;
   EXPECT_EQ(negative.report.skipped.at("vtk cell data FIELD array 'GlobalElementId'"), 1u);
+  text.replace(text.find("41 42 -3"), 8, "0 1 2");  // 0-based
+  EXPECT_FALSE(read_vtk(text, "zero.vtk").report.hex_numbers_are_ids);
 }
 
 // A BINARY file written here, not by write_vtk: float points, VTK 5.1 cells with 64-bit offsets, data after.
