@@ -127,6 +127,9 @@ void add_dual_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
       ->check(CLI::Validator([](const std::string& prefix) { return prefix.empty() ? "give a file name" : ""; },
                              "OUT"));
   command->callback([&options, &exit_code, input, json, vtu] {
+    // The three files are checked before any is written, so that a bad one leaves none behind.
+    if (!vtu->empty())
+      for (const char* suffix : {".vtu", "_sheets.vtu", "_chords.vtu"}) check_output_path(*vtu + suffix, "--vtu");
     const ReadResult read = load_mesh(*input, options);
     const HexDual dual = HexDual::build(read.mesh.topology());
     if (*json)

@@ -1,9 +1,12 @@
 // hexdual sheet-diagram FILE --sheet N -o OUT.svg [--dot] | hexdual sheet-diagram FILE --all -o FOLDER [--dot]
 #include <fmt/core.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
+#include <vector>
 
 #include "cli_support.h"
 #include "hexdual/dual/hex_dual.h"
@@ -32,7 +35,7 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
   std::ofstream out(path, std::ios::binary);
   out << text;
   out.close();
-  if (!out) throw CliError(exit_bad_input, path.string() + ": cannot be written");
+  if (!out) throw CliError(exit_bad_input, path.string() + ": cannot be written: " + std::strerror(errno));
 }
 
 SheetId checked_sheet_id(long long requested, const HexDual& dual) {
@@ -68,10 +71,17 @@ void write_every_sheet(const SheetDiagramRequest& request, const HexTopology& to
   const std::filesystem::path folder = request.output;
   create_folder(folder);
   const char* extension = request.dot ? "dot" : "svg";
-  for (const SheetDiagram& diagram : build_sheet_diagrams(topology, dual)) {
-    const std::filesystem::path path = folder / fmt::format("sheet_{}.{}", diagram.sheet.index(), extension);
-    write_text_file(path, drawing_of(diagram, request.dot));
-    say(options, fmt::format("wrote {} ({})\n", path.string(), sheet_diagram_title(diagram)));
+  const std::vector<SheetDiagram> diagrams = build_sheet_diagrams(topology, dual);
+  const auto path_of = [&](const SheetDiagram& diagram) {
+    return folder / fmt::format("sheet_{}.{}", diagram.sheet.index(), extension);
+  };
+  // Every name is checked before the first is written: a folder in the way leaves no partial set behind.
+  for (const SheetDiagram& diagram : diagrams)
+    if (std::filesystem::is_directory(path_of(diagram)))
+      throw CliError(exit_bad_input, path_of(diagram).string() + ": cannot be written: it is a folder");
+  for (const SheetDiagram& diagram : diagrams) {
+    write_text_file(path_of(diagram), drawing_of(diagram, request.dot));
+    say(options, fmt::format("wrote {} ({})\n", path_of(diagram).string(), sheet_diagram_title(diagram)));
   }
   say(options, fmt::format("{} sheet diagrams in {}\n", dual.sheets().size(), folder.string()));
 }

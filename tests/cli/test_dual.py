@@ -266,3 +266,17 @@ def test_sheet_diagram_renders_with_rsvg(hexdual, tmp_path):
 def test_dual_vtu_needs_a_file_name(hexdual, tmp_path):
     result = hexdual("dual", make_flip(hexdual, tmp_path, "30"), "--vtu", "", check=False)
     assert result.returncode == 2 and "--vtu" in result.stderr and "file name" in result.stderr
+
+
+def test_a_file_in_the_way_leaves_no_partial_set_of_outputs(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 3, 3, 3, "-o", grid)
+    (tmp_path / "x_sheets.vtu").mkdir()
+    result = hexdual("dual", grid, "--vtu", tmp_path / "x", check=False)
+    assert result.returncode == 2 and "x_sheets.vtu" in result.stderr and "folder" in result.stderr, result.stderr
+    assert not (tmp_path / "x.vtu").exists()
+    folder = tmp_path / "d"
+    (folder / "sheet_3.svg").mkdir(parents=True)
+    result = hexdual("sheet-diagram", grid, "--all", "-o", folder, check=False)
+    assert result.returncode == 2 and "sheet_3.svg" in result.stderr, result.stderr
+    assert sorted(p.name for p in folder.iterdir()) == ["sheet_3.svg"]
