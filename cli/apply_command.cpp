@@ -116,7 +116,7 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
       say(options, smooth_report_text(smooth_mesh(mesh, touched, false, *smooth_options, options)));
     }
     save_mesh(*output, mesh, options, keeping_file_numbers(read.report, *input));
-    warn_if_hexes_are_invalid(mesh, *output);
+    warn_if_hexes_are_invalid(mesh, *output, *smooth);
     say(options, fmt::format("wrote {} ({})\n", *output, counted(mesh.topology().num_hexes(), "hex", "hexes")));
     exit_code = exit_ok;
   });

@@ -142,14 +142,14 @@ std::string shortened(std::string_view text) {
   return text.size() > shown ? std::string(text.substr(0, shown)) + "..." : std::string(text);
 }
 
-void warn_if_hexes_are_invalid(const HexMesh& mesh, const std::filesystem::path& output) {
+void warn_if_hexes_are_invalid(const HexMesh& mesh, const std::filesystem::path& output, bool smoothed) {
   const std::vector<HexHandle> hexes(mesh.topology().hexes().begin(), mesh.topology().hexes().end());
   const RegionQuality quality = region_quality(mesh, hexes);
   if (quality.num_invalid == 0) return;
-  fmt::print(stderr, "hexdual: warning: {}: {} of its {} hexes {} inverted or degenerate (min scaled Jacobian {:.4f}); "
-                     "--smooth or `hexdual smooth` untangles what it can\n",
+  fmt::print(stderr, "hexdual: warning: {}: {} of its {} hexes {} inverted or degenerate (min scaled Jacobian {:.4f}){}\n",
              output.string(), quality.num_invalid, quality.num_hexes, quality.num_invalid == 1 ? "is" : "are",
-             quality.min_scaled_jacobian);
+             quality.min_scaled_jacobian,
+             smoothed ? " after smoothing" : "; --smooth or `hexdual smooth` untangles what it can");
 }
 
 void warn_about_lost_quad_labels(const TopologyChange& change, const std::string& where) {

@@ -96,7 +96,7 @@ void warn_about_lost_quad_labels(const TopologyChange& change, const std::string
 [[nodiscard]] std::string shortened(std::string_view text);
 /// Warns on stderr, even with --quiet, when hexes of a mesh an edit wrote to `output` are inverted or
 /// degenerate (scaled Jacobian <= 0): the topology is what was asked for, but analysis will refuse it.
-void warn_if_hexes_are_invalid(const HexMesh& mesh, const std::filesystem::path& output);
+void warn_if_hexes_are_invalid(const HexMesh& mesh, const std::filesystem::path& output, bool smoothed);
 /// Writes a mesh; a refused state is CliError(exit_failed), an I/O error CliError(exit_bad_input).
 void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const GlobalOptions& options,
                const WriteOptions& write_options = {});

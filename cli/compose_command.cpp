@@ -112,7 +112,10 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
                                result.exhausted_depth, search.operations.to_string(), *first, *second,
                                result.forward_states, result.backward_states, result.seconds));
     }
-    if (result.found && !output->empty()) {
+    if (result.found && result.moves.empty() && !output->empty())
+      fmt::print(stderr, "hexdual: warning: {} and {} are already isomorphic with the boundary fixed: no script to "
+                         "write to {}\n", *first, *second, *output);
+    if (result.found && !result.moves.empty() && !output->empty()) {
       std::ofstream out(*output, std::ios::binary);
       out << script_text(*first, *second, result);
       if (!out) throw CliError(exit_bad_input, *output + ": cannot be written");

@@ -193,7 +193,7 @@ void run_flip(const FlipArguments& args, const GlobalOptions& options) {
   warn_about_lost_quad_labels(result.change, "flip " + args.from);
   if (args.smooth) say(options, smooth_report_text(smooth_mesh(mesh, result.hexes, false, args.smoothing, options)));
   save_mesh(args.output, mesh, options, keeping_file_numbers(read.report, args.input));
-  warn_if_hexes_are_invalid(mesh, args.output);
+  warn_if_hexes_are_invalid(mesh, args.output, args.smooth);
   // The two sides of a 4-4 flip are one configuration: which of them the place is, only the boundary tells.
   const bool four_four = args.from.starts_with("11") || args.from.starts_with("00");
   const std::string what = four_four ? fmt::format("the ({},{}) configuration into its other side", args.from[0], args.from[1])

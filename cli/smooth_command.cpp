@@ -75,7 +75,7 @@ void add_smooth_command(CLI::App& app, const GlobalOptions& options, int& exit_c
     const std::vector<HexHandle> seeds = region_seeds(mesh, *region, read.report);
     const SmoothReport report = smooth_mesh(mesh, seeds, region->empty(), *smooth, options);
     save_mesh(*output, mesh, options, keeping_file_numbers(read.report, *input));
-    warn_if_hexes_are_invalid(mesh, *output);
+    warn_if_hexes_are_invalid(mesh, *output, true);
     if (*json)
       fmt::print("{}\n", smooth_report_json(report).dump(2));
     else

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "hexdual/geometry/hex_quality.h"
 #include "hexdual/geometry/region.h"
@@ -64,6 +65,8 @@ void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std:
         double value = 0.0;
         try {
           value = std::stod(text);
+        } catch (const std::out_of_range&) {
+          return "'" + text + "' is out of range";
         } catch (const std::exception&) {
           return "'" + text + "' is not a number";
         }

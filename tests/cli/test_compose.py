@@ -71,3 +71,11 @@ def test_quiet_still_prints_the_json_result(hexdual, tmp_path):
     a, b = sides(hexdual, tmp_path, "20", "02")
     result = hexdual("-q", "compose", a, b, "--json")
     assert result.stderr == "" and json.loads(result.stdout)["found"] is True
+
+
+def test_composing_a_mesh_with_itself_writes_no_empty_script(hexdual, tmp_path):
+    a = tmp_path / "a.mesh"
+    hexdual("generate", "flip", "30", "-o", a)
+    script = tmp_path / "s.txt"
+    result = hexdual("compose", a, a, "-o", script)
+    assert "already isomorphic" in result.stderr and not script.exists(), result.stderr
