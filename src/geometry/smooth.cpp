@@ -45,13 +45,15 @@ bool better(const RegionQuality& a, const RegionQuality& b) {
          (a.num_invalid == b.num_invalid && a.min_scaled_jacobian > b.min_scaled_jacobian);
 }
 
-// Worse: more invalid hexes, a lower worst scaled Jacobian, or an edge all but collapsed. The scaled
-// Jacobian is blind to size, so the untangler can trade an inverted corner for an edge 10^4 times shorter
-// than its neighbours; a worst edge ratio (of the valid hexes) grown past stretch_limit times the input's is
-// refused. Thin hexes next to a flat one that the fixed boundary pins (edge ratio 2 -> 50 on a grid) pass.
+// Worse: more invalid hexes, a lower worst scaled Jacobian, or an edge all but collapsed in a result that is
+// still not valid. The scaled Jacobian is blind to size, so the untangler can trade an inverted corner for
+// an edge 10^4 times shorter than its neighbours; a worst edge ratio (of the valid hexes) grown past
+// stretch_limit times the input's is then refused. Thin hexes next to a flat one that the fixed boundary pins (edge ratio 2 -> 50 on a grid) pass.
+// Stretched past the limit without becoming valid: a valid result is worth a thin hex (validity is what
+// analysis needs first), an invalid one is not worth a collapsed edge.
 bool stretched(const RegionQuality& result, const RegionQuality& input) {
   constexpr double stretch_limit = 100.0;
-  return result.max_edge_ratio > stretch_limit * std::max(input.max_edge_ratio, 1.0);
+  return result.num_invalid > 0 && result.max_edge_ratio > stretch_limit * std::max(input.max_edge_ratio, 1.0);
 }
 
 bool worse_in_some_respect(const RegionQuality& result, const RegionQuality& input) {

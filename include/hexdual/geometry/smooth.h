@@ -19,9 +19,9 @@
 // (1 by default: opt-in). A region that reaches the target in one pass costs one pass.
 // It is all-or-nothing in spirit: the region's quality is measured with scaled_jacobian (hex_quality.h)
 // before and for each step's result; the best result over the passes (fewest invalid hexes, then the
-// highest minimum) is kept only if it is not worse than the input in either respect, and the worst edge
-// ratio of its valid hexes has not grown past 100 times the input's (the scaled Jacobian is blind to an edge
-// collapsing),
+// highest minimum) is kept only if it is not worse than the input in either respect, and, when it still has
+// invalid hexes, the worst edge ratio of its valid ones has not grown past 100 times the input's (the scaled
+// Jacobian is blind to an edge collapsing),
 // otherwise the input geometry stays and the result says so. A hex is invalid here when it is degenerate or its scaled Jacobian is <= 0. No position
 // written is ever NaN or infinite. Nothing is printed; progress goes to options.progress.
 #pragma once
