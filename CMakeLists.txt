@@ -49,15 +49,23 @@ foreach(recipe_file IN LISTS HEXDUAL_RECIPE_FILES)
 endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/flip_recipe_data.inc CONTENT "${recipe_table}" @ONLY)
 
+include(GNUInstallDirs)
 add_library(hexdual_lib ${HEXDUAL_SOURCES})
+add_library(hexdual::hexdual ALIAS hexdual_lib)
 target_include_directories(hexdual_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-set_target_properties(hexdual_lib PROPERTIES OUTPUT_NAME hexdual)
-target_include_directories(hexdual_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hexdual_lib PUBLIC Eigen3::Eigen PRIVATE fmt::fmt tsl::ordered_map PkgConfig::NETCDF)
-target_include_directories(hexdual_lib SYSTEM PRIVATE ${LBFGSPP_INCLUDE_DIR})
+set_target_properties(hexdual_lib PROPERTIES OUTPUT_NAME hexdual EXPORT_NAME hexdual)
+target_include_directories(hexdual_lib PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Only Eigen appears in the public headers. fmt and netCDF are linked into the library, so a static library
+# passes them on to its users' link line; the header-only tsl and LBFGS++ are needed only to build it.
+target_link_libraries(hexdual_lib PUBLIC Eigen3::Eigen
+  PRIVATE fmt::fmt PkgConfig::NETCDF $<BUILD_INTERFACE:tsl::ordered_map>)
+target_include_directories(hexdual_lib SYSTEM PRIVATE $<BUILD_INTERFACE:${LBFGSPP_INCLUDE_DIR}>)
+target_compile_features(hexdual_lib PUBLIC cxx_std_20)
 target_compile_options(hexdual_lib PRIVATE -Wall -Wextra -Wpedantic)
 
 add_subdirectory(cli)
+include(cmake/install.cmake)
 
 enable_testing()
 if(HEXDUAL_BUILD_TESTS)

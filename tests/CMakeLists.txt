@@ -39,3 +39,13 @@ foreach(target_test IN ITEMS HundredFaceShrinksOnEachRealMeshEndValid HundredFli
   set_tests_properties(smooth_real_meshes.${target_test} PROPERTIES LABELS slow ENVIRONMENT HEXDUAL_SLOW_TESTS=1
                        TIMEOUT 1200)
 endforeach()
+
+# The installed package as another project uses it (find_package, pkg-config, every header on its own).
+# Not under the sanitizers: the consumer would need their runtime on its own link line.
+if(NOT HEXDUAL_SANITIZE)
+  add_test(NAME install_and_build_example
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/install_and_build_example -DCXX=${CMAKE_CXX_COMPILER}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/install/build_example_against_install.cmake)
+  set_tests_properties(install_and_build_example PROPERTIES TIMEOUT 900)
+endif()
