@@ -95,6 +95,8 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
           throw CliError(exit_failed, fmt::format("{}: {}: {}", where(call, *script), shortened(call.text), error.what()));
         }
       }
+    // The file's numbers go on to the output; a hex an operation re-creates keeps its number.
+    WriteOptions write_options = keeping_file_numbers(read.report, *input);
     std::vector<HexHandle> touched;  // by every operation; smoothed once at the end so that later points
                                      // name what they would have named without --smooth
     for (const OperationCall& call : calls) {
@@ -103,6 +105,7 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
         warn_if_shrink_has_no_valid_geometry(mesh, call, where(call, *script));
         const TopologyChange change = apply_operation(mesh, call);
         warn_about_lost_quad_labels(change, fmt::format("{}: {}", where(call, *script), shortened(call.text)));
+        carry_numbers_to_successors(write_options.hex_numbers, change.replaced_hexes);
         for (HexHandle h : touched_hexes(mesh.topology(), change)) touched.push_back(h);
         say(options, fmt::format("{}: {} (+{} -{} hexes, +{} -{} quads)\n", where(call, *script), shortened(call.text),
                                  change.created_hexes.size(), change.deleted_hexes.size(), change.created_quads.size(),
@@ -115,7 +118,7 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
       std::erase_if(touched, [&](HexHandle h) { return !mesh.topology().is_alive(h); });
       say(options, smooth_report_text(smooth_mesh(mesh, touched, false, *smooth_options, options)));
     }
-    save_mesh(*output, mesh, options, keeping_file_numbers(read.report, *input));
+    save_mesh(*output, mesh, options, write_options);
     warn_if_hexes_are_invalid(mesh, *output, *smooth);
     say(options, fmt::format("wrote {} ({})\n", *output, counted(mesh.topology().num_hexes(), "hex", "hexes")));
     exit_code = exit_ok;

@@ -192,7 +192,9 @@ void run_flip(const FlipArguments& args, const GlobalOptions& options) {
     say(options, fmt::format("step {}: {}   ({})\n", i + 1, format_recipe_step(recipe.steps[i]), result.steps[i]));
   warn_about_lost_quad_labels(result.change, "flip " + args.from);
   if (args.smooth) say(options, smooth_report_text(smooth_mesh(mesh, result.hexes, false, args.smoothing, options)));
-  save_mesh(args.output, mesh, options, keeping_file_numbers(read.report, args.input));
+  WriteOptions write_options = keeping_file_numbers(read.report, args.input);
+  carry_numbers_to_successors(write_options.hex_numbers, result.change.replaced_hexes);
+  save_mesh(args.output, mesh, options, write_options);
   warn_if_hexes_are_invalid(mesh, args.output, args.smooth);
   // The two sides of a 4-4 flip are one configuration: which of them the place is, only the boundary tells.
   const bool four_four = args.from.starts_with("11") || args.from.starts_with("00");

@@ -300,6 +300,16 @@ class FlipRun {
     merge(created_v_, deleted_v_, c.created_vertices, c.deleted_vertices);
     merge(created_e_, deleted_e_, c.created_edges, c.deleted_edges);
     merge(created_q_, deleted_q_, c.created_quads, c.deleted_quads);
+    // Successors, traced back to the hexes before the flip: a hex the run made itself has no predecessor.
+    for (const auto& [old, now] : c.replaced_hexes) {
+      const auto traced = original_of_.find(old);
+      if (traced != original_of_.end()) {
+        original_of_[now] = traced->second;
+        original_of_.erase(traced);
+      } else if (!created_h_.contains(old)) {
+        original_of_[now] = old;
+      }
+    }
     merge(created_h_, deleted_h_, c.created_hexes, c.deleted_hexes);
   }
 
@@ -316,6 +326,8 @@ class FlipRun {
       if (inside.contains(h)) c.created_hexes.push_back(h);
     for (HexHandle h : deleted_h_)
       if (std::find(place_.hexes.begin(), place_.hexes.end(), h) != place_.hexes.end()) c.deleted_hexes.push_back(h);
+    for (const auto& [now, original] : original_of_)
+      if (mesh_.topology().is_alive(now)) c.replaced_hexes.emplace_back(original, now);
     return c;
   }
 
@@ -393,6 +405,7 @@ class FlipRun {
   std::set<EdgeHandle> created_e_, deleted_e_;
   std::set<QuadHandle> created_q_, deleted_q_;
   std::set<HexHandle> created_h_, deleted_h_;
+  std::map<HexHandle, HexHandle> original_of_;  // a hex the run re-created -> the hex it was before the flip
   std::optional<IsomorphismMap> other_to_region_;
   std::vector<VertexHandle> region_origin_;
   HexMesh other_;

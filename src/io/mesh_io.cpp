@@ -274,7 +274,9 @@ FileNumbers numbers_to_write(const FileNumbers& given, const std::vector<std::ui
   numbered.numbers.reserve(live.size());
   // New entities are numbered after every number given, a deleted entity's too: an outside reference to
   // a number never reaches another entity.
-  std::uint64_t largest = given.numbers.empty() ? 0 : *std::max_element(given.numbers.begin(), given.numbers.end());
+  std::uint64_t largest = 0;
+  for (std::uint64_t number : given.numbers)
+    if (number != FileNumbers::none) largest = std::max(largest, number);
   for (std::uint32_t i : live) {
     const std::uint64_t number = given.covers(i) ? given.number(i) : 0;
     if (given.covers(i) && number == 0) return dense;

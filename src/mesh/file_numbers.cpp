@@ -1,5 +1,7 @@
 #include "hexdual/mesh/file_numbers.h"
 
+#include <algorithm>
+
 namespace hexdual {
 
 FileNumbers without_a_list_if_consecutive(FileNumbers numbers) {
@@ -23,6 +25,25 @@ FileNumbers without(const FileNumbers& numbers, std::size_t count, const std::ve
     kept.numbers.push_back(numbers.number(i));
   }
   return kept;
+}
+
+void carry_numbers_to_successors(FileNumbers& numbers, std::span<const std::pair<HexHandle, HexHandle>> replaced) {
+  if (numbers.noun.empty() || replaced.empty()) return;
+  std::size_t size = numbers.numbers.size();
+  for (const auto& [old, now] : replaced) size = std::max<std::size_t>(size, std::size_t{now.index()} + 1);
+  if (numbers.numbers.empty()) {
+    // Consecutive numbers cover every position: the list keeps giving first + i to those not replaced.
+    numbers.numbers.reserve(size);
+    for (std::size_t i = 0; i < size; ++i) numbers.numbers.push_back(numbers.first + i);
+  } else {
+    numbers.numbers.resize(size, FileNumbers::none);
+  }
+  // All predecessors are read before any successor is written: a successor's slot is a new one, but a
+  // chain within one edit must not see a number written by it.
+  std::vector<std::uint64_t> handed_on;
+  handed_on.reserve(replaced.size());
+  for (const auto& [old, now] : replaced) handed_on.push_back(numbers.covers(old.index()) ? numbers.number(old.index()) : FileNumbers::none);
+  for (std::size_t i = 0; i < replaced.size(); ++i) numbers.numbers[replaced[i].second.index()] = handed_on[i];
 }
 
 }  // namespace hexdual

@@ -150,6 +150,7 @@ static TopologyChange face_shrink_edits(HexMesh& mesh, QuadHandle f) {
   change.deleted_hexes = {site.h, site.k};
   change.created_hexes.push_back(mesh.add_hex(h_corners, ops_detail::quads_of_hex(t, h_new, h_corners), h_label));
   change.created_hexes.push_back(mesh.add_hex(k_corners, ops_detail::quads_of_hex(t, k_new, k_corners), k_label));
+  change.replaced_hexes = {{site.h, change.created_hexes[0]}, {site.k, change.created_hexes[1]}};
   for (int i = 0; i < 4; ++i) {
     const int j = (i + 1) % 4;
     // The ring hex on F's edge u_i u_j, positively oriented (see docs/design.md, operations).
@@ -332,6 +333,7 @@ static TopologyChange face_shrink_inverse_edits(HexMesh& mesh, QuadHandle inner)
       mesh.add_hex(site.h_corners, ops_detail::quads_of_hex(t, h_quads, site.h_corners), h_label));
   change.created_hexes.push_back(
       mesh.add_hex(site.k_corners, ops_detail::quads_of_hex(t, k_quads, site.k_corners), k_label));
+  change.replaced_hexes = {{site.h, change.created_hexes[0]}, {site.k, change.created_hexes[1]}};
   return change;
 }
 

@@ -734,6 +734,7 @@ TopologyChange OpenCollapsePlan::apply(HexMesh& mesh) const {
     for (int c = 0; c < 8; ++c) corners[c] = vertices.at(new_hexes_[i].vertices[c]);
     for (int f = 0; f < 6; ++f) faces[f] = quads.at(new_hexes_[i].quads[f]);
     change.created_hexes.push_back(mesh.add_hex(corners, faces, labels[i]));
+    change.replaced_hexes.emplace_back(region_hexes_[i], change.created_hexes.back());
   }
   return change;
 }

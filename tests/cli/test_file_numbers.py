@@ -72,10 +72,35 @@ def test_an_operation_keeps_the_numbers_of_what_it_kept(hexdual, tmp_path):
         assert nodes[number] == position
     new_nodes = sorted(set(nodes) - set(NODES))
     assert new_nodes == list(range(max(NODES) + 1, max(NODES) + 5))
-    # Element 1017 is not touched: same number, same nodes. The new hexes are numbered after the largest.
+    # Element 1017 is not touched: same number, same nodes.
     assert elements[1017] == ELEMENTS[1017]
     assert len(elements) == 3 + 4
-    assert all(number in ELEMENTS or number > max(ELEMENTS) for number in elements)
+    expect_shrunk_pair_keeps_its_numbers(elements, new_nodes)
+
+
+def expect_shrunk_pair_keeps_its_numbers(elements, new_nodes):
+    """Elements 70 and 5, shrunk at x = 1, are the same elements: each keeps its number and its far face
+    (70's corners at x = 0, 5's at x = 2, in their places), its corners at x = 1 become the new nodes. The
+    ring of 4 new hexes is numbered after the largest, 1018..1021."""
+    for number, far_corners in ((70, (0, 3, 4, 7)), (5, (1, 2, 5, 6))):
+        shrunk = elements[number]
+        for c in range(8):
+            if c in far_corners:
+                assert shrunk[c] == ELEMENTS[number][c], (number, c)
+            else:
+                assert shrunk[c] in new_nodes, (number, c)
+    assert sorted(set(elements) - set(ELEMENTS)) == [1018, 1019, 1020, 1021]
+
+
+def test_a_flip_keeps_the_numbers_of_the_hexes_it_shrinks(hexdual, tmp_path):
+    source = tmp_path / "three.inp"
+    source.write_text(deck())
+    out = tmp_path / "flipped.inp"
+    # The (2,0) side at elements 70 and 5 is their face shrink (its recipe is the one FS).
+    hexdual("flip", source, "--from", "20", "--at", "hex#70", "--at", "hex#5", "-o", out)
+    nodes, elements, _ = read_inp_by_hand(out)
+    assert elements[1017] == ELEMENTS[1017]
+    expect_shrunk_pair_keeps_its_numbers(elements, sorted(set(nodes) - set(NODES)))
 
 
 def gmsh_node_tags_by_hand(path):
@@ -189,22 +214,34 @@ def test_entities_are_named_by_the_files_numbers(hexdual, tmp_path):
     # flip --at and smooth --region take them too.
     hexdual("flip", source, "--from", "30", "--at", "hex#1017", "-o", out)
     nodes, elements, _ = read_inp_by_hand(out)
-    assert 1017 not in elements and elements[70] == ELEMENTS[70] and len(elements) == 2 + 7
+    # The place's hex is shrunk into the middle of the 7-hex pillow and keeps its number; the 6 others are new.
+    assert elements[70] == ELEMENTS[70] and elements[5] == ELEMENTS[5] and len(elements) == 2 + 7
+    assert sorted(set(elements) - {70, 5}) == list(range(1017, 1024))
     hexdual("smooth", source, "-o", out, "--region", "hex#70")
     result = hexdual("apply", source, "-o", out, "--op", "fs quad#3", check=False)
     assert result.returncode == 2 and "vertices and hexes only" in result.stderr
 
 
 def test_new_entities_never_take_the_number_of_a_deleted_one(hexdual, tmp_path):
-    """The largest number belongs to a hex the face shrink deletes: new hexes are numbered after it."""
+    """The largest number belongs to a hex the face shrink replaces, and a later operation deletes it: new
+    hexes are numbered after it all the same."""
     source = tmp_path / "three.inp"
     source.write_text(deck().replace("\n5, ", "\n9999, "))  # the middle brick is 9999 now
     out = tmp_path / "shrunk.inp"
     hexdual("apply", source, "-o", out, "--op", "fs quad@1,0.5,0.5")
     _, elements, _ = read_inp_by_hand(out)
-    assert 9999 not in elements and 70 not in elements  # the two shrunk hexes are made anew
     assert elements[1017] == ELEMENTS[1017]
-    assert sorted(n for n in elements if n != 1017) == list(range(10000, 10006))
+    assert sorted(elements) == [70, 1017, 9999, 10000, 10001, 10002, 10003]  # 70 and 9999 shrunk, the ring new
+    # Undone, 70 and 9999 are back as they were, with their numbers; a face shrink at x = 2 then keeps 9999
+    # and 1017 (the ring's numbers were never in a file, so its new ring may have them).
+    hexdual("apply", source, "-o", out, "--op", "fs quad@1,0.5,0.5", "--op", "fs-inverse quad@1,0.5,0.5")
+    _, elements, _ = read_inp_by_hand(out)
+    assert elements == {number: ELEMENTS[5 if number == 9999 else number] for number in (70, 9999, 1017)}
+    hexdual("apply", source, "-o", out, "--op", "fs quad@1,0.5,0.5", "--op", "fs-inverse quad@1,0.5,0.5",
+            "--op", "fs quad@2,0.5,0.5")
+    _, elements, _ = read_inp_by_hand(out)
+    assert sorted(elements) == [70, 1017, 9999, 10000, 10001, 10002, 10003]
+    assert elements[70] == ELEMENTS[70]
 
 
 def test_repeated_element_tags_are_named_and_not_written(hexdual, tmp_path):

@@ -148,6 +148,42 @@ void expect_flip_inside_padded_copy(const std::string& side, const FlipRecipe& r
   EXPECT_TRUE(validate(mesh).valid) << side;
 }
 
+// A hex next to the place that a step re-creates is the same element: the net change pairs it with its
+// live successor, on the same corners, so that its file number stays with it. Every other hex outside the
+// place keeps its handle.
+TEST(ApplyFlip, EachHexOutsideThePlaceKeepsItsHandleOrHasASuccessorOnItsCorners) {
+  std::size_t recreated = 0;
+  for (const std::string& side : sides_with_recipes) {
+    HexMesh mesh = pad_boundary(make_bern_flip_side(side));
+    const HexMesh before = mesh;
+    std::vector<HexHandle> inside;
+    for (std::uint32_t i = 0; i < make_bern_flip_side(side).topology().num_hexes(); ++i) inside.emplace_back(i);
+    const std::vector<FlipPlace> places = find_flip_places(mesh, side, inside);
+    ASSERT_EQ(places.size(), 1u) << side;
+    const FlipResult result = apply_flip(mesh, places.front());
+    const HexTopology& t = mesh.topology();
+    std::map<HexHandle, HexHandle> successor;
+    for (const auto& [old, now] : result.change.replaced_hexes) {
+      EXPECT_FALSE(t.is_alive(old)) << side;
+      EXPECT_TRUE(t.is_alive(now)) << side;
+      EXPECT_TRUE(successor.emplace(old, now).second) << side;
+    }
+    const std::set<HexHandle> place(inside.begin(), inside.end());
+    for (HexHandle h : before.topology().hexes()) {
+      if (place.contains(h)) continue;
+      if (t.is_alive(h)) {
+        EXPECT_FALSE(successor.contains(h)) << side;
+        continue;
+      }
+      ASSERT_TRUE(successor.contains(h)) << side << ": hex " << h.index() << " is gone without a successor";
+      const auto was = before.topology().hex_vertices(h), is = t.hex_vertices(successor.at(h));
+      EXPECT_TRUE(std::equal(was.begin(), was.end(), is.begin())) << side << ": hex " << h.index();
+      ++recreated;
+    }
+  }
+  EXPECT_GT(recreated, 0u);  // some recipe's open-collapse re-creates neighbours: the case this test is for
+}
+
 TEST(ApplyFlip, EachSideFlipsInsideAPaddedCopyOfItself) {
   for (const std::string& side : sides_with_recipes) expect_flip_inside_padded_copy(side, *builtin_flip_recipe(side));
 }

@@ -345,6 +345,15 @@ TEST(Abaqus, WritesTheNumbersItIsGivenWhereTheyCanNumber) {
   write_abaqus(more, grown, keep);
   EXPECT_NE(more.str().find("\n121, 5, 5, 5\n"), std::string::npos) << more.str();
 
+  // A position marked FileNumbers::none has no number (an element made since): it is numbered after the
+  // largest, 8, and the none is not taken for a number.
+  WriteOptions one_unnumbered = keep;
+  one_unnumbered.hex_numbers.numbers = {7, FileNumbers::none};
+  std::ostringstream after;
+  write_abaqus(after, read.mesh, one_unnumbered);
+  EXPECT_NE(after.str().find("\n7, 10, 20, 50, 40, 70, 80, 110, 100\n8, 20, 30, 60, 50, 80, 90, 120, 110\n"),
+            std::string::npos) << after.str();
+
   // Numbers that repeat, or a 0, cannot number: then 1, 2, ...
   for (const std::vector<std::uint64_t>& bad : {std::vector<std::uint64_t>{4, 4}, std::vector<std::uint64_t>{0, 9}}) {
     WriteOptions repeated = keep;

@@ -161,7 +161,7 @@ TEST(Gmsh, WritesTheNumbersItIsGivenAndFallsBackWhenTheQuadsWouldNotFit) {
   EXPECT_EQ(back.report.hex_numbers.number(0), 1000u);
   EXPECT_EQ(test::face_labels_by_vertices(back.mesh), test::face_labels_by_vertices(mesh));
   // The largest number leaves no room for the quads' tags after it: elements are numbered 1, 2, ...
-  options.hex_numbers.numbers.back() = std::numeric_limits<std::uint64_t>::max();
+  options.hex_numbers.numbers.back() = std::numeric_limits<std::uint64_t>::max() - 1;  // max() is FileNumbers::none
   std::ostringstream full;
   write_gmsh(full, mesh, options);
   const std::string text = full.str();

@@ -43,6 +43,28 @@ TEST(FaceShrink, AddsTheCountsOfOperationsMdInsideAGrid) {
   EXPECT_TRUE(test::topology_errors(mesh).empty());
 }
 
+// H' and K' are H and K shrunk, not new elements: replaced_hexes pairs them, and each keeps its far face.
+TEST(FaceShrink, PairsHAndKWithTheirShrunkCopiesBothWays) {
+  HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  const HexTopology& t = mesh.topology();
+  const HexHandle h(13), k(14);
+  const QuadHandle f = quad_between(mesh, h, k);
+  const QuadHandle h_far = t.opposite_quad(h, f), k_far = t.opposite_quad(k, f);
+  const TopologyChange change = face_shrink(mesh, f);
+  ASSERT_EQ(change.replaced_hexes.size(), 2u);
+  EXPECT_EQ(change.replaced_hexes[0], std::make_pair(h, change.created_hexes[0]));
+  EXPECT_EQ(change.replaced_hexes[1], std::make_pair(k, change.created_hexes[1]));
+  EXPECT_GE(t.local_face(change.created_hexes[0], h_far), 0);
+  EXPECT_GE(t.local_face(change.created_hexes[1], k_far), 0);
+  const HexHandle h_shrunk = change.created_hexes[0], k_shrunk = change.created_hexes[1];
+  const TopologyChange back = face_shrink_inverse(mesh, change.created_quads[0]);
+  ASSERT_EQ(back.replaced_hexes.size(), 2u);
+  EXPECT_EQ(back.replaced_hexes[0], std::make_pair(h_shrunk, back.created_hexes[0]));
+  EXPECT_EQ(back.replaced_hexes[1], std::make_pair(k_shrunk, back.created_hexes[1]));
+  EXPECT_GE(t.local_face(back.created_hexes[0], h_far), 0);
+  EXPECT_GE(t.local_face(back.created_hexes[1], k_far), 0);
+}
+
 TEST(FaceShrink, InverseGivesBackTheHexes) {
   HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3, .jitter = 0.1, .seed = 3});
   const auto before = test::counts(mesh);

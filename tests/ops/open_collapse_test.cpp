@@ -188,6 +188,16 @@ void expect_change_matches(const TopologyChange& change, const Counts& d) {
   EXPECT_EQ(static_cast<long>(change.created_edges.size()) - static_cast<long>(change.deleted_edges.size()), d.e);
   EXPECT_EQ(static_cast<long>(change.created_quads.size()) - static_cast<long>(change.deleted_quads.size()), d.q);
   EXPECT_EQ(change.created_hexes.size(), change.deleted_hexes.size());
+  // Each re-created hex is paired with the hex it was, one to one.
+  std::vector<HexHandle> before, after;
+  for (const auto& [old, now] : change.replaced_hexes) {
+    before.push_back(old);
+    after.push_back(now);
+  }
+  std::vector<HexHandle> deleted = change.deleted_hexes, created = change.created_hexes;
+  for (auto* list : {&before, &after, &deleted, &created}) std::sort(list->begin(), list->end());
+  EXPECT_EQ(before, deleted);
+  EXPECT_EQ(after, created);
 }
 
 // ---- configurations ---------------------------------------------------------------------------------------
@@ -255,11 +265,20 @@ TEST(OpenCollapse, FlatCaseK1HasDeltaMinus2Minus2) {
   const FlatPair pair = flat_pair(mesh);
   ASSERT_TRUE(pair.below.is_valid() && pair.above.is_valid());
   const Counts before = counts(mesh);
+  const HexMesh original = mesh;
   const TopologyChange change = open_collapse(mesh, pair.below, pair.above);
   const Counts d = delta(before, counts(mesh));
   EXPECT_EQ(d, (Counts{-2, -2, 0, 0}));
   expect_change_matches(change, d);
   expect_consistent_incidences(mesh);
+  // A successor is its predecessor with the merged vertices replaced: the upper quad's two vertices off the
+  // shared edge merge into the lower's, so at most two corners of a hex change.
+  for (const auto& [old, now] : change.replaced_hexes) {
+    const auto was = original.topology().hex_vertices(old), is = mesh.topology().hex_vertices(now);
+    int same = 0;
+    for (int c = 0; c < 8; ++c) same += was[c] == is[c];
+    EXPECT_GE(same, 6) << old.index() << " -> " << now.index();
+  }
   // The result holds two quads sharing 3 edges (the kept quad and its copy), with a doubled edge a-b.
   EXPECT_TRUE(mesh.topology().is_alive(pair.below));
   const QuadHandle twin = twin_of(mesh, pair.below);

@@ -30,7 +30,8 @@ namespace hexdual {
 
 struct FlipResult {
   /// Net change: what exists now and did not before, and what existed before and is gone. Hexes next to
-  /// the place that an open-collapse re-created are in neither list.
+  /// the place that an open-collapse re-created are in neither hex list, but in replaced_hexes (the hex
+  /// before the flip and its live successor), as are the place's hexes that a step re-created.
   TopologyChange change;
   std::vector<HexHandle> hexes;            ///< the hexes of the other side, where the place was
   std::vector<std::string> steps;          ///< each step as run in the mesh, with its ids ("oc quad:12 quad:40")

@@ -3,17 +3,26 @@
 // A file names its entities its own way: Abaqus by node and element numbers, Gmsh by tags, MEDIT by position
 // from 1, VTK by position from 0 among all its cells. hexdual's handles are positions from 0 among what was
 // built, so "hex 8" of a finding may be element 1017 of the file. A FileNumbers maps an entity's position
-// back to the file's number and noun, so that a report can say both.
+// back to the file's number and noun, so that a report can say both. Edits that replace a hex by a changed
+// copy (face shrink, open-collapse) hand its number on to the copy (carry_numbers_to_successors).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "hexdual/topology/handles.h"
 
 namespace hexdual {
 
 struct FileNumbers {
+  /// In `numbers`: the entity has no number here (it was made since the file was read).
+  static constexpr std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
+
   std::string noun;                    ///< what the file calls one: "node", "element", "hexahedron", "cell"...
   std::uint64_t first = 0;             ///< the number of entity 0 when `numbers` is empty
   std::vector<std::uint64_t> numbers;  ///< empty (numbered first, first + 1, ...), or one per entity
@@ -22,8 +31,16 @@ struct FileNumbers {
   /// "element 1017".
   [[nodiscard]] std::string name(std::size_t i) const { return noun + " " + std::to_string(number(i)); }
   /// Whether entity i has a number here (an explicit list may be shorter than the entities after a build).
-  [[nodiscard]] bool covers(std::size_t i) const { return !noun.empty() && (numbers.empty() || i < numbers.size()); }
+  [[nodiscard]] bool covers(std::size_t i) const {
+    return !noun.empty() && (numbers.empty() || (i < numbers.size() && numbers[i] != none));
+  }
 };
+
+/// Hands each replaced hex's number on to its successor ((deleted, created) pairs, as
+/// TopologyChange::replaced_hexes gives them), so that an element keeps its number through a face shrink or
+/// an open-collapse. A successor of a hex the numbers do not cover stays uncovered. Numbers without a list
+/// get one, up to the last successor.
+void carry_numbers_to_successors(FileNumbers& numbers, std::span<const std::pair<HexHandle, HexHandle>> replaced);
 
 /// The same numbers without the list when they run on by one from the first (Gmsh tags 1..n, VTK hexes that
 /// come before the other cells), so that they read as what they are and take no memory.

@@ -24,13 +24,14 @@ namespace hexdual {
 
 /// Throws OperationError when face_shrink(mesh, f) would be refused; changes nothing.
 void check_face_shrink(const HexMesh& mesh, QuadHandle f);
-/// Applies FS to f. created_hexes = {H', K', 4 ring hexes} (H and K are replaced), created_quads starts
-/// with F*. All-or-nothing.
+/// Applies FS to f. created_hexes = {H', K', 4 ring hexes}; replaced_hexes = {(H, H'), (K, K')};
+/// created_quads starts with F*. All-or-nothing.
 TopologyChange face_shrink(HexMesh& mesh, QuadHandle f);
 
 /// Throws OperationError when face_shrink_inverse(mesh, inner) would be refused; changes nothing.
 void check_face_shrink_inverse(const HexMesh& mesh, QuadHandle inner);
-/// Undoes a face shrink whose inner quad is `inner`. created_hexes = {H, K}, created_quads = {F}.
+/// Undoes a face shrink whose inner quad is `inner`. created_hexes = {H, K}, replaced_hexes = {(H', H),
+/// (K', K)}, created_quads = {F}.
 TopologyChange face_shrink_inverse(HexMesh& mesh, QuadHandle inner);
 
 }  // namespace hexdual

@@ -31,7 +31,8 @@
 // created_vertices are the copies of the split vertices (the vertices inside the path), in the order of the
 // split vertices' handles.
 // Every hex that contains a changed entity is re-created (new handle, same label): the TopologyChange lists
-// it as deleted and created; modified_hexes stays empty. Hexes elsewhere keep their handles.
+// it as deleted and created, and pairs the two in replaced_hexes; modified_hexes stays empty. Hexes
+// elsewhere keep their handles.
 #pragma once
 
 #include <vector>
