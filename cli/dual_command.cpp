@@ -30,33 +30,60 @@ std::vector<unsigned> ids_of(const std::vector<ChordId>& chords) {
   return ids;
 }
 
-nlohmann::ordered_json sheet_json(const Sheet& sheet) {
-  return {{"id", sheet.id.index()},
-          {"edges", sheet.edges.size()},
-          {"hexes", sheet.hexes.size()},
-          {"closed", sheet.closed()},
-          {"meets_boundary", sheet.meets_boundary},
-          {"boundary_loops", sheet.boundary_loops},
-          {"euler_characteristic", sheet.euler_characteristic},
-          {"orientable", sheet.orientable},
-          {"self_intersecting", sheet.self_intersecting},
-          {"self_touching", sheet.self_touching}};
+template <class List>
+std::vector<std::uint32_t> indices_of(const List& handles) {
+  std::vector<std::uint32_t> ids;
+  ids.reserve(handles.size());
+  for (const auto handle : handles) ids.push_back(handle.index());
+  return ids;
 }
 
-nlohmann::ordered_json chord_json(const Chord& chord) {
-  return {{"id", chord.id.index()},
-          {"quads", chord.quads.size()},
-          {"hexes", chord.hexes.size()},
-          {"closed", chord.closed},
-          {"self_intersecting", chord.self_intersecting},
-          {"sheets", {chord.sheets[0].index(), chord.sheets[1].index()}}};
+// A chord passes through a hex once per step; a self-intersecting chord passes through some hexes twice.
+std::size_t distinct_hexes(const Chord& chord) {
+  std::vector<std::uint32_t> ids = indices_of(chord.hexes);
+  std::sort(ids.begin(), ids.end());
+  return static_cast<std::size_t>(std::unique(ids.begin(), ids.end()) - ids.begin());
 }
 
-nlohmann::ordered_json dual_json(const HexDual& dual) {
+nlohmann::ordered_json sheet_json(const Sheet& sheet, bool members) {
+  nlohmann::ordered_json json{{"id", sheet.id.index()},
+                              {"edges", sheet.edges.size()},
+                              {"hexes", sheet.hexes.size()},
+                              {"closed", sheet.closed()},
+                              {"meets_boundary", sheet.meets_boundary},
+                              {"boundary_loops", sheet.boundary_loops},
+                              {"euler_characteristic", sheet.euler_characteristic},
+                              {"orientable", sheet.orientable},
+                              {"self_intersecting", sheet.self_intersecting},
+                              {"self_touching", sheet.self_touching}};
+  if (members) {
+    json["edge_ids"] = indices_of(sheet.edges);
+    json["hex_ids"] = indices_of(sheet.hexes);
+    json["quad_ids"] = indices_of(sheet.quads);
+  }
+  return json;
+}
+
+nlohmann::ordered_json chord_json(const Chord& chord, bool members) {
+  nlohmann::ordered_json json{{"id", chord.id.index()},
+                              {"quads", chord.quads.size()},
+                              {"hexes", distinct_hexes(chord)},
+                              {"passes", chord.hexes.size()},
+                              {"closed", chord.closed},
+                              {"self_intersecting", chord.self_intersecting},
+                              {"sheets", {chord.sheets[0].index(), chord.sheets[1].index()}}};
+  if (members) {
+    json["quad_ids"] = indices_of(chord.quads);  // in order along the chord
+    json["pass_hex_ids"] = indices_of(chord.hexes);  // pass i lies between quads i and i + 1
+  }
+  return json;
+}
+
+nlohmann::ordered_json dual_json(const HexDual& dual, bool members) {
   nlohmann::ordered_json sheets = nlohmann::ordered_json::array();
-  for (const Sheet& sheet : dual.sheets()) sheets.push_back(sheet_json(sheet));
+  for (const Sheet& sheet : dual.sheets()) sheets.push_back(sheet_json(sheet, members));
   nlohmann::ordered_json chords = nlohmann::ordered_json::array();
-  for (const Chord& chord : dual.chords()) chords.push_back(chord_json(chord));
+  for (const Chord& chord : dual.chords()) chords.push_back(chord_json(chord, members));
   nlohmann::ordered_json crossings = nlohmann::ordered_json::array();
   for (const SheetCrossing& crossing : dual.crossings())
     crossings.push_back({{"sheets", {crossing.first.index(), crossing.second.index()}},
@@ -70,15 +97,22 @@ nlohmann::ordered_json dual_json(const HexDual& dual) {
 
 std::string sheet_line(const Sheet& sheet) {
   return fmt::format(
-      "  sheet {}: {} edges, {} hexes, closed {}, {}, euler {}, orientable {}, self-intersecting {}\n",
+      "  sheet {}: {} edges, {} hexes, closed {}, {}, euler {}, orientable {}, self-intersecting {}, "
+      "self-touching {}\n",
       sheet.id.index(), sheet.edges.size(), sheet.hexes.size(), yes_no(sheet.closed()),
       count_of(sheet.boundary_loops, "boundary loop", "boundary loops"),
-      sheet.euler_characteristic, yes_no(sheet.orientable), yes_no(sheet.self_intersecting));
+      sheet.euler_characteristic, yes_no(sheet.orientable), yes_no(sheet.self_intersecting),
+      yes_no(sheet.self_touching));
 }
 
 std::string chord_line(const Chord& chord) {
-  return fmt::format("  chord {}: {} quads, {} hexes, {}, self-intersecting {}, sheets {} and {}\n",
-                     chord.id.index(), chord.quads.size(), chord.hexes.size(), chord.closed ? "closed" : "open",
+  const std::size_t hexes = distinct_hexes(chord);
+  const std::string through = hexes == chord.hexes.size()
+                                  ? count_of(static_cast<long long>(hexes), "hex", "hexes")
+                                  : fmt::format("{} passes through {}", chord.hexes.size(),
+                                                count_of(static_cast<long long>(hexes), "hex", "hexes"));
+  return fmt::format("  chord {}: {} quads, {}, {}, self-intersecting {}, sheets {} and {}\n",
+                     chord.id.index(), chord.quads.size(), through, chord.closed ? "closed" : "open",
                      yes_no(chord.self_intersecting), chord.sheets[0].index(), chord.sheets[1].index());
 }
 
@@ -123,17 +157,21 @@ void add_dual_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
   auto vtu = std::make_shared<std::string>();
   command->add_option("FILE", *input, "mesh (.mesh .vtk .msh .inp .ovm .exo/.e/.ex2/.g)")->required();
   command->add_flag("--json", *json, "print the dual as JSON");
+  auto members = std::make_shared<bool>(false);
+  command->add_flag("--members", *members,
+                    "with --json: each sheet's edge, hex and quad ids, each chord's quad and hex ids in order")
+      ->needs("--json");
   command->add_option("--vtu", *vtu, "write OUT.vtu, OUT_sheets.vtu and OUT_chords.vtu for ParaView")
       ->check(CLI::Validator([](const std::string& prefix) { return prefix.empty() ? "give a file name" : ""; },
                              "OUT"));
-  command->callback([&options, &exit_code, input, json, vtu] {
+  command->callback([&options, &exit_code, input, json, members, vtu] {
     // The three files are checked before any is written, so that a bad one leaves none behind.
     if (!vtu->empty())
       for (const char* suffix : {".vtu", "_sheets.vtu", "_chords.vtu"}) check_output_path(*vtu + suffix, "--vtu");
     const ReadResult read = load_mesh(*input, options);
     const HexDual dual = HexDual::build(read.mesh.topology());
     if (*json)
-      fmt::print("{}\n", dual_json(dual).dump(2));
+      fmt::print("{}\n", dual_json(dual, *members).dump(2));
     else
       say(options, dual_text(*input, dual));
     if (!vtu->empty()) {

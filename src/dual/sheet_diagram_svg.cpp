@@ -17,7 +17,20 @@ std::string sheet_colour(SheetId sheet) {
                                                        "#9467bd", "#8c564b", "#e377c2", "#17becf",
                                                        "#bcbd22", "#7f7f7f", "#393b79", "#ad494a"};
   if (!sheet.is_valid()) return "#000000";
-  return palette[sheet.index() % palette.size()];
+  if (sheet.index() < palette.size()) return palette[sheet.index()];
+  // Past the palette: hues a golden angle apart, so that no two sheets share a colour and neighbours in
+  // numbering differ clearly; saturation and lightness alternate in three steps.
+  const double hue = std::fmod(37.0 + 137.50776405 * sheet.index(), 360.0);
+  const double saturation = 0.55 + 0.15 * (sheet.index() % 3), lightness = 0.38 + 0.08 * ((sheet.index() / 3) % 3);
+  const double chroma = (1 - std::abs(2 * lightness - 1)) * saturation;
+  const double x = chroma * (1 - std::abs(std::fmod(hue / 60.0, 2.0) - 1));
+  const int sector = static_cast<int>(hue / 60.0);
+  const std::array<std::array<double, 3>, 6> rgb{{{chroma, x, 0}, {x, chroma, 0}, {0, chroma, x},
+                                                   {0, x, chroma}, {x, 0, chroma}, {chroma, 0, x}}};
+  const auto channel = [&](int i) {
+    return static_cast<int>(std::lround(255 * (rgb[std::min(sector, 5)][i] + lightness - chroma / 2)));
+  };
+  return fmt::format("#{:02x}{:02x}{:02x}", channel(0), channel(1), channel(2));
 }
 
 namespace {

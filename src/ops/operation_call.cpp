@@ -82,7 +82,8 @@ void require_three_shared_edges(const HexMesh& mesh, QuadHandle a, QuadHandle b)
   if (patch.path.size() != 3)
     throw OperationError("open-collapse-inverse", "three-shared-edges",
                          "quads " + std::to_string(a.index()) + " and " + std::to_string(b.index()) + " share " +
-                             std::to_string(patch.path.size()) + " edges; the inverse of an OC1 is an OC on 3");
+                             std::to_string(patch.path.size()) + (patch.path.size() == 1 ? " edge" : " edges") +
+                             "; the inverse of an OC1 is the OC of two quads that share 3 edges");
 }
 
 const std::vector<OperationSpec>& operation_specs() {

@@ -92,7 +92,8 @@ def test_grid_dual_matches_closed_forms(hexdual, tmp_path, size):
         assert sheet["boundary_loops"] == 1 and sheet["euler_characteristic"] == 1  # a disk
     for chord in dual["chord_list"]:
         assert chord["closed"] is False and chord["self_intersecting"] is False
-        assert chord["quads"] == chord["hexes"] + 1  # open: one more quad than hexes
+        assert chord["quads"] == chord["passes"] + 1  # open: one more quad than passes
+        assert chord["passes"] == chord["hexes"]  # a grid's chords pass through each hex once
         assert chord["sheets"][0] != chord["sheets"][1]
     # each hex lies on three chords and three sheets, one per direction, each crossing it once
     assert sum(chord["hexes"] for chord in dual["chord_list"]) == 3 * n1 * n2 * n3
@@ -280,3 +281,37 @@ def test_a_file_in_the_way_leaves_no_partial_set_of_outputs(hexdual, tmp_path):
     result = hexdual("sheet-diagram", grid, "--all", "-o", folder, check=False)
     assert result.returncode == 2 and "sheet_3.svg" in result.stderr, result.stderr
     assert sorted(p.name for p in folder.iterdir()) == ["sheet_3.svg"]
+
+
+def test_members_list_every_edge_and_quad_once_and_chords_in_order(hexdual, tmp_path):
+    # Two unit cubes along x (V, E, Q, H = 12, 20, 11, 2). By hand: the x-edges of each cube are a sheet of
+    # 4 edges and 1 hex (the quads between them hold no edge of the other cube); the y- and z-edges are one
+    # sheet each, of 6 edges through both hexes. The chord along x runs through 3 quads and both hexes.
+    dual = hexdual.json("dual", make_grid(hexdual, tmp_path, 2, 1, 1), "--json", "--members")
+    sheets, chords = dual["sheet_list"], dual["chord_list"]
+    assert sorted((len(s["edge_ids"]), len(s["hex_ids"])) for s in sheets) == [(4, 1), (4, 1), (6, 2), (6, 2)]
+    assert sorted(e for s in sheets for e in s["edge_ids"]) == list(range(20))
+    assert sorted(q for c in chords for q in c["quad_ids"]) == list(range(11))
+    along_x = [c for c in chords if len(c["quad_ids"]) == 3]
+    assert len(along_x) == 1 and sorted(along_x[0]["pass_hex_ids"]) == [0, 1]
+    for chord in chords:
+        assert chord["passes"] == len(chord["pass_hex_ids"]) and chord["hexes"] == len(set(chord["pass_hex_ids"]))
+    # Without --members the lists are not printed; --members needs --json.
+    assert "edge_ids" not in hexdual.json("dual", tmp_path / "grid.mesh", "--json")["sheet_list"][0]
+    assert hexdual("dual", tmp_path / "grid.mesh", "--members", check=False).returncode != 0
+
+
+def test_a_chord_through_a_hex_twice_counts_passes_and_hexes(hexdual, tmp_path):
+    # A face shrink in a 4^3 grid, then an open-collapse of a quad below it with a side quad of its ring (a
+    # researcher's case): a chord passes twice through a hex.
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 4, 4, 4, "-o", grid)
+    out = tmp_path / "si.ovm"
+    hexdual("apply", grid, "-o", out, "--op", "fs quad@1.5,1.5,2", "--op", "oc quad@1.5,0.5,1 quad@1.5,1.125,1.5")
+    chords = hexdual.json("dual", out, "--json", "--members")["chord_list"]
+    twice = [c for c in chords if c["passes"] > c["hexes"]]
+    assert twice and all(c["self_intersecting"] for c in twice)
+    # Counted by an independent script of the reviewer's: 6 quads, 5 passes, through 4 distinct hexes.
+    assert [(c["quads"], c["passes"], c["hexes"]) for c in twice] == [(6, 5, 4)]
+    text = hexdual("dual", out).stdout
+    assert any(f"{c['passes']} passes through {c['hexes']} hexes" in text for c in twice), text

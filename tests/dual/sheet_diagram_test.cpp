@@ -369,6 +369,18 @@ TEST(SheetDiagramSvg, LegendListsTheCrossingSheets) {
   }
 }
 
+TEST(SheetDiagramSvg, SheetColoursDoNotRepeat) {
+  // The Cylinder has 13 crossing sheets in one legend: a cycled palette of 12 gave two sheets one colour.
+  std::set<std::string> colours;
+  for (std::uint32_t s = 0; s < 1000; ++s) {
+    const std::string colour = sheet_colour(SheetId(s));
+    ASSERT_EQ(colour.size(), 7U);
+    ASSERT_EQ(colour[0], '#');
+    EXPECT_EQ(colour.find_first_not_of("0123456789abcdef", 1), std::string::npos) << colour;
+    EXPECT_TRUE(colours.insert(colour).second) << "sheet " << s << " repeats " << colour;
+  }
+}
+
 TEST(SheetDiagramSvg, NonDiskTitleWarnsOfOverlap) {
   // The pillow's sphere and disks are planar: no warning. A layout flagged as overlapping says so.
   const Diagrams d = diagrams_of(make_bern_flip_side("03"));

@@ -22,7 +22,8 @@ struct SvgOptions {
   bool labels = true;       ///< vertex labels
 };
 
-/// A colour "#rrggbb" for a sheet: a 12-colour palette by id, cycled.
+/// A colour "#rrggbb" for a sheet: a 12-colour palette by id, then hues a golden angle apart (the first 1000
+/// sheets all get different colours).
 [[nodiscard]] std::string sheet_colour(SheetId sheet);
 
 /// The heading: "sheet 3: disk (euler 1, 1 boundary loop, orientable)" and the overlap note if any.
