@@ -103,13 +103,16 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
       try {
         for (const EntitySelector& selector : call.arguments) warn_if_point_is_far(mesh, selector, where(call, *script));
         warn_if_shrink_has_no_valid_geometry(mesh, call, where(call, *script));
-        const TopologyChange change = apply_operation(mesh, call);
+        // The ids a point or file number resolved to are shown: after a pillow two quads share one centroid.
+        const OperationCall resolved = resolve_operation(mesh, call);
+        const TopologyChange change = apply_operation(mesh, resolved);
         warn_about_lost_quad_labels(change, fmt::format("{}: {}", where(call, *script), shortened(call.text)));
         carry_numbers_to_successors(write_options.hex_numbers, change.replaced_hexes);
         for (HexHandle h : touched_hexes(mesh.topology(), change)) touched.push_back(h);
-        say(options, fmt::format("{}: {} (+{} -{} hexes, +{} -{} quads)\n", where(call, *script), shortened(call.text),
-                                 change.created_hexes.size(), change.deleted_hexes.size(), change.created_quads.size(),
-                                 change.deleted_quads.size()));
+        const std::string as_run = resolved.text == call.text ? "" : fmt::format(" = {}", shortened(resolved.text));
+        say(options, fmt::format("{}: {}{} (+{} -{} hexes, +{} -{} quads)\n", where(call, *script), shortened(call.text),
+                                 as_run, change.created_hexes.size(), change.deleted_hexes.size(),
+                                 change.created_quads.size(), change.deleted_quads.size()));
       } catch (const OperationError& error) {
         throw CliError(exit_failed, fmt::format("{}: {}: {}", where(call, *script), shortened(call.text), error.what()));
       }

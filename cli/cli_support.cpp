@@ -138,7 +138,7 @@ void warn_about_read_findings(const std::filesystem::path& path, const ReadResul
 }
 
 std::string shortened(std::string_view text) {
-  constexpr std::size_t shown = 60;
+  constexpr std::size_t shown = 200;  // a patch call of several quads, not a runaway token
   return text.size() > shown ? std::string(text.substr(0, shown)) + "..." : std::string(text);
 }
 

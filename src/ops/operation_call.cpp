@@ -34,7 +34,7 @@ std::string_view kind_name(EntityKind kind) {
 
 // `text` in quotes, cut to 60 characters: an error names what it is about without echoing a huge token.
 std::string quoted(std::string_view text) {
-  constexpr std::size_t shown = 60;
+  constexpr std::size_t shown = 200;  // a patch call of several quads, not a runaway token
   return "'" + std::string(text.substr(0, shown)) + (text.size() > shown ? "...'" : "'");
 }
 
@@ -373,8 +373,40 @@ std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySele
   return nearest;
 }
 
-TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call) {
-  if (call.name == "oc-patch") return apply_patch(mesh, call);
+namespace {
+
+// The call with each argument as the id it resolved to, and its text as it would be written so.
+OperationCall by_ids(const OperationCall& call, const std::vector<std::uint32_t>& ids) {
+  OperationCall resolved = call;
+  std::string text = call.name;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    EntitySelector& argument = resolved.arguments[i];
+    argument.id = ids[i];
+    argument.file_number.reset();
+    argument.text = std::string(kind_name(argument.kind)) + ":" + std::to_string(ids[i]);
+    if (call.name == "oc-patch" && i == call.kept_count) text += " /";
+    text += " " + argument.text;
+  }
+  resolved.text = std::move(text);
+  return resolved;
+}
+
+OperationCall resolve_patch(const HexMesh& mesh, const OperationCall& call) {
+  std::vector<std::uint32_t> chosen;
+  for (const EntitySelector& argument : call.arguments) {
+    const std::vector<std::uint32_t> ids = select_entities(mesh, argument);
+    if (ids.size() != 1)
+      throw OperationError("open-collapse", "unambiguous-selection",
+                           quoted(argument.text) + " names " + std::to_string(ids.size()) + " quads");
+    chosen.push_back(ids[0]);
+  }
+  return by_ids(call, chosen);
+}
+
+}  // namespace
+
+OperationCall resolve_operation(const HexMesh& mesh, const OperationCall& call) {
+  if (call.name == "oc-patch") return resolve_patch(mesh, call);
   const OperationSpec* spec = find_spec(call.name);
   if (spec == nullptr) throw OperationError(call.name, "known-operation", "unknown operation " + quoted(call.name));
   std::vector<std::vector<std::uint32_t>> candidates;
@@ -402,7 +434,16 @@ TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call) {
     throw OperationError(call.name, "unambiguous-selection",
                          quoted(call.text) + " names more than one legal place: " + options);
   }
-  return all_or_nothing(mesh, [&] { return spec->apply(mesh, legal.front()); });
+  return by_ids(call, legal.front());
+}
+
+TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call) {
+  const OperationCall resolved = resolve_operation(mesh, call);
+  if (call.name == "oc-patch") return apply_patch(mesh, resolved);
+  std::vector<std::uint32_t> ids;
+  for (const EntitySelector& argument : resolved.arguments) ids.push_back(*argument.id);
+  const OperationSpec* spec = find_spec(call.name);
+  return all_or_nothing(mesh, [&] { return spec->apply(mesh, ids); });
 }
 
 }  // namespace hexdual

@@ -166,7 +166,29 @@ def test_a_bad_op_is_named_as_the_op_even_with_a_script(hexdual, tmp_path):
     assert result.returncode == 2 and result.stderr.startswith("hexdual: --op 'zz quad:1': unknown operation"), result.stderr
     # A huge token is not echoed whole.
     result = hexdual("apply", grid, "-o", tmp_path / "o.ovm", "--op", "fs quad:" + "9" * 100000, check=False)
-    assert result.returncode == 2 and len(result.stderr) < 500, len(result.stderr)
+    assert result.returncode == 2 and len(result.stderr) < 1000, len(result.stderr)
     script.write_text("a" * 100000 + "\n")
     result = hexdual("apply", grid, "-o", tmp_path / "o.ovm", "--script", script, check=False)
-    assert result.returncode == 2 and len(result.stderr) < 500, len(result.stderr)
+    assert result.returncode == 2 and len(result.stderr) < 1000, len(result.stderr)
+
+
+def test_apply_shows_the_ids_its_points_named(hexdual, tmp_path):
+    # After the pillow two quads lie on the top face's vertices; the face shrink is legal on one only. The
+    # progress line names it by id, and that id run instead of the point gives the same file.
+    cube = tmp_path / "cube.mesh"
+    hexdual("generate", "grid", 1, 1, 1, "-o", cube)
+    by_point, by_id = tmp_path / "p.ovm", tmp_path / "i.ovm"
+    text = hexdual("apply", cube, "-o", by_point, "--op", "ap quad@0.5,0.5,1", "--op", "fs quad@0.5,0.5,1").stdout
+    lines = [line for line in text.splitlines() if line.startswith("--op")]
+    assert len(lines) == 2 and all(" = " in line for line in lines), text
+    calls = [line.split(" = ")[1].split(" (")[0] for line in lines]
+    assert calls[0].startswith("ap quad:") and calls[1].startswith("fs quad:"), calls
+    text = hexdual("apply", cube, "-o", by_id, "--op", calls[0], "--op", calls[1]).stdout
+    assert " = " not in text  # ids are shown as given
+    assert by_point.read_bytes() == by_id.read_bytes()
+    # A long patch call is shown whole (its last quad too).
+    grid = tmp_path / "g3.mesh"
+    hexdual("generate", "grid", 3, 3, 3, "-o", grid)
+    call = "oc-patch quad@1.5,1.5,1 quad@0.5,1.5,1 / quad@1.5,2.5,1 quad@0.5,2.5,1"
+    result = hexdual("apply", grid, "-o", tmp_path / "e.mesh", "--op", call, check=False)
+    assert "quad@0.5,2.5,1" in result.stdout + result.stderr, result.stdout + result.stderr

@@ -107,5 +107,26 @@ TEST(Selector, APointNamingDifferentLegalPlacesIsRefusedListingThem) {
   EXPECT_EQ(mesh.topology().quad_capacity(), before.topology().quad_capacity());
 }
 
+// resolve_operation names the place by ids: after a pillow on the top face of a cube, "fs quad@top" can only
+// mean the original quad (the pillow's copy lies between the two pillow hexes, which share 5 quads).
+TEST(Selector, ResolvingACallNamesThePlaceItChangesById) {
+  HexMesh mesh = make_grid({});
+  const QuadHandle top = mesh.topology().hex_quads(HexHandle(0))[5];
+  (void)run(mesh, "ap quad:" + std::to_string(top.index()));
+  const OperationCall resolved = resolve_operation(mesh, parse_operation("fs quad@0.5,0.5,1"));
+  EXPECT_EQ(resolved.text, "fs quad:" + std::to_string(top.index()));
+  ASSERT_EQ(resolved.arguments.size(), 1u);
+  EXPECT_EQ(resolved.arguments[0].id, top.index());
+  // The patch form keeps its "/".
+  const HexMesh grid = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  const OperationCall patch =
+      resolve_operation(grid, parse_operation("oc-patch quad@1.5,1.5,1 quad@0.5,1.5,1 / quad@1.5,2.5,1 quad@0.5,2.5,1"));
+  EXPECT_EQ(std::count(patch.text.begin(), patch.text.end(), '/'), 1) << patch.text;
+  EXPECT_EQ(patch.text.substr(0, 14), "oc-patch quad:") << patch.text;
+  const OperationCall again = parse_operation(patch.text);
+  EXPECT_EQ(again.kept_count, 2u);
+  EXPECT_EQ(again.arguments.size(), 4u);
+}
+
 }  // namespace
 }  // namespace hexdual

@@ -81,6 +81,10 @@ class ScriptError : public std::invalid_argument {
 /// every entity at the smallest centroid distance for a point. A file number must be resolved first.
 [[nodiscard]] std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySelector& selector);
 
+/// The call with every argument named by id ("fs quad:93"; its text written so), as the rules above pick
+/// the entities: the place apply_operation would change. Throws OperationError as apply_operation does.
+[[nodiscard]] OperationCall resolve_operation(const HexMesh& mesh, const OperationCall& call);
+
 /// Resolves the call's entities and applies the operation, all-or-nothing. Throws OperationError (a
 /// precondition failed, or the selection is ambiguous) with the mesh unchanged.
 TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call);
