@@ -59,9 +59,9 @@ std::string place_text(const HexMesh& mesh, const FlipPlace& place) {
 }
 
 void list_places(const HexMesh& mesh, const FlipArguments& args, const GlobalOptions& options) {
-  nlohmann::json places = nlohmann::json::array();
-  nlohmann::json counts = nlohmann::json::object();
-  std::string text;
+  nlohmann::json places = nlohmann::json::array(), refused = nlohmann::json::array();
+  nlohmann::json counts = nlohmann::json::object(), refused_counts = nlohmann::json::object();
+  std::string text, refused_text;
   std::vector<std::string> sides = bern_flip_side_names();
   if (!args.from.empty()) {
     if (std::find(sides.begin(), sides.end(), args.from) == sides.end()) {
@@ -73,20 +73,39 @@ void list_places(const HexMesh& mesh, const FlipArguments& args, const GlobalOpt
   }
   for (const std::string& side : sides) {
     if (args.from.empty() && listed_under_other_name(side)) continue;
-    const std::vector<FlipPlace> found = find_flip_places(mesh, side);
-    counts[side] = found.size();
-    for (const FlipPlace& place : found) {
+    const FlipPlaces found = find_flip_places_and_refusals(mesh, side);
+    counts[side] = found.places.size();
+    refused_counts[side] = found.refused.size();
+    for (const FlipPlace& place : found.places) {
       if (args.json) places.push_back(place_json(mesh, place));
       else text += place_text(mesh, place) + "\n";
     }
+    for (const RefusedFlipPlace& r : found.refused) {
+      if (args.json) {
+        nlohmann::json j = place_json(mesh, r.place);
+        j["reason"] = r.reason;
+        refused.push_back(std::move(j));
+      } else if (!args.from.empty()) {
+        refused_text += place_text(mesh, r.place) + "\n        refused: " + r.reason + "\n";
+      }
+    }
   }
   if (args.json) {
-    fmt::print("{}\n", nlohmann::json{{"places", places}, {"counts", counts}}.dump(2));
+    fmt::print("{}\n", nlohmann::json{{"places", places}, {"counts", counts}, {"refused", refused},
+                                      {"refused_counts", refused_counts}}.dump(2));
     return;
   }
-  say(options, text);
+  say(options, text + refused_text);
   std::string summary = "places:";
   for (const auto& [side, n] : counts.items()) summary += fmt::format(" {} {}", side, n.get<std::size_t>());
+  std::size_t total_refused = 0;
+  for (const auto& [side, n] : refused_counts.items()) total_refused += n.get<std::size_t>();
+  if (total_refused > 0) {
+    summary += "; refused where the configuration occurs but its surroundings do not allow the flip:";
+    for (const auto& [side, n] : refused_counts.items())
+      if (n.get<std::size_t>() > 0) summary += fmt::format(" {} {}", side, n.get<std::size_t>());
+    if (args.from.empty()) summary += " (--from SIDE lists them with the reason)";
+  }
   if (args.from.empty())
     summary += " (11a and 00a include 11b and 00b: the two sides of a 4-4 flip are one configuration)";
   say(options, summary + "\n");
@@ -171,15 +190,25 @@ void run_flip(const FlipArguments& args, const GlobalOptions& options) {
   warn_about_read_findings(args.input, read);
   HexMesh& mesh = read.mesh;
   const std::vector<HexHandle> at = selected_hexes(mesh, args.at, read.report);
-  const std::vector<FlipPlace> places = find_flip_places(mesh, args.from, at);
+  const FlipPlaces found = find_flip_places_and_refusals(mesh, args.from, at);
+  const std::vector<FlipPlace>& places = found.places;
   if (places.size() != 1) {
-    std::string text = places.empty()
-                           ? fmt::format("the configuration of side {} does not occur{}", args.from,
-                                         at.empty() ? "" : " at the hexes given by --at")
-                           : fmt::format("the configuration of side {} occurs {} times{}; name one with --at:",
-                                         args.from, places.size(), at.empty() ? "" : " at the hexes given");
-    for (std::size_t i = 0; i < places.size() && i < 20; ++i) text += "\n  " + place_text(mesh, places[i]);
-    if (places.size() > 20) text += fmt::format("\n  ... and {} more", places.size() - 20);
+    const std::string where = at.empty() ? "" : " at the hexes given by --at";
+    std::string text;
+    if (places.empty() && !found.refused.empty()) {
+      // The configuration is there; the flip is not allowed there: say why rather than "does not occur".
+      text = fmt::format("the configuration of side {} occurs{}, but its surroundings do not allow the flip:",
+                         args.from, where);
+      for (std::size_t i = 0; i < found.refused.size() && i < 20; ++i)
+        text += "\n  " + place_text(mesh, found.refused[i].place) + ": " + found.refused[i].reason;
+      if (found.refused.size() > 20) text += fmt::format("\n  ... and {} more", found.refused.size() - 20);
+    } else {
+      text = places.empty() ? fmt::format("the configuration of side {} does not occur{}", args.from, where)
+                            : fmt::format("the configuration of side {} occurs {} times{}; name one with --at:",
+                                          args.from, places.size(), at.empty() ? "" : " at the hexes given");
+      for (std::size_t i = 0; i < places.size() && i < 20; ++i) text += "\n  " + place_text(mesh, places[i]);
+      if (places.size() > 20) text += fmt::format("\n  ... and {} more", places.size() - 20);
+    }
     throw CliError(exit_failed, fmt::format("flip {}: {}", args.input, text));
   }
   FlipResult result;

@@ -1,5 +1,8 @@
 #include "hexdual/flip/flip_place.h"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <map>
 #include <stdexcept>
@@ -110,6 +113,8 @@ Pattern make_pattern(std::string_view name) {
   return p;
 }
 
+constexpr const char* not_a_place = "not-a-place";
+
 // One attempt to embed the pattern with hex 0 on `root` under symmetry `s0`.
 class Embedding {
  public:
@@ -146,7 +151,9 @@ class Embedding {
     return true;
   }
 
-  [[nodiscard]] bool surroundings_fit() const { return inside_is_closed(); }
+  /// Why the place's surroundings do not fit (the locality conditions above), or "" when they do; a place
+  /// whose own quads do not match is "not-a-place" (the configuration does not occur there at all).
+  [[nodiscard]] std::string surroundings_misfit() const { return inside_is_closed(); }
 
   [[nodiscard]] FlipPlace place_found(std::string_view side) const {
     return {std::string(side), hexes_, vertices_};
@@ -191,35 +198,40 @@ class Embedding {
   }
 
   // Shared quads are shared, boundary quads lead out of the place, and nothing outside touches its inside.
-  [[nodiscard]] bool inside_is_closed() const {
+  [[nodiscard]] std::string inside_is_closed() const {
     for (const Pattern::SharedQuad& q : p_.shared)
-      if (image_quad(q.a, q.face_a) != image_quad(q.b, q.face_b)) return false;
+      if (image_quad(q.a, q.face_a) != image_quad(q.b, q.face_b)) return not_a_place;
     for (const auto& [k, face] : p_.boundary) {
       const HexHandle across = t_.other_hex(image_quad(k, face), hexes_[k]);
-      if (across.is_valid() && is_used(across)) return false;
+      if (across.is_valid() && is_used(across)) return not_a_place;
     }
     for (std::uint32_t v : p_.inner_vertices)
       for (HexHandle h : t_.hexes_at_vertex(vertices_[v]))
-        if (!is_used(h)) return false;
+        if (!is_used(h))
+          return fmt::format("vertex {}, inside the place, is also a corner of hex {} outside it",
+                             vertices_[v].index(), h.index());
     for (const auto& [a, b] : p_.inner_edges)
       for (EdgeHandle e : t_.edges_at_vertex(vertices_[a])) {
         const auto ends = t_.edge_vertices(e);
         if (ends[0] != vertices_[b] && ends[1] != vertices_[b]) continue;
         for (QuadHandle q : t_.quads_at_edge(e))
           for (HexHandle h : t_.quad_hexes(q))
-            if (h.is_valid() && !is_used(h)) return false;
+            if (h.is_valid() && !is_used(h))
+              return fmt::format("edge {}, inside the place, is also an edge of hex {} outside it", e.index(),
+                                 h.index());
       }
-    return other_side_fits();
+    return other_side_misfit();
   }
 
   // Whether the other side, put in place, meets every hex around the place in one common face of both:
   // the vertices they share are none, one, or the corners of an edge or quad on the place's boundary.
   // (Otherwise the flip would leave two hexes meeting in more than one cell, or two edges on one pair of
   // vertices: the result would not be a cell complex.)
-  [[nodiscard]] bool other_side_fits() const {
+  [[nodiscard]] std::string other_side_misfit() const {
     std::vector<std::pair<VertexHandle, std::int64_t>> on_boundary;  // mesh vertex -> this side's index
     std::vector<HexHandle> around;
     std::vector<std::int64_t> shared;
+    std::vector<std::uint32_t> shared_vertices;
     for (const auto& corners : p_.other_hexes) {
       on_boundary.clear();
       for (std::int64_t c : corners)
@@ -232,15 +244,24 @@ class Embedding {
       around.erase(std::unique(around.begin(), around.end()), around.end());
       for (HexHandle h : around) {
         shared.clear();
+        shared_vertices.clear();
         for (VertexHandle v : t_.hex_vertices(h))
           for (const auto& [w, c] : on_boundary)
-            if (w == v) shared.push_back(c);
+            if (w == v) {
+              shared.push_back(c);
+              shared_vertices.push_back(v.index());
+            }
         if (shared.size() <= 1) continue;
         std::sort(shared.begin(), shared.end());
-        if (!p_.other_boundary_faces.contains(shared)) return false;
+        if (!p_.other_boundary_faces.contains(shared)) {
+          std::sort(shared_vertices.begin(), shared_vertices.end());
+          return fmt::format("the other side would meet hex {} in vertices {}, which are no common face of "
+                             "both (the result would not be a cell complex)",
+                             h.index(), fmt::join(shared_vertices, ", "));
+        }
       }
     }
-    return true;
+    return "";
   }
 
   const Pattern& p_;
@@ -273,8 +294,13 @@ std::vector<HexHandle> hexes_near(const HexTopology& t, HexHandle start, std::si
 
 }  // namespace
 
-std::vector<FlipPlace> find_flip_places(const HexMesh& mesh, std::string_view side,
-                                        std::span<const HexHandle> containing) {
+namespace {
+
+// Every embedding of the side's hexes that includes `containing`, once per set of hexes: those whose
+// surroundings fit as places, the others (where the configuration occurs but fails the locality
+// conditions) with the reason.
+void embeddings(const HexMesh& mesh, std::string_view side, std::span<const HexHandle> containing,
+                std::vector<FlipPlace>& places, std::vector<RefusedFlipPlace>* refused) {
   const Pattern pattern = make_pattern(side);
   const HexTopology& t = mesh.topology();
   std::vector<HexHandle> roots;
@@ -282,11 +308,13 @@ std::vector<FlipPlace> find_flip_places(const HexMesh& mesh, std::string_view si
     for (HexHandle h : t.hexes()) roots.push_back(h);
   } else {
     for (HexHandle h : containing)
-      if (!t.is_alive(h)) return {};
+      if (!t.is_alive(h)) return;
     roots = hexes_near(t, containing.front(), pattern.order.size());
   }
-  std::vector<FlipPlace> places;
-  std::set<std::vector<HexHandle>> seen;  // hex sets tried: a symmetry of the side gives the same place again
+  // A symmetry of the side gives the same set of hexes again: a set is a place when some embedding of it
+  // fits, and refused when some embedding occurs there and none fits.
+  std::set<std::vector<HexHandle>> placed;
+  std::map<std::vector<HexHandle>, RefusedFlipPlace> misfits;
   Embedding embedding(pattern, t);
   std::vector<HexHandle> key;
   for (HexHandle root : roots)
@@ -298,13 +326,42 @@ std::vector<FlipPlace> find_flip_places(const HexMesh& mesh, std::string_view si
       const bool has_all = std::all_of(containing.begin(), containing.end(), [&](HexHandle h) {
         return std::binary_search(key.begin(), key.end(), h);
       });
-      if (!has_all || !seen.insert(key).second) continue;
-      if (embedding.surroundings_fit()) places.push_back(std::move(place));
+      if (!has_all || placed.contains(key)) continue;
+      const std::string misfit = embedding.surroundings_misfit();
+      if (misfit == not_a_place) continue;
+      if (misfit.empty()) {
+        placed.insert(key);
+        places.push_back(std::move(place));
+      } else if (refused != nullptr) {
+        misfits.try_emplace(key, RefusedFlipPlace{std::move(place), misfit});
+      }
     }
-  std::stable_sort(places.begin(), places.end(), [](const FlipPlace& a, const FlipPlace& b) {
+  if (refused != nullptr)
+    for (auto& [key, misfit] : misfits)
+      if (!placed.contains(key)) refused->push_back(std::move(misfit));
+  const auto by_smallest_hex = [](const FlipPlace& a, const FlipPlace& b) {
     return *std::min_element(a.hexes.begin(), a.hexes.end()) < *std::min_element(b.hexes.begin(), b.hexes.end());
-  });
+  };
+  std::stable_sort(places.begin(), places.end(), by_smallest_hex);
+  if (refused != nullptr)
+    std::stable_sort(refused->begin(), refused->end(),
+                     [&](const RefusedFlipPlace& a, const RefusedFlipPlace& b) { return by_smallest_hex(a.place, b.place); });
+}
+
+}  // namespace
+
+std::vector<FlipPlace> find_flip_places(const HexMesh& mesh, std::string_view side,
+                                        std::span<const HexHandle> containing) {
+  std::vector<FlipPlace> places;
+  embeddings(mesh, side, containing, places, nullptr);
   return places;
+}
+
+FlipPlaces find_flip_places_and_refusals(const HexMesh& mesh, std::string_view side,
+                                         std::span<const HexHandle> containing) {
+  FlipPlaces found;
+  embeddings(mesh, side, containing, found.places, &found.refused);
+  return found;
 }
 
 }  // namespace hexdual

@@ -204,3 +204,23 @@ def test_a_folder_or_an_empty_file_as_recipe_or_script_is_named(hexdual, tmp_pat
         result = hexdual(*args, check=False)
         assert result.returncode == 2 and "is empty" in result.stderr, args
     assert not out.exists()
+
+
+def test_a_place_that_occurs_but_is_refused_says_why(hexdual, tmp_path):
+    # In the 7-hex pillow every pair of hexes across a quad is a (2,0) configuration whose quad's edges have
+    # 3 hexes: the flip is refused there, and the message says so instead of "does not occur".
+    pillow = tmp_path / "s03.mesh"
+    hexdual("generate", "flip", "03", "-o", pillow)
+    out = tmp_path / "out.mesh"
+    result = hexdual("flip", pillow, "--from", "20", "-o", out, check=False)
+    assert result.returncode == 1 and not out.exists()
+    assert "occurs, but its surroundings do not allow the flip" in result.stderr, result.stderr
+    assert "no common face" in result.stderr and "does not occur" not in result.stderr
+    listed = hexdual.json("flip", pillow, "--list", "--from", "20", "--json")
+    assert listed["counts"]["20"] == 0 and listed["refused_counts"]["20"] == 18  # its 18 interior quads
+    assert all(len(r["hexes"]) == 2 and "no common face" in r["reason"] for r in listed["refused"])
+    # A side that is not there at all still does not occur: a grid has no edge of 3 hexes.
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 2, 2, 2, "-o", grid)
+    result = hexdual("flip", grid, "--from", "10", "-o", out, check=False)
+    assert result.returncode == 1 and "does not occur" in result.stderr, result.stderr

@@ -32,6 +32,29 @@ TEST(FlipPlace, EachSideIsOnePlaceOfItself) {
   }
 }
 
+// The 7-hex pillow (side 03) has 18 interior quads: 6 between the inner hex and the six around it, and 12
+// between neighbours around it (each of the six meets 4 others). Each has an edge of the inner hex, which
+// has 3 hexes, so the (0,2) side put there would meet a neighbour in more than one face. Side 20 occurs at
+// each of the 18 pairs and is refused at each, with the reason; in a grid, where every pair of hexes across
+// a quad is a place, nothing is refused.
+TEST(FlipPlace, APairThatOccursButFailsTheConditionsIsRefusedWithTheReason) {
+  const HexMesh pillow = make_bern_flip_side("03");
+  const FlipPlaces found = find_flip_places_and_refusals(pillow, "20");
+  EXPECT_TRUE(found.places.empty());
+  EXPECT_TRUE(find_flip_places(pillow, "20").empty());
+  std::size_t inner_pairs = 0;
+  for (const QuadHandle q : pillow.topology().quads()) inner_pairs += pillow.topology().num_quad_hexes(q) == 2;
+  EXPECT_EQ(inner_pairs, 6u + 12u);
+  ASSERT_EQ(found.refused.size(), inner_pairs);
+  for (const RefusedFlipPlace& r : found.refused) {
+    EXPECT_EQ(r.place.hexes.size(), 2u);
+    EXPECT_NE(r.reason.find("no common face"), std::string::npos) << r.reason;
+  }
+  const FlipPlaces in_grid = find_flip_places_and_refusals(grid(3), "20");
+  EXPECT_EQ(in_grid.places.size(), 54u);
+  EXPECT_TRUE(in_grid.refused.empty());
+}
+
 TEST(FlipPlace, ThePlaceMapsCornersOntoCorners) {
   const HexMesh g = grid(2);
   for (const FlipPlace& place : find_flip_places(g, "21")) {

@@ -24,9 +24,25 @@ struct FlipPlace {
   std::vector<VertexHandle> vertices;  ///< vertices[i]: the mesh vertex playing the side's vertex i (v(i+1))
 };
 
+/// Where the side's hexes occur but the surroundings fail the conditions above, and why (naming the mesh's
+/// vertex, edge or hex): so that "does not occur" is not said of a configuration that is there.
+struct RefusedFlipPlace {
+  FlipPlace place;
+  std::string reason;
+};
+
 /// Every place of `side` in `mesh` whose hexes include all of `containing`, in the order of their smallest
 /// hex handle. Throws std::invalid_argument for an unknown side.
 [[nodiscard]] std::vector<FlipPlace> find_flip_places(const HexMesh& mesh, std::string_view side,
                                                       std::span<const HexHandle> containing = {});
+struct FlipPlaces {
+  std::vector<FlipPlace> places;           ///< as find_flip_places gives them
+  std::vector<RefusedFlipPlace> refused;   ///< the sets of hexes it leaves out because no embedding of the
+                                           ///< side there has fitting surroundings, in the same order, each
+                                           ///< with the reason of one embedding
+};
+/// find_flip_places, and where the configuration occurs but is refused; in one search.
+[[nodiscard]] FlipPlaces find_flip_places_and_refusals(const HexMesh& mesh, std::string_view side,
+                                                       std::span<const HexHandle> containing = {});
 
 }  // namespace hexdual
