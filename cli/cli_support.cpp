@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <new>
 #include <optional>
@@ -135,6 +136,23 @@ void warn_about_read_findings(const std::filesystem::path& path, const ReadResul
   std::string skipped;
   for (const auto& [what, times] : read.report.skipped) skipped += fmt::format("{}{} x {}", skipped.empty() ? "" : ", ", times, what);
   if (!skipped.empty()) fmt::print(stderr, "hexdual: warning: {}: read past: {}\n", path.string(), skipped);
+}
+
+CLI::Validator finite_positive_number() {
+  // CLI::PositiveNumber lets nan through and prints its range as 300 digits.
+  return CLI::Validator(
+      [](std::string& text) {
+        double value = 0.0;
+        try {
+          value = std::stod(text);
+        } catch (const std::out_of_range&) {
+          return "'" + text + "' is out of range";
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number";
+        }
+        return std::isfinite(value) && value > 0.0 ? std::string() : "'" + text + "' must be a finite number above 0";
+      },
+      "NUMBER > 0");
 }
 
 std::string shortened(std::string_view text) {

@@ -35,10 +35,12 @@ void add_compare_command(CLI::App& app, const GlobalOptions& options, int& exit_
   command->callback([&options, &exit_code, first, second, fix_boundary, tolerance] {
     const ReadResult a = load_mesh(*first, options);
     const ReadResult b = load_mesh(*second, options);
-    if (*fix_boundary && !pair_boundary_vertices(a.mesh, b.mesh, *tolerance)) {
-      say(options, fmt::format("{} and {}: their boundary vertices do not pair one to one by position within {} "
-                               "(not the same boundary, or a tolerance as large as the boundary's spacing)\n",
-                               *first, *second, *tolerance));
+    const std::string problem =
+        *fix_boundary ? boundary_pairing_problem(a.mesh, b.mesh, *tolerance, *first, *second) : std::string();
+    if (!problem.empty()) {
+      say(options, fmt::format("{} and {}: their boundary vertices do not pair one to one by position within {}: "
+                               "{}\n",
+                               *first, *second, *tolerance, problem));
       exit_code = exit_failed;
       return;
     }

@@ -62,7 +62,11 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
   command->add_flag("--json", *json, "print the result as JSON");
   command->add_option("-o,--output", *output, "write the sequence as an `hexdual apply --script` file");
   command->add_option("--max-states", *max_states, "stop with an error beyond this many states (memory guard)");
-  command->callback([&options, &exit_code, first, second, output, ops, max_depth, json, max_states] {
+  auto tolerance = std::make_shared<double>(1e-9);
+  command->add_option("--tolerance", *tolerance, "how near two boundary positions must be to match")
+      ->check(finite_positive_number())
+      ->capture_default_str();
+  command->callback([&options, &exit_code, first, second, output, ops, max_depth, json, max_states, tolerance] {
     CompositionSearchOptions search;
     try {
       search.operations = OperationSet::parse(*ops);
@@ -83,10 +87,12 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
         throw CliError(exit_failed, fmt::format("{}: compose needs every vertex, edge and quad on a hex: {}", *path, what));
       }
     }
-    if (!pair_boundary_vertices(a.mesh, b.mesh, search.tolerance))
-      throw CliError(exit_failed, fmt::format("{} and {} do not have the same boundary (their boundary vertices do "
-                                              "not pair one to one by position)",
-                                              *first, *second));
+    search.tolerance = *tolerance;
+    if (const std::string problem = boundary_pairing_problem(a.mesh, b.mesh, search.tolerance, *first, *second);
+        !problem.empty())
+      throw CliError(exit_failed, fmt::format("{} and {} do not have the same boundary (their boundary vertices must "
+                                              "pair one to one by position): {}",
+                                              *first, *second, problem));
     CompositionResult result;
     {
       TerminalProgress progress(options, "compose");

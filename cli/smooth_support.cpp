@@ -59,20 +59,7 @@ double max_edge_ratio(const HexMesh& mesh) {
 
 void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std::string& what, CLI::Option* needs) {
   const std::string suffix = what.empty() ? "" : " (" + what + ")";
-  // CLI::PositiveNumber lets nan through and prints its range as 300 digits.
-  const CLI::Validator finite_and_positive(
-      [](std::string& text) {
-        double value = 0.0;
-        try {
-          value = std::stod(text);
-        } catch (const std::out_of_range&) {
-          return "'" + text + "' is out of range";
-        } catch (const std::exception&) {
-          return "'" + text + "' is not a number";
-        }
-        return std::isfinite(value) && value > 0.0 ? std::string() : "'" + text + "' must be a finite number above 0";
-      },
-      "NUMBER > 0");
+  const CLI::Validator finite_and_positive = finite_positive_number();
   const std::array<CLI::Option*, 4> added{
       command.add_option("--rings", options.rings, "grow the region by this many rings of hexes sharing a vertex" + suffix)
           ->check(CLI::Range(0, 1000000))

@@ -1,6 +1,9 @@
 #include "hexdual/mesh/mesh_isomorphism.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <limits>
 
 namespace hexdual {
 namespace {
@@ -18,14 +21,25 @@ std::vector<VertexHandle> boundary_vertices(const HexTopology& t) {
 
 }  // namespace
 
-std::optional<std::vector<std::pair<VertexHandle, VertexHandle>>> pair_boundary_vertices(const HexMesh& a, const HexMesh& b,
-                                                                                         double tolerance) {
+namespace {
+
+// Pairs the boundary vertices as pair_boundary_vertices documents; on failure `problem` says why.
+std::optional<std::vector<std::pair<VertexHandle, VertexHandle>>> pair_or_explain(const HexMesh& a, const HexMesh& b,
+                                                                                  double tolerance,
+                                                                                  std::string* problem,
+                                                                                  const std::string& a_name,
+                                                                                  const std::string& b_name) {
   const std::vector<VertexHandle> from = boundary_vertices(a.topology());
   std::vector<VertexHandle> to = boundary_vertices(b.topology());
-  if (from.size() != to.size()) return std::nullopt;
+  const auto fail = [&](std::string why) {
+    if (problem != nullptr) *problem = std::move(why);
+    return std::nullopt;
+  };
+  if (from.size() != to.size())
+    return fail(fmt::format("{} has {} boundary vertices, {} has {}", a_name, from.size(), b_name, to.size()));
   // b's boundary vertices sorted by x: the partners of a point lie in a window of width 2 * tolerance.
   std::sort(to.begin(), to.end(), [&](VertexHandle x, VertexHandle y) { return b.position(x).x() < b.position(y).x(); });
-  std::vector<std::uint8_t> used(b.topology().vertex_capacity(), 0);
+  std::vector<std::uint32_t> taken_by(b.topology().vertex_capacity(), std::numeric_limits<std::uint32_t>::max());
   std::vector<std::pair<VertexHandle, VertexHandle>> pairs;
   pairs.reserve(from.size());
   for (VertexHandle v : from) {
@@ -39,11 +53,37 @@ std::optional<std::vector<std::pair<VertexHandle, VertexHandle>>> pair_boundary_
         partner = *it;
         ++partners;
       }
-    if (partners != 1 || used[partner.index()]) return std::nullopt;
-    used[partner.index()] = 1;
+    const auto where = [&] {  // only on failure: this loop runs over every boundary vertex
+      return fmt::format("boundary vertex {} of {}, at ({:g}, {:g}, {:g}),", v.index(), a_name, p.x() + 0.0,
+                         p.y() + 0.0, p.z() + 0.0);
+    };
+    const std::uint32_t other = partners == 1 ? taken_by[partner.index()] : 0;
+    if (partners == 0)
+      return fail(fmt::format("{} has no boundary vertex of {} within {:g}", where(), b_name, tolerance));
+    if (partners > 1)
+      return fail(fmt::format("{} has {} boundary vertices of {} within {:g} (a smaller tolerance?)", where(),
+                              partners, b_name, tolerance));
+    if (other != std::numeric_limits<std::uint32_t>::max())
+      return fail(fmt::format("{} and boundary vertex {} of {} are both at boundary vertex {} of {}", where(), other,
+                              a_name, partner.index(), b_name));
+    taken_by[partner.index()] = v.index();
     pairs.emplace_back(v, partner);
   }
   return pairs;
+}
+
+}  // namespace
+
+std::optional<std::vector<std::pair<VertexHandle, VertexHandle>>> pair_boundary_vertices(const HexMesh& a, const HexMesh& b,
+                                                                                         double tolerance) {
+  return pair_or_explain(a, b, tolerance, nullptr, "", "");
+}
+
+std::string boundary_pairing_problem(const HexMesh& a, const HexMesh& b, double tolerance, const std::string& a_name,
+                                     const std::string& b_name) {
+  std::string problem;
+  (void)pair_or_explain(a, b, tolerance, &problem, a_name, b_name);
+  return problem;
 }
 
 std::optional<IsomorphismMap> find_isomorphism_fixing_boundary(const HexMesh& a, const HexMesh& b, double tolerance,

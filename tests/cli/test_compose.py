@@ -49,6 +49,29 @@ def test_different_boundaries_are_refused(hexdual, tmp_path):
     result = hexdual("compose", a, c, check=False)
     assert result.returncode == 1
     assert "do not have the same boundary" in result.stderr
+    # Why: the one hex has 8 boundary vertices; side 02 has 16 vertices (bern-flips.md), of which the 4 a face
+    # shrink of two hexes makes are inside, so 12 on its boundary.
+    assert "has 8 boundary vertices" in result.stderr and "has 12" in result.stderr, result.stderr
+
+
+def test_tolerance_says_how_near_boundary_vertices_must_be(hexdual, tmp_path):
+    cube = tmp_path / "cube.mesh"
+    hexdual("generate", "grid", 1, 1, 1, "-o", cube)
+    # The same cube moved by 1e-7 along x: its boundary is not the same within the default 1e-9.
+    moved = tmp_path / "moved.mesh"
+    hexdual("generate", "grid", 1, 1, 1, "-o", moved)
+    text = moved.read_text().split("\n")
+    at = text.index("Vertices") + 2
+    for i in range(at, at + 8):
+        x, y, z, ref = text[i].split()
+        text[i] = f"{float(x) + 1e-7!r} {y} {z} {ref}"
+    moved.write_text("\n".join(text))
+    result = hexdual("compose", cube, moved, check=False)
+    assert result.returncode == 1 and "has no boundary vertex of" in result.stderr and "within 1e-09" in result.stderr
+    assert "at (0, 0, 0)" in result.stderr, result.stderr
+    assert hexdual("compose", cube, moved, "--tolerance", "1e-6").returncode == 0
+    result = hexdual("compose", cube, moved, "--tolerance", "nan", check=False)
+    assert result.returncode == 2 and "finite number above 0" in result.stderr
 
 
 def test_a_bad_operation_list_is_a_command_line_error(hexdual, tmp_path):

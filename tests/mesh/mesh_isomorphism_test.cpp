@@ -114,5 +114,20 @@ TEST(MeshIsomorphism, EveryFlipSideIsItselfWithTheBoundaryFixed) {
   }
 }
 
+TEST(BoundaryPairing, TheProblemNamesTheVertexAndWhy) {
+  const HexMesh cube = make_grid({});
+  EXPECT_EQ(boundary_pairing_problem(cube, cube, 1e-9), "");
+  // A tolerance as large as an edge: vertex 0 at the origin is within 1 of itself and of its 3 neighbours.
+  EXPECT_EQ(boundary_pairing_problem(cube, cube, 1.0),
+            "boundary vertex 0 of A, at (0, 0, 0), has 4 boundary vertices of B within 1 (a smaller tolerance?)");
+  const HexMesh two = make_grid({.nx = 2});
+  EXPECT_EQ(boundary_pairing_problem(cube, two, 1e-9, "cube", "two"),
+            "cube has 8 boundary vertices, two has 12");
+  HexMesh moved = cube;
+  moved.set_position(VertexHandle(7), Vec3(0, 1, 1.5));
+  EXPECT_EQ(boundary_pairing_problem(moved, cube, 1e-9),
+            "boundary vertex 7 of A, at (0, 1, 1.5), has no boundary vertex of B within 1e-09");
+}
+
 }  // namespace
 }  // namespace hexdual

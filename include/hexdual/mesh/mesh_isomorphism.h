@@ -7,6 +7,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -20,6 +21,12 @@ namespace hexdual {
 /// and onto b's boundary vertices.
 [[nodiscard]] std::optional<std::vector<std::pair<VertexHandle, VertexHandle>>> pair_boundary_vertices(
     const HexMesh& a, const HexMesh& b, double tolerance);
+
+/// Why pair_boundary_vertices finds no pairing, naming the first vertex that fails and where it is ("" when
+/// the boundaries pair), e.g. "boundary vertex 5 of A, at (1, 0, 2), has no boundary vertex of B within
+/// 1e-09". `a_name` and `b_name` name the meshes.
+[[nodiscard]] std::string boundary_pairing_problem(const HexMesh& a, const HexMesh& b, double tolerance,
+                                                   const std::string& a_name = "A", const std::string& b_name = "B");
 
 /// An isomorphism from a's topology onto b's that fixes the boundary as paired above (in addition to
 /// options.fixed_vertices), or nullopt when the boundaries do not pair or no such isomorphism exists.
