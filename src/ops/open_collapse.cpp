@@ -131,17 +131,21 @@ bool rim_is_one_cycle(const HexTopology& t, const QuadSetShape& shape) {
   return seen.size() == neighbours.size() && rim_edges == neighbours.size();
 }
 
-bool is_disc(const HexTopology& t, const std::vector<QuadHandle>& quads) {
+// Why the quads do not form a disc (open-collapse.md, rule 2), or "" when they do.
+std::string why_not_a_disc(const HexTopology& t, const std::vector<QuadHandle>& quads) {
   const QuadSetShape shape = shape_of(t, quads);
   for (const auto& [e, qs] : shape.quads_at_edge)
-    if (qs.size() > 2) return false;
+    if (qs.size() > 2) return name(e) + " lies on " + std::to_string(qs.size()) + " of them";
+  if (!quads_connected_around(t, quads, VertexHandle())) return "they are not connected through shared edges";
+  if (!rim_is_one_cycle(t, shape)) return "the edges on one of them (the rim) are not one cycle";
+  for (const auto& [v, qs] : shape.quads_at_vertex)
+    if (!quads_connected_around(t, qs, v)) return "the quads at " + name(v) + " form more than one fan";
   const auto chi = static_cast<long>(shape.quads_at_vertex.size()) - static_cast<long>(shape.quads_at_edge.size()) +
                    static_cast<long>(quads.size());
-  if (chi != 1 || !rim_is_one_cycle(t, shape) || !quads_connected_around(t, quads, VertexHandle())) return false;
-  for (const auto& [v, qs] : shape.quads_at_vertex)
-    if (!quads_connected_around(t, qs, v)) return false;
-  return true;
+  if (chi != 1) return "V - E + F is " + std::to_string(chi) + ", not 1";
+  return "";
 }
+
 
 // ---- the new configuration ------------------------------------------------------------------------------
 
@@ -284,9 +288,16 @@ void OpenCollapsePlan::check_handles() {
 }
 
 void OpenCollapsePlan::check_shapes() {
-  if (!is_disc(t_, all_quads_)) refuse("patch-not-a-disc", "the patch's quads do not form a disc");
-  if (!is_disc(t_, patch_.kept)) refuse("group-not-a-disc", "the kept quads do not form a disc");
-  if (!is_disc(t_, patch_.merged)) refuse("group-not-a-disc", "the merged quads do not form a disc");
+  if (const std::string why = why_not_a_disc(t_, all_quads_); !why.empty())
+    refuse("patch-not-a-disc", "the patch's quads do not form a disc: " + why);
+  if (const std::string why = why_not_a_disc(t_, patch_.kept); !why.empty())
+    refuse("group-not-a-disc", "the kept quads do not form a disc: " + why);
+  if (const std::string why = why_not_a_disc(t_, patch_.merged); !why.empty())
+    refuse("group-not-a-disc", "the merged quads do not form a disc: " + why);
+  if (patch_.kept.size() != patch_.merged.size())
+    refuse("groups-not-equivalent", "the kept group has " + std::to_string(patch_.kept.size()) +
+                                        " quads and the merged group " + std::to_string(patch_.merged.size()) +
+                                        ": equivalent groups have as many");
   shape_ = shape_of(t_, all_quads_);
 }
 

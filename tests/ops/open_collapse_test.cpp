@@ -424,6 +424,20 @@ TEST(OpenCollapse, RefusalsLeaveTheMeshUnchanged) {
   EXPECT_EQ(patch_refusal(mesh, {{pair.below}, {pair.above}, {mesh.topology().quad_edges(far)[0]}}), "path-mismatch");
   EXPECT_EQ(patch_refusal(mesh, {{pair.below, beside}, {pair.above}, {}}), "groups-not-equivalent");
   EXPECT_EQ(patch_refusal(mesh, {{pair.below}, {far}, {}}), "patch-not-a-disc");
+  // The messages say what is wrong: quads that are not connected; groups of different sizes.
+  try {
+    (void)open_collapse_patch(mesh, {{pair.below}, {far}, {}});
+    ADD_FAILURE() << "a patch of unconnected quads was collapsed";
+  } catch (const OperationError& error) {
+    EXPECT_NE(std::string(error.what()).find("not connected through shared edges"), std::string::npos) << error.what();
+  }
+  try {
+    (void)open_collapse_patch(mesh, {{pair.below, beside}, {pair.above}, {}});
+    ADD_FAILURE() << "groups of 2 and 1 quads were collapsed";
+  } catch (const OperationError& error) {
+    EXPECT_NE(std::string(error.what()).find("the kept group has 2 quads and the merged group 1"), std::string::npos)
+        << error.what();
+  }
   EXPECT_EQ(patch_refusal(mesh, {{}, {far}, {}}), "empty-group");
   EXPECT_EQ(patch_refusal(mesh, {{pair.below}, {pair.below}, {}}), "quad-repeated");
 }
