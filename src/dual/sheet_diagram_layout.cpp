@@ -3,6 +3,7 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <numeric>
 
@@ -59,47 +60,69 @@ std::vector<std::optional<Vec2>> pin_unanchored_components(int n, std::span<cons
 
 }  // namespace
 
+namespace {
+
+// Tutte's system for one set of fixed vertices, factored once: each free vertex at the mean of its
+// neighbours. Solving it again for other positions of the fixed vertices costs only a back substitution.
+class TutteSystem {
+ public:
+  TutteSystem(int num_vertices, std::span<const GraphEdge> edges, const std::vector<bool>& fixed)
+      : unknown_(static_cast<std::size_t>(num_vertices), -1) {
+    for (int v = 0; v < num_vertices; ++v)
+      if (!fixed[static_cast<std::size_t>(v)]) unknown_[static_cast<std::size_t>(v)] = num_free_++;
+    std::vector<Eigen::Triplet<double>> entries;
+    auto pull = [&](int v, int towards) {  // v's row: deg(v) x_v - sum x_neighbour = 0
+      const int row = unknown_[static_cast<std::size_t>(v)];
+      if (row < 0) return;
+      entries.emplace_back(row, row, 1.0);
+      const int column = unknown_[static_cast<std::size_t>(towards)];
+      if (column >= 0) entries.emplace_back(row, column, -1.0);
+      else couplings_.emplace_back(row, towards);
+    };
+    for (const GraphEdge& e : edges) {
+      if (e.a == e.b) continue;
+      pull(e.a, e.b);
+      pull(e.b, e.a);
+    }
+    if (num_free_ == 0) return;
+    Eigen::SparseMatrix<double> laplacian(num_free_, num_free_);
+    laplacian.setFromTriplets(entries.begin(), entries.end());
+    solver_.compute(laplacian);
+  }
+
+  /// Every vertex's position: the fixed ones as given (each must have one), the free ones solved.
+  [[nodiscard]] std::vector<Vec2> solve(std::span<const std::optional<Vec2>> fixed) const {
+    std::vector<Vec2> positions(unknown_.size(), Vec2::Zero());
+    for (std::size_t v = 0; v < unknown_.size(); ++v)
+      if (unknown_[v] < 0) positions[v] = *fixed[v];
+    if (num_free_ == 0 || solver_.info() != Eigen::Success) return positions;
+    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(num_free_, 2);
+    for (const auto& [row, towards] : couplings_) rhs.row(row) += fixed[static_cast<std::size_t>(towards)]->transpose();
+    const Eigen::MatrixX2d solution = solver_.solve(rhs);
+    for (std::size_t v = 0; v < unknown_.size(); ++v)
+      if (unknown_[v] >= 0) positions[v] = solution.row(unknown_[v]).transpose();
+    return positions;
+  }
+
+ private:
+  std::vector<int> unknown_;
+  int num_free_ = 0;
+  std::vector<std::pair<int, int>> couplings_;  // (row of a free vertex, a fixed neighbour), once per edge
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+};
+
+std::vector<bool> fixed_mask(std::span<const std::optional<Vec2>> fixed) {
+  std::vector<bool> mask(fixed.size());
+  for (std::size_t v = 0; v < fixed.size(); ++v) mask[v] = fixed[v].has_value();
+  return mask;
+}
+
+}  // namespace
+
 std::vector<Vec2> tutte_embedding(int num_vertices, std::span<const GraphEdge> edges,
                                   std::span<const std::optional<Vec2>> fixed) {
   const auto pinned = pin_unanchored_components(num_vertices, edges, fixed);
-  std::vector<int> unknown(static_cast<std::size_t>(num_vertices), -1);
-  int num_free = 0;
-  for (int v = 0; v < num_vertices; ++v) {
-    if (!pinned[static_cast<std::size_t>(v)]) unknown[static_cast<std::size_t>(v)] = num_free++;
-  }
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(num_free, 2);
-  auto pull = [&](int v, int towards) {  // v's row: deg(v) x_v - sum x_neighbour = 0
-    const int row = unknown[static_cast<std::size_t>(v)];
-    if (row < 0) return;
-    entries.emplace_back(row, row, 1.0);
-    const int column = unknown[static_cast<std::size_t>(towards)];
-    if (column >= 0) {
-      entries.emplace_back(row, column, -1.0);
-    } else {
-      rhs.row(row) += pinned[static_cast<std::size_t>(towards)]->transpose();
-    }
-  };
-  for (const GraphEdge& e : edges) {
-    if (e.a == e.b) continue;
-    pull(e.a, e.b);
-    pull(e.b, e.a);
-  }
-  std::vector<Vec2> positions(static_cast<std::size_t>(num_vertices), Vec2::Zero());
-  for (int v = 0; v < num_vertices; ++v) {
-    if (pinned[static_cast<std::size_t>(v)]) positions[static_cast<std::size_t>(v)] = *pinned[static_cast<std::size_t>(v)];
-  }
-  if (num_free == 0) return positions;
-  Eigen::SparseMatrix<double> laplacian(num_free, num_free);
-  laplacian.setFromTriplets(entries.begin(), entries.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
-  if (solver.info() != Eigen::Success) return positions;
-  const Eigen::MatrixX2d solution = solver.solve(rhs);
-  for (int v = 0; v < num_vertices; ++v) {
-    const int row = unknown[static_cast<std::size_t>(v)];
-    if (row >= 0) positions[static_cast<std::size_t>(v)] = solution.row(row).transpose();
-  }
-  return positions;
+  return TutteSystem(num_vertices, edges, fixed_mask(pinned)).solve(pinned);
 }
 
 namespace {
@@ -129,10 +152,136 @@ std::vector<int> choose_outer_cycle(const SheetDiagram& diagram) {
   return best;
 }
 
+bool has_coincident_points(const std::vector<Vec2>& positions);
+
+bool is_annulus(const SheetDiagram& diagram) {
+  return diagram.orientable && diagram.boundary_loops.size() == 2 && diagram.euler_characteristic() == 0;
+}
+
 DiagramLayoutKind layout_kind(const SheetDiagram& diagram) {
   if (diagram.boundary_loops.empty()) return DiagramLayoutKind::closed_outer_face;
+  if (is_annulus(diagram)) return DiagramLayoutKind::annulus;
   const bool disk = diagram.boundary_loops.size() == 1 && diagram.euler_characteristic() == 1;
   return disk ? DiagramLayoutKind::disk : DiagramLayoutKind::longest_boundary_loop;
+}
+
+double tutte_energy(std::span<const GraphEdge> edges, const std::vector<Vec2>& positions) {
+  double energy = 0;
+  for (const GraphEdge& e : edges) energy += (positions[e.a] - positions[e.b]).squaredNorm();
+  return energy;
+}
+
+// A sign per 2-cell that orients them all alike: cells that share a diagram edge run along it in opposite
+// directions. The cells' vertex cycles follow each edge's star, in no common direction.
+std::vector<int> coherent_face_signs(const SheetDiagram& diagram) {
+  std::vector<std::vector<std::pair<int, int>>> faces_at_edge(diagram.edges.size());  // (face, +1/-1 along)
+  for (std::size_t f = 0; f < diagram.faces.size(); ++f) {
+    const DiagramFace& face = diagram.faces[f];
+    for (std::size_t i = 0; i < face.edges.size(); ++i) {
+      const auto e = static_cast<std::size_t>(face.edges[i]);
+      if (e >= diagram.edges.size() || diagram.edges[e].a == diagram.edges[e].b) continue;
+      const int from = face.vertices[i];
+      faces_at_edge[e].emplace_back(static_cast<int>(f), from == diagram.edges[e].a ? 1 : -1);
+    }
+  }
+  std::vector<int> sign(diagram.faces.size(), 0);
+  std::vector<std::vector<std::pair<int, int>>> neighbours(diagram.faces.size());  // (face, relative sign)
+  for (const auto& at : faces_at_edge)
+    if (at.size() == 2) {
+      // Coherent when the two run the edge in opposite directions: relative sign -(d0 * d1).
+      const int relative = -at[0].second * at[1].second;
+      neighbours[static_cast<std::size_t>(at[0].first)].emplace_back(at[1].first, relative);
+      neighbours[static_cast<std::size_t>(at[1].first)].emplace_back(at[0].first, relative);
+    }
+  for (std::size_t start = 0; start < sign.size(); ++start) {
+    if (sign[start] != 0) continue;
+    sign[start] = 1;
+    std::vector<int> stack{static_cast<int>(start)};
+    while (!stack.empty()) {
+      const auto f = static_cast<std::size_t>(stack.back());
+      stack.pop_back();
+      for (const auto& [g, relative] : neighbours[f])
+        if (sign[static_cast<std::size_t>(g)] == 0) {
+          sign[static_cast<std::size_t>(g)] = sign[f] * relative;
+          stack.push_back(g);
+        }
+    }
+  }
+  return sign;
+}
+
+// The 2-cells folded over the others: coherently oriented, those whose signed area has the rarer sign.
+std::size_t folded_faces(const SheetDiagram& diagram, const std::vector<int>& signs, const std::vector<Vec2>& positions) {
+  std::size_t positive = 0, negative = 0;
+  for (std::size_t f = 0; f < diagram.faces.size(); ++f) {
+    const DiagramFace& face = diagram.faces[f];
+    double area = 0;
+    for (std::size_t i = 0; i < face.vertices.size(); ++i) {
+      const Vec2& a = positions[face.vertices[i]];
+      const Vec2& b = positions[face.vertices[(i + 1) % face.vertices.size()]];
+      area += a.x() * b.y() - a.y() * b.x();
+    }
+    area *= signs[f];
+    if (area > 1e-12) ++positive;
+    else if (area < -1e-12) ++negative;
+  }
+  return std::min(positive, negative);
+}
+
+// An annulus: the outer loop on the unit circle, the inner on a smaller one. Tutte's embedding alone folds
+// a narrow annulus: its ring edges pull the rings inward, past the inner circle. So only the angles come
+// from Tutte; the radius comes from the harmonic function that is 0 on the outer loop and 1 on the inner
+// (on a grid-like annulus, its rings evenly spaced). The inner loop is turned and directed so that the
+// fewest cells fold, then so that the drawing is least stretched (Tutte energy).
+void lay_out_annulus(SheetDiagram& diagram, std::span<const GraphEdge> graph) {
+  const int n = static_cast<int>(diagram.vertices.size());
+  std::vector<int> first = distinct_in_order(diagram.boundary_loops[0]);
+  std::vector<int> second = distinct_in_order(diagram.boundary_loops[1]);
+  if (second.size() > first.size()) std::swap(first, second);
+  diagram.outer_cycle = first;
+  diagram.inner_cycle = second;
+  const double share = static_cast<double>(second.size()) / static_cast<double>(first.size() + second.size());
+  diagram.inner_radius = std::clamp(share, 0.25, 0.5);
+  const auto outer = points_on_unit_circle(first.size());
+  const auto inner = points_on_unit_circle(second.size());
+  std::vector<std::optional<Vec2>> fixed(static_cast<std::size_t>(n));
+  for (int v : first) fixed[static_cast<std::size_t>(v)] = Vec2::Zero();
+  for (int v : second) fixed[static_cast<std::size_t>(v)] = Vec2(1, 0);
+  const auto pinned = pin_unanchored_components(n, graph, fixed);
+  const TutteSystem system(n, graph, fixed_mask(pinned));
+  std::vector<double> depth(static_cast<std::size_t>(n));  // 0 on the outer loop, 1 on the inner
+  const std::vector<Vec2> harmonic = system.solve(pinned);
+  for (int v = 0; v < n; ++v) depth[static_cast<std::size_t>(v)] = std::clamp(harmonic[static_cast<std::size_t>(v)].x(), 0.0, 1.0);
+  std::vector<std::optional<Vec2>> candidate = pinned;
+  for (std::size_t i = 0; i < first.size(); ++i) candidate[static_cast<std::size_t>(first[i])] = outer[i];
+  const std::vector<int> signs = coherent_face_signs(diagram);
+  const std::size_t turns = std::min<std::size_t>(second.size(), 48);
+  std::size_t best_folds = std::numeric_limits<std::size_t>::max();
+  double best_energy = std::numeric_limits<double>::infinity();
+  for (int direction = 0; direction < 2; ++direction)
+    for (std::size_t turn = 0; turn < turns; ++turn) {
+      const std::size_t offset = turn * second.size() / turns;
+      for (std::size_t i = 0; i < second.size(); ++i) {
+        const std::size_t slot = (direction == 0 ? i : second.size() - i) + offset;
+        candidate[static_cast<std::size_t>(second[i])] = diagram.inner_radius * inner[slot % second.size()];
+      }
+      std::vector<Vec2> positions = system.solve(candidate);
+      for (int v = 0; v < n; ++v) {
+        Vec2& p = positions[static_cast<std::size_t>(v)];
+        if (!fixed[static_cast<std::size_t>(v)] && p.norm() > 0) {
+          const double radius = 1 - (1 - diagram.inner_radius) * depth[static_cast<std::size_t>(v)];
+          p *= radius / p.norm();
+        }
+      }
+      const std::size_t folds = folded_faces(diagram, signs, positions);
+      const double energy = tutte_energy(graph, positions);
+      if (folds < best_folds || (folds == best_folds && energy < best_energy)) {
+        best_folds = folds;
+        best_energy = energy;
+        diagram.positions = std::move(positions);
+      }
+    }
+  diagram.layout_may_overlap = best_folds > 0 || has_coincident_points(diagram.positions);
 }
 
 bool is_planar_kind(const SheetDiagram& diagram) {
@@ -187,6 +336,16 @@ void lay_out_sheet_diagram(SheetDiagram& diagram) {
   const int n = static_cast<int>(diagram.vertices.size());
   diagram.layout = layout_kind(diagram);
   diagram.spread_inner_ring = false;
+  diagram.inner_cycle.clear();
+  diagram.inner_radius = 0;
+  if (diagram.layout == DiagramLayoutKind::annulus) {
+    std::vector<GraphEdge> graph;
+    graph.reserve(diagram.edges.size() + diagram.boundary.size());
+    for (const DiagramEdge& e : diagram.edges) graph.push_back({e.a, e.b});
+    for (const BoundarySegment& s : diagram.boundary) graph.push_back({s.a, s.b});
+    lay_out_annulus(diagram, graph);
+    return;
+  }
   diagram.outer_cycle = choose_outer_cycle(diagram);
   if (diagram.outer_cycle.empty()) {  // no cells at all: a ring of the vertices
     diagram.outer_cycle.resize(static_cast<std::size_t>(n));

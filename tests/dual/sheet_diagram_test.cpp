@@ -94,11 +94,25 @@ void expect_inner_ring(const SheetDiagram& d, const std::vector<bool>& on_circle
   EXPECT_EQ(points.size(), d.vertices.size() - d.outer_cycle.size());
 }
 
+// An annulus: the outer loop on the unit circle, the inner on the inner circle, the rest between them.
+void expect_annulus_layout(const SheetDiagram& d) {
+  std::vector<int> where(d.vertices.size(), 0);  // 1 outer loop, 2 inner loop
+  for (int v : d.outer_cycle) where[v] = 1;
+  for (int v : d.inner_cycle) where[v] = 2;
+  for (std::size_t v = 0; v < d.vertices.size(); ++v) {
+    const double r = d.positions[v].norm();
+    if (where[v] == 1) EXPECT_NEAR(r, 1.0, 1e-12);
+    else if (where[v] == 2) EXPECT_NEAR(r, d.inner_radius, 1e-12);
+    else EXPECT_TRUE(r > d.inner_radius - 1e-12 && r < 1.0) << r;
+  }
+}
+
 void expect_tutte(const SheetDiagram& d) {
-  std::vector<bool> on_circle(d.vertices.size(), false);
-  for (int v : d.outer_cycle) on_circle[v] = true;
+  if (d.layout == DiagramLayoutKind::annulus) return expect_annulus_layout(d);
+  std::vector<bool> on_circle(d.vertices.size(), false), fixed(d.vertices.size(), false);
+  for (int v : d.outer_cycle) on_circle[v] = fixed[v] = true;
   if (d.spread_inner_ring) return expect_inner_ring(d, on_circle);
-  EXPECT_LT(tutte_residual(static_cast<int>(d.vertices.size()), graph_of(d), d.positions, on_circle), 1e-12);
+  EXPECT_LT(tutte_residual(static_cast<int>(d.vertices.size()), graph_of(d), d.positions, fixed), 1e-12);
   for (std::size_t v = 0; v < d.vertices.size(); ++v) {
     if (on_circle[v]) {
       EXPECT_NEAR(d.positions[v].norm(), 1.0, 1e-12);
@@ -258,12 +272,31 @@ TEST(SheetDiagram, RingSheetIsAnAnnulusWithTheLongerLoopOutside) {
   // 12 + 4 boundary edges; 16 vertical edges: 24 - 40 + 16 = 0.
   EXPECT_EQ(counts(*annulus), (Counts{8, 16, 24, 16, 16}));
   EXPECT_EQ(annulus->topology_name(), "annulus");
-  EXPECT_EQ(annulus->layout, DiagramLayoutKind::longest_boundary_loop);
+  // Drawn as an annulus: the 12-vertex loop outside, the hole's 4 on an inner circle, no cell folded over
+  // another, so no overlap warning.
+  EXPECT_EQ(annulus->layout, DiagramLayoutKind::annulus);
   EXPECT_EQ(annulus->outer_cycle.size(), 12U);
-  EXPECT_TRUE(annulus->layout_may_overlap);
+  EXPECT_EQ(annulus->inner_cycle.size(), 4U);
+  EXPECT_GT(annulus->inner_radius, 0.0);
+  EXPECT_LT(annulus->inner_radius, 1.0);
+  EXPECT_FALSE(annulus->layout_may_overlap);
+  // Checked directly: no two of its segments (edges and boundary segments) cross.
+  const std::vector<GraphEdge> segments = graph_of(*annulus);
+  const auto cross = [](const Vec2& p, const Vec2& q, const Vec2& r) {
+    return (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();
+  };
+  int crossings = 0;
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    for (std::size_t j = i + 1; j < segments.size(); ++j) {
+      const GraphEdge a = segments[i], b = segments[j];
+      if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
+      const Vec2 &p = annulus->positions[a.a], &q = annulus->positions[a.b];
+      const Vec2 &r = annulus->positions[b.a], &t = annulus->positions[b.b];
+      if (cross(p, q, r) * cross(p, q, t) < 0 && cross(r, t, p) * cross(r, t, q) < 0) ++crossings;
+    }
+  EXPECT_EQ(crossings, 0);
   EXPECT_NE(sheet_diagram_svg(*annulus).find("<title>sheet " + std::to_string(annulus->sheet.index()) +
-                                             ": annulus (euler 0, 2 boundary loops, orientable); layout may "
-                                             "overlap: sheet is not a disk</title>"),
+                                             ": annulus (euler 0, 2 boundary loops, orientable)</title>"),
             std::string::npos);
   expect_tutte(*annulus);
 }

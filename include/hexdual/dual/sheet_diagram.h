@@ -12,9 +12,15 @@
 //       3-connected diagram.
 //   closed (no boundary): the 2-cell with the most distinct vertices (the first such) on the circle, Tutte
 //       for the rest; planar for a sphere whose diagram is 3-connected (the pillow sheet's octahedron).
-//   several boundary loops: the longest loop (the first such) on the circle, Tutte for the rest.
-// Anything but a disk or a sphere cannot be drawn in the plane without crossings; such layouts are marked
-// layout_may_overlap. If Tutte then puts two vertices on one point (the crossing vertices of a quarter-twisted
+//   annulus (2 boundary loops, Euler characteristic 0, orientable): the longer loop on the unit circle, the
+//       other on a concentric inner circle (radius 1/4 to 1/2, by its share of the boundary vertices),
+//       directed and turned so that the fewest 2-cells fold, then the least stretched. A vertex in between
+//       takes its angle from Tutte's embedding and its radius from the harmonic function that is 0 on the
+//       outer loop and 1 on the inner (Tutte alone pulls a narrow annulus's rings inside the hole). Marked
+//       layout_may_overlap only if a 2-cell still comes out folded.
+//   several boundary loops otherwise: the longest loop (the first such) on the circle, Tutte for the rest.
+// Anything else but a disk or a sphere cannot be drawn in the plane without crossings; such layouts are
+// marked layout_may_overlap. If Tutte then puts two vertices on one point (the crossing vertices of a quarter-twisted
 // ring's Moebius sheet all land at the centre), the vertices off the circle go evenly on the circle of radius
 // 1/2 instead, in depth-first order along the edges between them (spread_inner_ring). Vertices Tutte cannot reach from the circle (never in a connected sheet) go to the
 // centre. tutte_embedding is public for other graphs.
@@ -69,7 +75,7 @@ struct DiagramFace {
   int boundary_segment = -1;  ///< for a boundary edge: the segment closing the cycle (last vertex to first)
 };
 
-enum class DiagramLayoutKind : std::uint8_t { disk, closed_outer_face, longest_boundary_loop };
+enum class DiagramLayoutKind : std::uint8_t { disk, closed_outer_face, annulus, longest_boundary_loop };
 
 struct SheetDiagram {
   SheetId sheet;
@@ -84,6 +90,8 @@ struct SheetDiagram {
   std::vector<Vec2> positions;     ///< by vertex, in the unit disk
   DiagramLayoutKind layout = DiagramLayoutKind::disk;
   std::vector<int> outer_cycle;    ///< the vertices placed on the circle, in order
+  std::vector<int> inner_cycle;    ///< an annulus's other loop, placed on the inner circle (empty otherwise)
+  double inner_radius = 0;         ///< the inner circle's radius (annulus)
   bool layout_may_overlap = false;
   bool spread_inner_ring = false;  ///< Tutte collapsed vertices; the free ones were put on a ring of radius 1/2
 
