@@ -92,9 +92,9 @@ void warn_about_lost_quad_labels(const TopologyChange& change, const std::string
 /// Numbers that repeat cannot be kept: that is warned about on stderr, naming `input`. The names the file
 /// gives its labels (Abaqus sets, Exodus blocks and sets) go with them, for the writers that name sets.
 [[nodiscard]] WriteOptions keeping_file_numbers(const ReadReport& read, const std::filesystem::path& input);
-/// `text` cut to 60 characters ("..." after): what a message quotes of a user's token.
 /// A validator for an option that takes a finite number above 0 (CLI::PositiveNumber lets nan through).
 [[nodiscard]] CLI::Validator finite_positive_number();
+/// `text` cut to 200 characters ("..." after): what a message quotes of a user's token or call.
 [[nodiscard]] std::string shortened(std::string_view text);
 /// Warns on stderr, even with --quiet, when hexes of a mesh an edit wrote to `output` are inverted or
 /// degenerate (scaled Jacobian <= 0): the topology is what was asked for, but analysis will refuse it.

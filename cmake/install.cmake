@@ -3,6 +3,12 @@
 include(CMakePackageConfigHelpers)
 
 set(HEXDUAL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hexdual)
+get_target_property(HEXDUAL_LIBRARY_TYPE hexdual_lib TYPE)  # STATIC_LIBRARY or SHARED_LIBRARY
+
+# A shared library carries the version in its name; the installed CLI finds it beside its own prefix.
+set_target_properties(hexdual_lib PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+file(RELATIVE_PATH HEXDUAL_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(hexdual PROPERTIES INSTALL_RPATH "$ORIGIN/${HEXDUAL_BIN_TO_LIB}")
 
 install(TARGETS hexdual_lib EXPORT hexdualTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -10,7 +16,7 @@ install(TARGETS hexdual_lib EXPORT hexdualTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS hexdual RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/hexdual DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 
@@ -25,15 +31,28 @@ install(FILES ${PROJECT_BINARY_DIR}/hexdualConfig.cmake ${PROJECT_BINARY_DIR}/he
 
 # A static library's users link its dependencies themselves, so pkg-config must name them as Requires;
 # a shared library's are private.
-if(BUILD_SHARED_LIBS)
+if(HEXDUAL_LIBRARY_TYPE STREQUAL "SHARED_LIBRARY")
   set(HEXDUAL_PC_REQUIRES "eigen3")
   set(HEXDUAL_PC_REQUIRES_PRIVATE "fmt netcdf")
 else()
   set(HEXDUAL_PC_REQUIRES "eigen3 fmt netcdf")
   set(HEXDUAL_PC_REQUIRES_PRIVATE "")
 endif()
-# The prefix is found from the .pc file's own place, so `cmake --install --prefix DIR` gives a working file.
-file(RELATIVE_PATH HEXDUAL_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
-string(REGEX REPLACE "/$" "" HEXDUAL_PC_TO_PREFIX "${HEXDUAL_PC_TO_PREFIX}")
+# The prefix is found from the .pc file's own place, so `cmake --install --prefix DIR` gives a working file;
+# install dirs given as absolute paths are written as they are.
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(HEXDUAL_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+  set(HEXDUAL_PC_LIBDIR "${CMAKE_INSTALL_LIBDIR}")
+else()
+  file(RELATIVE_PATH HEXDUAL_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+  string(REGEX REPLACE "/$" "" HEXDUAL_PC_TO_PREFIX "${HEXDUAL_PC_TO_PREFIX}")
+  set(HEXDUAL_PC_PREFIX "\${pcfiledir}/${HEXDUAL_PC_TO_PREFIX}")
+  set(HEXDUAL_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
+endif()
+if(IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}")
+  set(HEXDUAL_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")
+else()
+  set(HEXDUAL_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+endif()
 configure_file(${PROJECT_SOURCE_DIR}/cmake/hexdual.pc.in ${PROJECT_BINARY_DIR}/hexdual.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/hexdual.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -8,7 +8,7 @@ endif()
 
 set(HEXDUAL_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 target_compile_options(hexdual_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
-target_link_options(hexdual_lib INTERFACE -fsanitize=address,undefined)
+target_link_options(hexdual_lib INTERFACE $<BUILD_INTERFACE:-fsanitize=address,undefined>)  # not installed
 
 set(HEXDUAL_FUZZ_READERS medit vtk gmsh abaqus exodus)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_read_ovm.cpp AND EXISTS ${PROJECT_SOURCE_DIR}/src/io/ovm.cpp)

@@ -41,8 +41,8 @@ foreach(target_test IN ITEMS HundredFaceShrinksOnEachRealMeshEndValid HundredFli
 endforeach()
 
 # The installed package as another project uses it (find_package, pkg-config, every header on its own).
-# Not under the sanitizers: the consumer would need their runtime on its own link line.
-if(NOT HEXDUAL_SANITIZE)
+# Not under the sanitizers (nor in a fuzzing build): the consumer would need their runtime on its link line.
+if(NOT HEXDUAL_SANITIZE AND NOT HEXDUAL_BUILD_FUZZERS)
   add_test(NAME install_and_build_example
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/install_and_build_example -DCXX=${CMAKE_CXX_COMPILER}

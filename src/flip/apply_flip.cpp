@@ -326,8 +326,12 @@ class FlipRun {
       if (inside.contains(h)) c.created_hexes.push_back(h);
     for (HexHandle h : deleted_h_)
       if (std::find(place_.hexes.begin(), place_.hexes.end(), h) != place_.hexes.end()) c.deleted_hexes.push_back(h);
+    // Only neighbours keep their numbers: the place is replaced by the other side, whose hexes are new
+    // elements even where a step re-created one of the place's (their faces are not the old ones).
     for (const auto& [now, original] : original_of_)
-      if (mesh_.topology().is_alive(now)) c.replaced_hexes.emplace_back(original, now);
+      if (mesh_.topology().is_alive(now) &&
+          std::find(place_.hexes.begin(), place_.hexes.end(), original) == place_.hexes.end())
+        c.replaced_hexes.emplace_back(original, now);
     return c;
   }
 

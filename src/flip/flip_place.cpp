@@ -114,6 +114,7 @@ Pattern make_pattern(std::string_view name) {
 }
 
 constexpr const char* not_a_place = "not-a-place";
+constexpr const char* misfit = "misfit";
 
 // One attempt to embed the pattern with hex 0 on `root` under symmetry `s0`.
 class Embedding {
@@ -153,7 +154,8 @@ class Embedding {
 
   /// Why the place's surroundings do not fit (the locality conditions above), or "" when they do; a place
   /// whose own quads do not match is "not-a-place" (the configuration does not occur there at all).
-  [[nodiscard]] std::string surroundings_misfit() const { return inside_is_closed(); }
+  /// Without `explain` a misfit is only "misfit" (no text is made: the search tries many embeddings).
+  [[nodiscard]] std::string surroundings_misfit(bool explain) const { return inside_is_closed(explain); }
 
   [[nodiscard]] FlipPlace place_found(std::string_view side) const {
     return {std::string(side), hexes_, vertices_};
@@ -198,7 +200,7 @@ class Embedding {
   }
 
   // Shared quads are shared, boundary quads lead out of the place, and nothing outside touches its inside.
-  [[nodiscard]] std::string inside_is_closed() const {
+  [[nodiscard]] std::string inside_is_closed(bool explain) const {
     for (const Pattern::SharedQuad& q : p_.shared)
       if (image_quad(q.a, q.face_a) != image_quad(q.b, q.face_b)) return not_a_place;
     for (const auto& [k, face] : p_.boundary) {
@@ -208,8 +210,9 @@ class Embedding {
     for (std::uint32_t v : p_.inner_vertices)
       for (HexHandle h : t_.hexes_at_vertex(vertices_[v]))
         if (!is_used(h))
-          return fmt::format("vertex {}, inside the place, is also a corner of hex {} outside it",
-                             vertices_[v].index(), h.index());
+          return explain ? fmt::format("vertex {}, inside the place, is also a corner of hex {} outside it",
+                                       vertices_[v].index(), h.index())
+                         : misfit;
     for (const auto& [a, b] : p_.inner_edges)
       for (EdgeHandle e : t_.edges_at_vertex(vertices_[a])) {
         const auto ends = t_.edge_vertices(e);
@@ -217,17 +220,18 @@ class Embedding {
         for (QuadHandle q : t_.quads_at_edge(e))
           for (HexHandle h : t_.quad_hexes(q))
             if (h.is_valid() && !is_used(h))
-              return fmt::format("edge {}, inside the place, is also an edge of hex {} outside it", e.index(),
-                                 h.index());
+              return explain ? fmt::format("edge {}, inside the place, is also an edge of hex {} outside it",
+                                           e.index(), h.index())
+                             : misfit;
       }
-    return other_side_misfit();
+    return other_side_misfit(explain);
   }
 
   // Whether the other side, put in place, meets every hex around the place in one common face of both:
   // the vertices they share are none, one, or the corners of an edge or quad on the place's boundary.
   // (Otherwise the flip would leave two hexes meeting in more than one cell, or two edges on one pair of
   // vertices: the result would not be a cell complex.)
-  [[nodiscard]] std::string other_side_misfit() const {
+  [[nodiscard]] std::string other_side_misfit(bool explain) const {
     std::vector<std::pair<VertexHandle, std::int64_t>> on_boundary;  // mesh vertex -> this side's index
     std::vector<HexHandle> around;
     std::vector<std::int64_t> shared;
@@ -254,6 +258,7 @@ class Embedding {
         if (shared.size() <= 1) continue;
         std::sort(shared.begin(), shared.end());
         if (!p_.other_boundary_faces.contains(shared)) {
+          if (!explain) return misfit;
           std::sort(shared_vertices.begin(), shared_vertices.end());
           return fmt::format("the other side would meet hex {} in vertices {}, which are no common face of "
                              "both (the result would not be a cell complex)",
@@ -327,18 +332,20 @@ void embeddings(const HexMesh& mesh, std::string_view side, std::span<const HexH
         return std::binary_search(key.begin(), key.end(), h);
       });
       if (!has_all || placed.contains(key)) continue;
-      const std::string misfit = embedding.surroundings_misfit();
-      if (misfit == not_a_place) continue;
-      if (misfit.empty()) {
+      // A reason is written once per refused set of hexes, and only when asked for.
+      const bool explain = refused != nullptr && !misfits.contains(key);
+      const std::string why = embedding.surroundings_misfit(explain);
+      if (why == not_a_place) continue;
+      if (why.empty()) {
         placed.insert(key);
         places.push_back(std::move(place));
-      } else if (refused != nullptr) {
-        misfits.try_emplace(key, RefusedFlipPlace{std::move(place), misfit});
+      } else if (explain) {
+        misfits.try_emplace(key, RefusedFlipPlace{std::move(place), why});
       }
     }
   if (refused != nullptr)
-    for (auto& [key, misfit] : misfits)
-      if (!placed.contains(key)) refused->push_back(std::move(misfit));
+    for (auto& [key, refusal] : misfits)
+      if (!placed.contains(key)) refused->push_back(std::move(refusal));
   const auto by_smallest_hex = [](const FlipPlace& a, const FlipPlace& b) {
     return *std::min_element(a.hexes.begin(), a.hexes.end()) < *std::min_element(b.hexes.begin(), b.hexes.end());
   };

@@ -379,6 +379,11 @@ ReadResult build_read_result(HexMeshSource&& source, ReadReport report, const st
       throw ParseError(file, 0, fmt::format("{} has a coordinate that is not finite ({}, {}, {})",
                                             source.point_numbers.covers(i) ? source.point_numbers.name(i) : "point " + std::to_string(i),
                                             source.points[i].x(), source.points[i].y(), source.points[i].z()));
+  // The largest 64-bit number marks "no number" (FileNumbers::none): a file cannot give it.
+  for (const FileNumbers* numbers : {&source.point_numbers, &source.hex_numbers})
+    if (std::find(numbers->numbers.begin(), numbers->numbers.end(), FileNumbers::none) != numbers->numbers.end())
+      throw ParseError(file, 0, fmt::format("{} number {} is too large: hexdual keeps numbers up to {}", numbers->noun,
+                                            FileNumbers::none, FileNumbers::none - 1));
   BuildResult built = build_hex_mesh(std::move(source));
   report.findings.insert(report.findings.end(), std::make_move_iterator(built.findings.begin()),
                          std::make_move_iterator(built.findings.end()));

@@ -32,7 +32,7 @@ std::string_view kind_name(EntityKind kind) {
   return "?";
 }
 
-// `text` in quotes, cut to 60 characters: an error names what it is about without echoing a huge token.
+// `text` in quotes, cut to 200 characters: an error names what it is about without echoing a huge token.
 std::string quoted(std::string_view text) {
   constexpr std::size_t shown = 200;  // a patch call of several quads, not a runaway token
   return "'" + std::string(text.substr(0, shown)) + (text.size() > shown ? "...'" : "'");

@@ -92,15 +92,16 @@ def expect_shrunk_pair_keeps_its_numbers(elements, new_nodes):
     assert sorted(set(elements) - set(ELEMENTS)) == [1018, 1019, 1020, 1021]
 
 
-def test_a_flip_keeps_the_numbers_of_the_hexes_it_shrinks(hexdual, tmp_path):
+def test_a_flip_numbers_its_other_side_anew(hexdual, tmp_path):
+    """A flip replaces its place: the (0,2) side's 6 hexes are new elements even though its recipe is the face
+    shrink that `apply fs` runs (which keeps 70 and 5), because their faces are not those of 70 and 5."""
     source = tmp_path / "three.inp"
     source.write_text(deck())
     out = tmp_path / "flipped.inp"
-    # The (2,0) side at elements 70 and 5 is their face shrink (its recipe is the one FS).
     hexdual("flip", source, "--from", "20", "--at", "hex#70", "--at", "hex#5", "-o", out)
-    nodes, elements, _ = read_inp_by_hand(out)
+    _, elements, _ = read_inp_by_hand(out)
     assert elements[1017] == ELEMENTS[1017]
-    expect_shrunk_pair_keeps_its_numbers(elements, sorted(set(nodes) - set(NODES)))
+    assert sorted(elements) == [1017] + list(range(1018, 1024))
 
 
 def gmsh_node_tags_by_hand(path):
@@ -214,9 +215,9 @@ def test_entities_are_named_by_the_files_numbers(hexdual, tmp_path):
     # flip --at and smooth --region take them too.
     hexdual("flip", source, "--from", "30", "--at", "hex#1017", "-o", out)
     nodes, elements, _ = read_inp_by_hand(out)
-    # The place's hex is shrunk into the middle of the 7-hex pillow and keeps its number; the 6 others are new.
+    # The place is replaced by the 7-hex pillow, whose hexes are new elements; its neighbour 5 is untouched.
     assert elements[70] == ELEMENTS[70] and elements[5] == ELEMENTS[5] and len(elements) == 2 + 7
-    assert sorted(set(elements) - {70, 5}) == list(range(1017, 1024))
+    assert sorted(set(elements) - {70, 5}) == list(range(1018, 1025))
     hexdual("smooth", source, "-o", out, "--region", "hex#70")
     result = hexdual("apply", source, "-o", out, "--op", "fs quad#3", check=False)
     assert result.returncode == 2 and "vertices and hexes only" in result.stderr

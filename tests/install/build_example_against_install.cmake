@@ -58,7 +58,7 @@ set(ENV{PKG_CONFIG_PATH} ${pc_dir})
 run_checked("pkg-config" pkg-config --cflags --libs hexdual)
 string(STRIP "${last_output}" pc_flags)
 separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
-run_checked("compiling with pkg-config's flags" ${CXX} -O1 -o ${SCRATCH}/pillow_then_shrink_pc
+run_checked("compiling with pkg-config's flags" ${CXX} -std=c++20 -O1 -o ${SCRATCH}/pillow_then_shrink_pc
             ${SOURCE_DIR}/examples/pillow_then_shrink.cpp ${pc_flags})
 check_example_output(${SCRATCH}/pillow_then_shrink_pc)
 
@@ -74,6 +74,6 @@ separate_arguments(cflags UNIX_COMMAND "${cflags}")
 foreach(header IN LISTS headers)
   string(MAKE_C_IDENTIFIER ${header} stem)
   file(WRITE ${SCRATCH}/headers/${stem}.cpp "#include \"${header}\"\n")
-  run_checked("compiling ${header} on its own" ${CXX} -fsyntax-only ${cflags} ${SCRATCH}/headers/${stem}.cpp)
+  run_checked("compiling ${header} on its own" ${CXX} -std=c++20 -fsyntax-only ${cflags} ${SCRATCH}/headers/${stem}.cpp)
 endforeach()
 message(STATUS "installed, built examples/ with find_package and pkg-config, compiled ${header_count} headers")

@@ -365,6 +365,24 @@ TEST(Abaqus, WritesTheNumbersItIsGivenWhereTheyCanNumber) {
   }
 }
 
+// The largest 64-bit number means "no number" inside hexdual (FileNumbers::none), so a file may not give it:
+// it is refused by name rather than quietly renumbered.
+TEST(Abaqus, ANumberOf2To64Minus1IsRefused) {
+  std::string deck = two_bricks;
+  const std::size_t at = deck.find("\n7, ");
+  ASSERT_NE(at, std::string::npos);
+  deck.replace(at, 4, "\n18446744073709551615, ");
+  try {
+    (void)read_abaqus(deck, "big.inp");
+    ADD_FAILURE() << "element 18446744073709551615 was read";
+  } catch (const ParseError& error) {
+    EXPECT_NE(std::string(error.what()).find("element number 18446744073709551615 is too large"), std::string::npos)
+        << error.what();
+  }
+  deck.replace(deck.find("\n18446744073709551615, "), 23, "\n18446744073709551614, ");
+  EXPECT_EQ(read_abaqus(deck, "big.inp").report.hex_numbers.number(0), 18446744073709551614u);
+}
+
 TEST(Abaqus, WritesAnEmptyMesh) {
   std::ostringstream out;
   write_abaqus(out, HexMesh());

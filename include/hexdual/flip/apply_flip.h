@@ -31,7 +31,8 @@ namespace hexdual {
 struct FlipResult {
   /// Net change: what exists now and did not before, and what existed before and is gone. Hexes next to
   /// the place that an open-collapse re-created are in neither hex list, but in replaced_hexes (the hex
-  /// before the flip and its live successor), as are the place's hexes that a step re-created.
+  /// before the flip and its live successor, on the same corners). The place's hexes are replaced by the
+  /// other side's, which are new: they are in no pair, even where a step re-created one of them.
   TopologyChange change;
   std::vector<HexHandle> hexes;            ///< the hexes of the other side, where the place was
   std::vector<std::string> steps;          ///< each step as run in the mesh, with its ids ("oc quad:12 quad:40")

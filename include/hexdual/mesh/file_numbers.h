@@ -20,7 +20,8 @@
 namespace hexdual {
 
 struct FileNumbers {
-  /// In `numbers`: the entity has no number here (it was made since the file was read).
+  /// In `numbers`: the entity has no number here (it was made since the file was read). Readers refuse a
+  /// file that gives this number.
   static constexpr std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
 
   std::string noun;                    ///< what the file calls one: "node", "element", "hexahedron", "cell"...

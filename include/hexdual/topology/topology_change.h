@@ -4,7 +4,7 @@
 // what changed) know exactly which entities are new and which handles are gone. `modified_hexes` lists
 // surviving hexes whose quads were replaced. `replaced_hexes` pairs a deleted hex with the created hex that
 // takes its place (face shrink's H and K become H' and K'; an open-collapse re-creates the hexes it merges
-// through), so that an element keeps its number and its name through the edit.
+// through; a flip re-creates neighbours of its place), so that an element keeps its number through the edit.
 #pragma once
 
 #include <utility>
