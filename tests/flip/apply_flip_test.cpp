@@ -4,6 +4,7 @@
 
 #include <map>
 #include <random>
+#include <stdexcept>
 
 #include "hexdual/flip/apply_flip.h"
 #include "hexdual/flip/flip_place.h"
@@ -130,16 +131,29 @@ TEST(ApplyFlip, AFlipAndItsReverseGiveTheGridBack) {
   }
 }
 
+// A side with a layer of hexes around it (pad_boundary keeps the side's hexes first), and the one place
+// of the side there.
+struct PaddedSide {
+  HexMesh mesh;
+  std::vector<HexHandle> inside;  // the side's own hexes
+  FlipPlace place;
+};
+
+PaddedSide padded_side(const std::string& side) {
+  PaddedSide padded{pad_boundary(make_bern_flip_side(side)), {}, {}};
+  for (std::uint32_t i = 0; i < make_bern_flip_side(side).topology().num_hexes(); ++i) padded.inside.emplace_back(i);
+  const std::vector<FlipPlace> places = find_flip_places(padded.mesh, side, padded.inside);
+  if (places.size() != 1) throw std::runtime_error(side + " occurs " + std::to_string(places.size()) + " times");
+  padded.place = places.front();
+  return padded;
+}
+
 // The side with a layer of hexes around it: the flip changes only the inside, and the result is the other
 // side with the same layer around it.
 void expect_flip_inside_padded_copy(const std::string& side, const FlipRecipe& recipe) {
-  HexMesh mesh = pad_boundary(make_bern_flip_side(side));
+  auto [mesh, inside, place] = padded_side(side);
   const HexMesh before = mesh;
-  std::vector<HexHandle> inside;
-  for (std::uint32_t i = 0; i < make_bern_flip_side(side).topology().num_hexes(); ++i) inside.emplace_back(i);
-  const std::vector<FlipPlace> places = find_flip_places(mesh, side, inside);
-  ASSERT_EQ(places.size(), 1u) << side;
-  const FlipResult result = apply_flip(mesh, places.front(), recipe);
+  const FlipResult result = apply_flip(mesh, place, recipe);
   const std::set<HexHandle> old_place(inside.begin(), inside.end());
   const std::set<HexHandle> new_place(result.hexes.begin(), result.hexes.end());
   EXPECT_EQ(corner_lists(before, old_place), corner_lists(mesh, new_place)) << side;
@@ -154,13 +168,9 @@ void expect_flip_inside_padded_copy(const std::string& side, const FlipRecipe& r
 TEST(ApplyFlip, EachHexOutsideThePlaceKeepsItsHandleOrHasASuccessorOnItsCorners) {
   std::size_t recreated = 0;
   for (const std::string& side : sides_with_recipes) {
-    HexMesh mesh = pad_boundary(make_bern_flip_side(side));
+    auto [mesh, inside, place] = padded_side(side);
     const HexMesh before = mesh;
-    std::vector<HexHandle> inside;
-    for (std::uint32_t i = 0; i < make_bern_flip_side(side).topology().num_hexes(); ++i) inside.emplace_back(i);
-    const std::vector<FlipPlace> places = find_flip_places(mesh, side, inside);
-    ASSERT_EQ(places.size(), 1u) << side;
-    const FlipResult result = apply_flip(mesh, places.front());
+    const FlipResult result = apply_flip(mesh, place);
     const HexTopology& t = mesh.topology();
     std::map<HexHandle, HexHandle> successor;
     for (const auto& [old, now] : result.change.replaced_hexes) {
@@ -168,9 +178,9 @@ TEST(ApplyFlip, EachHexOutsideThePlaceKeepsItsHandleOrHasASuccessorOnItsCorners)
       EXPECT_TRUE(t.is_alive(now)) << side;
       EXPECT_TRUE(successor.emplace(old, now).second) << side;
     }
-    const std::set<HexHandle> place(inside.begin(), inside.end());
+    const std::set<HexHandle> old_place(inside.begin(), inside.end());
     for (HexHandle h : before.topology().hexes()) {
-      if (place.contains(h)) continue;
+      if (old_place.contains(h)) continue;
       if (t.is_alive(h)) {
         EXPECT_FALSE(successor.contains(h)) << side;
         continue;
