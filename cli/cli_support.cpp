@@ -1,17 +1,22 @@
 #include "cli_support.h"
 
 #include <fmt/core.h>
+#include <pthread.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <new>
 #include <optional>
 #include <vector>
 
 #include "isolated_read.h"
 #include "hexdual/geometry/smooth.h"
+#include "hexdual/io/write_file_atomically.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
 
@@ -226,9 +231,40 @@ WriteOptions keeping_file_numbers(const ReadReport& read, const std::filesystem:
   return options;
 }
 
+DeferredSignals::DeferredSignals() {
+  sigset_t ending;
+  sigemptyset(&ending);
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&ending, signal);
+  pthread_sigmask(SIG_BLOCK, &ending, &previous_);
+}
+
+DeferredSignals::~DeferredSignals() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+
+void save_text(const std::filesystem::path& path, const std::string& text) {
+  try {
+    const DeferredSignals deferred;
+    write_stream_atomically(path, [&](std::ostream& out) { out << text; });
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& error) {
+    throw CliError(exit_bad_input, error.what());
+  }
+}
+
+void check_stdout_written() {
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  const int error = errno;
+  if (flushed && std::ferror(stdout) == 0) return;
+  std::clearerr(stdout);
+  throw CliError(exit_bad_input, fmt::format("cannot write to standard output: {}",
+                                             error != 0 ? std::strerror(error) : "a write failed"));
+}
+
 void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const GlobalOptions& options,
                const WriteOptions& write_options) {
   try {
+    const DeferredSignals deferred;
     TerminalProgress progress(options, "writing " + path.filename().string());
     WriteOptions with_progress = write_options;
     with_progress.progress = progress.callback();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -99,9 +100,29 @@ void warn_about_lost_quad_labels(const TopologyChange& change, const std::string
 /// Warns on stderr, even with --quiet, when hexes of a mesh an edit wrote to `output` are inverted or
 /// degenerate (scaled Jacobian <= 0): the topology is what was asked for, but analysis will refuse it.
 void warn_if_hexes_are_invalid(const HexMesh& mesh, const std::filesystem::path& output, bool smoothed);
+/// Holds back Ctrl-C and the other signals that end a process (INT, TERM, HUP, QUIT) while it lives, so
+/// that a write's temporary file is renamed or removed before they take effect: an interrupted write
+/// leaves the old file and no stray temporary. A signal that arrives meanwhile is delivered at the end.
+class DeferredSignals {
+ public:
+  DeferredSignals();
+  ~DeferredSignals();
+  DeferredSignals(const DeferredSignals&) = delete;
+  DeferredSignals& operator=(const DeferredSignals&) = delete;
+
+ private:
+  sigset_t previous_{};
+};
+
 /// Writes a mesh; a refused state is CliError(exit_failed), an I/O error CliError(exit_bad_input).
 void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const GlobalOptions& options,
                const WriteOptions& write_options = {});
+/// Writes a text file (an SVG, a script) as save_mesh writes a mesh: whole or not at all, an I/O error
+/// CliError(exit_bad_input).
+void save_text(const std::filesystem::path& path, const std::string& text);
+/// Flushes stdout and reports a failed write to it (a full disk, a closed file) as CliError(exit_bad_input):
+/// output that did not arrive is an error, not a success.
+void check_stdout_written();
 
 /// "1 hex", "8 hexes": a count with its noun in the right number.
 [[nodiscard]] std::string counted(std::size_t n, std::string_view one, std::string_view many);

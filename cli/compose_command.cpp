@@ -2,7 +2,6 @@
 // of dual operations turning A into B with the boundary fixed (search/composition_search.h).
 #include <fmt/core.h>
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "cli_support.h"
@@ -122,9 +121,7 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
       fmt::print(stderr, "hexdual: warning: {} and {} are already isomorphic with the boundary fixed: no script to "
                          "write to {}\n", *first, *second, *output);
     if (result.found && !result.moves.empty() && !output->empty()) {
-      std::ofstream out(*output, std::ios::binary);
-      out << script_text(*first, *second, result);
-      if (!out) throw CliError(exit_bad_input, *output + ": cannot be written");
+      save_text(*output, script_text(*first, *second, result));
     }
     exit_code = result.found ? exit_ok : exit_failed;
   });

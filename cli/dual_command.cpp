@@ -136,6 +136,7 @@ std::string dual_text(const std::string& input, const HexDual& dual) {
 
 DualExportPaths export_vtu(const std::string& prefix, const HexMesh& mesh, const HexDual& dual) {
   try {
+    const DeferredSignals deferred;
     return write_dual_vtu(prefix, mesh, dual);
   } catch (const std::bad_alloc&) {
     throw;  // main() reports it

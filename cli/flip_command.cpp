@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
+#include <fstream>
 #include <sstream>
 
 #include "cli_support.h"
@@ -250,17 +250,13 @@ void write_recipe_steps(const FlipRecipe& recipe, const std::filesystem::path& f
     std::filesystem::create_directories(sheets, error);
     const HexDual dual = HexDual::build(t);
     for (const SheetDiagram& diagram : build_sheet_diagrams(t, dual)) {
-      std::ofstream out(sheets / fmt::format("sheet_{}.svg", diagram.sheet.index()), std::ios::binary);
-      out << sheet_diagram_svg(diagram);
-      if (!out) throw CliError(exit_bad_input, sheets.string() + ": cannot be written");
+      save_text(sheets / fmt::format("sheet_{}.svg", diagram.sheet.index()), sheet_diagram_svg(diagram));
     }
     index += fmt::format("{}. {}: {} vertices, {} edges, {} quads, {} hexes, {} sheets ({}.ovm, {}_sheets/)\n", k,
                          k == 0 ? "the side" : format_recipe_step(recipe.steps[k - 1]), t.num_vertices(),
                          t.num_edges(), t.num_quads(), t.num_hexes(), dual.sheets().size(), name, name);
   }
-  std::ofstream out(folder / "steps.md", std::ios::binary);
-  out << index;
-  if (!out) throw CliError(exit_bad_input, folder.string() + "/steps.md: cannot be written");
+  save_text(folder / "steps.md", index);
   say(options, fmt::format("wrote {} states and their sheet diagrams to {}\n", recipe.steps.size() + 1, folder.string()));
 }
 

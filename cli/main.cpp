@@ -1,7 +1,9 @@
 // hexdual: the command-line front end. Each subcommand lives in its own file and registers itself here.
 #include <algorithm>
+#include <cstdio>
 #include <new>
 #include <string>
+#include <system_error>
 
 #include <fmt/core.h>
 
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
   }
   try {
     app.parse(argc, argv);
+    check_stdout_written();
   } catch (const CLI::CallForHelp& help) {
     return app.exit(help);
   } catch (const CLI::CallForAllHelp& help) {
@@ -58,6 +61,14 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     fmt::print(stderr, "hexdual: out of memory\n");
     return exit_out_of_memory;
+  } catch (const std::system_error& error) {
+    // fmt::print throws this when stdout cannot take what is printed (a full disk).
+    if (std::ferror(stdout) != 0) {
+      fmt::print(stderr, "hexdual: cannot write to standard output: {}\n", error.code().message());
+      return exit_bad_input;
+    }
+    fmt::print(stderr, "hexdual: internal error: {}\n", error.what());
+    return exit_internal;
   } catch (const std::exception& error) {
     fmt::print(stderr, "hexdual: internal error: {}\n", error.what());
     return exit_internal;

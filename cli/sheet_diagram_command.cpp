@@ -1,10 +1,7 @@
 // hexdual sheet-diagram FILE --sheet N -o OUT.svg [--dot] | hexdual sheet-diagram FILE --all -o FOLDER [--dot]
 #include <fmt/core.h>
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 #include <vector>
 
@@ -31,13 +28,6 @@ std::string drawing_of(const SheetDiagram& diagram, bool dot) {
   return dot ? sheet_diagram_dot(diagram) : sheet_diagram_svg(diagram);
 }
 
-void write_text_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw CliError(exit_bad_input, path.string() + ": cannot be written: " + std::strerror(errno));
-}
-
 SheetId checked_sheet_id(long long requested, const HexDual& dual) {
   const auto count = static_cast<long long>(dual.sheets().size());
   if (count == 0) throw CliError(exit_bad_input, "the mesh has no sheets");
@@ -56,7 +46,7 @@ void write_one_sheet(const SheetDiagramRequest& request, const HexTopology& topo
     throw CliError(exit_bad_input, fmt::format("{}: sheet diagrams are written as SVG (.svg) or DOT (.dot, or --dot)",
                                                request.output));
   const SheetDiagram diagram = build_sheet_diagram(topology, dual, sheet);
-  write_text_file(request.output, drawing_of(diagram, dot));
+  save_text(request.output, drawing_of(diagram, dot));
   say(options, fmt::format("wrote {} ({})\n", request.output, sheet_diagram_title(diagram)));
 }
 
@@ -80,7 +70,7 @@ void write_every_sheet(const SheetDiagramRequest& request, const HexTopology& to
     if (std::filesystem::is_directory(path_of(diagram)))
       throw CliError(exit_bad_input, path_of(diagram).string() + ": cannot be written: it is a folder");
   for (const SheetDiagram& diagram : diagrams) {
-    write_text_file(path_of(diagram), drawing_of(diagram, request.dot));
+    save_text(path_of(diagram), drawing_of(diagram, request.dot));
     say(options, fmt::format("wrote {} ({})\n", path_of(diagram).string(), sheet_diagram_title(diagram)));
   }
   say(options, fmt::format("{} sheet diagrams in {}\n", dual.sheets().size(), folder.string()));

@@ -5,7 +5,6 @@
 
 #include <cstdint>
 #include <deque>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "hexdual/dual/sheet_diagram.h"
+#include "hexdual/io/write_file_atomically.h"
 
 namespace hexdual {
 
@@ -163,24 +163,11 @@ DualExportPaths dual_export_paths(const std::filesystem::path& prefix) {
   return {stem + ".vtu", stem + "_sheets.vtu", stem + "_chords.vtu"};
 }
 
-namespace {
-
-template <class Write>
-void write_file(const std::filesystem::path& path, Write write) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot open " + path.string() + " for writing");
-  write(out);
-  out.flush();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
-}  // namespace
-
 DualExportPaths write_dual_vtu(const std::filesystem::path& prefix, const HexMesh& mesh, const HexDual& dual) {
   const DualExportPaths paths = dual_export_paths(prefix);
-  write_file(paths.mesh, [&](std::ostream& out) { write_dual_mesh_vtu(out, mesh, dual); });
-  write_file(paths.sheets, [&](std::ostream& out) { write_sheet_surfaces_vtu(out, mesh, dual); });
-  write_file(paths.chords, [&](std::ostream& out) { write_chord_curves_vtu(out, mesh, dual); });
+  write_stream_atomically(paths.mesh, [&](std::ostream& out) { write_dual_mesh_vtu(out, mesh, dual); });
+  write_stream_atomically(paths.sheets, [&](std::ostream& out) { write_sheet_surfaces_vtu(out, mesh, dual); });
+  write_stream_atomically(paths.chords, [&](std::ostream& out) { write_chord_curves_vtu(out, mesh, dual); });
   return paths;
 }
 

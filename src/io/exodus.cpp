@@ -18,6 +18,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "hexdual/io/write_file_atomically.h"
 #include "vertex_lists.h"
 
 namespace hexdual {
@@ -808,7 +809,7 @@ ReadResult read_exodus(std::string_view bytes, const std::string& source, const 
 void write_exodus(const std::filesystem::path& path, const HexMesh& mesh, const WriteOptions& options) {
   // Refuse before any file is made; then write beside the target and rename.
   const HexMeshSource lists = detail::export_vertex_lists(mesh, "Exodus II .exo", options);
-  detail::write_file_atomically(path, [&](const std::filesystem::path& temporary) {
+  write_file_atomically(path, [&](const std::filesystem::path& temporary) {
     detail::write_exodus_lists(temporary, path, lists, options);
   });
 }

@@ -11,11 +11,9 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
-#include <random>
 #include <span>
 #include <sstream>
 #include <system_error>
-#include <unistd.h>
 
 #include "hexdual/io/exodus.h"
 #include "hexdual/io/gmsh.h"
@@ -24,6 +22,7 @@
 #include "hexdual/io/ovm.h"
 #include "hexdual/io/vtk.h"
 #include "hexdual/io/vtu.h"
+#include "hexdual/io/write_file_atomically.h"
 #include "hexdual/topology/hex_reference_element.h"
 #include "vertex_lists.h"
 
@@ -79,28 +78,6 @@ std::string read_whole_file(const std::filesystem::path& path) {
   text.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   if (in.bad()) throw std::runtime_error(fmt::format("cannot read '{}'", path.string()));
   return text;
-}
-
-// A name beside `path` that no other writer in this process or another one is using: the process id and
-// 64 random bits (no counter: the library keeps no global state).
-std::filesystem::path temporary_beside(const std::filesystem::path& path) {
-  std::random_device entropy;
-  const std::uint64_t salt = (std::uint64_t{entropy()} << 32U) ^ entropy();
-  std::filesystem::path temp = path;
-  temp.replace_filename(fmt::format(".{}.tmp-{}-{:016x}", path.filename().string(), ::getpid(), salt));
-  return temp;
-}
-
-// Runs `write(stream)` into a temporary file and renames it to `path`; nothing is left behind on failure.
-template <class Write>
-void write_atomically(const std::filesystem::path& path, Write write) {
-  detail::write_file_atomically(path, [&](const std::filesystem::path& temp) {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(fmt::format("cannot open '{}' for writing: {}", path.string(), std::strerror(errno)));
-    write(out);
-    out.flush();
-    if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", path.string()));
-  });
 }
 
 // Sorted vertex indices: the identity of an entity in a vertex-list format.
@@ -218,13 +195,13 @@ ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& optio
 void write_mesh(const std::filesystem::path& path, const HexMesh& mesh, const WriteOptions& options) {
   const MeshFormat format = format_for_path(path);
   if (format == MeshFormat::ovm) {
-    write_atomically(path, [&](std::ostream& out) { write_ovm(out, mesh, options); });
+    write_stream_atomically(path, [&](std::ostream& out) { write_ovm(out, mesh, options); });
     return;
   }
   if (format == MeshFormat::exodus) return write_exodus(path, mesh, options);  // refuses before any file is made
   // Refuse before the file is touched.
   const HexMeshSource lists = detail::export_vertex_lists(mesh, format_name(format), options);
-  write_atomically(path, [&](std::ostream& out) {
+  write_stream_atomically(path, [&](std::ostream& out) {
     switch (format) {
       case MeshFormat::medit: detail::write_medit_lists(out, lists, options); break;
       case MeshFormat::vtk: detail::write_vtk_lists(out, lists, options); break;
@@ -246,23 +223,6 @@ std::vector<std::string> representable_as_vertex_lists(const HexMesh& mesh) {
 }
 
 namespace detail {
-
-void write_file_atomically(const std::filesystem::path& path,
-                           const std::function<void(const std::filesystem::path&)>& write) {
-  if (std::filesystem::is_directory(path))
-    throw std::runtime_error(fmt::format("cannot write '{}': it is a folder", path.string()));
-  const std::filesystem::path temp = temporary_beside(path);
-  try {
-    write(temp);
-    std::error_code renamed;
-    std::filesystem::rename(temp, path, renamed);
-    if (renamed) throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), renamed.message()));
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw;
-  }
-}
 
 // The numbers to write for the live entities `live` (handle indices, in order): `given`'s, and for the
 // entities it does not cover the numbers after the largest it gives (live or not); 1, 2, ... when it has no noun or its numbers

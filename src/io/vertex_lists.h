@@ -61,11 +61,6 @@ void write_abaqus_lists(std::ostream& out, const HexMeshSource& lists, const Wri
 void write_exodus_lists(const std::filesystem::path& path, const std::filesystem::path& target_name,
                         const HexMeshSource& lists, const WriteOptions& options);
 
-/// Runs `write(temporary)` for a fresh name beside `path`, then renames it to `path`; on failure nothing is
-/// left behind. For writers that make files themselves (netCDF) rather than fill a stream.
-void write_file_atomically(const std::filesystem::path& path,
-                           const std::function<void(const std::filesystem::path&)>& write);
-
 /// Writes and clears the buffer once it has grown past `threshold` bytes (0: always).
 inline void flush_buffer(std::ostream& out, fmt::memory_buffer& buffer, std::size_t threshold = 0) {
   if (buffer.size() < threshold) return;

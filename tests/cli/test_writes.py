@@ -1,0 +1,72 @@
+"""How the CLI writes: whole files or none, through symbolic links, and errors writing standard output."""
+import os
+import signal
+import subprocess
+import time
+
+import pytest
+
+
+def test_output_that_does_not_reach_stdout_is_an_error(hexdual_bin, hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 2, 2, 2, "-o", grid)
+    for command in (["info", grid], ["info", grid, "--json"], ["dual", grid]):
+        with open("/dev/full", "w") as full:
+            result = subprocess.run([hexdual_bin, *map(str, command)], stdout=full, stderr=subprocess.PIPE,
+                                    text=True, timeout=60)
+        assert result.returncode == 2, command
+        assert result.stderr.startswith("hexdual: cannot write to standard output: No space left on device"), command
+    # A large output fails while it is printed, not at the end: the same plain error.
+    big = tmp_path / "big.mesh"
+    hexdual("generate", "grid", 12, 12, 12, "-o", big)
+    with open("/dev/full", "w") as full:
+        result = subprocess.run([hexdual_bin, "quality", str(big), "--per-hex"], stdout=full,
+                                stderr=subprocess.PIPE, text=True, timeout=60)
+    assert result.returncode == 2
+    assert "cannot write to standard output" in result.stderr and "internal error" not in result.stderr
+
+
+def test_writing_through_a_symbolic_link_replaces_the_file_it_points_to(hexdual, tmp_path):
+    real = tmp_path / "results"
+    real.mkdir()
+    hexdual("generate", "grid", 1, 1, 1, "-o", real / "m.mesh")
+    link = tmp_path / "latest.mesh"
+    link.symlink_to(real / "m.mesh")
+    hexdual("generate", "grid", 2, 1, 1, "-o", link)
+    assert link.is_symlink()
+    assert hexdual.json("info", real / "m.mesh", "--json")["hexes"] == 2
+    svg_link = tmp_path / "sheet.svg"
+    svg_link.symlink_to("results/sheet0.svg")  # dangling, relative: the file it names is made
+    hexdual("sheet-diagram", link, "--sheet", 0, "-o", svg_link)
+    assert svg_link.is_symlink() and (real / "sheet0.svg").read_text().startswith("<?xml")
+    assert sorted(p.name for p in real.iterdir()) == ["m.mesh", "sheet0.svg"]
+
+
+def test_a_replaced_output_keeps_its_permission_bits(hexdual, tmp_path):
+    out = tmp_path / "m.vtk"
+    hexdual("generate", "grid", 1, 1, 1, "-o", out)
+    out.chmod(0o600)
+    hexdual("generate", "grid", 2, 1, 1, "-o", out)
+    assert out.stat().st_mode & 0o777 == 0o600
+
+
+def test_ctrl_c_during_a_write_leaves_a_whole_file_and_no_temporary(hexdual_bin, hexdual, tmp_path):
+    source = tmp_path / "big.mesh"
+    hexdual("generate", "grid", 60, 60, 60, "-o", source)
+    out_folder = tmp_path / "out"
+    out_folder.mkdir()
+    out = out_folder / "big.vtk"
+    process = subprocess.Popen([hexdual_bin, "-q", "convert", str(source), str(out)], stdout=subprocess.DEVNULL,
+                               stderr=subprocess.PIPE, text=True)
+    # Wait until the temporary file of the write appears, then interrupt.
+    deadline = time.monotonic() + 120
+    while not any(name.startswith(".big.vtk.tmp-") for name in os.listdir(out_folder)):
+        if process.poll() is not None or time.monotonic() > deadline:
+            process.kill()
+            pytest.fail("the write ended before its temporary file was seen")
+        time.sleep(0.001)
+    process.send_signal(signal.SIGINT)
+    process.wait(timeout=120)
+    assert process.returncode == -signal.SIGINT  # the interrupt still ends the run, after the write
+    assert os.listdir(out_folder) == ["big.vtk"]
+    assert hexdual.json("info", out, "--json")["hexes"] == 60 ** 3
