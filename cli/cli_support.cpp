@@ -268,6 +268,9 @@ void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Glo
     TerminalProgress progress(options, "writing " + path.filename().string());
     WriteOptions with_progress = write_options;
     with_progress.progress = progress.callback();
+    with_progress.warning = [&path](const std::string& message) {
+      fmt::print(stderr, "hexdual: warning: {}: {}\n", path.string(), message);
+    };
     write_mesh(path, mesh, with_progress);
   } catch (const UnrepresentableError& error) {
     throw CliError(exit_failed, path.string() + ": " + error.what());

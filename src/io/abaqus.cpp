@@ -1231,18 +1231,30 @@ std::map<int, std::vector<std::uint64_t>> numbers_by_label(const std::vector<int
   return by_label;
 }
 
-// The name each label's set is written under: the name given (WriteOptions::label_names) when Abaqus can
-// take it bare (a letter, then letters, digits, '_' or '-', at most 80) and it is no other label's (Abaqus
-// names are case-blind, and LABEL_n, n a number, is label n to the reader); else LABEL_n.
+// The name each label's set is written under: the name given (WriteOptions::label_names), bare when Abaqus
+// can take it so (a letter, then letters, digits, '_' or '-') and else in double quotes (blanks and other
+// signs), at most 80 characters; else LABEL_n, with a warning. A name is also refused when it is another
+// label's (Abaqus names are case-blind) or has the form LABEL_m, which the reader takes for label m.
 class SetNames {
  public:
-  SetNames(const std::map<int, std::string>& given, const std::vector<int>& labels) {
+  SetNames(const std::map<int, std::string>& given, const std::vector<int>& labels, std::string_view kind,
+           const WriteOptions& options) {
     std::set<std::string> taken;
     for (const int label : labels) taken.insert(fmt::format("LABEL_{}", label));
-    for (const auto& [label, name] : given) {
-      const std::string key = upper_case(name);
-      if (!usable(name) || label_in_name(name) || !taken.insert(key).second) continue;
-      names_[label] = name;
+    for (const int label : labels) {
+      const auto name = given.find(label);
+      if (name == given.end() || name_key(name->second) == fmt::format("LABEL_{}", label)) continue;
+      const std::optional<std::string> written = written_form(name->second);
+      const char* why = !written                          ? "Abaqus cannot hold it"
+                        : label_in_name(name->second)     ? "it would read back as another label"
+                        : !taken.insert(name_key(*written)).second ? "another set has it too (Abaqus names are case-blind)"
+                                                           : nullptr;
+      if (why == nullptr) {
+        names_[label] = *written;
+      } else if (options.warning) {
+        options.warning(fmt::format("the {} labelled {} is named '{}', but {}: written as LABEL_{}", kind, label,
+                                    name->second, why, label));
+      }
     }
   }
   [[nodiscard]] std::string operator()(int label) const {
@@ -1251,15 +1263,14 @@ class SetNames {
   }
 
  private:
-  static std::string upper_case(std::string text) {
-    for (char& c : text) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    return text;
-  }
-  static bool usable(const std::string& name) {
-    if (name.empty() || name.size() > 80 || !std::isalpha(static_cast<unsigned char>(name[0]))) return false;
-    return std::all_of(name.begin(), name.end(), [](char c) {
-      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-    });
+  static std::optional<std::string> written_form(const std::string& name) {
+    if (name.empty() || name.size() > 80) return std::nullopt;
+    const auto bare = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; };
+    if (std::isalpha(static_cast<unsigned char>(name[0])) && std::all_of(name.begin(), name.end(), bare)) return name;
+    // In quotes: printable, and nothing the keyword line splits at or trims away.
+    const auto quotable = [](char c) { return c >= ' ' && c <= '~' && c != '"' && c != ',' && c != '.'; };
+    if (name.front() == ' ' || name.back() == ' ' || !std::all_of(name.begin(), name.end(), quotable)) return std::nullopt;
+    return '"' + name + '"';
   }
   std::map<int, std::string> names_;
 };
@@ -1298,20 +1309,20 @@ void write_abaqus_lists(std::ostream& out, const HexMeshSource& lists, const Wri
     progress.item(lists.points.size() + i);
   }
   const auto node_sets = numbers_by_label(lists.point_labels, lists.point_numbers);
-  const SetNames node_set_names(options.label_names.vertices, keys_of(node_sets));
+  const SetNames node_set_names(options.label_names.vertices, keys_of(node_sets), "node set", options);
   for (const auto& [label, nodes] : node_sets) {
     fmt::format_to(to, "*NSET, NSET={}\n", node_set_names(label));
     write_numbers(buffer, nodes);
   }
   const auto element_sets = numbers_by_label(lists.hex_labels, lists.hex_numbers);
-  const SetNames element_set_names(options.label_names.hexes, keys_of(element_sets));
+  const SetNames element_set_names(options.label_names.hexes, keys_of(element_sets), "element set", options);
   for (const auto& [label, hexes] : element_sets) {
     fmt::format_to(to, "*ELSET, ELSET={}\n", element_set_names(label));
     write_numbers(buffer, hexes);
   }
   std::map<int, std::vector<std::size_t>> faces_by_label;
   for (std::size_t f = 0; f < lists.faces.size(); ++f) faces_by_label[lists.face_labels[f]].push_back(f);
-  const SetNames surface_names(options.label_names.quads, keys_of(faces_by_label));
+  const SetNames surface_names(options.label_names.quads, keys_of(faces_by_label), "surface", options);
   for (const auto& [label, faces] : faces_by_label) {
     fmt::format_to(to, "*SURFACE, TYPE=ELEMENT, NAME={}\n", surface_names(label));
     for (std::size_t f : faces) fmt::format_to(to, "{}, S{}\n", element(sides[f].first), sides[f].second + 1);

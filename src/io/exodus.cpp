@@ -1013,7 +1013,7 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
   // Ids, status 1 and names of blocks or sets, keyed by id: the label's name (WriteOptions::label_names)
   // when it fits and is no other's, else PREFIXid.
   const auto put_entities = [&](const Defined& d, const std::vector<int>& ids, const char* name_prefix,
-                                const std::map<int, std::string>& given) {
+                                const std::map<int, std::string>& given, std::string_view kind) {
     if (ids.empty()) return;
     const std::vector<int> status(ids.size(), 1);
     std::set<std::string> taken;
@@ -1021,9 +1021,18 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
     std::vector<std::string> labels;
     for (int id : ids) {
       const auto name = given.find(id);
-      const bool usable = name != given.end() && !name->second.empty() && name->second.size() < name_width &&
-                          !name->second.starts_with(name_prefix) && taken.insert(name->second).second;
-      labels.push_back(usable ? name->second : fmt::format("{}{}", name_prefix, id));
+      const std::string fallback = fmt::format("{}{}", name_prefix, id);
+      if (name == given.end() || name->second.empty() || name->second == fallback) {
+        labels.push_back(fallback);
+        continue;
+      }
+      const char* why = name->second.size() >= name_width ? "it is longer than Exodus's 32 characters"
+                        : !taken.insert(name->second).second     ? "another one has it too"
+                                                                 : nullptr;
+      labels.push_back(why == nullptr ? name->second : fallback);
+      if (why != nullptr && options.warning)
+        options.warning(fmt::format("the {} with id {} is named '{}', but {}: written as {}", kind, id, name->second,
+                                    why, fallback));
     }
     const std::vector<char> text = names(labels, name_width);
     out.check(nc_put_var_int(nc, d.status, status.data()), "writing entity status");
@@ -1038,7 +1047,7 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
   const std::set<int> hex_labels(lists.hex_labels.begin(), lists.hex_labels.end());
   for (const auto& [label, name] : options.label_names.hexes)
     if (label != 0 && hex_labels.count(label) != 0) block_names[label] = name;
-  put_entities(block_vars, ids, "block_", block_names);
+  put_entities(block_vars, ids, "block_", block_names, "element block");
   {
     std::size_t k = 0;
     std::vector<int> corners;
@@ -1052,7 +1061,7 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
   progress.item(3);
   ids.clear();
   for (const auto& set : side_sets) ids.push_back(set.first);
-  put_entities(side_vars, ids, "surface_", options.label_names.quads);
+  put_entities(side_vars, ids, "surface_", options.label_names.quads, "side set");
   {
     std::size_t k = 0;
     for (const auto& set : side_sets) {
@@ -1068,7 +1077,7 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
   }
   ids.clear();
   for (const auto& set : node_sets) ids.push_back(set.first);
-  put_entities(node_vars, ids, "nodelist_", options.label_names.vertices);
+  put_entities(node_vars, ids, "nodelist_", options.label_names.vertices, "node set");
   {
     std::size_t k = 0;
     for (const auto& set : node_sets) out.check(nc_put_var_int(nc, node_lists[k++], set.second.data()), "writing node sets");

@@ -9,7 +9,10 @@
 #include <limits>
 #include <map>
 #include <ostream>
+#include <set>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "tag_map.h"
 #include "text_cursor.h"
@@ -78,6 +81,7 @@ class GmshReader {
     if (!format_seen_ && name != "MeshFormat")
       cursor_.fail("the file must start with $MeshFormat, found $" + TextCursor::printable(name));
     if (name == "MeshFormat") read_format();
+    else if (name == "PhysicalNames") read_physical_names();
     else if (name == "Entities") read_entities();
     else if (name == "PartitionedEntities") read_partitioned_entities();
     else if (name == "NodeData" && nodes_seen_) read_node_data();
@@ -114,6 +118,51 @@ class GmshReader {
       cursor_.fail("Gmsh format version " + TextCursor::printable(version) +
                    " is not supported: only 4.1 ASCII is (save with gmsh -format msh41)");
     if (binary != 0) cursor_.fail("binary Gmsh files are not supported: save as ASCII .msh 4.1 (gmsh -format msh41, Mesh.Binary = 0)");
+  }
+
+  // ---- $PhysicalNames: `dim tag "name"` a line; volume and surface names name the labels they give --
+  void read_physical_names() {
+    const std::size_t count = cursor_.read_count("the number of physical names", 6);
+    for (std::size_t i = 0; i < count; ++i) {
+      const int dim = cursor_.read_integer<int>("a physical group's dimension");
+      const int tag = cursor_.read_integer<int>("a physical tag");
+      if (dim < 0 || dim > 3) cursor_.fail(fmt::format("physical group {} has dimension {}: it must be 0 to 3", tag, dim));
+      const std::size_t line = cursor_.line();
+      const std::string_view rest = trimmed(cursor_.rest_of_line());
+      if (rest.size() < 2 || rest.front() != '"' || rest.back() != '"')
+        cursor_.fail_at(line, fmt::format("the name of physical group {} must be in double quotes, "
+                                                        "found '{}'", tag, TextCursor::printable(rest)));
+      physical_names_[{dim, tag}] = std::string(rest.substr(1, rest.size() - 2));
+    }
+  }
+
+  static std::string_view trimmed(std::string_view text) {
+    const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+    while (!text.empty() && blank(text.front())) text.remove_prefix(1);
+    while (!text.empty() && blank(text.back())) text.remove_suffix(1);
+    return text;
+  }
+
+  // Names the labels some volume's hexes or some surface's quads took; names of points, curves and
+  // groups on no entity name nothing kept.
+  void name_labels() {
+    std::set<int> volume_labels, surface_labels;
+    for (const auto& [entity, label] : volume_physical_) volume_labels.insert(label);
+    for (const auto& [entity, label] : surface_physical_) surface_labels.insert(label);
+    std::size_t unused = 0;
+    for (const auto& [group, name] : physical_names_) {
+      const auto [dim, tag] = group;
+      const bool volume = dim == 3 && volume_labels.contains(tag);
+      const bool surface = dim == 2 && surface_labels.contains(tag);
+      if (tag == 0 || (!volume && !surface)) {
+        ++unused;
+        continue;
+      }
+      report_.named_labels[fmt::format("physical {} {} ({})", volume ? "volume" : "surface", name,
+                                       volume ? "hexes" : "quads")] = tag;
+      (volume ? report_.label_names.hexes : report_.label_names.quads)[tag] = name;
+    }
+    if (unused > 0) report_.skipped["gmsh physical names of no volume or surface"] += unused;
   }
 
   // ---- $Entities: physical tags of volumes label their hexes, of surfaces their quads --------------------
@@ -363,6 +412,7 @@ class GmshReader {
   }
 
   ReadResult finish() {
+    name_labels();
     report_.format = "gmsh";
     report_.vertex_numbers_are_ids = report_.hex_numbers_are_ids = true;
     return detail::build_read_result(std::move(source_), std::move(report_), cursor_.source());
@@ -375,6 +425,7 @@ class GmshReader {
   bool elements_seen_ = false;
   std::map<std::int64_t, int> volume_physical_;
   std::map<std::int64_t, int> surface_physical_;
+  std::map<std::pair<int, int>, std::string> physical_names_;  // by (dimension, physical tag)
   // What is read goes here; findings name nodes and elements by their tags.
   HexMeshSource source_;
   TagMap tag_map_;
@@ -404,8 +455,31 @@ std::pair<std::uint64_t, std::uint64_t> tag_range(const FileNumbers& numbers, st
 
 }  // namespace
 
+// Whether Gmsh reads `name` back as written between double quotes on one line (at most 127 characters).
+bool gmsh_can_name(const std::string& name) {
+  return !name.empty() && name.size() <= 127 &&
+         std::none_of(name.begin(), name.end(), [](char c) { return c == '"' || static_cast<unsigned char>(c) < 0x20; });
+}
+
+// $PhysicalNames for the labels of `labelled` that `names` names (and Gmsh can hold), as groups of `dim`.
+template <class ByLabel>
+void add_physical_names(int dim, const ByLabel& labelled, const std::map<int, std::string>& names,
+                        const WriteOptions& options, std::vector<std::string>& lines) {
+  for (const auto& [label, members] : labelled) {
+    const auto name = names.find(label);
+    if (label == 0 || name == names.end()) continue;
+    if (gmsh_can_name(name->second)) {
+      lines.push_back(fmt::format("{} {} \"{}\"\n", dim, label, name->second));
+    } else if (options.warning) {
+      options.warning(fmt::format("physical {} {} is named '{}', which Gmsh cannot hold (at most 127 characters, "
+                                  "no double quote or control character): written without its name",
+                                  dim == 3 ? "volume" : "surface", label, name->second));
+    }
+  }
+}
+
 // One volume entity per hex label (label 0: no physical group) and one surface entity per face label, the
-// label its physical tag; all nodes on the first volume.
+// label its physical tag, named as WriteOptions::label_names names it; all nodes on the first volume.
 void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const WriteOptions& options) {
   const WriteProgress progress(options, lists.points.size() + lists.hexes.size());
   std::map<int, std::vector<std::size_t>> hexes_by_label;
@@ -426,6 +500,14 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
   fmt::memory_buffer buffer;
   auto to = std::back_inserter(buffer);
   fmt::format_to(to, "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
+  std::vector<std::string> physical_names;
+  add_physical_names(2, faces_by_label, options.label_names.quads, options, physical_names);
+  add_physical_names(3, hexes_by_label, options.label_names.hexes, options, physical_names);
+  if (!physical_names.empty()) {
+    fmt::format_to(to, "$PhysicalNames\n{}\n", physical_names.size());
+    for (const std::string& line : physical_names) fmt::format_to(to, "{}", line);
+    fmt::format_to(to, "$EndPhysicalNames\n");
+  }
   fmt::format_to(to, "$Entities\n0 0 {} {}\n", faces_by_label.size(), hexes_by_label.size());
   int surface = 1;
   for (const auto& [label, faces] : faces_by_label)

@@ -3,6 +3,7 @@ the points, hexes and named sets of the mesh written here, and hexdual reads the
 wrote as labels. The reference values are the ones written here, never hexdual's own output. And gmsh's
 .inp of a box with physical surfaces labels the same quads as gmsh's .msh of it."""
 import pathlib
+import pytest
 import subprocess
 
 import meshio
@@ -133,3 +134,49 @@ def test_included_files_are_read_beside_the_file(hexdual, tmp_path):
     result = hexdual("info", main, check=False)
     assert result.returncode == 2
     assert "mesh/bricks.inp:1: element 1: node 99 is not defined" in result.stderr
+
+
+def test_gmsh_physical_names_survive_into_abaqus_exodus_and_back(hexdual, tmp_path):
+    """gmsh writes the names of a .geo's physical groups; they name the sets of every format hexdual writes, and
+    meshio (the oracle) reads them back from hexdual's .msh with their tags and dimensions."""
+    geo = tmp_path / "named.geo"
+    geo.write_text('SetFactory("OpenCASCADE");\nBox(1) = {0, 0, 0, 1, 2, 1};\nTransfinite Curve{:} = 3;\n'
+                   'Transfinite Surface{:};\nRecombine Surface{:};\nTransfinite Volume{1};\n'
+                   'Physical Surface("inlet", 10) = {1};\nPhysical Surface("outlet wall", 30) = {3, 4};\n'
+                   'Physical Volume("steel", 100) = {1};\n')
+    try:
+        subprocess.run(["gmsh", "-3", "-format", "msh41", str(geo), "-o", str(tmp_path / "named.msh")], check=True,
+                       capture_output=True, timeout=300)
+    except FileNotFoundError:
+        pytest.skip("no gmsh")
+    info = hexdual.json("info", tmp_path / "named.msh", "--json")
+    assert info["named_labels"] == {"physical surface inlet (quads)": 10,
+                                    "physical surface outlet wall (quads)": 30, "physical volume steel (hexes)": 100}
+    hexdual("convert", tmp_path / "named.msh", tmp_path / "named.inp")
+    text = (tmp_path / "named.inp").read_text()
+    assert "*ELSET, ELSET=steel\n" in text and '*SURFACE, TYPE=ELEMENT, NAME="outlet wall"\n' in text
+    names = set(hexdual.json("info", tmp_path / "named.inp", "--json")["named_labels"])
+    assert names == {"element set steel (hexes)", "surface inlet (quads)", "surface outlet wall (quads)"}
+    hexdual("convert", tmp_path / "named.inp", tmp_path / "named.exo")
+    names = set(hexdual.json("info", tmp_path / "named.exo", "--json")["named_labels"])
+    assert names == {"element block steel (hexes)", "side set inlet (quads)", "side set outlet wall (quads)"}
+    hexdual("convert", tmp_path / "named.exo", tmp_path / "back.msh")
+    field_data = meshio.read(tmp_path / "back.msh").field_data
+    assert {name: int(value[1]) for name, value in field_data.items()} == {"steel": 3, "inlet": 2, "outlet wall": 2}
+    # Each name names the group of the same quads or hexes as in gmsh's own file.
+    info_back = hexdual.json("info", tmp_path / "back.msh", "--json")
+    assert set(info_back["named_labels"]) == set(info["named_labels"])
+
+
+def test_a_name_a_format_cannot_hold_is_a_warning(hexdual, tmp_path):
+    source = tmp_path / "long.inp"
+    long_name = "a_very_long_name_for_the_element_set_of_steel"  # 45 characters: Exodus holds 32
+    source.write_text("*NODE\n" + "".join(f"{p + 1}, {x}, {y}, {z}\n" for p, (x, y, z) in enumerate(POINTS)) +
+                      "*ELEMENT, TYPE=C3D8\n" +
+                      "".join(f"{h + 1}, " + ", ".join(str(c + 1) for c in hexa) + "\n" for h, hexa in enumerate(HEXES)) +
+                      f"*ELSET, ELSET={long_name}\n1\n")
+    result = hexdual("convert", source, tmp_path / "long.exo")
+    assert (f"hexdual: warning: {tmp_path / 'long.exo'}: the element block with id 1 is named '{long_name}', but it "
+            "is longer than Exodus's 32 characters: written as block_1") in result.stderr
+    assert hexdual("-q", "convert", source, tmp_path / "long2.exo").stderr.count("warning") == 1  # even with -q
+    assert "warning" not in hexdual("convert", source, tmp_path / "long.msh").stderr

@@ -10,8 +10,11 @@
 #include <algorithm>
 #include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "io_test_helpers.h"
 #include "test_support.h"
@@ -533,25 +536,35 @@ TEST(Abaqus, OtherElementsAreOneLineAndOddInputIsNamed) {
 namespace hexdual {
 namespace {
 
-// Sets are written under the names given for their labels when Abaqus can take them bare and no other set
-// of the kind has them (case-blind; LABEL_n means label n to the reader): else as LABEL_n.
+// Sets are written under the names given for their labels: bare when Abaqus can take them so, else in
+// quotes, unless another set of the kind has them (case-blind) or they read back as another label (LABEL_n
+// means label n to the reader): then as LABEL_n, with a warning that says why.
 TEST(Abaqus, SetsAreWrittenUnderTheNamesGiven) {
   WriteOptions options;
   options.label_names.hexes = {{1, "steel part"}, {2, "Steel"}, {3, "STEEL"}, {4, "LABEL_9"}};
-  options.label_names.vertices = {{10, "FIXED"}, {11, "label_x"}};  // label_x is no LABEL_n
+  options.label_names.vertices = {{10, "FIXED"}, {11, "label_x"}, {12, "a, b"}, {13, "LABEL_13"}};
+  std::vector<std::string> warnings;
+  options.warning = [&](const std::string& message) { warnings.push_back(message); };
   std::ostringstream out;
   write_abaqus(out, test::labelled_grid(), options);  // hexes labelled 1..4, vertex labels 0..22
   const std::string text = out.str();
-  for (const char* set : {"*ELSET, ELSET=LABEL_1\n", "*ELSET, ELSET=Steel\n", "*ELSET, ELSET=LABEL_3\n",
+  for (const char* set : {"*ELSET, ELSET=\"steel part\"\n", "*ELSET, ELSET=Steel\n", "*ELSET, ELSET=LABEL_3\n",
                           "*ELSET, ELSET=LABEL_4\n", "*NSET, NSET=FIXED\n", "*NSET, NSET=label_x\n",
-                          "*NSET, NSET=LABEL_12\n"})
+                          "*NSET, NSET=LABEL_12\n", "*NSET, NSET=LABEL_13\n"})
     EXPECT_NE(text.find(set), std::string::npos) << set;
   EXPECT_NE(text.find("*ELEMENT, TYPE=C3D8\n"), std::string::npos);
+  const std::vector<std::string> expected{
+      "the node set labelled 12 is named 'a, b', but Abaqus cannot hold it: written as LABEL_12",
+      "the element set labelled 3 is named 'STEEL', but another set has it too (Abaqus names are case-blind): "
+      "written as LABEL_3",
+      "the element set labelled 4 is named 'LABEL_9', but it would read back as another label: written as LABEL_4"};
+  EXPECT_EQ(warnings, expected);  // LABEL_13 for label 13 is the name it gets anyway: no warning
   const ReadResult back = read_abaqus(text, "named.inp");
   EXPECT_EQ(back.report.hex_element_type, "C3D8");
-  EXPECT_EQ(back.report.label_names.hexes.size(), 1u);
+  std::set<std::string> hex_names;
+  for (const auto& [label, name] : back.report.label_names.hexes) hex_names.insert(name);
+  EXPECT_EQ(hex_names, (std::set<std::string>{"steel part", "Steel"}));
   EXPECT_EQ(back.report.label_names.vertices.size(), 2u);
-  EXPECT_EQ(back.report.label_names.hexes.begin()->second, "Steel");
 }
 
 }  // namespace

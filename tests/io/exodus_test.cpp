@@ -615,6 +615,26 @@ TEST(Exodus, BlockNamesAreOnlyThoseOfLabelsOnHexes) {
   fs::remove_all(folder);
 }
 
+// A name longer than Exodus's 32 characters, or one that another block has, is written as block_ID, with a
+// warning that says why; the file is still written.
+TEST(Exodus, NamesExodusCannotHoldAreWarnedAbout) {
+  const fs::path folder = scratch_folder("long_names");
+  WriteOptions options;
+  const std::string long_name(33, 'x');
+  options.label_names.hexes = {{1, long_name}, {2, std::string(32, 'y')}, {3, "block_4"}};
+  std::vector<std::string> warnings;
+  options.warning = [&](const std::string& message) { warnings.push_back(message); };
+  write_mesh(folder / "names.exo", test::labelled_grid(), options);  // hexes labelled 1..4
+  const std::vector<std::string> expected{
+      "the element block with id 1 is named '" + long_name + "', but it is longer than Exodus's 32 characters: "
+      "written as block_1",
+      "the element block with id 3 is named 'block_4', but another one has it too: written as block_3"};
+  EXPECT_EQ(warnings, expected);
+  const ReadResult back = read_mesh(folder / "names.exo");
+  EXPECT_EQ(back.report.label_names.hexes, (std::map<int, std::string>{{2, std::string(32, 'y')}}));
+  fs::remove_all(folder);
+}
+
 TEST(Exodus, AnAtomicPillowIsRefusedBeforeAnyFileIsMade) {
   const fs::path folder = scratch_folder("pillow");
   const test::PillowState s = test::pillow_state();

@@ -8,6 +8,8 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "io_test_helpers.h"
 #include "test_support.h"
@@ -57,8 +59,55 @@ TEST(Gmsh, ReadsSparseTagsPhysicalLabelsAndSkipsOtherElements) {
   const auto corners = result.mesh.topology().hex_vertices(HexHandle(0));
   for (std::uint32_t i = 0; i < 8; ++i) EXPECT_EQ(corners[i].index(), i);
   EXPECT_EQ(result.report.skipped.at("gmsh element type 3 (quad)"), 1u);
-  EXPECT_EQ(result.report.skipped.at("gmsh section $PhysicalNames"), 1u);
   EXPECT_EQ(result.report.skipped.at("gmsh section $Comments"), 1u);
+  EXPECT_FALSE(result.report.skipped.contains("gmsh section $PhysicalNames"));
+}
+
+TEST(Gmsh, PhysicalNamesNameTheLabelsTheyGive) {
+  const ReadResult result = read_gmsh(cube_msh, "cube.msh");
+  EXPECT_EQ(result.report.label_names.hexes, (std::map<int, std::string>{{42, "steel"}}));
+  EXPECT_EQ(result.report.named_labels, (std::map<std::string, int>{{"physical volume steel (hexes)", 42}}));
+  // A name with blanks, a surface's name, and names of groups that label nothing kept (a curve; a volume
+  // tag no entity has).
+  std::string text = replace_line(cube_msh, 5, "4");
+  text = replace_line(text, 6, "3 42   \"hot steel\"  \n2 7 \"the load\"\n1 3 \"an edge\"\n3 9 \"unused\"");
+  text = replace_line(text, 13, "1 0 0 0 1 1 0 1 7 0");  // surface 1 (line 10 before) in physical group 7
+  const ReadResult named = read_gmsh(text, "named.msh");
+  EXPECT_EQ(named.report.label_names.hexes, (std::map<int, std::string>{{42, "hot steel"}}));
+  EXPECT_EQ(named.report.label_names.quads, (std::map<int, std::string>{{7, "the load"}}));
+  EXPECT_EQ(named.report.skipped.at("gmsh physical names of no volume or surface"), 2u);
+  EXPECT_EQ(named.report.named_labels.at("physical surface the load (quads)"), 7);
+}
+
+TEST(Gmsh, APhysicalNameOutOfQuotesIsAnErrorOnItsLine) {
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 6, "3 42 steel"), 6, "double quotes");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 6, "3 42 \"steel"), 6, "double quotes");
+  expect_parse_error(read_gmsh, replace_line(cube_msh, 6, "4 42 \"steel\""), 6, "dimension 4");
+}
+
+TEST(Gmsh, LabelNamesAreWrittenAsPhysicalNamesAndReadBack) {
+  HexMesh mesh = read_gmsh(cube_msh, "cube.msh").mesh;
+  WriteOptions options;
+  options.label_names.hexes = {{42, "hot steel"}, {5, "no hex has label 5"}};
+  options.label_names.quads = {{7, "bad \"quoted\" name"}};
+  std::ostringstream out;
+  write_gmsh(out, mesh, options);
+  EXPECT_NE(out.str().find("$PhysicalNames\n1\n3 42 \"hot steel\"\n$EndPhysicalNames\n"), std::string::npos) << out.str();
+  const ReadResult back = read_gmsh(out.str(), "back.msh");
+  EXPECT_EQ(back.report.label_names.hexes, (std::map<int, std::string>{{42, "hot steel"}}));
+  std::ostringstream unnamed;
+  write_gmsh(unnamed, mesh, WriteOptions{});
+  EXPECT_EQ(unnamed.str().find("$PhysicalNames"), std::string::npos);
+  // A name Gmsh cannot hold is left out, with a warning.
+  std::vector<std::string> warnings;
+  options.warning = [&](const std::string& message) { warnings.push_back(message); };
+  options.label_names.hexes = {{42, "a \"quoted\" name"}};
+  std::ostringstream quoted;
+  write_gmsh(quoted, mesh, options);
+  EXPECT_EQ(quoted.str().find("$PhysicalNames"), std::string::npos);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "physical volume 42 is named 'a \"quoted\" name', which Gmsh cannot hold (at most 127 "
+                         "characters, no double quote or control character): written without its name");
 }
 
 TEST(Gmsh, NodesAndElementsAreNamedByTheirTags) {

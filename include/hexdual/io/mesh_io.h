@@ -90,6 +90,9 @@ struct ReadResult {
 
 struct WriteOptions {
   ProgressCallback progress;
+  /// Called with each thing the writer could not keep as given, and what it wrote instead, e.g. a label's
+  /// name that the format cannot hold ("... written as LABEL_3"). The file is still written.
+  std::function<void(const std::string& message)> warning;
   bool binary = false;  ///< legacy VTK: write BINARY instead of ASCII
   /// For the formats that number their own nodes and elements (Abaqus, Gmsh, Exodus's number maps): the
   /// number of each vertex and hex handle, e.g. a file's as read (ReadReport::vertex_numbers, hex_numbers),
