@@ -338,7 +338,13 @@ class GmshReader {
     Finding finding;
     finding.severity = Severity::warning;
     finding.code = "gmsh-element-tag-repeated";
-    finding.message = fmt::format("element tag {} is given to more than one element", *twice);
+    // Hex numbers that repeat cannot be written again: they are no ids (one warning, not a second one
+    // from whoever writes the mesh).
+    std::vector<std::uint64_t> hex_tags = hexes;
+    std::sort(hex_tags.begin(), hex_tags.end());
+    hex_tags_repeat_ = std::adjacent_find(hex_tags.begin(), hex_tags.end()) != hex_tags.end();
+    finding.message = fmt::format("element tag {} is given to more than one element{}", *twice,
+                                  hex_tags_repeat_ ? ": a file written from this mesh numbers its elements 1, 2, ..." : "");
     finding.file_elements = {*twice};
     report_.findings.push_back(std::move(finding));
   }
@@ -414,7 +420,8 @@ class GmshReader {
   ReadResult finish() {
     name_labels();
     report_.format = "gmsh";
-    report_.vertex_numbers_are_ids = report_.hex_numbers_are_ids = true;
+    report_.vertex_numbers_are_ids = true;
+    report_.hex_numbers_are_ids = !hex_tags_repeat_;
     return detail::build_read_result(std::move(source_), std::move(report_), cursor_.source());
   }
 
@@ -423,6 +430,7 @@ class GmshReader {
   bool format_seen_ = false;
   bool nodes_seen_ = false;
   bool elements_seen_ = false;
+  bool hex_tags_repeat_ = false;
   std::map<std::int64_t, int> volume_physical_;
   std::map<std::int64_t, int> surface_physical_;
   std::map<std::pair<int, int>, std::string> physical_names_;  // by (dimension, physical tag)

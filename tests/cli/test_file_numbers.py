@@ -257,7 +257,8 @@ def test_repeated_element_tags_are_named_and_not_written(hexdual, tmp_path):
     assert result.returncode == 1 and "numbers 2 hexes element 70" in result.stderr, result.stderr
     out = tmp_path / "dup.inp"
     result = hexdual("convert", dup, out)
-    assert "element 70 is given twice" in result.stderr
+    assert result.stderr.count("warning") == 1, result.stderr  # said once, with what it means for the output
+    assert "element tag 70 is given to more than one element: a file written from this mesh numbers its elements 1, 2" in result.stderr
     assert sorted(read_inp_by_hand(out)[1]) == [1, 2, 3]
 
 

@@ -415,7 +415,8 @@ TEST(Abaqus, BadInputNamesTheLine) {
   std::string quadrupling = two_bricks + "*ELSET, ELSET=A\n7\n";  // each line quadruples A
   for (int i = 0; i < 40; ++i) quadrupling += "A, A\n";
   expect_parse_error(read, quadrupling, 38, "more entries than a file of this size can mean");
-  expect_parse_error(read, std::string(""), 0, "no *NODE or *ELEMENT data");
+  expect_parse_error(read, std::string(""), 0, "no *NODE or *ELEMENT keyword");
+  expect_parse_error(read, std::string("*HEADING\nnot a mesh\n"), 0, "no *NODE or *ELEMENT keyword");
   expect_parse_error(read, std::string("\x01\x02\xff*NODE\n\x7f"), 1, "data before any keyword");
   const std::size_t end_part = cae_model.find("*End Part");
   expect_parse_error(read, cae_model.substr(0, end_part) + "*End Part\n*Part, name=Other\n" + cae_model.substr(end_part + 10),
@@ -535,6 +536,15 @@ TEST(Abaqus, OtherElementsAreOneLineAndOddInputIsNamed) {
 
 namespace hexdual {
 namespace {
+
+// An empty mesh is written as empty *NODE and *ELEMENT sections, which read back as an empty mesh.
+TEST(Abaqus, AnEmptyMeshReadsBack) {
+  std::ostringstream out;
+  write_abaqus(out, HexMesh{}, WriteOptions{});
+  const ReadResult back = read_abaqus(out.str(), "empty.inp");
+  EXPECT_EQ(back.mesh.topology().num_vertices(), 0u);
+  EXPECT_EQ(back.mesh.topology().num_hexes(), 0u);
+}
 
 // Sets are written under the names given for their labels: bare when Abaqus can take them so, else in
 // quotes, unless another set of the kind has them (case-blind) or they read back as another label (LABEL_n

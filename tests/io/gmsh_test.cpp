@@ -325,6 +325,8 @@ TEST(Gmsh, AnElementTagGivenTwiceIsAWarning) {
   EXPECT_EQ(found[0].file_elements, std::vector<std::uint64_t>{3});
   EXPECT_NE(found[0].message.find("element tag 3"), std::string::npos);
   EXPECT_EQ(result.mesh.topology().num_hexes(), 1u);
+  EXPECT_TRUE(result.report.hex_numbers_are_ids);  // the hexes' own tags are distinct: a writer keeps them
+  EXPECT_TRUE(read_gmsh(labelled, "ok.msh").report.hex_numbers_are_ids);
   // An unlabelled quad is not kept: cube_msh's quad may share the hex's tag without a warning.
   EXPECT_TRUE(read_gmsh(replace_line(cube_msh, 37, "2 10 20 30 40"), "skipped.msh").report.findings.empty());
 }
