@@ -58,6 +58,26 @@ std::string place_text(const HexMesh& mesh, const FlipPlace& place) {
                             c.z() + 0.0);
 }
 
+// The places and refused places of each side (without the second name of a 4-4 flip's configuration
+// unless `sides` is one side), with one progress line for them all.
+std::vector<std::pair<std::string, FlipPlaces>> search_every_side(const HexMesh& mesh,
+                                                                  const std::vector<std::string>& sides,
+                                                                  bool skip_second_names, const GlobalOptions& options) {
+  std::vector<std::pair<std::string, FlipPlaces>> found;
+  TerminalProgress progress(options, "finding flip places");
+  const ProgressCallback callback = progress.callback();
+  for (std::size_t s = 0; s < sides.size(); ++s) {
+    if (skip_second_names && listed_under_other_name(sides[s])) continue;
+    ProgressCallback of_all_sides;
+    if (callback)
+      of_all_sides = [&, s](double fraction) {
+        callback((static_cast<double>(s) + fraction) / static_cast<double>(sides.size()));
+      };
+    found.emplace_back(sides[s], find_flip_places_and_refusals(mesh, sides[s], {}, of_all_sides));
+  }
+  return found;
+}
+
 void list_places(const HexMesh& mesh, const FlipArguments& args, const GlobalOptions& options) {
   nlohmann::json places = nlohmann::json::array(), refused = nlohmann::json::array();
   nlohmann::json counts = nlohmann::json::object(), refused_counts = nlohmann::json::object();
@@ -71,9 +91,7 @@ void list_places(const HexMesh& mesh, const FlipArguments& args, const GlobalOpt
     }
     sides = {args.from};  // --list --from SIDE: only that side's places
   }
-  for (const std::string& side : sides) {
-    if (args.from.empty() && listed_under_other_name(side)) continue;
-    const FlipPlaces found = find_flip_places_and_refusals(mesh, side);
+  for (const auto& [side, found] : search_every_side(mesh, sides, args.from.empty(), options)) {
     counts[side] = found.places.size();
     refused_counts[side] = found.refused.size();
     for (const FlipPlace& place : found.places) {

@@ -305,7 +305,8 @@ namespace {
 // surroundings fit as places, the others (where the configuration occurs but fails the locality
 // conditions) with the reason.
 void embeddings(const HexMesh& mesh, std::string_view side, std::span<const HexHandle> containing,
-                std::vector<FlipPlace>& places, std::vector<RefusedFlipPlace>* refused) {
+                std::vector<FlipPlace>& places, std::vector<RefusedFlipPlace>* refused,
+                const ProgressCallback& progress = {}) {
   const Pattern pattern = make_pattern(side);
   const HexTopology& t = mesh.topology();
   std::vector<HexHandle> roots;
@@ -322,7 +323,9 @@ void embeddings(const HexMesh& mesh, std::string_view side, std::span<const HexH
   std::map<std::vector<HexHandle>, RefusedFlipPlace> misfits;
   Embedding embedding(pattern, t);
   std::vector<HexHandle> key;
-  for (HexHandle root : roots)
+  for (std::size_t r = 0; r < roots.size(); ++r) {
+    if (progress && r % 4096 == 0) progress(static_cast<double>(r) / static_cast<double>(roots.size()));
+    const HexHandle root = roots[r];
     for (const CubeSymmetry& s : cube_symmetries()) {
       if (!embedding.run(root, s)) continue;
       FlipPlace place = embedding.place_found(side);
@@ -343,6 +346,7 @@ void embeddings(const HexMesh& mesh, std::string_view side, std::span<const HexH
         misfits.try_emplace(key, RefusedFlipPlace{std::move(place), why});
       }
     }
+  }
   if (refused != nullptr)
     for (auto& [key, refusal] : misfits)
       if (!placed.contains(key)) refused->push_back(std::move(refusal));
@@ -365,9 +369,9 @@ std::vector<FlipPlace> find_flip_places(const HexMesh& mesh, std::string_view si
 }
 
 FlipPlaces find_flip_places_and_refusals(const HexMesh& mesh, std::string_view side,
-                                         std::span<const HexHandle> containing) {
+                                         std::span<const HexHandle> containing, const ProgressCallback& progress) {
   FlipPlaces found;
-  embeddings(mesh, side, containing, found.places, &found.refused);
+  embeddings(mesh, side, containing, found.places, &found.refused, progress);
   return found;
 }
 

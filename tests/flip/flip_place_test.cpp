@@ -1,6 +1,8 @@
 // Where flip configurations occur: counts in grids by hand, the sides themselves, and the interior rule.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "hexdual/flip/flip_place.h"
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/generate/grid.h"
@@ -20,6 +22,18 @@ TEST(FlipPlace, GridCountsByHand) {
   // Nothing with an edge of valence 3 or an inner vertex of valence 4 in a grid.
   for (const char* side : {"10", "01", "03", "02", "12", "11a", "11b", "00a", "00b"})
     EXPECT_TRUE(find_flip_places(g, side).empty()) << side;
+}
+
+// The search reports how far it has got, in [0, 1] and never backwards, and finds the same places with a
+// progress callback as without.
+TEST(FlipPlace, ProgressRisesFromZeroToBelowOne) {
+  const HexMesh g = grid(20);  // 8000 hexes: the callback is called every 4096
+  std::vector<double> heard;
+  const FlipPlaces found = find_flip_places_and_refusals(g, "30", {}, [&](double f) { heard.push_back(f); });
+  ASSERT_EQ(heard.size(), 2u);
+  EXPECT_EQ(heard[0], 0.0);
+  EXPECT_DOUBLE_EQ(heard[1], 4096.0 / 8000.0);
+  EXPECT_EQ(found.places.size(), 8000u);
 }
 
 TEST(FlipPlace, EachSideIsOnePlaceOfItself) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hexdual/mesh/hex_mesh.h"
+#include "hexdual/mesh/progress_callback.h"
 
 namespace hexdual {
 
@@ -41,8 +42,10 @@ struct FlipPlaces {
                                            ///< side there has fitting surroundings, in the same order, each
                                            ///< with the reason of one embedding
 };
-/// find_flip_places, and where the configuration occurs but is refused; in one search.
+/// find_flip_places, and where the configuration occurs but is refused; in one search. `progress` hears
+/// how much of the mesh has been searched (a second or so per side on 10^5 hexes).
 [[nodiscard]] FlipPlaces find_flip_places_and_refusals(const HexMesh& mesh, std::string_view side,
-                                                       std::span<const HexHandle> containing = {});
+                                                       std::span<const HexHandle> containing = {},
+                                                       const ProgressCallback& progress = {});
 
 }  // namespace hexdual
