@@ -251,6 +251,20 @@ void save_text(const std::filesystem::path& path, const std::string& text) {
   }
 }
 
+void save_texts(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
+  std::vector<StreamToWrite> streams;
+  for (const auto& [path, text] : files)
+    streams.push_back({path, [&text = text](std::ostream& out) { out << text; }});
+  try {
+    const DeferredSignals deferred;
+    write_streams_atomically(streams);
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& error) {
+    throw CliError(exit_bad_input, error.what());
+  }
+}
+
 void check_stdout_written() {
   errno = 0;
   const bool flushed = std::fflush(stdout) == 0;

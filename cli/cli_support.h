@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "hexdual/io/mesh_io.h"
 #include "hexdual/ops/operation_call.h"
@@ -120,6 +122,8 @@ void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Glo
 /// Writes a text file (an SVG, a script) as save_mesh writes a mesh: whole or not at all, an I/O error
 /// CliError(exit_bad_input).
 void save_text(const std::filesystem::path& path, const std::string& text);
+/// Writes several text files together: all of them or, on an error, none.
+void save_texts(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 /// Flushes stdout and reports a failed write to it (a full disk, a closed file) as CliError(exit_bad_input):
 /// output that did not arrive is an error, not a success.
 void check_stdout_written();

@@ -65,14 +65,12 @@ void write_every_sheet(const SheetDiagramRequest& request, const HexTopology& to
   const auto path_of = [&](const SheetDiagram& diagram) {
     return folder / fmt::format("sheet_{}.{}", diagram.sheet.index(), extension);
   };
-  // Every name is checked before the first is written: a folder in the way leaves no partial set behind.
+  // All the diagrams or, when one cannot be written, none.
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  for (const SheetDiagram& diagram : diagrams) files.emplace_back(path_of(diagram), drawing_of(diagram, request.dot));
+  save_texts(files);
   for (const SheetDiagram& diagram : diagrams)
-    if (std::filesystem::is_directory(path_of(diagram)))
-      throw CliError(exit_bad_input, path_of(diagram).string() + ": cannot be written: it is a folder");
-  for (const SheetDiagram& diagram : diagrams) {
-    save_text(path_of(diagram), drawing_of(diagram, request.dot));
     say(options, fmt::format("wrote {} ({})\n", path_of(diagram).string(), sheet_diagram_title(diagram)));
-  }
   say(options, fmt::format("{} sheet diagrams in {}\n", dual.sheets().size(), folder.string()));
 }
 

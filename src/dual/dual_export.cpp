@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <stdexcept>
@@ -165,9 +166,11 @@ DualExportPaths dual_export_paths(const std::filesystem::path& prefix) {
 
 DualExportPaths write_dual_vtu(const std::filesystem::path& prefix, const HexMesh& mesh, const HexDual& dual) {
   const DualExportPaths paths = dual_export_paths(prefix);
-  write_stream_atomically(paths.mesh, [&](std::ostream& out) { write_dual_mesh_vtu(out, mesh, dual); });
-  write_stream_atomically(paths.sheets, [&](std::ostream& out) { write_sheet_surfaces_vtu(out, mesh, dual); });
-  write_stream_atomically(paths.chords, [&](std::ostream& out) { write_chord_curves_vtu(out, mesh, dual); });
+  const std::array<StreamToWrite, 3> files{
+      StreamToWrite{paths.mesh, [&](std::ostream& out) { write_dual_mesh_vtu(out, mesh, dual); }},
+      StreamToWrite{paths.sheets, [&](std::ostream& out) { write_sheet_surfaces_vtu(out, mesh, dual); }},
+      StreamToWrite{paths.chords, [&](std::ostream& out) { write_chord_curves_vtu(out, mesh, dual); }}};
+  write_streams_atomically(files);  // the three together or none
   return paths;
 }
 

@@ -883,12 +883,18 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
   // The number maps (node_num_map, elem_num_map in file element order): written when numbers are given,
   // and left out when they are the positions from 1 or do not fit Exodus's 32-bit integers (then the
   // positions stand).
-  const auto number_map = [](const FileNumbers& numbers, std::size_t count, const auto& position_of) {
+  const auto number_map = [&options](const FileNumbers& numbers, std::size_t count, const auto& position_of) {
     if (numbers.noun.empty()) return std::vector<int>{};
     std::vector<int> map(count);
     for (std::size_t i = 0; i < count; ++i) {
       const std::uint64_t number = numbers.number(i);
-      if (number > most) return std::vector<int>{};
+      if (number > most) {
+        if (options.warning)
+          options.warning(fmt::format("{} {} is larger than Exodus's 32-bit numbers hold: the {}s are numbered "
+                                      "1, 2, ... in the file order instead",
+                                      numbers.noun, number, numbers.noun));
+        return std::vector<int>{};
+      }
       map[position_of(i)] = static_cast<int>(number);
     }
     for (std::size_t i = 0; i < count; ++i)

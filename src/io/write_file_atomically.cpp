@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 #include <unistd.h>
 
 namespace hexdual {
@@ -49,11 +50,26 @@ void keep_permissions(const fs::path& target, const fs::path& temp) {
   // A failure (another owner's file) keeps the fresh file's default bits: not worth refusing the write.
 }
 
+// The file to replace for `path` (links followed); not a folder.
+fs::path checked_target(const fs::path& path) {
+  fs::path target = link_target(path);
+  if (fs::is_directory(target)) throw std::runtime_error(fmt::format("cannot write '{}': it is a folder", path.string()));
+  return target;
+}
+
+// Writes the file `temp` by `write`; `path` names it in errors.
+void write_stream_to(const fs::path& temp, const fs::path& path, const std::function<void(std::ostream&)>& write) {
+  std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error(fmt::format("cannot open '{}' for writing: {}", path.string(), std::strerror(errno)));
+  write(out);
+  out.flush();
+  if (!out) throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno)));
+}
+
 }  // namespace
 
 void write_file_atomically(const fs::path& path, const std::function<void(const fs::path&)>& write) {
-  const fs::path target = link_target(path);
-  if (fs::is_directory(target)) throw std::runtime_error(fmt::format("cannot write '{}': it is a folder", path.string()));
+  const fs::path target = checked_target(path);
   const fs::path temp = temporary_beside(target);
   try {
     write(temp);
@@ -69,13 +85,30 @@ void write_file_atomically(const fs::path& path, const std::function<void(const 
 }
 
 void write_stream_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
-  write_file_atomically(path, [&](const fs::path& temp) {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(fmt::format("cannot open '{}' for writing: {}", path.string(), std::strerror(errno)));
-    write(out);
-    out.flush();
-    if (!out) throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), std::strerror(errno)));
-  });
+  write_file_atomically(path, [&](const fs::path& temp) { write_stream_to(temp, path, write); });
+}
+
+void write_streams_atomically(std::span<const StreamToWrite> files) {
+  std::vector<fs::path> targets, temps;
+  for (const StreamToWrite& file : files) targets.push_back(checked_target(file.path));
+  try {
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      temps.push_back(temporary_beside(targets[i]));
+      write_stream_to(temps.back(), files[i].path, files[i].write);
+      keep_permissions(targets[i], temps.back());
+    }
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      std::error_code renamed;
+      fs::rename(temps[i], targets[i], renamed);
+      if (renamed) throw std::runtime_error(fmt::format("cannot write '{}': {}", files[i].path.string(), renamed.message()));
+    }
+  } catch (...) {
+    for (const fs::path& temp : temps) {
+      std::error_code ignored;
+      fs::remove(temp, ignored);  // those renamed already are gone under this name
+    }
+    throw;
+  }
 }
 
 }  // namespace hexdual

@@ -70,3 +70,15 @@ def test_ctrl_c_during_a_write_leaves_a_whole_file_and_no_temporary(hexdual_bin,
     assert process.returncode == -signal.SIGINT  # the interrupt still ends the run, after the write
     assert os.listdir(out_folder) == ["big.vtk"]
     assert hexdual.json("info", out, "--json")["hexes"] == 60 ** 3
+
+
+def test_the_dual_files_are_written_together_or_not_at_all(hexdual, tmp_path):
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 2, 2, 2, "-o", grid)
+    (tmp_path / "dual_chords.vtu").mkdir()  # the last of the three cannot be written
+    result = hexdual("dual", grid, "--vtu", tmp_path / "dual", check=False)
+    assert result.returncode == 2 and "dual_chords.vtu" in result.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["dual_chords.vtu", "g.mesh"]
+    (tmp_path / "dual_chords.vtu").rmdir()
+    hexdual("dual", grid, "--vtu", tmp_path / "dual")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["dual.vtu", "dual_chords.vtu", "dual_sheets.vtu", "g.mesh"]

@@ -635,6 +635,25 @@ TEST(Exodus, NamesExodusCannotHoldAreWarnedAbout) {
   fs::remove_all(folder);
 }
 
+// A number above Exodus's 32-bit integers cannot go into a number map: the map is left out (positions
+// stand), with a warning naming the number; the other map is still written.
+TEST(Exodus, NumbersAbove32BitsAreAWarning) {
+  const fs::path folder = scratch_folder("big_numbers");
+  WriteOptions options;
+  options.hex_numbers = FileNumbers{"element", 0, {3000000000ULL}};
+  options.vertex_numbers = FileNumbers{"node", 101, {}};
+  std::vector<std::string> warnings;
+  options.warning = [&](const std::string& message) { warnings.push_back(message); };
+  write_mesh(folder / "big.exo", test::unit_cube(), options);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "element 3000000000 is larger than Exodus's 32-bit numbers hold: the elements are "
+                         "numbered 1, 2, ... in the file order instead");
+  const ReadResult back = read_mesh(folder / "big.exo");
+  EXPECT_EQ(back.report.hex_numbers.name(0), "element 1");
+  EXPECT_EQ(back.report.vertex_numbers.name(0), "node 101");
+  fs::remove_all(folder);
+}
+
 TEST(Exodus, AnAtomicPillowIsRefusedBeforeAnyFileIsMade) {
   const fs::path folder = scratch_folder("pillow");
   const test::PillowState s = test::pillow_state();

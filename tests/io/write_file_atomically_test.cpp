@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace hexdual {
 namespace {
@@ -83,6 +84,30 @@ TEST(WriteFileAtomically, ALinkLoopAndAFolderAreRefusedByName) {
   fs::create_symlink("sub", folder / "to_sub");
   EXPECT_THROW(write_text(folder / "to_sub", "x"), std::runtime_error);
   EXPECT_EQ(entries(folder), 4);
+  fs::remove_all(folder);
+}
+
+TEST(WriteFileAtomically, ASetOfFilesAppearsTogetherOrNotAtAll) {
+  const fs::path folder = scratch_folder("set");
+  write_text(folder / "b.txt", "old b");
+  const auto text = [](std::string content) { return [content](std::ostream& out) { out << content; }; };
+  const std::vector<StreamToWrite> failing{
+      {folder / "a.txt", text("new a")},
+      {folder / "b.txt", text("new b")},
+      {folder / "c.txt", [](std::ostream&) { throw std::runtime_error("the third writer failed"); }}};
+  EXPECT_THROW(write_streams_atomically(failing), std::runtime_error);
+  EXPECT_FALSE(fs::exists(folder / "a.txt"));
+  EXPECT_EQ(contents(folder / "b.txt"), "old b");
+  EXPECT_EQ(entries(folder), 1);  // no temporaries
+  fs::create_directories(folder / "d.txt");  // a folder in the way of the last file: refused before any write
+  const std::vector<StreamToWrite> blocked{{folder / "a.txt", text("new a")}, {folder / "d.txt", text("d")}};
+  EXPECT_THROW(write_streams_atomically(blocked), std::runtime_error);
+  EXPECT_EQ(entries(folder), 2);
+  const std::vector<StreamToWrite> fine{{folder / "a.txt", text("new a")}, {folder / "b.txt", text("new b")}};
+  write_streams_atomically(fine);
+  EXPECT_EQ(contents(folder / "a.txt"), "new a");
+  EXPECT_EQ(contents(folder / "b.txt"), "new b");
+  EXPECT_EQ(entries(folder), 3);
   fs::remove_all(folder);
 }
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <ostream>
+#include <span>
 
 namespace hexdual {
 
@@ -19,5 +20,17 @@ void write_file_atomically(const std::filesystem::path& path,
 
 /// The same for a writer that fills a stream; a stream that fails (a full disk) is an error.
 void write_stream_atomically(const std::filesystem::path& path, const std::function<void(std::ostream& out)>& write);
+
+/// One file of a set that is written together.
+struct StreamToWrite {
+  std::filesystem::path path;
+  std::function<void(std::ostream& out)> write;
+};
+
+/// Writes a set of files (a mesh and its companions) so that they appear together or not at all: every
+/// file is written under its temporary name first, and only when all are complete are they renamed. A
+/// failed write leaves none of them; only a failed rename, after the data is safely written, can leave the
+/// files renamed before it in place.
+void write_streams_atomically(std::span<const StreamToWrite> files);
 
 }  // namespace hexdual
