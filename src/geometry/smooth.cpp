@@ -13,6 +13,7 @@
 
 #include "hexdual/geometry/hex_quality.h"
 #include "hexdual/mesh/edit_log.h"
+#include "boundary_surface.h"
 #include "smoothing_steps.h"
 
 namespace hexdual {
@@ -39,6 +40,10 @@ RegionQuality quality_of(const RegionProblem& problem, const std::vector<Vec3>& 
   for (const RegionProblem::Hex& hex : problem.hexes()) tally(quality, problem.corners(points, hex));
   return quality;
 }
+
+// How much of the worst scaled Jacobian putting sliding vertices back on the surface may cost: it moves
+// them by about d^2 / (2R), and a surface that is really there is worth a little quality.
+constexpr double projection_slack = 0.02;
 
 bool better(const RegionQuality& a, const RegionQuality& b) {
   return a.num_invalid < b.num_invalid ||
@@ -98,6 +103,41 @@ SmoothingRegion weak_part(const RegionProblem& problem, const SmoothingRegion& r
   for (const SlidingVertex& s : region.sliding_vertices)
     if (moving.contains(s.vertex.index())) part.sliding_vertices.push_back(s);
   return part;
+}
+
+// Puts the sliding vertices of `points` (the smoothed result) back onto the boundary surface they slid off
+// (boundary_surface.h), all the way or, if that makes the result worse than `quality` or than the input
+// (`before`), half way; else leaves them. Returns whether it moved them, and fills in the result's counts.
+bool project_sliding_vertices(const RegionProblem& problem, const SmoothingRegion& region,
+                              const smoothing_detail::BoundarySurface& surface,
+                              const std::unordered_map<std::uint32_t, std::size_t>& point_of,
+                              std::vector<Vec3>& points, RegionQuality& quality, SmoothResult& result) {
+  std::vector<std::pair<std::size_t, Vec3>> moves;  // point, its offset onto the surface
+  double farthest = 0.0;
+  for (std::size_t i = 0; i < region.sliding_vertices.size(); ++i) {
+    const auto point = point_of.find(region.sliding_vertices[i].vertex.index());
+    if (point == point_of.end()) continue;
+    const Vec3 offset = surface.project(i, points[point->second]) - points[point->second];
+    if (!(offset.norm() > 0.0) || !offset.allFinite()) continue;
+    moves.emplace_back(point->second, offset);
+    farthest = std::max(farthest, offset.norm());
+  }
+  result.max_off_surface = farthest;
+  if (moves.empty()) return false;
+  for (const double fraction : {1.0, 0.5}) {
+    std::vector<Vec3> projected = points;
+    for (const auto& [point, offset] : moves) projected[point] += fraction * offset;
+    const RegionQuality projected_quality = quality_of(problem, projected);
+    const bool keeps_up = projected_quality.num_invalid <= quality.num_invalid &&
+                          projected_quality.min_scaled_jacobian >= quality.min_scaled_jacobian - projection_slack;
+    if (!keeps_up || worse_in_some_respect(projected_quality, result.before)) continue;
+    points = std::move(projected);
+    quality = projected_quality;
+    result.num_projected = moves.size();
+    result.projected_fraction = fraction;
+    return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -234,6 +274,7 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
   const RegionProblem problem(mesh, region);
   result.num_stuck_hexes = problem.num_stuck_hexes();
   if (problem.num_variables() == 0) return result;
+  const smoothing_detail::BoundarySurface surface(mesh, region);  // before anything moves
 
   // The passes: the first from the mesh's positions, each next one from the previous result (a new problem,
   // so that step 1's continuation starts again from that result's determinants).
@@ -275,6 +316,7 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
   }
   if (options.progress) options.progress(1.0);
   if (best.empty()) return result;
+  (void)project_sliding_vertices(problem, region, surface, point_of, best, best_quality, result);
   result.attempted = best_quality;
   if (worse_in_some_respect(best_quality, result.before)) {
     result.outcome = SmoothOutcome::kept_input;

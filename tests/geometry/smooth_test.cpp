@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <limits>
 #include <random>
 
@@ -304,6 +306,75 @@ TEST(SmoothRegion, NothingMovableChangesNothing) {
   const SmoothResult result = smooth_region(mesh, make_region(mesh, std::vector<HexHandle>{HexHandle(0)}, {.rings = 0}));
   EXPECT_EQ(result.outcome, SmoothOutcome::unchanged);
   EXPECT_EQ(result.num_movable, 0u);
+}
+
+}  // namespace
+}  // namespace hexdual
+
+namespace hexdual {
+namespace {
+
+// A quarter of a thick cylinder (radii 1 to 2, 6 hexes around, heights 0 to 1), faceted: each boundary quad
+// on a radius is a flat rectangle, whose plane is at r cos(dtheta / 2) from the axis along its middle
+// angle. The reference below is that formula, not the projection's own code.
+constexpr double shell_dtheta = std::numbers::pi / 2.0 / 6.0;
+
+HexMesh cylinder_shell() {
+  HexMesh mesh = make_grid({.nx = 4, .ny = 6, .nz = 2});
+  for (VertexHandle v : mesh.topology().vertices()) {
+    const Vec3 p = mesh.position(v);  // integer grid coordinates
+    const double r = 1.0 + 0.25 * p.x(), theta = shell_dtheta * p.y();
+    mesh.set_position(v, Vec3(r * std::cos(theta), r * std::sin(theta), 0.5 * p.z()));
+  }
+  return mesh;
+}
+
+// How far p is from the faceted cylinder of radius r, measured in the plane of the facet over p's angle.
+double off_faceted_cylinder(const Vec3& p, double r) {
+  const double theta = std::atan2(p.y(), p.x());
+  const int facet = std::clamp(static_cast<int>(std::floor(theta / shell_dtheta)), 0, 5);
+  const double middle = (facet + 0.5) * shell_dtheta;
+  return std::abs(p.x() * std::cos(middle) + p.y() * std::sin(middle) - r * std::cos(shell_dtheta / 2.0));
+}
+
+// Sliding moves a vertex in its tangent plane, off a curved boundary; smooth_region puts it back onto the
+// boundary as it was: every outer vertex the smoothing moved lies on the original facets (to rounding),
+// and the flat sides stay flat.
+TEST(SmoothRegion, SlidingVerticesEndOnTheOriginalCurvedBoundary) {
+  HexMesh mesh = cylinder_shell();
+  std::vector<VertexHandle> outer;
+  for (VertexHandle v : mesh.topology().vertices()) {
+    const Vec3 p = mesh.position(v);
+    if (std::abs(std::hypot(p.x(), p.y()) - 2.0) < 1e-12) outer.push_back(v);
+  }
+  // Squash the layer of hexes under the outer surface: the inner vertices of the layer (r = 1.75) move out
+  // to r = 1.95 in the middle, so that smoothing evens the layers out, sliding outer vertices to do so.
+  for (VertexHandle v : mesh.topology().vertices()) {
+    const Vec3 p = mesh.position(v);
+    const double r = std::hypot(p.x(), p.y()), theta = std::atan2(p.y(), p.x());
+    if (std::abs(r - 1.75) > 1e-12 || p.z() != 0.5 || theta < 1e-9 || theta > 6 * shell_dtheta - 1e-9) continue;
+    const double bulge = 1.75 + 0.2 * std::sin(theta * 2.0);  // 1.75 at the flat sides, 1.95 in the middle
+    mesh.set_position(v, Vec3(bulge * std::cos(theta + 0.3 * shell_dtheta), bulge * std::sin(theta + 0.3 * shell_dtheta), 0.5));
+  }
+  const std::vector<Vec3> before = all_positions(mesh);
+  const SmoothingRegion region = whole_mesh_region(mesh, {.slide_boundary = true});
+  const SmoothResult result = smooth_region(mesh, region);
+  ASSERT_EQ(result.outcome, SmoothOutcome::smoothed);
+  EXPECT_GT(result.max_off_surface, 1e-5);  // sliding alone would have left the surface
+  EXPECT_GT(result.num_projected, 0u);
+  EXPECT_EQ(result.projected_fraction, 1.0);
+  std::size_t moved = 0;
+  for (VertexHandle v : outer) {
+    const Vec3 p = mesh.position(v);
+    if ((p - before[v.index()]).norm() > 1e-6) ++moved;
+    EXPECT_LT(off_faceted_cylinder(p, 2.0), 1e-12) << p.transpose();
+  }
+  EXPECT_GE(moved, 10u);
+  for (VertexHandle v : mesh.topology().vertices()) {
+    const Vec3 p = before[v.index()], q = mesh.position(v);
+    if (p.z() == 0.0 || p.z() == 1.0) EXPECT_EQ(q.z(), p.z());  // the flat ends stay flat
+    if (std::abs(p.y()) < 1e-15) EXPECT_NEAR(q.y(), 0.0, 1e-12);
+  }
 }
 
 }  // namespace

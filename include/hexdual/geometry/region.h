@@ -14,7 +14,7 @@
 // the plane through it normal to the groups' mean normal (2 degrees of freedom). Two groups: a crease, it
 // moves along the line through it in the direction n1 x n2 (1 degree of freedom). Three or more: a corner,
 // fixed. Moving in a tangent plane keeps a planar boundary exactly; on a curved one the vertex leaves the
-// surface by about d^2 / (2R) for a move d on a surface of radius R.
+// surface by about d^2 / (2R) for a move d on a surface of radius R, and smooth_region puts it back.
 //
 // Quad labels (boundary conditions) are kept too: a vertex on the outline between boundary quads of
 // different labels slides only along that outline, where the outline is straight there (to rounding) and

@@ -22,7 +22,11 @@
 // highest minimum) is kept only if it is not worse than the input in either respect, and, when it still has
 // invalid hexes, the worst edge ratio of its valid ones has not grown past 100 times the input's (the scaled
 // Jacobian is blind to an edge collapsing),
-// otherwise the input geometry stays and the result says so. A hex is invalid here when it is degenerate or its scaled Jacobian is <= 0. No position
+// otherwise the input geometry stays and the result says so. Sliding vertices move in the tangent planes of
+// the boundary around them, which leaves a curved surface by about d^2 / (2R); before that judgement the
+// best result's sliding vertices are put back onto the boundary as it was (the nearest point of the
+// original boundary quads around them, or of the original crease edges for a vertex on a crease), the
+// whole way or half way, whichever first costs at most 0.02 of the worst scaled Jacobian and no validity. A hex is invalid here when it is degenerate or its scaled Jacobian is <= 0. No position
 // written is ever NaN or infinite. Nothing is printed; progress goes to options.progress.
 #pragma once
 
@@ -84,6 +88,12 @@ struct SmoothResult {
   /// no move changes (all its points fixed, or flat against a fixed or sliding planar boundary).
   std::size_t num_stuck_hexes = 0;
   int evaluations = 0;          ///< energy evaluations, both steps, all passes
+  /// Sliding vertices put back onto the boundary surface as it was (see below), and how far: by
+  /// projected_fraction (1, or 0.5 when the whole way cost quality) of their distance off it, the largest
+  /// of which is max_off_surface (in the mesh's units; 0 when nothing slid off).
+  std::size_t num_projected = 0;
+  double projected_fraction = 0.0;
+  double max_off_surface = 0.0;
 };
 
 /// Smooths the region in place as described above. Throws std::invalid_argument when a position of the
