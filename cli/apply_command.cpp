@@ -59,7 +59,7 @@ void warn_if_shrink_has_no_valid_geometry(const HexMesh& mesh, const OperationCa
   }
   if (quads.size() != 1) return;
   if (const FaceShrinkObstacle obstacle = face_shrink_obstacle(mesh, QuadHandle(quads[0])))
-    fmt::print(stderr, "hexdual: warning: {}: {}: {}\n", at, shortened(call.text), describe(obstacle));
+    print_stderr("hexdual: warning: {}: {}: {}\n", at, shortened(call.text), describe(obstacle));
 }
 
 }  // namespace

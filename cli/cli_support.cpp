@@ -25,8 +25,11 @@ namespace hexdual::cli {
 TerminalProgress::TerminalProgress(const GlobalOptions& options, std::string label)
     : enabled_(!options.quiet && isatty(fileno(stderr)) != 0), label_(std::move(label)) {}
 
-TerminalProgress::~TerminalProgress() {
-  if (enabled_ && last_percent_ >= 0) fmt::print(stderr, "\r\033[K");
+TerminalProgress::~TerminalProgress() { clear(); }
+
+void TerminalProgress::clear() {
+  if (enabled_ && last_percent_ >= 0) print_stderr("\r\033[K");
+  last_percent_ = -1;
 }
 
 ProgressCallback TerminalProgress::callback() {
@@ -38,7 +41,7 @@ void TerminalProgress::show(double fraction) {
   const int percent = static_cast<int>(100.0 * std::clamp(fraction, 0.0, 1.0));
   if (percent == last_percent_) return;
   last_percent_ = percent;
-  fmt::print(stderr, "\r{}: {:3d}%", label_, percent);
+  print_stderr("\r{}: {:3d}%", label_, percent);
   std::fflush(stderr);
 }
 
@@ -123,7 +126,7 @@ void warn_if_point_is_far(const HexMesh& mesh, const EntitySelector& selector, c
   const auto [centre, radius] = centre_and_radius(mesh, selector.kind, nearest.front());
   const double distance = (centre - selector.point).norm();
   if (distance <= 2.0 * radius) return;
-  fmt::print(stderr, "hexdual: warning: {}: '{}' is {:.6g} from the nearest {} ({}:{}), far outside it (its radius is {:.3g})\n",
+  print_stderr("hexdual: warning: {}: '{}' is {:.6g} from the nearest {} ({}:{}), far outside it (its radius is {:.3g})\n",
              where, shortened(selector.text), distance, kind_name(selector.kind), kind_name(selector.kind), nearest.front(), radius);
 }
 
@@ -132,15 +135,15 @@ void warn_about_read_findings(const std::filesystem::path& path, const ReadResul
   std::size_t count = 0;
   for (const Finding& finding : read.report.findings) {
     if (finding.severity == Severity::info) continue;
-    if (++count <= shown) fmt::print(stderr, "hexdual: warning: {}: {}\n", path.string(), finding.message);
+    if (++count <= shown) print_stderr("hexdual: warning: {}: {}\n", path.string(), finding.message);
   }
   if (count > shown)
-    fmt::print(stderr, "hexdual: warning: {}: and {} more such findings (hexdual validate lists them all)\n",
+    print_stderr("hexdual: warning: {}: and {} more such findings (hexdual validate lists them all)\n",
                path.string(), count - shown);
   // What the mesh does not hold (other cells, data arrays, sections) is lost to what is written from it.
   std::string skipped;
   for (const auto& [what, times] : read.report.skipped) skipped += fmt::format("{}{} x {}", skipped.empty() ? "" : ", ", times, what);
-  if (!skipped.empty()) fmt::print(stderr, "hexdual: warning: {}: read past: {}\n", path.string(), skipped);
+  if (!skipped.empty()) print_stderr("hexdual: warning: {}: read past: {}\n", path.string(), skipped);
 }
 
 CLI::Validator finite_positive_number() {
@@ -169,7 +172,7 @@ void warn_if_hexes_are_invalid(const HexMesh& mesh, const std::filesystem::path&
   const std::vector<HexHandle> hexes(mesh.topology().hexes().begin(), mesh.topology().hexes().end());
   const RegionQuality quality = region_quality(mesh, hexes);
   if (quality.num_invalid == 0) return;
-  fmt::print(stderr, "hexdual: warning: {}: {} of its {} hexes {} inverted or degenerate (min scaled Jacobian {:.4f}){}\n",
+  print_stderr("hexdual: warning: {}: {} of its {} hexes {} inverted or degenerate (min scaled Jacobian {:.4f}){}\n",
              output.string(), quality.num_invalid, quality.num_hexes, quality.num_invalid == 1 ? "is" : "are",
              quality.min_scaled_jacobian,
              smoothed ? " after smoothing" : "; --smooth or `hexdual smooth` untangles what it can");
@@ -180,7 +183,7 @@ void warn_about_lost_quad_labels(const TopologyChange& change, const std::string
   if (lost.empty()) return;
   std::string labels;
   for (std::size_t i = 0; i < lost.size(); ++i) labels += (i == 0 ? "" : ", ") + std::to_string(lost[i]);
-  fmt::print(stderr, "hexdual: warning: {}: {} lost {} ({}): no successor quad on the same 4 vertices or points\n",
+  print_stderr("hexdual: warning: {}: {} lost {} ({}): no successor quad on the same 4 vertices or points\n",
              where, counted(lost.size(), "labelled quad", "labelled quads"), lost.size() == 1 ? "its label" : "their labels",
              labels);
 }
@@ -220,7 +223,7 @@ WriteOptions keeping_file_numbers(const ReadReport& read, const std::filesystem:
     if (!are_ids) return;
     kept = numbers;
     if (const std::optional<std::uint64_t> twice = repeated_number(numbers))
-      fmt::print(stderr, "hexdual: warning: {}: {} {} is given twice in the file, so the output numbers its {}s "
+      print_stderr("hexdual: warning: {}: {} {} is given twice in the file, so the output numbers its {}s "
                          "1, 2, ... instead of as the file does\n",
                  input.string(), numbers.noun, *twice, numbers.noun);
   };
@@ -282,8 +285,9 @@ void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Glo
     TerminalProgress progress(options, "writing " + path.filename().string());
     WriteOptions with_progress = write_options;
     with_progress.progress = progress.callback();
-    with_progress.warning = [&path](const std::string& message) {
-      fmt::print(stderr, "hexdual: warning: {}: {}\n", path.string(), message);
+    with_progress.warning = [&path, &progress](const std::string& message) {
+      progress.clear();
+      print_stderr("hexdual: warning: {}: {}\n", path.string(), message);
     };
     write_mesh(path, mesh, with_progress);
   } catch (const UnrepresentableError& error) {
@@ -296,6 +300,10 @@ void save_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Glo
   } catch (const std::exception& error) {
     throw CliError(exit_bad_input, error.what());
   }
+}
+
+std::string json_text(const nlohmann::json& value, int indent) {
+  return value.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string counted(std::size_t n, std::string_view one, std::string_view many) {

@@ -2,6 +2,10 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
 #include <csignal>
 #include <filesystem>
 #include <stdexcept>
@@ -58,6 +62,8 @@ class TerminalProgress {
   TerminalProgress& operator=(const TerminalProgress&) = delete;
   /// A callback for the library (see ProgressCallback), or an empty one when nothing is shown.
   [[nodiscard]] ProgressCallback callback();
+  /// Clears the progress line, so that a message can be printed; the next progress call draws it again.
+  void clear();
 
  private:
   void show(double fraction);
@@ -127,6 +133,18 @@ void save_texts(const std::vector<std::pair<std::filesystem::path, std::string>>
 /// Flushes stdout and reports a failed write to it (a full disk, a closed file) as CliError(exit_bad_input):
 /// output that did not arrive is an error, not a success.
 void check_stdout_written();
+
+/// Prints on stderr, dropping what stderr cannot take (closed, a full disk) instead of throwing as
+/// fmt::print does: a warning that cannot be shown must not stop the command.
+template <class... Args>
+void print_stderr(fmt::format_string<Args...> format, Args&&... args) {
+  const std::string text = fmt::format(format, std::forward<Args>(args)...);
+  (void)std::fwrite(text.data(), 1, text.size(), stderr);
+}
+
+/// JSON text for stdout, `indent` spaces a level (-1: one line). A string that is not UTF-8 (a Latin-1 set
+/// name in a file) has its bad bytes replaced by U+FFFD rather than failing the command.
+[[nodiscard]] std::string json_text(const nlohmann::json& value, int indent = 2);
 
 /// "1 hex", "8 hexes": a count with its noun in the right number.
 [[nodiscard]] std::string counted(std::size_t n, std::string_view one, std::string_view many);

@@ -104,7 +104,7 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
       }
     }
     if (*json) {
-      fmt::print("{}\n", json_of(result, search).dump(2));
+      fmt::print("{}\n", json_text(json_of(result, search)));
     } else if (result.found) {
       say(options, fmt::format("{} {} into {} (boundary fixed; {} + {} states, {:.1f} s):\n",
                                counted(result.moves.size(), "operation turns", "operations turn"), *first, *second, result.forward_states, result.backward_states,
@@ -118,7 +118,7 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
                                result.forward_states, result.backward_states, result.seconds));
     }
     if (result.found && result.moves.empty() && !output->empty())
-      fmt::print(stderr, "hexdual: warning: {} and {} are already isomorphic with the boundary fixed: no script to "
+      print_stderr("hexdual: warning: {} and {} are already isomorphic with the boundary fixed: no script to "
                          "write to {}\n", *first, *second, *output);
     if (result.found && !result.moves.empty() && !output->empty()) {
       save_text(*output, script_text(*first, *second, result));

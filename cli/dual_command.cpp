@@ -172,7 +172,7 @@ void add_dual_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
     const ReadResult read = load_mesh(*input, options);
     const HexDual dual = HexDual::build(read.mesh.topology());
     if (*json)
-      fmt::print("{}\n", dual_json(dual, *members).dump(2));
+      fmt::print("{}\n", json_text(dual_json(dual, *members)));
     else
       say(options, dual_text(*input, dual));
     if (!vtu->empty()) {
@@ -181,7 +181,7 @@ void add_dual_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
       if (!*json)
         say(options, written);
       else if (!options.quiet)
-        fmt::print(stderr, "{}", written);
+        print_stderr("{}", written);
     }
     exit_code = exit_ok;
   });

@@ -109,8 +109,8 @@ void list_places(const HexMesh& mesh, const FlipArguments& args, const GlobalOpt
     }
   }
   if (args.json) {
-    fmt::print("{}\n", nlohmann::json{{"places", places}, {"counts", counts}, {"refused", refused},
-                                      {"refused_counts", refused_counts}}.dump(2));
+    fmt::print("{}\n", json_text(nlohmann::json{
+                           {"places", places}, {"counts", counts}, {"refused", refused}, {"refused_counts", refused_counts}}));
     return;
   }
   say(options, text + refused_text);

@@ -17,7 +17,7 @@ void add_info_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
     MeshReport report = make_mesh_report(read);
     report.quality = summarize_quality(read.mesh, all_hex_measures);
     if (*json)
-      fmt::print("{}\n", mesh_report_json(report).dump(2));
+      fmt::print("{}\n", json_text(mesh_report_json(report)));
     else
       say(options, fmt::format("{}\n{}", *input, mesh_report_text(report)));
     exit_code = exit_ok;

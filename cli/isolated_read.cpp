@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cli_support.h"
 #include "hexdual/io/ovm.h"
 
 namespace hexdual::cli {
@@ -67,11 +68,11 @@ std::string answer(const std::filesystem::path& path) {
     report["label_names"] = {{"vertices", names.vertices}, {"quads", names.quads}, {"hexes", names.hexes}};
     report["hex_element_type"] = read.report.hex_element_type;
     std::ostringstream out;
-    out << 'M' << report.dump() << '\n';
+    out << 'M' << json_text(report, -1) << '\n';
     write_ovm(out, read.mesh);
     return out.str();
   } catch (const ParseError& error) {
-    return "P" + json{{"source", error.source()}, {"line", error.line()}, {"message", error.message()}}.dump();
+    return "P" + json_text(json{{"source", error.source()}, {"line", error.line()}, {"message", error.message()}}, -1);
   } catch (const std::bad_alloc&) {
     return "N";
   } catch (const std::exception& error) {

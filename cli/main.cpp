@@ -1,8 +1,13 @@
 // hexdual: the command-line front end. Each subcommand lives in its own file and registers itself here.
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <new>
 #include <string>
+#include <string_view>
 #include <system_error>
 
 #include <fmt/core.h>
@@ -11,8 +16,23 @@
 
 #include "cli_support.h"
 
+namespace {
+
+// Opens /dev/null on whichever of stdin, stdout and stderr the caller closed (`2>&-`), so that no file the
+// run opens takes their place and receives its messages.
+void open_closed_standard_streams() {
+  for (int fd = 0; fd <= 2; ++fd)
+    if (::fcntl(fd, F_GETFD) == -1 && errno == EBADF) (void)::open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
+}
+
+// Prints an error on stderr without throwing: fmt::print throws when stderr cannot be written.
+void print_error(std::string_view text) noexcept { (void)std::fwrite(text.data(), 1, text.size(), stderr); }
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace hexdual::cli;
+  open_closed_standard_streams();
   CLI::App app{"hexdual: local topological modification of all-hexahedral meshes through their dual"};
   app.footer(exit_codes_help);
   app.require_subcommand(1);
@@ -40,7 +60,7 @@ int main(int argc, char** argv) {
     return std::any_of(commands.begin(), commands.end(), [&](const CLI::App* c) { return c->get_name() == name; });
   };
   if (argc > 1 && argv[1][0] != '-' && !is_command(argv[1])) {
-    fmt::print(stderr, "hexdual: unknown command '{}'\nSee 'hexdual --help' for the commands.\n", argv[1]);
+    print_stderr("hexdual: unknown command '{}'\nSee 'hexdual --help' for the commands.\n", argv[1]);
     return exit_bad_input;
   }
   try {
@@ -53,24 +73,25 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& version) {
     return app.exit(version);
   } catch (const CLI::ParseError& error) {
-    fmt::print(stderr, "hexdual: {}\nSee 'hexdual --help' and 'hexdual COMMAND --help'.\n", error.what());
+    print_error(fmt::format("hexdual: {}\nSee 'hexdual --help' and 'hexdual COMMAND --help'.\n", error.what()));
     return exit_bad_input;
   } catch (const CliError& error) {
-    fmt::print(stderr, "hexdual: {}\n", error.what());
+    print_error(fmt::format("hexdual: {}\n", error.what()));
     return error.code();
   } catch (const std::bad_alloc&) {
-    fmt::print(stderr, "hexdual: out of memory\n");
+    print_error("hexdual: out of memory\n");
     return exit_out_of_memory;
   } catch (const std::system_error& error) {
-    // fmt::print throws this when stdout cannot take what is printed (a full disk).
+    // fmt::print throws this when stdout or stderr cannot take what is printed (a full disk).
+    if (std::ferror(stderr) != 0) return exit_bad_input;  // nowhere left to say so
     if (std::ferror(stdout) != 0) {
-      fmt::print(stderr, "hexdual: cannot write to standard output: {}\n", error.code().message());
+      print_error(fmt::format("hexdual: cannot write to standard output: {}\n", error.code().message()));
       return exit_bad_input;
     }
-    fmt::print(stderr, "hexdual: internal error: {}\n", error.what());
+    print_error(fmt::format("hexdual: internal error: {}\n", error.what()));
     return exit_internal;
   } catch (const std::exception& error) {
-    fmt::print(stderr, "hexdual: internal error: {}\n", error.what());
+    print_error(fmt::format("hexdual: internal error: {}\n", error.what()));
     return exit_internal;
   }
   return exit_code;

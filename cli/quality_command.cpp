@@ -99,7 +99,7 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
         }
         report["per_hex"] = std::move(listing);
       }
-      fmt::print("{}\n", report.dump(2));
+      fmt::print("{}\n", json_text(report));
       exit_code = exit_ok;
       return;
     }

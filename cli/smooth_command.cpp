@@ -77,7 +77,7 @@ void add_smooth_command(CLI::App& app, const GlobalOptions& options, int& exit_c
     save_mesh(*output, mesh, options, keeping_file_numbers(read.report, *input));
     warn_if_hexes_are_invalid(mesh, *output, true);
     if (*json)
-      fmt::print("{}\n", smooth_report_json(report).dump(2));
+      fmt::print("{}\n", json_text(smooth_report_json(report)));
     else
       say(options, smooth_report_text(report) + fmt::format("wrote {}\n", *output));
     exit_code = exit_ok;

@@ -266,7 +266,7 @@ class AbaqusReader {
     reserve_for_lines(static_cast<std::size_t>(std::count(text_.begin(), text_.end(), '\n')) + 1);
     std::optional<Keyword> keyword = next_keyword_or_data_error();
     while (keyword) keyword = read_keyword(*keyword);
-    if (!mesh_keyword_seen_) fail(0, "no *NODE or *ELEMENT keyword: not an Abaqus input file with a mesh");
+    if (!mesh_keyword_seen_) fail(0, "no *NODE or *ELEMENT in the model or a part: not an Abaqus input file with a mesh");
     if (hex_nodes_.empty() && !element_numbers_.empty())
       fail(0, fmt::format("none of the file's {} elements is an 8-node brick: not a hex mesh", element_numbers_.size()));
     if (options_.progress) options_.progress(1.0);
@@ -452,7 +452,8 @@ class AbaqusReader {
       fail(k.line, fmt::format("*{} makes or moves nodes or elements, which hexdual does not follow: give them as "
                                "*NODE and *ELEMENT data", k.name));
     if (k.name == "PARAMETER") fail(k.line, "*PARAMETER: parametrized input is not read; give the values themselves");
-    if (k.name == "NODE" || k.name == "ELEMENT") mesh_keyword_seen_ = true;  // an empty mesh has them, empty
+    // An empty mesh has them, empty; nodes at assembly level (reference points) are no mesh.
+    if ((k.name == "NODE" || k.name == "ELEMENT") && in_mesh_numbering()) mesh_keyword_seen_ = true;
     if (k.name == "NODE") return read_nodes(k);
     if (k.name == "ELEMENT") return read_elements(k);
     if (k.name == "NSET") return read_set(k, node_sets_, "node set");

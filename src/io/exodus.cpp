@@ -1032,10 +1032,17 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
         labels.push_back(fallback);
         continue;
       }
-      const char* why = name->second.size() >= name_width ? "it is longer than Exodus's 32 characters"
-                        : !taken.insert(name->second).second     ? "another one has it too"
-                                                                 : nullptr;
-      labels.push_back(why == nullptr ? name->second : fallback);
+      // Exodus pads names with blanks, so readers drop the blanks a name ends in: written without them.
+      std::string written = name->second;
+      while (!written.empty() && written.back() == ' ') written.pop_back();
+      const char* why = written.size() >= name_width  ? "it is longer than Exodus's 32 characters"
+                        : written.empty()              ? "it is all blanks"
+                        : !taken.insert(written).second ? "another one has it too"
+                                                        : nullptr;
+      labels.push_back(why == nullptr ? written : fallback);
+      if (why == nullptr && written != name->second && options.warning)
+        options.warning(fmt::format("the {} with id {} is named '{}': written as '{}', since Exodus readers drop the "
+                                    "blanks a name ends in", kind, id, name->second, written));
       if (why != nullptr && options.warning)
         options.warning(fmt::format("the {} with id {} is named '{}', but {}: written as {}", kind, id, name->second,
                                     why, fallback));

@@ -128,11 +128,14 @@ class GmshReader {
       const int tag = cursor_.read_integer<int>("a physical tag");
       if (dim < 0 || dim > 3) cursor_.fail(fmt::format("physical group {} has dimension {}: it must be 0 to 3", tag, dim));
       const std::size_t line = cursor_.line();
-      const std::string_view rest = trimmed(cursor_.rest_of_line());
-      if (rest.size() < 2 || rest.front() != '"' || rest.back() != '"')
-        cursor_.fail_at(line, fmt::format("the name of physical group {} must be in double quotes, "
-                                                        "found '{}'", tag, TextCursor::printable(rest)));
-      physical_names_[{dim, tag}] = std::string(rest.substr(1, rest.size() - 2));
+      // As Gmsh reads it: the text between the first double quote and the next; what follows is ignored.
+      const std::string_view rest = cursor_.rest_of_line();
+      const std::size_t open = rest.find('"');
+      const std::size_t close = open == std::string_view::npos ? open : rest.find('"', open + 1);
+      if (close == std::string_view::npos)
+        cursor_.fail_at(line, fmt::format("the name of physical group {} must be in double quotes, found '{}'", tag,
+                                          TextCursor::printable(trimmed(rest))));
+      if (close > open + 1) physical_names_[{dim, tag}] = std::string(rest.substr(open + 1, close - open - 1));
     }
   }
 
@@ -158,8 +161,11 @@ class GmshReader {
         ++unused;
         continue;
       }
-      report_.named_labels[fmt::format("physical {} {} ({})", volume ? "volume" : "surface", name,
-                                       volume ? "hexes" : "quads")] = tag;
+      const char* kind = volume ? "volume" : "surface";
+      const char* what = volume ? "hexes" : "quads";
+      std::string key = fmt::format("physical {} {} ({})", kind, name, what);
+      if (report_.named_labels.contains(key)) key = fmt::format("physical {} {} (tag {}, {})", kind, name, tag, what);
+      report_.named_labels[key] = tag;
       (volume ? report_.label_names.hexes : report_.label_names.quads)[tag] = name;
     }
     if (unused > 0) report_.skipped["gmsh physical names of no volume or surface"] += unused;
@@ -466,7 +472,8 @@ std::pair<std::uint64_t, std::uint64_t> tag_range(const FileNumbers& numbers, st
 // Whether Gmsh reads `name` back as written between double quotes on one line (at most 127 characters).
 bool gmsh_can_name(const std::string& name) {
   return !name.empty() && name.size() <= 127 &&
-         std::none_of(name.begin(), name.end(), [](char c) { return c == '"' || static_cast<unsigned char>(c) < 0x20; });
+         std::none_of(name.begin(), name.end(),
+                      [](char c) { return c == '"' || (static_cast<unsigned char>(c) < 0x20 && c != '\t'); });
 }
 
 // $PhysicalNames for the labels of `labelled` that `names` names (and Gmsh can hold), as groups of `dim`.
@@ -480,7 +487,7 @@ void add_physical_names(int dim, const ByLabel& labelled, const std::map<int, st
       lines.push_back(fmt::format("{} {} \"{}\"\n", dim, label, name->second));
     } else if (options.warning) {
       options.warning(fmt::format("physical {} {} is named '{}', which Gmsh cannot hold (at most 127 characters, "
-                                  "no double quote or control character): written without its name",
+                                  "no double quote, line end or other control character): written without its name",
                                   dim == 3 ? "volume" : "surface", label, name->second));
     }
   }
@@ -511,6 +518,11 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
   std::vector<std::string> physical_names;
   add_physical_names(2, faces_by_label, options.label_names.quads, options, physical_names);
   add_physical_names(3, hexes_by_label, options.label_names.hexes, options, physical_names);
+  if (options.warning && std::any_of(options.label_names.vertices.begin(), options.label_names.vertices.end(), [&](const auto& named) {
+        return std::find(lists.point_labels.begin(), lists.point_labels.end(), named.first) != lists.point_labels.end();
+      }))
+    options.warning("the names of vertex labels are not written: Gmsh keeps vertex labels as the $NodeData view "
+                    "\"label\", which has no names");
   if (!physical_names.empty()) {
     fmt::format_to(to, "$PhysicalNames\n{}\n", physical_names.size());
     for (const std::string& line : physical_names) fmt::format_to(to, "{}", line);

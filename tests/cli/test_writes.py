@@ -82,3 +82,25 @@ def test_the_dual_files_are_written_together_or_not_at_all(hexdual, tmp_path):
     (tmp_path / "dual_chords.vtu").rmdir()
     hexdual("dual", grid, "--vtu", tmp_path / "dual")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["dual.vtu", "dual_chords.vtu", "dual_sheets.vtu", "g.mesh"]
+
+
+def test_a_closed_or_full_stderr_neither_gets_into_nor_stops_the_output(hexdual_bin, hexdual, tmp_path):
+    """A warning while writing (here: a name Exodus cannot hold) with stderr closed must not land in the
+    output file, which would take stderr's file descriptor; with stderr full, the file is still written."""
+    source = tmp_path / "long.msh"
+    long_name = "n" * 100  # over Abaqus's 80 characters and Exodus's 32
+    source.write_text(f'$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n3 1 "{long_name}"\n$EndPhysicalNames\n'
+                      "$Entities\n0 0 0 1\n1 0 0 0 1 1 1 1 1 0\n$EndEntities\n$Nodes\n1 8 1 8\n3 1 0 8\n" +
+                      "".join(f"{i + 1}\n" for i in range(8)) +
+                      "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n$EndNodes\n"
+                      "$Elements\n1 1 1 1\n3 1 5 1\n1 1 2 3 4 5 6 7 8\n$EndElements\n")
+    assert "longer than Exodus's 32 characters" in hexdual("convert", source, tmp_path / "a.exo").stderr
+    assert "Abaqus cannot hold it" in hexdual("convert", source, tmp_path / "a.inp").stderr
+    closed = subprocess.run(f'"{hexdual_bin}" -q convert "{source}" "{tmp_path / "b.inp"}" 2>&-', shell=True,
+                            capture_output=True, text=True, timeout=60)
+    assert closed.returncode == 0
+    assert (tmp_path / "b.inp").read_text().startswith("*HEADING")
+    with open("/dev/full", "w") as full:
+        result = subprocess.run([hexdual_bin, "-q", "convert", str(source), str(tmp_path / "c.exo")],
+                                stderr=full, timeout=60)
+    assert result.returncode == 0 and hexdual.json("info", tmp_path / "c.exo", "--json")["hexes"] == 1

@@ -415,8 +415,12 @@ TEST(Abaqus, BadInputNamesTheLine) {
   std::string quadrupling = two_bricks + "*ELSET, ELSET=A\n7\n";  // each line quadruples A
   for (int i = 0; i < 40; ++i) quadrupling += "A, A\n";
   expect_parse_error(read, quadrupling, 38, "more entries than a file of this size can mean");
-  expect_parse_error(read, std::string(""), 0, "no *NODE or *ELEMENT keyword");
-  expect_parse_error(read, std::string("*HEADING\nnot a mesh\n"), 0, "no *NODE or *ELEMENT keyword");
+  expect_parse_error(read, std::string(""), 0, "no *NODE or *ELEMENT in the model or a part");
+  expect_parse_error(read, std::string("*HEADING\nnot a mesh\n"), 0, "no *NODE or *ELEMENT in the model or a part");
+  // An empty part and a reference point at assembly level: still no mesh.
+  expect_parse_error(read, std::string("*Part, name=P\n*End Part\n*Assembly, name=A\n*Node\n1, 0., 0., 0.\n"
+                                       "*End Assembly\n"),
+                     0, "no *NODE or *ELEMENT in the model or a part");
   expect_parse_error(read, std::string("\x01\x02\xff*NODE\n\x7f"), 1, "data before any keyword");
   const std::size_t end_part = cae_model.find("*End Part");
   expect_parse_error(read, cae_model.substr(0, end_part) + "*End Part\n*Part, name=Other\n" + cae_model.substr(end_part + 10),

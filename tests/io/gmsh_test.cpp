@@ -82,6 +82,10 @@ TEST(Gmsh, PhysicalNamesNameTheLabelsTheyGive) {
 TEST(Gmsh, APhysicalNameOutOfQuotesIsAnErrorOnItsLine) {
   expect_parse_error(read_gmsh, replace_line(cube_msh, 6, "3 42 steel"), 6, "double quotes");
   expect_parse_error(read_gmsh, replace_line(cube_msh, 6, "3 42 \"steel"), 6, "double quotes");
+  // As Gmsh reads them: the text up to the next quote, the rest of the line ignored; "" names nothing.
+  for (const char* line : {"3 42 \"steel\" extra", "3 42 \"steel\" \"b\"", "3 42 \"steel\"b\""})
+    EXPECT_EQ(read_gmsh(replace_line(cube_msh, 6, line), "t.msh").report.label_names.hexes.at(42), "steel") << line;
+  EXPECT_TRUE(read_gmsh(replace_line(cube_msh, 6, "3 42 \"\""), "t.msh").report.label_names.hexes.empty());
   expect_parse_error(read_gmsh, replace_line(cube_msh, 6, "4 42 \"steel\""), 6, "dimension 4");
 }
 
@@ -107,7 +111,7 @@ TEST(Gmsh, LabelNamesAreWrittenAsPhysicalNamesAndReadBack) {
   EXPECT_EQ(quoted.str().find("$PhysicalNames"), std::string::npos);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_EQ(warnings[0], "physical volume 42 is named 'a \"quoted\" name', which Gmsh cannot hold (at most 127 "
-                         "characters, no double quote or control character): written without its name");
+                         "characters, no double quote, line end or other control character): written without its name");
 }
 
 TEST(Gmsh, NodesAndElementsAreNamedByTheirTags) {
@@ -125,6 +129,21 @@ std::string cube_msh_with_labelled_quads() {
   text = replace_line(text, 36, "3 4 1 4");  // the $Elements header (line 35 before the extra entity)
   const std::string block = "2 1 3 1\n1 10 20 30 40\n";
   return text.replace(text.find(block), block.size(), block + "2 2 3 2\n3 1000 700 600 500\n4 10 30 700 500\n");
+}
+
+// Quad labels' names are physical surface names; a name with a tab is kept, one with a line end is not.
+TEST(Gmsh, QuadLabelNamesAreWrittenAsPhysicalSurfaceNames) {
+  const HexMesh mesh = read_gmsh(cube_msh_with_labelled_quads(), "cube.msh").mesh;  // quad labels 17 and 18
+  WriteOptions options;
+  options.label_names.quads = {{17, "inlet\twall"}, {18, "two\nlines"}};
+  std::vector<std::string> warnings;
+  options.warning = [&](const std::string& message) { warnings.push_back(message); };
+  std::ostringstream out;
+  write_gmsh(out, mesh, options);
+  const ReadResult back = read_gmsh(out.str(), "back.msh");
+  EXPECT_EQ(back.report.label_names.quads, (std::map<int, std::string>{{17, "inlet\twall"}}));
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("physical surface 18 is named"), std::string::npos) << warnings[0];
 }
 
 TEST(Gmsh, QuadsOnPhysicalSurfacesAreQuadLabels) {

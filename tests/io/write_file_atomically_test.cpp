@@ -2,6 +2,7 @@
 #include "hexdual/io/write_file_atomically.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace hexdual {
@@ -108,6 +110,49 @@ TEST(WriteFileAtomically, ASetOfFilesAppearsTogetherOrNotAtAll) {
   EXPECT_EQ(contents(folder / "a.txt"), "new a");
   EXPECT_EQ(contents(folder / "b.txt"), "new b");
   EXPECT_EQ(entries(folder), 3);
+  fs::remove_all(folder);
+}
+
+// A FIFO (as a device or /dev/stdout) is written in place: renaming a file onto it would replace it.
+TEST(WriteFileAtomically, APipeIsWrittenInPlace) {
+  const fs::path folder = scratch_folder("fifo");
+  const fs::path fifo = folder / "pipe.svg";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] { received = contents(fifo); });
+  write_text(fifo, "through the pipe");
+  reader.join();
+  EXPECT_EQ(received, "through the pipe");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_EQ(entries(folder), 1);
+  fs::remove_all(folder);
+}
+
+// A file with another hard link keeps its inode (the other name sees the new content); a long name still
+// has room for its temporary's.
+TEST(WriteFileAtomically, HardLinksStayAndLongNamesFit) {
+  const fs::path folder = scratch_folder("links");
+  write_text(folder / "a.txt", "old");
+  fs::create_hard_link(folder / "a.txt", folder / "b.txt");
+  write_text(folder / "a.txt", "new");
+  EXPECT_EQ(contents(folder / "b.txt"), "new");
+  EXPECT_EQ(fs::hard_link_count(folder / "a.txt"), 2u);
+  const fs::path long_name = folder / (std::string(240, 'n') + ".mesh");
+  write_text(long_name, "long");
+  EXPECT_EQ(contents(long_name), "long");
+  EXPECT_EQ(entries(folder), 3);
+  fs::remove_all(folder);
+}
+
+// A read-only file is refused, as the shell's `>` refuses it (root may write it, as with `>`).
+TEST(WriteFileAtomically, AReadOnlyFileIsRefused) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root may write a read-only file";
+  const fs::path folder = scratch_folder("read_only");
+  write_text(folder / "r.txt", "old");
+  fs::permissions(folder / "r.txt", fs::perms::owner_read, fs::perm_options::replace);
+  EXPECT_THROW(write_text(folder / "r.txt", "new"), std::runtime_error);
+  EXPECT_EQ(contents(folder / "r.txt"), "old");
+  fs::permissions(folder / "r.txt", fs::perms::owner_all, fs::perm_options::replace);
   fs::remove_all(folder);
 }
 

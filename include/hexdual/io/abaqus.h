@@ -35,7 +35,8 @@
 // Writing: *NODE, one *ELEMENT of type C3D8 (or WriteOptions::hex_element_type, e.g. the C3D8R the file
 // gave all its bricks), and one set per label: *NSET for vertex labels, *ELSET for hex
 // labels, *SURFACE for quad labels (each face as element and side), named as WriteOptions::label_names
-// names the label (when Abaqus takes the name bare and no other set of the kind has it), else LABEL_n.
+// names the label: bare when Abaqus takes the name so, in double quotes when it has blanks or other signs;
+// else (a comma or period, over 80 characters, another set's name) LABEL_n, with a WriteOptions::warning.
 // Numbers start at 1, or are WriteOptions' numbers.
 #pragma once
 

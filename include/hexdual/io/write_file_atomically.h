@@ -2,7 +2,12 @@
 //
 // The content goes into a fresh file beside the target, which is then renamed onto it. On any failure the
 // fresh file is removed and the target is as it was. A symbolic link is followed: the file it points to is
-// replaced and the link stays. A file that exists keeps its permission bits.
+// replaced and the link stays. A file that exists keeps its permission bits; one that is read-only to the
+// process is refused, as the shell's `>` would refuse it. The finished file is copied into the target
+// instead of renamed onto it where a rename would change what the target is or is not allowed: another
+// owner's file, a file with other hard links, a sticky or bind-mounted one. A device or pipe (/dev/null,
+// /dev/stdout, a FIFO), and a file in a folder that takes no new file, are written in place, with no
+// temporary.
 #pragma once
 
 #include <filesystem>
