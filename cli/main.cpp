@@ -19,10 +19,11 @@
 namespace {
 
 // Opens /dev/null on whichever of stdin, stdout and stderr the caller closed (`2>&-`), so that no file the
-// run opens takes their place and receives its messages.
+// run opens takes their place and receives its messages. Read-only: what is printed to a closed stdout
+// still fails, and is reported (output that did not arrive is an error).
 void open_closed_standard_streams() {
   for (int fd = 0; fd <= 2; ++fd)
-    if (::fcntl(fd, F_GETFD) == -1 && errno == EBADF) (void)::open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
+    if (::fcntl(fd, F_GETFD) == -1 && errno == EBADF) (void)::open("/dev/null", O_RDONLY);
 }
 
 // Prints an error on stderr without throwing: fmt::print throws when stderr cannot be written.
@@ -82,8 +83,7 @@ int main(int argc, char** argv) {
     print_error("hexdual: out of memory\n");
     return exit_out_of_memory;
   } catch (const std::system_error& error) {
-    // fmt::print throws this when stdout or stderr cannot take what is printed (a full disk).
-    if (std::ferror(stderr) != 0) return exit_bad_input;  // nowhere left to say so
+    // fmt::print throws this when stdout cannot take what is printed (a full disk).
     if (std::ferror(stdout) != 0) {
       print_error(fmt::format("hexdual: cannot write to standard output: {}\n", error.code().message()));
       return exit_bad_input;

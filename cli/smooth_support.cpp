@@ -116,10 +116,13 @@ std::string smooth_report_text(const SmoothReport& report) {
                         "max edge ratio {:.4g}) was worse than the region as given ({:.6f}, {} invalid, {:.4g})\n",
                         r.attempted.min_scaled_jacobian, r.attempted.num_invalid, r.attempted.max_edge_ratio,
                         r.before.min_scaled_jacobian, r.before.num_invalid, r.before.max_edge_ratio);
-  if (r.outcome == SmoothOutcome::smoothed && r.num_projected > 0)
-    text += fmt::format("  put {} back onto the boundary as it was{} (sliding had taken them up to {:.3g} off it)\n",
-                        counted(r.num_projected, "sliding vertex", "sliding vertices"),
-                        r.projected_fraction < 1.0 ? " half way" : "", r.max_off_surface);
+  if (r.outcome == SmoothOutcome::smoothed && r.max_off_surface > 0.0)
+    text += fmt::format("  sliding took vertices up to {:.3g} off the boundary: {} put back onto it as it was{}\n",
+                        r.max_off_surface, counted(r.num_projected, "vertex", "vertices"),
+                        r.max_left_off_surface > 0.0
+                            ? fmt::format("; some stay up to {:.3g} off it, where putting them back cost quality",
+                                          r.max_left_off_surface)
+                            : "");
   if (r.num_stuck_hexes > 0)
     text += fmt::format("  {} cannot become valid with these vertices fixed (a corner whose frame no move "
                         "changes: flat against the fixed or planar boundary)\n",
@@ -139,8 +142,8 @@ nlohmann::json smooth_report_json(const SmoothReport& report) {
           {"region_after", quality_json(r.after)},
           {"attempted", quality_json(r.attempted)},
           {"projected_vertices", r.num_projected},
-          {"projected_fraction", r.projected_fraction},
           {"max_off_surface", r.max_off_surface},
+          {"max_left_off_surface", r.max_left_off_surface},
           {"passes", r.passes},
           {"evaluations", r.evaluations}};
 }

@@ -107,16 +107,30 @@ BoundarySurface::BoundarySurface(const HexMesh& mesh, const SmoothingRegion& reg
         for (int k = 0; k < 4; ++k) patch.triangles.push_back({p[k], p[(k + 1) % 4], centre});
       }
     } else if (s.directions.size() == 1) {
-      std::set<EdgeHandle> edges;
+      // The crease edges along its direction, and of those only the ones joined to the vertex by a path of
+      // them: its own crease, not a parallel one nearby.
+      std::set<EdgeHandle> along;
       for (QuadHandle q : near)
-        for (EdgeHandle e : t.quad_edges(q)) edges.insert(e);
-      for (EdgeHandle e : edges) {
+        for (EdgeHandle e : t.quad_edges(q)) {
+          const auto ends = t.edge_vertices(e);
+          const Vec3 a = mesh.position(ends[0]), b = mesh.position(ends[1]);
+          const double length = (b - a).norm();
+          if (length > 0.0 && std::abs((b - a).dot(s.directions[0])) >= cos_along * length && is_crease(mesh, e))
+            along.insert(e);
+        }
+      std::set<VertexHandle> reached{s.vertex};
+      std::set<EdgeHandle> own;
+      for (int step = 0; step < 3; ++step)
+        for (EdgeHandle e : along) {
+          const auto ends = t.edge_vertices(e);
+          if (own.contains(e) || (!reached.contains(ends[0]) && !reached.contains(ends[1]))) continue;
+          own.insert(e);
+          reached.insert(ends[0]);
+          reached.insert(ends[1]);
+        }
+      for (EdgeHandle e : own) {
         const auto ends = t.edge_vertices(e);
-        const Vec3 a = mesh.position(ends[0]), b = mesh.position(ends[1]);
-        const double length = (b - a).norm();
-        if (!(length > 0.0) || std::abs((b - a).dot(s.directions[0])) < cos_along * length || !is_crease(mesh, e))
-          continue;
-        patch.segments.push_back({a, b});
+        patch.segments.push_back({mesh.position(ends[0]), mesh.position(ends[1])});
       }
     }
   }

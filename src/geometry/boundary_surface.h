@@ -4,10 +4,11 @@
 // which leaves a curved surface by about d^2 / (2R) for a move d on a radius R. After smoothing, each is put
 // back on the surface it came from: a smooth spot (2 directions) onto the nearest point of the original
 // boundary quads within two rings of it that face its way (normals within 60 degrees of its own; each quad
-// as the 4 triangles from its centroid), a crease vertex (1 direction) onto the nearest point of the
-// original crease edges within two rings (edges along its direction, within 30 degrees, whose two boundary
-// quads' normals are more than 20 degrees apart). A vertex on a straight labelled outline has no crease
-// edges and stays where it slid (it slid on a straight line, so it is on the surface).
+// as the 4 triangles from its centroid), a crease vertex (1 direction) onto the nearest point of its own
+// original crease: the crease edges (along its direction, within 30 degrees, their two boundary quads'
+// normals more than 20 degrees apart) joined to it by a path of at most 3 of them. A vertex on a straight
+// labelled outline has no crease edges and stays where it slid (it slid on a straight line, so it is on
+// the surface).
 #pragma once
 
 #include <array>

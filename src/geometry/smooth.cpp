@@ -105,39 +105,70 @@ SmoothingRegion weak_part(const RegionProblem& problem, const SmoothingRegion& r
   return part;
 }
 
+// The worst scaled Jacobian and the invalid hexes among `hexes` (indices into problem.hexes()).
+std::pair<double, std::size_t> local_quality(const RegionProblem& problem, const std::vector<Vec3>& points,
+                                             const std::vector<std::uint32_t>& hexes) {
+  double worst = 1.0;
+  std::size_t invalid = 0;
+  for (std::uint32_t h : hexes) {
+    const ScaledJacobian sj = scaled_jacobian(problem.corners(points, problem.hexes()[h]));
+    const double value = sj.degenerate ? 0.0 : sj.value;
+    worst = std::min(worst, value);
+    invalid += value <= 0.0 ? 1 : 0;
+  }
+  return {worst, invalid};
+}
+
 // Puts the sliding vertices of `points` (the smoothed result) back onto the boundary surface they slid off
-// (boundary_surface.h), all the way or, if that makes the result worse than `quality` or than the input
-// (`before`), half way; else leaves them. Returns whether it moved them, and fills in the result's counts.
-bool project_sliding_vertices(const RegionProblem& problem, const SmoothingRegion& region,
+// (boundary_surface.h), one at a time: the whole way or, if that costs the hexes at the vertex validity or
+// more than projection_slack of their worst scaled Jacobian, half way; else it stays. A surface point
+// farther than half the vertex's move is no correction of that move (another part of the boundary) and is
+// not taken. If the whole result is then worse than the input (`before`), nothing is put back.
+void project_sliding_vertices(const HexMesh& mesh, const RegionProblem& problem, const SmoothingRegion& region,
                               const smoothing_detail::BoundarySurface& surface,
                               const std::unordered_map<std::uint32_t, std::size_t>& point_of,
                               std::vector<Vec3>& points, RegionQuality& quality, SmoothResult& result) {
-  std::vector<std::pair<std::size_t, Vec3>> moves;  // point, its offset onto the surface
-  double farthest = 0.0;
+  std::vector<std::vector<std::uint32_t>> hexes_at(problem.num_points());
+  for (std::size_t h = 0; h < problem.hexes().size(); ++h)
+    for (std::uint32_t p : problem.hexes()[h].point) hexes_at[p].push_back(static_cast<std::uint32_t>(h));
+  std::vector<Vec3> projected = points;
+  std::size_t num_projected = 0;
+  double off_before = 0.0, off_after = 0.0;
   for (std::size_t i = 0; i < region.sliding_vertices.size(); ++i) {
-    const auto point = point_of.find(region.sliding_vertices[i].vertex.index());
-    if (point == point_of.end()) continue;
-    const Vec3 offset = surface.project(i, points[point->second]) - points[point->second];
-    if (!(offset.norm() > 0.0) || !offset.allFinite()) continue;
-    moves.emplace_back(point->second, offset);
-    farthest = std::max(farthest, offset.norm());
+    const VertexHandle v = region.sliding_vertices[i].vertex;
+    const auto found = point_of.find(v.index());
+    if (found == point_of.end()) continue;
+    const std::size_t p = found->second;
+    const Vec3 at = projected[p];
+    const Vec3 offset = surface.project(i, at) - at;
+    const double distance = offset.norm();
+    if (!(distance > 0.0) || !offset.allFinite() || distance > 0.5 * (at - mesh.position(v)).norm()) continue;
+    off_before = std::max(off_before, distance);
+    const auto [worst, invalid] = local_quality(problem, projected, hexes_at[p]);
+    double left = distance;
+    for (const double fraction : {1.0, 0.5}) {
+      projected[p] = at + fraction * offset;
+      const auto [new_worst, new_invalid] = local_quality(problem, projected, hexes_at[p]);
+      if (new_invalid <= invalid && new_worst >= worst - projection_slack) {
+        left = (1.0 - fraction) * distance;
+        ++num_projected;
+        break;
+      }
+      projected[p] = at;
+    }
+    off_after = std::max(off_after, left);
   }
-  result.max_off_surface = farthest;
-  if (moves.empty()) return false;
-  for (const double fraction : {1.0, 0.5}) {
-    std::vector<Vec3> projected = points;
-    for (const auto& [point, offset] : moves) projected[point] += fraction * offset;
-    const RegionQuality projected_quality = quality_of(problem, projected);
-    const bool keeps_up = projected_quality.num_invalid <= quality.num_invalid &&
-                          projected_quality.min_scaled_jacobian >= quality.min_scaled_jacobian - projection_slack;
-    if (!keeps_up || worse_in_some_respect(projected_quality, result.before)) continue;
-    points = std::move(projected);
-    quality = projected_quality;
-    result.num_projected = moves.size();
-    result.projected_fraction = fraction;
-    return true;
+  result.max_off_surface = off_before;
+  result.max_left_off_surface = off_after;
+  if (num_projected == 0) return;
+  const RegionQuality projected_quality = quality_of(problem, projected);
+  if (worse_in_some_respect(projected_quality, result.before)) {
+    result.max_left_off_surface = off_before;
+    return;
   }
-  return false;
+  points = std::move(projected);
+  quality = projected_quality;
+  result.num_projected = num_projected;
 }
 
 }  // namespace
@@ -316,7 +347,7 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
   }
   if (options.progress) options.progress(1.0);
   if (best.empty()) return result;
-  (void)project_sliding_vertices(problem, region, surface, point_of, best, best_quality, result);
+  project_sliding_vertices(mesh, problem, region, surface, point_of, best, best_quality, result);
   result.attempted = best_quality;
   if (worse_in_some_respect(best_quality, result.before)) {
     result.outcome = SmoothOutcome::kept_input;

@@ -128,14 +128,17 @@ class GmshReader {
       const int tag = cursor_.read_integer<int>("a physical tag");
       if (dim < 0 || dim > 3) cursor_.fail(fmt::format("physical group {} has dimension {}: it must be 0 to 3", tag, dim));
       const std::size_t line = cursor_.line();
-      // As Gmsh reads it: the text between the first double quote and the next; what follows is ignored.
+      // As Gmsh reads it: the text between the first double quote and the next (or the line's end); what
+      // follows is ignored.
       const std::string_view rest = cursor_.rest_of_line();
       const std::size_t open = rest.find('"');
-      const std::size_t close = open == std::string_view::npos ? open : rest.find('"', open + 1);
-      if (close == std::string_view::npos)
+      if (open == std::string_view::npos)
         cursor_.fail_at(line, fmt::format("the name of physical group {} must be in double quotes, found '{}'", tag,
                                           TextCursor::printable(trimmed(rest))));
-      if (close > open + 1) physical_names_[{dim, tag}] = std::string(rest.substr(open + 1, close - open - 1));
+      const std::size_t close = rest.find('"', open + 1);
+      const std::string_view name = close == std::string_view::npos ? trimmed(rest.substr(open + 1))
+                                                                     : rest.substr(open + 1, close - open - 1);
+      if (!name.empty()) physical_names_[{dim, tag}] = std::string(name);
     }
   }
 

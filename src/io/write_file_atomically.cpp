@@ -25,6 +25,12 @@ namespace fs = std::filesystem;
   throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), why));
 }
 
+// A copy into the target that failed part-way: the temporary, which is whole, is kept (the message names it).
+class CopyFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // The file a chain of symbolic links ends at (itself when `path` is no link); it need not exist.
 fs::path link_target(const fs::path& path) {
   fs::path at = path;
@@ -40,9 +46,28 @@ fs::path link_target(const fs::path& path) {
 
 // Where and how a write to `path` goes.
 struct Target {
-  fs::path file;          // the file written (links followed)
-  bool in_place = false;  // no temporary: a device or pipe, or a file in a folder that takes no new file
+  fs::path file;             // the file written (links followed)
+  bool direct = false;       // no temporary at all: a device or a pipe
+  bool copy_in = false;      // the finished temporary is copied into the file rather than renamed onto it
+  fs::path temporary_folder; // where the temporary goes: beside the file, or the system's temporary folder
 };
+
+// Whether `path` names a device, a pipe or a terminal through /dev or /proc (/dev/stdout, /proc/self/fd/1):
+// written where it is, even when it leads to a regular file (stdout redirected with `>>` must not be
+// replaced by a new file).
+bool is_device_path(const fs::path& path) {
+  fs::path at = path;
+  for (int hops = 0; hops < 40; ++hops) {
+    std::error_code error;
+    const std::string text = fs::absolute(at, error).lexically_normal().string();
+    if (text.starts_with("/dev/") || text.starts_with("/proc/")) return true;
+    if (!fs::is_symlink(fs::symlink_status(at, error))) return false;
+    const fs::path next = fs::read_symlink(at, error);
+    if (error) return false;
+    at = next.is_absolute() ? next : at.parent_path() / next;
+  }
+  return false;
+}
 
 Target target_of(const fs::path& path) {
   std::error_code error;
@@ -51,27 +76,30 @@ Target target_of(const fs::path& path) {
   if (fs::is_directory(followed)) cannot_write(path, "it is a folder");
   const bool exists = fs::exists(followed);
   // A device, a pipe or /dev/stdout is written where it is: renaming a file onto it would replace it.
-  if (exists && !fs::is_regular_file(followed)) return {path, true};
-  Target target{link_target(path), false};
+  if ((exists && !fs::is_regular_file(followed)) || (exists && is_device_path(path))) return {path, true, false, {}};
+  Target target{link_target(path), false, false, {}};
   if (exists && ::access(target.file.c_str(), W_OK) != 0) cannot_write(path, std::strerror(errno));
-  const fs::path folder = target.file.has_parent_path() ? target.file.parent_path() : fs::path(".");
-  if (::access(folder.c_str(), W_OK) != 0) {
-    if (!exists) cannot_write(path, fmt::format("the folder '{}' takes no new file: {}", folder.string(), std::strerror(errno)));
-    target.in_place = true;  // the file may be written, though no temporary can go beside it
+  target.temporary_folder = target.file.has_parent_path() ? target.file.parent_path() : fs::path(".");
+  if (::access(target.temporary_folder.c_str(), W_OK) != 0) {
+    if (!exists)
+      cannot_write(path, fmt::format("the folder '{}' takes no new file: {}", target.temporary_folder.string(),
+                                     std::strerror(errno)));
+    // The file may be written, though no temporary can go beside it: build it elsewhere, copy it in.
+    target.temporary_folder = fs::temp_directory_path(error);
+    if (error) cannot_write(path, "its folder takes no temporary file, and there is no temporary folder");
+    target.copy_in = true;
   }
   return target;
 }
 
-// A name beside `path` that no other writer in this process or another one is using: the process id and
-// 64 random bits (no counter: the library keeps no global state). The name is cut so that the whole stays
-// within the 255 bytes a file name may have.
-fs::path temporary_beside(const fs::path& path) {
+// A name in `folder` for a temporary of `path` that no other writer in this process or another one is
+// using: the process id and 64 random bits (no counter: the library keeps no global state). The name is cut
+// so that the whole stays within the 255 bytes a file name may have.
+fs::path temporary_for(const fs::path& path, const fs::path& folder) {
   std::random_device entropy;
   const std::uint64_t salt = (std::uint64_t{entropy()} << 32U) ^ entropy();
   const std::string name = path.filename().string().substr(0, 200);
-  fs::path temp = path;
-  temp.replace_filename(fmt::format(".{}.tmp-{}-{:016x}", name, ::getpid(), salt));
-  return temp;
+  return folder / fmt::format(".{}.tmp-{}-{:016x}", name, ::getpid(), salt);
 }
 
 // Gives `temp` the permission bits of the file it is about to replace, if there is one.
@@ -84,53 +112,65 @@ void keep_permissions(const fs::path& target, const fs::path& temp) {
 }
 
 // Copies the finished temporary into the existing target, which keeps the target's inode: its owner, its
-// other hard links, a bind mount. Only this copy can be cut short, not the writing of the data.
+// other hard links, a bind mount. Only this copy can be cut short, not the writing of the data; if it is,
+// the temporary, which is whole, is kept and named in the error.
 void copy_into(const fs::path& temp, const fs::path& target, const fs::path& path) {
-  std::ifstream in(temp, std::ios::binary);
-  std::ofstream out(target, std::ios::binary | std::ios::trunc);
-  if (!in || !out) cannot_write(path, std::strerror(errno));
-  out << in.rdbuf();
-  out.flush();
-  if (!out) cannot_write(path, std::strerror(errno));
+  std::error_code error;
+  fs::copy_file(temp, target, fs::copy_options::overwrite_existing, error);
+  if (error)
+    throw CopyFailed(fmt::format("cannot write '{}': {} while copying the new file into it, which is now "
+                                 "incomplete; the whole new file is '{}'",
+                                 path.string(), error.message(), temp.string()));
+  fs::remove(temp, error);
 }
 
 // Puts the finished temporary in the target's place: by rename, or by copy when a rename would change
 // what the target is (another owner's file, one with other hard links) or is not allowed (a sticky
 // folder, a bind-mounted file, another file system).
-void replace_with(const fs::path& temp, const fs::path& target, const fs::path& path) {
+void replace_with(const fs::path& temp, const Target& target, const fs::path& path) {
   struct stat existing {};
-  const bool exists = ::stat(target.c_str(), &existing) == 0;
-  const bool keep_inode = exists && (existing.st_nlink > 1 || existing.st_uid != ::geteuid());
+  const bool exists = ::stat(target.file.c_str(), &existing) == 0;
+  const bool keep_inode = target.copy_in || (exists && (existing.st_nlink > 1 || existing.st_uid != ::geteuid()));
   if (!keep_inode) {
-    if (::rename(temp.c_str(), target.c_str()) == 0) return;
+    if (::rename(temp.c_str(), target.file.c_str()) == 0) return;
     const int error = errno;
     if (!exists || (error != EPERM && error != EBUSY && error != EXDEV && error != EACCES))
       cannot_write(path, std::strerror(error));
   }
-  copy_into(temp, target, path);
-  std::error_code ignored;
-  fs::remove(temp, ignored);
+  copy_into(temp, target.file, path);
 }
 
-// Writes the file `file` by `write`; `path` names it in errors.
-void write_stream_to(const fs::path& file, const fs::path& path, const std::function<void(std::ostream&)>& write) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+// Writes the file `file` by `write`; `path` names it in errors. A direct target is appended to: /dev/stdout
+// may be a file the shell opened, which must not be cut back to nothing.
+void write_stream_to(const fs::path& file, const fs::path& path, const std::function<void(std::ostream&)>& write,
+                     bool direct = false) {
+  std::ofstream out(file, std::ios::binary | (direct ? std::ios::app : std::ios::trunc));
   if (!out) throw std::runtime_error(fmt::format("cannot open '{}' for writing: {}", path.string(), std::strerror(errno)));
   write(out);
   out.flush();
   if (!out) cannot_write(path, std::strerror(errno));
 }
 
+// Removes the temporaries that are still there (those put in place are gone), except number `kept`.
+void remove_temporaries(const std::vector<fs::path>& temps, std::size_t kept) {
+  for (std::size_t i = 0; i < temps.size(); ++i) {
+    std::error_code ignored;
+    if (!temps[i].empty() && i != kept) fs::remove(temps[i], ignored);
+  }
+}
+
 }  // namespace
 
 void write_file_atomically(const fs::path& path, const std::function<void(const fs::path&)>& write) {
   const Target target = target_of(path);
-  if (target.in_place) return write(target.file);
-  const fs::path temp = temporary_beside(target.file);
+  if (target.direct) return write(target.file);
+  const fs::path temp = temporary_for(target.file, target.temporary_folder);
   try {
     write(temp);
     keep_permissions(target.file, temp);
-    replace_with(temp, target.file, path);
+    replace_with(temp, target, path);
+  } catch (const CopyFailed&) {
+    throw;  // the temporary is whole and named in the message
   } catch (...) {
     std::error_code ignored;
     fs::remove(temp, ignored);
@@ -139,6 +179,7 @@ void write_file_atomically(const fs::path& path, const std::function<void(const 
 }
 
 void write_stream_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
+  if (target_of(path).direct) return write_stream_to(path, path, write, true);
   write_file_atomically(path, [&](const fs::path& file) { write_stream_to(file, path, write); });
 }
 
@@ -146,22 +187,23 @@ void write_streams_atomically(std::span<const StreamToWrite> files) {
   std::vector<Target> targets;
   for (const StreamToWrite& file : files) targets.push_back(target_of(file.path));
   std::vector<fs::path> temps(files.size());
+  std::size_t placed = 0;  // the temporaries before this one are in place, under their targets' names
   try {
     for (std::size_t i = 0; i < files.size(); ++i) {
-      if (targets[i].in_place) continue;  // written last, once the others are safe
-      temps[i] = temporary_beside(targets[i].file);
+      if (targets[i].direct) continue;  // a device or pipe: written last, once the others are safe
+      temps[i] = temporary_for(targets[i].file, targets[i].temporary_folder);
       write_stream_to(temps[i], files[i].path, files[i].write);
       keep_permissions(targets[i].file, temps[i]);
     }
-    for (std::size_t i = 0; i < files.size(); ++i) {
-      if (targets[i].in_place) write_stream_to(targets[i].file, files[i].path, files[i].write);
-      else replace_with(temps[i], targets[i].file, files[i].path);
-    }
+    for (; placed < files.size(); ++placed)
+      if (!targets[placed].direct) replace_with(temps[placed], targets[placed], files[placed].path);
+    for (std::size_t i = 0; i < files.size(); ++i)
+      if (targets[i].direct) write_stream_to(targets[i].file, files[i].path, files[i].write, true);
+  } catch (const CopyFailed&) {
+    remove_temporaries(temps, placed);  // the one whose copy failed is whole and named in the message
+    throw;
   } catch (...) {
-    for (const fs::path& temp : temps) {
-      std::error_code ignored;
-      if (!temp.empty()) fs::remove(temp, ignored);  // those put in place already are gone under this name
-    }
+    remove_temporaries(temps, files.size());
     throw;
   }
 }

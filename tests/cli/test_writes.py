@@ -104,3 +104,19 @@ def test_a_closed_or_full_stderr_neither_gets_into_nor_stops_the_output(hexdual_
         result = subprocess.run([hexdual_bin, "-q", "convert", str(source), str(tmp_path / "c.exo")],
                                 stderr=full, timeout=60)
     assert result.returncode == 0 and hexdual.json("info", tmp_path / "c.exo", "--json")["hexes"] == 1
+
+
+def test_dev_stdout_is_written_in_place_even_when_it_is_a_file(hexdual_bin, hexdual, tmp_path):
+    """-o /dev/stdout, with stdout appended to a file: the file keeps what it had and gets the drawing."""
+    grid = tmp_path / "g.mesh"
+    hexdual("generate", "grid", 1, 1, 1, "-o", grid)
+    log = tmp_path / "log.txt"
+    log.write_text("KEEP\n")
+    link = tmp_path / "so.dot"
+    link.symlink_to("/dev/stdout")
+    result = subprocess.run(f'"{hexdual_bin}" -q sheet-diagram "{grid}" --sheet 0 -o "{link}" >> "{log}"', shell=True,
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    text = log.read_text()
+    assert text.startswith("KEEP\n") and 'graph "sheet_0"' in text
+    assert link.is_symlink()

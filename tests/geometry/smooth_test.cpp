@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <limits>
@@ -362,7 +363,7 @@ TEST(SmoothRegion, SlidingVerticesEndOnTheOriginalCurvedBoundary) {
   ASSERT_EQ(result.outcome, SmoothOutcome::smoothed);
   EXPECT_GT(result.max_off_surface, 1e-5);  // sliding alone would have left the surface
   EXPECT_GT(result.num_projected, 0u);
-  EXPECT_EQ(result.projected_fraction, 1.0);
+  EXPECT_EQ(result.max_left_off_surface, 0.0);
   std::size_t moved = 0;
   for (VertexHandle v : outer) {
     const Vec3 p = mesh.position(v);
@@ -374,6 +375,46 @@ TEST(SmoothRegion, SlidingVerticesEndOnTheOriginalCurvedBoundary) {
     const Vec3 p = before[v.index()], q = mesh.position(v);
     if (p.z() == 0.0 || p.z() == 1.0) EXPECT_EQ(q.z(), p.z());  // the flat ends stay flat
     if (std::abs(p.y()) < 1e-15) EXPECT_NEAR(q.y(), 0.0, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace hexdual
+
+namespace hexdual {
+namespace {
+
+// A thin labelled strip (x <= 0.05) on the top of a plate, beside the crease at x = 0: the vertices on the
+// strip's outline slide only along it and must stay on x = 0.05, not be put onto the nearby parallel crease
+// (an earlier version of the projection did that).
+TEST(SmoothRegion, PuttingBackKeepsALabelOutlineBesideACrease) {
+  HexMesh mesh = make_grid({.nx = 7, .ny = 6, .nz = 2});
+  const std::array<double, 8> xs{0.0, 0.05, 1, 2, 3, 4, 5, 6};
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  for (VertexHandle v : mesh.topology().vertices()) {
+    const Vec3 p = mesh.position(v);
+    Vec3 q(xs[static_cast<std::size_t>(p.x())], p.y(), p.z());
+    if (p.z() == 1.0 && p.x() > 0 && p.x() < 7 && p.y() > 0 && p.y() < 6) {
+      q.z() += jitter(random);
+      q.y() += jitter(random);
+      if (p.x() >= 2) q.x() += jitter(random);
+    }
+    mesh.set_position(v, q);
+  }
+  for (QuadHandle q : mesh.topology().boundary_quads()) {
+    const Vec3 c = mesh.centroid(q);
+    mesh.set_quad_label(q, c.z() == 2.0 && c.x() < 0.05 ? 2 : 1);
+  }
+  std::vector<VertexHandle> outline;
+  for (VertexHandle v : mesh.topology().vertices())
+    if (mesh.position(v).x() == 0.05 && mesh.position(v).z() == 2.0) outline.push_back(v);
+  ASSERT_EQ(outline.size(), 7u);
+  const SmoothResult result = smooth_region(mesh, whole_mesh_region(mesh, {.slide_boundary = true}));
+  ASSERT_EQ(result.outcome, SmoothOutcome::smoothed);
+  for (VertexHandle v : outline) {
+    EXPECT_EQ(mesh.position(v).x(), 0.05) << mesh.position(v).transpose();
+    EXPECT_EQ(mesh.position(v).z(), 2.0) << mesh.position(v).transpose();
   }
 }
 

@@ -81,9 +81,8 @@ TEST(Gmsh, PhysicalNamesNameTheLabelsTheyGive) {
 
 TEST(Gmsh, APhysicalNameOutOfQuotesIsAnErrorOnItsLine) {
   expect_parse_error(read_gmsh, replace_line(cube_msh, 6, "3 42 steel"), 6, "double quotes");
-  expect_parse_error(read_gmsh, replace_line(cube_msh, 6, "3 42 \"steel"), 6, "double quotes");
   // As Gmsh reads them: the text up to the next quote, the rest of the line ignored; "" names nothing.
-  for (const char* line : {"3 42 \"steel\" extra", "3 42 \"steel\" \"b\"", "3 42 \"steel\"b\""})
+  for (const char* line : {"3 42 \"steel\" extra", "3 42 \"steel\" \"b\"", "3 42 \"steel\"b\"", "3 42 \"steel  "})
     EXPECT_EQ(read_gmsh(replace_line(cube_msh, 6, line), "t.msh").report.label_names.hexes.at(42), "steel") << line;
   EXPECT_TRUE(read_gmsh(replace_line(cube_msh, 6, "3 42 \"\""), "t.msh").report.label_names.hexes.empty());
   expect_parse_error(read_gmsh, replace_line(cube_msh, 6, "4 42 \"steel\""), 6, "dimension 4");

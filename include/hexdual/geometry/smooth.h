@@ -25,8 +25,9 @@
 // otherwise the input geometry stays and the result says so. Sliding vertices move in the tangent planes of
 // the boundary around them, which leaves a curved surface by about d^2 / (2R); before that judgement the
 // best result's sliding vertices are put back onto the boundary as it was (the nearest point of the
-// original boundary quads around them, or of the original crease edges for a vertex on a crease), the
-// whole way or half way, whichever first costs at most 0.02 of the worst scaled Jacobian and no validity. A hex is invalid here when it is degenerate or its scaled Jacobian is <= 0. No position
+// original boundary quads around them, or of the original crease edges for a vertex on a crease), one at
+// a time, the whole way or half way, whichever first costs the hexes at the vertex at most 0.02 of their
+// worst scaled Jacobian and no validity; none is put back if the result would then be worse than the input. A hex is invalid here when it is degenerate or its scaled Jacobian is <= 0. No position
 // written is ever NaN or infinite. Nothing is printed; progress goes to options.progress.
 #pragma once
 
@@ -88,12 +89,12 @@ struct SmoothResult {
   /// no move changes (all its points fixed, or flat against a fixed or sliding planar boundary).
   std::size_t num_stuck_hexes = 0;
   int evaluations = 0;          ///< energy evaluations, both steps, all passes
-  /// Sliding vertices put back onto the boundary surface as it was (see below), and how far: by
-  /// projected_fraction (1, or 0.5 when the whole way cost quality) of their distance off it, the largest
-  /// of which is max_off_surface (in the mesh's units; 0 when nothing slid off).
+  /// Sliding vertices put back onto the boundary surface as it was (see below), the whole way or half way;
+  /// how far off it the sliding had taken them at most, and how far off some still are where putting them
+  /// back cost quality (in the mesh's units; 0 when nothing slid off).
   std::size_t num_projected = 0;
-  double projected_fraction = 0.0;
   double max_off_surface = 0.0;
+  double max_left_off_surface = 0.0;
 };
 
 /// Smooths the region in place as described above. Throws std::invalid_argument when a position of the
