@@ -199,11 +199,14 @@ class VtkReader {
   // The classic layout: each cell is its point count followed by its points.
   void read_counted_cells(std::size_t count, std::size_t size) {
     IntegerSource list(*this, size, int32_type, "the cell list");
+    one_cell_a_line_ = !binary_;  // until a cell starts elsewhere than on the line after the one before
     offsets_.reserve(std::min(count + 1, size + 1));
     offsets_.push_back(0);
     for (std::size_t cell = 0; cell < count; ++cell) {
       if (list.done()) fail_in_cells(fmt::format("the cell list ends in cell {} of {}", cell, count));
       const std::int64_t points = list.next();
+      if (cell == 0) first_cell_line_ = cursor_.line();
+      one_cell_a_line_ = one_cell_a_line_ && cursor_.line() == first_cell_line_ + cell;
       if (points < 0 || static_cast<std::uint64_t>(points) > list.left())
         fail_in_cells(fmt::format("cell {} claims {} points, more than the cell list holds", cell, points));
       for (std::int64_t k = 0; k < points; ++k) connectivity_.push_back(point_index(list.next(), cell));
@@ -211,6 +214,12 @@ class VtkReader {
     }
     if (!list.done())
       fail_in_cells(fmt::format("the cell list has {} numbers, but its {} cells use {}", size, count, size - list.left()));
+  }
+
+  // The line of cell `cell`'s entry when it is known (ASCII, each cell starting on a line of its own, as
+  // writers write them), else the CELLS line.
+  [[nodiscard]] std::size_t line_of_cell(std::size_t cell) const {
+    return one_cell_a_line_ ? first_cell_line_ + cell : cells_line_;
   }
 
   // The VTK 5.1 layout: OFFSETS then CONNECTIVITY arrays.
@@ -525,12 +534,16 @@ class VtkReader {
     std::vector<T> values;
     if (binary_) {
       cursor_.check_count_fits(count, type.bytes, what);
+      const std::size_t start_line = cursor_.line(), start_byte = cursor_.position();
       const std::string_view bytes = cursor_.take_bytes(count * type.bytes, what);
       values.resize(count);
       for (std::size_t i = 0; i < count; ++i) values[i] = decode_binary<T>(bytes.data() + i * type.bytes, type);
       if constexpr (std::is_floating_point_v<T>)
         for (std::size_t i = 0; i < count; ++i)
-          if (!std::isfinite(values[i])) throw ParseError(cursor_.source(), 0, what + " holds a value that is not finite (binary entry " + std::to_string(i) + ")");
+          if (!std::isfinite(values[i]))
+            throw ParseError(cursor_.source(), start_line,
+                             fmt::format("{} holds a value that is not finite: binary entry {}, at byte {} of the file",
+                                         what, i, start_byte + i * type.bytes));
       return values;
     }
     cursor_.check_count_fits(count, 2, what);
@@ -571,7 +584,7 @@ class VtkReader {
   template <std::size_t count>
   std::array<std::uint32_t, count> corners_of(std::size_t cell, std::string_view type_name, int type) const {
     if (offsets_[cell + 1] - offsets_[cell] != count)
-      cursor_.fail_at(cells_line_, fmt::format("cell {} is a {} (type {}) with {} points instead of {}", cell, type_name,
+      cursor_.fail_at(line_of_cell(cell), fmt::format("cell {} is a {} (type {}) with {} points instead of {}", cell, type_name,
                                                type, offsets_[cell + 1] - offsets_[cell], count));
     std::array<std::uint32_t, count> corners;
     std::copy_n(connectivity_.begin() + static_cast<std::ptrdiff_t>(offsets_[cell]), count, corners.begin());
@@ -608,6 +621,8 @@ class VtkReader {
   bool cells_seen_ = false;
   bool cell_types_seen_ = false;
   std::size_t cells_line_ = 0;
+  std::size_t first_cell_line_ = 0;  // ASCII: the line of the first cell of CELLS
+  bool one_cell_a_line_ = false;
   std::vector<Vec3> points_;
   std::vector<std::size_t> offsets_;
   std::vector<std::uint32_t> connectivity_;

@@ -408,11 +408,11 @@ TEST(Vtk, BadInputNamesTheLine) {
   expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "8 0 1 2 3 4 5 6 -1"), 16, "refers to point -1");
   expect_parse_error(read_vtk, replace_line(cube_vtk, 17, "4 0 1 2 9"), 17, "refers to point 9");
   expect_parse_error(read_vtk, replace_line(cube_vtk, 17, "4 0 -1 2 3"), 17, "refers to point -1");
-  expect_parse_error(read_vtk, replace_line(replace_line(cube_vtk, 17, "3 0 1 2"), 15, "CELLS 3 15"), 15,
+  expect_parse_error(read_vtk, replace_line(replace_line(cube_vtk, 17, "3 0 1 2"), 15, "CELLS 3 15"), 17,
                      "quad (type 9) with 3 points");
   expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "9 0 1 2 3 4 5 6 7"), 17, "cell list");
   expect_parse_error(read_vtk, replace_line(cube_vtk, 16, "7 0 1 2 3 4 5 6 7"), 18, "cell list");
-  expect_parse_error(read_vtk, replace_line(replace_line(cube_vtk, 16, "7 0 1 2 3 4 5 6"), 15, "CELLS 3 15"), 15,
+  expect_parse_error(read_vtk, replace_line(replace_line(cube_vtk, 16, "7 0 1 2 3 4 5 6"), 15, "CELLS 3 15"), 16,
                      "hexahedron (type 12) with 7 points");
   expect_parse_error(read_vtk, replace_line(cube_vtk, 19, "CELL_TYPES 2"), 19, "CELL_TYPES has 2 entries but CELLS has 3");
   expect_parse_error(read_vtk, replace_line(cube_vtk, 21, "x"), 21, "cell types");
@@ -437,15 +437,24 @@ TEST(Vtk, AFileWithoutHexahedraIsNoHexMesh) {
   EXPECT_EQ(empty.mesh.topology().num_vertices(), 0u);
 }
 
-TEST(Vtk, BinaryNanIsRefused) {
+TEST(Vtk, BinaryNanIsRefusedNamingWhereItIs) {
   std::string text = "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 1 double\n";
-  for (int i = 0; i < 3; ++i) text += std::string("\x7f\xf8\0\0\0\0\0\0", 8);
-  try {
-    (void)read_vtk(text, "nan.vtk");
-    ADD_FAILURE() << "no ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_NE(std::string(error.what()).find("not finite"), std::string::npos) << error.what();
-  }
+  const std::size_t data_at = text.size();
+  text += std::string(8, '\0');
+  for (int i = 0; i < 2; ++i) text += std::string("\x7f\xf8\0\0\0\0\0\0", 8);
+  // The data starts on line 6; entry 1 (the y of point 0) is the first NaN, 8 bytes in.
+  expect_parse_error(read_vtk, text, 6,
+                     "not finite: binary entry 1, at byte " + std::to_string(data_at + 8) + " of the file");
+}
+
+// A hexahedron with the wrong number of points is named on its own line when each cell has one.
+TEST(Vtk, ACellWithTheWrongPointCountIsNamedOnItsLine) {
+  std::string text = replace_line(cube_vtk, 15, "CELLS 3 15");
+  text = replace_line(text, 16, "7 0 1 2 3 4 5 6");
+  expect_parse_error(read_vtk, text, 16, "cell 0 is a hexahedron (type 12) with 7 points instead of 8");
+  // Cells over several lines: only the CELLS line is known.
+  text = replace_line(text, 16, "7 0 1 2\n3 4 5 6");
+  expect_parse_error(read_vtk, text, 15, "cell 0 is a hexahedron (type 12) with 7 points instead of 8");
 }
 
 }  // namespace
