@@ -48,4 +48,13 @@ if(NOT HEXDUAL_SANITIZE AND NOT HEXDUAL_BUILD_FUZZERS)
             -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/install_and_build_example -DCXX=${CMAKE_CXX_COMPILER}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/install/build_example_against_install.cmake)
   set_tests_properties(install_and_build_example PROPERTIES TIMEOUT 900)
+  # The same with the library built shared, which the main build does not cover.
+  if(NOT BUILD_SHARED_LIBS)
+    add_test(NAME shared_library_install_and_build_example
+      COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
+              -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/shared_library_install_and_build_example
+              -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/install/build_shared_and_use_it.cmake)
+    set_tests_properties(shared_library_install_and_build_example PROPERTIES TIMEOUT 2400)
+  endif()
 endif()

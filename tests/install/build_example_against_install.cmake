@@ -60,6 +60,12 @@ string(STRIP "${last_output}" pc_flags)
 separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
 run_checked("compiling with pkg-config's flags" ${CXX} -std=c++20 -O1 -o ${SCRATCH}/pillow_then_shrink_pc
             ${SOURCE_DIR}/examples/pillow_then_shrink.cpp ${pc_flags})
+# pkg-config gives no RPATH: a program linked to a shared libhexdual finds it as any such program does.
+file(GLOB installed_shared ${prefix}/*/libhexdual.so)
+if(installed_shared)
+  get_filename_component(installed_lib_dir ${installed_shared} DIRECTORY)
+  set(ENV{LD_LIBRARY_PATH} ${installed_lib_dir})
+endif()
 check_example_output(${SCRATCH}/pillow_then_shrink_pc)
 
 # 4. every header on its own, against the installed tree only
