@@ -18,12 +18,14 @@
 
 namespace {
 
-// Opens /dev/null on whichever of stdin, stdout and stderr the caller closed (`2>&-`), so that no file the
-// run opens takes their place and receives its messages. Read-only: what is printed to a closed stdout
-// still fails, and is reported (output that did not arrive is an error).
+// Fills whichever of stdin, stdout and stderr the caller closed (`2>&-`), so that no file the run opens
+// takes their place and receives its messages: stdin with /dev/null, stdout and stderr with the root folder,
+// read-only, so that what is printed to them still fails (output that did not arrive is an error), even
+// through -o /dev/stdout, which cannot reopen a folder for writing.
 void open_closed_standard_streams() {
   for (int fd = 0; fd <= 2; ++fd)
-    if (::fcntl(fd, F_GETFD) == -1 && errno == EBADF) (void)::open("/dev/null", O_RDONLY);
+    if (::fcntl(fd, F_GETFD) == -1 && errno == EBADF)
+      (void)::open(fd == 0 ? "/dev/null" : "/", fd == 0 ? O_RDONLY : O_RDONLY | O_DIRECTORY);
 }
 
 // Prints an error on stderr without throwing: fmt::print throws when stderr cannot be written.

@@ -105,32 +105,30 @@ SmoothingRegion weak_part(const RegionProblem& problem, const SmoothingRegion& r
   return part;
 }
 
-// The worst scaled Jacobian and the invalid hexes among `hexes` (indices into problem.hexes()).
-std::pair<double, std::size_t> local_quality(const RegionProblem& problem, const std::vector<Vec3>& points,
-                                             const std::vector<std::uint32_t>& hexes) {
-  double worst = 1.0;
-  std::size_t invalid = 0;
-  for (std::uint32_t h : hexes) {
-    const ScaledJacobian sj = scaled_jacobian(problem.corners(points, problem.hexes()[h]));
-    const double value = sj.degenerate ? 0.0 : sj.value;
-    worst = std::min(worst, value);
-    invalid += value <= 0.0 ? 1 : 0;
-  }
-  return {worst, invalid};
+// The scaled Jacobian of a hex of the problem at `points` (0 for a degenerate one).
+double hex_scaled_jacobian(const RegionProblem& problem, const std::vector<Vec3>& points, std::uint32_t h) {
+  const ScaledJacobian sj = scaled_jacobian(problem.corners(points, problem.hexes()[h]));
+  return sj.degenerate ? 0.0 : sj.value;
 }
 
 // Puts the sliding vertices of `points` (the smoothed result) back onto the boundary surface they slid off
-// (boundary_surface.h), one at a time: the whole way or, if that costs the hexes at the vertex validity or
-// more than projection_slack of their worst scaled Jacobian, half way; else it stays. A surface point
-// farther than half the vertex's move is no correction of that move (another part of the boundary) and is
-// not taken. If the whole result is then worse than the input (`before`), nothing is put back.
+// (boundary_surface.h), one at a time: the whole way or, if that makes a hex at the vertex invalid or takes
+// it more than projection_slack below its scaled Jacobian before any was put back, half way; else it stays.
+// So no hex loses more than the slack over all its corners. A surface point farther than half the vertex's
+// move is no correction of that move (another part of the boundary) and is not taken; distances within
+// rounding of 0 are none. If the whole result is then worse than the input (`before`), nothing is put back.
 void project_sliding_vertices(const HexMesh& mesh, const RegionProblem& problem, const SmoothingRegion& region,
                               const smoothing_detail::BoundarySurface& surface,
                               const std::unordered_map<std::uint32_t, std::size_t>& point_of,
                               std::vector<Vec3>& points, RegionQuality& quality, SmoothResult& result) {
+  const std::size_t num_hexes = problem.hexes().size();
   std::vector<std::vector<std::uint32_t>> hexes_at(problem.num_points());
-  for (std::size_t h = 0; h < problem.hexes().size(); ++h)
-    for (std::uint32_t p : problem.hexes()[h].point) hexes_at[p].push_back(static_cast<std::uint32_t>(h));
+  std::vector<double> sj_before(num_hexes);
+  for (std::uint32_t h = 0; h < num_hexes; ++h) {
+    for (std::uint32_t p : problem.hexes()[h].point) hexes_at[p].push_back(h);
+    sj_before[h] = hex_scaled_jacobian(problem, points, h);
+  }
+  const double rounding = 1e-9 * problem.length_scale();
   std::vector<Vec3> projected = points;
   std::size_t num_projected = 0;
   double off_before = 0.0, off_after = 0.0;
@@ -142,19 +140,23 @@ void project_sliding_vertices(const HexMesh& mesh, const RegionProblem& problem,
     const Vec3 at = projected[p];
     const Vec3 offset = surface.project(i, at) - at;
     const double distance = offset.norm();
-    if (!(distance > 0.0) || !offset.allFinite() || distance > 0.5 * (at - mesh.position(v)).norm()) continue;
+    if (!(distance > rounding) || !offset.allFinite()) continue;
     off_before = std::max(off_before, distance);
-    const auto [worst, invalid] = local_quality(problem, projected, hexes_at[p]);
     double left = distance;
-    for (const double fraction : {1.0, 0.5}) {
-      projected[p] = at + fraction * offset;
-      const auto [new_worst, new_invalid] = local_quality(problem, projected, hexes_at[p]);
-      if (new_invalid <= invalid && new_worst >= worst - projection_slack) {
-        left = (1.0 - fraction) * distance;
-        ++num_projected;
-        break;
+    if (distance <= 0.5 * (at - mesh.position(v)).norm()) {
+      for (const double fraction : {1.0, 0.5}) {
+        projected[p] = at + fraction * offset;
+        const bool keeps_up = std::ranges::all_of(hexes_at[p], [&](std::uint32_t h) {
+          const double sj = hex_scaled_jacobian(problem, projected, h);
+          return (sj > 0.0 || sj_before[h] <= 0.0) && sj >= sj_before[h] - projection_slack;
+        });
+        if (keeps_up) {
+          left = (1.0 - fraction) * distance;
+          ++num_projected;
+          break;
+        }
+        projected[p] = at;
       }
-      projected[p] = at;
     }
     off_after = std::max(off_after, left);
   }
@@ -351,6 +353,8 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
   result.attempted = best_quality;
   if (worse_in_some_respect(best_quality, result.before)) {
     result.outcome = SmoothOutcome::kept_input;
+    result.num_projected = 0;  // the input stays: nothing slid off the boundary
+    result.max_off_surface = result.max_left_off_surface = 0.0;
     return result;
   }
   // All-or-nothing: the old positions kept and room in an attached log for every write before the first;

@@ -52,15 +52,15 @@ struct Target {
   fs::path temporary_folder; // where the temporary goes: beside the file, or the system's temporary folder
 };
 
-// Whether `path` names a device, a pipe or a terminal through /dev or /proc (/dev/stdout, /proc/self/fd/1):
-// written where it is, even when it leads to a regular file (stdout redirected with `>>` must not be
-// replaced by a new file).
-bool is_device_path(const fs::path& path) {
+// Whether a link of `path`'s chain is a file descriptor's name (/dev/stdout, /dev/fd/N, /proc/self/fd/N).
+bool is_descriptor_link(const fs::path& path) {
   fs::path at = path;
   for (int hops = 0; hops < 40; ++hops) {
     std::error_code error;
     const std::string text = fs::absolute(at, error).lexically_normal().string();
-    if (text.starts_with("/dev/") || text.starts_with("/proc/")) return true;
+    const bool named_fd = text == "/dev/stdout" || text == "/dev/stderr" || text == "/dev/stdin" ||
+                          text.starts_with("/dev/fd/") || (text.starts_with("/proc/") && text.find("/fd/") != std::string::npos);
+    if (named_fd) return true;
     if (!fs::is_symlink(fs::symlink_status(at, error))) return false;
     const fs::path next = fs::read_symlink(at, error);
     if (error) return false;
@@ -75,8 +75,14 @@ Target target_of(const fs::path& path) {
   if (error && error != std::errc::no_such_file_or_directory) cannot_write(path, error.message());
   if (fs::is_directory(followed)) cannot_write(path, "it is a folder");
   const bool exists = fs::exists(followed);
-  // A device, a pipe or /dev/stdout is written where it is: renaming a file onto it would replace it.
-  if ((exists && !fs::is_regular_file(followed)) || (exists && is_device_path(path))) return {path, true, false, {}};
+  // A device, a pipe or a terminal (/dev/null, a FIFO, /dev/stdout on a pipe) is written where it is:
+  // renaming a file onto it would replace it.
+  if (exists && !fs::is_regular_file(followed)) return {path, true, false, {}};
+  // A standard stream redirected to a file: the file is the caller's, shared with whatever else goes to the
+  // stream, and neither replacing it nor writing into it beside that is right.
+  if (exists && is_descriptor_link(path))
+    cannot_write(path, fmt::format("it is a file descriptor open on the file '{}': give that file as the output",
+                                   fs::weakly_canonical(path, error).string()));
   Target target{link_target(path), false, false, {}};
   if (exists && ::access(target.file.c_str(), W_OK) != 0) cannot_write(path, std::strerror(errno));
   target.temporary_folder = target.file.has_parent_path() ? target.file.parent_path() : fs::path(".");
@@ -111,17 +117,47 @@ void keep_permissions(const fs::path& target, const fs::path& temp) {
   // A failure keeps the fresh file's default bits: not worth refusing the write.
 }
 
+// Copies file `from` into `to`, truncating `to` first when `truncate` (a regular file), with no other change
+// to `to` (its inode, owner and bits stay). Returns 0 or the errno of the failure.
+int copy_contents(const fs::path& from, const fs::path& to, bool truncate) {
+  const int in = ::open(from.c_str(), O_RDONLY | O_CLOEXEC);
+  if (in < 0) return errno;
+  const int out = ::open(to.c_str(), O_WRONLY | O_CLOEXEC | (truncate ? O_TRUNC : 0));
+  if (out < 0) {
+    const int error = errno;
+    ::close(in);
+    return error;
+  }
+  std::array<char, 1 << 16> buffer;
+  int error = 0;
+  while (error == 0) {
+    const ssize_t got = ::read(in, buffer.data(), buffer.size());
+    if (got == 0) break;
+    if (got < 0) {
+      if (errno != EINTR) error = errno;
+      continue;
+    }
+    for (ssize_t done = 0; done < got && error == 0;) {
+      const ssize_t put = ::write(out, buffer.data() + done, static_cast<std::size_t>(got - done));
+      if (put >= 0) done += put;
+      else if (errno != EINTR) error = errno;
+    }
+  }
+  ::close(in);
+  if (::close(out) != 0 && error == 0) error = errno;
+  return error;
+}
+
 // Copies the finished temporary into the existing target, which keeps the target's inode: its owner, its
 // other hard links, a bind mount. Only this copy can be cut short, not the writing of the data; if it is,
 // the temporary, which is whole, is kept and named in the error.
 void copy_into(const fs::path& temp, const fs::path& target, const fs::path& path) {
-  std::error_code error;
-  fs::copy_file(temp, target, fs::copy_options::overwrite_existing, error);
-  if (error)
+  if (const int error = copy_contents(temp, target, true); error != 0)
     throw CopyFailed(fmt::format("cannot write '{}': {} while copying the new file into it, which is now "
                                  "incomplete; the whole new file is '{}'",
-                                 path.string(), error.message(), temp.string()));
-  fs::remove(temp, error);
+                                 path.string(), std::strerror(error), temp.string()));
+  std::error_code ignored;
+  fs::remove(temp, ignored);
 }
 
 // Puts the finished temporary in the target's place: by rename, or by copy when a rename would change
@@ -140,11 +176,9 @@ void replace_with(const fs::path& temp, const Target& target, const fs::path& pa
   copy_into(temp, target.file, path);
 }
 
-// Writes the file `file` by `write`; `path` names it in errors. A direct target is appended to: /dev/stdout
-// may be a file the shell opened, which must not be cut back to nothing.
-void write_stream_to(const fs::path& file, const fs::path& path, const std::function<void(std::ostream&)>& write,
-                     bool direct = false) {
-  std::ofstream out(file, std::ios::binary | (direct ? std::ios::app : std::ios::trunc));
+// Writes the file `file` by `write`; `path` names it in errors.
+void write_stream_to(const fs::path& file, const fs::path& path, const std::function<void(std::ostream&)>& write) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
   if (!out) throw std::runtime_error(fmt::format("cannot open '{}' for writing: {}", path.string(), std::strerror(errno)));
   write(out);
   out.flush();
@@ -163,7 +197,22 @@ void remove_temporaries(const std::vector<fs::path>& temps, std::size_t kept) {
 
 void write_file_atomically(const fs::path& path, const std::function<void(const fs::path&)>& write) {
   const Target target = target_of(path);
-  if (target.direct) return write(target.file);
+  if (target.direct) {
+    // A writer that makes files (netCDF) may seek, or remove what it cannot finish: it writes a temporary
+    // in the system's temporary folder, which is then streamed into the device or pipe.
+    std::error_code error;
+    const fs::path temp = temporary_for(path, fs::temp_directory_path(error));
+    if (error) cannot_write(path, "there is no temporary folder to build it in");
+    try {
+      write(temp);
+      if (const int failed = copy_contents(temp, target.file, false); failed != 0) cannot_write(path, std::strerror(failed));
+    } catch (...) {
+      fs::remove(temp, error);
+      throw;
+    }
+    fs::remove(temp, error);
+    return;
+  }
   const fs::path temp = temporary_for(target.file, target.temporary_folder);
   try {
     write(temp);
@@ -179,7 +228,7 @@ void write_file_atomically(const fs::path& path, const std::function<void(const 
 }
 
 void write_stream_atomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
-  if (target_of(path).direct) return write_stream_to(path, path, write, true);
+  if (target_of(path).direct) return write_stream_to(path, path, write);  // a device or pipe, as it is
   write_file_atomically(path, [&](const fs::path& file) { write_stream_to(file, path, write); });
 }
 
@@ -198,7 +247,7 @@ void write_streams_atomically(std::span<const StreamToWrite> files) {
     for (; placed < files.size(); ++placed)
       if (!targets[placed].direct) replace_with(temps[placed], targets[placed], files[placed].path);
     for (std::size_t i = 0; i < files.size(); ++i)
-      if (targets[i].direct) write_stream_to(targets[i].file, files[i].path, files[i].write, true);
+      if (targets[i].direct) write_stream_to(targets[i].file, files[i].path, files[i].write);
   } catch (const CopyFailed&) {
     remove_temporaries(temps, placed);  // the one whose copy failed is whole and named in the message
     throw;

@@ -106,17 +106,28 @@ def test_a_closed_or_full_stderr_neither_gets_into_nor_stops_the_output(hexdual_
     assert result.returncode == 0 and hexdual.json("info", tmp_path / "c.exo", "--json")["hexes"] == 1
 
 
-def test_dev_stdout_is_written_in_place_even_when_it_is_a_file(hexdual_bin, hexdual, tmp_path):
-    """-o /dev/stdout, with stdout appended to a file: the file keeps what it had and gets the drawing."""
+def test_dev_stdout_to_a_pipe_is_written_and_to_a_file_is_refused(hexdual_bin, hexdual, tmp_path):
+    """-o /dev/stdout into a pipe gets the drawing; with stdout redirected to a file it is refused, and the
+    file is left as it was (writing it beside the report lines, or replacing it, would both be wrong)."""
     grid = tmp_path / "g.mesh"
     hexdual("generate", "grid", 1, 1, 1, "-o", grid)
-    log = tmp_path / "log.txt"
-    log.write_text("KEEP\n")
     link = tmp_path / "so.dot"
     link.symlink_to("/dev/stdout")
-    result = subprocess.run(f'"{hexdual_bin}" -q sheet-diagram "{grid}" --sheet 0 -o "{link}" >> "{log}"', shell=True,
+    piped = subprocess.run(f'"{hexdual_bin}" -q sheet-diagram "{grid}" --sheet 0 -o "{link}" | cat', shell=True,
+                           capture_output=True, text=True, timeout=60)
+    assert piped.returncode == 0 and piped.stdout.startswith('graph "sheet_0"'), piped.stderr
+    exo_link = tmp_path / "so.exo"  # a writer that makes files (netCDF) into a pipe
+    exo_link.symlink_to("/dev/stdout")
+    exo = subprocess.run(f'"{hexdual_bin}" -q convert "{grid}" "{exo_link}" | od -c | head -1', shell=True,
+                         capture_output=True, text=True, timeout=60)
+    assert exo.returncode == 0 and "C   D   F" in exo.stdout, exo.stdout + exo.stderr
+    assert exo_link.is_symlink()
+    log = tmp_path / "log.txt"
+    log.write_text("KEEP\n")
+    result = subprocess.run(f'"{hexdual_bin}" sheet-diagram "{grid}" --sheet 0 -o "{link}" >> "{log}"', shell=True,
                             capture_output=True, text=True, timeout=60)
-    assert result.returncode == 0, result.stderr
-    text = log.read_text()
-    assert text.startswith("KEEP\n") and 'graph "sheet_0"' in text
-    assert link.is_symlink()
+    assert result.returncode == 2 and "give that file as the output" in result.stderr, result.stderr
+    assert log.read_text() == "KEEP\n" and link.is_symlink()
+    closed = subprocess.run(f'"{hexdual_bin}" -q sheet-diagram "{grid}" --sheet 0 -o "{link}" >&-', shell=True,
+                            capture_output=True, text=True, timeout=60)
+    assert closed.returncode == 2, closed.stderr  # a closed stdout loses the drawing: an error

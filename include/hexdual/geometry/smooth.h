@@ -26,8 +26,9 @@
 // the boundary around them, which leaves a curved surface by about d^2 / (2R); before that judgement the
 // best result's sliding vertices are put back onto the boundary as it was (the nearest point of the
 // original boundary quads around them, or of the original crease edges for a vertex on a crease), one at
-// a time, the whole way or half way, whichever first costs the hexes at the vertex at most 0.02 of their
-// worst scaled Jacobian and no validity; none is put back if the result would then be worse than the input. A hex is invalid here when it is degenerate or its scaled Jacobian is <= 0. No position
+// a time, the whole way or half way, whichever first costs no hex validity and no hex more than 0.02 of
+// the scaled Jacobian it had before any was put back; none is put back if the result would then be worse
+// than the input. A hex is invalid here when it is degenerate or its scaled Jacobian is <= 0. No position
 // written is ever NaN or infinite. Nothing is printed; progress goes to options.progress.
 #pragma once
 
@@ -91,7 +92,7 @@ struct SmoothResult {
   int evaluations = 0;          ///< energy evaluations, both steps, all passes
   /// Sliding vertices put back onto the boundary surface as it was (see below), the whole way or half way;
   /// how far off it the sliding had taken them at most, and how far off some still are where putting them
-  /// back cost quality (in the mesh's units; 0 when nothing slid off).
+  /// back cost quality (in the mesh's units; 0 when nothing slid off, and when the input was kept).
   std::size_t num_projected = 0;
   double max_off_surface = 0.0;
   double max_left_off_surface = 0.0;

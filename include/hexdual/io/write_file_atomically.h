@@ -5,9 +5,10 @@
 // replaced and the link stays. A file that exists keeps its permission bits; one that is read-only to the
 // process is refused, as the shell's `>` would refuse it. The finished file is copied into the target
 // instead of renamed onto it where a rename would change what the target is or is not allowed: another
-// owner's file, a file with other hard links, a sticky or bind-mounted one. A device or pipe (/dev/null,
-// /dev/stdout, a FIFO), and a file in a folder that takes no new file, are written in place, with no
-// temporary.
+// owner's file, a file with other hard links, a sticky or bind-mounted one, and a file in a folder that
+// takes no new file (its temporary goes in the system's temporary folder). A device, pipe or terminal
+// (/dev/null, a FIFO, /dev/stdout on a pipe) is written where it is. A file descriptor's name that leads to
+// a regular file (/dev/stdout redirected to a file) is refused: give the file itself.
 #pragma once
 
 #include <filesystem>
@@ -34,8 +35,8 @@ struct StreamToWrite {
 
 /// Writes a set of files (a mesh and its companions) so that they appear together or not at all: every
 /// file is written under its temporary name first, and only when all are complete are they renamed. A
-/// failed write leaves none of them; only a failed rename, after the data is safely written, can leave the
-/// files renamed before it in place.
+/// failed write leaves none of them; only a failed rename or copy-in (see above), after the data is safely
+/// written, can leave the files put in place before it.
 void write_streams_atomically(std::span<const StreamToWrite> files);
 
 }  // namespace hexdual
