@@ -146,21 +146,41 @@ void warn_about_read_findings(const std::filesystem::path& path, const ReadResul
   if (!skipped.empty()) print_stderr("hexdual: warning: {}: read past: {}\n", path.string(), skipped);
 }
 
+namespace {
+
+// Reads a number from an option's text; on failure, what is wrong with the text.
+std::string read_number(const std::string& text, double& value) {
+  try {
+    value = std::stod(text);
+  } catch (const std::out_of_range&) {
+    return "'" + text + "' is out of range";
+  } catch (const std::exception&) {
+    return "'" + text + "' is not a number";
+  }
+  return {};
+}
+
+}  // namespace
+
 CLI::Validator finite_positive_number() {
   // CLI::PositiveNumber lets nan through and prints its range as 300 digits.
   return CLI::Validator(
       [](std::string& text) {
         double value = 0.0;
-        try {
-          value = std::stod(text);
-        } catch (const std::out_of_range&) {
-          return "'" + text + "' is out of range";
-        } catch (const std::exception&) {
-          return "'" + text + "' is not a number";
-        }
+        if (std::string error = read_number(text, value); !error.empty()) return error;
         return std::isfinite(value) && value > 0.0 ? std::string() : "'" + text + "' must be a finite number above 0";
       },
       "NUMBER > 0");
+}
+
+CLI::Validator factor_at_least_one() {
+  return CLI::Validator(
+      [](std::string& text) {
+        double value = 0.0;
+        if (std::string error = read_number(text, value); !error.empty()) return error;
+        return value >= 1.0 ? std::string() : "'" + text + "' must be a number of at least 1 (inf: no limit)";
+      },
+      "NUMBER >= 1");
 }
 
 std::string shortened(std::string_view text) {

@@ -103,6 +103,8 @@ void warn_about_lost_quad_labels(const TopologyChange& change, const std::string
 [[nodiscard]] WriteOptions keeping_file_numbers(const ReadReport& read, const std::filesystem::path& input);
 /// A validator for an option that takes a finite number above 0 (CLI::PositiveNumber lets nan through).
 [[nodiscard]] CLI::Validator finite_positive_number();
+/// A number >= 1, infinity included (a factor whose infinity means no limit); nan and text are refused.
+[[nodiscard]] CLI::Validator factor_at_least_one();
 /// `text` cut to 200 characters ("..." after): what a message quotes of a user's token or call.
 [[nodiscard]] std::string shortened(std::string_view text);
 /// Warns on stderr, even with --quiet, when hexes of a mesh an edit wrote to `output` are inverted or

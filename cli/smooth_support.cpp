@@ -60,7 +60,7 @@ double max_edge_ratio(const HexMesh& mesh) {
 void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std::string& what, CLI::Option* needs) {
   const std::string suffix = what.empty() ? "" : " (" + what + ")";
   const CLI::Validator finite_and_positive = finite_positive_number();
-  const std::array<CLI::Option*, 4> added{
+  const std::array<CLI::Option*, 5> added{
       command.add_option("--rings", options.rings, "grow the region by this many rings of hexes sharing a vertex" + suffix)
           ->check(CLI::Range(0, 1000000))
           ->capture_default_str(),
@@ -71,6 +71,12 @@ void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std:
                       "weight of the size-and-shape term while the worst scaled Jacobian is raised: higher keeps hexes "
                       "less stretched (lower edge ratio) at some cost to the worst scaled Jacobian" + suffix)
           ->check(finite_and_positive)
+          ->capture_default_str(),
+      command
+          .add_option("--max-stretch", options.max_stretch,
+                      "raising the worst scaled Jacobian may multiply the region's largest edge ratio by this at most; "
+                      "a result that stretches more is redone holding sizes (inf: no limit)" + suffix)
+          ->check(factor_at_least_one())
           ->capture_default_str(),
       command
           .add_option("--passes", options.passes,
@@ -91,11 +97,13 @@ SmoothReport smooth_mesh(HexMesh& mesh, const std::vector<HexHandle>& seeds, boo
   const RegionOptions region_options{.rings = options.rings, .slide_boundary = options.slide_boundary};
   const SmoothingRegion region = all ? whole_mesh_region(mesh, region_options) : make_region(mesh, seeds, region_options);
   report.region_hexes = region.hexes.size();
+  report.max_stretch = options.max_stretch;
   TerminalProgress progress(global, "smoothing");
   SmoothOptions smooth_options;
   smooth_options.progress = progress.callback();
   smooth_options.max_passes = options.passes;
   smooth_options.shape_weight = options.shape_weight;
+  smooth_options.max_stretch = options.max_stretch;
   report.result = smooth_region(mesh, region, smooth_options);
   report.mesh_after = region_quality(mesh, hexes);
   report.max_edge_ratio_after = max_edge_ratio(mesh);
@@ -123,6 +131,9 @@ std::string smooth_report_text(const SmoothReport& report) {
                             ? fmt::format("; some stay up to {:.3g} off it, where putting them back cost quality",
                                           r.max_left_off_surface)
                             : "");
+  if (r.stretch_refused)
+    text += fmt::format("  raising the worst scaled Jacobian took the largest edge ratio past {:g} times the untangled one: redone holding sizes\n",
+                        report.max_stretch);
   if (r.num_stuck_hexes > 0)
     text += fmt::format("  {} cannot become valid with these vertices fixed (a corner whose frame no move "
                         "changes: flat against the fixed or planar boundary)\n",
@@ -145,6 +156,7 @@ nlohmann::json smooth_report_json(const SmoothReport& report) {
           {"max_off_surface", r.max_off_surface},
           {"max_left_off_surface", r.max_left_off_surface},
           {"passes", r.passes},
+          {"stretch_refused", r.stretch_refused},
           {"evaluations", r.evaluations}};
 }
 

@@ -16,9 +16,10 @@ struct SmoothCliOptions {
   bool slide_boundary = false;
   int passes = 1;  ///< SmoothOptions::max_passes
   double shape_weight = SmoothOptions{}.shape_weight;  ///< SmoothOptions::shape_weight
+  double max_stretch = SmoothOptions{}.max_stretch;    ///< SmoothOptions::max_stretch
 };
 
-/// Adds --rings, --slide-boundary, --passes and --shape-weight to a subcommand; `what` says what they apply to
+/// Adds --rings, --slide-boundary, --passes, --shape-weight and --max-stretch to a subcommand; `what` says what they apply to
 /// ("with --smooth"); when `needs` is given (the --smooth flag), each of them is refused without it.
 void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std::string& what = "",
                         CLI::Option* needs = nullptr);
@@ -28,6 +29,7 @@ struct SmoothReport {
   RegionQuality mesh_before, mesh_after;
   double max_edge_ratio_before = 1, max_edge_ratio_after = 1;  ///< over the mesh (the worst stretching)
   std::size_t region_hexes = 0;
+  double max_stretch = 1;  ///< the limit it ran with (SmoothOptions::max_stretch)
   SmoothResult result;
 };
 

@@ -230,8 +230,25 @@ struct Pass {
   UntangleResult untangle;
   double max_min_before = 0.0;
   double max_min_after = 0.0;
+  bool stretch_refused = false;
   int evaluations = 0;
 };
+
+// The regularisation at which the foldover-free energy is a barrier at det J = 0.
+constexpr double barrier_eps = 1e-10;
+
+// What step 2 left: its report, the region's points and their quality.
+struct Step2 {
+  smoothing_detail::MaxMinResult result;
+  std::vector<Vec3> points;
+  RegionQuality quality;
+};
+
+// Step 2 raises quality; it must not buy it with size: its result may not take the worst edge ratio past
+// max_stretch times step 1's.
+bool overstretched(const RegionQuality& raised, const RegionQuality& untangled, double max_stretch) {
+  return raised.max_edge_ratio > max_stretch * std::max(untangled.max_edge_ratio, 1.0);
+}
 
 // Steps 1 and 2 once, from the problem's positions (x = 0); progress goes to report(fraction of the pass).
 Pass smoothing_pass(const HexMesh& mesh, const SmoothingRegion& region, const RegionProblem& problem,
@@ -253,28 +270,44 @@ Pass smoothing_pass(const HexMesh& mesh, const SmoothingRegion& region, const Re
     const std::vector<Vec3> untangled = pass.points;
     const SmoothingRegion part = weak_part(problem, region, untangled, options.weak_margin);
     const RegionProblem sub(mesh, part, [&](VertexHandle v) { return untangled[point_of.at(v.index())]; });
-    Vector y = Vector::Zero(sub.num_variables());
-    smoothing_detail::MaxMinOptions max_min;
-    max_min.max_rounds = options.max_rounds;
-    max_min.max_iterations = options.max_iterations;
-    max_min.max_evaluations = options.max_evaluations;
-    max_min.shape_weight = options.shape_weight;
-    max_min.progress = [&report](double f) { report(0.5 + 0.5 * f); };
-    max_min.eps = pass.untangle.final_eps;
-    max_min.theta = options.untangle.theta;
-    const smoothing_detail::MaxMinResult step = smoothing_detail::maximise_worst(sub, y, max_min);
-    pass.evaluations += step.evaluations;
-    pass.max_min_before = step.min_before;
-    pass.max_min_after = step.min_after;
-    std::vector<Vec3> moved;
-    sub.positions(y, moved);
-    std::vector<Vec3> raised = untangled;
-    for (std::size_t i = 0; i < sub.num_points(); ++i)
-      if (sub.movable(i)) raised[point_of.at(sub.vertex(i).index())] = moved[i];
-    const RegionQuality quality = quality_of(problem, raised);
-    if (all_finite(raised) && !better(pass.quality, quality)) {
-      pass.points = std::move(raised);
-      pass.quality = quality;
+    auto raise_worst = [&](double eps) {
+      Vector y = Vector::Zero(sub.num_variables());
+      smoothing_detail::MaxMinOptions max_min;
+      max_min.max_rounds = options.max_rounds;
+      max_min.max_iterations = options.max_iterations;
+      max_min.max_evaluations = options.max_evaluations;
+      max_min.shape_weight = options.shape_weight;
+      max_min.progress = [&report](double f) { report(0.5 + 0.5 * f); };
+      max_min.eps = eps;
+      max_min.theta = options.untangle.theta;
+      Step2 step{smoothing_detail::maximise_worst(sub, y, max_min), untangled, {}};
+      std::vector<Vec3> moved;
+      sub.positions(y, moved);
+      for (std::size_t i = 0; i < sub.num_points(); ++i)
+        if (sub.movable(i)) step.points[point_of.at(sub.vertex(i).index())] = moved[i];
+      step.quality = quality_of(problem, step.points);
+      pass.evaluations += step.result.evaluations;
+      return step;
+    };
+    Step2 step = raise_worst(pass.untangle.final_eps);
+    // At a large eps the foldover-free term has no barrier at det = 0 and holds no edge back, so step 2 can
+    // buy scaled Jacobian with an edge all but collapsed (the scaled Jacobian does not see size). Such a
+    // result is refused and step 2 runs again with the barrier: eps = 1e-10, where every frame is positive.
+    // If that stretches too, step 1's valid result stands. While hexes are still invalid after step 1,
+    // validity comes first: step 2 may stretch (smooth_region's final judgement still refuses an edge all
+    // but collapsed in a result that stays invalid).
+    const auto refused = [&](const Step2& s) {
+      return pass.untangle.untangled && overstretched(s.quality, pass.quality, options.max_stretch);
+    };
+    if (refused(step) && pass.untangle.final_eps > barrier_eps) {
+      pass.stretch_refused = true;
+      step = raise_worst(barrier_eps);
+    }
+    pass.max_min_before = step.result.min_before;
+    pass.max_min_after = step.result.min_after;
+    if (all_finite(step.points) && !better(pass.quality, step.quality) && !refused(step)) {
+      pass.points = std::move(step.points);
+      pass.quality = step.quality;
     }
   }
   return pass;
@@ -293,6 +326,8 @@ bool worth_another_pass(const RegionQuality& result, const RegionQuality& start,
 }  // namespace
 
 SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const SmoothOptions& options) {
+  if (!(options.max_stretch >= 1.0))
+    throw std::invalid_argument("smooth: max_stretch must be at least 1, not " + std::to_string(options.max_stretch));
   for (HexHandle h : region.hexes)
     if (mesh.topology().is_alive(h))
       for (const Vec3& p : mesh.hex_corners(h))
@@ -336,6 +371,7 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
     result.untangle = pass.untangle;
     result.max_min_before = pass.max_min_before;
     result.max_min_after = pass.max_min_after;
+    result.stretch_refused = pass.stretch_refused;
     if (!all_finite(pass.points)) break;
     // A later pass replaces the best unless it is worse, or stretched past the limit where the best is not.
     const bool first = pass_index == 0;

@@ -132,7 +132,8 @@ def test_script_errors_name_the_file_and_line_and_an_empty_script_is_refused(hex
 def test_smoothing_options_without_smooth_are_refused(hexdual, tmp_path):
     grid = tmp_path / "two.mesh"
     hexdual("generate", "grid", 2, 1, 1, "-o", grid)
-    for option in (["--rings", "1"], ["--passes", "2"], ["--shape-weight", "30"], ["--slide-boundary"]):
+    for option in (["--rings", "1"], ["--passes", "2"], ["--shape-weight", "30"], ["--max-stretch", "2"],
+                   ["--slide-boundary"]):
         result = hexdual("apply", grid, "-o", tmp_path / "o.mesh", "--op", "ap quad:0", *option, check=False)
         assert result.returncode == 2 and "requires --smooth" in result.stderr, option
 

@@ -3,7 +3,7 @@
 // pass, then a last flip from a given side; its new side is smoothed once with one pass and once with the
 // default passes, from the same mesh. Quality is measured here with hex_quality.h's scaled_jacobian over
 // the whole mesh. Repeating must never end worse than one pass, must keep every hex valid where one pass
-// did, and must end strictly better on the documented case (docs/smoothing.md, "Harder histories").
+// did, and must end strictly better on a documented case (docs/smoothing.md, "Harder histories").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -150,8 +150,15 @@ TEST_P(RepeatedSmoothingSlow, EndsAtLeastAsGoodAsOnePass) {
   // A second pass only runs when the first did not reach the target.
   if (q_once.invalid == 0 && q_once.min_scaled_jacobian >= four_passes().target) EXPECT_EQ(many.passes, 1);
   if (c.name == "documented_02_after_21_30_20") {
-    // docs/smoothing.md: one pass 0.193; a second call reached 0.404.
-    EXPECT_GT(q_many.min_scaled_jacobian, q_once.min_scaled_jacobian + 0.1);
+    // docs/smoothing.md: one pass used to end at 0.219 with an edge all but collapsed, and a second pass
+    // reached 0.404; step 2 redone holding sizes (SmoothOptions::max_stretch) reaches the target in one.
+    EXPECT_TRUE(one.stretch_refused);
+    EXPECT_GE(q_once.min_scaled_jacobian, four_passes().target);
+    EXPECT_EQ(many.passes, 1);
+  }
+  if (c.name == "random_21_seed_0") {
+    // docs/smoothing.md: one pass 0.193, a second 0.305.
+    EXPECT_GT(q_many.min_scaled_jacobian, q_once.min_scaled_jacobian + 0.05);
     EXPECT_EQ(q_many.invalid, 0u);
   }
 }

@@ -287,6 +287,26 @@ TEST(SmoothRegion, RefusesNonFinitePositionsAndChangesNothing) {
   EXPECT_EQ(mesh.position(centre), Vec3(1.5, 1.2, 0.9));
 }
 
+// max_stretch is a factor on the worst edge ratio: below 1 (or nan) it would refuse every step 2.
+TEST(SmoothRegion, RefusesAMaxStretchBelowOneAndChangesNothing) {
+  HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 2});
+  VertexHandle centre;
+  for (VertexHandle v : mesh.topology().vertices())
+    if (mesh.position(v) == Vec3(1, 1, 1)) centre = v;
+  mesh.set_position(centre, Vec3(1.5, 1.2, 0.9));
+  const SmoothingRegion region = whole_mesh_region(mesh);
+  for (const double bad : {0.0, 0.999, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    SmoothOptions options;
+    options.max_stretch = bad;
+    EXPECT_THROW(smooth_region(mesh, region, options), std::invalid_argument) << bad;
+    EXPECT_EQ(mesh.position(centre), Vec3(1.5, 1.2, 0.9));
+  }
+  SmoothOptions options;
+  options.max_stretch = 1.0;  // the tightest limit: step 2 may not stretch at all
+  EXPECT_EQ(smooth_region(mesh, region, options).outcome, SmoothOutcome::smoothed);
+  EXPECT_LT((mesh.position(centre) - Vec3(1, 1, 1)).norm(), 1e-3);
+}
+
 TEST(SmoothRegion, ReportsProgressFromZeroToOne) {
   HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3, .jitter = 0.15, .seed = 5});
   std::vector<double> seen;

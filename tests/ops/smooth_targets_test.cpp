@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
+#include <span>
 #include <string>
 #include <random>
 
@@ -153,6 +155,76 @@ TEST(SmoothTargets, FaceShrinkOnAQuadWithAValenceThreeEdgeCannotEndValid) {
   }
   EXPECT_EQ(edges_of_two, 4);
   EXPECT_GE(quality_of(mesh).invalid, 1u);
+}
+
+// The largest longest-over-shortest edge of the given hexes that are valid, from their 12 edges here.
+double worst_edge_ratio(const HexMesh& mesh, std::span<const HexHandle> hexes) {
+  double worst = 1.0;
+  for (HexHandle h : hexes) {
+    if (!mesh.topology().is_alive(h)) continue;
+    const auto corners = mesh.hex_corners(h);
+    const ScaledJacobian sj = scaled_jacobian(corners);
+    if (sj.degenerate || sj.value <= 0.0) continue;
+    double shortest = std::numeric_limits<double>::infinity(), longest = 0.0;
+    for (const auto& [a, b] : reference_hex::edge_corners) {
+      const double length = (corners[a] - corners[b]).norm();
+      shortest = std::min(shortest, length);
+      longest = std::max(longest, length);
+    }
+    worst = std::max(worst, longest / shortest);
+  }
+  return worst;
+}
+
+// Raising the worst scaled Jacobian must not buy it with size (the scaled Jacobian does not see an edge
+// collapsing). Face shrinks, each alone on the Cylinder, at its first 50 interior places (quad order, no
+// boundary vertex, no obstacle): smoothed with the defaults, every region ends valid and its worst edge
+// ratio at most 3 times what the face shrink left (the default SmoothOptions::max_stretch, against step 1's
+// result, which is tighter). Before max_stretch, 26 of these 50 ended past 3 times, one at 5e4. With no
+// limit (infinity) step 2 is never redone, and some place ends past it: the limit is what holds them.
+TEST(SmoothTargets, FaceShrinksOnARealMeshDoNotStretchEdges) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  const HexMesh cylinder = read_mesh(test::shared_data() / "real" / "Cylinder.ovm").mesh;
+  const HexTopology& t = cylinder.topology();
+  std::vector<bool> on_boundary(t.vertex_capacity(), false);
+  for (QuadHandle b : t.boundary_quads())
+    for (VertexHandle v : t.quad_vertices(b)) on_boundary[v.index()] = true;
+  int places = 0, refused = 0, past_the_limit_without_it = 0;
+  for (std::uint32_t i = 0; i < t.quad_capacity() && places < 50; ++i) {
+    const QuadHandle q(i);
+    if (!t.is_alive(q) || t.is_boundary(q)) continue;
+    if (std::ranges::any_of(t.quad_vertices(q), [&](VertexHandle v) { return on_boundary[v.index()]; })) continue;
+    try {
+      check_face_shrink(cylinder, q);
+    } catch (const OperationError&) {
+      continue;
+    }
+    if (face_shrink_obstacle(cylinder, q)) continue;
+    ++places;
+    for (const bool limited : {true, false}) {
+      HexMesh mesh = cylinder;
+      const SmoothingRegion region = region_of_change(mesh, face_shrink(mesh, q));
+      const double placed = worst_edge_ratio(mesh, region.hexes);
+      SmoothOptions options;
+      if (!limited) options.max_stretch = std::numeric_limits<double>::infinity();
+      const SmoothResult result = smooth_region(mesh, region, options);
+      const double smoothed = worst_edge_ratio(mesh, region.hexes);
+      if (limited) {
+        EXPECT_EQ(result.after.num_invalid, 0u) << "quad " << i;
+        EXPECT_LE(smoothed, 3.0 * placed) << "quad " << i;
+        refused += result.stretch_refused;
+      } else {
+        EXPECT_FALSE(result.stretch_refused) << "quad " << i;
+        past_the_limit_without_it += smoothed > 3.0 * placed;
+      }
+    }
+  }
+  EXPECT_EQ(SmoothOptions{}.max_stretch, 3.0);
+  EXPECT_EQ(places, 50);
+  EXPECT_GT(refused, 0);
+  EXPECT_GT(past_the_limit_without_it, 0);
+  std::printf("%d places: step 2 redone holding sizes at %d; with no limit %d end past 3 times\n", places, refused,
+              past_the_limit_without_it);
 }
 
 // 100 face shrinks at random interior places of a real mesh, each smoothed around what it changed, must

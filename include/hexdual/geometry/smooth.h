@@ -10,7 +10,11 @@
 //      and F_f its foldover-free energy (untangle.h, at step 1's last eps), each minimised by L-BFGS from
 //      the previous minimiser, with t raised towards the current minimum m after each round (from
 //      t = m - max(0.1, (1 - m) / 2) to t + 0.7 (m - t)). The barrier alone lets edges collapse (the
-//      scaled Jacobian does not see size); the foldover-free term keeps sizes and shapes.
+//      scaled Jacobian does not see size); the foldover-free term keeps sizes and shapes, but only where
+//      step 1 ended at a small eps: at a large one it has no barrier at det = 0 either. So a result of step
+//      2 that takes the worst edge ratio past max_stretch times step 1's is refused, and step 2 runs again
+//      with the foldover-free term at eps = 1e-10 (a barrier at det = 0; every frame is positive once step 1
+//      untangled); if that also stretches past the limit, step 1's result stands.
 // One pass of the two steps can end early on a hard region: step 1's continuation stops once every frame
 // is positive, possibly at a large eps, and step 2 then starts from a barely valid shape. So after a pass
 // whose result still has an invalid hex or a minimum below options.target, and which improved on where
@@ -58,6 +62,9 @@ struct SmoothOptions {
   int max_evaluations = 150;   ///< energy evaluations of step 2 at most, over all its rounds
   double shape_weight = 3.0;   ///< weight of the foldover-free energy (at step 1's last eps) in step 2
   double weak_margin = 0.3;    ///< step 2 moves the hexes within this of the worst, and their neighbours
+  /// Step 2 may take the region's worst edge ratio (longest over shortest edge of a hex) to at most this
+  /// times what step 1 left (>= 1; see above). On a grid, a face shrink's step 2 takes it from 2.99 to 8.35.
+  double max_stretch = 3.0;
   /// Passes of steps 1 and 2 at most; the budgets above are per pass. 1 (the default) is a single pass:
   /// more passes change the path of long operation sequences, and on one of 100 face shrinks on the
   /// Cylinder (docs/smoothing.md) that left a hex invalid where a single pass had not; 4 is a good value
@@ -84,6 +91,8 @@ struct SmoothResult {
   UntangleResult untangle;   ///< what step 1 did in the last pass
   double max_min_before = 0; ///< step 2 of the last pass: smallest scaled Jacobian of its frames before it
   double max_min_after = 0;  ///< and after it
+  /// Step 2 of the last pass stretched past max_stretch and ran again with the barrier (see above).
+  bool stretch_refused = false;
   int passes = 0;            ///< passes of steps 1 and 2 run (0 when nothing could move)
   std::size_t num_movable = 0;  ///< free plus sliding vertices
   /// Hexes no move of the movable vertices can make valid: a corner frame at det <= 0 whose determinant
@@ -99,7 +108,7 @@ struct SmoothResult {
 };
 
 /// Smooths the region in place as described above. Throws std::invalid_argument when a position of the
-/// region is not finite (nothing is changed then).
+/// region is not finite or max_stretch is below 1 (nothing is changed then).
 SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const SmoothOptions& options = {});
 
 }  // namespace hexdual
