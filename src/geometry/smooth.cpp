@@ -270,14 +270,15 @@ Pass smoothing_pass(const HexMesh& mesh, const SmoothingRegion& region, const Re
     const std::vector<Vec3> untangled = pass.points;
     const SmoothingRegion part = weak_part(problem, region, untangled, options.weak_margin);
     const RegionProblem sub(mesh, part, [&](VertexHandle v) { return untangled[point_of.at(v.index())]; });
-    auto raise_worst = [&](double eps) {
+    // Progress covers the first run only: a rerun would send the bar back.
+    auto raise_worst = [&](double eps, bool with_progress) {
       Vector y = Vector::Zero(sub.num_variables());
       smoothing_detail::MaxMinOptions max_min;
       max_min.max_rounds = options.max_rounds;
       max_min.max_iterations = options.max_iterations;
       max_min.max_evaluations = options.max_evaluations;
       max_min.shape_weight = options.shape_weight;
-      max_min.progress = [&report](double f) { report(0.5 + 0.5 * f); };
+      if (with_progress) max_min.progress = [&report](double f) { report(0.5 + 0.5 * f); };
       max_min.eps = eps;
       max_min.theta = options.untangle.theta;
       Step2 step{smoothing_detail::maximise_worst(sub, y, max_min), untangled, {}};
@@ -289,7 +290,7 @@ Pass smoothing_pass(const HexMesh& mesh, const SmoothingRegion& region, const Re
       pass.evaluations += step.result.evaluations;
       return step;
     };
-    Step2 step = raise_worst(pass.untangle.final_eps);
+    Step2 step = raise_worst(pass.untangle.final_eps, true);
     // At a large eps the foldover-free term has no barrier at det = 0 and holds no edge back, so step 2 can
     // buy scaled Jacobian with an edge all but collapsed (the scaled Jacobian does not see size). Such a
     // result is refused and step 2 runs again with the barrier: eps = 1e-10, where every frame is positive.
@@ -301,7 +302,7 @@ Pass smoothing_pass(const HexMesh& mesh, const SmoothingRegion& region, const Re
     };
     if (refused(step) && pass.untangle.final_eps > barrier_eps) {
       pass.stretch_refused = true;
-      step = raise_worst(barrier_eps);
+      step = raise_worst(barrier_eps, false);
     }
     pass.max_min_before = step.result.min_before;
     pass.max_min_after = step.result.min_after;
