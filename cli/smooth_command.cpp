@@ -1,4 +1,5 @@
-// hexdual smooth IN -o OUT [--region hex:1,hex:2 | --all] [--rings K] [--slide-boundary] [--json]
+// hexdual smooth IN -o OUT [--region hex:1,hex:2 | --all] [--rings K] [--slide-boundary] [--shape-weight W]
+//                [--max-stretch F] [--passes N] [--json]
 #include <fmt/core.h>
 
 #include "cli_support.h"

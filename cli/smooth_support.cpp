@@ -18,6 +18,15 @@ std::vector<HexHandle> every_hex(const HexMesh& mesh) {
   return {mesh.topology().hexes().begin(), mesh.topology().hexes().end()};
 }
 
+const char* stretch_name(StepTwoStretch stretch) {
+  switch (stretch) {
+    case StepTwoStretch::within_limit: return "within_limit";
+    case StepTwoStretch::redone: return "redone";
+    case StepTwoStretch::refused: return "refused";
+  }
+  return "unknown";
+}
+
 const char* outcome_name(SmoothOutcome outcome) {
   switch (outcome) {
     case SmoothOutcome::smoothed: return "smoothed";
@@ -74,8 +83,8 @@ void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std:
           ->capture_default_str(),
       command
           .add_option("--max-stretch", options.max_stretch,
-                      "raising the worst scaled Jacobian may multiply the region's largest edge ratio by this at most; "
-                      "a result that stretches more is redone holding sizes (inf: no limit)" + suffix)
+                      "raising the worst scaled Jacobian may multiply a hex's edge ratio (after untangling) by this at "
+                      "most; a result that stretches more is redone holding sizes (inf: no limit)" + suffix)
           ->check(factor_at_least_one())
           ->capture_default_str(),
       command
@@ -131,9 +140,12 @@ std::string smooth_report_text(const SmoothReport& report) {
                             ? fmt::format("; some stay up to {:.3g} off it, where putting them back cost quality",
                                           r.max_left_off_surface)
                             : "");
-  if (r.stretch_refused)
-    text += fmt::format("  raising the worst scaled Jacobian took the largest edge ratio past {:g} times the untangled one: redone holding sizes\n",
-                        report.max_stretch);
+  if (r.outcome == SmoothOutcome::smoothed && r.stretch != StepTwoStretch::within_limit)
+    text += fmt::format("  raising the worst scaled Jacobian stretched a hex past {:.6g} times its untangled edge ratio: {}\n",
+                        report.max_stretch,
+                        r.stretch == StepTwoStretch::redone ? "redone holding sizes"
+                                                            : "redone holding sizes, which stretched too, so the "
+                                                              "untangled geometry was kept");
   if (r.num_stuck_hexes > 0)
     text += fmt::format("  {} cannot become valid with these vertices fixed (a corner whose frame no move "
                         "changes: flat against the fixed or planar boundary)\n",
@@ -156,7 +168,7 @@ nlohmann::json smooth_report_json(const SmoothReport& report) {
           {"max_off_surface", r.max_off_surface},
           {"max_left_off_surface", r.max_left_off_surface},
           {"passes", r.passes},
-          {"stretch_refused", r.stretch_refused},
+          {"step_two_stretch", stretch_name(r.stretch)},
           {"evaluations", r.evaluations}};
 }
 

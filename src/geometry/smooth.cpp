@@ -230,7 +230,7 @@ struct Pass {
   UntangleResult untangle;
   double max_min_before = 0.0;
   double max_min_after = 0.0;
-  bool stretch_refused = false;
+  StepTwoStretch stretch = StepTwoStretch::within_limit;
   int evaluations = 0;
 };
 
@@ -242,12 +242,26 @@ struct Step2 {
   smoothing_detail::MaxMinResult result;
   std::vector<Vec3> points;
   RegionQuality quality;
+  std::vector<double> edge_ratios;  ///< per hex of the problem
 };
 
-// Step 2 raises quality; it must not buy it with size: its result may not take the worst edge ratio past
-// max_stretch times step 1's.
-bool overstretched(const RegionQuality& raised, const RegionQuality& untangled, double max_stretch) {
-  return raised.max_edge_ratio > max_stretch * std::max(untangled.max_edge_ratio, 1.0);
+// Each hex's edge ratio (longest over shortest edge; infinite when an edge has no length) at `points`.
+std::vector<double> edge_ratios(const RegionProblem& problem, const std::vector<Vec3>& points) {
+  std::vector<double> ratios;
+  ratios.reserve(problem.hexes().size());
+  for (const RegionProblem::Hex& hex : problem.hexes()) {
+    const QualityValue ratio = hex_measure(HexMeasure::edge_ratio, problem.corners(points, hex));
+    ratios.push_back(ratio.degenerate ? std::numeric_limits<double>::infinity() : ratio.value);
+  }
+  return ratios;
+}
+
+// Step 2 raises quality; it must not buy it with size: no hex's edge ratio may grow past max_stretch times
+// what it was after step 1 (per hex, so that a layer of thin hexes elsewhere hides nothing).
+bool overstretched(const std::vector<double>& raised, const std::vector<double>& untangled, double max_stretch) {
+  for (std::size_t i = 0; i < raised.size(); ++i)
+    if (raised[i] > max_stretch * std::max(untangled[i], 1.0)) return true;
+  return false;
 }
 
 // Steps 1 and 2 once, from the problem's positions (x = 0); progress goes to report(fraction of the pass).
@@ -281,29 +295,33 @@ Pass smoothing_pass(const HexMesh& mesh, const SmoothingRegion& region, const Re
       if (with_progress) max_min.progress = [&report](double f) { report(0.5 + 0.5 * f); };
       max_min.eps = eps;
       max_min.theta = options.untangle.theta;
-      Step2 step{smoothing_detail::maximise_worst(sub, y, max_min), untangled, {}};
+      Step2 step{smoothing_detail::maximise_worst(sub, y, max_min), untangled, {}, {}};
       std::vector<Vec3> moved;
       sub.positions(y, moved);
       for (std::size_t i = 0; i < sub.num_points(); ++i)
         if (sub.movable(i)) step.points[point_of.at(sub.vertex(i).index())] = moved[i];
       step.quality = quality_of(problem, step.points);
+      step.edge_ratios = edge_ratios(problem, step.points);
       pass.evaluations += step.result.evaluations;
       return step;
     };
     Step2 step = raise_worst(pass.untangle.final_eps, true);
     // At a large eps the foldover-free term has no barrier at det = 0 and holds no edge back, so step 2 can
     // buy scaled Jacobian with an edge all but collapsed (the scaled Jacobian does not see size). Such a
-    // result is refused and step 2 runs again with the barrier: eps = 1e-10, where every frame is positive.
-    // If that stretches too, step 1's valid result stands. While hexes are still invalid after step 1,
-    // validity comes first: step 2 may stretch (smooth_region's final judgement still refuses an edge all
-    // but collapsed in a result that stays invalid).
+    // result is refused and step 2 runs again with the barrier, eps = 1e-10, which needs every active frame
+    // positive: step 1 untangled (frames no move changes, such as flat hexes against a fixed boundary, do not
+    // count). If that stretches too, step 1's result stands. While step 1 leaves a frame folded, validity
+    // comes first: step 2 may stretch (smooth_region's final judgement still refuses an edge all but
+    // collapsed in a result that stays invalid).
+    const std::vector<double> untangled_ratios = edge_ratios(problem, untangled);
     const auto refused = [&](const Step2& s) {
-      return pass.untangle.untangled && overstretched(s.quality, pass.quality, options.max_stretch);
+      return pass.untangle.untangled && overstretched(s.edge_ratios, untangled_ratios, options.max_stretch);
     };
     if (refused(step) && pass.untangle.final_eps > barrier_eps) {
-      pass.stretch_refused = true;
+      pass.stretch = StepTwoStretch::redone;
       step = raise_worst(barrier_eps, false);
     }
+    if (refused(step)) pass.stretch = StepTwoStretch::refused;
     pass.max_min_before = step.result.min_before;
     pass.max_min_after = step.result.min_after;
     if (all_finite(step.points) && !better(pass.quality, step.quality) && !refused(step)) {
@@ -372,7 +390,6 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
     result.untangle = pass.untangle;
     result.max_min_before = pass.max_min_before;
     result.max_min_after = pass.max_min_after;
-    result.stretch_refused = pass.stretch_refused;
     if (!all_finite(pass.points)) break;
     // A later pass replaces the best unless it is worse, or stretched past the limit where the best is not.
     const bool first = pass_index == 0;
@@ -380,6 +397,7 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
     if (first || (over == best_over ? !better(best_quality, pass.quality) : best_over)) {
       best = std::move(pass.points);
       best_quality = pass.quality;
+      result.stretch = pass.stretch;
     }
     if (!worth_another_pass(best_quality, start_quality, options)) break;
     start_quality = best_quality;

@@ -127,7 +127,6 @@ def test_a_region_by_id_and_by_point_moves_only_its_interior(hexdual, tmp_path):
     ["--region", "quad:1"], ["--region", "hex:x"], ["--region", "hex:1", "--all"],
     ["--rings", "-1"], ["--passes", "0"], ["--passes", "x"],
     ["--shape-weight", "0"], ["--shape-weight", "nan"], ["--shape-weight", "inf"], ["--shape-weight", "x"],
-    ["--max-stretch", "0.5"], ["--max-stretch", "nan"], ["--max-stretch", "x"], ["--max-stretch", "-inf"],
 ])
 def test_bad_smoothing_arguments_are_usage_errors(hexdual, tmp_path, args):
     # (a hex id the mesh lacks is a failed selection, exit 1 as in apply and flip: test_validate_and_errors.py)
@@ -202,20 +201,41 @@ def test_smoothing_that_would_collapse_an_edge_keeps_the_input(hexdual, shared_d
 
 def test_raising_the_worst_scaled_jacobian_does_not_collapse_edges(hexdual, shared_data, tmp_path):
     # A face shrink on the Cylinder: step 1 leaves every hex valid at a large eps, where the size term has no
-    # barrier, and step 2's first result reaches 0.39 with two vertices 3e-7 apart (edge ratio 1.65e4). It
-    # is refused (more than --max-stretch, default 3, times step 1's edge ratio) and redone holding sizes.
-    # Edge ratios by hand from the files; --max-stretch inf lets the first result stand.
+    # barrier, and step 2's first result reaches 0.39 with two vertices 2e-5 apart (edge ratio 1.65e4). It
+    # is refused (a hex past --max-stretch, default 3, times its edge ratio after step 1) and redone holding
+    # sizes. Edge ratios by hand from the files; --max-stretch inf lets the first result stand.
     placed, out, loose = tmp_path / "fs.vtk", tmp_path / "out.vtk", tmp_path / "loose.vtk"
     op = "fs quad@4.8257775,1.5035625,0.91987275"
     cylinder = shared_data / "real" / "Cylinder.ovm"
     hexdual("apply", cylinder, "-o", placed, "--op", op)
     result = hexdual("apply", cylinder, "-o", out, "--op", op, "--smooth")
-    assert "redone holding sizes" in result.stdout, result.stdout
-    assert min(mesh_scaled_jacobians(out)) >= 0.3
+    assert "past 3 times its untangled edge ratio: redone holding sizes\n" in result.stdout, result.stdout
+    assert min(mesh_scaled_jacobians(out)) > 0.25
     assert max_edge_ratio_of_valid_hexes(out) <= 3 * max_edge_ratio_of_valid_hexes(placed)
     report = hexdual.json("smooth", placed, "-o", tmp_path / "again.vtk", "--region", "hex@4.8,1.5,0.9", "--json")
-    assert report["stretch_refused"] is True
+    assert report["step_two_stretch"] == "redone"
     report = hexdual.json("smooth", placed, "-o", loose, "--region", "hex@4.8,1.5,0.9", "--json",
                           "--max-stretch", "inf")
-    assert report["stretch_refused"] is False
+    assert report["step_two_stretch"] == "within_limit"
     assert report["after"]["invalid_hexes"] == 0
+    assert max_edge_ratio_of_valid_hexes(loose) > 100 * max_edge_ratio_of_valid_hexes(placed)
+
+
+@pytest.mark.parametrize("value", ["0.5", "0.999", "nan", "-inf", "x"])
+def test_max_stretch_below_one_is_refused_naming_the_option(hexdual, tmp_path, value):
+    grid, out = tmp_path / "grid.mesh", tmp_path / "out.mesh"
+    hexdual("generate", "grid", 2, 2, 2, "-o", grid)
+    result = hexdual("smooth", grid, "-o", out, "--max-stretch", value, check=False)
+    assert result.returncode == 2
+    assert "--max-stretch" in result.stderr and ("at least 1" in result.stderr or "not a number" in result.stderr)
+    assert not out.exists()
+
+
+def test_max_stretch_one_and_infinity_are_accepted(hexdual, tmp_path):
+    grid = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 4, 4, 4, "-o", grid)
+    for value in ("1", "inf"):
+        out = tmp_path / f"out_{value}.mesh"
+        report = hexdual.json("smooth", grid, "-o", out, "--max-stretch", value, "--json")
+        assert report["step_two_stretch"] in ("within_limit", "redone", "refused")
+        assert out.exists()

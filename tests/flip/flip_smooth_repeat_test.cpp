@@ -152,7 +152,7 @@ TEST_P(RepeatedSmoothingSlow, EndsAtLeastAsGoodAsOnePass) {
   if (c.name == "documented_02_after_21_30_20") {
     // docs/smoothing.md: one pass used to end at 0.219 with an edge all but collapsed, and a second pass
     // reached 0.404; step 2 redone holding sizes (SmoothOptions::max_stretch) reaches the target in one.
-    EXPECT_TRUE(one.stretch_refused);
+    EXPECT_EQ(one.stretch, StepTwoStretch::redone);
     EXPECT_GE(q_once.min_scaled_jacobian, four_passes().target);
     EXPECT_EQ(many.passes, 1);
   }

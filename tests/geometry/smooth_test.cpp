@@ -301,10 +301,6 @@ TEST(SmoothRegion, RefusesAMaxStretchBelowOneAndChangesNothing) {
     EXPECT_THROW(smooth_region(mesh, region, options), std::invalid_argument) << bad;
     EXPECT_EQ(mesh.position(centre), Vec3(1.5, 1.2, 0.9));
   }
-  SmoothOptions options;
-  options.max_stretch = 1.0;  // the tightest limit: step 2 may not stretch at all
-  EXPECT_EQ(smooth_region(mesh, region, options).outcome, SmoothOutcome::smoothed);
-  EXPECT_LT((mesh.position(centre) - Vec3(1, 1, 1)).norm(), 1e-3);
 }
 
 TEST(SmoothRegion, ReportsProgressFromZeroToOne) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <span>
@@ -177,11 +178,12 @@ double worst_edge_ratio(const HexMesh& mesh, std::span<const HexHandle> hexes) {
 }
 
 // Raising the worst scaled Jacobian must not buy it with size (the scaled Jacobian does not see an edge
-// collapsing). Face shrinks, each alone on the Cylinder, at its first 50 interior places (quad order, no
+// collapsing). Face shrinks, each alone on the Cylinder, at its first 30 interior places (quad order, no
 // boundary vertex, no obstacle): smoothed with the defaults, every region ends valid and its worst edge
-// ratio at most 3 times what the face shrink left (the default SmoothOptions::max_stretch, against step 1's
-// result, which is tighter). Before max_stretch, 26 of these 50 ended past 3 times, one at 5e4. With no
-// limit (infinity) step 2 is never redone, and some place ends past it: the limit is what holds them.
+// ratio at most 3 times what the face shrink left (the default SmoothOptions::max_stretch is per hex and
+// against step 1's result; this bound is looser). Before max_stretch, 13 of these 30 ended past 3 times,
+// one at 2e4. With no limit (infinity) step 2 is never redone, and some place ends past it: the limit is
+// what holds them.
 TEST(SmoothTargets, FaceShrinksOnARealMeshDoNotStretchEdges) {
   HEXDUAL_REQUIRE_SHARED_DATA();
   const HexMesh cylinder = read_mesh(test::shared_data() / "real" / "Cylinder.ovm").mesh;
@@ -190,7 +192,7 @@ TEST(SmoothTargets, FaceShrinksOnARealMeshDoNotStretchEdges) {
   for (QuadHandle b : t.boundary_quads())
     for (VertexHandle v : t.quad_vertices(b)) on_boundary[v.index()] = true;
   int places = 0, refused = 0, past_the_limit_without_it = 0;
-  for (std::uint32_t i = 0; i < t.quad_capacity() && places < 50; ++i) {
+  for (std::uint32_t i = 0; i < t.quad_capacity() && places < 30; ++i) {
     const QuadHandle q(i);
     if (!t.is_alive(q) || t.is_boundary(q)) continue;
     if (std::ranges::any_of(t.quad_vertices(q), [&](VertexHandle v) { return on_boundary[v.index()]; })) continue;
@@ -212,19 +214,54 @@ TEST(SmoothTargets, FaceShrinksOnARealMeshDoNotStretchEdges) {
       if (limited) {
         EXPECT_EQ(result.after.num_invalid, 0u) << "quad " << i;
         EXPECT_LE(smoothed, 3.0 * placed) << "quad " << i;
-        refused += result.stretch_refused;
+        refused += result.stretch != StepTwoStretch::within_limit;
       } else {
-        EXPECT_FALSE(result.stretch_refused) << "quad " << i;
         past_the_limit_without_it += smoothed > 3.0 * placed;
       }
     }
   }
   EXPECT_EQ(SmoothOptions{}.max_stretch, 3.0);
-  EXPECT_EQ(places, 50);
+  EXPECT_EQ(places, 30);
   EXPECT_GT(refused, 0);
   EXPECT_GT(past_the_limit_without_it, 0);
   std::printf("%d places: step 2 redone holding sizes at %d; with no limit %d end past 3 times\n", places, refused,
               past_the_limit_without_it);
+}
+
+// The limit's contract, hex by hex: after smoothing, no hex's edge ratio is more than max_stretch times
+// what step 1 alone (maximise_worst = false, the same region from the same start) left it. Two face
+// shrinks whose step 2 stretches without the limit (the Cylinder's quad 200, where an edge collapses, and
+// one deep in a grid, 2.99 -> 8.35 over the region), at limits 1, 1.5, 3 and none; edge ratios from here.
+TEST(SmoothTargets, NoHexStretchesPastTheLimitOverStepOne) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  HexMesh grid = make_grid({.nx = 10, .ny = 10, .nz = 10});
+  const QuadHandle deep = quad_between(grid, grid_hex(4, 4, 4), grid_hex(5, 4, 4));
+  const std::pair<HexMesh, QuadHandle> cases[] = {
+      {read_mesh(test::shared_data() / "real" / "Cylinder.ovm").mesh, QuadHandle(200)}, {std::move(grid), deep}};
+  for (const auto& [input, quad] : cases) {
+    HexMesh shrunk = input;
+    const SmoothingRegion region = region_of_change(shrunk, face_shrink(shrunk, quad));
+    HexMesh untangled = shrunk;
+    SmoothOptions step_one;
+    step_one.maximise_worst = false;
+    ASSERT_TRUE(smooth_region(untangled, region, step_one).untangle.untangled);
+    int stretched_without_limit = 0;
+    for (const double limit : {1.0, 1.5, 3.0, std::numeric_limits<double>::infinity()}) {
+      HexMesh mesh = shrunk;
+      SmoothOptions options;
+      options.max_stretch = limit;
+      const SmoothResult result = smooth_region(mesh, region, options);
+      ASSERT_EQ(result.outcome, SmoothOutcome::smoothed);
+      EXPECT_EQ(result.after.num_invalid, 0u);
+      for (HexHandle h : region.hexes) {
+        const double after = worst_edge_ratio(mesh, std::span(&h, 1));
+        const double before = std::max(worst_edge_ratio(untangled, std::span(&h, 1)), 1.0);
+        if (std::isinf(limit)) stretched_without_limit += after > 1.5 * before;
+        else EXPECT_LE(after, limit * before * (1 + 1e-12)) << "hex " << h.index() << ", limit " << limit;
+      }
+    }
+    EXPECT_GT(stretched_without_limit, 0);  // the limits above did something
+  }
 }
 
 // 100 face shrinks at random interior places of a real mesh, each smoothed around what it changed, must

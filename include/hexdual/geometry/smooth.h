@@ -11,10 +11,12 @@
 //      the previous minimiser, with t raised towards the current minimum m after each round (from
 //      t = m - max(0.1, (1 - m) / 2) to t + 0.7 (m - t)). The barrier alone lets edges collapse (the
 //      scaled Jacobian does not see size); the foldover-free term keeps sizes and shapes, but only where
-//      step 1 ended at a small eps: at a large one it has no barrier at det = 0 either. So a result of step
-//      2 that takes the worst edge ratio past max_stretch times step 1's is refused, and step 2 runs again
-//      with the foldover-free term at eps = 1e-10 (a barrier at det = 0; every frame is positive once step 1
-//      untangled); if that also stretches past the limit, step 1's result stands.
+//      step 1 ended at a small eps: at a large one it has no barrier at det = 0 either. So when step 1
+//      untangled (every frame a move can change is positive), a result of step 2 in which some hex's edge
+//      ratio has grown past max_stretch times its ratio after step 1 is refused, and step 2 runs again
+//      with the foldover-free term at eps = 1e-10 (a barrier at det = 0); if that also stretches past the
+//      limit, step 1's result stands (SmoothResult::stretch). While step 1 leaves a frame folded, step 2
+//      may stretch: validity first.
 // One pass of the two steps can end early on a hard region: step 1's continuation stops once every frame
 // is positive, possibly at a large eps, and step 2 then starts from a barely valid shape. So after a pass
 // whose result still has an invalid hex or a minimum below options.target, and which improved on where
@@ -59,11 +61,11 @@ struct SmoothOptions {
   bool maximise_worst = true;  ///< run step 2
   int max_rounds = 12;         ///< barrier rounds of step 2 at most
   int max_iterations = 80;     ///< L-BFGS iterations per barrier round at most
-  int max_evaluations = 150;   ///< energy evaluations of step 2 at most, over all its rounds
-  double shape_weight = 3.0;   ///< weight of the foldover-free energy (at step 1's last eps) in step 2
+  int max_evaluations = 150;   ///< energy evaluations of step 2 at most, over all its rounds (a rerun has its own)
+  double shape_weight = 3.0;   ///< weight of the foldover-free energy (at step 1's last eps; 1e-10 in a rerun) in step 2
   double weak_margin = 0.3;    ///< step 2 moves the hexes within this of the worst, and their neighbours
-  /// Step 2 may take the region's worst edge ratio (longest over shortest edge of a hex) to at most this
-  /// times what step 1 left (>= 1; see above). On a grid, a face shrink's step 2 takes it from 2.99 to 8.35.
+  /// Step 2 may take each hex's edge ratio (longest over shortest edge) to at most this times what step 1
+  /// left it (>= 1, infinity for no limit; per pass; see above).
   double max_stretch = 3.0;
   /// Passes of steps 1 and 2 at most; the budgets above are per pass. 1 (the default) is a single pass:
   /// more passes change the path of long operation sequences, and on one of 100 face shrinks on the
@@ -75,6 +77,13 @@ struct SmoothOptions {
   /// A pass counts as an improvement when the minimum rises by more than this (or invalid hexes go).
   double min_pass_gain = 1e-3;
   ProgressCallback progress;
+};
+
+/// What the stretch limit (SmoothOptions::max_stretch) did to step 2.
+enum class StepTwoStretch {
+  within_limit,  ///< step 2's result stretched no hex past the limit (or step 1 left a frame folded)
+  redone,        ///< it did; step 2 ran again with the barrier, and that result is within the limit
+  refused,       ///< step 2 stretched past the limit even so: step 1's result stands
 };
 
 enum class SmoothOutcome {
@@ -91,8 +100,8 @@ struct SmoothResult {
   UntangleResult untangle;   ///< what step 1 did in the last pass
   double max_min_before = 0; ///< step 2 of the last pass: smallest scaled Jacobian of its frames before it
   double max_min_after = 0;  ///< and after it
-  /// Step 2 of the last pass stretched past max_stretch and ran again with the barrier (see above).
-  bool stretch_refused = false;
+  /// What the stretch limit did in the pass whose result was kept (see above).
+  StepTwoStretch stretch = StepTwoStretch::within_limit;
   int passes = 0;            ///< passes of steps 1 and 2 run (0 when nothing could move)
   std::size_t num_movable = 0;  ///< free plus sliding vertices
   /// Hexes no move of the movable vertices can make valid: a corner frame at det <= 0 whose determinant
