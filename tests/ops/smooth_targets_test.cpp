@@ -182,8 +182,8 @@ double worst_edge_ratio(const HexMesh& mesh, std::span<const HexHandle> hexes) {
 // boundary vertex, no obstacle): smoothed with the defaults, every region ends valid and its worst edge
 // ratio at most 3 times what the face shrink left (the default SmoothOptions::max_stretch is per hex and
 // against step 1's result; this bound is looser). Before max_stretch, 13 of these 30 ended past 3 times,
-// one at 2e4. With no limit (infinity) step 2 is never redone, and some place ends past it: the limit is
-// what holds them.
+// one at 2e4 (4 of the first 10, which is all a sanitizer build takes: it runs some 100 times slower). With
+// no limit (infinity) step 2 is never redone, and some place ends past it: the limit is what holds them.
 TEST(SmoothTargets, FaceShrinksOnARealMeshDoNotStretchEdges) {
   HEXDUAL_REQUIRE_SHARED_DATA();
   const HexMesh cylinder = read_mesh(test::shared_data() / "real" / "Cylinder.ovm").mesh;
@@ -191,8 +191,13 @@ TEST(SmoothTargets, FaceShrinksOnARealMeshDoNotStretchEdges) {
   std::vector<bool> on_boundary(t.vertex_capacity(), false);
   for (QuadHandle b : t.boundary_quads())
     for (VertexHandle v : t.quad_vertices(b)) on_boundary[v.index()] = true;
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr int wanted = 10;
+#else
+  constexpr int wanted = 30;
+#endif
   int places = 0, refused = 0, past_the_limit_without_it = 0;
-  for (std::uint32_t i = 0; i < t.quad_capacity() && places < 30; ++i) {
+  for (std::uint32_t i = 0; i < t.quad_capacity() && places < wanted; ++i) {
     const QuadHandle q(i);
     if (!t.is_alive(q) || t.is_boundary(q)) continue;
     if (std::ranges::any_of(t.quad_vertices(q), [&](VertexHandle v) { return on_boundary[v.index()]; })) continue;
@@ -221,7 +226,7 @@ TEST(SmoothTargets, FaceShrinksOnARealMeshDoNotStretchEdges) {
     }
   }
   EXPECT_EQ(SmoothOptions{}.max_stretch, 3.0);
-  EXPECT_EQ(places, 30);
+  EXPECT_EQ(places, wanted);
   EXPECT_GT(refused, 0);
   EXPECT_GT(past_the_limit_without_it, 0);
   std::printf("%d places: step 2 redone holding sizes at %d; with no limit %d end past 3 times\n", places, refused,
