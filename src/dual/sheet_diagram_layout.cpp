@@ -90,13 +90,18 @@ class TutteSystem {
     solver_.compute(laplacian);
   }
 
-  /// Every vertex's position: the fixed ones as given (each must have one), the free ones solved.
-  [[nodiscard]] std::vector<Vec2> solve(std::span<const std::optional<Vec2>> fixed) const {
+  /// Every vertex's position: the fixed ones as given (each must have one), the free ones solved. `extra`
+  /// (by vertex, or empty) is added to each free vertex's equation: deg x_v - sum x_neighbour = extra_v.
+  [[nodiscard]] std::vector<Vec2> solve(std::span<const std::optional<Vec2>> fixed,
+                                        std::span<const Vec2> extra = {}) const {
     std::vector<Vec2> positions(unknown_.size(), Vec2::Zero());
     for (std::size_t v = 0; v < unknown_.size(); ++v)
       if (unknown_[v] < 0) positions[v] = *fixed[v];
     if (num_free_ == 0 || solver_.info() != Eigen::Success) return positions;
     Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(num_free_, 2);
+    if (!extra.empty())
+      for (std::size_t v = 0; v < unknown_.size(); ++v)
+        if (unknown_[v] >= 0) rhs.row(unknown_[v]) += extra[v].transpose();
     for (const auto& [row, towards] : couplings_) rhs.row(row) += fixed[static_cast<std::size_t>(towards)]->transpose();
     const Eigen::MatrixX2d solution = solver_.solve(rhs);
     for (std::size_t v = 0; v < unknown_.size(); ++v)
@@ -228,11 +233,183 @@ std::size_t folded_faces(const SheetDiagram& diagram, const std::vector<int>& si
   return std::min(positive, negative);
 }
 
+// The sides of the 2-cells by graph edge (the diagram's edges, then its boundary segments): each face at
+// the edge, with +1 when the face, oriented by `signs`, runs it from a to b, -1 when from b to a.
+std::vector<std::vector<std::pair<int, int>>> faces_at_graph_edges(const SheetDiagram& diagram,
+                                                                   const std::vector<int>& signs) {
+  const std::size_t num_edges = diagram.edges.size();
+  std::vector<std::vector<std::pair<int, int>>> at(num_edges + diagram.boundary.size());
+  for (std::size_t f = 0; f < diagram.faces.size(); ++f) {
+    const DiagramFace& face = diagram.faces[f];
+    for (std::size_t i = 0; i < face.edges.size(); ++i) {
+      const auto e = static_cast<std::size_t>(face.edges[i]);
+      if (e >= num_edges || diagram.edges[e].a == diagram.edges[e].b) continue;
+      at[e].emplace_back(static_cast<int>(f), (face.vertices[i] == diagram.edges[e].a ? 1 : -1) * signs[f]);
+    }
+    if (face.boundary_segment >= 0 && !face.vertices.empty()) {  // closes the cycle, last vertex to first
+      const auto segment = static_cast<std::size_t>(face.boundary_segment);
+      const int from = face.vertices.back();
+      at[num_edges + segment].emplace_back(static_cast<int>(f), (from == diagram.boundary[segment].a ? 1 : -1) * signs[f]);
+    }
+  }
+  return at;
+}
+
+// A cut of the annulus from its inner loop to its outer one, as the turns the angle jumps by along each
+// graph edge from a to b (0 off the cut): a shortest path of 2-cells from one with a side on the inner loop
+// to one with a side on the outer, crossing each side on its way. Every cell then sums to 0 around its
+// sides (one crossing in, one out) and each loop to one turn. Empty when there is no such path.
+std::vector<int> annulus_cut(const SheetDiagram& diagram, const std::vector<std::vector<std::pair<int, int>>>& at,
+                             const std::vector<int>& loop_of) {
+  const std::size_t num_edges = diagram.edges.size();
+  const auto loop_of_segment = [&](int segment) {
+    const BoundarySegment& s = diagram.boundary[static_cast<std::size_t>(segment)];
+    return loop_of[s.a] == loop_of[s.b] ? loop_of[s.a] : 0;
+  };
+  std::vector<int> through(diagram.faces.size(), -2);  // the graph edge a cell was reached across, -1 a start
+  std::vector<int> queue;
+  for (std::size_t f = 0; f < diagram.faces.size(); ++f)
+    if (diagram.faces[f].boundary_segment >= 0 && loop_of_segment(diagram.faces[f].boundary_segment) == 2) {
+      through[f] = -1;
+      queue.push_back(static_cast<int>(f));
+    }
+  int end = -1;
+  for (std::size_t head = 0; head < queue.size() && end < 0; ++head) {
+    const DiagramFace& face = diagram.faces[static_cast<std::size_t>(queue[head])];
+    if (face.boundary_segment >= 0 && loop_of_segment(face.boundary_segment) == 1) {
+      end = queue[head];
+      break;
+    }
+    for (int e : face.edges) {
+      if (e < 0 || static_cast<std::size_t>(e) >= num_edges || at[static_cast<std::size_t>(e)].size() != 2) continue;
+      for (const auto& [g, direction] : at[static_cast<std::size_t>(e)])
+        if (through[static_cast<std::size_t>(g)] == -2) {
+          through[static_cast<std::size_t>(g)] = e;
+          queue.push_back(g);
+        }
+    }
+  }
+  if (end < 0) return {};
+  std::vector<int> jump(at.size(), 0);
+  const auto direction_of = [&](std::size_t e, int f) {
+    for (const auto& [g, direction] : at[e])
+      if (g == f) return direction;
+    return 0;
+  };
+  // Leaving a cell across a side it runs from a to b crosses that side from its left: +1 turn from a to b.
+  const auto leave = [&](int f, std::size_t e) { jump[e] = direction_of(e, f); };
+  leave(end, num_edges + static_cast<std::size_t>(diagram.faces[static_cast<std::size_t>(end)].boundary_segment));
+  int f = end;
+  while (through[static_cast<std::size_t>(f)] >= 0) {
+    const auto e = static_cast<std::size_t>(through[static_cast<std::size_t>(f)]);
+    const int previous = at[e][0].first == f ? at[e][1].first : at[e][0].first;
+    leave(previous, e);
+    f = previous;
+  }
+  const auto start = num_edges + static_cast<std::size_t>(diagram.faces[static_cast<std::size_t>(f)].boundary_segment);
+  jump[start] = -direction_of(start, f);  // entering the first cell from the hole
+  return jump;
+}
+
+// The angles (in turns) of a loop crossed by the cut at one of its segments: evenly spaced in the loop's
+// order, from 0 at the segment's far end, in the direction that makes the loop one turn with the jump.
+bool angles_of_loop(const std::vector<int>& loop, const SheetDiagram& diagram, const std::vector<int>& jump,
+                    std::vector<double>& angle) {
+  const std::size_t num_edges = diagram.edges.size(), n = loop.size();
+  if (n < 3) return false;
+  for (std::size_t s = 0; s < diagram.boundary.size(); ++s) {
+    const int turns = jump[num_edges + s];
+    if (turns == 0) continue;
+    const int x = diagram.boundary[s].a, y = diagram.boundary[s].b;  // the angle jumps by `turns` from x to y
+    const auto k = static_cast<std::size_t>(std::find(loop.begin(), loop.end(), y) - loop.begin());
+    if (k == n || std::find(loop.begin(), loop.end(), x) == loop.end()) continue;  // the other loop's
+    const bool forward = loop[(k + n - 1) % n] == x;
+    if (!forward && loop[(k + 1) % n] != x) return false;
+    for (std::size_t i = 0; i < n; ++i)
+      angle[static_cast<std::size_t>(loop[forward ? (k + i) % n : (k + n - i) % n])] =
+          static_cast<double>(turns) * static_cast<double>(i) / static_cast<double>(n);
+    return true;
+  }
+  return false;
+}
+
+// A periodic Tutte embedding of the annulus (Gortler, Gotsman and Thurston, "Discrete one-forms on meshes
+// and applications to 3D mesh parameterization", CAGD 23(2), 2006): each vertex between the loops at the
+// mean of its neighbours in angle, on the annulus cut open, the angle jumping by one turn across the cut;
+// the loops evenly spaced in their own order. In the flat cylinder (angle, depth) that is an embedding for
+// a 3-connected diagram, whatever the annulus's width; the plane is that cylinder rolled up, with radius
+// 1 - (1 - inner_radius) sqrt(depth). The square root: along the outer loop, flaps of the sheet have
+// depths below 1e-3 (the rockerarm's), and a linear radius puts their cells in a band thinner than the
+// bulge of the circle under their straight sides, which folds them. Turning the inner loop by c adds c times depth to every angle (depth is
+// the harmonic function that is 1 on it): the turn taken is the one with the fewest folded cells, then the
+// least Dirichlet energy of the angle. Returns no positions when the annulus has no cut (never for a
+// connected one) or a loop is not a simple cycle of 3 or more.
+struct AnnulusDrawing {
+  std::vector<Vec2> positions;
+  std::size_t folds = 0;
+};
+std::optional<AnnulusDrawing> periodic_annulus(const SheetDiagram& diagram, std::span<const GraphEdge> graph,
+                                               const TutteSystem& system, const std::vector<std::optional<Vec2>>& pinned,
+                                               const std::vector<double>& depth, const std::vector<int>& signs) {
+  const std::size_t n = diagram.vertices.size();
+  std::vector<int> loop_of(n, 0);  // 1 outer, 2 inner
+  for (int v : diagram.outer_cycle) loop_of[static_cast<std::size_t>(v)] = 1;
+  for (int v : diagram.inner_cycle) loop_of[static_cast<std::size_t>(v)] = 2;
+  const std::vector<int> jump = annulus_cut(diagram, faces_at_graph_edges(diagram, signs), loop_of);
+  if (jump.empty()) return std::nullopt;
+  std::vector<double> angle(n, 0.0);
+  if (!angles_of_loop(diagram.outer_cycle, diagram, jump, angle) ||
+      !angles_of_loop(diagram.inner_cycle, diagram, jump, angle))
+    return std::nullopt;
+  std::vector<std::optional<Vec2>> fixed(n);
+  std::vector<Vec2> extra(n, Vec2::Zero());  // the cut's jumps at each vertex, in its equation
+  for (std::size_t v = 0; v < n; ++v)
+    if (pinned[v]) fixed[v] = Vec2(angle[v], 0);
+  for (std::size_t e = 0; e < graph.size(); ++e) {
+    extra[static_cast<std::size_t>(graph[e].a)].x() += jump[e];
+    extra[static_cast<std::size_t>(graph[e].b)].x() -= jump[e];
+  }
+  const std::vector<Vec2> solved = system.solve(fixed, extra);
+  // Lifted angle differences along the edges: a + c b for a turn c of the inner loop.
+  std::vector<std::pair<double, double>> along(graph.size());
+  double ab = 0, bb = 0;
+  for (std::size_t e = 0; e < graph.size(); ++e) {
+    const auto a = static_cast<std::size_t>(graph[e].a), b = static_cast<std::size_t>(graph[e].b);
+    along[e] = {solved[b].x() - solved[a].x() + jump[e], depth[b] - depth[a]};
+    ab += along[e].first * along[e].second;
+    bb += along[e].second * along[e].second;
+  }
+  const double least_energy_turn = bb > 0 ? -ab / bb : 0.0;
+  const double inner_radius = diagram.inner_radius;
+  std::optional<AnnulusDrawing> best;
+  double best_energy = std::numeric_limits<double>::infinity();
+  constexpr int turns_tried = 48;
+  for (int k = 0; k < turns_tried; ++k) {
+    const double turn = least_energy_turn + static_cast<double>(k) / turns_tried;
+    AnnulusDrawing drawing;
+    drawing.positions.resize(n);
+    for (std::size_t v = 0; v < n; ++v) {
+      const double theta = std::numbers::pi / 2 + 2 * std::numbers::pi * (solved[v].x() + turn * depth[v]);
+      const double radius = 1 - (1 - inner_radius) * std::sqrt(std::clamp(depth[v], 0.0, 1.0));
+      drawing.positions[v] = radius * Vec2(std::cos(theta), std::sin(theta));
+    }
+    drawing.folds = folded_faces(diagram, signs, drawing.positions);
+    double energy = 0;
+    for (const auto& [a, b] : along) energy += (a + turn * b) * (a + turn * b);
+    if (!best || drawing.folds < best->folds || (drawing.folds == best->folds && energy < best_energy)) {
+      best_energy = energy;
+      best = std::move(drawing);
+    }
+  }
+  return best;
+}
+
 // An annulus: the outer loop on the unit circle, the inner on a smaller one. Tutte's embedding alone folds
 // a narrow annulus: its ring edges pull the rings inward, past the inner circle. So only the angles come
 // from Tutte; the radius comes from the harmonic function that is 0 on the outer loop and 1 on the inner
 // (on a grid-like annulus, its rings evenly spaced). The inner loop is turned and directed so that the
-// fewest cells fold, then so that the drawing is least stretched (Tutte energy).
+// fewest cells fold, then so that the drawing is least stretched (Tutte energy). If cells still fold,
+// the periodic embedding below is drawn too, and kept if fewer of its cells fold.
 void lay_out_annulus(SheetDiagram& diagram, std::span<const GraphEdge> graph) {
   const int n = static_cast<int>(diagram.vertices.size());
   std::vector<int> first = distinct_in_order(diagram.boundary_loops[0]);
@@ -251,7 +428,7 @@ void lay_out_annulus(SheetDiagram& diagram, std::span<const GraphEdge> graph) {
   const TutteSystem system(n, graph, fixed_mask(pinned));
   std::vector<double> depth(static_cast<std::size_t>(n));  // 0 on the outer loop, 1 on the inner
   const std::vector<Vec2> harmonic = system.solve(pinned);
-  for (int v = 0; v < n; ++v) depth[static_cast<std::size_t>(v)] = std::clamp(harmonic[static_cast<std::size_t>(v)].x(), 0.0, 1.0);
+  for (int v = 0; v < n; ++v) depth[static_cast<std::size_t>(v)] = harmonic[static_cast<std::size_t>(v)].x();
   std::vector<std::optional<Vec2>> candidate = pinned;
   for (std::size_t i = 0; i < first.size(); ++i) candidate[static_cast<std::size_t>(first[i])] = outer[i];
   const std::vector<int> signs = coherent_face_signs(diagram);
@@ -269,7 +446,7 @@ void lay_out_annulus(SheetDiagram& diagram, std::span<const GraphEdge> graph) {
       for (int v = 0; v < n; ++v) {
         Vec2& p = positions[static_cast<std::size_t>(v)];
         if (!fixed[static_cast<std::size_t>(v)] && p.norm() > 0) {
-          const double radius = 1 - (1 - diagram.inner_radius) * depth[static_cast<std::size_t>(v)];
+          const double radius = 1 - (1 - diagram.inner_radius) * std::clamp(depth[static_cast<std::size_t>(v)], 0.0, 1.0);
           p *= radius / p.norm();
         }
       }
@@ -281,6 +458,13 @@ void lay_out_annulus(SheetDiagram& diagram, std::span<const GraphEdge> graph) {
         diagram.positions = std::move(positions);
       }
     }
+  if (best_folds > 0) {
+    std::optional<AnnulusDrawing> periodic = periodic_annulus(diagram, graph, system, pinned, depth, signs);
+    if (periodic && periodic->folds < best_folds) {
+      best_folds = periodic->folds;
+      diagram.positions = std::move(periodic->positions);
+    }
+  }
   diagram.layout_may_overlap = best_folds > 0 || has_coincident_points(diagram.positions);
 }
 

@@ -19,6 +19,8 @@
 #include "hexdual/dual/sheet_diagram_svg.h"
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/generate/grid.h"
+#include "hexdual/io/mesh_io.h"
+#include "test_support.h"
 
 namespace hexdual {
 namespace {
@@ -92,6 +94,24 @@ void expect_inner_ring(const SheetDiagram& d, const std::vector<bool>& on_circle
     points.emplace(std::llround(d.positions[v].x() * 1e6), std::llround(d.positions[v].y() * 1e6));
   }
   EXPECT_EQ(points.size(), d.vertices.size() - d.outer_cycle.size());
+}
+
+// How many pairs of the diagram's segments (edges and boundary segments) with no end in common cross.
+int crossings(const SheetDiagram& d) {
+  const std::vector<GraphEdge> segments = graph_of(d);
+  const auto cross = [](const Vec2& p, const Vec2& q, const Vec2& r) {
+    return (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();
+  };
+  int count = 0;
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    for (std::size_t j = i + 1; j < segments.size(); ++j) {
+      const GraphEdge a = segments[i], b = segments[j];
+      if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
+      const Vec2 &p = d.positions[a.a], &q = d.positions[a.b];
+      const Vec2 &r = d.positions[b.a], &t = d.positions[b.b];
+      if (cross(p, q, r) * cross(p, q, t) < 0 && cross(r, t, p) * cross(r, t, q) < 0) ++count;
+    }
+  return count;
 }
 
 // An annulus: the outer loop on the unit circle, the inner on the inner circle, the rest between them.
@@ -280,25 +300,34 @@ TEST(SheetDiagram, RingSheetIsAnAnnulusWithTheLongerLoopOutside) {
   EXPECT_GT(annulus->inner_radius, 0.0);
   EXPECT_LT(annulus->inner_radius, 1.0);
   EXPECT_FALSE(annulus->layout_may_overlap);
-  // Checked directly: no two of its segments (edges and boundary segments) cross.
-  const std::vector<GraphEdge> segments = graph_of(*annulus);
-  const auto cross = [](const Vec2& p, const Vec2& q, const Vec2& r) {
-    return (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();
-  };
-  int crossings = 0;
-  for (std::size_t i = 0; i < segments.size(); ++i)
-    for (std::size_t j = i + 1; j < segments.size(); ++j) {
-      const GraphEdge a = segments[i], b = segments[j];
-      if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
-      const Vec2 &p = annulus->positions[a.a], &q = annulus->positions[a.b];
-      const Vec2 &r = annulus->positions[b.a], &t = annulus->positions[b.b];
-      if (cross(p, q, r) * cross(p, q, t) < 0 && cross(r, t, p) * cross(r, t, q) < 0) ++crossings;
-    }
-  EXPECT_EQ(crossings, 0);
+  EXPECT_EQ(crossings(*annulus), 0);  // checked directly
   EXPECT_NE(sheet_diagram_svg(*annulus).find("<title>sheet " + std::to_string(annulus->sheet.index()) +
                                              ": annulus (euler 0, 2 boundary loops, orientable)</title>"),
             std::string::npos);
   expect_tutte(*annulus);
+}
+
+// The rockerarm's 14 annulus sheets (up to 1400 vertices) have long flaps along their outer loop, where
+// the harmonic depth is below 1e-3: the angles of Tutte's embedding folded 10 of them (2 to 15 cells
+// each). The periodic embedding on the annulus cut open (sheet_diagram.h) draws all 14 without a folded
+// cell; checked here directly: no two segments cross, every vertex between the two circles.
+TEST(SheetDiagram, EveryAnnulusOfTheRockerarmIsDrawnWithoutCrossings) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  const Diagrams d = diagrams_of(read_mesh(test::shared_data() / "real" / "rockerarm.mesh").mesh);
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr int checked = 2;  // the pairwise crossing test is some 100 times slower there
+#else
+  constexpr int checked = 14;
+#endif
+  int annuli = 0;
+  for (const SheetDiagram& diagram : d.diagrams) {
+    if (diagram.layout != DiagramLayoutKind::annulus) continue;
+    ++annuli;
+    EXPECT_FALSE(diagram.layout_may_overlap) << "sheet " << diagram.sheet.index();
+    expect_annulus_layout(diagram);
+    if (annuli <= checked) EXPECT_EQ(crossings(diagram), 0) << "sheet " << diagram.sheet.index();
+  }
+  EXPECT_EQ(annuli, 14);
 }
 
 // A ring of 5 hexes glued after a quarter turn: one sheet crosses every hex twice, a Moebius band.
