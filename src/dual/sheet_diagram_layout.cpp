@@ -246,7 +246,8 @@ std::vector<std::vector<std::pair<int, int>>> faces_at_graph_edges(const SheetDi
       if (e >= num_edges || diagram.edges[e].a == diagram.edges[e].b) continue;
       at[e].emplace_back(static_cast<int>(f), (face.vertices[i] == diagram.edges[e].a ? 1 : -1) * signs[f]);
     }
-    if (face.boundary_segment >= 0 && !face.vertices.empty()) {  // closes the cycle, last vertex to first
+    if (face.boundary_segment >= 0 && static_cast<std::size_t>(face.boundary_segment) < diagram.boundary.size() &&
+        !face.vertices.empty()) {  // closes the cycle, last vertex to first
       const auto segment = static_cast<std::size_t>(face.boundary_segment);
       const int from = face.vertices.back();
       at[num_edges + segment].emplace_back(static_cast<int>(f), (from == diagram.boundary[segment].a ? 1 : -1) * signs[f]);
@@ -263,6 +264,7 @@ std::vector<int> annulus_cut(const SheetDiagram& diagram, const std::vector<std:
                              const std::vector<int>& loop_of) {
   const std::size_t num_edges = diagram.edges.size();
   const auto loop_of_segment = [&](int segment) {
+    if (segment < 0 || static_cast<std::size_t>(segment) >= diagram.boundary.size()) return 0;
     const BoundarySegment& s = diagram.boundary[static_cast<std::size_t>(segment)];
     return loop_of[s.a] == loop_of[s.b] ? loop_of[s.a] : 0;
   };
@@ -340,10 +342,11 @@ bool angles_of_loop(const std::vector<int>& loop, const SheetDiagram& diagram, c
 // a 3-connected diagram, whatever the annulus's width; the plane is that cylinder rolled up, with radius
 // 1 - (1 - inner_radius) sqrt(depth). The square root: along the outer loop, flaps of the sheet have
 // depths below 1e-3 (the rockerarm's), and a linear radius puts their cells in a band thinner than the
-// bulge of the circle under their straight sides, which folds them. Turning the inner loop by c adds c times depth to every angle (depth is
-// the harmonic function that is 1 on it): the turn taken is the one with the fewest folded cells, then the
-// least Dirichlet energy of the angle. Returns no positions when the annulus has no cut (never for a
-// connected one) or a loop is not a simple cycle of 3 or more.
+// bulge of the circle under their straight sides, which folds them (on the rockerarm the square root alone
+// unfolds 6 of the 10 annuli that folded, these angles alone none, both together all 10). Turning the inner
+// loop by c adds c times depth to every angle (depth is the harmonic function that is 1 on it): the turn
+// taken is the one of least Dirichlet energy of the angle. Returns no positions when the annulus has no cut
+// (never for a connected one) or a loop is not a simple cycle of 3 or more.
 struct AnnulusDrawing {
   std::vector<Vec2> positions;
   std::size_t folds = 0;
@@ -379,29 +382,21 @@ std::optional<AnnulusDrawing> periodic_annulus(const SheetDiagram& diagram, std:
     ab += along[e].first * along[e].second;
     bb += along[e].second * along[e].second;
   }
-  const double least_energy_turn = bb > 0 ? -ab / bb : 0.0;
+  // Every turn is an embedding in the flat cylinder (a shear of it), but the more sheared, the longer the
+  // angles the straight sides span in the plane, and they cross there without folding a cell: only the
+  // least sheared turn is taken.
+  const double turn = bb > 0 ? -ab / bb : 0.0;
   const double inner_radius = diagram.inner_radius;
-  std::optional<AnnulusDrawing> best;
-  double best_energy = std::numeric_limits<double>::infinity();
-  constexpr int turns_tried = 48;
-  for (int k = 0; k < turns_tried; ++k) {
-    const double turn = least_energy_turn + static_cast<double>(k) / turns_tried;
-    AnnulusDrawing drawing;
-    drawing.positions.resize(n);
-    for (std::size_t v = 0; v < n; ++v) {
-      const double theta = std::numbers::pi / 2 + 2 * std::numbers::pi * (solved[v].x() + turn * depth[v]);
-      const double radius = 1 - (1 - inner_radius) * std::sqrt(std::clamp(depth[v], 0.0, 1.0));
-      drawing.positions[v] = radius * Vec2(std::cos(theta), std::sin(theta));
-    }
-    drawing.folds = folded_faces(diagram, signs, drawing.positions);
-    double energy = 0;
-    for (const auto& [a, b] : along) energy += (a + turn * b) * (a + turn * b);
-    if (!best || drawing.folds < best->folds || (drawing.folds == best->folds && energy < best_energy)) {
-      best_energy = energy;
-      best = std::move(drawing);
-    }
+  AnnulusDrawing drawing;
+  drawing.positions.assign(n, Vec2::Zero());
+  for (std::size_t v = 0; v < n; ++v) {
+    if (pinned[v] && loop_of[v] == 0) continue;  // a piece no loop reaches: at the centre, as elsewhere
+    const double theta = std::numbers::pi / 2 + 2 * std::numbers::pi * (solved[v].x() + turn * depth[v]);
+    const double radius = 1 - (1 - inner_radius) * std::sqrt(std::clamp(depth[v], 0.0, 1.0));
+    drawing.positions[v] = radius * Vec2(std::cos(theta), std::sin(theta));
   }
-  return best;
+  drawing.folds = folded_faces(diagram, signs, drawing.positions);
+  return drawing;
 }
 
 // An annulus: the outer loop on the unit circle, the inner on a smaller one. Tutte's embedding alone folds

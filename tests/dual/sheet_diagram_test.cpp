@@ -309,8 +309,9 @@ TEST(SheetDiagram, RingSheetIsAnAnnulusWithTheLongerLoopOutside) {
 
 // The rockerarm's 14 annulus sheets (up to 1400 vertices) have long flaps along their outer loop, where
 // the harmonic depth is below 1e-3: the angles of Tutte's embedding folded 10 of them (2 to 15 cells
-// each). The periodic embedding on the annulus cut open (sheet_diagram.h) draws all 14 without a folded
-// cell; checked here directly: no two segments cross, every vertex between the two circles.
+// each, 101 to 1912 crossing pairs of edges). The periodic embedding on the annulus cut open
+// (sheet_diagram.h) draws those 10 without a folded cell; checked here directly for all 14: no two
+// segments cross, every vertex between the two circles.
 TEST(SheetDiagram, EveryAnnulusOfTheRockerarmIsDrawnWithoutCrossings) {
   HEXDUAL_REQUIRE_SHARED_DATA();
   const Diagrams d = diagrams_of(read_mesh(test::shared_data() / "real" / "rockerarm.mesh").mesh);
@@ -328,6 +329,47 @@ TEST(SheetDiagram, EveryAnnulusOfTheRockerarmIsDrawnWithoutCrossings) {
     if (annuli <= checked) EXPECT_EQ(crossings(diagram), 0) << "sheet " << diagram.sheet.index();
   }
   EXPECT_EQ(annuli, 14);
+}
+
+// The same drawing must not depend on the directions the diagram happens to list its cells, edges and
+// loops in: the rockerarm's sheet 6 (one of the 4 annuli only the periodic angles unfold), re-laid out with
+// every cell's cycle reversed, every edge's and segment's ends swapped, and the loops reversed and swapped.
+TEST(SheetDiagram, AnAnnulusIsDrawnAsWellWhateverItsCellsDirections) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  const Diagrams d = diagrams_of(read_mesh(test::shared_data() / "real" / "rockerarm.mesh").mesh);
+  ASSERT_GT(d.diagrams.size(), 6U);
+  const SheetDiagram& annulus = d.diagrams[6];
+  ASSERT_EQ(annulus.layout, DiagramLayoutKind::annulus);
+  const auto reverse_cells = [](SheetDiagram& diagram) {
+    for (DiagramFace& face : diagram.faces) {
+      std::reverse(face.vertices.begin(), face.vertices.end());
+      // edges[i] joins vertices[i] and vertices[i + 1]; a closed cell's last edge closes it.
+      if (face.boundary_segment >= 0 || face.edges.size() < face.vertices.size()) {
+        std::reverse(face.edges.begin(), face.edges.end());
+      } else {
+        std::reverse(face.edges.begin(), face.edges.end() - 1);
+      }
+    }
+  };
+  const auto swap_ends = [](SheetDiagram& diagram) {
+    for (DiagramEdge& e : diagram.edges) std::swap(e.a, e.b);
+    for (BoundarySegment& s : diagram.boundary) std::swap(s.a, s.b);
+  };
+  const auto reverse_loops = [](SheetDiagram& diagram) {
+    for (auto& loop : diagram.boundary_loops) std::reverse(loop.begin(), loop.end());
+    std::swap(diagram.boundary_loops[0], diagram.boundary_loops[1]);
+  };
+  for (int variant = 1; variant < 8; ++variant) {
+    SheetDiagram copy = annulus;
+    if (variant & 1) reverse_cells(copy);
+    if (variant & 2) swap_ends(copy);
+    if (variant & 4) reverse_loops(copy);
+    lay_out_sheet_diagram(copy);
+    EXPECT_EQ(copy.layout, DiagramLayoutKind::annulus);
+    EXPECT_FALSE(copy.layout_may_overlap) << "variant " << variant;
+    expect_annulus_layout(copy);
+    EXPECT_EQ(crossings(copy), 0) << "variant " << variant;
+  }
 }
 
 // A ring of 5 hexes glued after a quarter turn: one sheet crosses every hex twice, a Moebius band.

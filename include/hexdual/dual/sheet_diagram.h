@@ -19,8 +19,9 @@
 //       outer loop and 1 on the inner (Tutte alone pulls a narrow annulus's rings inside the hole). Where
 //       that still folds a 2-cell (flaps along the outer loop), a periodic Tutte embedding replaces it if it
 //       folds fewer: the angle harmonic on the annulus cut open from loop to loop, jumping one turn across
-//       the cut (Gortler, Gotsman, Thurston 2006), the radius by the square root of that harmonic
-//       function. Marked layout_may_overlap only if a 2-cell still comes out folded.
+//       the cut (Gortler, Gotsman, Thurston 2006), the inner loop turned for the least shear, the radius
+//       by the square root of that harmonic function. Marked layout_may_overlap only if a 2-cell still
+//       comes out folded (the edges are not tested for crossings).
 //   several boundary loops otherwise: the longest loop (the first such) on the circle, Tutte for the rest.
 // Anything else but a disk or a sphere cannot be drawn in the plane without crossings; such layouts are
 // marked layout_may_overlap. If Tutte then puts two vertices on one point (the crossing vertices of a quarter-twisted
