@@ -110,6 +110,7 @@ class SvgWriter {
         o_(options),
         view_(diagram.positions, margin, top_margin, options.width - margin, options.height - margin) {
     for (const Vec2& p : diagram.positions) page_.push_back(view_(p));
+    scale_ = marker_scale();
   }
 
   std::string write() {
@@ -117,7 +118,7 @@ class SvgWriter {
     boundary_segments();
     diagram_edges();
     vertices();
-    if (o_.labels) labels();
+    if (o_.labels && scale_ >= smallest_labelled_scale) labels();
     legend();
     out("</svg>\n");
     return std::move(text_);
@@ -129,6 +130,26 @@ class SvgWriter {
   static constexpr double hex_radius = 9;
   static constexpr double boundary_radius = 5;
   static constexpr double row_height = 20;
+  // Markers, lines and labels are drawn at full size while the vertices are this far apart on the page.
+  static constexpr double full_size_spacing = 24;
+  // Below this scale labels would be smaller than about 5 px: they are left out (the <title>s name every
+  // vertex and edge).
+  static constexpr double smallest_labelled_scale = 0.5;
+
+  // How much to shrink markers, lines and labels so that they do not cover each other: the page length of
+  // the shortest tenth of the edges and boundary segments over full_size_spacing, at most 1, at least
+  // 0.1 (a dense sheet of a real mesh has vertices under a pixel apart in a 600-pixel picture).
+  [[nodiscard]] double marker_scale() const {
+    std::vector<double> lengths;
+    for (const DiagramEdge& e : d_.edges)
+      if (e.a != e.b) lengths.push_back((at(e.a) - at(e.b)).norm());
+    for (const BoundarySegment& b : d_.boundary)
+      if (b.a != b.b) lengths.push_back((at(b.a) - at(b.b)).norm());
+    if (lengths.empty()) return 1.0;
+    const auto tenth = lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 10);
+    std::nth_element(lengths.begin(), tenth, lengths.end());
+    return std::clamp(*tenth / full_size_spacing, 0.1, 1.0);
+  }
 
   template <class... Args>
   void out(fmt::format_string<Args...> format, Args&&... args) {
@@ -158,8 +179,8 @@ class SvgWriter {
     out("<g class=\"boundaries\">\n");
     for (const BoundarySegment& s : d_.boundary) {
       out("<line class=\"boundary\" x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"black\" "
-          "stroke-width=\"4\" stroke-linecap=\"round\"><title>boundary edge e{}</title></line>\n",
-          at(s.a).x(), at(s.a).y(), at(s.b).x(), at(s.b).y(), s.edge.index());
+          "stroke-width=\"{:.3g}\" stroke-linecap=\"round\"><title>boundary edge e{}</title></line>\n",
+          at(s.a).x(), at(s.a).y(), at(s.b).x(), at(s.b).y(), 4 * scale_, s.edge.index());
     }
     out("</g>\n");
   }
@@ -174,7 +195,7 @@ class SvgWriter {
     out("<g class=\"edges\">\n");
     for (const auto& [ends, group] : by_ends) {
       for (std::size_t k = 0; k < group.size(); ++k) {
-        const double offset = (static_cast<double>(k) - static_cast<double>(group.size() - 1) / 2) * 22;
+        const double offset = (static_cast<double>(k) - static_cast<double>(group.size() - 1) / 2) * 22 * scale_;
         edge(d_.edges[static_cast<std::size_t>(group[k])], offset, static_cast<int>(k));
       }
     }
@@ -182,13 +203,14 @@ class SvgWriter {
   }
 
   void edge(const DiagramEdge& e, double offset, int index_in_group) {
-    const std::string style = fmt::format("stroke=\"{}\" stroke-width=\"2.5\" fill=\"none\"", sheet_colour(e.crossing_sheet));
+    const std::string style =
+        fmt::format("stroke=\"{}\" stroke-width=\"{:.3g}\" fill=\"none\"", sheet_colour(e.crossing_sheet), 2.5 * scale_);
     const std::string tip = fmt::format("<title>q{}: crosses sheet {}, chord {}</title>", e.quad.index(),
                                         e.crossing_sheet.index(), e.chord.index());
     const Vec2& a = at(e.a);
     const Vec2& b = at(e.b);
     if (e.a == e.b) {
-      const double size = 18 + 8 * index_in_group;
+      const double size = (18 + 8 * index_in_group) * scale_;
       out("<path class=\"edge\" d=\"M {:.2f} {:.2f} C {:.2f} {:.2f} {:.2f} {:.2f} {:.2f} {:.2f}\" {}>{}</path>\n", a.x(),
           a.y(), a.x() - size, a.y() - 2 * size, a.x() + size, a.y() - 2 * size, a.x(), a.y(), style, tip);
     } else if (offset == 0) {
@@ -208,13 +230,13 @@ class SvgWriter {
       const DiagramVertex& v = d_.vertices[i];
       const Vec2& p = page_[i];
       if (v.kind == DiagramVertexKind::hex) {
-        out("<circle class=\"vertex\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{}\" fill=\"white\" stroke=\"black\" "
-            "stroke-width=\"1.5\"><title>hex {}, direction {}</title></circle>\n",
-            p.x(), p.y(), hex_radius, v.hex.index(), "xyz"[v.direction]);
+        out("<circle class=\"vertex\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.3g}\" fill=\"white\" stroke=\"black\" "
+            "stroke-width=\"{:.3g}\"><title>hex {}, direction {}</title></circle>\n",
+            p.x(), p.y(), hex_radius * scale_, 1.5 * scale_, v.hex.index(), "xyz"[v.direction]);
       } else {
-        out("<circle class=\"boundary-vertex\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{}\" fill=\"black\"><title>boundary "
+        out("<circle class=\"boundary-vertex\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.3g}\" fill=\"black\"><title>boundary "
             "quad {}</title></circle>\n",
-            p.x(), p.y(), boundary_radius, v.quad.index());
+            p.x(), p.y(), boundary_radius * scale_, v.quad.index());
       }
     }
     out("</g>\n");
@@ -222,15 +244,15 @@ class SvgWriter {
 
   // Hex labels up and to the right; boundary labels pushed outward from the picture's centre.
   void labels() {
-    out("<g class=\"labels\" font-size=\"11\">\n");
+    out("<g class=\"labels\" font-size=\"{:.3g}\">\n", 11 * scale_);
     for (std::size_t i = 0; i < d_.vertices.size(); ++i) {
       const DiagramVertex& v = d_.vertices[i];
-      Vec2 p = page_[i] + Vec2(hex_radius + 1, -hex_radius - 1);
+      Vec2 p = page_[i] + Vec2(hex_radius * scale_ + 1, -hex_radius * scale_ - 1);
       std::string anchor = "start";
       if (v.kind == DiagramVertexKind::boundary_quad) {
         Vec2 outward = page_[i] - view_.centre_on_page();
         outward = outward.norm() > 1e-9 ? outward.normalized() : Vec2(0, -1);
-        p = page_[i] + 16 * outward + Vec2(0, 4);
+        p = page_[i] + 16 * scale_ * outward + Vec2(0, 4 * scale_);
         anchor = outward.x() < -0.3 ? "end" : outward.x() > 0.3 ? "start" : "middle";
       }
       out("<text class=\"label\" x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"{}\">{}</text>\n", p.x(), p.y(), anchor,
@@ -282,6 +304,7 @@ class SvgWriter {
   const SvgOptions& o_;
   Viewport view_;
   std::vector<Vec2> page_;
+  double scale_ = 1.0;  ///< marker_scale()
   std::string text_;
 };
 

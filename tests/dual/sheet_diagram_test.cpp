@@ -445,6 +445,55 @@ TEST(SheetDiagramSvg, MarksMatchTheDiagram) {
   }
 }
 
+// The circles of an SVG in the order written (vertex order): centre and radius, read back from the text.
+struct Marker {
+  Vec2 centre;
+  double radius;
+};
+std::vector<Marker> markers_of(const std::string& svg) {
+  std::vector<Marker> markers;
+  for (std::size_t at = svg.find("<circle class=\""); at != std::string::npos; at = svg.find("<circle class=\"", at + 1)) {
+    const auto number = [&](const std::string& name) {
+      const std::size_t start = svg.find(name + "=\"", at) + name.size() + 2;
+      return std::stod(svg.substr(start, svg.find('"', start) - start));
+    };
+    markers.push_back({Vec2(number("cx"), number("cy")), number("r")});
+  }
+  return markers;
+}
+
+// A small diagram is drawn at full size (hex circles of radius 9, labels); a sheet of a real mesh (the
+// rockerarm's sheet 1: 1048 vertices, a few pixels apart or less) would be covered by such markers, so they
+// shrink: the markers at the two ends of at least 90 % of its edges do not touch, and the labels, which
+// could not be read, are left out while every marker keeps its <title>.
+TEST(SheetDiagramSvg, MarkersShrinkWhereVerticesAreClose) {
+  const Diagrams small = diagrams_of(grid(3, 3, 1));
+  const std::string small_svg = sheet_diagram_svg(small.diagrams[0]);
+  for (std::size_t i = 0; i < small.diagrams[0].vertices.size(); ++i)
+    EXPECT_EQ(markers_of(small_svg)[i].radius,
+              small.diagrams[0].vertices[i].kind == DiagramVertexKind::hex ? 9.0 : 5.0);
+  EXPECT_EQ(occurrences(small_svg, "class=\"label\""), small.diagrams[0].vertices.size());
+
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  const Diagrams d = diagrams_of(read_mesh(test::shared_data() / "real" / "rockerarm.mesh").mesh);
+  const SheetDiagram& sheet = d.diagrams[1];
+  const std::string svg = sheet_diagram_svg(sheet);
+  EXPECT_TRUE(well_formed_xml(svg));
+  const std::vector<Marker> markers = markers_of(svg);
+  ASSERT_EQ(markers.size(), sheet.vertices.size());
+  std::size_t apart = 0, edges = 0;
+  for (const DiagramEdge& e : sheet.edges) {
+    if (e.a == e.b) continue;
+    ++edges;
+    const Marker &a = markers[static_cast<std::size_t>(e.a)], &b = markers[static_cast<std::size_t>(e.b)];
+    apart += (a.centre - b.centre).norm() >= a.radius + b.radius;
+  }
+  EXPECT_GE(apart, edges * 9 / 10) << apart << " of " << edges;
+  EXPECT_EQ(occurrences(svg, "class=\"label\""), 0U);
+  EXPECT_EQ(occurrences(svg, "<title>hex "), sheet.num_hex_vertices());
+  EXPECT_EQ(occurrences(svg, "<title>boundary quad "), sheet.num_boundary_vertices());
+}
+
 TEST(SheetDiagramSvg, LabelsNameHexesAndQuads) {
   const Diagrams d = diagrams_of(grid(1, 1, 1));
   const std::string svg = sheet_diagram_svg(d.diagrams[0]);

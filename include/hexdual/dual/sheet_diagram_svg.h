@@ -4,7 +4,10 @@
 // white circles (class="vertex") labelled "h<hex id>", boundary vertices black dots (class="boundary-vertex")
 // labelled "q<quad id>"; diagram edges (class="edge") are coloured by the sheet they cross (sheet_colour), and
 // several edges between the same two vertices bow apart; boundary segments (class="boundary") are thick black
-// lines. The <title> and the heading name the sheet and its topology (Euler characteristic, boundary loops,
+// lines. Where vertices are close (a sheet of a real mesh), markers, lines and labels shrink with the page
+// length of the shortest tenth of the edges (full size from 24 pixels, down to a tenth), and below half size
+// the labels are left out; every marker and line keeps its <title>.
+// The <title> and the heading name the sheet and its topology (Euler characteristic, boundary loops,
 // orientability) and say "layout may overlap: sheet is not a disk" when the layout cannot be planar.
 // The DOT graph carries the same labels, colours and (pinned, for neato) positions.
 #pragma once
