@@ -29,6 +29,13 @@ std::vector<Vec3> all_positions(const HexMesh& mesh) {
   return p;
 }
 
+// The vertex at exactly this position (a grid's vertices are at integer points).
+VertexHandle vertex_at(const HexMesh& mesh, const Vec3& position) {
+  for (VertexHandle v : mesh.topology().vertices())
+    if (mesh.position(v) == position) return v;
+  return {};
+}
+
 TEST(FoldoverEnergy, ChiIsPositiveAndTendsToTheDeterminant) {
   for (double det : {-10.0, -1.0, -1e-3, 0.0, 1e-3, 1.0, 10.0})
     for (double eps : {1.0, 1e-3, 1e-10}) {
@@ -195,9 +202,7 @@ TEST(SmoothingRegion, ABentOutlineBetweenQuadLabelsIsFixed) {
 TEST(SmoothRegion, UnfoldsAFoldedGridBackToCubes) {
   HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
   // Push interior vertex (1,1,1) through to beyond (2,2,2): several hexes fold.
-  VertexHandle folded;
-  for (VertexHandle v : mesh.topology().vertices())
-    if (mesh.position(v) == Vec3(1, 1, 1)) folded = v;
+  const VertexHandle folded = vertex_at(mesh, Vec3(1, 1, 1));
   mesh.set_position(folded, Vec3(2.4, 2.3, 2.5));
   const SmoothingRegion region = whole_mesh_region(mesh);
   const SmoothResult result = smooth_region(mesh, region);
@@ -276,9 +281,7 @@ TEST(SmoothRegion, RepeatsPassesOnlyWhileTheyImproveAndSumsTheirWork) {
 
 TEST(SmoothRegion, RefusesNonFinitePositionsAndChangesNothing) {
   HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 2});
-  VertexHandle centre;
-  for (VertexHandle v : mesh.topology().vertices())
-    if (mesh.position(v) == Vec3(1, 1, 1)) centre = v;
+  const VertexHandle centre = vertex_at(mesh, Vec3(1, 1, 1));
   VertexHandle corner(0);
   mesh.set_position(corner, Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0));
   const SmoothingRegion region = whole_mesh_region(mesh);
@@ -290,9 +293,7 @@ TEST(SmoothRegion, RefusesNonFinitePositionsAndChangesNothing) {
 // max_stretch is a factor on the worst edge ratio: below 1 (or nan) it would refuse every step 2.
 TEST(SmoothRegion, RefusesAMaxStretchBelowOneAndChangesNothing) {
   HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 2});
-  VertexHandle centre;
-  for (VertexHandle v : mesh.topology().vertices())
-    if (mesh.position(v) == Vec3(1, 1, 1)) centre = v;
+  const VertexHandle centre = vertex_at(mesh, Vec3(1, 1, 1));
   mesh.set_position(centre, Vec3(1.5, 1.2, 0.9));
   const SmoothingRegion region = whole_mesh_region(mesh);
   for (const double bad : {0.0, 0.999, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
