@@ -13,6 +13,15 @@ option(HEXDUAL_BUILD_TESTS "Build the test suite" ON)
 option(HEXDUAL_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 option(HEXDUAL_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 option(HEXDUAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python module needs pybind11 and Python's headers; a sanitized or fuzzing build leaves it out (a Python
+# interpreter would have to preload the sanitizer runtime).
+if(HEXDUAL_SANITIZE OR HEXDUAL_BUILD_FUZZERS)
+  set(HEXDUAL_PYTHON_DEFAULT OFF)
+else()
+  set(HEXDUAL_PYTHON_DEFAULT ON)
+endif()
+option(HEXDUAL_BUILD_PYTHON "Build the Python module in bindings/python (needs pybind11-dev, python3-dev)"
+       ${HEXDUAL_PYTHON_DEFAULT})
 
 if(HEXDUAL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -65,6 +74,16 @@ target_compile_features(hexdual_lib PUBLIC cxx_std_20)
 target_compile_options(hexdual_lib PRIVATE -Wall -Wextra -Wpedantic)
 
 add_subdirectory(cli)
+if(HEXDUAL_BUILD_PYTHON)
+  # The module is a shared object, so the static library it links must be position-independent too.
+  set_target_properties(hexdual_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # Debian's python3, whose packages (numpy, pytest, meshio) the tests use, unless another is named.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  add_subdirectory(bindings/python)
+endif()
 include(cmake/install.cmake)
 
 enable_testing()

@@ -18,24 +18,6 @@ std::vector<HexHandle> every_hex(const HexMesh& mesh) {
   return {mesh.topology().hexes().begin(), mesh.topology().hexes().end()};
 }
 
-const char* stretch_name(StepTwoStretch stretch) {
-  switch (stretch) {
-    case StepTwoStretch::within_limit: return "within_limit";
-    case StepTwoStretch::redone: return "redone";
-    case StepTwoStretch::refused: return "refused";
-  }
-  return "unknown";
-}
-
-const char* outcome_name(SmoothOutcome outcome) {
-  switch (outcome) {
-    case SmoothOutcome::smoothed: return "smoothed";
-    case SmoothOutcome::unchanged: return "unchanged";
-    case SmoothOutcome::kept_input: return "kept_input";
-  }
-  return "unknown";
-}
-
 nlohmann::json quality_json(const RegionQuality& q) {
   return {{"hexes", q.num_hexes}, {"invalid_hexes", q.num_invalid}, {"min_scaled_jacobian", q.min_scaled_jacobian},
           {"max_edge_ratio", q.max_edge_ratio}};
@@ -123,7 +105,7 @@ std::string smooth_report_text(const SmoothReport& report) {
   const SmoothResult& r = report.result;
   std::string text = fmt::format("smoothing {} ({}): {}\n", counted(report.region_hexes, "hex", "hexes"),
                                  counted(r.num_movable, "movable vertex", "movable vertices"),
-                                 outcome_name(r.outcome));
+                                 to_string(r.outcome));
   text += fmt::format("  mesh before: {}, max edge ratio {:.2f}\n  mesh after:  {}, max edge ratio {:.2f}\n",
                       quality_text(report.mesh_before), report.max_edge_ratio_before, quality_text(report.mesh_after),
                       report.max_edge_ratio_after);
@@ -155,7 +137,7 @@ std::string smooth_report_text(const SmoothReport& report) {
 
 nlohmann::json smooth_report_json(const SmoothReport& report) {
   const SmoothResult& r = report.result;
-  return {{"outcome", outcome_name(r.outcome)},
+  return {{"outcome", to_string(r.outcome)},
           {"region_hexes", report.region_hexes},
           {"movable_vertices", r.num_movable},
           {"stuck_hexes", r.num_stuck_hexes},
@@ -168,7 +150,7 @@ nlohmann::json smooth_report_json(const SmoothReport& report) {
           {"max_off_surface", r.max_off_surface},
           {"max_left_off_surface", r.max_left_off_surface},
           {"passes", r.passes},
-          {"step_two_stretch", stretch_name(r.stretch)},
+          {"step_two_stretch", to_string(r.stretch)},
           {"evaluations", r.evaluations}};
 }
 

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake
   libeigen3-dev liblbfgspp-dev libfmt-dev nlohmann-json3-dev libcli11-dev libtsl-ordered-map-dev libnetcdf-dev pkg-config
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-pytest python3-numpy python3-meshio python3-netcdf4 python3-vtk9
+  python3 python3-dev pybind11-dev python3-pytest python3-numpy python3-meshio python3-netcdf4 python3-vtk9
   clang libclang-rt-14-dev
   gmsh librsvg2-bin
 )

@@ -32,6 +32,16 @@ set_tests_properties(cli_pytest PROPERTIES
   ENVIRONMENT "HEXDUAL_BIN=$<TARGET_FILE:hexdual>;HEXDUAL_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/data;HEXDUAL_SANITIZED=$<BOOL:${HEXDUAL_SANITIZE}>"
   TIMEOUT 900)
 
+# The Python module's tests: pytest with the same python3 the module was built for, importing it from the
+# build tree.
+if(HEXDUAL_BUILD_PYTHON)
+  add_test(NAME python_pytest
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_pytest PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HEXDUAL_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/data"
+    TIMEOUT 900)
+endif()
+
 # 100 smoothed operations on each real mesh take too long under the sanitizers: label slow, one CTest entry
 # each (about 26 s and 18 s in Release on an idle core).
 foreach(target_test IN ITEMS HundredFaceShrinksOnEachRealMeshEndValid HundredFlipsOrFaceShrinksOnEachRealMeshEndValid)

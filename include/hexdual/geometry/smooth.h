@@ -92,6 +92,26 @@ enum class SmoothOutcome {
   kept_input,  ///< the best result was worse than the input, so the input geometry was kept
 };
 
+/// "within_limit", "redone", "refused": the names reports (JSON, Python) give them.
+[[nodiscard]] constexpr const char* to_string(StepTwoStretch stretch) {
+  switch (stretch) {
+    case StepTwoStretch::within_limit: return "within_limit";
+    case StepTwoStretch::redone: return "redone";
+    case StepTwoStretch::refused: return "refused";
+  }
+  return "unknown";
+}
+
+/// "smoothed", "unchanged", "kept_input".
+[[nodiscard]] constexpr const char* to_string(SmoothOutcome outcome) {
+  switch (outcome) {
+    case SmoothOutcome::smoothed: return "smoothed";
+    case SmoothOutcome::unchanged: return "unchanged";
+    case SmoothOutcome::kept_input: return "kept_input";
+  }
+  return "unknown";
+}
+
 struct SmoothResult {
   SmoothOutcome outcome = SmoothOutcome::unchanged;
   RegionQuality before;      ///< the region as given

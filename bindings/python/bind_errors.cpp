@@ -1,0 +1,61 @@
+// The library's exceptions as Python exceptions. ParseError, UnrepresentableError and OperationError are
+// ValueErrors with the library's fields as attributes; the types live in the module, so nothing here is
+// global state.
+#include <pybind11/pybind11.h>
+
+#include "bindings.h"
+#include "hexdual/io/mesh_io.h"
+#include "hexdual/ops/operation_call.h"
+#include "hexdual/ops/operation_error.h"
+#include "hexdual/topology/hex_topology.h"
+
+namespace hexdual::python {
+
+namespace {
+
+void add_exception(py::module_& m, const char* name, const char* doc) {
+  const std::string qualified = std::string("hexdual.") + name;
+  PyObject* type = PyErr_NewExceptionWithDoc(qualified.c_str(), doc, PyExc_ValueError, nullptr);
+  if (type == nullptr) throw py::error_already_set();
+  m.add_object(name, py::reinterpret_steal<py::object>(type));
+}
+
+// Raises the module's exception `name` with message `what` and the given attributes.
+void raise(const char* name, const char* what, const std::vector<std::pair<const char*, py::object>>& attributes) {
+  const py::object type = py::module_::import("hexdual._hexdual").attr(name);
+  py::object error = type(what);
+  for (const auto& [attribute, value] : attributes) error.attr(attribute) = value;
+  PyErr_SetObject(type.ptr(), error.ptr());
+}
+
+}  // namespace
+
+void bind_errors(py::module_& m) {
+  add_exception(m, "ParseError",
+                "A file that cannot be read as what it claims to be. Attributes: source, line (1-based, 0 when "
+                "unknown), message.");
+  add_exception(m, "UnrepresentableError",
+                "A mesh state the chosen file format cannot hold (e.g. an atomic pillow in a vertex-list "
+                "format); the message names the entities and suggests .ovm.");
+  add_exception(m, "OperationError",
+                "A dual operation's precondition failed; the mesh is unchanged. Attributes: operation, "
+                "precondition (a stable kebab-case name).");
+  py::register_exception_translator([](std::exception_ptr thrown) {
+    try {
+      if (thrown) std::rethrow_exception(thrown);
+    } catch (const ParseError& error) {
+      raise("ParseError", error.what(),
+            {{"source", py::str(error.source())}, {"line", py::int_(error.line())}, {"message", py::str(error.message())}});
+    } catch (const UnrepresentableError& error) {
+      raise("UnrepresentableError", error.what(), {});
+    } catch (const OperationError& error) {
+      raise("OperationError", error.what(),
+            {{"operation", py::str(error.operation())}, {"precondition", py::str(error.precondition())}});
+    } catch (const TopologyError& error) {
+      // A kernel precondition (an edit through the low-level API): the caller's mistake.
+      PyErr_SetString(PyExc_ValueError, error.what());
+    }
+  });
+}
+
+}  // namespace hexdual::python

@@ -1,0 +1,82 @@
+// Bern's flips: where a side occurs in a mesh (and where it occurs but may not be flipped, and why), and the
+// flip itself, run as the library's recipe of dual operations.
+#include <pybind11/stl.h>
+
+#include "bindings.h"
+#include "convert.h"
+#include "hexdual/flip/flip_place.h"
+
+namespace hexdual::python {
+
+namespace {
+
+std::vector<HexHandle> hexes_of(const HexMesh& mesh, const std::vector<std::int64_t>& ids) {
+  std::vector<HexHandle> hexes;
+  for (std::int64_t id : ids) hexes.push_back(live<HexHandle>(mesh, id));
+  return hexes;
+}
+
+std::string place_text(const FlipPlace& place) {
+  std::string text = place.side + " at hexes";
+  for (HexHandle h : place.hexes) text += " " + std::to_string(h.index());
+  return text;
+}
+
+// The one place of `side` containing `containing`; ValueError naming what there is otherwise.
+FlipPlace only_place(const HexMesh& mesh, const std::string& side, const std::vector<HexHandle>& containing) {
+  const FlipPlaces found = find_flip_places_and_refusals(mesh, side, containing);
+  if (found.places.size() == 1) return found.places.front();
+  std::string message;
+  if (found.places.empty()) {
+    message = "flip: side " + side + " occurs nowhere in the mesh" + (containing.empty() ? "" : " with the hexes given");
+    if (!found.refused.empty())
+      message += "; it occurs at " + std::to_string(found.refused.size()) + " place(s) that cannot be flipped, e.g. " +
+                 place_text(found.refused.front().place) + ": " + found.refused.front().reason;
+  } else {
+    message = "flip: side " + side + " occurs at " + std::to_string(found.places.size()) + " places (";
+    for (std::size_t i = 0; i < found.places.size() && i < 3; ++i) message += (i == 0 ? "" : "; ") + place_text(found.places[i]);
+    message += found.places.size() > 3 ? "; ...)" : ")";
+    message += "; name hexes with `containing` or pass one of flip_places()";
+  }
+  throw py::value_error(message);
+}
+
+}  // namespace
+
+void bind_flips(py::module_& m, MeshClass& mesh) {
+  py::class_<FlipPlace>(m, "FlipPlace", "Where a side of a flip occurs: the mesh hex and vertex of each of the side's.")
+      .def_readonly("side", &FlipPlace::side)
+      .def_property_readonly("hexes", [](const FlipPlace& p) { return id_list(p.hexes); },
+                             "hexes[k]: the mesh hex playing hex k of the side.")
+      .def_property_readonly("vertices", [](const FlipPlace& p) { return id_list(p.vertices); },
+                             "vertices[i]: the mesh vertex playing vertex i of the side.")
+      .def("__repr__", [](const FlipPlace& p) { return "<hexdual.FlipPlace " + place_text(p) + ">"; });
+  py::class_<FlipResult>(m, "FlipResult")
+      .def_readonly("change", &FlipResult::change, "The net change.")
+      .def_property_readonly("hexes", [](const FlipResult& r) { return id_list(r.hexes); },
+                             "The hexes of the other side, where the place was.")
+      .def_readonly("steps", &FlipResult::steps, "Each dual operation as run, with its ids.");
+
+  mesh.def("flip_places", [](const PythonMesh& s, const std::string& side, const std::vector<std::int64_t>& containing) {
+             return find_flip_places(s.mesh(), side, hexes_of(s.mesh(), containing));
+           }, py::arg("side"), py::arg("containing") = std::vector<std::int64_t>{},
+           "Every place where `side` can be flipped, whose hexes include all of `containing`.");
+  mesh.def("refused_flip_places", [](const PythonMesh& s, const std::string& side, const std::vector<std::int64_t>& containing) {
+             py::list refused;
+             for (const RefusedFlipPlace& r : find_flip_places_and_refusals(s.mesh(), side, hexes_of(s.mesh(), containing)).refused)
+               refused.append(py::make_tuple(r.place, r.reason));
+             return refused;
+           }, py::arg("side"), py::arg("containing") = std::vector<std::int64_t>{},
+           "Where `side`'s hexes occur but their surroundings forbid the flip: (place, reason) pairs.");
+  mesh.def("flip", [](PythonMesh& s, const py::object& where, const std::vector<std::int64_t>& containing) {
+             const FlipPlace place = py::isinstance<FlipPlace>(where)
+                                         ? where.cast<FlipPlace>()
+                                         : only_place(s.mesh(), where.cast<std::string>(), hexes_of(s.mesh(), containing));
+             return s.edit("flip " + place_text(place), [&](HexMesh& mesh) { return apply_flip(mesh, place); });
+           }, py::arg("place"), py::arg("containing") = std::vector<std::int64_t>{},
+           R"doc(Replaces a place by the other side of its flip, through the library's recipe of dual operations;
+one step of the history. place: a FlipPlace, or a side name whose place (among those containing the hexes
+`containing`) must be unique.)doc");
+}
+
+}  // namespace hexdual::python

@@ -1,0 +1,170 @@
+// The three dual operations and their inverses (Atomic Pillow, Face Shrink, Open-Collapse in its two-quad
+// and patch forms), by id or by a selector that survives renumbering, singly or as a script; each all or
+// nothing and one step of the mesh's history.
+#include <pybind11/stl.h>
+
+#include <map>
+
+#include "bindings.h"
+#include "convert.h"
+#include "hexdual/ops/operation_call.h"
+#include "hexdual/ops/operation_error.h"
+
+namespace hexdual::python {
+
+namespace {
+
+// The operations of a script, run as one step: each one's change, and the labels the whole run lost.
+struct ScriptResult {
+  std::vector<TopologyChange> changes;
+  std::vector<int> lost_quad_labels;
+};
+
+// The hex numbers of a script step: each chain of replacements within it as one pair, first to last.
+std::vector<std::pair<HexHandle, HexHandle>> replaced_hexes_of(const ScriptResult& result) {
+  std::map<std::uint32_t, HexHandle> origin;  // a successor made in this step -> the hex before the step
+  for (const TopologyChange& change : result.changes)
+    for (const auto& [old, now] : change.replaced_hexes) {
+      const auto earlier = origin.find(old.index());
+      const HexHandle first = earlier == origin.end() ? old : earlier->second;
+      if (earlier != origin.end()) origin.erase(earlier);
+      origin[now.index()] = first;
+    }
+  std::vector<std::pair<HexHandle, HexHandle>> pairs;
+  for (const auto& [now, first] : origin) pairs.emplace_back(first, HexHandle(now));
+  return pairs;
+}
+
+// A selector as text: an id as "quad:12", a string as given ("quad@0.5,0.5,1", "hex#1017").
+std::string selector_text(const py::handle& entity, const char* kind) {
+  if (py::isinstance<py::str>(entity)) return entity.cast<std::string>();
+  if (py::isinstance<py::int_>(entity) && !py::isinstance<py::bool_>(entity))
+    return std::string(kind) + ":" + std::to_string(entity.cast<std::int64_t>());
+  throw py::type_error(std::string("a ") + kind + " is named by its id (an int) or a selector string such as \"" +
+                       kind + "@0.5,0.5,1\"");
+}
+
+OperationCall resolved_call(const PythonMesh& self, OperationCall call) {
+  for (EntitySelector& argument : call.arguments)
+    argument = resolve_file_number(self.mesh(), argument, self.vertex_numbers(), self.hex_numbers());
+  return resolve_operation(self.mesh(), call);
+}
+
+void warn_lost_labels(const std::vector<int>& lost, const std::string& where) {
+  if (lost.empty()) return;
+  std::string labels;
+  for (int label : lost) labels += (labels.empty() ? "" : ", ") + std::to_string(label);
+  py::module_::import("warnings").attr("warn")(where + ": " + std::to_string(lost.size()) +
+                                                   " labelled quad(s) lost their label (" + labels +
+                                                   "): no successor quad on the same 4 vertices or points",
+                                               py::module_::import("builtins").attr("UserWarning"), 3);
+}
+
+TopologyChange run(PythonMesh& self, const std::string& text) {
+  const OperationCall call = resolved_call(self, parse_operation(text));
+  TopologyChange change = self.edit(call.text, [&](HexMesh& mesh) { return apply_operation(mesh, call); });
+  warn_lost_labels(change.lost_quad_labels, call.text);
+  return change;
+}
+
+// "NAME ARG ARG ...", each argument an id of `kind` or a selector.
+TopologyChange run_named(PythonMesh& self, const std::string& name, const char* kind, const std::vector<py::object>& entities) {
+  std::string text = name;
+  for (const py::object& entity : entities) text += " " + selector_text(entity, kind);
+  return run(self, text);
+}
+
+// An operation of a script refused at one line: the library's OperationError, with the line and the call.
+OperationError at_line(const OperationError& error, std::size_t line, const std::string& call) {
+  std::string message = error.what();
+  message.erase(0, error.operation().size() + 2 + error.precondition().size() + 2);  // "OPERATION: PRECONDITION: "
+  return OperationError(error.operation(), error.precondition(),
+                        message + " (line " + std::to_string(line) + ": " + call + ")");
+}
+
+py::list run_script(PythonMesh& self, const std::string& script) {
+  const std::vector<OperationCall> calls = parse_script(script);
+  ScriptResult result = self.edit("script of " + std::to_string(calls.size()) + " operations", [&](HexMesh& mesh) {
+    ScriptResult run_result;
+    for (const OperationCall& call : calls) {
+      try {
+        const OperationCall resolved = resolved_call(self, call);
+        run_result.changes.push_back(apply_operation(mesh, resolved));
+      } catch (const OperationError& error) {
+        throw at_line(error, call.line, call.text);
+      }
+    }
+    return run_result;
+  });
+  warn_lost_labels(result.lost_quad_labels, "script");
+  return py::cast(result.changes);
+}
+
+}  // namespace
+
+void bind_operations(py::module_& m, MeshClass& mesh) {
+  py::class_<TopologyChange>(m, "Change", "What an edit created and deleted, by id.")
+      .def_property_readonly("created_vertices", [](const TopologyChange& c) { return id_list(c.created_vertices); })
+      .def_property_readonly("deleted_vertices", [](const TopologyChange& c) { return id_list(c.deleted_vertices); })
+      .def_property_readonly("created_edges", [](const TopologyChange& c) { return id_list(c.created_edges); })
+      .def_property_readonly("deleted_edges", [](const TopologyChange& c) { return id_list(c.deleted_edges); })
+      .def_property_readonly("created_quads", [](const TopologyChange& c) { return id_list(c.created_quads); })
+      .def_property_readonly("deleted_quads", [](const TopologyChange& c) { return id_list(c.deleted_quads); })
+      .def_property_readonly("created_hexes", [](const TopologyChange& c) { return id_list(c.created_hexes); })
+      .def_property_readonly("deleted_hexes", [](const TopologyChange& c) { return id_list(c.deleted_hexes); })
+      .def_property_readonly("modified_hexes", [](const TopologyChange& c) { return id_list(c.modified_hexes); })
+      .def_property_readonly("replaced_hexes", [](const TopologyChange& c) {
+        py::list pairs;
+        for (const auto& [old, now] : c.replaced_hexes) pairs.append(py::make_tuple(old.index(), now.index()));
+        return pairs;
+      }, "(deleted, created) pairs: the created hex is the deleted one changed (it keeps its file number).")
+      .def_readonly("lost_quad_labels", &TopologyChange::lost_quad_labels)
+      .def("__repr__", [](const TopologyChange& c) {
+        const auto delta = [](std::size_t plus, std::size_t minus, const char* what) {
+          return "+" + std::to_string(plus) + " -" + std::to_string(minus) + " " + what;
+        };
+        return "<hexdual.Change " + delta(c.created_vertices.size(), c.deleted_vertices.size(), "vertices, ") +
+               delta(c.created_edges.size(), c.deleted_edges.size(), "edges, ") +
+               delta(c.created_quads.size(), c.deleted_quads.size(), "quads, ") +
+               delta(c.created_hexes.size(), c.deleted_hexes.size(), "hexes>");
+      });
+
+  m.attr("operation_names") = operation_names();
+  mesh.def("atomic_pillow", [](PythonMesh& s, const py::object& quad) { return run_named(s, "ap", "quad", {quad}); },
+           py::arg("quad"),
+           "Atomic Pillow: a new sheet, a pillow of two hexes on the quad (interior or boundary). +4 vertices, "
+           "+8 edges, +6 quads, +2 hexes. Raises OperationError, the mesh unchanged, when it does not apply.");
+  mesh.def("atomic_pillow_inverse", [](PythonMesh& s, const py::object& hex) { return run_named(s, "ap-inverse", "hex", {hex}); },
+           py::arg("hex"), "Removes the pillow (two hexes sharing 5 quads) the hex belongs to.");
+  mesh.def("face_shrink", [](PythonMesh& s, const py::object& quad) { return run_named(s, "fs", "quad", {quad}); },
+           py::arg("quad"),
+           "Face Shrink on an interior quad: +4 vertices, +12 edges, +12 quads, +4 hexes, no new sheet.");
+  mesh.def("face_shrink_inverse", [](PythonMesh& s, const py::object& quad) { return run_named(s, "fs-inverse", "quad", {quad}); },
+           py::arg("quad"), "Undoes a face shrink whose inner quad is `quad`.");
+  mesh.def("open_collapse", [](PythonMesh& s, const py::object& q1, const py::object& q2) { return run_named(s, "oc", "quad", {q1, q2}); },
+           py::arg("kept"), py::arg("merged"),
+           "Open-Collapse, two-quad form: quads sharing 1, 2 or 3 edges; `merged` merges into `kept` (docs/open-collapse.md).");
+  mesh.def("open_collapse_inverse", [](PythonMesh& s, const py::object& q1, const py::object& q2) { return run_named(s, "oc-inverse", "quad", {q1, q2}); },
+           py::arg("kept"), py::arg("merged"), "The open-collapse that undoes an OC1 (the two-quad form on 3 shared edges).");
+  mesh.def("open_collapse_patch", [](PythonMesh& s, const std::vector<py::object>& kept, const std::vector<py::object>& merged) {
+             std::string text = "oc-patch";
+             for (const py::object& q : kept) text += " " + selector_text(q, "quad");
+             text += " /";
+             for (const py::object& q : merged) text += " " + selector_text(q, "quad");
+             return run(s, text);
+           }, py::arg("kept"), py::arg("merged"),
+           "Open-Collapse, patch form (paper, section 4.3): the merged group merges into the kept group.");
+  mesh.def("apply", [](PythonMesh& s, const std::string& text) -> py::object {
+             if (text.find('\n') == std::string::npos && text.find('#') == std::string::npos) return py::cast(run(s, text));
+             return run_script(s, text);
+           }, py::arg("operations"),
+           R"doc(Applies one operation as `hexdual apply --op` takes it ("fs quad@0.5,0.5,1"), returning its Change,
+or a script (one operation a line, '#' comments), all or nothing as one step, returning a list of Changes.
+Operation names: ap, ap-inverse, fs, fs-inverse, oc, oc-inverse, oc-patch.)doc");
+  mesh.def("resolve", [](const PythonMesh& s, const std::string& text) { return resolved_call(s, parse_operation(text)).text; },
+           py::arg("operation"),
+           "The operation with its entities named by id, as apply would pick them (\"fs quad@0.5,0.5,1\" -> "
+           "\"fs quad:93\"); raises OperationError as apply would.");
+}
+
+}  // namespace hexdual::python

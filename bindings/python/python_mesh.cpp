@@ -1,0 +1,118 @@
+#include "python_mesh.h"
+
+#include <stdexcept>
+
+namespace hexdual::python {
+
+PythonMesh::PythonMesh(HexMesh mesh, ReadReport source)
+    : mesh_(std::move(mesh)),
+      source_(std::move(source)),
+      source_findings_(source_.findings),
+      hex_numbers_(source_.hex_numbers),
+      source_vertices_(mesh_.topology().vertex_capacity()),
+      source_hexes_(mesh_.topology().hex_capacity()) {
+  // Consecutive numbers cover every position, also the hexes made since; carrying needs them listed so that
+  // only the file's hexes and their successors have one.
+  if (!hex_numbers_.noun.empty() && hex_numbers_.numbers.empty())
+    for (std::size_t i = 0; i < source_hexes_; ++i) hex_numbers_.numbers.push_back(hex_numbers_.first + i);
+}
+
+PythonMesh::PythonMesh(const PythonMesh& other)
+    : mesh_(other.mesh_),
+      source_(other.source_),
+      source_findings_(other.source_findings_),
+      hex_numbers_(other.hex_numbers_),
+      source_vertices_(other.source_vertices_),
+      source_hexes_(other.source_hexes_) {}
+
+void PythonMesh::record_step(std::vector<std::pair<HexHandle, HexHandle>> replaced) {
+  steps_.resize(journal_.num_applied() - 1);
+  NumberStep step;
+  step.replaced = std::move(replaced);
+  carry(step);
+  steps_.push_back(std::move(step));
+  source_findings_.clear();
+  ++version_;
+}
+
+void PythonMesh::carry(NumberStep& step) {
+  step.size_before = hex_numbers_.numbers.size();
+  step.overwritten.clear();
+  for (const auto& pair : step.replaced) {
+    const std::uint32_t slot = pair.second.index();
+    if (slot < step.size_before) step.overwritten.emplace_back(slot, hex_numbers_.numbers[slot]);
+  }
+  carry_numbers_to_successors(hex_numbers_, step.replaced);
+}
+
+void PythonMesh::undo() {
+  if (!journal_.can_undo()) throw std::out_of_range("nothing to undo");
+  journal_.undo(mesh_);
+  const NumberStep& step = steps_[journal_.num_applied()];
+  for (auto it = step.overwritten.rbegin(); it != step.overwritten.rend(); ++it)
+    hex_numbers_.numbers[it->first] = it->second;
+  hex_numbers_.numbers.resize(step.size_before);
+  ++version_;
+}
+
+void PythonMesh::redo() {
+  if (!journal_.can_redo()) throw std::out_of_range("nothing to redo");
+  journal_.redo(mesh_);
+  carry(steps_[journal_.num_applied() - 1]);
+  ++version_;
+}
+
+std::vector<std::string> PythonMesh::history() const {
+  std::vector<std::string> steps;
+  for (std::size_t i = 0; i < journal_.num_applied(); ++i) steps.push_back(journal_.description(i));
+  return steps;
+}
+
+CompactionMap PythonMesh::compact() {
+  CompactionMap map = mesh_.compact();
+  journal_ = Journal();
+  steps_.clear();
+  source_findings_.clear();
+  // The file's numbers follow their entities to the new handles.
+  const auto renumber = [](FileNumbers& numbers, const auto& to_new, std::size_t live) {
+    if (numbers.noun.empty()) return;
+    std::vector<std::uint64_t> kept(live, FileNumbers::none);
+    for (std::size_t old = 0; old < to_new.size(); ++old)
+      if (to_new[old].is_valid() && numbers.covers(old)) kept[to_new[old].index()] = numbers.number(old);
+    numbers.numbers = std::move(kept);
+  };
+  renumber(hex_numbers_, map.hexes, mesh_.topology().num_hexes());
+  renumber(source_.vertex_numbers, map.vertices, mesh_.topology().num_vertices());
+  source_vertices_ = mesh_.topology().num_vertices();
+  source_hexes_ = mesh_.topology().num_hexes();
+  ++version_;
+  return map;
+}
+
+namespace {
+
+std::optional<std::uint64_t> number_in(const FileNumbers& numbers, std::size_t made_by_file, std::uint32_t index) {
+  if (!numbers.covers(index) || (numbers.numbers.empty() && index >= made_by_file)) return std::nullopt;
+  return numbers.number(index);
+}
+
+}  // namespace
+
+std::optional<std::uint64_t> PythonMesh::vertex_file_number(VertexHandle v) const {
+  return number_in(source_.vertex_numbers, source_vertices_, v.index());
+}
+
+std::optional<std::uint64_t> PythonMesh::hex_file_number(HexHandle h) const {
+  return number_in(hex_numbers_, source_hexes_, h.index());
+}
+
+WriteOptions PythonMesh::write_options() const {
+  WriteOptions options;
+  if (source_.vertex_numbers_are_ids) options.vertex_numbers = source_.vertex_numbers;
+  if (source_.hex_numbers_are_ids) options.hex_numbers = hex_numbers_;
+  options.label_names = source_.label_names;
+  options.hex_element_type = source_.hex_element_type;
+  return options;
+}
+
+}  // namespace hexdual::python

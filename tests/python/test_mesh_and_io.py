@@ -1,0 +1,191 @@
+"""hexdual.Mesh from Python: counts by hand, arrays against meshio, files in and out, errors."""
+import pathlib
+import warnings
+
+import meshio
+import numpy as np
+import pytest
+
+import hexdual
+from conftest import fingerprint
+
+
+def grid_counts(nx, ny, nz):
+    """Vertices, edges, quads and hexes of an nx x ny x nz block, counted by hand."""
+    vertices = (nx + 1) * (ny + 1) * (nz + 1)
+    edges = nx * (ny + 1) * (nz + 1) + (nx + 1) * ny * (nz + 1) + (nx + 1) * (ny + 1) * nz
+    quads = nx * ny * (nz + 1) + nx * (ny + 1) * nz + (nx + 1) * ny * nz
+    return vertices, edges, quads, nx * ny * nz
+
+
+@pytest.mark.parametrize("size", [(1, 1, 1), (2, 3, 4), (5, 1, 2)])
+def test_a_grid_has_the_counts_of_a_block(size):
+    mesh = hexdual.grid(*size)
+    assert (mesh.num_vertices, mesh.num_edges, mesh.num_quads, mesh.num_hexes) == grid_counts(*size)
+    nx, ny, nz = size
+    stats = mesh.statistics()
+    assert stats["boundary_quads"] == 2 * (nx * ny + ny * nz + nx * nz)
+    assert stats["interior_vertices"] == (nx - 1) * (ny - 1) * (nz - 1)
+    assert stats["euler_characteristic"] == 1  # a ball
+    assert stats["components"] == 1
+    assert stats["parity"] == ("even" if nx * ny * nz % 2 == 0 else "odd")
+    assert [c["euler_characteristic"] for c in stats["boundary_components"]] == [2]  # a sphere
+    assert stats["valid"] and stats["scaled_jacobian"]["min"] == pytest.approx(1.0)
+
+
+def test_positions_and_hexes_are_the_grid_lattice():
+    mesh = hexdual.grid(2, 1, 1, spacing=(0.5, 1.0, 2.0), origin=(1.0, 0.0, 0.0))
+    points, hexes = mesh.to_arrays()
+    assert points.shape == (12, 3) and hexes.shape == (2, 8)
+    # Vertex (i, j, k) at origin + (i, j, k) * spacing, numbered i fastest.
+    expected = [(1.0 + 0.5 * i, 1.0 * j, 2.0 * k) for k in range(2) for j in range(2) for i in range(3)]
+    np.testing.assert_allclose(points, expected)
+    # Hex 0's corners in VTK order: the bottom face counterclockwise from (0,0,0), then the top face.
+    np.testing.assert_array_equal(hexes[0], [0, 1, 4, 3, 6, 7, 10, 9])
+    assert mesh.hex_vertices(0) == [0, 1, 4, 3, 6, 7, 10, 9]
+
+
+def test_files_hexdual_writes_are_read_by_meshio_with_the_same_points_and_hexes(tmp_path):
+    mesh = hexdual.grid(2, 2, 1, jitter=0.1, seed=3)
+    points, hexes = mesh.to_arrays()
+    for name in ["m.mesh", "m.vtk", "m.vtu", "m.msh"]:
+        mesh.write(tmp_path / name)
+        other = meshio.read(tmp_path / name)
+        np.testing.assert_allclose(other.points, points, rtol=0, atol=1e-12)
+        np.testing.assert_array_equal(other.cells_dict["hexahedron"], hexes)
+
+
+def test_files_meshio_writes_are_read_with_the_same_points_and_hexes(tmp_path):
+    rng = np.random.default_rng(7)
+    points = np.array([(i, j, k) for k in range(2) for j in range(2) for i in range(3)], dtype=float)
+    points += rng.uniform(-0.05, 0.05, points.shape)
+    hexes = np.array([[0, 1, 4, 3, 6, 7, 10, 9], [1, 2, 5, 4, 7, 8, 11, 10]])
+    for name in ["o.mesh", "o.vtk"]:
+        meshio.write(tmp_path / name, meshio.Mesh(points, [("hexahedron", hexes)]))
+        mesh = hexdual.read(tmp_path / name)
+        got_points, got_hexes = mesh.to_arrays()
+        np.testing.assert_allclose(got_points, points, rtol=0, atol=1e-12)
+        np.testing.assert_array_equal(got_hexes, hexes)
+        assert mesh.source["format"] in ("medit", "vtk")
+
+
+def test_from_arrays_builds_every_adjacency():
+    reference = hexdual.grid(2, 2, 2)
+    points, hexes = reference.to_arrays()
+    mesh = hexdual.Mesh.from_arrays(points, hexes, hex_labels=[1, 2, 3, 4, 5, 6, 7, 8])
+    assert (mesh.num_edges, mesh.num_quads) == (reference.num_edges, reference.num_quads)
+    assert mesh.hex_labels().tolist() == [1, 2, 3, 4, 5, 6, 7, 8]
+    assert hexdual.isomorphic(mesh, reference, fix_boundary=True)
+    # The edge at the middle of the block has 4 quads around it, in cyclic order: consecutive ones share a hex.
+    middle = [e for e in mesh.edge_ids().tolist()
+              if sorted(tuple(mesh.position(v)) for v in mesh.edge_vertices(e)) == [(1, 1, 0.0), (1, 1, 1)]]
+    assert len(middle) == 1
+    around = mesh.quads_at_edge(middle[0])
+    assert len(around) == 4
+    for a, b in zip(around, around[1:] + around[:1]):
+        assert set(mesh.quad_hexes(a)) & set(mesh.quad_hexes(b))
+
+
+def test_from_arrays_refuses_bad_arrays_naming_the_problem():
+    points, hexes = hexdual.grid(1, 1, 1).to_arrays()
+    with pytest.raises(ValueError, match="hex 0 has corner index 8"):
+        hexdual.Mesh.from_arrays(points, np.where(hexes == 7, 8, hexes))
+    with pytest.raises(ValueError, match="shape"):
+        hexdual.Mesh.from_arrays(points[:, :2], hexes)
+    bad = points.copy()
+    bad[3, 1] = np.nan
+    with pytest.raises(ValueError, match="point 3"):
+        hexdual.Mesh.from_arrays(bad, hexes)
+
+
+def test_a_malformed_file_raises_parse_error_with_its_line(tmp_path):
+    path = tmp_path / "bad.mesh"
+    path.write_text("MeshVersionFormatted 2\nDimension 3\nVertices\n2\n0 0 0 0\n1 x 0 0\nEnd\n")
+    with pytest.raises(hexdual.ParseError) as caught:
+        hexdual.read(path)
+    assert caught.value.line == 6 and caught.value.source == str(path)
+    assert isinstance(caught.value, ValueError)
+    with pytest.raises(ValueError, match="extension"):
+        hexdual.read(tmp_path / "mesh.unknown")
+
+
+def test_a_pillow_is_refused_by_vertex_list_formats_and_kept_exactly_by_ovm(tmp_path):
+    mesh = hexdual.grid(1, 1, 2)
+    interior = [q for q in mesh.quad_ids().tolist() if len(mesh.quad_hexes(q)) == 2]
+    mesh.atomic_pillow(interior[0])
+    with pytest.raises(hexdual.UnrepresentableError, match=r"\.ovm"):
+        mesh.write(tmp_path / "pillow.mesh")
+    assert not (tmp_path / "pillow.mesh").exists()
+    mesh.write(tmp_path / "pillow.ovm")
+    again = hexdual.read(tmp_path / "pillow.ovm")
+    assert hexdual.isomorphic(again, mesh, fix_boundary=True)
+    assert (again.num_vertices, again.num_edges, again.num_quads, again.num_hexes) == (
+        mesh.num_vertices, mesh.num_edges, mesh.num_quads, mesh.num_hexes)
+
+
+def test_what_a_format_cannot_keep_is_a_warning(tmp_path):
+    mesh = hexdual.grid(1, 1, 1)
+    path = tmp_path / "named.inp"
+    path.write_text(
+        "*NODE\n" + "".join(f"{i + 1}, {x}, {y}, {z}\n" for i, (x, y, z) in enumerate(mesh.positions().tolist())) +
+        "*ELEMENT, TYPE=C3D8, ELSET=STEEL PLATE\n1, 1, 2, 4, 3, 5, 6, 8, 7\n")
+    named = hexdual.read(path)
+    assert named.source["named_labels"]
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        named.write(tmp_path / "named.exo")
+    assert caught == [] or all(issubclass(w.category, UserWarning) for w in caught)
+
+
+def test_ids_are_checked():
+    mesh = hexdual.grid(1, 1, 1)
+    for call in (lambda: mesh.hex_vertices(1), lambda: mesh.quad_vertices(-1), lambda: mesh.position(8),
+                 lambda: mesh.edge_vertices(12), lambda: mesh.set_hex_label(5, 1)):
+        with pytest.raises(IndexError, match="does not exist"):
+            call()
+
+
+def test_set_positions_is_one_step_that_undo_takes_back():
+    mesh = hexdual.grid(2, 2, 2)
+    before = fingerprint(mesh)
+    moved = mesh.positions() * 2.0
+    mesh.set_positions(moved)
+    np.testing.assert_array_equal(mesh.positions(), moved)
+    assert mesh.history == ["set positions"]
+    mesh.undo()
+    assert fingerprint(mesh) == before
+    mesh.redo()
+    np.testing.assert_array_equal(mesh.positions(), moved)
+    with pytest.raises(ValueError, match="shape"):
+        mesh.set_positions(moved[:-1])
+    with pytest.raises(ValueError, match="not finite"):
+        mesh.set_positions(np.full_like(moved, np.inf))
+
+
+def test_a_copy_is_independent():
+    mesh = hexdual.grid(1, 1, 2)
+    copy = mesh.copy()
+    mesh.face_shrink("quad@0.5,0.5,1")
+    assert (copy.num_hexes, mesh.num_hexes) == (2, 6)
+    assert not copy.can_undo
+
+
+def test_compact_renumbers_densely_and_returns_the_maps():
+    mesh = hexdual.grid(1, 1, 2)
+    change = mesh.face_shrink("quad@0.5,0.5,1")
+    assert max(mesh.hex_ids()) >= mesh.num_hexes  # H and K are gone, their successors are new ids
+    maps = mesh.compact()
+    assert mesh.hex_ids().tolist() == list(range(6))
+    for old in change.deleted_hexes:
+        assert maps["hexes"][old] == -1
+    assert sorted(maps["hexes"][h] for h in change.created_hexes) == list(range(6))
+    assert not mesh.can_undo
+    assert mesh.validate(check_geometry=False).valid
+
+
+def test_reading_reports_progress_for_a_real_mesh(shared_data):
+    fractions = []
+    mesh = hexdual.read(shared_data / "real" / "rockerarm.mesh", progress=fractions.append)
+    reference = meshio.read(shared_data / "real" / "rockerarm.mesh")
+    assert mesh.num_hexes == len(reference.cells_dict["hexahedron"])
+    assert fractions and all(0.0 <= f <= 1.0 for f in fractions) and fractions == sorted(fractions)

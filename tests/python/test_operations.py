@@ -1,0 +1,237 @@
+"""The dual operations from Python: their deltas (operations.md), the paper's claims, all or nothing,
+undo and redo, scripts, and file numbers carried through edits."""
+import re
+
+import numpy as np
+import pytest
+
+import hexdual
+from conftest import fingerprint
+
+
+def counts(mesh):
+    return np.array([mesh.num_vertices, mesh.num_edges, mesh.num_quads, mesh.num_hexes])
+
+
+def interior_quads(mesh):
+    return [q for q in mesh.quad_ids().tolist() if len(mesh.quad_hexes(q)) == 2]
+
+
+@pytest.mark.parametrize("where", ["interior", "boundary"])
+def test_atomic_pillow_adds_4_8_6_2_and_one_sheet(where):
+    mesh = hexdual.grid(2, 2, 2)
+    quad = interior_quads(mesh)[0] if where == "interior" else mesh.boundary_quads()[0]
+    before, sheets = counts(mesh), mesh.dual().num_sheets
+    change = mesh.atomic_pillow(int(quad))
+    assert (counts(mesh) - before).tolist() == [4, 8, 6, 2]
+    assert mesh.dual().num_sheets == sheets + 1
+    assert len(change.created_hexes) == 2
+    # The pillow's two hexes are on the same 8 vertices and share 5 quads.
+    p1, p2 = change.created_hexes
+    assert sorted(mesh.hex_vertices(p1)) == sorted(mesh.hex_vertices(p2))
+    assert len(set(mesh.hex_quads(p1)) & set(mesh.hex_quads(p2))) == 5
+    report = mesh.validate()
+    assert not report.valid and report.count("hexes-share-identical-vertices") >= 1
+    assert report.count("quads-share-identical-vertices") >= 1
+
+
+def test_face_shrink_adds_4_12_12_4_and_no_sheet():
+    mesh = hexdual.grid(2, 2, 2)
+    before, sheets = counts(mesh), mesh.dual().num_sheets
+    change = mesh.face_shrink("quad@1,0.5,0.5")
+    assert (counts(mesh) - before).tolist() == [4, 12, 12, 4]
+    assert mesh.dual().num_sheets == sheets
+    assert len(change.replaced_hexes) == 2 and len(change.created_hexes) == 6
+    assert mesh.validate(check_geometry=False).valid
+
+
+def quads_sharing_edges(mesh, k):
+    """The pairs of quads that share exactly k edges."""
+    shared = {}
+    for e in mesh.edge_ids().tolist():
+        around = sorted(mesh.quads_at_edge(e))
+        for i, a in enumerate(around):
+            for b in around[i + 1:]:
+                shared[(a, b)] = shared.get((a, b), 0) + 1
+    return [pair for pair, count in shared.items() if count == k]
+
+
+def test_open_collapse_of_two_quads_sharing_an_edge_removes_2_vertices_and_2_edges():
+    # k = 1: two quads opposite each other around the interior edge (2,2,1)-(2,2,2) of a 4x4x4 grid.
+    start = hexdual.grid(4, 4, 4)
+    mesh = start.copy()
+    q1, q2 = mesh.select("quad@1.5,2,1.5"), mesh.select("quad@2.5,2,1.5")
+    assert len(q1) == len(q2) == 1 and len(set(mesh.quad_edges(q1[0])) & set(mesh.quad_edges(q2[0]))) == 1
+    mesh.open_collapse(q1[0], q2[0])
+    assert (counts(mesh) - counts(start)).tolist() == [-2, -2, 0, 0]
+    # Its result holds two quads sharing 3 edges, and the OC3 on them undoes it (operations.md).
+    pairs = quads_sharing_edges(mesh, 3)
+    assert pairs
+    undone = []
+    for a, b in pairs:
+        attempt = mesh.copy()
+        try:
+            attempt.open_collapse_inverse(a, b)
+        except hexdual.OperationError:
+            continue
+        undone.append(hexdual.isomorphic(attempt, start, fix_boundary=True))
+    assert undone and all(undone)
+
+
+def test_the_paper_pillow_then_shrink_gives_the_7_hex_pillow_and_two_shrinks_give_the_02_side():
+    # Section 3.1: AP on a face of one hex, then FS on the face it shares with an AP hex: the 03 side.
+    mesh = hexdual.flip_side("30")
+    quad = mesh.boundary_quads()[0]
+    change = mesh.atomic_pillow(int(quad))
+    pillow_hex = change.created_hexes[0]
+    outer = [q for q in mesh.hex_quads(pillow_hex) if len(mesh.quad_hexes(q)) == 2
+             and set(mesh.quad_hexes(q)) - set(change.created_hexes)]
+    assert len(outer) == 1
+    mesh.face_shrink(outer[0])
+    assert mesh.num_hexes == 7
+    assert hexdual.isomorphic(mesh, hexdual.flip_side("03"))
+    # FS on the quad between two hexes: the 02 side.
+    two = hexdual.flip_side("20")
+    two.face_shrink(interior_quads(two)[0])
+    assert hexdual.isomorphic(two, hexdual.flip_side("02"))
+
+
+def test_every_operation_followed_by_its_inverse_gives_the_mesh_back():
+    start = hexdual.grid(2, 2, 2, jitter=0.1, seed=5)
+    pillow = start.copy()
+    change = pillow.atomic_pillow(interior_quads(pillow)[0])
+    pillow.atomic_pillow_inverse(change.created_hexes[0])
+    assert hexdual.isomorphic(pillow, start, fix_boundary=True)
+    shrink = start.copy()
+    change = shrink.face_shrink(interior_quads(shrink)[0])
+    shrink.face_shrink_inverse(change.created_quads[0])
+    assert hexdual.isomorphic(shrink, start, fix_boundary=True)
+
+
+def test_a_refused_operation_names_its_precondition_and_changes_nothing():
+    mesh = hexdual.grid(2, 1, 1)
+    before = fingerprint(mesh)
+    boundary = int(mesh.boundary_quads()[0])
+    with pytest.raises(hexdual.OperationError) as caught:
+        mesh.face_shrink(boundary)
+    assert caught.value.operation == "face-shrink"
+    assert caught.value.precondition == "quad-interior"
+    assert f"quad {boundary}" in str(caught.value)
+    with pytest.raises(hexdual.OperationError):
+        mesh.atomic_pillow_inverse(0)  # no pillow
+    with pytest.raises(hexdual.OperationError):
+        mesh.atomic_pillow(999)
+    with pytest.raises(ValueError):
+        mesh.apply("fs hex:0")  # FS takes a quad
+    with pytest.raises(TypeError):
+        mesh.face_shrink(1.5)
+    assert fingerprint(mesh) == before and not mesh.can_undo
+
+
+def test_undo_and_redo_walk_the_history_exactly():
+    mesh = hexdual.grid(2, 2, 2, label_sides=True)
+    states = [fingerprint(mesh)]
+    mesh.atomic_pillow("quad@0.5,0.5,0")
+    states.append(fingerprint(mesh))
+    mesh.face_shrink("quad@1,0.5,0.5")
+    states.append(fingerprint(mesh))
+    mesh.smooth()
+    states.append(fingerprint(mesh))
+    assert len(mesh.history) == 3
+    for expected in reversed(states[:-1]):
+        mesh.undo()
+        assert fingerprint(mesh) == expected
+    with pytest.raises(IndexError):
+        mesh.undo()
+    for expected in states[1:]:
+        mesh.redo()
+        assert fingerprint(mesh) == expected
+    assert not mesh.can_redo
+    mesh.undo()
+    mesh.face_shrink("quad@0.5,0.5,1")  # a new step drops the undone one
+    assert not mesh.can_redo and len(mesh.history) == 3
+
+
+def test_a_point_names_the_quad_on_which_the_operation_applies():
+    # After a pillow two quads share one centroid; FS applies only to the interior one.
+    mesh = hexdual.grid(1, 1, 1)
+    mesh.atomic_pillow("quad@0.5,0.5,0")
+    assert len(mesh.select("quad@0.5,0.5,0")) == 2
+    resolved = mesh.resolve("fs quad@0.5,0.5,0")
+    assert re.fullmatch(r"fs quad:\d+", resolved)
+    quad = int(resolved.split(":")[1])
+    assert len(mesh.quad_hexes(quad)) == 2
+
+
+def test_a_script_is_all_or_nothing_and_its_error_names_the_line():
+    mesh = hexdual.grid(2, 2, 2)
+    before = fingerprint(mesh)
+    script = "# two shrinks, the second on a boundary quad\nfs quad@1,0.5,0.5\n\nfs quad@0.5,0.5,0\n"
+    with pytest.raises(hexdual.OperationError, match=r"line 4: fs quad@0.5,0.5,0") as caught:
+        mesh.apply(script)
+    assert caught.value.precondition == "quad-interior"
+    assert fingerprint(mesh) == before and not mesh.can_undo
+    changes = mesh.apply("fs quad@1,0.5,0.5\nap quad@0.5,0.5,0\n")
+    assert len(changes) == 2 and len(mesh.history) == 1
+    assert (counts(mesh) - counts(hexdual.grid(2, 2, 2))).tolist() == [8, 20, 18, 6]
+    with pytest.raises(ValueError, match="line 1"):
+        mesh.apply("grow quad:1\n")
+
+
+def abaqus_column(nz, first_node=101, first_element=5001):
+    """A 1 x 1 x nz column of hexes as an Abaqus deck with its own node and element numbers."""
+    grid = hexdual.grid(1, 1, nz)
+    points, hexes = grid.to_arrays()
+    lines = ["*NODE"]
+    lines += [f"{first_node + i}, {x}, {y}, {z}" for i, (x, y, z) in enumerate(points.tolist())]
+    lines.append("*ELEMENT, TYPE=C3D8R, ELSET=COLUMN")
+    lines += [f"{first_element + i}, " + ", ".join(str(first_node + c) for c in row) for i, row in enumerate(hexes.tolist())]
+    return "\n".join(lines) + "\n"
+
+
+def written_elements(path):
+    """Element number -> node numbers, from an Abaqus deck."""
+    elements, in_elements = {}, False
+    for line in path.read_text().splitlines():
+        if line.startswith("*"):
+            in_elements = line.upper().startswith("*ELEMENT")
+            continue
+        if in_elements and line.strip():
+            numbers = [int(n) for n in line.replace(",", " ").split()]
+            elements[numbers[0]] = numbers[1:]
+    return elements
+
+
+def test_file_numbers_go_through_edits_undo_and_redo(tmp_path):
+    deck = tmp_path / "column.inp"
+    deck.write_text(abaqus_column(3))
+    mesh = hexdual.read(deck)
+    bottom = {101, 102, 103, 104}  # the z = 0 nodes: corners of element 5001 only
+    mesh.face_shrink("quad@0.5,0.5,1")  # between 5001 and 5002
+    mesh.write(tmp_path / "shrunk.inp")
+    elements = written_elements(tmp_path / "shrunk.inp")
+    assert sorted(elements) == [5001, 5002, 5003, 5004, 5005, 5006, 5007]
+    assert bottom <= set(elements[5001])  # H's successor kept H's number
+    assert "C3D8R" in (tmp_path / "shrunk.inp").read_text()
+    # Undo, then a pillow: its hexes reuse the slots the shrink's successors had, not their numbers.
+    mesh.undo()
+    assert [mesh.hex_file_number(h) for h in mesh.hex_ids().tolist()] == [5001, 5002, 5003]
+    change = mesh.atomic_pillow("quad@0.5,0.5,3")
+    assert [mesh.hex_file_number(h) for h in change.created_hexes] == [None, None]
+    assert sorted(mesh.hex_file_number(h) for h in mesh.hex_ids().tolist() if h not in change.created_hexes) == [
+        5001, 5002, 5003]
+    assert mesh.vertex_file_number(0) == 101
+    mesh.undo()
+    mesh.redo()
+    mesh.undo()
+    mesh.face_shrink("quad@0.5,0.5,2")  # between 5002 and 5003
+    mesh.write(tmp_path / "again.inp")
+    elements = written_elements(tmp_path / "again.inp")
+    assert sorted(elements) == [5001, 5002, 5003, 5004, 5005, 5006, 5007]
+    assert elements[5001] == [101, 102, 104, 103, 105, 106, 108, 107]  # untouched
+    # A file number names the hex it numbers, and its successor after an edit.
+    assert mesh.select("hex#5003") and mesh.hex_vertices(mesh.select("hex#5003")[0])
+    mesh.undo()
+    mesh.redo()
+    mesh.write(tmp_path / "redone.inp")
+    assert written_elements(tmp_path / "redone.inp") == elements
