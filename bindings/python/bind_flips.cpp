@@ -69,6 +69,8 @@ void bind_flips(py::module_& m, MeshClass& mesh) {
            }, py::arg("side"), py::arg("containing") = std::vector<std::int64_t>{},
            "Where `side`'s hexes occur but their surroundings forbid the flip: (place, reason) pairs.");
   mesh.def("flip", [](PythonMesh& s, const py::object& where, const std::vector<std::int64_t>& containing) {
+             if (!py::isinstance<FlipPlace>(where) && !py::isinstance<py::str>(where))
+               throw py::type_error("flip: give a FlipPlace (from flip_places) or a side name such as \"30\"");
              const FlipPlace place = py::isinstance<FlipPlace>(where)
                                          ? where.cast<FlipPlace>()
                                          : only_place(s.mesh(), where.cast<std::string>(), hexes_of(s.mesh(), containing));

@@ -70,6 +70,7 @@ std::optional<std::vector<HexHandle>> seeds_of(const HexMesh& mesh, const py::ob
 
 py::dict smooth(PythonMesh& self, const py::object& around, int rings, bool slide_boundary, int max_passes,
                 double target, double max_stretch, const std::function<void(double)>& progress) {
+  if (rings < 0) throw py::value_error("smooth: rings must be >= 0, not " + std::to_string(rings));
   RegionOptions region_options;
   region_options.rings = rings;
   region_options.slide_boundary = slide_boundary;

@@ -1,0 +1,132 @@
+"""Sheets, chords and sheet diagrams from Python, against hand counts on a block; quality against Verdict's
+definitions computed here with numpy; smoothing."""
+import xml.etree.ElementTree as ElementTree
+
+import numpy as np
+import pytest
+
+import hexdual
+from conftest import fingerprint
+
+# Verdict's hex corners: each corner's three edges, in the order that makes det > 0 for a valid hex.
+CORNER_EDGES = [(1, 3, 4), (2, 0, 5), (3, 1, 6), (0, 2, 7), (7, 5, 0), (4, 6, 1), (5, 7, 2), (6, 4, 3)]
+
+
+def verdict_scaled_jacobian(x):
+    """Verdict's hex scaled Jacobian of 8 corners (VTK order): the least normalised det over the 8 corners
+    and the principal axes at the centre."""
+    frames = [np.array([x[a] - x[c], x[b] - x[c], x[d] - x[c]]) for c, (a, b, d) in enumerate(CORNER_EDGES)]
+    frames.append(np.array([
+        (x[1] - x[0]) + (x[2] - x[3]) + (x[5] - x[4]) + (x[6] - x[7]),
+        (x[3] - x[0]) + (x[2] - x[1]) + (x[7] - x[4]) + (x[6] - x[5]),
+        (x[4] - x[0]) + (x[5] - x[1]) + (x[6] - x[2]) + (x[7] - x[3]),
+    ]))
+    return min(np.linalg.det(f) / np.prod(np.linalg.norm(f, axis=1)) for f in frames)
+
+
+def test_a_block_has_one_sheet_per_layer_and_one_chord_per_column():
+    nx, ny, nz = 2, 3, 4
+    mesh = hexdual.grid(nx, ny, nz)
+    dual = mesh.dual()
+    assert dual.num_sheets == nx + ny + nz
+    assert dual.num_chords == nx * ny + ny * nz + nx * nz
+    # A sheet across x crosses ny * nz hexes and holds (ny + 1) (nz + 1) edges: a disc meeting the boundary.
+    sizes = sorted((len(s.hexes), len(s.edges)) for s in dual.sheets)
+    expected = sorted([(ny * nz, (ny + 1) * (nz + 1))] * nx + [(nx * nz, (nx + 1) * (nz + 1))] * ny +
+                      [(nx * ny, (nx + 1) * (ny + 1))] * nz)
+    assert sizes == expected
+    for sheet in dual.sheets:
+        assert sheet.meets_boundary and sheet.orientable and not sheet.self_intersecting
+        assert (sheet.euler_characteristic, sheet.boundary_loops) == (1, 1)
+        for e in sheet.edges.tolist():
+            assert dual.sheet_of(e) == sheet.id
+    for chord in dual.chords:
+        assert not chord.closed and len(chord.quads) == len(chord.hexes) + 1
+        for q in chord.quads.tolist():
+            assert dual.chord_of(q) == chord.id
+        # Consecutive quads of a chord are opposite faces of the hex between them.
+        for i, h in enumerate(chord.hexes.tolist()):
+            faces = mesh.hex_quads(h)
+            a, b = faces.index(chord.quads[i]), faces.index(chord.quads[i + 1])
+            assert a ^ b == 1
+    # Two sheets of different directions cross along one chord.
+    crossings = dual.crossings()
+    assert len(crossings) == nx * ny + ny * nz + nx * nz
+    assert all(len(chords) == 1 and first != second for first, second, chords in crossings)
+
+
+def test_a_dual_goes_stale_when_the_mesh_changes_but_keeps_its_sheets():
+    mesh = hexdual.grid(2, 2, 2)
+    dual = mesh.dual()
+    svg = dual.sheet_diagram_svg(0)
+    root = ElementTree.fromstring(svg)
+    assert root.tag.endswith("svg")
+    assert "digraph" in dual.sheet_diagram_dot(0) or "graph" in dual.sheet_diagram_dot(0)
+    mesh.atomic_pillow("quad@0.5,0.5,0")
+    with pytest.raises(RuntimeError, match="changed"):
+        dual.sheet_of(0)
+    with pytest.raises(RuntimeError, match="changed"):
+        dual.sheet_diagram_svg(0)
+    assert len(dual.sheets) == 6
+    assert mesh.dual().num_sheets == 7
+    with pytest.raises(IndexError):
+        mesh.dual().sheet(7)
+
+
+def test_quality_is_verdicts_scaled_jacobian_hex_by_hex():
+    mesh = hexdual.grid(3, 3, 3, jitter=0.15, seed=11)
+    points = {v: np.array(mesh.position(v)) for v in mesh.vertex_ids().tolist()}
+    values = mesh.quality("scaled_jacobian")
+    assert values.shape == (27,)
+    for h, value in zip(mesh.hex_ids().tolist(), values):
+        corners = np.array([points[v] for v in mesh.hex_vertices(h)])
+        assert value == pytest.approx(verdict_scaled_jacobian(corners), abs=1e-12)
+    # Edge ratio: longest over shortest of the 12 edges.
+    edges = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4), (0, 4), (1, 5), (2, 6), (3, 7)]
+    for h, value in zip(mesh.hex_ids().tolist(), mesh.quality("edge_ratio")):
+        corners = np.array([points[v] for v in mesh.hex_vertices(h)])
+        lengths = [np.linalg.norm(corners[a] - corners[b]) for a, b in edges]
+        assert value == pytest.approx(max(lengths) / min(lengths), rel=1e-12)
+    assert set(hexdual.quality_measures) >= {"scaled_jacobian", "edge_ratio", "skew", "taper", "shape", "jacobian"}
+    with pytest.raises(ValueError, match="scaled_jacobian"):
+        mesh.quality("beauty")
+
+
+def test_smoothing_after_a_face_shrink_makes_every_hex_valid_and_undo_takes_it_back():
+    mesh = hexdual.grid(3, 3, 3, jitter=0.1, seed=2)
+    change = mesh.face_shrink("quad@1.5,1.5,1")
+    before = fingerprint(mesh)
+    assert np.nanmin(mesh.quality()) <= 0.0  # the shrink's ring hexes are flat until smoothed
+    fractions = []
+    result = mesh.smooth(around=change, progress=fractions.append)
+    assert result["outcome"] == "smoothed" and result["after"]["invalid_hexes"] == 0
+    assert result["step_two_stretch"] in ("within_limit", "redone", "refused")
+    assert np.nanmin(mesh.quality()) > 0.0
+    assert mesh.validate().valid
+    assert fractions and all(0.0 <= f <= 1.0 for f in fractions)
+    # The boundary stays put.
+    boundary = {v for q in mesh.boundary_quads().tolist() for v in mesh.quad_vertices(q)}
+    mesh.undo()
+    assert fingerprint(mesh) == before
+    mesh.redo()
+    moved = mesh.positions()
+    mesh.undo()
+    unmoved = mesh.positions()
+    ids = mesh.vertex_ids().tolist()
+    for row, v in enumerate(ids):
+        if v in boundary:
+            np.testing.assert_array_equal(moved[row], unmoved[row])
+
+
+def test_smoothing_refuses_bad_options_and_changes_nothing():
+    mesh = hexdual.grid(2, 2, 2)
+    before = fingerprint(mesh)
+    with pytest.raises(ValueError, match="stretch"):
+        mesh.smooth(max_stretch=0.5)
+    with pytest.raises(ValueError, match="rings"):
+        mesh.smooth(around=[0], rings=-1)
+    with pytest.raises(ValueError, match="rings"):
+        mesh.smooth(rings=-1)
+    with pytest.raises(IndexError):
+        mesh.smooth(around=[99])
+    assert fingerprint(mesh) == before and not mesh.can_undo
