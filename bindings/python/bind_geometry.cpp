@@ -81,7 +81,7 @@ py::dict smooth(PythonMesh& self, const py::object& around, int rings, bool slid
   options.max_passes = max_passes;
   options.target = target;
   options.max_stretch = max_stretch;
-  if (progress) options.progress = progress;
+  options.progress = interruptible(progress);
   const SmoothResult result = self.edit("smooth", [&](HexMesh& mesh) { return smooth_region(mesh, region, options); });
   return result_dict(result);
 }

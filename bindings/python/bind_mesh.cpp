@@ -115,7 +115,7 @@ PythonMesh from_arrays(const py::array_t<double, py::array::c_style | py::array:
 
 PythonMesh read(const std::filesystem::path& path, const std::function<void(double)>& progress) {
   ReadOptions options;
-  if (progress) options.progress = progress;
+  options.progress = interruptible(progress);
   ReadResult result = read_mesh(path, options);
   return {std::move(result.mesh), std::move(result.report)};
 }

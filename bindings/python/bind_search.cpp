@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
+#include "convert.h"
 #include "hexdual/search/composition_search.h"
 
 namespace hexdual::python {
@@ -18,7 +19,7 @@ void bind_search(py::module_& m) {
         options.max_depth = max_depth;
         options.tolerance = tolerance;
         options.max_states = max_states;
-        if (progress) options.progress = [&](const SearchProgress& p) { progress(p.fraction); };
+        options.progress = [report = interruptible(progress)](const SearchProgress& p) { report(p.fraction); };
         const CompositionResult result = find_composition(a.mesh(), b.mesh(), options);
         py::dict d;
         d["found"] = result.found;

@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,16 @@ py::list id_list(const Range& handles) {
   py::list list;
   for (const auto h : handles) list.append(h.index());
   return list;
+}
+
+/// A progress callback for long work (reading, smoothing, a search) that lets Ctrl-C through: a pending
+/// signal raises its Python exception (KeyboardInterrupt) from inside the work, which the library then
+/// unwinds all or nothing. Calls `user`, if given, with the fraction done.
+[[nodiscard]] inline std::function<void(double)> interruptible(std::function<void(double)> user) {
+  return [user = std::move(user)](double fraction) {
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    if (user) user(fraction);
+  };
 }
 
 [[nodiscard]] inline py::tuple to_tuple(const Vec3& p) { return py::make_tuple(p.x(), p.y(), p.z()); }

@@ -2,7 +2,8 @@
 #   1. the installed CLI runs;
 #   2. examples/ configures with find_package(hexdual), builds and its program passes its checks;
 #   3. the same program builds with nothing but `pkg-config --cflags --libs hexdual`;
-#   4. every installed header compiles on its own against the installed tree (no header needs src/).
+#   4. every installed header compiles on its own against the installed tree (no header needs src/);
+#   5. the installed Python module, when it was built, imports from the prefix and composes the pillow.
 # Arguments (-D): BUILD_DIR, SOURCE_DIR, SCRATCH, CXX.
 foreach(argument BUILD_DIR SOURCE_DIR SCRATCH CXX)
   if(NOT DEFINED ${argument})
@@ -82,4 +83,20 @@ foreach(header IN LISTS headers)
   file(WRITE ${SCRATCH}/headers/${stem}.cpp "#include \"${header}\"\n")
   run_checked("compiling ${header} on its own" ${CXX} -std=c++20 -fsyntax-only ${cflags} ${SCRATCH}/headers/${stem}.cpp)
 endforeach()
-message(STATUS "installed, built examples/ with find_package and pkg-config, compiled ${header_count} headers")
+
+# 5. the Python module, found under the prefix alone (a shared libhexdual through the module's RPATH)
+file(GLOB_RECURSE python_packages ${prefix}/*/__init__.py)
+list(FILTER python_packages INCLUDE REGEX "/hexdual/__init__\\.py$")
+if(python_packages)
+  list(GET python_packages 0 python_init)
+  get_filename_component(python_package ${python_init} DIRECTORY)
+  get_filename_component(python_dir ${python_package} DIRECTORY)
+  unset(ENV{LD_LIBRARY_PATH})
+  set(ENV{PYTHONPATH} ${python_dir})
+  run_checked("the installed Python module" /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/check_python_module.py)
+  if(NOT last_output MATCHES "^${python_package}/__init__.py [0-9]+\\.[0-9]+\\.[0-9]+")
+    message(FATAL_ERROR "the installed module is not the one imported: ${last_output}")
+  endif()
+  set(python_checked ", imported the Python module")
+endif()
+message(STATUS "installed, built examples/ with find_package and pkg-config, compiled ${header_count} headers${python_checked}")
