@@ -13,9 +13,9 @@ option(HEXDUAL_BUILD_TESTS "Build the test suite" ON)
 option(HEXDUAL_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 option(HEXDUAL_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 option(HEXDUAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# The Python module needs pybind11 and Python's headers; a sanitized or fuzzing build leaves it out (a Python
-# interpreter would have to preload the sanitizer runtime).
-if(HEXDUAL_SANITIZE OR HEXDUAL_BUILD_FUZZERS)
+# The Python module needs pybind11 and Python's headers; a fuzzing build (clang, no tests) leaves it out. In a
+# sanitized build its tests run in an interpreter that preloads the sanitizer runtimes (tests/CMakeLists.txt).
+if(HEXDUAL_BUILD_FUZZERS)
   set(HEXDUAL_PYTHON_DEFAULT OFF)
 else()
   set(HEXDUAL_PYTHON_DEFAULT ON)

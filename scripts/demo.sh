@@ -11,7 +11,9 @@
 #      sides built from the 4-cube and inside a grid, verifies every result against the other side (exact
 #      isomorphism with the boundary fixed, and the validator), writes every recipe's states with their
 #      sheet diagrams (out/demo/flips/steps_SIDE/steps.md) and a report (out/demo/flips/report.md);
-#   6. flips at a corner of a grid whose sides carry boundary-condition labels, which the flip keeps.
+#   6. flips at a corner of a grid whose sides carry boundary-condition labels, which the flip keeps;
+#   7. composes the (3,0)-(0,3) flip again from Python (examples/pillow_then_shrink.py, the module in
+#      build/python/), smooths it valid and writes it.
 # Outputs go to out/demo/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -125,5 +127,9 @@ echo "- before: $labels_before" | tee -a "$report"
 echo "- after:  $labels_after" | tee -a "$report"
 echo
 cat "$report"
+echo
+echo "== 7. the same composition from Python (import hexdual)"
+echo "\$ PYTHONPATH=build/python python3 examples/pillow_then_shrink.py out/demo/python_pillow.mesh"
+PYTHONPATH="$root/build/python" /usr/bin/python3 "$root/examples/pillow_then_shrink.py" "$out/python_pillow.mesh"
 echo
 echo "Wrote $(find "$out" -type f | wc -l) files to $out (open the .vtu files in ParaView, the .svg in a browser)."

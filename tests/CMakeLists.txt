@@ -33,13 +33,22 @@ set_tests_properties(cli_pytest PROPERTIES
   TIMEOUT 900)
 
 # The Python module's tests: pytest with the same python3 the module was built for, importing it from the
-# build tree.
+# build tree. A sanitized module needs the sanitizer runtimes loaded first; the interpreter's own memory at
+# exit is not a leak of ours, so leak checking is off there.
 if(HEXDUAL_BUILD_PYTHON)
   add_test(NAME python_pytest
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python_pytest PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HEXDUAL_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/data"
-    TIMEOUT 900)
+  set(python_test_environment
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HEXDUAL_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/data")
+  if(HEXDUAL_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan_runtime
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_test_environment "LD_PRELOAD=${asan_runtime} ${ubsan_runtime}" "ASAN_OPTIONS=detect_leaks=0"
+         "UBSAN_OPTIONS=print_stacktrace=1")
+  endif()
+  set_tests_properties(python_pytest PROPERTIES ENVIRONMENT "${python_test_environment}" TIMEOUT 900)
 endif()
 
 # 100 smoothed operations on each real mesh take too long under the sanitizers: label slow, one CTest entry

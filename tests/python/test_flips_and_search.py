@@ -1,4 +1,9 @@
-"""Bern's flips and the search for compositions from Python, against the 4-cube's sides."""
+"""Bern's flips and the search for compositions from Python, against the 4-cube's sides; the Python example."""
+import os
+import pathlib
+import subprocess
+import sys
+
 import pytest
 
 import hexdual
@@ -52,3 +57,13 @@ def test_the_search_finds_the_paper_composition_of_the_pillow():
     assert not nothing["found"] and nothing["exhausted_depth"] == 2
     with pytest.raises(ValueError, match="grow"):
         hexdual.find_composition(start, goal, operations="ap,grow")
+
+
+def test_the_python_example_runs_and_its_checks_hold(tmp_path):
+    example = pathlib.Path(__file__).parents[2] / "examples" / "pillow_then_shrink.py"
+    out = tmp_path / "pillow.ovm"
+    result = subprocess.run([sys.executable, str(example), str(out)], capture_output=True, text=True,
+                            env=dict(os.environ), timeout=300)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "the (0,3) side of the 4-cube: yes" in result.stdout and "valid: yes" in result.stdout
+    assert hexdual.isomorphic(hexdual.read(out), hexdual.flip_side("03"))

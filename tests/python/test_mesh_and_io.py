@@ -189,3 +189,16 @@ def test_reading_reports_progress_for_a_real_mesh(shared_data):
     reference = meshio.read(shared_data / "real" / "rockerarm.mesh")
     assert mesh.num_hexes == len(reference.cells_dict["hexahedron"])
     assert fractions and all(0.0 <= f <= 1.0 for f in fractions) and fractions == sorted(fractions)
+
+
+def test_the_readme_example_runs(shared_data, tmp_path, monkeypatch):
+    readme = (pathlib.Path(__file__).parents[2] / "README.md").read_text()
+    section = readme.split("## Using the Python module", 1)[1]
+    code = section.split("```python", 1)[1].split("```", 1)[0]
+    code = code.replace("../shared/data", str(shared_data))
+    monkeypatch.chdir(tmp_path)
+    namespace = {}
+    exec(compile(code, "README.md", "exec"), namespace)  # noqa: S102 - our own README
+    mesh = namespace["mesh"]
+    assert mesh.num_hexes == hexdual.read(shared_data / "real" / "rockerarm.mesh").num_hexes
+    assert not mesh.can_undo and (tmp_path / "sheet0.svg").read_text().startswith("<")
