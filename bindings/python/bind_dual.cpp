@@ -20,6 +20,9 @@ struct PythonDual {
   std::shared_ptr<const HexDual> dual;
   py::object mesh;  // keeps the PythonMesh alive
   std::uint64_t version = 0;
+  // The lists as Python objects, made at the first access: `dual.sheets[i]` in a loop copies nothing.
+  py::object sheets;
+  py::object chords;
 
   [[nodiscard]] const PythonMesh& fresh_mesh(const char* what) const {
     const auto& m = mesh.cast<const PythonMesh&>();
@@ -40,7 +43,7 @@ struct PythonDual {
 
 PythonDual build_dual(const py::object& mesh) {
   const auto& m = mesh.cast<const PythonMesh&>();
-  return {std::make_shared<const HexDual>(HexDual::build(m.mesh().topology())), mesh, m.version()};
+  return {std::make_shared<const HexDual>(HexDual::build(m.mesh().topology())), mesh, m.version(), {}, {}};
 }
 
 SheetDiagram diagram(const PythonDual& d, std::int64_t sheet) {
@@ -84,8 +87,14 @@ smallest edge, chords by their smallest quad), as built by Mesh.dual(). Its shee
 after the mesh changes; sheet_of, chord_of and diagrams need the mesh as it was.)doc")
       .def_property_readonly("num_sheets", [](const PythonDual& d) { return d.dual->num_sheets(); })
       .def_property_readonly("num_chords", [](const PythonDual& d) { return d.dual->num_chords(); })
-      .def_property_readonly("sheets", [](const PythonDual& d) { return d.dual->sheets(); }, "Every sheet, by id.")
-      .def_property_readonly("chords", [](const PythonDual& d) { return d.dual->chords(); }, "Every chord, by id.")
+      .def_property_readonly("sheets", [](PythonDual& d) {
+             if (!d.sheets) d.sheets = py::tuple(py::cast(d.dual->sheets()));
+             return d.sheets;
+           }, "Every sheet, by id (a tuple).")
+      .def_property_readonly("chords", [](PythonDual& d) {
+             if (!d.chords) d.chords = py::tuple(py::cast(d.dual->chords()));
+             return d.chords;
+           }, "Every chord, by id (a tuple).")
       .def("sheet", [](const PythonDual& d, std::int64_t id) { return d.dual->sheet(d.sheet_id(id)); }, py::arg("id"))
       .def("chord", [](const PythonDual& d, std::int64_t id) { return d.dual->chord(d.chord_id(id)); }, py::arg("id"))
       .def("sheet_of", [](const PythonDual& d, std::int64_t edge) {

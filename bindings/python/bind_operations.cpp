@@ -154,13 +154,18 @@ void bind_operations(py::module_& m, MeshClass& mesh) {
              return run(s, text);
            }, py::arg("kept"), py::arg("merged"),
            "Open-Collapse, patch form (paper, section 4.3): the merged group merges into the kept group.");
-  mesh.def("apply", [](PythonMesh& s, const std::string& text) -> py::object {
-             if (text.find('\n') == std::string::npos && text.find('#') == std::string::npos) return py::cast(run(s, text));
-             return run_script(s, text);
-           }, py::arg("operations"),
-           R"doc(Applies one operation as `hexdual apply --op` takes it ("fs quad@0.5,0.5,1"), returning its Change,
-or a script (one operation a line, '#' comments), all or nothing as one step, returning a list of Changes.
-Operation names: ap, ap-inverse, fs, fs-inverse, oc, oc-inverse, oc-patch.)doc");
+  mesh.def("apply", [](PythonMesh& s, const std::string& line) {
+             const std::vector<OperationCall> calls = parse_script(line);
+             if (calls.size() != 1 || line.find('\n') != std::string::npos)
+               throw py::value_error("apply takes one operation, e.g. \"fs quad@0.5,0.5,1\"; apply_script takes several");
+             return run(s, calls.front().text);
+           }, py::arg("operation"),
+           R"doc(Applies one operation as `hexdual apply --op` takes it, e.g. "fs quad@0.5,0.5,1" or "oc quad:3
+quad:17"; returns its Change. Names: ap, ap-inverse, fs, fs-inverse, oc, oc-inverse, oc-patch.)doc");
+  mesh.def("apply_script", &run_script, py::arg("script"),
+           R"doc(Applies a script as `hexdual apply --script` takes it (one operation a line, '#' comments), all or
+nothing as one step of the history; returns the Change of each operation. A refused operation raises
+OperationError naming its line, and the mesh is as it was.)doc");
   mesh.def("resolve", [](const PythonMesh& s, const std::string& text) { return resolved_call(s, parse_operation(text)).text; },
            py::arg("operation"),
            "The operation with its entities named by id, as apply would pick them (\"fs quad@0.5,0.5,1\" -> "

@@ -36,7 +36,7 @@ void bind_search(py::module_& m) {
       py::arg("tolerance") = 1e-9, py::arg("max_states") = 3'000'000, py::arg("progress") = nullptr,
       R"doc(The shortest sequence of dual operations (of `operations`: ap, fs, oc, oc-patch) that turns a into
 a mesh isomorphic to b with the boundary fixed, by a search from both ends. Returns a dict: found, moves (script
-lines that a.apply() replays), exhausted_depth (no sequence of this many or fewer exists, when not found),
+lines that a.apply_script() replays), exhausted_depth (no sequence of this many or fewer exists, when not found),
 states, moves_applied, seconds.)doc");
 }
 

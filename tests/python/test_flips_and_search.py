@@ -51,7 +51,7 @@ def test_the_search_finds_the_paper_composition_of_the_pillow():
     result = hexdual.find_composition(start, goal, operations="ap,fs", max_depth=3)
     assert result["found"] and len(result["moves"]) == 2
     replayed = start.copy()
-    replayed.apply("\n".join(result["moves"]))
+    replayed.apply_script("\n".join(result["moves"]))
     assert hexdual.isomorphic(replayed, goal, fix_boundary=True)
     nothing = hexdual.find_composition(start, goal, operations="ap", max_depth=2)
     assert not nothing["found"] and nothing["exhausted_depth"] == 2

@@ -168,14 +168,23 @@ def test_a_script_is_all_or_nothing_and_its_error_names_the_line():
     before = fingerprint(mesh)
     script = "# two shrinks, the second on a boundary quad\nfs quad@1,0.5,0.5\n\nfs quad@0.5,0.5,0\n"
     with pytest.raises(hexdual.OperationError, match=r"line 4: fs quad@0.5,0.5,0") as caught:
-        mesh.apply(script)
+        mesh.apply_script(script)
     assert caught.value.precondition == "quad-interior"
     assert fingerprint(mesh) == before and not mesh.can_undo
-    changes = mesh.apply("fs quad@1,0.5,0.5\nap quad@0.5,0.5,0\n")
+    changes = mesh.apply_script("fs quad@1,0.5,0.5\nap quad@0.5,0.5,0\n")
     assert len(changes) == 2 and len(mesh.history) == 1
     assert (counts(mesh) - counts(hexdual.grid(2, 2, 2))).tolist() == [8, 20, 18, 6]
     with pytest.raises(ValueError, match="line 1"):
-        mesh.apply("grow quad:1\n")
+        mesh.apply_script("grow quad:1\n")
+
+
+def test_apply_takes_one_operation_with_any_selector_and_returns_its_change():
+    mesh = hexdual.grid(1, 1, 2)
+    change = mesh.apply("ap quad@0.5,0.5,0  # a comment after the operation")
+    assert isinstance(change, hexdual.Change) and len(change.created_hexes) == 2
+    with pytest.raises(ValueError, match="apply_script"):
+        mesh.apply("fs quad@0.5,0.5,1\nfs quad@0.5,0.5,1.5")
+    assert len(mesh.history) == 1
 
 
 def abaqus_column(nz, first_node=101, first_element=5001):
