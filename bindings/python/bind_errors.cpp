@@ -1,9 +1,13 @@
 // The library's exceptions as Python exceptions. ParseError, UnrepresentableError and OperationError are
 // ValueErrors with the library's fields as attributes; the types live in the module, so nothing here is
-// global state.
+// global state. Other standard exceptions map as pybind11 maps them (invalid_argument and logic errors to
+// ValueError, out_of_range to IndexError, the rest to RuntimeError), their text decoded leniently.
 #include <pybind11/pybind11.h>
 
+#include <filesystem>
+
 #include "bindings.h"
+#include "convert.h"
 #include "hexdual/io/mesh_io.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
@@ -23,7 +27,7 @@ void add_exception(py::module_& m, const char* name, const char* doc) {
 // Raises the module's exception `name` with message `what` and the given attributes.
 void raise(const char* name, const char* what, const std::vector<std::pair<const char*, py::object>>& attributes) {
   const py::object type = py::module_::import("hexdual._hexdual").attr(name);
-  py::object error = type(what);
+  py::object error = type(text(what));
   for (const auto& [attribute, value] : attributes) error.attr(attribute) = value;
   PyErr_SetObject(type.ptr(), error.ptr());
 }
@@ -45,15 +49,24 @@ void bind_errors(py::module_& m) {
       if (thrown) std::rethrow_exception(thrown);
     } catch (const ParseError& error) {
       raise("ParseError", error.what(),
-            {{"source", py::str(error.source())}, {"line", py::int_(error.line())}, {"message", py::str(error.message())}});
+            {{"source", text(error.source())}, {"line", py::int_(error.line())}, {"message", text(error.message())}});
     } catch (const UnrepresentableError& error) {
       raise("UnrepresentableError", error.what(), {});
     } catch (const OperationError& error) {
       raise("OperationError", error.what(),
-            {{"operation", py::str(error.operation())}, {"precondition", py::str(error.precondition())}});
-    } catch (const TopologyError& error) {
-      // A kernel precondition (an edit through the low-level API): the caller's mistake.
-      PyErr_SetString(PyExc_ValueError, error.what());
+            {{"operation", text(error.operation())}, {"precondition", text(error.precondition())}});
+    } catch (const py::builtin_exception&) {
+      throw;  // pybind11's own (value_error, index_error...): its translator sets them
+    } catch (const std::filesystem::filesystem_error& error) {
+      PyErr_SetObject(PyExc_OSError, text(error.what()).ptr());
+    } catch (const std::out_of_range& error) {
+      PyErr_SetObject(PyExc_IndexError, text(error.what()).ptr());
+    } catch (const std::logic_error& error) {
+      // std::invalid_argument (a bad option or script line), a kernel precondition (TopologyError): the
+      // caller's mistake.
+      PyErr_SetObject(PyExc_ValueError, text(error.what()).ptr());
+    } catch (const std::runtime_error& error) {
+      PyErr_SetObject(PyExc_RuntimeError, text(error.what()).ptr());
     }
   });
 }

@@ -7,6 +7,7 @@
 
 #include "bindings.h"
 #include "convert.h"
+#include "hexdual/flip/apply_flip.h"
 #include "hexdual/geometry/quality_summary.h"
 #include "hexdual/geometry/region.h"
 #include "hexdual/geometry/smooth.h"
@@ -55,21 +56,43 @@ py::dict result_dict(const SmoothResult& r) {
   d["stuck_hexes"] = r.num_stuck_hexes;
   d["evaluations"] = r.evaluations;
   d["projected_vertices"] = r.num_projected;
+  d["max_off_surface"] = r.max_off_surface;
   d["max_left_off_surface"] = r.max_left_off_surface;
   return d;
 }
 
-// The seeds of the region to smooth: every hex (None), a change's touched hexes, or hex ids.
+// Adds the seeds one item of `around` names: what a Change or FlipResult touched, or a hex id.
+void add_seeds(const HexMesh& mesh, const py::handle& item, std::vector<HexHandle>& seeds) {
+  const auto add_touched = [&](const TopologyChange& change) {
+    for (HexHandle h : touched_hexes(mesh.topology(), change)) seeds.push_back(h);
+  };
+  if (py::isinstance<TopologyChange>(item)) return add_touched(item.cast<const TopologyChange&>());
+  if (py::isinstance<FlipResult>(item)) return add_touched(item.cast<const FlipResult&>().change);
+  if (py::isinstance<py::str>(item) || PyIndex_Check(item.ptr()) == 0)
+    throw py::type_error("smooth: `around` takes a Change, a FlipResult, hex ids, or a list of these");
+  seeds.push_back(live<HexHandle>(mesh, entity_id(item, "hex")));
+}
+
+// The seeds of the region to smooth: none for every hex (None), else what `around` names (one item or a
+// sequence of them: the Changes a script returns, hex ids...).
 std::optional<std::vector<HexHandle>> seeds_of(const HexMesh& mesh, const py::object& around) {
   if (around.is_none()) return std::nullopt;
-  if (py::isinstance<TopologyChange>(around)) return touched_hexes(mesh.topology(), around.cast<const TopologyChange&>());
   std::vector<HexHandle> seeds;
-  for (const py::handle id : around) seeds.push_back(live<HexHandle>(mesh, id.cast<std::int64_t>()));
+  if (py::isinstance<py::str>(around) || !py::isinstance<py::iterable>(around)) {
+    add_seeds(mesh, around, seeds);
+  } else {
+    for (const py::handle item : around) add_seeds(mesh, item, seeds);
+  }
   return seeds;
 }
 
+// Thrown out of an edit that changed nothing, so that it is rolled back and not recorded as a step.
+struct NothingChanged {
+  SmoothResult result;
+};
+
 py::dict smooth(PythonMesh& self, const py::object& around, int rings, bool slide_boundary, int max_passes,
-                double target, double max_stretch, const std::function<void(double)>& progress) {
+                double target, double max_stretch, double shape_weight, const std::function<void(double)>& progress) {
   if (rings < 0) throw py::value_error("smooth: rings must be >= 0, not " + std::to_string(rings));
   RegionOptions region_options;
   region_options.rings = rings;
@@ -81,9 +104,18 @@ py::dict smooth(PythonMesh& self, const py::object& around, int rings, bool slid
   options.max_passes = max_passes;
   options.target = target;
   options.max_stretch = max_stretch;
+  options.shape_weight = shape_weight;
   options.progress = interruptible(progress);
-  const SmoothResult result = self.edit("smooth", [&](HexMesh& mesh) { return smooth_region(mesh, region, options); });
-  return result_dict(result);
+  try {
+    const SmoothResult result = self.edit("smooth", [&](HexMesh& mesh) {
+      SmoothResult smoothed = smooth_region(mesh, region, options);
+      if (smoothed.outcome != SmoothOutcome::smoothed) throw NothingChanged{std::move(smoothed)};
+      return smoothed;
+    });
+    return result_dict(result);
+  } catch (const NothingChanged& unchanged) {
+    return result_dict(unchanged.result);
+  }
 }
 
 }  // namespace
@@ -97,11 +129,13 @@ void bind_geometry(py::module_& m, MeshClass& mesh) {
            "where the measure is undefined (a degenerate hex).");
   mesh.def("smooth", &smooth, py::arg("around") = py::none(), py::arg("rings") = 2, py::arg("slide_boundary") = false,
            py::arg("max_passes") = 1, py::arg("target") = 0.3, py::arg("max_stretch") = 3.0,
-           py::arg("progress") = nullptr,
-           R"doc(Untangles, then raises the worst scaled Jacobian of a region, as `hexdual smooth` does; one step
-of the history. around: None (every hex; the boundary stays put), a Change (what an operation made, grown
-by `rings` vertex rings) or hex ids. slide_boundary lets boundary vertices move on the boundary surface.
-Returns the result as a dict (outcome, before, after, untangled, step_two_stretch, passes...).)doc");
+           py::arg("shape_weight") = 3.0, py::arg("progress") = nullptr,
+           R"doc(Untangles, then raises the worst scaled Jacobian of a region, as `hexdual smooth` does (the
+options are its --rings, --slide-boundary, --passes, --target, --max-stretch, --shape-weight). around: None
+(every hex; the boundary stays put), or what an edit returned (a Change, a FlipResult, the list of Changes of
+a script) or hex ids, grown by `rings` vertex rings. One step of the history when the geometry changed (the
+outcome "smoothed"); none when it was left as it was ("unchanged", "kept_input"). Returns the result as a
+dict (outcome, before, after, untangled, step_two_stretch, passes...).)doc");
 }
 
 }  // namespace hexdual::python

@@ -19,11 +19,34 @@ namespace {
 
 py::dict report_dict(const ReadReport& report) {
   py::dict d;
-  d["format"] = report.format;
-  d["skipped"] = report.skipped;
-  d["named_labels"] = report.named_labels;
-  d["hex_element_type"] = report.hex_element_type;
+  d["format"] = text(report.format);
+  py::dict skipped;
+  for (const auto& [what, count] : report.skipped) skipped[text(what)] = count;
+  d["skipped"] = skipped;
+  py::dict named;
+  for (const auto& [name, label] : report.named_labels) named[text(name)] = label;
+  d["named_labels"] = named;
+  d["hex_element_type"] = text(report.hex_element_type);
   return d;
+}
+
+// One value per live entity of a kind, in id order, as a numpy array.
+template <class T, class Handles, class Value>
+py::array_t<T> per_entity(const Handles& handles, std::size_t count, const Value& value) {
+  py::array_t<T> array(static_cast<py::ssize_t>(count));
+  T* out = array.mutable_data();
+  for (const auto h : handles) *out++ = static_cast<T>(value(h));
+  return array;
+}
+
+// The corners of every live quad (4) or hex (8), in id order, as rows of vertex ids.
+template <std::size_t Corners, class Handles, class CornersOf>
+py::array_t<std::uint32_t> corner_rows(const Handles& handles, std::size_t count, const CornersOf& corners_of) {
+  py::array_t<std::uint32_t> array({static_cast<py::ssize_t>(count), static_cast<py::ssize_t>(Corners)});
+  std::uint32_t* out = array.mutable_data();
+  for (const auto h : handles)
+    for (const VertexHandle v : corners_of(h)) *out++ = v.index();
+  return array;
 }
 
 py::array_t<double> positions_of(const HexMesh& mesh) {
@@ -114,6 +137,13 @@ PythonMesh from_arrays(const py::array_t<double, py::array::c_style | py::array:
 }
 
 PythonMesh read(const std::filesystem::path& path, const std::function<void(double)>& progress) {
+  (void)format_for_path(path);  // an unknown extension is a ValueError, whether or not the file exists
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) {
+    const py::object not_found = py::module_::import("builtins").attr("FileNotFoundError");
+    PyErr_SetObject(not_found.ptr(), py::make_tuple(2, text("no such file"), text(path.string())).ptr());
+    throw py::error_already_set();
+  }
   ReadOptions options;
   options.progress = interruptible(progress);
   ReadResult result = read_mesh(path, options);
@@ -121,13 +151,14 @@ PythonMesh read(const std::filesystem::path& path, const std::function<void(doub
 }
 
 void write(const PythonMesh& self, const std::filesystem::path& path, bool binary) {
+  if (binary && format_for_path(path) != MeshFormat::vtk)
+    throw py::value_error("write: binary=True is for legacy VTK .vtk files, not " + path.filename().string());
   WriteOptions options = self.write_options();
   options.binary = binary;
   std::vector<std::string> warnings;
   options.warning = [&](const std::string& message) { warnings.push_back(message); };
   write_mesh(path, self.mesh(), options);
-  const py::object warn = py::module_::import("warnings").attr("warn");
-  for (const std::string& message : warnings) warn(path.string() + ": " + message, py::module_::import("builtins").attr("UserWarning"), 2);
+  for (const std::string& message : warnings) warn(path.string() + ": " + message);
 }
 
 PythonMesh grid(int nx, int ny, int nz, const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
@@ -258,11 +289,26 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
            }, py::arg("selector"),
            "The ids a selector names: \"quad:12\", \"quad@x,y,z\" (every quad at the least centroid distance), "
            "\"hex#1017\" (the input file's number).")
+      .def("vertex_labels", [](const PythonMesh& s) {
+             const HexMesh& m = s.mesh();
+             return per_entity<int>(m.topology().vertices(), m.topology().num_vertices(), [&](VertexHandle v) { return m.vertex_label(v); });
+           }, "Each live vertex's label, in the order of vertex_ids().")
+      .def("quad_labels", [](const PythonMesh& s) {
+             const HexMesh& m = s.mesh();
+             return per_entity<int>(m.topology().quads(), m.topology().num_quads(), [&](QuadHandle q) { return m.quad_label(q); });
+           }, "Each live quad's label (a boundary condition, a named surface), in the order of quad_ids().")
       .def("hex_labels", [](const PythonMesh& s) {
-             std::vector<int> labels;
-             for (HexHandle h : s.mesh().topology().hexes()) labels.push_back(s.mesh().hex_label(h));
-             return py::array_t<int>(static_cast<py::ssize_t>(labels.size()), labels.data());
+             const HexMesh& m = s.mesh();
+             return per_entity<int>(m.topology().hexes(), m.topology().num_hexes(), [&](HexHandle h) { return m.hex_label(h); });
            }, "Each live hex's label, in the order of hex_ids().")
+      .def("quad_vertex_array", [](const PythonMesh& s) {
+             const HexTopology& t = s.mesh().topology();
+             return corner_rows<4>(t.quads(), t.num_quads(), [&](QuadHandle q) { return t.quad_vertices(q); });
+           }, "Each live quad's 4 vertex ids in cyclic order, (num_quads, 4), in the order of quad_ids().")
+      .def("hex_vertex_array", [](const PythonMesh& s) {
+             const HexTopology& t = s.mesh().topology();
+             return corner_rows<8>(t.hexes(), t.num_hexes(), [&](HexHandle h) { return t.hex_vertices(h); });
+           }, "Each live hex's 8 vertex ids in VTK order, (num_hexes, 8), in the order of hex_ids().")
       .def("vertex_file_number", [](const PythonMesh& s, std::int64_t v) { return s.vertex_file_number(live<VertexHandle>(s.mesh(), v)); },
            py::arg("vertex"), "The number the input file gives the vertex (an Abaqus node number...), or None.")
       .def("hex_file_number", [](const PythonMesh& s, std::int64_t h) { return s.hex_file_number(live<HexHandle>(s.mesh(), h)); },

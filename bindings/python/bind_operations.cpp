@@ -38,10 +38,7 @@ std::vector<std::pair<HexHandle, HexHandle>> replaced_hexes_of(const ScriptResul
 // A selector as text: an id as "quad:12", a string as given ("quad@0.5,0.5,1", "hex#1017").
 std::string selector_text(const py::handle& entity, const char* kind) {
   if (py::isinstance<py::str>(entity)) return entity.cast<std::string>();
-  if (py::isinstance<py::int_>(entity) && !py::isinstance<py::bool_>(entity))
-    return std::string(kind) + ":" + std::to_string(entity.cast<std::int64_t>());
-  throw py::type_error(std::string("a ") + kind + " is named by its id (an int) or a selector string such as \"" +
-                       kind + "@0.5,0.5,1\"");
+  return std::string(kind) + ":" + std::to_string(entity_id(entity, kind));
 }
 
 OperationCall resolved_call(const PythonMesh& self, OperationCall call) {
@@ -50,20 +47,10 @@ OperationCall resolved_call(const PythonMesh& self, OperationCall call) {
   return resolve_operation(self.mesh(), call);
 }
 
-void warn_lost_labels(const std::vector<int>& lost, const std::string& where) {
-  if (lost.empty()) return;
-  std::string labels;
-  for (int label : lost) labels += (labels.empty() ? "" : ", ") + std::to_string(label);
-  py::module_::import("warnings").attr("warn")(where + ": " + std::to_string(lost.size()) +
-                                                   " labelled quad(s) lost their label (" + labels +
-                                                   "): no successor quad on the same 4 vertices or points",
-                                               py::module_::import("builtins").attr("UserWarning"), 3);
-}
-
 TopologyChange run(PythonMesh& self, const std::string& text) {
   const OperationCall call = resolved_call(self, parse_operation(text));
   TopologyChange change = self.edit(call.text, [&](HexMesh& mesh) { return apply_operation(mesh, call); });
-  warn_lost_labels(change.lost_quad_labels, call.text);
+  warn_lost_labels(self, change.lost_quad_labels, call.text);
   return change;
 }
 
@@ -84,6 +71,7 @@ OperationError at_line(const OperationError& error, std::size_t line, const std:
 
 py::list run_script(PythonMesh& self, const std::string& script) {
   const std::vector<OperationCall> calls = parse_script(script);
+  if (calls.empty()) throw py::value_error("apply_script: the script holds no operation");
   ScriptResult result = self.edit("script of " + std::to_string(calls.size()) + " operations", [&](HexMesh& mesh) {
     ScriptResult run_result;
     for (const OperationCall& call : calls) {
@@ -96,7 +84,7 @@ py::list run_script(PythonMesh& self, const std::string& script) {
     }
     return run_result;
   });
-  warn_lost_labels(result.lost_quad_labels, "script");
+  warn_lost_labels(self, result.lost_quad_labels, "script");
   return py::cast(result.changes);
 }
 

@@ -3,6 +3,8 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+
 #include "bindings.h"
 #include "convert.h"
 #include "hexdual/search/composition_search.h"
@@ -14,6 +16,10 @@ void bind_search(py::module_& m) {
       "find_composition",
       [](const PythonMesh& a, const PythonMesh& b, const std::string& operations, int max_depth, double tolerance,
          std::size_t max_states, const std::function<void(double)>& progress) {
+        // The search reads both meshes while it calls `progress`, which must not change them.
+        const PythonMesh::Busy busy_a(a, "find_composition");
+        std::optional<PythonMesh::Busy> busy_b;
+        if (&b != &a) busy_b.emplace(b, "find_composition");
         CompositionSearchOptions options;
         options.operations = OperationSet::parse(operations);
         options.max_depth = max_depth;

@@ -70,14 +70,15 @@ void bind_validate(py::module_& m, MeshClass& mesh) {
   py::class_<Finding>(m, "Finding", "One thing wrong with (or worth knowing about) a mesh, with the entities involved.")
       .def_property_readonly("severity", [](const Finding& f) { return std::string(to_string(f.severity)); },
                              "\"info\", \"warning\" or \"error\".")
-      .def_readonly("code", &Finding::code, "A stable kebab-case identifier, e.g. \"inverted-hex\".")
-      .def_readonly("message", &Finding::message)
+      .def_property_readonly("code", [](const Finding& f) { return text(f.code); },
+                             "A stable kebab-case identifier, e.g. \"inverted-hex\".")
+      .def_property_readonly("message", [](const Finding& f) { return text(f.message); })
       .def_property_readonly("vertices", [](const Finding& f) { return id_list(f.vertices); })
       .def_property_readonly("edges", [](const Finding& f) { return id_list(f.edges); })
       .def_property_readonly("quads", [](const Finding& f) { return id_list(f.quads); })
       .def_property_readonly("hexes", [](const Finding& f) { return id_list(f.hexes); })
       .def_readonly("file_elements", &Finding::file_elements, "The input file's numbers of the elements involved.")
-      .def("__repr__", [](const Finding& f) { return "<hexdual.Finding " + std::string(to_string(f.severity)) + " " + f.code + ": " + f.message + ">"; });
+      .def("__repr__", [](const Finding& f) { return text("<hexdual.Finding " + std::string(to_string(f.severity)) + " " + f.code + ": " + f.message + ">"); });
 
   py::class_<ValidationReport>(m, "ValidationReport")
       .def_readonly("valid", &ValidationReport::valid,
@@ -85,7 +86,7 @@ void bind_validate(py::module_& m, MeshClass& mesh) {
       .def_readonly("findings", &ValidationReport::findings, "At most max_findings_per_code per code.")
       .def_property_readonly("counts", [](const ValidationReport& r) {
         py::dict d;
-        for (const CodeCount& c : r.counts) d[py::str(c.code)] = c.count;
+        for (const CodeCount& c : r.counts) d[text(c.code)] = c.count;
         return d;
       }, "The exact number of findings of each code found.")
       .def_property_readonly("statistics", [](const ValidationReport& r) { return statistics_dict(r.statistics); })

@@ -8,9 +8,11 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hexdual/mesh/hex_mesh.h"
+#include "python_mesh.h"
 
 namespace hexdual::python {
 
@@ -32,6 +34,55 @@ H live(const HexMesh& mesh, std::int64_t id) {
     if (mesh.topology().is_alive(handle)) return handle;
   }
   throw py::index_error(std::string(noun_of<H>()) + " " + std::to_string(id) + " does not exist");
+}
+
+/// Library text as a Python str. Names from files (set names, element types) need not be UTF-8; bytes that
+/// are not become U+FFFD rather than an exception.
+[[nodiscard]] inline py::str text(std::string_view s) {
+  PyObject* decoded = PyUnicode_DecodeUTF8(s.data(), static_cast<py::ssize_t>(s.size()), "replace");
+  if (decoded == nullptr) throw py::error_already_set();
+  return py::reinterpret_steal<py::str>(decoded);
+}
+
+/// An entity id given from Python: an int or anything with __index__ (numpy's integers, as the module's own
+/// arrays hold them); not a bool. Raises TypeError for other objects and IndexError for ids no entity can
+/// have (negative, or past 32 bits).
+[[nodiscard]] inline std::uint32_t entity_id(const py::handle& object, const char* noun) {
+  if (py::isinstance<py::bool_>(object) || PyIndex_Check(object.ptr()) == 0)
+    throw py::type_error(std::string("a ") + noun + " is named by its id (an int) or a selector string such as \"" + noun +
+                         "@0.5,0.5,1\"");
+  const auto value = py::reinterpret_steal<py::object>(PyNumber_Index(object.ptr()));
+  if (!value) throw py::error_already_set();
+  int overflow = 0;
+  const long long id = PyLong_AsLongLongAndOverflow(value.ptr(), &overflow);
+  if (overflow != 0 || id < 0 || id >= std::int64_t{UINT32_MAX})
+    throw py::index_error(std::string(noun) + " " + py::str(value).cast<std::string>() + " does not exist");
+  return static_cast<std::uint32_t>(id);
+}
+
+/// Issues a UserWarning (which may raise, when warnings are errors).
+inline void warn(const std::string& message, int stacklevel = 2) {
+  py::module_::import("warnings").attr("warn")(text(message), py::module_::import("builtins").attr("UserWarning"),
+                                               stacklevel);
+}
+
+/// Warns about the quad labels (boundary conditions) the mesh's newest step could not carry to a successor
+/// quad. A warning raised as an error takes that step back, so the call changes nothing.
+inline void warn_lost_labels(PythonMesh& mesh, const std::vector<int>& lost, const std::string& where) {
+  if (lost.empty()) return;
+  std::string labels;
+  for (int label : lost) {
+    if (!labels.empty()) labels += ", ";
+    labels += std::to_string(label);
+  }
+  try {
+    warn(where + ": " + std::to_string(lost.size()) + " labelled quad(s) lost their label (" + labels +
+             "): no successor quad on the same 4 vertices or points",
+         3);
+  } catch (...) {
+    mesh.take_back();
+    throw;
+  }
 }
 
 /// The ids of a range of handles as a 1-D uint32 array.

@@ -4,6 +4,18 @@
 
 namespace hexdual::python {
 
+namespace {
+
+// Consecutive numbers (an empty list) cover every position, also the entities made since: listed, only the
+// file's entities (and, for hexes, their successors) have one.
+void listed(FileNumbers& numbers, std::size_t made_by_file) {
+  if (numbers.noun.empty() || !numbers.numbers.empty()) return;
+  numbers.numbers.reserve(made_by_file);
+  for (std::size_t i = 0; i < made_by_file; ++i) numbers.numbers.push_back(numbers.first + i);
+}
+
+}  // namespace
+
 PythonMesh::PythonMesh(HexMesh mesh, ReadReport source)
     : mesh_(std::move(mesh)),
       source_(std::move(source)),
@@ -11,10 +23,8 @@ PythonMesh::PythonMesh(HexMesh mesh, ReadReport source)
       hex_numbers_(source_.hex_numbers),
       source_vertices_(mesh_.topology().vertex_capacity()),
       source_hexes_(mesh_.topology().hex_capacity()) {
-  // Consecutive numbers cover every position, also the hexes made since; carrying needs them listed so that
-  // only the file's hexes and their successors have one.
-  if (!hex_numbers_.noun.empty() && hex_numbers_.numbers.empty())
-    for (std::size_t i = 0; i < source_hexes_; ++i) hex_numbers_.numbers.push_back(hex_numbers_.first + i);
+  listed(hex_numbers_, source_hexes_);
+  listed(source_.vertex_numbers, source_vertices_);
 }
 
 PythonMesh::PythonMesh(const PythonMesh& other)
@@ -24,6 +34,13 @@ PythonMesh::PythonMesh(const PythonMesh& other)
       hex_numbers_(other.hex_numbers_),
       source_vertices_(other.source_vertices_),
       source_hexes_(other.source_hexes_) {}
+
+PythonMesh::Busy::Busy(const PythonMesh& mesh, const char* what) : mesh_(mesh) {
+  if (mesh.busy_)
+    throw std::runtime_error(std::string(what) + ": the mesh is being edited or searched (a progress callback may not "
+                             "change it)");
+  mesh.busy_ = true;
+}
 
 void PythonMesh::record_step(std::vector<std::pair<HexHandle, HexHandle>> replaced) {
   steps_.resize(journal_.num_applied() - 1);
@@ -46,16 +63,29 @@ void PythonMesh::carry(NumberStep& step) {
 }
 
 void PythonMesh::undo() {
+  const Busy busy(*this, "undo");
   if (!journal_.can_undo()) throw std::out_of_range("nothing to undo");
   journal_.undo(mesh_);
-  const NumberStep& step = steps_[journal_.num_applied()];
-  for (auto it = step.overwritten.rbegin(); it != step.overwritten.rend(); ++it)
-    hex_numbers_.numbers[it->first] = it->second;
-  hex_numbers_.numbers.resize(step.size_before);
+  uncarry(steps_[journal_.num_applied()]);
   ++version_;
 }
 
+void PythonMesh::take_back() {
+  const Busy busy(*this, "take back");
+  journal_.take_back(mesh_);
+  uncarry(steps_[journal_.num_applied()]);
+  steps_.resize(journal_.num_applied());
+  ++version_;
+}
+
+void PythonMesh::uncarry(const NumberStep& step) {
+  for (auto it = step.overwritten.rbegin(); it != step.overwritten.rend(); ++it)
+    hex_numbers_.numbers[it->first] = it->second;
+  hex_numbers_.numbers.resize(step.size_before);
+}
+
 void PythonMesh::redo() {
+  const Busy busy(*this, "redo");
   if (!journal_.can_redo()) throw std::out_of_range("nothing to redo");
   journal_.redo(mesh_);
   carry(steps_[journal_.num_applied() - 1]);
@@ -69,6 +99,7 @@ std::vector<std::string> PythonMesh::history() const {
 }
 
 CompactionMap PythonMesh::compact() {
+  const Busy busy(*this, "compact");
   CompactionMap map = mesh_.compact();
   journal_ = Journal();
   steps_.clear();

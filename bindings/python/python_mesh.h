@@ -49,9 +49,11 @@ class PythonMesh {
   /// Counts every change of the mesh (edits, undo, redo): a Dual built at one count is stale at another.
   [[nodiscard]] std::uint64_t version() const { return version_; }
 
-  /// Runs `edit(mesh)` all-or-nothing as one step of the history; returns what it returns.
+  /// Runs `edit(mesh)` all-or-nothing as one step of the history; returns what it returns. Refused (as
+  /// every change below) while another edit of this mesh runs, e.g. from its progress callback.
   template <class Edit>
   auto edit(const std::string& description, Edit&& edit) -> decltype(edit(std::declval<HexMesh&>())) {
+    const Busy busy(*this, "edit");
     steps_.reserve(journal_.num_applied() + 1);
     auto result = journal_.apply(mesh_, description, [&] { return edit(mesh_); });
     record_step(replaced_hexes_of(result));
@@ -62,6 +64,22 @@ class PythonMesh {
   [[nodiscard]] bool can_redo() const { return journal_.can_redo(); }
   void undo();
   void redo();
+  /// Undoes the newest step and forgets it: for a step refused after it ran (a warning raised as an error).
+  void take_back();
+
+  /// Marks the mesh as in use for the scope: work that reads it while calling back into Python (a search
+  /// from it) holds one, so that the callback cannot change it underneath. Throws std::runtime_error when
+  /// the mesh is already in use.
+  class Busy {
+   public:
+    Busy(const PythonMesh& mesh, const char* what);
+    ~Busy() { mesh_.busy_ = false; }
+    Busy(const Busy&) = delete;
+    Busy& operator=(const Busy&) = delete;
+
+   private:
+    const PythonMesh& mesh_;
+  };
   /// Descriptions of the applied steps, oldest first.
   [[nodiscard]] std::vector<std::string> history() const;
 
@@ -92,6 +110,7 @@ class PythonMesh {
 
   void record_step(std::vector<std::pair<HexHandle, HexHandle>> replaced);
   void carry(NumberStep& step);
+  void uncarry(const NumberStep& step);
 
   HexMesh mesh_;
   Journal journal_;
@@ -103,6 +122,7 @@ class PythonMesh {
   std::size_t source_vertices_ = 0;
   std::size_t source_hexes_ = 0;
   std::uint64_t version_ = 0;
+  mutable bool busy_ = false;
 };
 
 }  // namespace hexdual::python

@@ -16,4 +16,9 @@ void Journal::redo(HexMesh& mesh) {
   ++done_;
 }
 
+void Journal::take_back(HexMesh& mesh) {
+  undo(mesh);
+  steps_.resize(done_);
+}
+
 }  // namespace hexdual

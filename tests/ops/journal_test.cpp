@@ -50,6 +50,23 @@ TEST(Journal, ANewStepAfterUndoDropsTheUndoneOnes) {
   EXPECT_FALSE(journal.can_redo());
 }
 
+TEST(Journal, TakeBackUndoesTheNewestStepAndForgetsIt) {
+  HexMesh mesh = make_grid({.nx = 2});
+  Journal journal;
+  const std::string original = test::fingerprint(mesh);
+  const QuadHandle shared = quad_between(mesh, HexHandle(0), HexHandle(1));
+  journal.apply(mesh, "fs", [&] { return face_shrink(mesh, shared); });
+  const std::string after_fs = test::fingerprint(mesh);
+  journal.apply(mesh, "ap", [&] { return atomic_pillow(mesh, QuadHandle(0)); });
+  journal.take_back(mesh);
+  EXPECT_EQ(test::fingerprint(mesh), after_fs);
+  EXPECT_EQ(journal.num_steps(), 1u);
+  EXPECT_FALSE(journal.can_redo());
+  journal.undo(mesh);
+  EXPECT_EQ(test::fingerprint(mesh), original);
+  EXPECT_THROW(journal.take_back(mesh), std::logic_error);
+}
+
 TEST(AllOrNothing, AnEditThatThrowsHalfWayIsRolledBack) {
   HexMesh mesh = make_grid({.nx = 2, .ny = 2});
   const std::string before = test::fingerprint(mesh);

@@ -1,5 +1,6 @@
 """Sheets, chords and sheet diagrams from Python, against hand counts on a block; quality against Verdict's
 definitions computed here with numpy; smoothing."""
+import re
 import xml.etree.ElementTree as ElementTree
 
 import numpy as np
@@ -61,7 +62,11 @@ def test_a_dual_goes_stale_when_the_mesh_changes_but_keeps_its_sheets():
     svg = dual.sheet_diagram_svg(0)
     root = ElementTree.fromstring(svg)
     assert root.tag.endswith("svg")
-    assert "digraph" in dual.sheet_diagram_dot(0) or "graph" in dual.sheet_diagram_dot(0)
+    # A layer of a 2 x 2 x 2 block, counted by hand: a vertex per hex crossed (4) and per boundary quad met
+    # (8); an edge per quad crossed (12) and per boundary edge in the sheet (8).
+    dot = dual.sheet_diagram_dot(0)
+    assert dot.startswith("graph ")
+    assert len(re.findall(r"^  v\d+ \[", dot, re.M)) == 12 and dot.count(" -- ") == 20
     mesh.atomic_pillow("quad@0.5,0.5,0")
     with pytest.raises(RuntimeError, match="changed"):
         dual.sheet_of(0)
@@ -116,6 +121,44 @@ def test_smoothing_after_a_face_shrink_makes_every_hex_valid_and_undo_takes_it_b
     for row, v in enumerate(ids):
         if v in boundary:
             np.testing.assert_array_equal(moved[row], unmoved[row])
+
+
+def test_smoothing_takes_what_edits_return_and_records_only_a_change():
+    mesh = hexdual.grid(3, 3, 3, jitter=0.1, seed=4)
+    changes = mesh.apply_script("fs quad@1.5,1.5,1\nfs quad@1.5,1.5,2\n")
+    assert mesh.smooth(around=changes)["after"]["invalid_hexes"] == 0
+    flipped = hexdual.grid(3, 3, 3)
+    result = flipped.flip("30", containing=[13])
+    region = flipped.smooth(around=result)["before"]["hexes"]
+    assert region == flipped.num_hexes  # the 7 hexes of the flip and two rings: all of the 3 x 3 x 3 block
+    with pytest.raises(TypeError, match="around"):
+        flipped.smooth(around="abc")
+    with pytest.raises(TypeError, match="around"):
+        flipped.smooth(around=[1.5])
+    # Nothing can move in one hex: no step.
+    cube = hexdual.grid(1, 1, 1)
+    assert cube.smooth()["outcome"] == "unchanged" and not cube.can_undo
+
+
+def test_a_progress_callback_cannot_change_the_mesh_being_edited():
+    mesh = hexdual.grid(3, 3, 3, jitter=0.1, seed=2)
+    change = mesh.face_shrink("quad@1.5,1.5,1")
+    before, history = fingerprint(mesh), mesh.history
+
+    def edit(_):
+        mesh.face_shrink("quad@1.5,1.5,2")
+
+    with pytest.raises(RuntimeError, match="being edited"):
+        mesh.smooth(around=change, progress=edit)
+    with pytest.raises(RuntimeError, match="being edited"):
+        mesh.smooth(around=change, progress=lambda _: mesh.compact())
+    with pytest.raises(RuntimeError, match="being edited"):
+        mesh.smooth(around=change, progress=lambda _: mesh.undo())
+    assert fingerprint(mesh) == before and mesh.history == history
+    # Reading it meanwhile is fine.
+    seen = []
+    mesh.smooth(around=change, progress=lambda _: seen.append(mesh.num_hexes))
+    assert seen and set(seen) == {mesh.num_hexes}
 
 
 def test_smoothing_refuses_bad_options_and_changes_nothing():

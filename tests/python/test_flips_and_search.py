@@ -4,9 +4,11 @@ import pathlib
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 import hexdual
+from conftest import fingerprint
 
 
 @pytest.mark.parametrize("side", ["30", "03", "20", "02", "10", "01", "21", "12", "11a", "11b", "00a", "00b"])
@@ -43,6 +45,49 @@ def test_a_flip_without_a_unique_place_is_refused_naming_what_there_is():
         mesh.flip("03")
     with pytest.raises(TypeError):
         mesh.flip(3)
+    with pytest.raises(ValueError, match="containing"):
+        mesh.flip(places[0], containing=[0])
+
+
+def test_a_place_from_another_mesh_from_before_an_edit_or_refused_is_not_flipped():
+    # A place whose ids are far beyond this mesh's (the kernel's accessors do not check ids).
+    points, hexes = hexdual.grid(1, 1, 1).to_arrays()
+    far = np.zeros((10**5 + 8, 3))
+    far[10**5:] = points
+    foreign = hexdual.Mesh.from_arrays(far, hexes + 10**5).flip_places("30")[0]
+    mesh = hexdual.flip_side("30")
+    before = fingerprint(mesh)
+    with pytest.raises(IndexError, match="does not exist"):
+        mesh.flip(foreign)
+    # A place of a grid, after an edit that put it in a configuration no flip may replace.
+    grid = hexdual.grid(3, 3, 3)
+    grid.face_shrink("quad@1.5,1.5,1")
+    refused, reason = grid.refused_flip_places("20")[0]
+    grid_before = fingerprint(grid)
+    with pytest.raises(ValueError, match="may not be flipped"):
+        grid.flip(refused)
+    # A place from before an edit: its hexes are alive, but a pillow now parts them.
+    other = hexdual.grid(2, 1, 1)
+    stale = other.flip_places("20")[0]
+    other.atomic_pillow("quad@1,0.5,0.5")
+    other_before = fingerprint(other)
+    with pytest.raises(ValueError, match="no place of side 20"):
+        other.flip(stale)
+    other.face_shrink(other.select("quad@1,0.5,0.5")[0])  # one of the two quads the pillow left there
+    with pytest.raises(IndexError, match="does not exist"):
+        other.flip(stale)
+    other.undo()
+    assert fingerprint(mesh) == before and fingerprint(grid) == grid_before and fingerprint(other) == other_before
+    assert not mesh.can_undo
+
+
+def test_a_flip_that_loses_labels_warns():
+    mesh = hexdual.flip_side("20")
+    for q in mesh.quad_ids().tolist():
+        mesh.set_quad_label(q, 7)
+    with pytest.warns(UserWarning, match="lost their label"):
+        result = mesh.flip("20")
+    assert result.change.lost_quad_labels
 
 
 def test_the_search_finds_the_paper_composition_of_the_pillow():
@@ -57,6 +102,15 @@ def test_the_search_finds_the_paper_composition_of_the_pillow():
     assert not nothing["found"] and nothing["exhausted_depth"] == 2
     with pytest.raises(ValueError, match="grow"):
         hexdual.find_composition(start, goal, operations="ap,grow")
+
+
+def test_a_search_progress_callback_cannot_change_its_meshes():
+    start, goal = hexdual.flip_side("30"), hexdual.flip_side("03")
+    with pytest.raises(RuntimeError, match="being edited or searched"):
+        hexdual.find_composition(start, goal, operations="ap,fs", max_depth=3,
+                                 progress=lambda _: start.atomic_pillow(0))
+    assert start.num_hexes == 1 and not start.can_undo
+    assert hexdual.find_composition(start, start, operations="ap", max_depth=1)["found"]
 
 
 def test_the_python_example_runs_and_its_checks_hold(tmp_path):

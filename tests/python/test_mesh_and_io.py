@@ -123,18 +123,55 @@ def test_a_pillow_is_refused_by_vertex_list_formats_and_kept_exactly_by_ovm(tmp_
         mesh.num_vertices, mesh.num_edges, mesh.num_quads, mesh.num_hexes)
 
 
-def test_what_a_format_cannot_keep_is_a_warning(tmp_path):
-    mesh = hexdual.grid(1, 1, 1)
-    path = tmp_path / "named.inp"
-    path.write_text(
-        "*NODE\n" + "".join(f"{i + 1}, {x}, {y}, {z}\n" for i, (x, y, z) in enumerate(mesh.positions().tolist())) +
-        "*ELEMENT, TYPE=C3D8, ELSET=STEEL PLATE\n1, 1, 2, 4, 3, 5, 6, 8, 7\n")
-    named = hexdual.read(path)
-    assert named.source["named_labels"]
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
+def one_hex_deck(element_set):
+    """One unit cube as an Abaqus deck whose element is in the set `element_set` (bytes)."""
+    points = hexdual.grid(1, 1, 1).positions().tolist()
+    nodes = "".join(f"{i + 1}, {x}, {y}, {z}\n" for i, (x, y, z) in enumerate(points))
+    return b"*NODE\n" + nodes.encode() + b"*ELEMENT, TYPE=C3D8, ELSET=" + element_set + b"\n1, 1, 2, 4, 3, 5, 6, 8, 7\n"
+
+
+def test_what_a_format_cannot_keep_is_a_warning_and_the_file_is_written(tmp_path):
+    name = "A_BLOCK_NAME_LONGER_THAN_EXODUS_HOLDS_IN_32"
+    (tmp_path / "named.inp").write_bytes(one_hex_deck(name.encode()))
+    named = hexdual.read(tmp_path / "named.inp")
+    assert any(name in key for key in named.source["named_labels"])
+    with pytest.warns(UserWarning, match="longer than Exodus's 32 characters"):
         named.write(tmp_path / "named.exo")
-    assert caught == [] or all(issubclass(w.category, UserWarning) for w in caught)
+    assert hexdual.read(tmp_path / "named.exo").num_hexes == 1
+
+
+def test_names_that_are_not_utf8_are_read_and_written(tmp_path):
+    (tmp_path / "latin1.inp").write_bytes(one_hex_deck(b"ST\xc4HL"))
+    mesh = hexdual.read(tmp_path / "latin1.inp")
+    assert any("\ufffd" in key for key in mesh.source["named_labels"])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        mesh.write(tmp_path / "again.inp")
+    assert hexdual.read(tmp_path / "again.inp").num_hexes == 1
+
+
+def test_writing_and_reading_refuse_what_the_cli_refuses(tmp_path):
+    mesh = hexdual.grid(1, 1, 1)
+    with pytest.raises(ValueError, match="binary"):
+        mesh.write(tmp_path / "cube.mesh", binary=True)
+    assert not (tmp_path / "cube.mesh").exists()
+    mesh.write(tmp_path / "cube.vtk", binary=True)
+    assert b"BINARY" in (tmp_path / "cube.vtk").read_bytes()
+    with pytest.raises(FileNotFoundError):
+        hexdual.read(tmp_path / "absent.mesh")
+
+
+def test_label_and_corner_arrays_follow_the_id_order():
+    mesh = hexdual.grid(2, 1, 1, label_sides=True)
+    quads = mesh.quad_vertex_array()
+    assert quads.shape == (mesh.num_quads, 4)
+    assert [list(row) for row in quads] == [mesh.quad_vertices(q) for q in mesh.quad_ids().tolist()]
+    assert mesh.hex_vertex_array().tolist() == [mesh.hex_vertices(h) for h in mesh.hex_ids().tolist()]
+    labels = mesh.quad_labels()
+    assert labels.tolist() == [mesh.quad_label(q) for q in mesh.quad_ids().tolist()]
+    # label_sides: 1..6 by side, 0 inside; a 2 x 1 x 1 block has 10 boundary quads and 1 interior one.
+    assert sorted(labels.tolist()) == [0, 1, 2, 3, 3, 4, 4, 5, 5, 6, 6]
+    assert mesh.vertex_labels().tolist() == [0] * 12
 
 
 def test_ids_are_checked():

@@ -1,6 +1,7 @@
 """The dual operations from Python: their deltas (operations.md), the paper's claims, all or nothing,
 undo and redo, scripts, and file numbers carried through edits."""
 import re
+import warnings
 
 import numpy as np
 import pytest
@@ -131,11 +132,11 @@ def test_a_refused_operation_names_its_precondition_and_changes_nothing():
 def test_undo_and_redo_walk_the_history_exactly():
     mesh = hexdual.grid(2, 2, 2, label_sides=True)
     states = [fingerprint(mesh)]
-    mesh.atomic_pillow("quad@0.5,0.5,0")
-    states.append(fingerprint(mesh))
     mesh.face_shrink("quad@1,0.5,0.5")
     states.append(fingerprint(mesh))
-    mesh.smooth()
+    assert mesh.smooth()["outcome"] == "smoothed"
+    states.append(fingerprint(mesh))
+    mesh.atomic_pillow("quad@0.5,0.5,0")
     states.append(fingerprint(mesh))
     assert len(mesh.history) == 3
     for expected in reversed(states[:-1]):
@@ -176,6 +177,44 @@ def test_a_script_is_all_or_nothing_and_its_error_names_the_line():
     assert (counts(mesh) - counts(hexdual.grid(2, 2, 2))).tolist() == [8, 20, 18, 6]
     with pytest.raises(ValueError, match="line 1"):
         mesh.apply_script("grow quad:1\n")
+
+
+def test_numpy_ids_name_entities_and_impossible_ids_are_index_errors():
+    mesh = hexdual.grid(2, 2, 2)
+    quad = mesh.quad_ids()[interior_quads(mesh)[0]]  # a numpy.uint32, as the module's arrays hold ids
+    assert isinstance(quad, np.integer)
+    mesh.face_shrink(quad)
+    before = fingerprint(mesh)
+    for wrong in (2**63, -1, 2**32):
+        with pytest.raises(IndexError, match="does not exist"):
+            mesh.atomic_pillow(wrong)
+    with pytest.raises(TypeError):
+        mesh.atomic_pillow(True)
+    assert fingerprint(mesh) == before
+
+
+def test_a_warning_raised_as_an_error_leaves_the_mesh_as_it_was():
+    mesh = hexdual.grid(2, 2, 2, label_sides=True)
+    top = mesh.select("quad@0.5,0.5,2")[0]
+    pillow = mesh.atomic_pillow(top)
+    mesh.set_quad_label(top, 9)
+    before, history = fingerprint(mesh), mesh.history
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(UserWarning, match="lost their label"):
+            mesh.atomic_pillow_inverse(pillow.created_hexes[0])
+    assert fingerprint(mesh) == before and mesh.history == history and not mesh.can_redo
+    with pytest.warns(UserWarning, match=r"lost their label \(9\)"):
+        change = mesh.atomic_pillow_inverse(pillow.created_hexes[0])
+    assert change.lost_quad_labels == [9]
+
+
+def test_an_empty_script_is_refused():
+    mesh = hexdual.grid(1, 1, 1)
+    for script in ("", "\n", "# nothing\n"):
+        with pytest.raises(ValueError, match="no operation"):
+            mesh.apply_script(script)
+    assert not mesh.can_undo
 
 
 def test_apply_takes_one_operation_with_any_selector_and_returns_its_change():
@@ -222,7 +261,7 @@ def test_file_numbers_go_through_edits_undo_and_redo(tmp_path):
     assert sorted(elements) == [5001, 5002, 5003, 5004, 5005, 5006, 5007]
     assert bottom <= set(elements[5001])  # H's successor kept H's number
     assert "C3D8R" in (tmp_path / "shrunk.inp").read_text()
-    # Undo, then a pillow: its hexes reuse the slots the shrink's successors had, not their numbers.
+    # Undo gives the file's numbers back; a pillow's hexes are new and have none.
     mesh.undo()
     assert [mesh.hex_file_number(h) for h in mesh.hex_ids().tolist()] == [5001, 5002, 5003]
     change = mesh.atomic_pillow("quad@0.5,0.5,3")
@@ -244,3 +283,12 @@ def test_file_numbers_go_through_edits_undo_and_redo(tmp_path):
     mesh.redo()
     mesh.write(tmp_path / "redone.inp")
     assert written_elements(tmp_path / "redone.inp") == elements
+    # Vertices made since the read have no node number, and none names them, also after compaction.
+    new_vertex = max(mesh.vertex_ids().tolist())
+    assert mesh.vertex_file_number(new_vertex) is None
+    with pytest.raises(hexdual.OperationError):
+        mesh.select(f"vertex#{max(mesh.vertex_file_number(v) or 0 for v in mesh.vertex_ids().tolist()) + 1}")
+    mesh.compact()
+    numbers = [mesh.vertex_file_number(v) for v in mesh.vertex_ids().tolist()]
+    assert sorted(n for n in numbers if n is not None) == list(range(101, 117)) and numbers.count(None) == 4
+    assert sorted(n for n in (mesh.hex_file_number(h) for h in mesh.hex_ids().tolist()) if n) == [5001, 5002, 5003]

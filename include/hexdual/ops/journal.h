@@ -53,6 +53,9 @@ class Journal {
   void undo(HexMesh& mesh);
   /// Redoes the oldest undone step; throws std::logic_error when there is none.
   void redo(HexMesh& mesh);
+  /// Undoes the newest applied step and forgets it, so that it cannot be redone: for a step its caller
+  /// refuses after the fact. Throws std::logic_error when there is none.
+  void take_back(HexMesh& mesh);
 
   [[nodiscard]] std::size_t num_applied() const { return done_; }
   [[nodiscard]] std::size_t num_steps() const { return steps_.size(); }
