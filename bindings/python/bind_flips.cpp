@@ -41,21 +41,6 @@ FlipPlace only_place(const HexMesh& mesh, const std::string& side, const std::ve
   throw py::value_error(message);
 }
 
-// The place as this mesh has it now: one that find_flip_places gives, hex for hex and vertex for vertex.
-// A place from another mesh, from before an edit, or one the search refused is not flipped.
-FlipPlace checked_place(const HexMesh& mesh, const FlipPlace& place) {
-  for (HexHandle h : place.hexes) (void)live<HexHandle>(mesh, h.index());
-  for (VertexHandle v : place.vertices) (void)live<VertexHandle>(mesh, v.index());
-  const FlipPlaces found = find_flip_places_and_refusals(mesh, place.side, place.hexes);
-  const auto same = [&](const FlipPlace& other) { return other.hexes == place.hexes && other.vertices == place.vertices; };
-  for (const FlipPlace& candidate : found.places)
-    if (same(candidate)) return candidate;
-  for (const RefusedFlipPlace& refused : found.refused)
-    if (same(refused.place)) throw py::value_error("flip: " + place_text(place) + " may not be flipped: " + refused.reason);
-  throw py::value_error("flip: " + place_text(place) + " is no place of side " + place.side +
-                        " in this mesh as it is now (it comes from another mesh, or from before an edit)");
-}
-
 }  // namespace
 
 void bind_flips(py::module_& m, MeshClass& mesh) {
@@ -87,7 +72,7 @@ void bind_flips(py::module_& m, MeshClass& mesh) {
              FlipPlace place;
              if (py::isinstance<FlipPlace>(where)) {
                if (!containing.empty()) throw py::value_error("flip: `containing` is for a side name, not a FlipPlace");
-               place = checked_place(s.mesh(), where.cast<const FlipPlace&>());
+               place = where.cast<FlipPlace>();  // apply_flip refuses one that is no place of this mesh now
              } else if (py::isinstance<py::str>(where)) {
                place = only_place(s.mesh(), where.cast<std::string>(), hexes_of(s.mesh(), containing));
              } else {

@@ -415,14 +415,35 @@ class FlipRun {
   HexMesh other_;
 };
 
+std::string place_text(const FlipPlace& place) {
+  std::string text = "the place of side " + place.side + " at hexes";
+  for (HexHandle h : place.hexes) text += " " + std::to_string(h.index());
+  return text;
+}
+
+// Refuses a place that is not one find_flip_places gives now (see apply_flip.h): the steps trust its
+// entities and their roles.
+void check_place(const HexMesh& mesh, const FlipPlace& place) {
+  const HexTopology& t = mesh.topology();
+  for (HexHandle h : place.hexes)
+    if (!t.is_alive(h)) refuse("place-exists", "hex " + std::to_string(h.index()) + " of the place does not exist");
+  for (VertexHandle v : place.vertices)
+    if (!t.is_alive(v)) refuse("place-exists", "vertex " + std::to_string(v.index()) + " of the place does not exist");
+  const FlipPlaces found = find_flip_places_and_refusals(mesh, place.side, place.hexes);
+  const auto same = [&](const FlipPlace& other) { return other.hexes == place.hexes && other.vertices == place.vertices; };
+  if (std::any_of(found.places.begin(), found.places.end(), same)) return;
+  for (const RefusedFlipPlace& refused : found.refused)
+    if (same(refused.place)) refuse("place-valid", place_text(place) + " may not be flipped: " + refused.reason);
+  refuse("place-valid", place_text(place) + " is no place of that side in the mesh as it is (its hexes and vertices "
+                        "do not play the side's there)");
+}
+
 }  // namespace
 
 FlipResult apply_flip(HexMesh& mesh, const FlipPlace& place, const FlipRecipe& recipe) {
   if (recipe.from != place.side)
     refuse("recipe-side", "the recipe starts from side " + recipe.from + ", the place is side " + place.side);
-  const HexTopology& t = mesh.topology();
-  for (HexHandle h : place.hexes)
-    if (!t.is_alive(h)) refuse("place-exists", "hex " + std::to_string(h.index()) + " of the place does not exist");
+  check_place(mesh, place);
   return all_or_nothing(mesh, [&] { return FlipRun(mesh, place, recipe).run(); });
 }
 

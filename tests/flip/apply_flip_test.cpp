@@ -15,6 +15,8 @@
 #include "hexdual/generate/pad_boundary.h"
 #include "hexdual/io/mesh_io.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
+#include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/validate/validate.h"
 #include "ops/ops_test_support.h"
@@ -308,6 +310,42 @@ TEST(ApplyFlip, AFailingRecipeLeavesTheMeshUnchanged) {
   const FlipRecipe wrong_side = parse_flip_recipe("from 20\nfs quad(v2 v8 v11 v5)\n");
   EXPECT_THROW((void)apply_flip(mesh, place, wrong_side), OperationError);
   EXPECT_EQ(fingerprint(mesh), before);
+}
+
+// The precondition that failed, for a place that must be refused; the mesh unchanged.
+std::string refused_precondition(HexMesh& mesh, const FlipPlace& place) {
+  const std::string before = fingerprint(mesh);
+  try {
+    (void)apply_flip(mesh, place);
+  } catch (const OperationError& error) {
+    EXPECT_EQ(fingerprint(mesh), before);
+    return error.precondition();
+  }
+  ADD_FAILURE() << "a place of side " << place.side << " was flipped";
+  return "";
+}
+
+TEST(ApplyFlip, OnlyAPlaceOfTheMeshAsItIsIsFlipped) {
+  // A place whose vertices lie beyond this mesh (one from another mesh): nothing is read through them.
+  HexMesh one_hex = make_bern_flip_side("30");
+  FlipPlace foreign = find_flip_places(one_hex, "30").front();
+  foreign.vertices[3] = VertexHandle(1'000'000);
+  EXPECT_EQ(refused_precondition(one_hex, foreign), "place-exists");
+  FlipPlace short_of_vertices = find_flip_places(one_hex, "30").front();
+  short_of_vertices.vertices.pop_back();
+  EXPECT_EQ(refused_precondition(one_hex, short_of_vertices), "place-valid");
+  // A place find_flip_places refuses: after a face shrink, a (2,0) place whose other side would meet a
+  // neighbour in no common face.
+  HexMesh grid = make_grid(GridOptions{3, 3, 3});
+  (void)face_shrink(grid, test::quad_between(grid, HexHandle(4), HexHandle(13)));
+  const FlipPlaces found = find_flip_places_and_refusals(grid, "20");
+  ASSERT_FALSE(found.refused.empty());
+  EXPECT_EQ(refused_precondition(grid, found.refused.front().place), "place-valid");
+  // A place from before an edit: its two hexes are alive but a pillow now parts them.
+  HexMesh block = make_grid(GridOptions{2, 1, 1});
+  const FlipPlace before_the_pillow = find_flip_places(block, "20").front();
+  (void)atomic_pillow(block, test::quad_between(block, HexHandle(0), HexHandle(1)));
+  EXPECT_EQ(refused_precondition(block, before_the_pillow), "place-valid");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 """Bern's flips and the search for compositions from Python, against the 4-cube's sides; the Python example."""
 import os
 import pathlib
+import re
 import subprocess
 import sys
 
@@ -57,24 +58,26 @@ def test_a_place_from_another_mesh_from_before_an_edit_or_refused_is_not_flipped
     foreign = hexdual.Mesh.from_arrays(far, hexes + 10**5).flip_places("30")[0]
     mesh = hexdual.flip_side("30")
     before = fingerprint(mesh)
-    with pytest.raises(IndexError, match="does not exist"):
+    with pytest.raises(hexdual.OperationError, match="does not exist") as caught:
         mesh.flip(foreign)
+    assert caught.value.precondition == "place-exists"
     # A place of a grid, after an edit that put it in a configuration no flip may replace.
     grid = hexdual.grid(3, 3, 3)
     grid.face_shrink("quad@1.5,1.5,1")
     refused, reason = grid.refused_flip_places("20")[0]
     grid_before = fingerprint(grid)
-    with pytest.raises(ValueError, match="may not be flipped"):
+    with pytest.raises(hexdual.OperationError, match="may not be flipped: " + re.escape(reason)) as caught:
         grid.flip(refused)
+    assert caught.value.precondition == "place-valid"
     # A place from before an edit: its hexes are alive, but a pillow now parts them.
     other = hexdual.grid(2, 1, 1)
     stale = other.flip_places("20")[0]
     other.atomic_pillow("quad@1,0.5,0.5")
     other_before = fingerprint(other)
-    with pytest.raises(ValueError, match="no place of side 20"):
+    with pytest.raises(hexdual.OperationError, match="is no place of that side"):
         other.flip(stale)
     other.face_shrink(other.select("quad@1,0.5,0.5")[0])  # one of the two quads the pillow left there
-    with pytest.raises(IndexError, match="does not exist"):
+    with pytest.raises(hexdual.OperationError, match="does not exist"):
         other.flip(stale)
     other.undo()
     assert fingerprint(mesh) == before and fingerprint(grid) == grid_before and fingerprint(other) == other_before

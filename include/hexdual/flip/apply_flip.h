@@ -14,6 +14,10 @@
 // inverse-distance-weighted residual of the fit at the boundary vertices. Smoothing (geometry layer) can
 // improve it further.
 //
+// The place must be one that find_flip_places gives for the mesh as it is, hex for hex and vertex for vertex:
+// a place with a dead entity is refused ("place-exists"), and one from another mesh, from before an edit or
+// among the refused places ("place-valid", with the reason), before anything changes.
+//
 // All-or-nothing: a step that fails, or a result that is not the other side, leaves the mesh unchanged and
 // throws OperationError("flip", ...) naming the step.
 #pragma once
