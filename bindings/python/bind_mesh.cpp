@@ -329,20 +329,8 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
       .def_property_readonly("can_undo", &PythonMesh::can_undo)
       .def_property_readonly("can_redo", &PythonMesh::can_redo)
       .def_property_readonly("history", &PythonMesh::history, "The applied steps, oldest first.")
-      .def("compact", [](PythonMesh& s) {
-             const CompactionMap map = s.compact();
-             py::dict d;
-             const auto old_to_new = [](const auto& handles) {
-               std::vector<std::int64_t> ids;
-               for (const auto h : handles) ids.push_back(h.is_valid() ? std::int64_t{h.index()} : -1);
-               return py::array_t<std::int64_t>(static_cast<py::ssize_t>(ids.size()), ids.data());
-             };
-             d["vertices"] = old_to_new(map.vertices);
-             d["edges"] = old_to_new(map.edges);
-             d["quads"] = old_to_new(map.quads);
-             d["hexes"] = old_to_new(map.hexes);
-             return d;
-           }, "Renumbers densely; returns old id -> new id arrays (-1 for deleted ids). Clears the history.")
+      .def("compact", [](PythonMesh& s) { return id_maps(s.compact()); },
+           "Renumbers densely; returns old id -> new id arrays (-1 for deleted ids). Clears the history.")
       .def("__repr__", [](const PythonMesh& s) {
         const HexTopology& t = s.mesh().topology();
         return "<hexdual.Mesh: " + std::to_string(t.num_vertices()) + " vertices, " + std::to_string(t.num_edges()) +

@@ -43,17 +43,7 @@ py::dict statistics_dict(const MeshStatistics& s) {
 
 py::object map_dict(const std::optional<IsomorphismMap>& map) {
   if (!map) return py::none();
-  const auto ids = [](const auto& handles) {
-    std::vector<std::int64_t> out;
-    for (const auto h : handles) out.push_back(h.is_valid() ? std::int64_t{h.index()} : -1);
-    return py::array_t<std::int64_t>(static_cast<py::ssize_t>(out.size()), out.data());
-  };
-  py::dict d;
-  d["vertices"] = ids(map->vertices);
-  d["edges"] = ids(map->edges);
-  d["quads"] = ids(map->quads);
-  d["hexes"] = ids(map->hexes);
-  return d;
+  return id_maps(*map);
 }
 
 std::optional<IsomorphismMap> find_map(const PythonMesh& a, const PythonMesh& b, bool fix_boundary, double tolerance,

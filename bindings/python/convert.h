@@ -95,6 +95,24 @@ py::array_t<std::uint32_t> id_array(const Range& handles) {
   return array;
 }
 
+/// A map from old ids to new ones (CompactionMap, IsomorphismMap: one handle list per kind) as a dict of
+/// int64 arrays, "vertices", "edges", "quads", "hexes", with -1 where the old id maps to nothing.
+template <class Map>
+py::dict id_maps(const Map& map) {
+  const auto array = [](const auto& handles) {
+    py::array_t<std::int64_t> ids(static_cast<py::ssize_t>(handles.size()));
+    std::int64_t* out = ids.mutable_data();
+    for (const auto h : handles) *out++ = h.is_valid() ? std::int64_t{h.index()} : -1;
+    return ids;
+  };
+  py::dict d;
+  d["vertices"] = array(map.vertices);
+  d["edges"] = array(map.edges);
+  d["quads"] = array(map.quads);
+  d["hexes"] = array(map.hexes);
+  return d;
+}
+
 /// The ids of a range of handles as a Python list of ints.
 template <class Range>
 py::list id_list(const Range& handles) {
