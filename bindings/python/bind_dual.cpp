@@ -110,6 +110,7 @@ after the mesh changes; sheet_of, chord_of and diagrams need the mesh as it was.
            }, "Each pair of sheets that cross, (first, second, chords along which they cross); first == second "
               "for a sheet crossing itself.")
       .def("sheet_diagram_svg", [](const PythonDual& d, std::int64_t sheet, int width, int height, bool labels) {
+             if (width < 1 || height < 1) throw py::value_error("sheet_diagram_svg: width and height must be >= 1");
              SvgOptions options;
              options.width = width;
              options.height = height;

@@ -93,7 +93,13 @@ struct NothingChanged {
 
 py::dict smooth(PythonMesh& self, const py::object& around, int rings, bool slide_boundary, int max_passes,
                 double target, double max_stretch, double shape_weight, const std::function<void(double)>& progress) {
+  // The CLI's bounds (cli/smooth_support.cpp).
   if (rings < 0) throw py::value_error("smooth: rings must be >= 0, not " + std::to_string(rings));
+  if (max_passes < 1 || max_passes > 1000)
+    throw py::value_error("smooth: max_passes must be in 1..1000, not " + std::to_string(max_passes));
+  if (!std::isfinite(shape_weight) || shape_weight <= 0)
+    throw py::value_error("smooth: shape_weight must be finite and > 0");
+  if (!std::isfinite(target)) throw py::value_error("smooth: target must be finite");
   RegionOptions region_options;
   region_options.rings = rings;
   region_options.slide_boundary = slide_boundary;
@@ -131,7 +137,8 @@ void bind_geometry(py::module_& m, MeshClass& mesh) {
            py::arg("max_passes") = 1, py::arg("target") = 0.3, py::arg("max_stretch") = 3.0,
            py::arg("shape_weight") = 3.0, py::arg("progress") = nullptr,
            R"doc(Untangles, then raises the worst scaled Jacobian of a region, as `hexdual smooth` does (the
-options are its --rings, --slide-boundary, --passes, --target, --max-stretch, --shape-weight). around: None
+options are its --rings, --slide-boundary, --passes, --max-stretch, --shape-weight; target is the minimum
+scaled Jacobian after which no further pass runs). around: None
 (every hex; the boundary stays put), or what an edit returned (a Change, a FlipResult, the list of Changes of
 a script) or hex ids, grown by `rings` vertex rings. One step of the history when the geometry changed (the
 outcome "smoothed"); none when it was left as it was ("unchanged", "kept_input"). Returns the result as a

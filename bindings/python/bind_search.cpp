@@ -3,6 +3,7 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <optional>
 
 #include "bindings.h"
@@ -20,6 +21,8 @@ void bind_search(py::module_& m) {
         const PythonMesh::Busy busy_a(a, "find_composition");
         std::optional<PythonMesh::Busy> busy_b;
         if (&b != &a) busy_b.emplace(b, "find_composition");
+        if (max_depth < 0 || max_depth > 64) throw py::value_error("find_composition: max_depth must be in 0..64");
+        if (!std::isfinite(tolerance) || tolerance < 0) throw py::value_error("find_composition: tolerance must be finite and >= 0");
         CompositionSearchOptions options;
         options.operations = OperationSet::parse(operations);
         options.max_depth = max_depth;
@@ -42,7 +45,7 @@ void bind_search(py::module_& m) {
       py::arg("tolerance") = 1e-9, py::arg("max_states") = 3'000'000, py::arg("progress") = nullptr,
       R"doc(The shortest sequence of dual operations (of `operations`: ap, fs, oc, oc-patch) that turns a into
 a mesh isomorphic to b with the boundary fixed, by a search from both ends. Returns a dict: found, moves (script
-lines that a.apply_script() replays), exhausted_depth (no sequence of this many or fewer exists, when not found),
+lines that a.apply_script() replays when there are any), exhausted_depth (no sequence of this many or fewer exists, when not found),
 states, moves_applied, seconds.)doc");
 }
 

@@ -1,6 +1,8 @@
 // Findings, validation, statistics (the numbers `hexdual info --json` gives) and isomorphism.
 #include <pybind11/stl.h>
 
+#include <cmath>
+
 #include "bindings.h"
 #include "convert.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
@@ -48,6 +50,7 @@ py::object map_dict(const std::optional<IsomorphismMap>& map) {
 
 std::optional<IsomorphismMap> find_map(const PythonMesh& a, const PythonMesh& b, bool fix_boundary, double tolerance,
                                        bool preserve_orientation) {
+  if (!std::isfinite(tolerance) || tolerance < 0) throw py::value_error("isomorphism: tolerance must be finite and >= 0");
   IsomorphismOptions options;
   options.preserve_orientation = preserve_orientation;
   if (fix_boundary) return find_isomorphism_fixing_boundary(a.mesh(), b.mesh(), tolerance, options);

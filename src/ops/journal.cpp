@@ -18,6 +18,7 @@ void Journal::redo(HexMesh& mesh) {
 
 void Journal::take_back(HexMesh& mesh) {
   undo(mesh);
+  mesh.release_deleted_tail(steps_[done_].before);
   steps_.resize(done_);
 }
 

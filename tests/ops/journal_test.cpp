@@ -57,9 +57,14 @@ TEST(Journal, TakeBackUndoesTheNewestStepAndForgetsIt) {
   const QuadHandle shared = quad_between(mesh, HexHandle(0), HexHandle(1));
   journal.apply(mesh, "fs", [&] { return face_shrink(mesh, shared); });
   const std::string after_fs = test::fingerprint(mesh);
-  journal.apply(mesh, "ap", [&] { return atomic_pillow(mesh, QuadHandle(0)); });
+  const HexTopology::Capacities before_ap = mesh.topology().capacities();
+  const TopologyChange ap = journal.apply(mesh, "ap", [&] { return atomic_pillow(mesh, QuadHandle(0)); });
   journal.take_back(mesh);
   EXPECT_EQ(test::fingerprint(mesh), after_fs);
+  EXPECT_EQ(mesh.topology().capacities(), before_ap);  // its slots are given back: the same ids come next
+  EXPECT_EQ(journal.apply(mesh, "ap", [&] { return atomic_pillow(mesh, QuadHandle(0)); }).created_hexes,
+            ap.created_hexes);
+  journal.take_back(mesh);
   EXPECT_EQ(journal.num_steps(), 1u);
   EXPECT_FALSE(journal.can_redo());
   journal.undo(mesh);

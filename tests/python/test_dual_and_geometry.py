@@ -127,10 +127,12 @@ def test_smoothing_takes_what_edits_return_and_records_only_a_change():
     mesh = hexdual.grid(3, 3, 3, jitter=0.1, seed=4)
     changes = mesh.apply_script("fs quad@1.5,1.5,1\nfs quad@1.5,1.5,2\n")
     assert mesh.smooth(around=changes)["after"]["invalid_hexes"] == 0
-    flipped = hexdual.grid(3, 3, 3)
-    result = flipped.flip("30", containing=[13])
-    region = flipped.smooth(around=result)["before"]["hexes"]
-    assert region == flipped.num_hexes  # the 7 hexes of the flip and two rings: all of the 3 x 3 x 3 block
+    # The (3,0) flip at the centre of a 5 x 5 x 5 block: its 7 hexes and the hexes sharing a vertex with
+    # them, the 3 x 3 x 3 hexes around the centre less the centre, 26 (one ring).
+    flipped = hexdual.grid(5, 5, 5)
+    result = flipped.flip("30", containing=[62])
+    assert len(result.hexes) == 7
+    assert flipped.smooth(around=result, rings=1)["before"]["hexes"] == 7 + 26
     with pytest.raises(TypeError, match="around"):
         flipped.smooth(around="abc")
     with pytest.raises(TypeError, match="around"):
@@ -172,4 +174,13 @@ def test_smoothing_refuses_bad_options_and_changes_nothing():
         mesh.smooth(rings=-1)
     with pytest.raises(IndexError):
         mesh.smooth(around=[99])
+    for bad in (dict(shape_weight=float("nan")), dict(shape_weight=0.0), dict(max_passes=0), dict(target=float("inf"))):
+        with pytest.raises(ValueError):
+            mesh.smooth(**bad)
+    with pytest.raises(ValueError, match="tolerance"):
+        hexdual.isomorphism(mesh, mesh, fix_boundary=True, tolerance=-1.0)
+    with pytest.raises(ValueError, match="max_depth"):
+        hexdual.find_composition(mesh, mesh, max_depth=-1)
+    with pytest.raises(ValueError, match="width"):
+        mesh.dual().sheet_diagram_svg(0, width=-5)
     assert fingerprint(mesh) == before and not mesh.can_undo

@@ -203,7 +203,11 @@ def test_a_warning_raised_as_an_error_leaves_the_mesh_as_it_was():
         warnings.simplefilter("error")
         with pytest.raises(UserWarning, match="lost their label"):
             mesh.atomic_pillow_inverse(pillow.created_hexes[0])
-    assert fingerprint(mesh) == before and mesh.history == history and not mesh.can_redo
+    assert fingerprint(mesh) == before and mesh.history == history
+    # The ids the refused step took are given back: the next pillow gets the ids it gets on a copy.
+    copy = mesh.copy()
+    assert mesh.atomic_pillow(0).created_hexes == copy.atomic_pillow(0).created_hexes
+    mesh.undo()
     with pytest.warns(UserWarning, match=r"lost their label \(9\)"):
         change = mesh.atomic_pillow_inverse(pillow.created_hexes[0])
     assert change.lost_quad_labels == [9]

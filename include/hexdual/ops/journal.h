@@ -42,7 +42,7 @@ class Journal {
       }
     }
     steps_.resize(done_);
-    steps_.push_back({std::move(description), std::move(step)});
+    steps_.push_back({std::move(description), std::move(step), before});
     ++done_;
     return result;
   }
@@ -53,8 +53,10 @@ class Journal {
   void undo(HexMesh& mesh);
   /// Redoes the oldest undone step; throws std::logic_error when there is none.
   void redo(HexMesh& mesh);
-  /// Undoes the newest applied step and forgets it, so that it cannot be redone: for a step its caller
-  /// refuses after the fact. Throws std::logic_error when there is none.
+  /// Undoes the newest applied step and forgets it, so that it cannot be redone, and gives back the slots it
+  /// took (the next entities get the handles they would have had without it): for a step its caller refuses
+  /// after the fact. The steps that had been undone before it was applied stay dropped. Throws
+  /// std::logic_error when there is none.
   void take_back(HexMesh& mesh);
 
   [[nodiscard]] std::size_t num_applied() const { return done_; }
@@ -65,6 +67,7 @@ class Journal {
   struct Step {
     std::string description;
     EditLog log;
+    HexTopology::Capacities before;  // the slots before the step: take_back gives the step's back
   };
   std::vector<Step> steps_;
   std::size_t done_ = 0;
