@@ -40,12 +40,12 @@ std::vector<H> handles(const json& indices) {
 }
 
 json numbers_json(const FileNumbers& numbers) {
-  return {{"noun", numbers.noun}, {"first", numbers.first}, {"numbers", numbers.numbers}};
+  return {{"noun", numbers.noun}, {"first", numbers.first}, {"numbers", numbers.numbers}, {"count", numbers.count}};
 }
 
 FileNumbers numbers_from_json(const json& numbers) {
   return {numbers.at("noun").get<std::string>(), numbers.at("first").get<std::uint64_t>(),
-          numbers.at("numbers").get<std::vector<std::uint64_t>>()};
+          numbers.at("numbers").get<std::vector<std::uint64_t>>(), numbers.at("count").get<std::size_t>()};
 }
 
 // The child's answer: "M" with the report (JSON), a newline and the mesh (OVM); or "P" (a ParseError:

@@ -4,36 +4,17 @@
 
 namespace hexdual::python {
 
-namespace {
-
-// Consecutive numbers (an empty list) cover every position, also the entities made since: listed, only the
-// file's entities (and, for hexes, their successors) have one.
-void listed(FileNumbers& numbers, std::size_t made_by_file) {
-  if (numbers.noun.empty() || !numbers.numbers.empty()) return;
-  numbers.numbers.reserve(made_by_file);
-  for (std::size_t i = 0; i < made_by_file; ++i) numbers.numbers.push_back(numbers.first + i);
-}
-
-}  // namespace
-
 PythonMesh::PythonMesh(HexMesh mesh, ReadReport source)
     : mesh_(std::move(mesh)),
       source_(std::move(source)),
       source_findings_(source_.findings),
-      hex_numbers_(source_.hex_numbers),
-      source_vertices_(mesh_.topology().vertex_capacity()),
-      source_hexes_(mesh_.topology().hex_capacity()) {
-  listed(hex_numbers_, source_hexes_);
-  listed(source_.vertex_numbers, source_vertices_);
-}
+      hex_numbers_(source_.hex_numbers) {}
 
 PythonMesh::PythonMesh(const PythonMesh& other)
     : mesh_(other.mesh_),
       source_(other.source_),
       source_findings_(other.source_findings_),
-      hex_numbers_(other.hex_numbers_),
-      source_vertices_(other.source_vertices_),
-      source_hexes_(other.source_hexes_) {}
+      hex_numbers_(other.hex_numbers_) {}
 
 PythonMesh::Busy::Busy(const PythonMesh& mesh, const char* what) : mesh_(mesh) {
   if (mesh.busy_)
@@ -114,27 +95,25 @@ CompactionMap PythonMesh::compact() {
   };
   renumber(hex_numbers_, map.hexes, mesh_.topology().num_hexes());
   renumber(source_.vertex_numbers, map.vertices, mesh_.topology().num_vertices());
-  source_vertices_ = mesh_.topology().num_vertices();
-  source_hexes_ = mesh_.topology().num_hexes();
   ++version_;
   return map;
 }
 
 namespace {
 
-std::optional<std::uint64_t> number_in(const FileNumbers& numbers, std::size_t made_by_file, std::uint32_t index) {
-  if (!numbers.covers(index) || (numbers.numbers.empty() && index >= made_by_file)) return std::nullopt;
+std::optional<std::uint64_t> number_in(const FileNumbers& numbers, std::uint32_t index) {
+  if (!numbers.covers(index)) return std::nullopt;
   return numbers.number(index);
 }
 
 }  // namespace
 
 std::optional<std::uint64_t> PythonMesh::vertex_file_number(VertexHandle v) const {
-  return number_in(source_.vertex_numbers, source_vertices_, v.index());
+  return number_in(source_.vertex_numbers, v.index());
 }
 
 std::optional<std::uint64_t> PythonMesh::hex_file_number(HexHandle h) const {
-  return number_in(hex_numbers_, source_hexes_, h.index());
+  return number_in(hex_numbers_, h.index());
 }
 
 WriteOptions PythonMesh::write_options() const {

@@ -118,9 +118,6 @@ class PythonMesh {
   std::vector<Finding> source_findings_;
   FileNumbers hex_numbers_;        // the file's, carried to successors (empty noun: none)
   std::vector<NumberStep> steps_;  // one per journal step
-  // How many vertex and hex slots the file made: consecutive numbers (an empty list) cover only those.
-  std::size_t source_vertices_ = 0;
-  std::size_t source_hexes_ = 0;
   std::uint64_t version_ = 0;
   mutable bool busy_ = false;
 };

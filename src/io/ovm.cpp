@@ -311,8 +311,8 @@ class OvmReader {
     if (options_.progress) options_.progress(1.0);
     result_.report.format = "ovm";
     // Every vertex and polyhedron of the file is the entity of the same position: handles are its numbers.
-    result_.report.vertex_numbers = {"vertex", 0, {}};
-    result_.report.hex_numbers = {"polyhedron", 0, {}};
+    result_.report.vertex_numbers = {"vertex", 0, {}, result_.mesh.topology().vertex_capacity()};
+    result_.report.hex_numbers = {"polyhedron", 0, {}, result_.mesh.topology().hex_capacity()};
     return std::move(result_);
   }
 

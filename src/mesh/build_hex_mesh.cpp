@@ -306,8 +306,8 @@ BuildResult build(const HexMeshSource& source, HexMeshSource* movable) {
     result.vertex_numbers = source.point_numbers;
     result.hex_numbers = without(source.hex_numbers, source.hexes.size(), left_out);
   }
-  result.vertex_numbers = without_a_list_if_consecutive(std::move(result.vertex_numbers));
-  result.hex_numbers = without_a_list_if_consecutive(std::move(result.hex_numbers));
+  result.vertex_numbers = without_a_list_if_consecutive(std::move(result.vertex_numbers), result.mesh.topology().num_vertices());
+  result.hex_numbers = without_a_list_if_consecutive(std::move(result.hex_numbers), result.mesh.topology().num_hexes());
   return result;
 }
 

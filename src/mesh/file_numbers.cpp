@@ -4,12 +4,15 @@
 
 namespace hexdual {
 
-FileNumbers without_a_list_if_consecutive(FileNumbers numbers) {
-  if (numbers.numbers.empty()) return numbers;
+FileNumbers without_a_list_if_consecutive(FileNumbers numbers, std::size_t count) {
+  if (numbers.numbers.empty()) {
+    numbers.count = std::min(numbers.count, count);
+    return numbers;
+  }
   const std::uint64_t first = numbers.numbers.front();
   for (std::size_t i = 0; i < numbers.numbers.size(); ++i)
     if (numbers.numbers[i] != first + i) return numbers;
-  return {std::move(numbers.noun), first, {}};
+  return {std::move(numbers.noun), first, {}, numbers.numbers.size()};
 }
 
 FileNumbers without(const FileNumbers& numbers, std::size_t count, const std::vector<std::size_t>& left_out) {
@@ -32,9 +35,9 @@ void carry_numbers_to_successors(FileNumbers& numbers, std::span<const std::pair
   std::size_t size = numbers.numbers.size();
   for (const auto& [old, now] : replaced) size = std::max<std::size_t>(size, std::size_t{now.index()} + 1);
   if (numbers.numbers.empty()) {
-    // Consecutive numbers cover every position: the list keeps giving first + i to those not replaced.
+    // The list keeps giving first + i to the entities the numbers covered, and none to those made since.
     numbers.numbers.reserve(size);
-    for (std::size_t i = 0; i < size; ++i) numbers.numbers.push_back(numbers.first + i);
+    for (std::size_t i = 0; i < size; ++i) numbers.numbers.push_back(i < numbers.count ? numbers.first + i : FileNumbers::none);
   } else {
     numbers.numbers.resize(size, FileNumbers::none);
   }

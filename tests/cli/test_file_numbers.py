@@ -342,3 +342,31 @@ def test_numbers_and_names_come_back_from_a_netcdf4_exodus_file(hexdual, tmp_pat
     nodes, elements, sets = read_inp_by_hand(out)
     assert (nodes, elements) == (NODES, ELEMENTS)
     assert sorted(sets) == [("*ELSET", "END"), ("*ELSET", "STEEL"), ("*NSET", "FIXED")], sets
+
+
+def consecutive_deck():
+    """The three bricks as nodes 1..16 and elements 501..503: numbers that run on by one, which hexdual keeps
+    as a first number and a count."""
+    node_number = {n: i + 1 for i, n in enumerate(sorted(NODES))}
+    lines = ["*NODE"] + [f"{node_number[n]}, {x}, {y}, {z}" for n, (x, y, z) in sorted(NODES.items())]
+    lines += ["*ELEMENT, TYPE=C3D8"]
+    bricks = sorted(ELEMENTS.values(), key=lambda nodes: NODES[nodes[0]])  # by x
+    lines += [f"{501 + k}, " + ", ".join(str(node_number[n]) for n in nodes) for k, nodes in enumerate(bricks)]
+    return "\n".join(lines) + "\n"
+
+
+def test_consecutive_numbers_name_only_what_the_file_had(hexdual, tmp_path):
+    source = tmp_path / "consecutive.inp"
+    source.write_text(consecutive_deck())
+    # The atomic pillow makes two hexes; neither is element 504, which the file does not have.
+    result = hexdual("apply", source, "-o", tmp_path / "out.ovm", "--op", "ap quad@0.5,0.5,0",
+                     "--op", "ap-inverse hex#504", check=False)
+    assert result.returncode == 1, result.stderr
+    assert "no element 504 of the input file" in result.stderr, result.stderr
+    # Written, the kept elements keep their numbers and the new ones follow the largest: 501..507, nodes 1..20.
+    out = tmp_path / "shrunk.inp"
+    hexdual("apply", source, "-o", out, "--op", "fs quad@1,0.5,0.5")
+    nodes, elements, _ = read_inp_by_hand(out)
+    assert sorted(elements) == list(range(501, 508))
+    assert sorted(nodes) == list(range(1, 21))
+    assert elements[503] == [int(f) for f in consecutive_deck().splitlines()[-1].split(",")[1:]]

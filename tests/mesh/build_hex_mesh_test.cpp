@@ -185,10 +185,15 @@ TEST(BuildHexMesh, FindingsAndNumbersFollowTheFilesNumbering) {
   HexMeshSource tagged = column(2);
   tagged.hexes = {cube(0, 4), cube(4, 8)};
   tagged.hex_numbers = {"element", 0, {7, 8}};
-  EXPECT_EQ(without_a_list_if_consecutive(tagged.hex_numbers).numbers.size(), 0u);
+  EXPECT_EQ(without_a_list_if_consecutive(tagged.hex_numbers, 2).numbers.size(), 0u);
   const BuildResult consecutive = build_hex_mesh(tagged);
   EXPECT_TRUE(consecutive.hex_numbers.numbers.empty());
   EXPECT_EQ(consecutive.hex_numbers.name(1), "element 8");
+  // They number the hexes and points the file had, not those an edit adds.
+  EXPECT_FALSE(consecutive.hex_numbers.covers(2));
+  ASSERT_EQ(tagged.points.size(), 12u);
+  EXPECT_TRUE(consecutive.vertex_numbers.covers(11));
+  EXPECT_FALSE(consecutive.vertex_numbers.covers(12));
 }
 
 TEST(BuildHexMesh, NumbersOfTheWrongLengthAreRefused) {

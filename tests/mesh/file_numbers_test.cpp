@@ -15,8 +15,11 @@ TEST(FileNumbers, AListCoversItsPositionsButNotThoseWithoutANumber) {
   EXPECT_TRUE(numbers.covers(2));
   EXPECT_FALSE(numbers.covers(3));
   EXPECT_EQ(numbers.name(2), "element 5");
-  const FileNumbers consecutive{"element", 1, {}};
-  EXPECT_TRUE(consecutive.covers(1000));
+  const FileNumbers unbounded{"element", 1, {}};
+  EXPECT_TRUE(unbounded.covers(1000));
+  const FileNumbers three{"element", 501, {}, 3};  // elements 501..503 of a file
+  EXPECT_TRUE(three.covers(2));
+  EXPECT_FALSE(three.covers(3));
   EXPECT_FALSE(FileNumbers{}.covers(0));  // no noun: no numbers
 }
 
@@ -36,10 +39,12 @@ TEST(FileNumbers, ASuccessorTakesItsPredecessorsNumber) {
 }
 
 TEST(FileNumbers, ConsecutiveNumbersGetAListThatKeepsTheRestAsTheyWere) {
-  // Gmsh tags 1, 2, 3, ... without a list: position 1 (tag 2) replaced by position 4.
-  FileNumbers numbers{"element", 1, {}};
+  // Gmsh tags 1, 2, 3 of a 3-hex file without a list: position 1 (tag 2) replaced by position 4, position 3
+  // made new.
+  FileNumbers numbers{"element", 1, {}, 3};
   carry_numbers_to_successors(numbers, Pairs{{HexHandle(1), HexHandle(4)}});
-  EXPECT_EQ(numbers.numbers, (std::vector<std::uint64_t>{1, 2, 3, 4, 2}));
+  EXPECT_EQ(numbers.numbers, (std::vector<std::uint64_t>{1, 2, 3, FileNumbers::none, 2}));
+  EXPECT_FALSE(numbers.covers(3));
 }
 
 TEST(FileNumbers, NothingToCarryWithoutANounOrAPair) {
