@@ -66,9 +66,10 @@ set_target_properties(hexdual_lib PROPERTIES OUTPUT_NAME hexdual EXPORT_NAME hex
 target_include_directories(hexdual_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Only Eigen appears in the public headers. fmt and netCDF are linked into the library, so a static library
-# passes them on to its users' link line; the header-only tsl and LBFGS++ are needed only to build it.
+# passes them on to its users' link line; the header-only tsl, nlohmann-json and LBFGS++ are needed only to
+# build it.
 target_link_libraries(hexdual_lib PUBLIC Eigen3::Eigen
-  PRIVATE fmt::fmt PkgConfig::NETCDF $<BUILD_INTERFACE:tsl::ordered_map>)
+  PRIVATE fmt::fmt PkgConfig::NETCDF $<BUILD_INTERFACE:tsl::ordered_map> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_include_directories(hexdual_lib SYSTEM PRIVATE $<BUILD_INTERFACE:${LBFGSPP_INCLUDE_DIR}>)
 target_compile_features(hexdual_lib PUBLIC cxx_std_20)
 target_compile_options(hexdual_lib PRIVATE -Wall -Wextra -Wpedantic)

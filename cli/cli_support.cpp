@@ -14,8 +14,8 @@
 #include <optional>
 #include <vector>
 
-#include "isolated_read.h"
 #include "hexdual/geometry/smooth.h"
+#include "hexdual/io/read_mesh_isolated.h"
 #include "hexdual/io/write_file_atomically.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
@@ -49,17 +49,11 @@ ReadResult load_mesh(const std::filesystem::path& path, const GlobalOptions& opt
   try {
     if (!can_read(format_for_path(path)))
       throw CliError(exit_bad_input, path.string() + ": this format can be written but not read");
-    // HDF5 can crash or hang on a damaged file (isolated_read.h): such files are read in a child process,
-    // given a minute and 5 s per MB.
-    if (is_hdf5_file(path)) {
-      std::error_code error;
-      const auto megabytes = static_cast<long long>(std::filesystem::file_size(path, error) >> 20);
-      return read_mesh_in_child(path, std::chrono::seconds(60 + 5 * (error ? 0 : megabytes)));
-    }
+    // HDF5 can crash or hang on a damaged file: read_mesh_isolated reads such files in a child process.
     TerminalProgress progress(options, "reading " + path.filename().string());
     ReadOptions read_options;
     read_options.progress = progress.callback();
-    return read_mesh(path, read_options);
+    return read_mesh_isolated(path, read_options);
   } catch (const CliError&) {
     throw;
   } catch (const std::bad_alloc&) {

@@ -9,6 +9,7 @@
 #include "convert.h"
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/generate/grid.h"
+#include "hexdual/io/read_mesh_isolated.h"
 #include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/ops/operation_call.h"
 #include "python_mesh.h"
@@ -146,7 +147,8 @@ PythonMesh read(const std::filesystem::path& path, const std::function<void(doub
   }
   ReadOptions options;
   options.progress = interruptible(progress);
-  ReadResult result = read_mesh(path, options);
+  // HDF5 (netCDF-4 Exodus) can crash or hang on a damaged file: such files are read in a child process.
+  ReadResult result = read_mesh_isolated(path, options);
   return {std::move(result.mesh), std::move(result.report)};
 }
 
@@ -342,7 +344,9 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
 
   m.def("read", &read, py::arg("path"), py::arg("progress") = nullptr,
         "Reads a mesh in the format its extension names (.mesh .vtk .msh .inp .ovm .exo .e .ex2 .g). Raises "
-        "ParseError naming the file and line. progress, if given, is called with the fraction read.");
+        "ParseError naming the file and line. progress, if given, is called with the fraction read. An HDF5 "
+        "(netCDF-4) file is read in a child process, so that a damaged one raises RuntimeError instead of "
+        "crashing the interpreter; progress is then called with 0 until it is read.");
   m.def("grid", &grid, py::arg("nx"), py::arg("ny"), py::arg("nz"), py::arg("spacing") = std::array<double, 3>{1, 1, 1},
         py::arg("origin") = std::array<double, 3>{0, 0, 0}, py::arg("jitter") = 0.0, py::arg("seed") = 0,
         py::arg("label_sides") = false,

@@ -1,5 +1,10 @@
 """hexdual.Mesh from Python: counts by hand, arrays against meshio, files in and out, errors."""
+import os
 import pathlib
+import signal
+import subprocess
+import sys
+import time
 import warnings
 
 import meshio
@@ -67,6 +72,73 @@ def test_files_meshio_writes_are_read_with_the_same_points_and_hexes(tmp_path):
         np.testing.assert_allclose(got_points, points, rtol=0, atol=1e-12)
         np.testing.assert_array_equal(got_hexes, hexes)
         assert mesh.source["format"] in ("medit", "vtk")
+
+
+DAMAGED = pathlib.Path(__file__).parents[1] / "io/data/exodus_libnetcdf_crashes"
+
+
+@pytest.mark.filterwarnings("ignore:numpy.ndarray size changed")  # Debian's netCDF4 module, which meshio uses
+def test_a_netcdf4_file_is_read_in_a_child_process_and_a_damaged_one_raises(tmp_path):
+    """meshio writes Exodus as netCDF-4 (HDF5), which hexdual reads in a child process; HDF5 1.10.8 segfaults
+    on the damaged file (tests/io/data/exodus_libnetcdf_crashes/README.md), which must not take the
+    interpreter with it."""
+    points = np.array([(i, j, k) for k in range(2) for j in range(2) for i in range(3)], dtype=float)
+    hexes = np.array([[0, 1, 4, 3, 6, 7, 10, 9], [1, 2, 5, 4, 7, 8, 11, 10]])
+    written = tmp_path / "meshio.exo"
+    meshio.write(written, meshio.Mesh(points, [("hexahedron", hexes)]), file_format="exodus")
+    assert written.read_bytes()[:4] == b"\x89HDF"
+    fractions = []
+    mesh = hexdual.read(written, progress=fractions.append)
+    got_points, got_hexes = mesh.to_arrays()
+    np.testing.assert_array_equal(got_points, points)
+    np.testing.assert_array_equal(got_hexes, hexes)
+    assert mesh.source["format"] == "exodus" and fractions[-1] == 1.0
+    damaged = tmp_path / "damaged.exo"
+    damaged.write_bytes((DAMAGED / "hdf5_segfault_one_byte.exo.hdf5").read_bytes())
+    with pytest.raises(RuntimeError, match="damaged.exo"):
+        hexdual.read(damaged)
+
+
+def test_a_wait_for_a_file_that_hangs_hdf5_is_stopped_by_the_progress_callback(tmp_path):
+    """HDF5 runs on for over a minute on this file; an exception from progress (as Ctrl-C raises one) ends
+    the wait."""
+    hangs = tmp_path / "hangs.exo"
+    hangs.write_bytes((DAMAGED / "hdf5_hang_once.exo.hdf5").read_bytes())
+    calls = []
+
+    def progress(fraction):
+        calls.append(fraction)
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        hexdual.read(hangs, progress=progress)
+    assert calls == [0.0, 0.0]
+
+
+def test_ctrl_c_stops_the_wait_and_the_child(tmp_path):
+    """A real SIGINT to an interpreter waiting for the child: KeyboardInterrupt within about a second, and
+    no process is left reading the file."""
+    hangs = tmp_path / "hangs.exo"
+    hangs.write_bytes((DAMAGED / "hdf5_hang_once.exo.hdf5").read_bytes())
+    script = ("import signal, sys; signal.signal(signal.SIGINT, signal.default_int_handler)\n"
+              "import hexdual\n"
+              "try:\n    hexdual.read(sys.argv[1])\nexcept KeyboardInterrupt:\n    print('interrupted')\n")
+    waiting = subprocess.Popen([sys.executable, "-c", script, str(hangs)], stdout=subprocess.PIPE, text=True,
+                               env=os.environ)
+    time.sleep(2)
+    waiting.send_signal(signal.SIGINT)
+    out, _ = waiting.communicate(timeout=30)
+    assert out.strip() == "interrupted"
+    time.sleep(0.5)
+    left = []
+    for process in pathlib.Path("/proc").iterdir():
+        try:
+            if process.name.isdigit() and str(hangs).encode() in (process / "cmdline").read_bytes():
+                left.append(process.name)
+        except OSError:
+            pass  # gone meanwhile
+    assert left == []
 
 
 def test_from_arrays_builds_every_adjacency():

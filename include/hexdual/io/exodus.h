@@ -25,8 +25,8 @@
 // parses it (libnetcdf 4.9.0 crashes or hangs on some malformed headers), and every variable is checked for
 // rank, shape, type and size before it is read. A netCDF-4 file is parsed by HDF5, which cannot be checked
 // beforehand: HDF5 1.10.8 can crash or hang on a malformed one (tests/io/data/exodus_libnetcdf_crashes/),
-// so a caller that must survive damaged files reads them in a child process, as the CLI does
-// (cli/isolated_read.h).
+// so a caller that must survive damaged files reads them in a child process: read_mesh_isolated
+// (read_mesh_isolated.h), as the CLI and the Python module do.
 //
 // libnetcdf keeps global state and is not thread-safe: calls into it here are serialised by one mutex.
 #pragma once

@@ -1,13 +1,15 @@
-#include "isolated_read.h"
+#include "hexdual/io/read_mesh_isolated.h"
 
 #include <fmt/format.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <fstream>
 #include <new>
@@ -15,11 +17,11 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
-#include "cli_support.h"
 #include "hexdual/io/ovm.h"
 
-namespace hexdual::cli {
+namespace hexdual {
 
 namespace {
 
@@ -48,11 +50,19 @@ FileNumbers numbers_from_json(const json& numbers) {
           numbers.at("numbers").get<std::vector<std::uint64_t>>(), numbers.at("count").get<std::size_t>()};
 }
 
-// The child's answer: "M" with the report (JSON), a newline and the mesh (OVM); or "P" (a ParseError:
-// source, line, message as JSON), "E" (another error's message) or "N" (out of memory).
-std::string answer(const std::filesystem::path& path) {
+// CBOR of `value` as text bytes: names and messages go through byte for byte, UTF-8 or not.
+std::string cbor(const json& value) {
+  const std::vector<std::uint8_t> bytes = json::to_cbor(value);
+  return {bytes.begin(), bytes.end()};
+}
+
+json from_cbor(std::string_view bytes) { return json::from_cbor(bytes.begin(), bytes.end()); }
+
+// The child's answer: "M", the length of the report, a newline, the report (CBOR) and the mesh (OVM); or "P"
+// (a ParseError: source, line, message as CBOR), "E" (another error's message) or "N" (out of memory).
+std::string answer(const std::filesystem::path& path, const ReadOptions& options) {
   try {
-    const ReadResult read = read_mesh(path);
+    const ReadResult read = read_mesh(path, options);
     json report{{"format", read.report.format}, {"skipped", read.report.skipped}, {"named_labels", read.report.named_labels}};
     json findings = json::array();
     for (const Finding& f : read.report.findings)
@@ -67,12 +77,13 @@ std::string answer(const std::filesystem::path& path) {
     const LabelNames& names = read.report.label_names;
     report["label_names"] = {{"vertices", names.vertices}, {"quads", names.quads}, {"hexes", names.hexes}};
     report["hex_element_type"] = read.report.hex_element_type;
+    const std::string report_bytes = cbor(report);
     std::ostringstream out;
-    out << 'M' << json_text(report, -1) << '\n';
+    out << 'M' << report_bytes.size() << '\n' << report_bytes;
     write_ovm(out, read.mesh);
     return out.str();
   } catch (const ParseError& error) {
-    return "P" + json_text(json{{"source", error.source()}, {"line", error.line()}, {"message", error.message()}}, -1);
+    return "P" + cbor(json{{"source", error.source()}, {"line", error.line()}, {"message", error.message()}});
   } catch (const std::bad_alloc&) {
     return "N";
   } catch (const std::exception& error) {
@@ -83,16 +94,21 @@ std::string answer(const std::filesystem::path& path) {
 ReadResult from_answer(const std::string& text, const std::filesystem::path& path) {
   if (text.empty()) throw std::runtime_error(fmt::format("{}: reading it in a child process gave no answer", path.string()));
   const char kind = text.front();
-  const std::string rest = text.substr(1);
+  const std::string_view rest = std::string_view(text).substr(1);
   if (kind == 'P') {
-    const json error = json::parse(rest);
+    const json error = from_cbor(rest);
     throw ParseError(error.at("source").get<std::string>(), error.at("line").get<std::size_t>(), error.at("message").get<std::string>());
   }
   if (kind == 'N') throw std::bad_alloc();
-  if (kind == 'E') throw std::runtime_error(rest);
+  if (kind == 'E') throw std::runtime_error(std::string(rest));
   const std::size_t newline = rest.find('\n');
-  const json report = json::parse(rest.substr(0, newline));
-  ReadResult result = read_ovm(std::string_view(rest).substr(newline + 1), path.string());
+  std::size_t length = 0;
+  const auto [end, error] = std::from_chars(rest.data(), rest.data() + std::min(newline, rest.size()), length);
+  if (kind != 'M' || newline == std::string_view::npos || error != std::errc() || end != rest.data() + newline ||
+      length > rest.size() - newline - 1)
+    throw std::runtime_error(fmt::format("{}: reading it in a child process gave an answer that is cut short", path.string()));
+  const json report = from_cbor(rest.substr(newline + 1, length));
+  ReadResult result = read_ovm(rest.substr(newline + 1 + length), path.string());
   result.report = ReadReport{};
   result.report.format = report.at("format").get<std::string>();
   result.report.skipped = report.at("skipped").get<std::map<std::string, std::size_t>>();
@@ -132,14 +148,22 @@ void write_all(int fd, const std::string& text) {
   }
 }
 
-// Everything the child writes, until it closes the pipe or the time is up (then false).
-bool read_all(int fd, std::chrono::steady_clock::time_point deadline, std::string& text) {
+// Everything the child writes, until it closes the pipe or the time is up (then false). `waiting` is called
+// about once a second.
+bool read_all(int fd, std::chrono::steady_clock::time_point deadline, const std::function<void()>& waiting,
+              std::string& text) {
   std::array<char, 1 << 16> buffer{};
+  auto next_call = std::chrono::steady_clock::now() + std::chrono::seconds(1);
   while (true) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto now = std::chrono::steady_clock::now();
+    if (waiting && now >= next_call) {
+      waiting();
+      next_call = now + std::chrono::seconds(1);
+    }
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now);
     if (left.count() <= 0) return false;
     pollfd watched{fd, POLLIN, 0};
-    const int ready = ::poll(&watched, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+    const int ready = ::poll(&watched, 1, static_cast<int>(std::min<long long>(left.count(), 250)));
     if (ready < 0 && errno == EINTR) continue;
     if (ready <= 0) continue;
     const ssize_t n = ::read(fd, buffer.data(), buffer.size());
@@ -147,6 +171,15 @@ bool read_all(int fd, std::chrono::steady_clock::time_point deadline, std::strin
     if (n <= 0) return true;
     text.append(buffer.data(), static_cast<std::size_t>(n));
   }
+}
+
+// Ends the child: killed unless it finished, then reaped. Its exit status.
+int end_child(pid_t child, bool finished) {
+  if (!finished) ::kill(child, SIGKILL);
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
 }
 
 }  // namespace
@@ -164,10 +197,11 @@ bool is_hdf5_file(const std::filesystem::path& path) {
   return false;
 }
 
-ReadResult read_mesh_in_child(const std::filesystem::path& path, std::chrono::seconds timeout) {
+ReadResult read_mesh_in_child(const std::filesystem::path& path, const ReadOptions& read, const ChildReadOptions& child_options) {
   std::array<int, 2> pipe_ends{};
   if (::pipe(pipe_ends.data()) != 0) throw std::runtime_error(fmt::format("{}: cannot make a pipe: {}", path.string(), std::strerror(errno)));
   std::fflush(nullptr);
+  const pid_t parent = ::getpid();
   const pid_t child = ::fork();
   if (child < 0) {
     ::close(pipe_ends[0]);
@@ -176,25 +210,50 @@ ReadResult read_mesh_in_child(const std::filesystem::path& path, std::chrono::se
   }
   if (child == 0) {
     ::close(pipe_ends[0]);
-    write_all(pipe_ends[1], answer(path));
+    // The caller's fault handlers (an interpreter's, which would print its own traceback) are not for the
+    // child: a crash ends it by its signal. Ctrl-C keeps the caller's meaning: a CLI ends with its child, an
+    // interpreter stops the wait (ChildReadOptions::waiting) and kills it. A child whose caller has died
+    // is killed too.
+    for (const int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(signal, SIG_DFL);
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(1);
+    ReadOptions options = read;
+    options.progress = nullptr;  // the caller's, perhaps an interpreter's: not to be run in the child
+    write_all(pipe_ends[1], answer(path, options));
     ::close(pipe_ends[1]);
     ::_exit(0);
   }
   ::close(pipe_ends[1]);
   std::string text;
-  const bool finished = read_all(pipe_ends[0], std::chrono::steady_clock::now() + timeout, text);
-  ::close(pipe_ends[0]);
-  if (!finished) ::kill(child, SIGKILL);
-  int status = 0;
-  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  bool finished = false;
+  try {
+    finished = read_all(pipe_ends[0], std::chrono::steady_clock::now() + child_options.timeout, child_options.waiting, text);
+  } catch (...) {
+    ::close(pipe_ends[0]);
+    (void)end_child(child, false);
+    throw;
   }
+  ::close(pipe_ends[0]);
+  const int status = end_child(child, finished);
   if (!finished)
     throw std::runtime_error(fmt::format("{}: reading it did not finish in {} s; the HDF5 library may be stuck on a "
-                                         "damaged file", path.string(), timeout.count()));
+                                         "damaged file", path.string(), child_options.timeout.count()));
   if (WIFSIGNALED(status))
     throw std::runtime_error(fmt::format("{}: the HDF5 library crashed reading it ({}): the file is damaged",
                                          path.string(), strsignal(WTERMSIG(status))));
   return from_answer(text, path);
 }
 
-}  // namespace hexdual::cli
+ReadResult read_mesh_isolated(const std::filesystem::path& path, const ReadOptions& options) {
+  if (!is_hdf5_file(path)) return read_mesh(path, options);
+  std::error_code error;
+  const auto megabytes = static_cast<long long>(std::filesystem::file_size(path, error) >> 20);
+  ChildReadOptions child;
+  child.timeout = std::chrono::seconds(60 + 5 * (error ? 0 : megabytes));
+  if (options.progress) child.waiting = [&options] { options.progress(0.0); };
+  ReadResult result = read_mesh_in_child(path, options, child);
+  if (options.progress) options.progress(1.0);
+  return result;
+}
+
+}  // namespace hexdual
