@@ -6,10 +6,10 @@
 #include <sstream>
 
 #include "cli_support.h"
-#include "hexdual/ops/operation_call.h"
 #include "hexdual/geometry/region.h"
-#include "hexdual/ops/face_shrink_obstacle.h"
+#include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
+#include "hexdual/ops/operation_warnings.h"
 #include "smooth_support.h"
 
 namespace hexdual::cli {
@@ -45,21 +45,6 @@ std::vector<OperationCall> gather_calls(const std::vector<std::string>& ops, con
 
 std::string where(const OperationCall& call, const std::string& script) {
   return call.line > 0 ? fmt::format("{}:{}", script, call.line) : fmt::format("--op '{}'", shortened(call.text));
-}
-
-// A face shrink that no geometry can make valid still runs (its topology is legal), but the user hears of
-// it before smoothing spends its rounds on it: on stderr, even with --quiet.
-void warn_if_shrink_has_no_valid_geometry(const HexMesh& mesh, const OperationCall& call, const std::string& at) {
-  if (call.name != "fs" || call.arguments.size() != 1) return;
-  std::vector<std::uint32_t> quads;
-  try {
-    quads = select_entities(mesh, call.arguments[0]);
-  } catch (const OperationError&) {
-    return;  // apply_operation reports it
-  }
-  if (quads.size() != 1) return;
-  if (const FaceShrinkObstacle obstacle = face_shrink_obstacle(mesh, QuadHandle(quads[0])))
-    print_stderr("hexdual: warning: {}: {}: {}\n", at, shortened(call.text), describe(obstacle));
 }
 
 }  // namespace
@@ -101,8 +86,10 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
                                      // name what they would have named without --smooth
     for (const OperationCall& call : calls) {
       try {
-        for (const EntitySelector& selector : call.arguments) warn_if_point_is_far(mesh, selector, where(call, *script));
-        warn_if_shrink_has_no_valid_geometry(mesh, call, where(call, *script));
+        // A far point or a face shrink that no geometry can make valid still runs, but the user hears of it
+        // before smoothing spends its rounds on it: on stderr, even with --quiet.
+        for (const std::string& warning : operation_warnings(mesh, call))
+          print_stderr("hexdual: warning: {}: {}\n", where(call, *script), warning);
         // The ids a point or file number resolved to are shown: after a pillow two quads share one centroid.
         const OperationCall resolved = resolve_operation(mesh, call);
         const TopologyChange change = apply_operation(mesh, resolved);

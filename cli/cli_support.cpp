@@ -19,6 +19,7 @@
 #include "hexdual/io/write_file_atomically.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
+#include "hexdual/ops/operation_warnings.h"
 
 namespace hexdual::cli {
 
@@ -69,59 +70,9 @@ std::string located_error(const std::string& file, const std::invalid_argument& 
   return file + ": " + error.what();
 }
 
-namespace {
-
-// The entity's centroid and the largest distance from it to one of its vertices (a vertex: 0).
-std::pair<Vec3, double> centre_and_radius(const HexMesh& mesh, EntityKind kind, std::uint32_t id) {
-  const HexTopology& t = mesh.topology();
-  std::vector<VertexHandle> vertices;
-  Vec3 centre = Vec3::Zero();
-  switch (kind) {
-    case EntityKind::vertex: return {mesh.position(VertexHandle(id)), 0.0};
-    case EntityKind::edge:
-      centre = mesh.centroid(EdgeHandle(id));
-      for (VertexHandle v : t.edge_vertices(EdgeHandle(id))) vertices.push_back(v);
-      break;
-    case EntityKind::quad:
-      centre = mesh.centroid(QuadHandle(id));
-      for (VertexHandle v : t.quad_vertices(QuadHandle(id))) vertices.push_back(v);
-      break;
-    case EntityKind::hex:
-      centre = mesh.centroid(HexHandle(id));
-      for (VertexHandle v : t.hex_vertices(HexHandle(id))) vertices.push_back(v);
-      break;
-  }
-  double radius = 0.0;
-  for (VertexHandle v : vertices) radius = std::max(radius, (mesh.position(v) - centre).norm());
-  return {centre, radius};
-}
-
-const char* kind_name(EntityKind kind) {
-  switch (kind) {
-    case EntityKind::vertex: return "vertex";
-    case EntityKind::edge: return "edge";
-    case EntityKind::quad: return "quad";
-    case EntityKind::hex: return "hex";
-  }
-  return "entity";
-}
-
-}  // namespace
-
 void warn_if_point_is_far(const HexMesh& mesh, const EntitySelector& selector, const std::string& where) {
-  if (selector.id) return;
-  std::vector<std::uint32_t> nearest;
-  try {
-    nearest = select_entities(mesh, selector);
-  } catch (const OperationError&) {
-    return;  // the operation reports it
-  }
-  if (nearest.empty() || selector.kind == EntityKind::vertex) return;
-  const auto [centre, radius] = centre_and_radius(mesh, selector.kind, nearest.front());
-  const double distance = (centre - selector.point).norm();
-  if (distance <= 2.0 * radius) return;
-  print_stderr("hexdual: warning: {}: '{}' is {:.6g} from the nearest {} ({}:{}), far outside it (its radius is {:.3g})\n",
-             where, shortened(selector.text), distance, kind_name(selector.kind), kind_name(selector.kind), nearest.front(), radius);
+  if (const std::optional<std::string> far = far_point_warning(mesh, selector))
+    print_stderr("hexdual: warning: {}: {}\n", where, *far);
 }
 
 void warn_about_read_findings(const std::filesystem::path& path, const ReadResult& read) {

@@ -10,9 +10,19 @@ namespace hexdual::python {
 
 namespace {
 
-std::vector<HexHandle> hexes_of(const HexMesh& mesh, const std::vector<std::int64_t>& ids) {
+// The hexes `containing` names, each item an id or a selector that names one hex.
+std::vector<HexHandle> hexes_of(const PythonMesh& mesh, const std::vector<py::object>& containing) {
   std::vector<HexHandle> hexes;
-  for (std::int64_t id : ids) hexes.push_back(live<HexHandle>(mesh, id));
+  for (const py::object& item : containing) {
+    const std::vector<HexHandle> named = hexes_named(mesh, item, "flip");
+    if (named.size() != 1) {
+      std::string list;
+      for (HexHandle h : named) list += " " + std::to_string(h.index());
+      throw py::value_error("flip: " + py::str(item).cast<std::string>() + " names " + std::to_string(named.size()) +
+                            " hexes equally near (" + list.substr(1) + "): name one by id");
+    }
+    hexes.push_back(named.front());
+  }
   return hexes;
 }
 
@@ -57,34 +67,35 @@ void bind_flips(py::module_& m, MeshClass& mesh) {
                              "The hexes of the other side, where the place was.")
       .def_readonly("steps", &FlipResult::steps, "Each dual operation as run, with its ids.");
 
-  mesh.def("flip_places", [](const PythonMesh& s, const std::string& side, const std::vector<std::int64_t>& containing) {
-             return find_flip_places(s.mesh(), side, hexes_of(s.mesh(), containing));
-           }, py::arg("side"), py::arg("containing") = std::vector<std::int64_t>{},
-           "Every place where `side` can be flipped, whose hexes include all of `containing`.");
-  mesh.def("refused_flip_places", [](const PythonMesh& s, const std::string& side, const std::vector<std::int64_t>& containing) {
+  mesh.def("flip_places", [](const PythonMesh& s, const std::string& side, const std::vector<py::object>& containing) {
+             return find_flip_places(s.mesh(), side, hexes_of(s, containing));
+           }, py::arg("side"), py::arg("containing") = std::vector<py::object>{},
+           "Every place where `side` can be flipped, whose hexes include all of `containing` (hex ids or selectors "
+           "such as \"hex@x,y,z\" or \"hex#1017\", each naming one hex).");
+  mesh.def("refused_flip_places", [](const PythonMesh& s, const std::string& side, const std::vector<py::object>& containing) {
              py::list refused;
-             for (const RefusedFlipPlace& r : find_flip_places_and_refusals(s.mesh(), side, hexes_of(s.mesh(), containing)).refused)
+             for (const RefusedFlipPlace& r : find_flip_places_and_refusals(s.mesh(), side, hexes_of(s, containing)).refused)
                refused.append(py::make_tuple(r.place, r.reason));
              return refused;
-           }, py::arg("side"), py::arg("containing") = std::vector<std::int64_t>{},
+           }, py::arg("side"), py::arg("containing") = std::vector<py::object>{},
            "Where `side`'s hexes occur but their surroundings forbid the flip: (place, reason) pairs.");
-  mesh.def("flip", [](PythonMesh& s, const py::object& where, const std::vector<std::int64_t>& containing) {
+  mesh.def("flip", [](PythonMesh& s, const py::object& where, const std::vector<py::object>& containing) {
              FlipPlace place;
              if (py::isinstance<FlipPlace>(where)) {
                if (!containing.empty()) throw py::value_error("flip: `containing` is for a side name, not a FlipPlace");
                place = where.cast<FlipPlace>();  // apply_flip refuses one that is no place of this mesh now
              } else if (py::isinstance<py::str>(where)) {
-               place = only_place(s.mesh(), where.cast<std::string>(), hexes_of(s.mesh(), containing));
+               place = only_place(s.mesh(), where.cast<std::string>(), hexes_of(s, containing));
              } else {
                throw py::type_error("flip: give a FlipPlace (from flip_places) or a side name such as \"30\"");
              }
              FlipResult result = s.edit("flip " + place_text(place), [&](HexMesh& mesh) { return apply_flip(mesh, place); });
              warn_lost_labels(s, result.change.lost_quad_labels, "flip " + place.side);
              return result;
-           }, py::arg("place"), py::arg("containing") = std::vector<std::int64_t>{},
+           }, py::arg("place"), py::arg("containing") = std::vector<py::object>{},
            R"doc(Replaces a place by the other side of its flip, through the library's recipe of dual operations;
 one step of the history. place: a FlipPlace, or a side name whose place (among those containing the hexes
-`containing`) must be unique.)doc");
+`containing`, ids or selectors) must be unique.)doc");
 }
 
 }  // namespace hexdual::python

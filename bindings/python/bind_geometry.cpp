@@ -61,21 +61,23 @@ py::dict result_dict(const SmoothResult& r) {
   return d;
 }
 
-// Adds the seeds one item of `around` names: what a Change or FlipResult touched, or a hex id.
-void add_seeds(const HexMesh& mesh, const py::handle& item, std::vector<HexHandle>& seeds) {
+// Adds the seeds one item of `around` names: what a Change or FlipResult touched, or the hexes a hex id or
+// selector names.
+void add_seeds(const PythonMesh& mesh, const py::handle& item, std::vector<HexHandle>& seeds) {
   const auto add_touched = [&](const TopologyChange& change) {
-    for (HexHandle h : touched_hexes(mesh.topology(), change)) seeds.push_back(h);
+    for (HexHandle h : touched_hexes(mesh.mesh().topology(), change)) seeds.push_back(h);
   };
   if (py::isinstance<TopologyChange>(item)) return add_touched(item.cast<const TopologyChange&>());
   if (py::isinstance<FlipResult>(item)) return add_touched(item.cast<const FlipResult&>().change);
-  if (py::isinstance<py::str>(item) || PyIndex_Check(item.ptr()) == 0)
-    throw py::type_error("smooth: `around` takes a Change, a FlipResult, hex ids, or a list of these");
-  seeds.push_back(live<HexHandle>(mesh, entity_id(item, "hex")));
+  if (!py::isinstance<py::str>(item) && PyIndex_Check(item.ptr()) == 0)
+    throw py::type_error("smooth: `around` takes a Change, a FlipResult, hex ids or selectors (\"hex@x,y,z\"), or a "
+                         "list of these");
+  for (HexHandle h : hexes_named(mesh, item, "smooth")) seeds.push_back(h);
 }
 
 // The seeds of the region to smooth: none for every hex (None), else what `around` names (one item or a
-// sequence of them: the Changes a script returns, hex ids...).
-std::optional<std::vector<HexHandle>> seeds_of(const HexMesh& mesh, const py::object& around) {
+// sequence of them: the Changes a script returns, hex ids, selectors...).
+std::optional<std::vector<HexHandle>> seeds_of(const PythonMesh& mesh, const py::object& around) {
   if (around.is_none()) return std::nullopt;
   std::vector<HexHandle> seeds;
   if (py::isinstance<py::str>(around) || !py::isinstance<py::iterable>(around)) {
@@ -103,7 +105,7 @@ py::dict smooth(PythonMesh& self, const py::object& around, int rings, bool slid
   RegionOptions region_options;
   region_options.rings = rings;
   region_options.slide_boundary = slide_boundary;
-  const std::optional<std::vector<HexHandle>> seeds = seeds_of(self.mesh(), around);
+  const std::optional<std::vector<HexHandle>> seeds = seeds_of(self, around);
   const SmoothingRegion region = seeds ? make_region(self.mesh(), *seeds, region_options)
                                        : whole_mesh_region(self.mesh(), region_options);
   SmoothOptions options;
@@ -140,7 +142,7 @@ void bind_geometry(py::module_& m, MeshClass& mesh) {
 options are its --rings, --slide-boundary, --passes, --max-stretch, --shape-weight; target is the minimum
 scaled Jacobian after which no further pass runs). around: None
 (every hex; the boundary stays put), or what an edit returned (a Change, a FlipResult, the list of Changes of
-a script) or hex ids, grown by `rings` vertex rings. One step of the history when the geometry changed (the
+a script), hex ids or selectors ("hex@x,y,z", "hex#1017"), grown by `rings` vertex rings. One step of the history when the geometry changed (the
 outcome "smoothed"); none when it was left as it was ("unchanged", "kept_input"). Returns the result as a
 dict (outcome, before, after, untangled, step_two_stretch, passes...).)doc");
 }

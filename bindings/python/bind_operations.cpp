@@ -9,6 +9,7 @@
 #include "convert.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
+#include "hexdual/ops/operation_warnings.h"
 
 namespace hexdual::python {
 
@@ -41,14 +42,28 @@ std::string selector_text(const py::handle& entity, const char* kind) {
   return std::string(kind) + ":" + std::to_string(entity_id(entity, kind));
 }
 
-OperationCall resolved_call(const PythonMesh& self, OperationCall call) {
+// The call with the file's numbers ("hex#1017") turned into ids.
+OperationCall with_file_numbers_resolved(const PythonMesh& self, OperationCall call) {
   for (EntitySelector& argument : call.arguments)
     argument = resolve_file_number(self.mesh(), argument, self.vertex_numbers(), self.hex_numbers());
-  return resolve_operation(self.mesh(), call);
+  return call;
+}
+
+OperationCall resolved_call(const PythonMesh& self, const OperationCall& call) {
+  return resolve_operation(self.mesh(), with_file_numbers_resolved(self, call));
+}
+
+// The CLI's warnings before an operation (a far point, a face shrink no geometry can make valid), as Python
+// warnings; one raised as an error stops the call before it changes anything.
+void warn_before(const PythonMesh& self, const OperationCall& call, const std::string& prefix = "") {
+  for (const std::string& warning : operation_warnings(self.mesh(), with_file_numbers_resolved(self, call)))
+    warn(prefix + warning);
 }
 
 TopologyChange run(PythonMesh& self, const std::string& text) {
-  const OperationCall call = resolved_call(self, parse_operation(text));
+  const OperationCall parsed = parse_operation(text);
+  warn_before(self, parsed);
+  const OperationCall call = resolved_call(self, parsed);
   TopologyChange change = self.edit(call.text, [&](HexMesh& mesh) { return apply_operation(mesh, call); });
   warn_lost_labels(self, change.lost_quad_labels, call.text);
   return change;
@@ -75,6 +90,7 @@ py::list run_script(PythonMesh& self, const std::string& script) {
   ScriptResult result = self.edit("script of " + std::to_string(calls.size()) + " operations", [&](HexMesh& mesh) {
     ScriptResult run_result;
     for (const OperationCall& call : calls) {
+      warn_before(self, call, "line " + std::to_string(call.line) + ": ");
       try {
         const OperationCall resolved = resolved_call(self, call);
         run_result.changes.push_back(apply_operation(mesh, resolved));

@@ -36,6 +36,12 @@ H live(const HexMesh& mesh, std::int64_t id) {
   throw py::index_error(std::string(noun_of<H>()) + " " + std::to_string(id) + " does not exist");
 }
 
+/// The hexes one item names: a hex id (an int), or a selector string as the CLI takes it ("hex:12",
+/// "hex@x,y,z", "hex#1017" for the file's element 1017); a point names every hex equally near it. A point far
+/// outside the hex it names is a warning, as in the CLI. Raises ValueError for a selector of another kind,
+/// OperationError when no hex is named.
+[[nodiscard]] std::vector<HexHandle> hexes_named(const PythonMesh& mesh, const py::handle& item, const std::string& where);
+
 /// Library text as a Python str. Names from files (set names, element types) need not be UTF-8; bytes that
 /// are not become U+FFFD rather than an exception.
 [[nodiscard]] inline py::str text(std::string_view s) {

@@ -133,13 +133,37 @@ def test_smoothing_takes_what_edits_return_and_records_only_a_change():
     result = flipped.flip("30", containing=[62])
     assert len(result.hexes) == 7
     assert flipped.smooth(around=result, rings=1)["before"]["hexes"] == 7 + 26
-    with pytest.raises(TypeError, match="around"):
-        flipped.smooth(around="abc")
+    with pytest.raises(ValueError):
+        flipped.smooth(around="abc")  # not a selector
+    with pytest.raises(ValueError, match="not a hex"):
+        flipped.smooth(around="quad:3")
     with pytest.raises(TypeError, match="around"):
         flipped.smooth(around=[1.5])
     # Nothing can move in one hex: no step.
     cube = hexdual.grid(1, 1, 1)
     assert cube.smooth()["outcome"] == "unchanged" and not cube.can_undo
+
+
+def test_smoothing_takes_hex_selectors_as_the_cli_takes_them(tmp_path):
+    """"hex@x,y,z" names the hex nearest the point, "hex#N" the file's element N: the same region as the ids."""
+    shrunk = hexdual.grid(3, 3, 3, jitter=0.1, seed=4)
+    shrunk.face_shrink("quad@1.5,1.5,1")
+    by_id, by_point = shrunk.copy(), shrunk.copy()
+    centre = shrunk.select("hex@1.5,1.5,1.5")
+    assert len(centre) == 1
+    by_id.smooth(around=centre, rings=1)
+    by_point.smooth(around="hex@1.5,1.5,1.5", rings=1)
+    np.testing.assert_array_equal(by_point.positions(), by_id.positions())
+    assert not np.array_equal(by_point.positions(), shrunk.positions())
+    with pytest.warns(UserWarning, match="far outside"):
+        shrunk.copy().smooth(around="hex@40,40,40", rings=0)
+    # Elements 1..27 of a MEDIT file: element 14 is the centre hex.
+    path = tmp_path / "grid.mesh"
+    hexdual.grid(3, 3, 3, jitter=0.1, seed=4).write(path)
+    read = hexdual.read(path)
+    assert read.select("hex#14") == read.select("hex@1.5,1.5,1.5")
+    report = read.smooth(around="hex#14", rings=0)
+    assert report["before"]["hexes"] == 1
 
 
 def test_a_progress_callback_cannot_change_the_mesh_being_edited():

@@ -48,6 +48,13 @@ def test_a_flip_without_a_unique_place_is_refused_naming_what_there_is():
         mesh.flip(3)
     with pytest.raises(ValueError, match="containing"):
         mesh.flip(places[0], containing=[0])
+    # Selectors name the hexes as the CLI's --at does; one naming several equally near hexes is refused.
+    assert mesh.flip_places("30", containing=["hex@1.5,0.5,0.5"])[0].hexes == [1]
+    assert mesh.flip("30", containing=["hex:0"]).hexes != []
+    pillowed = hexdual.grid(1, 1, 1)
+    pillowed.atomic_pillow("quad@0.5,0.5,0")  # two hexes on the same 8 vertices, below z = 0
+    with pytest.raises(ValueError, match="names 2 hexes equally near"):
+        pillowed.flip_places("30", containing=["hex@0.5,0.5,-0.125"])
 
 
 def test_a_place_from_another_mesh_from_before_an_edit_or_refused_is_not_flipped():

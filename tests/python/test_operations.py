@@ -129,6 +129,7 @@ def test_a_refused_operation_names_its_precondition_and_changes_nothing():
     assert fingerprint(mesh) == before and not mesh.can_undo
 
 
+@pytest.mark.filterwarnings("ignore:fs quad@0.5,0.5,1:UserWarning")  # a shrink that cannot end valid: not the point here
 def test_undo_and_redo_walk_the_history_exactly():
     mesh = hexdual.grid(2, 2, 2, label_sides=True)
     states = [fingerprint(mesh)]
@@ -211,6 +212,40 @@ def test_a_warning_raised_as_an_error_leaves_the_mesh_as_it_was():
     with pytest.warns(UserWarning, match=r"lost their label \(9\)"):
         change = mesh.atomic_pillow_inverse(pillow.created_hexes[0])
     assert change.lost_quad_labels == [9]
+
+
+def test_the_clis_warnings_before_an_operation_are_python_warnings():
+    """A point far outside the quad nearest to it, and a face shrink that no geometry can make valid: the
+    operation runs, with a warning; raised as an error, the warning stops it before anything changes."""
+    mesh = hexdual.grid(2, 2, 2)
+    with pytest.warns(UserWarning, match=r"'quad@0.5,0.5,40' is .* from the nearest quad .*far outside"):
+        mesh.apply("ap quad@0.5,0.5,40")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        mesh.apply("ap quad@0.5,0.5,0")  # near its quad: no warning
+    # In a 4 x 3 x 3 block the quad at x = 2 shrinks without a warning; its inner quad, at the same centroid,
+    # has an edge with 3 hexes (H', K' and a ring hex), so shrinking it cannot end valid.
+    block = hexdual.grid(4, 3, 3)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        block.face_shrink("quad@2,1.5,1.5")
+    before, history = fingerprint(block), block.history
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(UserWarning, match="has 3 hexes"):
+            block.face_shrink("quad@2,1.5,1.5")
+    assert fingerprint(block) == before and block.history == history
+    with pytest.warns(UserWarning, match="line 2: fs quad@2,1.5,1.5: .*has 3 hexes"):
+        block.apply_script("# the inner quad again\nfs quad@2,1.5,1.5\n")
+    assert block.num_hexes == 36 + 8
+    # Raised as an error inside a script, the warning takes the whole script back.
+    again = hexdual.grid(4, 3, 3)
+    before = fingerprint(again)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(UserWarning, match="line 2"):
+            again.apply_script("fs quad@2,1.5,1.5\nfs quad@2,1.5,1.5\n")
+    assert fingerprint(again) == before and not again.can_undo
 
 
 def test_an_empty_script_is_refused():
