@@ -61,8 +61,13 @@ void bind_flips(py::module_& m, MeshClass& mesh) {
       .def_property_readonly("vertices", [](const FlipPlace& p) { return id_list(p.vertices); },
                              "vertices[i]: the mesh vertex playing vertex i of the side.")
       .def("__repr__", [](const FlipPlace& p) { return "<hexdual.FlipPlace " + place_text(p) + ">"; });
-  py::class_<FlipResult>(m, "FlipResult")
-      .def_readonly("change", &FlipResult::change, "The net change.")
+  py::class_<FlipResult>(m, "FlipResult", py::dynamic_attr())
+      .def_property_readonly("change", [](const py::object& self) {
+        // A view of the result's change, marked as the result is (check_made_by).
+        py::object change = py::cast(&self.cast<const FlipResult&>().change, py::return_value_policy::reference_internal, self);
+        if (py::hasattr(self, "_made_by")) change.attr("_made_by") = self.attr("_made_by");
+        return change;
+      }, "The net change.")
       .def_property_readonly("hexes", [](const FlipResult& r) { return id_list(r.hexes); },
                              "The hexes of the other side, where the place was.")
       .def_readonly("steps", &FlipResult::steps, "Each dual operation as run, with its ids.");
@@ -91,7 +96,7 @@ void bind_flips(py::module_& m, MeshClass& mesh) {
              }
              FlipResult result = s.edit("flip " + place_text(place), [&](HexMesh& mesh) { return apply_flip(mesh, place); });
              warn_lost_labels(s, result.change.lost_quad_labels, "flip " + place.side);
-             return result;
+             return made_by(s, py::cast(std::move(result)));
            }, py::arg("place"), py::arg("containing") = std::vector<py::object>{},
            R"doc(Replaces a place by the other side of its flip, through the library's recipe of dual operations;
 one step of the history. place: a FlipPlace, or a side name whose place (among those containing the hexes

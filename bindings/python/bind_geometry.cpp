@@ -67,6 +67,7 @@ void add_seeds(const PythonMesh& mesh, const py::handle& item, std::vector<HexHa
   const auto add_touched = [&](const TopologyChange& change) {
     for (HexHandle h : touched_hexes(mesh.mesh().topology(), change)) seeds.push_back(h);
   };
+  if (py::isinstance<TopologyChange>(item) || py::isinstance<FlipResult>(item)) check_made_by(mesh, item, "smooth");
   if (py::isinstance<TopologyChange>(item)) return add_touched(item.cast<const TopologyChange&>());
   if (py::isinstance<FlipResult>(item)) return add_touched(item.cast<const FlipResult&>().change);
   if (!py::isinstance<py::str>(item) && PyIndex_Check(item.ptr()) == 0)

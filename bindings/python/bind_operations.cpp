@@ -60,17 +60,17 @@ void warn_before(const PythonMesh& self, const OperationCall& call, const std::s
     warn(prefix + warning);
 }
 
-TopologyChange run(PythonMesh& self, const std::string& text) {
+py::object run(PythonMesh& self, const std::string& text) {
   const OperationCall parsed = parse_operation(text);
   warn_before(self, parsed);
   const OperationCall call = resolved_call(self, parsed);
   TopologyChange change = self.edit(call.text, [&](HexMesh& mesh) { return apply_operation(mesh, call); });
   warn_lost_labels(self, change.lost_quad_labels, call.text);
-  return change;
+  return made_by(self, py::cast(std::move(change)));
 }
 
 // "NAME ARG ARG ...", each argument an id of `kind` or a selector.
-TopologyChange run_named(PythonMesh& self, const std::string& name, const char* kind, const std::vector<py::object>& entities) {
+py::object run_named(PythonMesh& self, const std::string& name, const char* kind, const std::vector<py::object>& entities) {
   std::string text = name;
   for (const py::object& entity : entities) text += " " + selector_text(entity, kind);
   return run(self, text);
@@ -101,13 +101,15 @@ py::list run_script(PythonMesh& self, const std::string& script) {
     return run_result;
   });
   warn_lost_labels(self, result.lost_quad_labels, "script");
-  return py::cast(result.changes);
+  py::list changes;
+  for (TopologyChange& change : result.changes) changes.append(made_by(self, py::cast(std::move(change))));
+  return changes;
 }
 
 }  // namespace
 
 void bind_operations(py::module_& m, MeshClass& mesh) {
-  py::class_<TopologyChange>(m, "Change", "What an edit created and deleted, by id.")
+  py::class_<TopologyChange>(m, "Change", py::dynamic_attr(), "What an edit created and deleted, by id.")
       .def_property_readonly("created_vertices", [](const TopologyChange& c) { return id_list(c.created_vertices); })
       .def_property_readonly("deleted_vertices", [](const TopologyChange& c) { return id_list(c.deleted_vertices); })
       .def_property_readonly("created_edges", [](const TopologyChange& c) { return id_list(c.created_edges); })

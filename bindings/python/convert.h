@@ -42,6 +42,13 @@ H live(const HexMesh& mesh, std::int64_t id) {
 /// OperationError when no hex is named.
 [[nodiscard]] std::vector<HexHandle> hexes_named(const PythonMesh& mesh, const py::handle& item, const std::string& where);
 
+/// `result` (a Change or a FlipResult) marked as naming the ids of `mesh` as they are numbered now, so that
+/// a use on another mesh or after compact() can be refused (check_made_by).
+[[nodiscard]] py::object made_by(const PythonMesh& mesh, py::object result);
+
+/// Raises ValueError, naming `where`, when `item` was marked by made_by for another mesh or numbering.
+void check_made_by(const PythonMesh& mesh, const py::handle& item, const std::string& where);
+
 /// Library text as a Python str. Names from files (set names, element types) need not be UTF-8; bytes that
 /// are not become U+FFFD rather than an exception.
 [[nodiscard]] inline py::str text(std::string_view s) {

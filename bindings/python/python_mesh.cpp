@@ -96,6 +96,7 @@ CompactionMap PythonMesh::compact() {
   renumber(hex_numbers_, map.hexes, mesh_.topology().num_hexes());
   renumber(source_.vertex_numbers, map.vertices, mesh_.topology().num_vertices());
   ++version_;
+  ++numbering_;
   return map;
 }
 

@@ -48,6 +48,8 @@ class PythonMesh {
   [[nodiscard]] const std::vector<Finding>& source_findings() const { return source_findings_; }
   /// Counts every change of the mesh (edits, undo, redo): a Dual built at one count is stale at another.
   [[nodiscard]] std::uint64_t version() const { return version_; }
+  /// How many times compact() renumbered the ids: a Change names hexes of one numbering.
+  [[nodiscard]] std::uint64_t numbering() const { return numbering_; }
 
   /// Runs `edit(mesh)` all-or-nothing as one step of the history; returns what it returns. Refused (as
   /// every change below) while another edit of this mesh runs, e.g. from its progress callback.
@@ -119,6 +121,7 @@ class PythonMesh {
   FileNumbers hex_numbers_;        // the file's, carried to successors (empty noun: none)
   std::vector<NumberStep> steps_;  // one per journal step
   std::uint64_t version_ = 0;
+  std::uint64_t numbering_ = 0;
   mutable bool busy_ = false;
 };
 

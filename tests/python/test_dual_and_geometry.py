@@ -144,6 +144,30 @@ def test_smoothing_takes_what_edits_return_and_records_only_a_change():
     assert cube.smooth()["outcome"] == "unchanged" and not cube.can_undo
 
 
+def test_a_change_of_another_mesh_or_from_before_compact_is_refused():
+    """A Change names ids: on a copy, or after compact() renumbered them, they would name other hexes."""
+    mesh = hexdual.grid(3, 3, 3, jitter=0.1, seed=4)
+    change = mesh.face_shrink("quad@1.5,1.5,1")
+    script = mesh.apply_script("fs quad@1.5,1.5,2\n")
+    copy = mesh.copy()
+    before = fingerprint(copy)
+    for stale in (change, script, script[0]):
+        with pytest.raises(ValueError, match="another mesh"):
+            copy.smooth(around=stale)
+    assert fingerprint(copy) == before and not copy.can_undo
+    assert mesh.smooth(around=[change] + script)["after"]["invalid_hexes"] == 0
+    mesh.compact()
+    with pytest.raises(ValueError, match="before compact"):
+        mesh.smooth(around=change)
+    flipped = hexdual.grid(5, 5, 5)
+    result = flipped.flip("30", containing=[62])
+    assert flipped.smooth(around=result.change, rings=1)["before"]["hexes"] == 7 + 26
+    flipped.compact()
+    for stale in (result, result.change):
+        with pytest.raises(ValueError, match="before compact"):
+            flipped.smooth(around=stale)
+
+
 def test_smoothing_takes_hex_selectors_as_the_cli_takes_them(tmp_path):
     """"hex@x,y,z" names the hex nearest the point, "hex#N" the file's element N: the same region as the ids."""
     shrunk = hexdual.grid(3, 3, 3, jitter=0.1, seed=4)

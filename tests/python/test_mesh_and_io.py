@@ -168,6 +168,11 @@ def test_from_arrays_refuses_bad_arrays_naming_the_problem():
     bad[3, 1] = np.nan
     with pytest.raises(ValueError, match="point 3"):
         hexdual.Mesh.from_arrays(bad, hexes)
+    # Corner indices as floats are refused, not truncated (6.9 is no corner); lists of ints are taken.
+    with pytest.raises(TypeError, match="integer corner indices, not float64"):
+        hexdual.Mesh.from_arrays(points, hexes + 0.9)
+    assert hexdual.Mesh.from_arrays(points.tolist(), hexes.tolist()).num_hexes == 1
+    assert hexdual.Mesh.from_arrays(points, hexes.astype(np.uint8)).num_hexes == 1
 
 
 def test_a_malformed_file_raises_parse_error_with_its_line(tmp_path):
@@ -244,6 +249,18 @@ def test_label_and_corner_arrays_follow_the_id_order():
     # label_sides: 1..6 by side, 0 inside; a 2 x 1 x 1 block has 10 boundary quads and 1 interior one.
     assert sorted(labels.tolist()) == [0, 1, 2, 3, 3, 4, 4, 5, 5, 6, 6]
     assert mesh.vertex_labels().tolist() == [0] * 12
+
+
+def test_setting_a_label_is_a_step_unless_it_is_the_labels_value():
+    mesh = hexdual.grid(1, 1, 1, label_sides=True)
+    bottom = mesh.select("quad@0.5,0.5,0")[0]
+    mesh.set_quad_label(bottom, mesh.quad_label(bottom))
+    mesh.set_hex_label(0, 0)
+    assert mesh.history == []
+    mesh.set_quad_label(bottom, 40)
+    assert len(mesh.history) == 1 and mesh.quad_label(bottom) == 40
+    mesh.undo()
+    assert mesh.quad_label(bottom) == 5
 
 
 def test_ids_are_checked():
