@@ -89,6 +89,7 @@ SmoothReport smooth_mesh(HexMesh& mesh, const std::vector<HexHandle>& seeds, boo
   const SmoothingRegion region = all ? whole_mesh_region(mesh, region_options) : make_region(mesh, seeds, region_options);
   report.region_hexes = region.hexes.size();
   report.max_stretch = options.max_stretch;
+  report.slide_boundary = options.slide_boundary;
   TerminalProgress progress(global, "smoothing");
   SmoothOptions smooth_options;
   smooth_options.progress = progress.callback();
@@ -130,8 +131,11 @@ std::string smooth_report_text(const SmoothReport& report) {
                                                               "untangled geometry was kept");
   if (r.num_stuck_hexes > 0)
     text += fmt::format("  {} cannot become valid with these vertices fixed (a corner whose frame no move "
-                        "changes: flat against the fixed or planar boundary)\n",
-                        counted(r.num_stuck_hexes, "hex", "hexes"));
+                        "changes: flat against the fixed or planar boundary){}\n",
+                        counted(r.num_stuck_hexes, "hex", "hexes"),
+                        // A face shrink at the boundary leaves such corners; sliding undoes most of them
+                        // (docs/smoothing.md, "Face shrinks at the boundary").
+                        report.slide_boundary ? "" : "; --slide-boundary lets boundary vertices move along the boundary");
   return text;
 }
 

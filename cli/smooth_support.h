@@ -30,6 +30,7 @@ struct SmoothReport {
   double max_edge_ratio_before = 1, max_edge_ratio_after = 1;  ///< over the mesh (the worst stretching)
   std::size_t region_hexes = 0;
   double max_stretch = 1;  ///< the limit it ran with (SmoothOptions::max_stretch)
+  bool slide_boundary = false;  ///< whether boundary vertices could slide (--slide-boundary)
   SmoothResult result;
 };
 

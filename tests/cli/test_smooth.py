@@ -199,6 +199,23 @@ def test_smoothing_that_would_collapse_an_edge_keeps_the_input(hexdual, shared_d
     assert max_edge_ratio_of_valid_hexes(out) < 100
 
 
+def test_a_face_shrink_at_a_concave_boundary_edge_needs_the_boundary_to_slide(hexdual, shared_data, tmp_path):
+    """The quad's edge on the rockerarm's boundary leaves a ring hex with two boundary faces meeting at it,
+    folded where the boundary is concave: stuck with the boundary fixed, and the report says what helps;
+    sliding makes every hex valid (docs/smoothing.md, "Face shrinks at the boundary")."""
+    source = shared_data / "real" / "rockerarm.mesh"
+    shrink = "fs quad@-4.497554168876454,-5.304540872523262,-23.337122632270457"
+    fixed = tmp_path / "fixed.mesh"
+    result = hexdual("apply", source, "-o", fixed, "--op", shrink, "--smooth")
+    assert "1 hex cannot become valid with these vertices fixed" in result.stdout, result.stdout
+    assert "--slide-boundary lets boundary vertices move along the boundary" in result.stdout
+    assert sum(sj <= 0 for sj in mesh_scaled_jacobians(fixed)) == 1
+    slid = tmp_path / "slid.mesh"
+    result = hexdual("apply", source, "-o", slid, "--op", shrink, "--smooth", "--slide-boundary")
+    assert "cannot become valid" not in result.stdout, result.stdout
+    assert min(mesh_scaled_jacobians(slid)) > 0
+
+
 def test_raising_the_worst_scaled_jacobian_does_not_collapse_edges(hexdual, shared_data, tmp_path):
     # A face shrink on the Cylinder: step 1 leaves every hex valid at a large eps, where the size term has no
     # barrier, and step 2's first result reaches 0.39 with two vertices 2e-5 apart (edge ratio 1.65e4). It
