@@ -90,8 +90,8 @@ py::list run_script(PythonMesh& self, const std::string& script) {
   ScriptResult result = self.edit("script of " + std::to_string(calls.size()) + " operations", [&](HexMesh& mesh) {
     ScriptResult run_result;
     for (const OperationCall& call : calls) {
-      warn_before(self, call, "line " + std::to_string(call.line) + ": ");
       try {
+        warn_before(self, call, "line " + std::to_string(call.line) + ": ");
         const OperationCall resolved = resolved_call(self, call);
         run_result.changes.push_back(apply_operation(mesh, resolved));
       } catch (const OperationError& error) {

@@ -74,7 +74,8 @@ void check_made_by(const PythonMesh& mesh, const py::handle& item, const std::st
 }
 
 /// Issues a UserWarning (which may raise, when warnings are errors).
-inline void warn(const std::string& message, int stacklevel = 2) {
+// The module's functions have no Python frame of their own: stacklevel 1 is the line that called them.
+inline void warn(const std::string& message, int stacklevel = 1) {
   py::module_::import("warnings").attr("warn")(text(message), py::module_::import("builtins").attr("UserWarning"),
                                                stacklevel);
 }
@@ -90,8 +91,7 @@ inline void warn_lost_labels(PythonMesh& mesh, const std::vector<int>& lost, con
   }
   try {
     warn(where + ": " + std::to_string(lost.size()) + " labelled quad(s) lost their label (" + labels +
-             "): no successor quad on the same 4 vertices or points",
-         3);
+             "): no successor quad on the same 4 vertices or points");
   } catch (...) {
     mesh.take_back();
     throw;

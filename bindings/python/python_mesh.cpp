@@ -1,5 +1,6 @@
 #include "python_mesh.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace hexdual::python {
@@ -89,8 +90,11 @@ CompactionMap PythonMesh::compact() {
   const auto renumber = [](FileNumbers& numbers, const auto& to_new, std::size_t live) {
     if (numbers.noun.empty()) return;
     std::vector<std::uint64_t> kept(live, FileNumbers::none);
-    for (std::size_t old = 0; old < to_new.size(); ++old)
-      if (to_new[old].is_valid() && numbers.covers(old)) kept[to_new[old].index()] = numbers.number(old);
+    for (std::size_t old = 0; old < to_new.size(); ++old) {
+      if (!numbers.covers(old)) continue;
+      if (to_new[old].is_valid()) kept[to_new[old].index()] = numbers.number(old);
+      else numbers.retired = std::max(numbers.retired, numbers.number(old));  // never given again
+    }
     numbers.numbers = std::move(kept);
   };
   renumber(hex_numbers_, map.hexes, mesh_.topology().num_hexes());

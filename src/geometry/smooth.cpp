@@ -412,6 +412,15 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
     result.max_off_surface = result.max_left_off_surface = 0.0;
     return result;
   }
+  bool moved = false;
+  for (std::size_t i = 0; i < problem.num_points() && !moved; ++i)
+    moved = problem.movable(i) && best[i] != mesh.position(problem.vertex(i));
+  if (!moved) {  // the input was the best found (a perfect grid): no write, no step in a journal
+    result.after = result.before;
+    result.num_projected = 0;
+    result.max_off_surface = result.max_left_off_surface = 0.0;
+    return result;
+  }
   // All-or-nothing: the old positions kept and room in an attached log for every write before the first;
   // if measuring the result throws, the old positions go back and the log is cut back to where it was.
   std::vector<std::pair<VertexHandle, Vec3>> old;

@@ -19,18 +19,19 @@
 #include <vector>
 
 #include "hexdual/io/write_file_atomically.h"
+#include "netcdf_lock.h"
 #include "vertex_lists.h"
 
 namespace hexdual {
 
-namespace {
-
-// libnetcdf (and HDF5 below it) keeps a global table of open files and is not thread-safe; every use of it
-// in this file holds this lock. It is the one piece of process-wide state here, forced by the library.
-std::mutex& netcdf_lock() {
+std::mutex& detail::netcdf_lock() {
   static std::mutex lock;
   return lock;
 }
+
+namespace {
+
+using detail::netcdf_lock;
 
 // The corners of the 6 sides of an Exodus hex (0-based; Exodus numbers sides 1..6 and nodes 1..8), each in
 // the order the Exodus II element conventions list them, outward. SEACAS's element-type documentation:

@@ -237,6 +237,7 @@ FileNumbers numbers_to_write(const FileNumbers& given, const std::vector<std::ui
   std::uint64_t largest = 0;
   for (std::uint64_t number : given.numbers)
     if (number != FileNumbers::none) largest = std::max(largest, number);
+  largest = std::max(largest, given.retired);
   const bool bounded = given.numbers.empty() && given.count != 0 && given.count != FileNumbers{}.count;
   if (bounded && given.first <= std::numeric_limits<std::uint64_t>::max() - (given.count - 1))
     largest = given.first + (given.count - 1);

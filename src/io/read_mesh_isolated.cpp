@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <mutex>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -20,6 +21,7 @@
 #include <system_error>
 
 #include "hexdual/io/ovm.h"
+#include "netcdf_lock.h"
 
 namespace hexdual {
 
@@ -42,12 +44,14 @@ std::vector<H> handles(const json& indices) {
 }
 
 json numbers_json(const FileNumbers& numbers) {
-  return {{"noun", numbers.noun}, {"first", numbers.first}, {"numbers", numbers.numbers}, {"count", numbers.count}};
+  return {{"noun", numbers.noun}, {"first", numbers.first}, {"numbers", numbers.numbers}, {"count", numbers.count},
+          {"retired", numbers.retired}};
 }
 
 FileNumbers numbers_from_json(const json& numbers) {
   return {numbers.at("noun").get<std::string>(), numbers.at("first").get<std::uint64_t>(),
-          numbers.at("numbers").get<std::vector<std::uint64_t>>(), numbers.at("count").get<std::size_t>()};
+          numbers.at("numbers").get<std::vector<std::uint64_t>>(), numbers.at("count").get<std::size_t>(),
+          numbers.at("retired").get<std::uint64_t>()};
 }
 
 // CBOR of `value` as text bytes: names and messages go through byte for byte, UTF-8 or not.
@@ -182,6 +186,27 @@ int end_child(pid_t child, bool finished) {
   return status;
 }
 
+// The child: read_mesh, its answer down the pipe, _exit. Nothing of the caller runs here: no handler of its
+// (an interpreter's fault handler would print its own traceback), no file of its but the pipe, no return
+// into its code whatever is thrown.
+[[noreturn]] void run_child(const std::filesystem::path& path, const ReadOptions& read, pid_t parent, int answer_fd) {
+  for (const int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(signal, SIG_DFL);
+  // Ctrl-C keeps the caller's meaning: a CLI ends with its child, an interpreter stops the wait
+  // (ChildReadOptions::waiting) and kills it. A child whose caller has died is killed too.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(1);
+  if (answer_fd > 3) ::close_range(3, static_cast<unsigned>(answer_fd) - 1, 0);
+  ::close_range(static_cast<unsigned>(answer_fd) + 1, ~0U, 0);
+  try {
+    ReadOptions options = read;
+    options.progress = nullptr;  // the caller's, perhaps an interpreter's: not to be run here
+    write_all(answer_fd, answer(path, options));
+  } catch (...) {
+    ::_exit(3);  // no answer: the caller reports it
+  }
+  ::_exit(0);
+}
+
 }  // namespace
 
 bool is_hdf5_file(const std::filesystem::path& path) {
@@ -199,31 +224,28 @@ bool is_hdf5_file(const std::filesystem::path& path) {
 
 ReadResult read_mesh_in_child(const std::filesystem::path& path, const ReadOptions& read, const ChildReadOptions& child_options) {
   std::array<int, 2> pipe_ends{};
-  if (::pipe(pipe_ends.data()) != 0) throw std::runtime_error(fmt::format("{}: cannot make a pipe: {}", path.string(), std::strerror(errno)));
-  std::fflush(nullptr);
-  const pid_t parent = ::getpid();
-  const pid_t child = ::fork();
-  if (child < 0) {
-    ::close(pipe_ends[0]);
+  pid_t child = -1;
+  {
+    // Held from the pipe to the fork and the close of its write end: no child forked by another thread
+    // here inherits this pipe (its end-of-file would wait for that child), and none starts with libnetcdf's
+    // state half-changed by a read in another thread.
+    const std::lock_guard<std::mutex> lock(detail::netcdf_lock());
+    if (::pipe(pipe_ends.data()) != 0)
+      throw std::runtime_error(fmt::format("{}: cannot make a pipe: {}", path.string(), std::strerror(errno)));
+    std::fflush(nullptr);
+    const pid_t parent = ::getpid();
+    child = ::fork();
+    if (child < 0) {
+      ::close(pipe_ends[0]);
+      ::close(pipe_ends[1]);
+      throw std::runtime_error(fmt::format("{}: cannot start a process to read it: {}", path.string(), std::strerror(errno)));
+    }
+    if (child == 0) {
+      detail::netcdf_lock().unlock();  // the child's copy, locked by this same thread: read_mesh takes it again
+      run_child(path, read, parent, pipe_ends[1]);
+    }
     ::close(pipe_ends[1]);
-    throw std::runtime_error(fmt::format("{}: cannot start a process to read it: {}", path.string(), std::strerror(errno)));
   }
-  if (child == 0) {
-    ::close(pipe_ends[0]);
-    // The caller's fault handlers (an interpreter's, which would print its own traceback) are not for the
-    // child: a crash ends it by its signal. Ctrl-C keeps the caller's meaning: a CLI ends with its child, an
-    // interpreter stops the wait (ChildReadOptions::waiting) and kills it. A child whose caller has died
-    // is killed too.
-    for (const int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(signal, SIG_DFL);
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(1);
-    ReadOptions options = read;
-    options.progress = nullptr;  // the caller's, perhaps an interpreter's: not to be run in the child
-    write_all(pipe_ends[1], answer(path, options));
-    ::close(pipe_ends[1]);
-    ::_exit(0);
-  }
-  ::close(pipe_ends[1]);
   std::string text;
   bool finished = false;
   try {

@@ -12,17 +12,18 @@ FileNumbers without_a_list_if_consecutive(FileNumbers numbers, std::size_t count
   const std::uint64_t first = numbers.numbers.front();
   for (std::size_t i = 0; i < numbers.numbers.size(); ++i)
     if (numbers.numbers[i] != first + i) return numbers;
-  return {std::move(numbers.noun), first, {}, numbers.numbers.size()};
+  return {std::move(numbers.noun), first, {}, numbers.numbers.size(), numbers.retired};
 }
 
 FileNumbers without(const FileNumbers& numbers, std::size_t count, const std::vector<std::size_t>& left_out) {
   if (left_out.empty()) return numbers;
-  FileNumbers kept{numbers.noun, 0, {}};
+  FileNumbers kept{numbers.noun, 0, {}, FileNumbers{}.count, numbers.retired};
   kept.numbers.reserve(count - left_out.size());
   auto next_left_out = left_out.begin();
   for (std::size_t i = 0; i < count; ++i) {
     if (next_left_out != left_out.end() && *next_left_out == i) {
       ++next_left_out;
+      kept.retired = std::max(kept.retired, numbers.number(i));
       continue;
     }
     kept.numbers.push_back(numbers.number(i));

@@ -358,11 +358,6 @@ def consecutive_deck():
 def test_consecutive_numbers_name_only_what_the_file_had(hexdual, tmp_path):
     source = tmp_path / "consecutive.inp"
     source.write_text(consecutive_deck())
-    # The atomic pillow makes two hexes; neither is element 504, which the file does not have.
-    result = hexdual("apply", source, "-o", tmp_path / "out.ovm", "--op", "ap quad@0.5,0.5,0",
-                     "--op", "ap-inverse hex#504", check=False)
-    assert result.returncode == 1, result.stderr
-    assert "no element 504 of the input file" in result.stderr, result.stderr
     # Written, the kept elements keep their numbers and the new ones follow the largest: 501..507, nodes 1..20.
     out = tmp_path / "shrunk.inp"
     hexdual("apply", source, "-o", out, "--op", "fs quad@1,0.5,0.5")
@@ -370,3 +365,15 @@ def test_consecutive_numbers_name_only_what_the_file_had(hexdual, tmp_path):
     assert sorted(elements) == list(range(501, 508))
     assert sorted(nodes) == list(range(1, 21))
     assert elements[503] == [int(f) for f in consecutive_deck().splitlines()[-1].split(",")[1:]]
+
+
+def test_an_element_left_out_of_the_build_keeps_its_number(hexdual, tmp_path):
+    """Element 504 repeats a corner and is left out: the four hexes a face shrink makes are 505..508, not
+    504.., which would name them by the number of the element the file gave and hexdual refused."""
+    source = tmp_path / "left_out.inp"
+    source.write_text(consecutive_deck() + "504, 1, 1, 2, 3, 4, 5, 6, 7\n")
+    out = tmp_path / "shrunk.inp"
+    result = hexdual("apply", source, "-o", out, "--op", "fs quad@1,0.5,0.5")
+    assert "element 504" in result.stderr, result.stderr
+    _, elements, _ = read_inp_by_hand(out)
+    assert sorted(elements) == [501, 502, 503, 505, 506, 507, 508]

@@ -14,6 +14,7 @@
 #include <random>
 
 #include "hexdual/generate/grid.h"
+#include "hexdual/mesh/edit_log.h"
 #include "hexdual/geometry/hex_quality.h"
 #include "hexdual/geometry/region.h"
 #include "hexdual/geometry/untangle.h"
@@ -225,6 +226,13 @@ TEST(SmoothRegion, LeavesAPerfectGridAsItIs) {
   EXPECT_EQ(result.passes, 1);  // at the target after one pass: no second one
   const auto after = all_positions(mesh);
   for (std::size_t i = 0; i < before.size(); ++i) EXPECT_LT((after[i] - before[i]).norm(), 1e-9);
+  // Nothing moved at all (cubes are the optimum), so nothing was written: no edit for a journal to record.
+  EXPECT_EQ(result.outcome, SmoothOutcome::unchanged);
+  EditLog log;
+  mesh.set_edit_log(&log);
+  EXPECT_EQ(smooth_region(mesh, whole_mesh_region(mesh), options).outcome, SmoothOutcome::unchanged);
+  EXPECT_TRUE(log.edits().empty());
+  mesh.set_edit_log(nullptr);
 }
 
 TEST(SmoothRegion, KeepsTheInputWhenTheResultIsWorse) {

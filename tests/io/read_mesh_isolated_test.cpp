@@ -7,12 +7,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "io_test_helpers.h"
 #include "test_support.h"
@@ -192,6 +194,35 @@ TEST_F(ReadMeshIsolated, AProgressCallbackThatThrowsStopsTheWait) {
   EXPECT_THROW((void)read_mesh_isolated(path, options), std::logic_error);
   EXPECT_EQ(calls, 2);
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
+  expect_no_child();
+}
+
+// The open file descriptors of process `pid`.
+std::vector<int> open_files(pid_t pid) {
+  std::vector<int> fds;
+  for (const auto& entry : fs::directory_iterator(fs::path("/proc") / std::to_string(pid) / "fd"))
+    fds.push_back(std::stoi(entry.path().filename().string()));
+  std::sort(fds.begin(), fds.end());
+  return fds;
+}
+
+TEST_F(ReadMeshIsolated, TheChildKeepsNoFileOfTheCallerOpen) {
+  // A file of the caller's, open across the read: the child has only the standard streams and its pipe.
+  std::ofstream held(folder_ / "held.txt");
+  const fs::path path = damaged("hdf5_hang_once");
+  std::vector<int> child_files;
+  ReadOptions options;
+  options.progress = [&child_files](double) {
+    std::ifstream children(fs::path("/proc/self/task") / std::to_string(::gettid()) / "children");
+    pid_t child = 0;
+    ASSERT_TRUE(children >> child);
+    child_files = open_files(child);
+    throw std::logic_error("seen");
+  };
+  EXPECT_THROW((void)read_mesh_isolated(path, options), std::logic_error);
+  ASSERT_EQ(child_files.size(), 4u);
+  EXPECT_EQ(std::vector<int>(child_files.begin(), child_files.begin() + 3), (std::vector<int>{0, 1, 2}));
+  EXPECT_GT(open_files(::getpid()).size(), 4u);  // the caller has more: the held file, the test's own
   expect_no_child();
 }
 

@@ -139,9 +139,9 @@ def test_smoothing_takes_what_edits_return_and_records_only_a_change():
         flipped.smooth(around="quad:3")
     with pytest.raises(TypeError, match="around"):
         flipped.smooth(around=[1.5])
-    # Nothing can move in one hex: no step.
-    cube = hexdual.grid(1, 1, 1)
-    assert cube.smooth()["outcome"] == "unchanged" and not cube.can_undo
+    # Nothing can move in one hex, nothing moves in a block of cubes (the optimum): no step.
+    for block in (hexdual.grid(1, 1, 1), hexdual.grid(3, 3, 3)):
+        assert block.smooth()["outcome"] == "unchanged" and not block.can_undo
 
 
 def test_a_change_of_another_mesh_or_from_before_compact_is_refused():

@@ -1,6 +1,8 @@
 """The dual operations from Python: their deltas (operations.md), the paper's claims, all or nothing,
 undo and redo, scripts, and file numbers carried through edits."""
+import pathlib
 import re
+import sys
 import warnings
 
 import numpy as np
@@ -248,6 +250,29 @@ def test_the_clis_warnings_before_an_operation_are_python_warnings():
     assert fingerprint(again) == before and not again.can_undo
 
 
+def test_warnings_name_the_line_that_called_the_module():
+    """So that warnings filters by module and the once-per-place default work: the line of the call."""
+    mesh = hexdual.grid(2, 2, 2, label_sides=True)
+    top = mesh.select("quad@0.5,0.5,2")[0]
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        line = sys._getframe().f_lineno + 1
+        pillow = mesh.apply("ap quad@0.5,0.5,40")
+        mesh.set_quad_label(top, 9)
+        mesh.atomic_pillow_inverse(pillow.created_hexes[0])  # label 9, now inside, is lost: a second warning
+    assert [(pathlib.Path(w.filename).name, w.lineno) for w in caught] == [
+        ("test_operations.py", line), ("test_operations.py", line + 2)]
+
+
+def test_a_bad_file_number_in_a_script_names_its_line(tmp_path):
+    deck = tmp_path / "block.inp"
+    hexdual.grid(2, 2, 2).write(deck)
+    mesh = hexdual.read(deck)
+    with pytest.raises(hexdual.OperationError, match=r"no element 999 of the input file \(line 2: ap-inverse hex#999\)"):
+        mesh.apply_script("fs quad@1,0.5,0.5\nap-inverse hex#999\n")
+    assert not mesh.can_undo
+
+
 def test_an_empty_script_is_refused():
     mesh = hexdual.grid(1, 1, 1)
     for script in ("", "\n", "# nothing\n"):
@@ -331,3 +356,16 @@ def test_file_numbers_go_through_edits_undo_and_redo(tmp_path):
     numbers = [mesh.vertex_file_number(v) for v in mesh.vertex_ids().tolist()]
     assert sorted(n for n in numbers if n is not None) == list(range(101, 117)) and numbers.count(None) == 4
     assert sorted(n for n in (mesh.hex_file_number(h) for h in mesh.hex_ids().tolist()) if n) == [5001, 5002, 5003]
+
+
+def test_numbers_of_hexes_deleted_before_compact_are_never_given_again(tmp_path):
+    """A (3,0) flip replaces element 36, the last of a 4 x 3 x 3 block written as Abaqus (elements 1..36 in
+    the grid's order): after compact() its 7 hexes are still numbered after it, 37..43, as the CLI numbers
+    them (it never compacts)."""
+    deck = tmp_path / "block.inp"
+    hexdual.grid(4, 3, 3).write(deck)
+    mesh = hexdual.read(deck)
+    mesh.flip("30", containing=["hex#36"])
+    mesh.compact()
+    mesh.write(tmp_path / "flipped.inp")
+    assert sorted(written_elements(tmp_path / "flipped.inp")) == list(range(1, 36)) + list(range(37, 44))

@@ -88,7 +88,7 @@ enum class StepTwoStretch {
 
 enum class SmoothOutcome {
   smoothed,    ///< the region's geometry changed and is not worse than the input in either respect
-  unchanged,   ///< nothing could move (no movable vertex)
+  unchanged,   ///< nothing moved: no movable vertex, or the input was the best found
   kept_input,  ///< the best result was worse than the input, so the input geometry was kept
 };
 

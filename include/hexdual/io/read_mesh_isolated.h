@@ -3,11 +3,12 @@
 // HDF5 (under netCDF-4 files, such as Exodus II written by meshio or newer SEACAS tools) can crash or hang on
 // a damaged file, and nothing can check such a file beforehand. read_mesh_isolated reads those in a forked
 // child: the child runs read_mesh and hands back the mesh as OVM text (which holds every state) and the
-// report as CBOR (byte-exact, also for names that are not UTF-8); a crash or a hang of the child becomes an
-// exception in the caller, never a crash of its own. Other files are read in the process by read_mesh.
+// report as CBOR (byte for byte); a crash or a hang of the child becomes an exception in the caller, never a
+// crash of its own. Other files are read in the process by read_mesh.
 //
-// POSIX only (fork, pipe, poll). The child runs nothing but read_mesh and _exit, so it is safe to call from
-// an interpreter that embeds the library.
+// Linux (fork, pipe, poll, prctl, close_range). The child runs nothing of the caller's but read_mesh and
+// _exit, keeps no file of the caller's open, and dies with it. Reads from several threads are safe among
+// themselves; a fork elsewhere in the caller while one runs may hold the pipe open and delay the answer.
 #pragma once
 
 #include <chrono>

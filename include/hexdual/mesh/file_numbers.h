@@ -30,6 +30,10 @@ struct FileNumbers {
   /// With `numbers` empty: how many entities, from position 0, have a number. A mesh's numbers (ReadReport)
   /// cover what the file had, not the entities made since; a file's (HexMeshSource) leave it unbounded.
   std::size_t count = std::numeric_limits<std::size_t>::max();
+  /// The largest number of an entity the numbers no longer list (left out by the build, or deleted and then
+  /// compacted away), 0 for none: a writer numbers new entities after it too, so that a number the file
+  /// gave never names another entity.
+  std::uint64_t retired = 0;
 
   [[nodiscard]] std::uint64_t number(std::size_t i) const { return numbers.empty() ? first + i : numbers[i]; }
   /// "element 1017".
@@ -50,7 +54,8 @@ void carry_numbers_to_successors(FileNumbers& numbers, std::span<const std::pair
 /// 1..n, VTK hexes that come before the other cells), so that they read as what they are and take no memory.
 [[nodiscard]] FileNumbers without_a_list_if_consecutive(FileNumbers numbers, std::size_t count);
 
-/// The numbers of the entities kept when those at the sorted positions `left_out` are dropped.
+/// The numbers of the entities kept when those at the sorted positions `left_out` are dropped; the largest
+/// dropped one is retired.
 [[nodiscard]] FileNumbers without(const FileNumbers& numbers, std::size_t count, const std::vector<std::size_t>& left_out);
 
 }  // namespace hexdual
