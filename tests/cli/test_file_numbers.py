@@ -61,13 +61,20 @@ def test_convert_keeps_abaqus_node_and_element_numbers(hexdual, tmp_path):
     assert members == [[5, 70], [1017]], members
 
 
-def test_an_operation_keeps_the_numbers_of_what_it_kept(hexdual, tmp_path):
-    source = tmp_path / "three.inp"
-    source.write_text(deck())
+def shrunk_at_x1(hexdual, tmp_path, text):
+    """The deck `text` after a face shrink of its quad at x = 1 (between the first two bricks): the CLI's run,
+    and the nodes and elements of its output."""
+    source = tmp_path / "bricks.inp"
+    source.write_text(text)
     out = tmp_path / "shrunk.inp"
-    # Face shrink of the quad between elements 70 and 5 (at x = 1): 4 new nodes (operations.md), 4 new hexes.
-    hexdual("apply", source, "-o", out, "--op", "fs quad@1,0.5,0.5")
+    result = hexdual("apply", source, "-o", out, "--op", "fs quad@1,0.5,0.5")
     nodes, elements, _ = read_inp_by_hand(out)
+    return result, nodes, elements
+
+
+def test_an_operation_keeps_the_numbers_of_what_it_kept(hexdual, tmp_path):
+    # Face shrink of the quad between elements 70 and 5 (at x = 1): 4 new nodes (operations.md), 4 new hexes.
+    _, nodes, elements = shrunk_at_x1(hexdual, tmp_path, deck())
     for number, position in NODES.items():
         assert nodes[number] == position
     new_nodes = sorted(set(nodes) - set(NODES))
@@ -226,11 +233,8 @@ def test_entities_are_named_by_the_files_numbers(hexdual, tmp_path):
 def test_new_entities_never_take_the_number_of_a_deleted_one(hexdual, tmp_path):
     """The largest number belongs to a hex the face shrink replaces, and a later operation deletes it: new
     hexes are numbered after it all the same."""
-    source = tmp_path / "three.inp"
-    source.write_text(deck().replace("\n5, ", "\n9999, "))  # the middle brick is 9999 now
-    out = tmp_path / "shrunk.inp"
-    hexdual("apply", source, "-o", out, "--op", "fs quad@1,0.5,0.5")
-    _, elements, _ = read_inp_by_hand(out)
+    _, _, elements = shrunk_at_x1(hexdual, tmp_path, deck().replace("\n5, ", "\n9999, "))  # the middle brick is 9999
+    source, out = tmp_path / "bricks.inp", tmp_path / "shrunk.inp"
     assert elements[1017] == ELEMENTS[1017]
     assert sorted(elements) == [70, 1017, 9999, 10000, 10001, 10002, 10003]  # 70 and 9999 shrunk, the ring new
     # Undone, 70 and 9999 are back as they were, with their numbers; a face shrink at x = 2 then keeps 9999
@@ -356,12 +360,8 @@ def consecutive_deck():
 
 
 def test_consecutive_numbers_name_only_what_the_file_had(hexdual, tmp_path):
-    source = tmp_path / "consecutive.inp"
-    source.write_text(consecutive_deck())
     # Written, the kept elements keep their numbers and the new ones follow the largest: 501..507, nodes 1..20.
-    out = tmp_path / "shrunk.inp"
-    hexdual("apply", source, "-o", out, "--op", "fs quad@1,0.5,0.5")
-    nodes, elements, _ = read_inp_by_hand(out)
+    _, nodes, elements = shrunk_at_x1(hexdual, tmp_path, consecutive_deck())
     assert sorted(elements) == list(range(501, 508))
     assert sorted(nodes) == list(range(1, 21))
     assert elements[503] == [int(f) for f in consecutive_deck().splitlines()[-1].split(",")[1:]]
@@ -370,10 +370,6 @@ def test_consecutive_numbers_name_only_what_the_file_had(hexdual, tmp_path):
 def test_an_element_left_out_of_the_build_keeps_its_number(hexdual, tmp_path):
     """Element 504 repeats a corner and is left out: the four hexes a face shrink makes are 505..508, not
     504.., which would name them by the number of the element the file gave and hexdual refused."""
-    source = tmp_path / "left_out.inp"
-    source.write_text(consecutive_deck() + "504, 1, 1, 2, 3, 4, 5, 6, 7\n")
-    out = tmp_path / "shrunk.inp"
-    result = hexdual("apply", source, "-o", out, "--op", "fs quad@1,0.5,0.5")
+    result, _, elements = shrunk_at_x1(hexdual, tmp_path, consecutive_deck() + "504, 1, 1, 2, 3, 4, 5, 6, 7\n")
     assert "element 504" in result.stderr, result.stderr
-    _, elements, _ = read_inp_by_hand(out)
     assert sorted(elements) == [501, 502, 503, 505, 506, 507, 508]
