@@ -460,7 +460,7 @@ void lay_out_annulus(SheetDiagram& diagram, std::span<const GraphEdge> graph) {
       diagram.positions = std::move(periodic->positions);
     }
   }
-  diagram.layout_may_overlap = best_folds > 0 || has_coincident_points(diagram.positions);
+  diagram.layout_may_overlap = best_folds > 0 || has_coincident_points(diagram.positions) || has_crossing_edges(diagram);
 }
 
 bool is_planar_kind(const SheetDiagram& diagram) {
@@ -509,7 +509,58 @@ void spread_free_vertices(std::vector<Vec2>& positions, std::span<const GraphEdg
   for (std::size_t i = 0; i < order.size(); ++i) positions[order[i]] = 0.5 * ring[i];
 }
 
+// The sign of the turn a -> b -> c: +1 left, -1 right, 0 on one line.
+int turn(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double cross = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+  return (cross > 0) - (cross < 0);
+}
+
+// Whether segments pq and rs cross at a point inside both.
+bool cross_properly(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& s) {
+  return turn(p, q, r) * turn(p, q, s) < 0 && turn(r, s, p) * turn(r, s, q) < 0;
+}
+
 }  // namespace
+
+bool has_crossing_edges(const SheetDiagram& diagram) {
+  std::vector<GraphEdge> segments;
+  segments.reserve(diagram.edges.size() + diagram.boundary.size());
+  for (const DiagramEdge& e : diagram.edges) segments.push_back({e.a, e.b});
+  for (const BoundarySegment& s : diagram.boundary) segments.push_back({s.a, s.b});
+  const std::vector<Vec2>& at = diagram.positions;
+  if (segments.size() < 2 || at.size() != diagram.vertices.size()) return false;
+  // Buckets of a grid over the layout's bounding box, about one segment each; a segment goes into every
+  // bucket its bounding box meets, and only segments sharing a bucket are compared.
+  Vec2 low = at.front(), high = at.front();
+  for (const Vec2& p : at) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  const auto side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(segments.size()))));
+  const Vec2 extent = (high - low).cwiseMax(Vec2::Constant(1e-300));
+  const auto cell = [&](const Vec2& p, int axis) {
+    return std::clamp(static_cast<int>((p[axis] - low[axis]) / extent[axis] * side), 0, side - 1);
+  };
+  std::vector<std::vector<int>> buckets(static_cast<std::size_t>(side) * static_cast<std::size_t>(side));
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const Vec2& p = at[static_cast<std::size_t>(segments[i].a)];
+    const Vec2& q = at[static_cast<std::size_t>(segments[i].b)];
+    for (int x = cell(p.cwiseMin(q), 0); x <= cell(p.cwiseMax(q), 0); ++x)
+      for (int y = cell(p.cwiseMin(q), 1); y <= cell(p.cwiseMax(q), 1); ++y)
+        buckets[static_cast<std::size_t>(x) * static_cast<std::size_t>(side) + static_cast<std::size_t>(y)].push_back(static_cast<int>(i));
+  }
+  for (const std::vector<int>& bucket : buckets)
+    for (std::size_t i = 0; i < bucket.size(); ++i)
+      for (std::size_t j = i + 1; j < bucket.size(); ++j) {
+        const GraphEdge& e = segments[static_cast<std::size_t>(bucket[i])];
+        const GraphEdge& f = segments[static_cast<std::size_t>(bucket[j])];
+        if (e.a == f.a || e.a == f.b || e.b == f.a || e.b == f.b) continue;
+        if (cross_properly(at[static_cast<std::size_t>(e.a)], at[static_cast<std::size_t>(e.b)],
+                           at[static_cast<std::size_t>(f.a)], at[static_cast<std::size_t>(f.b)]))
+          return true;
+      }
+  return false;
+}
 
 void lay_out_sheet_diagram(SheetDiagram& diagram) {
   const int n = static_cast<int>(diagram.vertices.size());
@@ -545,6 +596,7 @@ void lay_out_sheet_diagram(SheetDiagram& diagram) {
     spread_free_vertices(diagram.positions, graph, on_circle);
     diagram.spread_inner_ring = true;
   }
+  if (!diagram.layout_may_overlap) diagram.layout_may_overlap = has_crossing_edges(diagram);
 }
 
 }  // namespace hexdual

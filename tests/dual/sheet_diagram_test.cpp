@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -329,6 +330,44 @@ TEST(SheetDiagram, EveryAnnulusOfTheRockerarmIsDrawnWithoutCrossings) {
     if (annuli <= checked) EXPECT_EQ(crossings(diagram), 0) << "sheet " << diagram.sheet.index();
   }
   EXPECT_EQ(annuli, 14);
+}
+
+// has_crossing_edges, on hand-made layouts: crossing diagonals, segments that only share a vertex or touch.
+TEST(SheetDiagram, CrossingEdgesAreProperCrossingsOnly) {
+  SheetDiagram d;
+  d.vertices.resize(5);
+  d.positions = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0}};
+  d.edges = {{.a = 0, .b = 2}, {.a = 1, .b = 3}};  // the two diagonals of the unit square
+  EXPECT_TRUE(has_crossing_edges(d));
+  d.edges = {{.a = 0, .b = 1}, {.a = 1, .b = 2}, {.a = 2, .b = 3}, {.a = 3, .b = 0}, {.a = 0, .b = 2}};
+  EXPECT_FALSE(has_crossing_edges(d));  // the square and one diagonal: every meeting is at a vertex
+  d.edges = {{.a = 0, .b = 1}, {.a = 4, .b = 2}};  // vertex 4 lies on edge 0-1: touching is no crossing
+  EXPECT_FALSE(has_crossing_edges(d));
+  d.edges.clear();
+  d.boundary = {{.a = 0, .b = 2}, {.a = 1, .b = 3}};  // boundary segments count as edges
+  EXPECT_TRUE(has_crossing_edges(d));
+}
+
+// The grid of buckets finds what comparing every pair finds: on the rockerarm's smaller diagrams as drawn
+// (no crossings) and with their vertices moved at random (crossings).
+TEST(SheetDiagram, CrossingEdgesAreFoundAsComparingEveryPairFindsThem) {
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  Diagrams d = diagrams_of(read_mesh(test::shared_data() / "real" / "rockerarm.mesh").mesh);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> shift(-0.05, 0.05);
+  int compared = 0, crossed = 0;
+  for (SheetDiagram& diagram : d.diagrams) {
+    if (diagram.edges.size() + diagram.boundary.size() > 400 || diagram.layout_may_overlap) continue;
+    EXPECT_EQ(crossings(diagram), 0) << "sheet " << diagram.sheet.index();
+    EXPECT_FALSE(has_crossing_edges(diagram)) << "sheet " << diagram.sheet.index();
+    for (Vec2& p : diagram.positions) p += Vec2(shift(random), shift(random));
+    const bool found = crossings(diagram) > 0;
+    EXPECT_EQ(has_crossing_edges(diagram), found) << "sheet " << diagram.sheet.index();
+    ++compared;
+    crossed += found;
+  }
+  EXPECT_GT(compared, 20);
+  EXPECT_GT(crossed, 10);  // the moved layouts do cross: both answers are tested
 }
 
 // The same drawing must not depend on the directions the diagram happens to list its cells, edges and

@@ -20,11 +20,12 @@
 //       that still folds a 2-cell (flaps along the outer loop), a periodic Tutte embedding replaces it if it
 //       folds fewer: the angle harmonic on the annulus cut open from loop to loop, jumping one turn across
 //       the cut (Gortler, Gotsman, Thurston 2006), the inner loop turned for the least shear, the radius
-//       by the square root of that harmonic function. Marked layout_may_overlap only if a 2-cell still
-//       comes out folded (the edges are not tested for crossings).
+//       by the square root of that harmonic function. Marked layout_may_overlap if a 2-cell still comes
+//       out folded or two edges cross.
 //   several boundary loops otherwise: the longest loop (the first such) on the circle, Tutte for the rest.
 // Anything else but a disk or a sphere cannot be drawn in the plane without crossings; such layouts are
-// marked layout_may_overlap. If Tutte then puts two vertices on one point (the crossing vertices of a quarter-twisted
+// marked layout_may_overlap, and so is any layout in which two edges cross (has_crossing_edges: Tutte's
+// embedding of a disk or sphere whose graph is not 3-connected can fold). If Tutte then puts two vertices on one point (the crossing vertices of a quarter-twisted
 // ring's Moebius sheet all land at the centre), the vertices off the circle go evenly on the circle of radius
 // 1/2 instead, in depth-first order along the edges between them (spread_inner_ring). Vertices Tutte cannot reach from the circle (never in a connected sheet) go to the
 // centre. tutte_embedding is public for other graphs.
@@ -117,6 +118,10 @@ struct SheetDiagram {
 
 /// Recomputes positions, layout, outer_cycle and layout_may_overlap from the diagram's cells.
 void lay_out_sheet_diagram(SheetDiagram& diagram);
+
+/// Whether two of the diagram's edges or boundary segments cross in its layout: properly, at a point inside
+/// both (segments that share a vertex, or only touch, do not count). Expected O(E) with a grid of buckets.
+[[nodiscard]] bool has_crossing_edges(const SheetDiagram& diagram);
 
 struct GraphEdge {
   int a = -1;
