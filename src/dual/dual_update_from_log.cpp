@@ -92,6 +92,7 @@ std::pair<TopologyChange, DualUpdateHints> change_from_edit_log(const EditLog& l
       case Kind::set_vertex_label:
       case Kind::set_hex_label:
       case Kind::set_quad_label:
+      case Kind::succeed_quad:
         break;  // geometry and labels: the dual does not depend on them
     }
   }

@@ -147,6 +147,14 @@ void HexMesh::set_quad_label(QuadHandle q, int label) {
   set_label(log_.log, quad_labels_, topology_.quad_capacity(), Edit::Kind::set_quad_label, q.index(), label);
 }
 
+void HexMesh::record_quad_successor(QuadHandle old, QuadHandle now) {
+  if (!log_) return;
+  Edit edit = edit_of(Edit::Kind::succeed_quad, now.index());
+  edit.old_quad = old.index();
+  edit.new_quad = now.index();
+  log_.log->record(edit);
+}
+
 VertexHandle HexMesh::add_vertex(const Vec3& position, int label) {
   if (log_) log_.log->make_room_for_one();
   make_room(positions_, 1);
@@ -317,6 +325,8 @@ void replay(HexMesh& mesh, const Edit& edit, bool forward) {
     case Kind::set_quad_label:
       mesh.set_quad_label(QuadHandle(edit.index), forward ? edit.new_label : edit.old_label);
       return;
+    case Kind::succeed_quad:
+      return;  // a record for carry_quad_labels, no change
   }
 }
 

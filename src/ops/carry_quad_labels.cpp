@@ -66,6 +66,7 @@ std::map<QuadHandle, int> hexes_lost(const EditLog& log) {
 
 // A labelled quad the run deleted (that existed before it), and whether its label has gone to a successor.
 struct DeletedLabel {
+  QuadHandle quad;
   int label = 0;
   VertexKey vertices;
   std::array<Vec3, 4> points;  // where its corners were
@@ -111,7 +112,7 @@ std::vector<DeletedLabel> deleted_labels(const HexMesh& mesh, const EditLog& log
     if (edit.kind != Edit::Kind::delete_quad || edit.new_label == 0 || created.contains(QuadHandle(edit.index)))
       continue;
     const auto lost = hexes_lost.find(QuadHandle(edit.index));
-    DeletedLabel d{edit.new_label, sorted_key(edit.vertices), {}, lost != hexes_lost.end() && lost->second == 1,
+    DeletedLabel d{QuadHandle(edit.index), edit.new_label, sorted_key(edit.vertices), {}, lost != hexes_lost.end() && lost->second == 1,
                    false};
     for (int i = 0; i < 4; ++i) {
       const VertexHandle v(edit.vertices[i]);
@@ -130,6 +131,15 @@ std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
   const HexTopology& t = mesh.topology();
   const std::map<QuadHandle, int> detached = hexes_lost(log);
   std::vector<DeletedLabel> deleted = deleted_labels(mesh, log, detached);
+  // A quad the run made in place of one it deleted (recorded as its successor) takes that one's label.
+  for (const Edit& edit : log.edits()) {
+    if (edit.kind != Edit::Kind::succeed_quad || !t.is_alive(QuadHandle(edit.new_quad))) continue;
+    for (DeletedLabel& d : deleted)
+      if (!d.carried && d.quad == QuadHandle(edit.old_quad)) {
+        if (mesh.quad_label(QuadHandle(edit.new_quad)) == 0) mesh.set_quad_label(QuadHandle(edit.new_quad), d.label);
+        d.carried = true;
+      }
+  }
   std::vector<int> lost;
   std::map<VertexKey, InwardLabel> inward;
   std::vector<QuadHandle> boundary_targets, interior_targets, outward;

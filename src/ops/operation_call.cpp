@@ -14,6 +14,7 @@
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
 #include "hexdual/ops/operation_error.h"
+#include "hexdual/ops/pillow.h"
 
 namespace hexdual {
 
@@ -158,15 +159,32 @@ bool one_place(const HexMesh& mesh, std::string_view operation, const std::vecto
   });
 }
 
+bool is_pillow(std::string_view name) { return name == "pillow" || name == "pillow-boundary"; }
+
+// Each of the selectors names one entity (the patch form and the pillow take no ties).
+std::vector<std::uint32_t> one_each(const HexMesh& mesh, const OperationCall& call, const char* operation,
+                                    const char* kinds) {
+  std::vector<std::uint32_t> chosen;
+  for (const EntitySelector& argument : call.arguments) {
+    const std::vector<std::uint32_t> ids = select_entities(mesh, argument);
+    if (ids.size() != 1)
+      throw OperationError(operation, "unambiguous-selection",
+                           quoted(argument.text) + " names " + std::to_string(ids.size()) + " " + kinds);
+    chosen.push_back(ids[0]);
+  }
+  return chosen;
+}
+
+TopologyChange apply_pillow(HexMesh& mesh, const OperationCall& call) {
+  std::vector<HexHandle> hexes;
+  for (const EntitySelector& argument : call.arguments) hexes.emplace_back(*argument.id);
+  return pillow(mesh, hexes, call.name == "pillow" ? PillowSurface::toward_other_hexes : PillowSurface::with_boundary);
+}
+
 TopologyChange apply_patch(HexMesh& mesh, const OperationCall& call) {
   OpenCollapsePatch patch;
-  for (std::size_t i = 0; i < call.arguments.size(); ++i) {
-    const std::vector<std::uint32_t> ids = select_entities(mesh, call.arguments[i]);
-    if (ids.size() != 1)
-      throw OperationError("open-collapse", "unambiguous-selection",
-                           quoted(call.arguments[i].text) + " names " + std::to_string(ids.size()) + " quads");
-    (i < call.kept_count ? patch.kept : patch.merged).push_back(QuadHandle(ids[0]));
-  }
+  const std::vector<std::uint32_t> ids = one_each(mesh, call, "open-collapse", "quads");
+  for (std::size_t i = 0; i < ids.size(); ++i) (i < call.kept_count ? patch.kept : patch.merged).emplace_back(ids[i]);
   return open_collapse_patch(mesh, patch);
 }
 
@@ -219,6 +237,8 @@ std::vector<std::string> operation_names() {
   std::vector<std::string> names;
   for (const OperationSpec& spec : operation_specs()) names.emplace_back(spec.name);
   names.emplace_back("oc-patch");
+  names.emplace_back("pillow");
+  names.emplace_back("pillow-boundary");
   return names;
 }
 
@@ -229,6 +249,15 @@ OperationCall parse_operation(std::string_view text, std::size_t line) {
   if (tokens.empty()) throw std::invalid_argument("an empty operation");
   for (std::string_view token : tokens) call.text += (call.text.empty() ? "" : " ") + std::string(token);
   call.name = std::string(tokens[0]);
+  if (is_pillow(call.name)) {
+    for (std::size_t i = 1; i < tokens.size(); ++i) {
+      call.arguments.push_back(parse_selector(tokens[i]));
+      if (call.arguments.back().kind != EntityKind::hex)
+        throw std::invalid_argument(call.name + ": " + quoted(tokens[i]) + " is not a hex");
+    }
+    if (call.arguments.empty()) throw std::invalid_argument(call.name + ": give the hexes of the set");
+    return call;
+  }
   if (call.name == "oc-patch") {
     bool after_slash = false;
     for (std::size_t i = 1; i < tokens.size(); ++i) {
@@ -392,21 +421,20 @@ OperationCall by_ids(const OperationCall& call, const std::vector<std::uint32_t>
 }
 
 OperationCall resolve_patch(const HexMesh& mesh, const OperationCall& call) {
-  std::vector<std::uint32_t> chosen;
-  for (const EntitySelector& argument : call.arguments) {
-    const std::vector<std::uint32_t> ids = select_entities(mesh, argument);
-    if (ids.size() != 1)
-      throw OperationError("open-collapse", "unambiguous-selection",
-                           quoted(argument.text) + " names " + std::to_string(ids.size()) + " quads");
-    chosen.push_back(ids[0]);
-  }
-  return by_ids(call, chosen);
+  return by_ids(call, one_each(mesh, call, "open-collapse", "quads"));
 }
 
 }  // namespace
 
 OperationCall resolve_operation(const HexMesh& mesh, const OperationCall& call) {
   if (call.name == "oc-patch") return resolve_patch(mesh, call);
+  if (is_pillow(call.name)) {
+    const OperationCall resolved = by_ids(call, one_each(mesh, call, "pillow", "hexes"));
+    std::vector<HexHandle> hexes;
+    for (const EntitySelector& argument : resolved.arguments) hexes.emplace_back(*argument.id);
+    check_pillow(mesh, hexes, call.name == "pillow" ? PillowSurface::toward_other_hexes : PillowSurface::with_boundary);
+    return resolved;
+  }
   const OperationSpec* spec = find_spec(call.name);
   if (spec == nullptr) throw OperationError(call.name, "known-operation", "unknown operation " + quoted(call.name));
   std::vector<std::vector<std::uint32_t>> candidates;
@@ -440,6 +468,7 @@ OperationCall resolve_operation(const HexMesh& mesh, const OperationCall& call) 
 TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call) {
   const OperationCall resolved = resolve_operation(mesh, call);
   if (call.name == "oc-patch") return apply_patch(mesh, resolved);
+  if (is_pillow(call.name)) return apply_pillow(mesh, resolved);
   std::vector<std::uint32_t> ids;
   for (const EntitySelector& argument : resolved.arguments) ids.push_back(*argument.id);
   const OperationSpec* spec = find_spec(call.name);

@@ -20,14 +20,15 @@ struct Edit {
   enum class Kind : std::uint8_t {
     add_vertex, add_edge, add_quad, add_hex,
     delete_vertex, delete_edge, delete_quad, delete_hex,
-    replace_hex_quad, set_position, set_vertex_label, set_hex_label, set_quad_label
+    replace_hex_quad, set_position, set_vertex_label, set_hex_label, set_quad_label,
+    succeed_quad  ///< a record only: new_quad takes the place of old_quad (for its label); changes nothing
   };
   Kind kind{};
   std::uint32_t index = 0;                 ///< the entity's handle index
   std::array<std::uint32_t, 8> vertices{};  ///< edge: 2, quad: 4, hex: 8 vertex indices
   std::array<std::uint32_t, 6> below{};     ///< quad: its 4 edges; hex: its 6 quads
   int face = 0;                             ///< replace_hex_quad: the local face
-  std::uint32_t old_quad = 0, new_quad = 0;  ///< replace_hex_quad
+  std::uint32_t old_quad = 0, new_quad = 0;  ///< replace_hex_quad, succeed_quad
   Vec3 old_position = Vec3::Zero(), new_position = Vec3::Zero();
   int old_label = 0, new_label = 0;
 };

@@ -57,6 +57,9 @@ class HexMesh {
   QuadHandle add_quad(const std::array<VertexHandle, 4>& v, const std::array<EdgeHandle, 4>& e, int label = 0);
   HexHandle add_hex(const std::array<VertexHandle, 8>& v, const std::array<QuadHandle, 6>& q, int label = 0);
   void replace_hex_quad(HexHandle h, int face, QuadHandle q);
+  /// Records in the attached log, if any, that quad `now` takes the place of quad `old`, which the same
+  /// run deletes (a face rebuilt on new vertices), so that `now` gets `old`'s label; changes nothing.
+  void record_quad_successor(QuadHandle old, QuadHandle now);
   void delete_vertex(VertexHandle v);
   void delete_edge(EdgeHandle e);
   void delete_quad(QuadHandle q);

@@ -8,11 +8,13 @@
 //   oc QUAD QUAD       open-collapse, two-quad form (k = 1, 2 or 3 shared edges; the second merges into the first)
 //   oc-inverse QUAD QUAD   the open-collapse that undoes an OC1: the two-quad form with 3 shared edges (OC3)
 //   oc-patch QUAD... / QUAD...   the patch form: the kept group, "/", the merged group
+//   pillow HEX...      a new sheet around the hexes, along their faces toward other hexes (ops/pillow.h)
+//   pillow-boundary HEX...   the same, along their faces on the mesh boundary too
 // Where a point names several entities equally near (the two quads on one vertex set after an atomic
 // pillow), the call takes the one on which the operation's preconditions hold. Legal places that make the
 // same mesh are one place, and the lowest ids are taken: the two hexes of one pillow for ap-inverse, the
 // same two quads in either order for oc and oc-inverse. If that still leaves more than one, the call fails
-// and lists them. The patch form takes no ties: each of its points must name one quad.
+// and lists them. The patch form and the pillow take no ties: each of their points must name one entity.
 #pragma once
 
 #include <cstddef>
