@@ -51,14 +51,16 @@ std::string where(const OperationCall& call, const std::string& script) {
 
 void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
   auto* command = app.add_subcommand(
-      "apply", "apply dual operations in order: ap, ap-inverse, fs, fs-inverse, oc, oc-inverse, oc-patch");
+      "apply", "apply dual operations in order: ap, ap-inverse, fs, fs-inverse, oc, oc-inverse, oc-patch, pillow, "
+               "pillow-boundary");
   auto input = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   auto ops = std::make_shared<std::vector<std::string>>();
   auto script = std::make_shared<std::string>();
   command->add_option("IN", *input, "input mesh")->required();
   command->add_option("-o,--output", *output, "output mesh (.ovm keeps every state)")->required();
-  command->add_option("--op", *ops, "an operation, e.g. \"fs quad@0.5,0.5,1\" or \"ap quad:12\" (repeatable)");
+  command->add_option("--op", *ops,
+                      "an operation, e.g. \"fs quad@0.5,0.5,1\", \"ap quad:12\" or \"pillow label=2\" (repeatable)");
   command->add_option("--script", *script, "a file with one operation a line ('#' starts a comment)");
   auto smooth = std::make_shared<bool>(false);
   auto smooth_options = std::make_shared<SmoothCliOptions>();

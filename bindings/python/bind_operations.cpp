@@ -1,6 +1,6 @@
 // The three dual operations and their inverses (Atomic Pillow, Face Shrink, Open-Collapse in its two-quad
-// and patch forms), by id or by a selector that survives renumbering, singly or as a script; each all or
-// nothing and one step of the mesh's history.
+// and patch forms) and the pillow of a set of hexes, by id or by a selector that survives renumbering,
+// singly or as a script; each all or nothing and one step of the mesh's history.
 #include <pybind11/stl.h>
 
 #include <map>
@@ -124,6 +124,11 @@ void bind_operations(py::module_& m, MeshClass& mesh) {
         for (const auto& [old, now] : c.replaced_hexes) pairs.append(py::make_tuple(old.index(), now.index()));
         return pairs;
       }, "(deleted, created) pairs: the created hex is the deleted one changed (it keeps its file number).")
+      .def_property_readonly("replaced_quads", [](const TopologyChange& c) {
+        py::list pairs;
+        for (const auto& [old, now] : c.replaced_quads) pairs.append(py::make_tuple(old.index(), now.index()));
+        return pairs;
+      }, "(deleted, created) pairs: a face rebuilt on new vertices (a pillow's), with the deleted one's label.")
       .def_readonly("lost_quad_labels", &TopologyChange::lost_quad_labels)
       .def("__repr__", [](const TopologyChange& c) {
         const auto delta = [](std::size_t plus, std::size_t minus, const char* what) {
@@ -160,6 +165,18 @@ void bind_operations(py::module_& m, MeshClass& mesh) {
              return run(s, text);
            }, py::arg("kept"), py::arg("merged"),
            "Open-Collapse, patch form (paper, section 4.3): the merged group merges into the kept group.");
+  mesh.def("pillow", [](PythonMesh& s, const py::object& hexes, bool boundary) {
+             std::string text = boundary ? "pillow-boundary" : "pillow";
+             if (py::isinstance<py::str>(hexes)) text += " " + hexes.cast<std::string>();
+             else
+               for (const py::handle& hex : hexes) text += " " + selector_text(hex, "hex");
+             return run(s, text);
+           }, py::arg("hexes"), py::arg("boundary") = false,
+           R"doc(The traditional pillow: a new sheet around a set of hexes, along its faces toward the other hexes
+(and, with boundary=True, along its faces on the mesh boundary too, so that none of them keeps a face there).
+`hexes` is a list of ids or selectors ("hex@x,y,z", "hex#1017"), or a string of selectors and sets:
+"label=7" (every hex labelled 7) and "box=X0,Y0,Z0,X1,Y1,Z1" (every hex whose centroid is in the box).
+Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/pillow.h).)doc");
   mesh.def("apply", [](PythonMesh& s, const std::string& line) {
              const std::vector<OperationCall> calls = parse_script(line);
              if (calls.size() != 1 || line.find('\n') != std::string::npos)
@@ -167,7 +184,8 @@ void bind_operations(py::module_& m, MeshClass& mesh) {
              return run(s, calls.front().text);
            }, py::arg("operation"),
            R"doc(Applies one operation as `hexdual apply --op` takes it, e.g. "fs quad@0.5,0.5,1" or "oc quad:3
-quad:17"; returns its Change. Names: ap, ap-inverse, fs, fs-inverse, oc, oc-inverse, oc-patch.)doc");
+quad:17"; returns its Change. Names: ap, ap-inverse, fs, fs-inverse, oc, oc-inverse, oc-patch, pillow,
+pillow-boundary.)doc");
   mesh.def("apply_script", &run_script, py::arg("script"),
            R"doc(Applies a script as `hexdual apply --script` takes it (one operation a line, '#' comments), all or
 nothing as one step of the history; returns the Change of each operation. A refused operation raises

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -175,6 +176,21 @@ std::vector<std::uint32_t> one_each(const HexMesh& mesh, const OperationCall& ca
   return chosen;
 }
 
+// A pillow's hexes: each selector's one hex, or all of a set's; each hex once.
+std::vector<std::uint32_t> pillow_hexes(const HexMesh& mesh, const OperationCall& call) {
+  std::vector<std::uint32_t> hexes;
+  std::set<std::uint32_t> seen;
+  for (const EntitySelector& argument : call.arguments) {
+    const std::vector<std::uint32_t> ids = select_entities(mesh, argument);
+    if (ids.size() != 1 && !argument.label && !argument.box)
+      throw OperationError("pillow", "unambiguous-selection",
+                           quoted(argument.text) + " names " + std::to_string(ids.size()) + " hexes");
+    for (std::uint32_t id : ids)
+      if (seen.insert(id).second) hexes.push_back(id);
+  }
+  return hexes;
+}
+
 TopologyChange apply_pillow(HexMesh& mesh, const OperationCall& call) {
   std::vector<HexHandle> hexes;
   for (const EntitySelector& argument : call.arguments) hexes.emplace_back(*argument.id);
@@ -196,6 +212,31 @@ T whole_number(std::string_view digits, std::string_view text, const char* what)
   if (error != std::errc() || end != digits.data() + digits.size() || digits.empty())
     throw std::invalid_argument(quoted(text) + ": " + quoted(digits) + " is not " + what);
   return value;
+}
+
+}  // namespace
+
+namespace {
+
+// A pillow's argument: "label=N", "box=X0,Y0,Z0,X1,Y1,Z1", or one hex as parse_selector reads it.
+EntitySelector parse_hex_set(std::string_view text) {
+  if (!text.starts_with("label=") && !text.starts_with("box=")) return parse_selector(text);
+  EntitySelector selector;
+  selector.kind = EntityKind::hex;
+  selector.text = std::string(text);
+  const std::string_view value = text.substr(text.find('=') + 1);
+  if (text.starts_with("label=")) {
+    selector.label = whole_number<int>(value, text, "a label");
+    return selector;
+  }
+  const std::vector<std::string_view> parts = split(value, ',');
+  if (parts.size() != 6) throw std::invalid_argument(quoted(text) + ": a box needs six numbers X0,Y0,Z0,X1,Y1,Z1");
+  std::array<Vec3, 2> box;
+  for (int i = 0; i < 6; ++i) box[i / 3][i % 3] = parse_number(parts[i], text);
+  if ((box[0].array() > box[1].array()).any())
+    throw std::invalid_argument(quoted(text) + ": the box's first corner must be its lowest (X0 <= X1 and so on)");
+  selector.box = box;
+  return selector;
 }
 
 }  // namespace
@@ -251,7 +292,7 @@ OperationCall parse_operation(std::string_view text, std::size_t line) {
   call.name = std::string(tokens[0]);
   if (is_pillow(call.name)) {
     for (std::size_t i = 1; i < tokens.size(); ++i) {
-      call.arguments.push_back(parse_selector(tokens[i]));
+      call.arguments.push_back(parse_hex_set(tokens[i]));
       if (call.arguments.back().kind != EntityKind::hex)
         throw std::invalid_argument(call.name + ": " + quoted(tokens[i]) + " is not a hex");
     }
@@ -368,6 +409,17 @@ std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySele
       throw OperationError("select", "entity-exists", quoted(selector.text) + " does not exist");
     return {*selector.id};
   }
+  if (selector.label || selector.box) {
+    std::vector<std::uint32_t> members;
+    for (HexHandle h : t.hexes()) {
+      const Vec3 c = mesh.centroid(h);
+      const bool in = selector.label ? mesh.hex_label(h) == *selector.label
+                                     : ((c.array() >= (*selector.box)[0].array()) && (c.array() <= (*selector.box)[1].array())).all();
+      if (in) members.push_back(h.index());
+    }
+    if (members.empty()) throw OperationError("select", "entity-exists", quoted(selector.text) + " names no hex");
+    return members;
+  }
   if (selector.file_number)
     throw OperationError("select", "entity-exists",
                          quoted(selector.text) + " names an entity by the input file's number, which is not known here");
@@ -405,13 +457,15 @@ std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySele
 namespace {
 
 // The call with each argument as the id it resolved to, and its text as it would be written so.
+// (A pillow's sets become their hexes, so there may be more ids than arguments.)
 OperationCall by_ids(const OperationCall& call, const std::vector<std::uint32_t>& ids) {
   OperationCall resolved = call;
+  resolved.arguments.clear();
   std::string text = call.name;
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    EntitySelector& argument = resolved.arguments[i];
+    EntitySelector& argument = resolved.arguments.emplace_back();
+    argument.kind = i < call.arguments.size() ? call.arguments[i].kind : EntityKind::hex;
     argument.id = ids[i];
-    argument.file_number.reset();
     argument.text = std::string(kind_name(argument.kind)) + ":" + std::to_string(ids[i]);
     if (call.name == "oc-patch" && i == call.kept_count) text += " /";
     text += " " + argument.text;
@@ -429,7 +483,7 @@ OperationCall resolve_patch(const HexMesh& mesh, const OperationCall& call) {
 OperationCall resolve_operation(const HexMesh& mesh, const OperationCall& call) {
   if (call.name == "oc-patch") return resolve_patch(mesh, call);
   if (is_pillow(call.name)) {
-    const OperationCall resolved = by_ids(call, one_each(mesh, call, "pillow", "hexes"));
+    const OperationCall resolved = by_ids(call, pillow_hexes(mesh, call));
     std::vector<HexHandle> hexes;
     for (const EntitySelector& argument : resolved.arguments) hexes.emplace_back(*argument.id);
     check_pillow(mesh, hexes, call.name == "pillow" ? PillowSurface::toward_other_hexes : PillowSurface::with_boundary);

@@ -53,7 +53,8 @@ std::vector<std::uint32_t> selected_or_none(const HexMesh& mesh, const EntitySel
 }  // namespace
 
 std::optional<std::string> far_point_warning(const HexMesh& mesh, const EntitySelector& selector) {
-  if (selector.id || selector.file_number || selector.kind == EntityKind::vertex) return std::nullopt;
+  if (selector.id || selector.file_number || selector.label || selector.box || selector.kind == EntityKind::vertex)
+    return std::nullopt;
   const std::vector<std::uint32_t> nearest = selected_or_none(mesh, selector);
   if (nearest.empty()) return std::nullopt;
   const auto [centre, radius] = centre_and_radius(mesh, selector.kind, nearest.front());

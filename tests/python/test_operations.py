@@ -369,3 +369,26 @@ def test_numbers_of_hexes_deleted_before_compact_are_never_given_again(tmp_path)
     mesh.compact()
     mesh.write(tmp_path / "flipped.inp")
     assert sorted(written_elements(tmp_path / "flipped.inp")) == list(range(1, 36)) + list(range(37, 44))
+
+
+def test_pillow_of_a_box_and_of_ids_and_undo():
+    mesh = hexdual.grid(4, 4, 4)
+    before, sheets = fingerprint(mesh), mesh.dual().num_sheets
+    change = mesh.pillow("box=1,1,1,3,3,3")  # the 2x2x2 block in the middle
+    assert (counts(mesh) - np.array([125, 300, 240, 64])).tolist() == [26, 74, 72, 24]
+    assert len(change.replaced_hexes) == 8 and len(change.replaced_quads) == 12
+    assert mesh.dual().num_sheets == sheets + 1 and mesh.validate().valid
+    mesh.undo()
+    assert fingerprint(mesh) == before
+    one = hexdual.grid(1, 1, 1)
+    one.pillow([0], boundary=True)
+    assert one.num_hexes == 7 and one.validate().valid
+
+
+def test_a_pillow_that_would_pinch_raises_and_changes_nothing():
+    mesh = hexdual.grid(2, 2, 2)
+    before = fingerprint(mesh)
+    with pytest.raises(hexdual.OperationError) as error:
+        mesh.pillow([1, 2, 3, 4, 5, 6])
+    assert error.value.precondition == "disk-at-vertex"
+    assert fingerprint(mesh) == before and not mesh.can_undo

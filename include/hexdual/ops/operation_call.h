@@ -10,6 +10,8 @@
 //   oc-patch QUAD... / QUAD...   the patch form: the kept group, "/", the merged group
 //   pillow HEX...      a new sheet around the hexes, along their faces toward other hexes (ops/pillow.h)
 //   pillow-boundary HEX...   the same, along their faces on the mesh boundary too
+// A pillow also takes sets of hexes, and pillows their union: "label=7" (every hex labelled 7, a material)
+// and "box=X0,Y0,Z0,X1,Y1,Z1" (every hex whose centroid is in the box, bounds included).
 // Where a point names several entities equally near (the two quads on one vertex set after an atomic
 // pillow), the call takes the one on which the operation's preconditions hold. Legal places that make the
 // same mesh are one place, and the lowest ids are taken: the two hexes of one pillow for ap-inverse, the
@@ -17,6 +19,7 @@
 // and lists them. The patch form and the pillow take no ties: each of their points must name one entity.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <stdexcept>
@@ -36,7 +39,9 @@ struct EntitySelector {
   EntityKind kind = EntityKind::quad;
   std::optional<std::uint32_t> id;           ///< by id, or
   std::optional<std::uint64_t> file_number;  ///< by the input file's number (until resolved to an id), or
-  Vec3 point = Vec3::Zero();                 ///< by nearest centroid
+  Vec3 point = Vec3::Zero();                 ///< by nearest centroid, or
+  std::optional<int> label;                  ///< a set (pillow only): every hex with this label, or
+  std::optional<std::array<Vec3, 2>> box;    ///< a set (pillow only): every hex whose centroid is in the box
   std::string text;                          ///< as written
 };
 
@@ -80,7 +85,8 @@ class ScriptError : public std::invalid_argument {
                                                  const FileNumbers& vertex_numbers, const FileNumbers& hex_numbers);
 
 /// The live entities a selector names: one for an id (throws OperationError when it is not alive),
-/// every entity at the smallest centroid distance for a point. A file number must be resolved first.
+/// every entity at the smallest centroid distance for a point, every hex of a set (throws when it names
+/// none). A file number must be resolved first.
 [[nodiscard]] std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySelector& selector);
 
 /// The call with every argument named by id ("fs quad:93"; its text written so), as the rules above pick
