@@ -173,6 +173,23 @@ TEST(Pillow, TwoHexesMeetingAtAnEdgeGetACopyEach) {
   expect_all_hexes_valid(mesh);
 }
 
+TEST(Pillow, WorksOnTheStatesAnAtomicPillowLeaves) {
+  // One hex of a pillow (two hexes on 8 vertices sharing 5 quads): its 6 faces are its surface (5 toward
+  // the other pillow hex), 8 copies, 6 pillow hexes; the kernel's incidences stay exact, and undo is exact.
+  test::PillowState state = test::pillow_state();
+  const std::string before = fingerprint(state.mesh);
+  const auto counts_before = counts(state.mesh);
+  Journal journal;
+  const HexHandle p1[] = {state.p1};
+  journal.apply(state.mesh, "pillow", [&] { return pillow(state.mesh, p1); });
+  const auto after = counts(state.mesh);
+  EXPECT_EQ(after[0] - counts_before[0], 8);
+  EXPECT_EQ(after[3] - counts_before[3], 6);
+  EXPECT_TRUE(test::broken_incidences(state.mesh).empty());
+  journal.undo(state.mesh);
+  EXPECT_EQ(fingerprint(state.mesh), before);
+}
+
 TEST(Pillow, RefusesWhatItCannotDoAndChangesNothing) {
   HexMesh grid = make_grid({.nx = 2, .ny = 2, .nz = 2});
   std::vector<HexHandle> all(grid.topology().hexes().begin(), grid.topology().hexes().end());
