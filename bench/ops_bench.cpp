@@ -8,6 +8,7 @@
 // BM_FaceShrinkInverseAndRefresh. The baseline in the same run, BM_CentroidOfOneHex, is the cost of
 // touching one hex of the mesh. BM_*WithoutDual time the operations alone. BM_AtomicPillowAndInverseOn-
 // ALabelledBoundary runs on a grid whose sides carry boundary-condition labels, which each operation carries.
+// BM_PillowOfTwoHexesAndUndo times the pillow of a set (ops/pillow.h) and the undo of its log, without the dual.
 //
 // Open-collapse: an OC1 in a grid joins two sheets and cuts two chords (each into halves that join the
 // other's), so the OC3 undoing it splits a sheet of O(n^2) edges, which no local update can avoid walking
@@ -25,6 +26,7 @@
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
+#include "hexdual/ops/pillow.h"
 
 #include <stdexcept>
 
@@ -308,6 +310,24 @@ void BM_OpenCollapsePatchAndInverse(benchmark::State& state) {
 // The reference for a real split's cost per entity: a plain breadth-first search over one sheet of the grid
 // (an (n+1)^2-edge layer, the size of each piece BM_OpenCollapseSplittingAndInverse splits off), reading the
 // same links through the same HexTopology calls as update_dual's search, with a visited array allocated once.
+// A pillow of the two middle hexes (a new sheet of 10 hexes around them), then undone from its edit log:
+// the pillow has no inverse operation, and undo_edits costs the size of the edit, as the pillow does.
+void BM_PillowOfTwoHexesAndUndo(benchmark::State& state) {
+  Site site = make_site(static_cast<int>(state.range(0)));
+  const auto hexes = site.mesh.topology().quad_hexes(site.centre);
+  const HexHandle pair[] = {hexes[0], hexes[1]};
+  const HexTopology::Capacities capacities = site.mesh.topology().capacities();
+  for (auto _ : state) {
+    EditLog log;
+    site.mesh.set_edit_log(&log);
+    benchmark::DoNotOptimize(pillow(site.mesh, pair));
+    site.mesh.set_edit_log(nullptr);
+    undo_edits(site.mesh, log);
+    site.mesh.release_deleted_tail(capacities);
+  }
+  count_two_operations_per_iteration(state);
+}
+
 void BM_SheetBreadthFirstSearch(benchmark::State& state) {
   Site site = make_site(static_cast<int>(state.range(0)));
   const HexTopology& t = site.mesh.topology();
@@ -345,5 +365,6 @@ BENCHMARK(BM_OpenCollapseAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicros
 BENCHMARK(BM_OpenCollapseAndInverseWithoutDual)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OpenCollapsePatchAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OpenCollapseSplittingAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PillowOfTwoHexesAndUndo)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SheetBreadthFirstSearch)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FaceShrinkInverseAndRefresh)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
