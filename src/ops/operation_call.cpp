@@ -12,6 +12,7 @@
 
 #include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/extract_sheet.h"
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
 #include "hexdual/ops/operation_error.h"
@@ -111,6 +112,9 @@ const std::vector<OperationSpec>& operation_specs() {
          check_open_collapse(m, QuadHandle(a[0]), QuadHandle(a[1]));
        },
        [](HexMesh& m, const auto& a) { return open_collapse(m, QuadHandle(a[0]), QuadHandle(a[1])); }},
+      {"extract-sheet", {EntityKind::edge},
+       [](const HexMesh& m, const auto& a) { check_extract_sheet(m, EdgeHandle(a[0])); },
+       [](HexMesh& m, const auto& a) { return extract_sheet(m, EdgeHandle(a[0])); }},
   };
   return specs;
 }

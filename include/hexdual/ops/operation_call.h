@@ -10,6 +10,7 @@
 //   oc-patch QUAD... / QUAD...   the patch form: the kept group, "/", the merged group
 //   pillow HEX...      a new sheet around the hexes, along their faces toward other hexes (ops/pillow.h)
 //   pillow-boundary HEX...   the same, along their faces on the mesh boundary too
+//   extract-sheet EDGE    removes the sheet through EDGE, collapsing its edges (ops/extract_sheet.h)
 // A pillow also takes sets of hexes, and pillows their union: "label=7" (every hex labelled 7, a material)
 // and "box=X0,Y0,Z0,X1,Y1,Z1" (every hex whose centroid is in the box, bounds included).
 // Where a point names several entities equally near (the two quads on one vertex set after an atomic

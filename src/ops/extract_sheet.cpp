@@ -1,0 +1,417 @@
+#include "hexdual/ops/extract_sheet.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <map>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "hexdual/ops/all_or_nothing.h"
+#include "hexdual/ops/operation_error.h"
+
+namespace hexdual {
+
+namespace {
+
+constexpr const char* op_name = "extract-sheet";
+
+template <class H>
+std::string name(const char* kind, H h) {
+  return std::string(kind) + " " + std::to_string(h.index());
+}
+
+// A union-find over small integer ids.
+class Classes {
+ public:
+  std::size_t add() {
+    parent_.push_back(parent_.size());
+    return parent_.size() - 1;
+  }
+  std::size_t root(std::size_t i) {
+    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
+    return i;
+  }
+  void join(std::size_t a, std::size_t b) { parent_[root(a)] = root(b); }
+
+ private:
+  std::vector<std::size_t> parent_;
+};
+
+// Entities of one kind that merge into one: the survivor kept as it is (when one is already on the merged
+// vertices), or one made.
+template <class H, std::size_t N>
+struct MergeClass {
+  std::array<VertexHandle, N> vertices;  // merged; for quads in the cyclic order of the first member
+  std::vector<H> members;
+  H kept;  // a member already on `vertices` (with kept edges, for a quad), else invalid
+  H made;  // set when the plan is carried out
+  H result() const { return kept.is_valid() ? kept : made; }
+};
+
+struct ExtractionPlan {
+  std::vector<EdgeHandle> sheet_edges;
+  std::unordered_set<std::uint32_t> is_sheet_edge, is_side_quad, is_sheet_hex;
+  std::vector<QuadHandle> side_quads;
+  std::vector<HexHandle> sheet_hexes;
+  std::unordered_map<std::uint32_t, VertexHandle> merged_into;  // every vertex of a sheet edge -> its class's survivor
+  std::vector<std::pair<VertexHandle, Vec3>> survivors;          // with their new positions
+  std::vector<VertexHandle> removed;
+  std::vector<MergeClass<EdgeHandle, 2>> edge_classes;
+  std::unordered_map<std::uint32_t, std::size_t> edge_class_of;
+  std::vector<MergeClass<QuadHandle, 4>> quad_classes;
+  std::unordered_map<std::uint32_t, std::size_t> quad_class_of;
+  std::vector<HexHandle> rebuilt;  // hexes outside the sheet that are re-created
+
+  VertexHandle merged(VertexHandle v) const {
+    const auto found = merged_into.find(v.index());
+    return found == merged_into.end() ? v : found->second;
+  }
+};
+
+// The sheet's edges, side quads and hexes, checked not to cross themselves.
+void find_sheet(const HexTopology& t, EdgeHandle start, ExtractionPlan& plan) {
+  std::vector<EdgeHandle> queue{start};
+  plan.is_sheet_edge.insert(start.index());
+  while (!queue.empty()) {
+    const EdgeHandle e = queue.back();
+    queue.pop_back();
+    plan.sheet_edges.push_back(e);
+    for (QuadHandle q : t.quads_at_edge(e)) {
+      if (plan.is_side_quad.insert(q.index()).second) plan.side_quads.push_back(q);
+      const EdgeHandle across = t.opposite_edge(q, e);
+      if (plan.is_sheet_edge.insert(across.index()).second) queue.push_back(across);
+    }
+  }
+  for (QuadHandle q : plan.side_quads) {
+    const auto edges = t.quad_edges(q);
+    if (std::all_of(edges.begin(), edges.end(), [&](EdgeHandle e) { return plan.is_sheet_edge.contains(e.index()); }))
+      throw OperationError(op_name, "sheet-not-self-intersecting",
+                           "the sheet crosses itself at " + name("quad", q) + " (all 4 of its edges are the sheet's)");
+    for (HexHandle h : t.quad_hexes(q))
+      if (h.is_valid() && plan.is_sheet_hex.insert(h.index()).second) plan.sheet_hexes.push_back(h);
+  }
+  for (HexHandle h : plan.sheet_hexes) {
+    std::unordered_set<std::uint32_t> edges;
+    for (QuadHandle q : t.hex_quads(h))
+      for (EdgeHandle e : t.quad_edges(q))
+        if (plan.is_sheet_edge.contains(e.index())) edges.insert(e.index());
+    if (edges.size() != 4)
+      throw OperationError(op_name, "sheet-not-self-intersecting",
+                           "the sheet crosses itself in " + name("hex", h) + " (" + std::to_string(edges.size()) +
+                               " of its edges are the sheet's, not 4)");
+  }
+}
+
+bool on_boundary(const HexTopology& t, VertexHandle v) {
+  for (EdgeHandle e : t.edges_at_vertex(v))
+    for (QuadHandle q : t.quads_at_edge(e))
+      if (t.is_boundary(q)) return true;
+  return false;
+}
+
+// The classes of vertices the sheet's edges join, each a tree, and where each merged vertex goes.
+void merge_vertices(const HexMesh& mesh, ExtractionPlan& plan) {
+  const HexTopology& t = mesh.topology();
+  std::unordered_map<std::uint32_t, std::size_t> local;
+  std::vector<VertexHandle> vertices;
+  Classes classes;
+  const auto id = [&](VertexHandle v) {
+    const auto [at, added] = local.try_emplace(v.index(), vertices.size());
+    if (added) {
+      vertices.push_back(v);
+      classes.add();
+    }
+    return at->second;
+  };
+  for (EdgeHandle e : plan.sheet_edges) {
+    const std::size_t a = id(t.edge_vertices(e)[0]);
+    const std::size_t b = id(t.edge_vertices(e)[1]);
+    if (classes.root(a) == classes.root(b))
+      throw OperationError(op_name, "sheet-edges-form-no-cycle",
+                           "the sheet's edges form a cycle through " + name("edge", e) + ": it would collapse a loop");
+    classes.join(a, b);
+  }
+  std::map<std::size_t, std::vector<VertexHandle>> members;
+  for (std::size_t i = 0; i < vertices.size(); ++i) members[classes.root(i)].push_back(vertices[i]);
+  for (const auto& [root, group] : members) {
+    std::vector<VertexHandle> placed;
+    for (VertexHandle v : group)
+      if (on_boundary(t, v)) placed.push_back(v);
+    const bool boundary = !placed.empty();
+    if (!boundary) placed = group;
+    Vec3 position = Vec3::Zero();
+    for (VertexHandle v : placed) position += mesh.position(v) / static_cast<double>(placed.size());
+    const VertexHandle survivor = *std::min_element(placed.begin(), placed.end());
+    plan.survivors.emplace_back(survivor, position);
+    for (VertexHandle v : group) {
+      plan.merged_into[v.index()] = survivor;
+      if (v != survivor) plan.removed.push_back(v);
+    }
+  }
+}
+
+template <std::size_t N>
+std::array<VertexHandle, N> merged_vertices(const ExtractionPlan& plan, std::array<VertexHandle, N> vertices,
+                                            const char* kind, std::uint32_t index) {
+  for (VertexHandle& v : vertices) v = plan.merged(v);
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (vertices[i] == vertices[j])
+        throw OperationError(op_name, "nothing-else-collapses",
+                             std::string(kind) + " " + std::to_string(index) +
+                                 " would collapse: two of its vertices merge (the sheet passes it twice)");
+  return vertices;
+}
+
+// The edges outside the sheet that change: on a removed vertex, or merged with one across a side quad.
+void merge_edges(const HexTopology& t, ExtractionPlan& plan) {
+  std::vector<EdgeHandle> affected;
+  std::unordered_map<std::uint32_t, std::size_t> local;
+  Classes classes;
+  const auto id = [&](EdgeHandle e) {
+    const auto [at, added] = local.try_emplace(e.index(), affected.size());
+    if (added) {
+      affected.push_back(e);
+      classes.add();
+    }
+    return at->second;
+  };
+  for (VertexHandle v : plan.removed)
+    for (EdgeHandle e : t.edges_at_vertex(v))
+      if (!plan.is_sheet_edge.contains(e.index())) (void)id(e);
+  for (QuadHandle q : plan.side_quads) {
+    std::vector<std::size_t> across;
+    for (EdgeHandle e : t.quad_edges(q))
+      if (!plan.is_sheet_edge.contains(e.index())) across.push_back(id(e));
+    classes.join(across[0], across[1]);
+  }
+  std::map<std::size_t, std::size_t> class_of_root;
+  for (std::size_t i = 0; i < affected.size(); ++i) {
+    const EdgeHandle e = affected[i];
+    const auto ends = t.edge_vertices(e);
+    const auto merged = merged_vertices<2>(plan, {ends[0], ends[1]}, "edge", e.index());
+    const auto [at, added] = class_of_root.try_emplace(classes.root(i), plan.edge_classes.size());
+    if (added) plan.edge_classes.push_back({merged, {}, EdgeHandle(), EdgeHandle()});
+    MergeClass<EdgeHandle, 2>& c = plan.edge_classes[at->second];
+    c.members.push_back(e);
+    if (!c.kept.is_valid() && merged[0] == ends[0] && merged[1] == ends[1]) c.kept = e;
+    plan.edge_class_of[e.index()] = at->second;
+  }
+}
+
+// The quads outside the sheet that change: on a changed edge, or a cap merged with the other cap.
+void merge_quads(const HexTopology& t, ExtractionPlan& plan) {
+  std::vector<QuadHandle> affected;
+  std::unordered_map<std::uint32_t, std::size_t> local;
+  Classes classes;
+  const auto id = [&](QuadHandle q) {
+    const auto [at, added] = local.try_emplace(q.index(), affected.size());
+    if (added) {
+      affected.push_back(q);
+      classes.add();
+    }
+    return at->second;
+  };
+  for (const auto& c : plan.edge_classes)
+    for (EdgeHandle e : c.members)
+      for (QuadHandle q : t.quads_at_edge(e))
+        if (!plan.is_side_quad.contains(q.index())) (void)id(q);
+  for (HexHandle h : plan.sheet_hexes) {
+    std::vector<std::size_t> caps;
+    for (QuadHandle q : t.hex_quads(h))
+      if (!plan.is_side_quad.contains(q.index())) caps.push_back(id(q));
+    classes.join(caps[0], caps[1]);
+  }
+  std::map<std::size_t, std::size_t> class_of_root;
+  for (std::size_t i = 0; i < affected.size(); ++i) {
+    const QuadHandle q = affected[i];
+    const auto merged = merged_vertices<4>(plan, t.quad_vertices(q), "quad", q.index());
+    const auto [at, added] = class_of_root.try_emplace(classes.root(i), plan.quad_classes.size());
+    if (added) plan.quad_classes.push_back({merged, {}, QuadHandle(), QuadHandle()});
+    MergeClass<QuadHandle, 4>& c = plan.quad_classes[at->second];
+    c.members.push_back(q);
+    const auto edges = t.quad_edges(q);
+    const bool unchanged = merged == t.quad_vertices(q) && std::all_of(edges.begin(), edges.end(), [&](EdgeHandle e) {
+      const auto in = plan.edge_class_of.find(e.index());
+      return in == plan.edge_class_of.end() || plan.edge_classes[in->second].kept == e;
+    });
+    if (!c.kept.is_valid() && unchanged) c.kept = q;
+    plan.quad_class_of[q.index()] = at->second;
+  }
+}
+
+// Each merged edge and quad: one entity with one or two hexes (a quad) or some quad (an edge) left, and
+// none landing on another's vertices.
+void check_merges(const HexTopology& t, const ExtractionPlan& plan) {
+  std::map<std::array<std::uint32_t, 2>, std::size_t> edge_at;
+  for (const auto& c : plan.edge_classes) {
+    std::array<std::uint32_t, 2> key{c.vertices[0].index(), c.vertices[1].index()};
+    std::sort(key.begin(), key.end());
+    if (!edge_at.try_emplace(key, 0).second)
+      throw OperationError(op_name, "nothing-else-merges",
+                           "two edges would land on vertices " + std::to_string(key[0]) + " and " + std::to_string(key[1]));
+    bool has_quad = false;
+    for (EdgeHandle e : c.members)
+      for (QuadHandle q : t.quads_at_edge(e)) has_quad |= !plan.is_side_quad.contains(q.index());
+    if (!has_quad)
+      throw OperationError(op_name, "sheet-leaves-entities",
+                           name("edge", c.members.front()) + " and the edges merging with it would be on no quad");
+  }
+  // An edge outside the classes that already joins a merged pair's vertices.
+  for (const auto& c : plan.edge_classes)
+    for (EdgeHandle e : t.edges_at_vertex(c.vertices[0])) {
+      const auto ends = t.edge_vertices(e);
+      const VertexHandle other = ends[0] == c.vertices[0] ? ends[1] : ends[0];
+      if (other == c.vertices[1] && !plan.edge_class_of.contains(e.index()) && !plan.is_sheet_edge.contains(e.index()))
+        throw OperationError(op_name, "nothing-else-merges",
+                             name("edge", c.members.front()) + " would land on " + name("edge", e));
+    }
+  std::map<std::array<std::uint32_t, 4>, std::size_t> quad_at;
+  for (const auto& c : plan.quad_classes) {
+    std::array<std::uint32_t, 4> key;
+    for (int i = 0; i < 4; ++i) key[i] = c.vertices[i].index();
+    std::sort(key.begin(), key.end());
+    if (!quad_at.try_emplace(key, 0).second)
+      throw OperationError(op_name, "nothing-else-merges",
+                           name("quad", c.members.front()) + " and another quad would land on the same 4 vertices");
+    if (!c.kept.is_valid())  // a quad outside the classes already on the merged vertices
+      for (EdgeHandle e : t.edges_at_vertex(c.vertices[0]))
+        for (QuadHandle q : t.quads_at_edge(e)) {
+          std::array<std::uint32_t, 4> other;
+          for (int i = 0; i < 4; ++i) other[i] = t.quad_vertex(q, i).index();
+          std::sort(other.begin(), other.end());
+          if (other == key && !plan.quad_class_of.contains(q.index()) && !plan.is_side_quad.contains(q.index()))
+            throw OperationError(op_name, "nothing-else-merges",
+                                 name("quad", c.members.front()) + " would land on " + name("quad", q));
+        }
+    int hexes = 0;
+    for (QuadHandle q : c.members)
+      for (HexHandle h : t.quad_hexes(q)) hexes += h.is_valid() && !plan.is_sheet_hex.contains(h.index());
+    if (hexes == 0 || hexes > 2)
+      throw OperationError(op_name, "sheet-leaves-entities",
+                           name("quad", c.members.front()) + " and the quads merging with it would be on " +
+                               std::to_string(hexes) + " hexes");
+  }
+}
+
+ExtractionPlan extraction_plan(const HexMesh& mesh, EdgeHandle edge) {
+  const HexTopology& t = mesh.topology();
+  if (!t.is_alive(edge)) throw OperationError(op_name, "edge-exists", name("edge", edge) + " does not exist");
+  ExtractionPlan plan;
+  find_sheet(t, edge, plan);
+  merge_vertices(mesh, plan);
+  merge_edges(t, plan);
+  merge_quads(t, plan);
+  check_merges(t, plan);
+  std::unordered_set<std::uint32_t> seen;
+  for (const auto& c : plan.quad_classes)
+    for (QuadHandle q : c.members)
+      for (HexHandle h : t.quad_hexes(q))
+        if (h.is_valid() && !plan.is_sheet_hex.contains(h.index()) && seen.insert(h.index()).second) {
+          const auto corners = t.hex_vertices(h);
+          std::array<VertexHandle, 8> list;
+          std::copy(corners.begin(), corners.end(), list.begin());
+          const auto merged = merged_vertices<8>(plan, list, "hex", h.index());
+          const auto quads = t.hex_quads(h);
+          const bool changes = merged != list || std::any_of(quads.begin(), quads.end(), [&](QuadHandle f) {
+            const auto in = plan.quad_class_of.find(f.index());
+            return in != plan.quad_class_of.end() && plan.quad_classes[in->second].kept != f;
+          });
+          if (changes) plan.rebuilt.push_back(h);  // a hex on a kept cap, with all its corners, stays
+        }
+  return plan;
+}
+
+TopologyChange carry_out(HexMesh& mesh, ExtractionPlan& plan) {
+  const HexTopology& t = mesh.topology();
+  TopologyChange change;
+  for (const auto& [v, position] : plan.survivors) mesh.set_position(v, position);
+  for (auto& c : plan.edge_classes)
+    if (!c.kept.is_valid()) {
+      c.made = mesh.add_edge(c.vertices[0], c.vertices[1]);
+      change.created_edges.push_back(c.made);
+    }
+  const auto edge_now = [&](EdgeHandle e) {
+    const auto in = plan.edge_class_of.find(e.index());
+    return in == plan.edge_class_of.end() ? e : plan.edge_classes[in->second].result();
+  };
+  for (auto& c : plan.quad_classes) {
+    if (c.kept.is_valid()) continue;
+    const QuadHandle first = c.members.front();
+    std::array<EdgeHandle, 4> sides;
+    for (int i = 0; i < 4; ++i) sides[i] = edge_now(t.quad_edges(first)[i]);
+    int label = 0;
+    for (QuadHandle q : c.members) label = label != 0 ? label : mesh.quad_label(q);
+    c.made = mesh.add_quad(c.vertices, sides, label);
+    change.created_quads.push_back(c.made);
+  }
+  const auto quad_now = [&](QuadHandle q) {
+    const auto in = plan.quad_class_of.find(q.index());
+    return in == plan.quad_class_of.end() ? q : plan.quad_classes[in->second].result();
+  };
+  struct Successor {
+    std::array<VertexHandle, 8> corners;
+    std::array<QuadHandle, 6> quads;
+    int label;
+  };
+  std::vector<Successor> successors;
+  for (HexHandle h : plan.rebuilt) {
+    Successor s{{}, {}, mesh.hex_label(h)};
+    for (int c = 0; c < 8; ++c) s.corners[c] = plan.merged(t.hex_vertices(h)[c]);
+    for (int f = 0; f < 6; ++f) s.quads[f] = quad_now(t.hex_quads(h)[f]);
+    successors.push_back(s);
+  }
+  for (HexHandle h : plan.sheet_hexes) mesh.delete_hex(h);
+  for (HexHandle h : plan.rebuilt) mesh.delete_hex(h);
+  change.deleted_hexes = plan.sheet_hexes;
+  change.deleted_hexes.insert(change.deleted_hexes.end(), plan.rebuilt.begin(), plan.rebuilt.end());
+  for (std::size_t i = 0; i < plan.rebuilt.size(); ++i) {
+    const HexHandle now = mesh.add_hex(successors[i].corners, successors[i].quads, successors[i].label);
+    change.created_hexes.push_back(now);
+    change.replaced_hexes.emplace_back(plan.rebuilt[i], now);
+  }
+  for (QuadHandle q : plan.side_quads) {
+    mesh.delete_quad(q);
+    change.deleted_quads.push_back(q);
+  }
+  for (const auto& c : plan.quad_classes)
+    for (QuadHandle q : c.members)
+      if (q != c.kept) {
+        mesh.record_quad_successor(q, c.result());
+        change.replaced_quads.emplace_back(q, c.result());
+        mesh.delete_quad(q);
+        change.deleted_quads.push_back(q);
+      }
+  for (EdgeHandle e : plan.sheet_edges) {
+    mesh.delete_edge(e);
+    change.deleted_edges.push_back(e);
+  }
+  for (const auto& c : plan.edge_classes)
+    for (EdgeHandle e : c.members)
+      if (e != c.kept) {
+        mesh.delete_edge(e);
+        change.deleted_edges.push_back(e);
+      }
+  for (VertexHandle v : plan.removed) {
+    mesh.delete_vertex(v);
+    change.deleted_vertices.push_back(v);
+  }
+  return change;
+}
+
+}  // namespace
+
+void check_extract_sheet(const HexMesh& mesh, EdgeHandle edge) { (void)extraction_plan(mesh, edge); }
+
+TopologyChange extract_sheet(HexMesh& mesh, EdgeHandle edge) {
+  return all_or_nothing(mesh, [&] {
+    ExtractionPlan plan = extraction_plan(mesh, edge);
+    return carry_out(mesh, plan);
+  });
+}
+
+}  // namespace hexdual
