@@ -177,6 +177,10 @@ void bind_operations(py::module_& m, MeshClass& mesh) {
 `hexes` is a list of ids or selectors ("hex@x,y,z", "hex#1017"), or a string of selectors and sets:
 "label=7" (every hex labelled 7) and "box=X0,Y0,Z0,X1,Y1,Z1" (every hex whose centroid is in the box).
 Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/pillow.h).)doc");
+  mesh.def("extract_sheet", [](PythonMesh& s, const py::object& edge) { return run_named(s, "extract-sheet", "edge", {edge}); },
+           py::arg("edge"),
+           "Removes the sheet through the edge by collapsing its edges (the inverse of a pillow or an atomic "
+           "pillow; docs/pillow.md). Raises OperationError, the mesh unchanged, when it does not apply.");
   mesh.def("apply", [](PythonMesh& s, const std::string& line) {
              const std::vector<OperationCall> calls = parse_script(line);
              if (calls.size() != 1 || line.find('\n') != std::string::npos)
@@ -185,7 +189,7 @@ Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/
            }, py::arg("operation"),
            R"doc(Applies one operation as `hexdual apply --op` takes it, e.g. "fs quad@0.5,0.5,1" or "oc quad:3
 quad:17"; returns its Change. Names: ap, ap-inverse, fs, fs-inverse, oc, oc-inverse, oc-patch, pillow,
-pillow-boundary.)doc");
+pillow-boundary, extract-sheet.)doc");
   mesh.def("apply_script", &run_script, py::arg("script"),
            R"doc(Applies a script as `hexdual apply --script` takes it (one operation a line, '#' comments), all or
 nothing as one step of the history; returns the Change of each operation. A refused operation raises

@@ -56,3 +56,18 @@ def test_a_pillow_that_would_pinch_names_the_vertex_and_writes_nothing(hexdual, 
     result = hexdual("apply", grid, "-o", out, "--op", "pillow", check=False)
     assert result.returncode == 2 and "give the hexes" in result.stderr
     assert not out.exists()
+
+
+def test_extract_sheet_takes_a_pillow_back_and_a_layer_out(hexdual, tmp_path):
+    grid = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 3, 3, 3, "-o", grid)
+    back = tmp_path / "back.mesh"
+    hexdual("apply", grid, "-o", back, "--op", "pillow hex@1.5,1.5,1.5", "--op", "extract-sheet edge@1.1,1.1,1.1")
+    assert hexdual("compare", back, grid, "--fix-boundary").returncode == 0
+    thinner = tmp_path / "thinner.mesh"
+    hexdual("apply", grid, "-o", thinner, "--op", "extract-sheet edge@0,0,1.5")  # the layer 1 < z < 2
+    mesh = meshio.read(thinner)
+    assert len(mesh.cells_dict["hexahedron"]) == 18 and len(mesh.points) == 48
+    assert sorted(set(np.round(mesh.points[:, 2], 9))) == [0, 1.5, 3]
+    result = hexdual("apply", grid, "-o", tmp_path / "x.mesh", "--op", "extract-sheet edge:999", check=False)
+    assert result.returncode == 1 and "does not exist" in result.stderr

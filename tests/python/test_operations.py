@@ -392,3 +392,16 @@ def test_a_pillow_that_would_pinch_raises_and_changes_nothing():
         mesh.pillow([1, 2, 3, 4, 5, 6])
     assert error.value.precondition == "disk-at-vertex"
     assert fingerprint(mesh) == before and not mesh.can_undo
+
+
+def test_extract_sheet_undoes_a_pillow():
+    mesh = hexdual.grid(3, 3, 3)
+    before = counts(mesh)
+    mesh.pillow(["hex@1.5,1.5,1.5"])
+    # The edge from the centre hex's corner (1,1,1) to its copy, a quarter of the way in.
+    change = mesh.extract_sheet("edge@1.1,1.1,1.1")
+    assert counts(mesh).tolist() == before.tolist() and mesh.validate().valid
+    assert len(change.deleted_hexes) - len(change.created_hexes) == 6
+    with pytest.raises(hexdual.OperationError) as error:
+        hexdual.grid(1, 1, 1).extract_sheet(0)
+    assert error.value.precondition == "sheet-leaves-entities"

@@ -25,7 +25,7 @@
 // theirs, a rebuilt face of S takes its old quad's label, and a new boundary side face the label of the
 // face of S it borders.
 //
-// Its inverse is the journal's undo (ops/journal.h).
+// Its inverse is extract_sheet on the new sheet (ops/extract_sheet.h), or the journal's undo.
 #pragma once
 
 #include <span>

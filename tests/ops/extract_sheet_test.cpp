@@ -1,0 +1,149 @@
+// Sheet extraction: the inverse of the pillow and of the atomic pillow (isomorphic to the mesh before),
+// a grid layer, random pillows undone by extraction, refusals (all-or-nothing), labels.
+#include "hexdual/ops/extract_sheet.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "hexdual/dual/hex_dual.h"
+#include "hexdual/generate/grid.h"
+#include "hexdual/geometry/quality_summary.h"
+#include "hexdual/mesh/mesh_isomorphism.h"
+#include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/operation_call.h"
+#include "hexdual/ops/operation_error.h"
+#include "hexdual/ops/pillow.h"
+#include "ops_test_support.h"
+#include "test_support.h"
+
+namespace hexdual {
+namespace {
+
+using test::counts;
+using test::fingerprint;
+using test::topology_errors;
+
+// The new sheet's edges: each pillow hex (after the re-created hexes in created_hexes) joins corner c of
+// its face in F to corner c + 4, its copy (pillow.h). For an atomic pillow the same holds of both hexes.
+std::vector<EdgeHandle> sheet_edges_of_pillow(const HexMesh& mesh, const TopologyChange& change) {
+  const HexTopology& t = mesh.topology();
+  std::vector<EdgeHandle> edges;
+  for (std::size_t i = change.replaced_hexes.size(); i < change.created_hexes.size(); ++i)
+    for (int c = 0; c < 4; ++c) {
+      const auto corners = t.hex_vertices(change.created_hexes[i]);
+      edges.push_back(t.find_edge(corners[c], corners[c + 4]));
+    }
+  return edges;
+}
+
+TEST(ExtractSheet, UndoesThePillowOfAHexInsideAGrid) {
+  const HexMesh before = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  HexMesh mesh = before;
+  const HexHandle centre[] = {HexHandle(13)};
+  const TopologyChange made = pillow(mesh, centre);
+  const std::size_t sheets = HexDual::build(mesh.topology()).num_sheets();
+  const TopologyChange change = extract_sheet(mesh, sheet_edges_of_pillow(mesh, made).front());
+  EXPECT_EQ(counts(mesh), counts(before));
+  EXPECT_EQ(HexDual::build(mesh.topology()).num_sheets(), sheets - 1);
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, before, 1e-9).has_value());
+  EXPECT_EQ(change.deleted_hexes.size() - change.created_hexes.size(), 6u);  // the 6 pillow hexes
+  EXPECT_TRUE(topology_errors(mesh).empty());
+}
+
+TEST(ExtractSheet, UndoesAnAtomicPillowOnTheBoundaryAndInside) {
+  // The atomic pillow's sheet is the sphere of its two hexes: extracting it is AP^-1.
+  for (const bool boundary : {true, false}) {
+    const HexMesh before = make_grid({.nx = 1, .ny = 1, .nz = boundary ? 1 : 2});
+    HexMesh mesh = before;
+    const QuadHandle q = boundary ? mesh.topology().boundary_quads().front() : test::quad_between(mesh, HexHandle(0), HexHandle(1));
+    const TopologyChange made = atomic_pillow(mesh, q);
+    (void)extract_sheet(mesh, sheet_edges_of_pillow(mesh, made).front());
+    EXPECT_EQ(counts(mesh), counts(before));
+    EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, before, 1e-9).has_value()) << (boundary ? "boundary" : "inside");
+  }
+}
+
+TEST(ExtractSheet, RemovesALayerOfAGrid) {
+  // The sheet of a vertical edge of a 3x3x4 grid is a horizontal layer: without it, a 3x3x3 grid. Its
+  // vertices merge at their midpoints, so the hexes stay valid, and the side vertices stay on the sides.
+  HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 4});
+  const auto e = mesh.topology().find_edge(VertexHandle(16), VertexHandle(32));  // (0,0,1)-(0,0,2)
+  ASSERT_TRUE(e.is_valid());
+  const TopologyChange change = extract_sheet(mesh, e);
+  const HexMesh three = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  EXPECT_EQ(counts(mesh), counts(three));
+  EXPECT_TRUE(find_isomorphism(mesh.topology(), three.topology()).has_value());
+  EXPECT_EQ(change.deleted_vertices.size(), 16u);
+  EXPECT_EQ(summarize_scaled_jacobian(mesh).num_inverted, 0u);
+  for (VertexHandle v : mesh.topology().vertices()) {
+    const Vec3 p = mesh.position(v);
+    if (p.z() > 1.0 && p.z() < 2.0) EXPECT_DOUBLE_EQ(p.z(), 1.5);
+  }
+}
+
+TEST(ExtractSheet, UndoesRandomPillowsOnAGrid) {
+  // Pillow a random connected set, extract every sheet it made: the mesh is the one before, up to isomorphism
+  // with the boundary fixed when the sheet stays inside.
+  std::mt19937_64 rng(5);
+  int undone = 0;
+  for (int round = 0; round < 40; ++round) {
+    const HexMesh before = make_grid({.nx = 4, .ny = 4, .nz = 3});
+    HexMesh mesh = before;
+    std::vector<HexHandle> set{HexHandle(static_cast<std::uint32_t>(rng() % 48))};
+    for (int grow = 0; grow < 5; ++grow) {
+      const HexHandle from = set[rng() % set.size()];
+      const HexHandle next = mesh.topology().other_hex(mesh.topology().hex_quads(from)[rng() % 6], from);
+      if (next.is_valid() && std::find(set.begin(), set.end(), next) == set.end()) set.push_back(next);
+    }
+    TopologyChange made;
+    try {
+      made = pillow(mesh, set, rng() % 2 ? PillowSurface::with_boundary : PillowSurface::toward_other_hexes);
+    } catch (const OperationError&) {
+      continue;
+    }
+    for (EdgeHandle e : sheet_edges_of_pillow(mesh, made))
+      if (mesh.topology().is_alive(e)) (void)extract_sheet(mesh, e);
+    ASSERT_TRUE(topology_errors(mesh).empty()) << "round " << round;
+    EXPECT_EQ(counts(mesh), counts(before)) << "round " << round;
+    EXPECT_TRUE(find_isomorphism(mesh.topology(), before.topology()).has_value()) << "round " << round;
+    ++undone;
+  }
+  EXPECT_GT(undone, 20);
+}
+
+TEST(ExtractSheet, KeepsTheBoundaryLabelsOfABoundaryPillow) {
+  const HexMesh before = make_grid({.nx = 3, .ny = 3, .nz = 3, .label_sides = true});
+  HexMesh mesh = before;
+  std::vector<HexHandle> all(mesh.topology().hexes().begin(), mesh.topology().hexes().end());
+  const TopologyChange made = pillow(mesh, all, PillowSurface::with_boundary);
+  const TopologyChange change = extract_sheet(mesh, sheet_edges_of_pillow(mesh, made).front());
+  EXPECT_TRUE(change.lost_quad_labels.empty());
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, before, 1e-9).has_value());
+  for (QuadHandle q : mesh.topology().boundary_quads()) EXPECT_NE(mesh.quad_label(q), 0);
+}
+
+TEST(ExtractSheet, RefusesWhatItCannotDoAndChangesNothing) {
+  const auto refused = [](HexMesh& mesh, EdgeHandle e) {
+    const std::string before = fingerprint(mesh);
+    std::string precondition;
+    try {
+      check_extract_sheet(mesh, e);
+    } catch (const OperationError& error) {
+      precondition = error.precondition();
+    }
+    EXPECT_THROW((void)extract_sheet(mesh, e), OperationError);
+    EXPECT_EQ(fingerprint(mesh), before);
+    return precondition;
+  };
+  HexMesh cube = make_grid({});
+  EXPECT_EQ(refused(cube, EdgeHandle(99)), "edge-exists");
+  // Every sheet of a one-hex-thick slab is all of it: the merged caps would be on no hex.
+  EXPECT_EQ(refused(cube, EdgeHandle(0)), "sheet-leaves-entities");
+  HexMesh slab = make_grid({.nx = 3, .ny = 3, .nz = 1});
+  EXPECT_EQ(refused(slab, slab.topology().find_edge(VertexHandle(0), VertexHandle(16))), "sheet-leaves-entities");
+  EXPECT_THROW((void)parse_operation("extract-sheet quad:1"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hexdual
