@@ -4,6 +4,7 @@
 #include <array>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 namespace hexdual {
 
@@ -132,13 +133,15 @@ std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
   const std::map<QuadHandle, int> detached = hexes_lost(log);
   std::vector<DeletedLabel> deleted = deleted_labels(mesh, log, detached);
   // A quad the run made in place of one it deleted (recorded as its successor) takes that one's label.
+  std::unordered_map<std::uint32_t, std::size_t> deleted_at;  // a deleted quad's entry in `deleted`
+  for (std::size_t i = 0; i < deleted.size(); ++i) deleted_at.emplace(deleted[i].quad.index(), i);
   for (const Edit& edit : log.edits()) {
     if (edit.kind != Edit::Kind::succeed_quad || !t.is_alive(QuadHandle(edit.new_quad))) continue;
-    for (DeletedLabel& d : deleted)
-      if (!d.carried && d.quad == QuadHandle(edit.old_quad)) {
-        if (mesh.quad_label(QuadHandle(edit.new_quad)) == 0) mesh.set_quad_label(QuadHandle(edit.new_quad), d.label);
-        d.carried = true;
-      }
+    const auto at = deleted_at.find(edit.old_quad);
+    if (at == deleted_at.end() || deleted[at->second].carried) continue;
+    DeletedLabel& d = deleted[at->second];
+    if (mesh.quad_label(QuadHandle(edit.new_quad)) == 0) mesh.set_quad_label(QuadHandle(edit.new_quad), d.label);
+    d.carried = true;
   }
   std::vector<int> lost;
   std::map<VertexKey, InwardLabel> inward;
@@ -152,37 +155,46 @@ std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
     else if (!boundary) inward.try_emplace(sorted_key(t, q), InwardLabel{mesh.quad_label(q), q, false});
     else if (was_interior) outward.push_back(q);
   }
-  const auto take_deleted = [&](QuadHandle q, auto matches) {
-    for (DeletedLabel& d : deleted)
+  // The deleted labelled quads by their vertices and by their corners' points, each list in the order of
+  // `deleted` (so that the first match is the one a scan would find), to keep a large edit linear.
+  std::map<VertexKey, std::vector<std::size_t>> by_vertices;
+  std::map<PointKey, std::vector<std::size_t>> by_points;
+  for (std::size_t i = 0; i < deleted.size(); ++i) {
+    by_vertices[deleted[i].vertices].push_back(i);
+    if (deleted[i].was_boundary) by_points[point_key(deleted[i].points)].push_back(i);
+  }
+  const auto take_deleted = [&](QuadHandle q, const auto& index, const auto& key, auto matches) {
+    const auto found = index.find(key);
+    if (found == index.end()) return false;
+    for (std::size_t i : found->second) {
+      DeletedLabel& d = deleted[i];
       if (!d.carried && matches(d)) {
         mesh.set_quad_label(q, d.label);
         d.carried = true;
         return true;
       }
+    }
     return false;
   };
   // Deleted quads on q's vertices that were on the boundary before the run (or not): a boundary quad
   // prefers a boundary predecessor's label, an interior one an interior predecessor's.
   const auto same_vertices = [&](QuadHandle q, bool was_boundary) {
-    return [key = sorted_key(t, q), was_boundary](const DeletedLabel& d) {
-      return d.vertices == key && d.was_boundary == was_boundary;
-    };
+    return take_deleted(q, by_vertices, sorted_key(t, q),
+                        [was_boundary](const DeletedLabel& d) { return d.was_boundary == was_boundary; });
   };
   // A labelled interior quad the run turned outward, on the vertices of a labelled boundary quad the run
   // deleted (the inverse of a pillow whose two quads were both labelled): the boundary label wins, the
   // internal surface's is lost.
   for (QuadHandle q : outward) {
     const int internal = mesh.quad_label(q);
-    const auto key = sorted_key(t, q);
-    if (take_deleted(q, [&](const DeletedLabel& d) { return d.was_boundary && d.vertices == key; }))
-      lost.push_back(internal);
+    if (same_vertices(q, true)) lost.push_back(internal);
   }
   // A boundary quad takes the label of a deleted quad on the same vertices, else of one turned inward on
   // them, else of a deleted boundary quad at the same 4 points (an open-collapse that merged an interior
   // quad into a boundary one: the survivor has the interior quad's vertices at the boundary quad's points).
   std::vector<QuadHandle> unmatched;
   for (QuadHandle q : boundary_targets) {
-    if (take_deleted(q, same_vertices(q, true)) || take_deleted(q, same_vertices(q, false))) continue;
+    if (same_vertices(q, true) || same_vertices(q, false)) continue;
     if (const auto in = inward.find(sorted_key(t, q)); in != inward.end() && !in->second.carried) {
       mesh.set_quad_label(q, in->second.label);
       mesh.set_quad_label(in->second.quad, 0);
@@ -191,13 +203,11 @@ std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
     }
     unmatched.push_back(q);
   }
-  for (QuadHandle q : unmatched) {
-    const PointKey at = point_key(corner_points(mesh, q));
-    (void)take_deleted(q, [&](const DeletedLabel& d) { return d.was_boundary && point_key(d.points) == at; });
-  }
+  for (QuadHandle q : unmatched)
+    (void)take_deleted(q, by_points, point_key(corner_points(mesh, q)), [](const DeletedLabel&) { return true; });
   // An interior quad rebuilt by the run (an internal surface) takes its deleted predecessor's label.
   for (QuadHandle q : interior_targets)
-    if (!take_deleted(q, same_vertices(q, false))) (void)take_deleted(q, same_vertices(q, true));
+    if (!same_vertices(q, false)) (void)same_vertices(q, true);
   for (const DeletedLabel& d : deleted)
     if (!d.carried) lost.push_back(d.label);
   return lost;

@@ -62,6 +62,7 @@ Vec3 quad_normal(const HexMesh& mesh, QuadHandle q) {
 struct VertexCopy {
   VertexHandle original;
   Vec3 position;
+  bool on_boundary;      // it stays on the boundary, and so keeps the original's label (a node set's)
   VertexHandle created;  // set when the plan is carried out
 };
 
@@ -191,7 +192,7 @@ VertexCopy copy_for_group(const HexMesh& mesh, const PillowPlan& plan, VertexHan
   return VertexCopy{v,
                     copy_position(mesh, v, group, inward, edge_length, leaving_on_boundary, boundary_faces,
                                   stays_on_boundary),
-                    VertexHandle()};
+                    stays_on_boundary, VertexHandle()};
 }
 
 PillowPlan pillow_plan(const HexMesh& mesh, std::span<const HexHandle> hexes, PillowSurface surface) {
@@ -217,8 +218,8 @@ PillowPlan pillow_plan(const HexMesh& mesh, std::span<const HexHandle> hexes, Pi
     throw OperationError(op_name, "surface-not-empty",
                          surface == PillowSurface::with_boundary
                              ? "the set is the whole mesh and has no boundary face"
-                             : "the set has no face toward a hex outside it (it is the whole mesh: pillow its "
-                               "boundary instead)");
+                             : "the set has no face toward a hex outside it (it is the whole mesh, or whole pieces "
+                               "of it: pillow its boundary instead)");
   std::vector<VertexHandle> surface_vertices;
   std::unordered_set<std::uint32_t> seen;
   for (QuadHandle q : plan.surface)
@@ -254,7 +255,7 @@ class PillowBuild {
 
   TopologyChange run() {
     for (VertexCopy& copy : plan_.copies) {
-      copy.created = mesh_.add_vertex(copy.position, mesh_.vertex_label(copy.original));
+      copy.created = mesh_.add_vertex(copy.position, copy.on_boundary ? mesh_.vertex_label(copy.original) : 0);
       change_.created_vertices.push_back(copy.created);
     }
     // Every quad the new hexes need, made while the old hexes still hold their faces.
@@ -303,8 +304,10 @@ class PillowBuild {
           mesh_.add_hex(p.corners, ops_detail::quads_of_hex(t_, p.quads, p.corners), p.label));
     // The faces the rebuilt hexes left, then the edges nothing uses any more.
     std::vector<EdgeHandle> freed_edges;
+    std::unordered_set<std::uint32_t> listed;
     for (const auto& [old, now] : change_.replaced_quads) {
-      for (EdgeHandle e : t_.quad_edges(old)) add_once(freed_edges, e);
+      for (EdgeHandle e : t_.quad_edges(old))
+        if (listed.insert(e.index()).second) freed_edges.push_back(e);
       mesh_.delete_quad(old);
       change_.deleted_quads.push_back(old);
     }

@@ -256,6 +256,32 @@ TEST(Pillow, KeepsBoundaryAndMaterialLabels) {
   for (HexHandle h : change.created_hexes) EXPECT_EQ(mesh.hex_label(h), 7);
 }
 
+TEST(Pillow, WithTheBoundaryKeepsTheBoundaryLabelsAndGivesInteriorCopiesNoVertexLabel) {
+  // Vertices on the side x = 0 carry label 5 (a node set). Pillowing the bottom layer toward the layer above
+  // keeps the copies of its top vertices on that side, labelled; with its boundary faces, every copy is
+  // inside and unlabelled, and the boundary is the old one, labels and all.
+  for (const PillowSurface surface : {PillowSurface::toward_other_hexes, PillowSurface::with_boundary}) {
+    HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3, .label_sides = true});
+    for (VertexHandle v : mesh.topology().vertices())
+      if (mesh.position(v).x() == 0.0) mesh.set_vertex_label(v, 5);
+    const auto bottom = hexes_where(mesh, [](const Vec3& c) { return c.z() < 1.0; });
+    const std::size_t boundary_before = mesh.topology().boundary_quads().size();
+    const TopologyChange change = pillow(mesh, bottom, surface);
+    EXPECT_TRUE(change.lost_quad_labels.empty());
+    std::size_t labelled = 0;
+    for (VertexHandle v : mesh.topology().vertices()) {
+      labelled += mesh.vertex_label(v) == 5;
+      if (mesh.vertex_label(v) == 5) EXPECT_EQ(mesh.position(v).x(), 0.0);
+    }
+    const bool on_sides = surface == PillowSurface::toward_other_hexes;
+    EXPECT_EQ(labelled, 16u + (on_sides ? 4u : 0u));
+    if (!on_sides) {
+      EXPECT_EQ(mesh.topology().boundary_quads().size(), boundary_before);
+      for (QuadHandle q : mesh.topology().boundary_quads()) EXPECT_NE(mesh.quad_label(q), 0);
+    }
+  }
+}
+
 TEST(Pillow, IsUndoneExactlyByTheJournal) {
   HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3, .jitter = 0.1, .seed = 3});
   const std::string before = fingerprint(mesh);
@@ -282,14 +308,20 @@ TEST(Pillow, ByNameInAScript) {
   EXPECT_THROW((void)apply_operation(one, parse_operation("pillow hex:0")), OperationError);
 }
 
-// A connected set of up to `size` hexes grown from a random one through faces.
-std::vector<HexHandle> random_connected_set(const HexMesh& mesh, std::size_t size, std::mt19937_64& rng) {
+// A set of up to `size` hexes grown from a random one through faces, or through vertices (so that its hexes
+// may meet only at edges and vertices).
+std::vector<HexHandle> random_connected_set(const HexMesh& mesh, std::size_t size, std::mt19937_64& rng,
+                                            bool through_vertices = false) {
   const HexTopology& t = mesh.topology();
   std::vector<HexHandle> live(t.hexes().begin(), t.hexes().end());
   std::vector<HexHandle> set{live[rng() % live.size()]};
   for (std::size_t tries = 0; set.size() < size && tries < 20 * size; ++tries) {
     const HexHandle from = set[rng() % set.size()];
-    const HexHandle next = t.other_hex(t.hex_quads(from)[rng() % 6], from);
+    HexHandle next = t.other_hex(t.hex_quads(from)[rng() % 6], from);
+    if (through_vertices) {
+      const std::vector<HexHandle> around = t.hexes_at_vertex(t.hex_vertices(from)[rng() % 8]);
+      next = around[rng() % around.size()];
+    }
     if (next.is_valid() && std::find(set.begin(), set.end(), next) == set.end()) set.push_back(next);
   }
   return set;
@@ -303,7 +335,7 @@ void pillow_random_sets(HexMesh mesh, int rounds, std::size_t largest, std::uint
   std::mt19937_64 rng(seed);
   int applied = 0;
   for (int round = 0; round < rounds; ++round) {
-    const std::vector<HexHandle> set = random_connected_set(mesh, 1 + rng() % largest, rng);
+    const std::vector<HexHandle> set = random_connected_set(mesh, 1 + rng() % largest, rng, round % 2 == 1);
     const PillowSurface surface = rng() % 3 == 0 ? PillowSurface::with_boundary : PillowSurface::toward_other_hexes;
     const std::string before = fingerprint(mesh);
     TopologyChange change;
@@ -325,7 +357,7 @@ void pillow_random_sets(HexMesh mesh, int rounds, std::size_t largest, std::uint
       expect_all_hexes_valid(mesh);
     }
   }
-  EXPECT_GT(applied, rounds / 2);
+  EXPECT_GT(applied, rounds / 3);  // sets grown through vertices are refused more often
 }
 
 TEST(Pillow, RandomSetsOnAGridGiveCellComplexes) {

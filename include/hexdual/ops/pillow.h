@@ -5,9 +5,11 @@
 // PillowSurface::with_boundary, also its faces on the mesh boundary. Each hex of S is shrunk away from F:
 // every vertex v of F gets a copy v' inside the set (one for each group of the set's hexes at v that meet
 // through faces), the hexes of S use the copies, and each quad f = (a,b,c,d) of F gets a new hex
-// (a,b,c,d,a',b',c',d') between f and its copy f'. The new hexes form one new sheet per connected piece of F;
-// the one-hex set is Bern's (3,0)-(0,3) flip. Without with_boundary, where S reaches the mesh boundary the
-// new sheet ends on it, and the copies of boundary vertices stay on the boundary; with it, no hex of S keeps
+// (a,b,c,d,a',b',c',d') between f and its copy f'. The new hexes form new sheets, one per piece of F connected
+// through edges where one group has both faces (pieces meeting where groups have separate copies are
+// separate sheets); the one-hex set is Bern's (3,0)-(0,3) flip. Without with_boundary, where S reaches the
+// mesh boundary the new sheet ends on it, and the copy of a boundary vertex whose group has a face on the
+// boundary there stays on the boundary; with it, no hex of S keeps
 // a face on the boundary (a boundary pillow: each hex with two faces on the boundary gets a new layer).
 // Delta: +copies vertices, +|F| hexes.
 //
@@ -23,7 +25,8 @@
 // makes them valid (a test does so for random sets).
 // Labels: the re-created hexes of S and the pillow hexes take the label of their hex of S; F's quads keep
 // theirs, a rebuilt face of S takes its old quad's label, and a new boundary side face the label of the
-// face of S it borders.
+// face of S it borders. A copy that stays on the boundary keeps its vertex's label (a node set on the
+// boundary); one inside the mesh has none.
 //
 // Its inverse is extract_sheet on the new sheet (ops/extract_sheet.h), or the journal's undo.
 #pragma once
