@@ -128,6 +128,17 @@ echo "- after:  $labels_after" | tee -a "$report"
 echo
 cat "$report"
 echo
+echo "== 6. the pillow of a set of hexes, and sheet extraction"
+# The traditional pillow of section 3.2 on a whole set at once: the one hex of the 3x3x3 grid's centre is
+# the (3,0) flip above; a 2x2 block on the bottom gets a new sheet that ends on the boundary.
+run generate grid 4 4 3 --label-sides -o "$out/pillow_grid.mesh"
+run apply "$out/pillow_grid.mesh" -o "$out/pillow_block.vtu" --op "pillow box=1,1,0,3,3,2" --smooth
+run apply "$out/pillow_grid.mesh" -o "$out/pillow_block_back.mesh" --op "pillow box=1,1,0,3,3,2" \
+  --op "extract-sheet edge@1.05,1.5,1.5"
+run compare "$out/pillow_block_back.mesh" "$out/pillow_grid.mesh"
+run apply "$out/pillow_grid.mesh" -o "$out/pillow_grid_thinner.mesh" --op "extract-sheet edge@0,0,1.5"
+run info "$out/pillow_grid_thinner.mesh"
+
 echo "== 7. the same composition from Python (import hexdual)"
 echo "\$ PYTHONPATH=build/python python3 examples/pillow_then_shrink.py out/demo/python_pillow.mesh"
 PYTHONPATH="$root/build/python" /usr/bin/python3 "$root/examples/pillow_then_shrink.py" "$out/python_pillow.mesh"

@@ -10,9 +10,11 @@
 #include "hexdual/generate/grid.h"
 #include "hexdual/io/mesh_io.h"
 #include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/extract_sheet.h"
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
 #include "hexdual/ops/operation_error.h"
+#include "hexdual/ops/pillow.h"
 #include "ops_test_support.h"
 #include "test_support.h"
 
@@ -129,6 +131,54 @@ TEST(RandomOperations, CarryQuadLabelsOrCountThemAsLost) {
   }
   EXPECT_GT(applied, 200);
   EXPECT_GT(lost, 0);  // interior labels on quads that a face shrink removes
+}
+
+// The operations above mixed with pillows of random sets (grown through faces or vertices, with or without
+// the boundary) and extractions of random sheets, on grids whose every boundary quad is labelled. Both
+// change the boundary (a pillow's sheet can end on it), so the invariant is weaker than above: the
+// incidences stay consistent, refusals change nothing, and no boundary quad is left without a label.
+TEST(RandomOperations, WithPillowsAndSheetExtractions) {
+  std::mt19937_64 rng(20261224);
+  int pillows = 0, extractions = 0, refused = 0;
+  for (int round = 0; round < 16; ++round) {
+    HexMesh mesh = make_grid({.nx = 3, .ny = 2 + round % 2, .nz = 2, .jitter = 0.1, .seed = static_cast<std::uint64_t>(round)});
+    int label = 0;
+    for (QuadHandle q : mesh.topology().boundary_quads()) mesh.set_quad_label(q, ++label);
+    for (int step = 0; step < 25; ++step) {
+      const HexTopology& t = mesh.topology();
+      const std::string before = test::fingerprint(mesh);
+      const int kind = std::uniform_int_distribution<int>(0, 3)(rng);
+      try {
+        if (kind == 0) {
+          std::vector<HexHandle> set{random_live<HexHandle>(t.hexes(), rng)};
+          for (int grow = 0; grow < 4; ++grow) {
+            const std::vector<HexHandle> around = t.hexes_at_vertex(t.hex_vertices(set.back())[rng() % 8]);
+            const HexHandle next = around[rng() % around.size()];
+            if (std::find(set.begin(), set.end(), next) == set.end()) set.push_back(next);
+          }
+          (void)pillow(mesh, set, rng() % 2 ? PillowSurface::with_boundary : PillowSurface::toward_other_hexes);
+          ++pillows;
+        } else if (kind == 1) {
+          (void)extract_sheet(mesh, random_live<EdgeHandle>(t.edges(), rng));
+          ++extractions;
+        } else {
+          (void)random_change(mesh, rng);
+        }
+      } catch (const OperationError&) {
+        ++refused;
+        ASSERT_EQ(test::fingerprint(mesh), before) << "round " << round << " step " << step;
+        continue;
+      }
+      const auto broken = test::broken_incidences(mesh);
+      ASSERT_TRUE(broken.empty()) << "round " << round << " step " << step << ": " << broken.front();
+      for (QuadHandle q : mesh.topology().boundary_quads())
+        ASSERT_NE(mesh.quad_label(q), 0) << "round " << round << " step " << step << ": quad " << q.index();
+      for (VertexHandle v : mesh.topology().vertices()) ASSERT_TRUE(mesh.position(v).allFinite());
+    }
+  }
+  EXPECT_GT(pillows, 20);
+  EXPECT_GT(extractions, 20);
+  EXPECT_GT(refused, 20);
 }
 
 TEST(RandomOperations, OnTheRealMeshes) {
