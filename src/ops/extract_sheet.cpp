@@ -65,6 +65,9 @@ struct ExtractionPlan {
   std::vector<MergeClass<QuadHandle, 4>> quad_classes;
   std::unordered_map<std::uint32_t, std::size_t> quad_class_of;
   std::vector<HexHandle> rebuilt;  // hexes outside the sheet that are re-created
+  // A labelled side quad that shrinks to an edge, and a quad beside it with its label, which the label's
+  // region keeps (so that the label is not reported lost).
+  std::vector<std::pair<QuadHandle, QuadHandle>> side_label_kept_by;
 
   VertexHandle merged(VertexHandle v) const {
     const auto found = merged_into.find(v.index());
@@ -298,6 +301,21 @@ void check_merges(const HexTopology& t, const ExtractionPlan& plan) {
   }
 }
 
+// A quad outside the sheet on an edge that labelled side quad `side` shrinks to, with the same label; or
+// none (then the label's region shrinks away with the side quad, and the label is lost).
+QuadHandle quad_beside_with_its_label(const HexMesh& mesh, const ExtractionPlan& plan, QuadHandle side) {
+  const HexTopology& t = mesh.topology();
+  const int label = mesh.quad_label(side);
+  if (label == 0) return QuadHandle();
+  for (EdgeHandle e : t.quad_edges(side)) {
+    if (plan.is_sheet_edge.contains(e.index())) continue;
+    for (EdgeHandle merged : plan.edge_classes[plan.edge_class_of.at(e.index())].members)
+      for (QuadHandle q : t.quads_at_edge(merged))
+        if (!plan.is_side_quad.contains(q.index()) && mesh.quad_label(q) == label) return q;
+  }
+  return QuadHandle();
+}
+
 ExtractionPlan extraction_plan(const HexMesh& mesh, EdgeHandle edge) {
   const HexTopology& t = mesh.topology();
   if (!t.is_alive(edge)) throw OperationError(op_name, "edge-exists", name("edge", edge) + " does not exist");
@@ -307,6 +325,9 @@ ExtractionPlan extraction_plan(const HexMesh& mesh, EdgeHandle edge) {
   merge_edges(t, plan);
   merge_quads(t, plan);
   check_merges(t, plan);
+  for (QuadHandle side : plan.side_quads)
+    if (const QuadHandle beside = quad_beside_with_its_label(mesh, plan, side); beside.is_valid())
+      plan.side_label_kept_by.emplace_back(side, beside);
   std::unordered_set<std::uint32_t> seen;
   for (const auto& c : plan.quad_classes)
     for (QuadHandle q : c.members)
@@ -374,6 +395,7 @@ TopologyChange carry_out(HexMesh& mesh, ExtractionPlan& plan) {
     change.created_hexes.push_back(now);
     change.replaced_hexes.emplace_back(plan.rebuilt[i], now);
   }
+  for (const auto& [side, beside] : plan.side_label_kept_by) mesh.record_quad_successor(side, quad_now(beside));
   for (QuadHandle q : plan.side_quads) {
     mesh.delete_quad(q);
     change.deleted_quads.push_back(q);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 
 #include "hexdual/dual/hex_dual.h"
@@ -121,6 +122,26 @@ TEST(ExtractSheet, KeepsTheBoundaryLabelsOfABoundaryPillow) {
   EXPECT_TRUE(change.lost_quad_labels.empty());
   EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, before, 1e-9).has_value());
   for (QuadHandle q : mesh.topology().boundary_quads()) EXPECT_NE(mesh.quad_label(q), 0);
+}
+
+TEST(ExtractSheet, OfASheetEndingOnTheBoundaryLosesNoLabel) {
+  // A block on the bottom of a labelled grid pillowed toward the rest: its sheet ends on the bottom, where
+  // its side quads took the bottom's label. They shrink to edges when the sheet goes, and the label stays
+  // with the bottom's other faces: nothing is lost, and every side keeps its label and its count.
+  const HexMesh before = make_grid({.nx = 4, .ny = 4, .nz = 3, .label_sides = true});
+  HexMesh mesh = before;
+  std::vector<HexHandle> block;
+  for (HexHandle h : mesh.topology().hexes()) {
+    const Vec3 c = mesh.centroid(h);
+    if (c.x() > 1 && c.x() < 3 && c.y() > 1 && c.y() < 3 && c.z() < 2) block.push_back(h);
+  }
+  const TopologyChange made = pillow(mesh, block);
+  const TopologyChange change = extract_sheet(mesh, sheet_edges_of_pillow(mesh, made).front());
+  EXPECT_TRUE(change.lost_quad_labels.empty());
+  std::map<int, int> labels, labels_before;
+  for (QuadHandle q : mesh.topology().boundary_quads()) ++labels[mesh.quad_label(q)];
+  for (QuadHandle q : before.topology().boundary_quads()) ++labels_before[before.quad_label(q)];
+  EXPECT_EQ(labels, labels_before);
 }
 
 TEST(ExtractSheet, RefusesWhatItCannotDoAndChangesNothing) {
