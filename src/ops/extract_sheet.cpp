@@ -24,20 +24,29 @@ std::string name(const char* kind, H h) {
   return std::string(kind) + " " + std::to_string(h.index());
 }
 
-// A union-find over small integer ids.
-class Classes {
+// Entities of one kind that a plan meets, each numbered in the order met, with a union-find over them.
+template <class H>
+class LocalClasses {
  public:
-  std::size_t add() {
-    parent_.push_back(parent_.size());
-    return parent_.size() - 1;
+  /// The entity's number, given when it is first met.
+  std::size_t id(H h) {
+    const auto [at, added] = number_.try_emplace(h.index(), entities_.size());
+    if (added) {
+      entities_.push_back(h);
+      parent_.push_back(parent_.size());
+    }
+    return at->second;
   }
   std::size_t root(std::size_t i) {
     while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
     return i;
   }
   void join(std::size_t a, std::size_t b) { parent_[root(a)] = root(b); }
+  [[nodiscard]] const std::vector<H>& entities() const { return entities_; }
 
  private:
+  std::vector<H> entities_;
+  std::unordered_map<std::uint32_t, std::size_t> number_;
   std::vector<std::size_t> parent_;
 };
 
@@ -119,27 +128,17 @@ bool on_boundary(const HexTopology& t, VertexHandle v) {
 // The classes of vertices the sheet's edges join, each a tree, and where each merged vertex goes.
 void merge_vertices(const HexMesh& mesh, ExtractionPlan& plan) {
   const HexTopology& t = mesh.topology();
-  std::unordered_map<std::uint32_t, std::size_t> local;
-  std::vector<VertexHandle> vertices;
-  Classes classes;
-  const auto id = [&](VertexHandle v) {
-    const auto [at, added] = local.try_emplace(v.index(), vertices.size());
-    if (added) {
-      vertices.push_back(v);
-      classes.add();
-    }
-    return at->second;
-  };
+  LocalClasses<VertexHandle> classes;
   for (EdgeHandle e : plan.sheet_edges) {
-    const std::size_t a = id(t.edge_vertices(e)[0]);
-    const std::size_t b = id(t.edge_vertices(e)[1]);
+    const std::size_t a = classes.id(t.edge_vertices(e)[0]);
+    const std::size_t b = classes.id(t.edge_vertices(e)[1]);
     if (classes.root(a) == classes.root(b))
       throw OperationError(op_name, "sheet-edges-form-no-cycle",
                            "the sheet's edges form a cycle through " + name("edge", e) + ": it would collapse a loop");
     classes.join(a, b);
   }
   std::map<std::size_t, std::vector<VertexHandle>> members;
-  for (std::size_t i = 0; i < vertices.size(); ++i) members[classes.root(i)].push_back(vertices[i]);
+  for (std::size_t i = 0; i < classes.entities().size(); ++i) members[classes.root(i)].push_back(classes.entities()[i]);
   for (const auto& [root, group] : members) {
     std::vector<VertexHandle> placed;
     for (VertexHandle v : group)
@@ -170,81 +169,65 @@ std::array<VertexHandle, N> merged_vertices(const ExtractionPlan& plan, std::arr
   return vertices;
 }
 
+// One MergeClass per class of `classes`, in the order met. `merge(h)` gives h's merged vertices and whether
+// h is already on them (then it is the class's survivor, if none was found before it).
+template <class H, std::size_t N, class Merge>
+void gather(LocalClasses<H>& classes, std::vector<MergeClass<H, N>>& out,
+            std::unordered_map<std::uint32_t, std::size_t>& class_of, Merge merge) {
+  std::map<std::size_t, std::size_t> class_of_root;
+  for (std::size_t i = 0; i < classes.entities().size(); ++i) {
+    const H h = classes.entities()[i];
+    const auto [merged, unchanged] = merge(h);
+    const auto [at, added] = class_of_root.try_emplace(classes.root(i), out.size());
+    if (added) out.push_back({merged, {}, H(), H()});
+    MergeClass<H, N>& c = out[at->second];
+    c.members.push_back(h);
+    if (!c.kept.is_valid() && unchanged) c.kept = h;
+    class_of[h.index()] = at->second;
+  }
+}
+
 // The edges outside the sheet that change: on a removed vertex, or merged with one across a side quad.
 void merge_edges(const HexTopology& t, ExtractionPlan& plan) {
-  std::vector<EdgeHandle> affected;
-  std::unordered_map<std::uint32_t, std::size_t> local;
-  Classes classes;
-  const auto id = [&](EdgeHandle e) {
-    const auto [at, added] = local.try_emplace(e.index(), affected.size());
-    if (added) {
-      affected.push_back(e);
-      classes.add();
-    }
-    return at->second;
-  };
+  LocalClasses<EdgeHandle> classes;
   for (VertexHandle v : plan.removed)
     for (EdgeHandle e : t.edges_at_vertex(v))
-      if (!plan.is_sheet_edge.contains(e.index())) (void)id(e);
+      if (!plan.is_sheet_edge.contains(e.index())) (void)classes.id(e);
   for (QuadHandle q : plan.side_quads) {
     std::vector<std::size_t> across;
     for (EdgeHandle e : t.quad_edges(q))
-      if (!plan.is_sheet_edge.contains(e.index())) across.push_back(id(e));
+      if (!plan.is_sheet_edge.contains(e.index())) across.push_back(classes.id(e));
     classes.join(across[0], across[1]);
   }
-  std::map<std::size_t, std::size_t> class_of_root;
-  for (std::size_t i = 0; i < affected.size(); ++i) {
-    const EdgeHandle e = affected[i];
+  gather(classes, plan.edge_classes, plan.edge_class_of, [&](EdgeHandle e) {
     const auto ends = t.edge_vertices(e);
     const auto merged = merged_vertices<2>(plan, {ends[0], ends[1]}, "edge", e.index());
-    const auto [at, added] = class_of_root.try_emplace(classes.root(i), plan.edge_classes.size());
-    if (added) plan.edge_classes.push_back({merged, {}, EdgeHandle(), EdgeHandle()});
-    MergeClass<EdgeHandle, 2>& c = plan.edge_classes[at->second];
-    c.members.push_back(e);
-    if (!c.kept.is_valid() && merged[0] == ends[0] && merged[1] == ends[1]) c.kept = e;
-    plan.edge_class_of[e.index()] = at->second;
-  }
+    return std::pair{merged, merged[0] == ends[0] && merged[1] == ends[1]};
+  });
 }
 
 // The quads outside the sheet that change: on a changed edge, or a cap merged with the other cap.
 void merge_quads(const HexTopology& t, ExtractionPlan& plan) {
-  std::vector<QuadHandle> affected;
-  std::unordered_map<std::uint32_t, std::size_t> local;
-  Classes classes;
-  const auto id = [&](QuadHandle q) {
-    const auto [at, added] = local.try_emplace(q.index(), affected.size());
-    if (added) {
-      affected.push_back(q);
-      classes.add();
-    }
-    return at->second;
-  };
+  LocalClasses<QuadHandle> classes;
   for (const auto& c : plan.edge_classes)
     for (EdgeHandle e : c.members)
       for (QuadHandle q : t.quads_at_edge(e))
-        if (!plan.is_side_quad.contains(q.index())) (void)id(q);
+        if (!plan.is_side_quad.contains(q.index())) (void)classes.id(q);
   for (HexHandle h : plan.sheet_hexes) {
     std::vector<std::size_t> caps;
     for (QuadHandle q : t.hex_quads(h))
-      if (!plan.is_side_quad.contains(q.index())) caps.push_back(id(q));
+      if (!plan.is_side_quad.contains(q.index())) caps.push_back(classes.id(q));
     classes.join(caps[0], caps[1]);
   }
-  std::map<std::size_t, std::size_t> class_of_root;
-  for (std::size_t i = 0; i < affected.size(); ++i) {
-    const QuadHandle q = affected[i];
+  gather(classes, plan.quad_classes, plan.quad_class_of, [&](QuadHandle q) {
     const auto merged = merged_vertices<4>(plan, t.quad_vertices(q), "quad", q.index());
-    const auto [at, added] = class_of_root.try_emplace(classes.root(i), plan.quad_classes.size());
-    if (added) plan.quad_classes.push_back({merged, {}, QuadHandle(), QuadHandle()});
-    MergeClass<QuadHandle, 4>& c = plan.quad_classes[at->second];
-    c.members.push_back(q);
     const auto edges = t.quad_edges(q);
     const bool unchanged = merged == t.quad_vertices(q) && std::all_of(edges.begin(), edges.end(), [&](EdgeHandle e) {
       const auto in = plan.edge_class_of.find(e.index());
       return in == plan.edge_class_of.end() || plan.edge_classes[in->second].kept == e;
     });
-    if (!c.kept.is_valid() && unchanged) c.kept = q;
-    plan.quad_class_of[q.index()] = at->second;
-  }
+    return std::pair{merged, unchanged};
+  });
 }
 
 // Each merged edge and quad: one entity with one or two hexes (a quad) or some quad (an edge) left, and
