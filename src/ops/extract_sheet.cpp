@@ -1,10 +1,14 @@
 #include "hexdual/ops/extract_sheet.h"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
 #include <map>
 #include <numeric>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -67,7 +71,13 @@ struct ExtractionPlan {
   std::vector<QuadHandle> side_quads;
   std::vector<HexHandle> sheet_hexes;
   std::unordered_map<std::uint32_t, VertexHandle> merged_into;  // every vertex of a sheet edge -> its class's survivor
-  std::vector<std::pair<VertexHandle, Vec3>> survivors;          // with their new positions
+  struct Survivor {
+    VertexHandle vertex;
+    Vec3 position;
+    int label;
+    std::vector<VertexHandle> members;  // the class, the survivor among them
+  };
+  std::vector<Survivor> survivors;  // one per class, with its place and label
   std::vector<VertexHandle> removed;
   std::vector<MergeClass<EdgeHandle, 2>> edge_classes;
   std::unordered_map<std::uint32_t, std::size_t> edge_class_of;
@@ -118,11 +128,26 @@ void find_sheet(const HexTopology& t, EdgeHandle start, ExtractionPlan& plan) {
   }
 }
 
-bool on_boundary(const HexTopology& t, VertexHandle v) {
+// How many independent directions the boundary faces at v face: 0 inside the mesh, 1 on a smooth or flat
+// part of the boundary, 2 on a feature edge (a rim), 3 at a corner. The eigenvalues of the sum of n n^T over
+// the faces' unit normals n count the directions that hold a tenth of them.
+int boundary_rank(const HexMesh& mesh, VertexHandle v) {
+  const HexTopology& t = mesh.topology();
+  Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+  std::unordered_set<std::uint32_t> seen;
+  int faces = 0;
   for (EdgeHandle e : t.edges_at_vertex(v))
-    for (QuadHandle q : t.quads_at_edge(e))
-      if (t.is_boundary(q)) return true;
-  return false;
+    for (QuadHandle q : t.quads_at_edge(e)) {
+      if (!t.is_boundary(q) || !seen.insert(q.index()).second) continue;
+      const auto c = t.quad_vertices(q);
+      const Vec3 n = (mesh.position(c[2]) - mesh.position(c[0])).cross(mesh.position(c[3]) - mesh.position(c[1]));
+      if (n.norm() == 0.0) continue;
+      spread += n.normalized() * n.normalized().transpose();
+      ++faces;
+    }
+  if (faces == 0) return seen.empty() ? 0 : 1;
+  const Eigen::Vector3d eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(spread).eigenvalues();
+  return static_cast<int>((eigenvalues.array() > 0.1 * faces).count());
 }
 
 // The classes of vertices the sheet's edges join, each a tree, and where each merged vertex goes.
@@ -139,16 +164,23 @@ void merge_vertices(const HexMesh& mesh, ExtractionPlan& plan) {
   }
   std::map<std::size_t, std::vector<VertexHandle>> members;
   for (std::size_t i = 0; i < classes.entities().size(); ++i) members[classes.root(i)].push_back(classes.entities()[i]);
+  // A class merges where its members on the most constrained part of the boundary are (their mean), so that
+  // a face stays flat and a rim or corner stays where it is; a class inside the mesh at its mean. The
+  // survivor is the lowest of those members; it takes their label (a node set's), else any member's.
   for (const auto& [root, group] : members) {
+    std::vector<int> rank;
+    for (VertexHandle v : group) rank.push_back(boundary_rank(mesh, v));
+    const int top = *std::max_element(rank.begin(), rank.end());
     std::vector<VertexHandle> placed;
-    for (VertexHandle v : group)
-      if (on_boundary(t, v)) placed.push_back(v);
-    const bool boundary = !placed.empty();
-    if (!boundary) placed = group;
+    for (std::size_t i = 0; i < group.size(); ++i)
+      if (rank[i] == top) placed.push_back(group[i]);
     Vec3 position = Vec3::Zero();
     for (VertexHandle v : placed) position += mesh.position(v) / static_cast<double>(placed.size());
     const VertexHandle survivor = *std::min_element(placed.begin(), placed.end());
-    plan.survivors.emplace_back(survivor, position);
+    int label = 0;
+    for (VertexHandle v : placed) label = label != 0 ? label : mesh.vertex_label(v);
+    for (VertexHandle v : group) label = label != 0 ? label : mesh.vertex_label(v);
+    plan.survivors.push_back({survivor, position, label, group});
     for (VertexHandle v : group) {
       plan.merged_into[v.index()] = survivor;
       if (v != survivor) plan.removed.push_back(v);
@@ -299,6 +331,157 @@ QuadHandle quad_beside_with_its_label(const HexMesh& mesh, const ExtractionPlan&
   return QuadHandle();
 }
 
+// The mesh after the plan, around one merged vertex, without editing: each hex there with its corners and
+// faces as they will be, each face and edge by what it will be (a class of the plan, or itself).
+class MergedStar {
+ public:
+  MergedStar(const HexTopology& t, const ExtractionPlan& plan, const ExtractionPlan::Survivor& survivor)
+      : t_(t), plan_(plan), v_(survivor.vertex) {
+    std::unordered_set<std::uint32_t> seen;
+    for (VertexHandle m : survivor.members)
+      for (HexHandle h : t.hexes_at_vertex(m))
+        if (!plan.is_sheet_hex.contains(h.index()) && seen.insert(h.index()).second) add_hex(h);
+  }
+
+  // Why the star is not a ball (or half-ball) around the vertex, a single fan or cycle around each of its
+  // edges, with every two hexes meeting in one cell; "" when it is.
+  [[nodiscard]] std::string problem() const {
+    if (hexes_.empty()) return "no hex is left at it";
+    std::vector<std::size_t> parent(hexes_.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto root = [&](std::size_t i) {
+      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    std::map<std::uint64_t, std::vector<std::size_t>> hexes_on_quad;  // faces at v
+    std::set<std::uint64_t> edges;                                    // edges at v
+    for (std::size_t i = 0; i < hexes_.size(); ++i)
+      for (const Face& f : hexes_[i].faces) {
+        if (!contains(f.vertices, v_)) continue;
+        hexes_on_quad[f.id].push_back(i);
+        for (const Side& e : f.sides)
+          if (e.ends[0] == v_ || e.ends[1] == v_) edges.insert(e.id);
+      }
+    bool boundary = false;
+    for (const auto& [quad, on] : hexes_on_quad) {
+      if (on.size() > 2) return "a face at it would be on " + std::to_string(on.size()) + " hexes";
+      boundary |= on.size() == 1;
+      if (on.size() == 2) parent[root(on[0])] = root(on[1]);
+    }
+    for (std::size_t i = 0; i < hexes_.size(); ++i)
+      if (root(i) != root(0)) return "its hexes would fall into pieces that meet only at it";
+    const long euler = static_cast<long>(edges.size()) - static_cast<long>(hexes_on_quad.size()) +
+                       static_cast<long>(hexes_.size());
+    if (euler != (boundary ? 1 : 2))
+      return "its hexes would not form a ball around it (Euler characteristic of its link " +
+             std::to_string(euler) + ")";
+    for (std::uint64_t e : edges)
+      if (const std::string fan = fan_problem(e, hexes_on_quad); !fan.empty()) return fan;
+    for (std::size_t i = 0; i < hexes_.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (!meet_in_one_cell(hexes_[i], hexes_[j]))
+          return "hexes " + std::to_string(hexes_[i].old.index()) + " and " + std::to_string(hexes_[j].old.index()) +
+                 " would meet in more than one cell";
+    return "";
+  }
+
+ private:
+  struct Side {
+    std::uint64_t id;
+    std::array<VertexHandle, 2> ends;
+  };
+  struct Face {
+    std::uint64_t id;
+    std::array<VertexHandle, 4> vertices;
+    std::array<Side, 4> sides;
+  };
+  struct Hex {
+    HexHandle old;
+    std::array<VertexHandle, 8> corners;
+    std::array<Face, 6> faces;
+  };
+  static constexpr std::uint64_t merged_class = std::uint64_t{1} << 40;
+
+  template <std::size_t N>
+  static bool contains(const std::array<VertexHandle, N>& list, VertexHandle v) {
+    return std::find(list.begin(), list.end(), v) != list.end();
+  }
+
+  Side side_after(EdgeHandle e) const {
+    if (const auto in = plan_.edge_class_of.find(e.index()); in != plan_.edge_class_of.end())
+      return {merged_class + in->second, plan_.edge_classes[in->second].vertices};
+    return {e.index(), t_.edge_vertices(e)};
+  }
+
+  Face face_after(QuadHandle q) const {
+    const auto in = plan_.quad_class_of.find(q.index());
+    const QuadHandle shape = in == plan_.quad_class_of.end() ? q : plan_.quad_classes[in->second].members.front();
+    Face f{in == plan_.quad_class_of.end() ? q.index() : merged_class + in->second,
+           in == plan_.quad_class_of.end() ? t_.quad_vertices(q) : plan_.quad_classes[in->second].vertices, {}};
+    for (int i = 0; i < 4; ++i) f.sides[i] = side_after(t_.quad_edges(shape)[i]);
+    return f;
+  }
+
+  void add_hex(HexHandle h) {
+    Hex hex{h, {}, {}};
+    for (int c = 0; c < 8; ++c) hex.corners[c] = plan_.merged(t_.hex_vertices(h)[c]);
+    for (int f = 0; f < 6; ++f) hex.faces[f] = face_after(t_.hex_quads(h)[f]);
+    hexes_.push_back(hex);
+  }
+
+  // The hexes at v around edge e (by its id) must be one fan or one cycle, linked through faces at e.
+  std::string fan_problem(std::uint64_t e, const std::map<std::uint64_t, std::vector<std::size_t>>& hexes_on_quad) const {
+    std::map<std::size_t, std::size_t> parent;
+    const auto root = [&](std::size_t i) {
+      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    std::size_t quads = 0;
+    for (std::size_t i = 0; i < hexes_.size(); ++i)
+      for (const Face& f : hexes_[i].faces)
+        for (const Side& side : f.sides)
+          if (side.id == e) parent.try_emplace(i, i);
+    for (const auto& [quad, on] : hexes_on_quad) {
+      const Face& f = *std::find_if(hexes_[on[0]].faces.begin(), hexes_[on[0]].faces.end(),
+                                    [&](const Face& g) { return g.id == quad; });
+      if (std::none_of(f.sides.begin(), f.sides.end(), [&](const Side& side) { return side.id == e; })) continue;
+      ++quads;
+      if (on.size() == 2) parent[root(on[0])] = root(on[1]);
+    }
+    const std::size_t hexes = parent.size();
+    std::set<std::size_t> pieces;
+    for (auto& [i, p] : parent) pieces.insert(root(i));
+    if (pieces.size() != 1 || (quads != hexes && quads != hexes + 1))
+      return "the hexes around one of its edges would not form one fan or cycle";
+    return "";
+  }
+
+  static bool meet_in_one_cell(const Hex& a, const Hex& b) {
+    std::vector<VertexHandle> shared;
+    for (VertexHandle v : a.corners)
+      if (contains(b.corners, v)) shared.push_back(v);
+    if (shared.size() <= 1) return true;
+    if (shared.size() == 2)
+      for (const Face& f : a.faces)
+        for (const Side& side : f.sides)
+          if ((side.ends[0] == shared[0] && side.ends[1] == shared[1]) ||
+              (side.ends[0] == shared[1] && side.ends[1] == shared[0]))
+            for (const Face& g : b.faces)
+              for (const Side& other : g.sides)
+                if (other.id == side.id) return true;
+    if (shared.size() == 4)
+      for (const Face& f : a.faces)
+        for (const Face& g : b.faces)
+          if (f.id == g.id) return true;
+    return false;
+  }
+
+  const HexTopology& t_;
+  const ExtractionPlan& plan_;
+  VertexHandle v_;
+  std::vector<Hex> hexes_;
+};
+
 ExtractionPlan extraction_plan(const HexMesh& mesh, EdgeHandle edge) {
   const HexTopology& t = mesh.topology();
   if (!t.is_alive(edge)) throw OperationError(op_name, "edge-exists", name("edge", edge) + " does not exist");
@@ -327,13 +510,21 @@ ExtractionPlan extraction_plan(const HexMesh& mesh, EdgeHandle edge) {
           });
           if (changes) plan.rebuilt.push_back(h);  // a hex on a kept cap, with all its corners, stays
         }
+  for (const ExtractionPlan::Survivor& survivor : plan.survivors)
+    if (const std::string problem = MergedStar(t, plan, survivor).problem(); !problem.empty())
+      throw OperationError(op_name, "result-manifold",
+                           "at the vertex the sheet's edges through " + name("vertex", survivor.vertex) +
+                               " merge into, " + problem);
   return plan;
 }
 
 TopologyChange carry_out(HexMesh& mesh, ExtractionPlan& plan) {
   const HexTopology& t = mesh.topology();
   TopologyChange change;
-  for (const auto& [v, position] : plan.survivors) mesh.set_position(v, position);
+  for (const auto& survivor : plan.survivors) {
+    mesh.set_position(survivor.vertex, survivor.position);
+    if (mesh.vertex_label(survivor.vertex) != survivor.label) mesh.set_vertex_label(survivor.vertex, survivor.label);
+  }
   for (auto& c : plan.edge_classes)
     if (!c.kept.is_valid()) {
       c.made = mesh.add_edge(c.vertices[0], c.vertices[1]);
@@ -349,6 +540,8 @@ TopologyChange carry_out(HexMesh& mesh, ExtractionPlan& plan) {
     std::array<EdgeHandle, 4> sides;
     for (int i = 0; i < 4; ++i) sides[i] = edge_now(t.quad_edges(first)[i]);
     int label = 0;
+    for (QuadHandle q : c.members)  // a boundary condition first, then an internal surface's label
+      if (t.is_boundary(q)) label = label != 0 ? label : mesh.quad_label(q);
     for (QuadHandle q : c.members) label = label != 0 ? label : mesh.quad_label(q);
     c.made = mesh.add_quad(c.vertices, sides, label);
     change.created_quads.push_back(c.made);

@@ -146,9 +146,24 @@ void for_each_combination(const std::vector<std::vector<std::uint32_t>>& candida
   }
 }
 
+// Whether edge b is in a's sheet (edges linked by "opposite edge in a quad"): a search of a's sheet.
+bool same_sheet(const HexTopology& t, EdgeHandle a, EdgeHandle b) {
+  std::vector<EdgeHandle> queue{a};
+  std::set<std::uint32_t> seen{a.index()};
+  while (!queue.empty()) {
+    const EdgeHandle e = queue.back();
+    queue.pop_back();
+    if (e == b) return true;
+    for (QuadHandle q : t.quads_at_edge(e))
+      if (const EdgeHandle across = t.opposite_edge(q, e); seen.insert(across.index()).second) queue.push_back(across);
+  }
+  return false;
+}
+
 // Whether the legal places all make the same mesh, so that a point naming several of them is no ambiguity:
-// the two hexes of one pillow (ap-inverse removes the pillow either way), or the same two quads in the
-// other order (an OC merges them either way; only which quad's handle survives differs).
+// the two hexes of one pillow (ap-inverse removes the pillow either way), the same two quads in the
+// other order (an OC merges them either way; only which quad's handle survives differs), or two edges of
+// one sheet (extract-sheet removes it either way).
 bool one_place(const HexMesh& mesh, std::string_view operation, const std::vector<std::vector<std::uint32_t>>& legal) {
   const HexTopology& t = mesh.topology();
   const std::vector<std::uint32_t>& first = legal.front();
@@ -160,6 +175,7 @@ bool one_place(const HexMesh& mesh, std::string_view operation, const std::vecto
       return shared == 5;  // the two hexes of a pillow share 5 quads
     }
     if (operation == "oc" || operation == "oc-inverse") return ids[0] == first[1] && ids[1] == first[0];
+    if (operation == "extract-sheet") return same_sheet(t, EdgeHandle(first[0]), EdgeHandle(ids[0]));
     return false;
   });
 }
@@ -333,7 +349,8 @@ OperationCall parse_operation(std::string_view text, std::size_t line) {
   for (std::size_t i = 1; i < tokens.size(); ++i) {
     call.arguments.push_back(parse_selector(tokens[i]));
     if (call.arguments.back().kind != spec->kinds[i - 1])
-      throw std::invalid_argument(call.name + ": " + quoted(tokens[i]) + " must be a " +
+      throw std::invalid_argument(call.name + ": " + quoted(tokens[i]) + " must be " +
+                                  (spec->kinds[i - 1] == EntityKind::edge ? "an " : "a ") +
                                   std::string(kind_name(spec->kinds[i - 1])));
   }
   return call;

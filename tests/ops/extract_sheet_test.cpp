@@ -84,8 +84,8 @@ TEST(ExtractSheet, RemovesALayerOfAGrid) {
 }
 
 TEST(ExtractSheet, UndoesRandomPillowsOnAGrid) {
-  // Pillow a random connected set, extract every sheet it made: the mesh is the one before, up to isomorphism
-  // with the boundary fixed when the sheet stays inside.
+  // Pillow a random connected set, extract every sheet it made: the mesh is the one before, up to
+  // isomorphism (where the sheet ended on the boundary, merged vertices on it may move along it).
   std::mt19937_64 rng(5);
   int undone = 0;
   for (int round = 0; round < 40; ++round) {
@@ -121,7 +121,85 @@ TEST(ExtractSheet, KeepsTheBoundaryLabelsOfABoundaryPillow) {
   const TopologyChange change = extract_sheet(mesh, sheet_edges_of_pillow(mesh, made).front());
   EXPECT_TRUE(change.lost_quad_labels.empty());
   EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, before, 1e-9).has_value());
-  for (QuadHandle q : mesh.topology().boundary_quads()) EXPECT_NE(mesh.quad_label(q), 0);
+  const auto side_label = [](const Vec3& c) {  // make_grid's label_sides: 1, 2 at x = 0, 3; 3, 4 for y; 5, 6 for z
+    for (int axis = 0; axis < 3; ++axis) {
+      if (c[axis] == 0.0) return 1 + 2 * axis;
+      if (c[axis] == 3.0) return 2 + 2 * axis;
+    }
+    return 0;
+  };
+  for (QuadHandle q : mesh.topology().boundary_quads())
+    EXPECT_EQ(mesh.quad_label(q), side_label(mesh.centroid(q))) << "quad " << q.index();
+}
+
+TEST(ExtractSheet, OfAnOuterLayerKeepsTheBoundaryAndItsNodeSets) {
+  // The layer 0 < x < 1 of a 4x4x4 grid: its vertices at x = 0 (a face, or a rim of the box) outrank those
+  // at x = 1, so the box keeps its shape and the vertices at x = 0 their label (a node set).
+  HexMesh mesh = make_grid({.nx = 4, .ny = 4, .nz = 4});
+  for (VertexHandle v : mesh.topology().vertices())
+    if (mesh.position(v).x() == 0.0) mesh.set_vertex_label(v, 9);
+  (void)extract_sheet(mesh, mesh.topology().find_edge(VertexHandle(0), VertexHandle(1)));  // (0,0,0)-(1,0,0)
+  EXPECT_TRUE(find_isomorphism(mesh.topology(), make_grid({.nx = 3, .ny = 4, .nz = 4}).topology()).has_value());
+  std::size_t labelled = 0;
+  for (VertexHandle v : mesh.topology().vertices()) {
+    const Vec3 p = mesh.position(v);
+    EXPECT_TRUE(p.x() == 0.0 || p.x() >= 2.0) << p.transpose();
+    labelled += mesh.vertex_label(v) == 9;
+    if (p.x() == 0.0) EXPECT_EQ(mesh.vertex_label(v), 9);
+  }
+  EXPECT_EQ(labelled, 25u);
+  for (QuadHandle q : mesh.topology().boundary_quads())
+    for (VertexHandle v : mesh.topology().quad_vertices(q)) {
+      const Vec3 p = mesh.position(v);
+      EXPECT_TRUE(std::min({p.x(), p.y(), p.z()}) == 0.0 || std::max({p.x(), p.y(), p.z()}) == 4.0) << p.transpose();
+    }
+  EXPECT_EQ(summarize_scaled_jacobian(mesh).num_inverted, 0u);
+}
+
+TEST(ExtractSheet, EveryExtractionAfterAPillowIsRefusedOrACellComplex) {
+  // A 3x3x3 grid pillowed at a corner, an edge, a face and the centre hex, then every edge's sheet tried.
+  // Some would make two hexes meet in more than one cell (the pillow hexes on opposite faces of a boundary
+  // hex, pressed together): those are refused, with the mesh unchanged, as check_extract_sheet says.
+  int refused_as_not_manifold = 0, extracted = 0;
+  for (const std::uint32_t hex : {0u, 1u, 4u, 13u}) {
+    HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+    const HexHandle set[] = {HexHandle(hex)};
+    (void)pillow(mesh, set);
+    const std::vector<EdgeHandle> edges(mesh.topology().edges().begin(), mesh.topology().edges().end());
+    for (EdgeHandle e : edges) {
+      HexMesh trial = mesh;
+      std::string checked;
+      try {
+        check_extract_sheet(trial, e);
+      } catch (const OperationError& error) {
+        checked = error.precondition();
+      }
+      const std::string before = fingerprint(trial);
+      try {
+        (void)extract_sheet(trial, e);
+        EXPECT_EQ(checked, "") << "hex " << hex << ", edge " << e.index();
+      } catch (const OperationError& error) {
+        EXPECT_EQ(error.precondition(), checked);
+        EXPECT_EQ(fingerprint(trial), before);
+        refused_as_not_manifold += error.precondition() == "result-manifold";
+        continue;
+      }
+      ++extracted;
+      const std::vector<std::string> errors = topology_errors(trial);
+      ASSERT_TRUE(errors.empty()) << "hex " << hex << ", edge " << e.index() << ": " << errors.front();
+    }
+  }
+  EXPECT_GT(refused_as_not_manifold, 0);
+  EXPECT_GT(extracted, 400);
+}
+
+TEST(ExtractSheet, TwoEdgesOfOneSheetNamedByOnePointAreOnePlace) {
+  // Spacing 2 along z: the point (0.5, 0, 3) is as near the edges (0,0,2)-(0,0,4) and (1,0,2)-(1,0,4),
+  // both of the sheet of the top layer 2 < z < 4, which extract-sheet removes either way.
+  HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 2, .spacing = {1.0, 1.0, 2.0}});
+  EXPECT_EQ(select_entities(mesh, parse_selector("edge@0.5,0,3")).size(), 2u);
+  const TopologyChange change = apply_operation(mesh, parse_operation("extract-sheet edge@0.5,0,3"));
+  EXPECT_EQ(change.deleted_hexes.size() - change.created_hexes.size(), 4u);
 }
 
 TEST(ExtractSheet, OfASheetEndingOnTheBoundaryLosesNoLabel) {
@@ -153,7 +231,12 @@ TEST(ExtractSheet, RefusesWhatItCannotDoAndChangesNothing) {
     } catch (const OperationError& error) {
       precondition = error.precondition();
     }
-    EXPECT_THROW((void)extract_sheet(mesh, e), OperationError);
+    try {
+      (void)extract_sheet(mesh, e);
+      ADD_FAILURE() << "extract_sheet went through where check_extract_sheet refused " << precondition;
+    } catch (const OperationError& error) {
+      EXPECT_EQ(error.precondition(), precondition);
+    }
     EXPECT_EQ(fingerprint(mesh), before);
     return precondition;
   };

@@ -16,8 +16,8 @@
 // Where a point names several entities equally near (the two quads on one vertex set after an atomic
 // pillow), the call takes the one on which the operation's preconditions hold. Legal places that make the
 // same mesh are one place, and the lowest ids are taken: the two hexes of one pillow for ap-inverse, the
-// same two quads in either order for oc and oc-inverse. If that still leaves more than one, the call fails
-// and lists them. The patch form and the pillow take no ties: each of their points must name one entity.
+// same two quads in either order for oc and oc-inverse, two edges of one sheet for extract-sheet. If that
+// still leaves more than one, the call fails and lists them. The patch form and the pillow take no ties: each of their points must name one entity.
 #pragma once
 
 #include <array>
