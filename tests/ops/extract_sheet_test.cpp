@@ -121,15 +121,8 @@ TEST(ExtractSheet, KeepsTheBoundaryLabelsOfABoundaryPillow) {
   const TopologyChange change = extract_sheet(mesh, sheet_edges_of_pillow(mesh, made).front());
   EXPECT_TRUE(change.lost_quad_labels.empty());
   EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, before, 1e-9).has_value());
-  const auto side_label = [](const Vec3& c) {  // make_grid's label_sides: 1, 2 at x = 0, 3; 3, 4 for y; 5, 6 for z
-    for (int axis = 0; axis < 3; ++axis) {
-      if (c[axis] == 0.0) return 1 + 2 * axis;
-      if (c[axis] == 3.0) return 2 + 2 * axis;
-    }
-    return 0;
-  };
   for (QuadHandle q : mesh.topology().boundary_quads())
-    EXPECT_EQ(mesh.quad_label(q), side_label(mesh.centroid(q))) << "quad " << q.index();
+    EXPECT_EQ(mesh.quad_label(q), test::grid_side_label(mesh.centroid(q), 3.0)) << "quad " << q.index();
 }
 
 TEST(ExtractSheet, OfAnOuterLayerKeepsTheBoundaryAndItsNodeSets) {

@@ -41,6 +41,16 @@ inline std::string fingerprint(const HexMesh& mesh) {
   return out.str();
 }
 
+/// The label make_grid's label_sides gives a boundary quad with centroid c on a grid spanning 0 .. size
+/// on every axis: 1, 2 at x = 0, size; 3, 4 for y; 5, 6 for z (0 for a point on no side).
+inline int grid_side_label(const Vec3& c, double size) {
+  for (int axis = 0; axis < 3; ++axis) {
+    if (c[axis] == 0.0) return 1 + 2 * axis;
+    if (c[axis] == size) return 2 + 2 * axis;
+  }
+  return 0;
+}
+
 /// (vertices, edges, quads, hexes)
 inline std::array<long long, 4> counts(const HexMesh& mesh) {
   const HexTopology& t = mesh.topology();

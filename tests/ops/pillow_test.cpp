@@ -244,15 +244,8 @@ TEST(Pillow, KeepsBoundaryAndMaterialLabels) {
   for (HexHandle h : bottom) mesh.set_hex_label(h, 7);
   const TopologyChange change = pillow(mesh, bottom);
   EXPECT_TRUE(change.lost_quad_labels.empty());
-  const auto side_label = [](const Vec3& c) {
-    for (int axis = 0; axis < 3; ++axis) {
-      if (c[axis] == 0.0) return 1 + 2 * axis;
-      if (c[axis] == 3.0) return 2 + 2 * axis;
-    }
-    return 0;
-  };
   for (QuadHandle q : mesh.topology().boundary_quads())
-    EXPECT_EQ(mesh.quad_label(q), side_label(mesh.centroid(q))) << "quad " << q.index();
+    EXPECT_EQ(mesh.quad_label(q), test::grid_side_label(mesh.centroid(q), 3.0)) << "quad " << q.index();
   for (HexHandle h : change.created_hexes) EXPECT_EQ(mesh.hex_label(h), 7);
 }
 
