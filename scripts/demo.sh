@@ -134,7 +134,7 @@ echo "== 6. the pillow of a set of hexes, and sheet extraction"
 run generate grid 4 4 3 --label-sides -o "$out/pillow_grid.mesh"
 run apply "$out/pillow_grid.mesh" -o "$out/pillow_block.vtu" --op "pillow box=1,1,0,3,3,2" --smooth
 run apply "$out/pillow_grid.mesh" -o "$out/pillow_block_back.mesh" --op "pillow box=1,1,0,3,3,2" \
-  --op "extract-sheet edge@1.05,1.5,1.5"
+  --op "extract-sheet edge@1.125,2,1"
 run compare "$out/pillow_block_back.mesh" "$out/pillow_grid.mesh"
 run apply "$out/pillow_grid.mesh" -o "$out/pillow_grid_thinner.mesh" --op "extract-sheet edge@0,0,1.5"
 run info "$out/pillow_grid_thinner.mesh"
