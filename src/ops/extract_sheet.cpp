@@ -442,8 +442,9 @@ class MergedStar {
         for (const Side& side : f.sides)
           if (side.id == e) parent.try_emplace(i, i);
     for (const auto& [quad, on] : hexes_on_quad) {
+      const std::uint64_t id = quad;  // (clang 14 cannot capture a structured binding)
       const Face& f = *std::find_if(hexes_[on[0]].faces.begin(), hexes_[on[0]].faces.end(),
-                                    [&](const Face& g) { return g.id == quad; });
+                                    [&](const Face& g) { return g.id == id; });
       if (std::none_of(f.sides.begin(), f.sides.end(), [&](const Side& side) { return side.id == e; })) continue;
       ++quads;
       if (on.size() == 2) parent[root(on[0])] = root(on[1]);
