@@ -181,6 +181,12 @@ Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/
            py::arg("edge"),
            "Removes the sheet through the edge by collapsing its edges (the inverse of a pillow or an atomic "
            "pillow; docs/pillow.md). Raises OperationError, the mesh unchanged, when it does not apply.");
+  mesh.def("dice_sheet", [](PythonMesh& s, const py::object& edge, int parts) {
+             return run(s, "dice-sheet " + selector_text(edge, "edge") + " " + std::to_string(parts));
+           }, py::arg("edge"), py::arg("parts"),
+           "Splits the sheet through the edge into `parts` parallel sheets, cutting each of its edges into equal "
+           "pieces and each of its hexes into `parts` hexes (ops/dice_sheet.h). Raises OperationError, the mesh "
+           "unchanged, when it does not apply.");
   mesh.def("apply", [](PythonMesh& s, const std::string& line) {
              const std::vector<OperationCall> calls = parse_script(line);
              if (calls.size() != 1 || line.find('\n') != std::string::npos)
@@ -189,7 +195,7 @@ Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/
            }, py::arg("operation"),
            R"doc(Applies one operation as `hexdual apply --op` takes it, e.g. "fs quad@0.5,0.5,1" or "oc quad:3
 quad:17"; returns its Change. Names: ap, ap-inverse, fs, fs-inverse, oc, oc-inverse, oc-patch, pillow,
-pillow-boundary, extract-sheet.)doc");
+pillow-boundary, extract-sheet, dice-sheet ("dice-sheet edge:12 3").)doc");
   mesh.def("apply_script", &run_script, py::arg("script"),
            R"doc(Applies a script as `hexdual apply --script` takes it (one operation a line, '#' comments), all or
 nothing as one step of the history; returns the Change of each operation. A refused operation raises

@@ -16,6 +16,7 @@
 
 #include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/operation_error.h"
+#include "hexdual/topology/sheet_edges.h"
 
 namespace hexdual {
 
@@ -96,18 +97,11 @@ struct ExtractionPlan {
 
 // The sheet's edges, side quads and hexes, checked not to cross themselves.
 void find_sheet(const HexTopology& t, EdgeHandle start, ExtractionPlan& plan) {
-  std::vector<EdgeHandle> queue{start};
-  plan.is_sheet_edge.insert(start.index());
-  while (!queue.empty()) {
-    const EdgeHandle e = queue.back();
-    queue.pop_back();
-    plan.sheet_edges.push_back(e);
-    for (QuadHandle q : t.quads_at_edge(e)) {
+  plan.sheet_edges = sheet_edges(t, start);
+  for (EdgeHandle e : plan.sheet_edges) plan.is_sheet_edge.insert(e.index());
+  for (EdgeHandle e : plan.sheet_edges)
+    for (QuadHandle q : t.quads_at_edge(e))
       if (plan.is_side_quad.insert(q.index()).second) plan.side_quads.push_back(q);
-      const EdgeHandle across = t.opposite_edge(q, e);
-      if (plan.is_sheet_edge.insert(across.index()).second) queue.push_back(across);
-    }
-  }
   for (QuadHandle q : plan.side_quads) {
     const auto edges = t.quad_edges(q);
     if (std::all_of(edges.begin(), edges.end(), [&](EdgeHandle e) { return plan.is_sheet_edge.contains(e.index()); }))

@@ -12,11 +12,13 @@
 
 #include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/dice_sheet.h"
 #include "hexdual/ops/extract_sheet.h"
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/ops/pillow.h"
+#include "hexdual/topology/sheet_edges.h"
 
 namespace hexdual {
 
@@ -76,8 +78,9 @@ std::vector<std::string_view> words(std::string_view text) {
 struct OperationSpec {
   std::string_view name;
   std::vector<EntityKind> kinds;  // empty: the patch form
-  std::function<void(const HexMesh&, const std::vector<std::uint32_t>&)> check;
-  std::function<TopologyChange(HexMesh&, const std::vector<std::uint32_t>&)> apply;
+  std::function<void(const HexMesh&, const std::vector<std::uint32_t>&, const OperationCall&)> check;
+  std::function<TopologyChange(HexMesh&, const std::vector<std::uint32_t>&, const OperationCall&)> apply;
+  bool counted = false;  // the call ends with a whole number (dice-sheet's parts)
 };
 
 void require_three_shared_edges(const HexMesh& mesh, QuadHandle a, QuadHandle b) {
@@ -92,29 +95,33 @@ void require_three_shared_edges(const HexMesh& mesh, QuadHandle a, QuadHandle b)
 const std::vector<OperationSpec>& operation_specs() {
   static const std::vector<OperationSpec> specs{
       {"ap", {EntityKind::quad},
-       [](const HexMesh& m, const auto& a) { check_atomic_pillow(m, QuadHandle(a[0])); },
-       [](HexMesh& m, const auto& a) { return atomic_pillow(m, QuadHandle(a[0])); }},
+       [](const HexMesh& m, const auto& a, const auto&) { check_atomic_pillow(m, QuadHandle(a[0])); },
+       [](HexMesh& m, const auto& a, const auto&) { return atomic_pillow(m, QuadHandle(a[0])); }},
       {"ap-inverse", {EntityKind::hex},
-       [](const HexMesh& m, const auto& a) { check_atomic_pillow_inverse(m, HexHandle(a[0])); },
-       [](HexMesh& m, const auto& a) { return atomic_pillow_inverse(m, HexHandle(a[0])); }},
+       [](const HexMesh& m, const auto& a, const auto&) { check_atomic_pillow_inverse(m, HexHandle(a[0])); },
+       [](HexMesh& m, const auto& a, const auto&) { return atomic_pillow_inverse(m, HexHandle(a[0])); }},
       {"fs", {EntityKind::quad},
-       [](const HexMesh& m, const auto& a) { check_face_shrink(m, QuadHandle(a[0])); },
-       [](HexMesh& m, const auto& a) { return face_shrink(m, QuadHandle(a[0])); }},
+       [](const HexMesh& m, const auto& a, const auto&) { check_face_shrink(m, QuadHandle(a[0])); },
+       [](HexMesh& m, const auto& a, const auto&) { return face_shrink(m, QuadHandle(a[0])); }},
       {"fs-inverse", {EntityKind::quad},
-       [](const HexMesh& m, const auto& a) { check_face_shrink_inverse(m, QuadHandle(a[0])); },
-       [](HexMesh& m, const auto& a) { return face_shrink_inverse(m, QuadHandle(a[0])); }},
+       [](const HexMesh& m, const auto& a, const auto&) { check_face_shrink_inverse(m, QuadHandle(a[0])); },
+       [](HexMesh& m, const auto& a, const auto&) { return face_shrink_inverse(m, QuadHandle(a[0])); }},
       {"oc", {EntityKind::quad, EntityKind::quad},
-       [](const HexMesh& m, const auto& a) { check_open_collapse(m, QuadHandle(a[0]), QuadHandle(a[1])); },
-       [](HexMesh& m, const auto& a) { return open_collapse(m, QuadHandle(a[0]), QuadHandle(a[1])); }},
+       [](const HexMesh& m, const auto& a, const auto&) { check_open_collapse(m, QuadHandle(a[0]), QuadHandle(a[1])); },
+       [](HexMesh& m, const auto& a, const auto&) { return open_collapse(m, QuadHandle(a[0]), QuadHandle(a[1])); }},
       {"oc-inverse", {EntityKind::quad, EntityKind::quad},
-       [](const HexMesh& m, const auto& a) {
+       [](const HexMesh& m, const auto& a, const auto&) {
          require_three_shared_edges(m, QuadHandle(a[0]), QuadHandle(a[1]));
          check_open_collapse(m, QuadHandle(a[0]), QuadHandle(a[1]));
        },
-       [](HexMesh& m, const auto& a) { return open_collapse(m, QuadHandle(a[0]), QuadHandle(a[1])); }},
+       [](HexMesh& m, const auto& a, const auto&) { return open_collapse(m, QuadHandle(a[0]), QuadHandle(a[1])); }},
       {"extract-sheet", {EntityKind::edge},
-       [](const HexMesh& m, const auto& a) { check_extract_sheet(m, EdgeHandle(a[0])); },
-       [](HexMesh& m, const auto& a) { return extract_sheet(m, EdgeHandle(a[0])); }},
+       [](const HexMesh& m, const auto& a, const auto&) { check_extract_sheet(m, EdgeHandle(a[0])); },
+       [](HexMesh& m, const auto& a, const auto&) { return extract_sheet(m, EdgeHandle(a[0])); }},
+      {"dice-sheet", {EntityKind::edge},
+       [](const HexMesh& m, const auto& a, const OperationCall& c) { check_dice_sheet(m, EdgeHandle(a[0]), c.parts.value_or(0)); },
+       [](HexMesh& m, const auto& a, const OperationCall& c) { return dice_sheet(m, EdgeHandle(a[0]), c.parts.value_or(0)); },
+       true},
   };
   return specs;
 }
@@ -146,18 +153,10 @@ void for_each_combination(const std::vector<std::vector<std::uint32_t>>& candida
   }
 }
 
-// Whether edge b is in a's sheet (edges linked by "opposite edge in a quad"): a search of a's sheet.
+// Whether edge b is in a's sheet.
 bool same_sheet(const HexTopology& t, EdgeHandle a, EdgeHandle b) {
-  std::vector<EdgeHandle> queue{a};
-  std::set<std::uint32_t> seen{a.index()};
-  while (!queue.empty()) {
-    const EdgeHandle e = queue.back();
-    queue.pop_back();
-    if (e == b) return true;
-    for (QuadHandle q : t.quads_at_edge(e))
-      if (const EdgeHandle across = t.opposite_edge(q, e); seen.insert(across.index()).second) queue.push_back(across);
-  }
-  return false;
+  const std::vector<EdgeHandle> sheet = sheet_edges(t, a);
+  return std::find(sheet.begin(), sheet.end(), b) != sheet.end();
 }
 
 // Whether the legal places all make the same mesh, so that a point naming several of them is no ambiguity:
@@ -175,7 +174,7 @@ bool one_place(const HexMesh& mesh, std::string_view operation, const std::vecto
       return shared == 5;  // the two hexes of a pillow share 5 quads
     }
     if (operation == "oc" || operation == "oc-inverse") return ids[0] == first[1] && ids[1] == first[0];
-    if (operation == "extract-sheet") return same_sheet(t, EdgeHandle(first[0]), EdgeHandle(ids[0]));
+    if (operation == "extract-sheet" || operation == "dice-sheet") return same_sheet(t, EdgeHandle(first[0]), EdgeHandle(ids[0]));
     return false;
   });
 }
@@ -306,7 +305,7 @@ std::vector<std::string> operation_names() {
 OperationCall parse_operation(std::string_view text, std::size_t line) {
   OperationCall call;
   call.line = line;
-  const std::vector<std::string_view> tokens = words(text);
+  std::vector<std::string_view> tokens = words(text);
   if (tokens.empty()) throw std::invalid_argument("an empty operation");
   for (std::string_view token : tokens) call.text += (call.text.empty() ? "" : " ") + std::string(token);
   call.name = std::string(tokens[0]);
@@ -341,6 +340,13 @@ OperationCall parse_operation(std::string_view text, std::size_t line) {
     std::string known;
     for (const std::string& n : operation_names()) known += (known.empty() ? "" : ", ") + n;
     throw std::invalid_argument("unknown operation " + quoted(call.name) + " (known: " + known + ")");
+  }
+  if (spec->counted) {
+    if (tokens.size() != spec->kinds.size() + 2)
+      throw std::invalid_argument(call.name + " takes an edge and a number of sheets, e.g. \"" + call.name +
+                                  " edge:12 3\"");
+    call.parts = whole_number<int>(tokens.back(), tokens.back(), "a number of sheets");
+    tokens.pop_back();
   }
   if (tokens.size() - 1 != spec->kinds.size())
     throw std::invalid_argument(call.name + " takes " + std::to_string(spec->kinds.size()) +
@@ -491,6 +497,7 @@ OperationCall by_ids(const OperationCall& call, const std::vector<std::uint32_t>
     if (call.name == "oc-patch" && i == call.kept_count) text += " /";
     text += " " + argument.text;
   }
+  if (call.parts) text += " " + std::to_string(*call.parts);
   resolved.text = std::move(text);
   return resolved;
 }
@@ -520,7 +527,7 @@ OperationCall resolve_operation(const HexMesh& mesh, const OperationCall& call) 
   for_each_combination(candidates, [&](const std::vector<std::uint32_t>& ids) {
     if (++tried > 64) return false;  // a point that names many entities: report what was tried
     try {
-      spec->check(mesh, ids);
+      spec->check(mesh, ids, call);
       legal.push_back(ids);
     } catch (const OperationError& error) {
       if (!first_failure) first_failure = error;
@@ -547,7 +554,7 @@ TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call) {
   std::vector<std::uint32_t> ids;
   for (const EntitySelector& argument : resolved.arguments) ids.push_back(*argument.id);
   const OperationSpec* spec = find_spec(call.name);
-  return all_or_nothing(mesh, [&] { return spec->apply(mesh, ids); });
+  return all_or_nothing(mesh, [&] { return spec->apply(mesh, ids, resolved); });
 }
 
 }  // namespace hexdual

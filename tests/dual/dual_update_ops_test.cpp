@@ -11,6 +11,7 @@
 #include "hexdual/generate/grid.h"
 #include "hexdual/mesh/edit_log.h"
 #include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/dice_sheet.h"
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
 
@@ -57,6 +58,22 @@ TopologyChange step(HexMesh& mesh, HexDual& dual, Operation operation, bool loca
   dual.refresh(t);
   EXPECT_TRUE(dual == rebuilt);
   return change;
+}
+
+TEST(DualUpdateAfterOperations, DicingASheetEqualsARebuild) {
+  // Dicing adds sheets beside the diced one and lengthens every chord across it; on a grid, after an
+  // atomic pillow, and on the diced sheet again. The update may search (the new sheets are as large as the
+  // diced one), so only its result is checked.
+  HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  HexDual dual = HexDual::build(mesh.topology());
+  const std::size_t sheets = dual.num_sheets();
+  const EdgeHandle x_edge = mesh.topology().find_edge(VertexHandle(1), VertexHandle(2));  // (1,0,0)-(2,0,0)
+  ASSERT_TRUE(x_edge.is_valid());
+  const TopologyChange diced = step(mesh, dual, [&] { return dice_sheet(mesh, x_edge, 3); }, false);
+  EXPECT_EQ(dual.num_sheets(), sheets + 2);
+  (void)step(mesh, dual, [&] { return atomic_pillow(mesh, quad_between(mesh, HexHandle(0), HexHandle(3))); });
+  (void)step(mesh, dual, [&] { return dice_sheet(mesh, diced.created_edges.front(), 2); }, false);
+  EXPECT_EQ(dual.num_sheets(), sheets + 4);
 }
 
 TEST(DualUpdateAfterOperations, EqualsARebuildAfterEveryStep) {

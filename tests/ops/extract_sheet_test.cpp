@@ -65,6 +65,20 @@ TEST(ExtractSheet, UndoesAnAtomicPillowOnTheBoundaryAndInside) {
   }
 }
 
+TEST(ExtractSheet, RefusesASheetThatCrossesItself) {
+  auto [mesh, edge] = test::self_intersecting_sheet();
+  const HexDual dual = HexDual::build(mesh.topology());
+  ASSERT_TRUE(dual.sheet(dual.sheet_of(edge)).self_intersecting);
+  const std::string before = fingerprint(mesh);
+  try {
+    (void)extract_sheet(mesh, edge);
+    ADD_FAILURE() << "extracted";
+  } catch (const OperationError& error) {
+    EXPECT_EQ(error.precondition(), "sheet-not-self-intersecting");
+  }
+  EXPECT_EQ(fingerprint(mesh), before);
+}
+
 TEST(ExtractSheet, RemovesALayerOfAGrid) {
   // The sheet of a vertical edge of a 3x3x4 grid is a horizontal layer: without it, a 3x3x3 grid. Its
   // vertices merge at their midpoints, so the hexes stay valid, and the side vertices stay on the sides.

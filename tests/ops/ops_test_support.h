@@ -9,9 +9,12 @@
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
+#include "hexdual/generate/grid.h"
 #include "hexdual/mesh/hex_mesh.h"
+#include "hexdual/ops/operation_call.h"
 #include "hexdual/validate/validate.h"
 
 namespace hexdual::test {
@@ -95,6 +98,21 @@ inline std::multiset<std::vector<std::tuple<double, double, double>>> hexes_by_p
     result.insert(corners);
   }
   return result;
+}
+
+/// A mesh with a sheet that crosses itself, and an edge of that sheet: a 3x2x2 grid after a face shrink
+/// and an open-collapse of a quad of the shrink's ring with one beside it (found by a random search of
+/// operation sequences; not a cell complex, as the open-collapse leaves two hexes on one face's vertices).
+/// The crossing hexes have 8 of the sheet's edges, the crossing quads all 4 (HexDual's self_intersecting).
+inline std::pair<HexMesh, EdgeHandle> self_intersecting_sheet() {
+  HexMesh mesh = make_grid({.nx = 3, .ny = 2, .nz = 2});
+  (void)apply_operation(mesh, parse_operation("fs quad@0.5,0.5,1"));
+  (void)apply_operation(mesh, parse_operation("oc quad@1.5,0.5,2 quad@0.875,0.5,1.5"));
+  const HexTopology& t = mesh.topology();
+  for (EdgeHandle e : t.edges())
+    if (mesh.centroid(e) == Vec3(1.5, 0, 0)) return {mesh, e};  // its sheet is the x-edges of 1 < x < 2
+  ADD_FAILURE() << "no edge at (1.5, 0, 0)";
+  return {mesh, EdgeHandle()};
 }
 
 }  // namespace hexdual::test

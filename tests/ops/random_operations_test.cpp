@@ -10,6 +10,7 @@
 #include "hexdual/generate/grid.h"
 #include "hexdual/io/mesh_io.h"
 #include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/dice_sheet.h"
 #include "hexdual/ops/extract_sheet.h"
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
@@ -134,12 +135,12 @@ TEST(RandomOperations, CarryQuadLabelsOrCountThemAsLost) {
 }
 
 // The operations above mixed with pillows of random sets (grown through faces or vertices, with or without
-// the boundary) and extractions of random sheets, on grids whose every boundary quad is labelled. Both
+// the boundary), extractions and dicings of random sheets, on grids whose every boundary quad is labelled. Both
 // change the boundary (a pillow's sheet can end on it), so the invariant is weaker than above: the
 // incidences stay consistent, refusals change nothing, and no boundary quad is left without a label.
 TEST(RandomOperations, WithPillowsAndSheetExtractions) {
   std::mt19937_64 rng(20261224);
-  int pillows = 0, extractions = 0, refused = 0;
+  int pillows = 0, extractions = 0, dicings = 0, refused = 0;
   for (int round = 0; round < 16; ++round) {
     HexMesh mesh = make_grid({.nx = 3, .ny = 2 + round % 2, .nz = 2, .jitter = 0.1, .seed = static_cast<std::uint64_t>(round)});
     int label = 0;
@@ -147,7 +148,7 @@ TEST(RandomOperations, WithPillowsAndSheetExtractions) {
     for (int step = 0; step < 25; ++step) {
       const HexTopology& t = mesh.topology();
       const std::string before = test::fingerprint(mesh);
-      const int kind = std::uniform_int_distribution<int>(0, 3)(rng);
+      const int kind = std::uniform_int_distribution<int>(0, 4)(rng);
       try {
         if (kind == 0) {
           std::vector<HexHandle> set{random_live<HexHandle>(t.hexes(), rng)};
@@ -161,6 +162,9 @@ TEST(RandomOperations, WithPillowsAndSheetExtractions) {
         } else if (kind == 1) {
           (void)extract_sheet(mesh, random_live<EdgeHandle>(t.edges(), rng));
           ++extractions;
+        } else if (kind == 2 && t.num_hexes() < 300) {
+          (void)dice_sheet(mesh, random_live<EdgeHandle>(t.edges(), rng), 2);
+          ++dicings;
         } else {
           (void)random_change(mesh, rng);
         }
@@ -178,6 +182,7 @@ TEST(RandomOperations, WithPillowsAndSheetExtractions) {
   }
   EXPECT_GT(pillows, 20);
   EXPECT_GT(extractions, 20);
+  EXPECT_GT(dicings, 20);
   EXPECT_GT(refused, 20);
 }
 

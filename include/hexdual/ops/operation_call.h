@@ -11,12 +11,13 @@
 //   pillow HEX...      a new sheet around the hexes, along their faces toward other hexes (ops/pillow.h)
 //   pillow-boundary HEX...   the same, along their faces on the mesh boundary too
 //   extract-sheet EDGE    removes the sheet through EDGE, collapsing its edges (ops/extract_sheet.h)
+//   dice-sheet EDGE K     splits the sheet through EDGE into K parallel sheets (ops/dice_sheet.h)
 // A pillow also takes sets of hexes, and pillows their union: "label=7" (every hex labelled 7, a material)
 // and "box=X0,Y0,Z0,X1,Y1,Z1" (every hex whose centroid is in the box, bounds included).
 // Where a point names several entities equally near (the two quads on one vertex set after an atomic
 // pillow), the call takes the one on which the operation's preconditions hold. Legal places that make the
 // same mesh are one place, and the lowest ids are taken: the two hexes of one pillow for ap-inverse, the
-// same two quads in either order for oc and oc-inverse, two edges of one sheet for extract-sheet. If that
+// same two quads in either order for oc and oc-inverse, two edges of one sheet for extract-sheet and dice-sheet. If that
 // still leaves more than one, the call fails and lists them. The patch form and the pillow take no ties: each of their points must name one entity.
 #pragma once
 
@@ -50,6 +51,7 @@ struct OperationCall {
   std::string name;
   std::vector<EntitySelector> arguments;  ///< for oc-patch: kept group, then merged group
   std::size_t kept_count = 0;             ///< oc-patch: how many arguments are in the kept group
+  std::optional<int> parts;               ///< dice-sheet: how many sheets the sheet becomes
   std::size_t line = 0;                   ///< 1-based line in a script, 0 on a command line
   std::string text;                       ///< as written
 };

@@ -1,0 +1,304 @@
+// Sheet dicing: a grid layer diced is the longer grid (topology and positions), the counts by hand from the
+// sheet's size, the dual, states that are not cell complexes (an atomic pillow), extraction as its inverse,
+// labels, refusals (all-or-nothing), the journal, and calls by name.
+#include "hexdual/ops/dice_sheet.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "hexdual/dual/hex_dual.h"
+#include "hexdual/generate/grid.h"
+#include "hexdual/geometry/quality_summary.h"
+#include "hexdual/mesh/mesh_isomorphism.h"
+#include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/extract_sheet.h"
+#include "hexdual/ops/journal.h"
+#include "hexdual/ops/operation_call.h"
+#include "hexdual/ops/operation_error.h"
+#include "hexdual/topology/hex_reference_element.h"
+#include "hexdual/topology/isomorphism.h"
+#include "ops_test_support.h"
+#include "test_support.h"
+
+namespace hexdual {
+namespace {
+
+using test::counts;
+using test::fingerprint;
+using test::topology_errors;
+
+// Vertex (i, j, k) of make_grid's nx x ny x nz grid.
+VertexHandle grid_vertex(const GridOptions& g, int i, int j, int k) {
+  return VertexHandle(static_cast<std::uint32_t>(i + (g.nx + 1) * (j + (g.ny + 1) * k)));
+}
+
+// The edge of the grid from vertex (i, j, k) one step along `axis`.
+EdgeHandle grid_edge(const HexMesh& mesh, const GridOptions& g, int i, int j, int k, int axis) {
+  std::array<int, 3> to{i, j, k};
+  ++to[axis];
+  const EdgeHandle e = mesh.topology().find_edge(grid_vertex(g, i, j, k), grid_vertex(g, to[0], to[1], to[2]));
+  EXPECT_TRUE(e.is_valid());
+  return e;
+}
+
+TEST(DiceSheet, ALayerOfAGridDicedIsTheLongerGrid) {
+  // The sheet of the x-edges in 1 < x < 2 of a 3x3x3 grid is that layer; diced into 3 it is a 5x3x3 grid
+  // whose x-planes are at 0, 1, 4/3, 5/3, 2, 3: built so independently and compared with the boundary fixed.
+  const GridOptions g{.nx = 3, .ny = 3, .nz = 3};
+  HexMesh mesh = make_grid(g);
+  const std::size_t sheets = HexDual::build(mesh.topology()).num_sheets();
+  const TopologyChange change = dice_sheet(mesh, grid_edge(mesh, g, 1, 2, 0, 0), 3);
+  HexMesh expected = make_grid({.nx = 5, .ny = 3, .nz = 3});
+  const double planes[] = {0.0, 1.0, 4.0 / 3.0, 5.0 / 3.0, 2.0, 3.0};
+  for (VertexHandle v : expected.topology().vertices()) {
+    Vec3 p = expected.position(v);
+    p.x() = planes[static_cast<int>(std::lround(p.x()))];
+    expected.set_position(v, p);
+  }
+  EXPECT_EQ(counts(mesh), counts(expected));
+  EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, expected, 1e-12).has_value());
+  EXPECT_EQ(HexDual::build(mesh.topology()).num_sheets(), sheets + 2);
+  EXPECT_EQ(change.deleted_hexes.size(), 9u);
+  EXPECT_EQ(change.created_hexes.size(), 27u);
+  EXPECT_EQ(change.replaced_hexes.size(), 9u);
+  EXPECT_TRUE(topology_errors(mesh).empty());
+  EXPECT_EQ(summarize_scaled_jacobian(mesh).num_inverted, 0u);
+}
+
+TEST(DiceSheet, CountsGrowByTheSheetsSize) {
+  // A sheet of a grid across axis a has E edges, Q side quads and H hexes, counted by hand from the grid's
+  // sizes; dicing it into k adds (k-1) E vertices, (k-1) (E + Q) edges, (k-1) (Q + H) quads, (k-1) H hexes.
+  const GridOptions g{.nx = 2, .ny = 3, .nz = 4, .jitter = 0.15, .seed = 3};
+  const int n[3] = {g.nx, g.ny, g.nz};
+  for (int axis = 0; axis < 3; ++axis)
+    for (const int k : {2, 3, 5}) {
+      HexMesh mesh = make_grid(g);
+      const auto before = counts(mesh);
+      const int b = n[(axis + 1) % 3];
+      const int c = n[(axis + 2) % 3];
+      const long long edges = (b + 1LL) * (c + 1);
+      const long long quads = b * (c + 1LL) + c * (b + 1LL);
+      const long long hexes = static_cast<long long>(b) * c;
+      (void)dice_sheet(mesh, grid_edge(mesh, g, 0, 0, 0, axis), k);
+      const std::array<long long, 4> expected{before[0] + (k - 1) * edges, before[1] + (k - 1) * (edges + quads),
+                                              before[2] + (k - 1) * (quads + hexes), before[3] + (k - 1) * hexes};
+      EXPECT_EQ(counts(mesh), expected) << "axis " << axis << ", k " << k;
+      EXPECT_TRUE(topology_errors(mesh).empty());
+      EXPECT_EQ(summarize_scaled_jacobian(mesh).num_inverted, 0u);
+      std::array<int, 3> longer{g.nx, g.ny, g.nz};
+      longer[axis] += k - 1;
+      EXPECT_TRUE(find_isomorphism(mesh.topology(), make_grid({.nx = longer[0], .ny = longer[1], .nz = longer[2]}).topology())
+                      .has_value());
+    }
+}
+
+TEST(DiceSheet, ExtractingOneNewSheetUndoesIt) {
+  const GridOptions g{.nx = 3, .ny = 2, .nz = 2, .jitter = 0.15, .seed = 9};
+  const HexMesh before = make_grid(g);
+  HexMesh mesh = before;
+  const TopologyChange change = dice_sheet(mesh, grid_edge(mesh, g, 1, 1, 1, 0), 2);
+  const std::size_t sheets = HexDual::build(mesh.topology()).num_sheets();
+  (void)extract_sheet(mesh, change.created_edges.front());  // a piece of a cut edge
+  EXPECT_EQ(counts(mesh), counts(before));
+  EXPECT_EQ(HexDual::build(mesh.topology()).num_sheets(), sheets - 1);
+  EXPECT_TRUE(find_isomorphism(mesh.topology(), before.topology()).has_value());
+}
+
+TEST(DiceSheet, CutsThePillowOfAnAtomicPillowAndTheSheetsThroughIt) {
+  // After AP the mesh holds two hexes on one set of 8 vertices that share 5 quads. The pillow's own sheet
+  // (4 edges, 4 side quads, 2 hexes) and a sheet through both pillow hexes are diced; the state stays
+  // consistent, the counts follow the sheets' sizes, and each becomes two sheets like it.
+  for (const int which : {0, 1}) {
+    const GridOptions g{.nx = 1, .ny = 1, .nz = 2};
+    HexMesh mesh = make_grid(g);
+    const TopologyChange ap = atomic_pillow(mesh, test::quad_between(mesh, HexHandle(0), HexHandle(1)));
+    const HexMesh pillowed = mesh;
+    const HexTopology& t = mesh.topology();
+    // The pillow sheet's edge joins a corner of the quad to its copy (the first created edge, as in
+    // operation_dual_effects_test); the other is an x-edge of the grid, which the pillow hexes also have.
+    const EdgeHandle edge = which == 0 ? ap.created_edges.front() : grid_edge(mesh, g, 0, 0, 1, 0);
+    const HexDual dual = HexDual::build(t);
+    const Sheet& sheet = dual.sheet(dual.sheet_of(edge));
+    std::set<std::uint32_t> side_quads;
+    for (EdgeHandle e : sheet.edges)
+      for (QuadHandle q : t.quads_at_edge(e)) side_quads.insert(q.index());
+    const long long e = static_cast<long long>(sheet.edges.size());
+    const long long q = static_cast<long long>(side_quads.size());
+    const long long h = static_cast<long long>(sheet.hexes.size());
+    if (which == 0) {
+      EXPECT_EQ(e, 4);
+      EXPECT_EQ(q, 4);
+      EXPECT_EQ(h, 2);
+    }
+    const auto before = counts(mesh);
+    const TopologyChange change = dice_sheet(mesh, edge, 2);
+    EXPECT_EQ(counts(mesh), (std::array<long long, 4>{before[0] + e, before[1] + e + q, before[2] + q + h, before[3] + h}))
+        << which;
+    EXPECT_TRUE(test::broken_incidences(mesh).empty()) << which;
+    // Two sheets where there was one, each as the old one was: as many hexes and edges, as closed, with the
+    // same Euler characteristic (the pillow's: a sphere of 2 hexes).
+    const HexDual diced = HexDual::build(t);
+    EXPECT_EQ(diced.num_sheets(), dual.num_sheets() + 1);
+    const Sheet& first = diced.sheet(diced.sheet_of(change.created_edges.front()));     // a piece at the start
+    const Sheet& second = diced.sheet(diced.sheet_of(change.created_edges[1]));         // the piece after it
+    EXPECT_NE(diced.sheet_of(change.created_edges.front()), diced.sheet_of(change.created_edges[1]));
+    for (const Sheet* piece : {&first, &second}) {
+      EXPECT_EQ(piece->hexes.size(), sheet.hexes.size()) << which;
+      EXPECT_EQ(piece->edges.size(), sheet.edges.size()) << which;
+      EXPECT_EQ(piece->closed(), sheet.closed()) << which;
+      EXPECT_EQ(piece->euler_characteristic, sheet.euler_characteristic) << which;
+    }
+    // Extraction cannot take a piece out again here: the result would be the pillow state itself, two quads
+    // on one set of vertices, which extract_sheet refuses by design.
+    EXPECT_THROW((void)extract_sheet(mesh, change.created_edges.front()), OperationError);
+    EXPECT_EQ(counts(mesh)[3], counts(pillowed)[3] + h);
+  }
+}
+
+TEST(DiceSheet, CutsASheetThatCrossesItselfInBothDirections) {
+  // Where a sheet crosses itself a hex has 8 of its edges (two of its directions are the sheet's): dicing
+  // into k cuts such a hex into k^2 pieces, one with 4 into k. Both new sheets cross themselves (and each
+  // other) where the old one crossed itself.
+  auto [mesh, edge] = test::self_intersecting_sheet();
+  const HexTopology& t = mesh.topology();
+  const HexDual dual = HexDual::build(t);
+  ASSERT_TRUE(dual.sheet(dual.sheet_of(edge)).self_intersecting);
+  std::set<std::uint32_t> in_sheet;
+  for (EdgeHandle e : dual.sheet(dual.sheet_of(edge)).edges) in_sheet.insert(e.index());
+  const int k = 3;
+  long long hexes = 0;
+  int crossing = 0;
+  for (HexHandle h : t.hexes()) {
+    std::set<std::uint32_t> edges;
+    for (QuadHandle q : t.hex_quads(h))
+      for (EdgeHandle e : t.quad_edges(q))
+        if (in_sheet.contains(e.index())) edges.insert(e.index());
+    hexes += edges.size() == 8 ? k * k : edges.size() == 4 ? k : edges.empty() ? 1 : -1000;
+    crossing += edges.size() == 8;
+  }
+  EXPECT_GT(crossing, 0);
+  (void)dice_sheet(mesh, edge, k);
+  EXPECT_EQ(static_cast<long long>(t.num_hexes()), hexes);
+  EXPECT_TRUE(test::broken_incidences(mesh).empty());
+  const HexDual diced = HexDual::build(t);
+  EXPECT_EQ(diced.num_sheets(), dual.num_sheets() + k - 1);
+  int self_intersecting = 0;
+  for (const Sheet& sheet : diced.sheets()) self_intersecting += sheet.self_intersecting;
+  EXPECT_EQ(self_intersecting, k);
+}
+
+TEST(DiceSheet, KeepsHexQuadAndVertexLabels) {
+  // Hexes labelled by their x-layer, the sides labelled 1-6 (make_grid), the vertices on z = 0 a node set:
+  // after dicing the middle x-layer and a z-layer every piece keeps its label, every boundary quad its
+  // side's, and exactly the vertices on z = 0 are in the node set.
+  const GridOptions g{.nx = 3, .ny = 2, .nz = 2, .label_sides = true};
+  HexMesh mesh = make_grid(g);
+  for (HexHandle h : mesh.topology().hexes()) mesh.set_hex_label(h, 10 + static_cast<int>(mesh.centroid(h).x()));
+  for (VertexHandle v : mesh.topology().vertices())
+    if (mesh.position(v).z() == 0.0) mesh.set_vertex_label(v, 7);
+  const TopologyChange across_x = dice_sheet(mesh, grid_edge(mesh, g, 1, 0, 0, 0), 2);
+  const TopologyChange across_z = dice_sheet(mesh, grid_edge(mesh, g, 0, 0, 0, 2), 4);
+  EXPECT_TRUE(across_x.lost_quad_labels.empty());
+  EXPECT_TRUE(across_z.lost_quad_labels.empty());
+  const HexTopology& t = mesh.topology();
+  for (HexHandle h : t.hexes()) EXPECT_EQ(mesh.hex_label(h), 10 + static_cast<int>(mesh.centroid(h).x()));
+  const Vec3 size(3.0, 2.0, 2.0);
+  const auto side_label = [&](const Vec3& c) {  // make_grid's: 1, 2 at x = 0, 3; 3, 4 for y; 5, 6 for z
+    for (int axis = 0; axis < 3; ++axis) {
+      if (c[axis] == 0.0) return 1 + 2 * axis;
+      if (c[axis] == size[axis]) return 2 + 2 * axis;
+    }
+    return 0;
+  };
+  for (QuadHandle q : t.quads())
+    EXPECT_EQ(mesh.quad_label(q), t.is_boundary(q) ? side_label(mesh.centroid(q)) : 0)
+        << "quad at " << mesh.centroid(q).transpose();
+  for (VertexHandle v : t.vertices()) EXPECT_EQ(mesh.vertex_label(v), mesh.position(v).z() == 0.0 ? 7 : 0);
+}
+
+TEST(DiceSheet, RefusalsChangeNothing) {
+  const GridOptions g{.nx = 2, .ny = 2, .nz = 2};
+  HexMesh mesh = make_grid(g);
+  const std::string before = fingerprint(mesh);
+  const EdgeHandle e = grid_edge(mesh, g, 0, 0, 0, 0);
+  const auto precondition = [&](EdgeHandle edge, int parts) {
+    try {
+      (void)dice_sheet(mesh, edge, parts);
+    } catch (const OperationError& error) {
+      EXPECT_EQ(error.operation(), "dice-sheet");
+      return error.precondition();
+    }
+    return std::string("applied");
+  };
+  EXPECT_EQ(precondition(EdgeHandle(100000), 2), "edge-exists");
+  for (const int parts : {-3, 0, 1, max_dice_parts + 1}) EXPECT_EQ(precondition(e, parts), "parts-in-range") << parts;
+  EXPECT_EQ(fingerprint(mesh), before);
+}
+
+TEST(DiceSheet, RefusesAHexWhoseFacesHoldDifferentEdgesOnOnePairOfCorners) {
+  // One hex built by hand whose y- face uses a second edge between corners 0 and 1: the kernel holds it,
+  // but its pieces could not be made consistently, so dicing refuses it and changes nothing.
+  HexMesh mesh;
+  std::array<VertexHandle, 8> v;
+  for (int c = 0; c < 8; ++c) v[c] = mesh.add_vertex(Vec3(c == 1 || c == 2 || c == 5 || c == 6, c == 2 || c == 3 || c == 6 || c == 7, c >= 4));
+  std::array<EdgeHandle, 12> edge;
+  for (int i = 0; i < 12; ++i) edge[i] = mesh.add_edge(v[reference_hex::edge_corners[i][0]], v[reference_hex::edge_corners[i][1]]);
+  const EdgeHandle second = mesh.add_edge(v[0], v[1]);
+  const auto side = [&](VertexHandle a, VertexHandle b, bool y_face) {
+    if (y_face && ((a == v[0] && b == v[1]) || (a == v[1] && b == v[0]))) return second;
+    for (EdgeHandle e : edge) {
+      const auto ends = mesh.topology().edge_vertices(e);
+      if ((ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)) return e;
+    }
+    return EdgeHandle();
+  };
+  std::array<QuadHandle, 6> faces;
+  for (int f = 0; f < 6; ++f) {
+    std::array<VertexHandle, 4> cycle;
+    std::array<EdgeHandle, 4> sides;
+    for (int i = 0; i < 4; ++i) cycle[i] = v[reference_hex::face_corners[f][i]];
+    for (int i = 0; i < 4; ++i) sides[i] = side(cycle[i], cycle[(i + 1) % 4], f == 2);
+    faces[f] = mesh.add_quad(cycle, sides);
+  }
+  (void)mesh.add_hex(v, faces);
+  const std::string before = fingerprint(mesh);
+  try {
+    (void)dice_sheet(mesh, edge[0], 2);
+    ADD_FAILURE() << "diced";
+  } catch (const OperationError& error) {
+    EXPECT_EQ(error.precondition(), "hex-faces-share-edges");
+  }
+  EXPECT_EQ(fingerprint(mesh), before);
+}
+
+TEST(DiceSheet, UndoAndRedoThroughTheJournal) {
+  const GridOptions g{.nx = 2, .ny = 2, .nz = 2, .jitter = 0.15, .seed = 1, .label_sides = true};
+  HexMesh mesh = make_grid(g);
+  const std::string before = fingerprint(mesh);
+  Journal journal;
+  (void)journal.apply(mesh, "dice", [&] { return dice_sheet(mesh, grid_edge(mesh, g, 0, 1, 1, 1), 3); });
+  const std::string after = fingerprint(mesh);
+  journal.undo(mesh);
+  EXPECT_EQ(fingerprint(mesh), before);
+  journal.redo(mesh);
+  EXPECT_EQ(fingerprint(mesh), after);
+}
+
+TEST(DiceSheet, ByNameWithAPointAndACount) {
+  HexMesh mesh = make_grid({.nx = 2, .ny = 1, .nz = 1});
+  const OperationCall call = parse_operation("dice-sheet edge@0.5,0,0 4");
+  ASSERT_TRUE(call.parts.has_value());
+  EXPECT_EQ(*call.parts, 4);
+  // The point is the centroid of the x-edge at the origin: its sheet is the first column's x-edges.
+  const OperationCall resolved = resolve_operation(mesh, call);
+  EXPECT_EQ(resolved.text, "dice-sheet edge:" + std::to_string(*resolved.arguments.front().id) + " 4");
+  (void)apply_operation(mesh, call);
+  EXPECT_EQ(mesh.topology().num_hexes(), 5u);
+  for (const char* bad : {"dice-sheet edge:0", "dice-sheet edge:0 two", "dice-sheet edge:0 2 3", "dice-sheet quad:0 2"})
+    EXPECT_THROW((void)parse_operation(bad), std::invalid_argument) << bad;
+  EXPECT_THROW((void)apply_operation(mesh, parse_operation("dice-sheet edge:0 1")), OperationError);
+}
+
+}  // namespace
+}  // namespace hexdual
