@@ -128,7 +128,7 @@ echo "- after:  $labels_after" | tee -a "$report"
 echo
 cat "$report"
 echo
-echo "== 6. the pillow of a set of hexes, and sheet extraction"
+echo "== 6. the pillow of a set of hexes, sheet extraction and sheet dicing"
 # The traditional pillow of section 3.2 on a whole set at once: the one hex of the 3x3x3 grid's centre is
 # the (3,0) flip above; a 2x2 block on the bottom gets a new sheet that ends on the boundary.
 run generate grid 4 4 3 --label-sides -o "$out/pillow_grid.mesh"
@@ -138,6 +138,12 @@ run apply "$out/pillow_grid.mesh" -o "$out/pillow_block_back.mesh" --op "pillow 
 run compare "$out/pillow_block_back.mesh" "$out/pillow_grid.mesh"
 run apply "$out/pillow_grid.mesh" -o "$out/pillow_grid_thinner.mesh" --op "extract-sheet edge@0,0,1.5"
 run info "$out/pillow_grid_thinner.mesh"
+# Dicing refines across a layer: the bottom layer (0 < z < 1) becomes 4, every label kept; the result is
+# the 4x4x6 grid up to isomorphism.
+run apply "$out/pillow_grid.mesh" -o "$out/pillow_grid_diced.mesh" --op "dice-sheet edge@0,0,0.5 4"
+run generate grid 4 4 6 -o "$out/grid_446.mesh"
+run compare "$out/pillow_grid_diced.mesh" "$out/grid_446.mesh"
+run info "$out/pillow_grid_diced.mesh"
 
 echo "== 7. the same composition from Python (import hexdual)"
 echo "\$ PYTHONPATH=build/python python3 examples/pillow_then_shrink.py out/demo/python_pillow.mesh"

@@ -139,8 +139,8 @@ DicePlan dice_plan(const HexMesh& mesh, EdgeHandle edge, int parts) {
   if (!t.is_alive(edge)) throw OperationError(op_name, "edge-exists", name("edge", edge) + " does not exist");
   if (parts < 2 || parts > max_dice_parts)
     throw OperationError(op_name, "parts-in-range",
-                         "cannot dice a sheet into " + std::to_string(parts) + " sheets (2 to " +
-                             std::to_string(max_dice_parts) + ")");
+                         "the number of sheets must be 2 to " + std::to_string(max_dice_parts) + ", not " +
+                             std::to_string(parts));
   DicePlan plan;
   plan.parts = parts;
   plan.edges = sheet_edges(t, edge);

@@ -405,3 +405,18 @@ def test_extract_sheet_undoes_a_pillow():
     with pytest.raises(hexdual.OperationError) as error:
         hexdual.grid(1, 1, 1).extract_sheet(0)
     assert error.value.precondition == "sheet-leaves-entities"
+
+
+def test_dice_sheet_cuts_a_layer_and_undoes():
+    mesh = hexdual.grid(2, 2, 2)
+    before = counts(mesh)
+    # The x-layer 0 < x < 1 (9 edges, 12 side quads, 4 hexes) into 3: by hand, +2 * (9, 9 + 12, 12 + 4, 4).
+    change = mesh.dice_sheet("edge@0.5,0,0", 3)
+    assert (counts(mesh) - before).tolist() == [18, 42, 32, 8]
+    assert len(change.deleted_hexes) == 4 and len(change.created_hexes) == 12
+    assert mesh.validate().valid
+    mesh.undo()
+    assert counts(mesh).tolist() == before.tolist()
+    with pytest.raises(hexdual.OperationError) as error:
+        mesh.dice_sheet(0, 1)
+    assert error.value.precondition == "parts-in-range"
