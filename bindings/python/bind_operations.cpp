@@ -181,12 +181,21 @@ Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/
            py::arg("edge"),
            "Removes the sheet through the edge by collapsing its edges (the inverse of a pillow or an atomic "
            "pillow; docs/pillow.md). Raises OperationError, the mesh unchanged, when it does not apply.");
-  mesh.def("dice_sheet", [](PythonMesh& s, const py::object& edge, int parts) {
-             return run(s, "dice-sheet " + selector_text(edge, "edge") + " " + std::to_string(parts));
-           }, py::arg("edge"), py::arg("parts"),
-           "Splits the sheet through the edge into `parts` parallel sheets, cutting each of its edges into equal "
-           "pieces and each of its hexes into `parts` hexes (ops/dice_sheet.h). Raises OperationError, the mesh "
-           "unchanged, when it does not apply.");
+  mesh.def("dice_sheet", [](PythonMesh& s, const py::object& edge, const py::object& parts, const py::object& from_vertex) {
+             std::string sizes;
+             if (py::isinstance<py::int_>(parts)) sizes = py::str(parts).cast<std::string>();
+             else
+               for (const py::handle& thickness : parts)
+                 sizes += (sizes.empty() ? "" : ",") + py::repr(py::float_(py::reinterpret_borrow<py::object>(thickness))).cast<std::string>();
+             std::string text = "dice-sheet " + selector_text(edge, "edge") + " " + sizes;
+             if (!from_vertex.is_none()) text += " from=" + selector_text(from_vertex, "vertex");
+             return run(s, text);
+           }, py::arg("edge"), py::arg("parts"), py::arg("from_vertex") = py::none(),
+           R"doc(Splits the sheet through the edge into parallel sheets (ops/dice_sheet.h): `parts` is their number
+(even thicknesses) or a list of their relative thicknesses, the first at `from_vertex`, an end of the edge
+(needed unless the list is symmetric). Each sheet edge is cut accordingly, each hex the sheet passes once
+into as many hexes (more where it crosses itself). Raises OperationError, the mesh unchanged, when it does
+not apply.)doc");
   mesh.def("apply", [](PythonMesh& s, const std::string& line) {
              const std::vector<OperationCall> calls = parse_script(line);
              if (calls.size() != 1 || line.find('\n') != std::string::npos)

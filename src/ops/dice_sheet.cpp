@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
@@ -49,17 +50,31 @@ struct HexRecord {
   std::array<VertexHandle, 8> corners;
   std::array<QuadHandle, 6> faces;
   std::array<int, 3> pieces{1, 1, 1};  // along x, y, z of the reference hex
+  std::array<EdgeHandle, 3> axis_edges;  // from corner 0 along x, y, z
   int label = 0;
 };
 
 struct DicePlan {
   int parts = 0;
+  std::vector<double> cuts;  // where the pieces end, from 0 to 1 (parts + 1 of them), across the sheet
   std::vector<EdgeHandle> edges;  // the sheet's
   std::unordered_set<std::uint32_t> in_sheet;
+  // By sheet edge: whether the direction across the sheet (that of the given edge) runs from its first
+  // vertex to its second. Empty when the cuts are symmetric, so that the direction does not matter.
+  std::unordered_map<std::uint32_t, bool> runs_forward;
   std::vector<QuadRecord> quads;  // every quad with a sheet edge
   std::vector<HexRecord> hexes;   // every hex with such a quad
 
   [[nodiscard]] int pieces(EdgeHandle e) const { return in_sheet.contains(e.index()) ? parts : 1; }
+
+  /// Where point m of edge e is, counted from its end `from`, as a fraction of the edge from there.
+  [[nodiscard]] double fraction(const HexTopology& t, EdgeHandle e, VertexHandle from, int m) const {
+    if (!in_sheet.contains(e.index())) return m;
+    const auto forward = runs_forward.find(e.index());
+    const bool from_first = t.edge_vertices(e)[0] == from;
+    const bool along = forward == runs_forward.end() || forward->second == from_first;
+    return along ? cuts[m] : 1.0 - cuts[parts - m];
+  }
 };
 
 // The side of quad q joining a and b; invalid when none does.
@@ -77,7 +92,7 @@ EdgeHandle side_joining(const HexTopology& t, QuadHandle q, VertexHandle a, Vert
 // distinct corners, and each of its 12 edges one edge of the kernel in both faces that have it.
 HexRecord hex_record(const HexMesh& mesh, const DicePlan& plan, HexHandle h) {
   const HexTopology& t = mesh.topology();
-  HexRecord r{h, {}, {}, {1, 1, 1}, mesh.hex_label(h)};
+  HexRecord r{h, {}, {}, {1, 1, 1}, {}, mesh.hex_label(h)};
   for (int c = 0; c < 8; ++c) r.corners[c] = t.hex_vertices(h)[c];
   for (int f = 0; f < 6; ++f) r.faces[f] = t.hex_quads(h)[f];
   for (int i = 0; i < 8; ++i)
@@ -99,6 +114,7 @@ HexRecord hex_record(const HexMesh& mesh, const DicePlan& plan, HexHandle h) {
       edge = side;
     }
     r.pieces[axis_between(a, b)] = plan.pieces(edge);
+    if (a == 0 || b == 0) r.axis_edges[axis_between(a, b)] = edge;
   }
   return r;
 }
@@ -118,6 +134,11 @@ void check_size(const HexTopology& t, const DicePlan& plan) {
   }
   for (const HexRecord& h : plan.hexes) {
     const std::uint64_t x = h.pieces[0], y = h.pieces[1], z = h.pieces[2];
+    if (x * y * z > max_dice_parts)
+      throw OperationError(op_name, "pieces-per-hex",
+                           "the sheet crosses itself in " + name("hex", h.hex) + ", which would become " +
+                               std::to_string(x * y * z) + " hexes (at most " + std::to_string(max_dice_parts) +
+                               " pieces of one hex)");
     vertices += (x - 1) * (y - 1) * (z - 1);
     edges += x * (y - 1) * (z - 1) + (x - 1) * y * (z - 1) + (x - 1) * (y - 1) * z;
     quads += (x - 1) * y * z + x * (y - 1) * z + x * y * (z - 1);
@@ -126,7 +147,7 @@ void check_size(const HexTopology& t, const DicePlan& plan) {
   constexpr std::uint64_t limit = std::uint64_t{1} << 31;
   const std::array<std::uint64_t, 4> after{t.vertex_capacity() + vertices, t.edge_capacity() + edges,
                                            t.quad_capacity() + quads, t.hex_capacity() + hexes};
-  constexpr std::array<const char*, 4> kinds{"vertices", "edges", "quads", "hexes"};
+  constexpr std::array<const char*, 4> kinds{"vertex", "edge", "quad", "hex"};
   for (int i = 0; i < 4; ++i)
     if (after[i] >= limit)
       throw OperationError(op_name, "result-fits",
@@ -134,17 +155,63 @@ void check_size(const HexTopology& t, const DicePlan& plan) {
                                " handles, more than 2^31");
 }
 
-DicePlan dice_plan(const HexMesh& mesh, EdgeHandle edge, int parts) {
-  const HexTopology& t = mesh.topology();
-  if (!t.is_alive(edge)) throw OperationError(op_name, "edge-exists", name("edge", edge) + " does not exist");
-  if (parts < 2 || parts > max_dice_parts)
+// The cuts of `thicknesses` (each > 0, scaled to sum to 1): 0, t0, t0 + t1, ..., 1.
+std::vector<double> cuts_of(std::span<const double> thicknesses) {
+  if (thicknesses.size() < 2 || thicknesses.size() > max_dice_parts)
     throw OperationError(op_name, "parts-in-range",
                          "the number of sheets must be 2 to " + std::to_string(max_dice_parts) + ", not " +
-                             std::to_string(parts));
+                             std::to_string(thicknesses.size()));
+  double total = 0.0;
+  for (std::size_t i = 0; i < thicknesses.size(); ++i) {
+    if (!std::isfinite(thicknesses[i]) || thicknesses[i] <= 0.0)
+      throw OperationError(op_name, "thicknesses-positive",
+                           "thickness " + std::to_string(i + 1) + " is " + std::to_string(thicknesses[i]) +
+                               "; each must be a positive number");
+    total += thicknesses[i];
+  }
+  if (!std::isfinite(total))
+    throw OperationError(op_name, "thicknesses-positive", "the thicknesses add up to more than a double holds");
+  std::vector<double> cuts{0.0};
+  double sum = 0.0;
+  for (std::size_t i = 0; i + 1 < thicknesses.size(); ++i) cuts.push_back((sum += thicknesses[i]) / total);
+  cuts.push_back(1.0);
+  return cuts;
+}
+
+// The direction across the sheet on every edge, carried from `edge` through the side quads (the two sheet
+// edges of a quad run the same way along it); refused where it comes back reversed (a one-sided sheet).
+void orient(const HexTopology& t, EdgeHandle edge, DicePlan& plan) {
+  plan.runs_forward[edge.index()] = true;
+  std::vector<EdgeHandle> queue{edge};
+  while (!queue.empty()) {
+    const EdgeHandle e = queue.back();
+    queue.pop_back();
+    for (QuadHandle q : t.quads_at_edge(e)) {
+      const auto sides = t.quad_edges(q);
+      const int i = static_cast<int>(std::find(sides.begin(), sides.end(), e) - sides.begin());
+      const EdgeHandle across = sides[(i + 2) % 4];
+      // e runs along the quad's cycle or against it; the edge across runs the other way round the cycle.
+      const bool e_with_cycle = plan.runs_forward.at(e.index()) == (t.quad_vertex(q, i) == t.edge_vertices(e)[0]);
+      const bool across_forward = !e_with_cycle == (t.quad_vertex(q, (i + 2) % 4) == t.edge_vertices(across)[0]);
+      const auto [at, added] = plan.runs_forward.try_emplace(across.index(), across_forward);
+      if (added) queue.push_back(across);
+      else if (at->second != across_forward)
+        throw OperationError(op_name, "sheet-two-sided",
+                             "the sheet is one-sided (it comes back reversed at " + name("quad", q) +
+                                 "), so thicknesses that are not symmetric have no side to start from");
+    }
+  }
+}
+
+DicePlan dice_plan(const HexMesh& mesh, EdgeHandle edge, std::span<const double> thicknesses) {
+  const HexTopology& t = mesh.topology();
+  if (!t.is_alive(edge)) throw OperationError(op_name, "edge-exists", name("edge", edge) + " does not exist");
   DicePlan plan;
-  plan.parts = parts;
+  plan.cuts = cuts_of(thicknesses);
+  plan.parts = static_cast<int>(thicknesses.size());
   plan.edges = sheet_edges(t, edge);
   for (EdgeHandle e : plan.edges) plan.in_sheet.insert(e.index());
+  if (!dice_thicknesses_symmetric(thicknesses)) orient(t, edge, plan);
   std::unordered_set<std::uint32_t> quad_seen, hex_seen;
   for (EdgeHandle e : plan.edges)
     for (QuadHandle q : t.quads_at_edge(e)) {
@@ -259,8 +326,10 @@ class DiceBuild {
   }
 
  private:
-  // The vertex label all of `corners` share, else 0.
-  int shared_label(std::span<const VertexHandle> corners) const {
+  // The vertex label all of `corners` share, for a new vertex on the boundary (a node set of boundary
+  // vertices gains no vertex inside the mesh), else 0.
+  int shared_label(std::span<const VertexHandle> corners, bool on_boundary) const {
+    if (!on_boundary) return 0;
     const int label = mesh_.vertex_label(corners.front());
     for (VertexHandle v : corners)
       if (mesh_.vertex_label(v) != label) return 0;
@@ -289,11 +358,12 @@ class DiceBuild {
     const auto ends = t_.edge_vertices(e);
     const Vec3 from = mesh_.position(ends[0]);
     const Vec3 to = mesh_.position(ends[1]);
-    const int label = shared_label(ends);
+    const auto quads = t_.quads_at_edge(e);
+    const int label = shared_label(ends, std::any_of(quads.begin(), quads.end(), [&](QuadHandle q) { return t_.is_boundary(q); }));
     EdgeCut cut;
     cut.points.push_back(ends[0]);
     for (int m = 1; m < plan_.parts; ++m)
-      cut.points.push_back(add_vertex(from + (to - from) * (static_cast<double>(m) / plan_.parts), label));
+      cut.points.push_back(add_vertex(from + (to - from) * plan_.fraction(t_, e, ends[0], m), label));
     cut.points.push_back(ends[1]);
     for (int m = 0; m < plan_.parts; ++m) cut.pieces.push_back(add_edge(cut.points[m], cut.points[m + 1]));
     edge_cuts_.emplace(e.index(), std::move(cut));
@@ -328,11 +398,11 @@ class DiceBuild {
     }
     std::array<Vec3, 4> corner;
     for (int i = 0; i < 4; ++i) corner[i] = mesh_.position(r.corners[i]);
-    const int label = shared_label(r.corners);
+    const int label = shared_label(r.corners, t_.is_boundary(r.quad));
     for (int t = 1; t < nb; ++t)
       for (int s = 1; s < na; ++s) {
-        const double a = static_cast<double>(s) / na;
-        const double b = static_cast<double>(t) / nb;
+        const double a = plan_.fraction(t_, r.sides[0], r.corners[0], s);
+        const double b = plan_.fraction(t_, r.sides[3], r.corners[0], t);
         cut.point(s, t) = add_vertex((1 - a) * (1 - b) * corner[0] + a * (1 - b) * corner[1] + a * b * corner[2] +
                                          (1 - a) * b * corner[3],
                                      label);
@@ -406,14 +476,14 @@ class DiceBuild {
     const Index3& n = cut.n;
     std::array<Vec3, 8> corner;
     for (int c = 0; c < 8; ++c) corner[c] = mesh_.position(r.corners[c]);
-    const int label = shared_label(r.corners);
+    const int label = 0;  // inside the mesh: in no node set
     cut.point_lattice.for_each([&](const Index3& p) {
       if (cut.point(p).is_valid()) return;
       Vec3 position = Vec3::Zero();
       for (int c = 0; c < 8; ++c) {
         double weight = 1.0;
         for (int axis = 0; axis < 3; ++axis) {
-          const double u = static_cast<double>(p[axis]) / n[axis];
+          const double u = plan_.fraction(t_, r.axis_edges[axis], r.corners[0], p[axis]);
           weight *= unit_corner[c][axis] == 1 ? u : 1.0 - u;
         }
         position += weight * corner[c];
@@ -457,15 +527,36 @@ class DiceBuild {
   std::unordered_map<std::uint32_t, QuadCut> quad_cuts_;  // by the quad cut
 };
 
+// `parts` equal thicknesses.
+std::vector<double> even(int parts) {
+  if (parts < 2 || parts > max_dice_parts)
+    throw OperationError(op_name, "parts-in-range",
+                         "the number of sheets must be 2 to " + std::to_string(max_dice_parts) + ", not " +
+                             std::to_string(parts));
+  return std::vector<double>(static_cast<std::size_t>(parts), 1.0);
+}
+
 }  // namespace
 
-void check_dice_sheet(const HexMesh& mesh, EdgeHandle edge, int parts) { (void)dice_plan(mesh, edge, parts); }
+bool dice_thicknesses_symmetric(std::span<const double> thicknesses) {
+  for (std::size_t i = 0; i < thicknesses.size(); ++i)
+    if (thicknesses[i] != thicknesses[thicknesses.size() - 1 - i]) return false;
+  return true;
+}
 
-TopologyChange dice_sheet(HexMesh& mesh, EdgeHandle edge, int parts) {
+void check_dice_sheet(const HexMesh& mesh, EdgeHandle edge, std::span<const double> thicknesses) {
+  (void)dice_plan(mesh, edge, thicknesses);
+}
+
+void check_dice_sheet(const HexMesh& mesh, EdgeHandle edge, int parts) { check_dice_sheet(mesh, edge, even(parts)); }
+
+TopologyChange dice_sheet(HexMesh& mesh, EdgeHandle edge, std::span<const double> thicknesses) {
   return all_or_nothing(mesh, [&] {
-    const DicePlan plan = dice_plan(mesh, edge, parts);
+    const DicePlan plan = dice_plan(mesh, edge, thicknesses);
     return DiceBuild(mesh, plan).run();
   });
 }
+
+TopologyChange dice_sheet(HexMesh& mesh, EdgeHandle edge, int parts) { return dice_sheet(mesh, edge, even(parts)); }
 
 }  // namespace hexdual

@@ -80,7 +80,6 @@ struct OperationSpec {
   std::vector<EntityKind> kinds;  // empty: the patch form
   std::function<void(const HexMesh&, const std::vector<std::uint32_t>&, const OperationCall&)> check;
   std::function<TopologyChange(HexMesh&, const std::vector<std::uint32_t>&, const OperationCall&)> apply;
-  bool counted = false;  // the call ends with a whole number (dice-sheet's parts)
 };
 
 void require_three_shared_edges(const HexMesh& mesh, QuadHandle a, QuadHandle b) {
@@ -90,6 +89,23 @@ void require_three_shared_edges(const HexMesh& mesh, QuadHandle a, QuadHandle b)
                          "quads " + std::to_string(a.index()) + " and " + std::to_string(b.index()) + " share " +
                              std::to_string(patch.path.size()) + (patch.path.size() == 1 ? " edge" : " edges") +
                              "; the inverse of an OC1 is the OC of two quads that share 3 edges");
+}
+
+// A dice-sheet call's thicknesses (none for a number of sheets) in the direction of its edge: reversed when
+// its from= vertex is the edge's second vertex; refused when that vertex is not an end of the edge.
+std::vector<double> dice_thicknesses(const HexMesh& mesh, const std::vector<std::uint32_t>& ids, const OperationCall& call) {
+  std::vector<double> thicknesses = call.thicknesses;
+  if (ids.size() < 2) return thicknesses;
+  const EdgeHandle edge(ids[0]);
+  const VertexHandle from(ids[1]);
+  if (!mesh.topology().is_alive(edge)) return thicknesses;  // dice_sheet names it
+  const auto ends = mesh.topology().edge_vertices(edge);
+  if (from != ends[0] && from != ends[1])
+    throw OperationError("dice-sheet", "from-an-end",
+                         "vertex " + std::to_string(from.index()) + " is not an end of edge " +
+                             std::to_string(edge.index()) + " (from= names the side the thicknesses start at)");
+  if (from == ends[1]) std::reverse(thicknesses.begin(), thicknesses.end());
+  return thicknesses;
 }
 
 const std::vector<OperationSpec>& operation_specs() {
@@ -119,9 +135,15 @@ const std::vector<OperationSpec>& operation_specs() {
        [](const HexMesh& m, const auto& a, const auto&) { check_extract_sheet(m, EdgeHandle(a[0])); },
        [](HexMesh& m, const auto& a, const auto&) { return extract_sheet(m, EdgeHandle(a[0])); }},
       {"dice-sheet", {EntityKind::edge},
-       [](const HexMesh& m, const auto& a, const OperationCall& c) { check_dice_sheet(m, EdgeHandle(a[0]), c.parts.value_or(0)); },
-       [](HexMesh& m, const auto& a, const OperationCall& c) { return dice_sheet(m, EdgeHandle(a[0]), c.parts.value_or(0)); },
-       true},
+       [](const HexMesh& m, const auto& a, const OperationCall& c) {
+         const std::vector<double> thicknesses = dice_thicknesses(m, a, c);
+         if (c.parts) check_dice_sheet(m, EdgeHandle(a[0]), *c.parts);
+         else check_dice_sheet(m, EdgeHandle(a[0]), thicknesses);
+       },
+       [](HexMesh& m, const auto& a, const OperationCall& c) {
+         const std::vector<double> thicknesses = dice_thicknesses(m, a, c);
+         return c.parts ? dice_sheet(m, EdgeHandle(a[0]), *c.parts) : dice_sheet(m, EdgeHandle(a[0]), thicknesses);
+       }},
   };
   return specs;
 }
@@ -302,6 +324,38 @@ std::vector<std::string> operation_names() {
   return names;
 }
 
+namespace {
+
+// "dice-sheet EDGE K" or "dice-sheet EDGE T1,T2,... [from=VERTEX]": the edge, then the thicknesses, then
+// the vertex at the end of EDGE that they start from (needed unless they are symmetric).
+OperationCall parse_dice(const std::vector<std::string_view>& tokens, OperationCall call) {
+  const std::string usage = "dice-sheet takes an edge and a number of sheets or their thicknesses, e.g. "
+                            "\"dice-sheet edge:12 3\" or \"dice-sheet edge:12 1,2,4 from=vertex:5\"";
+  if (tokens.size() < 3 || tokens.size() > 4) throw std::invalid_argument(usage);
+  call.arguments.push_back(parse_selector(tokens[1]));
+  if (call.arguments.back().kind != EntityKind::edge)
+    throw std::invalid_argument("dice-sheet: " + quoted(tokens[1]) + " must be an edge");
+  call.thickness_text = std::string(tokens[2]);
+  if (tokens[2].find(',') == std::string_view::npos) {
+    call.parts = whole_number<int>(tokens[2], tokens[2], "a number of sheets");
+  } else {
+    for (std::string_view part : split(tokens[2], ',')) call.thicknesses.push_back(parse_number(part, tokens[2]));
+  }
+  if (tokens.size() == 4) {
+    if (!tokens[3].starts_with("from="))
+      throw std::invalid_argument("dice-sheet: " + quoted(tokens[3]) + " should be from=VERTEX");
+    call.arguments.push_back(parse_selector(tokens[3].substr(5)));
+    if (call.arguments.back().kind != EntityKind::vertex)
+      throw std::invalid_argument("dice-sheet: " + quoted(tokens[3]) + " must name a vertex");
+  } else if (!dice_thicknesses_symmetric(call.thicknesses)) {
+    throw std::invalid_argument("dice-sheet: " + quoted(tokens[2]) +
+                                " is not symmetric: add from=VERTEX, the end of the edge the first thickness is at");
+  }
+  return call;
+}
+
+}  // namespace
+
 OperationCall parse_operation(std::string_view text, std::size_t line) {
   OperationCall call;
   call.line = line;
@@ -341,13 +395,7 @@ OperationCall parse_operation(std::string_view text, std::size_t line) {
     for (const std::string& n : operation_names()) known += (known.empty() ? "" : ", ") + n;
     throw std::invalid_argument("unknown operation " + quoted(call.name) + " (known: " + known + ")");
   }
-  if (spec->counted) {
-    if (tokens.size() != spec->kinds.size() + 2)
-      throw std::invalid_argument(call.name + " takes an edge and a number of sheets, e.g. \"" + call.name +
-                                  " edge:12 3\"");
-    call.parts = whole_number<int>(tokens.back(), tokens.back(), "a number of sheets");
-    tokens.pop_back();
-  }
+  if (call.name == "dice-sheet") return parse_dice(tokens, call);
   if (tokens.size() - 1 != spec->kinds.size())
     throw std::invalid_argument(call.name + " takes " + std::to_string(spec->kinds.size()) +
                                 (spec->kinds.size() == 1 ? " entity, not " : " entities, not ") +
@@ -495,9 +543,11 @@ OperationCall by_ids(const OperationCall& call, const std::vector<std::uint32_t>
     argument.id = ids[i];
     argument.text = std::string(kind_name(argument.kind)) + ":" + std::to_string(ids[i]);
     if (call.name == "oc-patch" && i == call.kept_count) text += " /";
-    text += " " + argument.text;
+    if (call.name == "dice-sheet" && i == 1) text += " from=";
+    else text += " ";
+    text += argument.text;
+    if (call.name == "dice-sheet" && i == 0) text += " " + call.thickness_text;
   }
-  if (call.parts) text += " " + std::to_string(*call.parts);
   resolved.text = std::move(text);
   return resolved;
 }

@@ -48,3 +48,15 @@ def test_a_bad_dice_call_names_the_problem_and_writes_nothing(hexdual, tmp_path)
     result = hexdual("apply", grid, "-o", out, "--op", "dice-sheet edge:999 2", check=False)
     assert result.returncode == 1 and "does not exist" in result.stderr
     assert not out.exists()
+
+
+def test_graded_dicing_of_a_boundary_layer(hexdual, tmp_path):
+    # The layer at the wall z = 0 into sheets 1 : 2 : 4 thick, the thinnest at the wall.
+    grid = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 2, 2, 2, "-o", grid)
+    out = tmp_path / "graded.mesh"
+    hexdual("apply", grid, "-o", out, "--op", "dice-sheet edge@0,0,0.5 1,2,4 from=vertex@0,0,0")
+    heights = sorted(set(np.round(meshio.read(out).points[:, 2], 9)))
+    assert heights == [0, round(1 / 7, 9), round(3 / 7, 9), 1, 2]
+    result = hexdual("apply", grid, "-o", out, "--op", "dice-sheet edge@0,0,0.5 1,2,4", check=False)
+    assert result.returncode == 2 and "from=VERTEX" in result.stderr

@@ -5,11 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <map>
 #include <set>
 
 #include "hexdual/dual/hex_dual.h"
 #include "hexdual/generate/grid.h"
 #include "hexdual/geometry/quality_summary.h"
+#include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/extract_sheet.h"
@@ -156,6 +160,116 @@ TEST(DiceSheet, CutsThePillowOfAnAtomicPillowAndTheSheetsThroughIt) {
   }
 }
 
+// The z-coordinates of the vertices, rounded to 1e-9, each with how many vertices are there.
+std::map<double, int> vertices_by_height(const HexMesh& mesh) {
+  std::map<double, int> heights;
+  for (VertexHandle v : mesh.topology().vertices()) ++heights[std::round(mesh.position(v).z() * 1e9) / 1e9];
+  return heights;
+}
+
+TEST(DiceSheet, GradedThicknessesRunAcrossTheSheetFromTheEdgesFirstVertex) {
+  // The layer 0 < z < 1 of a 2x2x2 grid into sheets 1 : 2 : 4 thick from the given edge's first vertex:
+  // the planes z = 1/7 and 3/7 (from the bottom) or 4/7 and 6/7 (from the top), 9 vertices on each, on
+  // every one of the layer's 9 vertical edges: the direction is carried across the whole sheet.
+  const GridOptions g{.nx = 2, .ny = 2, .nz = 2};
+  for (const bool reversed : {false, true}) {
+    HexMesh mesh = make_grid(g);
+    const EdgeHandle e = grid_edge(mesh, g, 1, 1, 0, 2);
+    const bool from_bottom = (mesh.position(mesh.topology().edge_vertices(e)[0]).z() == 0.0) != reversed;
+    std::vector<double> thicknesses{1.0, 2.0, 4.0};
+    if (reversed) std::reverse(thicknesses.begin(), thicknesses.end());
+    (void)dice_sheet(mesh, e, thicknesses);
+    const std::map<double, int> expected =
+        from_bottom ? std::map<double, int>{{0, 9}, {std::round(1e9 / 7) / 1e9, 9}, {std::round(3e9 / 7) / 1e9, 9}, {1, 9}, {2, 9}}
+                    : std::map<double, int>{{0, 9}, {std::round(4e9 / 7) / 1e9, 9}, {std::round(6e9 / 7) / 1e9, 9}, {1, 9}, {2, 9}};
+    EXPECT_EQ(vertices_by_height(mesh), expected) << (reversed ? "reversed" : "as given");
+    EXPECT_EQ(summarize_scaled_jacobian(mesh).num_inverted, 0u);
+  }
+}
+
+TEST(DiceSheet, GradedByNameStartsAtTheFromVertex) {
+  HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 2});
+  const OperationCall call = parse_operation("dice-sheet edge@0,0,0.5 1,2,4 from=vertex@0,0,1");
+  const OperationCall resolved = resolve_operation(mesh, call);
+  EXPECT_NE(resolved.text.find(" 1,2,4 from=vertex:9"), std::string::npos) << resolved.text;  // (0,0,1) is vertex 9
+  (void)apply_operation(mesh, call);
+  const std::map<double, int> expected{{0, 9}, {std::round(4e9 / 7) / 1e9, 9}, {std::round(6e9 / 7) / 1e9, 9}, {1, 9}, {2, 9}};
+  EXPECT_EQ(vertices_by_height(mesh), expected);
+  // Not symmetric and no side named: a parse error; a from= vertex not at an end of the edge: refused.
+  EXPECT_THROW((void)parse_operation("dice-sheet edge:0 1,2"), std::invalid_argument);
+  EXPECT_NO_THROW((void)parse_operation("dice-sheet edge:0 1,2,1"));
+  EXPECT_THROW((void)parse_operation("dice-sheet edge:0 1,2 vertex:0"), std::invalid_argument);
+  EXPECT_THROW((void)parse_operation("dice-sheet edge:0 1,2 from=edge:0"), std::invalid_argument);
+  try {
+    (void)apply_operation(mesh, parse_operation("dice-sheet edge@0,0,1.5 1,2 from=vertex@2,2,2"));
+    ADD_FAILURE() << "applied";
+  } catch (const OperationError& error) {
+    EXPECT_EQ(error.precondition(), "from-an-end");
+  }
+  for (const char* bad : {"dice-sheet edge@0,0,1.5 1,0,1", "dice-sheet edge@0,0,1.5 1,-1,1", "dice-sheet edge@0,0,1.5 1,inf,1"}) {
+    try {
+      (void)apply_operation(mesh, parse_operation(bad));
+      ADD_FAILURE() << bad;
+    } catch (const OperationError& error) {
+      EXPECT_EQ(error.precondition(), "thicknesses-positive") << bad;
+    } catch (const std::invalid_argument&) {
+      // a number the parser refuses is refused as well
+    }
+  }
+}
+
+// A ring of `n` hexes whose square cross-section turns half a turn on the way round: section n is
+// section 0 with its corners (a, b) at (1 - a, 1 - b). The mesh is orientable, but the sheet of the
+// a-edges (the surface a = 1/2 around the ring) is a Moebius band: one-sided.
+HexMesh half_twisted_ring(int n) {
+  HexMeshSource source;
+  const double pi = std::acos(-1.0);
+  for (int i = 0; i < n; ++i) {
+    const double around = 2 * pi * i / n;
+    const double turn = pi * i / n;
+    for (int b = 0; b < 2; ++b)
+      for (int a = 0; a < 2; ++a) {
+        const double u = a - 0.5;
+        const double w = b - 0.5;
+        const double radial = 4.0 + std::cos(turn) * u - std::sin(turn) * w;
+        const double up = std::sin(turn) * u + std::cos(turn) * w;
+        source.points.emplace_back(radial * std::cos(around), radial * std::sin(around), up);
+      }
+  }
+  const auto point = [&](int section, int a, int b) {
+    if (section == n) return static_cast<std::uint32_t>(4 * 0 + (1 - a) + 2 * (1 - b));
+    return static_cast<std::uint32_t>(4 * section + a + 2 * b);
+  };
+  for (int i = 0; i < n; ++i)
+    source.hexes.push_back({point(i, 0, 0), point(i, 1, 0), point(i + 1, 1, 0), point(i + 1, 0, 0),
+                            point(i, 0, 1), point(i, 1, 1), point(i + 1, 1, 1), point(i + 1, 0, 1)});
+  return build_hex_mesh(source).mesh;
+}
+
+TEST(DiceSheet, AOneSidedSheetTakesOnlySymmetricThicknesses) {
+  HexMesh mesh = half_twisted_ring(12);
+  ASSERT_TRUE(topology_errors(mesh).empty());
+  const HexTopology& t = mesh.topology();
+  EdgeHandle a_edge = t.find_edge(VertexHandle(0), VertexHandle(1));  // section 0, b = 0, along a
+  ASSERT_TRUE(a_edge.is_valid());
+  const HexDual dual = HexDual::build(t);
+  ASSERT_FALSE(dual.sheet(dual.sheet_of(a_edge)).orientable);
+  const std::string before = fingerprint(mesh);
+  const std::vector<double> graded{1.0, 2.0};
+  try {
+    (void)dice_sheet(mesh, a_edge, graded);
+    ADD_FAILURE() << "diced";
+  } catch (const OperationError& error) {
+    EXPECT_EQ(error.precondition(), "sheet-two-sided");
+  }
+  EXPECT_EQ(fingerprint(mesh), before);
+  // Into 3 even sheets: the two outer ones are one sheet (the band's edge, doubled), the middle one a band.
+  (void)dice_sheet(mesh, a_edge, 3);
+  EXPECT_TRUE(topology_errors(mesh).empty());
+  EXPECT_EQ(summarize_scaled_jacobian(mesh).num_inverted, 0u);
+  EXPECT_EQ(HexDual::build(t).num_sheets(), dual.num_sheets() + 1);
+}
+
 TEST(DiceSheet, CutsASheetThatCrossesItselfInBothDirections) {
   // Where a sheet crosses itself a hex has 8 of its edges (two of its directions are the sheet's): dicing
   // into k cuts such a hex into k^2 pieces, one with 4 into k. Both new sheets cross themselves (and each
@@ -186,6 +300,16 @@ TEST(DiceSheet, CutsASheetThatCrossesItselfInBothDirections) {
   int self_intersecting = 0;
   for (const Sheet& sheet : diced.sheets()) self_intersecting += sheet.self_intersecting;
   EXPECT_EQ(self_intersecting, k);
+  // A crossing hex into 32^2 = 1024 pieces is refused (at most 1000 pieces of one hex), the mesh unchanged.
+  auto [again, same_edge] = test::self_intersecting_sheet();
+  const std::string before = fingerprint(again);
+  try {
+    (void)dice_sheet(again, same_edge, 32);
+    ADD_FAILURE() << "diced";
+  } catch (const OperationError& error) {
+    EXPECT_EQ(error.precondition(), "pieces-per-hex");
+  }
+  EXPECT_EQ(fingerprint(again), before);
 }
 
 TEST(DiceSheet, KeepsHexQuadAndVertexLabels) {
@@ -215,6 +339,24 @@ TEST(DiceSheet, KeepsHexQuadAndVertexLabels) {
     EXPECT_EQ(mesh.quad_label(q), t.is_boundary(q) ? side_label(mesh.centroid(q)) : 0)
         << "quad at " << mesh.centroid(q).transpose();
   for (VertexHandle v : t.vertices()) EXPECT_EQ(mesh.vertex_label(v), mesh.position(v).z() == 0.0 ? 7 : 0);
+}
+
+TEST(DiceSheet, ANewVertexInsideTheMeshJoinsNoNodeSet) {
+  // A plate one hex thick with its top and bottom vertices in node set 4, diced through its thickness: the
+  // new vertex inside the plate (at its centre) is in no node set; those on its rim are (see dice_sheet.h).
+  const GridOptions g{.nx = 2, .ny = 2, .nz = 1};
+  HexMesh mesh = make_grid(g);
+  for (VertexHandle v : mesh.topology().vertices()) mesh.set_vertex_label(v, 4);
+  (void)dice_sheet(mesh, grid_edge(mesh, g, 1, 1, 0, 2), 2);
+  int rim = 0;
+  for (VertexHandle v : mesh.topology().vertices()) {
+    const Vec3 p = mesh.position(v);
+    if (p.z() != 0.5) continue;
+    const bool inside = p.x() == 1.0 && p.y() == 1.0;
+    EXPECT_EQ(mesh.vertex_label(v), inside ? 0 : 4) << p.transpose();
+    rim += !inside;
+  }
+  EXPECT_EQ(rim, 8);
 }
 
 TEST(DiceSheet, RefusalsChangeNothing) {

@@ -420,3 +420,12 @@ def test_dice_sheet_cuts_a_layer_and_undoes():
     with pytest.raises(hexdual.OperationError) as error:
         mesh.dice_sheet(0, 1)
     assert error.value.precondition == "parts-in-range"
+
+
+def test_dice_sheet_graded_from_a_vertex():
+    mesh = hexdual.grid(2, 2, 2)
+    mesh.dice_sheet("edge@0,0,0.5", [1, 2.5, 4], from_vertex="vertex@0,0,1")  # the thinnest at z = 1
+    heights = sorted(set(np.round(mesh.positions()[:, 2], 9)))
+    assert heights == [0, round(1 - 3.5 / 7.5, 9), round(1 - 1 / 7.5, 9), 1, 2]
+    with pytest.raises(ValueError):
+        mesh.dice_sheet(0, [1, 2])  # not symmetric: which end is first must be said

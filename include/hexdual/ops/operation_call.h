@@ -12,6 +12,8 @@
 //   pillow-boundary HEX...   the same, along their faces on the mesh boundary too
 //   extract-sheet EDGE    removes the sheet through EDGE, collapsing its edges (ops/extract_sheet.h)
 //   dice-sheet EDGE K     splits the sheet through EDGE into K parallel sheets (ops/dice_sheet.h)
+//   dice-sheet EDGE T1,T2,... from=VERTEX   the same with those relative thicknesses, the first at the
+//                      end VERTEX of EDGE (from= may be left out when the list is symmetric)
 // A pillow also takes sets of hexes, and pillows their union: "label=7" (every hex labelled 7, a material)
 // and "box=X0,Y0,Z0,X1,Y1,Z1" (every hex whose centroid is in the box, bounds included).
 // Where a point names several entities equally near (the two quads on one vertex set after an atomic
@@ -49,9 +51,11 @@ struct EntitySelector {
 
 struct OperationCall {
   std::string name;
-  std::vector<EntitySelector> arguments;  ///< for oc-patch: kept group, then merged group
+  std::vector<EntitySelector> arguments;  ///< for oc-patch: kept group, then merged group; dice-sheet: edge, from vertex
   std::size_t kept_count = 0;             ///< oc-patch: how many arguments are in the kept group
-  std::optional<int> parts;               ///< dice-sheet: how many sheets the sheet becomes
+  std::optional<int> parts;               ///< dice-sheet: how many sheets of equal thickness, or
+  std::vector<double> thicknesses;        ///< dice-sheet: the new sheets' relative thicknesses
+  std::string thickness_text;             ///< dice-sheet: the number or list as written
   std::size_t line = 0;                   ///< 1-based line in a script, 0 on a command line
   std::string text;                       ///< as written
 };
