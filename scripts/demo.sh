@@ -144,6 +144,14 @@ run apply "$out/pillow_grid.mesh" -o "$out/pillow_grid_diced.mesh" --op "dice-sh
 run generate grid 4 4 6 -o "$out/grid_446.mesh"
 run compare "$out/pillow_grid_diced.mesh" "$out/grid_446.mesh"
 run info "$out/pillow_grid_diced.mesh"
+# A graded boundary layer: a boundary pillow of the whole 4x4x4 grid (smoothed), then its new sheet diced
+# into three sheets 1 : 2 : 4 thick, the thinnest at the wall (the sheet edge from the boundary vertex
+# (2,2,0) to its copy above it; from= names the wall end). Every boundary label stays.
+run generate grid 4 4 4 --label-sides -o "$out/layer_grid.mesh"
+run apply "$out/layer_grid.mesh" -o "$out/layer_pillowed.mesh" --op "pillow-boundary box=0,0,0,4,4,4" --smooth
+run apply "$out/layer_pillowed.mesh" -o "$out/boundary_layer.mesh" --op "dice-sheet edge@2,2,0.24 1,2,4 from=vertex@2,2,0"
+run convert "$out/boundary_layer.mesh" "$out/boundary_layer.vtu"
+run info "$out/boundary_layer.mesh"
 
 echo "== 7. the same composition from Python (import hexdual)"
 echo "\$ PYTHONPATH=build/python python3 examples/pillow_then_shrink.py out/demo/python_pillow.mesh"
