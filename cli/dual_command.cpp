@@ -45,7 +45,12 @@ std::size_t distinct_hexes(const Chord& chord) {
   return static_cast<std::size_t>(std::unique(ids.begin(), ids.end()) - ids.begin());
 }
 
-nlohmann::ordered_json sheet_json(const Sheet& sheet, bool members) {
+// The sheet's edge with the lowest id, by which extract-sheet and dice-sheet can name the sheet.
+EdgeHandle edge_naming(const Sheet& sheet) { return *std::min_element(sheet.edges.begin(), sheet.edges.end()); }
+
+nlohmann::ordered_json sheet_json(const HexMesh& mesh, const Sheet& sheet, bool members) {
+  const EdgeHandle edge = edge_naming(sheet);
+  const Vec3 at = mesh.centroid(edge);
   nlohmann::ordered_json json{{"id", sheet.id.index()},
                               {"edges", sheet.edges.size()},
                               {"hexes", sheet.hexes.size()},
@@ -55,7 +60,9 @@ nlohmann::ordered_json sheet_json(const Sheet& sheet, bool members) {
                               {"euler_characteristic", sheet.euler_characteristic},
                               {"orientable", sheet.orientable},
                               {"self_intersecting", sheet.self_intersecting},
-                              {"self_touching", sheet.self_touching}};
+                              {"self_touching", sheet.self_touching},
+                              {"edge", edge.index()},
+                              {"edge_at", {at.x(), at.y(), at.z()}}};
   if (members) {
     json["edge_ids"] = indices_of(sheet.edges);
     json["hex_ids"] = indices_of(sheet.hexes);
@@ -79,9 +86,9 @@ nlohmann::ordered_json chord_json(const Chord& chord, bool members) {
   return json;
 }
 
-nlohmann::ordered_json dual_json(const HexDual& dual, bool members) {
+nlohmann::ordered_json dual_json(const HexMesh& mesh, const HexDual& dual, bool members) {
   nlohmann::ordered_json sheets = nlohmann::ordered_json::array();
-  for (const Sheet& sheet : dual.sheets()) sheets.push_back(sheet_json(sheet, members));
+  for (const Sheet& sheet : dual.sheets()) sheets.push_back(sheet_json(mesh, sheet, members));
   nlohmann::ordered_json chords = nlohmann::ordered_json::array();
   for (const Chord& chord : dual.chords()) chords.push_back(chord_json(chord, members));
   nlohmann::ordered_json crossings = nlohmann::ordered_json::array();
@@ -95,14 +102,16 @@ nlohmann::ordered_json dual_json(const HexDual& dual, bool members) {
           {"crossings", std::move(crossings)}};
 }
 
-std::string sheet_line(const Sheet& sheet) {
+std::string sheet_line(const HexMesh& mesh, const Sheet& sheet) {
+  const EdgeHandle edge = edge_naming(sheet);
+  const Vec3 at = mesh.centroid(edge);
   return fmt::format(
       "  sheet {}: {} edges, {} hexes, closed {}, {}, euler {}, orientable {}, self-intersecting {}, "
-      "self-touching {}\n",
+      "self-touching {}, through edge:{} at ({:.6g}, {:.6g}, {:.6g})\n",
       sheet.id.index(), sheet.edges.size(), sheet.hexes.size(), yes_no(sheet.closed()),
       count_of(sheet.boundary_loops, "boundary loop", "boundary loops"),
       sheet.euler_characteristic, yes_no(sheet.orientable), yes_no(sheet.self_intersecting),
-      yes_no(sheet.self_touching));
+      yes_no(sheet.self_touching), edge.index(), at.x(), at.y(), at.z());
 }
 
 std::string chord_line(const Chord& chord) {
@@ -128,9 +137,9 @@ std::string chord_summary(const std::vector<Chord>& chords) {
   return text;
 }
 
-std::string dual_text(const std::string& input, const HexDual& dual) {
+std::string dual_text(const std::string& input, const HexMesh& mesh, const HexDual& dual) {
   std::string text = fmt::format("{}\n{} sheets, {} chords\nsheets:\n", input, dual.sheets().size(), dual.chords().size());
-  for (const Sheet& sheet : dual.sheets()) text += sheet_line(sheet);
+  for (const Sheet& sheet : dual.sheets()) text += sheet_line(mesh, sheet);
   return text + chord_summary(dual.chords());
 }
 
@@ -152,7 +161,9 @@ std::string written_text(const DualExportPaths& paths) {
 }  // namespace
 
 void add_dual_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
-  auto* command = app.add_subcommand("dual", "extract the dual: sheets, chords and the sheets' crossings");
+  auto* command = app.add_subcommand(
+      "dual", "extract the dual: sheets (each with an edge that names it for extract-sheet and dice-sheet), "
+              "chords and the sheets' crossings");
   auto input = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   auto vtu = std::make_shared<std::string>();
@@ -172,9 +183,9 @@ void add_dual_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
     const ReadResult read = load_mesh(*input, options);
     const HexDual dual = HexDual::build(read.mesh.topology());
     if (*json)
-      fmt::print("{}\n", json_text(dual_json(dual, *members)));
+      fmt::print("{}\n", json_text(dual_json(read.mesh, dual, *members)));
     else
-      say(options, dual_text(*input, dual));
+      say(options, dual_text(*input, read.mesh, dual));
     if (!vtu->empty()) {
       const std::string written = written_text(export_vtu(*vtu, read.mesh, dual));
       // With --json, stdout stays pure JSON: the written files are named on stderr.

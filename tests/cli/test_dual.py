@@ -315,3 +315,18 @@ def test_a_chord_through_a_hex_twice_counts_passes_and_hexes(hexdual, tmp_path):
     assert [(c["quads"], c["passes"], c["hexes"]) for c in twice] == [(6, 5, 4)]
     text = hexdual("dual", out).stdout
     assert any(f"{c['passes']} passes through {c['hexes']} hexes" in text for c in twice), text
+
+
+def test_each_sheet_is_named_by_an_edge_that_dicing_and_extraction_take(hexdual, tmp_path):
+    grid = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 3, 2, 1, "-o", grid)
+    dual = hexdual.json("dual", grid, "--json", "--members")
+    assert dual["sheets"] == 3 + 2 + 1
+    for sheet in dual["sheet_list"]:
+        assert sheet["edge"] in sheet["edge_ids"] and sheet["edge"] == min(sheet["edge_ids"])
+        at = ",".join(repr(c) for c in sheet["edge_at"])
+        diced = tmp_path / f"diced_{sheet['id']}.mesh"
+        hexdual("apply", grid, "-o", diced, "--op", f"dice-sheet edge@{at} 2")
+        assert hexdual.json("info", diced, "--json")["hexes"] == 6 + sheet["hexes"]
+    text = hexdual("dual", grid).stdout
+    assert f"through edge:{dual['sheet_list'][0]['edge']} at (" in text
