@@ -1,6 +1,6 @@
 // The library's exceptions as Python exceptions. ParseError, UnrepresentableError and OperationError are
-// ValueErrors with the library's fields as attributes; the types live in the module, so nothing here is
-// global state. Other standard exceptions map as pybind11 maps them (invalid_argument and logic errors to
+// ValueErrors with the library's fields as attributes; a FileError is the OSError of its errno
+// (FileNotFoundError, PermissionError...); the types live in the module, so nothing here is global state. Other standard exceptions map as pybind11 maps them (invalid_argument and logic errors to
 // ValueError, out_of_range to IndexError, the rest to RuntimeError), their text decoded leniently.
 #include <pybind11/pybind11.h>
 
@@ -8,6 +8,7 @@
 
 #include "bindings.h"
 #include "convert.h"
+#include "hexdual/io/file_error.h"
 #include "hexdual/io/mesh_io.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
@@ -55,6 +56,13 @@ void bind_errors(py::module_& m) {
     } catch (const OperationError& error) {
       raise("OperationError", error.what(),
             {{"operation", text(error.operation())}, {"precondition", text(error.precondition())}});
+    } catch (const FileError& error) {
+      // OSError(errno, message, file) is the subclass for the errno: FileNotFoundError, PermissionError...
+      const py::object os_error = py::reinterpret_borrow<py::object>(PyExc_OSError);
+      const py::object raised = error.error_number() != 0
+                                    ? os_error(error.error_number(), text(error.what()), text(error.path().string()))
+                                    : os_error(text(error.what()));
+      PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(raised.ptr())), raised.ptr());
     } catch (const py::builtin_exception&) {
       throw;  // pybind11's own (value_error, index_error...): its translator sets them
     } catch (const std::filesystem::filesystem_error& error) {

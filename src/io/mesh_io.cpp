@@ -16,6 +16,7 @@
 #include <system_error>
 
 #include "hexdual/io/exodus.h"
+#include "hexdual/io/file_error.h"
 #include "hexdual/io/gmsh.h"
 #include "hexdual/io/abaqus.h"
 #include "hexdual/io/medit.h"
@@ -56,7 +57,7 @@ const char* format_name(MeshFormat format) {
 
 std::string read_whole_file(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path))
-    throw std::runtime_error(fmt::format("'{}' is a folder, not a mesh file", path.string()));
+    throw FileError(path, fmt::format("'{}' is a folder, not a mesh file", path.string()), EISDIR);
   // A device (/dev/zero, a terminal) never ends or is no file; a pipe is read to its end.
   std::error_code status_error;
   const std::filesystem::file_status status = std::filesystem::status(path, status_error);
@@ -64,7 +65,10 @@ std::string read_whole_file(const std::filesystem::path& path) {
                         std::filesystem::is_socket(status)))
     throw std::runtime_error(fmt::format("'{}' is a device, not a mesh file", path.string()));
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("cannot open '{}' for reading", path.string()));
+  if (!in) {
+    const int refused = errno;
+    throw FileError(path, fmt::format("cannot open '{}' for reading: {}", path.string(), std::strerror(refused)), refused);
+  }
   std::string text;
   std::error_code error;
   const auto size = std::filesystem::file_size(path, error);

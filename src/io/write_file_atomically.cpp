@@ -1,5 +1,7 @@
 #include "hexdual/io/write_file_atomically.h"
 
+#include "hexdual/io/file_error.h"
+
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/stat.h>
@@ -21,14 +23,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-[[noreturn]] void cannot_write(const fs::path& path, const std::string& why) {
-  throw std::runtime_error(fmt::format("cannot write '{}': {}", path.string(), why));
+// Refuses the write of `path`: `why`, and the errno behind it (0 when it is not the system's).
+[[noreturn]] void cannot_write(const fs::path& path, const std::string& why, int error_number) {
+  throw FileError(path, fmt::format("cannot write '{}': {}", path.string(), why), error_number);
+}
+
+[[noreturn]] void cannot_write(const fs::path& path, int error_number) {
+  cannot_write(path, std::strerror(error_number), error_number);
 }
 
 // A copy into the target that failed part-way: the temporary, which is whole, is kept (the message names it).
-class CopyFailed : public std::runtime_error {
+class CopyFailed : public FileError {
  public:
-  using std::runtime_error::runtime_error;
+  using FileError::FileError;
 };
 
 // The file a chain of symbolic links ends at (itself when `path` is no link); it need not exist.
@@ -38,10 +45,10 @@ fs::path link_target(const fs::path& path) {
     std::error_code error;
     if (!fs::is_symlink(fs::symlink_status(at, error))) return at;
     const fs::path next = fs::read_symlink(at, error);
-    if (error) cannot_write(path, error.message());
+    if (error) cannot_write(path, error.message(), error.value());
     at = next.is_absolute() ? next : at.parent_path() / next;
   }
-  cannot_write(path, "too many levels of symbolic links");
+  cannot_write(path, "too many levels of symbolic links", ELOOP);
 }
 
 // Where and how a write to `path` goes.
@@ -72,8 +79,8 @@ bool is_descriptor_link(const fs::path& path) {
 Target target_of(const fs::path& path) {
   std::error_code error;
   const fs::file_status followed = fs::status(path, error);
-  if (error && error != std::errc::no_such_file_or_directory) cannot_write(path, error.message());
-  if (fs::is_directory(followed)) cannot_write(path, "it is a folder");
+  if (error && error != std::errc::no_such_file_or_directory) cannot_write(path, error.message(), error.value());
+  if (fs::is_directory(followed)) cannot_write(path, "it is a folder", EISDIR);
   const bool exists = fs::exists(followed);
   // A device, a pipe or a terminal (/dev/null, a FIFO, /dev/stdout on a pipe) is written where it is:
   // renaming a file onto it would replace it.
@@ -82,17 +89,21 @@ Target target_of(const fs::path& path) {
   // stream, and neither replacing it nor writing into it beside that is right.
   if (exists && is_descriptor_link(path))
     cannot_write(path, fmt::format("it is a file descriptor open on the file '{}': give that file as the output",
-                                   fs::weakly_canonical(path, error).string()));
+                                   fs::weakly_canonical(path, error).string()),
+                 0);
   Target target{link_target(path), false, false, {}};
-  if (exists && ::access(target.file.c_str(), W_OK) != 0) cannot_write(path, std::strerror(errno));
+  if (exists && ::access(target.file.c_str(), W_OK) != 0) cannot_write(path, errno);
   target.temporary_folder = target.file.has_parent_path() ? target.file.parent_path() : fs::path(".");
   if (::access(target.temporary_folder.c_str(), W_OK) != 0) {
+    const int refused = errno;
     if (!exists)
-      cannot_write(path, fmt::format("the folder '{}' takes no new file: {}", target.temporary_folder.string(),
-                                     std::strerror(errno)));
+      cannot_write(path,
+                   fmt::format("the folder '{}' takes no new file: {}", target.temporary_folder.string(),
+                               std::strerror(refused)),
+                   refused);
     // The file may be written, though no temporary can go beside it: build it elsewhere, copy it in.
     target.temporary_folder = fs::temp_directory_path(error);
-    if (error) cannot_write(path, "its folder takes no temporary file, and there is no temporary folder");
+    if (error) cannot_write(path, "its folder takes no temporary file, and there is no temporary folder", refused);
     target.copy_in = true;
   }
   return target;
@@ -153,9 +164,11 @@ int copy_contents(const fs::path& from, const fs::path& to, bool truncate) {
 // the temporary, which is whole, is kept and named in the error.
 void copy_into(const fs::path& temp, const fs::path& target, const fs::path& path) {
   if (const int error = copy_contents(temp, target, true); error != 0)
-    throw CopyFailed(fmt::format("cannot write '{}': {} while copying the new file into it, which is now "
+    throw CopyFailed(path,
+                     fmt::format("cannot write '{}': {} while copying the new file into it, which is now "
                                  "incomplete; the whole new file is '{}'",
-                                 path.string(), std::strerror(error), temp.string()));
+                                 path.string(), std::strerror(error), temp.string()),
+                     error);
   std::error_code ignored;
   fs::remove(temp, ignored);
 }
@@ -171,7 +184,7 @@ void replace_with(const fs::path& temp, const Target& target, const fs::path& pa
     if (::rename(temp.c_str(), target.file.c_str()) == 0) return;
     const int error = errno;
     if (!exists || (error != EPERM && error != EBUSY && error != EXDEV && error != EACCES))
-      cannot_write(path, std::strerror(error));
+      cannot_write(path, error);
   }
   copy_into(temp, target.file, path);
 }
@@ -179,10 +192,16 @@ void replace_with(const fs::path& temp, const Target& target, const fs::path& pa
 // Writes the file `file` by `write`; `path` names it in errors.
 void write_stream_to(const fs::path& file, const fs::path& path, const std::function<void(std::ostream&)>& write) {
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(fmt::format("cannot open '{}' for writing: {}", path.string(), std::strerror(errno)));
+  if (!out) {
+    const int refused = errno;
+    throw FileError(path, fmt::format("cannot open '{}' for writing: {}", path.string(), std::strerror(refused)), refused);
+  }
   write(out);
   out.flush();
-  if (!out) cannot_write(path, std::strerror(errno));
+  if (!out) {
+    const int failed = errno;
+    cannot_write(path, failed != 0 ? std::strerror(failed) : "the data could not all be written", failed);
+  }
 }
 
 // Removes the temporaries that are still there (those put in place are gone), except number `kept`.
@@ -202,10 +221,10 @@ void write_file_atomically(const fs::path& path, const std::function<void(const 
     // in the system's temporary folder, which is then streamed into the device or pipe.
     std::error_code error;
     const fs::path temp = temporary_for(path, fs::temp_directory_path(error));
-    if (error) cannot_write(path, "there is no temporary folder to build it in");
+    if (error) cannot_write(path, "there is no temporary folder to build it in", error.value());
     try {
       write(temp);
-      if (const int failed = copy_contents(temp, target.file, false); failed != 0) cannot_write(path, std::strerror(failed));
+      if (const int failed = copy_contents(temp, target.file, false); failed != 0) cannot_write(path, failed);
     } catch (...) {
       fs::remove(temp, error);
       throw;

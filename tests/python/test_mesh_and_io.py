@@ -1,4 +1,5 @@
 """hexdual.Mesh from Python: counts by hand, arrays against meshio, files in and out, errors."""
+import errno
 import os
 import pathlib
 import signal
@@ -236,6 +237,18 @@ def test_writing_and_reading_refuse_what_the_cli_refuses(tmp_path):
     assert b"BINARY" in (tmp_path / "cube.vtk").read_bytes()
     with pytest.raises(FileNotFoundError):
         hexdual.read(tmp_path / "absent.mesh")
+
+
+def test_a_file_the_system_refuses_raises_the_oserror_of_its_errno(tmp_path):
+    mesh = hexdual.grid(1, 1, 1)
+    with pytest.raises(FileNotFoundError) as error:
+        mesh.write(tmp_path / "no such folder" / "cube.mesh")
+    assert error.value.errno == errno.ENOENT and error.value.filename.endswith("cube.mesh")
+    (tmp_path / "folder.mesh").mkdir()
+    with pytest.raises(IsADirectoryError):
+        mesh.write(tmp_path / "folder.mesh")
+    with pytest.raises(IsADirectoryError):
+        hexdual.read(tmp_path / "folder.mesh")
 
 
 def test_label_and_corner_arrays_follow_the_id_order():

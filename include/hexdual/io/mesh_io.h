@@ -121,10 +121,10 @@ enum class MeshFormat { medit, vtk, vtu, gmsh, abaqus, ovm, exodus };
 [[nodiscard]] bool can_read(MeshFormat format);
 
 /// Reads a file in the format its extension names. Throws ParseError, or std::runtime_error when the file
-/// cannot be opened.
+/// cannot be opened (a FileError, io/file_error.h, with the errno where the system refused it).
 [[nodiscard]] ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& options = {});
 /// Writes a file in the format its extension names. Throws UnrepresentableError (nothing is written) or
-/// std::runtime_error when the file cannot be written.
+/// std::runtime_error when the file cannot be written (a FileError with the errno where the system refused it).
 void write_mesh(const std::filesystem::path& path, const HexMesh& mesh, const WriteOptions& options = {});
 
 /// Why a state cannot be stored as vertex lists: each problem names the entities (empty when it can).

@@ -19,7 +19,7 @@
 namespace hexdual {
 
 /// Runs `write(temporary)`, which makes the file `temporary` itself (for writers such as netCDF that write
-/// files, not streams), then renames it onto `path`. Throws std::runtime_error naming `path` on an I/O
+/// files, not streams), then renames it onto `path`. Throws FileError (io/file_error.h) naming `path` on an I/O
 /// error, and lets what `write` throws through; either way nothing is left behind.
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(const std::filesystem::path& temporary)>& write);
