@@ -13,6 +13,7 @@
 #include "hexdual/dual/hex_dual.h"
 #include "hexdual/generate/grid.h"
 #include "hexdual/geometry/quality_summary.h"
+#include "hexdual/io/mesh_io.h"
 #include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/atomic_pillow.h"
@@ -357,6 +358,31 @@ TEST(DiceSheet, ANewVertexInsideTheMeshJoinsNoNodeSet) {
     rim += !inside;
   }
   EXPECT_EQ(rim, 8);
+}
+
+TEST(DiceSheet, KeepsTheRealMeshesValid) {
+  // Published meshes (cinolib, MFEM, OpenVolumeMesh), each sheet of a sample diced into 3: no hex inverted
+  // or degenerate, and 2 more sheets each time (their sheets are two-sided).
+  HEXDUAL_REQUIRE_SHARED_DATA();
+  int diced_sheets = 0;
+  for (const char* name : {"fichera.vtk", "beam-hex.vtk", "Cylinder.ovm", "rockerarm.mesh"}) {
+    const HexMesh mesh = read_mesh(test::shared_data() / "real" / name).mesh;
+    const HexDual dual = HexDual::build(mesh.topology());
+    ASSERT_EQ(summarize_scaled_jacobian(mesh).num_inverted, 0u) << name;
+    const std::size_t step = std::max<std::size_t>(1, dual.num_sheets() / 12);
+    for (std::size_t i = 0; i < dual.num_sheets(); i += step) {
+      const Sheet& sheet = dual.sheets()[i];
+      if (!sheet.orientable || sheet.self_intersecting) continue;
+      HexMesh diced = mesh;
+      (void)dice_sheet(diced, sheet.edges.front(), 3);
+      const auto quality = summarize_scaled_jacobian(diced);
+      EXPECT_EQ(quality.num_inverted, 0u) << name << ", sheet " << i;
+      EXPECT_EQ(quality.num_degenerate, 0u) << name << ", sheet " << i;
+      EXPECT_EQ(HexDual::build(diced.topology()).num_sheets(), dual.num_sheets() + 2) << name << ", sheet " << i;
+      ++diced_sheets;
+    }
+  }
+  EXPECT_GE(diced_sheets, 40);
 }
 
 TEST(DiceSheet, RefusalsChangeNothing) {
