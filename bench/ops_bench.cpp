@@ -8,7 +8,8 @@
 // BM_FaceShrinkInverseAndRefresh. The baseline in the same run, BM_CentroidOfOneHex, is the cost of
 // touching one hex of the mesh. BM_*WithoutDual time the operations alone. BM_AtomicPillowAndInverseOn-
 // ALabelledBoundary runs on a grid whose sides carry boundary-condition labels, which each operation carries.
-// BM_PillowOfTwoHexesAndUndo times the pillow of a set (ops/pillow.h) and the undo of its log, without the dual.
+// BM_PillowOfTwoHexesAndUndo times the pillow of a set (ops/pillow.h) and the undo of its log, without the dual;
+// BM_DiceSheetAndUndo the dicing of a layer (ops/dice_sheet.h), per hex of the layer.
 //
 // Open-collapse: an OC1 in a grid joins two sheets and cuts two chords (each into halves that join the
 // other's), so the OC3 undoing it splits a sheet of O(n^2) edges, which no local update can avoid walking
@@ -24,6 +25,7 @@
 #include "hexdual/generate/grid.h"
 #include "hexdual/mesh/edit_log.h"
 #include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/dice_sheet.h"
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
 #include "hexdual/ops/pillow.h"
@@ -328,6 +330,25 @@ void BM_PillowOfTwoHexesAndUndo(benchmark::State& state) {
   count_two_operations_per_iteration(state);
 }
 
+// Dicing the sheet through the centre quad's first edge, an n^2-hex layer, into 2, then undoing its log:
+// the cost is the sheet's size, so the figure to compare between sizes is the time per hex of the sheet.
+void BM_DiceSheetAndUndo(benchmark::State& state) {
+  Site site = make_site(static_cast<int>(state.range(0)));
+  const EdgeHandle edge = site.mesh.topology().quad_edges(site.centre)[0];
+  const HexTopology::Capacities capacities = site.mesh.topology().capacities();
+  const auto layer = static_cast<double>(state.range(0) * state.range(0));
+  for (auto _ : state) {
+    EditLog log;
+    site.mesh.set_edit_log(&log);
+    benchmark::DoNotOptimize(dice_sheet(site.mesh, edge, 2));
+    site.mesh.set_edit_log(nullptr);
+    undo_edits(site.mesh, log);
+    site.mesh.release_deleted_tail(capacities);
+  }
+  state.counters["ns_per_sheet_hex"] =
+      benchmark::Counter(layer, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void BM_SheetBreadthFirstSearch(benchmark::State& state) {
   Site site = make_site(static_cast<int>(state.range(0)));
   const HexTopology& t = site.mesh.topology();
@@ -366,5 +387,6 @@ BENCHMARK(BM_OpenCollapseAndInverseWithoutDual)->Arg(10)->Arg(100)->Unit(benchma
 BENCHMARK(BM_OpenCollapsePatchAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OpenCollapseSplittingAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PillowOfTwoHexesAndUndo)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DiceSheetAndUndo)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SheetBreadthFirstSearch)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FaceShrinkInverseAndRefresh)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);

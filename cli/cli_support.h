@@ -167,5 +167,6 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
 void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 void add_smooth_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
+void add_refine_command(CLI::App& app, const GlobalOptions& options, int& exit_code);
 
 }  // namespace hexdual::cli

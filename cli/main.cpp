@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   add_flip_command(app, options, exit_code);
   add_smooth_command(app, options, exit_code);
   add_compose_command(app, options, exit_code);
+  add_refine_command(app, options, exit_code);
   const auto is_command = [&app](const std::string& name) {
     const auto commands = app.get_subcommands([](const CLI::App*) { return true; });
     return std::any_of(commands.begin(), commands.end(), [&](const CLI::App* c) { return c->get_name() == name; });

@@ -8,6 +8,7 @@
 #include "bindings.h"
 #include "convert.h"
 #include "hexdual/ops/operation_call.h"
+#include "hexdual/ops/refine_uniformly.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/ops/operation_warnings.h"
 
@@ -196,6 +197,13 @@ Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/
 (needed unless the list is symmetric). Each sheet edge is cut accordingly, each hex the sheet passes once
 into as many hexes (more where it crosses itself). Raises OperationError, the mesh unchanged, when it does
 not apply.)doc");
+  mesh.def("refine", [](PythonMesh& s, int parts) {
+             TopologyChange change = s.edit("refine " + std::to_string(parts), [&](HexMesh& m) { return refine_uniformly(m, parts); });
+             warn_lost_labels(s, change.lost_quad_labels, "refine");
+             return made_by(s, py::cast(std::move(change)));
+           }, py::arg("parts") = 2,
+           "Uniform refinement: every hex into parts^3 hexes (2 <= parts <= 10), by dicing every sheet "
+           "(ops/refine_uniformly.h); labels kept, one step of the history.");
   mesh.def("apply", [](PythonMesh& s, const std::string& line) {
              const std::vector<OperationCall> calls = parse_script(line);
              if (calls.size() != 1 || line.find('\n') != std::string::npos)

@@ -135,12 +135,26 @@ std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
   // A quad the run made in place of one it deleted (recorded as its successor) takes that one's label.
   std::unordered_map<std::uint32_t, std::size_t> deleted_at;  // a deleted quad's entry in `deleted`
   for (std::size_t i = 0; i < deleted.size(); ++i) deleted_at.emplace(deleted[i].quad.index(), i);
+  // A successor that a later edit of the run replaced in turn (a quad diced twice) hands on to its own.
+  std::unordered_map<std::uint32_t, std::uint32_t> successor;
+  for (const Edit& edit : log.edits())
+    if (edit.kind == Edit::Kind::succeed_quad) successor.try_emplace(edit.old_quad, edit.new_quad);
+  const auto live_successor = [&](std::uint32_t quad) {
+    for (std::size_t step = 0; step <= successor.size() && !t.is_alive(QuadHandle(quad)); ++step) {
+      const auto next = successor.find(quad);
+      if (next == successor.end()) break;
+      quad = next->second;
+    }
+    return QuadHandle(quad);
+  };
   for (const Edit& edit : log.edits()) {
-    if (edit.kind != Edit::Kind::succeed_quad || !t.is_alive(QuadHandle(edit.new_quad))) continue;
+    if (edit.kind != Edit::Kind::succeed_quad) continue;
+    const QuadHandle now = live_successor(edit.new_quad);
+    if (!t.is_alive(now)) continue;
     const auto at = deleted_at.find(edit.old_quad);
     if (at == deleted_at.end() || deleted[at->second].carried) continue;
     DeletedLabel& d = deleted[at->second];
-    if (mesh.quad_label(QuadHandle(edit.new_quad)) == 0) mesh.set_quad_label(QuadHandle(edit.new_quad), d.label);
+    if (mesh.quad_label(now) == 0) mesh.set_quad_label(now, d.label);
     d.carried = true;
   }
   std::vector<int> lost;

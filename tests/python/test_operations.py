@@ -429,3 +429,17 @@ def test_dice_sheet_graded_from_a_vertex():
     assert heights == [0, round(1 - 3.5 / 7.5, 9), round(1 - 1 / 7.5, 9), 1, 2]
     with pytest.raises(ValueError):
         mesh.dice_sheet(0, [1, 2])  # not symmetric: which end is first must be said
+
+
+def test_refine_cuts_every_hex_into_parts_cubed_and_undoes():
+    mesh = hexdual.grid(2, 1, 1, label_sides=True)
+    before = counts(mesh)
+    change = mesh.refine(3)
+    assert mesh.num_hexes == 2 * 27 and len(change.deleted_hexes) == 2 and mesh.validate().valid
+    # The 2 x 1 x 1 grid refined by 3 is the 6 x 3 x 3 grid: 7 * 4 * 4 vertices.
+    assert mesh.num_vertices == 7 * 4 * 4
+    mesh.undo()
+    assert counts(mesh).tolist() == before.tolist()
+    with pytest.raises(hexdual.OperationError) as error:
+        mesh.refine(11)
+    assert error.value.precondition == "parts-in-range"

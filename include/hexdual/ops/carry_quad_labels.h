@@ -9,7 +9,10 @@
 // else of a deleted quad whose corners were at the same 4 points. An interior quad the edit rebuilt on the
 // same vertices keeps its label (an internal surface); where an interior labelled quad comes to the boundary
 // in place of a deleted labelled boundary quad (the inverse of a pillow whose two quads were both labelled),
-// the boundary's label wins. A labelled quad deleted without a successor (a face shrink removed an interior
+// the boundary's label wins. Before all that, a quad the edit recorded as the successor of a deleted one
+// (Edit::Kind::succeed_quad: a pillow's rebuilt face, a diced quad's first piece) takes its label; where the
+// same edit replaced that successor in turn (a quad diced twice by a refinement), the label goes on down
+// the chain to the one alive. A labelled quad deleted without a successor (a face shrink removed an interior
 // quad that labelled an internal surface) loses its label; the lost labels are returned so that callers can
 // say so.
 #pragma once
