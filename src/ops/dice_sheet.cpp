@@ -22,11 +22,6 @@ namespace {
 
 constexpr const char* op_name = "dice-sheet";
 
-template <class H>
-std::string name(const char* kind, H h) {
-  return std::string(kind) + " " + std::to_string(h.index());
-}
-
 // Where each corner of the reference hex is in its unit cube (VTK order: x along 0-1, y along 0-3, z along 0-4).
 constexpr std::array<std::array<int, 3>, 8> unit_corner{
     {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
@@ -99,7 +94,7 @@ HexRecord hex_record(const HexMesh& mesh, const DicePlan& plan, HexHandle h) {
     for (int j = 0; j < i; ++j)
       if (r.corners[i] == r.corners[j])
         throw OperationError(op_name, "distinct-corners",
-                             name("hex", h) + " has " + name("vertex", r.corners[i]) + " at two corners");
+                             entity_name("hex", h) + " has " + entity_name("vertex", r.corners[i]) + " at two corners");
   for (const auto& [a, b] : reference_hex::edge_corners) {
     EdgeHandle edge;
     for (int f = 0; f < 6; ++f) {
@@ -109,7 +104,7 @@ HexRecord hex_record(const HexMesh& mesh, const DicePlan& plan, HexHandle h) {
       const EdgeHandle side = side_joining(t, r.faces[f], r.corners[a], r.corners[b]);
       if (!side.is_valid() || (edge.is_valid() && side != edge))
         throw OperationError(op_name, "hex-faces-share-edges",
-                             name("hex", h) + ": its two faces at corners " + std::to_string(a) + " and " +
+                             entity_name("hex", h) + ": its two faces at corners " + std::to_string(a) + " and " +
                                  std::to_string(b) + " do not share one edge there");
       edge = side;
     }
@@ -136,7 +131,7 @@ void check_size(const HexTopology& t, const DicePlan& plan) {
     const std::uint64_t x = h.pieces[0], y = h.pieces[1], z = h.pieces[2];
     if (x * y * z > max_dice_parts)
       throw OperationError(op_name, "pieces-per-hex",
-                           "the sheet crosses itself in " + name("hex", h.hex) + ", which would become " +
+                           "the sheet crosses itself in " + entity_name("hex", h.hex) + ", which would become " +
                                std::to_string(x * y * z) + " hexes (at most " + std::to_string(max_dice_parts) +
                                " pieces of one hex)");
     vertices += (x - 1) * (y - 1) * (z - 1);
@@ -197,7 +192,7 @@ void orient(const HexTopology& t, EdgeHandle edge, DicePlan& plan) {
       if (added) queue.push_back(across);
       else if (at->second != across_forward)
         throw OperationError(op_name, "sheet-two-sided",
-                             "the sheet is one-sided (it comes back reversed at " + name("quad", q) +
+                             "the sheet is one-sided (it comes back reversed at " + entity_name("quad", q) +
                                  "), so thicknesses that are not symmetric have no side to start from");
     }
   }
@@ -205,7 +200,7 @@ void orient(const HexTopology& t, EdgeHandle edge, DicePlan& plan) {
 
 DicePlan dice_plan(const HexMesh& mesh, EdgeHandle edge, std::span<const double> thicknesses) {
   const HexTopology& t = mesh.topology();
-  if (!t.is_alive(edge)) throw OperationError(op_name, "edge-exists", name("edge", edge) + " does not exist");
+  if (!t.is_alive(edge)) throw OperationError(op_name, "edge-exists", entity_name("edge", edge) + " does not exist");
   DicePlan plan;
   plan.cuts = cuts_of(thicknesses);
   plan.parts = static_cast<int>(thicknesses.size());

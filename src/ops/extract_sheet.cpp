@@ -24,11 +24,6 @@ namespace {
 
 constexpr const char* op_name = "extract-sheet";
 
-template <class H>
-std::string name(const char* kind, H h) {
-  return std::string(kind) + " " + std::to_string(h.index());
-}
-
 // Entities of one kind that a plan meets, each numbered in the order met, with a union-find over them.
 template <class H>
 class LocalClasses {
@@ -106,7 +101,7 @@ void find_sheet(const HexTopology& t, EdgeHandle start, ExtractionPlan& plan) {
     const auto edges = t.quad_edges(q);
     if (std::all_of(edges.begin(), edges.end(), [&](EdgeHandle e) { return plan.is_sheet_edge.contains(e.index()); }))
       throw OperationError(op_name, "sheet-not-self-intersecting",
-                           "the sheet crosses itself at " + name("quad", q) + " (all 4 of its edges are the sheet's)");
+                           "the sheet crosses itself at " + entity_name("quad", q) + " (all 4 of its edges are the sheet's)");
     for (HexHandle h : t.quad_hexes(q))
       if (h.is_valid() && plan.is_sheet_hex.insert(h.index()).second) plan.sheet_hexes.push_back(h);
   }
@@ -117,7 +112,7 @@ void find_sheet(const HexTopology& t, EdgeHandle start, ExtractionPlan& plan) {
         if (plan.is_sheet_edge.contains(e.index())) edges.insert(e.index());
     if (edges.size() != 4)
       throw OperationError(op_name, "sheet-not-self-intersecting",
-                           "the sheet crosses itself in " + name("hex", h) + " (" + std::to_string(edges.size()) +
+                           "the sheet crosses itself in " + entity_name("hex", h) + " (" + std::to_string(edges.size()) +
                                " of its edges are the sheet's, not 4)");
   }
 }
@@ -153,7 +148,7 @@ void merge_vertices(const HexMesh& mesh, ExtractionPlan& plan) {
     const std::size_t b = classes.id(t.edge_vertices(e)[1]);
     if (classes.root(a) == classes.root(b))
       throw OperationError(op_name, "sheet-edges-form-no-cycle",
-                           "the sheet's edges form a cycle through " + name("edge", e) + ": it would collapse a loop");
+                           "the sheet's edges form a cycle through " + entity_name("edge", e) + ": it would collapse a loop");
     classes.join(a, b);
   }
   std::map<std::size_t, std::vector<VertexHandle>> members;
@@ -271,7 +266,7 @@ void check_merges(const HexTopology& t, const ExtractionPlan& plan) {
       for (QuadHandle q : t.quads_at_edge(e)) has_quad |= !plan.is_side_quad.contains(q.index());
     if (!has_quad)
       throw OperationError(op_name, "sheet-leaves-entities",
-                           name("edge", c.members.front()) + " and the edges merging with it would be on no quad");
+                           entity_name("edge", c.members.front()) + " and the edges merging with it would be on no quad");
   }
   // An edge outside the classes that already joins a merged pair's vertices.
   for (const auto& c : plan.edge_classes)
@@ -280,7 +275,7 @@ void check_merges(const HexTopology& t, const ExtractionPlan& plan) {
       const VertexHandle other = ends[0] == c.vertices[0] ? ends[1] : ends[0];
       if (other == c.vertices[1] && !plan.edge_class_of.contains(e.index()) && !plan.is_sheet_edge.contains(e.index()))
         throw OperationError(op_name, "nothing-else-merges",
-                             name("edge", c.members.front()) + " would land on " + name("edge", e));
+                             entity_name("edge", c.members.front()) + " would land on " + entity_name("edge", e));
     }
   std::map<std::array<std::uint32_t, 4>, std::size_t> quad_at;
   for (const auto& c : plan.quad_classes) {
@@ -289,7 +284,7 @@ void check_merges(const HexTopology& t, const ExtractionPlan& plan) {
     std::sort(key.begin(), key.end());
     if (!quad_at.try_emplace(key, 0).second)
       throw OperationError(op_name, "nothing-else-merges",
-                           name("quad", c.members.front()) + " and another quad would land on the same 4 vertices");
+                           entity_name("quad", c.members.front()) + " and another quad would land on the same 4 vertices");
     if (!c.kept.is_valid())  // a quad outside the classes already on the merged vertices
       for (EdgeHandle e : t.edges_at_vertex(c.vertices[0]))
         for (QuadHandle q : t.quads_at_edge(e)) {
@@ -298,14 +293,14 @@ void check_merges(const HexTopology& t, const ExtractionPlan& plan) {
           std::sort(other.begin(), other.end());
           if (other == key && !plan.quad_class_of.contains(q.index()) && !plan.is_side_quad.contains(q.index()))
             throw OperationError(op_name, "nothing-else-merges",
-                                 name("quad", c.members.front()) + " would land on " + name("quad", q));
+                                 entity_name("quad", c.members.front()) + " would land on " + entity_name("quad", q));
         }
     int hexes = 0;
     for (QuadHandle q : c.members)
       for (HexHandle h : t.quad_hexes(q)) hexes += h.is_valid() && !plan.is_sheet_hex.contains(h.index());
     if (hexes == 0 || hexes > 2)
       throw OperationError(op_name, "sheet-leaves-entities",
-                           name("quad", c.members.front()) + " and the quads merging with it would be on " +
+                           entity_name("quad", c.members.front()) + " and the quads merging with it would be on " +
                                std::to_string(hexes) + " hexes");
   }
 }
@@ -479,7 +474,7 @@ class MergedStar {
 
 ExtractionPlan extraction_plan(const HexMesh& mesh, EdgeHandle edge) {
   const HexTopology& t = mesh.topology();
-  if (!t.is_alive(edge)) throw OperationError(op_name, "edge-exists", name("edge", edge) + " does not exist");
+  if (!t.is_alive(edge)) throw OperationError(op_name, "edge-exists", entity_name("edge", edge) + " does not exist");
   ExtractionPlan plan;
   find_sheet(t, edge, plan);
   merge_vertices(mesh, plan);
@@ -508,7 +503,7 @@ ExtractionPlan extraction_plan(const HexMesh& mesh, EdgeHandle edge) {
   for (const ExtractionPlan::Survivor& survivor : plan.survivors)
     if (const std::string problem = MergedStar(t, plan, survivor).problem(); !problem.empty())
       throw OperationError(op_name, "result-manifold",
-                           "at the vertex the sheet's edges through " + name("vertex", survivor.vertex) +
+                           "at the vertex the sheet's edges through " + entity_name("vertex", survivor.vertex) +
                                " merge into, " + problem);
   return plan;
 }

@@ -9,6 +9,12 @@
 
 namespace hexdual {
 
+/// An entity as messages name it: entity_name("quad", q) is "quad 12".
+template <class Handle>
+[[nodiscard]] std::string entity_name(const char* kind, Handle h) {
+  return std::string(kind) + " " + std::to_string(h.index());
+}
+
 class OperationError : public std::runtime_error {
  public:
   OperationError(std::string operation, std::string precondition, const std::string& message)
