@@ -107,7 +107,7 @@ std::string sheet_line(const HexMesh& mesh, const Sheet& sheet) {
   const Vec3 at = mesh.centroid(edge);
   return fmt::format(
       "  sheet {}: {} edges, {} hexes, closed {}, {}, euler {}, orientable {}, self-intersecting {}, "
-      "self-touching {}, through edge:{} at ({:.6g}, {:.6g}, {:.6g})\n",
+      "self-touching {}, through edge:{} at ({}, {}, {})\n",
       sheet.id.index(), sheet.edges.size(), sheet.hexes.size(), yes_no(sheet.closed()),
       count_of(sheet.boundary_loops, "boundary loop", "boundary loops"),
       sheet.euler_characteristic, yes_no(sheet.orientable), yes_no(sheet.self_intersecting),

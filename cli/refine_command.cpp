@@ -15,7 +15,8 @@ void add_refine_command(CLI::App& app, const GlobalOptions& options, int& exit_c
   auto parts = std::make_shared<int>(2);
   command->add_option("IN", *input, "input mesh")->required();
   command->add_option("-o,--output", *output, "output mesh")->required();
-  command->add_option("--parts", *parts, "pieces of each edge, 2 to 10 (default 2: each hex into 8)");
+  command->add_option("--parts", *parts, "pieces of each edge, 2 to 10 (default 2: each hex into 8)")
+      ->check(CLI::Range(2, max_refine_parts));
   command->callback([&options, &exit_code, input, output, parts] {
     check_output_path(*output, "-o");
     ReadResult read = load_mesh(*input, options);

@@ -183,11 +183,19 @@ Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/
            "Removes the sheet through the edge by collapsing its edges (the inverse of a pillow or an atomic "
            "pillow; docs/pillow.md). Raises OperationError, the mesh unchanged, when it does not apply.");
   mesh.def("dice_sheet", [](PythonMesh& s, const py::object& edge, const py::object& parts, const py::object& from_vertex) {
+             // A whole number (an int, numpy's integers) is a number of sheets; a sequence of numbers their
+             // thicknesses (one of them is one sheet: refused as such).
              std::string sizes;
-             if (py::isinstance<py::int_>(parts)) sizes = py::str(parts).cast<std::string>();
-             else
-               for (const py::handle& thickness : parts)
-                 sizes += (sizes.empty() ? "" : ",") + py::repr(py::float_(py::reinterpret_borrow<py::object>(thickness))).cast<std::string>();
+             if (PyIndex_Check(parts.ptr()) != 0) {
+               sizes = py::str(py::reinterpret_steal<py::object>(PyNumber_Index(parts.ptr()))).cast<std::string>();
+             } else if (py::isinstance<py::str>(parts) || py::isinstance<py::bytes>(parts) || !py::isinstance<py::sequence>(parts)) {
+               throw py::type_error("dice_sheet: parts is a whole number of sheets or a list of their thicknesses");
+             } else {
+               const auto thicknesses = parts.cast<py::sequence>();
+               if (thicknesses.size() < 2) sizes = std::to_string(thicknesses.size());
+               for (std::size_t i = 0; thicknesses.size() >= 2 && i < thicknesses.size(); ++i)
+                 sizes += (i ? "," : "") + py::repr(py::float_(thicknesses[i])).cast<std::string>();
+             }
              std::string text = "dice-sheet " + selector_text(edge, "edge") + " " + sizes;
              if (!from_vertex.is_none()) text += " from=" + selector_text(from_vertex, "vertex");
              return run(s, text);

@@ -63,7 +63,7 @@ std::string read_whole_file(const std::filesystem::path& path) {
   const std::filesystem::file_status status = std::filesystem::status(path, status_error);
   if (!status_error && (std::filesystem::is_character_file(status) || std::filesystem::is_block_file(status) ||
                         std::filesystem::is_socket(status)))
-    throw std::runtime_error(fmt::format("'{}' is a device, not a mesh file", path.string()));
+    throw FileError(path, fmt::format("'{}' is a device, not a mesh file", path.string()));
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int refused = errno;
@@ -80,7 +80,10 @@ std::string read_whole_file(const std::filesystem::path& path) {
   // Whatever the size said (a pipe, a growing file), read on to the end.
   in.clear();
   text.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) throw std::runtime_error(fmt::format("cannot read '{}'", path.string()));
+  if (in.bad()) {
+    const int failed = errno != 0 ? errno : EIO;
+    throw FileError(path, fmt::format("cannot read '{}': {}", path.string(), std::strerror(failed)), failed);
+  }
   return text;
 }
 

@@ -1,5 +1,7 @@
 #include "hexdual/ops/operation_call.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -185,7 +187,8 @@ bool same_sheet(const HexTopology& t, EdgeHandle a, EdgeHandle b) {
 // the two hexes of one pillow (ap-inverse removes the pillow either way), the same two quads in the
 // other order (an OC merges them either way; only which quad's handle survives differs), or two edges of
 // one sheet (extract-sheet removes it either way).
-bool one_place(const HexMesh& mesh, std::string_view operation, const std::vector<std::vector<std::uint32_t>>& legal) {
+bool one_place(const HexMesh& mesh, const OperationCall& call, const std::vector<std::vector<std::uint32_t>>& legal) {
+  const std::string_view operation = call.name;
   const HexTopology& t = mesh.topology();
   const std::vector<std::uint32_t>& first = legal.front();
   return std::all_of(legal.begin() + 1, legal.end(), [&](const std::vector<std::uint32_t>& ids) {
@@ -196,7 +199,11 @@ bool one_place(const HexMesh& mesh, std::string_view operation, const std::vecto
       return shared == 5;  // the two hexes of a pillow share 5 quads
     }
     if (operation == "oc" || operation == "oc-inverse") return ids[0] == first[1] && ids[1] == first[0];
-    if (operation == "extract-sheet" || operation == "dice-sheet") return same_sheet(t, EdgeHandle(first[0]), EdgeHandle(ids[0]));
+    if (operation == "extract-sheet") return same_sheet(t, EdgeHandle(first[0]), EdgeHandle(ids[0]));
+    // Graded thicknesses start at the from= vertex: another vertex may start them on the other side.
+    if (operation == "dice-sheet")
+      return same_sheet(t, EdgeHandle(first[0]), EdgeHandle(ids[0])) &&
+             (ids.size() < 2 || ids[1] == first[1] || call.parts || dice_thicknesses_symmetric(call.thicknesses));
     return false;
   });
 }
@@ -531,6 +538,15 @@ std::vector<std::uint32_t> select_entities(const HexMesh& mesh, const EntitySele
 
 namespace {
 
+// A dice-sheet call's number of sheets or thicknesses as written, or as a call made in code holds them.
+std::string dice_sizes_text(const OperationCall& call) {
+  if (!call.thickness_text.empty()) return call.thickness_text;
+  if (call.parts) return std::to_string(*call.parts);
+  std::string text;
+  for (double thickness : call.thicknesses) text += (text.empty() ? "" : ",") + fmt::format("{}", thickness);
+  return text;
+}
+
 // The call with each argument as the id it resolved to, and its text as it would be written so.
 // (A pillow's sets become their hexes, so there may be more ids than arguments.)
 OperationCall by_ids(const OperationCall& call, const std::vector<std::uint32_t>& ids) {
@@ -546,7 +562,7 @@ OperationCall by_ids(const OperationCall& call, const std::vector<std::uint32_t>
     if (call.name == "dice-sheet" && i == 1) text += " from=";
     else text += " ";
     text += argument.text;
-    if (call.name == "dice-sheet" && i == 0) text += " " + call.thickness_text;
+    if (call.name == "dice-sheet" && i == 0) text += " " + dice_sizes_text(call);
   }
   resolved.text = std::move(text);
   return resolved;
@@ -585,7 +601,7 @@ OperationCall resolve_operation(const HexMesh& mesh, const OperationCall& call) 
     return true;
   });
   if (legal.empty()) throw *first_failure;
-  if (legal.size() > 1 && one_place(mesh, call.name, legal)) legal = {*std::min_element(legal.begin(), legal.end())};
+  if (legal.size() > 1 && one_place(mesh, call, legal)) legal = {*std::min_element(legal.begin(), legal.end())};
   if (legal.size() > 1) {
     std::string options;
     constexpr std::size_t listed = 8;

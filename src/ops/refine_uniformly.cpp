@@ -91,11 +91,14 @@ TopologyChange refine_uniformly(HexMesh& mesh, int parts, const ProgressCallback
                          "the number of pieces of an edge must be 2 to " + std::to_string(max_refine_parts) +
                              ", not " + std::to_string(parts));
   const HexTopology& t = mesh.topology();
-  const std::uint64_t cubed = static_cast<std::uint64_t>(parts) * parts * parts;
+  // Each dicing takes new handles for the pieces of what it cuts (the slots it frees stay unused in the
+  // run), so a hex uses about K + K^2 + K^3 hex handles and a quad 3 times as many quad handles.
+  const std::uint64_t k = static_cast<std::uint64_t>(parts);
+  const std::uint64_t per_hex = k + k * k + k * k * k;
   constexpr std::uint64_t limit = std::uint64_t{1} << 31;
-  if (cubed * t.num_hexes() >= limit || 3 * cubed * t.num_quads() >= limit)
+  if (t.hex_capacity() + per_hex * t.num_hexes() >= limit || t.quad_capacity() + 3 * per_hex * t.num_quads() >= limit)
     throw OperationError(op_name, "result-fits",
-                         std::to_string(t.num_hexes()) + " hexes refined into " + std::to_string(cubed) +
+                         std::to_string(t.num_hexes()) + " hexes refined into " + std::to_string(k * k * k) +
                              " each would need more than 2^31 handles");
   return all_or_nothing(mesh, [&] {
     const std::vector<EdgeHandle> sheets = one_edge_per_sheet(t);

@@ -24,5 +24,5 @@ def test_refine_refuses_a_bad_count_and_writes_nothing(hexdual, tmp_path):
     hexdual("generate", "grid", 1, 1, 1, "-o", grid)
     out = tmp_path / "out.mesh"
     result = hexdual("refine", grid, "-o", out, "--parts", 11, check=False)
-    assert result.returncode == 1 and "parts-in-range" in result.stderr
+    assert result.returncode == 2 and "--parts" in result.stderr  # the command line is wrong
     assert not out.exists()

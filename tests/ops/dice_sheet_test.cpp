@@ -207,6 +207,24 @@ TEST(DiceSheet, GradedByNameStartsAtTheFromVertex) {
   } catch (const OperationError& error) {
     EXPECT_EQ(error.precondition(), "from-an-end");
   }
+  // A point naming both ends of the edge: graded thicknesses could start at either, so the call is refused
+  // as ambiguous; even ones give one mesh either way.
+  try {
+    (void)resolve_operation(mesh, parse_operation("dice-sheet edge@0,0,1.5 1,2,4 from=vertex@0,0,1.5"));
+    ADD_FAILURE() << "resolved";
+  } catch (const OperationError& error) {
+    EXPECT_EQ(error.precondition(), "unambiguous-selection");
+  }
+  EXPECT_NO_THROW((void)resolve_operation(mesh, parse_operation("dice-sheet edge@0,0,1.5 1,2,1 from=vertex@0,0,1.5")));
+  // A call made in code, without the text: written back with its count or thicknesses.
+  OperationCall made;
+  made.name = "dice-sheet";
+  made.arguments.push_back(parse_selector("edge:0"));
+  made.parts = 3;
+  EXPECT_EQ(resolve_operation(mesh, made).text, "dice-sheet edge:0 3");
+  made.parts.reset();
+  made.thicknesses = {1.0, 0.5, 1.0};
+  EXPECT_EQ(resolve_operation(mesh, made).text, "dice-sheet edge:0 1,0.5,1");
   for (const char* bad : {"dice-sheet edge@0,0,1.5 1,0,1", "dice-sheet edge@0,0,1.5 1,-1,1", "dice-sheet edge@0,0,1.5 1,inf,1"}) {
     try {
       (void)apply_operation(mesh, parse_operation(bad));

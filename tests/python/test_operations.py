@@ -443,3 +443,15 @@ def test_refine_cuts_every_hex_into_parts_cubed_and_undoes():
     with pytest.raises(hexdual.OperationError) as error:
         mesh.refine(11)
     assert error.value.precondition == "parts-in-range"
+
+
+def test_dice_sheet_takes_a_whole_number_or_a_list_of_thicknesses():
+    mesh = hexdual.grid(2, 1, 1)
+    mesh.dice_sheet(0, np.int64(2))
+    assert mesh.num_hexes == 3
+    for wrong in ["11", 3.0, None]:
+        with pytest.raises(TypeError):
+            mesh.dice_sheet(0, wrong)
+    with pytest.raises(hexdual.OperationError) as error:
+        hexdual.grid(1, 1, 1).dice_sheet(0, [3])  # one thickness: one sheet
+    assert error.value.precondition == "parts-in-range"

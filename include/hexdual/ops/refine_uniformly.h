@@ -9,8 +9,11 @@
 // them linearly on the edges it cuts, so the composition is trilinear). Labels as dice_sheet carries them.
 // The result lists the net change: the entities made and kept, the original ones deleted; replaced_hexes
 // pairs each original hex with one of its pieces (so that its element number carries over).
-// Preconditions: 2 <= parts <= 10 (at most 1000 pieces of a hex), and parts^3 times the hexes within the
-// kernel's handles; then those of each dicing. All-or-nothing.
+// Preconditions: 2 <= parts <= 10 (at most 1000 pieces of a hex), and the handles the run takes (about
+// parts + parts^2 + parts^3 per hex) within the kernel's 2^31; then those of each dicing. All-or-nothing,
+// which costs memory: the run's edit log holds every entity it made and deleted until it ends (about 4 to 5 GB
+// of peak memory per million hexes of the result), and the slots of the pieces it cut again stay as
+// deleted slots (compact() gives them back).
 #pragma once
 
 #include "hexdual/mesh/hex_mesh.h"
