@@ -210,6 +210,10 @@ int end_child(pid_t child, bool finished) {
 }  // namespace
 
 bool is_hdf5_file(const std::filesystem::path& path) {
+  // A pipe cannot be looked into without taking what it holds from the reader that follows (and HDF5 is
+  // no stream format): only a regular file is sniffed.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) return false;
   std::ifstream in(path, std::ios::binary);
   constexpr std::string_view signature("\x89HDF\r\n\x1a\n", 8);
   for (std::streamoff offset : {0, 512, 1024, 2048}) {

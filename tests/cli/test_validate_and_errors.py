@@ -1,8 +1,10 @@
 """hexdual validate's exit codes and findings, and the shape of errors on bad input."""
+import json
 import os
 import re
 import resource
 import subprocess
+import threading
 
 import pytest
 
@@ -358,3 +360,23 @@ def test_version_and_exit_code_2_for_writes(hexdual, tmp_path):
     hexdual("generate", "grid", 1, 1, 1, "-o", grid)
     result = hexdual("convert", grid, "/proc/g.mesh", check=False)
     assert result.returncode == 2 and "cannot open '/proc/g.mesh' for writing: " in result.stderr, result.stderr
+
+
+def test_a_mesh_read_from_a_named_pipe_is_read_once(hexdual, tmp_path):
+    # The file is written into the pipe once; a reader that opened it twice would wait for a second writer.
+    cube = tmp_path / "cube.vtk"
+    hexdual("generate", "grid", 1, 1, 1, "-o", cube)
+    fifo = tmp_path / "pipe.vtk"
+    os.mkfifo(fifo)
+    data = cube.read_bytes()
+
+    def write_once():
+        with open(fifo, "wb") as out:
+            out.write(data)
+
+    writer = threading.Thread(target=write_once, daemon=True)
+    writer.start()
+    result = subprocess.run([hexdual.binary, "info", str(fifo), "--json"], capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0, result.stderr
+    assert json.loads(result.stdout)["hexes"] == 1
+    writer.join(timeout=10)

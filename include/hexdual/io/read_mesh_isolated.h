@@ -19,7 +19,8 @@
 
 namespace hexdual {
 
-/// Whether the file is an HDF5 file (its signature at 0, 512, 1024 or 2048 bytes).
+/// Whether the file is a regular file in HDF5 (its signature at 0, 512, 1024 or 2048 bytes); a pipe is not
+/// looked into.
 [[nodiscard]] bool is_hdf5_file(const std::filesystem::path& path);
 
 struct ChildReadOptions {
