@@ -9,7 +9,9 @@
 // touching one hex of the mesh. BM_*WithoutDual time the operations alone. BM_AtomicPillowAndInverseOn-
 // ALabelledBoundary runs on a grid whose sides carry boundary-condition labels, which each operation carries.
 // BM_PillowOfTwoHexesAndUndo times the pillow of a set (ops/pillow.h) and the undo of its log, without the dual;
-// BM_DiceSheetAndUndo the dicing of a layer (ops/dice_sheet.h), per hex of the layer.
+// BM_DiceSheetAndUndo the dicing of a layer (ops/dice_sheet.h), per hex of the layer. BM_RefineUniformly
+// refines an n^3 grid by 2 (ops/refine_uniformly.h), per hex of the result; its baseline in the same run,
+// BM_GridOfTheRefinedSize, builds the (2n)^3 grid it equals with make_grid.
 //
 // Open-collapse: an OC1 in a grid joins two sheets and cuts two chords (each into halves that join the
 // other's), so the OC3 undoing it splits a sheet of O(n^2) edges, which no local update can avoid walking
@@ -29,6 +31,7 @@
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
 #include "hexdual/ops/pillow.h"
+#include "hexdual/ops/refine_uniformly.h"
 
 #include <stdexcept>
 
@@ -349,6 +352,37 @@ void BM_DiceSheetAndUndo(benchmark::State& state) {
       benchmark::Counter(layer, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// Every hex of an n^3 grid into 8 (the copy it refines is made outside the timing).
+void BM_RefineUniformly(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const HexMesh grid = make_grid({.nx = n, .ny = n, .nz = n});
+  for (auto _ : state) {
+    state.PauseTiming();
+    HexMesh mesh = grid;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(refine_uniformly(mesh, 2));
+    state.PauseTiming();
+    mesh = HexMesh();  // freed outside the timing
+    state.ResumeTiming();
+  }
+  state.counters["ns_per_result_hex"] =
+      benchmark::Counter(8.0 * n * n * n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// The baseline: the (2n)^3 grid the refinement equals, built by make_grid.
+void BM_GridOfTheRefinedSize(benchmark::State& state) {
+  const int n = 2 * static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    HexMesh mesh = make_grid({.nx = n, .ny = n, .nz = n});
+    benchmark::DoNotOptimize(mesh.topology().num_hexes());
+    state.PauseTiming();
+    mesh = HexMesh();
+    state.ResumeTiming();
+  }
+  state.counters["ns_per_result_hex"] =
+      benchmark::Counter(1.0 * n * n * n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void BM_SheetBreadthFirstSearch(benchmark::State& state) {
   Site site = make_site(static_cast<int>(state.range(0)));
   const HexTopology& t = site.mesh.topology();
@@ -388,5 +422,7 @@ BENCHMARK(BM_OpenCollapsePatchAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kM
 BENCHMARK(BM_OpenCollapseSplittingAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PillowOfTwoHexesAndUndo)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DiceSheetAndUndo)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RefineUniformly)->Arg(10)->Arg(50)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GridOfTheRefinedSize)->Arg(10)->Arg(50)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SheetBreadthFirstSearch)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FaceShrinkInverseAndRefresh)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);

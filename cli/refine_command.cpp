@@ -1,4 +1,4 @@
-// hexdual refine IN -o OUT [--parts K]: every hex into K^3 hexes, by dicing every sheet (ops/refine_uniformly.h).
+// hexdual refine IN -o OUT [--parts K]: every hex into K^3 hexes, every sheet diced into K (ops/refine_uniformly.h).
 #include <fmt/core.h>
 
 #include "cli_support.h"
@@ -9,7 +9,7 @@ namespace hexdual::cli {
 
 void add_refine_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
   auto* command = app.add_subcommand(
-      "refine", "refine uniformly: every hex into K^3 hexes, by dicing every sheet into K (labels kept)");
+      "refine", "refine uniformly: every hex into K^3 hexes (every sheet diced into K; labels kept)");
   auto input = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   auto parts = std::make_shared<int>(2);

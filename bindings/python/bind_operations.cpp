@@ -210,7 +210,7 @@ not apply.)doc");
              warn_lost_labels(s, change.lost_quad_labels, "refine");
              return made_by(s, py::cast(std::move(change)));
            }, py::arg("parts") = 2,
-           "Uniform refinement: every hex into parts^3 hexes (2 <= parts <= 10), by dicing every sheet "
+           "Uniform refinement: every hex into parts^3 hexes (2 <= parts <= 10), every sheet diced into parts "
            "(ops/refine_uniformly.h); labels kept, one step of the history.");
   mesh.def("apply", [](PythonMesh& s, const std::string& line) {
              const std::vector<OperationCall> calls = parse_script(line);

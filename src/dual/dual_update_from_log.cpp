@@ -1,6 +1,8 @@
 // change_from_edit_log: the net TopologyChange and DualUpdateHints of an edit log, in one pass over the log
 // and a sort of what it names (O(L log L) for L edits).
 #include <algorithm>
+#include <stdexcept>
+#include <utility>
 
 #include "hexdual/dual/dual_update.h"
 
@@ -62,6 +64,9 @@ void append_survivors(std::vector<H>& out, const std::vector<H>& touched, const 
 
 std::pair<TopologyChange, DualUpdateHints> change_from_edit_log(const EditLog& log) {
   using Kind = Edit::Kind;
+  if (log.replaces_mesh())
+    throw std::invalid_argument("change_from_edit_log: the log replaces the whole mesh, so it names no change "
+                                "between entities of one state");
   FateTable vertices, edges, quads, hexes;
   DualUpdateHints hints;
   std::vector<QuadHandle> touched_quads;
@@ -94,6 +99,8 @@ std::pair<TopologyChange, DualUpdateHints> change_from_edit_log(const EditLog& l
       case Kind::set_quad_label:
       case Kind::succeed_quad:
         break;  // geometry and labels: the dual does not depend on them
+      case Kind::replace_mesh:
+        break;  // refused above
     }
   }
   TopologyChange change;
@@ -119,6 +126,11 @@ std::pair<TopologyChange, DualUpdateHints> change_from_edit_log(const EditLog& l
 }
 
 DualUpdateReport update_dual(HexDual& dual, const HexTopology& after, const EditLog& log) {
+  if (log.replaces_mesh()) {
+    HexDual rebuilt = HexDual::build(after);  // before the assignment, which cannot fail: all-or-nothing
+    dual = std::move(rebuilt);
+    return {};
+  }
   const auto [change, hints] = change_from_edit_log(log);
   return update_dual(dual, after, change, hints);
 }

@@ -1,6 +1,7 @@
 #include "hexdual/mesh/hex_mesh.h"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -267,12 +268,67 @@ void HexMesh::revive_hex(HexHandle h, const std::array<VertexHandle, 8>& v, cons
   store_label(hex_labels_, h.index(), topology_.hex_capacity(), label);
 }
 
+void HexMesh::swap_contents(HexMesh& other) noexcept {
+  std::swap(topology_, other.topology_);
+  positions_.swap(other.positions_);
+  vertex_labels_.swap(other.vertex_labels_);
+  hex_labels_.swap(other.hex_labels_);
+  quad_labels_.swap(other.quad_labels_);
+}
+
+void HexMesh::replace_with(HexMesh replacement) {
+  if (!log_) {
+    swap_contents(replacement);
+    return;
+  }
+  // Everything that allocates comes first, so that the mesh is replaced and logged, or neither.
+  auto replaced = std::make_shared<HexMesh>();
+  log_.log->make_room_for_replacement();
+  swap_contents(replacement);
+  replaced->swap_contents(replacement);
+  log_.log->record_replacement(std::move(replaced));
+}
+
+// ---- the edit log ----------------------------------------------------------------------------------------
+
+void EditLog::record_replacement(std::shared_ptr<HexMesh> replaced) {
+  Edit edit;
+  edit.kind = Edit::Kind::replace_mesh;
+  edit.index = static_cast<std::uint32_t>(states_.size());
+  states_.push_back(std::move(replaced));
+  edits_.push_back(edit);
+}
+
+void EditLog::append(const EditLog& other) {
+  make_room(edits_, other.edits_.size());
+  make_room(states_, other.states_.size());
+  const std::size_t first = edits_.size();
+  const auto offset = static_cast<std::uint32_t>(states_.size());
+  edits_.insert(edits_.end(), other.edits_.begin(), other.edits_.end());
+  states_.insert(states_.end(), other.states_.begin(), other.states_.end());
+  if (offset == 0 || other.states_.empty()) return;
+  for (std::size_t i = first; i < edits_.size(); ++i)
+    if (edits_[i].kind == Edit::Kind::replace_mesh) edits_[i].index += offset;
+}
+
+void EditLog::truncate(std::size_t n) {
+  edits_.resize(std::min(n, edits_.size()));
+  // The states are numbered in the order of their records, so those kept are the first ones.
+  const auto kept = std::count_if(edits_.begin(), edits_.end(), [](const Edit& e) { return e.kind == Edit::Kind::replace_mesh; });
+  states_.erase(states_.begin() + kept, states_.end());
+}
+
+std::span<const Edit> EditLog::edits_since_replacement() const {
+  const auto last = std::find_if(edits_.rbegin(), edits_.rend(), [](const Edit& e) { return e.kind == Edit::Kind::replace_mesh; });
+  return {last.base(), edits_.end()};
+}
+
 // ---- undo and redo ----------------------------------------------------------------------------------------
 
 namespace {
 
 // Performs the edit's inverse (forward = false) or the edit again (forward = true) on a mesh with no log.
-void replay(HexMesh& mesh, const Edit& edit, bool forward) {
+void replay(HexMesh& mesh, const EditLog& log, const Edit& edit, bool forward) {
   using Kind = Edit::Kind;
   const bool creates = (edit.kind == Kind::add_vertex || edit.kind == Kind::add_edge || edit.kind == Kind::add_quad ||
                         edit.kind == Kind::add_hex) == forward;
@@ -327,6 +383,9 @@ void replay(HexMesh& mesh, const Edit& edit, bool forward) {
       return;
     case Kind::succeed_quad:
       return;  // a record for carry_quad_labels, no change
+    case Kind::replace_mesh:
+      mesh.swap_contents(log.replaced_state(edit));  // either way: the record holds the other state
+      return;
   }
 }
 
@@ -355,12 +414,12 @@ void HexMesh::release_deleted_tail(const HexTopology::Capacities& floor) {
 
 void undo_edits(HexMesh& mesh, const EditLog& log) {
   const DetachedLog detached(mesh);
-  for (auto it = log.edits().rbegin(); it != log.edits().rend(); ++it) replay(mesh, *it, false);
+  for (auto it = log.edits().rbegin(); it != log.edits().rend(); ++it) replay(mesh, log, *it, false);
 }
 
 void redo_edits(HexMesh& mesh, const EditLog& log) {
   const DetachedLog detached(mesh);
-  for (const Edit& edit : log.edits()) replay(mesh, edit, true);
+  for (const Edit& edit : log.edits()) replay(mesh, log, edit, true);
 }
 
 HexMesh HexMesh::from_parts(HexTopology topology, std::vector<Vec3> positions, std::vector<int> vertex_labels,

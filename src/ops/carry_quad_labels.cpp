@@ -4,6 +4,7 @@
 #include <array>
 #include <map>
 #include <set>
+#include <span>
 #include <unordered_map>
 
 namespace hexdual {
@@ -27,9 +28,9 @@ VertexKey sorted_key(const HexTopology& t, QuadHandle q) {
 }
 
 // Every quad an edit made, deleted or attached to or detached from a hex.
-std::set<QuadHandle> touched_quads(const EditLog& log) {
+std::set<QuadHandle> touched_quads(std::span<const Edit> edits) {
   std::set<QuadHandle> quads;
-  for (const Edit& edit : log.edits()) {
+  for (const Edit& edit : edits) {
     switch (edit.kind) {
       case Edit::Kind::add_quad:
       case Edit::Kind::delete_quad:
@@ -52,9 +53,9 @@ std::set<QuadHandle> touched_quads(const EditLog& log) {
 
 // By quad: how many more hexes it had before the run than it has now (the run detached hexes from it:
 // deleted them or replaced it in them, less those it attached).
-std::map<QuadHandle, int> hexes_lost(const EditLog& log) {
+std::map<QuadHandle, int> hexes_lost(std::span<const Edit> edits) {
   std::map<QuadHandle, int> lost;
-  for (const Edit& edit : log.edits()) {
+  for (const Edit& edit : edits) {
     if (edit.kind == Edit::Kind::delete_hex || edit.kind == Edit::Kind::add_hex)
       for (std::uint32_t q : edit.below) lost[QuadHandle(q)] += edit.kind == Edit::Kind::delete_hex ? 1 : -1;
     if (edit.kind == Edit::Kind::replace_hex_quad) {
@@ -100,15 +101,15 @@ std::array<Vec3, 4> corner_points(const HexMesh& mesh, QuadHandle q) {
 
 // The labelled quads the run deleted, with where their corners were: a corner still alive is where it is
 // now (a boundary vertex keeps its place), a deleted one where it was when deleted.
-std::vector<DeletedLabel> deleted_labels(const HexMesh& mesh, const EditLog& log,
+std::vector<DeletedLabel> deleted_labels(const HexMesh& mesh, std::span<const Edit> edits,
                                          const std::map<QuadHandle, int>& hexes_lost) {
   const HexTopology& t = mesh.topology();
   std::set<QuadHandle> created;
   std::map<std::uint32_t, Vec3> deleted_at;
-  for (const Edit& edit : log.edits())
+  for (const Edit& edit : edits)
     if (edit.kind == Edit::Kind::delete_vertex) deleted_at[edit.index] = edit.old_position;
   std::vector<DeletedLabel> deleted;
-  for (const Edit& edit : log.edits()) {
+  for (const Edit& edit : edits) {
     if (edit.kind == Edit::Kind::add_quad) created.insert(QuadHandle(edit.index));
     if (edit.kind != Edit::Kind::delete_quad || edit.new_label == 0 || created.contains(QuadHandle(edit.index)))
       continue;
@@ -129,15 +130,18 @@ std::vector<DeletedLabel> deleted_labels(const HexMesh& mesh, const EditLog& log
 
 std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
   if (!mesh.has_quad_labels()) return {};
+  // Records before a replacement of the whole mesh name another state's entities; the replacement carried
+  // its labels itself.
+  const std::span<const Edit> edits = log.edits_since_replacement();
   const HexTopology& t = mesh.topology();
-  const std::map<QuadHandle, int> detached = hexes_lost(log);
-  std::vector<DeletedLabel> deleted = deleted_labels(mesh, log, detached);
+  const std::map<QuadHandle, int> detached = hexes_lost(edits);
+  std::vector<DeletedLabel> deleted = deleted_labels(mesh, edits, detached);
   // A quad the run made in place of one it deleted (recorded as its successor) takes that one's label.
   std::unordered_map<std::uint32_t, std::size_t> deleted_at;  // a deleted quad's entry in `deleted`
   for (std::size_t i = 0; i < deleted.size(); ++i) deleted_at.emplace(deleted[i].quad.index(), i);
   // A successor that a later edit of the run replaced in turn (a quad diced twice) hands on to its own.
   std::unordered_map<std::uint32_t, std::uint32_t> successor;
-  for (const Edit& edit : log.edits())
+  for (const Edit& edit : edits)
     if (edit.kind == Edit::Kind::succeed_quad) successor.try_emplace(edit.old_quad, edit.new_quad);
   const auto live_successor = [&](std::uint32_t quad) {
     for (std::size_t step = 0; step <= successor.size() && !t.is_alive(QuadHandle(quad)); ++step) {
@@ -147,7 +151,7 @@ std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
     }
     return QuadHandle(quad);
   };
-  for (const Edit& edit : log.edits()) {
+  for (const Edit& edit : edits) {
     if (edit.kind != Edit::Kind::succeed_quad) continue;
     const QuadHandle now = live_successor(edit.new_quad);
     if (!t.is_alive(now)) continue;
@@ -160,7 +164,7 @@ std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
   std::vector<int> lost;
   std::map<VertexKey, InwardLabel> inward;
   std::vector<QuadHandle> boundary_targets, interior_targets, outward;
-  for (QuadHandle q : touched_quads(log)) {
+  for (QuadHandle q : touched_quads(edits)) {
     if (!t.is_alive(q)) continue;
     const bool boundary = t.num_quad_hexes(q) == 1;
     const auto was = detached.find(q);

@@ -11,6 +11,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "hex_edges_checked.h"
 #include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/topology/hex_reference_element.h"
@@ -72,44 +73,18 @@ struct DicePlan {
   }
 };
 
-// The side of quad q joining a and b; invalid when none does.
-EdgeHandle side_joining(const HexTopology& t, QuadHandle q, VertexHandle a, VertexHandle b) {
-  const auto corners = t.quad_vertices(q);
-  for (int i = 0; i < 4; ++i) {
-    const VertexHandle from = corners[i];
-    const VertexHandle to = corners[(i + 1) % 4];
-    if ((from == a && to == b) || (from == b && to == a)) return t.quad_edges(q)[i];
-  }
-  return EdgeHandle();
-}
-
-// The hex's record with how many pieces each of its directions is cut into, checked to be cut consistently:
-// distinct corners, and each of its 12 edges one edge of the kernel in both faces that have it.
+// The hex's record with how many pieces each of its directions is cut into, checked to be cut consistently
+// (hex_edges_checked).
 HexRecord hex_record(const HexMesh& mesh, const DicePlan& plan, HexHandle h) {
   const HexTopology& t = mesh.topology();
   HexRecord r{h, {}, {}, {1, 1, 1}, {}, mesh.hex_label(h)};
   for (int c = 0; c < 8; ++c) r.corners[c] = t.hex_vertices(h)[c];
   for (int f = 0; f < 6; ++f) r.faces[f] = t.hex_quads(h)[f];
-  for (int i = 0; i < 8; ++i)
-    for (int j = 0; j < i; ++j)
-      if (r.corners[i] == r.corners[j])
-        throw OperationError(op_name, "distinct-corners",
-                             entity_name("hex", h) + " has " + entity_name("vertex", r.corners[i]) + " at two corners");
-  for (const auto& [a, b] : reference_hex::edge_corners) {
-    EdgeHandle edge;
-    for (int f = 0; f < 6; ++f) {
-      const auto& face = reference_hex::face_corners[f];
-      if (std::find(face.begin(), face.end(), a) == face.end() || std::find(face.begin(), face.end(), b) == face.end())
-        continue;
-      const EdgeHandle side = side_joining(t, r.faces[f], r.corners[a], r.corners[b]);
-      if (!side.is_valid() || (edge.is_valid() && side != edge))
-        throw OperationError(op_name, "hex-faces-share-edges",
-                             entity_name("hex", h) + ": its two faces at corners " + std::to_string(a) + " and " +
-                                 std::to_string(b) + " do not share one edge there");
-      edge = side;
-    }
-    r.pieces[axis_between(a, b)] = plan.pieces(edge);
-    if (a == 0 || b == 0) r.axis_edges[axis_between(a, b)] = edge;
+  const std::array<EdgeHandle, 12> edges = hex_edges_checked(t, h, op_name);
+  for (int k = 0; k < 12; ++k) {
+    const auto [a, b] = reference_hex::edge_corners[k];
+    r.pieces[axis_between(a, b)] = plan.pieces(edges[k]);
+    if (a == 0 || b == 0) r.axis_edges[axis_between(a, b)] = edges[k];
   }
   return r;
 }

@@ -22,6 +22,7 @@
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/journal.h"
 #include "hexdual/ops/open_collapse.h"
+#include "hexdual/ops/refine_uniformly.h"
 #include "ops/ops_test_support.h"
 #include "test_support.h"
 
@@ -149,6 +150,11 @@ TEST(AllocationFailure, OperationsOnAMeshWithQuadLabelsChangeNothingWhenAnAlloca
   const std::vector<FlipPlace> places = find_flip_places(side, "02");
   ASSERT_EQ(places.size(), 1u);
   EXPECT_GT(expect_all_or_nothing(side, [&](HexMesh& m) { (void)apply_flip(m, places.front()); }), 10u);
+}
+
+TEST(AllocationFailure, RefinementChangesNothingWhenAnAllocationFails) {
+  HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 1, .jitter = 0.1, .seed = 3, .label_sides = true});
+  EXPECT_GT(expect_all_or_nothing(mesh, [](HexMesh& m) { (void)refine_uniformly(m, 2); }), 10u);
 }
 
 TEST(AllocationFailure, CompactionChangesNothingWhenAnAllocationFails) {

@@ -1,10 +1,12 @@
-// The journal and all_or_nothing: undo restores a mesh exactly (handles included), redo replays exactly,
-// and an edit that throws half-way leaves nothing behind.
+// The journal, the edit log and all_or_nothing: undo restores a mesh exactly (handles included), redo
+// replays exactly, a replacement of the whole mesh is one edit like any other, and an edit that throws
+// half-way leaves nothing behind.
 #include "hexdual/ops/journal.h"
 
 #include <gtest/gtest.h>
 
 #include "hexdual/generate/grid.h"
+#include "hexdual/mesh/edit_log.h"
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/face_shrink.h"
 #include "ops_test_support.h"
@@ -15,6 +17,63 @@ namespace hexdual {
 namespace {
 
 using test::quad_between;
+
+TEST(EditLog, AReplacementOfTheWholeMeshIsUndoneAndRedoneInPlace) {
+  HexMesh mesh = make_grid({.nx = 2, .ny = 1, .nz = 1});
+  const std::string original = test::fingerprint(mesh);
+  EditLog log;
+  mesh.set_edit_log(&log);
+  mesh.set_position(VertexHandle(0), Vec3(-0.1, 0, 0));  // edits before and after the replacement
+  const std::string moved = test::fingerprint(mesh);
+  mesh.replace_with(make_grid({.nx = 1, .ny = 3, .nz = 2}));
+  EXPECT_EQ(mesh.edit_log(), &log);  // the mesh keeps its log
+  const std::string replaced = test::fingerprint(mesh);
+  (void)mesh.add_vertex(Vec3(5, 5, 5));
+  const std::string last = test::fingerprint(mesh);
+  mesh.set_edit_log(nullptr);
+  EXPECT_TRUE(log.replaces_mesh());
+  EXPECT_EQ(log.edits_since_replacement().size(), 1u);
+  undo_edits(mesh, log);
+  EXPECT_EQ(test::fingerprint(mesh), original);
+  redo_edits(mesh, log);
+  EXPECT_EQ(test::fingerprint(mesh), last);
+  undo_edits(mesh, log);
+  redo_edits(mesh, log);
+  EXPECT_EQ(test::fingerprint(mesh), last);
+  // Dropping records drops the states only they held.
+  EditLog shorter = log;
+  undo_edits(mesh, log);
+  shorter.truncate(2);
+  redo_edits(mesh, shorter);
+  EXPECT_EQ(test::fingerprint(mesh), replaced);
+  undo_edits(mesh, shorter);
+  shorter.truncate(1);
+  EXPECT_FALSE(shorter.replaces_mesh());
+  redo_edits(mesh, shorter);
+  EXPECT_EQ(test::fingerprint(mesh), moved);
+}
+
+TEST(EditLog, AppendedLogsKeepEachReplacementsState) {
+  HexMesh mesh = make_grid({.nx = 1, .ny = 1, .nz = 1});
+  const std::string first = test::fingerprint(mesh);
+  EditLog one, two, both;
+  mesh.set_edit_log(&one);
+  mesh.replace_with(make_grid({.nx = 2, .ny = 1, .nz = 1}));
+  const std::string second = test::fingerprint(mesh);
+  mesh.set_edit_log(&two);
+  mesh.replace_with(make_grid({.nx = 3, .ny = 1, .nz = 1}));
+  const std::string third = test::fingerprint(mesh);
+  mesh.set_edit_log(nullptr);
+  both.append(one);
+  both.append(two);
+  ASSERT_EQ(both.edits().size(), 2u);
+  undo_edits(mesh, both);
+  EXPECT_EQ(test::fingerprint(mesh), first);
+  redo_edits(mesh, one);  // the logs share the states, so each undoes and redoes its own part
+  EXPECT_EQ(test::fingerprint(mesh), second);
+  redo_edits(mesh, two);
+  EXPECT_EQ(test::fingerprint(mesh), third);
+}
 
 TEST(Journal, UndoAndRedoAreExact) {
   HexMesh mesh = make_grid({.nx = 3, .ny = 2, .nz = 2, .jitter = 0.1, .seed = 5});

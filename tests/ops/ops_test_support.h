@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <set>
 #include <sstream>
 #include <string>
@@ -13,8 +15,10 @@
 #include <vector>
 
 #include "hexdual/generate/grid.h"
+#include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/mesh/hex_mesh.h"
 #include "hexdual/ops/operation_call.h"
+#include "hexdual/topology/hex_reference_element.h"
 #include "hexdual/validate/validate.h"
 
 namespace hexdual::test {
@@ -113,6 +117,63 @@ inline std::pair<HexMesh, EdgeHandle> self_intersecting_sheet() {
     if (mesh.centroid(e) == Vec3(1.5, 0, 0)) return {mesh, e};  // its sheet is the x-edges of 1 < x < 2
   ADD_FAILURE() << "no edge at (1.5, 0, 0)";
   return {mesh, EdgeHandle()};
+}
+
+/// A ring of `n` hexes whose square cross-section turns half a turn on the way round: section n is
+/// section 0 with its corners (a, b) at (1 - a, 1 - b). The mesh is orientable, but the sheet of the
+/// a-edges (the surface a = 1/2 around the ring) is a Moebius band: one-sided.
+inline HexMesh half_twisted_ring(int n) {
+  HexMeshSource source;
+  const double pi = std::acos(-1.0);
+  for (int i = 0; i < n; ++i) {
+    const double around = 2 * pi * i / n;
+    const double turn = pi * i / n;
+    for (int b = 0; b < 2; ++b)
+      for (int a = 0; a < 2; ++a) {
+        const double u = a - 0.5;
+        const double w = b - 0.5;
+        const double radial = 4.0 + std::cos(turn) * u - std::sin(turn) * w;
+        const double up = std::sin(turn) * u + std::cos(turn) * w;
+        source.points.emplace_back(radial * std::cos(around), radial * std::sin(around), up);
+      }
+  }
+  const auto point = [&](int section, int a, int b) {
+    if (section == n) return static_cast<std::uint32_t>(4 * 0 + (1 - a) + 2 * (1 - b));
+    return static_cast<std::uint32_t>(4 * section + a + 2 * b);
+  };
+  for (int i = 0; i < n; ++i)
+    source.hexes.push_back({point(i, 0, 0), point(i, 1, 0), point(i + 1, 1, 0), point(i + 1, 0, 0),
+                            point(i, 0, 1), point(i, 1, 1), point(i + 1, 1, 1), point(i + 1, 0, 1)});
+  return build_hex_mesh(source).mesh;
+}
+
+/// One hex built by hand whose y- face uses a second edge between corners 0 and 1, and the hex's edge
+/// between them: the kernel holds it, but the faces' pieces could not meet, so cutting it is refused.
+inline std::pair<HexMesh, EdgeHandle> hex_with_two_edges_on_one_side() {
+  HexMesh mesh;
+  std::array<VertexHandle, 8> v;
+  for (int c = 0; c < 8; ++c) v[c] = mesh.add_vertex(Vec3(c == 1 || c == 2 || c == 5 || c == 6, c == 2 || c == 3 || c == 6 || c == 7, c >= 4));
+  std::array<EdgeHandle, 12> edge;
+  for (int i = 0; i < 12; ++i) edge[i] = mesh.add_edge(v[reference_hex::edge_corners[i][0]], v[reference_hex::edge_corners[i][1]]);
+  const EdgeHandle second = mesh.add_edge(v[0], v[1]);
+  const auto side = [&](VertexHandle a, VertexHandle b, bool y_face) {
+    if (y_face && ((a == v[0] && b == v[1]) || (a == v[1] && b == v[0]))) return second;
+    for (EdgeHandle e : edge) {
+      const auto ends = mesh.topology().edge_vertices(e);
+      if ((ends[0] == a && ends[1] == b) || (ends[0] == b && ends[1] == a)) return e;
+    }
+    return EdgeHandle();
+  };
+  std::array<QuadHandle, 6> faces;
+  for (int f = 0; f < 6; ++f) {
+    std::array<VertexHandle, 4> cycle;
+    std::array<EdgeHandle, 4> sides;
+    for (int i = 0; i < 4; ++i) cycle[i] = v[reference_hex::face_corners[f][i]];
+    for (int i = 0; i < 4; ++i) sides[i] = side(cycle[i], cycle[(i + 1) % 4], f == 2);
+    faces[f] = mesh.add_quad(cycle, sides);
+  }
+  (void)mesh.add_hex(v, faces);
+  return {mesh, edge[0]};
 }
 
 }  // namespace hexdual::test

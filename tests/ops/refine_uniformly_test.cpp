@@ -1,17 +1,26 @@
-// Uniform refinement by dicing every sheet: a grid refined is the finer grid (topology and positions, built
-// independently), each hex of a jittered grid and of a state that is not a cell complex into parts^3,
-// labels, the net change, refusals.
+// Uniform refinement: a grid refined is the finer grid (topology and positions, built independently); in
+// any state the result is the one dicing every sheet in turn gives (ops/dice_sheet.h, an independent
+// construction); each hex of a jittered grid and of a state that is not a cell complex into parts^3, labels,
+// the net change, undo and redo, a failure half-way, the dual after it, refusals.
 #include "hexdual/ops/refine_uniformly.h"
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <stdexcept>
+#include <vector>
+
+#include "hexdual/dual/dual_update.h"
 #include "hexdual/dual/hex_dual.h"
 #include "hexdual/generate/grid.h"
 #include "hexdual/geometry/quality_summary.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/dice_sheet.h"
+#include "hexdual/ops/journal.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/topology/isomorphism.h"
+#include "hexdual/topology/sheet_edges.h"
 #include "ops_test_support.h"
 #include "test_support.h"
 
@@ -20,6 +29,46 @@ namespace {
 
 using test::counts;
 using test::fingerprint;
+
+// The refinement as dicing each sheet of the original in turn: one edge of each, taken before the first
+// dicing (dicing one sheet keeps every other sheet's edges).
+HexMesh refined_by_dicing(HexMesh mesh, int parts) {
+  const HexTopology& t = mesh.topology();
+  std::vector<char> seen(t.edge_capacity(), 0);
+  std::vector<EdgeHandle> one_per_sheet;
+  for (EdgeHandle e : t.edges()) {
+    if (seen[e.index()]) continue;
+    one_per_sheet.push_back(e);
+    for (EdgeHandle member : sheet_edges(t, e)) seen[member.index()] = 1;
+  }
+  for (EdgeHandle e : one_per_sheet) (void)dice_sheet(mesh, e, parts);
+  return mesh;
+}
+
+// The same mesh up to numbering: isomorphic with the boundary fixed, every vertex at the same place with the
+// same label, every quad and hex with the same label.
+void expect_same_mesh(const HexMesh& a, const HexMesh& b) {
+  ASSERT_EQ(counts(a), counts(b));
+  const auto map = find_isomorphism_fixing_boundary(a, b, 1e-9);
+  ASSERT_TRUE(map.has_value());
+  for (VertexHandle v : a.topology().vertices()) {
+    EXPECT_LT((a.position(v) - b.position((*map)(v))).norm(), 1e-9) << v.index();
+    EXPECT_EQ(a.vertex_label(v), b.vertex_label((*map)(v))) << v.index();
+  }
+  for (QuadHandle q : a.topology().quads()) EXPECT_EQ(a.quad_label(q), b.quad_label((*map)(q))) << q.index();
+  for (HexHandle h : a.topology().hexes()) EXPECT_EQ(a.hex_label(h), b.hex_label((*map)(h))) << h.index();
+}
+
+// A jittered grid with labels on its sides' quads and vertices and on its hexes, then an atomic pillow
+// (two hexes sharing 5 quads).
+HexMesh labelled_pillow_state() {
+  HexMesh mesh = make_grid({.nx = 3, .ny = 2, .nz = 2, .jitter = 0.15, .seed = 4, .label_sides = true});
+  for (HexHandle h : mesh.topology().hexes()) mesh.set_hex_label(h, 1 + static_cast<int>(h.index() % 3));
+  for (VertexHandle v : mesh.topology().vertices())
+    if (mesh.position(v).x() < 0.2) mesh.set_vertex_label(v, 7);  // a node set on the x = 0 side
+  (void)atomic_pillow(mesh, test::quad_between(mesh, HexHandle(0), HexHandle(1)));
+  return mesh;
+}
 
 TEST(RefineUniformly, AGridRefinedIsTheFinerGrid) {
   HexMesh mesh = make_grid({.nx = 2, .ny = 3, .nz = 1, .spacing = {1.0, 2.0, 3.0}});
@@ -62,6 +111,85 @@ TEST(RefineUniformly, EveryHexBecomesPartsCubedInAnyState) {
   for (QuadHandle q : mesh.topology().boundary_quads()) EXPECT_NE(mesh.quad_label(q), 0);
 }
 
+TEST(RefineUniformly, EqualsDicingEverySheetInAnyState) {
+  // A pillow state with labels, a sheet crossing itself (its crossing hexes are cut twice by one sheet),
+  // and a ring whose sheet is one-sided.
+  std::vector<HexMesh> states{labelled_pillow_state(), test::self_intersecting_sheet().first, test::half_twisted_ring(12)};
+  for (const HexMesh& state : states)
+    for (const int parts : {2, 3}) {
+      HexMesh mesh = state;
+      (void)refine_uniformly(mesh, parts);
+      EXPECT_EQ(mesh.topology().num_hexes(), static_cast<std::size_t>(parts * parts * parts) * state.topology().num_hexes());
+      EXPECT_TRUE(test::broken_incidences(mesh).empty());
+      expect_same_mesh(mesh, refined_by_dicing(state, parts));
+    }
+}
+
+TEST(RefineUniformly, TheNodeSetOfASideGainsTheSidesNewVerticesOnly) {
+  HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 2});
+  for (VertexHandle v : mesh.topology().vertices())
+    if (mesh.position(v).x() == 0) mesh.set_vertex_label(v, 5);
+  (void)refine_uniformly(mesh, 3);
+  // Hand count: the x = 0 side of the 6x6x6 grid has 7 x 7 vertices; no other vertex is in the set.
+  std::size_t in_set = 0;
+  for (VertexHandle v : mesh.topology().vertices()) {
+    const bool on_side = std::abs(mesh.position(v).x()) < 1e-12;
+    EXPECT_EQ(mesh.vertex_label(v), on_side ? 5 : 0);
+    in_set += mesh.vertex_label(v) == 5 ? 1 : 0;
+  }
+  EXPECT_EQ(in_set, 49u);
+}
+
+TEST(RefineUniformly, UndoAndRedoThroughTheJournalAreExact) {
+  HexMesh mesh = labelled_pillow_state();
+  const std::string before = fingerprint(mesh);
+  Journal journal;
+  (void)journal.apply(mesh, "refine", [&] { return refine_uniformly(mesh, 2); });
+  const std::string after = fingerprint(mesh);
+  journal.undo(mesh);
+  EXPECT_EQ(fingerprint(mesh), before);
+  journal.redo(mesh);
+  EXPECT_EQ(fingerprint(mesh), after);
+  journal.undo(mesh);
+  EXPECT_EQ(fingerprint(mesh), before);
+  // An edit after the undo drops the refinement, and works on the original's handles.
+  (void)journal.apply(mesh, "pillow", [&] { return atomic_pillow(mesh, test::quad_between(mesh, HexHandle(2), HexHandle(5))); });
+  EXPECT_FALSE(journal.can_redo());
+  EXPECT_TRUE(test::broken_incidences(mesh).empty());
+}
+
+TEST(RefineUniformly, AFailureHalfWayChangesNothing) {
+  HexMesh mesh = labelled_pillow_state();
+  EditLog outer;  // as a journal's: a failed run must leave nothing in it
+  mesh.set_edit_log(&outer);
+  const std::string before = fingerprint(mesh);
+  const auto capacities = mesh.topology().capacities();
+  const auto stop_half_way = [](double done) {
+    if (done > 0.5) throw std::runtime_error("stop");
+  };
+  EXPECT_THROW((void)refine_uniformly(mesh, 2, stop_half_way), std::runtime_error);
+  EXPECT_EQ(fingerprint(mesh), before);
+  EXPECT_EQ(mesh.topology().capacities(), capacities);
+  EXPECT_TRUE(outer.empty());
+  mesh.set_edit_log(nullptr);
+}
+
+TEST(RefineUniformly, TheDualAfterItIsTheDualOfTheResult) {
+  HexMesh mesh = labelled_pillow_state();
+  HexDual dual = HexDual::build(mesh.topology());
+  const std::size_t sheets = dual.num_sheets();
+  EditLog log;
+  mesh.set_edit_log(&log);
+  (void)refine_uniformly(mesh, 3);
+  mesh.set_edit_log(nullptr);
+  EXPECT_TRUE(log.replaces_mesh());
+  EXPECT_THROW((void)change_from_edit_log(log), std::invalid_argument);
+  (void)update_dual(dual, mesh.topology(), log);
+  EXPECT_EQ(dual.num_sheets(), 3 * sheets);
+  EXPECT_EQ(dual.num_sheets(), HexDual::build(mesh.topology()).num_sheets());
+  EXPECT_EQ(dual.num_chords(), HexDual::build(mesh.topology()).num_chords());
+}
+
 TEST(RefineUniformly, JitteredHexesStayValid) {
   HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3, .jitter = 0.15, .seed = 8});
   (void)refine_uniformly(mesh, 3);
@@ -80,6 +208,18 @@ TEST(RefineUniformly, RefusalsChangeNothing) {
     } catch (const OperationError& error) {
       EXPECT_EQ(error.precondition(), "parts-in-range");
     }
+  }
+  EXPECT_EQ(fingerprint(mesh), before);
+}
+
+TEST(RefineUniformly, RefusesAHexWhoseFacesHoldDifferentEdgesOnOnePairOfCorners) {
+  auto [mesh, edge] = test::hex_with_two_edges_on_one_side();
+  const std::string before = fingerprint(mesh);
+  try {
+    (void)refine_uniformly(mesh, 2);
+    ADD_FAILURE() << "refined";
+  } catch (const OperationError& error) {
+    EXPECT_EQ(error.precondition(), "hex-faces-share-edges");
   }
   EXPECT_EQ(fingerprint(mesh), before);
 }

@@ -88,11 +88,13 @@ DualUpdateReport update_dual(HexDual& dual, const HexTopology& after, const Topo
                              const DualUpdateHints& hints = {});
 
 /// The change and the hints an edit log implies: entities created and deleted (net, over the whole log),
-/// and the surviving quads and edges whose incidences one dimension up it changed.
+/// and the surviving quads and edges whose incidences one dimension up it changed. Throws
+/// std::invalid_argument for a log that replaces the whole mesh (EditLog::replaces_mesh).
 [[nodiscard]] std::pair<TopologyChange, DualUpdateHints> change_from_edit_log(const EditLog& log);
 
 /// Brings `dual` up to date after the edits in `log` (e.g. an operation run with a log attached, or a
-/// journal step): the same as update_dual with change_from_edit_log(log).
+/// journal step): the same as update_dual with change_from_edit_log(log), or a rebuild when the log
+/// replaces the whole mesh (refine_uniformly).
 DualUpdateReport update_dual(HexDual& dual, const HexTopology& after, const EditLog& log);
 
 }  // namespace hexdual

@@ -4,11 +4,16 @@
 // replays the inverses in reverse order, reviving deleted entities under their old handles, so the mesh
 // comes back exactly (handles included); redo_edits replays the log forward again. Operations use it to be
 // all-or-nothing even if something fails half-way, and the journal uses it for undo and redo.
+// An edit that remakes the whole mesh (uniform refinement) is one record, replace_mesh, which keeps the
+// state it replaced; undoing it swaps that state back in (and keeps the replacement for a redo), so neither
+// direction allocates.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <span>
 #include <vector>
 
 #include "hexdual/mesh/hex_mesh.h"
@@ -21,7 +26,8 @@ struct Edit {
     add_vertex, add_edge, add_quad, add_hex,
     delete_vertex, delete_edge, delete_quad, delete_hex,
     replace_hex_quad, set_position, set_vertex_label, set_hex_label, set_quad_label,
-    succeed_quad  ///< a record only: new_quad takes the place of old_quad (for its label); changes nothing
+    succeed_quad,  ///< a record only: new_quad takes the place of old_quad (for its label); changes nothing
+    replace_mesh   ///< the whole mesh replaced; index: the log's replaced_state holding the other state
   };
   Kind kind{};
   std::uint32_t index = 0;                 ///< the entity's handle index
@@ -40,13 +46,31 @@ class EditLog {
   void make_room_for_one() { make_room(edits_, 1); }
   /// The same for the next n records (a caller about to make n edits that must not stop half-way).
   void make_room_for(std::size_t n) { make_room(edits_, n); }
+  /// The same for the next record_replacement().
+  void make_room_for_replacement() {
+    make_room(edits_, 1);
+    make_room(states_, 1);
+  }
   void record(const Edit& edit) { edits_.push_back(edit); }
-  void append(const EditLog& other) { edits_.insert(edits_.end(), other.edits_.begin(), other.edits_.end()); }
-  void clear() { edits_.clear(); }
+  /// Records that the whole mesh was replaced; `replaced` holds the state before (HexMesh::replace_with).
+  void record_replacement(std::shared_ptr<HexMesh> replaced);
+  void append(const EditLog& other);
+  void clear() {
+    edits_.clear();
+    states_.clear();
+  }
   /// Drops the records after the first n (allocates nothing).
-  void truncate(std::size_t n) { edits_.resize(std::min(n, edits_.size())); }
+  void truncate(std::size_t n);
   [[nodiscard]] bool empty() const { return edits_.empty(); }
   [[nodiscard]] const std::vector<Edit>& edits() const { return edits_; }
+  /// Whether some record replaces the whole mesh (handles before it name entities of another state).
+  [[nodiscard]] bool replaces_mesh() const { return !states_.empty(); }
+  /// The records after the last replace_mesh (all of them when there is none): those that name entities of
+  /// the mesh as it is now.
+  [[nodiscard]] std::span<const Edit> edits_since_replacement() const;
+  /// The state a replace_mesh record swaps with the mesh: the one before it while the record is applied,
+  /// the one after it while it is undone. Swapping is what undo and redo do, so it is not const.
+  [[nodiscard]] HexMesh& replaced_state(const Edit& replacement) const { return *states_.at(replacement.index); }
   /// Marks the log of one all_or_nothing run, so that a run nested in it (an operation inside a flip)
   /// knows it is part of a larger one.
   void mark_as_run() { run_ = true; }
@@ -54,6 +78,8 @@ class EditLog {
 
  private:
   std::vector<Edit> edits_;
+  // The states replace_mesh records swap with; shared, since a run's log is appended to its journal's.
+  std::vector<std::shared_ptr<HexMesh>> states_;
   bool run_ = false;
 };
 

@@ -79,6 +79,14 @@ class HexMesh {
   /// out the same handles next. Not recorded.
   void release_deleted_tail(const HexTopology::Capacities& floor);
 
+  /// Replaces the whole mesh (kernel, positions, labels) by `replacement`, as one edit: an attached log
+  /// keeps the state it replaced, so that undo brings it back. For an edit that remakes every entity
+  /// (refine_uniformly), which would otherwise log each one.
+  void replace_with(HexMesh replacement);
+  /// Exchanges everything but the attached logs with `other` (allocates nothing). For undo and redo of a
+  /// replacement; not recorded.
+  void swap_contents(HexMesh& other) noexcept;
+
   /// Attaches a log that records every edit from now on (nullptr detaches). The mesh does not own it.
   void set_edit_log(EditLog* log) { log_.log = log; }
   [[nodiscard]] EditLog* edit_log() const { return log_; }

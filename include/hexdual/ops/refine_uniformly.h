@@ -1,19 +1,25 @@
-// refine_uniformly: every hex into parts^3 hexes, by dicing every sheet of the mesh into `parts` sheets
-// (ops/dice_sheet.h): the uniform refinement of a convergence study, done through the dual.
-//
-// The sheets are those of the mesh before the call, each named by one of its edges and diced in turn;
-// dicing one sheet keeps the edges of every other (it cuts only its own), so each is still there to dice.
-// Every hex is cut once along each of its three directions, so it becomes parts^3 hexes, each quad parts^2
-// quads and each edge parts edges, whatever the sheets' shapes (a sheet crossing itself, a one-sided one).
-// The new vertices are at the trilinear image of the even grid of each original hex (each dicing places
-// them linearly on the edges it cuts, so the composition is trilinear). Labels as dice_sheet carries them.
-// The result lists the net change: the entities made and kept, the original ones deleted; replaced_hexes
-// pairs each original hex with one of its pieces (so that its element number carries over).
-// Preconditions: 2 <= parts <= 10 (at most 1000 pieces of a hex), and the handles the run takes (about
-// parts + parts^2 + parts^3 per hex) within the kernel's 2^31; then those of each dicing. All-or-nothing,
-// which costs memory: the run's edit log holds every entity it made and deleted until it ends (about 4 to 5 GB
-// of peak memory per million hexes of the result), and the slots of the pieces it cut again stay as
-// deleted slots (compact() gives them back).
+// refine_uniformly: every hex into parts^3 hexes, the uniform refinement of a convergence study. Through
+// the dual it is every sheet diced into `parts` sheets (ops/dice_sheet.h), and its result is exactly what
+// dicing each sheet of the mesh in turn gives (a test checks it in states that are not cell complexes, with a
+// sheet crossing itself and a one-sided one), but it is built directly, in time and memory linear in the
+// result: each edge of the original is cut into `parts` edges, each quad into parts^2 quads and each hex into
+// parts^3 hexes, every new entity owned by the original entity it lies inside (so the two hexes of an
+// atomic pillow, which share 5 quads, share the pieces of those quads, and nothing is found by vertex set).
+// New vertices: linear on edges, bilinear on quads, trilinear in hexes (the even grid of each). Labels: the
+// pieces keep their quad's and hex's labels; a new vertex on the boundary takes the node-set label all the
+// corners of its edge or quad share, a new vertex inside none (as dice_sheet).
+// The original vertices keep their handles; the edges, quads and hexes are deleted (their slots stay until
+// compact()) and the pieces numbered after them. The result lists the change: the entities made, the
+// originals deleted, and replaced_hexes (replaced_quads) pairs each original hex (quad) with its first piece,
+// so that its element number carries over.
+// The edit is recorded as one replacement of the whole mesh (HexMesh::replace_with): the log keeps the
+// original, so undo costs nothing more than the original's size, and change_from_edit_log cannot read a
+// change from such a log (update_dual rebuilds the dual from it). Quad labels that edits before it in the same
+// run would have carried (carry_quad_labels) are not carried: run it on its own.
+// Preconditions: 2 <= parts <= 10; every hex with distinct corners and its 12 edges one kernel edge in both
+// faces at each (distinct-corners, hex-faces-share-edges, as dice_sheet); the result's handles within the
+// kernel's 2^31 (result-fits). All-or-nothing: the result is built in a copy, which replaces the mesh at the
+// end, so a failure (or a progress callback that throws) leaves the mesh untouched.
 #pragma once
 
 #include "hexdual/mesh/hex_mesh.h"
@@ -25,7 +31,7 @@ namespace hexdual {
 /// The most pieces refine_uniformly cuts an edge into.
 inline constexpr int max_refine_parts = 10;
 
-/// Refines every hex into parts^3 hexes; `progress` (if set) hears the fraction of the sheets diced.
+/// Refines every hex into parts^3 hexes; `progress` (if set) hears the fraction of the result built.
 TopologyChange refine_uniformly(HexMesh& mesh, int parts, const ProgressCallback& progress = {});
 
 }  // namespace hexdual
