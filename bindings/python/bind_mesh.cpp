@@ -3,7 +3,11 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 
 #include "bindings.h"
 #include "convert.h"
@@ -147,10 +151,13 @@ PythonMesh from_arrays(const py::array_t<double, py::array::c_style | py::array:
 
 PythonMesh read(const std::filesystem::path& path, const std::function<void(double)>& progress) {
   (void)format_for_path(path);  // an unknown extension is a ValueError, whether or not the file exists
-  std::error_code error;
-  if (!std::filesystem::exists(path, error)) {
-    const py::object not_found = py::module_::import("builtins").attr("FileNotFoundError");
-    PyErr_SetObject(not_found.ptr(), py::make_tuple(2, text("no such file"), text(path.string())).ptr());
+  // A path that cannot be looked at is the OSError of its errno (FileNotFoundError, NotADirectoryError,
+  // PermissionError), raised here: the reader may run in a child process, which could not say why.
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) {
+    const int reason = errno;
+    const py::object os_error = py::module_::import("builtins").attr("OSError");
+    PyErr_SetObject(os_error.ptr(), py::make_tuple(reason, text(std::strerror(reason)), text(path.string())).ptr());
     throw py::error_already_set();
   }
   ReadOptions options;

@@ -129,7 +129,7 @@ DualUpdateReport update_dual(HexDual& dual, const HexTopology& after, const Edit
   if (log.replaces_mesh()) {
     HexDual rebuilt = HexDual::build(after);  // before the assignment, which cannot fail: all-or-nothing
     dual = std::move(rebuilt);
-    return {};
+    return {after.num_edges(), after.num_quads()};  // a rebuild reads everything
   }
   const auto [change, hints] = change_from_edit_log(log);
   return update_dual(dual, after, change, hints);

@@ -18,6 +18,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "hexdual/io/file_error.h"
 #include "hexdual/io/write_file_atomically.h"
 #include "netcdf_lock.h"
 #include "vertex_lists.h"
@@ -764,8 +765,12 @@ class ExodusWriter {
     check(nc_create(path_.c_str(), NC_CLOBBER | NC_64BIT_OFFSET, &id_), "cannot create it");
     open_ = true;
   }
+  // A positive netCDF status is the system's errno (a full disk, a refused permission): a FileError with it.
   void check(int status, const std::string& what) const {
-    if (status != NC_NOERR) throw std::runtime_error(fmt::format("cannot write '{}': {} ({})", target_, what, nc_strerror(status)));
+    if (status == NC_NOERR) return;
+    const std::string message = fmt::format("cannot write '{}': {} ({})", target_, what, nc_strerror(status));
+    if (status > 0) throw FileError(target_, message, status);
+    throw std::runtime_error(message);
   }
   int dim(const std::string& name, std::size_t length) {
     int id = -1;

@@ -277,25 +277,39 @@ void HexMesh::swap_contents(HexMesh& other) noexcept {
 }
 
 void HexMesh::replace_with(HexMesh replacement) {
-  if (!log_) {
-    swap_contents(replacement);
-    return;
-  }
-  // Everything that allocates comes first, so that the mesh is replaced and logged, or neither.
-  auto replaced = std::make_shared<HexMesh>();
-  log_.log->make_room_for_replacement();
+  if (log_) log_.log->make_room_for_replacement();  // all that allocates, before the mesh changes
   swap_contents(replacement);
-  replaced->swap_contents(replacement);
-  log_.log->record_replacement(std::move(replaced));
+  if (log_) log_.log->record_replacement(replacement);
 }
 
 // ---- the edit log ----------------------------------------------------------------------------------------
 
-void EditLog::record_replacement(std::shared_ptr<HexMesh> replaced) {
+EditLog::EditLog(const EditLog& other) : edits_(other.edits_), run_(other.run_) {
+  states_.reserve(other.states_.size());
+  for (const auto& state : other.states_) states_.push_back(std::make_shared<ReplacedState>(*state));
+}
+
+EditLog& EditLog::operator=(const EditLog& other) {
+  if (this != &other) {
+    EditLog copy(other);
+    *this = std::move(copy);
+  }
+  return *this;
+}
+
+void EditLog::make_room_for_replacement() {
+  make_room(edits_, 1);
+  make_room(states_, 1);
+  if (!pending_) pending_ = std::make_shared<ReplacedState>();
+}
+
+void EditLog::record_replacement(HexMesh& replaced) noexcept {
+  pending_->other.swap_contents(replaced);
+  pending_->applied = true;
   Edit edit;
   edit.kind = Edit::Kind::replace_mesh;
   edit.index = static_cast<std::uint32_t>(states_.size());
-  states_.push_back(std::move(replaced));
+  states_.push_back(std::move(pending_));
   edits_.push_back(edit);
 }
 
@@ -311,6 +325,11 @@ void EditLog::append(const EditLog& other) {
     if (edits_[i].kind == Edit::Kind::replace_mesh) edits_[i].index += offset;
 }
 
+void EditLog::clear() {
+  edits_.clear();
+  states_.clear();
+}
+
 void EditLog::truncate(std::size_t n) {
   edits_.resize(std::min(n, edits_.size()));
   // The states are numbered in the order of their records, so those kept are the first ones.
@@ -321,6 +340,19 @@ void EditLog::truncate(std::size_t n) {
 std::span<const Edit> EditLog::edits_since_replacement() const {
   const auto last = std::find_if(edits_.rbegin(), edits_.rend(), [](const Edit& e) { return e.kind == Edit::Kind::replace_mesh; });
   return {last.base(), edits_.end()};
+}
+
+void EditLog::check_replacements(bool forward) const {
+  for (const auto& state : states_)
+    if (state->applied == forward)
+      throw std::logic_error(forward ? "EditLog: redoing a replacement of the mesh that is not undone"
+                                     : "EditLog: undoing a replacement of the mesh that is not applied");
+}
+
+void EditLog::swap_replaced_state(HexMesh& mesh, const Edit& replacement, bool forward) const {
+  ReplacedState& state = *states_[replacement.index];
+  mesh.swap_contents(state.other);
+  state.applied = forward;
 }
 
 // ---- undo and redo ----------------------------------------------------------------------------------------
@@ -384,7 +416,7 @@ void replay(HexMesh& mesh, const EditLog& log, const Edit& edit, bool forward) {
     case Kind::succeed_quad:
       return;  // a record for carry_quad_labels, no change
     case Kind::replace_mesh:
-      mesh.swap_contents(log.replaced_state(edit));  // either way: the record holds the other state
+      log.swap_replaced_state(mesh, edit, forward);
       return;
   }
 }
@@ -413,11 +445,13 @@ void HexMesh::release_deleted_tail(const HexTopology::Capacities& floor) {
 }
 
 void undo_edits(HexMesh& mesh, const EditLog& log) {
+  log.check_replacements(false);
   const DetachedLog detached(mesh);
   for (auto it = log.edits().rbegin(); it != log.edits().rend(); ++it) replay(mesh, log, *it, false);
 }
 
 void redo_edits(HexMesh& mesh, const EditLog& log) {
+  log.check_replacements(true);
   const DetachedLog detached(mesh);
   for (const Edit& edit : log.edits()) replay(mesh, log, edit, true);
 }

@@ -45,10 +45,17 @@ std::string quoted(std::string_view text) {
   return "'" + std::string(text.substr(0, shown)) + (text.size() > shown ? "...'" : "'");
 }
 
+// `text` without the '+' people write before a number ("+3"), which std::from_chars does not take.
+std::string_view without_plus(std::string_view text) {
+  if (text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+') text.remove_prefix(1);
+  return text;
+}
+
 double parse_number(std::string_view text, std::string_view whole) {
+  const std::string_view number = without_plus(text);
   double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+  const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), value);
+  if (error != std::errc() || end != number.data() + number.size() || !std::isfinite(value))
     throw std::invalid_argument(quoted(whole) + ": " + quoted(text) + " is not a number");
   return value;
 }
@@ -255,9 +262,13 @@ TopologyChange apply_patch(HexMesh& mesh, const OperationCall& call) {
 // `digits` as a number of type T, all of it; else std::invalid_argument naming `text`.
 template <class T>
 T whole_number(std::string_view digits, std::string_view text, const char* what) {
+  const std::string_view number = without_plus(digits);
   T value = 0;
-  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (error != std::errc() || end != digits.data() + digits.size() || digits.empty())
+  const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), value);
+  const bool whole = !number.empty() && end == number.data() + number.size();
+  if (whole && error == std::errc::result_out_of_range)
+    throw std::invalid_argument(quoted(text) + ": " + quoted(digits) + " is too large (or too small) for " + what);
+  if (!whole || error != std::errc())
     throw std::invalid_argument(quoted(text) + ": " + quoted(digits) + " is not " + what);
   return value;
 }

@@ -246,6 +246,7 @@ class RefineBuild {
     change_.deleted_edges = edges;
     change_.deleted_quads = quads;
     change_.deleted_hexes = hexes;
+    if (progress_) progress_(1.0);
     return std::move(change_);
   }
 

@@ -41,16 +41,39 @@ TEST(EditLog, AReplacementOfTheWholeMeshIsUndoneAndRedoneInPlace) {
   redo_edits(mesh, log);
   EXPECT_EQ(test::fingerprint(mesh), last);
   // Dropping records drops the states only they held.
-  EditLog shorter = log;
   undo_edits(mesh, log);
-  shorter.truncate(2);
-  redo_edits(mesh, shorter);
+  log.truncate(2);
+  redo_edits(mesh, log);
   EXPECT_EQ(test::fingerprint(mesh), replaced);
-  undo_edits(mesh, shorter);
-  shorter.truncate(1);
-  EXPECT_FALSE(shorter.replaces_mesh());
-  redo_edits(mesh, shorter);
+  undo_edits(mesh, log);
+  log.truncate(1);
+  EXPECT_FALSE(log.replaces_mesh());
+  redo_edits(mesh, log);
   EXPECT_EQ(test::fingerprint(mesh), moved);
+}
+
+TEST(EditLog, ACopyOfALogWithAReplacementIsIndependent) {
+  HexMesh mesh = make_grid({.nx = 1, .ny = 1, .nz = 1});
+  const std::string original = test::fingerprint(mesh);
+  EditLog log;
+  mesh.set_edit_log(&log);
+  mesh.replace_with(make_grid({.nx = 2, .ny = 2, .nz = 1}));
+  mesh.set_edit_log(nullptr);
+  const std::string replaced = test::fingerprint(mesh);
+  // The copy and the original log each undo their own mesh.
+  const EditLog copy = log;
+  HexMesh preview = mesh;
+  undo_edits(preview, copy);
+  EXPECT_EQ(test::fingerprint(preview), original);
+  undo_edits(mesh, log);
+  EXPECT_EQ(test::fingerprint(mesh), original);
+  // Undoing it twice, or redoing it while applied, is refused and changes nothing.
+  EXPECT_THROW(undo_edits(mesh, log), std::logic_error);
+  EXPECT_EQ(test::fingerprint(mesh), original);
+  redo_edits(mesh, log);
+  EXPECT_EQ(test::fingerprint(mesh), replaced);
+  EXPECT_THROW(redo_edits(mesh, log), std::logic_error);
+  EXPECT_EQ(test::fingerprint(mesh), replaced);
 }
 
 TEST(EditLog, AppendedLogsKeepEachReplacementsState) {

@@ -24,8 +24,31 @@ TEST(Selector, ParsesIdsPointsAndFileNumbers) {
   EXPECT_EQ(by_number.file_number, 1017u);
   EXPECT_FALSE(by_number.id.has_value());
   EXPECT_EQ(parse_selector("vertex#9").file_number, 9u);
-  for (const char* bad : {"quad#3", "edge#1", "hex#", "hex#-1", "hex#12a", "hex"})
+  for (const char* bad : {"quad#3", "edge#1", "hex#", "hex#-1", "hex#12a", "hex", "quad:+", "quad:++3", "quad:+-3"})
     EXPECT_THROW((void)parse_selector(bad), std::invalid_argument) << bad;
+  // A '+' before a number, as people write it.
+  EXPECT_EQ(parse_selector("quad:+12").id, 12u);
+  EXPECT_EQ(parse_selector("hex@+0.5,1,+2").point, Vec3(0.5, 1, 2));
+}
+
+TEST(Selector, ANumberTooLargeIsCalledSo) {
+  for (const char* text : {"quad:4294967296", "hex#99999999999999999999999"}) {
+    try {
+      (void)parse_selector(text);
+      ADD_FAILURE() << text;
+    } catch (const std::invalid_argument& error) {
+      EXPECT_NE(std::string(error.what()).find("too large"), std::string::npos) << error.what();
+    }
+  }
+  try {
+    (void)parse_operation("dice-sheet edge:0 3000000000");
+    ADD_FAILURE() << "parsed";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("'3000000000' is too large (or too small) for a number of sheets"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_EQ(parse_operation("dice-sheet edge:0 +3").parts, 3);
 }
 
 TEST(Selector, FileNumbersResolveToTheEntityTheFileNumbersSo) {

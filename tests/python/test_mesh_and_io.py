@@ -249,6 +249,14 @@ def test_a_file_the_system_refuses_raises_the_oserror_of_its_errno(tmp_path):
         mesh.write(tmp_path / "folder.mesh")
     with pytest.raises(IsADirectoryError):
         hexdual.read(tmp_path / "folder.mesh")
+    # A path through a file, not a folder: the system's reason, not "no such file".
+    mesh.write(tmp_path / "plain.mesh")
+    with pytest.raises(NotADirectoryError) as error:
+        hexdual.read(tmp_path / "plain.mesh" / "cube.mesh")
+    assert error.value.errno == errno.ENOTDIR and error.value.filename.endswith("cube.mesh")
+    with pytest.raises(FileNotFoundError) as error:
+        hexdual.read(tmp_path / "absent.mesh")
+    assert error.value.errno == errno.ENOENT
 
 
 def test_label_and_corner_arrays_follow_the_id_order():

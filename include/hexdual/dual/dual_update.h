@@ -77,7 +77,7 @@ struct DualUpdateHints {
 };
 
 /// What an update cost beyond the region's neighbourhood: entities whose links the search for a possible
-/// split read (0 when every touched class settled locally).
+/// split read (0 when every touched class settled locally; every edge and quad after a rebuild).
 struct DualUpdateReport {
   std::size_t edges_walked = 0;
   std::size_t quads_walked = 0;

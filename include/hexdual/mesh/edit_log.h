@@ -6,7 +6,7 @@
 // all-or-nothing even if something fails half-way, and the journal uses it for undo and redo.
 // An edit that remakes the whole mesh (uniform refinement) is one record, replace_mesh, which keeps the
 // state it replaced; undoing it swaps that state back in (and keeps the replacement for a redo), so neither
-// direction allocates.
+// direction allocates. Such a record ties the log to its mesh: a copy of the log copies the state.
 #pragma once
 
 #include <algorithm>
@@ -27,7 +27,7 @@ struct Edit {
     delete_vertex, delete_edge, delete_quad, delete_hex,
     replace_hex_quad, set_position, set_vertex_label, set_hex_label, set_quad_label,
     succeed_quad,  ///< a record only: new_quad takes the place of old_quad (for its label); changes nothing
-    replace_mesh   ///< the whole mesh replaced; index: the log's replaced_state holding the other state
+    replace_mesh   ///< the whole mesh replaced; index: the log's state it swaps with (the n-th replacement)
   };
   Kind kind{};
   std::uint32_t index = 0;                 ///< the entity's handle index
@@ -41,24 +41,29 @@ struct Edit {
 
 class EditLog {
  public:
+  EditLog() = default;
+  /// A copy has its own copy of the states its replace_mesh records swap with (see append).
+  EditLog(const EditLog& other);
+  EditLog& operator=(const EditLog& other);
+  EditLog(EditLog&&) noexcept = default;
+  EditLog& operator=(EditLog&&) noexcept = default;
+  ~EditLog() = default;
+
   /// Lets the next record() go through without allocating: the mesh calls it before it changes anything,
   /// so that an edit is never made and then left out of the log for want of memory.
   void make_room_for_one() { make_room(edits_, 1); }
   /// The same for the next n records (a caller about to make n edits that must not stop half-way).
   void make_room_for(std::size_t n) { make_room(edits_, n); }
-  /// The same for the next record_replacement().
-  void make_room_for_replacement() {
-    make_room(edits_, 1);
-    make_room(states_, 1);
-  }
+  /// The same for the next record_replacement() (which also needs a state to keep).
+  void make_room_for_replacement();
   void record(const Edit& edit) { edits_.push_back(edit); }
-  /// Records that the whole mesh was replaced; `replaced` holds the state before (HexMesh::replace_with).
-  void record_replacement(std::shared_ptr<HexMesh> replaced);
+  /// Records that the whole mesh was replaced, taking `replaced` (the state before) into the record;
+  /// allocates nothing after make_room_for_replacement (HexMesh::replace_with).
+  void record_replacement(HexMesh& replaced) noexcept;
+  /// Appends other's records. The two logs then share the states of other's replace_mesh records: they
+  /// are logs of one mesh (a run's and its journal's), and undoing through either moves the state.
   void append(const EditLog& other);
-  void clear() {
-    edits_.clear();
-    states_.clear();
-  }
+  void clear();
   /// Drops the records after the first n (allocates nothing).
   void truncate(std::size_t n);
   [[nodiscard]] bool empty() const { return edits_.empty(); }
@@ -68,18 +73,29 @@ class EditLog {
   /// The records after the last replace_mesh (all of them when there is none): those that name entities of
   /// the mesh as it is now.
   [[nodiscard]] std::span<const Edit> edits_since_replacement() const;
-  /// The state a replace_mesh record swaps with the mesh: the one before it while the record is applied,
-  /// the one after it while it is undone. Swapping is what undo and redo do, so it is not const.
-  [[nodiscard]] HexMesh& replaced_state(const Edit& replacement) const { return *states_.at(replacement.index); }
+  /// Throws std::logic_error unless every replace_mesh record is applied (forward = false: the log can be
+  /// undone) or every one is undone (forward = true: it can be redone). undo_edits and redo_edits check it
+  /// before they change anything: a replacement undone twice would otherwise swap the wrong state in.
+  void check_replacements(bool forward) const;
+  /// Undoes (forward = false) or redoes a replace_mesh record on `mesh`: swaps the mesh with the state the
+  /// record keeps (allocates nothing). The states are what undo and redo move between the log and the mesh,
+  /// so this changes them even though the log is const.
+  void swap_replaced_state(HexMesh& mesh, const Edit& replacement, bool forward) const;
   /// Marks the log of one all_or_nothing run, so that a run nested in it (an operation inside a flip)
   /// knows it is part of a larger one.
   void mark_as_run() { run_ = true; }
   [[nodiscard]] bool is_run() const { return run_; }
 
  private:
+  // What a replace_mesh record swaps with the mesh: the state before it while the record is applied, the
+  // state after it while it is undone.
+  struct ReplacedState {
+    HexMesh other;
+    bool applied = true;
+  };
   std::vector<Edit> edits_;
-  // The states replace_mesh records swap with; shared, since a run's log is appended to its journal's.
-  std::vector<std::shared_ptr<HexMesh>> states_;
+  std::vector<std::shared_ptr<ReplacedState>> states_;  // by replace_mesh record, in their order
+  std::shared_ptr<ReplacedState> pending_;              // made by make_room_for_replacement
   bool run_ = false;
 };
 
