@@ -1,4 +1,4 @@
-// hexdual refine IN -o OUT [--parts K]: every hex into K^3 hexes, every sheet diced into K (ops/refine_uniformly.h).
+// hexdual refine IN -o OUT [--parts K] [--curved [--feature-angle DEG]]: every hex into K^3 hexes, every sheet diced into K (ops/refine_uniformly.h).
 #include <fmt/core.h>
 
 #include "cli_support.h"
@@ -13,11 +13,19 @@ void add_refine_command(CLI::App& app, const GlobalOptions& options, int& exit_c
   auto input = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   auto parts = std::make_shared<int>(2);
+  auto refine_options = std::make_shared<RefineOptions>();
   command->add_option("IN", *input, "input mesh")->required();
   command->add_option("-o,--output", *output, "output mesh")->required();
   command->add_option("--parts", *parts, "pieces of each edge, 2 to 10 (default 2: each hex into 8)")
       ->check(CLI::Range(2, max_refine_parts));
-  command->callback([&options, &exit_code, input, output, parts] {
+  command->add_flag("--curved", refine_options->curved_boundary,
+                    "put the new boundary vertices on curves through the boundary (smooth surfaces and creases "
+                    "followed) rather than on the straight edges");
+  command->add_option("--feature-angle", refine_options->feature_angle_degrees,
+                      "with --curved: boundary edges whose faces' normals differ by more degrees are creases "
+                      "(default 30)")
+      ->check(CLI::Range(0.0, 180.0));
+  command->callback([&options, &exit_code, input, output, parts, refine_options] {
     check_output_path(*output, "-o");
     ReadResult read = load_mesh(*input, options);
     warn_about_read_findings(*input, read);
@@ -27,7 +35,7 @@ void add_refine_command(CLI::App& app, const GlobalOptions& options, int& exit_c
     TopologyChange change;
     try {
       TerminalProgress progress(options, "refining");
-      change = refine_uniformly(mesh, *parts, progress.callback());
+      change = refine_uniformly(mesh, *parts, progress.callback(), *refine_options);
     } catch (const OperationError& error) {
       throw CliError(exit_failed, error.what());
     }

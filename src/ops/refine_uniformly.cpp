@@ -2,11 +2,13 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "boundary_curves.h"
 #include "hex_edges_checked.h"
 #include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/operation_error.h"
@@ -218,8 +220,8 @@ std::array<FaceMap, 6> face_maps(const HexTopology& t, const Numbering& numberin
 // of their handles, then the original edges, quads and hexes deleted.
 class RefineBuild {
  public:
-  RefineBuild(HexMesh& mesh, const Numbering& numbering, const ProgressCallback& progress)
-      : mesh_(mesh), t_(mesh.topology()), n_(numbering), k_(numbering.parts()), progress_(progress) {
+  RefineBuild(HexMesh& mesh, const Numbering& numbering, const ProgressCallback& progress, const BoundaryCurves* curves)
+      : mesh_(mesh), t_(mesh.topology()), n_(numbering), k_(numbering.parts()), progress_(progress), curves_(curves) {
     const auto& end = n_.end();
     work_ = static_cast<double>(end[0] - t_.vertex_capacity() + end[1] - t_.edge_capacity() + end[2] -
                                 t_.quad_capacity() + end[3] - t_.hex_capacity());
@@ -306,7 +308,8 @@ class RefineBuild {
     return q;
   }
 
-  // ---- vertices: linear on edges, bilinear on quads, trilinear in hexes (dice_sheet's, composed) --------
+  // ---- vertices: along each edge (straight or curved), then by transfinite interpolation of the points
+  // around them in each quad and hex (Coons): bilinear and trilinear where the edges are straight ---------
   void add_edge_points(EdgeHandle e) {
     const auto ends = t_.edge_vertices(e);
     const std::array<VertexHandle, 2> corners{ends[0], ends[1]};
@@ -317,36 +320,55 @@ class RefineBuild {
     const int label = shared_label(corners, on_boundary);
     for (const Cell& c : n_.inside(1).of_dimension(0)) {
       const double s = static_cast<double>(c[0]) / (2.0 * k_);
-      add_vertex(from + (to - from) * s, label, n_.handle(1, n_.rank(e), c, 0));
+      const Vec3 position = curves_ != nullptr ? curves_->point(e, s) : from + (to - from) * s;
+      add_vertex(position, label, n_.handle(1, n_.rank(e), c, 0));
     }
+  }
+
+  // The position of vertex cell (2i, 2j) of a quad's frame.
+  Vec3 at_quad(const QuadFrame& frame, int i, int j) const {
+    return mesh_.position(VertexHandle(n_.on_quad(t_, frame, 2 * i, 2 * j, 0)));
   }
 
   void add_quad_points(QuadHandle q) {
     const QuadFrame frame = quad_frame(t_, n_, q);
-    std::array<Vec3, 4> p;
-    for (int i = 0; i < 4; ++i) p[i] = mesh_.position(frame.corners[i]);
     const int label = shared_label(frame.corners, t_.is_boundary(q));
+    const int k = k_;
     for (const Cell& c : n_.inside(2).of_dimension(0)) {
-      const double a = static_cast<double>(c[0]) / (2.0 * k_);
-      const double b = static_cast<double>(c[1]) / (2.0 * k_);
-      add_vertex((1 - a) * (1 - b) * p[0] + a * (1 - b) * p[1] + a * b * p[2] + (1 - a) * b * p[3], label,
-                 n_.handle(2, frame.rank, c, 0));
+      const int i = c[0] / 2;
+      const int j = c[1] / 2;
+      const double a = static_cast<double>(i) / k;
+      const double b = static_cast<double>(j) / k;
+      const Vec3 sides = (1 - b) * at_quad(frame, i, 0) + b * at_quad(frame, i, k) + (1 - a) * at_quad(frame, 0, j) +
+                         a * at_quad(frame, k, j);
+      const Vec3 corners = (1 - a) * (1 - b) * at_quad(frame, 0, 0) + a * (1 - b) * at_quad(frame, k, 0) +
+                           a * b * at_quad(frame, k, k) + (1 - a) * b * at_quad(frame, 0, k);
+      add_vertex(sides - corners, label, n_.handle(2, frame.rank, c, 0));
     }
   }
 
   void add_hex_points(HexHandle h) {
-    const std::array<Vec3, 8> corner = mesh_.hex_corners(h);
+    const std::array<FaceMap, 6> faces = face_maps(t_, n_, h);
+    const std::uint32_t rank = n_.rank(h);
+    const int k = k_;
+    const auto x = [&](int i, int j, int l) {
+      return mesh_.position(VertexHandle(n_.in_hex(t_, rank, faces, {2 * i, 2 * j, 2 * l}, 0)));
+    };
     for (const Cell& c : n_.inside(3).of_dimension(0)) {
-      Vec3 position = Vec3::Zero();
-      for (int i = 0; i < 8; ++i) {
-        double weight = 1.0;
-        for (int axis = 0; axis < 3; ++axis) {
-          const double u = static_cast<double>(c[axis]) / (2.0 * k_);
-          weight *= unit_corner[i][axis] == 1 ? u : 1.0 - u;
-        }
-        position += weight * corner[i];
+      const int i = c[0] / 2, j = c[1] / 2, l = c[2] / 2;
+      const double u = static_cast<double>(i) / k, v = static_cast<double>(j) / k, w = static_cast<double>(l) / k;
+      const Vec3 on_faces = (1 - u) * x(0, j, l) + u * x(k, j, l) + (1 - v) * x(i, 0, l) + v * x(i, k, l) +
+                            (1 - w) * x(i, j, 0) + w * x(i, j, k);
+      const Vec3 on_edges = (1 - u) * (1 - v) * x(0, 0, l) + (1 - u) * v * x(0, k, l) + u * (1 - v) * x(k, 0, l) +
+                            u * v * x(k, k, l) + (1 - u) * (1 - w) * x(0, j, 0) + (1 - u) * w * x(0, j, k) +
+                            u * (1 - w) * x(k, j, 0) + u * w * x(k, j, k) + (1 - v) * (1 - w) * x(i, 0, 0) +
+                            (1 - v) * w * x(i, 0, k) + v * (1 - w) * x(i, k, 0) + v * w * x(i, k, k);
+      Vec3 at_corners = Vec3::Zero();
+      for (int corner = 0; corner < 8; ++corner) {
+        const auto& unit = unit_corner[corner];
+        at_corners += (unit[0] ? u : 1 - u) * (unit[1] ? v : 1 - v) * (unit[2] ? w : 1 - w) * x(k * unit[0], k * unit[1], k * unit[2]);
       }
-      add_vertex(position, 0, n_.handle(3, n_.rank(h), c, 0));  // inside the mesh: in no node set
+      add_vertex(on_faces - on_edges + at_corners, 0, n_.handle(3, rank, c, 0));  // inside: in no node set
     }
   }
 
@@ -438,6 +460,7 @@ class RefineBuild {
   const Numbering& n_;
   int k_;
   const ProgressCallback& progress_;
+  const BoundaryCurves* curves_;  // null: straight edges
   TopologyChange change_;
   double work_ = 1;
   std::size_t done_ = 0;
@@ -456,16 +479,22 @@ void check_preconditions(const HexTopology& t, int parts, const Numbering& numbe
 
 }  // namespace
 
-TopologyChange refine_uniformly(HexMesh& mesh, int parts, const ProgressCallback& progress) {
+TopologyChange refine_uniformly(HexMesh& mesh, int parts, const ProgressCallback& progress, const RefineOptions& options) {
   if (parts < 2 || parts > max_refine_parts)
     throw OperationError(op_name, "parts-in-range",
                          "the number of pieces of an edge must be 2 to " + std::to_string(max_refine_parts) +
                              ", not " + std::to_string(parts));
+  if (!(options.feature_angle_degrees > 0.0 && options.feature_angle_degrees < 180.0))
+    throw OperationError(op_name, "feature-angle-in-range",
+                         "the feature angle must be between 0 and 180 degrees, not " +
+                             std::to_string(options.feature_angle_degrees));
   const Numbering numbering(mesh.topology(), parts);
   check_preconditions(mesh.topology(), parts, numbering);
   return all_or_nothing(mesh, [&] {
     HexMesh refined = mesh;  // a copy has no log: nothing of the build is recorded
-    TopologyChange change = RefineBuild(refined, numbering, progress).run();
+    std::optional<BoundaryCurves> curves;
+    if (options.curved_boundary) curves.emplace(mesh, options.feature_angle_degrees);  // of the original
+    TopologyChange change = RefineBuild(refined, numbering, progress, curves ? &*curves : nullptr).run();
     mesh.replace_with(std::move(refined));
     return change;
   });

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "hexdual/dual/hex_dual.h"
 #include "hexdual/generate/grid.h"
 #include "hexdual/geometry/quality_summary.h"
+#include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/dice_sheet.h"
@@ -190,6 +193,73 @@ TEST(RefineUniformly, TheDualAfterItIsTheDualOfTheResult) {
   EXPECT_EQ(dual.num_chords(), HexDual::build(mesh.topology()).num_chords());
 }
 
+// A ring of n x 1 x 1 hexes between the cylinders r = 1 and r = 1.5, from z = 0 to z = 0.5: every boundary
+// vertex on the exact surfaces, whose rims are creases (90 degrees) and whose cylinders are smooth (the
+// quads' normals 360/n degrees apart).
+HexMesh annulus(int n) {
+  HexMeshSource source;
+  for (int z = 0; z < 2; ++z)
+    for (int r = 0; r < 2; ++r)
+      for (int i = 0; i < n; ++i) {
+        const double angle = 2 * std::numbers::pi * i / n;
+        const double radius = 1.0 + 0.5 * r;
+        source.points.emplace_back(radius * std::cos(angle), radius * std::sin(angle), 0.5 * z);
+      }
+  const auto point = [n](int i, int r, int z) { return static_cast<std::uint32_t>(i % n + n * (r + 2 * z)); };
+  for (int i = 0; i < n; ++i)
+    source.hexes.push_back({point(i, 0, 0), point(i, 1, 0), point(i + 1, 1, 0), point(i + 1, 0, 0), point(i, 0, 1),
+                            point(i, 1, 1), point(i + 1, 1, 1), point(i + 1, 0, 1)});
+  return build_hex_mesh(source).mesh;
+}
+
+// The largest distance of a boundary vertex from the surface of the annulus it should be on.
+double off_the_annulus(const HexMesh& mesh) {
+  double worst = 0.0;
+  const HexTopology& t = mesh.topology();
+  for (QuadHandle q : t.boundary_quads())
+    for (VertexHandle v : t.quad_vertices(q)) {
+      const Vec3 p = mesh.position(v);
+      const double r = std::hypot(p.x(), p.y());
+      const double to_cylinder = std::min(std::abs(r - 1.0), std::abs(r - 1.5));
+      const double to_cap = std::min(std::abs(p.z()), std::abs(p.z() - 0.5));
+      worst = std::max(worst, std::min(to_cylinder, to_cap));
+    }
+  return worst;
+}
+
+TEST(RefineUniformly, CurvedBoundaryFollowsTheSurfaceTheBoundaryApproximates) {
+  const HexMesh coarse = annulus(16);
+  for (const int parts : {2, 3}) {
+    HexMesh straight = coarse;
+    HexMesh curved = coarse;
+    (void)refine_uniformly(straight, parts);
+    (void)refine_uniformly(curved, parts, {}, {.curved_boundary = true});
+    EXPECT_EQ(counts(curved), counts(straight));
+    // Straight edges cut the cylinders' chords: about R (1 - cos(pi / 16)) = 0.029 off the outer one.
+    EXPECT_GT(off_the_annulus(straight), 0.02);
+    EXPECT_LT(off_the_annulus(curved), 1e-3) << parts;
+    // The flat caps stay flat, and the radial and vertical edges straight: every vertex is on a cap, or on
+    // one of the K + 1 heights.
+    for (VertexHandle v : curved.topology().vertices()) {
+      const double z = curved.position(v).z() * 2 * parts;
+      EXPECT_NEAR(z, std::round(z), 1e-9);
+    }
+    EXPECT_EQ(summarize_scaled_jacobian(curved).num_inverted, 0u);
+    EXPECT_GE(summarize_scaled_jacobian(curved).min_scaled_jacobian, summarize_scaled_jacobian(straight).min_scaled_jacobian - 1e-9);
+  }
+}
+
+TEST(RefineUniformly, CurvedBoundaryLeavesAFlatBoundaryAsItIs) {
+  // A box: its faces are flat and its creases straight, so curves through them are the straight edges.
+  const HexMesh box = make_grid({.nx = 3, .ny = 2, .nz = 2, .spacing = {1.0, 0.5, 2.0}});
+  HexMesh straight = box;
+  HexMesh curved = box;
+  (void)refine_uniformly(straight, 3);
+  (void)refine_uniformly(curved, 3, {}, {.curved_boundary = true});
+  for (VertexHandle v : straight.topology().vertices())
+    EXPECT_LT((straight.position(v) - curved.position(v)).norm(), 1e-12) << v.index();
+}
+
 TEST(RefineUniformly, JitteredHexesStayValid) {
   HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3, .jitter = 0.15, .seed = 8});
   (void)refine_uniformly(mesh, 3);
@@ -207,6 +277,14 @@ TEST(RefineUniformly, RefusalsChangeNothing) {
       ADD_FAILURE() << parts;
     } catch (const OperationError& error) {
       EXPECT_EQ(error.precondition(), "parts-in-range");
+    }
+  }
+  for (const double angle : {0.0, -5.0, 180.0, std::nan("")}) {
+    try {
+      (void)refine_uniformly(mesh, 2, {}, {.curved_boundary = true, .feature_angle_degrees = angle});
+      ADD_FAILURE() << angle;
+    } catch (const OperationError& error) {
+      EXPECT_EQ(error.precondition(), "feature-angle-in-range");
     }
   }
   EXPECT_EQ(fingerprint(mesh), before);

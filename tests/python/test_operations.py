@@ -445,6 +445,20 @@ def test_refine_cuts_every_hex_into_parts_cubed_and_undoes():
     assert error.value.precondition == "parts-in-range"
 
 
+def test_curved_refinement_keeps_a_box_as_it_is_and_refuses_a_bad_angle():
+    # A box's faces are flat and its creases straight: curved and straight refinement agree.
+    straight, curved = hexdual.grid(2, 2, 1), hexdual.grid(2, 2, 1)
+    straight.refine(2)
+    curved.refine(2, curved=True, feature_angle=45.0)
+    assert np.allclose(straight.positions(), curved.positions(), atol=1e-12)
+    assert curved.history[-1] == "refine 2 curved"
+    with pytest.raises(hexdual.OperationError) as error:
+        curved.refine(2, curved=True, feature_angle=0.0)
+    assert error.value.precondition == "feature-angle-in-range"
+    with pytest.raises(TypeError):
+        curved.refine(2, True)  # curved is keyword-only
+
+
 def test_dice_sheet_takes_a_whole_number_or_a_list_of_thicknesses():
     mesh = hexdual.grid(2, 1, 1)
     mesh.dice_sheet(0, np.int64(2))

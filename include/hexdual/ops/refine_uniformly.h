@@ -5,7 +5,13 @@
 // result: each edge of the original is cut into `parts` edges, each quad into parts^2 quads and each hex into
 // parts^3 hexes, every new entity owned by the original entity it lies inside (so the two hexes of an
 // atomic pillow, which share 5 quads, share the pieces of those quads, and nothing is found by vertex set).
-// New vertices: linear on edges, bilinear on quads, trilinear in hexes (the even grid of each). Labels: the
+// New vertices: evenly along each edge, then in each quad and each hex the transfinite (Coons) interpolation
+// of the points around it: bilinear and trilinear (the even grid of each) where the edges are straight.
+// With curved_boundary the boundary edges are curves through the boundary instead (ops' BoundaryCurves:
+// PN-triangle cubics on smooth parts, Catmull-Rom cubics along creases, a crease being a boundary edge
+// whose two quads' normals differ by more than feature_angle_degrees), so that refining a mesh of a curved
+// part gets closer to the part, and the quads and hexes at the boundary follow by the same interpolation.
+// Labels: the
 // pieces keep their quad's and hex's labels; a new vertex on the boundary takes the node-set label all the
 // corners of its edge or quad share, a new vertex inside none (as dice_sheet).
 // The original vertices keep their handles; the edges, quads and hexes are deleted (their slots stay until
@@ -31,7 +37,16 @@ namespace hexdual {
 /// The most pieces refine_uniformly cuts an edge into.
 inline constexpr int max_refine_parts = 10;
 
+struct RefineOptions {
+  /// Put the new boundary vertices on curves through the boundary rather than on the straight edges.
+  bool curved_boundary = false;
+  /// With curved_boundary: boundary edges whose quads' normals differ by more are creases (followed as
+  /// curves of their own, not smoothed over). In (0, 180), else refused (feature-angle-in-range).
+  double feature_angle_degrees = 30.0;
+};
+
 /// Refines every hex into parts^3 hexes; `progress` (if set) hears the fraction of the result built.
-TopologyChange refine_uniformly(HexMesh& mesh, int parts, const ProgressCallback& progress = {});
+TopologyChange refine_uniformly(HexMesh& mesh, int parts, const ProgressCallback& progress = {},
+                                const RefineOptions& options = {});
 
 }  // namespace hexdual
