@@ -23,15 +23,8 @@ namespace {
 
 constexpr const char* op_name = "dice-sheet";
 
-// Where each corner of the reference hex is in its unit cube (VTK order: x along 0-1, y along 0-3, z along 0-4).
-constexpr std::array<std::array<int, 3>, 8> unit_corner{
-    {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
-
-int axis_between(int a, int b) {
-  for (int axis = 0; axis < 3; ++axis)
-    if (unit_corner[a][axis] != unit_corner[b][axis]) return axis;
-  return -1;
-}
+using reference_hex::axis_between;
+using reference_hex::unit_corner;
 
 // A quad or hex as it was before the edit (the kernel's spans dangle once entities are added).
 struct QuadRecord {

@@ -12,6 +12,7 @@
 #include "hex_edges_checked.h"
 #include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/operation_error.h"
+#include "hexdual/topology/hex_reference_element.h"
 
 namespace hexdual {
 
@@ -19,15 +20,8 @@ namespace {
 
 constexpr const char* op_name = "refine";
 
-// Where each corner of the reference hex is in its unit cube (VTK order).
-constexpr std::array<std::array<int, 3>, 8> unit_corner{
-    {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
-
-int axis_between(int a, int b) {
-  for (int axis = 0; axis < 3; ++axis)
-    if (unit_corner[a][axis] != unit_corner[b][axis]) return axis;
-  return -1;
-}
+using reference_hex::axis_between;
+using reference_hex::unit_corner;
 
 // Cells of the grid an entity is cut into are named by points of the doubled grid 0..2K along each of its
 // axes: a coordinate is even on a cut and odd inside a piece, so the number of odd coordinates is the

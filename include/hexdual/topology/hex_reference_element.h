@@ -15,6 +15,17 @@ inline constexpr int num_corners = 8;
 inline constexpr int num_faces = 6;
 inline constexpr int num_edges = 12;
 
+/// Where each corner is in the unit cube: x along 0-1, y along 0-3, z along 0-4.
+inline constexpr std::array<std::array<int, 3>, 8> unit_corner{
+    {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
+
+/// The axis (0, 1, 2 for x, y, z) along which two corners differ first; -1 for a corner and itself.
+[[nodiscard]] constexpr int axis_between(int a, int b) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (unit_corner[a][axis] != unit_corner[b][axis]) return axis;
+  return -1;
+}
+
 /// Corners of each face, in cyclic order with the normal pointing out of the hex.
 inline constexpr std::array<std::array<int, 4>, 6> face_corners{{
     {0, 4, 7, 3}, {1, 2, 6, 5}, {0, 1, 5, 4}, {3, 7, 6, 2}, {0, 3, 2, 1}, {4, 5, 6, 7}}};
