@@ -23,10 +23,12 @@ void add_refine_command(CLI::App& app, const GlobalOptions& options, int& exit_c
                     "followed) rather than on the straight edges");
   command->add_option("--feature-angle", refine_options->feature_angle_degrees,
                       "with --curved: boundary edges whose faces' normals differ by more degrees are creases "
-                      "(default 30)")
-      ->check(CLI::Range(0.0, 180.0));
+                      "(default 30; more than 0, less than 180)")
+      ->needs("--curved");
   command->callback([&options, &exit_code, input, output, parts, refine_options] {
     check_output_path(*output, "-o");
+    if (!(refine_options->feature_angle_degrees > 0.0 && refine_options->feature_angle_degrees < 180.0))
+      throw CliError(exit_bad_input, "--feature-angle: must be more than 0 and less than 180 degrees");
     ReadResult read = load_mesh(*input, options);
     warn_about_read_findings(*input, read);
     HexMesh& mesh = read.mesh;

@@ -23,6 +23,8 @@ VertexHandle other_end(const HexTopology& t, EdgeHandle e, VertexHandle v) {
   return ends[0] == v ? ends[1] : ends[0];
 }
 
+std::uint64_t key(QuadHandle q, VertexHandle v) { return (std::uint64_t{q.index()} << 32) | v.index(); }
+
 }  // namespace
 
 BoundaryCurves::BoundaryCurves(const HexMesh& mesh, double feature_angle_degrees)
@@ -30,10 +32,12 @@ BoundaryCurves::BoundaryCurves(const HexMesh& mesh, double feature_angle_degrees
   const HexTopology& t = mesh.topology();
   on_boundary_.assign(t.edge_capacity(), 0);
   crease_.assign(t.edge_capacity(), 0);
+  std::vector<char> boundary_vertex(t.vertex_capacity(), 0);
   for (EdgeHandle e : t.edges()) {
     const std::vector<QuadHandle> quads = boundary_quads_at(t, e);
     if (quads.empty()) continue;
     on_boundary_[e.index()] = 1;
+    for (VertexHandle v : t.edge_vertices(e)) boundary_vertex[v.index()] = 1;
     if (quads.size() != 2) {
       crease_[e.index()] = 1;
       continue;
@@ -43,6 +47,35 @@ BoundaryCurves::BoundaryCurves(const HexMesh& mesh, double feature_angle_degrees
     const double norms = a.norm() * b.norm();
     crease_[e.index()] = norms == 0.0 || a.dot(b) < cos_feature_ * norms ? 1 : 0;
   }
+  for (VertexHandle v : t.vertices())
+    if (boundary_vertex[v.index()]) sum_normals_at(v);
+}
+
+// The boundary quads at v, joined across the smooth edges at v (a union-find over a few quads), and each
+// group's normals summed.
+void BoundaryCurves::sum_normals_at(VertexHandle v) {
+  const HexTopology& t = mesh_.topology();
+  std::vector<QuadHandle> quads;
+  for (EdgeHandle e : t.edges_at_vertex(v))
+    if (on_boundary_[e.index()])
+      for (QuadHandle q : boundary_quads_at(t, e)) quads.push_back(q);
+  std::sort(quads.begin(), quads.end());
+  quads.erase(std::unique(quads.begin(), quads.end()), quads.end());
+  std::vector<std::size_t> parent(quads.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  const auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  const auto index = [&](QuadHandle q) { return static_cast<std::size_t>(std::lower_bound(quads.begin(), quads.end(), q) - quads.begin()); };
+  for (EdgeHandle e : t.edges_at_vertex(v)) {
+    if (!on_boundary_[e.index()] || is_crease(e)) continue;
+    const std::vector<QuadHandle> pair = boundary_quads_at(t, e);  // two: a smooth edge
+    parent[root(index(pair[0]))] = root(index(pair[1]));
+  }
+  std::vector<Vec3> sum(quads.size(), Vec3::Zero());
+  for (std::size_t i = 0; i < quads.size(); ++i) sum[root(i)] += outward_normal(quads[i]);
+  for (std::size_t i = 0; i < quads.size(); ++i) side_normal_[key(quads[i], v)] = sum[root(i)];
 }
 
 Vec3 BoundaryCurves::outward_normal(QuadHandle q) const {
@@ -54,34 +87,15 @@ Vec3 BoundaryCurves::outward_normal(QuadHandle q) const {
   return 0.5 * (mesh_.position(c[2]) - mesh_.position(c[0])).cross(mesh_.position(c[3]) - mesh_.position(c[1]));
 }
 
-bool BoundaryCurves::is_crease(EdgeHandle e) const { return crease_[e.index()] != 0; }
-
-Vec3 BoundaryCurves::surface_normal(EdgeHandle e, VertexHandle at) const {
-  const HexTopology& t = mesh_.topology();
-  std::vector<QuadHandle> group = boundary_quads_at(t, e);
-  for (std::size_t i = 0; i < group.size(); ++i) {
-    const auto sides = t.quad_edges(group[i]);
-    for (EdgeHandle side : sides) {
-      const auto ends = t.edge_vertices(side);
-      if ((ends[0] != at && ends[1] != at) || is_crease(side)) continue;
-      for (QuadHandle next : boundary_quads_at(t, side))
-        if (std::find(group.begin(), group.end(), next) == group.end()) group.push_back(next);
-    }
-  }
-  Vec3 sum = Vec3::Zero();
-  for (QuadHandle q : group) sum += outward_normal(q);
-  return sum;
-}
-
 Vec3 BoundaryCurves::tangent(EdgeHandle e, int end) const {
   const HexTopology& t = mesh_.topology();
   const VertexHandle at = t.edge_vertices(e)[end];
   const VertexHandle far = t.edge_vertices(e)[1 - end];
   const Vec3 chord = mesh_.position(far) - mesh_.position(at);
   if (!is_crease(e)) {
-    const Vec3 n = surface_normal(e, at);
-    if (n.squaredNorm() == 0.0) return chord;
-    const Vec3 unit = n.normalized();
+    const auto found = side_normal_.find(key(boundary_quads_at(t, e).front(), at));
+    if (found == side_normal_.end() || found->second.squaredNorm() == 0.0) return chord;
+    const Vec3 unit = found->second.normalized();
     return chord - chord.dot(unit) * unit;
   }
   EdgeHandle continuation;
@@ -92,22 +106,20 @@ Vec3 BoundaryCurves::tangent(EdgeHandle e, int end) const {
       ++creases;
     }
   if (creases != 1) return chord;  // a corner of the creases
+  const Vec3 back = mesh_.position(at) - mesh_.position(other_end(t, continuation, at));
+  const double norms = back.norm() * chord.norm();
+  if (norms == 0.0 || back.dot(chord) < cos_feature_ * norms) return chord;  // a sharp turn: a corner too
   const Vec3 along = mesh_.position(far) - mesh_.position(other_end(t, continuation, at));
-  if (along.squaredNorm() == 0.0) return chord;
   return along.normalized() * chord.norm();
 }
 
-Vec3 BoundaryCurves::point(EdgeHandle e, double s) const {
-  const HexTopology& t = mesh_.topology();
-  const auto ends = t.edge_vertices(e);
+std::optional<BoundaryCurves::Cubic> BoundaryCurves::cubic(EdgeHandle e) const {
+  if (!on_boundary_[e.index()]) return std::nullopt;
+  const auto ends = mesh_.topology().edge_vertices(e);
   const Vec3 p0 = mesh_.position(ends[0]);
   const Vec3 p1 = mesh_.position(ends[1]);
-  if (!on_boundary_[e.index()]) return p0 + (p1 - p0) * s;
-  // The cubic Bezier p0, p0 + t0 / 3, p1 + t1 / 3, p1 (t1 points from p1 into the edge).
-  const Vec3 b1 = p0 + tangent(e, 0) / 3.0;
-  const Vec3 b2 = p1 + tangent(e, 1) / 3.0;
-  const double r = 1.0 - s;
-  return r * r * r * p0 + 3.0 * r * r * s * b1 + 3.0 * r * s * s * b2 + s * s * s * p1;
+  // t1 points from p1 into the edge.
+  return Cubic{{p0, p0 + tangent(e, 0) / 3.0, p1 + tangent(e, 1) / 3.0, p1}};
 }
 
 }  // namespace hexdual

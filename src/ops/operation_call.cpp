@@ -6,6 +6,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <set>
@@ -55,7 +56,14 @@ double parse_number(std::string_view text, std::string_view whole) {
   const std::string_view number = without_plus(text);
   double value = 0.0;
   const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), value);
-  if (error != std::errc() || end != number.data() + number.size() || !std::isfinite(value))
+  const bool whole_text = !number.empty() && end == number.data() + number.size();
+  if (whole_text && error == std::errc::result_out_of_range) {
+    // Too large, or so small that it is 0 (or a denormal) as a double: strtod tells which.
+    value = std::strtod(std::string(number).c_str(), nullptr);
+    if (!std::isfinite(value)) throw std::invalid_argument(quoted(whole) + ": " + quoted(text) + " is too large");
+    return value;
+  }
+  if (!whole_text || error != std::errc() || !std::isfinite(value))
     throw std::invalid_argument(quoted(whole) + ": " + quoted(text) + " is not a number");
   return value;
 }

@@ -1,5 +1,6 @@
 #include "hexdual/ops/refine_uniformly.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -10,6 +11,7 @@
 
 #include "boundary_curves.h"
 #include "hex_edges_checked.h"
+#include "hexdual/geometry/hex_jacobian.h"
 #include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/topology/hex_reference_element.h"
@@ -227,9 +229,10 @@ class RefineBuild {
     const std::vector<HexHandle> hexes = live(t_.hexes());
     const auto& end = n_.end();
     mesh_.reserve(end[0], end[1], end[2], end[3]);
-    for (EdgeHandle e : edges) add_edge_points(e);
-    for (QuadHandle q : quads) add_quad_points(q);
-    for (HexHandle h : hexes) add_hex_points(h);
+    const Placement at = place_vertices(curves_, edges, quads, hexes);
+    const Placement straight = curves_ != nullptr ? place_vertices(nullptr, edges, quads, hexes) : Placement();
+    const std::uint32_t first_new = t_.vertex_capacity();
+    add_vertices(at, edges, quads, hexes);
     for (EdgeHandle e : edges) add_edge_pieces(e);
     for (QuadHandle q : quads) add_quad_edges(q);
     for (HexHandle h : hexes) add_hex_edges(h);
@@ -239,6 +242,7 @@ class RefineBuild {
     for (HexHandle h : hexes) mesh_.delete_hex(h);
     for (QuadHandle q : quads) mesh_.delete_quad(q);
     for (EdgeHandle e : edges) mesh_.delete_edge(e);
+    if (curves_ != nullptr) keep_pieces_valid(at, straight, first_new);
     change_.deleted_edges = edges;
     change_.deleted_quads = quads;
     change_.deleted_hexes = hexes;
@@ -303,51 +307,52 @@ class RefineBuild {
   }
 
   // ---- vertices: along each edge (straight or curved), then by transfinite interpolation of the points
-  // around them in each quad and hex (Coons): bilinear and trilinear where the edges are straight ---------
-  void add_edge_points(EdgeHandle e) {
+  // around them in each quad and hex (Coons): bilinear and trilinear where the edges are straight. Placed
+  // into an array by handle first (so that the curved and the straight placement can both be had), then
+  // made with their labels. ---------------------------------------------------------------------------
+  using Placement = std::vector<Vec3>;
+
+  [[nodiscard]] Placement place_vertices(const BoundaryCurves* curves, const std::vector<EdgeHandle>& edges,
+                                         const std::vector<QuadHandle>& quads, const std::vector<HexHandle>& hexes) const {
+    Placement at(n_.end()[0], Vec3::Zero());
+    for (VertexHandle v : t_.vertices()) at[v.index()] = mesh_.position(v);
+    for (EdgeHandle e : edges) place_edge_points(e, curves, at);
+    for (QuadHandle q : quads) place_quad_points(q, at);
+    for (HexHandle h : hexes) place_hex_points(h, at);
+    return at;
+  }
+
+  void place_edge_points(EdgeHandle e, const BoundaryCurves* curves, Placement& at) const {
     const auto ends = t_.edge_vertices(e);
-    const std::array<VertexHandle, 2> corners{ends[0], ends[1]};
-    const Vec3 from = mesh_.position(corners[0]);
-    const Vec3 to = mesh_.position(corners[1]);
-    bool on_boundary = false;
-    for (QuadHandle q : t_.quads_at_edge(e)) on_boundary = on_boundary || t_.is_boundary(q);
-    const int label = shared_label(corners, on_boundary);
+    const Vec3 from = at[ends[0].index()];
+    const Vec3 to = at[ends[1].index()];
+    const std::optional<BoundaryCurves::Cubic> cubic = curves != nullptr ? curves->cubic(e) : std::nullopt;
     for (const Cell& c : n_.inside(1).of_dimension(0)) {
       const double s = static_cast<double>(c[0]) / (2.0 * k_);
-      const Vec3 position = curves_ != nullptr ? curves_->point(e, s) : from + (to - from) * s;
-      add_vertex(position, label, n_.handle(1, n_.rank(e), c, 0));
+      at[n_.handle(1, n_.rank(e), c, 0)] = cubic ? cubic->at(s) : from + (to - from) * s;
     }
   }
 
-  // The position of vertex cell (2i, 2j) of a quad's frame.
-  Vec3 at_quad(const QuadFrame& frame, int i, int j) const {
-    return mesh_.position(VertexHandle(n_.on_quad(t_, frame, 2 * i, 2 * j, 0)));
-  }
-
-  void add_quad_points(QuadHandle q) {
+  void place_quad_points(QuadHandle q, Placement& at) const {
     const QuadFrame frame = quad_frame(t_, n_, q);
-    const int label = shared_label(frame.corners, t_.is_boundary(q));
     const int k = k_;
+    const auto x = [&](int i, int j) -> const Vec3& { return at[n_.on_quad(t_, frame, 2 * i, 2 * j, 0)]; };
     for (const Cell& c : n_.inside(2).of_dimension(0)) {
       const int i = c[0] / 2;
       const int j = c[1] / 2;
       const double a = static_cast<double>(i) / k;
       const double b = static_cast<double>(j) / k;
-      const Vec3 sides = (1 - b) * at_quad(frame, i, 0) + b * at_quad(frame, i, k) + (1 - a) * at_quad(frame, 0, j) +
-                         a * at_quad(frame, k, j);
-      const Vec3 corners = (1 - a) * (1 - b) * at_quad(frame, 0, 0) + a * (1 - b) * at_quad(frame, k, 0) +
-                           a * b * at_quad(frame, k, k) + (1 - a) * b * at_quad(frame, 0, k);
-      add_vertex(sides - corners, label, n_.handle(2, frame.rank, c, 0));
+      const Vec3 sides = (1 - b) * x(i, 0) + b * x(i, k) + (1 - a) * x(0, j) + a * x(k, j);
+      const Vec3 corners = (1 - a) * (1 - b) * x(0, 0) + a * (1 - b) * x(k, 0) + a * b * x(k, k) + (1 - a) * b * x(0, k);
+      at[n_.handle(2, frame.rank, c, 0)] = sides - corners;
     }
   }
 
-  void add_hex_points(HexHandle h) {
+  void place_hex_points(HexHandle h, Placement& at) const {
     const std::array<FaceMap, 6> faces = face_maps(t_, n_, h);
     const std::uint32_t rank = n_.rank(h);
     const int k = k_;
-    const auto x = [&](int i, int j, int l) {
-      return mesh_.position(VertexHandle(n_.in_hex(t_, rank, faces, {2 * i, 2 * j, 2 * l}, 0)));
-    };
+    const auto x = [&](int i, int j, int l) -> const Vec3& { return at[n_.in_hex(t_, rank, faces, {2 * i, 2 * j, 2 * l}, 0)]; };
     for (const Cell& c : n_.inside(3).of_dimension(0)) {
       const int i = c[0] / 2, j = c[1] / 2, l = c[2] / 2;
       const double u = static_cast<double>(i) / k, v = static_cast<double>(j) / k, w = static_cast<double>(l) / k;
@@ -362,7 +367,70 @@ class RefineBuild {
         const auto& unit = unit_corner[corner];
         at_corners += (unit[0] ? u : 1 - u) * (unit[1] ? v : 1 - v) * (unit[2] ? w : 1 - w) * x(k * unit[0], k * unit[1], k * unit[2]);
       }
-      add_vertex(on_faces - on_edges + at_corners, 0, n_.handle(3, rank, c, 0));  // inside: in no node set
+      at[n_.handle(3, rank, c, 0)] = on_faces - on_edges + at_corners;
+    }
+  }
+
+  void add_vertices(const Placement& at, const std::vector<EdgeHandle>& edges, const std::vector<QuadHandle>& quads,
+                    const std::vector<HexHandle>& hexes) {
+    for (EdgeHandle e : edges) {
+      const auto ends = t_.edge_vertices(e);
+      const std::array<VertexHandle, 2> corners{ends[0], ends[1]};
+      bool on_boundary = false;
+      for (QuadHandle q : t_.quads_at_edge(e)) on_boundary = on_boundary || t_.is_boundary(q);
+      const int label = shared_label(corners, on_boundary);
+      for (const Cell& c : n_.inside(1).of_dimension(0)) {
+        const std::uint32_t v = n_.handle(1, n_.rank(e), c, 0);
+        add_vertex(at[v], label, v);
+      }
+    }
+    for (QuadHandle q : quads) {
+      const QuadFrame frame = quad_frame(t_, n_, q);
+      const int label = shared_label(frame.corners, t_.is_boundary(q));
+      for (const Cell& c : n_.inside(2).of_dimension(0)) {
+        const std::uint32_t v = n_.handle(2, frame.rank, c, 0);
+        add_vertex(at[v], label, v);
+      }
+    }
+    for (HexHandle h : hexes)
+      for (const Cell& c : n_.inside(3).of_dimension(0)) {
+        const std::uint32_t v = n_.handle(3, n_.rank(h), c, 0);
+        add_vertex(at[v], 0, v);  // inside the mesh: in no node set
+      }
+  }
+
+  // Where the curves invert a piece that the straight placement leaves valid (a boundary layer thinner
+  // than a curve's bulge), its new vertices go back half way towards their straight places, and again
+  // for the pieces that are still or newly inverted, up to 6 times; then all the way.
+  void keep_pieces_valid(const Placement& curved, const Placement& straight, std::uint32_t first_new) {
+    const auto inverted = [&](HexHandle h, const Placement* at) {
+      std::array<Vec3, 8> corners;
+      const auto v = t_.hex_vertices(h);
+      for (int i = 0; i < 8; ++i) corners[i] = at != nullptr ? (*at)[v[i].index()] : mesh_.position(v[i]);
+      return min_corner_jacobian(corners) <= 0.0;
+    };
+    std::vector<double> weight(curved.size(), 1.0);
+    std::vector<HexHandle> suspects = change_.created_hexes;
+    for (int round = 0; round <= 6 && !suspects.empty(); ++round) {
+      std::vector<VertexHandle> moved;
+      for (HexHandle h : suspects) {
+        if (!inverted(h, nullptr) || inverted(h, &straight)) continue;
+        for (VertexHandle v : t_.hex_vertices(h))
+          if (v.index() >= first_new && weight[v.index()] > 0.0) {
+            weight[v.index()] = round == 6 ? 0.0 : weight[v.index()] / 2;
+            moved.push_back(v);
+          }
+      }
+      std::sort(moved.begin(), moved.end());
+      moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
+      suspects.clear();
+      for (VertexHandle v : moved) {
+        const std::size_t i = v.index();
+        mesh_.set_position(v, straight[i] + weight[i] * (curved[i] - straight[i]));
+        for (HexHandle h : t_.hexes_at_vertex(v)) suspects.push_back(h);
+      }
+      std::sort(suspects.begin(), suspects.end());
+      suspects.erase(std::unique(suspects.begin(), suspects.end()), suspects.end());
     }
   }
 
@@ -478,7 +546,7 @@ TopologyChange refine_uniformly(HexMesh& mesh, int parts, const ProgressCallback
     throw OperationError(op_name, "parts-in-range",
                          "the number of pieces of an edge must be 2 to " + std::to_string(max_refine_parts) +
                              ", not " + std::to_string(parts));
-  if (!(options.feature_angle_degrees > 0.0 && options.feature_angle_degrees < 180.0))
+  if (options.curved_boundary && !(options.feature_angle_degrees > 0.0 && options.feature_angle_degrees < 180.0))
     throw OperationError(op_name, "feature-angle-in-range",
                          "the feature angle must be between 0 and 180 degrees, not " +
                              std::to_string(options.feature_angle_degrees));

@@ -49,6 +49,14 @@ TEST(Selector, ANumberTooLargeIsCalledSo) {
         << error.what();
   }
   EXPECT_EQ(parse_operation("dice-sheet edge:0 +3").parts, 3);
+  // A coordinate too large for a double is called so; one too small to tell from 0 is taken.
+  try {
+    (void)parse_selector("quad@1e400,0,0");
+    ADD_FAILURE() << "parsed";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("'1e400' is too large"), std::string::npos) << error.what();
+  }
+  EXPECT_LT(std::abs(parse_selector("quad@1e-400,0,0").point.x()), 1e-300);
 }
 
 TEST(Selector, FileNumbersResolveToTheEntityTheFileNumbersSo) {

@@ -11,6 +11,9 @@
 // PN-triangle cubics on smooth parts, Catmull-Rom cubics along creases, a crease being a boundary edge
 // whose two quads' normals differ by more than feature_angle_degrees), so that refining a mesh of a curved
 // part gets closer to the part, and the quads and hexes at the boundary follow by the same interpolation.
+// Where that inverts a piece that the straight placement leaves valid (a boundary layer thinner than a
+// curve's bulge), the piece's new vertices go back half way towards their straight places, up to 6 times,
+// then all the way.
 // Labels: the
 // pieces keep their quad's and hex's labels; a new vertex on the boundary takes the node-set label all the
 // corners of its edge or quad share, a new vertex inside none (as dice_sheet).
@@ -41,7 +44,8 @@ struct RefineOptions {
   /// Put the new boundary vertices on curves through the boundary rather than on the straight edges.
   bool curved_boundary = false;
   /// With curved_boundary: boundary edges whose quads' normals differ by more are creases (followed as
-  /// curves of their own, not smoothed over). In (0, 180), else refused (feature-angle-in-range).
+  /// curves of their own, not smoothed over), and so are turns of a crease sharper than it. In (0, 180)
+  /// when curved_boundary is set, else refused (feature-angle-in-range).
   double feature_angle_degrees = 30.0;
 };
 
