@@ -400,8 +400,9 @@ class RefineBuild {
   }
 
   // Where the curves invert a piece that the straight placement leaves valid (a boundary layer thinner
-  // than a curve's bulge), its new vertices go back half way towards their straight places, and again
-  // for the pieces that are still or newly inverted, up to 6 times; then all the way.
+  // than a curve's bulge), its new vertices go back half way towards their straight places, once per
+  // round, again for the pieces that are still or newly inverted, up to 6 times; then all the way, until
+  // no such piece is left (each vertex goes all the way at most once, so this ends).
   void keep_pieces_valid(const Placement& curved, const Placement& straight, std::uint32_t first_new) {
     const auto inverted = [&](HexHandle h, const Placement* at) {
       std::array<Vec3, 8> corners;
@@ -409,28 +410,28 @@ class RefineBuild {
       for (int i = 0; i < 8; ++i) corners[i] = at != nullptr ? (*at)[v[i].index()] : mesh_.position(v[i]);
       return min_corner_jacobian(corners) <= 0.0;
     };
+    const auto sort_unique = [](auto& list) {
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+    };
     std::vector<double> weight(curved.size(), 1.0);
     std::vector<HexHandle> suspects = change_.created_hexes;
-    for (int round = 0; round <= 6 && !suspects.empty(); ++round) {
+    for (int round = 0; !suspects.empty(); ++round) {
       std::vector<VertexHandle> moved;
       for (HexHandle h : suspects) {
         if (!inverted(h, nullptr) || inverted(h, &straight)) continue;
         for (VertexHandle v : t_.hex_vertices(h))
-          if (v.index() >= first_new && weight[v.index()] > 0.0) {
-            weight[v.index()] = round == 6 ? 0.0 : weight[v.index()] / 2;
-            moved.push_back(v);
-          }
+          if (v.index() >= first_new && weight[v.index()] > 0.0) moved.push_back(v);
       }
-      std::sort(moved.begin(), moved.end());
-      moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
+      sort_unique(moved);
       suspects.clear();
       for (VertexHandle v : moved) {
         const std::size_t i = v.index();
+        weight[i] = round >= 6 ? 0.0 : weight[i] / 2;
         mesh_.set_position(v, straight[i] + weight[i] * (curved[i] - straight[i]));
         for (HexHandle h : t_.hexes_at_vertex(v)) suspects.push_back(h);
       }
-      std::sort(suspects.begin(), suspects.end());
-      suspects.erase(std::unique(suspects.begin(), suspects.end()), suspects.end());
+      sort_unique(suspects);
     }
   }
 
