@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <map>
+#include <optional>
 
 #include "bindings.h"
 #include "convert.h"
@@ -205,17 +206,20 @@ Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/
 (needed unless the list is symmetric). Each sheet edge is cut accordingly, each hex the sheet passes once
 into as many hexes (more where it crosses itself). Raises OperationError, the mesh unchanged, when it does
 not apply.)doc");
-  mesh.def("refine", [](PythonMesh& s, int parts, bool curved, double feature_angle) {
-             const RefineOptions options{.curved_boundary = curved, .feature_angle_degrees = feature_angle};
+  mesh.def("refine", [](PythonMesh& s, int parts, bool curved, std::optional<double> feature_angle) {
+             // As the CLI's --feature-angle needs --curved: an angle that would be ignored is refused.
+             if (feature_angle && !curved) throw py::value_error("refine: feature_angle needs curved=True");
+             RefineOptions options{.curved_boundary = curved};
+             if (feature_angle) options.feature_angle_degrees = *feature_angle;
              TopologyChange change = s.edit("refine " + std::to_string(parts) + (curved ? " curved" : ""),
                                             [&](HexMesh& m) { return refine_uniformly(m, parts, {}, options); });
              warn_lost_labels(s, change.lost_quad_labels, "refine");
              return made_by(s, py::cast(std::move(change)));
-           }, py::arg("parts") = 2, py::kw_only(), py::arg("curved") = false, py::arg("feature_angle") = 30.0,
+           }, py::arg("parts") = 2, py::kw_only(), py::arg("curved") = false, py::arg("feature_angle") = py::none(),
            "Uniform refinement: every hex into parts^3 hexes (2 <= parts <= 10), every sheet diced into parts "
            "(ops/refine_uniformly.h); labels kept, one step of the history. curved: the new boundary vertices "
            "on curves through the boundary (creases where the faces' normals differ by more than feature_angle "
-           "degrees) rather than on the straight edges.");
+           "degrees, 30 unless given; only with curved) rather than on the straight edges.");
   mesh.def("apply", [](PythonMesh& s, const std::string& line) {
              const std::vector<OperationCall> calls = parse_script(line);
              if (calls.size() != 1 || line.find('\n') != std::string::npos)

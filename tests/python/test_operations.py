@@ -457,6 +457,11 @@ def test_curved_refinement_keeps_a_box_as_it_is_and_refuses_a_bad_angle():
     assert error.value.precondition == "feature-angle-in-range"
     with pytest.raises(TypeError):
         curved.refine(2, True)  # curved is keyword-only
+    # An angle without curved would be ignored: refused, the mesh unchanged (as the CLI refuses it).
+    before = curved.positions()
+    with pytest.raises(ValueError, match="feature_angle needs curved=True"):
+        curved.refine(2, feature_angle=45.0)
+    assert np.array_equal(curved.positions(), before) and curved.history[-1] == "refine 2 curved"
 
 
 def test_dice_sheet_takes_a_whole_number_or_a_list_of_thicknesses():
