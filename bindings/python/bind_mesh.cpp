@@ -16,6 +16,7 @@
 #include "hexdual/io/read_mesh_isolated.h"
 #include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/ops/operation_call.h"
+#include "mesh_pickle.h"
 #include "python_mesh.h"
 
 namespace hexdual::python {
@@ -224,6 +225,7 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
       .def("copy", [](const PythonMesh& self) { return PythonMesh(self); }, "A copy with an empty history.")
       .def("__copy__", [](const PythonMesh& self) { return PythonMesh(self); })
       .def("__deepcopy__", [](const PythonMesh& self, const py::dict&) { return PythonMesh(self); }, py::arg("memo"))
+      .def(py::pickle(&pickled_state, &mesh_from_pickled_state))
       .def_static("from_arrays", &from_arrays, py::arg("points"), py::arg("hexes"), py::arg("hex_labels") = py::none(),
                   py::arg("vertex_labels") = py::none(),
                   "A mesh of points (n, 3) and hexes (m, 8, corner indices in VTK order), every adjacency built "

@@ -1,7 +1,9 @@
 """hexdual.Mesh from Python: counts by hand, arrays against meshio, files in and out, errors."""
 import errno
+import multiprocessing
 import os
 import pathlib
+import pickle
 import signal
 import subprocess
 import sys
@@ -315,6 +317,72 @@ def test_a_copy_is_independent():
     mesh.face_shrink("quad@0.5,0.5,1")
     assert (copy.num_hexes, mesh.num_hexes) == (2, 6)
     assert not copy.can_undo
+
+
+def test_a_pickled_mesh_comes_back_exactly_even_a_pillow():
+    # Spacings with no short decimal form: the positions must come back to the last bit.
+    mesh = hexdual.grid(1, 1, 2, spacing=(0.1, 1 / 3, 2 ** 0.5), origin=(-1e-300, 7e22, 0), label_sides=True)
+    mesh.set_vertex_label(3, 7)
+    mesh.set_hex_label(1, 2)
+    interior = [q for q in mesh.quad_ids().tolist() if len(mesh.quad_hexes(q)) == 2]
+    mesh.atomic_pillow(interior[0])  # two hexes on one vertex set, sharing 5 quads
+    dense = [ids.tolist() == list(range(len(ids))) for ids in
+             (mesh.vertex_ids(), mesh.edge_ids(), mesh.quad_ids(), mesh.hex_ids())]
+    assert all(dense)  # nothing was deleted, so even the ids must come back
+    again = pickle.loads(pickle.dumps(mesh))
+    assert fingerprint(again) == fingerprint(mesh)
+    assert again.history == [] and again.vertex_label(3) == 7
+    assert [repr(f) for f in again.validate(check_geometry=False).findings] == \
+        [repr(f) for f in mesh.validate(check_geometry=False).findings]
+
+
+def test_a_pickled_mesh_with_deleted_entities_comes_back_as_compact_leaves_it():
+    mesh = hexdual.grid(1, 1, 2)
+    mesh.face_shrink("quad@0.5,0.5,1")
+    again = pickle.loads(pickle.dumps(mesh))
+    assert hexdual.isomorphic(again, mesh, fix_boundary=True)
+    assert again.hex_ids().tolist() == list(range(6))
+    mesh.compact()
+    assert fingerprint(again) == fingerprint(mesh)
+
+
+def test_a_pickled_mesh_keeps_the_names_and_numbers_of_its_file(tmp_path):
+    # Nodes numbered from 101 and the element 7 in the set STEEL: a pickle writes back the same deck.
+    points = hexdual.grid(1, 1, 1).positions().tolist()
+    nodes = "".join(f"{i + 101}, {x}, {y}, {z}\n" for i, (x, y, z) in enumerate(points))
+    (tmp_path / "deck.inp").write_text("*NODE\n" + nodes + "*ELEMENT, TYPE=C3D8R, ELSET=STEEL\n"
+                                       "7, 101, 102, 104, 103, 105, 106, 108, 107\n")
+    mesh = hexdual.read(tmp_path / "deck.inp")
+    again = pickle.loads(pickle.dumps(mesh))
+    assert again.source == mesh.source
+    mesh.write(tmp_path / "original.inp")
+    again.write(tmp_path / "unpickled.inp")
+    written = (tmp_path / "unpickled.inp").read_text()
+    assert written == (tmp_path / "original.inp").read_text()
+    assert "STEEL" in written and "C3D8R" in written and "\n7, 101," in written
+
+
+def shrink_in_worker(mesh):
+    mesh.face_shrink("quad@0.5,0.5,1")
+    return mesh
+
+
+def test_meshes_pass_to_and_from_worker_processes():
+    meshes = [hexdual.grid(1, 1, 2), hexdual.grid(2, 1, 2)]
+    with multiprocessing.get_context("fork").Pool(2) as pool:
+        shrunk = pool.map(shrink_in_worker, meshes)
+    assert [m.num_hexes for m in shrunk] == [6, 8]
+    assert [m.num_hexes for m in meshes] == [2, 4]  # the workers changed copies
+    assert all(m.validate(check_geometry=False).valid for m in shrunk)
+
+
+def test_a_state_that_is_not_a_pickled_mesh_is_refused():
+    state = hexdual.grid(1, 1, 1).__getstate__()
+    for bad in [(), (2,) + state[1:], state[:5], state[:2] + (3,) + state[3:]]:
+        with pytest.raises(ValueError, match="not the state of a hexdual.Mesh"):
+            hexdual.Mesh.__new__(hexdual.Mesh).__setstate__(bad)
+    with pytest.raises(hexdual.ParseError, match="pickled hexdual.Mesh"):
+        hexdual.Mesh.__new__(hexdual.Mesh).__setstate__(state[:1] + (b"Vertices\nnonsense",) + state[2:])
 
 
 def test_compact_renumbers_densely_and_returns_the_maps():

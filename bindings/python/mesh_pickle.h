@@ -1,0 +1,24 @@
+// Pickling a hexdual.Mesh (for multiprocessing, caches): its state as .ovm text, the lossless format, with
+// what writing it back needs from the file it came from (label names, element type, file numbers).
+//
+// The mesh comes back as copy() followed by compact() leaves it: the same entities, positions, labels,
+// names and file numbers, ids renumbered densely when entities had been deleted, and no history.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <memory>
+
+#include "python_mesh.h"
+
+namespace hexdual::python {
+
+namespace py = pybind11;
+
+/// What __getstate__ returns: a tuple of plain Python objects (bytes, str, dict, int, numpy arrays).
+[[nodiscard]] py::tuple pickled_state(const PythonMesh& mesh);
+/// What __setstate__ makes of such a tuple. Raises ValueError for a tuple that is not one, and ParseError
+/// for damaged mesh text.
+[[nodiscard]] std::unique_ptr<PythonMesh> mesh_from_pickled_state(const py::tuple& state);
+
+}  // namespace hexdual::python
