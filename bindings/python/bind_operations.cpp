@@ -183,7 +183,9 @@ Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/
            py::arg("edge"),
            "Removes the sheet through the edge by collapsing its edges (the inverse of a pillow or an atomic "
            "pillow; docs/pillow.md). Raises OperationError, the mesh unchanged, when it does not apply.");
-  mesh.def("dice_sheet", [](PythonMesh& s, const py::object& edge, const py::object& parts, const py::object& from_vertex) {
+  mesh.def("dice_sheet", [](PythonMesh& s, const py::object& edge, const py::object& parts, const py::object& from_vertex,
+                            bool curved, std::optional<double> feature_angle) {
+             if (feature_angle && !curved) throw py::value_error("dice_sheet: feature_angle needs curved=True");
              // A whole number (an int, numpy's integers) is a number of sheets; a sequence of numbers their
              // thicknesses (one of them is one sheet: refused as such).
              std::string sizes;
@@ -199,13 +201,17 @@ Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/
              }
              std::string text = "dice-sheet " + selector_text(edge, "edge") + " " + sizes;
              if (!from_vertex.is_none()) text += " from=" + selector_text(from_vertex, "vertex");
+             if (curved) text += " curved";
+             if (feature_angle) text += "=" + py::repr(py::float_(*feature_angle)).cast<std::string>();
              return run(s, text);
-           }, py::arg("edge"), py::arg("parts"), py::arg("from_vertex") = py::none(),
+           }, py::arg("edge"), py::arg("parts"), py::arg("from_vertex") = py::none(), py::kw_only(),
+           py::arg("curved") = false, py::arg("feature_angle") = py::none(),
            R"doc(Splits the sheet through the edge into parallel sheets (ops/dice_sheet.h): `parts` is their number
 (even thicknesses) or a list of their relative thicknesses, the first at `from_vertex`, an end of the edge
 (needed unless the list is symmetric). Each sheet edge is cut accordingly, each hex the sheet passes once
-into as many hexes (more where it crosses itself). Raises OperationError, the mesh unchanged, when it does
-not apply.)doc");
+into as many hexes (more where it crosses itself). curved: the new boundary vertices on curves through the
+boundary, as refine(curved=True) puts them (feature_angle, 30 degrees unless given, only with curved).
+Raises OperationError, the mesh unchanged, when it does not apply.)doc");
   mesh.def("refine", [](PythonMesh& s, int parts, bool curved, std::optional<double> feature_angle) {
              // As the CLI's --feature-angle needs --curved: an angle that would be ignored is refused.
              if (feature_angle && !curved) throw py::value_error("refine: feature_angle needs curved=True");

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
+
+#include "hexdual/ops/operation_error.h"
 
 namespace hexdual {
 
@@ -26,6 +29,12 @@ VertexHandle other_end(const HexTopology& t, EdgeHandle e, VertexHandle v) {
 std::uint64_t key(QuadHandle q, VertexHandle v) { return (std::uint64_t{q.index()} << 32) | v.index(); }
 
 }  // namespace
+
+void check_feature_angle(const char* operation, double degrees) {
+  if (!(degrees > 0.0 && degrees < 180.0))
+    throw OperationError(operation, "feature-angle-in-range",
+                         "the feature angle must be between 0 and 180 degrees, not " + std::to_string(degrees));
+}
 
 BoundaryCurves::BoundaryCurves(const HexMesh& mesh, double feature_angle_degrees)
     : mesh_(mesh), cos_feature_(std::cos(feature_angle_degrees * std::numbers::pi / 180.0)) {

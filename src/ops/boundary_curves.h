@@ -25,6 +25,9 @@
 
 namespace hexdual {
 
+/// Throws OperationError (feature-angle-in-range, for `operation`) unless 0 < degrees < 180.
+void check_feature_angle(const char* operation, double degrees);
+
 class BoundaryCurves {
  public:
   /// A cubic Bezier curve from the edge's first vertex (s = 0) to its second (s = 1).

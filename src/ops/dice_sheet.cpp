@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -11,7 +12,10 @@
 #include <unordered_set>
 #include <vector>
 
+#include "boundary_curves.h"
 #include "hex_edges_checked.h"
+#include "keep_curved_pieces_valid.h"
+#include "transfinite_interpolation.h"
 #include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/topology/hex_reference_element.h"
@@ -269,9 +273,22 @@ void fill(H& slot, H value) {
   slot = value;
 }
 
+// The curves of the sheet's boundary edges, by edge (read before the edit changes the mesh).
+using SheetCurves = std::unordered_map<std::uint32_t, BoundaryCurves::Cubic>;
+
+SheetCurves sheet_curves(const HexMesh& mesh, const DicePlan& plan, double feature_angle_degrees) {
+  const BoundaryCurves curves(mesh, feature_angle_degrees);
+  SheetCurves sheet;
+  for (EdgeHandle e : plan.edges)
+    if (const std::optional<BoundaryCurves::Cubic> cubic = curves.cubic(e)) sheet.emplace(e.index(), *cubic);
+  return sheet;
+}
+
 class DiceBuild {
  public:
-  DiceBuild(HexMesh& mesh, const DicePlan& plan) : mesh_(mesh), t_(mesh.topology()), plan_(plan) {}
+  /// `curves` is null for the straight placement.
+  DiceBuild(HexMesh& mesh, const DicePlan& plan, const SheetCurves* curves)
+      : mesh_(mesh), t_(mesh.topology()), plan_(plan), curves_(curves) {}
 
   TopologyChange run() {
     for (EdgeHandle e : plan_.edges) cut_edge(e);
@@ -285,6 +302,7 @@ class DiceBuild {
       mesh_.delete_edge(e);
       change_.deleted_edges.push_back(e);
     }
+    if (curves_ != nullptr) keep_pieces_valid();
     return std::move(change_);
   }
 
@@ -299,11 +317,33 @@ class DiceBuild {
     return label;
   }
 
-  VertexHandle add_vertex(const Vec3& position, int label) {
+  // A new vertex at `position`; `straight` is where the straight placement puts it (the same without curves).
+  VertexHandle add_vertex(const Vec3& position, int label, const Vec3& straight) {
     const VertexHandle v = mesh_.add_vertex(position, label);
     change_.created_vertices.push_back(v);
+    if (curves_ != nullptr) {
+      if (straight_.size() <= v.index()) straight_.resize(v.index() + 1);
+      straight_[v.index()] = straight;
+    }
     return v;
   }
+
+  // With curves: the pieces they invert and the straight placement does not get their new vertices moved
+  // back (keep_curved_pieces_valid).
+  void keep_pieces_valid() {
+    const std::size_t capacity = t_.vertex_capacity();
+    std::vector<Vec3> curved(capacity, Vec3::Zero());
+    for (VertexHandle v : t_.vertices()) curved[v.index()] = mesh_.position(v);
+    std::vector<Vec3> straight = curved;
+    std::vector<char> movable(capacity, 0);
+    for (VertexHandle v : change_.created_vertices) {
+      straight[v.index()] = straight_[v.index()];
+      movable[v.index()] = 1;
+    }
+    keep_curved_pieces_valid(mesh_, change_.created_hexes, curved, straight, movable);
+  }
+
+  [[nodiscard]] Vec3 position_of(VertexHandle v) const { return mesh_.position(v); }
 
   EdgeHandle add_edge(VertexHandle a, VertexHandle b) {
     const EdgeHandle e = mesh_.add_edge(a, b);
@@ -325,8 +365,14 @@ class DiceBuild {
     const int label = shared_label(ends, std::any_of(quads.begin(), quads.end(), [&](QuadHandle q) { return t_.is_boundary(q); }));
     EdgeCut cut;
     cut.points.push_back(ends[0]);
-    for (int m = 1; m < plan_.parts; ++m)
-      cut.points.push_back(add_vertex(from + (to - from) * plan_.fraction(t_, e, ends[0], m), label));
+    const BoundaryCurves::Cubic* curve = nullptr;
+    if (curves_ != nullptr)
+      if (const auto found = curves_->find(e.index()); found != curves_->end()) curve = &found->second;
+    for (int m = 1; m < plan_.parts; ++m) {
+      const double s = plan_.fraction(t_, e, ends[0], m);
+      const Vec3 straight = from + (to - from) * s;
+      cut.points.push_back(add_vertex(curve != nullptr ? curve->at(s) : straight, label, straight));
+    }
     cut.points.push_back(ends[1]);
     for (int m = 0; m < plan_.parts; ++m) cut.pieces.push_back(add_edge(cut.points[m], cut.points[m + 1]));
     edge_cuts_.emplace(e.index(), std::move(cut));
@@ -362,13 +408,16 @@ class DiceBuild {
     std::array<Vec3, 4> corner;
     for (int i = 0; i < 4; ++i) corner[i] = mesh_.position(r.corners[i]);
     const int label = shared_label(r.corners, t_.is_boundary(r.quad));
+    // With curves, by Coons interpolation of the points around (the bilinear image where they are straight).
+    const auto x = [&](int s, int t) { return position_of(cut.point(s, t)); };
     for (int t = 1; t < nb; ++t)
       for (int s = 1; s < na; ++s) {
         const double a = plan_.fraction(t_, r.sides[0], r.corners[0], s);
         const double b = plan_.fraction(t_, r.sides[3], r.corners[0], t);
-        cut.point(s, t) = add_vertex((1 - a) * (1 - b) * corner[0] + a * (1 - b) * corner[1] + a * b * corner[2] +
-                                         (1 - a) * b * corner[3],
-                                     label);
+        const Vec3 bilinear =
+            (1 - a) * (1 - b) * corner[0] + a * (1 - b) * corner[1] + a * b * corner[2] + (1 - a) * b * corner[3];
+        const Vec3 coons = curves_ == nullptr ? bilinear : coons_point(x, na, nb, s, t, a, b);
+        cut.point(s, t) = add_vertex(coons, label, bilinear);
       }
     for (int t = 1; t < nb; ++t)
       for (int s = 0; s < na; ++s) cut.along_s(s, t) = add_edge(cut.point(s, t), cut.point(s + 1, t));
@@ -442,16 +491,15 @@ class DiceBuild {
     const int label = 0;  // inside the mesh: in no node set
     cut.point_lattice.for_each([&](const Index3& p) {
       if (cut.point(p).is_valid()) return;
-      Vec3 position = Vec3::Zero();
+      std::array<double, 3> u{};
+      for (int axis = 0; axis < 3; ++axis) u[axis] = plan_.fraction(t_, r.axis_edges[axis], r.corners[0], p[axis]);
+      Vec3 trilinear = Vec3::Zero();
       for (int c = 0; c < 8; ++c) {
         double weight = 1.0;
-        for (int axis = 0; axis < 3; ++axis) {
-          const double u = plan_.fraction(t_, r.axis_edges[axis], r.corners[0], p[axis]);
-          weight *= unit_corner[c][axis] == 1 ? u : 1.0 - u;
-        }
-        position += weight * corner[c];
+        for (int axis = 0; axis < 3; ++axis) weight *= unit_corner[c][axis] == 1 ? u[axis] : 1.0 - u[axis];
+        trilinear += weight * corner[c];
       }
-      cut.point(p) = add_vertex(position, label);
+      cut.point(p) = add_vertex(curves_ == nullptr ? trilinear : transfinite_point([&](int i, int j, int l) { return position_of(cut.point({i, j, l})); }, n, p, u), label, trilinear);
     });
     for (int a = 0; a < 3; ++a)
       cut.edge_lattice[a].for_each([&](const Index3& p) {
@@ -485,6 +533,8 @@ class DiceBuild {
   HexMesh& mesh_;
   const HexTopology& t_;
   const DicePlan& plan_;
+  const SheetCurves* curves_;
+  std::vector<Vec3> straight_;  // with curves: the straight placement of each new vertex, by index
   TopologyChange change_;
   std::unordered_map<std::uint32_t, EdgeCut> edge_cuts_;  // by the edge cut
   std::unordered_map<std::uint32_t, QuadCut> quad_cuts_;  // by the quad cut
@@ -507,19 +557,29 @@ bool dice_thicknesses_symmetric(std::span<const double> thicknesses) {
   return true;
 }
 
-void check_dice_sheet(const HexMesh& mesh, EdgeHandle edge, std::span<const double> thicknesses) {
+void check_dice_sheet(const HexMesh& mesh, EdgeHandle edge, std::span<const double> thicknesses,
+                      const DiceOptions& options) {
+  if (options.curved_boundary) check_feature_angle(op_name, options.feature_angle_degrees);
   (void)dice_plan(mesh, edge, thicknesses);
 }
 
-void check_dice_sheet(const HexMesh& mesh, EdgeHandle edge, int parts) { check_dice_sheet(mesh, edge, even(parts)); }
+void check_dice_sheet(const HexMesh& mesh, EdgeHandle edge, int parts, const DiceOptions& options) {
+  check_dice_sheet(mesh, edge, even(parts), options);
+}
 
-TopologyChange dice_sheet(HexMesh& mesh, EdgeHandle edge, std::span<const double> thicknesses) {
+TopologyChange dice_sheet(HexMesh& mesh, EdgeHandle edge, std::span<const double> thicknesses,
+                          const DiceOptions& options) {
+  if (options.curved_boundary) check_feature_angle(op_name, options.feature_angle_degrees);
   return all_or_nothing(mesh, [&] {
     const DicePlan plan = dice_plan(mesh, edge, thicknesses);
-    return DiceBuild(mesh, plan).run();
+    if (!options.curved_boundary) return DiceBuild(mesh, plan, nullptr).run();
+    const SheetCurves curves = sheet_curves(mesh, plan, options.feature_angle_degrees);
+    return DiceBuild(mesh, plan, &curves).run();
   });
 }
 
-TopologyChange dice_sheet(HexMesh& mesh, EdgeHandle edge, int parts) { return dice_sheet(mesh, edge, even(parts)); }
+TopologyChange dice_sheet(HexMesh& mesh, EdgeHandle edge, int parts, const DiceOptions& options) {
+  return dice_sheet(mesh, edge, even(parts), options);
+}
 
 }  // namespace hexdual

@@ -108,6 +108,13 @@ void require_three_shared_edges(const HexMesh& mesh, QuadHandle a, QuadHandle b)
                              "; the inverse of an OC1 is the OC of two quads that share 3 edges");
 }
 
+DiceOptions dice_options(const OperationCall& call) {
+  DiceOptions options;
+  options.curved_boundary = call.curved;
+  if (call.feature_angle) options.feature_angle_degrees = *call.feature_angle;
+  return options;
+}
+
 // A dice-sheet call's thicknesses (none for a number of sheets) in the direction of its edge: reversed when
 // its from= vertex is the edge's second vertex; refused when that vertex is not an end of the edge.
 std::vector<double> dice_thicknesses(const HexMesh& mesh, const std::vector<std::uint32_t>& ids, const OperationCall& call) {
@@ -154,12 +161,13 @@ const std::vector<OperationSpec>& operation_specs() {
       {"dice-sheet", {EntityKind::edge},
        [](const HexMesh& m, const auto& a, const OperationCall& c) {
          const std::vector<double> thicknesses = dice_thicknesses(m, a, c);
-         if (c.parts) check_dice_sheet(m, EdgeHandle(a[0]), *c.parts);
-         else check_dice_sheet(m, EdgeHandle(a[0]), thicknesses);
+         if (c.parts) check_dice_sheet(m, EdgeHandle(a[0]), *c.parts, dice_options(c));
+         else check_dice_sheet(m, EdgeHandle(a[0]), thicknesses, dice_options(c));
        },
        [](HexMesh& m, const auto& a, const OperationCall& c) {
          const std::vector<double> thicknesses = dice_thicknesses(m, a, c);
-         return c.parts ? dice_sheet(m, EdgeHandle(a[0]), *c.parts) : dice_sheet(m, EdgeHandle(a[0]), thicknesses);
+         return c.parts ? dice_sheet(m, EdgeHandle(a[0]), *c.parts, dice_options(c))
+                        : dice_sheet(m, EdgeHandle(a[0]), thicknesses, dice_options(c));
        }},
   };
   return specs;
@@ -352,12 +360,24 @@ std::vector<std::string> operation_names() {
 
 namespace {
 
-// "dice-sheet EDGE K" or "dice-sheet EDGE T1,T2,... [from=VERTEX]": the edge, then the thicknesses, then
-// the vertex at the end of EDGE that they start from (needed unless they are symmetric).
-OperationCall parse_dice(const std::vector<std::string_view>& tokens, OperationCall call) {
+// "dice-sheet EDGE K" or "dice-sheet EDGE T1,T2,... [from=VERTEX] [curved[=DEG]]": the edge, then the
+// thicknesses, then the vertex at the end of EDGE that they start from (needed unless they are symmetric)
+// and whether the new boundary vertices go on curves, in either order.
+OperationCall parse_dice(std::vector<std::string_view> tokens, OperationCall call) {
   const std::string usage = "dice-sheet takes an edge and a number of sheets or their thicknesses, e.g. "
-                            "\"dice-sheet edge:12 3\" or \"dice-sheet edge:12 1,2,4 from=vertex:5\"";
-  if (tokens.size() < 3 || tokens.size() > 4) throw std::invalid_argument(usage);
+                            "\"dice-sheet edge:12 3\", \"dice-sheet edge:12 1,2,4 from=vertex:5\" or "
+                            "\"dice-sheet edge:12 3 curved=45\"";
+  if (tokens.size() < 3 || tokens.size() > 5) throw std::invalid_argument(usage);
+  // "curved[=DEG]" may come before or after from=: taken out first.
+  const auto is_curved = [](std::string_view token) { return token == "curved" || token.starts_with("curved="); };
+  if (const auto curved = std::find_if(tokens.begin() + 3, tokens.end(), is_curved); curved != tokens.end()) {
+    if (std::find_if(curved + 1, tokens.end(), is_curved) != tokens.end())
+      throw std::invalid_argument("dice-sheet: curved is given twice");
+    call.curved = true;
+    if (*curved != "curved") call.feature_angle = parse_number(curved->substr(7), *curved);
+    tokens.erase(curved);
+  }
+  if (tokens.size() > 4) throw std::invalid_argument(usage);
   call.arguments.push_back(parse_selector(tokens[1]));
   if (call.arguments.back().kind != EntityKind::edge)
     throw std::invalid_argument("dice-sheet: " + quoted(tokens[1]) + " must be an edge");
@@ -369,7 +389,7 @@ OperationCall parse_dice(const std::vector<std::string_view>& tokens, OperationC
   }
   if (tokens.size() == 4) {
     if (!tokens[3].starts_with("from="))
-      throw std::invalid_argument("dice-sheet: " + quoted(tokens[3]) + " should be from=VERTEX");
+      throw std::invalid_argument("dice-sheet: " + quoted(tokens[3]) + " should be from=VERTEX or curved[=DEG]");
     call.arguments.push_back(parse_selector(tokens[3].substr(5)));
     if (call.arguments.back().kind != EntityKind::vertex)
       throw std::invalid_argument("dice-sheet: " + quoted(tokens[3]) + " must name a vertex");
@@ -583,6 +603,7 @@ OperationCall by_ids(const OperationCall& call, const std::vector<std::uint32_t>
     text += argument.text;
     if (call.name == "dice-sheet" && i == 0) text += " " + dice_sizes_text(call);
   }
+  if (call.curved) text += call.feature_angle ? fmt::format(" curved={}", *call.feature_angle) : std::string(" curved");
   resolved.text = std::move(text);
   return resolved;
 }

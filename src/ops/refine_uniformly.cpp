@@ -11,7 +11,8 @@
 
 #include "boundary_curves.h"
 #include "hex_edges_checked.h"
-#include "hexdual/geometry/hex_jacobian.h"
+#include "keep_curved_pieces_valid.h"
+#include "transfinite_interpolation.h"
 #include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/topology/hex_reference_element.h"
@@ -242,7 +243,11 @@ class RefineBuild {
     for (HexHandle h : hexes) mesh_.delete_hex(h);
     for (QuadHandle q : quads) mesh_.delete_quad(q);
     for (EdgeHandle e : edges) mesh_.delete_edge(e);
-    if (curves_ != nullptr) keep_pieces_valid(at, straight, first_new);
+    if (curves_ != nullptr) {
+      std::vector<char> movable(at.size(), 0);
+      std::fill(movable.begin() + first_new, movable.end(), 1);  // the new vertices
+      keep_curved_pieces_valid(mesh_, change_.created_hexes, at, straight, movable);
+    }
     change_.deleted_edges = edges;
     change_.deleted_quads = quads;
     change_.deleted_hexes = hexes;
@@ -340,11 +345,7 @@ class RefineBuild {
     for (const Cell& c : n_.inside(2).of_dimension(0)) {
       const int i = c[0] / 2;
       const int j = c[1] / 2;
-      const double a = static_cast<double>(i) / k;
-      const double b = static_cast<double>(j) / k;
-      const Vec3 sides = (1 - b) * x(i, 0) + b * x(i, k) + (1 - a) * x(0, j) + a * x(k, j);
-      const Vec3 corners = (1 - a) * (1 - b) * x(0, 0) + a * (1 - b) * x(k, 0) + a * b * x(k, k) + (1 - a) * b * x(0, k);
-      at[n_.handle(2, frame.rank, c, 0)] = sides - corners;
+      at[n_.handle(2, frame.rank, c, 0)] = coons_point(x, k, k, i, j, static_cast<double>(i) / k, static_cast<double>(j) / k);
     }
   }
 
@@ -354,20 +355,10 @@ class RefineBuild {
     const int k = k_;
     const auto x = [&](int i, int j, int l) -> const Vec3& { return at[n_.in_hex(t_, rank, faces, {2 * i, 2 * j, 2 * l}, 0)]; };
     for (const Cell& c : n_.inside(3).of_dimension(0)) {
-      const int i = c[0] / 2, j = c[1] / 2, l = c[2] / 2;
-      const double u = static_cast<double>(i) / k, v = static_cast<double>(j) / k, w = static_cast<double>(l) / k;
-      const Vec3 on_faces = (1 - u) * x(0, j, l) + u * x(k, j, l) + (1 - v) * x(i, 0, l) + v * x(i, k, l) +
-                            (1 - w) * x(i, j, 0) + w * x(i, j, k);
-      const Vec3 on_edges = (1 - u) * (1 - v) * x(0, 0, l) + (1 - u) * v * x(0, k, l) + u * (1 - v) * x(k, 0, l) +
-                            u * v * x(k, k, l) + (1 - u) * (1 - w) * x(0, j, 0) + (1 - u) * w * x(0, j, k) +
-                            u * (1 - w) * x(k, j, 0) + u * w * x(k, j, k) + (1 - v) * (1 - w) * x(i, 0, 0) +
-                            (1 - v) * w * x(i, 0, k) + v * (1 - w) * x(i, k, 0) + v * w * x(i, k, k);
-      Vec3 at_corners = Vec3::Zero();
-      for (int corner = 0; corner < 8; ++corner) {
-        const auto& unit = unit_corner[corner];
-        at_corners += (unit[0] ? u : 1 - u) * (unit[1] ? v : 1 - v) * (unit[2] ? w : 1 - w) * x(k * unit[0], k * unit[1], k * unit[2]);
-      }
-      at[n_.handle(3, rank, c, 0)] = on_faces - on_edges + at_corners;
+      const std::array<int, 3> p{c[0] / 2, c[1] / 2, c[2] / 2};
+      const std::array<double, 3> u{static_cast<double>(p[0]) / k, static_cast<double>(p[1]) / k,
+                                    static_cast<double>(p[2]) / k};
+      at[n_.handle(3, rank, c, 0)] = transfinite_point(x, {k, k, k}, p, u);
     }
   }
 
@@ -397,42 +388,6 @@ class RefineBuild {
         const std::uint32_t v = n_.handle(3, n_.rank(h), c, 0);
         add_vertex(at[v], 0, v);  // inside the mesh: in no node set
       }
-  }
-
-  // Where the curves invert a piece that the straight placement leaves valid (a boundary layer thinner
-  // than a curve's bulge), its new vertices go back half way towards their straight places, once per
-  // round, again for the pieces that are still or newly inverted, up to 6 times; then all the way, until
-  // no such piece is left (each vertex goes all the way at most once, so this ends).
-  void keep_pieces_valid(const Placement& curved, const Placement& straight, std::uint32_t first_new) {
-    const auto inverted = [&](HexHandle h, const Placement* at) {
-      std::array<Vec3, 8> corners;
-      const auto v = t_.hex_vertices(h);
-      for (int i = 0; i < 8; ++i) corners[i] = at != nullptr ? (*at)[v[i].index()] : mesh_.position(v[i]);
-      return min_corner_jacobian(corners) <= 0.0;
-    };
-    const auto sort_unique = [](auto& list) {
-      std::sort(list.begin(), list.end());
-      list.erase(std::unique(list.begin(), list.end()), list.end());
-    };
-    std::vector<double> weight(curved.size(), 1.0);
-    std::vector<HexHandle> suspects = change_.created_hexes;
-    for (int round = 0; !suspects.empty(); ++round) {
-      std::vector<VertexHandle> moved;
-      for (HexHandle h : suspects) {
-        if (!inverted(h, nullptr) || inverted(h, &straight)) continue;
-        for (VertexHandle v : t_.hex_vertices(h))
-          if (v.index() >= first_new && weight[v.index()] > 0.0) moved.push_back(v);
-      }
-      sort_unique(moved);
-      suspects.clear();
-      for (VertexHandle v : moved) {
-        const std::size_t i = v.index();
-        weight[i] = round >= 6 ? 0.0 : weight[i] / 2;
-        mesh_.set_position(v, straight[i] + weight[i] * (curved[i] - straight[i]));
-        for (HexHandle h : t_.hexes_at_vertex(v)) suspects.push_back(h);
-      }
-      sort_unique(suspects);
-    }
   }
 
   // ---- edges ----------------------------------------------------------------------------------------
@@ -547,10 +502,7 @@ TopologyChange refine_uniformly(HexMesh& mesh, int parts, const ProgressCallback
     throw OperationError(op_name, "parts-in-range",
                          "the number of pieces of an edge must be 2 to " + std::to_string(max_refine_parts) +
                              ", not " + std::to_string(parts));
-  if (options.curved_boundary && !(options.feature_angle_degrees > 0.0 && options.feature_angle_degrees < 180.0))
-    throw OperationError(op_name, "feature-angle-in-range",
-                         "the feature angle must be between 0 and 180 degrees, not " +
-                             std::to_string(options.feature_angle_degrees));
+  if (options.curved_boundary) check_feature_angle(op_name, options.feature_angle_degrees);
   const Numbering numbering(mesh.topology(), parts);
   check_preconditions(mesh.topology(), parts, numbering);
   return all_or_nothing(mesh, [&] {

@@ -60,3 +60,30 @@ def test_graded_dicing_of_a_boundary_layer(hexdual, tmp_path):
     assert heights == [0, round(1 / 7, 9), round(3 / 7, 9), 1, 2]
     result = hexdual("apply", grid, "-o", out, "--op", "dice-sheet edge@0,0,0.5 1,2,4", check=False)
     assert result.returncode == 2 and "from=VERTEX" in result.stderr
+
+
+def test_curved_dicing_puts_the_new_rim_vertices_on_the_circles(hexdual, tmp_path):
+    # 16 hexes around between the cylinders r = 1 and 1.5, written by meshio; the sheet of the edges around
+    # between angles 0 and 2 pi / 16 (the edge at (1, 0.1, 0) names it) cuts the 4 rims.
+    n = 16
+    angles = 2 * np.pi * np.arange(n) / n
+    points = np.array([(r * np.cos(a), r * np.sin(a), z) for z in (0, 0.5) for r in (1.0, 1.5) for a in angles])
+    p = lambda i, r, z: i % n + n * (r + 2 * z)
+    hexes = [[p(i, 0, 0), p(i, 1, 0), p(i + 1, 1, 0), p(i + 1, 0, 0), p(i, 0, 1), p(i, 1, 1), p(i + 1, 1, 1),
+              p(i + 1, 0, 1)] for i in range(n)]
+    ring = tmp_path / "ring.vtk"
+    meshio.write(ring, meshio.Mesh(points, [("hexahedron", np.array(hexes))]), binary=False)
+
+    def off_the_cylinders(path):
+        r = np.hypot(*meshio.read(path).points[:, :2].T)
+        return np.max(np.minimum(abs(r - 1.0), abs(r - 1.5)))
+    for call, off in [("2", lambda d: d > 0.02), ("2 curved", lambda d: d < 1e-3), ("1,1 curved=40", lambda d: d < 1e-3)]:
+        out = tmp_path / "diced.vtk"
+        hexdual("apply", ring, "-o", out, "--op", "dice-sheet edge@1,0.1,0 " + call)
+        assert len(meshio.read(out).cells_dict["hexahedron"]) == n + 1
+        assert off(off_the_cylinders(out)), call
+        assert hexdual.json("info", out, "--json")["valid"]
+    result = hexdual("apply", ring, "-o", tmp_path / "bad.vtk", "--op", "dice-sheet edge@1,0.1,0 2 curved=180",
+                     check=False)
+    assert result.returncode == 1 and "feature-angle-in-range" in result.stderr
+    assert not (tmp_path / "bad.vtk").exists()

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "hexdual/dual/hex_dual.h"
 #include "hexdual/generate/grid.h"
@@ -434,6 +435,147 @@ TEST(DiceSheet, ByNameWithAPointAndACount) {
   for (const char* bad : {"dice-sheet edge:0", "dice-sheet edge:0 two", "dice-sheet edge:0 2 3", "dice-sheet quad:0 2"})
     EXPECT_THROW((void)parse_operation(bad), std::invalid_argument) << bad;
   EXPECT_THROW((void)apply_operation(mesh, parse_operation("dice-sheet edge:0 1")), OperationError);
+}
+
+// An edge around test::annulus's ring (its ends at one radius and height, at angles 0 and 2 pi / n) on
+// the cylinder of `radius` at z = 0: its sheet is the plane of every edge around between those angles.
+EdgeHandle edge_around(const HexMesh& mesh, double radius) {
+  for (EdgeHandle e : mesh.topology().edges()) {
+    const auto ends = mesh.topology().edge_vertices(e);
+    const Vec3 a = mesh.position(ends[0]);
+    const Vec3 b = mesh.position(ends[1]);
+    if (a.z() == 0 && b.z() == 0 && std::abs(a.norm() - radius) < 1e-9 && std::abs(b.norm() - radius) < 1e-9 &&
+        std::min(a.y(), b.y()) == 0 && std::max(a.y(), b.y()) > 0 && a.x() > 0 && b.x() > 0)
+      return e;
+  }
+  ADD_FAILURE() << "no edge around at radius " << radius;
+  return {};
+}
+
+TEST(DiceSheet, CurvedBoundaryPutsTheNewVerticesOnTheSurface) {
+  // The sheet crosses the ring's 4 rims (creases) and its 2 radial edges on each cap: the rims' new
+  // vertices go on the circles, and nothing else moves.
+  const HexMesh coarse = test::annulus(16);
+  for (const int parts : {2, 3}) {
+    HexMesh straight = coarse;
+    HexMesh curved = coarse;
+    (void)dice_sheet(straight, edge_around(coarse, 1.5), parts);
+    (void)dice_sheet(curved, edge_around(coarse, 1.5), parts, {.curved_boundary = true});
+    EXPECT_EQ(counts(curved), counts(straight));
+    EXPECT_EQ(topology_errors(curved), std::vector<std::string>{});
+    // A chord of the outer circle is up to R (1 - cos(pi / 16)) = 0.029 inside it (0.026 at its thirds).
+    EXPECT_GT(test::off_the_cylinders(straight), 0.02) << parts;
+    EXPECT_LT(test::off_the_cylinders(curved), 1e-3) << parts;
+    for (VertexHandle v : coarse.topology().vertices()) EXPECT_EQ(curved.position(v), coarse.position(v));
+    for (VertexHandle v : curved.topology().vertices())  // the caps stay flat
+      EXPECT_NEAR(std::abs(curved.position(v).z() - 0.25), 0.25, 1e-12) << curved.position(v).transpose();
+    EXPECT_EQ(summarize_scaled_jacobian(curved).num_inverted, 0u);
+    EXPECT_GE(summarize_scaled_jacobian(curved).min_scaled_jacobian,
+              summarize_scaled_jacobian(straight).min_scaled_jacobian - 1e-9);
+  }
+}
+
+TEST(DiceSheet, CurvedBoundaryKeepsAThinLayerAtAConcaveWallValid) {
+  // A layer 0.01 thick on the inner cylinder, whose curve bulges 0.019 into the ring, through the layer:
+  // the layer's pieces get their new vertices pulled back towards the chord until none is inverted, while
+  // the outer cylinder's new vertices stay on it.
+  const HexMesh coarse = test::annulus(16, {1.0, 1.01, 1.5});
+  HexMesh curved = coarse;
+  (void)dice_sheet(curved, edge_around(coarse, 1.0), 2, {.curved_boundary = true});
+  EXPECT_EQ(summarize_scaled_jacobian(curved).num_inverted, 0u);
+  double inner = 0.0, outer = 0.0;  // the largest distance of a vertex from the inner and outer cylinders
+  for (VertexHandle v : curved.topology().vertices()) {
+    const double r = std::hypot(curved.position(v).x(), curved.position(v).y());
+    if (r < 1.005) inner = std::max(inner, std::abs(r - 1.0));
+    if (r > 1.4) outer = std::max(outer, std::abs(r - 1.5));
+  }
+  EXPECT_GT(inner, 1e-3);  // pulled back: on the curve it would be within 1e-3
+  EXPECT_LT(outer, 1e-3);
+}
+
+TEST(DiceSheet, CurvedBoundaryLeavesFlatBoundariesAsTheStraightPlacement) {
+  // A box's faces are flat and its creases straight: curved dicing places every vertex as straight dicing,
+  // also graded and where a sheet crosses itself (the Coons interpolation inside the crossing quads then
+  // gives their bilinear image).
+  const GridOptions g{.nx = 3, .ny = 2, .nz = 2, .spacing = {1.0, 0.5, 2.0}, .jitter = 0.1, .seed = 3};
+  const HexMesh box = make_grid(g);
+  const std::vector<double> graded{1.0, 2.0, 4.0};
+  std::vector<std::tuple<HexMesh, EdgeHandle, std::vector<double>>> cases{
+      {box, grid_edge(box, g, 1, 0, 0, 0), {1.0, 1.0, 1.0}}, {box, grid_edge(box, g, 0, 1, 1, 2), graded}};
+  auto [crossing, edge] = test::self_intersecting_sheet();
+  // Its inner vertices moved a little, so that the crossing quads are not parallelograms.
+  std::vector<char> on_boundary(crossing.topology().vertex_capacity(), 0);
+  for (QuadHandle q : crossing.topology().boundary_quads())
+    for (VertexHandle v : crossing.topology().quad_vertices(q)) on_boundary[v.index()] = 1;
+  for (VertexHandle v : crossing.topology().vertices())
+    if (!on_boundary[v.index()])
+      crossing.set_position(v, crossing.position(v) + 0.04 * Vec3(std::sin(v.index()), std::cos(3.0 * v.index()), std::sin(7.0 * v.index())));
+  cases.emplace_back(crossing, edge, std::vector<double>{1.0, 1.0, 1.0});
+  for (auto& [mesh, e, thicknesses] : cases) {
+    HexMesh straight = mesh;
+    HexMesh curved = mesh;
+    (void)dice_sheet(straight, e, thicknesses);
+    (void)dice_sheet(curved, e, thicknesses, {.curved_boundary = true, .feature_angle_degrees = 20});
+    ASSERT_EQ(counts(curved), counts(straight));
+    for (VertexHandle v : straight.topology().vertices())
+      EXPECT_LT((straight.position(v) - curved.position(v)).norm(), 1e-12) << v.index();
+  }
+}
+
+TEST(DiceSheet, CurvedRefusesABadFeatureAngleAndUndoesExactly) {
+  HexMesh mesh = test::annulus(16);
+  const EdgeHandle e = edge_around(mesh, 1.5);
+  const std::string before = fingerprint(mesh);
+  for (const double angle : {0.0, -5.0, 180.0, std::nan("")}) {
+    try {
+      (void)dice_sheet(mesh, e, 2, {.curved_boundary = true, .feature_angle_degrees = angle});
+      ADD_FAILURE() << angle;
+    } catch (const OperationError& error) {
+      EXPECT_EQ(error.precondition(), "feature-angle-in-range");
+    }
+    EXPECT_THROW(check_dice_sheet(mesh, e, 2, {.curved_boundary = true, .feature_angle_degrees = angle}), OperationError);
+  }
+  EXPECT_EQ(fingerprint(mesh), before);
+  (void)dice_sheet(mesh, e, 2, {.feature_angle_degrees = 0.0});  // the angle is read only with curves
+  HexMesh thin = test::annulus(16, {1.0, 1.01, 1.5});  // with pull-back moves in the same edit
+  const std::string thin_before = fingerprint(thin);
+  Journal journal;
+  (void)journal.apply(thin, "dice", [&] { return dice_sheet(thin, edge_around(thin, 1.0), 3, {.curved_boundary = true}); });
+  const std::string after = fingerprint(thin);
+  journal.undo(thin);
+  EXPECT_EQ(fingerprint(thin), thin_before);
+  journal.redo(thin);
+  EXPECT_EQ(fingerprint(thin), after);
+}
+
+TEST(DiceSheet, CurvedByName) {
+  HexMesh mesh = test::annulus(16);
+  const std::string edge = "edge:" + std::to_string(edge_around(mesh, 1.5).index());
+  HexMesh by_library = mesh;
+  (void)dice_sheet(by_library, edge_around(mesh, 1.5), 2, {.curved_boundary = true, .feature_angle_degrees = 45});
+  for (const std::string line : {"dice-sheet " + edge + " 2 curved=45", "dice-sheet " + edge + " 1,1 curved=+45"}) {
+    const OperationCall call = parse_operation(line);
+    EXPECT_TRUE(call.curved);
+    EXPECT_EQ(call.feature_angle, 45.0);
+    EXPECT_EQ(resolve_operation(mesh, call).text, "dice-sheet " + edge + " " + call.thickness_text + " curved=45");
+    HexMesh by_name = mesh;
+    (void)apply_operation(by_name, call);
+    EXPECT_EQ(fingerprint(by_name), fingerprint(by_library)) << line;
+  }
+  const OperationCall plain = parse_operation("dice-sheet edge:0 1,2 curved from=vertex:0");
+  EXPECT_TRUE(plain.curved);
+  EXPECT_FALSE(plain.feature_angle.has_value());
+  EXPECT_EQ(plain.arguments.size(), 2u);
+  EXPECT_EQ(resolve_operation(mesh, plain).text, "dice-sheet edge:0 1,2 from=vertex:0 curved");
+  for (const char* bad : {"dice-sheet edge:0 2 curved curved", "dice-sheet edge:0 2 curved=", "dice-sheet edge:0 2 curved=x",
+                          "dice-sheet edge:0 2 curve", "dice-sheet edge:0 1,2 from=vertex:0 curved curved=3"})
+    EXPECT_THROW((void)parse_operation(bad), std::invalid_argument) << bad;
+  try {
+    (void)apply_operation(mesh, parse_operation("dice-sheet " + edge + " 2 curved=200"));
+    ADD_FAILURE() << "applied";
+  } catch (const OperationError& error) {
+    EXPECT_EQ(error.precondition(), "feature-angle-in-range");
+  }
 }
 
 }  // namespace

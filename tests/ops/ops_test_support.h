@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <string>
@@ -174,6 +175,40 @@ inline std::pair<HexMesh, EdgeHandle> hex_with_two_edges_on_one_side() {
   }
   (void)mesh.add_hex(v, faces);
   return {mesh, edge[0]};
+}
+
+// A ring of n hexes around, between the cylinders r = radii[0], radii[1], ... (a layer of hexes between
+// each two), from z = 0 to z = 0.5: every vertex on the exact surfaces, whose rims are creases (90 degrees)
+// and whose cylinders are smooth (the quads' normals 360/n degrees apart).
+inline HexMesh annulus(int n, const std::vector<double>& radii = {1.0, 1.5}) {
+  HexMeshSource source;
+  const int rings = static_cast<int>(radii.size());
+  for (int z = 0; z < 2; ++z)
+    for (int r = 0; r < rings; ++r)
+      for (int i = 0; i < n; ++i) {
+        const double angle = 2 * std::numbers::pi * i / n;
+        source.points.emplace_back(radii[r] * std::cos(angle), radii[r] * std::sin(angle), 0.5 * z);
+      }
+  const auto point = [n, rings](int i, int r, int z) { return static_cast<std::uint32_t>(i % n + n * (r + rings * z)); };
+  for (int r = 0; r + 1 < rings; ++r)
+    for (int i = 0; i < n; ++i)
+      source.hexes.push_back({point(i, r, 0), point(i, r + 1, 0), point(i + 1, r + 1, 0), point(i + 1, r, 0),
+                              point(i, r, 1), point(i, r + 1, 1), point(i + 1, r + 1, 1), point(i + 1, r, 1)});
+  return build_hex_mesh(source).mesh;
+}
+
+// The largest distance from its cylinder of a boundary vertex within 0.1 of the inner (r = 1) or outer
+// (r = 1.5) cylinder: those on the cylinders' quads and on the rims.
+inline double off_the_cylinders(const HexMesh& mesh) {
+  double worst = 0.0;
+  const HexTopology& t = mesh.topology();
+  for (QuadHandle q : t.boundary_quads())
+    for (VertexHandle v : t.quad_vertices(q)) {
+      const Vec3 p = mesh.position(v);
+      const double off = std::min(std::abs(std::hypot(p.x(), p.y()) - 1.0), std::abs(std::hypot(p.x(), p.y()) - 1.5));
+      if (off < 0.1) worst = std::max(worst, off);
+    }
+  return worst;
 }
 
 }  // namespace hexdual::test

@@ -193,42 +193,8 @@ TEST(RefineUniformly, TheDualAfterItIsTheDualOfTheResult) {
   EXPECT_EQ(dual.num_chords(), HexDual::build(mesh.topology()).num_chords());
 }
 
-// A ring of n hexes around, between the cylinders r = radii[0], radii[1], ... (a layer of hexes between
-// each two), from z = 0 to z = 0.5: every vertex on the exact surfaces, whose rims are creases (90 degrees)
-// and whose cylinders are smooth (the quads' normals 360/n degrees apart).
-HexMesh annulus(int n, const std::vector<double>& radii = {1.0, 1.5}) {
-  HexMeshSource source;
-  const int rings = static_cast<int>(radii.size());
-  for (int z = 0; z < 2; ++z)
-    for (int r = 0; r < rings; ++r)
-      for (int i = 0; i < n; ++i) {
-        const double angle = 2 * std::numbers::pi * i / n;
-        source.points.emplace_back(radii[r] * std::cos(angle), radii[r] * std::sin(angle), 0.5 * z);
-      }
-  const auto point = [n, rings](int i, int r, int z) { return static_cast<std::uint32_t>(i % n + n * (r + rings * z)); };
-  for (int r = 0; r + 1 < rings; ++r)
-    for (int i = 0; i < n; ++i)
-      source.hexes.push_back({point(i, r, 0), point(i, r + 1, 0), point(i + 1, r + 1, 0), point(i + 1, r, 0),
-                              point(i, r, 1), point(i, r + 1, 1), point(i + 1, r + 1, 1), point(i + 1, r, 1)});
-  return build_hex_mesh(source).mesh;
-}
-
-// The largest distance from its cylinder of a boundary vertex within 0.1 of the inner (r = 1) or outer
-// (r = 1.5) cylinder: those on the cylinders' quads and on the rims.
-double off_the_cylinders(const HexMesh& mesh) {
-  double worst = 0.0;
-  const HexTopology& t = mesh.topology();
-  for (QuadHandle q : t.boundary_quads())
-    for (VertexHandle v : t.quad_vertices(q)) {
-      const Vec3 p = mesh.position(v);
-      const double off = std::min(std::abs(std::hypot(p.x(), p.y()) - 1.0), std::abs(std::hypot(p.x(), p.y()) - 1.5));
-      if (off < 0.1) worst = std::max(worst, off);
-    }
-  return worst;
-}
-
 TEST(RefineUniformly, CurvedBoundaryFollowsTheSurfaceTheBoundaryApproximates) {
-  const HexMesh coarse = annulus(16);
+  const HexMesh coarse = test::annulus(16);
   for (const int parts : {2, 3}) {
     HexMesh straight = coarse;
     HexMesh curved = coarse;
@@ -236,8 +202,8 @@ TEST(RefineUniformly, CurvedBoundaryFollowsTheSurfaceTheBoundaryApproximates) {
     (void)refine_uniformly(curved, parts, {}, {.curved_boundary = true});
     EXPECT_EQ(counts(curved), counts(straight));
     // Straight edges cut the cylinders' chords: about R (1 - cos(pi / 16)) = 0.029 off the outer one.
-    EXPECT_GT(off_the_cylinders(straight), 0.02);
-    EXPECT_LT(off_the_cylinders(curved), 1e-3) << parts;
+    EXPECT_GT(test::off_the_cylinders(straight), 0.02);
+    EXPECT_LT(test::off_the_cylinders(curved), 1e-3) << parts;
     // The flat caps stay flat, and the radial and vertical edges straight: every vertex is on a cap, or on
     // one of the K + 1 heights.
     for (VertexHandle v : curved.topology().vertices()) {
@@ -253,7 +219,7 @@ TEST(RefineUniformly, CurvedBoundaryKeepsAThinLayerAtAConcaveWallValid) {
   // A layer 0.01 thick on the inner cylinder: the inner wall's curves bulge 1 - cos(pi / 16) = 0.019 into
   // the ring, through the layer, so its pieces go back towards the straight places until none is inverted;
   // the outer cylinder, far from that, is still followed.
-  const HexMesh coarse = annulus(16, {1.0, 1.01, 1.5});
+  const HexMesh coarse = test::annulus(16, {1.0, 1.01, 1.5});
   for (const int parts : {2, 3}) {
     HexMesh curved = coarse;
     (void)refine_uniformly(curved, parts, {}, {.curved_boundary = true});

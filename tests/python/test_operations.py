@@ -431,6 +431,48 @@ def test_dice_sheet_graded_from_a_vertex():
         mesh.dice_sheet(0, [1, 2])  # not symmetric: which end is first must be said
 
 
+def ring(n=16, radii=(1.0, 1.5)):
+    """n hexes around between two cylinders, z from 0 to 0.5: every vertex on the exact surfaces."""
+    angles = 2 * np.pi * np.arange(n) / n
+    points = [(r * np.cos(a), r * np.sin(a), z) for z in (0, 0.5) for r in radii for a in angles]
+    p = lambda i, r, z: i % n + n * (r + 2 * z)
+    hexes = [[p(i, 0, 0), p(i, 1, 0), p(i + 1, 1, 0), p(i + 1, 0, 0), p(i, 0, 1), p(i, 1, 1), p(i + 1, 1, 1), p(i + 1, 0, 1)]
+             for i in range(n)]
+    return hexdual.Mesh.from_arrays(np.array(points), np.array(hexes))
+
+
+def edge_around(mesh):
+    """The edge of ring() from (1, 0, 0) to the next vertex around the inner cylinder at z = 0."""
+    for e in mesh.edge_ids().tolist():
+        a, b = (np.array(mesh.position(v)) for v in mesh.edge_vertices(e))
+        if a[2] == b[2] == 0 and {tuple(np.round(a, 9)), tuple(np.round(b, 9))} >= {(1.0, 0.0, 0.0)} and \
+                abs(np.hypot(*a[:2]) - np.hypot(*b[:2])) < 1e-12:
+            return e
+    raise AssertionError("no edge around")
+
+
+def test_curved_dicing_puts_the_new_rim_vertices_on_the_circles():
+    straight, curved = ring(), ring()
+    # The sheet of the edges around between angles 0 and 2 pi / 16: it cuts the 4 rims (creases).
+    straight.dice_sheet(edge_around(straight), 2)
+    curved.dice_sheet(edge_around(curved), 2, curved=True, feature_angle=45)
+    assert curved.history[-1].endswith(" 2 curved=45")
+
+    def off(mesh):  # the farthest a vertex is from the nearer cylinder
+        r = np.hypot(mesh.positions()[:, 0], mesh.positions()[:, 1])
+        return np.max(np.minimum(abs(r - 1.0), abs(r - 1.5)))
+    # A chord's midpoint is R (1 - cos(pi / 16)) = 0.029 inside the outer circle.
+    assert off(straight) > 0.02 and off(curved) < 1e-3
+    assert curved.validate().valid
+    with pytest.raises(ValueError, match="feature_angle needs curved=True"):
+        curved.dice_sheet(0, 2, feature_angle=45)
+    with pytest.raises(hexdual.OperationError) as error:
+        curved.dice_sheet(0, 2, curved=True, feature_angle=200)
+    assert error.value.precondition == "feature-angle-in-range"
+    with pytest.raises(TypeError):
+        curved.dice_sheet(0, 2, None, True)  # curved is keyword-only
+
+
 def test_refine_cuts_every_hex_into_parts_cubed_and_undoes():
     mesh = hexdual.grid(2, 1, 1, label_sides=True)
     before = counts(mesh)

@@ -18,7 +18,8 @@
 // sheets, counted across the sheet in the direction of the given edge, from its first vertex to its
 // second, and carried to every sheet edge through the quads beside the sheet (opposite edges of a quad
 // run the same way); inside a quad or hex they are at the bilinear or trilinear image of that grid, so a
-// hex that is valid and not too distorted gives valid pieces.
+// hex that is valid and not too distorted gives valid pieces. With DiceOptions::curved_boundary the new
+// vertices on the boundary go on curves through it instead (see DiceOptions).
 // Labels: pieces keep their hex's or quad's label; a new vertex on the boundary takes the vertex label
 // that all corners of the boundary edge or quad it lies in share (a node set of a face stays whole), one
 // inside the mesh none. (So a node set on the two faces of a plate one hex thick also gains the new
@@ -47,18 +48,33 @@ namespace hexdual {
 /// The most pieces dice_sheet cuts an edge into.
 inline constexpr int max_dice_parts = 1000;
 
-/// Throws OperationError when dice_sheet(mesh, edge, parts) would be refused; changes nothing.
-void check_dice_sheet(const HexMesh& mesh, EdgeHandle edge, int parts);
+struct DiceOptions {
+  /// Put the new vertices of boundary sheet edges on curves through the boundary (as refine_uniformly's
+  /// curved_boundary: PN-triangle cubics on smooth parts, Catmull-Rom cubics along creases), at the edge's
+  /// fractions of the curve's parameter, and those inside quads and hexes the sheet crosses twice or three
+  /// times by transfinite interpolation of the points around them. Pieces the curves invert while the
+  /// straight placement leaves them valid (a thin layer at a concave wall) get their new vertices pulled
+  /// back towards the straight places. Reading the boundary costs O(boundary quads) more.
+  bool curved_boundary = false;
+  /// Boundary edges whose two quads' normals differ by more than this are creases. 0 < angle < 180 when
+  /// curved_boundary is set, else refused (feature-angle-in-range).
+  double feature_angle_degrees = 30.0;
+};
+
+/// Throws OperationError when dice_sheet(mesh, edge, parts, options) would be refused; changes nothing.
+void check_dice_sheet(const HexMesh& mesh, EdgeHandle edge, int parts, const DiceOptions& options = {});
 /// Dices the sheet through `edge` into `parts` sheets of equal thickness. All-or-nothing.
-TopologyChange dice_sheet(HexMesh& mesh, EdgeHandle edge, int parts);
+TopologyChange dice_sheet(HexMesh& mesh, EdgeHandle edge, int parts, const DiceOptions& options = {});
 
 /// Whether the thicknesses read the same from either side (then the direction across the sheet does not
 /// matter, and a one-sided sheet can be diced).
 [[nodiscard]] bool dice_thicknesses_symmetric(std::span<const double> thicknesses);
 /// Throws OperationError when dice_sheet(mesh, edge, thicknesses) would be refused; changes nothing.
-void check_dice_sheet(const HexMesh& mesh, EdgeHandle edge, std::span<const double> thicknesses);
+void check_dice_sheet(const HexMesh& mesh, EdgeHandle edge, std::span<const double> thicknesses,
+                      const DiceOptions& options = {});
 /// Dices the sheet through `edge` into one sheet per thickness, in order from the first vertex of `edge`
 /// across the sheet, each as thick as its share of their sum. All-or-nothing.
-TopologyChange dice_sheet(HexMesh& mesh, EdgeHandle edge, std::span<const double> thicknesses);
+TopologyChange dice_sheet(HexMesh& mesh, EdgeHandle edge, std::span<const double> thicknesses,
+                          const DiceOptions& options = {});
 
 }  // namespace hexdual
