@@ -1,7 +1,7 @@
-# libFuzzer targets, one per reader. Configure the whole project with clang++ and HEXDUAL_BUILD_FUZZERS=ON:
+# libFuzzer targets, one per reader and one for operation scripts. Configure the whole project with clang++
+# and HEXDUAL_BUILD_FUZZERS=ON:
 #   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DHEXDUAL_BUILD_FUZZERS=ON
 # The library is instrumented for coverage (fuzzer-no-link); each target links libFuzzer, ASan and UBSan.
-# Each registers a CTest test that fuzzes for 20 s from a copy of its seed corpus in the build folder.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "HEXDUAL_BUILD_FUZZERS needs clang++ (libFuzzer); set CMAKE_CXX_COMPILER=clang++")
 endif()
@@ -10,22 +10,28 @@ set(HEXDUAL_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover
 target_compile_options(hexdual_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
 target_link_options(hexdual_lib INTERFACE $<BUILD_INTERFACE:-fsanitize=address,undefined>)  # not installed
 
-set(HEXDUAL_FUZZ_READERS medit vtk gmsh abaqus exodus)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_read_ovm.cpp AND EXISTS ${PROJECT_SOURCE_DIR}/src/io/ovm.cpp)
-  list(APPEND HEXDUAL_FUZZ_READERS ovm)
-endif()
-
-foreach(reader IN LISTS HEXDUAL_FUZZ_READERS)
-  set(target fuzz_read_${reader})
+# Each target fuzzes for 20 s from a copy of its seed corpus (corpus/NAME) in the build folder, with the
+# dictionary of tokens given after the corpus, if any.
+function(hexdual_fuzz_target target corpus)
+  set(options "")
+  if(ARGC GREATER 2)
+    set(options -dict=${CMAKE_CURRENT_SOURCE_DIR}/${ARGV2})
+  endif()
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE hexdual_lib)
   target_compile_options(${target} PRIVATE ${HEXDUAL_FUZZ_FLAGS})
   target_link_options(${target} PRIVATE ${HEXDUAL_FUZZ_FLAGS})
-  set(corpus_copy ${CMAKE_CURRENT_BINARY_DIR}/corpus/${reader})
+  set(corpus_copy ${CMAKE_CURRENT_BINARY_DIR}/corpus/${corpus})
   add_test(NAME ${target}_setup
-    COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${reader} ${corpus_copy})
+    COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus} ${corpus_copy})
   add_test(NAME ${target}
-    COMMAND ${target} -max_total_time=20 -rss_limit_mb=2048 -timeout=10 ${corpus_copy})
+    COMMAND ${target} -max_total_time=20 -rss_limit_mb=2048 -timeout=10 ${options} ${corpus_copy})
   set_tests_properties(${target}_setup PROPERTIES FIXTURES_SETUP ${target}_corpus)
   set_tests_properties(${target} PROPERTIES FIXTURES_REQUIRED ${target}_corpus TIMEOUT 120 LABELS fuzz)
+endfunction()
+
+foreach(reader IN ITEMS medit vtk gmsh abaqus exodus ovm)
+  hexdual_fuzz_target(fuzz_read_${reader} ${reader})
 endforeach()
+# Operation scripts on small meshes: all-or-nothing, consistent incidences, exact undo and redo.
+hexdual_fuzz_target(fuzz_apply_script script script.dict)

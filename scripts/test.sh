@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, then builds and runs
 #   1. the suite under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/),
-#   2. every reader's libFuzzer target for a bounded time (build-fuzz/, clang),
+#   2. the libFuzzer targets (every reader, operation scripts) for a bounded time (build-fuzz/, clang),
 #   3. the suite in Release (build/), whose CTest summary is the last thing printed.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -15,7 +15,7 @@ cmake --build "$root/build-asan" -j"$jobs" >/dev/null
 (cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --output-on-failure --no-tests=error -j"$jobs" -LE slow)
 
-echo "== 2/3 fuzzing every reader (bounded)"
+echo "== 2/3 fuzzing the readers and operation scripts (bounded)"
 CXX=clang++ cmake -S "$root" -B "$root/build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXDUAL_BUILD_FUZZERS=ON \
   -DHEXDUAL_BUILD_TESTS=OFF -DHEXDUAL_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$root/build-fuzz" -j"$jobs" >/dev/null

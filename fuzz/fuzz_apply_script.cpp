@@ -1,0 +1,112 @@
+// libFuzzer target: operation scripts (as `hexdual apply --script` reads them) on small meshes. The first
+// byte picks the mesh, the rest is the script. Whatever it says, each call either applies or throws, never
+// crashes or hangs; a refused call leaves the mesh exactly as it was (all-or-nothing), an applied one
+// leaves the kernel's incidences consistent, and the journal's undo and redo give back the states before
+// and after it exactly. A violation aborts, which libFuzzer reports with the input.
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hexdual/generate/grid.h"
+#include "hexdual/mesh/hex_mesh.h"
+#include "hexdual/ops/journal.h"
+#include "hexdual/ops/operation_call.h"
+#include "hexdual/ops/operation_error.h"
+#include "hexdual/validate/validate.h"
+
+namespace {
+
+using namespace hexdual;
+
+// Larger meshes are not grown further (a few dicings of 1000 could otherwise ask for gigabytes).
+constexpr std::size_t max_hexes = 4000;
+
+HexMesh start_mesh(std::uint8_t choice) {
+  switch (choice % 4) {
+    case 0: return make_grid({.nx = 2, .ny = 2, .nz = 2});
+    case 1: return make_grid({.nx = 3, .ny = 2, .nz = 2, .jitter = 0.1, .seed = 5, .label_sides = true});
+    case 2: return make_grid({.nx = 1, .ny = 1, .nz = 1});
+    default: {
+      // An atomic pillow's state: two hexes on one set of vertices sharing 5 quads.
+      HexMesh mesh = make_grid({.nx = 2, .ny = 1, .nz = 1});
+      (void)apply_operation(mesh, parse_operation("ap quad@1,0.5,0.5"));
+      return mesh;
+    }
+  }
+}
+
+// Every live entity with its handle, incidences, position and label: equal strings, the same state.
+std::string fingerprint(const HexMesh& mesh) {
+  const HexTopology& t = mesh.topology();
+  std::ostringstream out;
+  out.precision(17);
+  for (VertexHandle v : t.vertices()) out << 'v' << v.index() << ' ' << mesh.position(v).transpose() << ' ' << mesh.vertex_label(v) << '\n';
+  for (EdgeHandle e : t.edges()) out << 'e' << e.index() << ' ' << t.edge_vertices(e)[0].index() << ' ' << t.edge_vertices(e)[1].index() << '\n';
+  for (QuadHandle q : t.quads()) {
+    out << 'q' << q.index();
+    for (EdgeHandle e : t.quad_edges(q)) out << " e" << e.index();
+    for (VertexHandle v : t.quad_vertices(q)) out << " v" << v.index();
+    out << ' ' << mesh.quad_label(q) << '\n';
+  }
+  for (HexHandle h : t.hexes()) {
+    out << 'h' << h.index();
+    for (QuadHandle q : t.hex_quads(h)) out << " q" << q.index();
+    for (VertexHandle v : t.hex_vertices(h)) out << " v" << v.index();
+    out << ' ' << mesh.hex_label(h) << '\n';
+  }
+  return out.str();
+}
+
+[[noreturn]] void fail(const std::string& what, const std::string& call) {
+  std::fprintf(stderr, "fuzz_apply_script: %s after \"%s\"\n", what.c_str(), call.c_str());
+  std::abort();
+}
+
+void expect_consistent(const HexMesh& mesh, const std::string& call) {
+  static const std::vector<std::string> codes{"dead-handle", "edge-repeated-vertex", "quad-repeated-vertex",
+                                              "hex-repeated-vertex", "quad-edge-mismatch", "hex-face-mismatch",
+                                              "quad-hex-mismatch", "upward-incidence-mismatch"};
+  const ValidationReport report = validate(mesh, {.max_findings_per_code = 1, .check_geometry = false});
+  for (const std::string& code : codes)
+    if (report.has(code)) fail("broken incidences (" + code + ")", call);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  std::vector<OperationCall> calls;
+  try {
+    calls = parse_script(std::string_view(reinterpret_cast<const char*>(data) + 1, size - 1));
+  } catch (const std::invalid_argument&) {
+    return 0;  // a script it cannot parse is refused as a whole
+  }
+  HexMesh mesh = start_mesh(data[0]);
+  Journal journal;
+  for (const OperationCall& call : calls) {
+    if (mesh.topology().num_hexes() > max_hexes) break;
+    const std::string before = fingerprint(mesh);
+    try {
+      (void)journal.apply(mesh, call.text, [&] { return apply_operation(mesh, call); });
+    } catch (const OperationError&) {
+      if (fingerprint(mesh) != before) fail("a refused call changed the mesh", call.text);
+      continue;
+    } catch (const std::invalid_argument&) {
+      if (fingerprint(mesh) != before) fail("a refused call changed the mesh", call.text);
+      continue;
+    }
+    expect_consistent(mesh, call.text);
+    const std::string after = fingerprint(mesh);
+    journal.undo(mesh);
+    if (fingerprint(mesh) != before) fail("undo did not give the state before back", call.text);
+    journal.redo(mesh);
+    if (fingerprint(mesh) != after) fail("redo did not give the state after back", call.text);
+  }
+  return 0;
+}
