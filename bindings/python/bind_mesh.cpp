@@ -225,7 +225,15 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
       .def("copy", [](const PythonMesh& self) { return PythonMesh(self); }, "A copy with an empty history.")
       .def("__copy__", [](const PythonMesh& self) { return PythonMesh(self); })
       .def("__deepcopy__", [](const PythonMesh& self, const py::dict&) { return PythonMesh(self); }, py::arg("memo"))
-      .def(py::pickle(&pickled_state, &mesh_from_pickled_state))
+      .def(
+          "__reduce__",
+          [](const PythonMesh& self) {
+            // hexdual._mesh_from_state (Python, so that pickle can name it) rebuilds it: every protocol works.
+            return py::make_tuple(py::module_::import("hexdual").attr("_mesh_from_state"),
+                                  py::make_tuple(pickled_state(self)));
+          },
+          "Pickling: the mesh as .ovm text with the names and numbers of its file; it comes back as copy() then "
+          "compact() would leave it (docs/python.md).")
       .def_static("from_arrays", &from_arrays, py::arg("points"), py::arg("hexes"), py::arg("hex_labels") = py::none(),
                   py::arg("vertex_labels") = py::none(),
                   "A mesh of points (n, 3) and hexes (m, 8, corner indices in VTK order), every adjacency built "
@@ -360,6 +368,8 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
   bind_labels<QuadHandle>(mesh, "quad_label", "set_quad_label", &HexMesh::quad_label, &HexMesh::set_quad_label);
   bind_labels<HexHandle>(mesh, "hex_label", "set_hex_label", &HexMesh::hex_label, &HexMesh::set_hex_label);
 
+  m.def("_mesh_from_state", &mesh_from_pickled_state, py::arg("state"),
+        "The mesh of a state Mesh.__reduce__ made (what unpickling calls). Raises ValueError for anything else.");
   m.def("read", &read, py::arg("path"), py::arg("progress") = nullptr,
         "Reads a mesh in the format its extension names (.mesh .vtk .msh .inp .ovm .exo .e .ex2 .g). Raises "
         "ParseError naming the file and line. progress, if given, is called with the fraction read. An HDF5 "

@@ -3,6 +3,9 @@
 // singly or as a script; each all or nothing and one step of the mesh's history.
 #include <pybind11/stl.h>
 
+#include <charconv>
+
+#include <cmath>
 #include <map>
 #include <optional>
 
@@ -16,6 +19,22 @@
 namespace hexdual::python {
 
 namespace {
+
+// A feature angle is read only with curved=True (as the CLI's --feature-angle needs --curved), and must be
+// a number: NaN or infinity is a ValueError here, an angle outside (0, 180) the operation's
+// feature-angle-in-range.
+// The shortest text that reads back as x, as scripts write numbers ("45", "22.5").
+std::string shortest(double x) {
+  char text[32];
+  const auto [end, error] = std::to_chars(text, text + sizeof text, x);
+  return error == std::errc() ? std::string(text, end) : std::to_string(x);
+}
+
+void check_feature_angle_argument(const char* where, bool curved, const std::optional<double>& feature_angle) {
+  if (!feature_angle) return;
+  if (!curved) throw py::value_error(std::string(where) + ": feature_angle needs curved=True");
+  if (!std::isfinite(*feature_angle)) throw py::value_error(std::string(where) + ": feature_angle must be a finite number");
+}
 
 // The operations of a script, run as one step: each one's change, and the labels the whole run lost.
 struct ScriptResult {
@@ -185,7 +204,7 @@ Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/
            "pillow; docs/pillow.md). Raises OperationError, the mesh unchanged, when it does not apply.");
   mesh.def("dice_sheet", [](PythonMesh& s, const py::object& edge, const py::object& parts, const py::object& from_vertex,
                             bool curved, std::optional<double> feature_angle) {
-             if (feature_angle && !curved) throw py::value_error("dice_sheet: feature_angle needs curved=True");
+             check_feature_angle_argument("dice_sheet", curved, feature_angle);
              // A whole number (an int, numpy's integers) is a number of sheets; a sequence of numbers their
              // thicknesses (one of them is one sheet: refused as such).
              std::string sizes;
@@ -202,7 +221,7 @@ Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/
              std::string text = "dice-sheet " + selector_text(edge, "edge") + " " + sizes;
              if (!from_vertex.is_none()) text += " from=" + selector_text(from_vertex, "vertex");
              if (curved) text += " curved";
-             if (feature_angle) text += "=" + py::repr(py::float_(*feature_angle)).cast<std::string>();
+             if (feature_angle) text += "=" + shortest(*feature_angle);
              return run(s, text);
            }, py::arg("edge"), py::arg("parts"), py::arg("from_vertex") = py::none(), py::kw_only(),
            py::arg("curved") = false, py::arg("feature_angle") = py::none(),
@@ -210,22 +229,25 @@ Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/
 (even thicknesses) or a list of their relative thicknesses, the first at `from_vertex`, an end of the edge
 (needed unless the list is symmetric). Each sheet edge is cut accordingly, each hex the sheet passes once
 into as many hexes (more where it crosses itself). curved: the new boundary vertices on curves through the
-boundary, as refine(curved=True) puts them (feature_angle, 30 degrees unless given, only with curved).
+boundary, as refine(curved=True) puts them (feature_angle, 30 degrees unless given, only with curved; a NaN
+or infinite one is a ValueError, one outside (0, 180) an OperationError).
 Raises OperationError, the mesh unchanged, when it does not apply.)doc");
   mesh.def("refine", [](PythonMesh& s, int parts, bool curved, std::optional<double> feature_angle) {
-             // As the CLI's --feature-angle needs --curved: an angle that would be ignored is refused.
-             if (feature_angle && !curved) throw py::value_error("refine: feature_angle needs curved=True");
+             check_feature_angle_argument("refine", curved, feature_angle);
              RefineOptions options{.curved_boundary = curved};
              if (feature_angle) options.feature_angle_degrees = *feature_angle;
-             TopologyChange change = s.edit("refine " + std::to_string(parts) + (curved ? " curved" : ""),
-                                            [&](HexMesh& m) { return refine_uniformly(m, parts, {}, options); });
+             // As dice-sheet's script text names them: "refine 2 curved", "refine 2 curved=45".
+             const std::string description = "refine " + std::to_string(parts) + (curved ? " curved" : "") +
+                                             (feature_angle ? "=" + shortest(*feature_angle) : "");
+             TopologyChange change = s.edit(description, [&](HexMesh& m) { return refine_uniformly(m, parts, {}, options); });
              warn_lost_labels(s, change.lost_quad_labels, "refine");
              return made_by(s, py::cast(std::move(change)));
            }, py::arg("parts") = 2, py::kw_only(), py::arg("curved") = false, py::arg("feature_angle") = py::none(),
            "Uniform refinement: every hex into parts^3 hexes (2 <= parts <= 10), every sheet diced into parts "
            "(ops/refine_uniformly.h); labels kept, one step of the history. curved: the new boundary vertices "
            "on curves through the boundary (creases where the faces' normals differ by more than feature_angle "
-           "degrees, 30 unless given; only with curved) rather than on the straight edges.");
+           "degrees, 30 unless given; only with curved; a NaN or infinite one is a ValueError, one outside (0, 180) "
+           "an OperationError) rather than on the straight edges.");
   mesh.def("apply", [](PythonMesh& s, const std::string& line) {
              const std::vector<OperationCall> calls = parse_script(line);
              if (calls.size() != 1 || line.find('\n') != std::string::npos)

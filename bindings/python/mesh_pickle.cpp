@@ -1,11 +1,12 @@
 #include "mesh_pickle.h"
 
 #include <pybind11/numpy.h>
-#include <pybind11/stl.h>
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "hexdual/io/ovm.h"
@@ -16,23 +17,54 @@ namespace {
 
 // Bumped when the tuple's layout changes, so that an old pickle is refused by name rather than misread.
 constexpr int state_version = 1;
-constexpr py::ssize_t state_size = 11;
+constexpr std::size_t state_size = 11;
+
+py::bytes bytes(const std::string& s) { return {s.data(), s.size()}; }
+
+std::string string_of(const py::handle& value) {
+  if (!py::isinstance<py::bytes>(value)) throw py::value_error("bytes expected");
+  return value.cast<std::string>();
+}
+
+template <class Key, class Value>
+py::dict bytes_dict(const std::map<Key, Value>& map) {
+  py::dict d;
+  for (const auto& [key, value] : map) {
+    if constexpr (std::is_same_v<Key, std::string>) d[bytes(key)] = value;
+    else d[py::int_(key)] = bytes(value);
+  }
+  return d;
+}
+
+template <class Key, class Value>
+std::map<Key, Value> map_of(const py::handle& value) {
+  std::map<Key, Value> map;
+  for (const auto& [key, item] : value.cast<py::dict>()) {
+    if constexpr (std::is_same_v<Key, std::string>) map.emplace(string_of(key), item.template cast<Value>());
+    else map.emplace(key.template cast<Key>(), string_of(item));
+  }
+  return map;
+}
 
 py::tuple numbers_state(const FileNumbers& numbers) {
   py::array_t<std::uint64_t> list(static_cast<py::ssize_t>(numbers.numbers.size()));
   std::copy(numbers.numbers.begin(), numbers.numbers.end(), list.mutable_data());
-  return py::make_tuple(numbers.noun, numbers.first, list, numbers.count, numbers.retired);
+  return py::make_tuple(bytes(numbers.noun), numbers.first, list, numbers.count, numbers.retired);
 }
 
-FileNumbers numbers_from_state(const py::handle& state) {
+// `entities`: how many the mesh has, which a list of numbers must match.
+FileNumbers numbers_from_state(const py::handle& state, std::size_t entities) {
   const auto fields = state.cast<py::tuple>();
   if (fields.size() != 5) throw py::value_error("file numbers: 5 fields expected");
   FileNumbers numbers;
-  numbers.noun = fields[0].cast<std::string>();
+  numbers.noun = string_of(fields[0]);
   numbers.first = fields[1].cast<std::uint64_t>();
   const auto list = fields[2].cast<py::array_t<std::uint64_t, py::array::c_style | py::array::forcecast>>();
   if (list.ndim() != 1) throw py::value_error("file numbers: a 1-D array expected");
   numbers.numbers.assign(list.data(), list.data() + list.size());
+  if (!numbers.numbers.empty() && numbers.numbers.size() != entities)
+    throw py::value_error("file numbers: " + std::to_string(numbers.numbers.size()) + " for " +
+                          std::to_string(entities) + " entities");
   numbers.count = fields[3].cast<std::size_t>();
   numbers.retired = fields[4].cast<std::uint64_t>();
   return numbers;
@@ -48,37 +80,46 @@ py::tuple pickled_state(const PythonMesh& mesh) {
   write_ovm(text, dense.mesh());
   const ReadReport& source = dense.source();
   const LabelNames& names = source.label_names;
-  return py::make_tuple(state_version, py::bytes(std::move(text).str()), source.format, source.skipped,
-                        source.named_labels, py::make_tuple(names.vertices, names.quads, names.hexes),
-                        source.hex_element_type, numbers_state(source.vertex_numbers),
-                        numbers_state(dense.hex_numbers()), source.vertex_numbers_are_ids,
-                        source.hex_numbers_are_ids);
+  return py::make_tuple(state_version, bytes(std::move(text).str()), bytes(source.format), bytes_dict(source.skipped),
+                        bytes_dict(source.named_labels),
+                        py::make_tuple(bytes_dict(names.vertices), bytes_dict(names.quads), bytes_dict(names.hexes)),
+                        bytes(source.hex_element_type), numbers_state(source.vertex_numbers),
+                        numbers_state(dense.hex_numbers()), source.vertex_numbers_are_ids, source.hex_numbers_are_ids);
 }
 
 std::unique_ptr<PythonMesh> mesh_from_pickled_state(const py::tuple& state) {
-  if (state.size() != state_size || !py::isinstance<py::int_>(state[0]) || state[0].cast<int>() != state_version)
-    throw py::value_error("not the state of a hexdual.Mesh of this version (pickled by another hexdual?)");
-  ReadReport source;
+  const auto refuse = [](const std::string& why) {
+    return py::value_error("not the state of a hexdual.Mesh of this version (" + why + ")");
+  };
+  if (state.size() != state_size) throw refuse("a tuple of " + std::to_string(state_size) + " expected");
+  const py::object version = state[0];
+  if (!py::isinstance<py::int_>(version) || py::isinstance<py::bool_>(version) || !version.equal(py::int_(state_version)))
+    throw refuse("version " + std::to_string(state_version) + " expected: pickled by another hexdual?");
+  ReadResult read;
   try {
-    source.format = state[2].cast<std::string>();
-    source.skipped = state[3].cast<std::map<std::string, std::size_t>>();
-    source.named_labels = state[4].cast<std::map<std::string, int>>();
+    read = read_ovm(string_of(state[1]), "pickled hexdual.Mesh");
+    ReadReport& source = read.report;
+    source = ReadReport();  // the findings of the original's read were dropped by its compact()
+    source.format = string_of(state[2]);
+    source.skipped = map_of<std::string, std::size_t>(state[3]);
+    source.named_labels = map_of<std::string, int>(state[4]);
     const auto names = state[5].cast<py::tuple>();
     if (names.size() != 3) throw py::value_error("label names: 3 maps expected");
-    source.label_names = {names[0].cast<std::map<int, std::string>>(), names[1].cast<std::map<int, std::string>>(),
-                          names[2].cast<std::map<int, std::string>>()};
-    source.hex_element_type = state[6].cast<std::string>();
-    source.vertex_numbers = numbers_from_state(state[7]);
-    source.hex_numbers = numbers_from_state(state[8]);
+    source.label_names = {map_of<int, std::string>(names[0]), map_of<int, std::string>(names[1]),
+                          map_of<int, std::string>(names[2])};
+    source.hex_element_type = string_of(state[6]);
+    source.vertex_numbers = numbers_from_state(state[7], read.mesh.topology().num_vertices());
+    source.hex_numbers = numbers_from_state(state[8], read.mesh.topology().num_hexes());
+    if (!py::isinstance<py::bool_>(state[9]) || !py::isinstance<py::bool_>(state[10]))
+      throw py::value_error("bools expected");
     source.vertex_numbers_are_ids = state[9].cast<bool>();
     source.hex_numbers_are_ids = state[10].cast<bool>();
+  } catch (const py::value_error& error) {
+    throw refuse(error.what());
   } catch (const py::cast_error& error) {
-    throw py::value_error(std::string("not the state of a hexdual.Mesh: ") + error.what());
+    throw refuse(error.what());
   }
-  const auto text = state[1].cast<py::bytes>().cast<std::string>();
-  ReadResult read = read_ovm(text, "pickled hexdual.Mesh");
-  // The findings of the read that made the original were dropped with its first edit or by compact().
-  return std::make_unique<PythonMesh>(std::move(read.mesh), std::move(source));
+  return std::make_unique<PythonMesh>(std::move(read.mesh), std::move(read.report));
 }
 
 }  // namespace hexdual::python

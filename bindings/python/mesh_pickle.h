@@ -2,7 +2,8 @@
 // what writing it back needs from the file it came from (label names, element type, file numbers).
 //
 // The mesh comes back as copy() followed by compact() leaves it: the same entities, positions, labels,
-// names and file numbers, ids renumbered densely when entities had been deleted, and no history.
+// names and file numbers, ids renumbered densely when entities had been deleted, and no history. Names
+// travel as bytes, so that a file's names that are not UTF-8 survive as they do through read and write.
 #pragma once
 
 #include <pybind11/pybind11.h>
@@ -15,10 +16,10 @@ namespace hexdual::python {
 
 namespace py = pybind11;
 
-/// What __getstate__ returns: a tuple of plain Python objects (bytes, str, dict, int, numpy arrays).
+/// The state of a mesh: a tuple of plain Python objects (ints, bools, bytes, dicts, numpy arrays).
 [[nodiscard]] py::tuple pickled_state(const PythonMesh& mesh);
-/// What __setstate__ makes of such a tuple. Raises ValueError for a tuple that is not one, and ParseError
-/// for damaged mesh text.
+/// The mesh such a tuple describes. Raises ValueError for a tuple that is not one, and ParseError for
+/// damaged mesh text.
 [[nodiscard]] std::unique_ptr<PythonMesh> mesh_from_pickled_state(const py::tuple& state);
 
 }  // namespace hexdual::python

@@ -230,6 +230,11 @@ class RefineBuild {
     const std::vector<HexHandle> hexes = live(t_.hexes());
     const auto& end = n_.end();
     mesh_.reserve(end[0], end[1], end[2], end[3]);
+    // The change lists at their final sizes: grown by doubling they would copy and touch twice the memory.
+    change_.created_vertices.reserve(end[0] - t_.vertex_capacity());
+    change_.created_edges.reserve(end[1] - t_.edge_capacity());
+    change_.created_quads.reserve(end[2] - t_.quad_capacity());
+    change_.created_hexes.reserve(end[3] - t_.hex_capacity());
     const Placement at = place_vertices(curves_, edges, quads, hexes);
     const Placement straight = curves_ != nullptr ? place_vertices(nullptr, edges, quads, hexes) : Placement();
     const std::uint32_t first_new = t_.vertex_capacity();

@@ -376,13 +376,37 @@ def test_meshes_pass_to_and_from_worker_processes():
     assert all(m.validate(check_geometry=False).valid for m in shrunk)
 
 
+def test_every_pickle_protocol_works():
+    mesh = hexdual.grid(1, 1, 2, label_sides=True)
+    for protocol in range(pickle.HIGHEST_PROTOCOL + 1):
+        assert fingerprint(pickle.loads(pickle.dumps(mesh, protocol=protocol))) == fingerprint(mesh), protocol
+
+
+def test_names_that_are_not_utf8_survive_a_pickle(tmp_path):
+    # A Gmsh physical name in Latin-1, which Gmsh files keep byte for byte: so does a pickle.
+    (tmp_path / "deck.inp").write_bytes(one_hex_deck(b"STEEL"))
+    hexdual.read(tmp_path / "deck.inp").write(tmp_path / "named.msh")
+    text = (tmp_path / "named.msh").read_bytes()
+    assert b"STEEL" in text
+    (tmp_path / "latin1.msh").write_bytes(text.replace(b"STEEL", b"ST\xc4EL"))
+    mesh = hexdual.read(tmp_path / "latin1.msh")
+    mesh.write(tmp_path / "original.msh")
+    pickle.loads(pickle.dumps(mesh)).write(tmp_path / "unpickled.msh")
+    written = (tmp_path / "unpickled.msh").read_bytes()
+    assert written == (tmp_path / "original.msh").read_bytes() and b"ST\xc4EL" in written
+
+
 def test_a_state_that_is_not_a_pickled_mesh_is_refused():
-    state = hexdual.grid(1, 1, 1).__getstate__()
-    for bad in [(), (2,) + state[1:], state[:5], state[:2] + (3,) + state[3:]]:
+    rebuild, (state,) = hexdual.grid(1, 1, 1).__reduce__()
+    assert fingerprint(rebuild(state)) == fingerprint(hexdual.grid(1, 1, 1))
+    numbers = state[8][:2] + (np.arange(3, dtype=np.uint64),) + state[8][3:]  # 3 numbers for 1 hex
+    for bad in [(), (2,) + state[1:], (True,) + state[1:], (2 ** 70,) + state[1:], state[:5],
+                state[:2] + (3,) + state[3:], state[:1] + ("text",) + state[2:], state[:8] + (numbers,) + state[9:],
+                state[:9] + (1,) + state[10:]]:
         with pytest.raises(ValueError, match="not the state of a hexdual.Mesh"):
-            hexdual.Mesh.__new__(hexdual.Mesh).__setstate__(bad)
+            rebuild(bad)
     with pytest.raises(hexdual.ParseError, match="pickled hexdual.Mesh"):
-        hexdual.Mesh.__new__(hexdual.Mesh).__setstate__(state[:1] + (b"Vertices\nnonsense",) + state[2:])
+        rebuild(state[:1] + (b"Vertices\nnonsense",) + state[2:])
 
 
 def test_compact_renumbers_densely_and_returns_the_maps():

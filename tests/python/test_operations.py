@@ -471,6 +471,11 @@ def test_curved_dicing_puts_the_new_rim_vertices_on_the_circles():
     assert error.value.precondition == "feature-angle-in-range"
     with pytest.raises(TypeError):
         curved.dice_sheet(0, 2, None, True)  # curved is keyword-only
+    for not_a_number in (float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="finite"):
+            curved.dice_sheet(0, 2, curved=True, feature_angle=not_a_number)
+        with pytest.raises(ValueError, match="finite"):
+            curved.refine(2, curved=True, feature_angle=not_a_number)
 
 
 def test_refine_cuts_every_hex_into_parts_cubed_and_undoes():
@@ -493,7 +498,7 @@ def test_curved_refinement_keeps_a_box_as_it_is_and_refuses_a_bad_angle():
     straight.refine(2)
     curved.refine(2, curved=True, feature_angle=45.0)
     assert np.allclose(straight.positions(), curved.positions(), atol=1e-12)
-    assert curved.history[-1] == "refine 2 curved"
+    assert curved.history[-1] == "refine 2 curved=45"  # as dice-sheet's script text names it
     with pytest.raises(hexdual.OperationError) as error:
         curved.refine(2, curved=True, feature_angle=0.0)
     assert error.value.precondition == "feature-angle-in-range"
@@ -503,7 +508,7 @@ def test_curved_refinement_keeps_a_box_as_it_is_and_refuses_a_bad_angle():
     before = curved.positions()
     with pytest.raises(ValueError, match="feature_angle needs curved=True"):
         curved.refine(2, feature_angle=45.0)
-    assert np.array_equal(curved.positions(), before) and curved.history[-1] == "refine 2 curved"
+    assert np.array_equal(curved.positions(), before) and curved.history[-1] == "refine 2 curved=45"
 
 
 def test_dice_sheet_takes_a_whole_number_or_a_list_of_thicknesses():
