@@ -109,9 +109,12 @@ class Search {
     std::optional<std::pair<std::uint32_t, std::uint32_t>> meeting;
     for (std::size_t n = begin; n < end && !meeting; ++n) {
       const HexMesh mesh = tree.mesh_of(static_cast<std::uint32_t>(n));
+      const double within = static_cast<double>(n - begin) / static_cast<double>(end - begin);
       for_each_successor(mesh, options_.operations, [&](const Move& move, const HexMesh& next) {
         if (meeting) return;
         ++moves_applied_;
+        if (options_.progress && std::chrono::steady_clock::now() - last_report_ >= options_.progress_interval)
+          report(tree, depth, forward, within);
         const auto bound = count_lower_bound(static_cast<long>(next.topology().num_vertices()),
                                              static_cast<long>(next.topology().num_hexes()), tree.target_vertices,
                                              tree.target_hexes, options_.operations);
@@ -147,6 +150,7 @@ class Search {
     p.moves = moves_applied_;
     p.fraction = (p.forward_depth + p.backward_depth + within) / std::max(1, options_.max_depth);
     (void)tree;
+    last_report_ = std::chrono::steady_clock::now();
     options_.progress(p);
   }
 
@@ -184,6 +188,7 @@ class Search {
   Tree forward_, backward_;
   std::size_t moves_applied_ = 0;
   std::size_t pruned_ = 0;
+  std::chrono::steady_clock::time_point last_report_ = std::chrono::steady_clock::now();
 };
 
 long ceil_div(long x, long d) { return (x + d - 1) / d; }

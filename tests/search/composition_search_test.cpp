@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
 
 #include "hexdual/generate/bern_flip.h"
+#include "hexdual/generate/grid.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/operation_call.h"
 #include "search/search_test_support.h"
@@ -71,6 +73,37 @@ TEST(CompositionSearch, NoneWithinTooSmallABound) {
   const CompositionResult result = search("30", "03", 1);
   EXPECT_FALSE(result.found);
   EXPECT_EQ(result.exhausted_depth, 1);
+}
+
+TEST(CompositionSearch, ProgressIsReportedWithinAnExpansionAndCanStopTheSearch) {
+  // The first expansion of a 2x2x2 grid applies a move per quad and more; the target is two operations
+  // away, out of reach. With no interval the callback hears of each move, and a callback that throws
+  // stops the search at once (as Ctrl-C does from Python).
+  const HexMesh grid = make_grid({.nx = 2, .ny = 2, .nz = 2});
+  HexMesh target = grid;
+  (void)apply_operation(target, parse_operation("fs quad@1,0.5,0.5"));
+  (void)apply_operation(target, parse_operation("ap quad@0.5,0.5,2"));
+  CompositionSearchOptions options;
+  options.max_depth = 1;
+  options.progress_interval = std::chrono::milliseconds(0);
+  std::size_t calls = 0;
+  std::size_t last_moves = 0;
+  options.progress = [&](const SearchProgress& p) {
+    ++calls;
+    EXPECT_GE(p.moves, last_moves);
+    last_moves = p.moves;
+  };
+  const CompositionResult result = find_composition(grid, target, options);
+  EXPECT_GT(result.moves_applied, 10u);
+  EXPECT_GE(calls, result.moves_applied);  // once per move within the expansions, and after each state
+  struct Stop {};
+  std::size_t seen = 0;
+  options.progress = [&](const SearchProgress& p) {
+    seen = p.moves;
+    throw Stop{};
+  };
+  EXPECT_THROW((void)find_composition(grid, target, options), Stop);
+  EXPECT_EQ(seen, 1u);  // stopped at its first move
 }
 
 TEST(CompositionSearch, DifferentBoundariesAreRefused) {

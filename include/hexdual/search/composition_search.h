@@ -22,6 +22,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <chrono>
 #include <optional>
 #include <vector>
 
@@ -43,7 +44,11 @@ struct CompositionSearchOptions {
   int max_depth = 8;
   double tolerance = 1e-9;                 ///< for pairing boundary vertices by position
   std::size_t max_states = 3'000'000;      ///< a memory guard: throws std::length_error beyond it
-  std::function<void(const SearchProgress&)> progress;  ///< called now and then, if set
+  /// Called after each state expanded and, within one, after a move once `progress_interval` has passed
+  /// since the last call (an expansion on a big mesh can take minutes): where a caller can stop the search
+  /// by throwing, e.g. on Ctrl-C. Nothing has changed then but the search's own state.
+  std::function<void(const SearchProgress&)> progress;
+  std::chrono::milliseconds progress_interval{50};
 };
 
 struct CompositionResult {
