@@ -25,6 +25,10 @@ PythonMesh::Busy::Busy(const PythonMesh& mesh, const char* what) : mesh_(mesh) {
 }
 
 void PythonMesh::record_step(std::vector<std::pair<HexHandle, HexHandle>> replaced) {
+  // The undone steps the journal dropped, kept as it keeps them, for take_back.
+  std::vector<NumberStep> dropped;
+  for (std::size_t i = journal_.num_applied() - 1; i < steps_.size(); ++i) dropped.push_back(std::move(steps_[i]));
+  dropped_steps_ = std::move(dropped);
   steps_.resize(journal_.num_applied() - 1);
   NumberStep step;
   step.replaced = std::move(replaced);
@@ -54,9 +58,13 @@ void PythonMesh::undo() {
 
 void PythonMesh::take_back() {
   const Busy busy(*this, "take back");
-  journal_.take_back(mesh_);
+  steps_.reserve(journal_.num_applied() + dropped_steps_.size());
+  const std::size_t restored = journal_.take_back(mesh_);
   uncarry(steps_[journal_.num_applied()]);
   steps_.resize(journal_.num_applied());
+  if (restored != 0)  // the journal can redo the steps the taken-back one had dropped: so can the numbers
+    for (NumberStep& step : dropped_steps_) steps_.push_back(std::move(step));
+  dropped_steps_.clear();
   ++version_;
 }
 
@@ -85,6 +93,7 @@ CompactionMap PythonMesh::compact() {
   CompactionMap map = mesh_.compact();
   journal_ = Journal();
   steps_.clear();
+  dropped_steps_.clear();
   source_findings_.clear();
   // The file's numbers follow their entities to the new handles.
   const auto renumber = [](FileNumbers& numbers, const auto& to_new, std::size_t live) {

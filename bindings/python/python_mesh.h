@@ -67,6 +67,7 @@ class PythonMesh {
   void undo();
   void redo();
   /// Undoes the newest step and forgets it: for a step refused after it ran (a warning raised as an error).
+  /// The steps it had dropped from the redo history can be redone again.
   void take_back();
 
   /// Marks the mesh as in use for the scope: work that reads it while calling back into Python (a search
@@ -120,6 +121,7 @@ class PythonMesh {
   std::vector<Finding> source_findings_;
   FileNumbers hex_numbers_;        // the file's, carried to successors (empty noun: none)
   std::vector<NumberStep> steps_;  // one per journal step
+  std::vector<NumberStep> dropped_steps_;  // those of the undone steps the newest step dropped
   std::uint64_t version_ = 0;
   std::uint64_t numbering_ = 0;
   mutable bool busy_ = false;

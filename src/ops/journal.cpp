@@ -16,10 +16,19 @@ void Journal::redo(HexMesh& mesh) {
   ++done_;
 }
 
-void Journal::take_back(HexMesh& mesh) {
+std::size_t Journal::take_back(HexMesh& mesh) {
+  steps_.reserve(done_ + dropped_.size());  // before anything changes: restoring allocates nothing
   undo(mesh);
   mesh.release_deleted_tail(steps_[done_].before);
+  const bool restore = dropped_by_ == done_ && steps_.size() == done_ + 1;
   steps_.resize(done_);
+  std::size_t restored = 0;
+  if (restore) {
+    for (Step& step : dropped_) steps_.push_back(std::move(step));
+    restored = dropped_.size();
+  }
+  dropped_.clear();
+  return restored;
 }
 
 }  // namespace hexdual

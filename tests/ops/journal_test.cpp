@@ -154,6 +154,33 @@ TEST(Journal, TakeBackUndoesTheNewestStepAndForgetsIt) {
   EXPECT_THROW(journal.take_back(mesh), std::logic_error);
 }
 
+TEST(Journal, TakingBackTheLatestStepGivesBackTheRedoHistoryItDropped) {
+  HexMesh mesh = make_grid({.nx = 2});
+  Journal journal;
+  const QuadHandle shared = quad_between(mesh, HexHandle(0), HexHandle(1));
+  journal.apply(mesh, "fs", [&] { return face_shrink(mesh, shared); });
+  const std::string after_fs = test::fingerprint(mesh);
+  journal.apply(mesh, "ap", [&] { return atomic_pillow(mesh, QuadHandle(0)); });
+  const std::string after_ap = test::fingerprint(mesh);
+  journal.undo(mesh);  // "ap" can be redone
+  const QuadHandle other = mesh.topology().boundary_quads().back();
+  journal.apply(mesh, "ap 1", [&] { return atomic_pillow(mesh, other); });  // drops it
+  EXPECT_FALSE(journal.can_redo());
+  EXPECT_EQ(journal.take_back(mesh), 1u);  // as if "ap 1" had never run: "ap" can be redone again
+  EXPECT_EQ(test::fingerprint(mesh), after_fs);
+  ASSERT_TRUE(journal.can_redo());
+  EXPECT_EQ(journal.description(1), "ap");
+  journal.redo(mesh);
+  EXPECT_EQ(test::fingerprint(mesh), after_ap);
+  // Only the step applied last gives them back: after an undo, taking back an older step does not.
+  journal.undo(mesh);
+  journal.apply(mesh, "ap 1", [&] { return atomic_pillow(mesh, other); });
+  journal.undo(mesh);
+  EXPECT_EQ(journal.take_back(mesh), 0u);  // takes back "fs", and forgets what came after it
+  EXPECT_EQ(journal.num_steps(), 0u);
+  EXPECT_FALSE(journal.can_redo());
+}
+
 TEST(AllOrNothing, AnEditThatThrowsHalfWayIsRolledBack) {
   HexMesh mesh = make_grid({.nx = 2, .ny = 2});
   const std::string before = test::fingerprint(mesh);

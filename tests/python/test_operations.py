@@ -216,6 +216,33 @@ def test_a_warning_raised_as_an_error_leaves_the_mesh_as_it_was():
     assert change.lost_quad_labels == [9]
 
 
+def test_a_step_taken_back_for_its_warning_leaves_the_redo_history_as_it_was(tmp_path):
+    # A labelled 2x2x2 grid read from Abaqus: a pillow on a top quad, the quad labelled 9 (the pillow's
+    # inverse would lose it), a pillow on a bottom quad undone, so that it can be redone. The inverse,
+    # refused for its warning, is taken back: the bottom pillow can still be redone, with the file's element
+    # numbers as before.
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the sides' labels are written as surfaces without names
+        hexdual.grid(2, 2, 2, label_sides=True).write(tmp_path / "grid.inp")
+    mesh = hexdual.read(tmp_path / "grid.inp")
+    top = mesh.select("quad@0.5,0.5,2")[0]
+    pillow = mesh.atomic_pillow(top)
+    mesh.set_quad_label(top, 9)
+    mesh.atomic_pillow("quad@0.5,0.5,0")
+    after, history = fingerprint(mesh), mesh.history
+    numbers = [mesh.hex_file_number(h) for h in mesh.hex_ids().tolist()]
+    assert sorted(n for n in numbers if n is not None) == list(range(1, 9))
+    mesh.undo()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(UserWarning, match="lost their label"):
+            mesh.atomic_pillow_inverse(pillow.created_hexes[0])
+    assert mesh.can_redo
+    mesh.redo()
+    assert fingerprint(mesh) == after and mesh.history == history
+    assert [mesh.hex_file_number(h) for h in mesh.hex_ids().tolist()] == numbers
+
+
 def test_the_clis_warnings_before_an_operation_are_python_warnings():
     """A point far outside the quad nearest to it, and a face shrink that no geometry can make valid: the
     operation runs, with a warning; raised as an error, the warning stops it before anything changes."""

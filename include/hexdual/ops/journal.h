@@ -30,6 +30,8 @@ class Journal {
     // Everything that can run out of memory comes before the edit or is undone with it, so that a failure
     // leaves the mesh and the journal as they were.
     steps_.reserve(done_ + 1);
+    std::vector<Step> dropped;  // the undone steps this one drops, kept for take_back
+    dropped.reserve(steps_.size() - done_);
     const HexTopology::Capacities before = mesh.topology().capacities();
     auto result = all_or_nothing(mesh, std::forward<Edit>(edit));
     if (outer != nullptr) {
@@ -41,8 +43,11 @@ class Journal {
         throw;
       }
     }
+    for (std::size_t i = done_; i < steps_.size(); ++i) dropped.push_back(std::move(steps_[i]));  // no allocation
     steps_.resize(done_);
     steps_.push_back({std::move(description), std::move(step), before});
+    dropped_ = std::move(dropped);
+    dropped_by_ = done_;
     ++done_;
     return result;
   }
@@ -55,9 +60,10 @@ class Journal {
   void redo(HexMesh& mesh);
   /// Undoes the newest applied step and forgets it, so that it cannot be redone, and gives back the slots it
   /// took (the next entities get the handles they would have had without it): for a step its caller refuses
-  /// after the fact. The steps that had been undone before it was applied stay dropped. Throws
+  /// after the fact. When it is the step applied last, the steps that had been undone before it (which it
+  /// dropped) can be redone again, as if it had never been applied; returns how many. Throws
   /// std::logic_error when there is none.
-  void take_back(HexMesh& mesh);
+  std::size_t take_back(HexMesh& mesh);
 
   [[nodiscard]] std::size_t num_applied() const { return done_; }
   [[nodiscard]] std::size_t num_steps() const { return steps_.size(); }
@@ -71,6 +77,8 @@ class Journal {
   };
   std::vector<Step> steps_;
   std::size_t done_ = 0;
+  std::vector<Step> dropped_;   // the undone steps the step at dropped_by_ dropped when it was applied
+  std::size_t dropped_by_ = 0;
 };
 
 }  // namespace hexdual
