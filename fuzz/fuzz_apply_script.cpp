@@ -1,8 +1,11 @@
 // libFuzzer target: operation scripts (as `hexdual apply --script` reads them) on small meshes. The first
 // byte picks the mesh, the rest is the script. Whatever it says, each call either applies or throws, never
-// crashes or hangs; a refused call leaves the mesh exactly as it was (all-or-nothing), an applied one
-// leaves the kernel's incidences consistent, and the journal's undo and redo give back the states before
-// and after it exactly. A violation aborts, which libFuzzer reports with the input.
+// crashes or hangs; a refused call (refused by its checks or rolled back by all_or_nothing) leaves the mesh
+// exactly as it was; an applied one leaves the kernel consistent (incidences both ways, no dangling entity;
+// not a cell complex, which an atomic pillow leaves), and the journal's undo and redo give back the states before and after it
+// exactly, right away and at the end through the whole history, as does taking back the last step. A
+// violation aborts, which libFuzzer reports with the input.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -41,17 +44,35 @@ HexMesh start_mesh(std::uint8_t choice) {
   }
 }
 
-// Every live entity with its handle, incidences, position and label: equal strings, the same state.
+template <class Range>
+void sorted_ids(std::ostream& out, const char* prefix, const Range& handles) {
+  std::vector<std::uint32_t> ids;
+  for (const auto h : handles) ids.push_back(h.is_valid() ? h.index() : ~0U);
+  std::sort(ids.begin(), ids.end());
+  for (const std::uint32_t id : ids) out << ' ' << prefix << id;
+}
+
+// Every live entity with its handle, incidences (down, and up as sets: an undo may give back the quads
+// around an edge starting at another of them), position and label: equal strings, the same state.
 std::string fingerprint(const HexMesh& mesh) {
   const HexTopology& t = mesh.topology();
   std::ostringstream out;
   out.precision(17);
-  for (VertexHandle v : t.vertices()) out << 'v' << v.index() << ' ' << mesh.position(v).transpose() << ' ' << mesh.vertex_label(v) << '\n';
-  for (EdgeHandle e : t.edges()) out << 'e' << e.index() << ' ' << t.edge_vertices(e)[0].index() << ' ' << t.edge_vertices(e)[1].index() << '\n';
+  for (VertexHandle v : t.vertices()) {
+    out << 'v' << v.index() << ' ' << mesh.position(v).transpose() << ' ' << mesh.vertex_label(v);
+    sorted_ids(out, "e", t.edges_at_vertex(v));
+    out << '\n';
+  }
+  for (EdgeHandle e : t.edges()) {
+    out << 'e' << e.index() << ' ' << t.edge_vertices(e)[0].index() << ' ' << t.edge_vertices(e)[1].index();
+    sorted_ids(out, "q", t.quads_at_edge(e));
+    out << '\n';
+  }
   for (QuadHandle q : t.quads()) {
     out << 'q' << q.index();
     for (EdgeHandle e : t.quad_edges(q)) out << " e" << e.index();
     for (VertexHandle v : t.quad_vertices(q)) out << " v" << v.index();
+    sorted_ids(out, "h", t.quad_hexes(q));
     out << ' ' << mesh.quad_label(q) << '\n';
   }
   for (HexHandle h : t.hexes()) {
@@ -69,12 +90,13 @@ std::string fingerprint(const HexMesh& mesh) {
 }
 
 void expect_consistent(const HexMesh& mesh, const std::string& call) {
-  static const std::vector<std::string> codes{"dead-handle", "edge-repeated-vertex", "quad-repeated-vertex",
-                                              "hex-repeated-vertex", "quad-edge-mismatch", "hex-face-mismatch",
-                                              "quad-hex-mismatch", "upward-incidence-mismatch"};
+  static const std::vector<std::string> codes{
+      "dead-handle",        "edge-repeated-vertex", "quad-repeated-vertex",      "hex-repeated-vertex",
+      "quad-edge-mismatch", "hex-face-mismatch",    "quad-hex-mismatch",         "upward-incidence-mismatch",
+      "dangling-vertex",    "dangling-edge",        "dangling-quad"};
   const ValidationReport report = validate(mesh, {.max_findings_per_code = 1, .check_geometry = false});
   for (const std::string& code : codes)
-    if (report.has(code)) fail("broken incidences (" + code + ")", call);
+    if (report.has(code)) fail("an inconsistent kernel (" + code + ")", call);
 }
 
 }  // namespace
@@ -89,6 +111,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   HexMesh mesh = start_mesh(data[0]);
   Journal journal;
+  std::vector<std::string> states{fingerprint(mesh)};  // after each applied step
+  std::vector<std::string> texts{""};
+  const OperationCall* last_call = nullptr;
   for (const OperationCall& call : calls) {
     if (mesh.topology().num_hexes() > max_hexes) break;
     const std::string before = fingerprint(mesh);
@@ -105,8 +130,39 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string after = fingerprint(mesh);
     journal.undo(mesh);
     if (fingerprint(mesh) != before) fail("undo did not give the state before back", call.text);
+    expect_consistent(mesh, "undo of " + call.text);
     journal.redo(mesh);
     if (fingerprint(mesh) != after) fail("redo did not give the state after back", call.text);
+    expect_consistent(mesh, "redo of " + call.text);
+    states.push_back(after);
+    texts.push_back(call.text);
+    last_call = &call;
+  }
+  // The whole history, back and forth.
+  for (std::size_t i = states.size() - 1; i > 0; --i) {
+    journal.undo(mesh);
+    if (fingerprint(mesh) != states[i - 1]) fail("undoing the history did not give the state before back", texts[i]);
+  }
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    journal.redo(mesh);
+    if (fingerprint(mesh) != states[i]) fail("redoing the history did not give the state after back", texts[i]);
+  }
+  // The last step undone and applied again drops the undone one from the redo history; taking the new one
+  // back gives the state before and that redo step back, which redoes the original exactly.
+  if (states.size() >= 2) {
+    journal.undo(mesh);
+    const std::string before = states[states.size() - 2];
+    bool applied = true;
+    try {
+      (void)journal.apply(mesh, "again", [&] { return apply_operation(mesh, *last_call); });
+    } catch (const std::exception&) {
+      applied = false;  // the same call on the same state, only its new handles differ: may not be refused
+    }
+    if (!applied) fail("the same call on the same state was refused", texts.back());
+    if (journal.take_back(mesh) != 1) fail("take_back did not give back the redo step it dropped", texts.back());
+    if (fingerprint(mesh) != before) fail("take_back did not give the state before back", texts.back());
+    journal.redo(mesh);
+    if (fingerprint(mesh) != states.back()) fail("redo after take_back did not give the state after back", texts.back());
   }
   return 0;
 }

@@ -118,6 +118,9 @@ std::unique_ptr<PythonMesh> mesh_from_pickled_state(const py::tuple& state) {
     throw refuse(error.what());
   } catch (const py::cast_error& error) {
     throw refuse(error.what());
+  } catch (const py::error_already_set& error) {  // e.g. None where a dict belongs: TypeError
+    if (!error.matches(PyExc_TypeError)) throw;
+    throw refuse(error.what());
   }
   return std::make_unique<PythonMesh>(std::move(read.mesh), std::move(read.report));
 }

@@ -25,10 +25,11 @@ PythonMesh::Busy::Busy(const PythonMesh& mesh, const char* what) : mesh_(mesh) {
 }
 
 void PythonMesh::record_step(std::vector<std::pair<HexHandle, HexHandle>> replaced) {
-  // The undone steps the journal dropped, kept as it keeps them, for take_back.
-  std::vector<NumberStep> dropped;
-  for (std::size_t i = journal_.num_applied() - 1; i < steps_.size(); ++i) dropped.push_back(std::move(steps_[i]));
-  dropped_steps_ = std::move(dropped);
+  // The undone steps the journal dropped, kept as it keeps them, for take_back (edit() made the room).
+  for (std::size_t i = journal_.num_applied() - 1; i < steps_.size(); ++i)
+    pending_dropped_.push_back(std::move(steps_[i]));
+  std::swap(dropped_steps_, pending_dropped_);
+  pending_dropped_.clear();
   steps_.resize(journal_.num_applied() - 1);
   NumberStep step;
   step.replaced = std::move(replaced);

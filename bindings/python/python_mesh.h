@@ -57,6 +57,8 @@ class PythonMesh {
   auto edit(const std::string& description, Edit&& edit) -> decltype(edit(std::declval<HexMesh&>())) {
     const Busy busy(*this, "edit");
     steps_.reserve(journal_.num_applied() + 1);
+    pending_dropped_.clear();  // record_step fills it without allocating
+    pending_dropped_.reserve(steps_.size() - journal_.num_applied());
     auto result = journal_.apply(mesh_, description, [&] { return edit(mesh_); });
     record_step(replaced_hexes_of(result));
     return result;
@@ -122,6 +124,7 @@ class PythonMesh {
   FileNumbers hex_numbers_;        // the file's, carried to successors (empty noun: none)
   std::vector<NumberStep> steps_;  // one per journal step
   std::vector<NumberStep> dropped_steps_;  // those of the undone steps the newest step dropped
+  std::vector<NumberStep> pending_dropped_;  // room for the next step's
   std::uint64_t version_ = 0;
   std::uint64_t numbering_ = 0;
   mutable bool busy_ = false;
