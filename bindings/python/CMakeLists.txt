@@ -16,6 +16,11 @@ set(package_dir ${PROJECT_BINARY_DIR}/python/hexdual)
 set_target_properties(hexdual_python PROPERTIES OUTPUT_NAME _hexdual LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(hexdual_python PRIVATE hexdual::hexdual)
 target_compile_options(hexdual_python PRIVATE -Wall -Wextra -Wpedantic)
+# pybind11 links with -flto, which GCC runs serially with a warning; -flto=auto (last one wins) uses the
+# make jobserver or the cores instead.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_link_options(hexdual_python PRIVATE -flto=auto)
+endif()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/hexdual/__init__.py.in ${package_dir}/__init__.py @ONLY)
 
 # A shared libhexdual is found from the installed module through its RPATH.
