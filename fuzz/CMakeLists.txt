@@ -35,3 +35,4 @@ foreach(reader IN ITEMS medit vtk gmsh abaqus exodus ovm)
 endforeach()
 # Operation scripts on small meshes: all-or-nothing, consistent incidences, exact undo and redo.
 hexdual_fuzz_target(fuzz_apply_script script script.dict)
+target_include_directories(fuzz_apply_script PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # mesh_fingerprint.h

@@ -5,13 +5,11 @@
 // not a cell complex, which an atomic pillow leaves), and the journal's undo and redo give back the states before and after it
 // exactly, right away and at the end through the whole history, as does taking back the last step. A
 // violation aborts, which libFuzzer reports with the input.
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,10 +20,12 @@
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/validate/validate.h"
+#include "mesh_fingerprint.h"
 
 namespace {
 
 using namespace hexdual;
+using test::fingerprint;
 
 // Larger meshes are not grown further (a few dicings of 1000 could otherwise ask for gigabytes).
 constexpr std::size_t max_hexes = 4000;
@@ -42,46 +42,6 @@ HexMesh start_mesh(std::uint8_t choice) {
       return mesh;
     }
   }
-}
-
-template <class Range>
-void sorted_ids(std::ostream& out, const char* prefix, const Range& handles) {
-  std::vector<std::uint32_t> ids;
-  for (const auto h : handles) ids.push_back(h.is_valid() ? h.index() : ~0U);
-  std::sort(ids.begin(), ids.end());
-  for (const std::uint32_t id : ids) out << ' ' << prefix << id;
-}
-
-// Every live entity with its handle, incidences (down, and up as sets: an undo may give back the quads
-// around an edge starting at another of them), position and label: equal strings, the same state.
-std::string fingerprint(const HexMesh& mesh) {
-  const HexTopology& t = mesh.topology();
-  std::ostringstream out;
-  out.precision(17);
-  for (VertexHandle v : t.vertices()) {
-    out << 'v' << v.index() << ' ' << mesh.position(v).transpose() << ' ' << mesh.vertex_label(v);
-    sorted_ids(out, "e", t.edges_at_vertex(v));
-    out << '\n';
-  }
-  for (EdgeHandle e : t.edges()) {
-    out << 'e' << e.index() << ' ' << t.edge_vertices(e)[0].index() << ' ' << t.edge_vertices(e)[1].index();
-    sorted_ids(out, "q", t.quads_at_edge(e));
-    out << '\n';
-  }
-  for (QuadHandle q : t.quads()) {
-    out << 'q' << q.index();
-    for (EdgeHandle e : t.quad_edges(q)) out << " e" << e.index();
-    for (VertexHandle v : t.quad_vertices(q)) out << " v" << v.index();
-    sorted_ids(out, "h", t.quad_hexes(q));
-    out << ' ' << mesh.quad_label(q) << '\n';
-  }
-  for (HexHandle h : t.hexes()) {
-    out << 'h' << h.index();
-    for (QuadHandle q : t.hex_quads(h)) out << " q" << q.index();
-    for (VertexHandle v : t.hex_vertices(h)) out << " v" << v.index();
-    out << ' ' << mesh.hex_label(h) << '\n';
-  }
-  return out.str();
 }
 
 [[noreturn]] void fail(const std::string& what, const std::string& call) {

@@ -88,15 +88,7 @@ TEST(CarryQuadLabels, UndoingAPillowWhoseTwoQuadsAreLabelledKeepsTheBoundaryLabe
 
 TEST(CarryQuadLabels, UndoAndRedoRestoreTheLabelsExactly) {
   HexMesh mesh = labelled_grid();
-  const std::string original = test::fingerprint(mesh);
-  Journal journal;
-  (void)journal.apply(mesh, "ap", [&] { return atomic_pillow(mesh, boundary_quad_at(mesh, Vec3(1.5, 0.0, 0.5))); });
-  const std::string pillowed = test::fingerprint(mesh);
-  ASSERT_NE(pillowed, original);
-  journal.undo(mesh);
-  EXPECT_EQ(test::fingerprint(mesh), original);
-  journal.redo(mesh);
-  EXPECT_EQ(test::fingerprint(mesh), pillowed);
+  test::expect_exact_undo_redo(mesh, [&] { return atomic_pillow(mesh, boundary_quad_at(mesh, Vec3(1.5, 0.0, 0.5))); });
 }
 
 TEST(CarryQuadLabels, ALabelOnAnInteriorQuadThatAFaceShrinkRemovesIsCountedAsLost) {

@@ -412,14 +412,7 @@ TEST(DiceSheet, RefusesAHexWhoseFacesHoldDifferentEdgesOnOnePairOfCorners) {
 TEST(DiceSheet, UndoAndRedoThroughTheJournal) {
   const GridOptions g{.nx = 2, .ny = 2, .nz = 2, .jitter = 0.15, .seed = 1, .label_sides = true};
   HexMesh mesh = make_grid(g);
-  const std::string before = fingerprint(mesh);
-  Journal journal;
-  (void)journal.apply(mesh, "dice", [&] { return dice_sheet(mesh, grid_edge(mesh, g, 0, 1, 1, 1), 3); });
-  const std::string after = fingerprint(mesh);
-  journal.undo(mesh);
-  EXPECT_EQ(fingerprint(mesh), before);
-  journal.redo(mesh);
-  EXPECT_EQ(fingerprint(mesh), after);
+  test::expect_exact_undo_redo(mesh, [&] { return dice_sheet(mesh, grid_edge(mesh, g, 0, 1, 1, 1), 3); });
 }
 
 TEST(DiceSheet, ByNameWithAPointAndACount) {
@@ -538,14 +531,7 @@ TEST(DiceSheet, CurvedRefusesABadFeatureAngleAndUndoesExactly) {
   EXPECT_EQ(fingerprint(mesh), before);
   (void)dice_sheet(mesh, e, 2, {.feature_angle_degrees = 0.0});  // the angle is read only with curves
   HexMesh thin = test::annulus(16, {1.0, 1.01, 1.5});  // with pull-back moves in the same edit
-  const std::string thin_before = fingerprint(thin);
-  Journal journal;
-  (void)journal.apply(thin, "dice", [&] { return dice_sheet(thin, edge_around(thin, 1.0), 3, {.curved_boundary = true}); });
-  const std::string after = fingerprint(thin);
-  journal.undo(thin);
-  EXPECT_EQ(fingerprint(thin), thin_before);
-  journal.redo(thin);
-  EXPECT_EQ(fingerprint(thin), after);
+  test::expect_exact_undo_redo(thin, [&] { return dice_sheet(thin, edge_around(thin, 1.0), 3, {.curved_boundary = true}); });
 }
 
 TEST(DiceSheet, CurvedByName) {

@@ -1,4 +1,5 @@
-// Helpers for the operation tests: a full fingerprint of a mesh, incidence checks, counts.
+// Helpers for the operation tests: incidence checks, counts, exact undo and redo (and, through
+// mesh_fingerprint.h, a full fingerprint of a mesh).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -18,35 +19,27 @@
 #include "hexdual/generate/grid.h"
 #include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/mesh/hex_mesh.h"
+#include "hexdual/ops/journal.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/topology/hex_reference_element.h"
 #include "hexdual/validate/validate.h"
+#include "mesh_fingerprint.h"
 
 namespace hexdual::test {
 
-/// Every live entity with its handle and incidences, every position and label: equal strings mean the
-/// mesh did not change at all.
-inline std::string fingerprint(const HexMesh& mesh) {
-  const HexTopology& t = mesh.topology();
-  std::ostringstream out;
-  out.precision(17);
-  for (VertexHandle v : t.vertices())
-    out << "v" << v.index() << " " << mesh.position(v).transpose() << " " << mesh.vertex_label(v) << "\n";
-  for (EdgeHandle e : t.edges()) out << "e" << e.index() << " " << t.edge_vertices(e)[0].index() << " " << t.edge_vertices(e)[1].index() << "\n";
-  for (QuadHandle q : t.quads()) {
-    out << "q" << q.index();
-    for (EdgeHandle e : t.quad_edges(q)) out << " e" << e.index();
-    for (VertexHandle v : t.quad_vertices(q)) out << " v" << v.index();
-    for (HexHandle h : t.quad_hexes(q)) out << " h" << (h.is_valid() ? static_cast<long long>(h.index()) : -1LL);
-    out << " " << mesh.quad_label(q) << "\n";
-  }
-  for (HexHandle h : t.hexes()) {
-    out << "h" << h.index();
-    for (VertexHandle v : t.hex_vertices(h)) out << " v" << v.index();
-    for (QuadHandle q : t.hex_quads(h)) out << " q" << q.index();
-    out << " " << mesh.hex_label(h) << "\n";
-  }
-  return out.str();
+/// Runs `edit` (a callable that changes `mesh`) through a journal and expects it to change the mesh, its
+/// undo to give back the state before exactly, and its redo the state after. Leaves the state after.
+template <class Edit>
+void expect_exact_undo_redo(HexMesh& mesh, Edit&& edit) {
+  const std::string before = fingerprint(mesh);
+  Journal journal;
+  (void)journal.apply(mesh, "edit", std::forward<Edit>(edit));
+  const std::string after = fingerprint(mesh);
+  EXPECT_NE(after, before) << "the edit changed nothing";
+  journal.undo(mesh);
+  EXPECT_EQ(fingerprint(mesh), before) << "undo did not give the state before back";
+  journal.redo(mesh);
+  EXPECT_EQ(fingerprint(mesh), after) << "redo did not give the state after back";
 }
 
 /// The label make_grid's label_sides gives a boundary quad with centroid c on a grid spanning 0 .. size

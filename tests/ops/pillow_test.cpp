@@ -277,13 +277,8 @@ TEST(Pillow, WithTheBoundaryKeepsTheBoundaryLabelsAndGivesInteriorCopiesNoVertex
 
 TEST(Pillow, IsUndoneExactlyByTheJournal) {
   HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3, .jitter = 0.1, .seed = 3});
-  const std::string before = fingerprint(mesh);
-  Journal journal;
   const std::vector<HexHandle> set{HexHandle(4), HexHandle(13), HexHandle(14)};
-  journal.apply(mesh, "pillow", [&] { return pillow(mesh, set); });
-  EXPECT_NE(fingerprint(mesh), before);
-  journal.undo(mesh);
-  EXPECT_EQ(fingerprint(mesh), before);
+  test::expect_exact_undo_redo(mesh, [&] { return pillow(mesh, set); });
 }
 
 TEST(Pillow, ByNameInAScript) {
