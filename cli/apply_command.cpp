@@ -52,7 +52,7 @@ std::string where(const OperationCall& call, const std::string& script) {
 void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
   auto* command = app.add_subcommand(
       "apply", "apply dual operations in order: ap, ap-inverse, fs, fs-inverse, oc, oc-inverse, oc-patch, pillow, "
-               "pillow-boundary, extract-sheet, dice-sheet");
+               "pillow-boundary, extract-sheet, dice-sheet, refine");
   auto input = std::make_shared<std::string>();
   auto output = std::make_shared<std::string>();
   auto ops = std::make_shared<std::vector<std::string>>();

@@ -19,6 +19,7 @@
 #include "hexdual/ops/journal.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
+#include "hexdual/ops/refine_uniformly.h"
 #include "hexdual/validate/validate.h"
 #include "mesh_fingerprint.h"
 
@@ -42,6 +43,14 @@ HexMesh start_mesh(std::uint8_t choice) {
       return mesh;
     }
   }
+}
+
+// A refinement whose result would be far larger than max_hexes (4000 hexes into 10^3 each would ask for
+// gigabytes); counts it cannot take are left to refine_uniformly to refuse.
+bool refines_too_far(const HexMesh& mesh, const OperationCall& call) {
+  if (call.name != "refine" || !call.parts || *call.parts < 2 || *call.parts > max_refine_parts) return false;
+  const auto parts = static_cast<std::size_t>(*call.parts);
+  return mesh.topology().num_hexes() * parts * parts * parts > 8 * max_hexes;
 }
 
 [[noreturn]] void fail(const std::string& what, const std::string& call) {
@@ -76,6 +85,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const OperationCall* last_call = nullptr;
   for (const OperationCall& call : calls) {
     if (mesh.topology().num_hexes() > max_hexes) break;
+    if (refines_too_far(mesh, call)) continue;
     const std::string before = fingerprint(mesh);
     try {
       (void)journal.apply(mesh, call.text, [&] { return apply_operation(mesh, call); });

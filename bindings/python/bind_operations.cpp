@@ -12,7 +12,6 @@
 #include "bindings.h"
 #include "convert.h"
 #include "hexdual/ops/operation_call.h"
-#include "hexdual/ops/refine_uniformly.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/ops/operation_warnings.h"
 
@@ -115,6 +114,9 @@ py::list run_script(PythonMesh& self, const std::string& script) {
         warn_before(self, call, "line " + std::to_string(call.line) + ": ");
         const OperationCall resolved = resolved_call(self, call);
         run_result.changes.push_back(apply_operation(mesh, resolved));
+        // A refine carries the labels of the lines before it and counts those it could not carry.
+        const std::vector<int>& lost = run_result.changes.back().lost_quad_labels;
+        run_result.lost_quad_labels.insert(run_result.lost_quad_labels.end(), lost.begin(), lost.end());
       } catch (const OperationError& error) {
         throw at_line(error, call.line, call.text);
       }
@@ -234,14 +236,9 @@ or infinite one is a ValueError, one outside (0, 180) an OperationError).
 Raises OperationError, the mesh unchanged, when it does not apply.)doc");
   mesh.def("refine", [](PythonMesh& s, int parts, bool curved, std::optional<double> feature_angle) {
              check_feature_angle_argument("refine", curved, feature_angle);
-             RefineOptions options{.curved_boundary = curved};
-             if (feature_angle) options.feature_angle_degrees = *feature_angle;
-             // As dice-sheet's script text names them: "refine 2 curved", "refine 2 curved=45".
-             const std::string description = "refine " + std::to_string(parts) + (curved ? " curved" : "") +
-                                             (feature_angle ? "=" + shortest(*feature_angle) : "");
-             TopologyChange change = s.edit(description, [&](HexMesh& m) { return refine_uniformly(m, parts, {}, options); });
-             warn_lost_labels(s, change.lost_quad_labels, "refine");
-             return made_by(s, py::cast(std::move(change)));
+             // The script line, which is the history's: "refine 2", "refine 2 curved", "refine 2 curved=45".
+             return run(s, "refine " + std::to_string(parts) + (curved ? " curved" : "") +
+                               (feature_angle ? "=" + shortest(*feature_angle) : ""));
            }, py::arg("parts") = 2, py::kw_only(), py::arg("curved") = false, py::arg("feature_angle") = py::none(),
            "Uniform refinement: every hex into parts^3 hexes (2 <= parts <= 10), every sheet diced into parts "
            "(ops/refine_uniformly.h); labels kept, one step of the history. curved: the new boundary vertices "
@@ -256,7 +253,8 @@ Raises OperationError, the mesh unchanged, when it does not apply.)doc");
            }, py::arg("operation"),
            R"doc(Applies one operation as `hexdual apply --op` takes it, e.g. "fs quad@0.5,0.5,1" or "oc quad:3
 quad:17"; returns its Change. Names: ap, ap-inverse, fs, fs-inverse, oc, oc-inverse, oc-patch, pillow,
-pillow-boundary, extract-sheet, dice-sheet ("dice-sheet edge:12 3").)doc");
+pillow-boundary, extract-sheet, dice-sheet ("dice-sheet edge:12 3"), refine ("refine 2 curved").
+The history names each operation it applied by such a line.)doc");
   mesh.def("apply_script", &run_script, py::arg("script"),
            R"doc(Applies a script as `hexdual apply --script` takes it (one operation a line, '#' comments), all or
 nothing as one step of the history; returns the Change of each operation. A refused operation raises

@@ -21,6 +21,7 @@
 #include "hexdual/ops/open_collapse.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/ops/pillow.h"
+#include "hexdual/ops/refine_uniformly.h"
 #include "hexdual/topology/sheet_edges.h"
 
 namespace hexdual {
@@ -94,7 +95,7 @@ std::vector<std::string_view> words(std::string_view text) {
 // The operations by name: how many entities of which kind, and how to check and apply them.
 struct OperationSpec {
   std::string_view name;
-  std::vector<EntityKind> kinds;  // empty: the patch form
+  std::vector<EntityKind> kinds;  // none for refine (the patch form and the pillow are parsed apart)
   std::function<void(const HexMesh&, const std::vector<std::uint32_t>&, const OperationCall&)> check;
   std::function<TopologyChange(HexMesh&, const std::vector<std::uint32_t>&, const OperationCall&)> apply;
 };
@@ -110,6 +111,13 @@ void require_three_shared_edges(const HexMesh& mesh, QuadHandle a, QuadHandle b)
 
 DiceOptions dice_options(const OperationCall& call) {
   DiceOptions options;
+  options.curved_boundary = call.curved;
+  if (call.feature_angle) options.feature_angle_degrees = *call.feature_angle;
+  return options;
+}
+
+RefineOptions refine_options(const OperationCall& call) {
+  RefineOptions options;
   options.curved_boundary = call.curved;
   if (call.feature_angle) options.feature_angle_degrees = *call.feature_angle;
   return options;
@@ -169,6 +177,10 @@ const std::vector<OperationSpec>& operation_specs() {
          return c.parts ? dice_sheet(m, EdgeHandle(a[0]), *c.parts, dice_options(c))
                         : dice_sheet(m, EdgeHandle(a[0]), thicknesses, dice_options(c));
        }},
+      // A call made in code without a number is refused as 0 pieces (parts-in-range).
+      {"refine", {},
+       [](const HexMesh& m, const auto&, const OperationCall& c) { check_refine_uniformly(m, c.parts.value_or(0), refine_options(c)); },
+       [](HexMesh& m, const auto&, const OperationCall& c) { return refine_uniformly(m, c.parts.value_or(0), {}, refine_options(c)); }},
   };
   return specs;
 }
@@ -360,6 +372,28 @@ std::vector<std::string> operation_names() {
 
 namespace {
 
+bool is_curved_token(std::string_view token) { return token == "curved" || token.starts_with("curved="); }
+
+// "curved" or "curved=DEG" into the call.
+void parse_curved(std::string_view token, OperationCall& call) {
+  call.curved = true;
+  if (token != "curved") call.feature_angle = parse_number(token.substr(7), token);
+}
+
+// "refine K [curved[=DEG]]": the number of pieces of each edge, and whether the new boundary vertices go on
+// curves.
+OperationCall parse_refine(const std::vector<std::string_view>& tokens, OperationCall call) {
+  const std::string usage = "refine takes the number of pieces of each edge, e.g. \"refine 2\" or \"refine 3 curved=45\"";
+  if (tokens.size() < 2 || tokens.size() > 3) throw std::invalid_argument(usage);
+  call.parts = whole_number<int>(tokens[1], tokens[1], "a number of pieces");
+  if (tokens.size() == 3) {
+    if (!is_curved_token(tokens[2]))
+      throw std::invalid_argument("refine: " + quoted(tokens[2]) + " should be curved or curved=DEG");
+    parse_curved(tokens[2], call);
+  }
+  return call;
+}
+
 // "dice-sheet EDGE K" or "dice-sheet EDGE T1,T2,... [from=VERTEX] [curved[=DEG]]": the edge, then the
 // thicknesses, then the vertex at the end of EDGE that they start from (needed unless they are symmetric)
 // and whether the new boundary vertices go on curves, in either order.
@@ -369,12 +403,10 @@ OperationCall parse_dice(std::vector<std::string_view> tokens, OperationCall cal
                             "\"dice-sheet edge:12 3 curved=45\"";
   if (tokens.size() < 3 || tokens.size() > 5) throw std::invalid_argument(usage);
   // "curved[=DEG]" may come before or after from=: taken out first.
-  const auto is_curved = [](std::string_view token) { return token == "curved" || token.starts_with("curved="); };
-  if (const auto curved = std::find_if(tokens.begin() + 3, tokens.end(), is_curved); curved != tokens.end()) {
-    if (std::find_if(curved + 1, tokens.end(), is_curved) != tokens.end())
+  if (const auto curved = std::find_if(tokens.begin() + 3, tokens.end(), is_curved_token); curved != tokens.end()) {
+    if (std::find_if(curved + 1, tokens.end(), is_curved_token) != tokens.end())
       throw std::invalid_argument("dice-sheet: curved is given twice");
-    call.curved = true;
-    if (*curved != "curved") call.feature_angle = parse_number(curved->substr(7), *curved);
+    parse_curved(*curved, call);
     tokens.erase(curved);
   }
   if (tokens.size() > 4) throw std::invalid_argument(usage);
@@ -442,6 +474,7 @@ OperationCall parse_operation(std::string_view text, std::size_t line) {
     throw std::invalid_argument("unknown operation " + quoted(call.name) + " (known: " + known + ")");
   }
   if (call.name == "dice-sheet") return parse_dice(tokens, call);
+  if (call.name == "refine") return parse_refine(tokens, call);
   if (tokens.size() - 1 != spec->kinds.size())
     throw std::invalid_argument(call.name + " takes " + std::to_string(spec->kinds.size()) +
                                 (spec->kinds.size() == 1 ? " entity, not " : " entities, not ") +
@@ -592,6 +625,7 @@ OperationCall by_ids(const OperationCall& call, const std::vector<std::uint32_t>
   OperationCall resolved = call;
   resolved.arguments.clear();
   std::string text = call.name;
+  if (call.name == "refine" && call.parts) text += " " + std::to_string(*call.parts);
   for (std::size_t i = 0; i < ids.size(); ++i) {
     EntitySelector& argument = resolved.arguments.emplace_back();
     argument.kind = i < call.arguments.size() ? call.arguments[i].kind : EntityKind::hex;

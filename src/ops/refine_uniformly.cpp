@@ -13,6 +13,7 @@
 #include "hex_edges_checked.h"
 #include "keep_curved_pieces_valid.h"
 #include "transfinite_interpolation.h"
+#include "hexdual/mesh/edit_log.h"
 #include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/topology/hex_reference_element.h"
@@ -500,22 +501,48 @@ void check_preconditions(const HexTopology& t, int parts, const Numbering& numbe
   for (HexHandle h : t.hexes()) (void)hex_edges_checked(t, h, op_name);
 }
 
-}  // namespace
+// The edits of the runs the mesh's attached log is nested in (itself included when it is a run's), oldest
+// first: those the outermost run will read at its end. Empty outside any run.
+EditLog edits_of_enclosing_runs(const HexMesh& mesh) {
+  std::vector<const EditLog*> runs;  // innermost first
+  for (const EditLog* log = mesh.edit_log(); log != nullptr && log->is_run(); log = log->enclosing_run())
+    runs.push_back(log);
+  EditLog edits;
+  for (auto run = runs.rbegin(); run != runs.rend(); ++run) edits.append(**run);
+  return edits;
+}
 
-TopologyChange refine_uniformly(HexMesh& mesh, int parts, const ProgressCallback& progress, const RefineOptions& options) {
+// The numbering of the refinement's entities, once every precondition holds (else OperationError).
+Numbering checked_numbering(const HexMesh& mesh, int parts, const RefineOptions& options) {
   if (parts < 2 || parts > max_refine_parts)
     throw OperationError(op_name, "parts-in-range",
                          "the number of pieces of an edge must be 2 to " + std::to_string(max_refine_parts) +
                              ", not " + std::to_string(parts));
   if (options.curved_boundary) check_feature_angle(op_name, options.feature_angle_degrees);
-  const Numbering numbering(mesh.topology(), parts);
+  Numbering numbering(mesh.topology(), parts);
   check_preconditions(mesh.topology(), parts, numbering);
+  return numbering;
+}
+
+}  // namespace
+
+void check_refine_uniformly(const HexMesh& mesh, int parts, const RefineOptions& options) {
+  (void)checked_numbering(mesh, parts, options);
+}
+
+TopologyChange refine_uniformly(HexMesh& mesh, int parts, const ProgressCallback& progress, const RefineOptions& options) {
+  const Numbering numbering = checked_numbering(mesh, parts, options);
+  // Inside a larger run (a script), the quad labels that the run's edits so far would carry at its end go
+  // to their quads now: the end reads only the edits after the replacement, and the pieces copy labels.
+  const EditLog edits_before = edits_of_enclosing_runs(mesh);
   return all_or_nothing(mesh, [&] {
+    std::vector<int> lost = carry_quad_labels(mesh, edits_before);
     HexMesh refined = mesh;  // a copy has no log: nothing of the build is recorded
     std::optional<BoundaryCurves> curves;
     if (options.curved_boundary) curves.emplace(mesh, options.feature_angle_degrees);  // of the original
     TopologyChange change = RefineBuild(refined, numbering, progress, curves ? &*curves : nullptr).run();
     mesh.replace_with(std::move(refined));
+    change.lost_quad_labels = std::move(lost);
     return change;
   });
 }

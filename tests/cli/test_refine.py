@@ -72,3 +72,24 @@ def test_curved_refinement_puts_new_boundary_vertices_on_the_curved_surface(hexd
     assert distance_off_the_ring(flat)[0] > 0.02
     bad = hexdual("refine", ring, "-o", tmp_path / "bad.vtk", "--curved", "--feature-angle", 200, check=False)
     assert bad.returncode == 2 and "--feature-angle" in bad.stderr
+
+
+def test_refine_runs_as_an_operation_of_apply_after_others(hexdual, tmp_path):
+    # "refine K" in a script is the refine command: the same mesh, and the same as refining after the pillow.
+    grid = tmp_path / "grid.mesh"
+    hexdual("generate", "grid", 2, 1, 1, "--label-sides", "-o", grid)
+    by_command, by_op = tmp_path / "command.mesh", tmp_path / "op.mesh"
+    hexdual("refine", grid, "-o", by_command, "--parts", 2)
+    result = hexdual("apply", grid, "-o", by_op, "--op", "refine 2")
+    assert "refine 2 (+16 -2 hexes" in result.stdout
+    assert by_op.read_bytes() == by_command.read_bytes()
+    pillowed, script = tmp_path / "pillowed.ovm", tmp_path / "script.txt"
+    script.write_text("ap quad@0,0.5,0.5  # a pillow on the x = 0 side\nrefine 2 curved\n")
+    both = tmp_path / "both.ovm"
+    hexdual("apply", grid, "-o", pillowed, "--op", "ap quad@0,0.5,0.5")
+    then = tmp_path / "then.ovm"
+    hexdual("refine", pillowed, "-o", then, "--parts", 2, "--curved")
+    hexdual("apply", grid, "-o", both, "--script", script)
+    assert both.read_bytes() == then.read_bytes()
+    refused = hexdual("apply", grid, "-o", tmp_path / "no.mesh", "--op", "refine 11", check=False)
+    assert refused.returncode == 1 and "parts-in-range" in refused.stderr and not (tmp_path / "no.mesh").exists()

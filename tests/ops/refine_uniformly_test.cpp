@@ -1,7 +1,8 @@
 // Uniform refinement: a grid refined is the finer grid (topology and positions, built independently); in
 // any state the result is the one dicing every sheet in turn gives (ops/dice_sheet.h, an independent
 // construction); each hex of a jittered grid and of a state that is not a cell complex into parts^3, labels,
-// the net change, undo and redo, a failure half-way, the dual after it, refusals.
+// the net change, undo and redo, a failure half-way, the dual after it, refusals; as a script line, and
+// inside a larger run (labels carried as by separate runs).
 #include "hexdual/ops/refine_uniformly.h"
 
 #include <gtest/gtest.h>
@@ -18,9 +19,12 @@
 #include "hexdual/geometry/quality_summary.h"
 #include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
+#include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/dice_sheet.h"
+#include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/journal.h"
+#include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/topology/isomorphism.h"
 #include "hexdual/topology/sheet_edges.h"
@@ -287,6 +291,104 @@ TEST(RefineUniformly, RefusesAHexWhoseFacesHoldDifferentEdgesOnOnePairOfCorners)
     EXPECT_EQ(error.precondition(), "hex-faces-share-edges");
   }
   EXPECT_EQ(fingerprint(mesh), before);
+}
+
+TEST(RefineUniformly, AsAScriptLine) {
+  const OperationCall plain = parse_operation("refine 2");
+  EXPECT_EQ(plain.name, "refine");
+  EXPECT_EQ(plain.parts, 2);
+  EXPECT_FALSE(plain.curved);
+  const OperationCall curved = parse_operation("refine +3 curved=45");
+  EXPECT_EQ(curved.parts, 3);
+  EXPECT_TRUE(curved.curved);
+  EXPECT_EQ(curved.feature_angle, 45.0);
+  EXPECT_FALSE(parse_operation("refine 2 curved").feature_angle.has_value());
+  for (const char* bad : {"refine", "refine 2 3", "refine two", "refine 2.5", "refine 2 flat", "refine 2 curved=x",
+                          "refine 2 curved curved", "refine edge:1"})
+    EXPECT_THROW((void)parse_operation(bad), std::invalid_argument) << bad;
+  const auto names = operation_names();
+  EXPECT_NE(std::find(names.begin(), names.end(), "refine"), names.end());
+
+  // The line does what the function does, and its resolved text is the line as the history writes it.
+  const HexMesh original = labelled_pillow_state();
+  for (const auto& [line, options] : {std::pair{"refine +2", RefineOptions{}},
+                                      std::pair{"refine 2 curved=45", RefineOptions{.curved_boundary = true, .feature_angle_degrees = 45}}}) {
+    HexMesh by_line = original;
+    HexMesh by_function = original;
+    EXPECT_EQ(resolve_operation(by_line, parse_operation(line)).text,
+              options.curved_boundary ? "refine 2 curved=45" : "refine 2");
+    const TopologyChange change = apply_operation(by_line, parse_operation(line));
+    const TopologyChange expected = refine_uniformly(by_function, 2, {}, options);
+    EXPECT_EQ(fingerprint(by_line), fingerprint(by_function)) << line;
+    EXPECT_EQ(change.created_hexes, expected.created_hexes);
+    EXPECT_EQ(change.replaced_hexes, expected.replaced_hexes);
+  }
+  // Refused as the function refuses, with nothing changed.
+  HexMesh mesh = original;
+  for (const auto& [line, precondition] : {std::pair{"refine 11", "parts-in-range"}, std::pair{"refine 1", "parts-in-range"},
+                                           std::pair{"refine 2 curved=180", "feature-angle-in-range"}}) {
+    try {
+      (void)apply_operation(mesh, parse_operation(line));
+      ADD_FAILURE() << line;
+    } catch (const OperationError& error) {
+      EXPECT_EQ(error.precondition(), precondition) << line;
+    }
+    EXPECT_EQ(fingerprint(mesh), fingerprint(original)) << line;
+  }
+  OperationCall without_count;
+  without_count.name = "refine";
+  EXPECT_THROW((void)apply_operation(mesh, without_count), OperationError);
+  EXPECT_EQ(fingerprint(mesh), fingerprint(original));
+}
+
+// A labelled grid whose x = 0 side is labelled 1 (label_sides) and one interior quad 4 (an internal surface),
+// with the quad at the middle of the x = 0 side and that interior quad.
+struct LabelledEdits {
+  HexMesh mesh;
+  QuadHandle side;
+  QuadHandle internal;
+};
+
+LabelledEdits labelled_edits() {
+  LabelledEdits s{make_grid({.nx = 3, .ny = 2, .nz = 2, .label_sides = true}), {}, {}};
+  for (QuadHandle q : s.mesh.topology().quads()) {
+    const Vec3 c = s.mesh.centroid(q);
+    if (c.isApprox(Vec3(0.0, 0.5, 0.5))) s.side = q;
+    if (c.isApprox(Vec3(2.0, 1.5, 1.5))) s.internal = q;
+  }
+  s.mesh.set_quad_label(s.internal, 4);
+  return s;
+}
+
+TEST(RefineUniformly, InsideALargerRunCarriesTheLabelsOfTheEditsBeforeItAsSeparateRunsWould) {
+  // Separate runs: the atomic pillow's new boundary quad takes the side's label at the end of its run, and
+  // the face shrink's internal surface is lost (counted once); then the refinement copies the labels.
+  LabelledEdits separate = labelled_edits();
+  (void)atomic_pillow(separate.mesh, separate.side);
+  const TopologyChange shrink = face_shrink(separate.mesh, separate.internal);
+  ASSERT_EQ(shrink.lost_quad_labels, std::vector<int>{4});
+  (void)refine_uniformly(separate.mesh, 2);
+
+  // One run: the same mesh, and the same label counted as lost. Called directly, and as a script runs them
+  // (each call a run of its own nested in the script's, the refinement's run nested in the call's).
+  for (const bool by_call : {false, true}) {
+    LabelledEdits together = labelled_edits();
+    const TopologyChange change = all_or_nothing(together.mesh, [&] {
+      if (!by_call) {
+        (void)atomic_pillow(together.mesh, together.side);
+        (void)face_shrink(together.mesh, together.internal);
+        return refine_uniformly(together.mesh, 2);
+      }
+      (void)apply_operation(together.mesh, parse_operation("ap quad:" + std::to_string(together.side.index())));
+      (void)apply_operation(together.mesh, parse_operation("fs quad:" + std::to_string(together.internal.index())));
+      return apply_operation(together.mesh, parse_operation("refine 2"));
+    });
+    EXPECT_EQ(fingerprint(together.mesh), fingerprint(separate.mesh)) << by_call;
+    EXPECT_EQ(change.lost_quad_labels, std::vector<int>{4}) << by_call;
+    // Every boundary piece has a side's label: the pieces of the pillow's new boundary quad too.
+    for (QuadHandle q : together.mesh.topology().boundary_quads())
+      EXPECT_NE(together.mesh.quad_label(q), 0) << q.index() << " " << by_call;
+  }
 }
 
 }  // namespace

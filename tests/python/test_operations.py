@@ -538,6 +538,42 @@ def test_curved_refinement_keeps_a_box_as_it_is_and_refuses_a_bad_angle():
     assert np.array_equal(curved.positions(), before) and curved.history[-1] == "refine 2 curved=45"
 
 
+def test_refine_is_a_script_line_and_its_history_line_replays_it():
+    # refine(...) and apply("refine ...") are one operation; the history's line applies again as it stands.
+    for call, line in [(lambda m: m.refine(2), "refine 2"),
+                       (lambda m: m.refine(3, curved=True), "refine 3 curved"),
+                       (lambda m: m.refine(2, curved=True, feature_angle=22.5), "refine 2 curved=22.5")]:
+        by_method, by_line = hexdual.grid(2, 1, 1, label_sides=True), hexdual.grid(2, 1, 1, label_sides=True)
+        call(by_method)
+        assert by_method.history[-1] == line
+        by_line.apply(by_method.history[-1])
+        assert by_line.history[-1] == line
+        assert fingerprint(by_line) == fingerprint(by_method)
+    mesh = hexdual.grid(1, 1, 1)
+    for bad in ["refine", "refine 2 3", "refine 2 flat"]:
+        with pytest.raises(ValueError):
+            mesh.apply(bad)
+    with pytest.raises(hexdual.OperationError) as error:
+        mesh.apply("refine 11")
+    assert error.value.precondition == "parts-in-range" and mesh.num_hexes == 1 and mesh.history == []
+    assert "refine" in hexdual.operation_names
+
+
+def test_a_script_that_refines_after_a_pillow_keeps_the_labels_separate_steps_keep():
+    # The atomic pillow's new boundary quad takes the side's label at the end of the pillow; inside one
+    # script the refinement that follows must see it too, so that every boundary piece is labelled.
+    separate, script = hexdual.grid(2, 1, 1, label_sides=True), hexdual.grid(2, 1, 1, label_sides=True)
+    separate.apply("ap quad@0,0.5,0.5")
+    separate.apply("refine 2")
+    changes = script.apply_script("ap quad@0,0.5,0.5\nrefine 2\n")
+    assert len(changes) == 2 and len(script.history) == 1
+    assert fingerprint(script) == fingerprint(separate)
+    boundary = [q for q in script.quad_ids().tolist() if len(script.quad_hexes(q)) == 1]
+    assert boundary and all(script.quad_label(q) > 0 for q in boundary)
+    script.undo()
+    assert script.num_hexes == 2
+
+
 def test_dice_sheet_takes_a_whole_number_or_a_list_of_thicknesses():
     mesh = hexdual.grid(2, 1, 1)
     mesh.dice_sheet(0, np.int64(2))

@@ -82,9 +82,14 @@ class EditLog {
   /// so this changes them even though the log is const.
   void swap_replaced_state(HexMesh& mesh, const Edit& replacement, bool forward) const;
   /// Marks the log of one all_or_nothing run, so that a run nested in it (an operation inside a flip)
-  /// knows it is part of a larger one.
-  void mark_as_run() { run_ = true; }
+  /// knows it is part of a larger one; `enclosing` is the log of the run this one is nested in, if any.
+  void mark_as_run(const EditLog* enclosing = nullptr) {
+    run_ = true;
+    enclosing_run_ = enclosing;
+  }
   [[nodiscard]] bool is_run() const { return run_; }
+  /// The log of the run this run is nested in (null for an outermost run, and in a copy).
+  [[nodiscard]] const EditLog* enclosing_run() const { return enclosing_run_; }
 
  private:
   // What a replace_mesh record swaps with the mesh: the state before it while the record is applied, the
@@ -97,6 +102,7 @@ class EditLog {
   std::vector<std::shared_ptr<ReplacedState>> states_;  // by replace_mesh record, in their order
   std::shared_ptr<ReplacedState> pending_;              // made by make_room_for_replacement
   bool run_ = false;
+  const EditLog* enclosing_run_ = nullptr;
 };
 
 /// Undoes the log's edits, newest first. The mesh must be in the state the log left it in.

@@ -23,17 +23,19 @@ namespace hexdual {
 template <class Edit>
 auto all_or_nothing(HexMesh& mesh, Edit&& edit) -> decltype(edit()) {
   EditLog* outer = mesh.edit_log();
-  EditLog local;
-  local.mark_as_run();
   const bool outermost = outer == nullptr || !outer->is_run();
+  EditLog local;
+  local.mark_as_run(outermost ? nullptr : outer);
   const HexTopology::Capacities before = mesh.topology().capacities();
   mesh.set_edit_log(&local);
   try {
     auto result = std::forward<Edit>(edit)();
     if (outermost) {
-      std::vector<int> lost = carry_quad_labels(mesh, local);
-      if constexpr (requires { result.lost_quad_labels; }) result.lost_quad_labels = std::move(lost);
-      else if constexpr (requires { result.change.lost_quad_labels; }) result.change.lost_quad_labels = std::move(lost);
+      const std::vector<int> lost = carry_quad_labels(mesh, local);
+      // Added to those the edit counted itself (a refinement inside the run carries the edits before it).
+      const auto add_to = [&](std::vector<int>& counted) { counted.insert(counted.end(), lost.begin(), lost.end()); };
+      if constexpr (requires { result.lost_quad_labels; }) add_to(result.lost_quad_labels);
+      else if constexpr (requires { result.change.lost_quad_labels; }) add_to(result.change.lost_quad_labels);
     }
     if (outer != nullptr) outer->append(local);  // may run out of memory: still inside the try
     mesh.set_edit_log(outer);

@@ -16,6 +16,7 @@
 //                      end VERTEX of EDGE (from= may be left out when the list is symmetric)
 //   dice-sheet ... curved[=DEG]   either, with the new boundary vertices on curves through the boundary
 //                      (DiceOptions::curved_boundary; DEG the feature angle, 30 unless given)
+//   refine K [curved[=DEG]]   every hex into K^3 hexes (ops/refine_uniformly.h), curved as for dice-sheet
 // A pillow also takes sets of hexes, and pillows their union: "label=7" (every hex labelled 7, a material)
 // and "box=X0,Y0,Z0,X1,Y1,Z1" (every hex whose centroid is in the box, bounds included).
 // Where a point names several entities equally near (the two quads on one vertex set after an atomic
@@ -55,11 +56,11 @@ struct OperationCall {
   std::string name;
   std::vector<EntitySelector> arguments;  ///< for oc-patch: kept group, then merged group; dice-sheet: edge, from vertex
   std::size_t kept_count = 0;             ///< oc-patch: how many arguments are in the kept group
-  std::optional<int> parts;               ///< dice-sheet: how many sheets of equal thickness, or
+  std::optional<int> parts;               ///< dice-sheet: how many sheets of equal thickness (refine: pieces), or
   std::vector<double> thicknesses;        ///< dice-sheet: the new sheets' relative thicknesses
   std::string thickness_text;             ///< dice-sheet: the number or list as written
-  bool curved = false;                    ///< dice-sheet: "curved" (DiceOptions::curved_boundary)
-  std::optional<double> feature_angle;    ///< dice-sheet: DEG of "curved=DEG"
+  bool curved = false;                    ///< dice-sheet, refine: "curved" (the options' curved_boundary)
+  std::optional<double> feature_angle;    ///< dice-sheet, refine: DEG of "curved=DEG"
   std::size_t line = 0;                   ///< 1-based line in a script, 0 on a command line
   std::string text;                       ///< as written
 };

@@ -23,8 +23,9 @@
 // so that its element number carries over.
 // The edit is recorded as one replacement of the whole mesh (HexMesh::replace_with): the log keeps the
 // original, so undo costs nothing more than the original's size, and change_from_edit_log cannot read a
-// change from such a log (update_dual rebuilds the dual from it). Quad labels that edits before it in the same
-// run would have carried (carry_quad_labels) are not carried: run it on its own.
+// change from such a log (update_dual rebuilds the dual from it). Inside a larger run (a script's), the quad
+// labels that the run's edits before it would carry at the run's end (carry_quad_labels) are carried first,
+// so that the pieces get them; the labels that could not be carried are the result's lost_quad_labels.
 // Preconditions: 2 <= parts <= 10; every hex with distinct corners and its 12 edges one kernel edge in both
 // faces at each (distinct-corners, hex-faces-share-edges, as dice_sheet); the result's handles within the
 // kernel's 2^31 (result-fits). All-or-nothing: the result is built in a copy, which replaces the mesh at the
@@ -48,6 +49,9 @@ struct RefineOptions {
   /// when curved_boundary is set, else refused (feature-angle-in-range).
   double feature_angle_degrees = 30.0;
 };
+
+/// Throws the OperationError refine_uniformly would throw for these arguments, if any; changes nothing.
+void check_refine_uniformly(const HexMesh& mesh, int parts, const RefineOptions& options = {});
 
 /// Refines every hex into parts^3 hexes; `progress` (if set) hears the fraction of the result built.
 TopologyChange refine_uniformly(HexMesh& mesh, int parts, const ProgressCallback& progress = {},
