@@ -114,9 +114,11 @@ py::list run_script(PythonMesh& self, const std::string& script) {
         warn_before(self, call, "line " + std::to_string(call.line) + ": ");
         const OperationCall resolved = resolved_call(self, call);
         run_result.changes.push_back(apply_operation(mesh, resolved));
-        // A refine carries the labels of the lines before it and counts those it could not carry.
-        const std::vector<int>& lost = run_result.changes.back().lost_quad_labels;
+        // A refine carries the labels of the lines before it and counts those it could not carry: they are
+        // the script's, warned of once at its end as the rest (each Change lists none).
+        std::vector<int>& lost = run_result.changes.back().lost_quad_labels;
         run_result.lost_quad_labels.insert(run_result.lost_quad_labels.end(), lost.begin(), lost.end());
+        lost.clear();
       } catch (const OperationError& error) {
         throw at_line(error, call.line, call.text);
       }

@@ -238,6 +238,11 @@ void RecipeState::name_new_vertices(const RecipeStep& step, const TopologyChange
 }
 
 RecipeStep RecipeState::describe(const OperationCall& call) const {
+  static constexpr std::string_view dual_operations[] = {"ap", "ap-inverse", "fs", "fs-inverse", "oc", "oc-inverse", "oc-patch"};
+  if (std::find(std::begin(dual_operations), std::end(dual_operations), call.name) == std::end(dual_operations))
+    throw OperationError("describe", "dual-operation",
+                         "'" + call.text + "': recipes hold the dual operations only (ap, ap-inverse, fs, fs-inverse, "
+                         "oc, oc-inverse, oc-patch)");
   const HexTopology& t = mesh_.topology();
   RecipeStep step;
   step.operation = call.name;

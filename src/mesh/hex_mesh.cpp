@@ -284,7 +284,7 @@ void HexMesh::replace_with(HexMesh replacement) {
 
 // ---- the edit log ----------------------------------------------------------------------------------------
 
-EditLog::EditLog(const EditLog& other) : edits_(other.edits_), run_(other.run_) {
+EditLog::EditLog(const EditLog& other) : edits_(other.edits_) {  // a copy is no run's log
   states_.reserve(other.states_.size());
   for (const auto& state : other.states_) states_.push_back(std::make_shared<ReplacedState>(*state));
 }

@@ -384,8 +384,11 @@ void parse_curved(std::string_view token, OperationCall& call) {
 // curves.
 OperationCall parse_refine(const std::vector<std::string_view>& tokens, OperationCall call) {
   const std::string usage = "refine takes the number of pieces of each edge, e.g. \"refine 2\" or \"refine 3 curved=45\"";
-  if (tokens.size() < 2 || tokens.size() > 3) throw std::invalid_argument(usage);
+  if (tokens.size() < 2) throw std::invalid_argument(usage);
   call.parts = whole_number<int>(tokens[1], tokens[1], "a number of pieces");
+  if (tokens.size() == 4 && is_curved_token(tokens[2]) && is_curved_token(tokens[3]))
+    throw std::invalid_argument("refine: curved is given twice");
+  if (tokens.size() > 3) throw std::invalid_argument(usage);
   if (tokens.size() == 3) {
     if (!is_curved_token(tokens[2]))
       throw std::invalid_argument("refine: " + quoted(tokens[2]) + " should be curved or curved=DEG");

@@ -131,6 +131,21 @@ TEST(FlipRecipe, NamesAreStableAndDescribeInvertsResolve) {
   EXPECT_NO_THROW((void)state.resolve(parse_flip_recipe("from 30\nap quad(v1 v5 v7 v3)\n").steps[0]));
 }
 
+TEST(FlipRecipe, DescribeRefusesWhatIsNoDualOperation) {
+  // Recipes are compositions of the dual operations: a refinement or a dicing has no recipe step.
+  const RecipeState state("30");
+  for (const char* line : {"refine 2", "dice-sheet edge:0 2", "extract-sheet edge:0", "pillow hex:0"}) {
+    OperationCall call = parse_operation(line);
+    for (EntitySelector& argument : call.arguments) argument.id = 0;
+    try {
+      (void)state.describe(call);
+      ADD_FAILURE() << line;
+    } catch (const OperationError& error) {
+      EXPECT_EQ(error.precondition(), "dual-operation") << line;
+    }
+  }
+}
+
 TEST(FlipRecipe, NamesThatFitPlacesWithDifferentResultsAreRefused) {
   // After AP on the quad two hexes share, FS on Q1 (next to H0) and on Q2 (next to H1) differ with the
   // boundary fixed: "fs quad(v2 v8 v11 v5)" is ambiguous.

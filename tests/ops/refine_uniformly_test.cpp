@@ -306,6 +306,12 @@ TEST(RefineUniformly, AsAScriptLine) {
   for (const char* bad : {"refine", "refine 2 3", "refine two", "refine 2.5", "refine 2 flat", "refine 2 curved=x",
                           "refine 2 curved curved", "refine edge:1"})
     EXPECT_THROW((void)parse_operation(bad), std::invalid_argument) << bad;
+  try {
+    (void)parse_operation("refine 2 curved=45 curved");
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("curved is given twice"), std::string::npos) << error.what();
+  }
   const auto names = operation_names();
   EXPECT_NE(std::find(names.begin(), names.end(), "refine"), names.end());
 

@@ -572,6 +572,15 @@ def test_a_script_that_refines_after_a_pillow_keeps_the_labels_separate_steps_ke
     assert boundary and all(script.quad_label(q) > 0 for q in boundary)
     script.undo()
     assert script.num_hexes == 2
+    # A label a line before the refinement loses is the script's, warned of once; no Change lists it.
+    mesh = hexdual.grid(3, 2, 2, label_sides=True)
+    mesh.set_quad_label(mesh.select("quad@2,1.5,1.5")[0], 4)  # an internal surface the face shrink removes
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        changes = mesh.apply_script("fs quad@2,1.5,1.5\nrefine 2")
+    assert [list(c.lost_quad_labels) for c in changes] == [[], []]
+    lost = [str(w.message) for w in caught if "lost their label" in str(w.message)]
+    assert len(lost) == 1 and lost[0].startswith("script: 1 labelled quad(s) lost their label (4)")
 
 
 def test_dice_sheet_takes_a_whole_number_or_a_list_of_thicknesses():

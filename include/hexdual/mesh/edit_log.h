@@ -42,7 +42,8 @@ struct Edit {
 class EditLog {
  public:
   EditLog() = default;
-  /// A copy has its own copy of the states its replace_mesh records swap with (see append).
+  /// A copy has its own copy of the states its replace_mesh records swap with (see append), and is no
+  /// run's log (mark_as_run).
   EditLog(const EditLog& other);
   EditLog& operator=(const EditLog& other);
   EditLog(EditLog&&) noexcept = default;
@@ -88,7 +89,7 @@ class EditLog {
     enclosing_run_ = enclosing;
   }
   [[nodiscard]] bool is_run() const { return run_; }
-  /// The log of the run this run is nested in (null for an outermost run, and in a copy).
+  /// The log of the run this run is nested in (null for an outermost run).
   [[nodiscard]] const EditLog* enclosing_run() const { return enclosing_run_; }
 
  private:
