@@ -11,6 +11,7 @@
 
 #include "bindings.h"
 #include "convert.h"
+#include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/ops/operation_warnings.h"
@@ -104,26 +105,31 @@ OperationError at_line(const OperationError& error, std::size_t line, const std:
                         message + " (line " + std::to_string(line) + ": " + call + ")");
 }
 
+// The lines of a script, each an operation that carries its quad labels at its end (the run is in steps).
+// The labels a line loses are the script's, warned of once at its end: each Change lists none.
+ScriptResult run_lines(const PythonMesh& self, HexMesh& mesh, const std::vector<OperationCall>& calls) {
+  ScriptResult run_result;
+  for (const OperationCall& call : calls) {
+    try {
+      warn_before(self, call, "line " + std::to_string(call.line) + ": ");
+      const OperationCall resolved = resolved_call(self, call);
+      run_result.changes.push_back(apply_operation(mesh, resolved));
+      std::vector<int>& lost = run_result.changes.back().lost_quad_labels;
+      run_result.lost_quad_labels.insert(run_result.lost_quad_labels.end(), lost.begin(), lost.end());
+      lost.clear();
+    } catch (const OperationError& error) {
+      throw at_line(error, call.line, call.text);
+    }
+  }
+  return run_result;
+}
+
 py::list run_script(PythonMesh& self, const std::string& script) {
   const std::vector<OperationCall> calls = parse_script(script);
   if (calls.empty()) throw py::value_error("apply_script: the script holds no operation");
+  // In steps, so that the script gives what its lines give one by one.
   ScriptResult result = self.edit("script of " + std::to_string(calls.size()) + " operations", [&](HexMesh& mesh) {
-    ScriptResult run_result;
-    for (const OperationCall& call : calls) {
-      try {
-        warn_before(self, call, "line " + std::to_string(call.line) + ": ");
-        const OperationCall resolved = resolved_call(self, call);
-        run_result.changes.push_back(apply_operation(mesh, resolved));
-        // A refine carries the labels of the lines before it and counts those it could not carry: they are
-        // the script's, warned of once at its end as the rest (each Change lists none).
-        std::vector<int>& lost = run_result.changes.back().lost_quad_labels;
-        run_result.lost_quad_labels.insert(run_result.lost_quad_labels.end(), lost.begin(), lost.end());
-        lost.clear();
-      } catch (const OperationError& error) {
-        throw at_line(error, call.line, call.text);
-      }
-    }
-    return run_result;
+    return all_or_nothing_in_steps(mesh, [&] { return run_lines(self, mesh, calls); });
   });
   warn_lost_labels(self, result.lost_quad_labels, "script");
   py::list changes;

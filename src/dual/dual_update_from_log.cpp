@@ -98,6 +98,7 @@ std::pair<TopologyChange, DualUpdateHints> change_from_edit_log(const EditLog& l
       case Kind::set_hex_label:
       case Kind::set_quad_label:
       case Kind::succeed_quad:
+      case Kind::labels_carried:
         break;  // geometry and labels: the dual does not depend on them
       case Kind::replace_mesh:
         break;  // refused above

@@ -156,6 +156,10 @@ void HexMesh::record_quad_successor(QuadHandle old, QuadHandle now) {
   log_.log->record(edit);
 }
 
+void HexMesh::record_labels_carried() {
+  if (log_) log_.log->record(edit_of(Edit::Kind::labels_carried, 0));
+}
+
 VertexHandle HexMesh::add_vertex(const Vec3& position, int label) {
   if (log_) log_.log->make_room_for_one();
   make_room(positions_, 1);
@@ -414,7 +418,8 @@ void replay(HexMesh& mesh, const EditLog& log, const Edit& edit, bool forward) {
       mesh.set_quad_label(QuadHandle(edit.index), forward ? edit.new_label : edit.old_label);
       return;
     case Kind::succeed_quad:
-      return;  // a record for carry_quad_labels, no change
+    case Kind::labels_carried:
+      return;  // records for carry_quad_labels, no change
     case Kind::replace_mesh:
       log.swap_replaced_state(mesh, edit, forward);
       return;

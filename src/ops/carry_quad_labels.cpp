@@ -6,6 +6,8 @@
 #include <set>
 #include <span>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace hexdual {
 
@@ -126,23 +128,34 @@ std::vector<DeletedLabel> deleted_labels(const HexMesh& mesh, std::span<const Ed
   return deleted;
 }
 
+// The records a carry has to read: those after the last replacement of the whole mesh (the ones before
+// name another state's entities, and the replacement carried its labels itself) and after the last carry.
+std::span<const Edit> edits_not_carried(const EditLog& log) {
+  const std::span<const Edit> edits = log.edits_since_replacement();
+  const auto carried = std::find_if(edits.rbegin(), edits.rend(), [](const Edit& e) { return e.kind == Edit::Kind::labels_carried; });
+  return edits.subspan(static_cast<std::size_t>(edits.rend() - carried));
+}
+
 }  // namespace
 
 std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
   if (!mesh.has_quad_labels()) return {};
-  // Records before a replacement of the whole mesh name another state's entities; the replacement carried
-  // its labels itself.
-  const std::span<const Edit> edits = log.edits_since_replacement();
+  const std::span<const Edit> edits = edits_not_carried(log);
   const HexTopology& t = mesh.topology();
   const std::map<QuadHandle, int> detached = hexes_lost(edits);
   std::vector<DeletedLabel> deleted = deleted_labels(mesh, edits, detached);
+  const std::set<QuadHandle> touched = touched_quads(edits);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> successions;  // (old quad, new quad), in order
+  for (const Edit& edit : edits)
+    if (edit.kind == Edit::Kind::succeed_quad) successions.emplace_back(edit.old_quad, edit.new_quad);
+  // From here on labels change, which the mesh records in its log: `log` may be that log (an outermost
+  // run's), so `edits` is not read again.
   // A quad the run made in place of one it deleted (recorded as its successor) takes that one's label.
   std::unordered_map<std::uint32_t, std::size_t> deleted_at;  // a deleted quad's entry in `deleted`
   for (std::size_t i = 0; i < deleted.size(); ++i) deleted_at.emplace(deleted[i].quad.index(), i);
   // A successor that a later edit of the run replaced in turn (a quad diced twice) hands on to its own.
   std::unordered_map<std::uint32_t, std::uint32_t> successor;
-  for (const Edit& edit : edits)
-    if (edit.kind == Edit::Kind::succeed_quad) successor.try_emplace(edit.old_quad, edit.new_quad);
+  for (const auto& [old_quad, new_quad] : successions) successor.try_emplace(old_quad, new_quad);
   const auto live_successor = [&](std::uint32_t quad) {
     for (std::size_t step = 0; step <= successor.size() && !t.is_alive(QuadHandle(quad)); ++step) {
       const auto next = successor.find(quad);
@@ -151,11 +164,10 @@ std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
     }
     return QuadHandle(quad);
   };
-  for (const Edit& edit : edits) {
-    if (edit.kind != Edit::Kind::succeed_quad) continue;
-    const QuadHandle now = live_successor(edit.new_quad);
+  for (const auto& [old_quad, new_quad] : successions) {
+    const QuadHandle now = live_successor(new_quad);
     if (!t.is_alive(now)) continue;
-    const auto at = deleted_at.find(edit.old_quad);
+    const auto at = deleted_at.find(old_quad);
     if (at == deleted_at.end() || deleted[at->second].carried) continue;
     DeletedLabel& d = deleted[at->second];
     if (mesh.quad_label(now) == 0) mesh.set_quad_label(now, d.label);
@@ -164,7 +176,7 @@ std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
   std::vector<int> lost;
   std::map<VertexKey, InwardLabel> inward;
   std::vector<QuadHandle> boundary_targets, interior_targets, outward;
-  for (QuadHandle q : touched_quads(edits)) {
+  for (QuadHandle q : touched) {
     if (!t.is_alive(q)) continue;
     const bool boundary = t.num_quad_hexes(q) == 1;
     const auto was = detached.find(q);
@@ -228,6 +240,7 @@ std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
     if (!same_vertices(q, false)) (void)same_vertices(q, true);
   for (const DeletedLabel& d : deleted)
     if (!d.carried) lost.push_back(d.label);
+  mesh.record_labels_carried();  // a later carry over the same log (an enclosing run's) starts after this
   return lost;
 }
 

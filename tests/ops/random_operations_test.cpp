@@ -9,11 +9,13 @@
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/generate/grid.h"
 #include "hexdual/io/mesh_io.h"
+#include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/dice_sheet.h"
 #include "hexdual/ops/extract_sheet.h"
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
+#include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/ops/pillow.h"
 #include "ops_test_support.h"
@@ -184,6 +186,75 @@ TEST(RandomOperations, WithPillowsAndSheetExtractions) {
   EXPECT_GT(extractions, 20);
   EXPECT_GT(dicings, 20);
   EXPECT_GT(refused, 20);
+}
+
+// A random operation line by ids: the dual operations, extractions, dicings, pillows of a hex and its
+// neighbour, and now and then a refinement while the mesh is small.
+std::string random_line(const HexMesh& mesh, std::mt19937_64& rng) {
+  const HexTopology& t = mesh.topology();
+  const auto id = [](auto handle) { return std::to_string(handle.index()); };
+  const auto quad = [&] { return "quad:" + id(random_live<QuadHandle>(t.quads(), rng)); };
+  const auto edge = [&] { return "edge:" + id(random_live<EdgeHandle>(t.edges(), rng)); };
+  switch (std::uniform_int_distribution<int>(0, 9)(rng)) {
+    case 0: return "ap " + quad();
+    case 1: return "fs " + quad();
+    case 2: return "ap-inverse hex:" + id(random_live<HexHandle>(t.hexes(), rng));
+    case 3: return "fs-inverse " + quad();
+    case 4: {
+      const EdgeStar star = t.edge_star(random_live<EdgeHandle>(t.edges(), rng));
+      return "oc quad:" + id(star.quads[rng() % star.quads.size()]) + " quad:" + id(star.quads[rng() % star.quads.size()]);
+    }
+    case 5: return "extract-sheet " + edge();
+    case 6: return t.num_hexes() < 200 ? "dice-sheet " + edge() + " 2" : "extract-sheet " + edge();
+    case 7: {
+      const HexHandle h = random_live<HexHandle>(t.hexes(), rng);
+      const std::vector<HexHandle> around = t.hexes_at_vertex(t.hex_vertices(h)[rng() % 8]);
+      return std::string(rng() % 2 ? "pillow" : "pillow-boundary") + " hex:" + id(h) + " hex:" + id(around[rng() % around.size()]);
+    }
+    case 8: return t.num_hexes() < 40 ? "refine 2" : "ap " + quad();
+    default: return "oc " + quad() + " " + quad();
+  }
+}
+
+// Labels are carried at the end of each run, from its edits: a script run as one step in steps
+// (all_or_nothing_in_steps, as Mesh.apply_script runs) must give what its lines give one by one, labels
+// and lost labels included. (Carried once over all the edits, some labels come out otherwise.)
+TEST(RandomOperations, AScriptInStepsGivesWhatItsLinesGiveOneByOne) {
+  std::mt19937_64 rng(20261225);
+  int lines = 0, lost = 0;
+  for (int round = 0; round < 60; ++round) {
+    const GridOptions grid{.nx = 2 + round % 2, .ny = 2, .nz = 1 + round % 2, .jitter = 0.1,
+                           .seed = static_cast<std::uint64_t>(round), .label_sides = true};
+    HexMesh one_by_one = make_grid(grid);
+    int label = 10;
+    for (QuadHandle q : one_by_one.topology().quads())
+      if (!one_by_one.topology().is_boundary(q) && q.index() % 3 == 0) one_by_one.set_quad_label(q, ++label);
+    const HexMesh start = one_by_one;
+    std::vector<std::string> script;
+    std::size_t lost_one_by_one = 0;
+    for (int step = 0; step < 12; ++step) {
+      const std::string line = random_line(one_by_one, rng);
+      try {
+        lost_one_by_one += apply_operation(one_by_one, parse_operation(line)).lost_quad_labels.size();
+        script.push_back(line);
+      } catch (const OperationError&) {
+      }
+    }
+    HexMesh in_steps = start;
+    const std::size_t lost_in_steps = all_or_nothing_in_steps(in_steps, [&] {
+      std::size_t n = 0;
+      for (const std::string& line : script) n += apply_operation(in_steps, parse_operation(line)).lost_quad_labels.size();
+      return n;
+    });
+    std::string text;
+    for (const std::string& line : script) text += line + "\n";
+    ASSERT_EQ(test::fingerprint(in_steps), test::fingerprint(one_by_one)) << "round " << round << ":\n" << text;
+    ASSERT_EQ(lost_in_steps, lost_one_by_one) << "round " << round << ":\n" << text;
+    lines += static_cast<int>(script.size());
+    lost += static_cast<int>(lost_one_by_one);
+  }
+  EXPECT_GT(lines, 200);
+  EXPECT_GT(lost, 0);
 }
 
 TEST(RandomOperations, OnTheRealMeshes) {

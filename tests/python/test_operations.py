@@ -583,6 +583,23 @@ def test_a_script_that_refines_after_a_pillow_keeps_the_labels_separate_steps_ke
     assert len(lost) == 1 and lost[0].startswith("script: 1 labelled quad(s) lost their label (4)")
 
 
+def test_a_script_gives_what_its_lines_give_one_by_one_labels_included():
+    # Each line carries its labels at its end, as alone: carried once over the whole script, quad 35 (the
+    # dicing's piece of the pillow's new boundary quad) came out unlabelled.
+    def labelled():
+        mesh = hexdual.grid(2, 2, 1, label_sides=True)
+        mesh.set_quad_label(8, 9)
+        return mesh
+    lines = ["ap quad:8", "dice-sheet edge:29 2", "extract-sheet edge:74", "refine 2"]
+    one_by_one, script = labelled(), labelled()
+    for line in lines:
+        one_by_one.apply(line)
+    script.apply_script("\n".join(lines))
+    assert fingerprint(script) == fingerprint(one_by_one)
+    script.undo()
+    assert fingerprint(script) == fingerprint(labelled())
+
+
 def test_dice_sheet_takes_a_whole_number_or_a_list_of_thicknesses():
     mesh = hexdual.grid(2, 1, 1)
     mesh.dice_sheet(0, np.int64(2))

@@ -27,6 +27,7 @@ struct Edit {
     delete_vertex, delete_edge, delete_quad, delete_hex,
     replace_hex_quad, set_position, set_vertex_label, set_hex_label, set_quad_label,
     succeed_quad,  ///< a record only: new_quad takes the place of old_quad (for its label); changes nothing
+    labels_carried,  ///< a record only: carry_quad_labels read the records before it; changes nothing
     replace_mesh   ///< the whole mesh replaced; index: the log's state it swaps with (the n-th replacement)
   };
   Kind kind{};
@@ -83,13 +84,18 @@ class EditLog {
   /// so this changes them even though the log is const.
   void swap_replaced_state(HexMesh& mesh, const Edit& replacement, bool forward) const;
   /// Marks the log of one all_or_nothing run, so that a run nested in it (an operation inside a flip)
-  /// knows it is part of a larger one; `enclosing` is the log of the run this one is nested in, if any.
-  void mark_as_run(const EditLog* enclosing = nullptr) {
+  /// knows it is part of a larger one. `enclosing` is the log of the run this one is nested in, if it leaves
+  /// carrying labels to it; `in_steps`: the runs nested in this one carry their labels as steps of their own
+  /// (all_or_nothing_in_steps).
+  void mark_as_run(const EditLog* enclosing = nullptr, bool in_steps = false) {
     run_ = true;
     enclosing_run_ = enclosing;
+    in_steps_ = in_steps;
   }
   [[nodiscard]] bool is_run() const { return run_; }
-  /// The log of the run this run is nested in (null for an outermost run).
+  [[nodiscard]] bool runs_in_steps() const { return in_steps_; }
+  /// The log of the run this run is nested in and leaves carrying labels to (null for one that carries them
+  /// itself).
   [[nodiscard]] const EditLog* enclosing_run() const { return enclosing_run_; }
 
  private:
@@ -103,6 +109,7 @@ class EditLog {
   std::vector<std::shared_ptr<ReplacedState>> states_;  // by replace_mesh record, in their order
   std::shared_ptr<ReplacedState> pending_;              // made by make_room_for_replacement
   bool run_ = false;
+  bool in_steps_ = false;
   const EditLog* enclosing_run_ = nullptr;
 };
 

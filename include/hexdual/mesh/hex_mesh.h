@@ -60,6 +60,9 @@ class HexMesh {
   /// Records in the attached log, if any, that quad `now` takes the place of quad `old`, which the same
   /// run deletes (a face rebuilt on new vertices), so that `now` gets `old`'s label; changes nothing.
   void record_quad_successor(QuadHandle old, QuadHandle now);
+  /// Records in the attached log, if any, that carry_quad_labels has read the records before this one, so
+  /// that a later carry reads only those after it; changes nothing.
+  void record_labels_carried();
   void delete_vertex(VertexHandle v);
   void delete_edge(EdgeHandle e);
   void delete_quad(QuadHandle q);

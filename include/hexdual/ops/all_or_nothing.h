@@ -10,9 +10,12 @@
 // A successful outermost run then carries quad labels to the boundary quads it made (carry_quad_labels),
 // as part of the same run, and counts the labels it could not carry into the result's TopologyChange; a
 // run nested in another (the operations of a flip) leaves that to the outermost one, which sees all edits.
+// all_or_nothing_in_steps runs a sequence of operations (a script) all or nothing as one run, each of them
+// carrying its labels at its end as it would alone, so that the whole gives what they give one by one.
 #pragma once
 
 #include <utility>
+#include <vector>
 
 #include "hexdual/mesh/edit_log.h"
 #include "hexdual/mesh/hex_mesh.h"
@@ -20,17 +23,20 @@
 
 namespace hexdual {
 
+namespace detail {
+
 template <class Edit>
-auto all_or_nothing(HexMesh& mesh, Edit&& edit) -> decltype(edit()) {
+auto run_all_or_nothing(HexMesh& mesh, Edit&& edit, bool in_steps) -> decltype(edit()) {
   EditLog* outer = mesh.edit_log();
-  const bool outermost = outer == nullptr || !outer->is_run();
-  EditLog local;
-  local.mark_as_run(outermost ? nullptr : outer);
+  // Carries labels at its end: alone, or as a step of a run in steps; not inside a plain run (a flip's).
+  const bool carries = outer == nullptr || !outer->is_run() || outer->runs_in_steps();
   const HexTopology::Capacities before = mesh.topology().capacities();
+  EditLog local;
+  local.mark_as_run(carries ? nullptr : outer, in_steps);
   mesh.set_edit_log(&local);
   try {
     auto result = std::forward<Edit>(edit)();
-    if (outermost) {
+    if (carries) {
       const std::vector<int> lost = carry_quad_labels(mesh, local);
       // Added to those the edit counted itself (a refinement inside the run carries the edits before it).
       const auto add_to = [&](std::vector<int>& counted) { counted.insert(counted.end(), lost.begin(), lost.end()); };
@@ -47,6 +53,20 @@ auto all_or_nothing(HexMesh& mesh, Edit&& edit) -> decltype(edit()) {
     mesh.set_edit_log(outer);
     throw;
   }
+}
+
+}  // namespace detail
+
+template <class Edit>
+auto all_or_nothing(HexMesh& mesh, Edit&& edit) -> decltype(edit()) {
+  return detail::run_all_or_nothing(mesh, std::forward<Edit>(edit), false);
+}
+
+/// As all_or_nothing, for an edit made of operations (each an all_or_nothing run, e.g. apply_operation):
+/// each carries the quad labels of its own edits at its end, as it would run alone.
+template <class Edit>
+auto all_or_nothing_in_steps(HexMesh& mesh, Edit&& edit) -> decltype(edit()) {
+  return detail::run_all_or_nothing(mesh, std::forward<Edit>(edit), true);
 }
 
 }  // namespace hexdual
