@@ -87,10 +87,12 @@ py::tuple pickled_state(const PythonMesh& mesh) {
                         numbers_state(dense.hex_numbers()), source.vertex_numbers_are_ids, source.hex_numbers_are_ids);
 }
 
-std::unique_ptr<PythonMesh> mesh_from_pickled_state(const py::tuple& state) {
+std::unique_ptr<PythonMesh> mesh_from_pickled_state(const py::object& object) {
   const auto refuse = [](const std::string& why) {
     return py::value_error("not the state of a hexdual.Mesh of this version (" + why + ")");
   };
+  if (!py::isinstance<py::tuple>(object)) throw refuse("a tuple of " + std::to_string(state_size) + " expected");
+  const auto state = py::reinterpret_borrow<py::tuple>(object);
   if (state.size() != state_size) throw refuse("a tuple of " + std::to_string(state_size) + " expected");
   const py::object version = state[0];
   if (!py::isinstance<py::int_>(version) || py::isinstance<py::bool_>(version) || !version.equal(py::int_(state_version)))

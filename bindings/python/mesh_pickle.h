@@ -18,8 +18,8 @@ namespace py = pybind11;
 
 /// The state of a mesh: a tuple of plain Python objects (ints, bools, bytes, dicts, numpy arrays).
 [[nodiscard]] py::tuple pickled_state(const PythonMesh& mesh);
-/// The mesh such a tuple describes. Raises ValueError for a tuple that is not one, and ParseError for
-/// damaged mesh text.
-[[nodiscard]] std::unique_ptr<PythonMesh> mesh_from_pickled_state(const py::tuple& state);
+/// The mesh such a tuple describes. Raises ValueError for anything that is not one (another tuple, or no
+/// tuple at all), and ParseError for damaged mesh text.
+[[nodiscard]] std::unique_ptr<PythonMesh> mesh_from_pickled_state(const py::object& state);
 
 }  // namespace hexdual::python

@@ -403,7 +403,7 @@ def test_a_state_that_is_not_a_pickled_mesh_is_refused():
     for bad in [(), (2,) + state[1:], (True,) + state[1:], (2 ** 70,) + state[1:], state[:5],
                 state[:2] + (3,) + state[3:], state[:1] + ("text",) + state[2:], state[:8] + (numbers,) + state[9:],
                 state[:9] + (1,) + state[10:], state[:3] + (None,) + state[4:], state[:5] + (None,) + state[6:],
-                state[:7] + (None,) + state[8:]]:
+                state[:7] + (None,) + state[8:], None, list(state), "state"]:
         with pytest.raises(ValueError, match="not the state of a hexdual.Mesh"):
             rebuild(bad)
     with pytest.raises(hexdual.ParseError, match="pickled hexdual.Mesh"):
