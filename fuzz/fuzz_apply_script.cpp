@@ -3,8 +3,9 @@
 // crashes or hangs; a refused call (refused by its checks or rolled back by all_or_nothing) leaves the mesh
 // exactly as it was; an applied one leaves the kernel consistent (incidences both ways, no dangling entity;
 // not a cell complex, which an atomic pillow leaves), and the journal's undo and redo give back the states before and after it
-// exactly, right away and at the end through the whole history, as does taking back the last step. A
-// violation aborts, which libFuzzer reports with the input.
+// exactly, right away and at the end through the whole history, as does taking back the last step; and the
+// applied calls run as one script in steps give what they give one by one. A violation aborts, which
+// libFuzzer reports with the input.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -16,6 +17,7 @@
 
 #include "hexdual/generate/grid.h"
 #include "hexdual/mesh/hex_mesh.h"
+#include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/journal.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
@@ -68,6 +70,24 @@ void expect_consistent(const HexMesh& mesh, const std::string& call) {
     if (report.has(code)) fail("an inconsistent kernel (" + code + ")", call);
 }
 
+// The applied calls run again on a fresh mesh, one by one and as one run in steps (as Mesh.apply_script
+// runs a script): the same state, labels included.
+void expect_script_in_steps_is_lines_one_by_one(std::uint8_t choice, const std::vector<const OperationCall*>& calls) {
+  if (calls.empty()) return;
+  HexMesh one_by_one = start_mesh(choice);
+  for (const OperationCall* call : calls) (void)apply_operation(one_by_one, *call);
+  HexMesh in_steps = start_mesh(choice);
+  try {
+    (void)all_or_nothing_in_steps(in_steps, [&] {
+      for (const OperationCall* call : calls) (void)apply_operation(in_steps, *call);
+      return calls.size();
+    });
+  } catch (const std::exception& error) {
+    fail(std::string("the script in steps refused what its lines took (") + error.what() + ")", calls.back()->text);
+  }
+  if (fingerprint(in_steps) != fingerprint(one_by_one)) fail("the script in steps differs from its lines one by one", calls.back()->text);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -83,6 +103,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<std::string> states{fingerprint(mesh)};  // after each applied step
   std::vector<std::string> texts{""};
   const OperationCall* last_call = nullptr;
+  std::vector<const OperationCall*> applied;
   for (const OperationCall& call : calls) {
     if (mesh.topology().num_hexes() > max_hexes) break;
     if (refines_too_far(mesh, call)) continue;
@@ -107,7 +128,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     states.push_back(after);
     texts.push_back(call.text);
     last_call = &call;
+    applied.push_back(&call);
   }
+  expect_script_in_steps_is_lines_one_by_one(data[0], applied);
   // The whole history, back and forth.
   for (std::size_t i = states.size() - 1; i > 0; --i) {
     journal.undo(mesh);

@@ -128,19 +128,46 @@ std::vector<DeletedLabel> deleted_labels(const HexMesh& mesh, std::span<const Ed
   return deleted;
 }
 
-// The records a carry has to read: those after the last replacement of the whole mesh (the ones before
-// name another state's entities, and the replacement carried its labels itself) and after the last carry.
-std::span<const Edit> edits_not_carried(const EditLog& log) {
-  const std::span<const Edit> edits = log.edits_since_replacement();
-  const auto carried = std::find_if(edits.rbegin(), edits.rend(), [](const Edit& e) { return e.kind == Edit::Kind::labels_carried; });
-  return edits.subspan(static_cast<std::size_t>(edits.rend() - carried));
+// Whether a record ends what an earlier carry has to read: a replacement of the whole mesh (the records
+// before it name another state's entities, and the replacement carried its labels itself) or a carry.
+bool ends_uncarried(const Edit& edit) {
+  return edit.kind == Edit::Kind::replace_mesh || edit.kind == Edit::Kind::labels_carried;
 }
+
+// The records a carry has to read, oldest first: those after the last replacement or carry, in `log` and,
+// while none is found there, before it in the logs of the runs it is nested in (whose records so far all
+// come before this run's). A view of `log` when they all are in it, else a copy.
+class UncarriedEdits {
+ public:
+  explicit UncarriedEdits(const EditLog& log) {
+    std::vector<std::span<const Edit>> tails;  // innermost first
+    for (const EditLog* run = &log; run != nullptr; run = run->enclosing_run()) {
+      const std::vector<Edit>& edits = run->edits();
+      const auto end = std::find_if(edits.rbegin(), edits.rend(), ends_uncarried);
+      tails.emplace_back(end.base(), edits.end());
+      if (end != edits.rend()) break;
+    }
+    const bool one = std::all_of(tails.begin() + 1, tails.end(), [](std::span<const Edit> t) { return t.empty(); });
+    if (one) {
+      edits_ = tails.front();
+      return;
+    }
+    for (auto tail = tails.rbegin(); tail != tails.rend(); ++tail) copy_.insert(copy_.end(), tail->begin(), tail->end());
+    edits_ = copy_;
+  }
+  [[nodiscard]] std::span<const Edit> edits() const { return edits_; }
+
+ private:
+  std::vector<Edit> copy_;
+  std::span<const Edit> edits_;
+};
 
 }  // namespace
 
 std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log) {
   if (!mesh.has_quad_labels()) return {};
-  const std::span<const Edit> edits = edits_not_carried(log);
+  const UncarriedEdits uncarried(log);
+  const std::span<const Edit> edits = uncarried.edits();
   const HexTopology& t = mesh.topology();
   const std::map<QuadHandle, int> detached = hexes_lost(edits);
   std::vector<DeletedLabel> deleted = deleted_labels(mesh, edits, detached);

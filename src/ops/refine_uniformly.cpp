@@ -501,17 +501,6 @@ void check_preconditions(const HexTopology& t, int parts, const Numbering& numbe
   for (HexHandle h : t.hexes()) (void)hex_edges_checked(t, h, op_name);
 }
 
-// The edits of the runs the mesh's attached log is nested in (itself included when it is a run's), oldest
-// first: those the outermost run will read at its end. Empty outside any run.
-EditLog edits_of_enclosing_runs(const HexMesh& mesh) {
-  std::vector<const EditLog*> runs;  // innermost first
-  for (const EditLog* log = mesh.edit_log(); log != nullptr && log->is_run(); log = log->enclosing_run())
-    runs.push_back(log);
-  EditLog edits;
-  for (auto run = runs.rbegin(); run != runs.rend(); ++run) edits.append(**run);
-  return edits;
-}
-
 // The numbering of the refinement's entities, once every precondition holds (else OperationError).
 Numbering checked_numbering(const HexMesh& mesh, int parts, const RefineOptions& options) {
   if (parts < 2 || parts > max_refine_parts)
@@ -532,11 +521,11 @@ void check_refine_uniformly(const HexMesh& mesh, int parts, const RefineOptions&
 
 TopologyChange refine_uniformly(HexMesh& mesh, int parts, const ProgressCallback& progress, const RefineOptions& options) {
   const Numbering numbering = checked_numbering(mesh, parts, options);
-  // Inside a larger run (a script), the quad labels that the run's edits so far would carry at its end go
-  // to their quads now: the end reads only the edits after the replacement, and the pieces copy labels.
-  const EditLog edits_before = edits_of_enclosing_runs(mesh);
   return all_or_nothing(mesh, [&] {
-    std::vector<int> lost = carry_quad_labels(mesh, edits_before);
+    // Inside a larger run, the quad labels that the run's edits so far would carry at its end go to their
+    // quads now (carried through the run's log, which names the runs it is nested in): the end reads only
+    // the records after the replacement, and the pieces copy the labels.
+    std::vector<int> lost = carry_quad_labels(mesh, *mesh.edit_log());
     HexMesh refined = mesh;  // a copy has no log: nothing of the build is recorded
     std::optional<BoundaryCurves> curves;
     if (options.curved_boundary) curves.emplace(mesh, options.feature_angle_degrees);  // of the original

@@ -8,8 +8,10 @@
 #include <map>
 
 #include "hexdual/generate/grid.h"
+#include "hexdual/ops/all_or_nothing.h"
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/face_shrink.h"
+#include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/journal.h"
 #include "ops_test_support.h"
 
@@ -100,6 +102,26 @@ TEST(CarryQuadLabels, ALabelOnAnInteriorQuadThatAFaceShrinkRemovesIsCountedAsLos
   const TopologyChange change = face_shrink(mesh, interior);
   EXPECT_EQ(change.lost_quad_labels, std::vector<int>{4});
   EXPECT_FALSE(mesh.topology().is_alive(interior));
+}
+
+TEST(CarryQuadLabels, AStepOfARunInStepsAlsoCarriesWhatTheRunsAroundItDidBefore) {
+  // A plain run that pillows, then runs a face shrink in steps: the pillow's labels are carried too (by the
+  // step, which reads back through the runs it is nested in), as when the two run one by one.
+  const auto lines = [](HexMesh& mesh, bool nested) {
+    if (!nested) {
+      (void)apply_operation(mesh, parse_operation("ap quad:0"));
+      return apply_operation(mesh, parse_operation("fs quad:1")).lost_quad_labels.size();
+    }
+    return all_or_nothing(mesh, [&] {
+      (void)apply_operation(mesh, parse_operation("ap quad:0"));
+      return all_or_nothing_in_steps(mesh, [&] { return apply_operation(mesh, parse_operation("fs quad:1")); });
+    }).lost_quad_labels.size();
+  };
+  HexMesh one_by_one = make_grid({.nx = 2, .ny = 2, .nz = 2, .label_sides = true});
+  HexMesh nested = one_by_one;
+  EXPECT_EQ(lines(nested, true), lines(one_by_one, false));
+  EXPECT_EQ(test::fingerprint(nested), test::fingerprint(one_by_one));
+  for (QuadHandle q : nested.topology().boundary_quads()) EXPECT_NE(nested.quad_label(q), 0) << q.index();
 }
 
 TEST(CarryQuadLabels, AMeshWithoutQuadLabelsGetsNone) {

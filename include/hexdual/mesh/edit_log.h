@@ -84,8 +84,8 @@ class EditLog {
   /// so this changes them even though the log is const.
   void swap_replaced_state(HexMesh& mesh, const Edit& replacement, bool forward) const;
   /// Marks the log of one all_or_nothing run, so that a run nested in it (an operation inside a flip)
-  /// knows it is part of a larger one. `enclosing` is the log of the run this one is nested in, if it leaves
-  /// carrying labels to it; `in_steps`: the runs nested in this one carry their labels as steps of their own
+  /// knows it is part of a larger one. `enclosing` is the log of the run this one is nested in, if any;
+  /// `in_steps`: the runs nested in this one carry their labels as steps of their own
   /// (all_or_nothing_in_steps).
   void mark_as_run(const EditLog* enclosing = nullptr, bool in_steps = false) {
     run_ = true;
@@ -94,8 +94,8 @@ class EditLog {
   }
   [[nodiscard]] bool is_run() const { return run_; }
   [[nodiscard]] bool runs_in_steps() const { return in_steps_; }
-  /// The log of the run this run is nested in and leaves carrying labels to (null for one that carries them
-  /// itself).
+  /// The log of the run this run is nested in (null for an outermost run). While this run goes on, that
+  /// log holds what the enclosing run did before it: carry_quad_labels reads back through them.
   [[nodiscard]] const EditLog* enclosing_run() const { return enclosing_run_; }
 
  private:

@@ -32,13 +32,14 @@ auto run_all_or_nothing(HexMesh& mesh, Edit&& edit, bool in_steps) -> decltype(e
   const bool carries = outer == nullptr || !outer->is_run() || outer->runs_in_steps();
   const HexTopology::Capacities before = mesh.topology().capacities();
   EditLog local;
-  local.mark_as_run(carries ? nullptr : outer, in_steps);
+  local.mark_as_run(outer != nullptr && outer->is_run() ? outer : nullptr, in_steps);
   mesh.set_edit_log(&local);
   try {
     auto result = std::forward<Edit>(edit)();
     if (carries) {
       const std::vector<int> lost = carry_quad_labels(mesh, local);
       // Added to those the edit counted itself (a refinement inside the run carries the edits before it).
+      // A step of a run in steps also carries what the runs it is nested in did before it, not yet carried.
       const auto add_to = [&](std::vector<int>& counted) { counted.insert(counted.end(), lost.begin(), lost.end()); };
       if constexpr (requires { result.lost_quad_labels; }) add_to(result.lost_quad_labels);
       else if constexpr (requires { result.change.lost_quad_labels; }) add_to(result.change.lost_quad_labels);

@@ -25,10 +25,11 @@
 namespace hexdual {
 
 /// Carries labels as above, recording the relabelling in the mesh's attached log; returns the labels lost,
-/// one per quad that lost one. Reads the log's records after its last replacement of the whole mesh and
-/// after its last carry (Edit::Kind::labels_carried, which it records in turn), so that a run that carries
-/// the labels of its steps one by one (all_or_nothing_in_steps) does not carry them again at its end. Does
-/// nothing (and allocates nothing) when the mesh has no quad labels.
+/// one per quad that lost one. Reads the records after the last replacement of the whole mesh and after
+/// the last carry (Edit::Kind::labels_carried, which it records in turn): in the log, and before it in the
+/// logs of the runs it is nested in (EditLog::enclosing_run), so that a run that carries the labels of its
+/// steps one by one (all_or_nothing_in_steps) carries each edit once, and a refinement inside a run those
+/// before it. Does nothing (and allocates nothing) when the mesh has no quad labels.
 std::vector<int> carry_quad_labels(HexMesh& mesh, const EditLog& log);
 
 }  // namespace hexdual
