@@ -47,12 +47,14 @@ HexMesh start_mesh(std::uint8_t choice) {
   }
 }
 
-// A refinement whose result would be far larger than max_hexes (4000 hexes into 10^3 each would ask for
-// gigabytes); counts it cannot take are left to refine_uniformly to refuse.
+// A refinement whose result would have more than max_refined_hexes (4000 hexes into 10^3 each would ask for
+// gigabytes, and a few thousand hexes checked after each step under the sanitizers take seconds); counts it
+// cannot take are left to refine_uniformly to refuse.
+constexpr std::size_t max_refined_hexes = 1000;
 bool refines_too_far(const HexMesh& mesh, const OperationCall& call) {
   if (call.name != "refine" || !call.parts || *call.parts < 2 || *call.parts > max_refine_parts) return false;
   const auto parts = static_cast<std::size_t>(*call.parts);
-  return mesh.topology().num_hexes() * parts * parts * parts > 8 * max_hexes;
+  return mesh.topology().num_hexes() * parts * parts * parts > max_refined_hexes;
 }
 
 [[noreturn]] void fail(const std::string& what, const std::string& call) {
