@@ -3,7 +3,9 @@
 // OperationError that left the mesh exactly as it was (full fingerprint).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
+#include <optional>
 #include <random>
 
 #include "hexdual/generate/bern_flip.h"
@@ -15,6 +17,7 @@
 #include "hexdual/ops/extract_sheet.h"
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
+#include "hexdual/ops/open_collapse_candidates.h"
 #include "hexdual/ops/operation_call.h"
 #include "hexdual/ops/operation_error.h"
 #include "hexdual/ops/pillow.h"
@@ -188,14 +191,44 @@ TEST(RandomOperations, WithPillowsAndSheetExtractions) {
   EXPECT_GT(refused, 20);
 }
 
-// A random operation line by ids: the dual operations, extractions, dicings, pillows of a hex and its
-// neighbour, and now and then a refinement while the mesh is small.
+// A quad sharing three edges with q (what an atomic pillow leaves, the case oc-inverse takes), or none.
+std::optional<QuadHandle> quad_sharing_three_edges(const HexTopology& t, QuadHandle q) {
+  const auto edges = t.quad_edges(q);
+  for (EdgeHandle e : edges)
+    for (QuadHandle p : t.edge_star(e).quads) {
+      if (p == q) continue;
+      const auto others = t.quad_edges(p);
+      const auto shared = std::count_if(edges.begin(), edges.end(), [&](EdgeHandle f) {
+        return std::find(others.begin(), others.end(), f) != others.end();
+      });
+      if (shared == 3) return p;
+    }
+  return std::nullopt;
+}
+
+// A patch open-collapse line: mostly a 2+2 candidate (legal or not, check_open_collapse_patch decides),
+// now and then two random groups, which the checks must refuse cleanly.
+std::string random_patch_line(const HexTopology& t, std::mt19937_64& rng) {
+  const auto id = [](QuadHandle q) { return "quad:" + std::to_string(q.index()); };
+  const std::vector<OpenCollapsePatch> candidates = two_by_two_patch_candidates(t);
+  if (candidates.empty() || rng() % 5 == 0) {
+    const auto quad = [&] { return id(random_live<QuadHandle>(t.quads(), rng)); };
+    return "oc-patch " + quad() + " " + quad() + " / " + quad() + " " + quad();
+  }
+  const OpenCollapsePatch& patch = candidates[rng() % candidates.size()];
+  return "oc-patch " + id(patch.kept[0]) + " " + id(patch.kept[1]) + " / " + id(patch.merged[0]) + " " +
+         id(patch.merged[1]);
+}
+
+// A random operation line by ids: the dual operations (the two-quad, inverse and patch forms of OC
+// included), extractions, dicings (straight or curved), pillows of a hex and its neighbour, and now and then
+// a refinement while the mesh is small.
 std::string random_line(const HexMesh& mesh, std::mt19937_64& rng) {
   const HexTopology& t = mesh.topology();
   const auto id = [](auto handle) { return std::to_string(handle.index()); };
   const auto quad = [&] { return "quad:" + id(random_live<QuadHandle>(t.quads(), rng)); };
   const auto edge = [&] { return "edge:" + id(random_live<EdgeHandle>(t.edges(), rng)); };
-  switch (std::uniform_int_distribution<int>(0, 9)(rng)) {
+  switch (std::uniform_int_distribution<int>(0, 12)(rng)) {
     case 0: return "ap " + quad();
     case 1: return "fs " + quad();
     case 2: return "ap-inverse hex:" + id(random_live<HexHandle>(t.hexes(), rng));
@@ -205,13 +238,23 @@ std::string random_line(const HexMesh& mesh, std::mt19937_64& rng) {
       return "oc quad:" + id(star.quads[rng() % star.quads.size()]) + " quad:" + id(star.quads[rng() % star.quads.size()]);
     }
     case 5: return "extract-sheet " + edge();
-    case 6: return t.num_hexes() < 200 ? "dice-sheet " + edge() + " 2" : "extract-sheet " + edge();
+    case 6: return t.num_hexes() < 200 ? "dice-sheet " + edge() + (rng() % 2 ? " 2" : " 2 curved") : "extract-sheet " + edge();
     case 7: {
       const HexHandle h = random_live<HexHandle>(t.hexes(), rng);
       const std::vector<HexHandle> around = t.hexes_at_vertex(t.hex_vertices(h)[rng() % 8]);
       return std::string(rng() % 2 ? "pillow" : "pillow-boundary") + " hex:" + id(h) + " hex:" + id(around[rng() % around.size()]);
     }
-    case 8: return t.num_hexes() < 40 ? "refine 2" : "ap " + quad();
+    case 8: return t.num_hexes() < 40 ? (rng() % 2 ? "refine 2" : "refine 2 curved") : "ap " + quad();
+    case 9: {  // the pair of quads an atomic pillow left, if there is one
+      std::vector<QuadHandle> quads(t.quads().begin(), t.quads().end());
+      std::shuffle(quads.begin(), quads.end(), rng);
+      for (QuadHandle q : quads)
+        if (const std::optional<QuadHandle> p = quad_sharing_three_edges(t, q))
+          return "oc-inverse quad:" + id(q) + " quad:" + id(*p);
+      return "oc-inverse " + quad() + " " + quad();
+    }
+    case 10:
+    case 11: return random_patch_line(t, rng);
     default: return "oc " + quad() + " " + quad();
   }
 }
@@ -222,6 +265,7 @@ std::string random_line(const HexMesh& mesh, std::mt19937_64& rng) {
 TEST(RandomOperations, AScriptInStepsGivesWhatItsLinesGiveOneByOne) {
   std::mt19937_64 rng(20261225);
   int lines = 0, lost = 0;
+  std::map<std::string, int> applied;
   for (int round = 0; round < 60; ++round) {
     const GridOptions grid{.nx = 2 + round % 2, .ny = 2, .nz = 1 + round % 2, .jitter = 0.1,
                            .seed = static_cast<std::uint64_t>(round), .label_sides = true};
@@ -234,11 +278,17 @@ TEST(RandomOperations, AScriptInStepsGivesWhatItsLinesGiveOneByOne) {
     std::size_t lost_one_by_one = 0;
     for (int step = 0; step < 12; ++step) {
       const std::string line = random_line(one_by_one, rng);
+      const std::string before = test::fingerprint(one_by_one);
       try {
         lost_one_by_one += apply_operation(one_by_one, parse_operation(line)).lost_quad_labels.size();
         script.push_back(line);
+        ++applied[line.substr(0, line.find(' '))];
       } catch (const OperationError&) {
+        ASSERT_EQ(test::fingerprint(one_by_one), before) << "round " << round << ": refused " << line << " changed the mesh";
+        continue;
       }
+      const auto broken = test::broken_incidences(one_by_one);
+      ASSERT_TRUE(broken.empty()) << "round " << round << " after " << line << ": " << broken.front();
     }
     HexMesh in_steps = start;
     const std::size_t lost_in_steps = all_or_nothing_in_steps(in_steps, [&] {
@@ -255,6 +305,9 @@ TEST(RandomOperations, AScriptInStepsGivesWhatItsLinesGiveOneByOne) {
   }
   EXPECT_GT(lines, 200);
   EXPECT_GT(lost, 0);
+  // Every form must actually be applied somewhere for the comparison to cover it.
+  for (const char* name : {"ap", "fs", "oc", "oc-inverse", "oc-patch", "dice-sheet", "refine", "pillow"})
+    EXPECT_GT(applied[name], 0) << name;
 }
 
 TEST(RandomOperations, OnTheRealMeshes) {
