@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <tuple>
@@ -302,6 +303,45 @@ TEST(DiceSheet, CutsASheetThatCrossesItselfInBothDirections) {
     EXPECT_EQ(error.precondition(), "pieces-per-hex");
   }
   EXPECT_EQ(fingerprint(again), before);
+}
+
+TEST(DiceSheet, CutsAHexTheSheetCrossesThreeTimesIntoPartsCubed) {
+  // Where a sheet crosses itself three times a hex has all 12 edges in it: dicing into k cuts it into k^3
+  // pieces, like uniform refinement. Curved dicing there takes the Coons interpolation of the hex's faces;
+  // on this box (flat faces, straight creases) it must give straight dicing's trilinear points exactly,
+  // and the piece at the hex's centre has the trilinear centre, the mean of the 8 corners, as a corner.
+  auto [mesh, edge] = test::triply_crossing_sheet();
+  const HexTopology& t = mesh.topology();
+  const HexDual dual = HexDual::build(t);
+  std::set<std::uint32_t> in_sheet;
+  for (EdgeHandle e : dual.sheet(dual.sheet_of(edge)).edges) in_sheet.insert(e.index());
+  const int k = 2;
+  long long hexes = 0;
+  std::vector<Vec3> centres;  // of the hexes crossed three times
+  for (HexHandle h : t.hexes()) {
+    std::set<std::uint32_t> edges;
+    for (QuadHandle q : t.hex_quads(h))
+      for (EdgeHandle e : t.quad_edges(q))
+        if (in_sheet.contains(e.index())) edges.insert(e.index());
+    hexes += edges.size() == 12 ? k * k * k : edges.size() == 8 ? k * k : edges.size() == 4 ? k : edges.empty() ? 1 : -1000;
+    if (edges.size() == 12) centres.push_back(mesh.centroid(h));
+  }
+  ASSERT_FALSE(centres.empty());
+  HexMesh straight = mesh;
+  HexMesh curved = mesh;
+  (void)dice_sheet(straight, edge, k);
+  (void)dice_sheet(curved, edge, k, {.curved_boundary = true});
+  EXPECT_EQ(static_cast<long long>(straight.topology().num_hexes()), hexes);
+  EXPECT_TRUE(test::broken_incidences(straight).empty());
+  EXPECT_EQ(HexDual::build(straight.topology()).num_sheets(), dual.num_sheets() + k - 1);
+  ASSERT_EQ(counts(curved), counts(straight));
+  for (VertexHandle v : straight.topology().vertices())
+    EXPECT_LT((straight.position(v) - curved.position(v)).norm(), 1e-12) << v.index();
+  for (const Vec3& centre : centres) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (VertexHandle v : straight.topology().vertices()) nearest = std::min(nearest, (straight.position(v) - centre).norm());
+    EXPECT_LT(nearest, 1e-12) << centre.transpose();
+  }
 }
 
 TEST(DiceSheet, KeepsHexQuadAndVertexLabels) {

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "hexdual/dual/hex_dual.h"
 #include "hexdual/generate/grid.h"
 #include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/mesh/hex_mesh.h"
@@ -110,6 +112,28 @@ inline std::pair<HexMesh, EdgeHandle> self_intersecting_sheet() {
   for (EdgeHandle e : t.edges())
     if (mesh.centroid(e) == Vec3(1.5, 0, 0)) return {mesh, e};  // its sheet is the x-edges of 1 < x < 2
   ADD_FAILURE() << "no edge at (1.5, 0, 0)";
+  return {mesh, EdgeHandle()};
+}
+
+/// A mesh with a sheet that crosses itself three times in some hexes (all 12 of their edges are the
+/// sheet's), and an edge of that sheet: a jittered 3x2x2 box after six operations that a random search of
+/// scripts found and shortened (pillows, a face shrink, two dicings and a patch open-collapse; the ids are
+/// those of the box as built). Callers check that the crossing is there.
+inline std::pair<HexMesh, EdgeHandle> triply_crossing_sheet() {
+  HexMesh mesh = make_grid({.nx = 3, .ny = 2, .nz = 2, .jitter = 0.1, .seed = 377});
+  for (const char* line : {"ap quad:34", "pillow-boundary hex:13 hex:0", "fs quad:80", "dice-sheet edge:133 2 curved",
+                           "dice-sheet edge:215 2 curved", "oc-patch quad:355 quad:328 / quad:349 quad:343"})
+    (void)apply_operation(mesh, parse_operation(line));
+  const HexTopology& t = mesh.topology();
+  const HexDual dual = HexDual::build(t);
+  for (HexHandle h : t.hexes()) {
+    std::map<std::uint32_t, std::set<std::uint32_t>> edges_by_sheet;
+    for (QuadHandle q : t.hex_quads(h))
+      for (EdgeHandle e : t.quad_edges(q)) edges_by_sheet[dual.sheet_of(e).index()].insert(e.index());
+    for (const auto& [sheet, edges] : edges_by_sheet)
+      if (edges.size() == 12) return {mesh, EdgeHandle(*edges.begin())};
+  }
+  ADD_FAILURE() << "no hex has all 12 edges in one sheet";
   return {mesh, EdgeHandle()};
 }
 
