@@ -9,7 +9,8 @@
 // touching one hex of the mesh. BM_*WithoutDual time the operations alone. BM_AtomicPillowAndInverseOn-
 // ALabelledBoundary runs on a grid whose sides carry boundary-condition labels, which each operation carries.
 // BM_PillowOfTwoHexesAndUndo times the pillow of a set (ops/pillow.h) and the undo of its log, without the dual;
-// BM_DiceSheetAndUndo the dicing of a layer (ops/dice_sheet.h), per hex of the layer. BM_RefineUniformly
+// BM_DiceSheetAndUndo the dicing of a layer (ops/dice_sheet.h), per hex of the layer, BM_ExtractSheetCheck the
+// checks of its extraction (ops/extract_sheet.h). BM_RefineUniformly
 // refines an n^3 grid by 2 (ops/refine_uniformly.h), per hex of the result; its baseline in the same run,
 // BM_GridOfTheRefinedSize, builds the (2n)^3 grid it equals with make_grid.
 //
@@ -28,6 +29,7 @@
 #include "hexdual/mesh/edit_log.h"
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/dice_sheet.h"
+#include "hexdual/ops/extract_sheet.h"
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/open_collapse.h"
 #include "hexdual/ops/pillow.h"
@@ -352,6 +354,16 @@ void BM_DiceSheetAndUndo(benchmark::State& state) {
       benchmark::Counter(layer, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// Planning the extraction of the sheet through the centre quad's first edge, an n^2-hex layer
+// (check_extract_sheet: every check extract_sheet makes before it changes anything), per hex of the sheet.
+void BM_ExtractSheetCheck(benchmark::State& state) {
+  Site site = make_site(static_cast<int>(state.range(0)));
+  const EdgeHandle edge = site.mesh.topology().quad_edges(site.centre)[0];
+  for (auto _ : state) check_extract_sheet(site.mesh, edge);
+  state.counters["ns_per_sheet_hex"] = benchmark::Counter(static_cast<double>(state.range(0) * state.range(0)),
+                                                          benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 // Every hex of an n^3 grid into 8 (the copy it refines is made outside the timing).
 void BM_RefineUniformly(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -422,6 +434,7 @@ BENCHMARK(BM_OpenCollapsePatchAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kM
 BENCHMARK(BM_OpenCollapseSplittingAndInverse)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PillowOfTwoHexesAndUndo)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DiceSheetAndUndo)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ExtractSheetCheck)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RefineUniformly)->Arg(10)->Arg(50)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GridOfTheRefinedSize)->Arg(10)->Arg(50)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SheetBreadthFirstSearch)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
