@@ -835,13 +835,11 @@ void write_exodus_lists(const std::filesystem::path& path, const std::filesystem
   // Blocks by hex label; unlabelled hexes take the smallest positive id no label uses.
   std::map<int, std::vector<std::uint32_t>> blocks;
   for (std::size_t i = 0; i < lists.hexes.size(); ++i) blocks[lists.hex_labels[i]].push_back(static_cast<std::uint32_t>(i));
-  if (const auto unlabelled = blocks.find(0); unlabelled != blocks.end()) {
-    std::vector<std::uint32_t> hexes = std::move(unlabelled->second);
-    blocks.erase(unlabelled);
-    int fresh = 1;
-    while (blocks.contains(fresh)) ++fresh;
-    blocks[fresh] = std::move(hexes);
-  }
+  // A mesh without any label becomes one block quietly; beside labelled hexes, the unlabelled ones get a
+  // label of their own, which is worth a warning.
+  WriteOptions quiet;
+  (void)move_unlabelled_hexes(blocks, blocks.size() > 1 ? options : quiet,
+                              "Exodus II puts every element into a block with a positive id");
   // Global element numbers (1-based), blocks in increasing id.
   std::vector<std::uint32_t> element(lists.hexes.size());
   std::uint32_t next = 1;

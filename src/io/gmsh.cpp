@@ -502,9 +502,14 @@ void write_gmsh_lists(std::ostream& out, const HexMeshSource& lists, const Write
   const WriteProgress progress(options, lists.points.size() + lists.hexes.size());
   std::map<int, std::vector<std::size_t>> hexes_by_label;
   for (std::size_t i = 0; i < lists.hexes.size(); ++i) hexes_by_label[lists.hex_labels[i]].push_back(i);
-  if (hexes_by_label.empty()) hexes_by_label[0];
   std::map<int, std::vector<std::size_t>> faces_by_label;  // labels are never 0 here
   for (std::size_t i = 0; i < lists.faces.size(); ++i) faces_by_label[lists.face_labels[i]].push_back(i);
+  // Once a file has a physical group, Gmsh saves only the elements in one, and meshio refuses a volume
+  // without one beside those with.
+  if (!faces_by_label.empty() || hexes_by_label.size() > 1)
+    (void)move_unlabelled_hexes(hexes_by_label, options,
+                                "Gmsh and meshio keep only the elements of a physical group once a file has one");
+  if (hexes_by_label.empty()) hexes_by_label[0];
 
   Vec3 low = Vec3::Zero(), high = Vec3::Zero();
   if (!lists.points.empty()) {

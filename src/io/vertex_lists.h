@@ -28,6 +28,25 @@ namespace hexdual::detail {
 [[nodiscard]] HexMeshSource export_vertex_lists(const HexMesh& mesh, std::string_view format_name,
                                                 const WriteOptions& options = {});
 
+/// Formats where every element belongs to a labelled group (Exodus blocks, Gmsh once any physical group
+/// exists) put the hexes of label 0 into the group of the smallest positive label no hex has; they read
+/// back with that label. `hexes_by_label` is keyed by label; returns the label, or 0 when no hex has label 0.
+/// Warns through `options`, saying `why`, when it is not 0.
+template <class ByLabel>
+int move_unlabelled_hexes(ByLabel& hexes_by_label, const WriteOptions& options, std::string_view why) {
+  const auto unlabelled = hexes_by_label.find(0);
+  if (unlabelled == hexes_by_label.end() || unlabelled->second.empty()) return 0;
+  auto hexes = std::move(unlabelled->second);
+  hexes_by_label.erase(unlabelled);
+  int fresh = 1;
+  while (hexes_by_label.contains(fresh)) ++fresh;
+  if (options.warning)
+    options.warning(fmt::format("the hexes without a label ({}) are written with label {} ({}); they read back with it",
+                                hexes.size(), fresh, why));
+  hexes_by_label[fresh] = std::move(hexes);
+  return fresh;
+}
+
 /// What VTK files write as GlobalNodeId and GlobalElementId (the names ParaView's Exodus reader gives the
 /// number maps): the points' numbers, and the cells' (the hexes', then the labelled faces' after the
 /// largest). Empty when `lists` carries no numbers (none were given) or the faces' would not fit.

@@ -178,5 +178,7 @@ def test_a_name_a_format_cannot_hold_is_a_warning(hexdual, tmp_path):
     result = hexdual("convert", source, tmp_path / "long.exo")
     assert (f"hexdual: warning: {tmp_path / 'long.exo'}: the element block with id 1 is named '{long_name}', but it "
             "is longer than Exodus's 32 characters: written as block_1") in result.stderr
-    assert hexdual("-q", "convert", source, tmp_path / "long2.exo").stderr.count("warning") == 1  # even with -q
-    assert "warning" not in hexdual("convert", source, tmp_path / "long.msh").stderr
+    # Even with -q; the second warning is for element 2, in no set: it goes into a block of its own.
+    assert hexdual("-q", "convert", source, tmp_path / "long2.exo").stderr.count("warning") == 2
+    msh_warnings = [line for line in hexdual("convert", source, tmp_path / "long.msh").stderr.splitlines() if "warning" in line]
+    assert len(msh_warnings) == 1 and "the hexes without a label (1) are written with label 2" in msh_warnings[0]

@@ -32,6 +32,23 @@ def test_meshio_reads_what_hexdual_writes(hexdual, tmp_path, extension, extra):
     np.testing.assert_allclose(mesh.points[hexes], points[reference])
 
 
+def test_meshio_reads_a_msh_of_labelled_sides_with_its_hexes(hexdual, tmp_path):
+    """Boundary-condition labels on the faces and none on the hexes: the hexes go into a physical volume of
+    their own (meshio refuses a volume without one beside those with; Gmsh would not save its hexes), with
+    a warning."""
+    source = tmp_path / "sides.mesh"
+    hexdual("generate", "grid", *GRID, "--label-sides", "-o", source)
+    out = tmp_path / "sides.msh"
+    result = hexdual("convert", source, out)
+    assert "the hexes without a label (12) are written with label 1" in result.stderr
+    mesh = meshio.read(out)
+    assert len(meshio_hexes(mesh)) == GRID[0] * GRID[1] * GRID[2]
+    physical = [tags for block, tags in zip(mesh.cells, mesh.cell_data["gmsh:physical"]) if block.type == "hexahedron"]
+    assert sorted(set(np.concatenate(physical))) == [1]
+    quads = [tags for block, tags in zip(mesh.cells, mesh.cell_data["gmsh:physical"]) if block.type == "quad"]
+    assert sorted(set(np.concatenate(quads))) == [1, 2, 3, 4, 5, 6]
+
+
 def jittered_meshio_mesh():
     """A 2 x 2 x 1 block with moved interior-free vertices, made with numpy alone."""
     rng = np.random.default_rng(7)

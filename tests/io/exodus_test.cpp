@@ -520,7 +520,16 @@ TEST(Exodus, RoundTripKeepsPointsHexesAndAllThreeKindsOfLabels) {
   // Interleave the hex labels so that blocks reorder the hexes, and leave one hex unlabelled.
   mesh.set_hex_label(HexHandle(0), 9);
   mesh.set_hex_label(HexHandle(3), 0);
-  write_mesh(folder / "grid.exo", mesh);
+  std::vector<std::string> warnings;
+  WriteOptions options;
+  options.warning = [&](const std::string& message) { warnings.push_back(message); };
+  write_mesh(folder / "grid.exo", mesh, options);
+  EXPECT_EQ(warnings, std::vector<std::string>{"the hexes without a label (1) are written with label 1 (Exodus II puts "
+                                               "every element into a block with a positive id); they read back with it"});
+  warnings.clear();  // a mesh without any hex label is one block, quietly
+  write_mesh(folder / "plain.exo", test::unit_cube(), options);
+  EXPECT_TRUE(warnings.empty());
+  fs::remove(folder / "plain.exo");
   EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 1);  // no temporary left
   const ReadResult back = read_mesh(folder / "grid.exo");
   EXPECT_EQ(back.report.format, "exodus");

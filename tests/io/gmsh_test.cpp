@@ -1,5 +1,6 @@
 // Tests of the Gmsh .msh 4.1 reader and writer: round trips, physical tags as labels, sparse node tags,
 // a file made by gmsh itself, and bad input.
+#include "hexdual/generate/grid.h"
 #include "hexdual/io/gmsh.h"
 
 #include <gtest/gtest.h>
@@ -172,6 +173,41 @@ TEST(Gmsh, RoundTripKeepsQuadLabels) {
   std::ostringstream plain;
   write_gmsh(plain, test::labelled_grid());
   EXPECT_NE(plain.str().find("$Entities\n0 0 0 4\n"), std::string::npos);
+}
+
+// Once a file has a physical group, Gmsh saves only the elements in one (and meshio refuses a volume without
+// one): unlabelled hexes beside labelled faces or hexes get the smallest free label, with a warning. A mesh
+// with no label at all stays without physical groups, quietly.
+TEST(Gmsh, UnlabelledHexesBesideLabelledFacesGetAPhysicalVolume) {
+  const HexMesh sides = make_grid({.nx = 2, .ny = 1, .nz = 1, .label_sides = true});
+  std::vector<std::string> warnings;
+  WriteOptions options;
+  options.warning = [&](const std::string& message) { warnings.push_back(message); };
+  std::ostringstream out;
+  write_gmsh(out, sides, options);
+  ASSERT_EQ(warnings, std::vector<std::string>{"the hexes without a label (2) are written with label 1 (Gmsh and meshio keep "
+                                               "only the elements of a physical group once a file has one); they read "
+                                               "back with it"});
+  // Six surfaces with their physical tags 1..6, then one volume with physical tag 1.
+  EXPECT_NE(out.str().find("$Entities\n0 0 6 1\n"), std::string::npos);
+  EXPECT_NE(out.str().find(" 1 1 0\n$EndEntities"), std::string::npos) << out.str().substr(0, 600);
+  const ReadResult back = read_gmsh(out.str(), "sides.msh");
+  for (HexHandle h : back.mesh.topology().hexes()) EXPECT_EQ(back.mesh.hex_label(h), 1);
+  EXPECT_EQ(test::face_labels_by_vertices(back.mesh), test::face_labels_by_vertices(sides));
+
+  HexMesh mixed = make_grid({.nx = 2, .ny = 1, .nz = 1});
+  mixed.set_hex_label(HexHandle(0), 1);
+  warnings.clear();
+  std::ostringstream mixed_out;
+  write_gmsh(mixed_out, mixed, options);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_TRUE(warnings[0].starts_with("the hexes without a label (1) are written with label 2")) << warnings[0];
+
+  warnings.clear();
+  std::ostringstream plain;
+  write_gmsh(plain, make_grid({.nx = 2, .ny = 1, .nz = 1}), options);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_NE(plain.str().find(" 0 0\n$EndEntities"), std::string::npos);
 }
 
 TEST(Gmsh, RoundTripKeepsPointsHexesAndLabels) {
