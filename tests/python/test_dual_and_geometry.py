@@ -168,6 +168,23 @@ def test_a_change_of_another_mesh_or_from_before_compact_is_refused():
             flipped.smooth(around=stale)
 
 
+def test_a_change_of_a_freed_mesh_is_refused_by_a_mesh_made_after_it():
+    """The Change knows its mesh by a weak reference: a later mesh (perhaps at the freed one's address, with
+    hexes of the same ids) refuses it (review: a Change tagged by the address was accepted)."""
+    import gc
+    for _ in range(5):
+        first = hexdual.grid(3, 3, 3)
+        change = first.face_shrink("quad@1.5,1.5,1")
+        del first
+        gc.collect()
+        later = hexdual.grid(3, 3, 3)
+        later.refine(2)  # hexes 27..32, the change's, exist here too
+        before = fingerprint(later)
+        with pytest.raises(ValueError, match="another mesh"):
+            later.smooth(around=change, rings=0)
+        assert fingerprint(later) == before
+
+
 def test_smoothing_takes_hex_selectors_as_the_cli_takes_them(tmp_path):
     """"hex@x,y,z" names the hex nearest the point, "hex#N" the file's element N: the same region as the ids."""
     shrunk = hexdual.grid(3, 3, 3, jitter=0.1, seed=4)
