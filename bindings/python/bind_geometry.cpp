@@ -81,6 +81,8 @@ void add_seeds(const PythonMesh& mesh, const py::handle& item, std::vector<HexHa
 std::optional<std::vector<HexHandle>> seeds_of(const PythonMesh& mesh, const py::object& around) {
   if (around.is_none()) return std::nullopt;
   std::vector<HexHandle> seeds;
+  if (is_bytes_like(around))  // iterated, bytes would give numbers: hex ids nobody meant
+    throw py::type_error("smooth: `around` takes a Change, a FlipResult, hex ids or selectors, not bytes");
   if (py::isinstance<py::str>(around) || !py::isinstance<py::iterable>(around)) {
     add_seeds(mesh, around, seeds);
   } else {

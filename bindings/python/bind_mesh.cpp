@@ -112,15 +112,16 @@ py::tuple to_arrays(const HexMesh& mesh) {
 PythonMesh from_arrays(const py::array_t<double, py::array::c_style | py::array::forcecast>& points,
                        const py::object& corners, const std::optional<std::vector<int>>& hex_labels,
                        const std::optional<std::vector<int>>& vertex_labels) {
-  const py::array corner_indices = py::array::ensure(corners);  // a list too, with the dtype numpy infers
-  if (!corner_indices) throw py::error_already_set();
+  // A list too, with the dtype numpy infers; ensure() clears numpy's error on a ragged list.
+  const py::array corner_indices = py::array::ensure(corners);
+  if (!corner_indices) throw py::value_error("from_arrays: hexes must be an array of shape (m, 8): rows of 8 corner indices");
   // Indices as floats would be truncated by a cast: 2.7 is no corner index.
   const char kind = corner_indices.dtype().kind();
   if (corner_indices.size() > 0 && kind != 'i' && kind != 'u')
     throw py::type_error("from_arrays: hexes must hold integer corner indices, not " +
                          py::str(corner_indices.dtype()).cast<std::string>());
   const auto hexes = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(corner_indices);
-  if (!hexes) throw py::error_already_set();
+  if (!hexes) throw py::value_error("from_arrays: hexes must be an array of shape (m, 8): rows of 8 corner indices");
   if (points.ndim() != 2 || points.shape(1) != 3) throw py::value_error("from_arrays: points must have shape (n, 3)");
   if (hexes.ndim() != 2 || hexes.shape(1) != 8) throw py::value_error("from_arrays: hexes must have shape (m, 8)");
   HexMeshSource source;

@@ -199,6 +199,8 @@ void bind_operations(py::module_& m, MeshClass& mesh) {
   mesh.def("pillow", [](PythonMesh& s, const py::object& hexes, bool boundary) {
              std::string text = boundary ? "pillow-boundary" : "pillow";
              if (py::isinstance<py::str>(hexes)) text += " " + hexes.cast<std::string>();
+             else if (is_bytes_like(hexes))  // iterated, bytes would give numbers: hex ids nobody meant
+               throw py::type_error("pillow: hexes are a list of ids or selectors, or a string; not bytes");
              else
                for (const py::handle& hex : hexes) text += " " + selector_text(hex, "hex");
              return run(s, text);
@@ -217,13 +219,20 @@ Raises OperationError, the mesh unchanged, where the new sheet would pinch (ops/
              check_feature_angle_argument("dice_sheet", curved, feature_angle);
              // A whole number (an int, numpy's integers) is a number of sheets; a sequence of numbers their
              // thicknesses (one of them is one sheet: refused as such).
+             // A numpy array of one or more dimensions is taken as its list (it would pass as an index).
+             const py::object given = py::hasattr(parts, "ndim") && py::hasattr(parts, "tolist") &&
+                                              parts.attr("ndim").cast<int>() > 0
+                                          ? parts.attr("tolist")()
+                                          : parts;
              std::string sizes;
-             if (PyIndex_Check(parts.ptr()) != 0) {
-               sizes = py::str(py::reinterpret_steal<py::object>(PyNumber_Index(parts.ptr()))).cast<std::string>();
-             } else if (py::isinstance<py::str>(parts) || py::isinstance<py::bytes>(parts) || !py::isinstance<py::sequence>(parts)) {
+             if (PyIndex_Check(given.ptr()) != 0) {
+               const auto index = py::reinterpret_steal<py::object>(PyNumber_Index(given.ptr()));
+               if (!index) throw py::error_already_set();
+               sizes = py::str(index).cast<std::string>();
+             } else if (py::isinstance<py::str>(given) || py::isinstance<py::bytes>(given) || !py::isinstance<py::sequence>(given)) {
                throw py::type_error("dice_sheet: parts is a whole number of sheets or a list of their thicknesses");
              } else {
-               const auto thicknesses = parts.cast<py::sequence>();
+               const auto thicknesses = given.cast<py::sequence>();
                if (thicknesses.size() < 2) sizes = std::to_string(thicknesses.size());
                for (std::size_t i = 0; thicknesses.size() >= 2 && i < thicknesses.size(); ++i)
                  sizes += (i ? "," : "") + py::repr(py::float_(thicknesses[i])).cast<std::string>();

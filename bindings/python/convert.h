@@ -57,6 +57,11 @@ void check_made_by(const PythonMesh& mesh, const py::handle& item, const std::st
   return py::reinterpret_steal<py::str>(decoded);
 }
 
+/// Whether `object` is bytes, a bytearray or a memoryview: iterable, but as numbers no caller means as ids.
+[[nodiscard]] inline bool is_bytes_like(const py::handle& object) {
+  return PyBytes_Check(object.ptr()) != 0 || PyByteArray_Check(object.ptr()) != 0 || PyMemoryView_Check(object.ptr()) != 0;
+}
+
 /// An entity id given from Python: an int or anything with __index__ (numpy's integers, as the module's own
 /// arrays hold them); not a bool. Raises TypeError for other objects and IndexError for ids no entity can
 /// have (negative, or past 32 bits).

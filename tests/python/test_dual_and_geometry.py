@@ -139,6 +139,8 @@ def test_smoothing_takes_what_edits_return_and_records_only_a_change():
         flipped.smooth(around="quad:3")
     with pytest.raises(TypeError, match="around"):
         flipped.smooth(around=[1.5])
+    with pytest.raises(TypeError, match="not bytes"):
+        flipped.smooth(around=b"hex:0")  # iterated, the hexes 104, 101, 120, ...
     # Nothing can move in one hex, nothing moves in a block of cubes (the optimum): no step.
     for block in (hexdual.grid(1, 1, 1), hexdual.grid(3, 3, 3)):
         assert block.smooth()["outcome"] == "unchanged" and not block.can_undo

@@ -176,6 +176,9 @@ def test_from_arrays_refuses_bad_arrays_naming_the_problem():
         hexdual.Mesh.from_arrays(points, hexes + 0.9)
     assert hexdual.Mesh.from_arrays(points.tolist(), hexes.tolist()).num_hexes == 1
     assert hexdual.Mesh.from_arrays(points, hexes.astype(np.uint8)).num_hexes == 1
+    # A ragged list is no array of rows (review: pybind's "internal error").
+    with pytest.raises(ValueError, match=r"shape \(m, 8\)"):
+        hexdual.Mesh.from_arrays(points, [[0, 1, 2], list(range(8))])
 
 
 def test_a_malformed_file_raises_parse_error_with_its_line(tmp_path):

@@ -419,6 +419,11 @@ def test_a_pillow_that_would_pinch_raises_and_changes_nothing():
         mesh.pillow([1, 2, 3, 4, 5, 6])
     assert error.value.precondition == "disk-at-vertex"
     assert fingerprint(mesh) == before and not mesh.can_undo
+    # Bytes iterate as numbers: b"hex:0" would pillow hexes 104, 101, 120, ... (review).
+    for wrong in (b"hex:0", bytearray(b"hex:0")):
+        with pytest.raises(TypeError, match="not bytes"):
+            mesh.pillow(wrong)
+    assert fingerprint(mesh) == before and not mesh.can_undo
 
 
 def test_extract_sheet_undoes_a_pillow():
@@ -610,3 +615,13 @@ def test_dice_sheet_takes_a_whole_number_or_a_list_of_thicknesses():
     with pytest.raises(hexdual.OperationError) as error:
         hexdual.grid(1, 1, 1).dice_sheet(0, [3])  # one thickness: one sheet
     assert error.value.precondition == "parts-in-range"
+    # numpy arrays as their lists, a 0-d one as its number (review: an array passed as an index and gave
+    # "'<NULL>' is not a number of sheets").
+    graded = hexdual.grid(2, 1, 1)
+    graded.dice_sheet(0, np.array([1.0, 2.0]), from_vertex=graded.edge_vertices(0)[0])
+    assert graded.history == ["dice-sheet edge:0 1.0,2.0 from=vertex:0"]
+    whole = hexdual.grid(2, 1, 1)
+    whole.dice_sheet(0, np.array(3))
+    assert whole.history == ["dice-sheet edge:0 3"]
+    with pytest.raises(TypeError):
+        hexdual.grid(2, 1, 1).dice_sheet(0, np.array(2.5))
