@@ -96,7 +96,11 @@ SmoothReport smooth_mesh(HexMesh& mesh, const std::vector<HexHandle>& seeds, boo
   smooth_options.max_passes = options.passes;
   smooth_options.shape_weight = options.shape_weight;
   smooth_options.max_stretch = options.max_stretch;
-  report.result = smooth_region(mesh, region, smooth_options);
+  try {
+    report.result = smooth_region(mesh, region, smooth_options);
+  } catch (const std::invalid_argument& error) {  // what no smoothing can mend (corners listed inside out)
+    throw CliError(exit_failed, error.what());
+  }
   report.mesh_after = region_quality(mesh, hexes);
   report.max_edge_ratio_after = max_edge_ratio(mesh);
   return report;

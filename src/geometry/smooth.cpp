@@ -30,6 +30,7 @@ void tally(RegionQuality& quality, const std::array<Vec3, 8>& corners) {
   if (sj.degenerate || sj.value <= 0.0) ++quality.num_invalid;
   quality.min_scaled_jacobian = std::min(quality.min_scaled_jacobian, sj.degenerate ? 0.0 : sj.value);
   if (sj.degenerate || sj.value <= 0.0) return;  // counted as invalid; its stretch says nothing more
+  quality.min_valid_scaled_jacobian = std::min(quality.min_valid_scaled_jacobian, sj.value);
   const QualityValue ratio = hex_measure(HexMeasure::edge_ratio, corners);
   quality.max_edge_ratio =
       std::max(quality.max_edge_ratio, ratio.degenerate ? std::numeric_limits<double>::infinity() : ratio.value);
@@ -61,9 +62,15 @@ bool stretched(const RegionQuality& result, const RegionQuality& input) {
   return result.num_invalid > 0 && result.max_edge_ratio > stretch_limit * std::max(input.max_edge_ratio, 1.0);
 }
 
+// With as many invalid hexes and no higher minimum, nothing was gained: then the valid hexes must not have
+// become worse either (a stuck hex, or one inside out, would otherwise let them fall for nothing).
 bool worse_in_some_respect(const RegionQuality& result, const RegionQuality& input) {
+  constexpr double no_gain = 1e-9;
+  const bool gained = result.num_invalid < input.num_invalid ||
+                      result.min_scaled_jacobian > input.min_scaled_jacobian + no_gain;
   return result.num_invalid > input.num_invalid || result.min_scaled_jacobian < input.min_scaled_jacobian ||
-         stretched(result, input);
+         stretched(result, input) ||
+         (!gained && result.min_valid_scaled_jacobian < input.min_valid_scaled_jacobian);
 }
 
 bool all_finite(const std::vector<Vec3>& points) {
@@ -353,6 +360,19 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
         if (!p.allFinite())
           throw std::invalid_argument("smooth: hex " + std::to_string(h.index()) +
                                       " has a vertex position that is not finite");
+  // A hex whose corners are listed inside out relative to a neighbour's (as a bad conversion leaves it)
+  // is an error of order, not of geometry: untangling would turn it inside out in space, over the others.
+  for (HexHandle h : region.hexes)
+    if (mesh.topology().is_alive(h))
+      for (QuadHandle q : mesh.topology().hex_quads(h))
+        if (!hexes_oriented_alike(mesh.topology(), q)) {
+          const auto hexes = mesh.topology().quad_hexes(q);
+          throw std::invalid_argument(
+              "smooth: hex " + std::to_string(hexes[0].index()) + " and hex " + std::to_string(hexes[1].index()) +
+              " both see quad " + std::to_string(q.index()) +
+              " with the same outward normal: one lists its corners inside out (validate reports it as "
+              "inconsistent-orientation); reorder them, smoothing cannot");
+        }
   SmoothResult result;
   result.before = region_quality(mesh, region.hexes);
   result.after = result.before;

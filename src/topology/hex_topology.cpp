@@ -43,6 +43,28 @@ std::array<VertexHandle, 4> hex_face_vertices(const HexTopology& topology, HexHa
   return result;
 }
 
+namespace {
+
+// +1 when h's outward cycle of face q runs the same way as q's own vertex cycle, -1 when it runs back, 0
+// when they are not on the same vertices.
+int direction_in(const HexTopology& t, HexHandle h, QuadHandle q) {
+  const std::array<VertexHandle, 4> outward = hex_face_vertices(t, h, t.local_face(h, q));
+  const auto cycle = t.quad_vertices(q);
+  for (int i = 0; i < 4; ++i)
+    if (cycle[i] == outward[0]) return cycle[(i + 1) % 4] == outward[1] ? 1 : -1;
+  return 0;
+}
+
+}  // namespace
+
+bool hexes_oriented_alike(const HexTopology& topology, QuadHandle q) {
+  const auto hexes = topology.quad_hexes(q);
+  if (!hexes[0].is_valid() || !hexes[1].is_valid()) return true;
+  const int first = direction_in(topology, hexes[0], q);
+  const int second = direction_in(topology, hexes[1], q);
+  return first == 0 || second == 0 || first != second;
+}
+
 void HexTopology::reserve(std::size_t vertices, std::size_t edges, std::size_t quads, std::size_t hexes) {
   reserve_with_huge_pages(vertex_alive_, vertices);
   reserve_with_huge_pages(vertex_first_edge_slot_, vertices);

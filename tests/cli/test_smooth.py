@@ -256,3 +256,27 @@ def test_max_stretch_one_and_infinity_are_accepted(hexdual, tmp_path):
         report = hexdual.json("smooth", grid, "-o", out, "--max-stretch", value, "--json")
         assert report["step_two_stretch"] in ("within_limit", "redone", "refused")
         assert out.exists()
+
+
+def test_a_hex_listed_inside_out_is_refused_not_smoothed_over_its_neighbours(hexdual, tmp_path):
+    """A hex whose corners a bad conversion listed top first: untangling it would make every Jacobian positive
+    with the hex turned inside out in space, over its neighbours (review). smooth refuses, exit 1, no output;
+    validate names the pair."""
+    n = 4
+    index = lambda i, j, k: i + (n + 1) * (j + (n + 1) * k)
+    points = np.array([[i, j, k] for k in range(n + 1) for j in range(n + 1) for i in range(n + 1)], dtype=float)
+    hexes = np.array([[index(i, j, k), index(i + 1, j, k), index(i + 1, j + 1, k), index(i, j + 1, k),
+                       index(i, j, k + 1), index(i + 1, j, k + 1), index(i + 1, j + 1, k + 1), index(i, j + 1, k + 1)]
+                      for k in range(n) for j in range(n) for i in range(n)])
+    centre = 1 + n * (1 + n * 1)
+    hexes[centre] = np.concatenate([hexes[centre][4:], hexes[centre][:4]])
+    source = tmp_path / "inside_out.vtk"
+    meshio.write(source, meshio.Mesh(points, [("hexahedron", hexes)]))
+    for args in (["smooth", source, "-o", tmp_path / "out.vtk"], ["smooth", source, "-o", tmp_path / "out.vtk", "--all"],
+                 ["smooth", source, "-o", tmp_path / "out.vtk", "--region", f"hex:{centre}"]):
+        result = hexdual(*args, check=False)
+        assert result.returncode == 1, result.stderr
+        assert f"hex {centre}" in result.stderr and "inside out" in result.stderr
+        assert not (tmp_path / "out.vtk").exists()
+    report = hexdual("validate", source, check=False)
+    assert report.returncode == 1 and "inconsistent-orientation" in report.stdout + report.stderr

@@ -14,6 +14,7 @@
 #include <random>
 
 #include "hexdual/generate/grid.h"
+#include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/mesh/edit_log.h"
 #include "hexdual/geometry/hex_quality.h"
 #include "hexdual/geometry/region.h"
@@ -296,6 +297,69 @@ TEST(SmoothRegion, RefusesNonFinitePositionsAndChangesNothing) {
   mesh.set_position(centre, Vec3(1.5, 1.2, 0.9));
   EXPECT_THROW(smooth_region(mesh, region), std::invalid_argument);
   EXPECT_EQ(mesh.position(centre), Vec3(1.5, 1.2, 0.9));
+}
+
+// An n^3 grid of unit cubes whose hex `inside_out` lists its top corners first (4-7, then 0-3), as a bad
+// conversion leaves it: every corner Jacobian of it is negative, and it sees its 6 faces with the normals
+// of its neighbours.
+HexMesh grid_with_a_hex_inside_out(int n, std::size_t inside_out) {
+  HexMeshSource source;
+  const auto index = [n](int i, int j, int k) { return static_cast<std::uint32_t>(i + (n + 1) * (j + (n + 1) * k)); };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) source.points.emplace_back(i, j, k);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        source.hexes.push_back({index(i, j, k), index(i + 1, j, k), index(i + 1, j + 1, k), index(i, j + 1, k),
+                                index(i, j, k + 1), index(i + 1, j, k + 1), index(i + 1, j + 1, k + 1), index(i, j + 1, k + 1)});
+  auto& h = source.hexes[inside_out];
+  std::rotate(h.begin(), h.begin() + 4, h.end());
+  return build_hex_mesh(source).mesh;
+}
+
+TEST(SmoothRegion, RefusesAHexInsideOutRelativeToItsNeighboursAndChangesNothing) {
+  // Untangling would turn the centre hex inside out in space, over its neighbours: every Jacobian positive,
+  // the hexes overlapping (review). An error of order, which smoothing must refuse.
+  HexMesh mesh = grid_with_a_hex_inside_out(3, 13);
+  const HexTopology& t = mesh.topology();
+  int inconsistent = 0;
+  for (QuadHandle q : t.quads()) inconsistent += !hexes_oriented_alike(t, q);
+  EXPECT_EQ(inconsistent, 6);  // the centre hex's 6 faces, each shared with a neighbour
+  const auto before = all_positions(mesh);
+  try {
+    (void)smooth_region(mesh, whole_mesh_region(mesh));
+    ADD_FAILURE() << "smoothed";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("inside out"), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(all_positions(mesh), before);
+  const HexMesh plain = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  for (QuadHandle q : plain.topology().quads()) EXPECT_TRUE(hexes_oriented_alike(plain.topology(), q));
+}
+
+TEST(SmoothRegion, KeepsTheInputWhenAHexThatCannotBeMadeValidWouldSpoilTheOthers) {
+  // A 2x2x2 grid with its corner (0,0,0) moved to a fixed place inside: hex 0 stays invalid whatever the
+  // centre does. Pulling the centre after it leaves as many invalid hexes and the same minimum, and only
+  // makes the 7 cubes worse: that is no result (review). Moved far enough that the centre can help hex 0
+  // (its minimum rises), the result is kept.
+  for (const auto& [corner, kept] : {std::pair{Vec3(1.2, 1.2, 1.2), true}, std::pair{Vec3(1.0, 1.0, 1.9), true},
+                                     std::pair{Vec3(1.6, 1.6, 1.6), false}}) {
+    HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 2});
+    mesh.set_position(VertexHandle(0), corner);
+    const auto before = all_positions(mesh);
+    const SmoothResult result = smooth_region(mesh, whole_mesh_region(mesh));
+    EXPECT_EQ(result.before.num_invalid, 1u);
+    if (kept) {
+      EXPECT_EQ(result.outcome, SmoothOutcome::kept_input) << corner.transpose();
+      EXPECT_EQ(all_positions(mesh), before);
+      EXPECT_EQ(result.before.min_valid_scaled_jacobian, 1.0);
+      EXPECT_LT(result.attempted.min_valid_scaled_jacobian, 1.0);
+    } else {
+      EXPECT_EQ(result.outcome, SmoothOutcome::smoothed) << corner.transpose();
+      EXPECT_GT(result.after.min_scaled_jacobian, result.before.min_scaled_jacobian);
+    }
+  }
 }
 
 // max_stretch is a factor on the worst edge ratio: below 1 (or nan) it would refuse every step 2.

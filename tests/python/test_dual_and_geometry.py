@@ -251,3 +251,14 @@ def test_smoothing_refuses_bad_options_and_changes_nothing():
     with pytest.raises(ValueError, match="width"):
         mesh.dual().sheet_diagram_svg(0, width=-5)
     assert fingerprint(mesh) == before and not mesh.can_undo
+
+
+def test_smoothing_refuses_a_hex_listed_inside_out_and_changes_nothing():
+    """Corners listed top first: untangling would turn the hex inside out over its neighbours (review)."""
+    points, hexes = hexdual.grid(3, 3, 3).to_arrays()
+    hexes[13] = np.concatenate([hexes[13][4:], hexes[13][:4]])
+    mesh = hexdual.Mesh.from_arrays(points, hexes)
+    before = fingerprint(mesh)
+    with pytest.raises(ValueError, match="inside out"):
+        mesh.smooth()
+    assert fingerprint(mesh) == before and not mesh.can_undo

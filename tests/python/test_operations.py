@@ -133,9 +133,9 @@ def test_a_refused_operation_names_its_precondition_and_changes_nothing():
 
 @pytest.mark.filterwarnings("ignore:fs quad@0.5,0.5,1:UserWarning")  # a shrink that cannot end valid: not the point here
 def test_undo_and_redo_walk_the_history_exactly():
-    mesh = hexdual.grid(2, 2, 2, label_sides=True)
+    mesh = hexdual.grid(3, 3, 3, label_sides=True)
     states = [fingerprint(mesh)]
-    mesh.face_shrink("quad@1,0.5,0.5")
+    mesh.face_shrink("quad@1.5,1.5,1")
     states.append(fingerprint(mesh))
     assert mesh.smooth()["outcome"] == "smoothed"
     states.append(fingerprint(mesh))

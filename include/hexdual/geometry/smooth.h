@@ -27,7 +27,8 @@
 // before and for each step's result; the best result over the passes (fewest invalid hexes, then the
 // highest minimum) is kept only if it is not worse than the input in either respect, and, when it still has
 // invalid hexes, the worst edge ratio of its valid ones has not grown past 100 times the input's (the scaled
-// Jacobian is blind to an edge collapsing),
+// Jacobian is blind to an edge collapsing) and, unless the minimum rose, the worst scaled Jacobian of its
+// valid hexes has not fallen (a hex no move can make valid is no reason to spoil the others),
 // otherwise the input geometry stays and the result says so. Sliding vertices move in the tangent planes of
 // the boundary around them, which leaves a curved surface by about d^2 / (2R); before that judgement the
 // best result's sliding vertices are put back onto the boundary as it was (the nearest point of the
@@ -50,6 +51,7 @@ struct RegionQuality {
   std::size_t num_hexes = 0;
   std::size_t num_invalid = 0;       ///< degenerate, or scaled Jacobian <= 0
   double min_scaled_jacobian = 1.0;  ///< over the hexes (0 for a degenerate one); 1 when there are none
+  double min_valid_scaled_jacobian = 1.0;  ///< over the valid hexes; 1 when there are none
   double max_edge_ratio = 1.0;       ///< longest over shortest edge, the worst valid hex's
 };
 
@@ -137,7 +139,8 @@ struct SmoothResult {
 };
 
 /// Smooths the region in place as described above. Throws std::invalid_argument when a position of the
-/// region is not finite or max_stretch is below 1 (nothing is changed then).
+/// region is not finite, max_stretch is below 1, or two hexes at a quad of a region hex are oriented
+/// inconsistently (hexes_oriented_alike; nothing is changed then).
 SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const SmoothOptions& options = {});
 
 }  // namespace hexdual

@@ -362,4 +362,9 @@ class HexTopology {
 /// The corners of local face f of hex h, in the reference element's order.
 [[nodiscard]] std::array<VertexHandle, 4> hex_face_vertices(const HexTopology& topology, HexHandle h, int face);
 
+/// False when the two hexes of interior quad q both run through q's vertex cycle the same way with their
+/// outward normals (one of them lists its corners inside out relative to the other, so no placement makes
+/// both positive without them overlapping); true otherwise (a boundary quad, or corners not q's).
+[[nodiscard]] bool hexes_oriented_alike(const HexTopology& topology, QuadHandle q);
+
 }  // namespace hexdual
