@@ -60,8 +60,9 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
   command->add_option("IN", *input, "input mesh")->required();
   command->add_option("-o,--output", *output, "output mesh (.ovm keeps every state)")->required();
   command->add_option("--op", *ops,
-                      "an operation, e.g. \"fs quad@0.5,0.5,1\", \"ap quad:12\" or \"pillow label=2\" (repeatable)");
-  command->add_option("--script", *script, "a file with one operation a line ('#' starts a comment)");
+                      "an operation, e.g. \"fs quad@0.5,0.5,1\", \"ap quad:12\" or \"pillow label=2\" (repeatable; "
+                      "every --op runs in the order given, before the --script's lines)");
+  command->add_option("--script", *script, "a file with one operation a line ('#' starts a comment), run after the --op operations");
   auto smooth = std::make_shared<bool>(false);
   auto smooth_options = std::make_shared<SmoothCliOptions>();
   auto* smooth_flag =

@@ -17,8 +17,10 @@ void add_grid(CLI::App& generate, const GlobalOptions& options, int& exit_code) 
   command->add_option("NX", grid->nx, "hexes along x")->required();
   command->add_option("NY", grid->ny, "hexes along y")->required();
   command->add_option("NZ", grid->nz, "hexes along z")->required();
-  command->add_option("--jitter", grid->jitter, "move interior vertices by up to this fraction of an edge");
-  command->add_option("--seed", grid->seed, "seed of the jitter");
+  auto* jitter = command->add_option("--jitter", grid->jitter,
+                                     "move interior vertices by up to this fraction of an edge, at least 0 and below "
+                                     "1/6 (so that every hex stays valid)");
+  command->add_option("--seed", grid->seed, "seed of the jitter (with --jitter)")->needs(jitter);
   command->add_flag("--label-sides", grid->label_sides,
                     "label the boundary faces by side (1, 2 at x = 0, x = NX; 3, 4 for y; 5, 6 for z), as boundary "
                     "conditions");

@@ -123,6 +123,7 @@ nlohmann::json mesh_report_json(const MeshReport& report) {
   nlohmann::json counts = nlohmann::json::object();
   for (const CodeCount& c : report.validation.counts) counts[c.code] = c.count;
   for (const Finding& f : report.read.findings) counts[f.code] = counts.value(f.code, 0) + 1;
+  const bool measured = s.quality.num_measured > 0;
   nlohmann::json result = {{"format", report.read.format},
           {"vertices", s.num_vertices},
           {"edges", s.num_edges},
@@ -135,9 +136,9 @@ nlohmann::json mesh_report_json(const MeshReport& report) {
           {"boundary_components", boundary},
           {"parity", s.hex_parity},
           {"valid", report.valid},
-          {"scaled_jacobian",
-           {{"min", s.quality.min_scaled_jacobian},
-            {"mean", s.quality.mean_scaled_jacobian},
+          {"scaled_jacobian",  // min and mean null when no hex can be measured (none, or all degenerate)
+           {{"min", measured ? nlohmann::json(s.quality.min_scaled_jacobian) : nlohmann::json(nullptr)},
+            {"mean", measured ? nlohmann::json(s.quality.mean_scaled_jacobian) : nlohmann::json(nullptr)},
             {"inverted", s.quality.num_inverted},
             {"degenerate", s.quality.num_degenerate}}},
           {"skipped", report.read.skipped},
@@ -190,8 +191,9 @@ std::string mesh_report_text(const MeshReport& report) {
   for (std::size_t i = 0; i < s.boundary_components.size(); ++i)
     text += fmt::format("boundary component {}: {} quads, euler characteristic {}\n", i,
                         s.boundary_components[i].num_quads, s.boundary_components[i].euler_characteristic);
-  text += fmt::format("scaled jacobian min {:.4f}  mean {:.4f}  inverted {}  degenerate {}\n",
-                      s.quality.min_scaled_jacobian, s.quality.mean_scaled_jacobian, s.quality.num_inverted,
+  const auto value = [&](double v) { return s.quality.num_measured > 0 ? fmt::format("{:.4f}", v) : std::string("-"); };
+  text += fmt::format("scaled jacobian min {}  mean {}  inverted {}  degenerate {}\n",
+                      value(s.quality.min_scaled_jacobian), value(s.quality.mean_scaled_jacobian), s.quality.num_inverted,
                       s.quality.num_degenerate);
   if (!report.quality.empty()) {
     text += quality_table_text(report.quality);

@@ -46,7 +46,8 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
       "hex quality with Verdict's (VTK's) definitions: scaled_jacobian, jacobian, edge_ratio, skew, taper, shape");
   command->footer(
       "A value that divides by a zero length (a collapsed edge or principal axis) is reported as degenerate "
-      "(null in JSON) and left out of the summary, where Verdict would return 1e30. Exits 0 whatever the "
+      "(null in JSON) and left out of the summary, where Verdict would return 1e30. edge_ratio takes the "
+      "longest of all 12 edges, as Verdict documents (VTK 9.1 looks at 6 of them). Exits 0 whatever the "
       "quality; hexdual validate judges validity.\n\n" + std::string(exit_codes_help));
   auto input = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);

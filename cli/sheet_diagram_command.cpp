@@ -30,9 +30,10 @@ std::string drawing_of(const SheetDiagram& diagram, bool dot) {
 
 SheetId checked_sheet_id(long long requested, const HexDual& dual) {
   const auto count = static_cast<long long>(dual.sheets().size());
-  if (count == 0) throw CliError(exit_bad_input, "the mesh has no sheets");
+  // As for an entity an operation names: exit 1.
+  if (count == 0) throw CliError(exit_failed, "the mesh has no sheets");
   if (requested < 0 || requested >= count)
-    throw CliError(exit_bad_input,
+    throw CliError(exit_failed,
                    fmt::format("sheet {} does not exist: valid sheet ids are 0 to {}", requested, count - 1));
   return SheetId(static_cast<SheetId::index_type>(requested));
 }
@@ -45,6 +46,8 @@ void write_one_sheet(const SheetDiagramRequest& request, const HexTopology& topo
   if (!request.dot && extension != ".svg" && extension != ".dot")  // e.g. .png: not what would be written
     throw CliError(exit_bad_input, fmt::format("{}: sheet diagrams are written as SVG (.svg) or DOT (.dot, or --dot)",
                                                request.output));
+  if (request.dot && extension == ".svg")
+    throw CliError(exit_bad_input, fmt::format("{}: --dot writes DOT text, which is no SVG: name the file .dot", request.output));
   const SheetDiagram diagram = build_sheet_diagram(topology, dual, sheet);
   save_text(request.output, drawing_of(diagram, dot));
   say(options, fmt::format("wrote {} ({})\n", request.output, sheet_diagram_title(diagram)));

@@ -981,7 +981,35 @@ class AbaqusReader {
       }
     }
     warn_overlap(what, in_several, example);
+    warn_shadowed(members, sources, labels, field, what);
     return labels;
+  }
+
+  // A set all of whose members kept another set's label is no label of the mesh: no file written from it
+  // will hold the set (a *SOLID SECTION or *STEP naming it would then miss it). gmsh's entity sets, which
+  // yield on purpose, are not named.
+  void warn_shadowed(const std::vector<std::vector<Member>>& members, const std::vector<LabelSource>& sources,
+                     const std::vector<int>& labels, std::uint32_t Member::*field, const char* what) {
+    std::vector<std::string> shadowed;
+    for (std::size_t s = 0; s < sources.size() && s < members.size(); ++s) {
+      if (sources[s].yields) continue;
+      bool any = false, won = false;
+      for (const Member& m : members[s]) {
+        if (m.*field == TagMap::none) continue;
+        any = true;
+        won = won || labels[m.*field] == static_cast<int>(s) + 1;
+      }
+      if (any && !won) shadowed.push_back(sources[s].name);
+    }
+    warn_shadowed(shadowed, what);
+  }
+
+  void warn_shadowed(const std::vector<std::string>& shadowed, const char* what) {
+    if (shadowed.empty()) return;
+    warn("abaqus-overlapping-sets",
+         fmt::format("{} {}: each of {} {} kept the label of a smaller set (or a later one as large), so no file "
+                     "written from this mesh holds {}", shadowed.size() == 1 ? "set" : "sets", fmt::join(shadowed, ", "),
+                     shadowed.size() == 1 ? "its" : "their", what, shadowed.size() == 1 ? "it" : "them"));
   }
 
   // `example`: "A and B", two of the sets an entity is in.
@@ -1076,6 +1104,13 @@ class AbaqusReader {
       }
     }
     warn_overlap("faces", in_several, example);
+    std::vector<char> gives(sources.size(), 0), won(sources.size(), 0);
+    for (const FaceCandidate& c : candidates) gives[c.source] = 1;
+    for (std::size_t s : giver) won[s] = 1;
+    std::vector<std::string> shadowed;
+    for (std::size_t s = 0; s < sources.size(); ++s)
+      if (gives[s] && !won[s] && !sources[s].yields) shadowed.push_back(sources[s].name);
+    warn_shadowed(shadowed, "faces");
   }
 
   // named_labels: each named source whose label some entity of the built mesh kept, with what it labels.

@@ -214,13 +214,17 @@ def test_sheet_diagram_one_sheet_svg_and_dot(hexdual, tmp_path):
     png = tmp_path / "s.png"  # not a format hexdual writes: refused, not SVG under another name
     result = hexdual("sheet-diagram", mesh, "--sheet", 1, "-o", png, check=False)
     assert result.returncode == 2 and "SVG" in result.stderr and not png.exists()
+    dot_as_svg = tmp_path / "dot.svg"  # DOT text under an SVG name: refused
+    result = hexdual("sheet-diagram", mesh, "--sheet", 1, "--dot", "-o", dot_as_svg, check=False)
+    assert result.returncode == 2 and ".dot" in result.stderr and not dot_as_svg.exists()
 
 
 @pytest.mark.parametrize("sheet", [3, 99, -1])
-def test_sheet_diagram_bad_sheet_id_is_exit_2(hexdual, tmp_path, sheet):
+def test_sheet_diagram_bad_sheet_id_is_exit_1(hexdual, tmp_path, sheet):
+    """A sheet the mesh does not have: exit 1, as for an entity an operation names that does not exist."""
     out = tmp_path / "x.svg"
     result = hexdual("sheet-diagram", make_flip(hexdual, tmp_path, "30"), "--sheet", sheet, "-o", out, check=False)
-    assert result.returncode == 2
+    assert result.returncode == 1
     assert result.stderr.startswith("hexdual: ")
     assert "0 to 2" in result.stderr  # the valid range is named
     assert not out.exists()

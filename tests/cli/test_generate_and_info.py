@@ -60,3 +60,22 @@ def test_info_text_output_names_the_counts(hexdual, tmp_path):
     text = hexdual("info", out).stdout
     assert "hexes" in text and "8" in text
     assert "valid" in text
+
+
+def test_info_has_no_scaled_jacobian_figures_when_no_hex_can_be_measured(hexdual, tmp_path):
+    """One hex with a collapsed edge: its scaled Jacobian is undefined (degenerate), so the summary has no
+    minimum or mean (null, '-'), not 0 (review)."""
+    import meshio
+    import numpy as np
+    points = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1]], float)
+    points[1] = points[0]  # edge 0-1 collapsed
+    path = tmp_path / "degenerate.vtk"
+    meshio.write(path, meshio.Mesh(points, [("hexahedron", np.array([list(range(8))]))]))
+    info = hexdual.json("info", path, "--json")
+    assert info["scaled_jacobian"]["min"] is None and info["scaled_jacobian"]["mean"] is None
+    assert info["scaled_jacobian"]["degenerate"] == 1
+    text = hexdual("info", path, check=False).stdout
+    assert "scaled jacobian min -  mean -" in text
+    cube = tmp_path / "cube.mesh"
+    hexdual("generate", "grid", 1, 1, 1, "-o", cube)
+    assert hexdual.json("info", cube, "--json")["scaled_jacobian"]["min"] == 1.0

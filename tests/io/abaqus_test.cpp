@@ -151,8 +151,13 @@ TEST(Abaqus, NamedSetsBecomeLabelsAndTheSmallestSetWins) {
   std::vector<std::string> overlaps;  // the start of each overlap warning
   for (const Finding& f : result.report.findings)
     if (f.code == "abaqus-overlapping-sets") overlaps.push_back(f.message.substr(0, f.message.find(';')));
-  const std::vector<std::string> expected{"2 hexes are in several labelled sets (one is in EALL and BOTH)",
-                                          "6 vertices are in several labelled sets (one is in ALLNODES and BOTTOM)"};
+  // RIGHT, EALL and BOTH keep no hex: a writer could not write them, which is said (review: an ELSET=ALL
+  // over two material sets vanished from every output without a word).
+  const std::vector<std::string> expected{
+      "2 hexes are in several labelled sets (one is in EALL and BOTH)",
+      "sets RIGHT, EALL, BOTH: each of their hexes kept the label of a smaller set (or a later one as large), so no "
+      "file written from this mesh holds them",
+      "6 vertices are in several labelled sets (one is in ALLNODES and BOTTOM)"};
   EXPECT_EQ(overlaps, expected);
 }
 
@@ -200,9 +205,13 @@ TEST(Abaqus, ElementSetsOfQuadElementsLabelTheirFaces) {
   const std::map<std::string, int> named{{"element set Bottom (quads)", 1}, {"element set Top (quads)", 2},
                                          {"element set Volume (hexes)", 3}};
   EXPECT_EQ(result.report.named_labels, named);
-  ASSERT_EQ(result.report.findings.size(), 1u);  // Bottom and Top are in Walls too
+  ASSERT_EQ(result.report.findings.size(), 2u);  // Bottom and Top are in Walls too, which keeps none
   EXPECT_EQ(result.report.findings[0].code, "abaqus-overlapping-sets");
   EXPECT_NE(result.report.findings[0].message.find("2 faces are in several"), std::string::npos);
+  EXPECT_EQ(result.report.findings[1].code, "abaqus-overlapping-sets");
+  EXPECT_EQ(result.report.findings[1].message,
+            "set Walls: each of its faces kept the label of a smaller set (or a later one as large), so no file "
+            "written from this mesh holds it");
 }
 
 // As Abaqus/CAE writes a model: a part, an instance of it translated by (10, 0, 0) and then turned by 90
