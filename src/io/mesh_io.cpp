@@ -55,6 +55,33 @@ const char* format_name(MeshFormat format) {
   return "?";
 }
 
+// The names WriteOptions::label_names gives to labels the mesh has, as "STEEL (hex label 1)".
+std::vector<std::string> names_in_use(const HexMesh& mesh, const LabelNames& names) {
+  std::vector<std::string> in_use;
+  const auto add = [&](const std::map<int, std::string>& by_label, const char* kind, auto&& has_label) {
+    for (const auto& [label, name] : by_label)
+      if (has_label(label)) in_use.push_back(fmt::format("{} ({} label {})", name, kind, label));
+  };
+  const HexTopology& t = mesh.topology();
+  add(names.hexes, "hex", [&](int l) { return std::ranges::any_of(t.hexes(), [&](HexHandle h) { return mesh.hex_label(h) == l; }); });
+  add(names.quads, "quad", [&](int l) { return std::ranges::any_of(t.quads(), [&](QuadHandle q) { return mesh.quad_label(q) == l; }); });
+  add(names.vertices, "vertex",
+      [&](int l) { return std::ranges::any_of(t.vertices(), [&](VertexHandle v) { return mesh.vertex_label(v) == l; }); });
+  return in_use;
+}
+
+// MEDIT, VTK, VTU and OVM files hold labels but no names for them: say which names are not written.
+void warn_of_names_not_written(MeshFormat format, const HexMesh& mesh, const WriteOptions& options) {
+  if (!options.warning || options.label_names.empty()) return;
+  if (format != MeshFormat::medit && format != MeshFormat::vtk && format != MeshFormat::vtu && format != MeshFormat::ovm)
+    return;
+  const std::vector<std::string> names = names_in_use(mesh, options.label_names);
+  if (names.empty()) return;
+  options.warning(fmt::format("the names of labels are not written, since {} files have none: {} (Abaqus .inp, "
+                              "Gmsh .msh and Exodus .exo keep them)",
+                              format_name(format), fmt::join(names, ", ")));
+}
+
 std::string read_whole_file(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path))
     throw FileError(path, fmt::format("'{}' is a folder, not a mesh file", path.string()), EISDIR);
@@ -203,6 +230,7 @@ void write_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Wr
   const MeshFormat format = format_for_path(path);
   if (format == MeshFormat::ovm) {
     write_stream_atomically(path, [&](std::ostream& out) { write_ovm(out, mesh, options); });
+    warn_of_names_not_written(format, mesh, options);
     return;
   }
   if (format == MeshFormat::exodus) return write_exodus(path, mesh, options);  // refuses before any file is made
@@ -218,6 +246,7 @@ void write_mesh(const std::filesystem::path& path, const HexMesh& mesh, const Wr
       case MeshFormat::ovm: case MeshFormat::exodus: break;
     }
   });
+  warn_of_names_not_written(format, mesh, options);
 }
 
 std::vector<std::string> representable_as_vertex_lists(const HexMesh& mesh) {

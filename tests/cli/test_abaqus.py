@@ -182,3 +182,22 @@ def test_a_name_a_format_cannot_hold_is_a_warning(hexdual, tmp_path):
     assert hexdual("-q", "convert", source, tmp_path / "long2.exo").stderr.count("warning") == 2
     msh_warnings = [line for line in hexdual("convert", source, tmp_path / "long.msh").stderr.splitlines() if "warning" in line]
     assert len(msh_warnings) == 1 and "the hexes without a label (1) are written with label 2" in msh_warnings[0]
+
+
+def test_names_a_format_has_no_place_for_are_a_warning(hexdual, tmp_path):
+    """MEDIT, VTK, VTU and OVM keep labels but not their names: writing one says which names are lost and
+    which formats keep them (review: STEEL became LABEL_1 on the way back without a word)."""
+    source = tmp_path / "named.inp"
+    source.write_text("*NODE\n" + "".join(f"{p + 1}, {x}, {y}, {z}\n" for p, (x, y, z) in enumerate(POINTS)) +
+                      "*ELEMENT, TYPE=C3D8, ELSET=STEEL\n" +
+                      "".join(f"{h + 1}, " + ", ".join(str(c + 1) for c in hexa) + "\n" for h, hexa in enumerate(HEXES)) +
+                      "*NSET, NSET=FIXED\n1, 2\n")
+    for extension in ("mesh", "vtk", "vtu", "ovm"):
+        result = hexdual("convert", source, tmp_path / f"named.{extension}")
+        warnings = [line for line in result.stderr.splitlines() if "warning" in line]
+        assert len(warnings) == 1, result.stderr
+        assert "the names of labels are not written" in warnings[0]
+        assert "STEEL (hex label 1)" in warnings[0] and "FIXED (vertex label 1)" in warnings[0]
+    for extension in ("inp", "exo"):
+        assert "warning" not in hexdual("convert", source, tmp_path / f"named.{extension}").stderr
+    assert "warning" not in hexdual("convert", tmp_path / "named.vtk", tmp_path / "again.vtk").stderr  # no names left
