@@ -11,9 +11,11 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <set>
 #include <span>
 #include <sstream>
 #include <system_error>
+#include <tuple>
 
 #include "hexdual/io/exodus.h"
 #include "hexdual/io/file_error.h"
@@ -57,16 +59,19 @@ const char* format_name(MeshFormat format) {
 
 // The names WriteOptions::label_names gives to labels the mesh has, as "STEEL (hex label 1)".
 std::vector<std::string> names_in_use(const HexMesh& mesh, const LabelNames& names) {
-  std::vector<std::string> in_use;
-  const auto add = [&](const std::map<int, std::string>& by_label, const char* kind, auto&& has_label) {
-    for (const auto& [label, name] : by_label)
-      if (has_label(label)) in_use.push_back(fmt::format("{} ({} label {})", name, kind, label));
-  };
   const HexTopology& t = mesh.topology();
-  add(names.hexes, "hex", [&](int l) { return std::ranges::any_of(t.hexes(), [&](HexHandle h) { return mesh.hex_label(h) == l; }); });
-  add(names.quads, "quad", [&](int l) { return std::ranges::any_of(t.quads(), [&](QuadHandle q) { return mesh.quad_label(q) == l; }); });
-  add(names.vertices, "vertex",
-      [&](int l) { return std::ranges::any_of(t.vertices(), [&](VertexHandle v) { return mesh.vertex_label(v) == l; }); });
+  std::set<int> hexes, quads, vertices;  // the labels in use, read once
+  if (!names.hexes.empty())
+    for (HexHandle h : t.hexes()) hexes.insert(mesh.hex_label(h));
+  if (!names.quads.empty())
+    for (QuadHandle q : t.quads()) quads.insert(mesh.quad_label(q));
+  if (!names.vertices.empty())
+    for (VertexHandle v : t.vertices()) vertices.insert(mesh.vertex_label(v));
+  std::vector<std::string> in_use;
+  for (const auto& [by_label, kind, used] : {std::tuple{&names.hexes, "hex", &hexes}, std::tuple{&names.quads, "quad", &quads},
+                                             std::tuple{&names.vertices, "vertex", &vertices}})
+    for (const auto& [label, name] : *by_label)
+      if (used->contains(label)) in_use.push_back(fmt::format("{} ({} label {})", name, kind, label));
   return in_use;
 }
 
