@@ -82,6 +82,13 @@ void set_positions(PythonMesh& self, const py::array_t<double, py::array::c_styl
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(rows(i, k)))
         throw py::value_error("set_positions: row " + std::to_string(i) + " has a coordinate that is not finite");
+  bool changes = false;  // the same positions again are no step, as a label set to its value is none
+  py::ssize_t row = 0;
+  for (VertexHandle v : self.mesh().topology().vertices()) {
+    changes = changes || self.mesh().position(v) != Vec3(rows(row, 0), rows(row, 1), rows(row, 2));
+    ++row;
+  }
+  if (!changes) return;
   self.edit("set positions", [&](HexMesh& mesh) {
     py::ssize_t i = 0;
     for (VertexHandle v : mesh.topology().vertices()) {

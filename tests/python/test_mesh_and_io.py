@@ -312,6 +312,8 @@ def test_set_positions_is_one_step_that_undo_takes_back():
         mesh.set_positions(moved[:-1])
     with pytest.raises(ValueError, match="not finite"):
         mesh.set_positions(np.full_like(moved, np.inf))
+    mesh.set_positions(mesh.positions())  # the same positions: no step, as for a label set to its value
+    assert mesh.history == ["set positions"] and not mesh.can_redo
 
 
 def test_a_copy_is_independent():
