@@ -124,6 +124,14 @@ ScriptResult run_lines(const PythonMesh& self, HexMesh& mesh, const std::vector<
   return run_result;
 }
 
+// The one operation of `line` (comments dropped); ValueError, naming `where`, for none or several.
+std::string one_operation(const std::string& line, const char* where) {
+  const std::vector<OperationCall> calls = parse_script(line);
+  if (calls.size() != 1 || line.find('\n') != std::string::npos)
+    throw py::value_error(std::string(where) + " takes one operation, e.g. \"fs quad@0.5,0.5,1\"; apply_script takes several");
+  return calls.front().text;
+}
+
 py::list run_script(PythonMesh& self, const std::string& script) {
   const std::vector<OperationCall> calls = parse_script(script);
   if (calls.empty()) throw py::value_error("apply_script: the script holds no operation");
@@ -262,12 +270,8 @@ Raises OperationError, the mesh unchanged, when it does not apply.)doc");
            "on curves through the boundary (creases where the faces' normals differ by more than feature_angle "
            "degrees, 30 unless given; only with curved; a NaN or infinite one is a ValueError, one outside (0, 180) "
            "an OperationError) rather than on the straight edges.");
-  mesh.def("apply", [](PythonMesh& s, const std::string& line) {
-             const std::vector<OperationCall> calls = parse_script(line);
-             if (calls.size() != 1 || line.find('\n') != std::string::npos)
-               throw py::value_error("apply takes one operation, e.g. \"fs quad@0.5,0.5,1\"; apply_script takes several");
-             return run(s, calls.front().text);
-           }, py::arg("operation"),
+  mesh.def("apply", [](PythonMesh& s, const std::string& line) { return run(s, one_operation(line, "apply")); },
+           py::arg("operation"),
            R"doc(Applies one operation as `hexdual apply --op` takes it, e.g. "fs quad@0.5,0.5,1" or "oc quad:3
 quad:17"; returns its Change. Names: ap, ap-inverse, fs, fs-inverse, oc, oc-inverse, oc-patch, pillow,
 pillow-boundary, extract-sheet, dice-sheet ("dice-sheet edge:12 3"), refine ("refine 2 curved").
@@ -276,7 +280,9 @@ The history names each operation it applied by such a line.)doc");
            R"doc(Applies a script as `hexdual apply --script` takes it (one operation a line, '#' comments), all or
 nothing as one step of the history; returns the Change of each operation. A refused operation raises
 OperationError naming its line, and the mesh is as it was.)doc");
-  mesh.def("resolve", [](const PythonMesh& s, const std::string& text) { return resolved_call(s, parse_operation(text)).text; },
+  mesh.def("resolve", [](const PythonMesh& s, const std::string& text) {
+             return resolved_call(s, parse_operation(one_operation(text, "resolve"))).text;
+           },
            py::arg("operation"),
            "The operation with its entities named by id, as apply would pick them (\"fs quad@0.5,0.5,1\" -> "
            "\"fs quad:93\"); raises OperationError as apply would.");

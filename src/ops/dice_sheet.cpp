@@ -1,5 +1,7 @@
 #include "hexdual/ops/dice_sheet.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -138,6 +140,13 @@ std::vector<double> cuts_of(std::span<const double> thicknesses) {
   }
   if (!std::isfinite(total))
     throw OperationError(op_name, "thicknesses-positive", "the thicknesses add up to more than a double holds");
+  // Thinner than that beside the others, a layer's cut falls on its neighbour's in double precision: flat hexes.
+  constexpr double thinnest = 1e-12;
+  for (std::size_t i = 0; i < thicknesses.size(); ++i)
+    if (thicknesses[i] < thinnest * total)
+      throw OperationError(op_name, "thicknesses-positive",
+                           fmt::format("thickness {} is {:g}, less than {:g} of their sum {:g}: its layer would be flat",
+                                       i + 1, thicknesses[i], thinnest, total));
   std::vector<double> cuts{0.0};
   double sum = 0.0;
   for (std::size_t i = 0; i + 1 < thicknesses.size(); ++i) cuts.push_back((sum += thicknesses[i]) / total);

@@ -42,9 +42,15 @@ std::string_view kind_name(EntityKind kind) {
 }
 
 // `text` in quotes, cut to 200 characters: an error names what it is about without echoing a huge token.
+// Control characters are shown as \xNN: a NUL would end the message where C strings are read.
 std::string quoted(std::string_view text) {
   constexpr std::size_t shown = 200;  // a patch call of several quads, not a runaway token
-  return "'" + std::string(text.substr(0, shown)) + (text.size() > shown ? "...'" : "'");
+  std::string result = "'";
+  for (const char c : text.substr(0, shown)) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) result += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+    else result += c;
+  }
+  return result + (text.size() > shown ? "...'" : "'");
 }
 
 // `text` without the '+' people write before a number ("+3"), which std::from_chars does not take.
@@ -428,7 +434,8 @@ OperationCall parse_dice(std::vector<std::string_view> tokens, OperationCall cal
     call.arguments.push_back(parse_selector(tokens[3].substr(5)));
     if (call.arguments.back().kind != EntityKind::vertex)
       throw std::invalid_argument("dice-sheet: " + quoted(tokens[3]) + " must name a vertex");
-  } else if (!dice_thicknesses_symmetric(call.thicknesses)) {
+  } else if (std::ranges::all_of(call.thicknesses, [](double t) { return std::isfinite(t) && t > 0.0; }) &&
+             !dice_thicknesses_symmetric(call.thicknesses)) {  // a bad thickness: the operation names it
     throw std::invalid_argument("dice-sheet: " + quoted(tokens[2]) +
                                 " is not symmetric: add from=VERTEX, the end of the edge the first thickness is at");
   }

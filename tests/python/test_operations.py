@@ -625,3 +625,23 @@ def test_dice_sheet_takes_a_whole_number_or_a_list_of_thicknesses():
     assert whole.history == ["dice-sheet edge:0 3"]
     with pytest.raises(TypeError):
         hexdual.grid(2, 1, 1).dice_sheet(0, np.array(2.5))
+    # A bad thickness is named as such, with or without from_vertex (it was "not symmetric" without), and one
+    # too thin beside the others to give its layer any thickness in double precision is refused (review).
+    for thicknesses, start in (([1, -1], None), ([1, -1], 0), ([1e-300, 1], 0)):
+        mesh = hexdual.grid(2, 1, 1)
+        before = fingerprint(mesh)
+        with pytest.raises(hexdual.OperationError) as error:
+            mesh.dice_sheet(0, thicknesses, start)
+        assert error.value.precondition == "thicknesses-positive" and fingerprint(mesh) == before
+
+
+def test_resolve_takes_one_operation_and_messages_show_control_characters():
+    """resolve, like apply, takes one operation; a NUL in a line is shown as \\x00 rather than ending the
+    message there (review)."""
+    mesh = hexdual.grid(2, 2, 2)
+    with pytest.raises(ValueError, match="resolve takes one operation"):
+        mesh.resolve("ap quad:0\nap quad:1")
+    assert mesh.resolve("ap quad:0  # a comment") == "ap quad:0"
+    with pytest.raises(ValueError) as error:
+        mesh.apply("ap quad:0\x00junk")
+    assert "'0\\x00junk' is not an id" in str(error.value)
