@@ -31,13 +31,15 @@ struct PythonDual {
                                "mesh.dual() again");
     return m;
   }
-  [[nodiscard]] SheetId sheet_id(std::int64_t id) const {
-    if (id < 0 || static_cast<std::size_t>(id) >= dual->sheets().size()) throw py::index_error("sheet " + std::to_string(id) + " does not exist");
-    return SheetId(static_cast<std::uint32_t>(id));
+  [[nodiscard]] SheetId sheet_id(const py::handle& given) const {
+    const std::uint32_t id = plain_id(given, "sheet");
+    if (id >= dual->sheets().size()) throw py::index_error("sheet " + std::to_string(id) + " does not exist");
+    return SheetId(id);
   }
-  [[nodiscard]] ChordId chord_id(std::int64_t id) const {
-    if (id < 0 || static_cast<std::size_t>(id) >= dual->chords().size()) throw py::index_error("chord " + std::to_string(id) + " does not exist");
-    return ChordId(static_cast<std::uint32_t>(id));
+  [[nodiscard]] ChordId chord_id(const py::handle& given) const {
+    const std::uint32_t id = plain_id(given, "chord");
+    if (id >= dual->chords().size()) throw py::index_error("chord " + std::to_string(id) + " does not exist");
+    return ChordId(id);
   }
 };
 
@@ -46,7 +48,7 @@ PythonDual build_dual(const py::object& mesh) {
   return {std::make_shared<const HexDual>(HexDual::build(m.mesh().topology())), mesh, m.version(), {}, {}};
 }
 
-SheetDiagram diagram(const PythonDual& d, std::int64_t sheet) {
+SheetDiagram diagram(const PythonDual& d, const py::object& sheet) {
   const PythonMesh& m = d.fresh_mesh("sheet diagram");
   return build_sheet_diagram(m.mesh().topology(), *d.dual, d.sheet_id(sheet));
 }
@@ -95,12 +97,12 @@ after the mesh changes; sheet_of, chord_of and diagrams need the mesh as it was.
              if (!d.chords) d.chords = py::tuple(py::cast(d.dual->chords()));
              return d.chords;
            }, "Every chord, by id (a tuple).")
-      .def("sheet", [](const PythonDual& d, std::int64_t id) { return d.dual->sheet(d.sheet_id(id)); }, py::arg("id"))
-      .def("chord", [](const PythonDual& d, std::int64_t id) { return d.dual->chord(d.chord_id(id)); }, py::arg("id"))
-      .def("sheet_of", [](const PythonDual& d, std::int64_t edge) {
+      .def("sheet", [](const PythonDual& d, const py::object& id) { return d.dual->sheet(d.sheet_id(id)); }, py::arg("id"))
+      .def("chord", [](const PythonDual& d, const py::object& id) { return d.dual->chord(d.chord_id(id)); }, py::arg("id"))
+      .def("sheet_of", [](const PythonDual& d, const py::object& edge) {
              return d.dual->sheet_of(live<EdgeHandle>(d.fresh_mesh("sheet_of").mesh(), edge)).index();
            }, py::arg("edge"), "The id of the sheet the edge belongs to.")
-      .def("chord_of", [](const PythonDual& d, std::int64_t quad) {
+      .def("chord_of", [](const PythonDual& d, const py::object& quad) {
              return d.dual->chord_of(live<QuadHandle>(d.fresh_mesh("chord_of").mesh(), quad)).index();
            }, py::arg("quad"), "The id of the chord the quad belongs to.")
       .def("crossings", [](const PythonDual& d) {
@@ -109,7 +111,7 @@ after the mesh changes; sheet_of, chord_of and diagrams need the mesh as it was.
              return list;
            }, "Each pair of sheets that cross, (first, second, chords along which they cross); first == second "
               "for a sheet crossing itself.")
-      .def("sheet_diagram_svg", [](const PythonDual& d, std::int64_t sheet, int width, int height, bool labels) {
+      .def("sheet_diagram_svg", [](const PythonDual& d, const py::object& sheet, int width, int height, bool labels) {
              if (width < 1 || height < 1) throw py::value_error("sheet_diagram_svg: width and height must be >= 1");
              SvgOptions options;
              options.width = width;
@@ -118,7 +120,7 @@ after the mesh changes; sheet_of, chord_of and diagrams need the mesh as it was.
              return sheet_diagram_svg(diagram(d, sheet), options);
            }, py::arg("sheet"), py::arg("width") = 600, py::arg("height") = 600, py::arg("labels") = true,
            "The sheet's diagram (the sheet seen as a surface, drawn in the plane) as an SVG picture.")
-      .def("sheet_diagram_dot", [](const PythonDual& d, std::int64_t sheet) { return sheet_diagram_dot(diagram(d, sheet)); },
+      .def("sheet_diagram_dot", [](const PythonDual& d, const py::object& sheet) { return sheet_diagram_dot(diagram(d, sheet)); },
            py::arg("sheet"), "The sheet's diagram as Graphviz text.")
       .def("__repr__", [](const PythonDual& d) {
         return "<hexdual.Dual: " + std::to_string(d.dual->num_sheets()) + " sheets, " + std::to_string(d.dual->num_chords()) + " chords>";

@@ -204,14 +204,14 @@ PythonMesh grid(int nx, int ny, int nz, const std::array<double, 3>& spacing, co
 template <class H>
 void bind_labels(py::class_<PythonMesh>& mesh, const char* get_name, const char* set_name, int (HexMesh::*get)(H) const,
                  void (HexMesh::*set)(H, int)) {
-  mesh.def(get_name, [get](const PythonMesh& self, std::int64_t id) { return (self.mesh().*get)(live<H>(self.mesh(), id)); },
+  mesh.def(get_name, [get](const PythonMesh& self, const py::object& id) { return (self.mesh().*get)(live<H>(self.mesh(), id)); },
            py::arg("id"));
   mesh.def(
       set_name,
-      [get, set, set_name](PythonMesh& self, std::int64_t id, int label) {
+      [get, set, set_name](PythonMesh& self, const py::object& id, int label) {
         const H h = live<H>(self.mesh(), id);
         if ((self.mesh().*get)(h) == label) return;  // nothing changes: no step
-        self.edit(std::string(set_name) + " " + std::to_string(id), [&](HexMesh& m) {
+        self.edit(std::string(set_name) + " " + std::to_string(h.index()), [&](HexMesh& m) {
           (m.*set)(h, label);
           return 0;
         });
@@ -260,14 +260,14 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
            "The live vertices' positions, (num_vertices, 3), in the order of vertex_ids() (a copy).")
       .def("set_positions", &set_positions, py::arg("positions"),
            "Moves every live vertex (rows in the order of vertex_ids()); one step of the history.")
-      .def("position", [](const PythonMesh& s, std::int64_t v) { return to_tuple(s.mesh().position(live<VertexHandle>(s.mesh(), v))); },
+      .def("position", [](const PythonMesh& s, const py::object& v) { return to_tuple(s.mesh().position(live<VertexHandle>(s.mesh(), v))); },
            py::arg("vertex"))
       .def(
           "set_position",
-          [](PythonMesh& s, std::int64_t v, const std::array<double, 3>& xyz) {
+          [](PythonMesh& s, const py::object& v, const std::array<double, 3>& xyz) {
             const VertexHandle vertex = live<VertexHandle>(s.mesh(), v);
             const Vec3 p = finite_point(xyz, "set_position");
-            s.edit("set position of vertex " + std::to_string(v), [&](HexMesh& mesh) {
+            s.edit("set position of vertex " + std::to_string(vertex.index()), [&](HexMesh& mesh) {
               mesh.set_position(vertex, p);
               return 0;
             });
@@ -276,26 +276,26 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
       .def("to_arrays", [](const PythonMesh& s) { return to_arrays(s.mesh()); },
            "(points, hexes): the live vertices as rows (vertex_ids() order) and each live hex's 8 corners as row "
            "indices, as meshio and numpy-based tools take them.")
-      .def("edge_vertices", [](const PythonMesh& s, std::int64_t e) { return id_list(s.mesh().topology().edge_vertices(live<EdgeHandle>(s.mesh(), e))); },
+      .def("edge_vertices", [](const PythonMesh& s, const py::object& e) { return id_list(s.mesh().topology().edge_vertices(live<EdgeHandle>(s.mesh(), e))); },
            py::arg("edge"))
-      .def("quad_vertices", [](const PythonMesh& s, std::int64_t q) { return id_list(s.mesh().topology().quad_vertices(live<QuadHandle>(s.mesh(), q))); },
+      .def("quad_vertices", [](const PythonMesh& s, const py::object& q) { return id_list(s.mesh().topology().quad_vertices(live<QuadHandle>(s.mesh(), q))); },
            py::arg("quad"), "The quad's 4 vertices in cyclic order.")
-      .def("quad_edges", [](const PythonMesh& s, std::int64_t q) { return id_list(s.mesh().topology().quad_edges(live<QuadHandle>(s.mesh(), q))); },
+      .def("quad_edges", [](const PythonMesh& s, const py::object& q) { return id_list(s.mesh().topology().quad_edges(live<QuadHandle>(s.mesh(), q))); },
            py::arg("quad"), "The quad's 4 edges; edge i joins vertex i and vertex i+1.")
-      .def("quad_hexes", [](const PythonMesh& s, std::int64_t q) {
+      .def("quad_hexes", [](const PythonMesh& s, const py::object& q) {
              py::list hexes;
              for (HexHandle h : s.mesh().topology().quad_hexes(live<QuadHandle>(s.mesh(), q)))
                if (h.is_valid()) hexes.append(h.index());
              return hexes;
            },
            py::arg("quad"), "The 1 or 2 hexes on the quad (none for a quad on no hex).")
-      .def("hex_vertices", [](const PythonMesh& s, std::int64_t h) { return id_list(s.mesh().topology().hex_vertices(live<HexHandle>(s.mesh(), h))); },
+      .def("hex_vertices", [](const PythonMesh& s, const py::object& h) { return id_list(s.mesh().topology().hex_vertices(live<HexHandle>(s.mesh(), h))); },
            py::arg("hex"), "The hex's 8 vertices in VTK order.")
-      .def("hex_quads", [](const PythonMesh& s, std::int64_t h) { return id_list(s.mesh().topology().hex_quads(live<HexHandle>(s.mesh(), h))); },
+      .def("hex_quads", [](const PythonMesh& s, const py::object& h) { return id_list(s.mesh().topology().hex_quads(live<HexHandle>(s.mesh(), h))); },
            py::arg("hex"), "The hex's 6 quads by local face number (x-, x+, y-, y+, z-, z+ of VTK's reference hex).")
-      .def("edges_at_vertex", [](const PythonMesh& s, std::int64_t v) { return id_list(s.mesh().topology().edges_at_vertex(live<VertexHandle>(s.mesh(), v))); },
+      .def("edges_at_vertex", [](const PythonMesh& s, const py::object& v) { return id_list(s.mesh().topology().edges_at_vertex(live<VertexHandle>(s.mesh(), v))); },
            py::arg("vertex"))
-      .def("quads_at_edge", [](const PythonMesh& s, std::int64_t e) {
+      .def("quads_at_edge", [](const PythonMesh& s, const py::object& e) {
              const HexTopology& t = s.mesh().topology();
              const EdgeHandle edge = live<EdgeHandle>(s.mesh(), e);
              const EdgeStar star = t.edge_star(edge);
@@ -304,7 +304,7 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
            py::arg("edge"),
            "The quads around the edge in cyclic order (on the boundary a fan from one boundary quad to the "
            "other); in no particular order at a non-manifold edge, where no cyclic order exists.")
-      .def("hexes_at_vertex", [](const PythonMesh& s, std::int64_t v) { return id_list(s.mesh().topology().hexes_at_vertex(live<VertexHandle>(s.mesh(), v))); },
+      .def("hexes_at_vertex", [](const PythonMesh& s, const py::object& v) { return id_list(s.mesh().topology().hexes_at_vertex(live<VertexHandle>(s.mesh(), v))); },
            py::arg("vertex"))
       .def("boundary_quads", [](const PythonMesh& s) { return id_array(s.mesh().topology().boundary_quads()); },
            "The quads on exactly one hex.")
@@ -345,9 +345,9 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
              const HexTopology& t = s.mesh().topology();
              return corner_rows<8>(t.hexes(), t.num_hexes(), [&](HexHandle h) { return t.hex_vertices(h); });
            }, "Each live hex's 8 vertex ids in VTK order, (num_hexes, 8), in the order of hex_ids().")
-      .def("vertex_file_number", [](const PythonMesh& s, std::int64_t v) { return s.vertex_file_number(live<VertexHandle>(s.mesh(), v)); },
+      .def("vertex_file_number", [](const PythonMesh& s, const py::object& v) { return s.vertex_file_number(live<VertexHandle>(s.mesh(), v)); },
            py::arg("vertex"), "The number the input file gives the vertex (an Abaqus node number...), or None.")
-      .def("hex_file_number", [](const PythonMesh& s, std::int64_t h) { return s.hex_file_number(live<HexHandle>(s.mesh(), h)); },
+      .def("hex_file_number", [](const PythonMesh& s, const py::object& h) { return s.hex_file_number(live<HexHandle>(s.mesh(), h)); },
            py::arg("hex"),
            "The number the input file gives the hex (an Abaqus element number...), or None for a hex made since; "
            "a hex an operation replaced by a changed copy hands its number on to the copy.")

@@ -78,6 +78,22 @@ void check_made_by(const PythonMesh& mesh, const py::handle& item, const std::st
   return static_cast<std::uint32_t>(id);
 }
 
+/// An id where no selector is taken (accessors, sheets, chords): entity_id's checks, with a message that
+/// offers no selector.
+[[nodiscard]] inline std::uint32_t plain_id(const py::handle& id, const char* noun) {
+  if (py::isinstance<py::bool_>(id) || PyIndex_Check(id.ptr()) == 0)
+    throw py::type_error(std::string("a ") + noun + " id is an int (or a numpy integer), not " +
+                         py::str(py::type::of(id).attr("__name__")).cast<std::string>());
+  return entity_id(id, noun);
+}
+
+/// The live entity a Python id names: entity_id's checks first (TypeError for a bool or what is no integer,
+/// IndexError for an id no entity can have), then live's (IndexError for one that is not live).
+template <class H>
+H live(const HexMesh& mesh, const py::handle& id) {
+  return live<H>(mesh, std::int64_t{plain_id(id, noun_of<H>())});
+}
+
 /// Issues a UserWarning (which may raise, when warnings are errors).
 // The module's functions have no Python frame of their own: stacklevel 1 is the line that called them.
 inline void warn(const std::string& message, int stacklevel = 1) {

@@ -447,3 +447,22 @@ def test_the_readme_example_runs(shared_data, tmp_path, monkeypatch):
     mesh = namespace["mesh"]
     assert mesh.num_hexes == hexdual.read(shared_data / "real" / "rockerarm.mesh").num_hexes
     assert not mesh.can_undo and (tmp_path / "sheet0.svg").read_text().startswith("<")
+
+
+def test_accessors_check_ids_as_the_operations_do():
+    """Accessors and the dual take an int or a numpy integer: a bool or a float is a TypeError, an id past 64
+    bits an IndexError like any id no entity has (review: pybind's 'incompatible function arguments', and
+    position(True) was vertex 1)."""
+    mesh = hexdual.grid(2, 2, 2)
+    dual = mesh.dual()
+    assert mesh.position(np.uint32(3)) == mesh.position(3)
+    for accessor in (mesh.position, mesh.quad_label, mesh.hex_vertices, mesh.edges_at_vertex, dual.sheet):
+        for wrong in (True, 1.0, "1"):
+            with pytest.raises(TypeError, match="id is an int"):
+                accessor(wrong)
+        for missing in (-1, 10**6, 2**70):
+            with pytest.raises(IndexError, match="does not exist"):
+                accessor(missing)
+    with pytest.raises(IndexError):
+        mesh.set_quad_label(2**40, 3)
+    assert not mesh.can_undo
