@@ -100,7 +100,7 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
       try {
         result = find_composition(a.mesh, b.mesh, search);
       } catch (const std::length_error& error) {
-        throw CliError(exit_failed, error.what());
+        throw CliError(exit_failed, std::string(error.what()) + ": lower --max-depth, narrow --ops or raise --max-states");
       }
     }
     if (*json) {

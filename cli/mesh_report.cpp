@@ -260,6 +260,8 @@ std::string histogram_text(const MeasureSummary& summary) {
   const std::size_t largest = *std::max_element(h.counts.begin(), h.counts.end());
   const double width = (h.high - h.low) / static_cast<double>(h.counts.size());
   std::string text = fmt::format("{} histogram:\n", measure_name(summary.measure));
+  if (!(width > 0.0))  // every value the same: one line, not an empty interval
+    return text + fmt::format("  [{:>8.4g}, {:>8.4g}] {:>9} {}\n", h.low, h.high, *first, std::string(40, '#'));
   for (auto bin = first; bin != last; ++bin) {
     const auto i = static_cast<double>(bin - h.counts.begin());
     const bool is_last = bin + 1 == h.counts.end();

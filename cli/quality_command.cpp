@@ -118,9 +118,9 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
         text += "\n";
       }
     }
-    text += fmt::format("{}: {}, {} inverted (some corner Jacobian <= 0)\n", *input,
-                        counted(mesh.topology().num_hexes(), "hex", "hexes"),
-                        validity.num_inverted);
+    text += fmt::format("{}: {}, {} inverted (some corner Jacobian <= 0), {} degenerate (no scaled Jacobian)\n",
+                        *input, counted(mesh.topology().num_hexes(), "hex", "hexes"), validity.num_inverted,
+                        validity.num_degenerate);
     text += quality_table_text(summaries);
     for (const MeasureSummary& summary : summaries) text += histogram_text(summary);
     say(options, text);

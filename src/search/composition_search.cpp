@@ -127,7 +127,7 @@ class Search {
         tree.nodes.push_back({static_cast<std::uint32_t>(n), static_cast<std::uint32_t>(depth), move, &it->first});
         if (forward_.nodes.size() + backward_.nodes.size() > options_.max_states)
           throw std::length_error("composition search: more than " + std::to_string(options_.max_states) +
-                                  " states; lower --max-depth or narrow --ops");
+                                  " states (the most allowed); search less deep or with fewer operations");
         if (const auto hit = other.index.find(it->first); hit != other.index.end()) {
           const auto mine = static_cast<std::uint32_t>(tree.nodes.size() - 1);
           meeting = forward ? std::pair{mine, hit->second} : std::pair{hit->second, mine};
