@@ -43,6 +43,14 @@ struct PythonDual {
   }
 };
 
+}  // namespace
+}  // namespace hexdual::python
+
+HEXDUAL_REFUSE_UNINITIALISED(hexdual::python::PythonDual)
+
+namespace hexdual::python {
+namespace {
+
 PythonDual build_dual(const py::object& mesh) {
   const auto& m = mesh.cast<const PythonMesh&>();
   return {std::make_shared<const HexDual>(HexDual::build(m.mesh().topology())), mesh, m.version(), {}, {}};

@@ -69,6 +69,9 @@ void bind_errors(py::module_& m) {
       PyErr_SetObject(PyExc_OSError, text(error.what()).ptr());
     } catch (const std::out_of_range& error) {
       PyErr_SetObject(PyExc_IndexError, text(error.what()).ptr());
+    } catch (const std::length_error& error) {
+      // A limit reached (find_composition's max_states): neither the caller's mistake nor an answer.
+      PyErr_SetObject(PyExc_RuntimeError, text(error.what()).ptr());
     } catch (const std::logic_error& error) {
       // std::invalid_argument (a bad option or script line), a kernel precondition (TopologyError): the
       // caller's mistake.

@@ -70,7 +70,12 @@ void bind_flips(py::module_& m, MeshClass& mesh) {
       }, "The net change.")
       .def_property_readonly("hexes", [](const FlipResult& r) { return id_list(r.hexes); },
                              "The hexes of the other side, where the place was.")
-      .def_readonly("steps", &FlipResult::steps, "Each dual operation as run, with its ids.");
+      .def_readonly("steps", &FlipResult::steps, "Each dual operation as run, with its ids.")
+      .def("__repr__", [](const FlipResult& r) {
+        const auto counted = [](std::size_t n, const char* one, const char* many) { return std::to_string(n) + (n == 1 ? one : many); };
+        return "<hexdual.FlipResult: " + counted(r.change.deleted_hexes.size(), " hex", " hexes") + " replaced by " +
+               std::to_string(r.hexes.size()) + " in " + counted(r.steps.size(), " step", " steps") + ">";
+      });
 
   mesh.def("flip_places", [](const PythonMesh& s, const std::string& side, const std::vector<py::object>& containing) {
              return find_flip_places(s.mesh(), side, hexes_of(s, containing));

@@ -112,8 +112,7 @@ ScriptResult run_lines(const PythonMesh& self, HexMesh& mesh, const std::vector<
   for (const OperationCall& call : calls) {
     try {
       warn_before(self, call, "line " + std::to_string(call.line) + ": ");
-      const OperationCall resolved = resolved_call(self, call);
-      run_result.changes.push_back(apply_operation(mesh, resolved));
+      run_result.changes.push_back(apply_operation(mesh, with_file_numbers_resolved(self, call)));
       std::vector<int>& lost = run_result.changes.back().lost_quad_labels;
       run_result.lost_quad_labels.insert(run_result.lost_quad_labels.end(), lost.begin(), lost.end());
       lost.clear();

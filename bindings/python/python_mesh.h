@@ -15,6 +15,7 @@
 #include "hexdual/io/mesh_io.h"
 #include "hexdual/mesh/hex_mesh.h"
 #include "hexdual/ops/journal.h"
+#include "initialised_caster.h"
 
 namespace hexdual::python {
 
@@ -131,3 +132,5 @@ class PythonMesh {
 };
 
 }  // namespace hexdual::python
+
+HEXDUAL_REFUSE_UNINITIALISED(hexdual::python::PythonMesh)

@@ -100,6 +100,11 @@ def test_a_flip_that_loses_labels_warns():
     assert result.change.lost_quad_labels
 
 
+def test_a_flip_result_says_what_it_replaced():
+    # Side 30 is one hex, side 03 the 7-hex pillow; the recipe is the paper's AP then FS.
+    assert repr(hexdual.flip_side("30").flip("30")) == "<hexdual.FlipResult: 1 hex replaced by 7 in 2 steps>"
+
+
 def test_the_search_finds_the_paper_composition_of_the_pillow():
     # Section 3.1: the 1-hex side becomes the 7-hex pillow by AP then FS.
     start, goal = hexdual.flip_side("30"), hexdual.flip_side("03")
@@ -112,6 +117,9 @@ def test_the_search_finds_the_paper_composition_of_the_pillow():
     assert not nothing["found"] and nothing["exhausted_depth"] == 2
     with pytest.raises(ValueError, match="grow"):
         hexdual.find_composition(start, goal, operations="ap,grow")
+    # Stopped at its limit: neither an answer nor the caller's mistake (review: it was a ValueError).
+    with pytest.raises(RuntimeError, match="more than 10 states"):
+        hexdual.find_composition(hexdual.flip_side("00a"), hexdual.flip_side("00b"), max_states=10)
 
 
 def test_a_search_progress_callback_cannot_change_its_meshes():

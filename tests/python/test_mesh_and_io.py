@@ -415,6 +415,86 @@ def test_a_state_that_is_not_a_pickled_mesh_is_refused():
         rebuild(state[:1] + (b"Vertices\nnonsense",) + state[2:])
 
 
+def instances_of_every_class():
+    """One instance of each class the module binds, made as a user makes them."""
+    mesh = hexdual.grid(1, 1, 2)
+    dual = mesh.dual()
+    flipped = hexdual.flip_side("30")
+    return {"Mesh": mesh, "Dual": dual, "Sheet": dual.sheets[0], "Chord": dual.chords[0],
+            "Change": mesh.copy().atomic_pillow("quad@0.5,0.5,1"), "Finding": hexdual.Mesh.from_arrays(
+                [[0, 0, 0]] * 8, [[0, 0, 0, 0, 0, 0, 0, 0]]).source_findings[0],
+            "ValidationReport": mesh.validate(), "FlipPlace": flipped.flip_places("30")[0],
+            "FlipResult": flipped.flip("30")}
+
+
+def run_apart(script):
+    """Runs `script` in another interpreter, so that an abort fails this test instead of the whole run."""
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120,
+                          env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
+    assert done.returncode == 0, done.stderr
+    return done.stdout
+
+
+def test_every_class_is_covered_by_the_instances():
+    bound = {name for name in dir(hexdual) if isinstance(getattr(hexdual, name), type)
+             and not issubclass(getattr(hexdual, name), BaseException)}
+    assert bound == set(instances_of_every_class())
+
+
+def test_pickling_or_copying_what_cannot_be_pickled_is_a_type_error():
+    # pickle's protocols 0 and 1 used to abort the interpreter on a Dual, Sheet, Change... (pybind11 calls
+    # its base class on the instance).
+    out = run_apart("""
+import copy, pickle, sys
+sys.path.insert(0, %r)
+from test_mesh_and_io import instances_of_every_class
+for name, value in instances_of_every_class().items():
+    if name == "Mesh":
+        continue
+    for attempt in [lambda p=p: pickle.dumps(value, protocol=p) for p in range(pickle.HIGHEST_PROTOCOL + 1)] + [
+            lambda: copy.copy(value), lambda: copy.deepcopy(value), value.__reduce__, lambda: value.__reduce_ex__(0)]:
+        try:
+            attempt()
+            raise SystemExit(name + " was pickled")
+        except TypeError as error:
+            assert str(error) == "cannot pickle 'hexdual.%%s' object" %% name, error
+print("refused")
+""" % os.path.dirname(__file__))
+    assert out.strip() == "refused"
+
+
+def test_an_instance_made_by_new_without_init_is_a_type_error_not_garbage():
+    # Its storage is allocated, not constructed: every method and property refuses it.
+    out = run_apart("""
+import sys
+sys.path.insert(0, %r)
+from test_mesh_and_io import instances_of_every_class
+tried = 0
+for name, value in instances_of_every_class().items():
+    cls = type(value)
+    empty = cls.__new__(cls)
+    for attribute, member in vars(cls).items():  # its own: object's __repr__ reads nothing of C++
+        if attribute.startswith("__") and attribute not in ("__repr__", "__len__", "__copy__", "__reduce__"):
+            continue
+        if isinstance(member, (staticmethod, classmethod)):
+            continue  # a static method or class method: no instance
+        try:
+            got = getattr(empty, attribute)
+            if callable(got):
+                got()
+        except TypeError as error:
+            if "incompatible function arguments" in str(error):
+                continue  # arguments were missing: the instance was never read
+            assert "was made by __new__ without __init__" in str(error) or name != "Mesh" and \
+                "cannot pickle" in str(error), (name, attribute, error)
+            tried += 1
+            continue
+        raise SystemExit(name + "." + attribute + " used an uninitialised instance")
+print(tried)
+""" % os.path.dirname(__file__))
+    assert int(out) >= 40  # properties and argument-free methods of the nine classes
+
+
 def test_compact_renumbers_densely_and_returns_the_maps():
     mesh = hexdual.grid(1, 1, 2)
     change = mesh.face_shrink("quad@0.5,0.5,1")
