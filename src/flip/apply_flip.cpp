@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -22,6 +23,48 @@ namespace {
 
 [[noreturn]] void refuse(const std::string& precondition, const std::string& message) {
   throw OperationError("flip", precondition, message);
+}
+
+// An affine map fitted by least squares to send points `from` onto `to`, with what is left over at each.
+struct BoundaryFit {
+  Eigen::Matrix<double, 4, 3> map;
+  std::vector<Eigen::Vector3d> residuals;  // to[i] - apply(from[i])
+  double squared_residual = 0.0;
+  [[nodiscard]] Eigen::Vector3d apply(const Eigen::Vector3d& p) const {
+    return (Eigen::RowVector4d(p.x(), p.y(), p.z(), 1.0) * map).transpose();
+  }
+};
+
+BoundaryFit fit_boundary(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to) {
+  Eigen::MatrixXd a(from.size(), 4), b(from.size(), 3);
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    a.row(static_cast<Eigen::Index>(i)) << from[i].x(), from[i].y(), from[i].z(), 1.0;
+    b.row(static_cast<Eigen::Index>(i)) = to[i].transpose();
+  }
+  BoundaryFit fit;
+  fit.map = a.colPivHouseholderQr().solve(b);
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    fit.residuals.push_back(to[i] - fit.apply(from[i]));
+    fit.squared_residual += fit.residuals.back().squaredNorm();
+  }
+  return fit;
+}
+
+// The squared diagonal of the points' bounding box.
+double squared_extent(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : points) box.extend(p);
+  return box.isEmpty() ? 0.0 : box.diagonal().squaredNorm();
+}
+
+// Whether `a` fits better than `b`: a smaller residual, or, where the boundary is symmetric and both fit
+// equally well, a map nearer a pure scaling (the larger trace of its linear part), so that a symmetric place
+// gets the canonical side's orientation whatever its numbering.
+bool better_fit(const BoundaryFit& a, const BoundaryFit& b, double tolerance) {
+  if (a.squared_residual < b.squared_residual - tolerance) return true;
+  if (a.squared_residual > b.squared_residual + tolerance) return false;
+  const double ta = a.map.topRows<3>().trace(), tb = b.map.topRows<3>().trace();
+  return ta > tb + 1e-9 * std::max(std::abs(ta), std::abs(tb));
 }
 
 // The place's hexes as a mesh of their own, with the maps back to the mesh they come from.
@@ -359,27 +402,38 @@ class FlipRun {
     other_ = other;
   }
 
+  // The other side's inside vertices, placed by an affine least-squares fit of its canonical boundary onto
+  // the place's, plus an inverse-distance blend of the fit's residuals. The boundary-fixed isomorphism is
+  // one of several that put the other side into the region: composed with each automorphism of the other
+  // side, it pairs the canonical boundary with the place's in each way the side's symmetry allows. Which
+  // one check_result found depends on how the place was embedded (its hex order, say); the fit takes the
+  // pairing it matches best, so that a renumbered place gets the same geometry (review: the (0,0) flip put
+  // the inside vertex outside under one hex order).
   void place_inside_vertices() {
     const HexTopology& o = other_.topology();
-    std::vector<Eigen::Vector3d> from, to;
     std::vector<VertexHandle> boundary, inside;
     const std::vector<VertexHandle> on = boundary_vertices(o);
     for (VertexHandle v : o.vertices())
       (std::binary_search(on.begin(), on.end(), v) ? boundary : inside).push_back(v);
-    for (VertexHandle v : boundary) {
-      from.push_back(other_.position(v));
-      to.push_back(mesh_.position(region_origin_[(*other_to_region_)(v).index()]));
-    }
-    // Affine least-squares fit of the other side's boundary onto the place's boundary.
-    Eigen::MatrixXd a(from.size(), 4), b(from.size(), 3);
-    for (std::size_t i = 0; i < from.size(); ++i) {
-      a.row(static_cast<Eigen::Index>(i)) << from[i].x(), from[i].y(), from[i].z(), 1.0;
-      b.row(static_cast<Eigen::Index>(i)) = to[i].transpose();
-    }
-    const Eigen::MatrixXd fit = a.colPivHouseholderQr().solve(b);
-    auto affine = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
-      return (Eigen::RowVector4d(p.x(), p.y(), p.z(), 1.0) * fit).transpose();
+    std::vector<Eigen::Vector3d> from;
+    for (VertexHandle v : boundary) from.push_back(other_.position(v));
+    const auto mesh_vertex = [&](const IsomorphismMap& automorphism, VertexHandle v) {
+      return region_origin_[(*other_to_region_)(automorphism(v)).index()];
     };
+    const std::vector<IsomorphismMap> automorphisms = automorphisms_of(o);
+    std::optional<BoundaryFit> best;
+    std::size_t chosen = 0;
+    double tolerance = 0.0;  // of the squared residual: fits closer than this are equally good
+    for (std::size_t k = 0; k < automorphisms.size(); ++k) {
+      std::vector<Eigen::Vector3d> to;
+      for (VertexHandle v : boundary) to.push_back(position_before(mesh_vertex(automorphisms[k], v)));
+      if (k == 0) tolerance = 1e-18 * squared_extent(to) * static_cast<double>(to.size());
+      BoundaryFit fit = fit_boundary(from, to);
+      if (!best || better_fit(fit, *best, tolerance)) {
+        best = std::move(fit);
+        chosen = k;
+      }
+    }
     for (VertexHandle v : inside) {
       const Eigen::Vector3d p = other_.position(v);
       Eigen::Vector3d residual = Eigen::Vector3d::Zero();
@@ -387,14 +441,35 @@ class FlipRun {
       for (std::size_t i = 0; i < from.size(); ++i) {
         const double d2 = (from[i] - p).squaredNorm();
         const double w = 1.0 / std::max(d2 * d2, 1e-300);
-        residual += w * (to[i] - affine(from[i]));
+        residual += w * best->residuals[i];
         weights += w;
       }
-      Eigen::Vector3d q = affine(p) + residual / weights;
-      if (!q.allFinite()) q = affine(p);
-      mesh_.set_position(region_origin_[(*other_to_region_)(v).index()], q);
+      Eigen::Vector3d q = best->apply(p) + residual / weights;
+      if (!q.allFinite()) q = best->apply(p);
+      mesh_.set_position(mesh_vertex(automorphisms[chosen], v), q);
     }
     for (const auto& [m, p] : rim_positions_) mesh_.set_position(m, p);
+  }
+
+  // Where a vertex of the place's boundary was before the recipe (a step may move it; the run puts it back).
+  [[nodiscard]] Eigen::Vector3d position_before(VertexHandle v) const {
+    const auto rim = rim_positions_.find(v);
+    return rim != rim_positions_.end() ? rim->second : mesh_.position(v);
+  }
+
+  // The automorphisms of a connected side, the identity first: each sends hex 0 to some hex under some
+  // symmetry of the cube, and in a connected cell complex that fixes it.
+  static std::vector<IsomorphismMap> automorphisms_of(const HexTopology& side) {
+    std::vector<IsomorphismMap> found;
+    const HexHandle first = *side.hexes().begin();
+    for (HexHandle image : side.hexes())
+      for (const CubeSymmetry& symmetry : cube_symmetries()) {
+        IsomorphismOptions options;
+        for (int c = 0; c < 8; ++c)
+          options.fixed_vertices.emplace_back(side.hex_vertices(first)[c], side.hex_vertices(image)[symmetry.corner[c]]);
+        if (std::optional<IsomorphismMap> map = find_isomorphism(side, side, options)) found.push_back(std::move(*map));
+      }
+    return found;  // hex 0 onto itself under the identity symmetry comes first
   }
 
   HexMesh& mesh_;

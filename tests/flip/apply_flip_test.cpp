@@ -2,6 +2,7 @@
 // untouched, the whole a valid cell complex), chains of flips, parity, and all-or-nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 #include <stdexcept>
@@ -14,10 +15,12 @@
 #include "hexdual/generate/grid.h"
 #include "hexdual/generate/pad_boundary.h"
 #include "hexdual/io/mesh_io.h"
+#include "hexdual/mesh/build_hex_mesh.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/operation_error.h"
+#include "hexdual/topology/isomorphism.h"
 #include "hexdual/validate/validate.h"
 #include "ops/ops_test_support.h"
 #include "test_support.h"
@@ -58,6 +61,62 @@ TEST(ApplyFlip, EachSideBecomesTheOtherSideWithValidConvexGeometry) {
     EXPECT_EQ(result.hexes.size(), other.topology().num_hexes()) << side;
     // The other side's convex coordinates are used inside: every corner Jacobian is positive.
     EXPECT_TRUE(validate(mesh).valid) << side;
+  }
+}
+
+// The side again, its hexes and vertices numbered in another order, each hex's corners turned by a random
+// symmetry of the cube: the same mesh to anyone who does not look at the numbers.
+HexMesh renumbered(const HexMesh& side, std::mt19937& random) {
+  const HexTopology& t = side.topology();
+  std::vector<VertexHandle> vertices(t.vertices().begin(), t.vertices().end());
+  std::vector<HexHandle> hexes(t.hexes().begin(), t.hexes().end());
+  std::shuffle(vertices.begin(), vertices.end(), random);
+  std::shuffle(hexes.begin(), hexes.end(), random);
+  std::map<VertexHandle, std::uint32_t> point_of;
+  HexMeshSource source;
+  for (VertexHandle v : vertices) {
+    point_of[v] = static_cast<std::uint32_t>(source.points.size());
+    source.points.push_back(side.position(v));
+  }
+  std::uniform_int_distribution<int> rotation(0, 23);  // rotations only: the hex stays right side out
+  for (HexHandle h : hexes) {
+    const CubeSymmetry& turn = cube_symmetries()[rotation(random)];
+    std::array<std::uint32_t, 8> corners{};
+    for (int c = 0; c < 8; ++c) corners[c] = point_of.at(t.hex_vertices(h)[turn.corner[c]]);
+    source.hexes.push_back(corners);
+  }
+  return build_hex_mesh(source).mesh;
+}
+
+std::vector<Vec3> sorted_positions(const HexMesh& mesh) {
+  std::vector<Vec3> positions;
+  for (VertexHandle v : mesh.topology().vertices()) positions.push_back(mesh.position(v));
+  std::sort(positions.begin(), positions.end(), [](const Vec3& a, const Vec3& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  });
+  return positions;
+}
+
+// Where the flip puts the other side's inside vertices does not depend on how the place is numbered (review:
+// the (0,0) flip of a renumbered side put its inside vertex outside, leaving an inverted hex, in 6 of the 24
+// hex orders).
+TEST(ApplyFlip, ARenumberedSideFlipsIntoTheSameGeometry) {
+  std::mt19937 random(2026);
+  for (const std::string& side : sides_with_recipes) {
+    HexMesh canonical = make_bern_flip_side(side);
+    (void)flip_only_place(canonical, side);
+    const std::vector<Vec3> expected = sorted_positions(canonical);
+    for (int round = 0; round < 24; ++round) {
+      HexMesh mesh = renumbered(make_bern_flip_side(side), random);
+      ASSERT_TRUE(find_isomorphism_fixing_boundary(mesh, make_bern_flip_side(side), 1e-12).has_value()) << side;
+      (void)flip_only_place(mesh, side);
+      EXPECT_TRUE(validate(mesh).valid) << side << " round " << round;
+      const std::vector<Vec3> got = sorted_positions(mesh);
+      ASSERT_EQ(got.size(), expected.size()) << side;
+      double largest = 0.0;
+      for (std::size_t i = 0; i < got.size(); ++i) largest = std::max(largest, (got[i] - expected[i]).norm());
+      EXPECT_LT(largest, 1e-9) << side << " round " << round;
+    }
   }
 }
 
