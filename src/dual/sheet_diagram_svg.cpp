@@ -185,21 +185,82 @@ class SvgWriter {
     out("</g>\n");
   }
 
-  // Edges between the same two vertices bow apart symmetrically; a loop is drawn as a small teardrop.
+  // Edges between the same two vertices bow apart symmetrically, in the order the sheet's faces give them:
+  // two that bound a face of their own (a 2-gon) are drawn next to each other, so that the cyclic order of
+  // the crossings at a hex is the hex's own and a chord goes straight through it (review: in quad-id order,
+  // a pillow's parallel crossings made a chord look tangent to the loop it crosses). A loop is drawn as a
+  // small teardrop.
   void diagram_edges() {
     std::map<std::pair<int, int>, std::vector<int>> by_ends;
     for (std::size_t i = 0; i < d_.edges.size(); ++i) {
       const DiagramEdge& e = d_.edges[i];
       by_ends[{std::min(e.a, e.b), std::max(e.a, e.b)}].push_back(static_cast<int>(i));
     }
+    std::vector<std::vector<int>> faces_of(d_.edges.size());
+    for (std::size_t f = 0; f < d_.faces.size(); ++f)
+      for (int e : d_.faces[f].edges) faces_of[static_cast<std::size_t>(e)].push_back(static_cast<int>(f));
     out("<g class=\"edges\">\n");
-    for (const auto& [ends, group] : by_ends) {
+    for (auto& [ends, group] : by_ends) {
+      if (ends.first != ends.second && group.size() > 1) group = in_face_order(ends, group, faces_of);
       for (std::size_t k = 0; k < group.size(); ++k) {
-        const double offset = (static_cast<double>(k) - static_cast<double>(group.size() - 1) / 2) * 22 * scale_;
-        edge(d_.edges[static_cast<std::size_t>(group[k])], offset, static_cast<int>(k));
+        double offset = (static_cast<double>(k) - static_cast<double>(group.size() - 1) / 2) * 22 * scale_;
+        const DiagramEdge& e = d_.edges[static_cast<std::size_t>(group[k])];
+        if (e.a != ends.first) offset = -offset;  // edge() bows to the left of its own a -> b
+        edge(e, offset, static_cast<int>(k));
       }
     }
     out("</g>\n");
+  }
+
+  // The parallel edges of `group` (between ends.first and ends.second) as a chain in which neighbours bound a
+  // face that has no other vertex, from the right of the line first -> second (negative offsets) to its left
+  // (positive: the side edge() bows to); as given when the faces do not make one chain.
+  std::vector<int> in_face_order(const std::pair<int, int>& ends, const std::vector<int>& group,
+                                 const std::vector<std::vector<int>>& faces_of) const {
+    const auto between_ends = [&](int f) {
+      const auto& vertices = d_.faces[static_cast<std::size_t>(f)].vertices;
+      return std::all_of(vertices.begin(), vertices.end(), [&](int v) { return v == ends.first || v == ends.second; });
+    };
+    std::map<int, std::vector<int>> neighbours;  // group edge -> group edges sharing a face with no other vertex
+    for (int e : group)
+      for (int f : faces_of[static_cast<std::size_t>(e)])
+        if (between_ends(f))
+          for (int other : d_.faces[static_cast<std::size_t>(f)].edges)
+            if (other != e && std::find(group.begin(), group.end(), other) != group.end()) neighbours[e].push_back(other);
+    int start = group.front();
+    for (int e : group)
+      if (neighbours[e].size() < 2) {
+        start = e;
+        break;
+      }
+    std::vector<int> chain{start};
+    while (chain.size() < group.size()) {
+      int next = -1;
+      for (int candidate : neighbours[chain.back()])
+        if (std::find(chain.begin(), chain.end(), candidate) == chain.end()) next = candidate;
+      if (next < 0) break;
+      chain.push_back(next);
+    }
+    if (chain.size() < group.size()) return group;  // not one chain: the faces do not order them
+    // Offsets grow along the chain: it runs from right to left, its first edge's other face to the right.
+    const Vec2 a = at(ends.first), along = at(ends.second) - a;
+    const auto side_of = [&](int e) {
+      for (int f : faces_of[static_cast<std::size_t>(e)]) {
+        if (between_ends(f)) continue;
+        Vec2 sum = Vec2::Zero();
+        int count = 0;
+        for (int v : d_.faces[static_cast<std::size_t>(f)].vertices)
+          if (v != ends.first && v != ends.second) {
+            sum += at(v);
+            ++count;
+          }
+        const Vec2 to = sum / count - a;
+        return along.x() * to.y() - along.y() * to.x();  // > 0: left of first -> second on the page
+      }
+      return 0.0;
+    };
+    if (side_of(chain.front()) > side_of(chain.back())) std::reverse(chain.begin(), chain.end());
+    return chain;
   }
 
   void edge(const DiagramEdge& e, double offset, int index_in_group) {

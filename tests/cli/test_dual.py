@@ -1,5 +1,7 @@
 """hexdual dual and hexdual sheet-diagram, checked against closed forms, the pillow's known dual, and a union-find
 over the real files written here from the files themselves (meshio reads them; nothing of hexdual's is trusted)."""
+import math
+import re
 import shutil
 import struct
 import subprocess
@@ -196,6 +198,57 @@ def test_sheet_diagram_all_on_one_hex(hexdual, tmp_path):
         svg = path.read_text()
         assert svg.count('class="vertex"') == 1
         assert svg.count('class="boundary-vertex"') == 4
+
+
+def rotations_at_hexes(svg_text):
+    """The chords of the crossings at each hex vertex of a diagram, in the angular order the picture draws
+    them: a line leaves toward its other end, a bowed edge toward its control point."""
+    hexes = {}
+    for m in re.finditer(r'<circle class="vertex" cx="([-\d.]+)" cy="([-\d.]+)"[^>]*><title>hex (\d+), direction (\w)', svg_text):
+        hexes[(m.group(1), m.group(2))] = f"hex {m.group(3)} {m.group(4)}"
+    leaving = {}
+    number = r"([-\d.]+)"
+    title = r'[^>]*><title>q(\d+): crosses sheet \d+, chord (\d+)'
+    for m in re.finditer(rf'<line class="edge" x1="{number}" y1="{number}" x2="{number}" y2="{number}"{title}', svg_text):
+        x1, y1, x2, y2 = m.group(1, 2, 3, 4)
+        leaving.setdefault((x1, y1), []).append(((float(x2), float(y2)), int(m.group(6))))
+        leaving.setdefault((x2, y2), []).append(((float(x1), float(y1)), int(m.group(6))))
+    for m in re.finditer(rf'<path class="edge" d="M {number} {number} Q {number} {number} {number} {number}"{title}', svg_text):
+        x1, y1, cx, cy, x2, y2 = m.group(1, 2, 3, 4, 5, 6)
+        for end in [(x1, y1), (x2, y2)]:
+            leaving.setdefault(end, []).append(((float(cx), float(cy)), int(m.group(8))))
+    rotations = {}
+    for (x, y), name in hexes.items():
+        toward = leaving.get((x, y), [])
+        toward.sort(key=lambda t: math.atan2(t[0][1] - float(y), t[0][0] - float(x)))
+        rotations[name] = [chord for _, chord in toward]
+    return rotations
+
+
+def test_a_chord_goes_straight_through_each_hex_of_a_sheet_diagram(hexdual, tmp_path):
+    """Opposite crossings of a hex are quads of one chord: drawn around the hex, the chords alternate. After an
+    atomic pillow and along flip recipes the two pillow hexes share several quads, and the parallel crossings
+    used to be stacked in quad-id order, so that a chord looked tangent to the loop it crosses (review).
+    Surfaces the picture cannot draw without overlaps (say so on the picture) are left out."""
+    pillowed = tmp_path / "pillowed.ovm"
+    hexdual("apply", make_flip(hexdual, tmp_path, "30"), "--op", "ap quad@2,0,0", "-o", pillowed, "-q")
+    pictures = []
+    hexdual("sheet-diagram", pillowed, "--all", "-o", tmp_path / "pillowed_sheets", "-q")
+    pictures += sorted((tmp_path / "pillowed_sheets").glob("*.svg"))
+    for side in ["30", "10", "00a"]:
+        hexdual("flip", make_flip(hexdual, tmp_path, side), "--recipe-of", side, "--steps", tmp_path / f"steps{side}",
+                "-o", tmp_path / f"flipped{side}.ovm", "-q")
+        pictures += sorted((tmp_path / f"steps{side}").glob("step_*_sheets/*.svg"))
+    checked = 0
+    for picture in pictures:
+        text = picture.read_text()
+        if 'class="warning"' in text:
+            continue
+        for hex_name, chords in rotations_at_hexes(text).items():
+            assert len(chords) == 4, (picture, hex_name, chords)
+            assert chords[0] == chords[2] and chords[1] == chords[3], (picture.name, hex_name, chords)
+            checked += 1
+    assert checked >= 150, checked
 
 
 def test_sheet_diagram_one_sheet_svg_and_dot(hexdual, tmp_path):
