@@ -165,6 +165,7 @@ DualExportPaths dual_export_paths(const std::filesystem::path& prefix) {
 }
 
 DualExportPaths write_dual_vtu(const std::filesystem::path& prefix, const HexMesh& mesh, const HexDual& dual) {
+  require_dual_of(mesh.topology(), dual, "write_dual_vtu");
   const DualExportPaths paths = dual_export_paths(prefix);
   const std::array<StreamToWrite, 3> files{
       StreamToWrite{paths.mesh, [&](std::ostream& out) { write_dual_mesh_vtu(out, mesh, dual); }},

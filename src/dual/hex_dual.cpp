@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include "dual_extract.h"
@@ -371,11 +372,17 @@ const std::vector<Chord>& HexDual::chords() const {
 
 const Sheet& HexDual::sheet(SheetId s) const {
   require_fresh();
+  if (s.index() >= sheets_.size())
+    throw std::out_of_range("HexDual::sheet: sheet " + std::to_string(s.index()) + " does not exist (the dual has " +
+                            std::to_string(sheets_.size()) + ")");
   return sheets_.at(s.index());
 }
 
 const Chord& HexDual::chord(ChordId c) const {
   require_fresh();
+  if (c.index() >= chords_.size())
+    throw std::out_of_range("HexDual::chord: chord " + std::to_string(c.index()) + " does not exist (the dual has " +
+                            std::to_string(chords_.size()) + ")");
   return chords_.at(c.index());
 }
 
@@ -416,6 +423,47 @@ bool operator==(const HexDual& a, const HexDual& b) {
     if (a.chord_of(QuadHandle(static_cast<std::uint32_t>(q))) != b.chord_of(QuadHandle(static_cast<std::uint32_t>(q))))
       return false;
   return true;
+}
+
+namespace {
+
+[[noreturn]] void not_of_this_mesh(const char* what, const std::string& entity) {
+  throw std::invalid_argument(std::string(what) + ": the dual names " + entity +
+                              ", which the mesh does not have: build (or update) the dual after editing the mesh");
+}
+
+}  // namespace
+
+void require_sheet_of(const HexTopology& topology, const HexDual& dual, SheetId sheet, const char* what) {
+  for (EdgeHandle e : dual.sheet(sheet).edges)
+    if (!topology.is_alive(e)) not_of_this_mesh(what, "edge " + std::to_string(e.index()));
+  for (QuadHandle q : dual.sheet(sheet).quads)
+    if (!topology.is_alive(q)) not_of_this_mesh(what, "quad " + std::to_string(q.index()));
+  for (HexHandle h : dual.sheet(sheet).hexes)
+    if (!topology.is_alive(h)) not_of_this_mesh(what, "hex " + std::to_string(h.index()));
+}
+
+void require_dual_of(const HexTopology& topology, const HexDual& dual, const char* what) {
+  std::size_t edges = 0, quads = 0;
+  for (const Sheet& sheet : dual.sheets()) {
+    require_sheet_of(topology, dual, sheet.id, what);
+    edges += sheet.edges.size();
+  }
+  for (const Chord& chord : dual.chords()) {
+    for (QuadHandle q : chord.quads)
+      if (!topology.is_alive(q)) not_of_this_mesh(what, "quad " + std::to_string(q.index()));
+    for (HexHandle h : chord.hexes)
+      if (!topology.is_alive(h)) not_of_this_mesh(what, "hex " + std::to_string(h.index()));
+    quads += chord.quads.size();
+  }
+  // Every live edge on a quad is in one sheet, every live quad on a hex in one chord.
+  std::size_t mesh_edges = 0, mesh_quads = 0;
+  for (EdgeHandle e : topology.edges()) mesh_edges += topology.quads_at_edge(e).empty() ? 0 : 1;
+  for (QuadHandle q : topology.quads()) mesh_quads += topology.quad_hexes(q)[0].is_valid() || topology.quad_hexes(q)[1].is_valid() ? 1 : 0;
+  if (edges != mesh_edges || quads != mesh_quads)
+    throw std::invalid_argument(std::string(what) + ": the dual's sheets hold " + std::to_string(edges) + " edges and its chords " +
+                                std::to_string(quads) + " quads, the mesh has " + std::to_string(mesh_edges) + " and " +
+                                std::to_string(mesh_quads) + ": build (or update) the dual after editing the mesh");
 }
 
 }  // namespace hexdual

@@ -262,6 +262,7 @@ class DiagramBuilder {
 }  // namespace
 
 SheetDiagram build_sheet_diagram(const HexTopology& topology, const HexDual& dual, SheetId sheet) {
+  require_sheet_of(topology, dual, sheet, "build_sheet_diagram");
   SheetDiagram diagram = DiagramBuilder(topology, dual, sheet).build();
   lay_out_sheet_diagram(diagram);
   return diagram;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,7 +11,10 @@
 #include <string>
 
 #include "hexdual/generate/bern_flip.h"
+#include "hexdual/dual/sheet_diagram.h"
 #include "hexdual/generate/grid.h"
+#include "hexdual/ops/atomic_pillow.h"
+#include "hexdual/ops/face_shrink.h"
 
 namespace hexdual {
 namespace {
@@ -97,6 +101,44 @@ TEST(DualExport, UnwritablePathThrows) {
   const HexMesh mesh = unit_cube();
   const HexDual dual = HexDual::build(mesh.topology());
   EXPECT_THROW(write_dual_vtu("/nonexistent-dir/x", mesh, dual), std::runtime_error);
+}
+
+// A dual built before an edit and not updated names dead entities: export and sheet diagrams refuse it,
+// writing nothing, where they used to read past the kernel's arrays (review: a crash).
+TEST(DualExport, ADualNotUpdatedAfterAnEditIsRefused) {
+  HexMesh mesh = make_grid({.nx = 1, .ny = 1, .nz = 2});
+  const HexDual before = HexDual::build(mesh.topology());
+  const QuadHandle middle = mesh.topology().hex_quads(HexHandle(0))[5];
+  (void)face_shrink(mesh, middle);
+  const auto dir = std::filesystem::temp_directory_path() / "hexdual_stale_dual";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  try {
+    (void)write_dual_vtu(dir / "stale", mesh, before);
+    ADD_FAILURE() << "a stale dual was written";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("write_dual_vtu: the dual names quad " + std::to_string(middle.index())),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  const ChordId through = before.chord_of(middle);
+  bool refused = false;
+  for (const Sheet& sheet : before.sheets()) {
+    if (std::find(sheet.quads.begin(), sheet.quads.end(), middle) == sheet.quads.end()) continue;
+    EXPECT_THROW((void)build_sheet_diagram(mesh.topology(), before, sheet.id), std::invalid_argument);
+    refused = true;
+  }
+  EXPECT_TRUE(refused && through.is_valid());
+  // Face shrink adds edges and quads the old dual has not heard of: a dual that only names live entities
+  // but misses some is refused too.
+  HexMesh grown = make_grid({.nx = 1, .ny = 1, .nz = 2});
+  const HexDual of_grown = HexDual::build(grown.topology());
+  (void)atomic_pillow(grown, grown.topology().hex_quads(HexHandle(0))[0]);  // deletes nothing of the dual's
+  EXPECT_THROW((void)write_dual_vtu(dir / "grown", grown, of_grown), std::invalid_argument);
+  // Built again, both are written.
+  EXPECT_NO_THROW((void)write_dual_vtu(dir / "fresh", mesh, HexDual::build(mesh.topology())));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(DualExport, MeshioReadsTheThreeFiles) {

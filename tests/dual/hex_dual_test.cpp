@@ -10,9 +10,11 @@
 #include <numeric>
 #include <optional>
 #include <set>
+#include <stdexcept>
 
 #include "dual/dual_test_meshes.h"
 #include "hexdual/generate/bern_flip.h"
+#include "hexdual/generate/grid.h"
 #include "hexdual/io/mesh_io.h"
 #include "test_support.h"
 
@@ -477,6 +479,17 @@ TEST(HexDual, AssignmentOverABuiltDual) {
   EXPECT_TRUE(c == HexDual::build(large.topology()));
   EXPECT_EQ(c.num_sheets(), 9u);  // n1 + n2 + n3
   EXPECT_EQ(b.num_chords(), 3u);  // one hex
+}
+
+TEST(HexDual, ASheetOrChordThatDoesNotExistIsNamed) {
+  const HexDual dual = HexDual::build(make_grid({}).topology());
+  try {
+    (void)dual.sheet(SheetId());
+    ADD_FAILURE() << "an invalid sheet was read";
+  } catch (const std::out_of_range& error) {
+    EXPECT_EQ(std::string(error.what()), "HexDual::sheet: sheet 4294967295 does not exist (the dual has 3)");
+  }
+  EXPECT_THROW((void)dual.chord(ChordId(3)), std::out_of_range);
 }
 
 }  // namespace

@@ -29,7 +29,8 @@ struct DualExportPaths {
 /// The three file names for a prefix (a trailing ".vtu" is dropped).
 [[nodiscard]] DualExportPaths dual_export_paths(const std::filesystem::path& prefix);
 
-/// Writes the three files; throws std::runtime_error naming the file when one cannot be written.
+/// Writes the three files; throws std::runtime_error naming the file when one cannot be written, and
+/// std::invalid_argument, writing nothing, when the dual is not the mesh's as it is (require_dual_of).
 DualExportPaths write_dual_vtu(const std::filesystem::path& prefix, const HexMesh& mesh, const HexDual& dual);
 
 void write_dual_mesh_vtu(std::ostream& out, const HexMesh& mesh, const HexDual& dual);

@@ -203,4 +203,12 @@ class HexDual {
   std::shared_ptr<HugePageArena> lists_arena_;
 };
 
+/// Throws std::invalid_argument, starting with `what`, when `dual` names an entity that `topology` does not
+/// have alive, or misses one it has: a dual built before an edit and not updated since (HexDual does not know
+/// its mesh). What reads a mesh through a dual (export, sheet diagrams) checks this first; linear time.
+/// Requires dual.is_fresh().
+void require_dual_of(const HexTopology& topology, const HexDual& dual, const char* what);
+/// The same for one sheet's edges and the quads and hexes at them: time the sheet's size.
+void require_sheet_of(const HexTopology& topology, const HexDual& dual, SheetId sheet, const char* what);
+
 }  // namespace hexdual

@@ -110,7 +110,9 @@ struct SheetDiagram {
   [[nodiscard]] std::string topology_name() const;
 };
 
-/// The diagram of sheet `sheet` of `dual` (built from `topology`), laid out as described above.
+/// The diagram of sheet `sheet` of `dual` (built from `topology`), laid out as described above. Throws
+/// std::invalid_argument when the sheet names entities the topology does not have (require_sheet_of: a dual
+/// not updated after an edit).
 [[nodiscard]] SheetDiagram build_sheet_diagram(const HexTopology& topology, const HexDual& dual, SheetId sheet);
 
 /// The diagrams of every sheet, by sheet id.
