@@ -125,7 +125,18 @@ Edit describe_hex(const HexMesh& mesh, HexHandle h, Edit::Kind kind) {
 // Every edit allocates what it needs (room in the log, in the label arrays, in the kernel's arrays) before its
 // first change, so that it is all-or-nothing even when memory runs out.
 
+namespace {
+
+// A setter's handle must be live: an index past the arrays would write into other memory.
+template <class H>
+void require_live(const HexTopology& t, H h, const char* what, const char* kind) {
+  if (!t.is_alive(h)) throw TopologyError(std::string(what) + ": " + kind + " " + std::to_string(h.index()) + " does not exist");
+}
+
+}  // namespace
+
 void HexMesh::set_position(VertexHandle v, const Vec3& p) {
+  require_live(topology_, v, "set_position", "vertex");
   if (log_) {
     log_.log->make_room_for_one();
     Edit edit = edit_of(Edit::Kind::set_position, v.index());
@@ -137,14 +148,17 @@ void HexMesh::set_position(VertexHandle v, const Vec3& p) {
 }
 
 void HexMesh::set_vertex_label(VertexHandle v, int label) {
+  require_live(topology_, v, "set_vertex_label", "vertex");
   set_label(log_.log, vertex_labels_, topology_.vertex_capacity(), Edit::Kind::set_vertex_label, v.index(), label);
 }
 
 void HexMesh::set_hex_label(HexHandle h, int label) {
+  require_live(topology_, h, "set_hex_label", "hex");
   set_label(log_.log, hex_labels_, topology_.hex_capacity(), Edit::Kind::set_hex_label, h.index(), label);
 }
 
 void HexMesh::set_quad_label(QuadHandle q, int label) {
+  require_live(topology_, q, "set_quad_label", "quad");
   set_label(log_.log, quad_labels_, topology_.quad_capacity(), Edit::Kind::set_quad_label, q.index(), label);
 }
 
@@ -494,6 +508,8 @@ void HexMesh::reserve(std::size_t vertices, std::size_t edges, std::size_t quads
 // All-or-nothing: the new arrays are allocated before the kernel compacts (which is all-or-nothing itself);
 // after it nothing allocates.
 CompactionMap HexMesh::compact() {
+  // A log's records name handles that compaction renumbers: undoing them afterwards would edit other entities.
+  if (log_) throw std::logic_error("HexMesh::compact: an edit log is attached (a journal step is running): compact outside it");
   std::vector<Vec3> positions(topology_.num_vertices(), Vec3::Zero());
   std::vector<int> vertex_labels(vertex_labels_.empty() ? 0 : topology_.num_vertices(), 0);
   std::vector<int> hex_labels(hex_labels_.empty() ? 0 : topology_.num_hexes(), 0);

@@ -132,6 +132,41 @@ TEST(Journal, ANewStepAfterUndoDropsTheUndoneOnes) {
   EXPECT_FALSE(journal.can_redo());
 }
 
+// An edit outside the journal that creates or deletes entities makes its records unfit: undo, redo and
+// take_back refuse, changing nothing (review: undo threw half-way and left a broken mesh); a new step drops
+// the older ones. Compacting inside a step is refused before anything changes.
+TEST(Journal, AnEditOutsideTheJournalIsNoticedBeforeUndoChangesAnything) {
+  HexMesh mesh = make_grid({.nx = 3, .ny = 2, .nz = 2});
+  Journal journal;
+  const TopologyChange fs = journal.apply(mesh, "fs", [&] { return face_shrink(mesh, quad_between(mesh, HexHandle(0), HexHandle(1))); });
+  (void)atomic_pillow(mesh, fs.created_quads[1]);  // outside the journal
+  const std::string edited = test::fingerprint(mesh);
+  for (const char* what : {"undo", "take back"}) {
+    try {
+      if (std::string(what) == "undo") journal.undo(mesh);
+      else (void)journal.take_back(mesh);
+      ADD_FAILURE() << what << " went ahead";
+    } catch (const std::logic_error& error) {
+      EXPECT_NE(std::string(error.what()).find("edited outside the journal"), std::string::npos) << error.what();
+    }
+    EXPECT_EQ(test::fingerprint(mesh), edited) << what;
+    EXPECT_EQ(journal.num_applied(), 1u) << what;
+  }
+  // A new step drops the older one, which can no longer be undone, and is itself undone exactly.
+  const std::string before_ap = test::fingerprint(mesh);
+  journal.apply(mesh, "ap", [&] { return atomic_pillow(mesh, mesh.topology().hex_quads(HexHandle(2))[1]); });
+  EXPECT_EQ(journal.num_steps(), 1u);
+  EXPECT_EQ(journal.description(0), "ap");
+  journal.undo(mesh);
+  EXPECT_EQ(test::fingerprint(mesh), before_ap);
+  EXPECT_FALSE(journal.can_undo());
+  EXPECT_TRUE(test::broken_incidences(mesh).empty());
+  // compact() inside a step: refused, the mesh and the journal as they were.
+  EXPECT_THROW(journal.apply(mesh, "compact", [&] { return mesh.compact(); }), std::logic_error);
+  EXPECT_EQ(test::fingerprint(mesh), before_ap);
+  EXPECT_EQ(journal.num_steps(), 1u);
+}
+
 TEST(Journal, TakeBackUndoesTheNewestStepAndForgetsIt) {
   HexMesh mesh = make_grid({.nx = 2});
   Journal journal;

@@ -31,6 +31,8 @@ class HexMesh {
                                           std::vector<int> quad_labels = {});
 
   // ---- geometry and labels ----------------------------------------------------------------------------
+  // Readers take live handles and do not check them (as HexTopology's accessors): a dead or foreign handle
+  // reads past the arrays. The setters check: they throw TopologyError for a handle that is not live.
   [[nodiscard]] const Vec3& position(VertexHandle v) const { return positions_[v.index()]; }
   void set_position(VertexHandle v, const Vec3& p);
   [[nodiscard]] int vertex_label(VertexHandle v) const { return vertex_labels_.empty() ? 0 : vertex_labels_[v.index()]; }
@@ -68,7 +70,8 @@ class HexMesh {
   void delete_quad(QuadHandle q);
   void delete_hex(HexHandle h);
   void reserve(std::size_t vertices, std::size_t edges, std::size_t quads, std::size_t hexes);
-  /// Renumbers densely (see HexTopology::compact). Not recorded in an edit log: compact with no log attached.
+  /// Renumbers densely (see HexTopology::compact). Not recorded in an edit log: throws std::logic_error,
+  /// changing nothing, while a log is attached (a journal step: its records would name other entities).
   CompactionMap compact();
 
   /// Bring back deleted entities under their old handles (see HexTopology::revive_*): for undo.
