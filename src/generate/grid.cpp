@@ -1,5 +1,6 @@
 #include "hexdual/generate/grid.h"
 
+#include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -16,10 +17,15 @@ void check_options(const GridOptions& o) {
   require_count(o.ny, "ny");
   require_count(o.nz, "nz");
   const char* spacing_names[3] = {"spacing.x", "spacing.y", "spacing.z"};
+  const char* origin_names[3] = {"origin.x", "origin.y", "origin.z"};
   for (int a = 0; a < 3; ++a)
     if (!(o.spacing[a] > 0.0))
       throw std::invalid_argument(std::string("make_grid: ") + spacing_names[a] + " = " + std::to_string(o.spacing[a]) +
                                   ", must be > 0");
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(o.spacing[a]) || !std::isfinite(o.origin[a]))
+      throw std::invalid_argument(std::string("make_grid: ") + (std::isfinite(o.origin[a]) ? spacing_names[a] : origin_names[a]) +
+                                  " is not finite");
   if (!(o.jitter >= 0.0 && o.jitter < max_grid_jitter))
     throw std::invalid_argument("make_grid: jitter = " + std::to_string(o.jitter) +
                                 ", must be in [0, 1/6) so that every hex stays valid");

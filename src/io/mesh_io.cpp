@@ -233,6 +233,12 @@ ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& optio
 
 void write_mesh(const std::filesystem::path& path, const HexMesh& mesh, const WriteOptions& options) {
   const MeshFormat format = format_for_path(path);
+  // Every reader refuses a coordinate that is not finite: such a file would not read back.
+  for (VertexHandle v : mesh.topology().vertices())
+    if (!mesh.position(v).allFinite())
+      throw UnrepresentableError(fmt::format("vertex {} has a coordinate that is not finite ({}, {}, {}): no file "
+                                             "holding it can be read back; nothing was written",
+                                             v.index(), mesh.position(v).x(), mesh.position(v).y(), mesh.position(v).z()));
   if (format == MeshFormat::ovm) {
     write_stream_atomically(path, [&](std::ostream& out) { write_ovm(out, mesh, options); });
     warn_of_names_not_written(format, mesh, options);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -144,6 +145,9 @@ TEST(Grid, RejectsBadOptionsNamingTheValue) {
   expect_rejected({.spacing = {1, 0, 1}}, "spacing.y");
   expect_rejected({.jitter = 0.2}, "jitter");
   expect_rejected({.jitter = -0.1}, "jitter");
+  // Not finite: inf passed "> 0", and NaN positions came out (review).
+  expect_rejected({.spacing = {1, std::numeric_limits<double>::infinity(), 1}}, "spacing.y is not finite");
+  expect_rejected({.origin = {std::numeric_limits<double>::quiet_NaN(), 0, 0}}, "origin.x is not finite");
 }
 
 }  // namespace

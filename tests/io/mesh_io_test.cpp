@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
 
+#include "hexdual/generate/grid.h"
 #include "hexdual/topology/hex_reference_element.h"
 #include "io_test_helpers.h"
 #include "test_support.h"
@@ -53,6 +55,27 @@ TEST(MeshIo, ParseErrorMessage) {
   EXPECT_EQ(with_line.source(), "a.mesh");
   EXPECT_EQ(with_line.message(), "bad thing");
   EXPECT_STREQ(ParseError("a.vtk", 0, "binary junk").what(), "a.vtk: binary junk");
+}
+
+// A coordinate that is not finite would give a file no reader takes (each refuses it): refused before the
+// file is touched, in every format (review: the .mesh was written, over a good file).
+TEST(MeshIo, AVertexThatIsNotFiniteIsNotWritten) {
+  HexMesh mesh = make_grid({});
+  mesh.set_position(VertexHandle(3), Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0));
+  const auto dir = std::filesystem::temp_directory_path() / "hexdual_not_finite";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"a.mesh", "a.vtk", "a.vtu", "a.msh", "a.inp", "a.ovm", "a.exo"}) {
+    try {
+      write_mesh(dir / name, mesh);
+      ADD_FAILURE() << name << " was written";
+    } catch (const UnrepresentableError& error) {
+      EXPECT_NE(std::string(error.what()).find("vertex 3 has a coordinate that is not finite"), std::string::npos)
+          << error.what();
+    }
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MeshIo, WritesAndReadsEveryVertexListFormatByExtension) {

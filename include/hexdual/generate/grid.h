@@ -35,7 +35,7 @@ struct GridOptions {
 };
 
 /// The grid described by `options`. Throws std::invalid_argument, naming the value, when a count is < 1,
-/// a spacing is not > 0 or jitter is outside [0, max_grid_jitter).
+/// a spacing is not > 0, a spacing or the origin is not finite, or jitter is outside [0, max_grid_jitter).
 [[nodiscard]] HexMesh make_grid(const GridOptions& options);
 
 }  // namespace hexdual

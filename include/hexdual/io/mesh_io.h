@@ -123,7 +123,8 @@ enum class MeshFormat { medit, vtk, vtu, gmsh, abaqus, ovm, exodus };
 /// Reads a file in the format its extension names. Throws ParseError, or std::runtime_error when the file
 /// cannot be opened (a FileError, io/file_error.h, with the errno where the system refused it).
 [[nodiscard]] ReadResult read_mesh(const std::filesystem::path& path, const ReadOptions& options = {});
-/// Writes a file in the format its extension names. Throws UnrepresentableError (nothing is written) or
+/// Writes a file in the format its extension names. Throws UnrepresentableError (nothing is written: a state
+/// the format cannot hold, or a vertex whose coordinates are not finite, which no reader takes) or
 /// std::runtime_error when the file cannot be written (a FileError with the errno where the system refused it).
 void write_mesh(const std::filesystem::path& path, const HexMesh& mesh, const WriteOptions& options = {});
 
