@@ -285,6 +285,8 @@ void OpenCollapsePlan::check_handles() {
     }
   for (EdgeHandle e : patch_.path)
     if (!t_.is_alive(e)) refuse("dead-handle", name(e) + " is not a live edge");
+  if (patch_.keep_side.is_valid() && !t_.is_alive(patch_.keep_side))
+    refuse("dead-handle", name(patch_.keep_side) + " (keep_side) is not a live hex");
 }
 
 void OpenCollapsePlan::check_shapes() {

@@ -697,8 +697,9 @@ OperationCall resolve_operation(const HexMesh& mesh, const OperationCall& call) 
   return by_ids(call, legal.front());
 }
 
-TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call) {
+TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call, OperationCall* resolved_call) {
   const OperationCall resolved = resolve_operation(mesh, call);
+  if (resolved_call != nullptr) *resolved_call = resolved;
   if (call.name == "oc-patch") return apply_patch(mesh, resolved);
   if (is_pillow(call.name)) return apply_pillow(mesh, resolved);
   std::vector<std::uint32_t> ids;

@@ -175,6 +175,12 @@ void for_each_successor(const HexMesh& mesh, const OperationSet& set,
 }
 
 void apply_move(HexMesh& mesh, const Move& move) {
+  const std::size_t needed = move.kind == MoveKind::oc ? 2 : move.kind == MoveKind::oc_patch ? 2 : 1;
+  if (move.handles.size() < needed || (move.kind == MoveKind::oc_patch && (move.kept == 0 || move.kept >= move.handles.size())))
+    throw OperationError("apply-move", "move-handles",
+                         "the move names " + std::to_string(move.handles.size()) + " entities (" +
+                             std::to_string(move.kept) + " kept); its kind needs " +
+                             (move.kind == MoveKind::oc_patch ? "a quad in each group" : std::to_string(needed)));
   auto quad = [&](std::size_t i) { return QuadHandle(move.handles.at(i)); };
   switch (move.kind) {
     case MoveKind::ap: atomic_pillow(mesh, quad(0)); return;

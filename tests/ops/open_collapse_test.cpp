@@ -424,6 +424,8 @@ TEST(OpenCollapse, RefusalsLeaveTheMeshUnchanged) {
   EXPECT_EQ(patch_refusal(mesh, {{pair.below}, {pair.above}, {mesh.topology().quad_edges(far)[0]}}), "path-mismatch");
   EXPECT_EQ(patch_refusal(mesh, {{pair.below, beside}, {pair.above}, {}}), "groups-not-equivalent");
   EXPECT_EQ(patch_refusal(mesh, {{pair.below}, {far}, {}}), "patch-not-a-disc");
+  // keep_side must be a live hex too (review: a dead one fell back to the default side without a word).
+  EXPECT_EQ(patch_refusal(mesh, {{pair.below}, {pair.above}, {}, HexHandle(5000)}), "dead-handle");
   // The messages say what is wrong: quads that are not connected; groups of different sizes.
   try {
     (void)open_collapse_patch(mesh, {{pair.below}, {far}, {}});

@@ -157,6 +157,13 @@ TEST(Selector, ResolvingACallNamesThePlaceItChangesById) {
   const OperationCall again = parse_operation(patch.text);
   EXPECT_EQ(again.kept_count, 2u);
   EXPECT_EQ(again.arguments.size(), 4u);
+  // apply_operation hands out the call it resolved before it changed the mesh: the same text.
+  OperationCall as_run;
+  const TopologyChange change = apply_operation(mesh, parse_operation("fs quad@0.5,0.5,1"), &as_run);
+  EXPECT_EQ(as_run.text, "fs quad:" + std::to_string(top.index()));
+  // A face shrink (operations.md): the ring of 4, and the two hexes of the quad re-made on its copy.
+  EXPECT_EQ(change.created_hexes.size(), 4u + 2u);
+  EXPECT_EQ(change.deleted_hexes.size(), 2u);
 }
 
 }  // namespace

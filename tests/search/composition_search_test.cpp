@@ -13,6 +13,9 @@
 #include "hexdual/generate/grid.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/operation_call.h"
+#include "hexdual/ops/operation_error.h"
+#include "hexdual/search/moves.h"
+#include "mesh_fingerprint.h"
 #include "search/search_test_support.h"
 #include "test_support.h"
 
@@ -149,6 +152,23 @@ TEST(CompositionSearchSlow, OneOneFlipWithThePatchOpenCollapseInSixOperations) {
   ASSERT_TRUE(result.found);
   EXPECT_EQ(result.moves.size(), 6U);
   expect_script_reaches("11a", "11b", script_of(result.moves));
+}
+
+// A Move made by hand with too few entities is an OperationError, as an illegal one is (review: it was
+// std::out_of_range from vector::at, naming nothing).
+TEST(Moves, AMoveWithTooFewEntitiesIsRefusedNamingThem) {
+  HexMesh mesh = make_grid({.nx = 2});
+  const std::string before = test::fingerprint(mesh);
+  for (const Move& move : {Move{MoveKind::ap, {}, 0, 0}, Move{MoveKind::oc, {3}, 0, 1},
+                           Move{MoveKind::oc_patch, {3, 4}, 0, 0}, Move{MoveKind::oc_patch, {3, 4}, 2, 0}}) {
+    try {
+      apply_move(mesh, move);
+      ADD_FAILURE() << move_name(move) << " was applied";
+    } catch (const OperationError& error) {
+      EXPECT_EQ(error.precondition(), "move-handles") << error.what();
+    }
+  }
+  EXPECT_EQ(test::fingerprint(mesh), before);
 }
 
 }  // namespace

@@ -106,7 +106,9 @@ class ScriptError : public std::invalid_argument {
 [[nodiscard]] OperationCall resolve_operation(const HexMesh& mesh, const OperationCall& call);
 
 /// Resolves the call's entities and applies the operation, all-or-nothing. Throws OperationError (a
-/// precondition failed, or the selection is ambiguous) with the mesh unchanged.
-TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call);
+/// precondition failed, or the selection is ambiguous) with the mesh unchanged. When `resolved` is given,
+/// it is set to the call as resolve_operation gives it (before anything changes): resolving once is half
+/// the checking that resolve_operation then apply_operation would do.
+TopologyChange apply_operation(HexMesh& mesh, const OperationCall& call, OperationCall* resolved = nullptr);
 
 }  // namespace hexdual

@@ -51,7 +51,8 @@ struct Move {
 void for_each_successor(const HexMesh& mesh, const OperationSet& set,
                         const std::function<void(const Move&, const HexMesh&)>& visit);
 
-/// Applies the move (all-or-nothing; throws OperationError when it is not legal).
+/// Applies the move (all-or-nothing; throws OperationError when it is not legal, "move-handles" when it
+/// names too few entities for its kind).
 void apply_move(HexMesh& mesh, const Move& move);
 
 /// The move as an `hexdual apply` script line, e.g. "oc quad:3 quad:17" or "ap-inverse hex:4".
