@@ -94,8 +94,8 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
         for (const std::string& warning : operation_warnings(mesh, call))
           print_stderr("hexdual: warning: {}: {}\n", where(call, *script), warning);
         // The ids a point or file number resolved to are shown: after a pillow two quads share one centroid.
-        const OperationCall resolved = resolve_operation(mesh, call);
-        const TopologyChange change = apply_operation(mesh, resolved);
+        OperationCall resolved;
+        const TopologyChange change = apply_operation(mesh, call, &resolved);
         warn_about_lost_quad_labels(change, fmt::format("{}: {}", where(call, *script), shortened(call.text)));
         carry_numbers_to_successors(write_options.hex_numbers, change.replaced_hexes);
         for (HexHandle h : touched_hexes(mesh.topology(), change)) touched.push_back(h);

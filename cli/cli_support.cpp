@@ -39,8 +39,9 @@ ProgressCallback TerminalProgress::callback() {
 }
 
 void TerminalProgress::show(double fraction) {
+  constexpr std::chrono::milliseconds quiet_start{300};  // work done sooner draws no line to clear again
   const int percent = static_cast<int>(100.0 * std::clamp(fraction, 0.0, 1.0));
-  if (percent == last_percent_) return;
+  if (percent == last_percent_ || std::chrono::steady_clock::now() - started_ < quiet_start) return;
   last_percent_ = percent;
   print_stderr("\r{}: {:3d}%", label_, percent);
   std::fflush(stderr);
@@ -159,6 +160,10 @@ void check_output_path(const std::filesystem::path& path, const std::string& opt
   } catch (const std::invalid_argument& error) {
     throw CliError(exit_bad_input, fmt::format("{}: {}", option, error.what()));
   }
+  check_text_output_path(path, option);
+}
+
+void check_text_output_path(const std::filesystem::path& path, const std::string& option) {
   std::error_code ignored;
   if (std::filesystem::is_directory(path, ignored))
     throw CliError(exit_bad_input, fmt::format("{}: cannot write '{}': it is a folder", option, path.string()));

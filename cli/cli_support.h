@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <csignal>
 #include <filesystem>
@@ -26,6 +27,7 @@ enum ExitCode : int {
   exit_bad_input = 2,   ///< a file cannot be read or written, or the command line is wrong
   exit_internal = 3,    ///< a bug in hexdual
   exit_out_of_memory = 4,  ///< memory ran out (every edit is all-or-nothing, so nothing was half-changed)
+  exit_search_limit = 5,   ///< a search stopped at its limit (compose --max-states): no answer either way
 };
 
 /// An error the CLI reports as "hexdual: MESSAGE" and exits with `code`.
@@ -47,6 +49,7 @@ inline constexpr const char* exit_codes_help =
     "  2  a file cannot be read or written, or the command line is wrong\n"
     "  3  an internal error (please report it)\n"
     "  4  out of memory\n"
+    "  5  a search stopped at its limit before an answer (compose --max-states): neither yes nor no\n"
     "Errors are printed on stderr as 'hexdual: FILE:LINE: what is wrong'.";
 
 /// Options every subcommand has.
@@ -54,7 +57,8 @@ struct GlobalOptions {
   bool quiet = false;
 };
 
-/// Shows "LABEL: NN%" on stderr while long work runs, only when stderr is a terminal and not --quiet.
+/// Shows "LABEL: NN%" on stderr while long work runs, only when stderr is a terminal and not --quiet, and
+/// only once the work has taken a moment (quick work, reading a small file, shows nothing).
 class TerminalProgress {
  public:
   TerminalProgress(const GlobalOptions& options, std::string label);
@@ -71,6 +75,7 @@ class TerminalProgress {
   bool enabled_;
   std::string label_;
   int last_percent_ = -1;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 
 /// "FILE:LINE: what is wrong" for a ScriptError (a bad line of a script or recipe), else "FILE: what".
@@ -92,6 +97,8 @@ void warn_about_read_findings(const std::filesystem::path& path, const ReadResul
 /// Checks, before any work is done, that a mesh can be written to `path`: a name with a known extension of a
 /// writable format, not a folder, in a folder that exists. Throws CliError(exit_bad_input) naming `option`.
 void check_output_path(const std::filesystem::path& path, const std::string& option);
+/// The same for a text file (a script): not a folder, in a folder that exists; any name.
+void check_text_output_path(const std::filesystem::path& path, const std::string& option);
 /// Warns on stderr ("hexdual: warning: WHERE: ...") when an operation could not carry the labels of some
 /// quads (boundary conditions) to successors (TopologyChange::lost_quad_labels).
 void warn_about_lost_quad_labels(const TopologyChange& change, const std::string& where);

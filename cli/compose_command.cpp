@@ -72,6 +72,7 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
     } catch (const std::invalid_argument& error) {
       throw CliError(exit_bad_input, std::string("--ops: ") + error.what());
     }
+    if (!output->empty()) check_text_output_path(*output, "-o");  // before the search, which can take long
     search.max_depth = *max_depth;
     search.max_states = *max_states;
     const ReadResult a = load_mesh(*first, options);
@@ -100,7 +101,19 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
       try {
         result = find_composition(a.mesh, b.mesh, search);
       } catch (const std::length_error& error) {
-        throw CliError(exit_failed, std::string(error.what()) + ": lower --max-depth, narrow --ops or raise --max-states");
+        // Neither yes nor no: its own exit code, and under --json an answer that says so.
+        const std::string message =
+            std::string(error.what()) + ": lower --max-depth, narrow --ops or raise --max-states";
+        if (*json) {
+          fmt::print("{}\n", json_text({{"found", nullptr},
+                                         {"stopped", "max-states"},
+                                         {"message", message},
+                                         {"max_depth", search.max_depth},
+                                         {"max_states", search.max_states},
+                                         {"ops", search.operations.to_string()}}));
+          check_stdout_written();
+        }
+        throw CliError(exit_search_limit, message);
       }
     }
     if (*json) {
@@ -117,12 +130,13 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
                                result.exhausted_depth, search.operations.to_string(), *first, *second,
                                result.forward_states, result.backward_states, result.seconds));
     }
+    // No operation is written too, as comments only, so that an older script at the path is not taken for
+    // this answer.
+    if (result.found && !output->empty()) save_text(*output, script_text(*first, *second, result));
     if (result.found && result.moves.empty() && !output->empty())
-      print_stderr("hexdual: warning: {} and {} are already isomorphic with the boundary fixed: no script to "
-                         "write to {}\n", *first, *second, *output);
-    if (result.found && !result.moves.empty() && !output->empty()) {
-      save_text(*output, script_text(*first, *second, result));
-    }
+      print_stderr("hexdual: warning: {} and {} are already isomorphic with the boundary fixed: {} holds no "
+                   "operation (apply refuses it: there is nothing to do)\n",
+                   *first, *second, *output);
     exit_code = result.found ? exit_ok : exit_failed;
   });
 }

@@ -1,4 +1,6 @@
 // hexdual generate grid NX NY NZ -o OUT | hexdual generate flip NAME -o OUT
+#include <cstdlib>
+
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
@@ -19,7 +21,13 @@ void add_grid(CLI::App& generate, const GlobalOptions& options, int& exit_code) 
   command->add_option("NZ", grid->nz, "hexes along z")->required();
   auto* jitter = command->add_option("--jitter", grid->jitter,
                                      "move interior vertices by up to this fraction of an edge, at least 0 and below "
-                                     "1/6 (so that every hex stays valid)");
+                                     "1/6 (so that every hex stays valid)")
+                     ->check(CLI::Validator(
+                         [](const std::string& text) -> std::string {
+                           const double value = std::strtod(text.c_str(), nullptr);  // CLI11 has parsed it
+                           return value >= 0.0 && value < max_grid_jitter ? "" : text + " is not in [0, 1/6)";
+                         },
+                         "in [0, 1/6)"));
   command->add_option("--seed", grid->seed, "seed of the jitter (with --jitter)")->needs(jitter);
   command->add_flag("--label-sides", grid->label_sides,
                     "label the boundary faces by side (1, 2 at x = 0, x = NX; 3, 4 for y; 5, 6 for z), as boundary "

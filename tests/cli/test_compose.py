@@ -96,9 +96,43 @@ def test_quiet_still_prints_the_json_result(hexdual, tmp_path):
     assert result.stderr == "" and json.loads(result.stdout)["found"] is True
 
 
-def test_composing_a_mesh_with_itself_writes_no_empty_script(hexdual, tmp_path):
+def test_composing_a_mesh_with_itself_writes_a_script_of_comments_over_an_older_one(hexdual, tmp_path):
+    """Zero operations: the script says so in comments, so that an older script at the path is not applied as
+    this answer (review: it was left there, exit 0); apply refuses a script without operations."""
     a = tmp_path / "a.mesh"
     hexdual("generate", "flip", "30", "-o", a)
     script = tmp_path / "s.txt"
+    script.write_text("ap quad:0\n")  # an older answer
     result = hexdual("compose", a, a, "-o", script)
-    assert "already isomorphic" in result.stderr and not script.exists(), result.stderr
+    assert "already isomorphic" in result.stderr, result.stderr
+    lines = script.read_text().splitlines()
+    assert lines and all(line.startswith("#") for line in lines), lines
+    applied = hexdual("apply", a, "--script", script, "-o", tmp_path / "out.mesh", check=False)
+    assert applied.returncode == 2 and "holds no operation" in applied.stderr
+
+
+def test_a_search_stopped_by_max_states_is_neither_yes_nor_no(hexdual, tmp_path):
+    """Exit 5, and under --json an answer whose found is null (review: exit 1, 'no', and no JSON)."""
+    a, b = tmp_path / "a.mesh", tmp_path / "b.mesh"
+    hexdual("generate", "flip", "00a", "-o", a)
+    hexdual("generate", "flip", "00b", "-o", b)
+    result = hexdual("compose", a, b, "--max-states", 1000, "--json", check=False)
+    assert result.returncode == 5, result.stderr
+    answer = json.loads(result.stdout)
+    assert answer["found"] is None and answer["stopped"] == "max-states" and answer["max_states"] == 1000
+    assert "raise --max-states" in result.stderr
+    text = hexdual("compose", a, b, "--max-states", 1000, check=False)
+    assert text.returncode == 5 and text.stdout == "" and "more than 1000 states" in text.stderr
+    assert "5  a search stopped at its limit" in hexdual("--help").stdout
+
+
+def test_an_unwritable_script_path_is_refused_before_the_search(hexdual, tmp_path):
+    a, b = tmp_path / "a.mesh", tmp_path / "b.mesh"
+    hexdual("generate", "flip", "20", "-o", a)
+    hexdual("generate", "flip", "02", "-o", b)
+    result = hexdual("compose", a, b, "-o", tmp_path / "missing" / "s.txt", check=False)
+    assert result.returncode == 2 and "does not exist" in result.stderr
+    assert result.stdout == ""  # no search ran: nothing was found to print
+    result = hexdual("compose", a, b, "-o", tmp_path, check=False)
+    assert result.returncode == 2 and "it is a folder" in result.stderr
+

@@ -54,6 +54,14 @@ def test_bad_grid_size_is_a_usage_error(hexdual, tmp_path):
     assert not (tmp_path / "x.mesh").exists()
 
 
+@pytest.mark.parametrize("jitter", ["0.4", "-0.1", "nan", "0.17"])
+def test_a_jitter_out_of_range_is_a_usage_error_naming_the_flag(hexdual, tmp_path, jitter):
+    result = hexdual("generate", "grid", 2, 2, 2, "--jitter", jitter, "-o", tmp_path / "x.mesh", check=False)
+    assert result.returncode == 2
+    assert result.stderr.startswith(f"hexdual: --jitter: {jitter} is not in [0, 1/6)"), result.stderr
+    assert not (tmp_path / "x.mesh").exists()
+
+
 def test_info_text_output_names_the_counts(hexdual, tmp_path):
     out = tmp_path / "grid.mesh"
     hexdual("generate", "grid", 2, 2, 2, "-o", out)

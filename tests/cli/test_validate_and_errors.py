@@ -380,3 +380,37 @@ def test_a_mesh_read_from_a_named_pipe_is_read_once(hexdual, tmp_path):
     assert result.returncode == 0, result.stderr
     assert json.loads(result.stdout)["hexes"] == 1
     writer.join(timeout=10)
+
+
+def stderr_on_a_terminal(hexdual_bin, *args, timeout=120):
+    """What hexdual writes to stderr when stderr is a terminal (a pseudo-terminal here)."""
+    import pty
+    main, secondary = pty.openpty()
+    try:
+        done = subprocess.run([hexdual_bin, *map(str, args)], stdout=subprocess.DEVNULL, stderr=secondary,
+                              timeout=timeout)
+        os.close(secondary)
+        secondary = None
+        seen = b""
+        while True:
+            try:
+                chunk = os.read(main, 4096)
+            except OSError:  # the terminal's other end is closed: all is read
+                break
+            if not chunk:
+                break
+            seen += chunk
+        return done.returncode, seen.decode(errors="replace")
+    finally:
+        if secondary is not None:
+            os.close(secondary)
+        os.close(main)
+
+
+def test_quick_work_on_a_terminal_draws_no_progress_line(hexdual, hexdual_bin, tmp_path):
+    """Reading a 1 KB file used to redraw 'reading ...: NN%' about 60 times (review): progress waits until
+    the work has taken a moment."""
+    mesh = tmp_path / "cube.mesh"
+    hexdual("generate", "grid", 2, 2, 2, "-o", mesh)
+    code, seen = stderr_on_a_terminal(hexdual_bin, "validate", mesh)
+    assert code == 0 and "%" not in seen and "\r" not in seen, repr(seen)
