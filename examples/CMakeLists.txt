@@ -1,6 +1,6 @@
 # Programs that use an installed hexdual, as a project of their own would:
 #   cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=<hexdual's install prefix>
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.16)  # what a user's project may have; nothing newer is used here
 project(hexdual_examples LANGUAGES CXX)
 
 find_package(hexdual 0.1 REQUIRED CONFIG)

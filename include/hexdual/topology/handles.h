@@ -4,6 +4,11 @@
 // hex is expected. Handles stay valid across edits until HexTopology::compact() renumbers the entities.
 #pragma once
 
+// Most of hexdual's headers include this one: one clear message instead of errors deep in <compare>.
+#if __cplusplus < 202002L
+#error "hexdual needs C++20: compile with -std=c++20 (CMake's hexdual::hexdual target asks for it)"
+#endif
+
 #include <compare>
 #include <cstdint>
 #include <functional>

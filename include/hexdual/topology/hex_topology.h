@@ -238,6 +238,9 @@ class HexTopology {
   CompactionMap compact();
 
   // ---- downward incidences ----------------------------------------------------------------------------
+  // The accessors below (and the upward ones and queries) take live handles and do not check them, as
+  // they sit in every loop: a dead, invalid or foreign handle reads past the arrays. Check is_alive() for
+  // a handle from outside (find_edge returns an invalid one when there is no edge).
   [[nodiscard]] std::array<VertexHandle, 2> edge_vertices(EdgeHandle e) const {
     return {edge_vertices_[2 * std::size_t{e.index()}], edge_vertices_[2 * std::size_t{e.index()} + 1]};
   }
