@@ -589,7 +589,10 @@ void lay_out_sheet_diagram(SheetDiagram& diagram) {
   for (const DiagramEdge& e : diagram.edges) graph.push_back({e.a, e.b});
   for (const BoundarySegment& s : diagram.boundary) graph.push_back({s.a, s.b});
   diagram.positions = tutte_embedding(n, graph, fixed);
-  diagram.layout_may_overlap = !is_planar_kind(diagram) || diagram.outer_cycle.size() < 3;
+  // An outer cycle of fewer than 3 corners is a degenerate polygon: it overlaps only if vertices lie off it
+  // (with every vertex on it, the edges are arcs between those points, drawn apart in face order).
+  const bool degenerate_outer = diagram.outer_cycle.size() < 3 && diagram.outer_cycle.size() < static_cast<std::size_t>(n);
+  diagram.layout_may_overlap = !is_planar_kind(diagram) || degenerate_outer;
   if (diagram.layout_may_overlap && has_coincident_points(diagram.positions)) {
     std::vector<bool> on_circle(static_cast<std::size_t>(n), false);
     for (int v : diagram.outer_cycle) on_circle[static_cast<std::size_t>(v)] = true;

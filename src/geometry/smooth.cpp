@@ -354,6 +354,8 @@ bool worth_another_pass(const RegionQuality& result, const RegionQuality& start,
 SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const SmoothOptions& options) {
   if (!(options.max_stretch >= 1.0))
     throw std::invalid_argument("smooth: max_stretch must be at least 1, not " + std::to_string(options.max_stretch));
+  if (options.max_passes < 1)
+    throw std::invalid_argument("smooth: max_passes must be at least 1, not " + std::to_string(options.max_passes));
   for (HexHandle h : region.hexes)
     if (mesh.topology().is_alive(h))
       for (const Vec3& p : mesh.hex_corners(h))
@@ -385,7 +387,7 @@ SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const S
 
   // The passes: the first from the mesh's positions, each next one from the previous result (a new problem,
   // so that step 1's continuation starts again from that result's determinants).
-  const int max_passes = std::max(1, options.max_passes);
+  const int max_passes = options.max_passes;
   std::unordered_map<std::uint32_t, std::size_t> point_of;
   for (std::size_t i = 0; i < problem.num_points(); ++i) point_of.emplace(problem.vertex(i).index(), i);
   std::vector<Vec3> best;  // on problem's points

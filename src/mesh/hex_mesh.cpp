@@ -294,6 +294,24 @@ void HexMesh::swap_contents(HexMesh& other) noexcept {
   quad_labels_.swap(other.quad_labels_);
 }
 
+HexMesh& HexMesh::operator=(const HexMesh& other) {
+  if (this != &other) replace_with(other);  // the copy is made before anything changes
+  return *this;
+}
+
+HexMesh& HexMesh::operator=(HexMesh&& other) {
+  if (this != &other) {
+    if (log_) {
+      replace_with(std::move(other));
+    } else {
+      HexMesh taken(std::move(other));  // frees the old contents now, as a move-assignment should
+      swap_contents(taken);
+      log_.log = taken.log_.log;
+    }
+  }
+  return *this;
+}
+
 void HexMesh::replace_with(HexMesh replacement) {
   if (log_) log_.log->make_room_for_replacement();  // all that allocates, before the mesh changes
   swap_contents(replacement);

@@ -278,15 +278,15 @@ void OpenCollapsePlan::check_handles() {
   if (patch_.kept.empty() || patch_.merged.empty()) refuse("empty-group", "both groups of the patch need a quad");
   for (int g = 0; g < 2; ++g)
     for (QuadHandle q : g == 0 ? patch_.kept : patch_.merged) {
-      if (!t_.is_alive(q)) refuse("dead-handle", name(q) + " is not a live quad");
+      if (!t_.is_alive(q)) refuse("quad-exists", name(q) + " does not exist");
       if (!group_.try_emplace(q, g).second) refuse("quad-repeated", name(q) + " is listed twice in the patch");
       all_quads_.push_back(q);
       if (t_.num_quad_hexes(q) == 0) refuse("quad-on-no-hex", name(q) + " bounds no hex");
     }
   for (EdgeHandle e : patch_.path)
-    if (!t_.is_alive(e)) refuse("dead-handle", name(e) + " is not a live edge");
+    if (!t_.is_alive(e)) refuse("edge-exists", name(e) + " does not exist");
   if (patch_.keep_side.is_valid() && !t_.is_alive(patch_.keep_side))
-    refuse("dead-handle", name(patch_.keep_side) + " (keep_side) is not a live hex");
+    refuse("hex-exists", name(patch_.keep_side) + " (keep_side) does not exist");
 }
 
 void OpenCollapsePlan::check_shapes() {
@@ -774,7 +774,7 @@ std::vector<EdgeHandle> consecutive_shared_edges(const HexTopology& t, QuadHandl
 OpenCollapsePatch open_collapse_two_quad_patch(const HexMesh& mesh, QuadHandle q1, QuadHandle q2) {
   const HexTopology& t = mesh.topology();
   for (QuadHandle q : {q1, q2})
-    if (!t.is_alive(q)) refuse("dead-handle", name(q) + " is not a live quad");
+    if (!t.is_alive(q)) refuse("quad-exists", name(q) + " does not exist");
   if (q1 == q2) refuse("same-quad", name(q1) + " is given twice");
   std::vector<EdgeHandle> path = consecutive_shared_edges(t, q1, q2);
   for (HexHandle h : t.quad_hexes(q1))

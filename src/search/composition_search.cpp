@@ -229,8 +229,8 @@ HexMesh replay(const HexMesh& a, const std::vector<Move>& moves) {
 
 CompositionResult find_composition(const HexMesh& a, const HexMesh& b, const CompositionSearchOptions& options) {
   if (!pair_boundary_vertices(a, b, options.tolerance))
-    throw std::invalid_argument(
-        "A and B do not have the same boundary: their boundary vertices do not pair one to one by position");
+    throw std::invalid_argument("A and B do not have the same boundary: " +
+                                boundary_pairing_problem(a, b, options.tolerance));
   return Search(a, b, options).run();
 }
 

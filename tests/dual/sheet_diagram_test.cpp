@@ -21,6 +21,7 @@
 #include "hexdual/generate/bern_flip.h"
 #include "hexdual/generate/grid.h"
 #include "hexdual/io/mesh_io.h"
+#include "hexdual/ops/atomic_pillow.h"
 #include "test_support.h"
 
 namespace hexdual {
@@ -243,6 +244,25 @@ TEST(SheetDiagram, ThreeByThreeByOneGrid) {
     EXPECT_EQ(diagram.layout, DiagramLayoutKind::disk);
     expect_tutte(diagram);
   }
+}
+
+// An atomic pillow on a face of one hex: its sheet holds the 4 edges from the quad's corners to their
+// copies, crosses the 2 pillow hexes, through the 4 side quads both share (each edge in two of them): 2
+// vertices, 4 parallel edges, 4 two-gons, V - E + F = 2. Drawn as 4 arcs between two points, it overlaps
+// nothing, so it carries no overlap warning (it used to: its largest 2-cell has fewer than 3 corners).
+TEST(SheetDiagram, TheSheetOfAnAtomicPillowIsTwoPointsAndFourArcsWithoutOverlap) {
+  HexMesh mesh = make_grid({.nx = 1, .ny = 1, .nz = 1});
+  const QuadHandle face = mesh.topology().hex_quads(HexHandle(0))[0];
+  (void)atomic_pillow(mesh, face);
+  const Diagrams d = diagrams_of(std::move(mesh));
+  ASSERT_EQ(d.diagrams.size(), 4U);
+  const auto pillow = std::find_if(d.diagrams.begin(), d.diagrams.end(),
+                                   [](const SheetDiagram& s) { return s.boundary_loops.empty(); });
+  ASSERT_NE(pillow, d.diagrams.end());
+  EXPECT_EQ(counts(*pillow), (Counts{2, 0, 4, 0, 4}));
+  EXPECT_EQ(pillow->topology_name(), "sphere");
+  EXPECT_FALSE(pillow->layout_may_overlap);
+  EXPECT_EQ(sheet_diagram_svg(*pillow).find("layout may overlap"), std::string::npos);
 }
 
 TEST(SheetDiagram, PillowSheetIsAnOctahedron) {

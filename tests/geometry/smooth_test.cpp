@@ -376,6 +376,20 @@ TEST(SmoothRegion, RefusesAMaxStretchBelowOneAndChangesNothing) {
   }
 }
 
+// Zero passes would be a smoothing that does nothing while it says it ran one: refused, as in Python.
+TEST(SmoothRegion, RefusesFewerThanOnePassAndChangesNothing) {
+  HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 2});
+  const VertexHandle centre = vertex_at(mesh, Vec3(1, 1, 1));
+  mesh.set_position(centre, Vec3(1.5, 1.2, 0.9));
+  const SmoothingRegion region = whole_mesh_region(mesh);
+  for (const int bad : {0, -1}) {
+    SmoothOptions options;
+    options.max_passes = bad;
+    EXPECT_THROW(smooth_region(mesh, region, options), std::invalid_argument) << bad;
+    EXPECT_EQ(mesh.position(centre), Vec3(1.5, 1.2, 0.9));
+  }
+}
+
 TEST(SmoothRegion, ReportsProgressFromZeroToOne) {
   HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3, .jitter = 0.15, .seed = 5});
   std::vector<double> seen;

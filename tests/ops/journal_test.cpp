@@ -120,6 +120,50 @@ TEST(Journal, UndoAndRedoAreExact) {
   EXPECT_TRUE(test::broken_incidences(mesh).empty());
 }
 
+// Assigning another mesh inside a step is an edit as replace_with is: undo brings the old one back, redo
+// the assigned one (a move-assignment used to take the other mesh's null log pointer: nothing was recorded).
+TEST(Journal, AnAssignmentInsideAStepIsUndoneAndRedone) {
+  HexMesh mesh = make_grid({.nx = 2, .ny = 1, .nz = 1, .jitter = 0.1, .seed = 3});
+  const std::string original = test::fingerprint(mesh);
+  Journal journal;
+  journal.apply(mesh, "move", [&] {
+    mesh = make_grid({.nx = 1, .ny = 2, .nz = 3});
+    return TopologyChange{};
+  });
+  const std::string moved = test::fingerprint(mesh);
+  const HexMesh other = make_grid({.nx = 3, .ny = 1, .nz = 1});
+  journal.apply(mesh, "copy", [&] {
+    mesh = other;
+    return TopologyChange{};
+  });
+  EXPECT_EQ(test::fingerprint(mesh), test::fingerprint(other));
+  EXPECT_EQ(mesh.edit_log(), nullptr);  // the journal detached its log after each step
+  journal.undo(mesh);
+  EXPECT_EQ(test::fingerprint(mesh), moved);
+  journal.undo(mesh);
+  EXPECT_EQ(test::fingerprint(mesh), original);
+  journal.redo(mesh);
+  journal.redo(mesh);
+  EXPECT_EQ(test::fingerprint(mesh), test::fingerprint(other));
+}
+
+// Without a log, assignment is a plain copy or move, and a copy is never attached to the original's log.
+TEST(EditLog, AssignmentWithoutALogRecordsNothingAndKeepsNoLog) {
+  HexMesh mesh = make_grid({.nx = 1, .ny = 1, .nz = 1});
+  EditLog log;
+  mesh.set_edit_log(&log);
+  HexMesh copy = mesh;
+  EXPECT_EQ(copy.edit_log(), nullptr);
+  HexMesh target;
+  target = mesh;
+  EXPECT_EQ(target.edit_log(), nullptr);
+  EXPECT_EQ(test::fingerprint(target), test::fingerprint(mesh));
+  target = make_grid({.nx = 2, .ny = 2, .nz = 2});
+  EXPECT_EQ(target.topology().num_hexes(), 8u);
+  EXPECT_EQ(log.edits().size(), 0u);
+  mesh.set_edit_log(nullptr);
+}
+
 TEST(Journal, ANewStepAfterUndoDropsTheUndoneOnes) {
   HexMesh mesh = make_grid({.nx = 2});
   Journal journal;

@@ -414,7 +414,7 @@ TEST(OpenCollapse, RefusalsLeaveTheMeshUnchanged) {
   EXPECT_EQ(refusal(mesh, pair.below, far), "no-shared-edge");
   EXPECT_EQ(refusal(mesh, far, next_to_far), "both-on-boundary");
   EXPECT_EQ(refusal(mesh, pair.below, same_hex), "quads-share-a-hex");
-  EXPECT_EQ(refusal(mesh, pair.below, QuadHandle(999999)), "dead-handle");
+  EXPECT_EQ(refusal(mesh, pair.below, QuadHandle(999999)), "quad-exists");
   EXPECT_EQ(refusal(mesh, pair.below, pair.below), "same-quad");
   // check_* refuses the same way and never edits.
   EXPECT_THROW(check_open_collapse(mesh, pair.below, far), OperationError);
@@ -425,7 +425,7 @@ TEST(OpenCollapse, RefusalsLeaveTheMeshUnchanged) {
   EXPECT_EQ(patch_refusal(mesh, {{pair.below, beside}, {pair.above}, {}}), "groups-not-equivalent");
   EXPECT_EQ(patch_refusal(mesh, {{pair.below}, {far}, {}}), "patch-not-a-disc");
   // keep_side must be a live hex too (review: a dead one fell back to the default side without a word).
-  EXPECT_EQ(patch_refusal(mesh, {{pair.below}, {pair.above}, {}, HexHandle(5000)}), "dead-handle");
+  EXPECT_EQ(patch_refusal(mesh, {{pair.below}, {pair.above}, {}, HexHandle(5000)}), "hex-exists");
   // The messages say what is wrong: quads that are not connected; groups of different sizes.
   try {
     (void)open_collapse_patch(mesh, {{pair.below}, {far}, {}});

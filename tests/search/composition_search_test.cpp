@@ -109,8 +109,16 @@ TEST(CompositionSearch, ProgressIsReportedWithinAnExpansionAndCanStopTheSearch) 
   EXPECT_EQ(seen, 1u);  // stopped at its first move
 }
 
-TEST(CompositionSearch, DifferentBoundariesAreRefused) {
-  EXPECT_THROW((void)search("30", "02", 3), std::invalid_argument);
+// The 30 side is one hex (8 boundary vertices); the 02 side has the boundary of the 20 side, two hexes on
+// a shared face (12 vertices, all on the boundary): the message says how they differ.
+TEST(CompositionSearch, DifferentBoundariesAreRefusedSayingHowTheyDiffer) {
+  try {
+    (void)search("30", "02", 3);
+    FAIL() << "different boundaries were searched";
+  } catch (const std::invalid_argument& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message, "A and B do not have the same boundary: A has 8 boundary vertices, B has 12");
+  }
 }
 
 TEST(CompositionSearchSlow, OneZeroFlipInFiveOperations) {

@@ -83,9 +83,12 @@ struct DualUpdateReport {
   std::size_t quads_walked = 0;
 };
 
-/// Brings `dual` (the dual of the topology before the edit) up to date with `after`; see above.
+/// Brings `dual` (the dual of the topology before the edit) up to date with `after`; see above. The hints
+/// are not optional: an operation's TopologyChange alone does not name the surviving quads that lost a hex
+/// (an inverse pillow's or face shrink's), and without them the sheets come out wrong. After an operation,
+/// run it with an EditLog attached and call the overload below, which derives both.
 DualUpdateReport update_dual(HexDual& dual, const HexTopology& after, const TopologyChange& change,
-                             const DualUpdateHints& hints = {});
+                             const DualUpdateHints& hints);
 
 /// The change and the hints an edit log implies: entities created and deleted (net, over the whole log),
 /// and the surviving quads and edges whose incidences one dimension up it changed. Throws

@@ -72,7 +72,7 @@ struct SmoothOptions {
   /// Passes of steps 1 and 2 at most; the budgets above are per pass. 1 (the default) is a single pass:
   /// more passes change the path of long operation sequences, and on one of 100 face shrinks on the
   /// Cylinder (docs/smoothing.md) that left a hex invalid where a single pass had not; 4 is a good value
-  /// for a single hard flip.
+  /// for a single hard flip. Fewer than 1 is refused (std::invalid_argument).
   int max_passes = 1;
   /// No further pass once the result has no invalid hex and its minimum scaled Jacobian is at least this.
   double target = 0.3;

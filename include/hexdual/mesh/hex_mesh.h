@@ -21,6 +21,16 @@ class EditLog;
 
 class HexMesh {
  public:
+  HexMesh() = default;
+  /// A copy records nothing into the original's log (it has none attached).
+  HexMesh(const HexMesh& other) = default;
+  HexMesh(HexMesh&& other) noexcept = default;
+  /// Assigning to a mesh is one edit: with a log attached (a journal step), it is recorded as replace_with
+  /// is, so that undo brings the old mesh back, and the log stays attached. Without one, a plain copy or move.
+  HexMesh& operator=(const HexMesh& other);
+  HexMesh& operator=(HexMesh&& other);
+  ~HexMesh() = default;
+
   [[nodiscard]] const HexTopology& topology() const { return topology_; }
 
   /// A mesh of an already built kernel, for builders (build_hex_mesh): a position per vertex slot and,

@@ -9,7 +9,8 @@
 // both copies, so a rim entity of B is merged once. See docs/open-collapse.md for worked examples.
 //
 // Preconditions (each refused with OperationError("open-collapse", code, ...), the mesh unchanged):
-//   dead-handle, empty-group, quad-repeated        the handles are live, the groups non-empty and disjoint
+//   quad-exists, edge-exists, hex-exists           the handles are live (as every operation names them)
+//   empty-group, quad-repeated                     the groups non-empty and disjoint
 //   patch-not-a-disc, group-not-a-disc             A + B, A and B are discs (manifold, connected, chi = 1)
 //   path-mismatch, path-not-rim-to-rim             the given path is the set of edges A and B share, a
 //                                                  simple path whose two ends (only) are on the rim
@@ -55,7 +56,7 @@ struct OpenCollapsePatch {
 };
 
 /// The patch of the two-quad form: kept = {q1}, merged = {q2}, path = the k = 1, 2 or 3 consecutive edges
-/// they share. Throws OperationError (dead-handle, same-quad, no-shared-edge, quads-share-all-edges,
+/// they share. Throws OperationError (quad-exists, same-quad, no-shared-edge, quads-share-all-edges,
 /// shared-edges-not-consecutive, quads-share-a-hex, both-on-boundary).
 [[nodiscard]] OpenCollapsePatch open_collapse_two_quad_patch(const HexMesh& mesh, QuadHandle q1, QuadHandle q2);
 
