@@ -66,8 +66,12 @@ def test_info_text_output_names_the_counts(hexdual, tmp_path):
     out = tmp_path / "grid.mesh"
     hexdual("generate", "grid", 2, 2, 2, "-o", out)
     text = hexdual("info", out).stdout
-    assert "hexes" in text and "8" in text
-    assert "valid" in text
+    # Closed forms for n = 2: (n+1)^3 vertices, 3 n (n+1)^2 edges, 3 n^2 (n+1) quads, n^3 hexes, 6 n^2 on
+    # the boundary, (n-1)^3 inside; V - E + F - H = 1.
+    assert "vertices 27  edges 54  quads 36  hexes 8" in text, text
+    assert "boundary quads 24  interior vertices 1" in text, text
+    assert "euler characteristic 1  parity even" in text, text
+    assert text.rstrip().endswith("valid yes"), text
 
 
 def test_info_has_no_scaled_jacobian_figures_when_no_hex_can_be_measured(hexdual, tmp_path):

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -35,6 +36,17 @@ std::vector<long long> data_array(const std::string& vtu, const std::string& nam
   std::vector<long long> values;
   for (long long v = 0; in >> v;) values.push_back(v);
   return values;
+}
+
+// The points of a VTU piece, as (x, y, z).
+std::vector<std::array<double, 3>> points_of(const std::string& vtu) {
+  const std::size_t section = vtu.find("<Points>");
+  if (section == std::string::npos) return {};
+  const std::size_t begin = vtu.find('>', vtu.find("<DataArray", section)) + 1;
+  std::istringstream in(vtu.substr(begin, vtu.find("</DataArray>", begin) - begin));
+  std::vector<std::array<double, 3>> points;
+  for (std::array<double, 3> p{}; in >> p[0] >> p[1] >> p[2];) points.push_back(p);
+  return points;
 }
 
 template <class Write>
@@ -71,11 +83,24 @@ TEST(DualExport, SheetQuadsAreTheMidSurfaceOfEachHex) {
   const HexMesh mesh = unit_cube();
   const HexDual dual = HexDual::build(mesh.topology());
   const std::string surfaces = written(write_sheet_surfaces_vtu, mesh, dual);
-  // Direction x: the quad through the midpoints of the 4 x-edges lies in the plane x = 0.5.
+  // Direction d: the quad through the midpoints of the 4 edges along d lies in the plane x_d = 0.5, its
+  // corners taking the values 0 and 1 in both other coordinates.
   const auto directions = data_array(surfaces, "direction");
   const auto connectivity = data_array(surfaces, "connectivity");
+  const auto points = points_of(surfaces);
   EXPECT_EQ(directions, (std::vector<long long>{0, 1, 2}));
-  EXPECT_EQ(connectivity.size(), 12U);
+  ASSERT_EQ(connectivity.size(), 12U);
+  ASSERT_EQ(points.size(), 12U);
+  for (std::size_t cell = 0; cell < 3; ++cell) {
+    const auto d = static_cast<std::size_t>(directions[cell]);
+    std::set<std::array<double, 2>> others;
+    for (std::size_t corner = 0; corner < 4; ++corner) {
+      const std::array<double, 3>& p = points.at(static_cast<std::size_t>(connectivity[4 * cell + corner]));
+      EXPECT_DOUBLE_EQ(p[d], 0.5) << "cell " << cell;
+      others.insert({p[(d + 1) % 3], p[(d + 2) % 3]});
+    }
+    EXPECT_EQ(others, (std::set<std::array<double, 2>>{{0, 0}, {0, 1}, {1, 0}, {1, 1}})) << "cell " << cell;
+  }
 }
 
 TEST(DualExport, PillowCountsAndClosedChords) {
@@ -84,9 +109,9 @@ TEST(DualExport, PillowCountsAndClosedChords) {
   EXPECT_EQ(occurrences(written(write_dual_mesh_vtu, mesh, dual), "<DataArray"), 8U);  // 4 cell data, points, 3 cells
   const std::string surfaces = written(write_sheet_surfaces_vtu, mesh, dual);
   EXPECT_EQ(data_array(surfaces, "sheet").size(), 21U);  // 7 hexes x 3 directions
-  std::size_t segments = 0;
-  for (const Chord& chord : dual.chords()) segments += chord.quads.size() + chord.hexes.size() - 1 + (chord.closed ? 1 : 0);
-  EXPECT_EQ(data_array(written(write_chord_curves_vtu, mesh, dual), "chord").size(), segments);
+  // 3 open chords through the inner cube (4 quads, 3 hexes: 6 segments each) and 3 closed rings of 4
+  // frustums around it (4 quads, 4 hexes: 8 segments each): 18 + 24.
+  EXPECT_EQ(data_array(written(write_chord_curves_vtu, mesh, dual), "chord").size(), 42U);
 }
 
 TEST(DualExport, PathsFromAPrefix) {

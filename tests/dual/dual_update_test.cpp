@@ -230,12 +230,17 @@ TEST(DualUpdate, ABarCutTwiceInOneEditSplitsIntoThreePieces) {
 }
 
 TEST(DualUpdate, SeveralHolesInOneEditSplitSomeClassesAndNotOthers) {
-  // A 7 x 5 x 2 block loses, in one edit, three hexes in a row of the bottom layer and one above the middle
-  // one: the bottom row's chord is cut into four pieces, while the sheets around the holes stay connected
-  // around them; the update must tell the two apart.
+  // A 7 x 5 x 2 block (10 + 14 + 35 = 59 chords, 7 + 5 + 2 = 14 sheets) loses, in one edit, hexes x = 1,
+  // 3, 5 of the row y = 2 at z = 0 and x = 3 above: the update must tell the classes that split from those
+  // that stay connected around the holes. Chords: the row y = 2, z = 0 falls into 4 pieces (+3), the row
+  // above into 2 (+1), the 4 columns along y through a hole into 2 each (+4), and the column along z at
+  // x = 3, y = 2 loses all its quads (-1): 66. Sheets: the layers 3 < x < 4 and 2 < y < 3 lose the
+  // quads at x = 3, y = 2 on both levels, so each splits in two; every other layer goes round its holes: 16.
   HexMesh mesh = test::grid(7, 5, 2);
   const auto hex = [](std::uint32_t x, std::uint32_t y, std::uint32_t z) { return HexHandle(x + 7 * (y + 5 * z)); };
-  delete_in_one_edit(mesh, {hex(1, 2, 0), hex(3, 2, 0), hex(5, 2, 0), hex(3, 2, 1)}, true);
+  const HexDual dual = delete_in_one_edit(mesh, {hex(1, 2, 0), hex(3, 2, 0), hex(5, 2, 0), hex(3, 2, 1)}, true);
+  EXPECT_EQ(dual.chords().size(), 66u);
+  EXPECT_EQ(dual.sheets().size(), 16u);
 }
 
 TEST(DualUpdate, AddingHexesOnBoundaryQuads) {

@@ -389,63 +389,83 @@ struct KeyUnionFind {
 
 /// Sheets and chords counted from the hexes' corner lists alone: edges keyed by sorted vertex pairs, faces
 /// by sorted vertex quadruples; a hex links its 4 parallel edges in each direction and its opposite faces.
-std::pair<std::size_t, std::size_t> count_from_corners(const HexTopology& t) {
+/// Also the crossings: per hex, how many distinct edge classes its 3 directions are in (3 unless a sheet
+/// passes through it twice), and per face, how many distinct classes its 2 pairs of opposite sides are in.
+struct CornerCounts {
+  std::size_t sheets = 0, chords = 0, hex_crossings = 0, quad_crossings = 0;
+};
+
+CornerCounts count_from_corners(const HexTopology& t) {
   std::map<std::array<std::uint32_t, 2>, std::size_t> edge_key;
   std::map<std::array<std::uint32_t, 4>, std::size_t> face_key;
+  std::map<std::array<std::uint32_t, 4>, std::array<std::size_t, 4>> face_sides;  // sorted corners -> side edges
+  std::vector<std::array<std::size_t, 3>> hex_directions;
   KeyUnionFind edges;
   KeyUnionFind faces;
   static constexpr int parallel[3][4] = {{0, 2, 4, 6}, {1, 3, 5, 7}, {8, 9, 10, 11}};
+  const auto edge_of = [&](VertexHandle a, VertexHandle b) {
+    std::array<std::uint32_t, 2> key{a.index(), b.index()};
+    std::sort(key.begin(), key.end());
+    auto [it, inserted] = edge_key.try_emplace(key, 0);
+    if (inserted) it->second = edges.add();
+    return it->second;
+  };
   for (HexHandle h : t.hexes()) {
     const auto c = t.hex_vertices(h);
     std::array<std::size_t, 12> e{};
-    for (int i = 0; i < 12; ++i) {
-      std::array<std::uint32_t, 2> key{c[reference_hex::edge_corners[i][0]].index(), c[reference_hex::edge_corners[i][1]].index()};
-      std::sort(key.begin(), key.end());
-      auto [it, inserted] = edge_key.try_emplace(key, 0);
-      if (inserted) it->second = edges.add();
-      e[i] = it->second;
-    }
+    for (int i = 0; i < 12; ++i) e[i] = edge_of(c[reference_hex::edge_corners[i][0]], c[reference_hex::edge_corners[i][1]]);
     for (const auto& direction : parallel)
       for (int k = 1; k < 4; ++k) edges.unite(e[direction[0]], e[direction[k]]);
+    hex_directions.push_back({e[parallel[0][0]], e[parallel[1][0]], e[parallel[2][0]]});
     std::array<std::size_t, 6> f{};
     for (int i = 0; i < 6; ++i) {
+      std::array<VertexHandle, 4> cycle{};
+      for (int k = 0; k < 4; ++k) cycle[k] = c[reference_hex::face_corners[i][k]];
       std::array<std::uint32_t, 4> key{};
-      for (int k = 0; k < 4; ++k) key[k] = c[reference_hex::face_corners[i][k]].index();
+      for (int k = 0; k < 4; ++k) key[k] = cycle[k].index();
       std::sort(key.begin(), key.end());
       auto [it, inserted] = face_key.try_emplace(key, 0);
-      if (inserted) it->second = faces.add();
+      if (inserted) {
+        it->second = faces.add();
+        face_sides[key] = {edge_of(cycle[0], cycle[1]), edge_of(cycle[2], cycle[3]), edge_of(cycle[1], cycle[2]),
+                           edge_of(cycle[3], cycle[0])};
+      }
       f[i] = it->second;
     }
     for (int i = 0; i < 6; i += 2) faces.unite(f[i], f[i + 1]);
   }
-  return {edges.classes(), faces.classes()};
+  CornerCounts counts{edges.classes(), faces.classes(), 0, 0};
+  for (const auto& d : hex_directions)
+    counts.hex_crossings += std::set<std::size_t>{edges.find(d[0]), edges.find(d[1]), edges.find(d[2])}.size();
+  for (const auto& [key, sides] : face_sides)
+    counts.quad_crossings += edges.find(sides[0]) == edges.find(sides[2]) ? 1 : 2;
+  return counts;
 }
 
 TEST(HexDual, RealMeshesMatchAnIndependentCount) {
   HEXDUAL_REQUIRE_SHARED_DATA();
   for (const char* name : {"beam-hex.vtk", "fichera.vtk", "Cylinder.ovm", "ellipsoid.mesh", "rockerarm.mesh"}) {
     const auto path = test::shared_data() / "real" / name;
-    if (!std::filesystem::exists(path)) continue;
+    ASSERT_TRUE(std::filesystem::exists(path)) << path;
     const HexMesh mesh = read_mesh(path).mesh;
     const HexTopology& t = mesh.topology();
     const HexDual dual = HexDual::build(t);
-    const auto [sheets, chords] = count_from_corners(t);
-    EXPECT_EQ(dual.sheets().size(), sheets) << name;
-    EXPECT_EQ(dual.chords().size(), chords) << name;
+    const CornerCounts expected = count_from_corners(t);
+    EXPECT_EQ(dual.sheets().size(), expected.sheets) << name;
+    EXPECT_EQ(dual.chords().size(), expected.chords) << name;
     expect_consistent(t, dual);
-    // Each hex is crossed 3 times in all (V's hex part), each quad twice.
+    // A sheet lists each hex (quad) it crosses once: each hex is crossed by as many sheets as its 3
+    // directions have classes (3 unless a sheet passes through it twice), each quad by its sides' classes.
     std::size_t crossings = 0;
     std::size_t quad_crossings = 0;
     for (const Sheet& s : dual.sheets()) {
       crossings += s.hexes.size();
       quad_crossings += s.quads.size();
     }
-    std::size_t self = 0;
-    for (const Sheet& s : dual.sheets()) self += s.self_intersecting;
-    if (self == 0) {
-      EXPECT_EQ(crossings, 3 * t.num_hexes()) << name;
-      EXPECT_EQ(quad_crossings, 2 * t.num_quads()) << name;
-    }
+    EXPECT_EQ(crossings, expected.hex_crossings) << name;
+    EXPECT_EQ(quad_crossings, expected.quad_crossings) << name;
+    EXPECT_LE(crossings, 3 * t.num_hexes()) << name;
+    EXPECT_LE(quad_crossings, 2 * t.num_quads()) << name;
   }
 }
 

@@ -313,16 +313,17 @@ TEST(ApplyFlip, InsideARealMeshThe00And10FlipsKeepACellComplex) {
   for (const auto& [side, back] : std::vector<std::pair<std::string, std::string>>{{"00a", "00b"}, {"10", "01"}}) {
     const std::vector<FlipPlace> places = find_flip_places(mesh, side);
     ASSERT_FALSE(places.empty()) << side;
+    const HexMesh prior = mesh;
     const FlipResult there = apply_flip(mesh, places.front());
     EXPECT_TRUE(topology_errors(mesh).empty()) << side;
+    // Every hex away from the place keeps its corners (the flip re-creates some of them, under new handles).
     const std::set<HexHandle> old_place(places.front().hexes.begin(), places.front().hexes.end());
     const std::set<HexHandle> new_place(there.hexes.begin(), there.hexes.end());
+    EXPECT_EQ(corner_lists(prior, old_place), corner_lists(mesh, new_place)) << side;
     const std::vector<FlipPlace> returns = find_flip_places(mesh, back, there.hexes);
     ASSERT_EQ(returns.size(), 1u) << back;
     (void)apply_flip(mesh, returns.front());
     EXPECT_TRUE(topology_errors(mesh).empty()) << back;
-    (void)old_place;
-    (void)new_place;
   }
   EXPECT_EQ(mesh.topology().num_hexes(), before.topology().num_hexes());
   EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, before, 1e-9).has_value());

@@ -70,8 +70,11 @@ TEST(FlipPlace, APairThatOccursButFailsTheConditionsIsRefusedWithTheReason) {
 }
 
 TEST(FlipPlace, ThePlaceMapsCornersOntoCorners) {
-  const HexMesh g = grid(2);
-  for (const FlipPlace& place : find_flip_places(g, "21")) {
+  // A row of three hexes: 3 axes times 3 x 3 lines in a 3^3 grid (a 2^3 grid has none).
+  const HexMesh g = grid(3);
+  const std::vector<FlipPlace> places = find_flip_places(g, "21");
+  ASSERT_EQ(places.size(), 27u);
+  for (const FlipPlace& place : places) {
     const HexMesh side = make_bern_flip_side("21");
     for (HexHandle h : side.topology().hexes()) {
       std::set<VertexHandle> image, corners;

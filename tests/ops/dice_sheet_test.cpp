@@ -133,11 +133,11 @@ TEST(DiceSheet, CutsThePillowOfAnAtomicPillowAndTheSheetsThroughIt) {
     const long long e = static_cast<long long>(sheet.edges.size());
     const long long q = static_cast<long long>(side_quads.size());
     const long long h = static_cast<long long>(sheet.hexes.size());
-    if (which == 0) {
-      EXPECT_EQ(e, 4);
-      EXPECT_EQ(q, 4);
-      EXPECT_EQ(h, 2);
-    }
+    // By hand. The pillow sheet: aa', bb', cc', dd' in the 4 sides both pillow hexes share. The x-sheet: the
+    // grid's 6 x-edges and the inner quad's 2 (a'b', c'd'); the grid's 7 quads along x with Q counted twice
+    // (Q1 and Q2), the inner quad and the 2 sides along x; the 2 grid hexes and the 2 pillow hexes.
+    const std::array<long long, 3> expected = which == 0 ? std::array<long long, 3>{4, 4, 2} : std::array<long long, 3>{8, 11, 4};
+    EXPECT_EQ((std::array<long long, 3>{e, q, h}), expected) << which;
     const auto before = counts(mesh);
     const TopologyChange change = dice_sheet(mesh, edge, 2);
     EXPECT_EQ(counts(mesh), (std::array<long long, 4>{before[0] + e, before[1] + e + q, before[2] + q + h, before[3] + h}))

@@ -91,10 +91,10 @@ TEST(ExtractSheet, RemovesALayerOfAGrid) {
   EXPECT_TRUE(find_isomorphism(mesh.topology(), three.topology()).has_value());
   EXPECT_EQ(change.deleted_vertices.size(), 16u);
   EXPECT_EQ(summarize_scaled_jacobian(mesh).num_inverted, 0u);
-  for (VertexHandle v : mesh.topology().vertices()) {
-    const Vec3 p = mesh.position(v);
-    if (p.z() > 1.0 && p.z() < 2.0) EXPECT_DOUBLE_EQ(p.z(), 1.5);
-  }
+  // Levels z = 1 and z = 2 (16 vertices each) merge at their midpoints: 16 vertices at each of 0, 1.5, 3, 4.
+  std::map<double, int> at_height;
+  for (VertexHandle v : mesh.topology().vertices()) ++at_height[mesh.position(v).z()];
+  EXPECT_EQ(at_height, (std::map<double, int>{{0.0, 16}, {1.5, 16}, {3.0, 16}, {4.0, 16}}));
 }
 
 TEST(ExtractSheet, UndoesRandomPillowsOnAGrid) {

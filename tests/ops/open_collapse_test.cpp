@@ -516,6 +516,15 @@ TEST(OpenCollapse, PatchWithGivenPathEqualsDerivedPath) {
     if (t.local_edge(s.kdef, e) >= 0) path.push_back(e);
   ASSERT_EQ(path.size(), 2u);
   EXPECT_NO_THROW(check_open_collapse_patch(s.mesh, {{s.bkji, s.jkfg}, {s.bcdk, s.kdef}, path}));
+  // Given or derived, the path is the same: both runs leave the same mesh, handles and all. Vertices: k
+  // splits (+1), c, d and e merge into i, j and g (-3); the edges change as much, minus the inverse's
+  // (Figure14PatchIsUndoneByThePatchOcOnItsCopies gives the grid back with +2 edges): (-2, -2, 0, 0).
+  Figure14 derived;
+  const Counts before = counts(s.mesh);
+  open_collapse_patch(s.mesh, {{s.bkji, s.jkfg}, {s.bcdk, s.kdef}, path});
+  open_collapse_patch(derived.mesh, {{derived.bkji, derived.jkfg}, {derived.bcdk, derived.kdef}, {}});
+  EXPECT_EQ(delta(before, counts(s.mesh)), (Counts{-2, -2, 0, 0}));
+  EXPECT_EQ(fingerprint(s.mesh), fingerprint(derived.mesh));
 }
 
 // ---- Bern's (1,0)-(0,1) flip: FS, OC1, OC3, OC3, AP^-1 (docs/bern-flips.md) ------------------------------

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -83,18 +85,29 @@ TEST(RefineUniformly, AGridRefinedIsTheFinerGrid) {
   const HexMesh finer = make_grid({.nx = 6, .ny = 9, .nz = 3, .spacing = {1.0 / 3, 2.0 / 3, 1.0}});
   EXPECT_EQ(counts(mesh), counts(finer));
   EXPECT_TRUE(find_isomorphism_fixing_boundary(mesh, finer, 1e-12).has_value());
-  // The net change: every original hex, quad and edge went (each was cut), the 8 original vertices... all
-  // of them stayed; what was made is what there is now beyond the original vertices.
+  // The net change: every original hex, quad and edge went (each was cut), the 3 x 4 x 2 = 24 original
+  // vertices stayed; what was made is what there is now beyond them.
   EXPECT_EQ(change.deleted_hexes.size(), 6u);
   EXPECT_EQ(change.created_hexes.size(), 6u * 27);
   EXPECT_EQ(change.replaced_hexes.size(), 6u);
   EXPECT_TRUE(change.deleted_vertices.empty());
   EXPECT_EQ(change.created_vertices.size(), mesh.topology().num_vertices() - 3u * 4 * 2);
   EXPECT_EQ(change.created_quads.size(), mesh.topology().num_quads());
+  // Each original hex (i, j) of the 2 x 3 grid, handle i + 2 j, is paired with a piece inside its box
+  // [i, i + 1] x [2 j, 2 j + 2] x [0, 3] (the handles are the new mesh's: an original's number may be
+  // another piece's now).
+  std::set<std::uint32_t> originals, pieces;
   for (const auto& [original, piece] : change.replaced_hexes) {
-    EXPECT_FALSE(mesh.topology().is_alive(original) && original == piece);
-    EXPECT_TRUE(mesh.topology().is_alive(piece));
+    originals.insert(original.index());
+    pieces.insert(piece.index());
+    ASSERT_TRUE(mesh.topology().is_alive(piece));
+    const double i = original.index() % 2, j = original.index() / 2;
+    const Vec3 c = mesh.centroid(piece);
+    EXPECT_TRUE(c.x() > i && c.x() < i + 1 && c.y() > 2 * j && c.y() < 2 * j + 2 && c.z() > 0 && c.z() < 3)
+        << "hex " << original.index() << " paired with a piece at " << c.transpose();
   }
+  EXPECT_EQ(originals, (std::set<std::uint32_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(pieces.size(), 6u);
 }
 
 TEST(RefineUniformly, EveryHexBecomesPartsCubedInAnyState) {

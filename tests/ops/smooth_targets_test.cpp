@@ -320,7 +320,11 @@ TEST(SmoothTargetsSlow, HundredFaceShrinksOnEachRealMeshEndValid) {
                 "doubled corner left out), min scaled Jacobian %.4f before, %.4f after, %zu invalid\n",
                 name, done, kept, valence_three, doubled, input.min, q.min, q.invalid);
     RecordProperty(std::string(name) + "_min_scaled_jacobian", std::to_string(q.min));
-    if (done == 0) continue;  // no interior place (beam-hex, fichera: every quad touches the boundary)
+    const bool has_interior_places = std::string(name) != "beam-hex.vtk" && std::string(name) != "fichera.vtk";
+    if (!has_interior_places) {  // every quad touches the boundary: no place, nothing to check
+      EXPECT_EQ(done, 0) << name;
+      continue;
+    }
     EXPECT_EQ(done, 100) << name;
     EXPECT_EQ(q.invalid, 0u) << name;
     EXPECT_GT(q.min, 0.0) << name;

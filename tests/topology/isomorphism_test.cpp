@@ -428,10 +428,13 @@ TEST(Isomorphism, DanglingAndIsolatedEntitiesAreMatched) {
   const auto map = find_isomorphism(a, b);
   ASSERT_TRUE(map);
   expect_map_correct(a, b, *map);
-  // Fixing the isolated vertex onto the end of the dangling edge is impossible.
-  IsomorphismOptions wrong;
-  wrong.fixed_vertices = {{VertexHandle(11), VertexHandle(10)}};
-  EXPECT_FALSE(find_isomorphism(a, b, wrong));
+  // The extra vertices are 8..11 in a and 11..8 in b: a's isolated vertex 11 is b's 8, b's 9 ends the
+  // dangling edge and b's 10 is a corner of the dangling quad. Only the first can be fixed.
+  for (const auto& [target, possible] : {std::pair{8u, true}, std::pair{9u, false}, std::pair{10u, false}}) {
+    IsomorphismOptions fixed;
+    fixed.fixed_vertices = {{VertexHandle(11), VertexHandle(target)}};
+    EXPECT_EQ(find_isomorphism(a, b, fixed).has_value(), possible) << "onto vertex " << target;
+  }
 }
 
 // ---- speed ----------------------------------------------------------------------------------------------
