@@ -44,8 +44,9 @@ class CliError : public std::runtime_error {
 inline constexpr const char* exit_codes_help =
     "Exit codes:\n"
     "  0  success (validate: the mesh is a valid cell complex with positive corner Jacobians)\n"
-    "  1  the mesh is not valid, an operation's precondition failed, a named entity does not exist, a write was\n"
-    "     refused, or the answer is no (compare: not isomorphic; compose: no sequence found)\n"
+    "  1  validate: the mesh is not valid (info and quality report validity and exit 0); an operation's\n"
+    "     precondition failed, a named entity does not exist, a write was refused, or the answer is no\n"
+    "     (compare: not isomorphic; compose: no sequence found)\n"
     "  2  a file cannot be read or written, or the command line is wrong\n"
     "  3  an internal error (please report it)\n"
     "  4  out of memory\n"

@@ -57,10 +57,13 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
   command->add_option("--max-depth", *max_depth, "longest sequence searched (exhaustive to this depth)")
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
-  command->add_option("--ops", *ops, "operations to use: a comma list of ap, fs, oc, oc-patch");
+  command->add_option("--ops", *ops, "operations to use: a comma list of ap, fs, oc, oc-patch")->capture_default_str();
   command->add_flag("--json", *json, "print the result as JSON");
   command->add_option("-o,--output", *output, "write the sequence as an `hexdual apply --script` file");
-  command->add_option("--max-states", *max_states, "stop with an error beyond this many states (memory guard)");
+  command
+      ->add_option("--max-states", *max_states,
+                   "give up beyond this many states, with exit 5 (no answer either way): a memory guard")
+      ->capture_default_str();
   auto tolerance = std::make_shared<double>(1e-9);
   command->add_option("--tolerance", *tolerance, "how near two boundary positions must be to match")
       ->check(finite_positive_number())

@@ -60,7 +60,8 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
       ->allow_extra_args(false);  // one name per --measure, so that FILE may follow
   command->add_flag("--per-hex", *per_hex,
                     "also list every hex's values, by hexdual's id (from 0, in file order) and, where the file "
-                    "numbers its elements itself (Abaqus, Gmsh), by the file's number");
+                    "numbers its elements itself (Abaqus, Gmsh, Exodus's elem_num_map, VTK's GlobalElementId), by the "
+                    "file's number");
   command->callback([&options, &exit_code, input, json, per_hex, names] {
     const std::vector<HexMeasure> measures = chosen_measures(*names);
     const ReadResult read = load_mesh(*input, options);
@@ -118,7 +119,7 @@ void add_quality_command(CLI::App& app, const GlobalOptions& options, int& exit_
         text += "\n";
       }
     }
-    text += fmt::format("{}: {}, {} inverted (some corner Jacobian <= 0), {} degenerate (no scaled Jacobian)\n",
+    text += fmt::format("{}: {}, {} inverted (some corner Jacobian <= 0, not degenerate), {} degenerate (no scaled Jacobian)\n",
                         *input, counted(mesh.topology().num_hexes(), "hex", "hexes"), validity.num_inverted,
                         validity.num_degenerate);
     text += quality_table_text(summaries);

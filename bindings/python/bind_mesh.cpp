@@ -205,7 +205,7 @@ template <class H>
 void bind_labels(py::class_<PythonMesh>& mesh, const char* get_name, const char* set_name, int (HexMesh::*get)(H) const,
                  void (HexMesh::*set)(H, int)) {
   mesh.def(get_name, [get](const PythonMesh& self, const py::object& id) { return (self.mesh().*get)(live<H>(self.mesh(), id)); },
-           py::arg("id"));
+           py::arg("id"), "The entity's integer label (0 unless set: a MEDIT ref, a Gmsh physical tag, an Abaqus set).");
   mesh.def(
       set_name,
       [get, set, set_name](PythonMesh& self, const py::object& id, int label) {
@@ -216,7 +216,7 @@ void bind_labels(py::class_<PythonMesh>& mesh, const char* get_name, const char*
           return 0;
         });
       },
-      py::arg("id"), py::arg("label"));
+      py::arg("id"), py::arg("label"), "Sets the entity's label; one step of the history (none if it is unchanged).");
 }
 
 }  // namespace
@@ -246,14 +246,20 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
                   py::arg("vertex_labels") = py::none(),
                   "A mesh of points (n, 3) and hexes (m, 8, corner indices in VTK order), every adjacency built "
                   "(hexes that repeat a corner are left out, with a finding in source_findings).")
-      .def_property_readonly("num_vertices", [](const PythonMesh& s) { return s.mesh().topology().num_vertices(); })
-      .def_property_readonly("num_edges", [](const PythonMesh& s) { return s.mesh().topology().num_edges(); })
-      .def_property_readonly("num_quads", [](const PythonMesh& s) { return s.mesh().topology().num_quads(); })
-      .def_property_readonly("num_hexes", [](const PythonMesh& s) { return s.mesh().topology().num_hexes(); })
+      .def_property_readonly("num_vertices", [](const PythonMesh& s) { return s.mesh().topology().num_vertices(); },
+                             "How many vertices are live (ids may run higher until compact()).")
+      .def_property_readonly("num_edges", [](const PythonMesh& s) { return s.mesh().topology().num_edges(); },
+                             "How many edges are live.")
+      .def_property_readonly("num_quads", [](const PythonMesh& s) { return s.mesh().topology().num_quads(); },
+                             "How many quads are live (the two quads an atomic pillow leaves on one vertex set count twice).")
+      .def_property_readonly("num_hexes", [](const PythonMesh& s) { return s.mesh().topology().num_hexes(); },
+                             "How many hexes are live.")
       .def("vertex_ids", [](const PythonMesh& s) { return id_array(s.mesh().topology().vertices()); },
            "The ids of the live vertices, ascending: the row order of positions().")
-      .def("edge_ids", [](const PythonMesh& s) { return id_array(s.mesh().topology().edges()); })
-      .def("quad_ids", [](const PythonMesh& s) { return id_array(s.mesh().topology().quads()); })
+      .def("edge_ids", [](const PythonMesh& s) { return id_array(s.mesh().topology().edges()); },
+           "The ids of the live edges, ascending.")
+      .def("quad_ids", [](const PythonMesh& s) { return id_array(s.mesh().topology().quads()); },
+           "The ids of the live quads, ascending.")
       .def("hex_ids", [](const PythonMesh& s) { return id_array(s.mesh().topology().hexes()); },
            "The ids of the live hexes, ascending: the order of quality() and hex_labels().")
       .def("positions", [](const PythonMesh& s) { return positions_of(s.mesh()); },
@@ -261,7 +267,7 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
       .def("set_positions", &set_positions, py::arg("positions"),
            "Moves every live vertex (rows in the order of vertex_ids()); one step of the history.")
       .def("position", [](const PythonMesh& s, const py::object& v) { return to_tuple(s.mesh().position(live<VertexHandle>(s.mesh(), v))); },
-           py::arg("vertex"))
+           py::arg("vertex"), "The vertex's position (x, y, z); IndexError for an id that is not live.")
       .def(
           "set_position",
           [](PythonMesh& s, const py::object& v, const std::array<double, 3>& xyz) {
@@ -272,12 +278,13 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
               return 0;
             });
           },
-          py::arg("vertex"), py::arg("position"))
+          py::arg("vertex"), py::arg("position"),
+          "Moves one vertex (finite coordinates only); one step of the history.")
       .def("to_arrays", [](const PythonMesh& s) { return to_arrays(s.mesh()); },
            "(points, hexes): the live vertices as rows (vertex_ids() order) and each live hex's 8 corners as row "
            "indices, as meshio and numpy-based tools take them.")
       .def("edge_vertices", [](const PythonMesh& s, const py::object& e) { return id_list(s.mesh().topology().edge_vertices(live<EdgeHandle>(s.mesh(), e))); },
-           py::arg("edge"))
+           py::arg("edge"), "The edge's 2 vertices.")
       .def("quad_vertices", [](const PythonMesh& s, const py::object& q) { return id_list(s.mesh().topology().quad_vertices(live<QuadHandle>(s.mesh(), q))); },
            py::arg("quad"), "The quad's 4 vertices in cyclic order.")
       .def("quad_edges", [](const PythonMesh& s, const py::object& q) { return id_list(s.mesh().topology().quad_edges(live<QuadHandle>(s.mesh(), q))); },
@@ -294,7 +301,7 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
       .def("hex_quads", [](const PythonMesh& s, const py::object& h) { return id_list(s.mesh().topology().hex_quads(live<HexHandle>(s.mesh(), h))); },
            py::arg("hex"), "The hex's 6 quads by local face number (x-, x+, y-, y+, z-, z+ of VTK's reference hex).")
       .def("edges_at_vertex", [](const PythonMesh& s, const py::object& v) { return id_list(s.mesh().topology().edges_at_vertex(live<VertexHandle>(s.mesh(), v))); },
-           py::arg("vertex"))
+           py::arg("vertex"), "The edges that end at the vertex, in no particular order.")
       .def("quads_at_edge", [](const PythonMesh& s, const py::object& e) {
              const HexTopology& t = s.mesh().topology();
              const EdgeHandle edge = live<EdgeHandle>(s.mesh(), e);
@@ -305,7 +312,7 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
            "The quads around the edge in cyclic order (on the boundary a fan from one boundary quad to the "
            "other); in no particular order at a non-manifold edge, where no cyclic order exists.")
       .def("hexes_at_vertex", [](const PythonMesh& s, const py::object& v) { return id_list(s.mesh().topology().hexes_at_vertex(live<VertexHandle>(s.mesh(), v))); },
-           py::arg("vertex"))
+           py::arg("vertex"), "The hexes that have the vertex as a corner, each once.")
       .def("boundary_quads", [](const PythonMesh& s) { return id_array(s.mesh().topology().boundary_quads()); },
            "The quads on exactly one hex.")
       .def("centroid", [](const PythonMesh& s, const std::string& selector) {
@@ -362,8 +369,8 @@ sharing 5 quads (what an atomic pillow leaves).)doc");
                              "Findings of the read (or from_arrays) that made the mesh, until its first edit.")
       .def("undo", &PythonMesh::undo, "Undoes the newest step exactly, ids included; IndexError when there is none.")
       .def("redo", &PythonMesh::redo, "Redoes the newest undone step; IndexError when there is none.")
-      .def_property_readonly("can_undo", &PythonMesh::can_undo)
-      .def_property_readonly("can_redo", &PythonMesh::can_redo)
+      .def_property_readonly("can_undo", &PythonMesh::can_undo, "Whether undo() has a step to undo.")
+      .def_property_readonly("can_redo", &PythonMesh::can_redo, "Whether redo() has an undone step to redo.")
       .def_property_readonly("history", &PythonMesh::history, "The applied steps, oldest first.")
       .def("compact", [](PythonMesh& s) { return id_maps(s.compact()); },
            "Renumbers densely; returns old id -> new id arrays (-1 for deleted ids). Clears the history.")

@@ -516,16 +516,18 @@ def test_reading_reports_progress_for_a_real_mesh(shared_data):
     assert fractions and all(0.0 <= f <= 1.0 for f in fractions) and fractions == sorted(fractions)
 
 
-def test_the_readme_example_runs(shared_data, tmp_path, monkeypatch):
+def test_the_readme_example_runs(tmp_path, monkeypatch):
+    """The README's snippet runs as printed, from any directory (it builds its mesh): the face shrink and its
+    smoothing are undone back to the 6^3 grid, 216 hexes, and the sheet diagram is written."""
     readme = (pathlib.Path(__file__).parents[2] / "README.md").read_text()
     section = readme.split("## Using the Python module", 1)[1]
     code = section.split("```python", 1)[1].split("```", 1)[0]
-    code = code.replace("../shared/data", str(shared_data))
     monkeypatch.chdir(tmp_path)
     namespace = {}
     exec(compile(code, "README.md", "exec"), namespace)  # noqa: S102 - our own README
     mesh = namespace["mesh"]
-    assert mesh.num_hexes == hexdual.read(shared_data / "real" / "rockerarm.mesh").num_hexes
+    assert mesh.num_hexes == 6**3
+    assert len(namespace["sheets"]) == 3 * 6  # one sheet per layer of hexes along each axis
     assert not mesh.can_undo and (tmp_path / "sheet0.svg").read_text().startswith("<")
 
 

@@ -10,7 +10,7 @@
 // keeps the original entities on the outer side; see OpenCollapsePatch::keep_side).
 //
 // Geometry: the vertices inside the place are put where the other side's convex coordinates
-// (bern-flips-convex/) map them: an affine fit of that side's boundary onto the place's boundary, plus the
+// (make_bern_flip_side's) map them: an affine fit of that side's boundary onto the place's boundary, plus the
 // inverse-distance-weighted residual of the fit at the boundary vertices. Smoothing (geometry layer) can
 // improve it further.
 //

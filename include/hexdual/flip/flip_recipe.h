@@ -2,7 +2,7 @@
 // Bern flip into the other, with every place named relative to the configuration, never by handle number.
 //
 // A recipe starts from a side as make_bern_flip_side builds it (generate/bern_flip.h). Its vertices are named
-// v1, v2, ... in that side's numbering (the files of bern-flips-convex/); every vertex a step creates gets the
+// v1, v2, ... in that side's numbering (vN is handle N - 1; docs/bern-flips.md); every vertex a step creates gets the
 // next name n1, n2, ... in an order fixed by the operation (RecipeState::apply says which). A step names its
 // entities by these vertices:
 //   quad(v1 v3 v7 v5)            the quad on those 4 vertices; ":boundary" or ":interior" picks one of

@@ -7,7 +7,7 @@
 // Preconditions: Q is live and is a face of at least one hex (interior or boundary).
 // Placement: a' is a pulled halfway toward Q's centroid, then lifted by a quarter of Q's mean edge length
 // along the outward normal of Q's first hex (into the second hex, or out of the mesh on the boundary).
-// No placement gives both pillow hexes positive volume (operations.md).
+// No placement gives both pillow hexes positive volume (docs/operations.md).
 // Labels: P1 and P2 take the label of the hex they bulge into (the second), on the boundary the first's.
 //
 // Inverse (AP^-1): removes a pillow: two hexes that share 5 quads, whose sixth quads lie on the same
