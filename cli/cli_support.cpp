@@ -174,6 +174,17 @@ void check_text_output_path(const std::filesystem::path& path, const std::string
                                folder.string()));
 }
 
+void check_not_an_input(const std::filesystem::path& output, const std::vector<std::filesystem::path>& inputs,
+                        const std::string& option) {
+  for (const std::filesystem::path& input : inputs) {
+    std::error_code error;
+    if (std::filesystem::equivalent(output, input, error))
+      throw CliError(exit_bad_input, fmt::format("{}: '{}' is the input mesh '{}': writing text there would replace "
+                                                 "it; choose another name",
+                                                 option, output.string(), input.string()));
+  }
+}
+
 namespace {
 
 // A number the list gives twice, if any.

@@ -100,6 +100,10 @@ void warn_about_read_findings(const std::filesystem::path& path, const ReadResul
 void check_output_path(const std::filesystem::path& path, const std::string& option);
 /// The same for a text file (a script): not a folder, in a folder that exists; any name.
 void check_text_output_path(const std::filesystem::path& path, const std::string& option);
+/// Refuses (exit 2) an output of text (a script, a diagram) that is one of the input meshes: writing it would
+/// replace the mesh.
+void check_not_an_input(const std::filesystem::path& output, const std::vector<std::filesystem::path>& inputs,
+                        const std::string& option);
 /// Warns on stderr ("hexdual: warning: WHERE: ...") when an operation could not carry the labels of some
 /// quads (boundary conditions) to successors (TopologyChange::lost_quad_labels).
 void warn_about_lost_quad_labels(const TopologyChange& change, const std::string& where);

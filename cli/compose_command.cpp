@@ -75,7 +75,10 @@ void add_compose_command(CLI::App& app, const GlobalOptions& options, int& exit_
     } catch (const std::invalid_argument& error) {
       throw CliError(exit_bad_input, std::string("--ops: ") + error.what());
     }
-    if (!output->empty()) check_text_output_path(*output, "-o");  // before the search, which can take long
+    if (!output->empty()) {  // before the search, which can take long
+      check_text_output_path(*output, "-o");
+      check_not_an_input(*output, {*first, *second}, "-o");
+    }
     search.max_depth = *max_depth;
     search.max_states = *max_states;
     const ReadResult a = load_mesh(*first, options);

@@ -311,7 +311,7 @@ void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
       "flip", "Bern's flips as compositions of the dual operations: apply one, --list where they occur, or print "
               "a recipe");
   auto args = std::make_shared<FlipArguments>();
-  command->add_option("IN", args->input, "input mesh");
+  auto* input_option = command->add_option("IN", args->input, "input mesh");
   command->add_option("--from", args->from,
                       "the side to flip: 30 03 20 02 10 01 21 12 11a 11b 00a 00b (30 turns one hex into 7)");
   auto* at_option = command->add_option("--at", args->at, "a hex of the configuration: hex:ID, hex@x,y,z or hex#N (the file's element N) (repeatable)");
@@ -323,15 +323,27 @@ void add_flip_command(CLI::App& app, const GlobalOptions& options, int& exit_cod
       "--list", args->list, "list every place where some flip's configuration occurs (with --from: that side's)");
   list_flag->excludes(at_option)->excludes(output_option)->excludes(recipe_option)->excludes(smooth_flag);
   command->add_flag("--json", args->json, "with --list: print JSON")->needs(list_flag);
-  command->add_option("--recipe-of", args->recipe_of, "print the built-in recipe that starts from this side");
-  command->add_option("--steps", args->steps_folder,
-                      "with --recipe-of: write each state of the recipe on its side (.ovm) and its sheet diagrams "
-                      "into this folder");
-  command->add_option("--reverse-recipe", args->reverse_of,
-                      "print the recipe for the way back, derived from the recipe in this file");
-  command->add_option("--script-to-recipe", args->script_to_recipe,
-                      "print, as a recipe for side --from, an apply script with ids (as hexdual compose writes it "
-                      "for the side as hexdual generate flip makes it)");
+  auto* recipe_of_option =
+      command->add_option("--recipe-of", args->recipe_of, "print the built-in recipe that starts from this side");
+  command
+      ->add_option("--steps", args->steps_folder,
+                   "with --recipe-of: write each state of the recipe on its side (.ovm) and its sheet diagrams "
+                   "into this folder")
+      ->needs(recipe_of_option);
+  auto* reverse_option = command->add_option("--reverse-recipe", args->reverse_of,
+                                             "print the recipe for the way back, derived from the recipe in this file");
+  auto* script_option = command->add_option(
+      "--script-to-recipe", args->script_to_recipe,
+      "print, as a recipe for side --from, an apply script with ids (as hexdual compose writes it for the side as "
+      "hexdual generate flip makes it)");
+  // The recipe modes read no mesh and write none: a mesh, a place or an output given with them would be
+  // ignored, so they are refused.
+  for (CLI::Option* recipe_mode : {recipe_of_option, reverse_option, script_option}) {
+    for (CLI::Option* flip_only : {input_option, at_option, output_option, recipe_option, smooth_flag, list_flag})
+      recipe_mode->excludes(flip_only);
+  }
+  recipe_of_option->excludes(reverse_option)->excludes(script_option);
+  reverse_option->excludes(script_option);
   command->callback([&options, &exit_code, args] {
     if (!args->script_to_recipe.empty()) {
       if (args->from.empty()) throw CliError(exit_bad_input, "--script-to-recipe: give --from SIDE");

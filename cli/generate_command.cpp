@@ -16,9 +16,9 @@ void add_grid(CLI::App& generate, const GlobalOptions& options, int& exit_code) 
   auto* command = generate.add_subcommand("grid", "a structured NX x NY x NZ block of unit hexes");
   auto grid = std::make_shared<GridOptions>();
   auto output = std::make_shared<std::string>();
-  command->add_option("NX", grid->nx, "hexes along x")->required();
-  command->add_option("NY", grid->ny, "hexes along y")->required();
-  command->add_option("NZ", grid->nz, "hexes along z")->required();
+  command->add_option("NX", grid->nx, "hexes along x")->required()->check(CLI::Range(1, 1000000));
+  command->add_option("NY", grid->ny, "hexes along y")->required()->check(CLI::Range(1, 1000000));
+  command->add_option("NZ", grid->nz, "hexes along z")->required()->check(CLI::Range(1, 1000000));
   auto* jitter = command->add_option("--jitter", grid->jitter,
                                      "move interior vertices by up to this fraction of an edge, at least 0 and below "
                                      "1/6 (so that every hex stays valid)")

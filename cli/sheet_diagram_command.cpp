@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <stdexcept>
 #include <system_error>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "hexdual/dual/hex_dual.h"
 #include "hexdual/dual/sheet_diagram.h"
 #include "hexdual/dual/sheet_diagram_svg.h"
+#include "hexdual/io/mesh_io.h"
 
 namespace hexdual::cli {
 
@@ -23,6 +25,15 @@ struct SheetDiagramRequest {
 };
 
 bool has_dot_extension(const std::filesystem::path& path) { return path.extension() == ".dot"; }
+
+bool names_a_mesh_format(const std::filesystem::path& path) {
+  try {
+    (void)format_for_path(path);
+    return true;
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+}
 
 std::string drawing_of(const SheetDiagram& diagram, bool dot) {
   return dot ? sheet_diagram_dot(diagram) : sheet_diagram_svg(diagram);
@@ -46,8 +57,11 @@ void write_one_sheet(const SheetDiagramRequest& request, const HexTopology& topo
   if (!request.dot && extension != ".svg" && extension != ".dot")  // e.g. .png: not what would be written
     throw CliError(exit_bad_input, fmt::format("{}: sheet diagrams are written as SVG (.svg) or DOT (.dot, or --dot)",
                                                request.output));
-  if (request.dot && extension == ".svg")
-    throw CliError(exit_bad_input, fmt::format("{}: --dot writes DOT text, which is no SVG: name the file .dot", request.output));
+  if (request.dot && (extension == ".svg" || names_a_mesh_format(request.output)))
+    throw CliError(exit_bad_input, fmt::format("{}: --dot writes DOT text, which is no SVG or mesh: name the file .dot",
+                                               request.output));
+  check_text_output_path(request.output, "-o");
+  check_not_an_input(request.output, {request.input}, "-o");
   const SheetDiagram diagram = build_sheet_diagram(topology, dual, sheet);
   save_text(request.output, drawing_of(diagram, dot));
   say(options, fmt::format("wrote {} ({})\n", request.output, sheet_diagram_title(diagram)));

@@ -12,6 +12,8 @@
 // planar boundary. A hex with such a frame at det <= 0 is stuck: no move makes it valid.
 #pragma once
 
+#include <stdexcept>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -182,13 +184,15 @@ int minimise(Function&& f, Vector& x, const LBFGSpp::LBFGSParam<double>& param) 
   };
   Vector g(x.size());
   if (!std::isfinite(tracked(x, g)) || x.size() == 0) return evaluations;
+  LBFGSpp::LBFGSSolver<double, LBFGSpp::LineSearchBacktracking> solver(param);  // a bad parameter throws here
   try {
-    LBFGSpp::LBFGSSolver<double, LBFGSpp::LineSearchBacktracking> solver(param);
     double value = 0.0;
     Vector start = x;
     solver.minimize(tracked, start, value);
-  } catch (const std::exception&) {
+  } catch (const std::logic_error&) {
     // The line search gave up (no decrease along the direction, or too small a step): keep the best point.
+  } catch (const std::runtime_error&) {
+    // It ran out of line-search steps: the same. Anything else (bad_alloc) is no reason to stop quietly.
   }
   x = best;
   return evaluations;

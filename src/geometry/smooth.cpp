@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -351,11 +352,26 @@ bool worth_another_pass(const RegionQuality& result, const RegionQuality& start,
 
 }  // namespace
 
+void check_smooth_options(const SmoothOptions& options) {
+  const auto refuse = [](const std::string& what) { throw std::invalid_argument("smooth: " + what); };
+  const auto text = [](double value) { return std::to_string(value); };
+  check_untangle_options(options.untangle);
+  if (options.max_rounds < 1) refuse("max_rounds must be at least 1, not " + std::to_string(options.max_rounds));
+  if (options.max_iterations < 1) refuse("max_iterations must be at least 1, not " + std::to_string(options.max_iterations));
+  if (options.max_evaluations < 1) refuse("max_evaluations must be at least 1, not " + std::to_string(options.max_evaluations));
+  if (!(std::isfinite(options.shape_weight) && options.shape_weight >= 0.0))
+    refuse("shape_weight must be finite and not negative, not " + text(options.shape_weight));
+  if (!(std::isfinite(options.weak_margin) && options.weak_margin >= 0.0))
+    refuse("weak_margin must be finite and not negative, not " + text(options.weak_margin));
+  if (!(options.max_stretch >= 1.0)) refuse("max_stretch must be at least 1, not " + text(options.max_stretch));
+  if (options.max_passes < 1) refuse("max_passes must be at least 1, not " + std::to_string(options.max_passes));
+  if (std::isnan(options.target)) refuse("target must be a number, not nan");
+  if (!(std::isfinite(options.min_pass_gain) && options.min_pass_gain >= 0.0))
+    refuse("min_pass_gain must be finite and not negative, not " + text(options.min_pass_gain));
+}
+
 SmoothResult smooth_region(HexMesh& mesh, const SmoothingRegion& region, const SmoothOptions& options) {
-  if (!(options.max_stretch >= 1.0))
-    throw std::invalid_argument("smooth: max_stretch must be at least 1, not " + std::to_string(options.max_stretch));
-  if (options.max_passes < 1)
-    throw std::invalid_argument("smooth: max_passes must be at least 1, not " + std::to_string(options.max_passes));
+  check_smooth_options(options);
   for (HexHandle h : region.hexes)
     if (mesh.topology().is_alive(h))
       for (const Vec3& p : mesh.hex_corners(h))

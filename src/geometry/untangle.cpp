@@ -5,10 +5,21 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "smoothing_steps.h"
 
 namespace hexdual {
+
+void check_untangle_options(const UntangleOptions& options) {
+  const auto refuse = [](const std::string& what) { throw std::invalid_argument("untangle: " + what); };
+  if (!(options.theta >= 0.0 && options.theta < 1.0)) refuse("theta must be in [0, 1), not " + std::to_string(options.theta));
+  if (options.max_rounds < 1) refuse("max_rounds must be at least 1, not " + std::to_string(options.max_rounds));
+  if (options.max_iterations < 1)  // LBFGSpp reads 0 as no limit
+    refuse("max_iterations must be at least 1, not " + std::to_string(options.max_iterations));
+  if (!(std::isfinite(options.energy_tolerance) && options.energy_tolerance >= 0.0))
+    refuse("energy_tolerance must be finite and not negative, not " + std::to_string(options.energy_tolerance));
+}
 
 double foldover_chi(double det, double eps) { return smoothing_detail::chi(det, eps); }
 
@@ -30,7 +41,7 @@ double frame_scaled_jacobian(const Mat3& e, double min_length) {
 }
 
 UntangleResult untangle(const RegionProblem& problem, Vector& x, const UntangleOptions& options) {
-  if (!(options.theta >= 0.0 && options.theta < 1.0)) throw std::invalid_argument("theta must be in [0, 1)");
+  check_untangle_options(options);
   UntangleResult result;
   auto min_det = [&](const Vector& at) {
     return problem.min_over_frames(at, [](const Mat3& e, const RegionProblem::Hex& hex) { return normalised_det(e, hex); });

@@ -4,12 +4,23 @@
 
 #include <algorithm>
 
+#include "hexdual/ops/face_shrink.h"
 #include "hexdual/ops/face_shrink_obstacle.h"
 #include "hexdual/ops/operation_error.h"
 
 namespace hexdual {
 
 namespace {
+
+// Whether face_shrink's preconditions hold at q: the geometric warning is for an operation that will run.
+bool face_shrink_allowed(const HexMesh& mesh, QuadHandle q) {
+  try {
+    check_face_shrink(mesh, q);
+    return true;
+  } catch (const OperationError&) {
+    return false;
+  }
+}
 
 const char* kind_name(EntityKind kind) {
   switch (kind) {
@@ -71,7 +82,7 @@ std::vector<std::string> operation_warnings(const HexMesh& mesh, const Operation
     if (std::optional<std::string> far = far_point_warning(mesh, selector)) warnings.push_back(std::move(*far));
   if (call.name == "fs" && call.arguments.size() == 1) {
     const std::vector<std::uint32_t> quads = selected_or_none(mesh, call.arguments[0]);
-    if (quads.size() == 1)
+    if (quads.size() == 1 && face_shrink_allowed(mesh, QuadHandle(quads[0])))  // a refusal says it all
       if (const FaceShrinkObstacle obstacle = face_shrink_obstacle(mesh, QuadHandle(quads[0])))
         warnings.push_back(call.text + ": " + describe(obstacle));
   }

@@ -43,6 +43,17 @@ def test_none_within_the_bound_exits_1_and_says_so(hexdual, tmp_path):
     assert json.loads(result.stdout)["found"] is False
 
 
+def test_the_script_is_never_written_over_an_input_mesh(hexdual, tmp_path):
+    """-o naming A or B would replace a mesh by a script: refused before the search, both meshes intact
+    (review)."""
+    a, b = sides(hexdual, tmp_path, "20", "02")
+    before = {path: path.read_bytes() for path in (a, b)}
+    for target in (a, b):
+        result = hexdual("compose", a, b, "--max-depth", "1", "-o", target, check=False)
+        assert result.returncode == 2 and "is the input mesh" in result.stderr, result.stderr
+    assert all(path.read_bytes() == data for path, data in before.items())
+
+
 def test_different_boundaries_are_refused(hexdual, tmp_path):
     a, _ = sides(hexdual, tmp_path, "30", "03")
     _, c = sides(hexdual, tmp_path, "20", "02")

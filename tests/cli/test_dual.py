@@ -236,8 +236,7 @@ def test_a_chord_goes_straight_through_each_hex_of_a_sheet_diagram(hexdual, tmp_
     hexdual("sheet-diagram", pillowed, "--all", "-o", tmp_path / "pillowed_sheets", "-q")
     pictures += sorted((tmp_path / "pillowed_sheets").glob("*.svg"))
     for side in ["30", "10", "00a"]:
-        hexdual("flip", make_flip(hexdual, tmp_path, side), "--recipe-of", side, "--steps", tmp_path / f"steps{side}",
-                "-o", tmp_path / f"flipped{side}.ovm", "-q")
+        hexdual("flip", "--recipe-of", side, "--steps", tmp_path / f"steps{side}", "-q")
         pictures += sorted((tmp_path / f"steps{side}").glob("step_*_sheets/*.svg"))
     checked = 0
     for picture in pictures:
@@ -270,6 +269,12 @@ def test_sheet_diagram_one_sheet_svg_and_dot(hexdual, tmp_path):
     dot_as_svg = tmp_path / "dot.svg"  # DOT text under an SVG name: refused
     result = hexdual("sheet-diagram", mesh, "--sheet", 1, "--dot", "-o", dot_as_svg, check=False)
     assert result.returncode == 2 and ".dot" in result.stderr and not dot_as_svg.exists()
+    # Nor under a mesh's name, least of all the input's: the mesh would be replaced by text (review).
+    before = mesh.read_bytes()
+    for target in (tmp_path / "other.mesh", mesh):
+        result = hexdual("sheet-diagram", mesh, "--sheet", 1, "--dot", "-o", target, check=False)
+        assert result.returncode == 2 and ".dot" in result.stderr, result.stderr
+    assert not (tmp_path / "other.mesh").exists() and mesh.read_bytes() == before
 
 
 @pytest.mark.parametrize("sheet", [3, 99, -1])

@@ -157,6 +157,26 @@ def test_recipe_steps_are_written_with_their_sheet_diagrams(hexdual, tmp_path):
     assert hexdual.json("info", folder / "step_2.ovm", "--json")["hexes"] == 7
 
 
+def test_recipe_modes_refuse_what_they_would_ignore(hexdual, tmp_path):
+    """--recipe-of, --reverse-recipe and --script-to-recipe read no mesh and write none: a mesh, a place or an
+    output given with them was silently ignored (review); --steps belongs to --recipe-of. Exit 2, nothing
+    written."""
+    mesh = tmp_path / "side_30.mesh"
+    hexdual("generate", "flip", "30", "-o", mesh)
+    out = tmp_path / "out.vtk"
+    recipe = tmp_path / "r30.recipe"
+    recipe.write_text(hexdual("flip", "--recipe-of", "30").stdout)
+    for args in (["flip", mesh, "--from", "30", "--at", "hex:0", "--recipe-of", "20", "-o", out],
+                 ["flip", "--recipe-of", "20", "-o", out],
+                 ["flip", mesh, "--reverse-recipe", recipe],
+                 ["flip", "--recipe-of", "30", "--reverse-recipe", recipe],
+                 ["flip", mesh, "--from", "30", "-o", out, "--steps", tmp_path / "steps"]):
+        result = hexdual(*args, check=False)
+        assert result.returncode == 2, (args, result.stderr)
+        assert "excludes" in result.stderr or "requires" in result.stderr, result.stderr
+    assert not out.exists() and not (tmp_path / "steps").exists()
+
+
 def test_flips_with_smooth_in_a_grid_reach_point_three(hexdual, tmp_path):
     # Issue 6's flip target through the command line: the (2,0) flip at the centre of a grid, then the (1,0)
     # flip at a place its six hexes made, each with --smooth; the whole mesh ends valid with a minimum scaled

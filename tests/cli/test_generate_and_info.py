@@ -62,6 +62,16 @@ def test_a_jitter_out_of_range_is_a_usage_error_naming_the_flag(hexdual, tmp_pat
     assert not (tmp_path / "x.mesh").exists()
 
 
+@pytest.mark.parametrize("sizes", [(0, 2, 2), (2, -3, 2), (2, 2, 0)])
+def test_a_grid_without_hexes_along_an_axis_is_refused_by_the_argument(hexdual, tmp_path, sizes):
+    """The message names the argument, not the library function behind it (review: 'make_grid: nx = 0')."""
+    out = tmp_path / "x.mesh"
+    result = hexdual("generate", "grid", *sizes, "-o", out, check=False)
+    axis = "NX NY NZ".split()[[n < 1 for n in sizes].index(True)]
+    assert result.returncode == 2 and result.stderr.startswith(f"hexdual: {axis}: "), result.stderr
+    assert "make_grid" not in result.stderr and not out.exists()
+
+
 def test_info_text_output_names_the_counts(hexdual, tmp_path):
     out = tmp_path / "grid.mesh"
     hexdual("generate", "grid", 2, 2, 2, "-o", out)

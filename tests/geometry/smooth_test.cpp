@@ -9,9 +9,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
+#include <functional>
 #include <limits>
+#include <numbers>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "hexdual/generate/grid.h"
 #include "hexdual/mesh/build_hex_mesh.h"
@@ -376,18 +380,47 @@ TEST(SmoothRegion, RefusesAMaxStretchBelowOneAndChangesNothing) {
   }
 }
 
-// Zero passes would be a smoothing that does nothing while it says it ran one: refused, as in Python.
-TEST(SmoothRegion, RefusesFewerThanOnePassAndChangesNothing) {
+// Options out of range are refused before anything moves, naming the option (review: max_iterations 0 was
+// no limit to LBFGSpp, -1 a swallowed exception and no smoothing; a nan shape_weight or weak_margin turned
+// step 2 off without a word, a negative min_pass_gain counted worse passes as gains; zero passes did one).
+TEST(SmoothRegion, RefusesOptionsOutOfRangeNamingThemAndChangesNothing) {
   HexMesh mesh = make_grid({.nx = 2, .ny = 2, .nz = 2});
   const VertexHandle centre = vertex_at(mesh, Vec3(1, 1, 1));
   mesh.set_position(centre, Vec3(1.5, 1.2, 0.9));
   const SmoothingRegion region = whole_mesh_region(mesh);
-  for (const int bad : {0, -1}) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::pair<std::string, std::function<void(SmoothOptions&)>>> bad{
+      {"max_passes", [](SmoothOptions& o) { o.max_passes = 0; }},
+      {"max_passes", [](SmoothOptions& o) { o.max_passes = -1; }},
+      {"max_rounds", [](SmoothOptions& o) { o.max_rounds = 0; }},
+      {"max_iterations", [](SmoothOptions& o) { o.max_iterations = 0; }},
+      {"max_evaluations", [](SmoothOptions& o) { o.max_evaluations = -5; }},
+      {"shape_weight", [nan](SmoothOptions& o) { o.shape_weight = nan; }},
+      {"shape_weight", [](SmoothOptions& o) { o.shape_weight = -3; }},
+      {"weak_margin", [nan](SmoothOptions& o) { o.weak_margin = nan; }},
+      {"target", [nan](SmoothOptions& o) { o.target = nan; }},
+      {"min_pass_gain", [](SmoothOptions& o) { o.min_pass_gain = -1e-3; }},
+      {"untangle: max_iterations", [](SmoothOptions& o) { o.untangle.max_iterations = 0; }},
+      {"untangle: max_iterations", [](SmoothOptions& o) { o.untangle.max_iterations = -1; }},
+      {"untangle: max_rounds", [](SmoothOptions& o) { o.untangle.max_rounds = 0; }},
+      {"untangle: energy_tolerance", [nan](SmoothOptions& o) { o.untangle.energy_tolerance = nan; }},
+      {"untangle: theta", [](SmoothOptions& o) { o.untangle.theta = 1.0; }},
+  };
+  for (const auto& [name, spoil] : bad) {
     SmoothOptions options;
-    options.max_passes = bad;
-    EXPECT_THROW(smooth_region(mesh, region, options), std::invalid_argument) << bad;
-    EXPECT_EQ(mesh.position(centre), Vec3(1.5, 1.2, 0.9));
+    spoil(options);
+    try {
+      (void)smooth_region(mesh, region, options);
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const std::invalid_argument& error) {
+      EXPECT_NE(std::string(error.what()).find(name + " must"), std::string::npos) << error.what();
+    }
+    EXPECT_EQ(mesh.position(centre), Vec3(1.5, 1.2, 0.9)) << name;
   }
+  UntangleOptions untangle;
+  untangle.max_iterations = 0;
+  EXPECT_THROW((void)untangle_region(mesh, region, untangle), std::invalid_argument);
+  EXPECT_EQ(mesh.position(centre), Vec3(1.5, 1.2, 0.9));
 }
 
 TEST(SmoothRegion, ReportsProgressFromZeroToOne) {

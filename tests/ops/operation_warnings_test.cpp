@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "hexdual/generate/grid.h"
+#include "hexdual/ops/atomic_pillow.h"
 #include "hexdual/ops/face_shrink.h"
+#include "hexdual/ops/face_shrink_obstacle.h"
+#include "hexdual/ops/operation_error.h"
 
 namespace hexdual {
 namespace {
@@ -45,6 +48,22 @@ TEST(OperationWarnings, AFaceShrinkOfAShrinksInnerQuadIsWarnedAboutWithTheCall) 
   EXPECT_TRUE(operation_warnings(mesh, parse_operation("ap quad@2,1.5,1.5")).empty());
   // A selector that names nothing warns about nothing: the operation reports it.
   EXPECT_TRUE(operation_warnings(mesh, parse_operation("fs quad:100000")).empty());
+}
+
+// Between the two hexes of an atomic pillow (they share 5 quads) face shrink is refused
+// (hexes-share-only-the-quad); a warning that its geometry cannot be valid would contradict the refusal
+// that follows it (review), so there is none.
+TEST(OperationWarnings, AFaceShrinkThatWillBeRefusedGetsNoGeometryWarning) {
+  HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  const TopologyChange ap = atomic_pillow(mesh, mesh.topology().hex_quads(HexHandle(13))[1]);
+  QuadHandle shared;  // a side quad both pillow hexes have
+  for (QuadHandle q : ap.created_quads)
+    if (mesh.topology().num_quad_hexes(q) == 2) shared = q;
+  ASSERT_TRUE(shared.is_valid());
+  const OperationCall call = parse_operation("fs quad:" + std::to_string(shared.index()));
+  EXPECT_THROW(check_face_shrink(mesh, shared), OperationError);
+  EXPECT_TRUE(face_shrink_obstacle(mesh, shared));  // what the warning would have said
+  EXPECT_TRUE(operation_warnings(mesh, call).empty());
 }
 
 }  // namespace

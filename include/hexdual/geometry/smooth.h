@@ -81,6 +81,12 @@ struct SmoothOptions {
   ProgressCallback progress;
 };
 
+/// Throws std::invalid_argument naming the first option out of range (the untangle options as
+/// check_untangle_options; max_rounds, max_iterations, max_evaluations or max_passes below 1; shape_weight,
+/// weak_margin or min_pass_gain negative or not finite; max_stretch below 1; target nan). smooth_region
+/// calls it before anything else.
+void check_smooth_options(const SmoothOptions& options);
+
 /// What the stretch limit (SmoothOptions::max_stretch) did to step 2.
 enum class StepTwoStretch {
   within_limit,  ///< step 2's result stretched no hex past the limit (or step 1 left a frame folded)

@@ -48,6 +48,10 @@ struct UntangleResult {
   int evaluations = 0;               ///< energy evaluations
 };
 
+/// Throws std::invalid_argument naming the first option out of range: theta not in [0, 1), max_rounds or
+/// max_iterations below 1, energy_tolerance negative or not finite. untangle_region and smooth_region call it.
+void check_untangle_options(const UntangleOptions& options);
+
 /// Minimises the foldover-free energy over the region's movable vertices and moves them. Frames whose
 /// determinant no move can change are left out (all 4 points fixed; the corner and two neighbours fixed on
 /// one line; all 4 in a plane every movable one slides in; see docs/smoothing.md). It does not judge the result: smooth_region (smooth.h) does, and

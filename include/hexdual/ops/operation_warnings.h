@@ -4,7 +4,7 @@
 //   away): "quad@9,9,9" on a unit mesh still picks a quad, probably not the one meant (a typo, or another
 //   mesh's coordinates).
 // - A face shrink that no geometry can make valid (face_shrink_obstacle.h): its topology is legal, but
-//   smoothing will spend its rounds in vain.
+//   smoothing will spend its rounds in vain. Nothing for one whose preconditions fail: its refusal says why.
 // The CLI prints them on stderr; the Python module gives them as warnings.
 #pragma once
 
