@@ -1,9 +1,14 @@
 // hexdual apply IN -o OUT --op "fs quad@0.5,0.5,1" ... | --script FILE: dual operations in order.
 #include <fmt/core.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cli_support.h"
 #include "hexdual/geometry/region.h"
@@ -47,6 +52,42 @@ std::string where(const OperationCall& call, const std::string& script) {
   return call.line > 0 ? fmt::format("{}:{}", script, call.line) : fmt::format("--op '{}'", shortened(call.text));
 }
 
+// Which earlier operation of the run deleted an id, so that "hex:13 does not exist" can say it did exist
+// (ids are the mesh's as the run goes: a script written for the input breaks after an operation deletes).
+class DeletedIds {
+ public:
+  void record(const TopologyChange& change, const std::string& by) {
+    forget(EntityKind::vertex, change.created_vertices);
+    forget(EntityKind::edge, change.created_edges);
+    forget(EntityKind::quad, change.created_quads);
+    forget(EntityKind::hex, change.created_hexes);
+    remember(EntityKind::vertex, change.deleted_vertices, by);
+    remember(EntityKind::edge, change.deleted_edges, by);
+    remember(EntityKind::quad, change.deleted_quads, by);
+    remember(EntityKind::hex, change.deleted_hexes, by);
+  }
+  /// " (s.txt:1 fs quad:24 deleted hex:13; ...)" for the first id argument of `call` deleted earlier, else "".
+  [[nodiscard]] std::string note(const OperationCall& call) const {
+    for (const EntitySelector& argument : call.arguments)
+      if (argument.id)
+        if (const auto found = deleted_by_.find({argument.kind, *argument.id}); found != deleted_by_.end())
+          return fmt::format(" ({} deleted {}; ids are those of the mesh as the run goes)", found->second,
+                             argument.text);
+    return "";
+  }
+
+ private:
+  template <class Handle>
+  void remember(EntityKind kind, const std::vector<Handle>& handles, const std::string& by) {
+    for (Handle h : handles) deleted_by_[{kind, h.index()}] = by;
+  }
+  template <class Handle>
+  void forget(EntityKind kind, const std::vector<Handle>& handles) {
+    for (Handle h : handles) deleted_by_.erase({kind, h.index()});
+  }
+  std::map<std::pair<EntityKind, std::uint32_t>, std::string> deleted_by_;
+};
+
 }  // namespace
 
 void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_code) {
@@ -87,6 +128,7 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
     WriteOptions write_options = keeping_file_numbers(read.report, *input);
     std::vector<HexHandle> touched;  // by every operation; smoothed once at the end so that later points
                                      // name what they would have named without --smooth
+    DeletedIds deleted;
     for (const OperationCall& call : calls) {
       try {
         // A far point or a face shrink that no geometry can make valid still runs, but the user hears of it
@@ -98,13 +140,17 @@ void add_apply_command(CLI::App& app, const GlobalOptions& options, int& exit_co
         const TopologyChange change = apply_operation(mesh, call, &resolved);
         warn_about_lost_quad_labels(change, fmt::format("{}: {}", where(call, *script), shortened(call.text)));
         carry_numbers_to_successors(write_options.hex_numbers, change.replaced_hexes);
+        deleted.record(change, call.line > 0 ? fmt::format("{} {}", where(call, *script), shortened(call.text))
+                                             : where(call, *script));
         for (HexHandle h : touched_hexes(mesh.topology(), change)) touched.push_back(h);
         const std::string as_run = resolved.text == call.text ? "" : fmt::format(" = {}", shortened(resolved.text));
         say(options, fmt::format("{}: {}{} (+{} -{} hexes, +{} -{} quads)\n", where(call, *script), shortened(call.text),
                                  as_run, change.created_hexes.size(), change.deleted_hexes.size(),
                                  change.created_quads.size(), change.deleted_quads.size()));
       } catch (const OperationError& error) {
-        throw CliError(exit_failed, fmt::format("{}: {}: {}", where(call, *script), shortened(call.text), error.what()));
+        const std::string note = error.precondition().ends_with("-exists") ? deleted.note(call) : "";
+        throw CliError(exit_failed,
+                       fmt::format("{}: {}: {}{}", where(call, *script), shortened(call.text), error.what(), note));
       }
     }
     if (*smooth) {

@@ -56,7 +56,8 @@ void add_smooth_options(CLI::App& command, SmoothCliOptions& options, const std:
           ->check(CLI::Range(0, 1000000))
           ->capture_default_str(),
       command.add_flag("--slide-boundary", options.slide_boundary,
-                       "let boundary vertices slide in the tangent plane (or along the crease) of the boundary" + suffix),
+                       "let boundary vertices slide in the tangent plane (or along the crease) of the boundary; for local "
+                       "repairs: over a whole curved part they drift along it (docs/smoothing.md)" + suffix),
       command
           .add_option("--shape-weight", options.shape_weight,
                       "weight of the size-and-shape term while the worst scaled Jacobian is raised: higher keeps hexes "

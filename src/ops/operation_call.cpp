@@ -684,7 +684,15 @@ OperationCall resolve_operation(const HexMesh& mesh, const OperationCall& call) 
     }
     return true;
   });
-  if (legal.empty()) throw *first_failure;
+  if (legal.empty()) {
+    // Two selectors written differently that pick one quad: say so ("is given twice" reads as a typo).
+    if (first_failure->precondition() == "same-quad" && candidates.size() == 2 && candidates[0].size() == 1 &&
+        candidates[0] == candidates[1] && call.arguments[0].text != call.arguments[1].text)
+      throw OperationError(first_failure->operation(), "same-quad",
+                           quoted(call.arguments[0].text) + " and " + quoted(call.arguments[1].text) +
+                               " both select quad " + std::to_string(candidates[0][0]) + ": give two different quads");
+    throw *first_failure;
+  }
   if (legal.size() > 1 && one_place(mesh, call, legal)) legal = {*std::min_element(legal.begin(), legal.end())};
   if (legal.size() > 1) {
     std::string options;

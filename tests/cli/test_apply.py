@@ -49,6 +49,23 @@ def test_a_failing_operation_stops_with_its_line_and_writes_nothing(hexdual, tmp
     assert not out.exists()
 
 
+def test_an_id_an_earlier_line_deleted_is_named_as_deleted_by_that_line(hexdual, tmp_path):
+    """A face shrink deletes its quad (F* replaces it), so a second 'fs quad:24' names a quad that no longer
+    exists: the message says which line deleted it (review: 'does not exist' read as a typo). An id that
+    never existed gets no such note."""
+    grid = tmp_path / "g3.mesh"
+    hexdual("generate", "grid", 3, 3, 3, "-o", grid)
+    out = tmp_path / "o.ovm"
+    script = tmp_path / "s.txt"
+    script.write_text("fs quad:24\nfs quad:24\n")
+    result = hexdual("apply", grid, "-o", out, "--script", script, check=False)
+    assert result.returncode == 1 and not out.exists()
+    assert f"{script}:2: fs quad:24: " in result.stderr, result.stderr
+    assert f"'quad:24' does not exist ({script}:1 fs quad:24 deleted quad:24;" in result.stderr, result.stderr
+    result = hexdual("apply", grid, "-o", out, "--op", "fs quad:99999", check=False)
+    assert result.returncode == 1 and "deleted" not in result.stderr, result.stderr
+
+
 def test_a_bad_script_line_is_a_usage_error(hexdual, tmp_path):
     grid = tmp_path / "two.mesh"
     hexdual("generate", "grid", 2, 1, 1, "-o", grid)

@@ -8,6 +8,7 @@
 #include "hexdual/generate/grid.h"
 #include "hexdual/mesh/mesh_isomorphism.h"
 #include "hexdual/ops/operation_error.h"
+#include "mesh_fingerprint.h"
 
 namespace hexdual {
 namespace {
@@ -136,6 +137,30 @@ TEST(Selector, APointNamingDifferentLegalPlacesIsRefusedListingThem) {
   }
   EXPECT_EQ(mesh.topology().num_hexes(), before.topology().num_hexes());
   EXPECT_EQ(mesh.topology().quad_capacity(), before.topology().quad_capacity());
+}
+
+// Two points near one quad's centroid pick that quad twice: the refusal names both selectors and the quad
+// (review: "quad 24 is given twice" read as a typo in the script). The same selector twice keeps the plain
+// message.
+TEST(Selector, TwoSelectorsPickingOneQuadAreNamedInTheRefusal) {
+  HexMesh mesh = make_grid({.nx = 3, .ny = 3, .nz = 3});
+  const std::string before = test::fingerprint(mesh);
+  try {
+    (void)run(mesh, "oc quad@1.5,1.5,1 quad@1.4,1.6,1.05");
+    ADD_FAILURE() << "an open-collapse of one quad with itself ran";
+  } catch (const OperationError& error) {
+    EXPECT_EQ(error.precondition(), "same-quad");
+    EXPECT_NE(std::string(error.what()).find("'quad@1.5,1.5,1' and 'quad@1.4,1.6,1.05' both select quad "),
+              std::string::npos)
+        << error.what();
+  }
+  try {
+    (void)run(mesh, "oc quad:24 quad:24");
+    ADD_FAILURE() << "an open-collapse of one quad with itself ran";
+  } catch (const OperationError& error) {
+    EXPECT_NE(std::string(error.what()).find("quad 24 is given twice"), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(test::fingerprint(mesh), before);
 }
 
 // resolve_operation names the place by ids: after a pillow on the top face of a cube, "fs quad@top" can only
