@@ -47,6 +47,13 @@ Diagrams diagrams_of(HexMesh mesh) {
   return {std::move(mesh), std::move(dual), std::move(diagrams)};
 }
 
+// The first diagram of a sheet without boundary (a pillow's closed sheet), or nullptr.
+const SheetDiagram* closed_sheet(const Diagrams& d) {
+  const auto found = std::find_if(d.diagrams.begin(), d.diagrams.end(),
+                                  [](const SheetDiagram& s) { return s.boundary_loops.empty(); });
+  return found == d.diagrams.end() ? nullptr : &*found;
+}
+
 // (hex vertices, boundary vertices, edges, boundary segments, faces) of one diagram.
 using Counts = std::array<std::size_t, 5>;
 
@@ -256,9 +263,8 @@ TEST(SheetDiagram, TheSheetOfAnAtomicPillowIsTwoPointsAndFourArcsWithoutOverlap)
   (void)atomic_pillow(mesh, face);
   const Diagrams d = diagrams_of(std::move(mesh));
   ASSERT_EQ(d.diagrams.size(), 4U);
-  const auto pillow = std::find_if(d.diagrams.begin(), d.diagrams.end(),
-                                   [](const SheetDiagram& s) { return s.boundary_loops.empty(); });
-  ASSERT_NE(pillow, d.diagrams.end());
+  const SheetDiagram* pillow = closed_sheet(d);
+  ASSERT_NE(pillow, nullptr);
   EXPECT_EQ(counts(*pillow), (Counts{2, 0, 4, 0, 4}));
   EXPECT_EQ(pillow->topology_name(), "sphere");
   EXPECT_FALSE(pillow->layout_may_overlap);
@@ -271,9 +277,8 @@ TEST(SheetDiagram, PillowSheetIsAnOctahedron) {
   // each edge's star is 3 frustums: 8 triangles, V - E + F = 6 - 12 + 8 = 2.
   const Diagrams d = diagrams_of(make_bern_flip_side("03"));
   ASSERT_EQ(d.diagrams.size(), 4U);
-  const auto pillow = std::find_if(d.diagrams.begin(), d.diagrams.end(),
-                                   [](const SheetDiagram& s) { return s.boundary_loops.empty(); });
-  ASSERT_NE(pillow, d.diagrams.end());
+  const SheetDiagram* pillow = closed_sheet(d);
+  ASSERT_NE(pillow, nullptr);
   EXPECT_EQ(counts(*pillow), (Counts{6, 0, 12, 0, 8}));
   EXPECT_EQ(pillow->topology_name(), "sphere");
   EXPECT_EQ(pillow->layout, DiagramLayoutKind::closed_outer_face);
